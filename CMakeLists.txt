@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.16)
+project(fdcmac VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FDCMAC_BUILD_TESTS "Build the Catch2 unit tests" ON)
+option(FDCMAC_BUILD_BENCH "Build the benchmark executables" ON)
+option(FDCMAC_SANITIZE "Instrument everything with AddressSanitizer and UBSan" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Warnings for our own targets only (PRIVATE use), never for consumers.
+add_library(fdcmac_warnings INTERFACE)
+target_compile_options(fdcmac_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+if(FDCMAC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(lib)
+add_subdirectory(app)
+
+if(FDCMAC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,8 @@
+# The core library: one concept per file under lib/fdcmac/ (see docs/architecture.md).
+file(GLOB FDCMAC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fdcmac/*.cpp)
+add_library(fdcmac_core STATIC ${FDCMAC_CORE_SOURCES})
+add_library(fdcmac::core ALIAS fdcmac_core)
+target_compile_features(fdcmac_core PUBLIC cxx_std_17)
+target_include_directories(fdcmac_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fdcmac_core PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt PRIVATE fdcmac_warnings)
+target_compile_definitions(fdcmac_core PUBLIC FDCMAC_VERSION="${PROJECT_VERSION}")
