@@ -1,0 +1,149 @@
+#include "fdcmac/experiment_config.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "test_util.hpp"
+
+using namespace fdcmac;
+using Catch::Matchers::Contains;
+
+namespace {
+
+ExperimentConfig parse_text(const std::string& text) {
+  return parse_experiment(YamlDocument::from_string(text, "bad.yaml"), "bad");
+}
+
+}  // namespace
+
+TEST_CASE("experiment config: an empty file gives the SPEC defaults", "[config]") {
+  const ExperimentConfig c = parse_text("");
+  CHECK(c.name == "bad");
+  CHECK(c.iterations == 50);
+  CHECK(c.arm.m1 == 0.6);
+  CHECK(c.arm.m2 == 0.6);
+  CHECK(c.arm.l1 == 1.0);
+  CHECK(c.arm.l2 == 1.0);
+  CHECK(c.payload == 0.0);
+  CHECK(c.model.m2 == 0.6);
+  CHECK(c.task.center == Vec2(0.0, 1.2));
+  CHECK(c.task.side == 0.2);
+  CHECK(c.task.accel == 0.1);
+  CHECK(c.task.section_time == 1.0);
+  CHECK(c.task.counter_clockwise);
+  CHECK(c.sim.dt == 1e-3);
+  CHECK(c.sim.control_period == 1e-3);
+  CHECK(c.controller.type == "computed_torque");
+  CHECK(c.controller.feedforward);
+  CHECK(c.traced_iterations() == std::vector<int>{1, 50});
+}
+
+TEST_CASE("experiment config: payload adds to the plant's m2 only; model follows arm", "[config]") {
+  const ExperimentConfig c = parse_text("arm: {m2: 2.0, payload: 1.5}\n");
+  CHECK(c.plant().m2 == 3.5);
+  CHECK(c.model.m2 == 2.0);  // [E6]: the nominal m2 excludes the payload
+  const ExperimentConfig d = parse_text("arm: {payload: 1.0}\nmodel: {m2: 0.9}\n");
+  CHECK(d.model.m2 == 0.9);
+  CHECK(d.plant().m2 == 1.6);
+}
+
+TEST_CASE("experiment config: side, accel and section time — any two determine the third", "[config]") {
+  CHECK(parse_text("task: {side: 0.4}\n").task.accel == 0.2);
+  CHECK(parse_text("task: {accel: 0.05}\n").task.side == 0.1);
+  CHECK(parse_text("task: {section_time: 2.0}\n").task.side == 0.8);  // 2·0.1·2²
+}
+
+TEST_CASE("experiment config: the resolved config parses back to itself", "[config]") {
+  const std::string text =
+      "name: rt\niterations: 7\narm: {m1: 0.7, m2: 0.55, l1: 0.9, l2: 1.1, payload: 0.25}\nmodel: {m1: 0.6, m2: 0.6}\n"
+      "task: {center: [0.05, 1.15], side: 0.1, section_time: 1.5, direction: cw}\n"
+      "sim: {dt: 0.0005, control_period: 0.002, max_joint_speed: 20, max_torque: 500}\n"
+      "controller: {gain: 2.5, model: nominal, feedforward: false}\n"
+      "output: {trace_iterations: [2, -1, 3], trace_stride: 4}\n";
+  const ExperimentConfig a = parse_experiment(YamlDocument::from_string(text, "rt.yaml"), "rt");
+  const std::string yaml = to_yaml(a);
+  const ExperimentConfig b = parse_experiment(YamlDocument::from_string(yaml, "resolved.yaml"), "other");
+  CHECK(to_yaml(b) == yaml);
+  CHECK(b.name == "rt");
+  CHECK(b.arm.l2 == 1.1);
+  CHECK(b.payload == 0.25);
+  CHECK(b.task.accel == a.task.accel);
+  CHECK_FALSE(b.task.counter_clockwise);
+  CHECK(b.control_every() == 4);
+  CHECK(b.controller.model == "nominal");
+  CHECK_FALSE(b.controller.feedforward);
+  CHECK(b.traced_iterations() == std::vector<int>{2, 3, 7});
+}
+
+TEST_CASE("experiment config: bad input gets a precise message", "[config]") {
+  struct Case {
+    const char* what;
+    const char* yaml;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"unknown key", "iterations: 5\nfoo: 1\n", "bad.yaml:2:1: foo: unknown key"},
+      {"typo'd key", "controller:\n  gian: 5\n", "bad.yaml:2:3: controller.gian: unknown key; did you mean 'gain'?"},
+      {"typo'd block", "contoller: {gain: 5}\n", "contoller: unknown key; did you mean 'controller'?"},
+      {"duplicate key", "arm:\n  m1: 1\n  m1: 2\n", "bad.yaml:3:3: arm.m1: duplicate key (first given at line 2)"},
+      {"wrong type", "iterations: many\n", "bad.yaml:1:13: iterations: expected a whole number in [1, 100000], got 'many'"},
+      {"fractional iterations", "iterations: 2.5\n", "iterations: expected a whole number"},
+      {"negative mass", "arm: {m1: -0.6}\n", "bad.yaml:1:11: arm.m1: expected a number > 0, got '-0.6'"},
+      {"negative payload", "arm: {payload: -1}\n", "arm.payload: expected a number >= 0, got '-1'"},
+      {"dt zero", "sim: {dt: 0}\n", "sim.dt: expected a number in (0, 1], got '0'"},
+      {"dt negative", "sim: {dt: -0.001}\n", "sim.dt: expected a number in (0, 1]"},
+      {"Tc not a multiple of dt", "sim: {dt: 0.001, control_period: 0.0025}\n",
+       "sim.control_period: expected a whole multiple of sim.dt = 0.001 s, got 0.0025 s"},
+      {"Tc below dt", "sim: {dt: 0.002, control_period: 0.001}\n", "sim.control_period: expected a whole multiple"},
+      {"dt not dividing the lap", "sim: {dt: 0.007, control_period: 0.007}\n", "sim.dt: expected a step that divides the lap time 12 s"},
+      {"unreachable square", "task: {center: [0.0, 3.0]}\n", "bad.yaml:1:16: task.center: SquareTask: side 0 of the square is not trackable"},
+      {"inconsistent side", "task: {side: 0.3, accel: 0.1}\n", "task.side: a side of 0.3 m does not match accel = 0.1"},
+      {"bad direction", "task: {direction: ccww}\n", "task.direction: expected one of ccw, cw, got 'ccww'; did you mean 'ccw'?"},
+      {"bad center length", "task: {center: [1]}\n", "task.center: expected a list of 2 numbers"},
+      {"bad controller type", "controller: {type: pid}\n", "controller.type: expected one of computed_torque"},
+      {"bad model choice", "controller: {model: exact}\n", "controller.model: expected one of real, nominal, got 'exact'"},
+      {"bad boolean", "controller: {feedforward: maybe}\n", "controller.feedforward: expected true or false, got 'maybe'"},
+      {"zero gain", "controller: {gain: 0}\n", "controller.gain: expected a number > 0"},
+      {"trace lap 0", "output: {trace_iterations: [0]}\n", "output.trace_iterations: expected laps numbered from 1"},
+      {"trace lap too large", "iterations: 3\noutput: {trace_iterations: [4]}\n", "output.trace_iterations[0]: expected a whole number in [-3, 3]"},
+      {"block not a map", "arm: 5\n", "bad.yaml:1:6: arm: expected a mapping of keys, got '5'"},
+      {"unsafe name", "name: ../x\n", "name: expected letters, digits"},
+      {"malformed YAML", "arm: {m1: 1\n", "bad.yaml:"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.what, c.yaml);
+    std::string message = "<no error>";
+    try {
+      parse_text(c.yaml);
+    } catch (const ConfigError& e) {
+      message = e.what();
+    }
+    CHECK_THAT(message, Contains(c.message));
+  }
+}
+
+TEST_CASE("experiment config: --set overrides are validated like the file", "[config]") {
+  test::TempDir dir("config");
+  const std::string path = dir.file("base.yaml");
+  test::write_text(path, "iterations: 3\ncontroller: {gain: 0.5}\n");
+  CHECK(load_experiment(path, {"controller.gain=5"}).controller.gain == 5.0);
+  CHECK(load_experiment(path).name == "base");  // default name: the file's stem
+  std::string message;
+  try {
+    load_experiment(path, {"controller.gian=5"});
+  } catch (const ConfigError& e) {
+    message = e.what();
+  }
+  CHECK_THAT(message, Contains("--set controller.gian=5: controller.gian: unknown key; did you mean 'gain'?"));
+  try {
+    load_experiment(path, {"sim.dt=-1"});
+  } catch (const ConfigError& e) {
+    message = e.what();
+  }
+  CHECK_THAT(message, Contains("--set sim.dt=-1: sim.dt: expected a number in (0, 1]"));
+  try {
+    load_experiment(dir.file("missing.yaml"));
+  } catch (const ConfigError& e) {
+    message = e.what();
+  }
+  CHECK_THAT(message, Contains("missing.yaml: cannot open config file"));
+}
