@@ -1,0 +1,76 @@
+// Test helper: loads tests/data/reference_values.json (independently computed values, see
+// tests/data/README.md) with yaml-cpp, converts its arrays to Eigen, and compares matrices
+// entry by entry with explicit Catch2 matchers.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "fdcmac/types.hpp"
+
+namespace fdcmac::test {
+
+// The whole reference file, parsed once per test process.
+inline const YAML::Node& reference_values() {
+  static const YAML::Node root =
+      YAML::LoadFile(std::string(FDCMAC_TEST_DATA_DIR) + "/reference_values.json");
+  return root;
+}
+
+// A JSON array of numbers (vector) or of equal-length arrays (matrix, row-major).
+inline Eigen::MatrixXd to_matrix(const YAML::Node& node) {
+  REQUIRE(node.IsSequence());
+  if (node.size() > 0 && node[0].IsSequence()) {
+    Eigen::MatrixXd m(node.size(), node[0].size());
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      REQUIRE(node[i].size() == node[0].size());
+      for (std::size_t j = 0; j < node[i].size(); ++j) {
+        m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = node[i][j].as<double>();
+      }
+    }
+    return m;
+  }
+  Eigen::MatrixXd v(node.size(), 1);
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    v(static_cast<Eigen::Index>(i), 0) = node[i].as<double>();
+  }
+  return v;
+}
+
+inline Vec2 to_vec2(const YAML::Node& node) {
+  const Eigen::MatrixXd m = to_matrix(node);
+  REQUIRE(m.rows() == 2);
+  REQUIRE(m.cols() == 1);
+  return m;
+}
+
+inline Mat2 to_mat2(const YAML::Node& node) {
+  const Eigen::MatrixXd m = to_matrix(node);
+  REQUIRE(m.rows() == 2);
+  REQUIRE(m.cols() == 2);
+  return m;
+}
+
+// Every entry within `rel` relative, or within `abs` absolute (for reference zeros, where a
+// relative test is meaningless). Reports the entry, both values and the tolerances.
+inline void check_close(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& expected,
+                        double rel, double abs) {
+  REQUIRE(actual.rows() == expected.rows());
+  REQUIRE(actual.cols() == expected.cols());
+  for (Eigen::Index i = 0; i < expected.rows(); ++i) {
+    for (Eigen::Index j = 0; j < expected.cols(); ++j) {
+      // fmt "{}" prints the shortest round-trip form, so a failure is reproducible.
+      const std::string actual_value = fmt::format("{}", actual(i, j));
+      const std::string expected_value = fmt::format("{}", expected(i, j));
+      CAPTURE(i, j, actual_value, expected_value, rel, abs);
+      CHECK_THAT(actual(i, j), Catch::Matchers::WithinRel(expected(i, j), rel) ||
+                                   Catch::Matchers::WithinAbs(expected(i, j), abs));
+    }
+  }
+}
+
+}  // namespace fdcmac::test
