@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "fdcmac/computed_torque.hpp"
+#include "fdcmac/forward_cmac.hpp"
 
 namespace fdcmac {
 
@@ -12,6 +13,35 @@ std::unique_ptr<Controller> make_controller(const ExperimentConfig& config) {
     // "real" (ch. 6.1): the plant's true masses, payload included; "nominal" (ch. 6.2): the model's.
     const Arm model(c.model == "real" ? config.plant() : config.model);
     return std::make_unique<ComputedTorque>(model, ComputedTorqueParams{c.gain, c.feedforward});
+  }
+  if (c.type == "forward_cmac") {
+    // The model estimate g: nominal masses (ch. 6.2, [E6]) or the plant's ("real", ch. 6.1).
+    const Arm model(c.model == "real" ? config.plant() : config.model);
+    ForwardCmacParams p;
+    p.G1 = c.g1;
+    p.G2 = c.g2;
+    p.alpha = c.alpha;
+    p.lyapunov_q = c.lyapunov_q;
+    p.gains.beta = c.beta;
+    p.gains.nu = c.nu;
+    p.gains.gamma = c.gamma;
+    p.pd_floor = c.pd_floor;
+    p.leakage_active_only = c.leakage == "active";
+    p.feedforward = c.feedforward;
+    p.control_period = config.sim.control_period;
+    auto network = [](const CmacNetworkConfig& n, int outputs) {
+      CmacNetworkParams net;
+      for (const auto& name : n.inputs) {
+        CmacSignal s{};
+        if (!signal_from_name(name, s)) throw std::invalid_argument("make_controller: unknown CMAC input '" + name + "'");
+        net.inputs.push_back(s);
+      }
+      net.cmac = to_cmac_params(n, outputs);
+      return net;
+    };
+    p.cmac_m = network(c.cmac_m, 3);
+    p.cmac_f = network(c.cmac_f, 2);
+    return std::make_unique<ForwardCmac>(model, p);
   }
   throw std::invalid_argument("make_controller: unknown controller.type '" + c.type + "'");
 }

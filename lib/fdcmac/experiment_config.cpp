@@ -1,9 +1,16 @@
 #include "fdcmac/experiment_config.hpp"
 
+#include "fdcmac/cmac.hpp"
+#include "fdcmac/forward_cmac.hpp"
+#include "fdcmac/lyapunov.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include <fmt/format.h>
 
@@ -43,7 +50,126 @@ void read_task(MapReader& r, SquareTaskParams& task) {
 
 std::string num(double v) { return fmt::format("{}", v); }
 
+// A scalar s (meaning s·I) or a rows×cols list of lists.
+Eigen::MatrixXd read_matrix(MapReader& r, const std::string& key, const Eigen::MatrixXd& fallback) {
+  const YAML::Node node = r.raw(key);
+  if (!node.IsDefined() || node.IsNull()) return fallback;
+  const auto rows = fallback.rows(), cols = fallback.cols();
+  const std::string expected = fmt::format("a number s (for s·I) or a {}×{} list of lists of numbers", rows, cols);
+  double v = 0.0;
+  if (node.IsScalar()) {
+    if (!YAML::convert<double>::decode(node, v) || !std::isfinite(v)) r.fail(key, fmt::format("expected {}, got '{}'", expected, node.Scalar()));
+    return v * Eigen::MatrixXd::Identity(rows, cols);
+  }
+  Eigen::MatrixXd m(rows, cols);
+  bool ok = node.IsSequence() && static_cast<Eigen::Index>(node.size()) == rows;
+  for (Eigen::Index i = 0; ok && i < rows; ++i) {
+    const YAML::Node row = node[static_cast<std::size_t>(i)];
+    ok = row.IsSequence() && static_cast<Eigen::Index>(row.size()) == cols;
+    for (Eigen::Index j = 0; ok && j < cols; ++j) {
+      ok = row[static_cast<std::size_t>(j)].IsScalar() && YAML::convert<double>::decode(row[static_cast<std::size_t>(j)], v) && std::isfinite(v);
+      m(i, j) = v;
+    }
+  }
+  if (!ok) r.fail(key, "expected " + expected);
+  return m;
+}
+
+// A scalar (all five columns) or a list of five numbers >= 0 (β, ν, γ of Table 4.1).
+std::array<double, 5> read_five(MapReader& r, const std::string& key, const std::array<double, 5>& fallback) {
+  const YAML::Node node = r.raw(key);
+  if (!node.IsDefined() || node.IsNull()) return fallback;
+  const char* expected = "expected a number >= 0 (for all five columns) or a list of five numbers >= 0";
+  std::array<double, 5> out{};
+  double v = 0.0;
+  if (node.IsScalar()) {
+    if (!YAML::convert<double>::decode(node, v) || !NumberRange::non_negative().contains(v)) r.fail(key, fmt::format("{}, got '{}'", expected, node.Scalar()));
+    out.fill(v);
+    return out;
+  }
+  if (!node.IsSequence() || node.size() != 5) r.fail(key, expected);
+  for (std::size_t i = 0; i < 5; ++i) {
+    if (!node[i].IsScalar() || !YAML::convert<double>::decode(node[i], out[i]) || !NumberRange::non_negative().contains(out[i])) {
+      r.fail(key, fmt::format("{}; entry {} is not", expected, i + 1));
+    }
+  }
+  return out;
+}
+
+CmacNetworkConfig read_network(MapReader& parent, const std::string& key) {
+  MapReader r = parent.child(key);
+  CmacNetworkConfig n;
+  n.layers = kDefaultLayers;
+  n.table_size = kDefaultTableSize;
+  const YAML::Node inputs = r.raw("inputs");
+  if (!inputs.IsDefined() || inputs.IsNull()) {
+    n.inputs = all_signal_names();
+  } else {
+    const std::string expected = fmt::format("a non-empty list of distinct signal names from {}", fmt::join(all_signal_names(), ", "));
+    if (!inputs.IsSequence() || inputs.size() == 0 || inputs.size() > static_cast<std::size_t>(kCmacMaxInputs)) r.fail("inputs", "expected " + expected);
+    for (const auto& item : inputs) {
+      CmacSignal s{};
+      const std::string name = item.IsScalar() ? item.Scalar() : std::string("<not a name>");
+      if (!signal_from_name(name, s)) r.fail("inputs", fmt::format("expected {}, got '{}'{}", expected, name, did_you_mean(name, all_signal_names())));
+      if (std::find(n.inputs.begin(), n.inputs.end(), name) != n.inputs.end()) r.fail("inputs", fmt::format("'{}' is listed twice", name));
+      n.inputs.push_back(name);
+    }
+  }
+  // domain: {signal: [lo, hi]} overrides the SPEC default of each listed signal.
+  MapReader domain = r.child("domain");
+  for (const auto& name : n.inputs) {
+    CmacSignal s{};
+    signal_from_name(name, s);
+    const auto d = default_signal_domain(s);
+    const std::vector<double> v = domain.numbers(name, {d.first, d.second}, 2);
+    if (!(v[0] < v[1])) domain.fail(name, fmt::format("expected [lo, hi] with lo < hi, got [{}, {}]", v[0], v[1]));
+    n.domain.emplace_back(v[0], v[1]);
+  }
+  domain.finish();
+  // cells: one number for every input, or {signal: cells}.
+  const YAML::Node cells = r.raw("cells");
+  if (cells.IsMap()) {
+    MapReader cell_map = r.child("cells");
+    for (const auto& name : n.inputs) n.cells.push_back(cell_map.integer(name, kDefaultCells, 1, kCmacMaxCells));
+    cell_map.finish();
+  } else {
+    const long long every = r.integer("cells", kDefaultCells, 1, kCmacMaxCells);
+    n.cells.assign(n.inputs.size(), every);
+  }
+  n.layers = r.integer("layers", n.layers, 1, kCmacMaxLayers);
+  n.table_size = r.integer("table_size", n.table_size, 1, 1LL << 26);
+  n.hashed = r.boolean("hashed", n.hashed);
+  r.finish();
+  return n;
+}
+
 }  // namespace
+
+CmacNetworkConfig default_cmac_network() {
+  CmacNetworkConfig n;
+  n.inputs = all_signal_names();  // ch. 7.1: all ten signals
+  for (const auto& name : n.inputs) {
+    CmacSignal s{};
+    signal_from_name(name, s);
+    n.domain.push_back(default_signal_domain(s));
+    n.cells.push_back(kDefaultCells);
+  }
+  n.layers = kDefaultLayers;
+  n.table_size = kDefaultTableSize;
+  return n;
+}
+
+CmacParams to_cmac_params(const CmacNetworkConfig& n, int outputs) {
+  CmacParams p;
+  for (std::size_t i = 0; i < n.inputs.size(); ++i) {
+    p.inputs.push_back(CmacInputDomain{n.domain[i].first, n.domain[i].second, static_cast<int>(n.cells[i])});
+  }
+  p.outputs = outputs;
+  p.layers = static_cast<int>(n.layers);
+  p.table_size = static_cast<std::size_t>(n.table_size);
+  p.hashed = n.hashed;
+  return p;
+}
 
 ArmParams ExperimentConfig::plant() const {
   ArmParams p = arm;
@@ -116,10 +242,49 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   sim.finish();
 
   MapReader ctl = top.child("controller");
-  cfg.controller.type = ctl.choice("type", cfg.controller.type, {"computed_torque"});
-  cfg.controller.gain = ctl.number("gain", cfg.controller.gain, kPositive);
-  cfg.controller.model = ctl.choice("model", cfg.controller.model, {"real", "nominal"});
-  cfg.controller.feedforward = ctl.boolean("feedforward", cfg.controller.feedforward);
+  ControllerConfig& cc = cfg.controller;
+  cc.type = ctl.choice("type", cc.type, {"computed_torque", "forward_cmac"});
+  cc.gain = ctl.number("gain", cc.gain, kPositive);
+  cc.model = ctl.choice("model", cc.model, {"real", "nominal"});
+  cc.feedforward = ctl.boolean("feedforward", cc.feedforward);
+  // forward_cmac keys are accepted for every type, so a sweep may vary controller.type.
+  cc.method = ctl.integer("method", cc.method, 1, 3);
+  const ForwardCmacGains preset = method_preset(static_cast<int>(cc.method));
+  cc.beta = read_five(ctl, "beta", preset.beta);
+  cc.nu = read_five(ctl, "nu", preset.nu);
+  cc.gamma = read_five(ctl, "gamma", preset.gamma);
+  cc.g1 = read_matrix(ctl, "g1", cc.gain * Eigen::MatrixXd::Identity(2, 2));
+  cc.g2 = read_matrix(ctl, "g2", cc.gain * Eigen::MatrixXd::Identity(2, 2));
+  cc.alpha = ctl.number("alpha", cc.alpha, NumberRange::non_negative());
+  cc.lyapunov_q = read_matrix(ctl, "lyapunov_q", Eigen::MatrixXd::Identity(4, 4));
+  if (!cc.lyapunov_q.isApprox(cc.lyapunov_q.transpose(), 1e-12) || cc.lyapunov_q.llt().info() != Eigen::Success) {
+    ctl.fail("lyapunov_q", "expected a symmetric positive definite 4×4 matrix");
+  }
+  cc.pd_floor = ctl.number("pd_floor", cc.pd_floor, kPositive);
+  cc.leakage = ctl.choice("leakage", cc.leakage, {"whole", "active"});
+  cc.cmac_m = read_network(ctl, "cmac_m");
+  cc.cmac_f = read_network(ctl, "cmac_f");
+  for (int i = 0; i < 5; ++i) {
+    if (cfg.sim.control_period * cc.beta[i] * cc.nu[i] >= 1.0) {
+      ctl.fail("nu", fmt::format("expected control_period·beta·nu < 1 for every column (the Euler leakage step), column {} has {}",
+                                 i + 1, cfg.sim.control_period * cc.beta[i] * cc.nu[i]));
+    }
+  }
+  if (cc.type == "forward_cmac") {
+    const Mat4 A = error_dynamics_matrix(cc.g1, cc.g2);
+    const Eigen::EigenSolver<Mat4> eig(A);
+    if (eig.eigenvalues().real().maxCoeff() >= 0.0) {
+      ctl.fail(ctl.has("g1") ? "g1" : "gain", "expected gains G1, G2 that make A = [[0, I], [-G1, -G2]] Hurwitz [E1]");
+    }
+    // The hashed table or dense lattice must fit (the CMAC checks and explains).
+    for (const auto* key : {"cmac_m", "cmac_f"}) {
+      try {
+        Cmac probe(to_cmac_params(key == std::string("cmac_m") ? cc.cmac_m : cc.cmac_f, 1));
+      } catch (const std::invalid_argument& e) {
+        ctl.fail(key, e.what());
+      }
+    }
+  }
   ctl.finish();
 
   MapReader out = top.child("output");
@@ -166,6 +331,45 @@ std::string to_yaml(const ExperimentConfig& c) {
   line(fmt::format("  gain: {}", num(c.controller.gain)));
   line(fmt::format("  model: {}", c.controller.model));
   line(fmt::format("  feedforward: {}", c.controller.feedforward ? "true" : "false"));
+  if (c.controller.type == "forward_cmac") {
+    const ControllerConfig& k = c.controller;
+    auto five = [](const std::array<double, 5>& a) { return fmt::format("[{}]", fmt::join(a, ", ")); };
+    auto matrix = [](const Eigen::MatrixXd& m) {
+      std::vector<std::string> rows;
+      for (Eigen::Index i = 0; i < m.rows(); ++i) {
+        std::vector<double> row;
+        for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+        rows.push_back(fmt::format("[{}]", fmt::join(row, ", ")));
+      }
+      return fmt::format("[{}]", fmt::join(rows, ", "));
+    };
+    auto network = [&](const char* key, const CmacNetworkConfig& n) {
+      line(fmt::format("  {}:", key));
+      line(fmt::format("    inputs: [{}]", fmt::join(n.inputs, ", ")));
+      std::vector<std::string> domains, cells;
+      for (std::size_t i = 0; i < n.inputs.size(); ++i) {
+        domains.push_back(fmt::format("{}: [{}, {}]", n.inputs[i], num(n.domain[i].first), num(n.domain[i].second)));
+        cells.push_back(fmt::format("{}: {}", n.inputs[i], n.cells[i]));
+      }
+      line(fmt::format("    domain: {{{}}}", fmt::join(domains, ", ")));
+      line(fmt::format("    cells: {{{}}}", fmt::join(cells, ", ")));
+      line(fmt::format("    layers: {}", n.layers));
+      line(fmt::format("    table_size: {}", n.table_size));
+      line(fmt::format("    hashed: {}", n.hashed ? "true" : "false"));
+    };
+    line(fmt::format("  method: {}", k.method));
+    line(fmt::format("  g1: {}", matrix(k.g1)));
+    line(fmt::format("  g2: {}", matrix(k.g2)));
+    line(fmt::format("  alpha: {}", num(k.alpha)));
+    line(fmt::format("  beta: {}", five(k.beta)));
+    line(fmt::format("  nu: {}", five(k.nu)));
+    line(fmt::format("  gamma: {}", five(k.gamma)));
+    line(fmt::format("  lyapunov_q: {}", matrix(k.lyapunov_q)));
+    line(fmt::format("  pd_floor: {}", num(k.pd_floor)));
+    line(fmt::format("  leakage: {}", k.leakage));
+    network("cmac_m", k.cmac_m);
+    network("cmac_f", k.cmac_f);
+  }
   line("output:");
   line(fmt::format("  trace_iterations: [{}]", fmt::join(c.output.trace_iterations, ", ")));
   line(fmt::format("  trace_stride: {}", c.output.trace_stride));

@@ -4,11 +4,16 @@
 // to_yaml() writes the fully resolved config, which parses back to the same struct.
 #pragma once
 
+#include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fdcmac/arm.hpp"
+#include "fdcmac/cmac.hpp"
+#include "fdcmac/forward_cmac.hpp"
 #include "fdcmac/square_task.hpp"
+#include "fdcmac/types.hpp"
 #include "fdcmac/yaml_reader.hpp"
 
 namespace fdcmac {
@@ -20,13 +25,44 @@ struct SimConfig {
   double max_torque = 1e4;        // N·m, divergence bound
 };
 
-struct ComputedTorqueConfig {};
+// One CMAC of the forward_cmac controller (SPEC §5): its input signals, and per input the
+// domain and cells per layer (resolved: one entry per input).
+// Defaults: this project's choice, the thesis gives none (docs/cmac-sizing.md).
+inline constexpr long long kDefaultCells = 8;
+inline constexpr long long kDefaultLayers = 16;
+inline constexpr long long kDefaultTableSize = 1 << 16;
+
+struct CmacNetworkConfig {
+  std::vector<std::string> inputs;                   // signal names (docs/config.md)
+  std::vector<std::pair<double, double>> domain;     // per input, in the signal's unit
+  std::vector<long long> cells;                      // per input
+  long long layers = kDefaultLayers;
+  long long table_size = kDefaultTableSize;
+  bool hashed = true;
+};
+// All ten signals with their SPEC §5 domains and the default sizes.
+CmacNetworkConfig default_cmac_network();
+CmacParams to_cmac_params(const CmacNetworkConfig& network, int outputs);
 
 struct ControllerConfig {
   std::string type = "computed_torque";  // computed_torque | forward_cmac
-  double gain = 0.5;                     // Kp = Kv = gain·I
-  std::string model = "real";            // real | nominal (computed torque)
+  double gain = 0.5;                     // computed torque: Kp = Kv = gain·I; forward_cmac: G1 = G2 = gain·I
+  std::string model = "real";            // real | nominal: the masses of M̂, F̂ (CT) or of the estimate g (forward_cmac)
   bool feedforward = true;               // include q̈d (SPEC §7)
+
+  // forward_cmac only (SPEC §6); resolved from `method` (Table 4.1) and the overrides.
+  long long method = 3;
+  Mat2 g1 = 0.5 * Mat2::Identity();
+  Mat2 g2 = 0.5 * Mat2::Identity();
+  double alpha = 0.01;
+  std::array<double, 5> beta = method_preset(3).beta;
+  std::array<double, 5> nu = method_preset(3).nu;
+  std::array<double, 5> gamma = method_preset(3).gamma;
+  Mat4 lyapunov_q = Mat4::Identity();
+  double pd_floor = 1e-2;                // 1/(kg·m²)
+  std::string leakage = "whole";         // whole | active
+  CmacNetworkConfig cmac_m = default_cmac_network();
+  CmacNetworkConfig cmac_f = default_cmac_network();
 };
 
 struct OutputConfig {
