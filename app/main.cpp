@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "exit_codes.hpp"
+#include "merge_command.hpp"
 #include "run_command.hpp"
 
 int main(int argc, char** argv) {
@@ -13,6 +14,8 @@ int main(int argc, char** argv) {
 
   RunOptions run;
   add_run_command(app, run);
+  MergeOptions merge;
+  add_merge_command(app, merge);
 
   try {
     app.parse(argc, argv);
@@ -28,5 +31,6 @@ int main(int argc, char** argv) {
   }
 
   if (app.got_subcommand("run")) return run_command(run);
+  if (app.got_subcommand("merge")) return merge_command(merge);
   return kExitBadInput;
 }

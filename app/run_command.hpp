@@ -1,4 +1,12 @@
-// `fdcmac run CONFIG... [--out DIR] [--set key.path=value ...]`
+// `fdcmac run CONFIG... [--out DIR] [--set key.path=value ...] [-j N] [--resume] [--shard K/N]
+//              [--progress | --quiet]`
+//
+// Each CONFIG is one experiment, or a sweep when it has a `sweep:` block (docs/sweeps.md). Every
+// config and every sweep run is validated before anything runs (exit 2, nothing written). The
+// runs of all configs then go, in command-line order, to a pool of N worker threads (default:
+// the number of cores); a sweep writes <out>/<name>/<id>/ per run, then <out>/<name>/sweep.csv.
+// Exit status: 0 all done; 1 a run could not be written (other runs stop starting); 2 bad
+// input; 128 + the signal number (130 for Ctrl-C, 143 for SIGTERM) when interrupted.
 #pragma once
 
 #include <string>
@@ -8,11 +16,18 @@
 
 namespace fdcmac::cli {
 
+// Interrupted by a signal: kExitInterruptedBase + its number (the shell's convention).
+constexpr int kExitInterruptedBase = 128;
+
 struct RunOptions {
   std::vector<std::string> configs;
   std::string out = "out";
   std::vector<std::string> overrides;
   bool quiet = false;
+  bool progress = false;
+  unsigned jobs = 1;  // set to the number of cores by add_run_command
+  bool resume = false;
+  std::string shard;  // "K/N", empty for all runs
 };
 
 void add_run_command(CLI::App& app, RunOptions& options);

@@ -109,6 +109,15 @@ void YamlDocument::apply_override(const std::string& assignment, const std::stri
   overrides_.emplace_back(path, shown);
 }
 
+YAML::Node YamlDocument::remove_top_level(const std::string& key) {
+  const YAML::Node& croot = root_;  // const lookup: never inserts a key
+  YAML::Node value;
+  if (!croot[key].IsDefined()) return value;
+  value.reset(croot[key]);
+  root_.remove(key);
+  return value;
+}
+
 std::string YamlDocument::where(const std::string& path, const YAML::Node& node) const {
   // The latest override whose path equals `path` or is a prefix of it supplied the value.
   for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it) {

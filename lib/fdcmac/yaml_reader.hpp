@@ -30,6 +30,10 @@ class YamlDocument {
   void apply_override(const std::string& assignment, const std::string& origin = "--set");
 
   const YAML::Node& root() const { return root_; }
+
+  // Takes the top-level key `key` out of the document and returns its value (undefined when
+  // absent), marks intact; e.g. the `sweep:` block, which parse_experiment does not accept.
+  YAML::Node remove_top_level(const std::string& key);
   const std::string& source_name() const { return source_; }
 
   // Where the node at key path `path` came from: "--set a.b=v" or "file:line:col".
