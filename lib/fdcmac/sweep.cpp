@@ -111,15 +111,16 @@ class BlockParser {
 
  private:
   // `key` (a key path so far) with `value`: a list, a range, or a mapping of deeper keys.
+  // In a zip group a list may repeat a value (the tuples must differ, checked by the group).
   void entry(const std::string& key, const YAML::Node& key_node, const YAML::Node& value,
-             const std::string& yaml_path, std::vector<Entry>& out) {
+             const std::string& yaml_path, std::vector<Entry>& out, bool in_zip = false) {
     for (const auto& part : split_path(key)) {
       if (!valid_key_component(part)) {
         fail_at(doc_, yaml_path, key_node, fmt::format("expected a config key path such as controller.gain, got '{}'", key));
       }
     }
     if (value.IsSequence()) {
-      out.push_back(list_entry(key, value, yaml_path));
+      out.push_back(list_entry(key, value, yaml_path, !in_zip));
       return;
     }
     if (value.IsMap() && value.size() > 0) {
@@ -133,7 +134,7 @@ class BlockParser {
         const std::string sub = kv.first.IsScalar() ? kv.first.Scalar() : std::string("<complex key>");
         YAML::Node v;
         v.reset(kv.second);
-        entry(key + "." + sub, kv.first, v, yaml_path + "." + sub, out);
+        entry(key + "." + sub, kv.first, v, yaml_path + "." + sub, out, in_zip);
       }
       return;
     }
@@ -143,7 +144,7 @@ class BlockParser {
                         value.IsScalar() ? " (one value is not a sweep: set it outside the sweep block)" : ""));
   }
 
-  Entry list_entry(const std::string& key, const YAML::Node& list, const std::string& yaml_path) {
+  Entry list_entry(const std::string& key, const YAML::Node& list, const std::string& yaml_path, bool unique) {
     Entry e{key, yaml_path, list, {}};
     if (list.size() == 0) fail_at(doc_, yaml_path, list, "expected a non-empty list of values, got an empty list");
     std::map<std::string, std::size_t> seen;
@@ -152,7 +153,7 @@ class BlockParser {
       const std::string item_path = fmt::format("{}[{}]", yaml_path, i);
       SweepValue v{emit_flow(item), canonical_text(item), "sweep " + doc_.where(item_path, item)};
       auto [it, fresh] = seen.emplace(v.text, i);
-      if (!fresh) {
+      if (!fresh && unique) {
         fail_at(doc_, item_path, item, fmt::format("value {} is listed twice (also as item {}); every run must differ",
                                                    v.text, it->second));
       }
@@ -220,7 +221,7 @@ class BlockParser {
       if (key == "zip") fail_at(doc_, yaml_path + ".zip", kv.first, "a zip group cannot contain another zip");
       YAML::Node v;
       v.reset(kv.second);
-      entry(key, kv.first, v, yaml_path + "." + key, entries);
+      entry(key, kv.first, v, yaml_path + "." + key, entries, true);
     }
     for (const auto& e : entries) {
       if (e.values.size() != entries.front().values.size()) {
@@ -228,6 +229,16 @@ class BlockParser {
         for (const auto& x : entries) sizes.push_back(fmt::format("{} has {} ({})", x.key, x.values.size(), doc_.where(x.yaml_path, x.node)));
         fail_at(doc_, e.yaml_path, e.node, fmt::format("zip pairs values element by element, so its lists must have "
                                                        "equal lengths: {}", fmt::join(sizes, ", ")));
+      }
+    }
+    std::map<std::vector<std::string>, std::size_t> seen;
+    for (std::size_t i = 0; i < entries.front().values.size(); ++i) {
+      std::vector<std::string> tuple;
+      for (const auto& e : entries) tuple.push_back(e.values[i].text);
+      auto [it, fresh] = seen.emplace(tuple, i);
+      if (!fresh) {
+        fail_at(doc_, yaml_path, group, fmt::format("elements {} and {} of the zipped lists are the same ({}); every run must differ",
+                                                    it->second, i, fmt::join(tuple, ", ")));
       }
     }
     return entries;
@@ -294,8 +305,8 @@ std::vector<double> range_values(double from, double to, double step) {
     const long long below = static_cast<long long>(std::floor(steps));
     throw std::invalid_argument(fmt::format(
         "step {} does not land on to = {}: from {}, {} steps reach {} and {} reach {} (give a step that divides "
-        "to - from, or use count)", step, to, from, below, from + static_cast<double>(below) * step, below + 1,
-        from + static_cast<double>(below + 1) * step));
+        "to - from, or use count)", step, to, from, below, snap(from + static_cast<double>(below) * step, 1e-9 * step),
+        below + 1, snap(from + static_cast<double>(below + 1) * step, 1e-9 * step)));
   }
   std::vector<double> out;
   out.reserve(static_cast<std::size_t>(n) + 1);

@@ -111,7 +111,7 @@ void YamlDocument::apply_override(const std::string& assignment, const std::stri
 
 YAML::Node YamlDocument::remove_top_level(const std::string& key) {
   const YAML::Node& croot = root_;  // const lookup: never inserts a key
-  YAML::Node value;
+  YAML::Node value(YAML::NodeType::Undefined);  // a default Node would be a defined null
   if (!croot[key].IsDefined()) return value;
   value.reset(croot[key]);
   root_.remove(key);
