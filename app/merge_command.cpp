@@ -64,13 +64,11 @@ int merge_command(const MergeOptions& options) {
         fmt::print(stderr, "fdcmac: {}: {} of {} runs hold a summary of a different config (the config changed since?): {}\n",
                    dir, table.stale.size(), plan.runs.size(), some_ids(plan, table.stale));
       }
-      if (incomplete) {
+      if (incomplete && !options.allow_missing) {
         status = kExitFailure;
-        if (!options.allow_missing) {
-          fmt::print(stderr, "fdcmac: {}: sweep.csv not written; run the missing runs (e.g. `fdcmac run {} --resume`) "
-                     "or pass --allow-missing\n", dir, plan.source.empty() ? "CONFIG" : plan.source);
-          continue;
-        }
+        fmt::print(stderr, "fdcmac: {}: sweep.csv not written; run the missing runs (e.g. `fdcmac run {} --resume`) "
+                   "or pass --allow-missing\n", dir, plan.source.empty() ? "CONFIG" : plan.source);
+        continue;
       }
       const fs::path csv = fs::path(dir) / kSweepCsvFile;
       write_file_atomically(csv.string(), table.csv);

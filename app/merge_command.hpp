@@ -4,9 +4,10 @@
 // from its run directories, e.g. after the shards of a sweep ran on several machines
 // (docs/cluster.md). The result equals the sweep.csv of the same sweep run in one process, byte
 // for byte. Exit status: 0 every sweep.csv written; 1 a run is missing or stale (its summary is
-// of another config) — nothing written for that sweep unless --allow-missing, which writes it
-// with those rows marked — or a file could not be read or written; 2 bad command line or a
-// DIR that is not a sweep directory.
+// of another config: the config changed since) and no --allow-missing, so that sweep.csv is not
+// written, or a file could not be read or written; 2 bad command line or a DIR that is not a
+// sweep directory. --allow-missing writes sweep.csv anyway, those rows with status missing or
+// stale and empty metrics, and exits 0.
 #pragma once
 
 #include <string>
