@@ -147,3 +147,64 @@ TEST_CASE("experiment config: --set overrides are validated like the file", "[co
   }
   CHECK_THAT(message, Contains("missing.yaml: cannot open config file"));
 }
+
+TEST_CASE("experiment config: forward_cmac presets, overrides and networks", "[config]") {
+  const ExperimentConfig m1 = parse_text("controller: {type: forward_cmac, method: 1}\n");
+  CHECK(m1.controller.beta == std::array<double, 5>{0.5, 0.5, 0.5, 1.0, 1.0});  // Table 4.1
+  CHECK(m1.controller.nu == std::array<double, 5>{0.5, 0.5, 0.5, 0.5, 0.5});
+  CHECK(m1.controller.gamma == std::array<double, 5>{0, 0, 0, 0, 0});
+  const ExperimentConfig m3 = parse_text("controller: {type: forward_cmac, gain: 2, nu: 0.02, beta: [1, 2, 3, 4, 5]}\n");
+  CHECK(m3.controller.gamma == std::array<double, 5>{1000, 1000, 1000, 0, 0});
+  CHECK(m3.controller.nu == std::array<double, 5>{0.02, 0.02, 0.02, 0.02, 0.02});
+  CHECK(m3.controller.beta == std::array<double, 5>{1, 2, 3, 4, 5});
+  CHECK(m3.controller.g1 == 2.0 * Mat2::Identity());  // G1 = G2 = gain·I unless given
+  CHECK(m3.controller.cmac_m.inputs.size() == 10);
+  CHECK(m3.controller.cmac_m.domain[1] == std::pair<double, double>(-M_PI, 0.0));
+  const ExperimentConfig net = parse_text(
+      "controller:\n  type: forward_cmac\n  g1: [[1, 0], [0, 2]]\n  cmac_f:\n    inputs: [q2, dq1]\n"
+      "    domain: {dq1: [-2, 2]}\n    cells: {q2: 12}\n    layers: 8\n    table_size: 4096\n");
+  CHECK(net.controller.g1(1, 1) == 2.0);
+  CHECK(net.controller.g2 == 0.5 * Mat2::Identity());
+  CHECK(net.controller.cmac_f.inputs == std::vector<std::string>{"q2", "dq1"});
+  CHECK(net.controller.cmac_f.domain[1] == std::pair<double, double>(-2.0, 2.0));
+  CHECK(net.controller.cmac_f.cells == std::vector<long long>{12, kDefaultCells});
+  CHECK(net.controller.cmac_f.layers == 8);
+  // The resolved config round-trips, networks and matrices included.
+  const std::string yaml = to_yaml(net);
+  CHECK(to_yaml(parse_experiment(YamlDocument::from_string(yaml, "r.yaml"), "r")) == yaml);
+}
+
+TEST_CASE("experiment config: bad forward_cmac keys get a precise message", "[config]") {
+  struct Case {
+    const char* what;
+    const char* yaml;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"method out of range", "controller: {type: forward_cmac, method: 4}\n", "controller.method: expected a whole number in [1, 3], got '4'"},
+      {"beta of wrong length", "controller: {beta: [1, 2]}\n", "controller.beta: expected a number >= 0 (for all five columns) or a list of five"},
+      {"negative gamma", "controller: {gamma: -1}\n", "controller.gamma: expected a number >= 0"},
+      {"g1 not 2x2", "controller: {g1: [[1, 0]]}\n", "controller.g1: expected a number s (for s·I) or a 2×2 list of lists"},
+      {"non-Hurwitz gains", "controller: {type: forward_cmac, g1: [[-1, 0], [0, 1]]}\n", "controller.g1: expected gains G1, G2 that make A"},
+      {"Q not positive definite", "controller: {lyapunov_q: -1}\n", "controller.lyapunov_q: expected a symmetric positive definite 4×4 matrix"},
+      {"leakage choice", "controller: {leakage: all}\n", "controller.leakage: expected one of whole, active, got 'all'"},
+      {"unknown signal", "controller:\n  cmac_m: {inputs: [q1, q3]}\n", "controller.cmac_m.inputs: expected a non-empty list of distinct signal names"},
+      {"repeated signal", "controller:\n  cmac_m: {inputs: [q1, q1]}\n", "'q1' is listed twice"},
+      {"domain of absent signal", "controller:\n  cmac_m: {inputs: [q1], domain: {q2: [0, 1]}}\n", "controller.cmac_m.domain.q2: unknown key"},
+      {"empty domain", "controller:\n  cmac_m: {domain: {q1: [1, 1]}}\n", "controller.cmac_m.domain.q1: expected [lo, hi] with lo < hi"},
+      {"zero cells", "controller:\n  cmac_f: {cells: 0}\n", "controller.cmac_f.cells: expected a whole number in [1,"},
+      {"typo in network", "controller:\n  cmac_f: {layer: 8}\n", "controller.cmac_f.layer: unknown key; did you mean 'layers'?"},
+      {"dense lattice too big", "controller:\n  type: forward_cmac\n  cmac_m: {hashed: false}\n", "controller.cmac_m:"},
+      {"leakage step too big", "sim: {dt: 0.1, control_period: 0.1}\ncontroller: {beta: 100, nu: 1}\n", "controller.nu: expected control_period·beta·nu < 1"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.what, c.yaml);
+    std::string message = "<no error>";
+    try {
+      parse_text(c.yaml);
+    } catch (const ConfigError& e) {
+      message = e.what();
+    }
+    CHECK_THAT(message, Contains(c.message));
+  }
+}
