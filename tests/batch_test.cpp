@@ -226,6 +226,27 @@ TEST_CASE("batch: -j 1 and -j 2 give byte-identical outputs, and a run depends o
   }
 }
 
+TEST_CASE("batch: the learning controller is deterministic across threads too", "[batch]") {
+  // forward_cmac keeps per-run CMAC tables: two of them learning at once must not interact.
+  Fixture f(
+      "name: sw\niterations: 1\ncontroller: {method: 3, model: nominal}\noutput: {trace_stride: 200}\n"
+      "sweep:\n  arm.payload: [0, 1]\n  controller.type: [forward_cmac, computed_torque]\n");
+  REQUIRE(f.run("j1", "-q -j 1").status == 0);
+  REQUIRE(f.run("j2", "-q -j 2").status == 0);
+  const auto a = tree(f.sweep_dir("j1"));
+  const auto b = tree(f.sweep_dir("j2"));
+  CHECK(a.size() == 2 + 4 * 4);
+  CHECK(a == b);
+  // The CMAC runs have columns computed torque lacks: the union, empty cells where absent.
+  const auto lines = lines_of(a.at("sweep.csv"));
+  REQUIRE(lines.size() == 5);
+  const auto header = csv_fields(lines[0]);
+  const auto cmac_col = static_cast<std::size_t>(std::find(header.begin(), header.end(), "rms_cmac_m_err") - header.begin());
+  REQUIRE(cmac_col < header.size());
+  CHECK_FALSE(csv_fields(lines[1])[cmac_col].empty());  // payload=0,type=forward_cmac
+  CHECK(csv_fields(lines[2])[cmac_col].empty());        // payload=0,type=computed_torque
+}
+
 TEST_CASE("batch: sweep.csv has one row per run in sweep order with values, status, metrics, run dir", "[batch]") {
   Fixture f;
   const auto r = f.run("out", "-j 2");
