@@ -1,0 +1,117 @@
+#include "bench_run.hpp"
+
+#include <cstdio>
+
+#include <fmt/format.h>
+
+#include "bench_timing.hpp"
+#include "fdcmac/config_error.hpp"
+#include "fdcmac/controller_factory.hpp"
+#include "fdcmac/experiment.hpp"
+#include "fdcmac/rk4.hpp"
+
+namespace fdcmac::bench {
+namespace {
+
+// Median ns per control step of the controller alone, on the reference path with a small
+// tracking error (as in a converged run), over one lap of control steps.
+double controller_ns(const ExperimentConfig& config, int repeats) {
+  const SquareTask task(config.task, config.plant());
+  const int steps = static_cast<int>(task.lap_time() / config.sim.control_period + 0.5);
+  std::vector<ControlInput> inputs(static_cast<std::size_t>(steps));
+  for (int k = 0; k < steps; ++k) {
+    ControlInput& in = inputs[static_cast<std::size_t>(k)];
+    in.t = k * config.sim.control_period;
+    in.ref = task.joint(in.t);
+    in.q = in.ref.q + Vec2(1e-3, -2e-3);
+    in.dq = in.ref.dq + Vec2(-1e-3, 1e-3);
+  }
+  std::vector<double> samples;
+  for (int r = 0; r < repeats; ++r) {
+    auto controller = make_controller(config);
+    Vec2 sum = Vec2::Zero();
+    const auto t0 = Clock::now();
+    for (const ControlInput& in : inputs) sum += controller->compute(in);
+    const auto t1 = Clock::now();
+    keep(sum);
+    samples.push_back(elapsed_ns(t0, t1) / steps);
+  }
+  return median(samples);
+}
+
+// Median ns of one RK4 plant step (four evaluations of the forward dynamics).
+double plant_ns(const ExperimentConfig& config, int repeats) {
+  const Arm plant(config.plant());
+  const SquareTask task(config.task, config.plant());
+  const Vec2 tau(0.05, 0.02);
+  auto f = [&](const Vec4& s) { return plant.state_derivative(s, tau); };
+  std::vector<double> samples;
+  const int steps = 200000;
+  for (int r = 0; r < repeats; ++r) {
+    Vec4 x;
+    x << task.joint(0.0).q, Vec2::Zero();
+    const auto t0 = Clock::now();
+    for (int k = 0; k < steps; ++k) x = rk4_step(x, config.sim.dt, f);
+    const auto t1 = Clock::now();
+    keep(x);
+    samples.push_back(elapsed_ns(t0, t1) / steps);
+  }
+  return median(samples);
+}
+
+}  // namespace
+
+void add_run_bench(CLI::App& app, RunBenchOptions& options) {
+  CLI::App* cmd = app.add_subcommand("run", "Whole experiments: wall time and ns per control step, with a breakdown");
+  cmd->add_option("configs", options.configs, "Experiment configs (default: configs/thesis/method3.yaml, ct_real_k0.5.yaml)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-r,--repeats", options.repeats, "Repetitions; the median is printed")->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_flag("--machine", options.machine, "One line per figure: case=<run|plant|controller> config=<name> ns=<median>");
+}
+
+int run_run_bench(const RunBenchOptions& options) {
+  std::vector<std::string> paths = options.configs;
+  if (paths.empty()) paths = {"configs/thesis/method3.yaml", "configs/thesis/ct_real_k0.5.yaml"};
+  if (!options.machine) {
+    fmt::print("{:<16} {:>12} {:>14} {:>12} {:>14} {:>16}\n", "config", "run wall s", "ns/ctrl step", "plant ns", "controller ns",
+               "rest ns (rec.)");
+  }
+  for (const auto& path : paths) {
+    ExperimentConfig config;
+    try {
+      config = load_experiment(path);
+    } catch (const ConfigError& e) {
+      fmt::print(stderr, "fdcmac-bench: error: {}\n", e.what());
+      return 2;
+    }
+    std::vector<double> walls;
+    std::int64_t control_steps = 0;
+    for (int r = 0; r < options.repeats; ++r) {
+      const auto t0 = Clock::now();
+      const ExperimentResult result = run_experiment(config);
+      const auto t1 = Clock::now();
+      control_steps = result.simulation.control_steps;
+      walls.push_back(elapsed_ns(t0, t1) * 1e-9);
+    }
+    const double wall = median(walls);
+    const double per_step = wall * 1e9 / static_cast<double>(control_steps);
+    const double plant = plant_ns(config, options.repeats) * config.control_every();
+    const double ctrl = controller_ns(config, options.repeats);
+    if (options.machine) {
+      fmt::print("case=run config={} ns={:.1f}\ncase=plant config={} ns={:.1f}\ncase=controller config={} ns={:.1f}\n",
+                 config.name, per_step, config.name, plant, config.name, ctrl);
+    } else {
+      fmt::print("{:<16} {:>12.3f} {:>14.1f} {:>12.1f} {:>14.1f} {:>16.1f}\n", config.name, wall, per_step, plant, ctrl,
+                 per_step - plant - ctrl);
+    }
+  }
+  if (!options.machine) {
+    fmt::print("run: the whole experiment (reference table, simulation, recording; no file output), median of {}.\n"
+               "plant: the RK4 steps of one control period; controller: one compute() on the path; rest: the\n"
+               "simulator loop and the recorder (end-effector kinematics, lap statistics, trace rows).\n",
+               options.repeats);
+  }
+  return 0;
+}
+
+}  // namespace fdcmac::bench

@@ -1,0 +1,21 @@
+// `fdcmac-bench run [CONFIG...]`: wall time of whole experiments and ns per control step, with
+// a breakdown of one control step into plant (RK4), controller and recording.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace fdcmac::bench {
+
+struct RunBenchOptions {
+  std::vector<std::string> configs;  // default: configs/thesis/method3.yaml and ct_real_k0.5.yaml
+  int repeats = 5;
+  bool machine = false;
+};
+
+void add_run_bench(CLI::App& app, RunBenchOptions& options);
+int run_run_bench(const RunBenchOptions& options);
+
+}  // namespace fdcmac::bench
