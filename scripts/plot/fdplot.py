@@ -1,0 +1,370 @@
+"""Shared by the fdcmac figure scripts: reading run directories and sweeps (docs/outputs.md,
+docs/sweeps.md), labels with units, styling, and writing each figure as PNG and PDF.
+
+Run the scripts with scripts/python, which finds a python3 that has matplotlib and numpy.
+"""
+
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+import textwrap
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")  # headless: files only, no display needed
+    import matplotlib.pyplot as plt
+    import numpy as np
+except ImportError as e:
+    sys.exit(f"{os.path.basename(sys.argv[0])}: {e}: needs python3-matplotlib and python3-numpy "
+             "(scripts/setup installs them); run the scripts with scripts/python")
+
+plt.rcParams.update({
+    "font.size": 9,
+    "axes.titlesize": 9,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "legend.fontsize": 8,
+    "lines.linewidth": 1.2,
+    "pdf.fonttype": 42,
+})
+
+
+class DataError(Exception):
+    """A missing or malformed input: reported as one line, exit status 1."""
+
+
+# ---- reading ------------------------------------------------------------------------------------
+
+class Table:
+    """A CSV file with one header line, as columns: a column whose non-empty cells all parse as
+    numbers is a float array (an empty cell is nan), any other column an array of strings."""
+
+    def __init__(self, columns, path):
+        self.columns = columns
+        self.path = path
+
+    @classmethod
+    def read(cls, path):
+        try:
+            with open(path, newline="") as f:
+                rows = list(csv.reader(f))
+        except OSError as e:
+            raise DataError(f"{path}: {e.strerror}") from None
+        if not rows:
+            raise DataError(f"{path}: empty file (expected a header line)")
+        header, body = rows[0], rows[1:]
+        columns = {}
+        for j, name in enumerate(header):
+            columns[name] = _column([r[j] if j < len(r) else "" for r in body])
+        return cls(columns, path)
+
+    def __len__(self):
+        return len(next(iter(self.columns.values()), []))
+
+    def __contains__(self, name):
+        return name in self.columns
+
+    def __getitem__(self, name):
+        if name not in self.columns:
+            raise DataError(f"{self.path}: no column '{name}' (columns: {', '.join(self.columns)})")
+        return self.columns[name]
+
+    def where(self, mask):
+        """The rows where mask is true."""
+        return Table({k: v[mask] for k, v in self.columns.items()}, self.path)
+
+
+def _column(cells):
+    try:
+        return np.array([float(c) if c != "" else math.nan for c in cells], dtype=float)
+    except ValueError:
+        return np.array(cells, dtype=object)
+
+
+def read_config(path):
+    """The scalar keys of a resolved config.yaml as {'controller.gain': '0.5', ...}: top-level
+    keys and those one level down, which is all the labels need (no YAML library required)."""
+    keys, section = {}, None
+    with open(path) as f:
+        for line in f:
+            text = line.split(" #")[0].rstrip() if not line.lstrip().startswith("#") else ""
+            key, sep, value = text.strip().partition(":")
+            if not text.strip() or not sep:
+                continue
+            value = value.strip().strip('"')
+            indent = len(text) - len(text.lstrip(" "))
+            if indent == 0:
+                section = None if value else key
+                if value:
+                    keys[key] = value
+            elif indent == 2 and section and value:
+                keys[f"{section}.{key}"] = value
+    return keys
+
+
+class Run:
+    """One run directory: iterations.csv, trace.csv, config.yaml, summary.json."""
+
+    def __init__(self, path):
+        self.path = path
+        if not os.path.isfile(os.path.join(path, "iterations.csv")):
+            raise DataError(f"{path}: not a run directory (no iterations.csv; see docs/outputs.md)")
+        summary = os.path.join(path, "summary.json")
+        self.summary = json.load(open(summary)) if os.path.isfile(summary) else {}
+        config = os.path.join(path, "config.yaml")
+        self.config = read_config(config) if os.path.isfile(config) else {}
+        self.name = self.summary.get("name") or os.path.basename(os.path.normpath(path))
+        self._iterations = self._trace = None
+
+    @property
+    def iterations(self):
+        if self._iterations is None:
+            self._iterations = Table.read(os.path.join(self.path, "iterations.csv"))
+        return self._iterations
+
+    @property
+    def trace(self):
+        if self._trace is None:
+            path = os.path.join(self.path, "trace.csv")
+            if not os.path.isfile(path):
+                raise DataError(f"{self.path}: no trace.csv (set output.trace_iterations)")
+            self._trace = Table.read(path)
+        return self._trace
+
+    def label(self):
+        """'FD-CMAC method 3, gain 0.5' or 'computed torque (real model), gain 5'."""
+        c = self.config
+        kind = c.get("controller.type")
+        if kind == "forward_cmac":
+            text = f"FD-CMAC method {c.get('controller.method', '?')}"
+        elif kind == "computed_torque":
+            text = f"computed torque ({c.get('controller.model', '?')} model)"
+        else:
+            text = self.name
+        if "controller.gain" in c:
+            text += f", gain {c['controller.gain']}"
+        if self.summary.get("status", "ok") != "ok":
+            text += f" [{self.summary['status']}]"
+        return text
+
+    def laps(self, wanted):
+        """[(lap, rows of trace.csv for that lap with column 'lap_time_s')] for the wanted laps of
+        those traced; a negative number counts from the last traced lap (-1 = last). Repeats drop."""
+        trace = self.trace
+        traced = sorted({int(k) for k in trace["iteration"]})
+        if not traced:
+            raise DataError(f"{trace.path}: no rows")
+        chosen = []
+        for w in wanted:
+            lap = traced[w] if -len(traced) <= w < 0 else w
+            if lap not in traced:
+                raise DataError(f"{trace.path}: lap {w} not traced (traced: {traced})")
+            if lap not in chosen:
+                chosen.append(lap)
+        result = []
+        for lap in chosen:
+            rows = trace.where(trace["iteration"] == lap)
+            rows.columns["lap_time_s"] = rows["t_s"] - rows["t_s"].min()
+            result.append((lap, rows))
+        return result
+
+
+class Sweep:
+    """A sweep directory: sweep.csv (one row per run, the swept keys first) and the run dirs."""
+
+    def __init__(self, path):
+        if os.path.basename(path) == "sweep.csv":
+            path = os.path.dirname(path) or "."
+        self.path = path
+        self.table = Table.read(os.path.join(self.path, "sweep.csv"))
+        header = list(self.table.columns)
+        if "status" not in header or "run_dir" not in header:
+            raise DataError(f"{self.table.path}: not a sweep.csv (no status or run_dir column)")
+        self.keys = header[: header.index("status")]
+        self._runs = None
+
+    def select(self, **values):
+        """The one run whose swept values are these: select(**{"controller.gain": "5"})."""
+        rows = [i for i in range(len(self.table))
+                if all(cell_matches(self.table[k][i], v) for k, v in values.items())]
+        if len(rows) != 1:
+            raise DataError(f"{self.table.path}: {len(rows)} runs with {values} (expected one)")
+        return self.runs()[rows[0]]
+
+    def runs(self):
+        if self._runs is None:
+            self._runs = [Run(os.path.join(self.path, d)) for d in self.table["run_dir"]]
+        return self._runs
+
+
+def cell_text(value):
+    """A sweep.csv cell as its canonical text: numbers in shortest form without a '.0' (0.5, 5,
+    1.25, as the run ids write them), other cells as they are."""
+    if isinstance(value, float):
+        text = repr(float(value))
+        return text[:-2] if text.endswith(".0") else text
+    return str(value)
+
+
+def cell_matches(value, wanted):
+    """Whether a sweep.csv cell is the value wanted (text; numbers compare as numbers: 0.50 = 0.5)."""
+    if isinstance(value, float):
+        try:
+            return value == float(wanted)
+        except ValueError:
+            return False
+    return str(value) == str(wanted)
+
+
+def is_sweep(path):
+    return os.path.isfile(os.path.join(path, "sweep.csv")) or os.path.basename(path) == "sweep.csv"
+
+
+def load_runs(paths):
+    """Run directories, a sweep directory standing for its runs in sweep order."""
+    runs = []
+    for p in paths:
+        runs.extend(Sweep(p).runs() if is_sweep(p) else [Run(p)])
+    return runs
+
+
+# ---- labels -------------------------------------------------------------------------------------
+
+COLUMN_LABELS = {
+    "rms_q_err_1_rad": "RMS angle error, joint 1 (rad)",
+    "rms_q_err_2_rad": "RMS angle error, joint 2 (rad)",
+    "rms_dq_err_1_rad_s": "RMS angular velocity error, joint 1 (rad/s)",
+    "rms_dq_err_2_rad_s": "RMS angular velocity error, joint 2 (rad/s)",
+    "rms_tau_1_Nm": "RMS torque, joint 1 (N·m)",
+    "rms_tau_2_Nm": "RMS torque, joint 2 (N·m)",
+    "max_tau_1_Nm": "max |torque|, joint 1 (N·m)",
+    "max_tau_2_Nm": "max |torque|, joint 2 (N·m)",
+    "rms_pos_err_m": "RMS end-effector position error (m)",
+    "max_pos_err_m": "max end-effector position error (m)",
+    "rms_cmac_m_err": r"RMS $\|\hat C_M - M^{-1}\|_F$ (1/(kg·m$^2$))",
+    "rms_cmac_f_err": r"RMS $\|\hat C_F - (-M^{-1}V)\|$ (rad/s$^2$)",
+    "rms_model_est_err": r"RMS $\|g - M^{-1}\|_F$ (1/(kg·m$^2$))",
+    "tau_1_Nm": "torque, joint 1 (N·m)",
+    "tau_2_Nm": "torque, joint 2 (N·m)",
+    "pos_err_m": "end-effector position error (m)",
+    "arm.payload": "payload added to m$_2$ (kg)",
+    "controller.gain": "feedback gain",
+    "iteration": "iteration",
+}
+
+_UNIT_SUFFIXES = [("_per_kg_m2", "1/(kg·m$^2$)"), ("_rad_s2", "rad/s$^2$"), ("_rad_s", "rad/s"),
+                  ("_rad", "rad"), ("_Nm", "N·m"), ("_m", "m"), ("_s", "s")]
+
+
+def column_label(name, note=""):
+    """An axis label with the unit, from the table above or the column's unit suffix; note goes
+    before the unit ('max position error, final iteration (m)')."""
+    label = COLUMN_LABELS.get(name)
+    if label is None:
+        label = name
+        for suffix, unit in _UNIT_SUFFIXES:
+            if name.endswith(suffix):
+                label = f"{name[: -len(suffix)].replace('_', ' ')} ({unit})"
+                break
+    if note:
+        head, sep, unit = label.rpartition(" (")
+        label = f"{head}, {note} ({unit}" if sep else f"{label}, {note}"
+    return label
+
+
+def ordinal(n):
+    return f"{n}{'th' if 10 <= n % 100 <= 20 else {1: 'st', 2: 'nd', 3: 'rd'}.get(n % 10, 'th')}"
+
+
+# ---- figures ------------------------------------------------------------------------------------
+
+LINE_STYLES = ["-", "--", ":", "-."]
+MARKERS = ["o", "s", "^", "v", "D", "x"]
+
+
+def color(i):
+    return f"C{i % 10}"
+
+
+def figure(nrows, ncols, title, panel_size=(4.6, 2.5), **subplots):
+    """A figure of nrows x ncols panels (axes always a 2-D array) with the title wrapped on top;
+    subplots: more plt.subplots arguments (sharey=...)."""
+    fig, axes = plt.subplots(nrows, ncols, squeeze=False, constrained_layout=True,
+                             figsize=(panel_size[0] * ncols, panel_size[1] * nrows + 0.6), **subplots)
+    width = 110 if ncols > 1 else 70
+    fig.suptitle("\n".join(textwrap.fill(line, width) for line in title.split("\n")), fontsize=10)
+    return fig, axes
+
+
+def lap_figure(nrows, laps, title, panel_size=(4.6, 2.5), **subplots):
+    """One column per lap, titled with the lap number, x = time within the lap."""
+    fig, axes = figure(nrows, len(laps), title, panel_size, **subplots)
+    for col, lap in enumerate(laps):
+        axes[0][col].set_title(f"iteration {lap}")
+        axes[-1][col].set_xlabel("time within the iteration (s)")
+    return fig, axes
+
+
+def set_scale(ax, arrays, yscale="auto"):
+    """yscale 'log', 'linear', or 'auto': log when the values are all >= 0 and their positive part
+    spans more than two decades (1st to 99th percentile); the bottom then leaves out the tail of
+    near-zero samples (e.g. the zero error at t = 0)."""
+    v = np.concatenate([np.ravel(np.asarray(a, dtype=float)) for a in arrays] or [np.zeros(0)])
+    v = v[np.isfinite(v)]
+    pos = v[v > 0]
+    if yscale == "auto":
+        spread = len(pos) and (v >= 0).all() and np.percentile(pos, 99) > 100 * np.percentile(pos, 1)
+        yscale = "log" if spread else "linear"
+    if yscale == "log" and len(pos):
+        ax.set_yscale("log")
+        ax.set_ylim(bottom=np.percentile(pos, 0.5) / 2, top=pos.max() * 2)
+    return yscale
+
+
+def save(fig, out):
+    """Writes out as PNG and PDF (out with either extension, or none), prints both paths."""
+    base, ext = os.path.splitext(out)
+    if ext.lower() not in (".png", ".pdf"):
+        base = out
+    os.makedirs(os.path.dirname(base) or ".", exist_ok=True)
+    paths = [base + ".png", base + ".pdf"]
+    fig.savefig(paths[0], dpi=110)
+    fig.savefig(paths[1])
+    plt.close(fig)
+    for p in paths:
+        print(p)
+    return paths
+
+
+def parser(description, inputs_help, default_out, many=False):
+    """An argument parser with the input directory (or several: many) and the common --out,
+    --title and --yscale options."""
+    p = argparse.ArgumentParser(description=description,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    if many:
+        p.add_argument("inputs", nargs="+", metavar="DIR", help=inputs_help)
+    else:
+        p.add_argument("input", metavar="DIR", help=inputs_help)
+    p.add_argument("--out", help=f"output file; both .png and .pdf are written (default: {default_out})")
+    p.add_argument("--title", help="figure title")
+    p.add_argument("--yscale", choices=["auto", "log", "linear"], default="auto",
+                   help="y axis scale; auto = log when the values span more than two decades")
+    return p
+
+
+def add_laps_arg(p, default):
+    p.add_argument("--laps", type=int, nargs="+", default=default, metavar="K",
+                   help="traced laps to show, one panel column each; negative counts from the last "
+                        f"traced lap, -1 = last (default: {' '.join(map(str, default))})")
+
+
+def run_main(main):
+    """Calls main(), turning a DataError into one line on stderr and exit status 1."""
+    try:
+        main()
+    except DataError as e:
+        sys.exit(f"{os.path.basename(sys.argv[0])}: error: {e}")
