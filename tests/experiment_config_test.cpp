@@ -13,6 +13,27 @@ ExperimentConfig parse_text(const std::string& text) {
   return parse_experiment(YamlDocument::from_string(text, "bad.yaml"), "bad");
 }
 
+// A bad config and the part of its error message that must appear.
+struct Case {
+  const char* what;
+  const char* yaml;
+  const char* message;
+};
+
+template <std::size_t N>
+void check_messages(const Case (&cases)[N]) {
+  for (const Case& c : cases) {
+    CAPTURE(c.what, c.yaml);
+    std::string message = "<no error>";
+    try {
+      parse_text(c.yaml);
+    } catch (const ConfigError& e) {
+      message = e.what();
+    }
+    CHECK_THAT(message, Contains(c.message));
+  }
+}
+
 }  // namespace
 
 TEST_CASE("experiment config: an empty file gives the SPEC defaults", "[config]") {
@@ -75,11 +96,6 @@ TEST_CASE("experiment config: the resolved config parses back to itself", "[conf
 }
 
 TEST_CASE("experiment config: bad input gets a precise message", "[config]") {
-  struct Case {
-    const char* what;
-    const char* yaml;
-    const char* message;
-  };
   const Case cases[] = {
       {"unknown key", "iterations: 5\nfoo: 1\n", "bad.yaml:2:1: foo: unknown key"},
       {"typo'd key", "controller:\n  gian: 5\n", "bad.yaml:2:3: controller.gian: unknown key; did you mean 'gain'?"},
@@ -109,16 +125,7 @@ TEST_CASE("experiment config: bad input gets a precise message", "[config]") {
       {"unsafe name", "name: ../x\n", "name: expected letters, digits"},
       {"malformed YAML", "arm: {m1: 1\n", "bad.yaml:"},
   };
-  for (const Case& c : cases) {
-    CAPTURE(c.what, c.yaml);
-    std::string message = "<no error>";
-    try {
-      parse_text(c.yaml);
-    } catch (const ConfigError& e) {
-      message = e.what();
-    }
-    CHECK_THAT(message, Contains(c.message));
-  }
+  check_messages(cases);
 }
 
 TEST_CASE("experiment config: --set overrides are validated like the file", "[config]") {
@@ -175,11 +182,6 @@ TEST_CASE("experiment config: forward_cmac presets, overrides and networks", "[c
 }
 
 TEST_CASE("experiment config: bad forward_cmac keys get a precise message", "[config]") {
-  struct Case {
-    const char* what;
-    const char* yaml;
-    const char* message;
-  };
   const Case cases[] = {
       {"method out of range", "controller: {type: forward_cmac, method: 4}\n", "controller.method: expected a whole number in [1, 3], got '4'"},
       {"beta of wrong length", "controller: {beta: [1, 2]}\n", "controller.beta: expected a number >= 0 (for all five columns) or a list of five"},
@@ -197,14 +199,5 @@ TEST_CASE("experiment config: bad forward_cmac keys get a precise message", "[co
       {"dense lattice too big", "controller:\n  type: forward_cmac\n  cmac_m: {hashed: false}\n", "controller.cmac_m:"},
       {"leakage step too big", "sim: {dt: 0.1, control_period: 0.1}\ncontroller: {beta: 100, nu: 1}\n", "controller.nu: expected control_period·beta·nu < 1"},
   };
-  for (const Case& c : cases) {
-    CAPTURE(c.what, c.yaml);
-    std::string message = "<no error>";
-    try {
-      parse_text(c.yaml);
-    } catch (const ConfigError& e) {
-      message = e.what();
-    }
-    CHECK_THAT(message, Contains(c.message));
-  }
+  check_messages(cases);
 }
