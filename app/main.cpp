@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "compare_command.hpp"
 #include "exit_codes.hpp"
 #include "merge_command.hpp"
 #include "run_command.hpp"
@@ -16,6 +17,8 @@ int main(int argc, char** argv) {
   add_run_command(app, run);
   MergeOptions merge;
   add_merge_command(app, merge);
+  CompareCommandOptions compare;
+  add_compare_command(app, compare);
 
   try {
     app.parse(argc, argv);
@@ -32,5 +35,6 @@ int main(int argc, char** argv) {
 
   if (app.got_subcommand("run")) return run_command(run);
   if (app.got_subcommand("merge")) return merge_command(merge);
+  if (app.got_subcommand("compare")) return compare_command(compare);
   return kExitBadInput;
 }

@@ -1,0 +1,135 @@
+// Comparison of two result trees, file by file, column by column (`fdcmac compare`,
+// docs/regression.md): the regression check of stored results against a rerun.
+//
+// Every file under EXPECTED is looked up under ACTUAL at the same relative path:
+//   *.csv          same header (a column missing from or extra in ACTUAL is a difference, named),
+//                  same number of data rows, then every cell by column name and row: numbers
+//                  with |a − e| ≤ atol + rtol·|e| (NaN equals NaN; ±inf only equals itself),
+//                  other cells (text, empty) exactly. RFC 4180 quoting ("a,b", "" for ").
+//   *.json         values by key path (final_iteration.rms_q_err_1_rad, a[2]): numbers with the
+//                  tolerance, strings, null and structure exactly. The key `wall_time_s` is never
+//                  compared: it is the one field that differs between identical runs.
+//   *.yaml, *.yml  text, line by line, exactly (configs and plans are deterministic) — except the
+//                  `source:` line of a sweep-plan.yaml, the config path as given on the command
+//                  line, which depends on where the sweep was started, not on its results.
+//   anything else  (figures, notes) skipped, not even looked up; listed in CompareReport::skipped.
+// A file missing from ACTUAL is a difference; a file only in ACTUAL is listed, not a difference.
+//
+// The differences of a file are ordered worst first: structural ones (missing file, column,
+// key; row count; unreadable), then values by |a − e| / tolerance, largest first (a text
+// difference counts as infinitely far), ties in file order.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace fdcmac {
+
+// The default tolerance of `fdcmac compare` and the regression test. Measured in
+// docs/regression.md: the thesis configs built with g++ -O0, -O3, -O3 -march=native (FMA) and
+// clang++ -O3 agree to a relative 2e-9 at worst (a lap RMS of a CMAC run after 600 000
+// adaptive steps); 1e-6 leaves a factor of ~500 for other compilers and libms, while any change
+// of the model or the controller moves these numbers by far more (a 1e-4 change of one gain is
+// ~1e-5 relative). atol covers cells whose expected value is (almost) zero, e.g. an error
+// that vanishes: a number within 1e-12 of its expected value is equal. Counts (cells_touched,
+// samples) are exact under both: 1e-6 of a count below 10⁶ is less than 1.
+inline constexpr double kDefaultCompareRtol = 1e-6;
+inline constexpr double kDefaultCompareAtol = 1e-12;
+
+struct CompareOptions {
+  double rtol = kDefaultCompareRtol;
+  double atol = kDefaultCompareAtol;
+  // Files not compared (nor looked up), by glob (`*`, `?`, `[...]`, `*` also matches `/`): a
+  // pattern without `/` matches any component of the relative path (`trace.csv` every trace,
+  // `figures` everything under a figures directory); one with `/` the whole relative path
+  // (`ch6_payload/*/trace.csv`).
+  std::vector<std::string> ignore;
+};
+
+enum class FileKind { csv, json, yaml, other };
+FileKind file_kind(const std::string& path);  // by extension, case-sensitive: .csv .json .yaml .yml
+
+struct Difference {
+  enum class Kind {
+    missing_file,    // in EXPECTED, not in ACTUAL
+    unreadable,      // a file cannot be read or parsed; `detail` says which side and why
+    missing_column,  // a CSV column of EXPECTED is not in ACTUAL (`column`)
+    extra_column,    // a CSV column of ACTUAL is not in EXPECTED (`column`)
+    column_order,    // the same columns in another order (`expected`, `actual`: the headers)
+    row_count,       // CSV data rows (`expected`, `actual`: the counts)
+    line_count,      // YAML lines
+    missing_key,     // a JSON key path of EXPECTED is not in ACTUAL (`column`)
+    extra_key,       // a JSON key path of ACTUAL is not in EXPECTED (`column`)
+    type,            // JSON: another kind of value (null, number, string, object, array)
+    value,           // a number beyond the tolerance
+    text,            // a text cell, JSON string or YAML line that differs
+  };
+  Kind kind = Kind::value;
+  std::string file;      // relative path, '/'-separated
+  std::string column;    // CSV column or JSON key path; empty for whole-file differences
+  std::size_t row = 0;   // CSV: 1-based data row; YAML: 1-based line; 0 when not applicable
+  std::string expected;  // the text in EXPECTED (for counts: the count)
+  std::string actual;    // the text in ACTUAL
+  double deviation = 0;  // value: |a − e|; text: +inf; structural: 0
+  double tolerance = 0;  // value: atol + rtol·|e|
+  std::string detail;    // unreadable: the reason
+
+  bool structural() const { return kind != Kind::value && kind != Kind::text; }
+  // |a − e| / tolerance (+inf for text or a zero tolerance), the order of "worst first".
+  double excess() const;
+};
+
+// One line naming everything needed to find and judge the difference, e.g.
+//   method3/iterations.csv: column rms_q_err_1_rad, row 17: expected 0.001, actual 0.0011,
+//   |diff| 0.0001 > tolerance 1.001e-09 (1e+05× tolerance)
+// with_file = false leaves out the leading "file: ".
+std::string describe(const Difference& d, bool with_file = true);
+
+struct FileResult {
+  std::string file;  // relative path, '/'-separated
+  FileKind kind = FileKind::other;
+  std::size_t values = 0;          // cells, JSON values or YAML lines compared
+  std::size_t not_identical = 0;   // of those, not bit-identical (within tolerance or not)
+  double max_abs_diff = 0;         // largest |a − e| of the numbers compared (NaN/inf excluded)
+  double max_rel_diff = 0;         // largest |a − e| / |e| over numbers with e ≠ 0
+  Difference closest;              // the number with the largest excess, within tolerance or not
+  bool has_closest = false;        //   (valid when some number was not bit-identical)
+  std::vector<Difference> differences;  // worst first; empty when the file matches
+
+  bool differs() const { return !differences.empty(); }
+};
+
+struct CompareReport {
+  std::vector<FileResult> files;         // every CSV, JSON and YAML file of EXPECTED, by path
+  std::vector<std::string> only_in_actual;  // files of ACTUAL not in EXPECTED (not compared)
+  std::vector<std::string> skipped;      // files of EXPECTED of another kind (not compared)
+  std::vector<std::string> ignored;      // files of either tree matching CompareOptions::ignore
+  CompareOptions options;
+
+  std::size_t differing() const;
+  bool ok() const { return differing() == 0; }
+};
+
+// Compares two trees (two directories) or two files. Throws ConfigError when EXPECTED or ACTUAL
+// does not exist, when one is a directory and the other not, or for a negative or non-finite
+// tolerance. Unreadable files are differences, not exceptions.
+CompareReport compare_results(const std::filesystem::path& expected, const std::filesystem::path& actual,
+                              const CompareOptions& options = {});
+
+// The report as text: per differing file a heading and its differences, worst first, at most
+// max_rows of them and a count of the rest; notes on files only in ACTUAL, skipped or ignored;
+// then `compare: N files, M differ`. verbose adds a line per matching file with its largest
+// deviations. Numbers in shortest round-trip form (fmt "{}").
+std::string format_report(const CompareReport& report, std::size_t max_rows = 10, bool verbose = false);
+
+// A CSV text as rows of cells (RFC 4180: "quoted, cells" with "" for a quote; a line break
+// inside quotes is part of the cell; \r\n accepted). A final line break ends the last row; the
+// first row is the header. Throws std::runtime_error for an unterminated quote.
+std::vector<std::vector<std::string>> parse_csv(const std::string& text);
+
+// True when `text` is a whole number text: decimal, exponent, nan, inf (optionally signed).
+bool parse_number(const std::string& text, double& value);
+
+}  // namespace fdcmac
