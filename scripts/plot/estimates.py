@@ -20,7 +20,7 @@ ENTRIES = [
 ]
 
 
-def plot(run, laps=(1, -1), title=None, yscale="auto", with_model=False):
+def plot(run, laps=(1, -1), title=None, yscale="linear", with_model=False):
     laps = run.laps(laps)
     title = title or f"{run.label()}: CMAC estimates and their actual values"
     fig, axes = fdplot.lap_figure(len(ENTRIES), [lap for lap, _ in laps], title, (4.6, 1.9))
@@ -40,7 +40,7 @@ def plot(run, laps=(1, -1), title=None, yscale="auto", with_model=False):
 
 
 def main(argv=None):
-    p = fdplot.parser(__doc__, "a forward_cmac run directory", "DIR/estimates.png")
+    p = fdplot.parser(__doc__, "a forward_cmac run directory", "DIR/estimates.png", yscale="linear")
     fdplot.add_laps_arg(p, [1, -1])
     p.add_argument("--with-model", action="store_true",
                    help="also draw the model estimate g that supervises the learning (methods 2, 3)")

@@ -29,7 +29,6 @@ plt.rcParams.update({
     "grid.alpha": 0.3,
     "legend.fontsize": 8,
     "lines.linewidth": 1.2,
-    "pdf.fonttype": 42,
 })
 
 
@@ -57,10 +56,10 @@ class Table:
         if not rows:
             raise DataError(f"{path}: empty file (expected a header line)")
         header, body = rows[0], rows[1:]
-        columns = {}
-        for j, name in enumerate(header):
-            columns[name] = _column([r[j] if j < len(r) else "" for r in body])
-        return cls(columns, path)
+        if any(len(r) != len(header) for r in body):
+            raise DataError(f"{path}: rows of different lengths (expected {len(header)} cells)")
+        cells = list(zip(*body)) if body else [()] * len(header)
+        return cls({name: _column(c) for name, c in zip(header, cells)}, path)
 
     def __len__(self):
         return len(next(iter(self.columns.values()), []))
@@ -79,6 +78,10 @@ class Table:
 
 
 def _column(cells):
+    try:
+        return np.array(cells, dtype=float)
+    except ValueError:
+        pass
     try:
         return np.array([float(c) if c != "" else math.nan for c in cells], dtype=float)
     except ValueError:
@@ -311,38 +314,41 @@ def lap_figure(nrows, laps, title, panel_size=(4.6, 2.5), **subplots):
 
 def set_scale(ax, arrays, yscale="auto"):
     """yscale 'log', 'linear', or 'auto': log when the values are all >= 0 and their positive part
-    spans more than two decades (1st to 99th percentile); the bottom then leaves out the tail of
-    near-zero samples (e.g. the zero error at t = 0)."""
+    spans more than a factor 30 (1st to 99th percentile); for a time trace (>= 200 values) the
+    bottom then leaves out the tail of near-zero samples (e.g. the zero error at t = 0)."""
     v = np.concatenate([np.ravel(np.asarray(a, dtype=float)) for a in arrays] or [np.zeros(0)])
     v = v[np.isfinite(v)]
     pos = v[v > 0]
     if yscale == "auto":
-        spread = len(pos) and (v >= 0).all() and np.percentile(pos, 99) > 100 * np.percentile(pos, 1)
+        spread = len(pos) and (v >= 0).all() and np.percentile(pos, 99) > 30 * np.percentile(pos, 1)
         yscale = "log" if spread else "linear"
     if yscale == "log" and len(pos):
         ax.set_yscale("log")
-        ax.set_ylim(bottom=np.percentile(pos, 0.5) / 2, top=pos.max() * 2)
+        bottom = np.percentile(pos, 0.5) if len(pos) >= 200 else pos.min()
+        ax.set_ylim(bottom=bottom / 2, top=pos.max() * 2)
     return yscale
 
 
-def save(fig, out):
-    """Writes out as PNG and PDF (out with either extension, or none), prints both paths."""
+def save(fig, out, quiet=False):
+    """Writes out as PNG and PDF (out with either extension, or none), prints both paths unless
+    quiet; returns them."""
     base, ext = os.path.splitext(out)
     if ext.lower() not in (".png", ".pdf"):
         base = out
     os.makedirs(os.path.dirname(base) or ".", exist_ok=True)
     paths = [base + ".png", base + ".pdf"]
     fig.savefig(paths[0], dpi=110)
+    fig.set_layout_engine("none")  # keep the layout just computed: the PDF needs no second pass
     fig.savefig(paths[1])
     plt.close(fig)
-    for p in paths:
-        print(p)
+    if not quiet:
+        print("\n".join(paths))
     return paths
 
 
-def parser(description, inputs_help, default_out, many=False):
+def parser(description, inputs_help, default_out, many=False, yscale="auto"):
     """An argument parser with the input directory (or several: many) and the common --out,
-    --title and --yscale options."""
+    --title and --yscale (default: yscale) options."""
     p = argparse.ArgumentParser(description=description,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     if many:
@@ -351,8 +357,9 @@ def parser(description, inputs_help, default_out, many=False):
         p.add_argument("input", metavar="DIR", help=inputs_help)
     p.add_argument("--out", help=f"output file; both .png and .pdf are written (default: {default_out})")
     p.add_argument("--title", help="figure title")
-    p.add_argument("--yscale", choices=["auto", "log", "linear"], default="auto",
-                   help="y axis scale; auto = log when the values span more than two decades")
+    p.add_argument("--yscale", choices=["auto", "log", "linear"], default=yscale,
+                   help="y axis scale; auto = log when the values (all >= 0) span more than a factor 30 "
+                        f"(default: {yscale})")
     return p
 
 

@@ -9,6 +9,7 @@ path written; a figure whose inputs are missing is reported and the rest are sti
 """
 
 import argparse
+import concurrent.futures
 import functools
 import os
 import sys
@@ -65,7 +66,7 @@ def thesis_figures(results):
 
     def position(number, runs, caption):
         return lap_traces.plot(runs, "pos_err_m", (-1,), title(
-            number, caption, f"end-effector position error ‖p − pd‖ in the last iteration, "
+            number, caption, r"end-effector position error $\|p - p_d\|$ in the last iteration, "
                              f"{last_lap(runs[0])}"))
 
     def payload(number, caption, ys, where, note):
@@ -111,25 +112,38 @@ def thesis_figures(results):
     ]
 
 
+def make_one(results, out, stem):
+    """Makes and saves one figure: (the paths written, or None, the error text)."""
+    make = dict(thesis_figures(results))[stem]
+    try:
+        return fdplot.save(make(), os.path.join(out, stem), quiet=True), None
+    except fdplot.DataError as e:
+        return None, str(e)
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("results", metavar="RESULTS_DIR", help="where `fdcmac run configs/thesis/*.yaml` wrote")
     p.add_argument("--out", metavar="FIG_DIR", help="where the figures go (default: RESULTS_DIR/figures)")
     p.add_argument("--only", nargs="+", metavar="FIG", help="make only these, e.g. fig5_1 fig6_4")
+    p.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1,
+                   help="figures made in parallel (default: the number of cores)")
     a = p.parse_args(argv)
     out = a.out or os.path.join(a.results, "figures")
-    failures = 0
-    for stem, make in thesis_figures(a.results):
-        if a.only and stem not in a.only:
-            continue
-        try:
-            fdplot.save(make(), os.path.join(out, stem))
-        except fdplot.DataError as e:
-            failures += 1
-            print(f"figures: {stem}: {e}", file=sys.stderr)
+    stems = [stem for stem, _ in thesis_figures(a.results) if not a.only or stem in a.only]
+    with concurrent.futures.ProcessPoolExecutor(max(1, a.jobs)) as pool:
+        results = (pool.map if a.jobs > 1 else map)(make_one, [a.results] * len(stems),
+                                                    [out] * len(stems), stems)
+        failures = 0
+        for stem, (paths, error) in zip(stems, results):
+            if error:
+                failures += 1
+                print(f"figures: {stem}: {error}", file=sys.stderr)
+            else:
+                print("\n".join(paths), flush=True)
     if failures:
-        sys.exit(f"figures: {failures} figure(s) not made")
+        sys.exit(f"figures: {failures} of {len(stems)} figures not made")
 
 
 if __name__ == "__main__":

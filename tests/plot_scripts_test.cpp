@@ -1,0 +1,112 @@
+// Smoke test of the figure scripts (scripts/figures, scripts/plot/*.py): they run headless on a
+// small result tree made here with the fdcmac program, and write every thesis figure as a
+// non-empty PNG and PDF. Needs python3-matplotlib and python3-numpy (scripts/setup installs them).
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "test_util.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using fdcmac::test::CommandResult;
+using fdcmac::test::read_text;
+using fdcmac::test::TempDir;
+
+const std::string kSource = FDCMAC_SOURCE_DIR;
+
+// Runs a shell command, capturing stdout and stderr together.
+CommandResult run_shell(const std::string& command, const TempDir& scratch) {
+  const std::string log = scratch.file("shell-output.txt");
+  const int raw = std::system((command + " >\"" + log + "\" 2>&1").c_str());
+  CommandResult r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.output = read_text(log);
+  return r;
+}
+
+std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+
+// The thesis results layout (method1..3, ch6_compare, ch6_payload) at 2 laps per run, with the
+// payload sweep cut to 2 payloads x 2 gains x 2 controllers: about a second.
+void make_small_results(const TempDir& scratch, const std::string& out) {
+  const std::string configs = kSource + "/configs/thesis/";
+  auto r = fdcmac::test::run_cli("run " + configs + "method1.yaml " + configs + "method2.yaml " + configs +
+                                     "method3.yaml " + configs + "ch6_compare.yaml --out " +
+                                     quoted(out) + " --set iterations=2 --quiet",
+                                 scratch);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  r = fdcmac::test::run_cli("run " + configs + "ch6_payload.yaml --out " + quoted(out) +
+                                " --set iterations=2 --quiet --set 'sweep={arm.payload: [0, 1], "
+                                "controller.gain: [0.5, 5], controller.type: [forward_cmac, "
+                                "computed_torque]}'",
+                            scratch);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+}
+
+bool non_empty_file(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec) && fs::file_size(p, ec) > 0;
+}
+
+}  // namespace
+
+TEST_CASE("plot scripts make every thesis figure from a small result tree", "[plots]") {
+  TempDir scratch("plots");
+  const std::string python = kSource + "/scripts/python";
+
+  // The interpreter finder: fails with its message (which packages to install) when no python3
+  // with matplotlib and numpy is there.
+  const auto found = run_shell(quoted(python) + " -c 'import matplotlib, numpy'", scratch);
+  INFO("scripts/python: " << found.output);
+  REQUIRE(found.status == 0);
+
+  const std::string results = scratch.file("results");
+  make_small_results(scratch, results);
+
+  const std::string figures = scratch.file("figures");
+  const auto made = run_shell("env MPLBACKEND=Agg " + quoted(kSource + "/scripts/figures") + " " +
+                                  quoted(results) + " --out " + quoted(figures),
+                              scratch);
+  INFO("scripts/figures output:\n" << made.output);
+  CHECK(made.status == 0);
+  std::vector<std::string> names;
+  for (int k = 1; k <= 10; ++k) names.push_back("fig5_" + std::to_string(k));
+  for (int k = 1; k <= 5; ++k) names.push_back("fig6_" + std::to_string(k));
+  for (const auto& name : names) {
+    for (const char* ext : {".png", ".pdf"}) {
+      const fs::path file = fs::path(figures) / (name + ext);
+      INFO(file.string());
+      CHECK(non_empty_file(file));
+      CHECK(made.output.find(file.string()) != std::string::npos);  // the path is printed
+    }
+  }
+
+  // (No SECTIONs: Catch would make the figures again for each.)
+  {  // a figure script on a user's own run directory
+    const std::string own = scratch.file("own/terms.png");
+    const auto r = run_shell(quoted(python) + " " + quoted(kSource + "/scripts/plot/weight_terms.py") +
+                                 " " + quoted(results + "/method3") + " --laps -1 --out " + quoted(own),
+                             scratch);
+    INFO(r.output);
+    CHECK(r.status == 0);
+    CHECK(non_empty_file(scratch.file("own/terms.png")));
+    CHECK(non_empty_file(scratch.file("own/terms.pdf")));
+  }
+
+  {  // a results tree without the runs is reported, not a traceback
+    const auto r = run_shell(quoted(kSource + "/scripts/figures") + " " + quoted(scratch.file("empty")) +
+                                 " --only fig5_2 --out " + quoted(scratch.file("none")),
+                             scratch);
+    INFO(r.output);
+    CHECK(r.status == 1);
+    CHECK(r.output.find("fig5_2:") != std::string::npos);
+    CHECK(r.output.find("not a run directory") != std::string::npos);
+    CHECK(r.output.find("Traceback") == std::string::npos);
+  }
+}
