@@ -145,7 +145,10 @@ TEST_CASE("compare: values within tolerance pass, and the tolerance is |a - e| <
   Trees t;
   edit(t.actual / "m3/iterations.csv", "0.25,", "0.2500002,");  // 8e-7 relative < 1e-6
   edit(t.actual / "m3/iterations.csv", "nan,0\n", "nan,1e-13\n");  // e = 0: within atol 1e-12
-  CompareReport report = compare_results(t.expected, t.actual);
+  CompareOptions options;
+  options.rtol = 1e-6;
+  options.atol = 1e-12;
+  CompareReport report = compare_results(t.expected, t.actual, options);
   INFO(format_report(report, 10, true));
   CHECK(report.ok());
   const FileResult& f = result_for(report, "m3/iterations.csv");
@@ -155,13 +158,20 @@ TEST_CASE("compare: values within tolerance pass, and the tolerance is |a - e| <
   REQUIRE(f.has_closest);
   CHECK(f.closest.column == "rms_q_err_1_rad");  // 0.8 of its tolerance, the zero cell 0.1 of its
 
-  CompareOptions strict;
-  strict.rtol = 1e-7;
+  CompareOptions strict = options;
+  strict.rtol = 7e-7;
   report = compare_results(t.expected, t.actual, strict);
   CHECK(only_difference(report).column == "rms_q_err_1_rad");
   strict.rtol = 0;
   strict.atol = 1e-6;  // absolute only: both within
   CHECK(compare_results(t.expected, t.actual, strict).ok());
+
+  // The defaults: half the relative tolerance passes.
+  Trees d;
+  edit(d.actual / "m3/iterations.csv", "0.25,", fmt::format("{},", 0.25 * (1 + 0.5 * kDefaultCompareRtol)));
+  report = compare_results(d.expected, d.actual);
+  CHECK(report.ok());
+  CHECK(result_for(report, "m3/iterations.csv").not_identical == 1);
 }
 
 TEST_CASE("compare: NaN equals NaN; NaN against a number, inf against a number and text cells differ", "[compare]") {
@@ -428,7 +438,8 @@ TEST_CASE("compare: the fdcmac compare program exits 0 when equal, 1 on a differ
   r = test::run_cli("compare " + e + " " + a, t.dir);
   INFO(r.output);
   CHECK(r.status == 1);
-  CHECK_THAT(r.output, Contains("DIFF m3/iterations.csv: 1 of 15 values differ, worst first (rtol 1e-06, atol 1e-12)\n"
+  CHECK_THAT(r.output, Contains(fmt::format("DIFF m3/iterations.csv: 1 of 15 values differ, worst first (rtol {}, atol {})\n",
+                                            kDefaultCompareRtol, kDefaultCompareAtol) +
                                 "  column rms_q_err_1_rad, row 2: expected 0.25, actual 0.2500003, |diff| ") &&
                            Contains("compare: 5 files, 1 differ"));
   // A looser tolerance from the command line, and --ignore.

@@ -35,7 +35,7 @@ namespace fdcmac {
 // ~1e-5 relative). atol covers cells whose expected value is (almost) zero, e.g. an error
 // that vanishes: a number within 1e-12 of its expected value is equal. Counts (cells_touched,
 // samples) are exact under both: 1e-6 of a count below 10⁶ is less than 1.
-inline constexpr double kDefaultCompareRtol = 1e-6;
+inline constexpr double kDefaultCompareRtol = 1e-7;
 inline constexpr double kDefaultCompareAtol = 1e-12;
 
 struct CompareOptions {

@@ -1,0 +1,159 @@
+// Regression: the stored reference results under results/thesis/ (written by scripts/reproduce
+// and committed) against a rerun of the same configs by the program just built, compared by
+// fdcmac::compare_results with the default tolerance (docs/regression.md).
+//
+// - Every configs/thesis/*.yaml is rerun into a temp dir (configs/thesis/explain/*.yaml into
+//   its explain/, as scripts/reproduce does) with -j 2, and <temp>/<name>/ is compared with
+//   results/thesis/<name>/. The comparison walks the stored tree, so it covers the files stored
+//   there — iterations.csv, summary.json, config.yaml; sweep.csv and sweep-plan.yaml of the
+//   sweeps; trace.csv only where one was stored.
+// - Missing stored results FAIL, they never pass silently: run scripts/reproduce and commit
+//   results/thesis/. FDCMAC_REGRESSION_EXPECTED=DIR compares with another tree instead.
+// - The full rerun takes about 15 s of a Release build on 2 cores. Under AddressSanitizer (the
+//   second half of scripts/test, many times slower) only the cheap part runs: the single
+//   computed-torque experiments (no CMAC, no sweep), a few seconds; the CMAC runs and the sweeps
+//   are checked by the Release build.
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "fdcmac/result_compare.hpp"
+#include "test_util.hpp"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define FDCMAC_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define FDCMAC_UNDER_ASAN 1
+#endif
+#endif
+#ifndef FDCMAC_UNDER_ASAN
+#define FDCMAC_UNDER_ASAN 0
+#endif
+
+using namespace fdcmac;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kSource = FDCMAC_SOURCE_DIR;
+
+fs::path stored_root() {
+  const char* other = std::getenv("FDCMAC_REGRESSION_EXPECTED");
+  return other != nullptr && *other != '\0' ? fs::path(other) : kSource / "results" / "thesis";
+}
+
+// One experiment file of configs/thesis/ (group "") or configs/thesis/explain/ (group "explain").
+struct ThesisConfig {
+  fs::path file;
+  std::string group;
+  std::string name;
+  bool sweep = false;
+  bool computed_torque = false;
+  fs::path relative_dir() const { return group.empty() ? fs::path(name) : fs::path(group) / name; }
+};
+
+std::vector<ThesisConfig> thesis_configs() {
+  std::vector<ThesisConfig> out;
+  for (const std::string group : {"", "explain"}) {
+    const fs::path dir = kSource / "configs" / "thesis" / group;
+    if (!fs::is_directory(dir)) continue;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      const YAML::Node doc = YAML::LoadFile(f.string());
+      ThesisConfig c;
+      c.file = f;
+      c.group = group;
+      c.name = doc["name"] ? doc["name"].as<std::string>() : f.stem().string();
+      c.sweep = static_cast<bool>(doc["sweep"]);
+      c.computed_torque = doc["controller"] && doc["controller"]["type"] &&
+                          doc["controller"]["type"].as<std::string>() == "computed_torque";
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+std::string quoted(const fs::path& p) { return "\"" + p.string() + "\""; }
+
+const char* const kHowToStore =
+    "the stored results are written by scripts/reproduce (fdcmac run configs/thesis/*.yaml --out results/thesis) "
+    "and committed; see docs/regression.md";
+
+}  // namespace
+
+TEST_CASE("regression: results/thesis holds the stored results of every thesis config", "[regression]") {
+  const fs::path stored = stored_root();
+  INFO(fmt::format("{} is missing: {}", stored.string(), kHowToStore));
+  REQUIRE(fs::is_directory(stored));
+  const auto configs = thesis_configs();
+  REQUIRE(configs.size() >= 7);  // 5 experiments and 2 sweeps of chapters 5 and 6
+  for (const auto& c : configs) {
+    const fs::path dir = stored / c.relative_dir();
+    const fs::path marker = dir / (c.sweep ? "sweep.csv" : "summary.json");
+    INFO(fmt::format("{} (from {}) is missing: {}", marker.string(), c.file.string(), kHowToStore));
+    CHECK(fs::is_regular_file(marker));
+  }
+}
+
+TEST_CASE("regression: rerunning the thesis configs reproduces results/thesis within the default tolerance",
+          "[regression]") {
+  const fs::path stored = stored_root();
+  {
+    INFO(fmt::format("{} is missing: {}", stored.string(), kHowToStore));
+    REQUIRE(fs::is_directory(stored));
+  }
+  std::vector<ThesisConfig> configs = thesis_configs();
+  if (FDCMAC_UNDER_ASAN) {
+    // The heavy part (CMAC runs, the 54-run payload sweep) is left to the Release build.
+    configs.erase(std::remove_if(configs.begin(), configs.end(),
+                                 [](const ThesisConfig& c) { return c.sweep || !c.computed_torque; }),
+                  configs.end());
+    WARN("under AddressSanitizer: rerunning only the single computed-torque configs; the Release build reruns all");
+  }
+  REQUIRE_FALSE(configs.empty());
+
+  test::TempDir out("regression");
+  for (const std::string group : {"", "explain"}) {
+    std::string files;
+    for (const auto& c : configs) {
+      if (c.group == group) files += " " + quoted(c.file);
+    }
+    if (files.empty()) continue;
+    const auto r = test::run_cli("run" + files + " --out " + quoted(out.path() / group) + " -j 2 --quiet", out);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+  }
+
+  for (const auto& c : configs) {
+    const fs::path expected = stored / c.relative_dir();
+    const fs::path actual = out.path() / c.relative_dir();
+    CAPTURE(c.file.string(), expected.string());
+    if (!fs::is_directory(expected)) {
+      FAIL_CHECK(fmt::format("{} is missing: {}", expected.string(), kHowToStore));
+      continue;
+    }
+    const CompareReport report = compare_results(expected, actual);
+    INFO(format_report(report));
+    CHECK(report.ok());
+    // Not vacuous: the stored tree has the small files of every run.
+    const auto compared = [&](const std::string& name) {
+      return std::count_if(report.files.begin(), report.files.end(),
+                           [&](const FileResult& f) { return fs::path(f.file).filename() == name; });
+    };
+    CHECK(compared("summary.json") >= 1);
+    CHECK(compared("iterations.csv") == compared("summary.json"));
+    CHECK(compared("config.yaml") == compared("summary.json"));
+    if (c.sweep) CHECK(compared("sweep.csv") == 1);
+  }
+}
