@@ -21,6 +21,7 @@ ENTRIES = [
 
 
 def plot(run, laps=(1, -1), title=None, yscale="linear", with_model=False):
+    run.require_cmac("CMAC estimates")
     laps = run.laps(laps)
     title = title or f"{run.label()}: CMAC estimates and their actual values"
     fig, axes = fdplot.lap_figure(len(ENTRIES), [lap for lap, _ in laps], title, (4.6, 1.9))

@@ -109,6 +109,10 @@ def read_config(path):
     return keys
 
 
+# The swept keys a run's label names through its config (Run.label).
+LABELLED_KEYS = {"controller.type", "controller.method", "controller.gain", "controller.model"}
+
+
 class Run:
     """One run directory: iterations.csv, trace.csv, config.yaml, summary.json."""
 
@@ -121,6 +125,7 @@ class Run:
         config = os.path.join(path, "config.yaml")
         self.config = read_config(config) if os.path.isfile(config) else {}
         self.name = self.summary.get("name") or os.path.basename(os.path.normpath(path))
+        self.swept = {}  # {key path: value text} for a run of a sweep (Sweep.runs)
         self._iterations = self._trace = None
 
     @property
@@ -138,21 +143,32 @@ class Run:
             self._trace = Table.read(path)
         return self._trace
 
-    def label(self):
-        """'FD-CMAC method 3, gain 0.5' or 'computed torque (real model), gain 5'."""
+    def label(self, skip=()):
+        """'FD-CMAC method 3, gain 0.5' or 'computed torque (real model), gain 5', then the swept
+        values (of a run of a sweep) that this does not name, except the keys in skip."""
         c = self.config
         kind = c.get("controller.type")
         if kind == "forward_cmac":
-            text = f"FD-CMAC method {c.get('controller.method', '?')}"
+            parts = [f"FD-CMAC method {c.get('controller.method', '?')}"]
         elif kind == "computed_torque":
-            text = f"computed torque ({c.get('controller.model', '?')} model)"
+            parts = [f"computed torque ({c.get('controller.model', '?')} model)"]
         else:
-            text = self.name
+            parts = [] if self.swept else [self.name]
         if "controller.gain" in c:
-            text += f", gain {c['controller.gain']}"
+            parts[-1] += f", gain {c['controller.gain']}"
+        named = LABELLED_KEYS if c else set()
+        parts += [f"{k.split('.')[-1]}={v}" for k, v in self.swept.items()
+                  if k not in named and k not in skip]
+        text = ", ".join(parts)
         if self.summary.get("status", "ok") != "ok":
             text += f" [{self.summary['status']}]"
         return text
+
+    def require_cmac(self, what):
+        """Raises unless the trace has the forward_cmac columns (what: the figure that needs them)."""
+        if "cmac_minv_11_per_kg_m2" not in self.trace:
+            raise DataError(f"{self.path}: {what} need a forward_cmac run's trace.csv "
+                            f"(this run: {self.label()})")
 
     def laps(self, wanted):
         """[(lap, rows of trace.csv for that lap with column 'lap_time_s')] for the wanted laps of
@@ -199,9 +215,15 @@ class Sweep:
         return self.runs()[rows[0]]
 
     def runs(self):
+        """The runs in sweep order, each knowing its swept values (run.swept)."""
         if self._runs is None:
-            self._runs = [Run(os.path.join(self.path, d)) for d in self.table["run_dir"]]
+            self._runs = [self.run(i) for i in range(len(self.table))]
         return self._runs
+
+    def run(self, row):
+        run = Run(os.path.join(self.path, self.table["run_dir"][row]))
+        run.swept = {k: cell_text(self.table[k][row]) for k in self.keys}
+        return run
 
 
 def cell_text(value):

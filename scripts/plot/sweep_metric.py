@@ -13,10 +13,6 @@ import os
 import fdplot
 from fdplot import np
 
-# Swept keys a run's label (Run.label) already names.
-LABELLED_KEYS = {"controller.type", "controller.method", "controller.gain", "controller.model"}
-
-
 def parse_where(items):
     where = {}
     for item in items or []:
@@ -27,15 +23,14 @@ def parse_where(items):
     return where
 
 
-def _group_label(sweep, row, keys):
-    """The run's label (from its config.yaml) and any other swept values it does not name."""
-    run_dir = os.path.join(sweep.path, sweep.table["run_dir"][row])
-    values = {k: fdplot.cell_text(sweep.table[k][row]) for k in keys}
-    if os.path.isfile(os.path.join(run_dir, "config.yaml")):
-        label = fdplot.Run(run_dir).label()
-        extra = [f"{k.split('.')[-1]}={v}" for k, v in values.items() if k not in LABELLED_KEYS]
-        return ", ".join([label] + extra)
-    return ", ".join(f"{k.split('.')[-1]}={v}" for k, v in values.items())
+def _group_label(sweep, row, skip):
+    """The run's label without the keys in skip; from the swept values alone when the sweep
+    directory holds only sweep.csv."""
+    try:
+        return sweep.run(row).label(skip)
+    except fdplot.DataError:
+        return ", ".join(f"{k.split('.')[-1]}={fdplot.cell_text(sweep.table[k][row])}"
+                         for k in sweep.keys if k not in skip)
 
 
 def plot(sweep, x, ys, where=None, title=None, yscale="auto"):
@@ -72,7 +67,7 @@ def plot(sweep, x, ys, where=None, title=None, yscale="auto"):
             ax.plot(table[x][rows], drawn[-1], color=fdplot.color(c),
                     linestyle=fdplot.LINE_STYLES[s % len(fdplot.LINE_STYLES)],
                     marker=fdplot.MARKERS[c % len(fdplot.MARKERS)], markersize=7 - 1.5 * (c % 3),
-                    markerfacecolor="none", label=_group_label(sweep, rows[0], others))
+                    markerfacecolor="none", label=_group_label(sweep, rows[0], {x, *(where or {})}))
         fdplot.set_scale(ax, drawn, yscale)
         ax.set_xlabel(fdplot.column_label(x))
         ax.set_ylabel(fdplot.column_label(y, "final iteration"))

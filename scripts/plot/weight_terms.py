@@ -14,6 +14,7 @@ GROUPS = [("cm", r"$C_M$ update terms"), ("cf", r"$C_F$ update terms")]
 
 
 def plot(run, laps=(1, -1), title=None, yscale="auto"):
+    run.require_cmac("the weight-update terms")
     laps = run.laps(laps)
     title = title or f"{run.label()}: state-error term and learning term of the weight update"
     fig, axes = fdplot.lap_figure(len(GROUPS), [lap for lap, _ in laps], title, (4.6, 2.8))
