@@ -50,10 +50,10 @@ def thesis_figures(results):
                 s.select(**{"controller.type": "computed_torque", "controller.gain": 0.5}),
                 s.select(**{"controller.type": "computed_torque", "controller.gain": 5})]
 
-    def est(k, caption):
+    def est(number, k, caption):  # caption: "{last}" stands for the last traced lap, "50th"
         r = run(f"method{k}")
-        return estimates.plot(r, (1, -1), title(f"5.{ {1: 1, 2: 4, 3: 6}[k] }", caption.format(
-            last=fdplot.ordinal(last_lap(r))), r.label()))
+        caption = caption.format(last=fdplot.ordinal(last_lap(r)))
+        return estimates.plot(r, (1, -1), title(number, caption, r.label()))
 
     def rms(number, runs, caption, quantity="errors"):
         return per_iteration.plot(runs, per_iteration.QUANTITIES[quantity], title(number, caption))
@@ -74,20 +74,20 @@ def thesis_figures(results):
                                  title(number, caption, note))
 
     return [
-        ("fig5_1", lambda: est(1, "Comparing method 1 CMAC estimates with their actual values "
-                                  "for the 1st and {last} iteration")),
+        ("fig5_1", lambda: est("5.1", 1, "Comparing method 1 CMAC estimates with their actual "
+                                         "values for the 1st and {last} iteration")),
         ("fig5_2", lambda: rms("5.2", [run("method1")],
                                "RMS error of the angles and angular velocities for the Method 1")),
         ("fig5_3", lambda: weight_terms.plot(run("method2"), (1, -1), title(
             "5.3", "Comparing method 2 values of the state error term with the learning term in "
                    "the weight update", f"{run('method2').label()}; iterations 1 and "
                                         f"{last_lap(run('method2'))}"))),
-        ("fig5_4", lambda: est(2, "Comparing method 2 CMAC estimates with their actual values "
-                                  "for the 1st and {last} iteration")),
+        ("fig5_4", lambda: est("5.4", 2, "Comparing method 2 CMAC estimates with their actual "
+                                         "values for the 1st and {last} iteration")),
         ("fig5_5", lambda: rms("5.5", [run("method2")],
                                "RMS error of the angles and angular velocities for the Method 2")),
-        ("fig5_6", lambda: est(3, "Comparing CMAC method 3 estimates with their actual values "
-                                  "for the 1st and {last} iterations")),
+        ("fig5_6", lambda: est("5.6", 3, "Comparing CMAC method 3 estimates with their actual "
+                                         "values for the 1st and {last} iterations")),
         ("fig5_7", lambda: rms("5.7", [run("method3")],
                                "RMS error of the angles and angular velocities for the Method 3")),
         ("fig5_8", lambda: position("5.8", methods(), "Comparing the performance of the three methods")),
@@ -104,7 +104,8 @@ def thesis_figures(results):
                                    "and real model of the inertia matrix for different mass "
                                    "uncertainties / payloads", ["rms_model_est_err"],
                                    {"controller.type": "forward_cmac"},
-                                   "RMS over the final iteration of ‖g − M⁻¹‖_F, proposed method")),
+                                   r"RMS over the final iteration of $\|g - M^{-1}\|_F$; the proposed method, "
+                                   "FD-CMAC method 3")),
         ("fig6_5", lambda: payload("6.5", "position error of the end-effector for different "
                                    "payloads/mass uncertainties", ["max_pos_err_m", "rms_pos_err_m"],
                                    {}, "max and RMS over the final iteration; computed torque with "

@@ -57,7 +57,7 @@ def plot(sweep, x, ys, where=None, title=None, yscale="auto"):
     ncols = min(len(ys), 2)
     nrows = (len(ys) + ncols - 1) // ncols
     fig, axes = fdplot.figure(nrows, ncols, title or f"{os.path.basename(os.path.abspath(sweep.path))}: "
-                              f"final-iteration metrics against {x}", (5.2, 3.6))
+                              f"final-iteration metrics against {x}", (5.2 if len(ys) > 1 else 6.4, 3.6))
     for i, y in enumerate(ys):
         ax, drawn = axes[i // ncols][i % ncols], []
         for g, rows in groups.items():
