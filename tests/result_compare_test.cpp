@@ -357,15 +357,16 @@ TEST_CASE("compare: the worst difference comes first: structural, then by |diff|
   CHECK(f.differences[0].kind == Kind::row_count);
   CHECK((f.differences[1].column == "max_pos_err_m" && f.differences[1].row == 3));  // 5e11× tolerance
   CHECK((f.differences[2].column == "rms_q_err_1_rad" && f.differences[2].row == 2));  // 4e4×
-  CHECK((f.differences[3].column == "rms_q_err_2_rad" && f.differences[3].row == 1));  // 11×
+  CHECK((f.differences[3].column == "rms_q_err_2_rad" && f.differences[3].row == 1));  // 110×
   for (std::size_t i = 2; i < f.differences.size(); ++i) CHECK(f.differences[i - 1].excess() >= f.differences[i].excess());
 
   // At most max_rows lines per file, with a count of the rest.
   const std::string text = format_report(report, 2);
   CAPTURE(text);
   CHECK_THAT(text, Contains("DIFF m3/iterations.csv: 1 structural difference, 3 of 15 values differ, worst first") &&
-                       Contains("  row count: expected 3 data rows, actual 4\n"
-                                "  column max_pos_err_m, row 3: expected 0, actual 0.5, |diff| 0.5 > tolerance 1e-12") &&
+                       Contains("  row count: expected 3 data rows, actual 4\n" +
+                                fmt::format("  column max_pos_err_m, row 3: expected 0, actual 0.5, |diff| 0.5 > tolerance {}",
+                                            kDefaultCompareAtol)) &&
                        Contains("  ... and 2 more differences in m3/iterations.csv\n"));
   CHECK(text.find("rms_q_err_2_rad") == std::string::npos);
 }

@@ -27,16 +27,16 @@
 
 namespace fdcmac {
 
-// The default tolerance of `fdcmac compare` and the regression test. Measured in
-// docs/regression.md: the thesis configs built with g++ -O0, -O3, -O3 -march=native (FMA) and
-// clang++ -O3 agree to a relative 2e-9 at worst (a lap RMS of a CMAC run after 600 000
-// adaptive steps); 1e-6 leaves a factor of ~500 for other compilers and libms, while any change
-// of the model or the controller moves these numbers by far more (a 1e-4 change of one gain is
-// ~1e-5 relative). atol covers cells whose expected value is (almost) zero, e.g. an error
-// that vanishes: a number within 1e-12 of its expected value is equal. Counts (cells_touched,
-// samples) are exact under both: 1e-6 of a count below 10⁶ is less than 1.
+// The default tolerance of `fdcmac compare` and the regression test, from measurement
+// (docs/regression.md): g++ -O0, g++ -O3 and clang++ -O3 give bit-identical results; g++ -O3
+// -march=native -ffp-contract=fast (FMA, AVX-512) changes about half of the numbers of the
+// thesis runs, by at most 2.1e-10 relative in the small files (2.1e-16 absolute on a
+// computed-torque RMS error of 1e-6 rad; the CMAC runs <= 4e-12): the closed loop is
+// contracting, so rounding differences do not grow over the 600 000 steps. With these defaults the
+// worst such cell uses 1/940 of its tolerance (trace.csv: 1/190), while a 1e-6 relative change
+// of the gain still fails (4-16x the tolerance). atol matters only for cells near zero.
 inline constexpr double kDefaultCompareRtol = 1e-7;
-inline constexpr double kDefaultCompareAtol = 1e-12;
+inline constexpr double kDefaultCompareAtol = 1e-13;
 
 struct CompareOptions {
   double rtol = kDefaultCompareRtol;
