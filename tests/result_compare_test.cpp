@@ -323,6 +323,7 @@ TEST_CASE("compare: YAML as text, line by line; sweep-plan.yaml's source path is
     CHECK(d.kind == Kind::text);
     CHECK(d.row == 5);
     CHECK(describe(d) == "m3/config.yaml: line 5: expected \"  gain: 0.5\", actual \"  gain: 0.50\"");
+    CHECK_THAT(format_report(compare_results(t.expected, t.actual)), Contains("DIFF m3/config.yaml: 1 of 5 lines differ"));
   }
   SECTION("a line more") {
     edit(t.actual / "m3/config.yaml", "iterations: 3\n", "iterations: 3\nseed: 1\n");

@@ -474,7 +474,8 @@ std::string format_report(const CompareReport& report, std::size_t max_rows, boo
     std::string counts;
     if (structural > 0) counts += fmt::format("{} structural difference{}", structural, structural == 1 ? "" : "s");
     if (values > 0) {
-      counts += fmt::format("{}{} of {} values differ", counts.empty() ? "" : ", ", values, f.values);
+      counts += fmt::format("{}{} of {} {} differ", counts.empty() ? "" : ", ", values, f.values,
+                            f.kind == FileKind::yaml ? "lines" : "values");
     }
     out += fmt::format("DIFF {}: {}, worst first (rtol {}, atol {})\n", f.file, counts, report.options.rtol, report.options.atol);
     const std::size_t shown = std::min(max_rows, f.differences.size());
