@@ -455,10 +455,10 @@ std::string format_report(const CompareReport& report, std::size_t max_rows, boo
       if (verbose) {
         out += fmt::format("same {}: {} values, {} not bit-identical", f.file, f.values, f.not_identical);
         if (f.has_closest) {
-          out += fmt::format(", max |diff| {}, max relative {}; closest to tolerance: {} {} ({:.3g}× tolerance)",
-                             f.max_abs_diff, f.max_rel_diff,
-                             f.closest.column.empty() ? std::string() : f.closest.column,
-                             f.closest.row > 0 ? fmt::format("row {}", f.closest.row) : std::string(), f.closest.excess());
+          std::string where = f.closest.column;
+          if (f.closest.row > 0) where += fmt::format("{}row {}", where.empty() ? "" : " ", f.closest.row);
+          out += fmt::format(", max |diff| {}, max relative {}; closest to tolerance: {} ({:.3g}× tolerance)", f.max_abs_diff,
+                             f.max_rel_diff, where, f.closest.excess());
         }
         out += "\n";
       }
