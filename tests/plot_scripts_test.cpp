@@ -33,14 +33,15 @@ std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 // The thesis results layout (method1..3, ch6_compare, ch6_payload) at 2 laps per run, with the
 // payload sweep cut to 2 payloads x 2 gains x 2 controllers: about a second.
 void make_small_results(const TempDir& scratch, const std::string& out) {
-  const std::string configs = kSource + "/configs/thesis/";
-  auto r = fdcmac::test::run_cli("run " + configs + "method1.yaml " + configs + "method2.yaml " + configs +
-                                     "method3.yaml " + configs + "ch6_compare.yaml --out " +
-                                     quoted(out) + " --set iterations=2 --quiet",
-                                 scratch);
+  const std::string thesis = kSource + "/configs/thesis/";
+  std::string configs;
+  for (const char* name : {"method1", "method2", "method3", "ch6_compare"})
+    configs += quoted(thesis + name + ".yaml") + " ";
+  auto r = fdcmac::test::run_cli(
+      "run " + configs + "--out " + quoted(out) + " --set iterations=2 --quiet", scratch);
   INFO(r.output);
   REQUIRE(r.status == 0);
-  r = fdcmac::test::run_cli("run " + configs + "ch6_payload.yaml --out " + quoted(out) +
+  r = fdcmac::test::run_cli("run " + quoted(thesis + "ch6_payload.yaml") + " --out " + quoted(out) +
                                 " --set iterations=2 --quiet --set 'sweep={arm.payload: [0, 1], "
                                 "controller.gain: [0.5, 5], controller.type: [forward_cmac, "
                                 "computed_torque]}'",
@@ -89,9 +90,9 @@ TEST_CASE("plot scripts make every thesis figure from a small result tree", "[pl
 
   // (No SECTIONs: Catch would make the figures again for each.)
   {  // a figure script on a user's own run directory
-    const std::string own = scratch.file("own/terms.png");
-    const auto r = run_shell(quoted(python) + " " + quoted(kSource + "/scripts/plot/weight_terms.py") +
-                                 " " + quoted(results + "/method3") + " --laps -1 --out " + quoted(own),
+    const std::string script = quoted(kSource + "/scripts/plot/weight_terms.py");
+    const auto r = run_shell(quoted(python) + " " + script + " " + quoted(results + "/method3") +
+                                 " --laps -1 --out " + quoted(scratch.file("own/terms.png")),
                              scratch);
     INFO(r.output);
     CHECK(r.status == 0);
@@ -100,8 +101,9 @@ TEST_CASE("plot scripts make every thesis figure from a small result tree", "[pl
   }
 
   {  // a results tree without the runs is reported, not a traceback
-    const auto r = run_shell(quoted(kSource + "/scripts/figures") + " " + quoted(scratch.file("empty")) +
-                                 " --only fig5_2 --out " + quoted(scratch.file("none")),
+    const auto r = run_shell(quoted(kSource + "/scripts/figures") + " " +
+                                 quoted(scratch.file("empty")) + " --only fig5_2 --out " +
+                                 quoted(scratch.file("none")),
                              scratch);
     INFO(r.output);
     CHECK(r.status == 1);

@@ -44,7 +44,8 @@ def main(argv=None):
     p = fdplot.parser(__doc__, "a forward_cmac run directory", "DIR/estimates.png", yscale="linear")
     fdplot.add_laps_arg(p, [1, -1])
     p.add_argument("--with-model", action="store_true",
-                   help="also draw the model estimate g that supervises the learning (methods 2, 3)")
+                   help="also draw the model estimate g that supervises the learning "
+                        "(methods 2, 3)")
     a = p.parse_args(argv)
     fig = plot(fdplot.Run(a.input), a.laps, a.title, a.yscale, a.with_model)
     fdplot.save(fig, a.out or os.path.join(a.input, "estimates.png"))

@@ -165,14 +165,15 @@ class Run:
         return text
 
     def require_cmac(self, what):
-        """Raises unless the trace has the forward_cmac columns (what: the figure that needs them)."""
+        """Raises unless the trace has the forward_cmac columns; what: the figure needing them."""
         if "cmac_minv_11_per_kg_m2" not in self.trace:
             raise DataError(f"{self.path}: {what} need a forward_cmac run's trace.csv "
                             f"(this run: {self.label()})")
 
     def laps(self, wanted):
         """[(lap, rows of trace.csv for that lap with column 'lap_time_s')] for the wanted laps of
-        those traced; a negative number counts from the last traced lap (-1 = last). Repeats drop."""
+        those traced; a negative number counts from the last traced lap (-1 = last). A lap
+        wanted twice appears once."""
         trace = self.trace
         traced = sorted({int(k) for k in trace["iteration"]})
         if not traced:
@@ -236,7 +237,7 @@ def cell_text(value):
 
 
 def cell_matches(value, wanted):
-    """Whether a sweep.csv cell is the value wanted (text; numbers compare as numbers: 0.50 = 0.5)."""
+    """Whether a sweep.csv cell is the value wanted (numbers compare as numbers: 0.50 = 0.5)."""
     if isinstance(value, float):
         try:
             return value == float(wanted)
@@ -318,8 +319,9 @@ def color(i):
 def figure(nrows, ncols, title, panel_size=(4.6, 2.5), **subplots):
     """A figure of nrows x ncols panels (axes always a 2-D array) with the title wrapped on top;
     subplots: more plt.subplots arguments (sharey=...)."""
-    fig, axes = plt.subplots(nrows, ncols, squeeze=False, constrained_layout=True,
-                             figsize=(panel_size[0] * ncols, panel_size[1] * nrows + 0.6), **subplots)
+    size = (panel_size[0] * ncols, panel_size[1] * nrows + 0.6)
+    fig, axes = plt.subplots(nrows, ncols, squeeze=False, constrained_layout=True, figsize=size,
+                             **subplots)
     width = 110 if ncols > 1 else 70
     fig.suptitle("\n".join(textwrap.fill(line, width) for line in title.split("\n")), fontsize=10)
     return fig, axes
@@ -377,10 +379,12 @@ def parser(description, inputs_help, default_out, many=False, yscale="auto"):
         p.add_argument("inputs", nargs="+", metavar="DIR", help=inputs_help)
     else:
         p.add_argument("input", metavar="DIR", help=inputs_help)
-    p.add_argument("--out", help=f"output file; both .png and .pdf are written (default: {default_out})")
+    p.add_argument("--out", help="output file; both .png and .pdf are written "
+                                 f"(default: {default_out})")
     p.add_argument("--title", help="figure title")
     p.add_argument("--yscale", choices=["auto", "log", "linear"], default=yscale,
-                   help="y axis scale; auto = log when the values (all >= 0) span more than a factor 30 "
+                   help="y axis scale; auto = log when the values (all >= 0) span more than "
+                        "a factor 30 "
                         f"(default: {yscale})")
     return p
 

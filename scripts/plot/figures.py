@@ -90,24 +90,27 @@ def thesis_figures(results):
                                          "values for the 1st and {last} iterations")),
         ("fig5_7", lambda: rms("5.7", [run("method3")],
                                "RMS error of the angles and angular velocities for the Method 3")),
-        ("fig5_8", lambda: position("5.8", methods(), "Comparing the performance of the three methods")),
+        ("fig5_8", lambda: position("5.8", methods(),
+                                    "Comparing the performance of the three methods")),
         ("fig5_9", lambda: torque("5.9", 1)),
         ("fig5_10", lambda: torque("5.10", 2)),
         ("fig6_1", lambda: rms("6.1", compare(), "Comparison between the RMS error of the angles "
                                "and angular velocities of the proposed method with a computed "
                                "torque controller")),
-        ("fig6_2", lambda: position("6.2", compare(), "Comparing the position error of the proposed "
-                                    "method with a computed torque controller after convergence")),
+        ("fig6_2", lambda: position("6.2", compare(), "Comparing the position error of the "
+                                    "proposed method with a computed torque controller after "
+                                    "convergence")),
         ("fig6_3", lambda: rms("6.3", compare(), "Comparing the required RMS torque for the "
                                "proposed and the computed torque scheme", "torque")),
-        ("fig6_4", lambda: payload("6.4", "Norm of the error between the terms in the model estimate "
-                                   "and real model of the inertia matrix for different mass "
-                                   "uncertainties / payloads", ["rms_model_est_err"],
+        ("fig6_4", lambda: payload("6.4", "Norm of the error between the terms in the model "
+                                   "estimate and real model of the inertia matrix for different "
+                                   "mass uncertainties / payloads", ["rms_model_est_err"],
                                    {"controller.type": "forward_cmac"},
-                                   r"RMS over the final iteration of $\|g - M^{-1}\|_F$; the proposed method, "
-                                   "FD-CMAC method 3")),
+                                   r"RMS over the final iteration of $\|g - M^{-1}\|_F$; "
+                                   "the proposed method, FD-CMAC method 3")),
         ("fig6_5", lambda: payload("6.5", "position error of the end-effector for different "
-                                   "payloads/mass uncertainties", ["max_pos_err_m", "rms_pos_err_m"],
+                                   "payloads/mass uncertainties",
+                                   ["max_pos_err_m", "rms_pos_err_m"],
                                    {}, "max and RMS over the final iteration; computed torque with "
                                        "the nominal model")),
     ]
@@ -125,8 +128,10 @@ def make_one(results, out, stem):
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("results", metavar="RESULTS_DIR", help="where `fdcmac run configs/thesis/*.yaml` wrote")
-    p.add_argument("--out", metavar="FIG_DIR", help="where the figures go (default: RESULTS_DIR/figures)")
+    p.add_argument("results", metavar="RESULTS_DIR",
+                   help="where `fdcmac run configs/thesis/*.yaml --out RESULTS_DIR` wrote")
+    p.add_argument("--out", metavar="FIG_DIR",
+                   help="where the figures go (default: RESULTS_DIR/figures)")
     p.add_argument("--only", nargs="+", metavar="FIG", help="make only these, e.g. fig5_1 fig6_4")
     p.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1,
                    help="figures made in parallel (default: the number of cores)")

@@ -17,7 +17,8 @@ def plot(runs, column, laps=(1, -1), title=None, yscale="auto", stack=False):
     too much to read on one axis; otherwise all runs in one row."""
     per_run = [run.laps(laps) for run in runs]
     lap_numbers = [lap for lap, _ in per_run[0]]
-    title = title or fdplot.column_label(column) + (f": {runs[0].label()}" if len(runs) == 1 else "")
+    title = title or fdplot.column_label(column) + (f": {runs[0].label()}" if len(runs) == 1
+                                                     else "")
     panel = (4.6 if len(lap_numbers) > 1 else 7, 2.6 if stack else 3.6)
     fig, axes = fdplot.lap_figure(len(runs) if stack else 1, lap_numbers, title, panel,
                                   sharey="row" if stack else False)

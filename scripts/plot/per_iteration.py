@@ -44,12 +44,14 @@ def main(argv=None):
     p = fdplot.parser(__doc__, "run directories or sweep directories", "FIRST_DIR/<quantity>.png",
                       many=True)
     p.add_argument("--quantity", choices=sorted(QUANTITIES), default="errors",
-                   help="which columns: " + "; ".join(f"{k}: {' '.join(v)}" for k, v in QUANTITIES.items()))
+                   help="which columns: " + "; ".join(f"{k}: {' '.join(v)}"
+                                                     for k, v in QUANTITIES.items()))
     p.add_argument("--columns", nargs="+", metavar="COL", help="iterations.csv columns instead")
     a = p.parse_args(argv)
     columns = a.columns or QUANTITIES[a.quantity]
     fig = plot(fdplot.load_runs(a.inputs), columns, a.title, a.yscale)
-    fdplot.save(fig, a.out or os.path.join(a.inputs[0], (a.quantity if not a.columns else "metrics") + ".png"))
+    default = os.path.join(a.inputs[0], ("metrics" if a.columns else a.quantity) + ".png")
+    fdplot.save(fig, a.out or default)
 
 
 if __name__ == "__main__":

@@ -36,7 +36,8 @@ def _group_label(sweep, row, skip):
 def plot(sweep, x, ys, where=None, title=None, yscale="auto"):
     table = sweep.table
     if x not in sweep.keys:
-        raise fdplot.DataError(f"{table.path}: '{x}' is not a swept key (swept: {', '.join(sweep.keys)})")
+        raise fdplot.DataError(f"{table.path}: '{x}' is not a swept key "
+                               f"(swept: {', '.join(sweep.keys)})")
     keep = np.ones(len(table), dtype=bool)
     for key, value in (where or {}).items():
         keep &= np.array([fdplot.cell_matches(v, value) for v in table[key]])
@@ -56,8 +57,9 @@ def plot(sweep, x, ys, where=None, title=None, yscale="auto"):
 
     ncols = min(len(ys), 2)
     nrows = (len(ys) + ncols - 1) // ncols
-    fig, axes = fdplot.figure(nrows, ncols, title or f"{os.path.basename(os.path.abspath(sweep.path))}: "
-                              f"final-iteration metrics against {x}", (5.2 if len(ys) > 1 else 6.4, 3.6))
+    name = os.path.basename(os.path.abspath(sweep.path))
+    title = title or f"{name}: final-iteration metrics against {x}"
+    fig, axes = fdplot.figure(nrows, ncols, title, (5.2 if len(ys) > 1 else 6.4, 3.6))
     for i, y in enumerate(ys):
         ax, drawn = axes[i // ncols][i % ncols], []
         for g, rows in groups.items():
@@ -87,7 +89,8 @@ def main(argv=None):
     p.add_argument("--y", nargs="+", default=["max_pos_err_m"], metavar="COL",
                    help="sweep.csv metric columns, one panel each (default: max_pos_err_m)")
     p.add_argument("--where", nargs="+", metavar="KEY=VALUE",
-                   help="keep only the rows with these swept values, e.g. controller.type=forward_cmac")
+                   help="keep only the rows with these swept values, "
+                        "e.g. controller.type=forward_cmac")
     a = p.parse_args(argv)
     sweep = fdplot.Sweep(a.input)
     fig = plot(sweep, a.x, a.y, parse_where(a.where), a.title, a.yscale)

@@ -22,7 +22,8 @@ def plot(run, laps=(1, -1), title=None, yscale="auto"):
         for col, (lap, rows) in enumerate(laps):
             ax, t = axes[row][col], rows["lap_time_s"]
             eta, learning = rows["eta_norm_" + group], rows["learning_norm_" + group]
-            ax.plot(t, learning, color="C1", label=r"learning term $\|\gamma\phi(g-\phi^T\hat w)\|$")
+            ax.plot(t, learning, color="C1",
+                    label=r"learning term $\|\gamma\phi(g-\phi^T\hat w)\|$")
             ax.plot(t, eta, color="C0", alpha=0.85, label=r"state-error term $\|\eta\|$")
             fdplot.set_scale(ax, [eta, learning], yscale)
         axes[row][0].set_ylabel(f"{name}\n(weight-rate units, before β)")
