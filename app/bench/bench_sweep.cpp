@@ -1,10 +1,12 @@
 // `fdcmac-bench sweep`: see bench_sweep.hpp. Method: the sweep is expanded once; for each thread
 // count the whole batch (simulate + write every run's four files) is timed by wall clock,
-// `repeats` times into fresh temporary directories, and the median reported. Control steps are
+// `repeats` times into fresh temporary directories; rates and speedup use the median, the
+// minimum is printed too (on a shared machine it is the figure least disturbed by other load). Control steps are
 // summed from the runs' own counters; the mean wall time per run of each controller type (from
 // the runs' summaries, measured inside each run) shows where the time goes.
 #include "bench_sweep.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -59,7 +61,7 @@ int run_sweep_bench(const SweepBenchOptions& o) {
   if (!o.machine) {
     fmt::print("sweep {} ({}): {} runs, {} laps each, hardware threads: {}\n", sweep->name, o.config, jobs.size(),
                jobs.empty() ? 0 : jobs.front().config.iterations, std::thread::hardware_concurrency());
-    fmt::print("{:>4} {:>10} {:>9} {:>16} {:>8}\n", "-j", "wall s", "runs/s", "ctrl steps/s", "speedup");
+    fmt::print("{:>4} {:>10} {:>10} {:>9} {:>16} {:>8}\n", "-j", "median s", "min s", "runs/s", "ctrl steps/s", "speedup");
   }
   double baseline = 0.0;
   std::map<std::string, std::pair<double, int>> per_type;  // controller type -> (sum of run wall time, runs)
@@ -93,14 +95,15 @@ int run_sweep_bench(const SweepBenchOptions& o) {
       }
     }
     const double t = median(times);
+    const double fastest = *std::min_element(times.begin(), times.end());
     if (baseline == 0.0) baseline = t;
     const double runs_per_s = static_cast<double>(jobs.size()) / t;
     const double steps_per_s = static_cast<double>(control_steps) / t;
     if (o.machine) {
-      fmt::print("case=sweep jobs={} runs={} wall_s={:.4f} runs_per_s={:.4f} control_steps_per_s={:.6g} speedup={:.3f}\n", j,
-                 jobs.size(), t, runs_per_s, steps_per_s, baseline / t);
+      fmt::print("case=sweep jobs={} runs={} wall_s={:.4f} min_wall_s={:.4f} runs_per_s={:.4f} control_steps_per_s={:.6g} "
+                 "speedup={:.3f}\n", j, jobs.size(), t, fastest, runs_per_s, steps_per_s, baseline / t);
     } else {
-      fmt::print("{:>4} {:>10.3f} {:>9.3f} {:>16.4g} {:>7.2f}x\n", j, t, runs_per_s, steps_per_s, baseline / t);
+      fmt::print("{:>4} {:>10.3f} {:>10.3f} {:>9.3f} {:>16.4g} {:>7.2f}x\n", j, t, fastest, runs_per_s, steps_per_s, baseline / t);
     }
   }
   if (!o.machine) {
