@@ -328,8 +328,9 @@ def figure(nrows, ncols, title, panel_size=(4.6, 2.5), **subplots):
 
 
 def lap_figure(nrows, laps, title, panel_size=(4.6, 2.5), **subplots):
-    """One column per lap, titled with the lap number, x = time within the lap."""
-    fig, axes = figure(nrows, len(laps), title, panel_size, **subplots)
+    """One column per lap, titled with the lap number, x = time within the lap (shared down a
+    column)."""
+    fig, axes = figure(nrows, len(laps), title, panel_size, sharex="col", **subplots)
     for col, lap in enumerate(laps):
         axes[0][col].set_title(f"iteration {lap}")
         axes[-1][col].set_xlabel("time within the iteration (s)")
