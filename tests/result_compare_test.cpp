@@ -103,7 +103,7 @@ Difference only_difference(const CompareReport& report) {
 
 }  // namespace
 
-TEST_CASE("compare: identical trees pass; figures are skipped, not compared", "[compare]") {
+TEST_CASE("compare: identical trees pass, figures are skipped, not compared", "[compare]") {
   Trees t;
   const CompareReport report = compare_results(t.expected, t.actual);
   INFO(format_report(report));
@@ -174,7 +174,7 @@ TEST_CASE("compare: values within tolerance pass, and the tolerance is |a - e| <
   CHECK(result_for(report, "m3/iterations.csv").not_identical == 1);
 }
 
-TEST_CASE("compare: NaN equals NaN; NaN against a number, inf against a number and text cells differ", "[compare]") {
+TEST_CASE("compare: NaN equals NaN, while NaN or inf against a number and changed text cells differ", "[compare]") {
   Trees t;
   SECTION("nan vs number") {
     edit(t.actual / "m3/iterations.csv", "nan,0\n", "0.5,0\n");
@@ -208,7 +208,7 @@ TEST_CASE("compare: NaN equals NaN; NaN against a number, inf against a number a
   }
 }
 
-TEST_CASE("compare: a missing file fails; a file only in ACTUAL is a note", "[compare]") {
+TEST_CASE("compare: a missing file fails, a file only in ACTUAL is a note", "[compare]") {
   Trees t;
   fs::remove(t.actual / "m3/summary.json");
   test::write_text((t.actual / "m3/trace.csv").string(), "iteration,t_s\n1,0\n");
@@ -271,7 +271,7 @@ TEST_CASE("compare: a missing column, an extra column, another order and a diffe
   }
 }
 
-TEST_CASE("compare: summary.json by key path; wall_time_s is never compared", "[compare]") {
+TEST_CASE("compare: summary.json by key path, wall_time_s never compared", "[compare]") {
   Trees t;
   const fs::path json = t.actual / "m3/summary.json";
   SECTION("wall_time_s differs: still equal") {
@@ -315,7 +315,7 @@ TEST_CASE("compare: summary.json by key path; wall_time_s is never compared", "[
   }
 }
 
-TEST_CASE("compare: YAML as text, line by line; sweep-plan.yaml's source path is not compared", "[compare]") {
+TEST_CASE("compare: YAML as text line by line, except the source path of sweep-plan.yaml", "[compare]") {
   Trees t;
   SECTION("a config line differs") {
     edit(t.actual / "m3/config.yaml", "gain: 0.5", "gain: 0.50");
@@ -389,7 +389,7 @@ TEST_CASE("compare: --ignore globs match a path component or the whole relative 
   CHECK(compare_results(t.expected, t.actual, options).ok());
 }
 
-TEST_CASE("compare: two files; bad arguments throw ConfigError", "[compare]") {
+TEST_CASE("compare: two files, and bad arguments throw ConfigError", "[compare]") {
   Trees t;
   CHECK(compare_results(t.expected / "m3/iterations.csv", t.actual / "m3/iterations.csv").ok());
   edit(t.actual / "m3/iterations.csv", "0.25,", "0.3,");
