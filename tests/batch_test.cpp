@@ -161,7 +161,7 @@ TEST_CASE("batch: shards partition the runs: disjoint, covering, balanced", "[ba
   }
 }
 
-TEST_CASE("batch: a stop request starts no new run; started runs complete, others leave nothing", "[batch]") {
+TEST_CASE("batch: a stop request starts no new run, started runs complete, others leave nothing", "[batch]") {
   test::TempDir dir("batch-stop");
   const std::optional<Sweep> sweep = load_sweep_from_string(kSweepYaml, "sw.yaml", "sw");
   REQUIRE(sweep);
@@ -345,7 +345,7 @@ TEST_CASE("batch: a shard, then --resume of the whole sweep, completes it withou
   CHECK(test::read_text((sd / "sweep.csv").string()) == test::read_text((f.sweep_dir("ref") / "sweep.csv").string()));
 }
 
-TEST_CASE("batch: shards run separately are disjoint and covering; merge rebuilds the same sweep.csv", "[batch]") {
+TEST_CASE("batch: shards run separately are disjoint and covering, and merge rebuilds the same sweep.csv", "[batch]") {
   Fixture f;
   REQUIRE(f.run("ref", "-q").status == 0);
   const fs::path sd = f.sweep_dir("out");
@@ -421,7 +421,7 @@ TEST_CASE("batch: merge refuses an incomplete sweep unless asked, and names what
   CHECK_THAT(bad.output, Contains("no sweep-plan.yaml here"));
 }
 
-TEST_CASE("batch: Ctrl-C stops the sweep cleanly with status 130; --resume finishes it", "[batch]") {
+TEST_CASE("batch: Ctrl-C stops the sweep cleanly with status 130 and --resume finishes it", "[batch]") {
   // 60 one-lap runs on one thread: long enough to be interrupted after the first has finished.
   const std::string yaml =
       "name: sw\niterations: 1\ncontroller: {type: computed_torque}\noutput: {trace_stride: 200}\n"
@@ -507,7 +507,7 @@ TEST_CASE("batch: a run that cannot be written exits 1", "[batch]") {
   CHECK_THAT(r.output, Contains("fdcmac: error: "));
 }
 
-TEST_CASE("batch: progress goes to stderr only when forced or on a terminal; single runs print as before", "[batch]") {
+TEST_CASE("batch: progress goes to stderr only when forced or on a terminal, single runs print as before", "[batch]") {
   Fixture f;
   const auto quiet = f.run("a", "-j 2");  // the test's stderr is a file, not a terminal
   REQUIRE(quiet.status == 0);

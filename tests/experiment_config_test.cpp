@@ -58,7 +58,7 @@ TEST_CASE("experiment config: an empty file gives the SPEC defaults", "[config]"
   CHECK(c.traced_iterations() == std::vector<int>{1, 50});
 }
 
-TEST_CASE("experiment config: payload adds to the plant's m2 only; model follows arm", "[config]") {
+TEST_CASE("experiment config: payload adds to the plant's m2 only, and model follows arm", "[config]") {
   const ExperimentConfig c = parse_text("arm: {m2: 2.0, payload: 1.5}\n");
   CHECK(c.plant().m2 == 3.5);
   CHECK(c.model.m2 == 2.0);  // [E6]: the nominal m2 excludes the payload
