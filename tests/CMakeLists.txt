@@ -10,4 +10,9 @@ target_compile_definitions(fdcmac_tests PRIVATE
   FDCMAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FDCMAC_CLI_PATH="$<TARGET_FILE:fdcmac>")
 add_dependencies(fdcmac_tests fdcmac)
+# GCC 12 under -fsanitize=address reports a false -Wmaybe-uninitialized inside libstdc++'s
+# <regex>, which Catch2's main instantiates; it is not our code.
+if(FDCMAC_SANITIZE)
+  set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 catch_discover_tests(fdcmac_tests)
