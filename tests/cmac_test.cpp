@@ -499,6 +499,13 @@ TEST_CASE("CMAC touched and collision counts agree with brute force", "[cmac]") 
     }
     const bool brute_shared = on_row.size() < static_cast<std::size_t>(p.layers);
     REQUIRE(a.shared_rows == brute_shared);
+    if (s % 2 == 0) {  // the same input again: every layer served by the activation memo
+      CmacActivation again;
+      net.activate(x.data(), again);
+      REQUIRE(again.row == a.row);
+      REQUIRE(again.phi == a.phi);
+      REQUIRE(again.shared_rows == brute_shared);
+    }
     shared += brute_shared;
     double gain = 0.0;
     for (const auto& [row, phi] : on_row) gain += phi * phi;

@@ -477,6 +477,10 @@ void Cmac::fallback_basis(const double* g, const std::int32_t* b, CmacActivation
 // compute_basis has copied the memoised rows into `a` and set bit l of `miss` for each layer
 // whose key changed; only those are resolved here.
 void Cmac::assign_rows(const std::uint64_t* keys, std::uint64_t miss, CmacActivation& a) {
+  if (miss == 0) {  // the same rows as last time
+    a.shared_rows = memo_shared_;
+    return;
+  }
   const int Q = q_;
   std::uint64_t foreign = memo_foreign_;
   for (; miss != 0; miss &= miss - 1) {
@@ -502,7 +506,7 @@ void Cmac::assign_rows(const std::uint64_t* keys, std::uint64_t miss, CmacActiva
   memo_foreign_ = foreign;
   // Two layers on one row have different keys, so at least one of them does not own the row:
   // only layers on a foreign row need the scan.
-  a.shared_rows = foreign != 0 && any_shared(a.row.data(), Q, foreign);
+  a.shared_rows = memo_shared_ = foreign != 0 && any_shared(a.row.data(), Q, foreign);
 }
 
 // Cell `key` landed on a row owned by another cell (only possible when hashed): count it once.
@@ -529,6 +533,7 @@ void Cmac::clear_memo() {
   memo_key_.fill(kEmptyRow);  // never equal to a key (keys < 2^62)
   memo_row_.fill(0);
   memo_foreign_ = 0;
+  memo_shared_ = false;
 }
 
 void Cmac::evaluate(const CmacActivation& a, double* y) const {

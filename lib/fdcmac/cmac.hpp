@@ -161,10 +161,12 @@ class Cmac {
   std::vector<std::uint64_t> owner_;              // per row: key of its first cell, or empty
   std::array<double, kCmacMaxOutputs> scale_{};
   std::array<double, kCmacMaxOutputs> inv_scale_{};
-  // The previous activation's key, row and foreign bit (row owned by another key) per layer.
+  // The previous activation's key, row and foreign bit (row owned by another key) per layer,
+  // and whether two of its layers shared a row.
   std::array<std::uint64_t, kCmacMaxLayers> memo_key_{};
   std::array<std::uint32_t, kCmacMaxLayers> memo_row_{};
   std::uint64_t memo_foreign_ = 0;
+  bool memo_shared_ = false;  // its CmacActivation::shared_rows
   std::vector<std::uint64_t> foreign_;  // open-addressing set of colliding keys
   std::uint64_t foreign_count_ = 0;
   CmacStatistics stats_;
