@@ -10,6 +10,7 @@
 #include <thread>
 
 #include <fmt/format.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include "exit_codes.hpp"
@@ -25,7 +26,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The cores this process may run on: its CPU affinity (taskset, a Slurm or cgroup cpuset), else
+// every core of the machine.
 unsigned default_jobs() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return static_cast<unsigned>(CPU_COUNT(&set));
   const unsigned n = std::thread::hardware_concurrency();
   return n == 0 ? 1 : n;
 }
@@ -159,7 +165,7 @@ void add_run_command(CLI::App& app, RunOptions& options) {
   run->add_option("-s,--set", options.overrides,
                   "Override a config key, e.g. --set controller.gain=5 (repeatable; validated like the file)")
       ->type_name("KEY=VALUE");
-  run->add_option("-j,--jobs", options.jobs, "Runs in parallel (worker threads); default: the number of cores")
+  run->add_option("-j,--jobs", options.jobs, "Runs in parallel (worker threads); default: the cores this process may use")
       ->check(CLI::Range(1u, 4096u))
       ->capture_default_str();
   run->add_flag("--resume", options.resume,

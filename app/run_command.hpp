@@ -4,7 +4,7 @@
 // Each CONFIG is one experiment, or a sweep when it has a `sweep:` block (docs/sweeps.md). Every
 // config and every sweep run is validated before anything runs (exit 2, nothing written). The
 // runs of all configs then go, in command-line order, to a pool of N worker threads (default:
-// the number of cores); a sweep writes <out>/<name>/<id>/ per run, then <out>/<name>/sweep.csv.
+// the cores this process may use); a sweep writes <out>/<name>/<id>/ per run, then <out>/<name>/sweep.csv.
 // Exit status: 0 all done; 1 a run could not be written (other runs stop starting); 2 bad
 // input; 128 + the signal number (130 for Ctrl-C, 143 for SIGTERM) when interrupted.
 #pragma once
