@@ -16,6 +16,8 @@
 
 #include "fdcmac/config_error.hpp"
 
+#include "fdcmac/atomic_file.hpp"
+
 namespace fdcmac {
 namespace {
 
@@ -24,14 +26,6 @@ using Kind = Difference::Kind;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool read_whole(const fs::path& path, std::string& out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream s;
-  s << in.rdbuf();
-  out = s.str();
-  return !in.bad();
-}
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -282,8 +276,8 @@ void compare_file(const fs::path& e_path, const fs::path& a_path, FileResult& re
     c.add(Kind::missing_file, "", 0, "", "");
     return;
   }
-  if (!read_whole(e_path, e_text)) return unreadable(c, "EXPECTED", "cannot read " + e_path.string());
-  if (!read_whole(a_path, a_text)) return unreadable(c, "ACTUAL", "cannot read " + a_path.string());
+  if (!read_whole_file(e_path, e_text)) return unreadable(c, "EXPECTED", "cannot read " + e_path.string());
+  if (!read_whole_file(a_path, a_text)) return unreadable(c, "ACTUAL", "cannot read " + a_path.string());
   switch (result.kind) {
     case FileKind::csv:
       compare_csv(e_text, a_text, c);

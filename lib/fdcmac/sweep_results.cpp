@@ -14,19 +14,13 @@
 #include "fdcmac/config_error.hpp"
 #include "fdcmac/experiment.hpp"
 
+#include "fdcmac/atomic_file.hpp"
+
 namespace fdcmac {
 namespace {
 
 namespace fs = std::filesystem;
 
-bool read_whole(const fs::path& path, std::string& out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream s;
-  s << in.rdbuf();
-  out = s.str();
-  return !in.bad();
-}
 
 std::vector<std::string> split(const std::string& line, char sep) {
   std::vector<std::string> out;
@@ -51,7 +45,7 @@ RunRow read_run_row(const fs::path& dir) {
   row.status = summary["status"].IsScalar() ? summary["status"].Scalar() : "unknown";
   std::string text;
   const fs::path csv = dir / "iterations.csv";
-  if (!read_whole(csv, text)) throw std::runtime_error(fmt::format("cannot read {}", csv.string()));
+  if (!read_whole_file(csv, text)) throw std::runtime_error(fmt::format("cannot read {}", csv.string()));
   std::vector<std::string> lines;
   for (auto& line : split(text, '\n')) {
     if (!line.empty()) lines.push_back(line);
