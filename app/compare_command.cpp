@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "exit_codes.hpp"
-#include "fdcmac/config_error.hpp"
+#include "fdcmac/io/config_error.hpp"
 
 namespace fdcmac::cli {
 namespace {

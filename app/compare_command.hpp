@@ -13,7 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "fdcmac/result_compare.hpp"
+#include "fdcmac/io/result_compare.hpp"
 
 namespace fdcmac::cli {
 

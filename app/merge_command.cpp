@@ -8,9 +8,9 @@
 #include <fmt/format.h>
 
 #include "exit_codes.hpp"
-#include "fdcmac/atomic_file.hpp"
-#include "fdcmac/config_error.hpp"
-#include "fdcmac/sweep_results.hpp"
+#include "fdcmac/io/atomic_file.hpp"
+#include "fdcmac/io/config_error.hpp"
+#include "fdcmac/experiment/sweep_results.hpp"
 
 namespace fdcmac::cli {
 namespace {

@@ -14,12 +14,12 @@
 #include <unistd.h>
 
 #include "exit_codes.hpp"
-#include "fdcmac/atomic_file.hpp"
-#include "fdcmac/batch.hpp"
-#include "fdcmac/config_error.hpp"
-#include "fdcmac/experiment.hpp"
-#include "fdcmac/sweep.hpp"
-#include "fdcmac/sweep_results.hpp"
+#include "fdcmac/io/atomic_file.hpp"
+#include "fdcmac/experiment/batch.hpp"
+#include "fdcmac/io/config_error.hpp"
+#include "fdcmac/experiment/experiment.hpp"
+#include "fdcmac/experiment/sweep.hpp"
+#include "fdcmac/experiment/sweep_results.hpp"
 
 namespace fdcmac::cli {
 namespace {

@@ -1,5 +1,5 @@
-# The core library: one concept per file under lib/fdcmac/ (see docs/architecture.md).
-file(GLOB FDCMAC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fdcmac/*.cpp)
+# The core library: one concept per file, grouped by folder under lib/fdcmac/ (see docs/architecture.md).
+file(GLOB_RECURSE FDCMAC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fdcmac/*.cpp)
 add_library(fdcmac_core STATIC ${FDCMAC_CORE_SOURCES})
 add_library(fdcmac::core ALIAS fdcmac_core)
 target_compile_features(fdcmac_core PUBLIC cxx_std_17)

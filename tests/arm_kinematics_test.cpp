@@ -1,6 +1,6 @@
-// Tests for the arm kinematics (lib/fdcmac/arm_kinematics.hpp): reference values, IK∘FK on the
+// Tests for the arm kinematics (lib/fdcmac/model/arm_kinematics.hpp): reference values, IK∘FK on the
 // SPEC §2 branch, J and J̇ against finite differences, and the IK error cases.
-#include "fdcmac/arm_kinematics.hpp"
+#include "fdcmac/model/arm_kinematics.hpp"
 
 #include <cmath>
 #include <stdexcept>

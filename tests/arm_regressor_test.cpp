@@ -1,6 +1,6 @@
-// Tests for lib/fdcmac/arm_regressor.hpp: Y(q, q̇, v, a) θ = M(q) a + F(q, q̇) v (+ G(q)),
+// Tests for lib/fdcmac/model/arm_regressor.hpp: Y(q, q̇, v, a) θ = M(q) a + F(q, q̇) v (+ G(q)),
 // checked against the Arm's own matrices and against the independent reference values.
-#include "fdcmac/arm_regressor.hpp"
+#include "fdcmac/model/arm_regressor.hpp"
 
 #include <random>
 

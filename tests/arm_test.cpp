@@ -1,6 +1,6 @@
-// Tests for fdcmac::Arm (lib/fdcmac/arm.hpp): reference values, closed forms and the physical
+// Tests for fdcmac::Arm (lib/fdcmac/model/arm.hpp): reference values, closed forms and the physical
 // identities of the manipulator equation (thesis Property 1 and Property 3, eq. 4.1.0.1–3).
-#include "fdcmac/arm.hpp"
+#include "fdcmac/model/arm.hpp"
 
 #include <cmath>
 #include <limits>

@@ -8,15 +8,15 @@
 #include <Eigen/LU>
 #include <catch2/catch.hpp>
 
-#include "fdcmac/adaptive_computed_torque.hpp"
-#include "fdcmac/computed_torque.hpp"
-#include "fdcmac/controller_factory.hpp"
-#include "fdcmac/experiment.hpp"
-#include "fdcmac/parameter_projection.hpp"
-#include "fdcmac/pd_controller.hpp"
-#include "fdcmac/rk4.hpp"
-#include "fdcmac/simulator.hpp"
-#include "fdcmac/slotine_li.hpp"
+#include "fdcmac/control/adaptive_computed_torque.hpp"
+#include "fdcmac/control/computed_torque.hpp"
+#include "fdcmac/experiment/controller_factory.hpp"
+#include "fdcmac/experiment/experiment.hpp"
+#include "fdcmac/control/parameter_projection.hpp"
+#include "fdcmac/control/pd_controller.hpp"
+#include "fdcmac/model/rk4.hpp"
+#include "fdcmac/sim/simulator.hpp"
+#include "fdcmac/control/slotine_li.hpp"
 #include "reference_data.hpp"
 
 using namespace fdcmac;

@@ -16,9 +16,9 @@
 #include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
 
-#include "fdcmac/batch.hpp"
-#include "fdcmac/sweep.hpp"
-#include "fdcmac/sweep_results.hpp"
+#include "fdcmac/experiment/batch.hpp"
+#include "fdcmac/experiment/sweep.hpp"
+#include "fdcmac/experiment/sweep_results.hpp"
 #include "test_util.hpp"
 
 using namespace fdcmac;

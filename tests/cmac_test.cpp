@@ -1,9 +1,9 @@
-// Tests for fdcmac::Cmac (lib/fdcmac/cmac.hpp): the basis against its per-layer definition
+// Tests for fdcmac::Cmac (lib/fdcmac/cmac/cmac.hpp): the basis against its per-layer definition
 // (SPEC §5 [E7], thesis ch. 3 and 7.1), learning by the ch. 3.4 rule, generalisation, hashing
 // statistics against brute force, lazy decay against brute force, and validation.
 // Tolerances are calibrated: the measured value is in a comment beside each bound.
-#include "fdcmac/cmac.hpp"
-#include "fdcmac/types.hpp"
+#include "fdcmac/cmac/cmac.hpp"
+#include "fdcmac/model/types.hpp"
 
 #include <algorithm>
 #include <array>
@@ -21,7 +21,7 @@
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
-#include "fdcmac/cmac_hash.hpp"
+#include "fdcmac/cmac/cmac_hash.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;

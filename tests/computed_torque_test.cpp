@@ -1,8 +1,8 @@
-#include "fdcmac/computed_torque.hpp"
+#include "fdcmac/control/computed_torque.hpp"
 
 #include <catch2/catch.hpp>
 
-#include "fdcmac/experiment.hpp"
+#include "fdcmac/experiment/experiment.hpp"
 #include "reference_data.hpp"
 
 using namespace fdcmac;

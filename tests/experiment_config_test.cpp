@@ -1,4 +1,4 @@
-#include "fdcmac/experiment_config.hpp"
+#include "fdcmac/experiment/experiment_config.hpp"
 
 #include <catch2/catch.hpp>
 

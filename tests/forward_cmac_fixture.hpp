@@ -2,9 +2,9 @@
 // every weight a test can read, the method presets on it, and a control input on the square.
 #pragma once
 
-#include "fdcmac/forward_cmac.hpp"
-#include "fdcmac/square_task.hpp"
-#include "fdcmac/types.hpp"
+#include "fdcmac/control/forward_cmac.hpp"
+#include "fdcmac/task/square_task.hpp"
+#include "fdcmac/model/types.hpp"
 
 namespace fdcmac::test {
 

@@ -8,8 +8,8 @@
 
 #include "forward_cmac_fixture.hpp"
 
-#include "fdcmac/forward_cmac.hpp"
-#include "fdcmac/square_task.hpp"
+#include "fdcmac/control/forward_cmac.hpp"
+#include "fdcmac/task/square_task.hpp"
 
 using namespace fdcmac;
 

@@ -1,4 +1,4 @@
-#include "fdcmac/forward_cmac.hpp"
+#include "fdcmac/control/forward_cmac.hpp"
 
 #include <cmath>
 #include <random>
@@ -8,7 +8,7 @@
 
 #include "forward_cmac_fixture.hpp"
 
-#include "fdcmac/experiment.hpp"
+#include "fdcmac/experiment/experiment.hpp"
 #include "reference_data.hpp"
 
 using namespace fdcmac;

@@ -1,6 +1,6 @@
-// Tests for the Lyapunov solver and error-dynamics matrices (lib/fdcmac/lyapunov.hpp): the
+// Tests for the Lyapunov solver and error-dynamics matrices (lib/fdcmac/experiment/lyapunov.hpp): the
 // reference P, the residual and structure of P for random Hurwitz A, and the error cases.
-#include "fdcmac/lyapunov.hpp"
+#include "fdcmac/control/lyapunov.hpp"
 
 #include <limits>
 #include <random>

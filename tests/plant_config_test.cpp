@@ -2,7 +2,7 @@
 // read and written back, bad values rejected with file:line:column and the key.
 #include <catch2/catch.hpp>
 
-#include "fdcmac/experiment_config.hpp"
+#include "fdcmac/experiment/experiment_config.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::Contains;

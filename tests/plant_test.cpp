@@ -2,18 +2,18 @@
 // dissipates, gravity conserves T + U, saturation bounds τ, the disturbance and the noise are the
 // stated functions and distributions, the payload schedule switches the arm, and with every
 // option off the plant step is the thesis's (bit for bit).
-#include "fdcmac/plant.hpp"
+#include "fdcmac/model/plant.hpp"
 
 #include <cmath>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
-#include "fdcmac/computed_torque.hpp"
-#include "fdcmac/friction.hpp"
-#include "fdcmac/rk4.hpp"
-#include "fdcmac/simulator.hpp"
-#include "fdcmac/square_task.hpp"
+#include "fdcmac/control/computed_torque.hpp"
+#include "fdcmac/model/friction.hpp"
+#include "fdcmac/model/rk4.hpp"
+#include "fdcmac/sim/simulator.hpp"
+#include "fdcmac/task/square_task.hpp"
 
 using namespace fdcmac;
 using Approx = Catch::Detail::Approx;

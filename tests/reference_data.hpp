@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include "fdcmac/types.hpp"
+#include "fdcmac/model/types.hpp"
 
 namespace fdcmac::test {
 

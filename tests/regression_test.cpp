@@ -23,7 +23,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include "fdcmac/result_compare.hpp"
+#include "fdcmac/io/result_compare.hpp"
 #include "test_util.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)

@@ -10,8 +10,8 @@
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
-#include "fdcmac/config_error.hpp"
-#include "fdcmac/result_compare.hpp"
+#include "fdcmac/io/config_error.hpp"
+#include "fdcmac/io/result_compare.hpp"
 #include "test_util.hpp"
 
 using namespace fdcmac;

@@ -1,12 +1,12 @@
-// Tests for fdcmac::rk4_step (lib/fdcmac/rk4.hpp): the exact one-step map and fourth-order
+// Tests for fdcmac::rk4_step (lib/fdcmac/model/rk4.hpp): the exact one-step map and fourth-order
 // convergence on ẋ = λx, and energy conservation of the unforced arm.
-#include "fdcmac/rk4.hpp"
+#include "fdcmac/model/rk4.hpp"
 
 #include <cmath>
 
 #include <catch2/catch.hpp>
 
-#include "fdcmac/arm.hpp"
+#include "fdcmac/model/arm.hpp"
 
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;

@@ -1,6 +1,6 @@
-// Robust weight-update modifications of forward_cmac (lib/fdcmac/robust_update.hpp): each
+// Robust weight-update modifications of forward_cmac (lib/fdcmac/cmac/robust_update.hpp): each
 // against hand computations or an independent brute-force replay of the update on plain tables.
-#include "fdcmac/robust_update.hpp"
+#include "fdcmac/cmac/robust_update.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +10,8 @@
 
 #include "forward_cmac_fixture.hpp"
 
-#include "fdcmac/experiment.hpp"
-#include "fdcmac/forward_cmac.hpp"
+#include "fdcmac/experiment/experiment.hpp"
+#include "fdcmac/control/forward_cmac.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::WithinAbs;

@@ -7,8 +7,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "fdcmac/experiment_config.hpp"
-#include "fdcmac/sweep.hpp"
+#include "fdcmac/experiment/experiment_config.hpp"
+#include "fdcmac/experiment/sweep.hpp"
 
 namespace fs = std::filesystem;
 

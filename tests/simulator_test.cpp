@@ -1,4 +1,4 @@
-#include "fdcmac/simulator.hpp"
+#include "fdcmac/sim/simulator.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -6,7 +6,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "fdcmac/computed_torque.hpp"
+#include "fdcmac/control/computed_torque.hpp"
 
 using namespace fdcmac;
 

@@ -1,7 +1,7 @@
-// Tests for fdcmac::SquareTask (lib/fdcmac/square_task.hpp): the SPEC §2 square, its timing
+// Tests for fdcmac::SquareTask (lib/fdcmac/task/square_task.hpp): the SPEC §2 square, its timing
 // and continuity, periodicity, direction, the joint reference against finite differences and
 // the reference IK value, and the constructor's error cases.
-#include "fdcmac/square_task.hpp"
+#include "fdcmac/task/square_task.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -9,7 +9,7 @@
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
-#include "fdcmac/arm_kinematics.hpp"
+#include "fdcmac/model/arm_kinematics.hpp"
 #include "reference_data.hpp"
 
 using Catch::Matchers::Contains;

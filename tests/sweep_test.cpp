@@ -1,6 +1,6 @@
 // Sweep expansion (lib/fdcmac/sweep): lists, ranges, zip, nested keys, cartesian order, run ids,
 // and every malformed entry with a message naming file:line:column.
-#include "fdcmac/sweep.hpp"
+#include "fdcmac/experiment/sweep.hpp"
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>

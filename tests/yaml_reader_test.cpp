@@ -1,4 +1,4 @@
-#include "fdcmac/yaml_reader.hpp"
+#include "fdcmac/io/yaml_reader.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -20,8 +20,8 @@
 #include <fmt/format.h>
 
 #include "bench_timing.hpp"
-#include "fdcmac/cmac.hpp"
-#include "fdcmac/types.hpp"
+#include "fdcmac/cmac/cmac.hpp"
+#include "fdcmac/model/types.hpp"
 
 namespace fdcmac::bench {
 namespace {

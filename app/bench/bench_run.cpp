@@ -5,10 +5,10 @@
 #include <fmt/format.h>
 
 #include "bench_timing.hpp"
-#include "fdcmac/config_error.hpp"
-#include "fdcmac/controller_factory.hpp"
-#include "fdcmac/experiment.hpp"
-#include "fdcmac/rk4.hpp"
+#include "fdcmac/io/config_error.hpp"
+#include "fdcmac/experiment/controller_factory.hpp"
+#include "fdcmac/experiment/experiment.hpp"
+#include "fdcmac/model/rk4.hpp"
 
 namespace fdcmac::bench {
 namespace {

@@ -18,9 +18,9 @@
 #include <fmt/format.h>
 
 #include "bench_timing.hpp"
-#include "fdcmac/batch.hpp"
-#include "fdcmac/config_error.hpp"
-#include "fdcmac/sweep.hpp"
+#include "fdcmac/experiment/batch.hpp"
+#include "fdcmac/io/config_error.hpp"
+#include "fdcmac/experiment/sweep.hpp"
 
 namespace fdcmac::bench {
 

@@ -1,0 +1,696 @@
+// CMAC network: see cmac.hpp for the definitions and docs/cmac.md for the design and timings.
+#include "fdcmac/cmac/cmac.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <new>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+#include "fdcmac/cmac/cmac_hash.hpp"
+
+namespace fdcmac {
+namespace {
+
+constexpr std::uint64_t kEmptyRow = ~std::uint64_t{0};  // owner of a never-activated row
+constexpr std::uint64_t kMaxLatticeCells = std::uint64_t{1} << 62;  // keys stay < kEmptyRow
+// Lazy column scale floor: far above the smallest normal double (2^-1022), so s·u and u = w/s
+// neither underflow nor overflow for any weight of magnitude < 2^700.
+constexpr double kRenormaliseBelow = 0x1p-256;
+// Σ of raw activations below this takes the log-domain fallback (1/Σ must stay finite).
+constexpr double kMinActivationSum = 1e-280;
+constexpr std::size_t kTableAlignment = 64;  // one cache line; rows of ≤ 8 doubles never straddle
+
+[[noreturn]] void fail(const std::string& field, const std::string& what) {
+  throw std::invalid_argument("CmacParams." + field + ": " + what);
+}
+
+// Unnormalised hat of a cell position D ∈ [0, Q] (D = Q·t): min(D, Q − D) = (Q/2)·tr(t). The
+// constant Q/2 per input cancels in the normalisation, so it is never applied.
+inline double tent(double d, double q) { return std::min(d, q - d); }
+
+// ---------------------------------------------------------------------------------------------
+// Hot kernels. Written with GCC/Clang vector types (4 doubles) so the per-layer and per-row
+// arithmetic is explicitly SIMD; on x86-64 Linux each is compiled twice, for AVX2 and for the
+// SSE2 baseline, and the loader picks one for the CPU (ifunc). Both clones execute the same IEEE
+// operations in the same order (elementwise, no FMA, no reassociation), so results are
+// bit-identical whichever runs. Vectors never cross a call by value (that would change the ABI).
+#if defined(__x86_64__) && defined(__linux__) && !defined(__AVX2__) && defined(__has_attribute)
+#if __has_attribute(target_clones)
+#define FDCMAC_CMAC_CLONES __attribute__((target_clones("avx2", "default")))
+#endif
+#endif
+#ifndef FDCMAC_CMAC_CLONES
+#define FDCMAC_CMAC_CLONES
+#endif
+#define FDCMAC_INLINE __attribute__((always_inline)) inline
+
+using v4d = double __attribute__((vector_size(32)));
+using v2d = double __attribute__((vector_size(16)));
+using v4i = std::int32_t __attribute__((vector_size(16)));
+using v4l = std::int64_t __attribute__((vector_size(32)));
+
+template <class T>
+FDCMAC_INLINE void load(T& dst, const double* src) {
+  std::memcpy(&dst, src, sizeof(T));
+}
+template <class T>
+FDCMAC_INLINE void store(double* dst, const T& src) {
+  std::memcpy(dst, &src, sizeof(T));
+}
+
+// The input pass, 4 inputs at a time: clamp x_i to [lo_i, hi_i] (NaN → lo_i); u = (x − lo)·r/(hi
+// − lo) ∈ [0, r] in layer-0 cells; k = ⌊u⌋; g = Q·(u − k) ∈ [0, Q) (u − k is exact); b =
+// min(⌊g⌋, Q − 1) (g may round up to Q, where the hat is 0 either way). One floor per input,
+// none per layer. consts = [lo | hi | r/(hi − lo) | r], kCmacMaxInputs each. Returns the number
+// of inputs clamped.
+FDCMAC_INLINE int input_pass(const double* x, int n, int Q, const double* consts, double* g,
+                             std::int32_t* k, std::int32_t* b) {
+  const double* lo = consts;
+  const double* hi = consts + kCmacMaxInputs;
+  const double* per_unit = consts + 2 * kCmacMaxInputs;
+  const double* cells = consts + 3 * kCmacMaxInputs;
+  // Whole groups of 4 inputs are read in place; a partial last group is copied and padded with
+  // 0, which lies inside the padding inputs' [0, 1].
+  const int full = n / 4, groups = (n + 3) / 4, rest = n - 4 * full;
+  const double* xt = x + 4 * full;
+  // Assembled in registers: a vector load of freshly stored scalars would stall on
+  // store-to-load forwarding.
+  const v4d tail = {rest > 0 ? xt[0] : 0.0, rest > 1 ? xt[1] : 0.0, rest > 2 ? xt[2] : 0.0, 0.0};
+  const v4d qv = {double(Q), double(Q), double(Q), double(Q)};
+  const v4i qm1 = {Q - 1, Q - 1, Q - 1, Q - 1};
+  v4l clamped = {0, 0, 0, 0};
+  for (int v = 0; v < groups; ++v) {
+    v4d xv, lov, hiv, puv, cev;
+    if (v < full)
+      load(xv, x + 4 * v);
+    else
+      xv = tail;
+    load(lov, lo + 4 * v);
+    load(hiv, hi + 4 * v);
+    load(puv, per_unit + 4 * v);
+    load(cev, cells + 4 * v);
+    v4d c = lov < xv ? xv : lov;  // NaN fails the comparison: lo
+    c = hiv < c ? hiv : c;
+    clamped -= (c != xv);  // true lanes are −1
+    v4d u = (c - lov) * puv;
+    u = cev < u ? cev : u;
+    const v4i ki = __builtin_convertvector(u, v4i);  // u ≥ 0: truncation is floor
+    const v4d gv = (u - __builtin_convertvector(ki, v4d)) * qv;
+    v4i bi = __builtin_convertvector(gv, v4i);
+    bi = bi > qm1 ? qm1 : bi;
+    store(g + 4 * v, gv);
+    std::memcpy(k + 4 * v, &ki, sizeof ki);
+    std::memcpy(b + 4 * v, &bi, sizeof bi);
+  }
+  return static_cast<int>((clamped[0] + clamped[1]) + (clamped[2] + clamped[3]));
+}
+
+// The per-layer products a_l = Π_i min(D_{l,i}, Q − D_{l,i}), D_{l,i} = g_i + offset[b_i·Q + l]
+// (see compute_basis), then φ = a/Σa written to phi when Σa ≥ kMinActivationSum; returns Σa.
+// The sum uses four fixed interleaved partial sums (lane j adds layers j, j + 4, …).
+template <int Q>
+FDCMAC_INLINE double layer_products(const double* g, const std::int32_t* b, int n,
+                                    const double* offset, double* phi) {
+  static_assert(Q % 4 == 0, "vector kernel needs Q divisible by 4");
+  constexpr int V = Q / 4;
+  constexpr double q = Q;
+  v4d p[V];
+  for (int v = 0; v < V; ++v) {
+    v4d d;
+    load(d, offset + b[0] * Q + 4 * v);
+    d += g[0];
+    const v4d r = q - d;
+    p[v] = d < r ? d : r;
+  }
+  for (int i = 1; i < n; ++i) {
+    const double* o = offset + b[i] * Q;
+    for (int v = 0; v < V; ++v) {
+      v4d d;
+      load(d, o + 4 * v);
+      d += g[i];
+      const v4d r = q - d;
+      p[v] *= d < r ? d : r;
+    }
+  }
+  v4d acc = {0.0, 0.0, 0.0, 0.0};
+  for (int v = 0; v < V; ++v) acc += p[v];
+  const double sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+  if (sum >= kMinActivationSum) {
+    const double inv = 1.0 / sum;
+    for (int v = 0; v < V; ++v) store(phi + 4 * v, p[v] * inv);
+  }
+  return sum;
+}
+
+// Any Q: the same arithmetic, one layer at a time.
+FDCMAC_INLINE double layer_products_any(const double* g, const std::int32_t* b, int n, int Q,
+                                        const double* offset, double* phi) {
+  const double q = Q;
+  double p[kCmacMaxLayers];
+  for (int l = 0; l < Q; ++l) p[l] = tent(g[0] + offset[b[0] * Q + l], q);
+  for (int i = 1; i < n; ++i)
+    for (int l = 0; l < Q; ++l) p[l] *= tent(g[i] + offset[b[i] * Q + l], q);
+  double acc[4] = {0.0, 0.0, 0.0, 0.0};
+  for (int l = 0; l < Q; ++l) acc[l & 3] += p[l];
+  const double sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+  if (sum >= kMinActivationSum) {
+    const double inv = 1.0 / sum;
+    for (int l = 0; l < Q; ++l) phi[l] = p[l] * inv;
+  }
+  return sum;
+}
+
+struct BasisOut {
+  double* g;
+  std::int32_t* k;
+  std::int32_t* b;
+  double* phi;
+  int clamped;
+};
+
+#define FDCMAC_BASIS_KERNEL(name, products_call)                                           \
+  FDCMAC_CMAC_CLONES double name(const double* x, int n, int Q, const double* consts,      \
+                                 const double* offset, BasisOut& o) {                      \
+    o.clamped = input_pass(x, n, Q, consts, o.g, o.k, o.b);                                \
+    return products_call;                                                                  \
+  }
+FDCMAC_BASIS_KERNEL(basis8, layer_products<8>(o.g, o.b, n, offset, o.phi))
+FDCMAC_BASIS_KERNEL(basis16, layer_products<16>(o.g, o.b, n, offset, o.phi))
+FDCMAC_BASIS_KERNEL(basis32, layer_products<32>(o.g, o.b, n, offset, o.phi))
+FDCMAC_BASIS_KERNEL(basis_any, layer_products_any(o.g, o.b, n, Q, offset, o.phi))
+#undef FDCMAC_BASIS_KERNEL
+
+// Rows of W = 2^row_shift_ doubles (w_0 … w_{m−1}, then zeros), as 4-, 2- or 1-double vectors.
+// evaluate: y_j = s_j·Σ_l φ_l·w_{row_l, j}, two accumulators (even and odd layers, added at the
+// end) to halve the dependency chain; update: w_{row_l, j} += φ_l·δ_j, layer by layer.
+template <int W>
+using RowVec = std::conditional_t<(W >= 4), v4d, std::conditional_t<W == 2, v2d, double>>;
+
+template <int W>
+FDCMAC_INLINE double lane(const RowVec<W>& v, int i) {
+  if constexpr (W == 1)
+    return v;
+  else
+    return v[i];
+}
+
+template <int W>
+FDCMAC_INLINE void evaluate_rows(const double* table, const CmacActivation& a, int m,
+                                 const double* scale, double* y) {
+  using Vec = RowVec<W>;
+  constexpr int L = sizeof(Vec) / sizeof(double), V = W / L;
+  Vec even[V], odd[V];
+  for (int v = 0; v < V; ++v) even[v] = odd[v] = Vec{};
+  const int count = a.count;
+  const auto add_row = [&](int l, Vec* acc) {
+    const double* w = table + static_cast<std::size_t>(a.row[static_cast<std::size_t>(l)]) * W;
+    const double p = a.phi[static_cast<std::size_t>(l)];
+    for (int v = 0; v < V; ++v) {
+      Vec r;
+      load(r, w + L * v);
+      acc[v] += p * r;
+    }
+  };
+  int l = 0;
+  for (; l + 1 < count; l += 2) {
+    add_row(l, even);
+    add_row(l + 1, odd);
+  }
+  if (l < count) add_row(l, even);
+  for (int v = 0; v < V; ++v) even[v] += odd[v];
+  for (int j = 0; j < W; ++j)  // unrolled: constant lane indices
+    if (j < m) y[j] = lane<W>(even[j / L], j % L) * scale[j];
+}
+
+template <int W>
+FDCMAC_INLINE void update_rows(double* table, const CmacActivation& a, int m, const double* d) {
+  using Vec = RowVec<W>;
+  constexpr int L = sizeof(Vec) / sizeof(double), V = W / L;
+  // δ padded with zeros (padding lanes stay exactly 0), assembled in registers: a vector load
+  // of freshly stored scalars would stall on store-to-load forwarding.
+  Vec dv[V];
+  for (int v = 0; v < V; ++v) {
+    const auto dj = [&](int j) { return j < m ? d[j] : 0.0; };
+    if constexpr (L == 4)
+      dv[v] = Vec{dj(4 * v), dj(4 * v + 1), dj(4 * v + 2), dj(4 * v + 3)};
+    else if constexpr (L == 2)
+      dv[v] = Vec{dj(2 * v), dj(2 * v + 1)};
+    else
+      dv[v] = dj(v);
+  }
+  const int count = a.count;
+  for (int l = 0; l < count; ++l) {
+    double* w = table + static_cast<std::size_t>(a.row[static_cast<std::size_t>(l)]) * W;
+    const double p = a.phi[static_cast<std::size_t>(l)];
+    for (int v = 0; v < V; ++v) {
+      Vec r;
+      load(r, w + L * v);
+      r += p * dv[v];
+      store(w + L * v, r);
+    }
+  }
+}
+
+#define FDCMAC_ROW_KERNELS(W)                                                                \
+  FDCMAC_CMAC_CLONES void evaluate##W(const double* t, const CmacActivation& a, int m,      \
+                                      const double* s, double* y) {                         \
+    evaluate_rows<W>(t, a, m, s, y);                                                         \
+  }                                                                                          \
+  FDCMAC_CMAC_CLONES void update##W(double* t, const CmacActivation& a, int m,              \
+                                    const double* d) {                                      \
+    update_rows<W>(t, a, m, d);                                                              \
+  }
+FDCMAC_ROW_KERNELS(1)
+FDCMAC_ROW_KERNELS(2)
+FDCMAC_ROW_KERNELS(4)
+FDCMAC_ROW_KERNELS(8)
+#undef FDCMAC_ROW_KERNELS
+
+// Whether some layer in the bit set `foreign` shares its row with another layer. Each test is
+// a count of equal rows, a loop the compiler vectorises (8 rows per AVX2 compare).
+FDCMAC_CMAC_CLONES bool any_shared(const std::uint32_t* rows, int Q, std::uint64_t foreign) {
+  for (; foreign != 0; foreign &= foreign - 1) {
+    const std::uint32_t r = rows[__builtin_ctzll(foreign)];
+    int equal = 0;
+    for (int e = 0; e < Q; ++e) equal += rows[e] == r;
+    if (equal > 1) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+void Cmac::AlignedFree::operator()(double* p) const {
+  ::operator delete[](p, std::align_val_t{kTableAlignment});
+}
+
+Cmac::Cmac(const CmacParams& params) : params_(params) {
+  const auto n = params.inputs.size();
+  if (n < 1 || n > static_cast<std::size_t>(kCmacMaxInputs))
+    fail("inputs", "need 1 to " + std::to_string(kCmacMaxInputs) + " input domains, got " +
+                       std::to_string(n));
+  if (params.outputs < 1 || params.outputs > kCmacMaxOutputs)
+    fail("outputs", "must be in 1.." + std::to_string(kCmacMaxOutputs) + ", got " +
+                        std::to_string(params.outputs));
+  if (params.layers < 1 || params.layers > kCmacMaxLayers)
+    fail("layers", "must be in 1.." + std::to_string(kCmacMaxLayers) + ", got " +
+                       std::to_string(params.layers));
+  n_ = static_cast<int>(n);
+  m_ = params.outputs;
+  q_ = params.layers;
+  hashed_ = params.hashed;
+
+  double* lo = input_consts_.data();
+  double* hi = lo + kCmacMaxInputs;
+  double* per_unit = lo + 2 * kCmacMaxInputs;
+  double* cells = lo + 3 * kCmacMaxInputs;
+  std::fill(hi, hi + kCmacMaxInputs, 1.0);
+  std::fill(per_unit, per_unit + kCmacMaxInputs, 1.0);
+  std::fill(cells, cells + kCmacMaxInputs, 1.0);
+  std::uint64_t stride = 1;
+  for (int i = 0; i < n_; ++i) {
+    const CmacInputDomain& in = params.inputs[static_cast<std::size_t>(i)];
+    const std::string field = "inputs[" + std::to_string(i) + "]";
+    if (!std::isfinite(in.lo) || !std::isfinite(in.hi) || !(in.lo < in.hi))
+      fail(field, "need finite lo < hi, got [" + std::to_string(in.lo) + ", " +
+                      std::to_string(in.hi) + "]");
+    if (in.cells < 1 || in.cells > kCmacMaxCells)
+      fail(field + ".cells", "must be in 1.." + std::to_string(kCmacMaxCells) + ", got " +
+                                 std::to_string(in.cells));
+    const double cells_per_unit = in.cells / (in.hi - in.lo);
+    if (!std::isfinite(cells_per_unit)) fail(field, "domain too narrow for its cells");
+    lo[i] = in.lo;
+    hi[i] = in.hi;
+    per_unit[i] = cells_per_unit;
+    cells[i] = in.cells;
+    stride_[static_cast<std::size_t>(i)] = stride;
+    const auto radix = static_cast<std::uint64_t>(in.cells) + 1;
+    if (stride > kMaxLatticeCells / radix / static_cast<std::uint64_t>(q_))
+      fail(field + ".cells", "the lattice of layers × Π(cells + 1) cells exceeds 2^62");
+    stride *= radix;
+  }
+  layer_stride_ = stride;
+  lattice_ = stride * static_cast<std::uint64_t>(q_);
+
+  while ((1 << row_shift_) < m_) ++row_shift_;
+  const std::uint64_t max_rows = kCmacMaxTableWords >> row_shift_;
+  if (hashed_) {
+    if (params.table_size < 1 || params.table_size > max_rows)
+      fail("table_size", "must be in 1.." + std::to_string(max_rows) + " for " +
+                             std::to_string(m_) + " outputs, got " +
+                             std::to_string(params.table_size));
+    rows_ = params.table_size;
+  } else {
+    if (lattice_ > max_rows)
+      fail("hashed", "dense addressing needs " + std::to_string(lattice_) +
+                         " rows (layers × Π(cells + 1)), more than the limit " +
+                         std::to_string(max_rows) + "; use hashing or fewer cells");
+    rows_ = static_cast<std::size_t>(lattice_);
+  }
+
+  layer_offset_.resize(static_cast<std::size_t>(q_) * static_cast<std::size_t>(q_));
+  for (int b = 0; b < q_; ++b)
+    for (int l = 0; l < q_; ++l)
+      layer_offset_[static_cast<std::size_t>(b * q_ + l)] = l - (l >= q_ - b ? q_ : 0);
+
+  const std::size_t words = rows_ << row_shift_;
+  table_.reset(static_cast<double*>(
+      ::operator new[](words * sizeof(double), std::align_val_t{kTableAlignment})));
+  std::fill(table_.get(), table_.get() + words, 0.0);
+  owner_.assign(rows_, kEmptyRow);
+  scale_.fill(1.0);
+  inv_scale_.fill(1.0);
+  clear_memo();
+  if (hashed_) {
+    std::size_t capacity = 16;
+    while (capacity < rows_) capacity *= 2;
+    foreign_.assign(capacity, kEmptyRow);
+  }
+}
+
+void Cmac::activate(const double* x, CmacActivation& a) {
+  // Specialised for the common layer counts: the Q activations then live in vector registers.
+  switch (q_) {
+    case 8: compute_basis<8>(x, a); break;
+    case 16: compute_basis<16>(x, a); break;
+    case 32: compute_basis<32>(x, a); break;
+    default: compute_basis<0>(x, a); break;
+  }
+}
+
+// For input i, u = (x − lo)/w is the position in layer-0 cells; with k = ⌊u⌋, g = Q·(u − k) ∈
+// [0, Q) and b = ⌊g⌋, layer l's cell is k + [l ≥ Q − b] and its position in that cell is
+// D = g + l − Q·[l ≥ Q − b] ∈ [0, Q] (t = D/Q, since layer l is shifted down by l/Q of a cell).
+// One floor per input, not per layer; the wrap comes from a table (layer_offset_) indexed by
+// the integer b, so a layer's cell index and its hat can never disagree.
+template <int kLayers>
+void Cmac::compute_basis(const double* x, CmacActivation& a) {
+  const int Q = kLayers > 0 ? kLayers : q_;
+  alignas(32) double gs[kCmacMaxInputs];
+  alignas(16) std::int32_t ks[kCmacMaxInputs], bs[kCmacMaxInputs];
+  BasisOut out{gs, ks, bs, a.phi.data(), 0};
+  const double* consts = input_consts_.data();
+  const double* offset = layer_offset_.data();
+  double sum;
+  if constexpr (kLayers == 8)
+    sum = basis8(x, n_, Q, consts, offset, out);
+  else if constexpr (kLayers == 16)
+    sum = basis16(x, n_, Q, consts, offset, out);
+  else if constexpr (kLayers == 32)
+    sum = basis32(x, n_, Q, consts, offset, out);
+  else
+    sum = basis_any(x, n_, Q, consts, offset, out);
+  a.count = Q;
+  a.clamped = out.clamped;
+  stats_.clamped_inputs += static_cast<std::uint64_t>(out.clamped);
+  if (!(sum >= kMinActivationSum)) fallback_basis(gs, bs, a);
+
+  // Layer l's key is layer 0's plus l·Π(r_i + 1) plus the strides of the inputs whose cell has
+  // moved up by then (from l = Q − b_i on); inc[Q] absorbs b_i = 0 (no move).
+  std::uint64_t inc[kCmacMaxLayers + 1];
+  for (int l = 0; l <= Q; ++l) inc[l] = layer_stride_;
+  std::uint64_t key = 0;
+  for (int i = 0; i < n_; ++i) {
+    const std::uint64_t stride = stride_[static_cast<std::size_t>(i)];
+    key += static_cast<std::uint64_t>(ks[i]) * stride;
+    inc[Q - bs[i]] += stride;
+  }
+  // Layer keys, compared on the fly with the previous activation's (see assign_rows).
+  std::uint64_t keys[kCmacMaxLayers];
+  std::uint64_t miss = 0;
+  inc[0] = 0;
+  for (int l = 0; l < Q; ++l) {
+    const auto ll = static_cast<std::size_t>(l);
+    keys[l] = key += inc[l];
+    a.row[ll] = memo_row_[ll];
+    miss |= static_cast<std::uint64_t>(key != memo_key_[ll]) << l;
+  }
+  assign_rows(keys, miss, a);
+}
+
+// Σ a_l = 0 (or too small to invert): ≥ Q inputs sit exactly on cell edges (each input is on an
+// edge in at most one layer), or the product underflowed. Count each layer's zero hats z_l and
+// sum the logs of its non-zero hats; keep the layers with the fewest zeros, weighted by the
+// product of their non-zero hats. That is the limit of φ at x + ε·(w_1, …, w_n)/Q as ε ↓ 0 (each
+// zero hat then grows like ε with the same slope, positions being measured in cells), and it
+// equals the ordinary formula whenever some layer has no zero hat.
+void Cmac::fallback_basis(const double* g, const std::int32_t* b, CmacActivation& a) const {
+  const double q = q_;
+  int zeros[kCmacMaxLayers];
+  double logp[kCmacMaxLayers];
+  int zmin = n_ + 1;
+  for (int l = 0; l < q_; ++l) {
+    zeros[l] = 0;
+    logp[l] = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      const double t = tent(g[i] + layer_offset_[static_cast<std::size_t>(b[i] * q_ + l)], q);
+      if (t > 0.0)
+        logp[l] += std::log(t);
+      else
+        ++zeros[l];
+    }
+    zmin = std::min(zmin, zeros[l]);
+  }
+  double top = -std::numeric_limits<double>::infinity();
+  for (int l = 0; l < q_; ++l)
+    if (zeros[l] == zmin) top = std::max(top, logp[l]);
+  double sum = 0.0;
+  for (int l = 0; l < q_; ++l) {
+    const double v = zeros[l] == zmin ? std::exp(logp[l] - top) : 0.0;
+    a.phi[static_cast<std::size_t>(l)] = v;
+    sum += v;  // ≥ 1: the best layer contributes exp(0)
+  }
+  for (int l = 0; l < q_; ++l) a.phi[static_cast<std::size_t>(l)] /= sum;
+}
+
+// Keys → rows, and the touched/collision bookkeeping. Consecutive control steps mostly activate
+// the same cells (a smooth input crosses a layer's cell edge only every few tens of steps), so
+// the previous activation's (key, row, foreign) per layer is kept: an unchanged key skips the
+// hash and the owner check. The memo is exact, not a heuristic: a key's row is a pure function
+// of the key, and whether a key owns its row cannot change until reset_statistics() clears both.
+// compute_basis has copied the memoised rows into `a` and set bit l of `miss` for each layer
+// whose key changed; only those are resolved here.
+void Cmac::assign_rows(const std::uint64_t* keys, std::uint64_t miss, CmacActivation& a) {
+  if (miss == 0) {  // the same rows as last time
+    a.shared_rows = memo_shared_;
+    return;
+  }
+  const int Q = q_;
+  std::uint64_t foreign = memo_foreign_;
+  for (; miss != 0; miss &= miss - 1) {
+    const int l = __builtin_ctzll(miss);
+    const auto ll = static_cast<std::size_t>(l);
+    const std::uint64_t key = keys[l];
+    const std::uint64_t row = hashed_ ? cmac_hashed_row(key, rows_) : key;
+    a.row[ll] = memo_row_[ll] = static_cast<std::uint32_t>(row);
+    memo_key_[ll] = key;
+    const std::uint64_t bit = std::uint64_t{1} << l;
+    std::uint64_t& owner = owner_[static_cast<std::size_t>(row)];
+    if (owner == key) {
+      foreign &= ~bit;
+    } else if (owner == kEmptyRow) {
+      owner = key;
+      ++stats_.touched_rows;
+      foreign &= ~bit;
+    } else {
+      note_foreign(key);
+      foreign |= bit;
+    }
+  }
+  memo_foreign_ = foreign;
+  // Two layers on one row have different keys, so at least one of them does not own the row:
+  // only layers on a foreign row need the scan.
+  a.shared_rows = memo_shared_ = foreign != 0 && any_shared(a.row.data(), Q, foreign);
+}
+
+// Cell `key` landed on a row owned by another cell (only possible when hashed): count it once.
+void Cmac::note_foreign(std::uint64_t key) {
+  if (stats_.collisions_saturated) return;  // no longer counting: skip the probe
+  const std::size_t mask = foreign_.size() - 1;
+  for (std::size_t slot = cmac_mix(key) & mask;; slot = (slot + 1) & mask) {
+    const std::uint64_t k = foreign_[slot];
+    if (k == key) return;  // already counted
+    if (k == kEmptyRow) {
+      if (4 * (foreign_count_ + 1) > 3 * foreign_.size()) {
+        stats_.collisions_saturated = true;  // keep probes short; the count is a lower bound
+        return;
+      }
+      foreign_[slot] = key;
+      ++foreign_count_;
+      ++stats_.collisions;
+      return;
+    }
+  }
+}
+
+void Cmac::clear_memo() {
+  memo_key_.fill(kEmptyRow);  // never equal to a key (keys < 2^62)
+  memo_row_.fill(0);
+  memo_foreign_ = 0;
+  memo_shared_ = false;
+}
+
+void Cmac::evaluate(const CmacActivation& a, double* y) const {
+  const double* t = table_.get();
+  switch (row_shift_) {
+    case 0: evaluate1(t, a, m_, scale_.data(), y); break;
+    case 1: evaluate2(t, a, m_, scale_.data(), y); break;
+    case 2: evaluate4(t, a, m_, scale_.data(), y); break;
+    default: evaluate8(t, a, m_, scale_.data(), y); break;
+  }
+}
+
+void Cmac::update(const CmacActivation& a, const double* delta) {
+  // Stored u = w/s_j, so a change δ of w is a change δ/s_j of u.
+  double d[kCmacMaxOutputs];
+  for (int j = 0; j < m_; ++j) d[j] = delta[j] * inv_scale_[static_cast<std::size_t>(j)];
+  double* t = table_.get();
+  switch (row_shift_) {
+    case 0: update1(t, a, m_, d); break;
+    case 1: update2(t, a, m_, d); break;
+    case 2: update4(t, a, m_, d); break;
+    default: update8(t, a, m_, d); break;
+  }
+}
+
+void Cmac::check_column(const char* function, int j) const {
+  if (j < 0 || j >= m_)
+    throw std::invalid_argument(std::string("Cmac::") + function + ": column " +
+                                std::to_string(j) + " out of range 0.." + std::to_string(m_ - 1));
+}
+
+static void check_decay(const char* function, double c) {
+  if (!(c >= 0.0 && c < 1.0))
+    throw std::invalid_argument(std::string("Cmac::") + function +
+                                ": decay factor c must satisfy 0 <= c < 1, got " +
+                                std::to_string(c));
+}
+
+void Cmac::decay_column(int j, double c) {
+  check_column("decay_column", j);
+  check_decay("decay_column", c);
+  const auto jj = static_cast<std::size_t>(j);
+  scale_[jj] *= 1.0 - c;
+  if (scale_[jj] < kRenormaliseBelow) renormalise(j);
+  inv_scale_[jj] = 1.0 / scale_[jj];
+}
+
+void Cmac::renormalise(int j) {
+  const auto jj = static_cast<std::size_t>(j);
+  const double s = scale_[jj];
+  double* t = table_.get();
+  for (std::size_t r = 0; r < rows_; ++r) t[index(r, j)] *= s;
+  scale_[jj] = 1.0;
+  inv_scale_[jj] = 1.0;
+  ++stats_.renormalisations;
+}
+
+void Cmac::decay_active(const CmacActivation& a, int j, double c) {
+  check_column("decay_active", j);
+  check_decay("decay_active", c);
+  const double f = 1.0 - c;
+  double* t = table_.get();
+  for (int l = 0; l < a.count; ++l) {
+    const std::uint32_t row = a.row[static_cast<std::size_t>(l)];
+    if (a.shared_rows) {  // decay a row once, however many layers share it
+      bool seen = false;
+      for (int e = 0; e < l; ++e) seen = seen || a.row[static_cast<std::size_t>(e)] == row;
+      if (seen) continue;
+    }
+    t[index(row, j)] *= f;
+  }
+}
+
+void Cmac::active_weights(const CmacActivation& a, int j, double* w) const {
+  check_column("active_weights", j);
+  const double s = scale_[static_cast<std::size_t>(j)];
+  const double* t = table_.get();
+  for (int l = 0; l < a.count; ++l) w[l] = s * t[index(a.row[static_cast<std::size_t>(l)], j)];
+}
+
+void Cmac::add_per_layer(const CmacActivation& a, int j, const double* inc) {
+  check_column("add_per_layer", j);
+  const double inv = inv_scale_[static_cast<std::size_t>(j)];  // stored u = w/s_j
+  double* t = table_.get();
+  for (int l = 0; l < a.count; ++l) t[index(a.row[static_cast<std::size_t>(l)], j)] += inc[l] * inv;
+}
+
+void Cmac::set_constant_output(int j, double value) {
+  check_column("set_constant_output", j);
+  double* t = table_.get();
+  for (std::size_t r = 0; r < rows_; ++r) t[index(r, j)] = value;
+  scale_[static_cast<std::size_t>(j)] = 1.0;
+  inv_scale_[static_cast<std::size_t>(j)] = 1.0;
+}
+
+double Cmac::phi_squared_norm(const CmacActivation& a) const {
+  const auto phi = [&](int l) { return a.phi[static_cast<std::size_t>(l)]; };
+  const auto row = [&](int l) { return a.row[static_cast<std::size_t>(l)]; };
+  double s = 0.0;
+  if (!a.shared_rows) {
+    for (int l = 0; l < a.count; ++l) s += phi(l) * phi(l);
+    return s;
+  }
+  // An update adds (Σ_{l on r} φ_l)·δ to row r, which the output sees with weight Σ_{l on r} φ_l.
+  for (int l = 0; l < a.count; ++l) {
+    bool seen = false;
+    for (int e = 0; e < l; ++e) seen = seen || row(e) == row(l);
+    if (seen) continue;
+    double on_row = 0.0;
+    for (int e = l; e < a.count; ++e)
+      if (row(e) == row(l)) on_row += phi(e);
+    s += on_row * on_row;
+  }
+  return s;
+}
+
+bool same_addressing(const CmacParams& a, const CmacParams& b) {
+  if (a.inputs.size() != b.inputs.size() || a.layers != b.layers || a.hashed != b.hashed) return false;
+  if (a.hashed && a.table_size != b.table_size) return false;
+  for (std::size_t i = 0; i < a.inputs.size(); ++i) {
+    const CmacInputDomain &x = a.inputs[i], &y = b.inputs[i];
+    // Bitwise, not ==: a domain end of −0 and one of +0 clamp −0 inputs differently.
+    if (std::memcmp(&x.lo, &y.lo, sizeof x.lo) != 0 || std::memcmp(&x.hi, &y.hi, sizeof x.hi) != 0 ||
+        x.cells != y.cells)
+      return false;
+  }
+  return true;
+}
+
+void Cmac::adopt_addressing_statistics(const Cmac& twin) {
+  stats_.clamped_inputs = twin.stats_.clamped_inputs;
+  stats_.touched_rows = twin.stats_.touched_rows;
+  stats_.collisions = twin.stats_.collisions;
+  stats_.collisions_saturated = twin.stats_.collisions_saturated;
+}
+
+void Cmac::reset_statistics() {
+  stats_ = CmacStatistics{};
+  std::fill(owner_.begin(), owner_.end(), kEmptyRow);
+  std::fill(foreign_.begin(), foreign_.end(), kEmptyRow);
+  foreign_count_ = 0;
+  clear_memo();
+}
+
+double Cmac::weight(std::size_t row, int j) const {
+  check_column("weight", j);
+  if (row >= rows_)
+    throw std::invalid_argument("Cmac::weight: row " + std::to_string(row) + " out of range");
+  return scale_[static_cast<std::size_t>(j)] * table_[index(row, j)];
+}
+
+void Cmac::set_weight(std::size_t row, int j, double value) {
+  check_column("set_weight", j);
+  if (row >= rows_)
+    throw std::invalid_argument("Cmac::set_weight: row " + std::to_string(row) +
+                                " out of range");
+  table_[index(row, j)] = value / scale_[static_cast<std::size_t>(j)];
+}
+
+}  // namespace fdcmac

@@ -1,0 +1,150 @@
+// The forward-dynamics CMAC controller: the thesis's contribution (eq. 7.2.0.15 with nonlinear
+// damping, weight update eq. 2.5.0.19 / 4.3.1.2; SPEC §6 with §4, §5 and errata E2–E5, E8–E10).
+//
+// Two CMACs learn the forward dynamics online: C_M (3 outputs: m11, m12, m22 of the symmetric
+// M⁻¹) and C_F (2 outputs: −M⁻¹V) [E4]. Each control step, with z = [e1; e2]:
+//   u_w  = −Ĉ_F + q̈d − G1 e1 − G2 e2                  [E2]
+//   u_ND = −α ‖u_w‖² Bᵀ P z                           (nonlinear damping)
+//   τ    = Ĉ_M⁻¹ (u_w + u_ND)
+//   [ε4 ε5] = zᵀ P B,  ε1 = τ1 ε4,  ε2 = τ2 ε4 + τ1 ε5,  ε3 = τ2 ε5      (eq. 7.2.0.21–22) [E5][E9]
+//   ŵ̇_i = β_i (φ ε_i − ν_i ŵ_i + γ_i φ (g_i − φᵀ ŵ_i)),  φ = φ_M (i ≤ 3), φ_F (i = 4, 5)
+// where g_1..3 is the nominal model's M⁻¹ and g_4,5 its −M⁻¹V at the measured state [E3], and
+// P solves AᵀP + PA = −Q with A = [[0, I], [−G1, −G2]] [E1]. Weights advance by explicit Euler
+// once per control period Tc (SPEC §3): ŵ ← (1 − Tc β ν) ŵ + φ · Tc β (ε + γ (g − φᵀŵ)).
+// The leakage −ν ŵ acts on the whole column (every row), in O(1) per step through the CMAC's
+// lazy column scale; `leakage_active_only` restricts it to the Q active rows. Projection [E8]:
+// the C_M step is applied only if the updated Ĉ_M at the current input stays symmetric
+// positive definite with λ_min ≥ pd_floor; otherwise C_M is left unchanged this step and the
+// rejection is counted. One activation per network per step serves evaluation and update; when
+// C_M and C_F have the same signals and addressing (the defaults: all ten signals, same domains,
+// cells, layers and table) their activations are identical, so C_M's serves both (weights stay
+// two tables; C_F's addressing statistics are taken from C_M's) — the results are bit for bit
+// those of two activations.
+// Beyond the thesis, each network can add e-modification, a deadzone and weight smoothing
+// (robust_update.hpp, docs/cmac.md §8); all are off by default.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fdcmac/model/arm.hpp"
+#include "fdcmac/cmac/cmac.hpp"
+#include "fdcmac/control/controller.hpp"
+#include "fdcmac/cmac/robust_update.hpp"
+
+namespace fdcmac {
+
+// The signals a CMAC can take as inputs (ch. 7.1).
+enum class CmacSignal { q1, q2, dq1, dq2, q1d, q2d, dq1d, dq2d, ddq1d, ddq2d };
+inline constexpr int kCmacSignalCount = 10;
+const char* signal_name(CmacSignal s);
+// The signal with this config name; returns false when there is none.
+bool signal_from_name(const std::string& name, CmacSignal& out);
+const std::vector<std::string>& all_signal_names();
+// SPEC §5 default domain of a signal: q1, q1d ∈ [0, π]; q2, q2d ∈ [−π, 0]; rates ∈ [−1, 1].
+std::pair<double, double> default_signal_domain(CmacSignal s);
+double signal_value(CmacSignal s, const ControlInput& in);
+
+struct CmacNetworkParams {
+  std::vector<CmacSignal> inputs;  // one per CMAC input dimension, in order
+  CmacParams cmac;                 // domains and cells per input; outputs set by the controller
+  RobustUpdateParams robust;       // e-modification, deadzone, smoothing of this network (off)
+};
+
+// Weight-update coefficients of the five columns (Table 4.1).
+struct ForwardCmacGains {
+  std::array<double, 5> beta{};
+  std::array<double, 5> nu{};
+  std::array<double, 5> gamma{};
+};
+// Table 4.1 presets: method 1 (state error only), 2 (model estimate for both), 3 (proposed:
+// model estimate for C_M, state error for C_F). Throws std::invalid_argument for other values.
+ForwardCmacGains method_preset(int method);
+
+struct ForwardCmacParams {
+  Mat2 G1 = 0.5 * Mat2::Identity();
+  Mat2 G2 = 0.5 * Mat2::Identity();
+  double alpha = 0.01;
+  Mat4 lyapunov_q = Mat4::Identity();
+  ForwardCmacGains gains = method_preset(3);
+  double pd_floor = 1e-2;             // 1/(kg·m²): least eigenvalue Ĉ_M may take
+  bool leakage_active_only = false;   // false: leakage on the whole table (SPEC §6)
+  bool feedforward = true;            // include q̈d in u_w (SPEC §7)
+  // Beyond the thesis: Ĉ_F = g4,5 (the model estimate of −M⁻¹(V + G)) + C_F's output, so C_F
+  // starts from the model and learns its residual; the thesis's Ĉ_F = C_F's output when false.
+  bool cmac_f_model_prior = false;
+  double control_period = 1e-3;       // s: Tc, the Euler step of the weights
+  CmacNetworkParams cmac_m;           // 3 outputs
+  CmacNetworkParams cmac_f;           // 2 outputs
+  // Performance only, not a config key: compute one activation for both networks when their
+  // inputs and addressing are equal (shares_activation()). Tests switch it off to compare.
+  bool share_activation = true;
+};
+
+class ForwardCmac final : public Controller {
+ public:
+  // `model` is the nominal model that gives the estimate g. Throws std::invalid_argument for
+  // bad parameters and std::domain_error when A is not Hurwitz (from the Lyapunov solver).
+  ForwardCmac(const Arm& model, const ForwardCmacParams& params);
+
+  Vec2 compute(const ControlInput& in) override;
+
+  std::vector<std::string> signal_names() const override;
+  void signals(double* out) const override;
+  std::vector<std::string> lap_column_names() const override;
+  void lap_values(double* out) override;
+  const ForwardModelView* forward_model() const override { return &view_; }
+  std::optional<std::string> fault() const override;
+
+  const Mat4& lyapunov_p() const { return P_; }
+  const Cmac& cmac_m() const { return cm_; }
+  const Cmac& cmac_f() const { return cf_; }
+  std::uint64_t projection_rejections() const { return rejections_total_; }
+  // C_M's activation also serves C_F (share_activation and equal inputs and addressing).
+  bool shares_activation() const { return share_; }
+
+  // The quantities of the last compute(), for tests and diagnostics.
+  struct StepTerms {
+    Vec2 e1, e2, u_w, u_nd, tau;
+    Vec2 zPB;                        // [ε4 ε5]
+    std::array<double, 5> epsilon{}; // ε1..ε5
+    std::array<double, 5> g{};       // model estimate
+    std::array<double, 5> y{};       // network outputs before the update
+    double phi_m_sq = 0.0, phi_f_sq = 0.0;  // Σφ² of each network
+    bool rejected = false;
+    // Robust modifications, per network [C_M, C_F]:
+    double z_norm = 0.0;                   // ‖z‖
+    std::array<bool, 2> in_deadzone{};     // ‖z‖ < d0: φε and the e-modification were off
+    std::array<double, 2> emod_nu{};       // ν_e‖z‖ applied (0 when off or in the deadzone)
+  };
+  const StepTerms& last_step() const { return terms_; }
+
+ private:
+  void gather(const CmacNetworkParams& net, const ControlInput& in, double* x) const;
+
+  Arm model_;
+  ForwardCmacParams params_;
+  Mat4 P_;
+  Eigen::Matrix<double, 2, 4> PBt_;  // (P B)ᵀ: zᵀPB = (PBt_ z)ᵀ
+  Cmac cm_, cf_;
+  CmacActivation act_m_, act_f_;  // act_f_ unused when share_
+  bool share_ = false;
+  StepTerms terms_;
+  ForwardModelView view_;
+  std::uint64_t rejections_total_ = 0, rejections_lap_ = 0;
+  std::uint64_t clamped_lap_start_ = 0;
+  bool non_finite_ = false;
+  // Per-lap counts of the robust modifications, [C_M, C_F] (lap_values, only when on).
+  std::uint64_t control_steps_lap_ = 0;
+  std::array<std::uint64_t, 2> deadzone_steps_lap_{};
+  std::array<double, 2> emod_nu_sum_lap_{};
+  std::array<double, 2> smoothing_sq_sum_lap_{};
+  std::array<std::uint64_t, 2> smoothing_terms_lap_{};
+  std::optional<std::string> robust_fault_;  // a decay factor ≤ 0 from the e-modification
+};
+
+}  // namespace fdcmac

@@ -1,0 +1,98 @@
+// Lyapunov matrix P: continuous Lyapunov solver and the error-dynamics matrices (SPEC §4, [E1]).
+#include "fdcmac/control/lyapunov.hpp"
+
+#include <complex>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <fmt/format.h>
+
+namespace fdcmac {
+
+Eigen::MatrixXd solve_continuous_lyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q) {
+  if (A.rows() == 0 || A.rows() != A.cols()) {
+    throw std::invalid_argument(fmt::format(
+        "solve_continuous_lyapunov: A must be square and non-empty, got {}x{}", A.rows(), A.cols()));
+  }
+  if (Q.rows() != A.rows() || Q.cols() != A.cols()) {
+    throw std::invalid_argument(fmt::format(
+        "solve_continuous_lyapunov: Q must be {}x{} like A, got {}x{}", A.rows(), A.cols(),
+        Q.rows(), Q.cols()));
+  }
+  if (!A.allFinite() || !Q.allFinite()) {
+    throw std::invalid_argument("solve_continuous_lyapunov: A and Q must have finite entries");
+  }
+  const double q_norm = Q.norm();
+  const double asym = (Q - Q.transpose()).norm();
+  if (asym > 1e-10 * q_norm) {
+    throw std::invalid_argument(fmt::format(
+        "solve_continuous_lyapunov: Q must be symmetric, got ||Q - Q^T||_F = {} (||Q||_F = {})",
+        asym, q_norm));
+  }
+  // Cholesky of the symmetric part succeeds iff it is positive definite.
+  const Eigen::LLT<Eigen::MatrixXd> q_llt(0.5 * (Q + Q.transpose()));
+  if (q_llt.info() != Eigen::Success) {
+    throw std::invalid_argument("solve_continuous_lyapunov: Q must be positive definite");
+  }
+
+  const Eigen::VectorXcd eig = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+  Eigen::Index worst = 0;
+  for (Eigen::Index i = 1; i < eig.size(); ++i) {
+    if (eig(i).real() > eig(worst).real()) worst = i;
+  }
+  if (!(eig(worst).real() < 0.0)) {
+    throw std::domain_error(fmt::format(
+        "solve_continuous_lyapunov: A is not Hurwitz: eigenvalue {} + {}i has real part >= 0 "
+        "(with the printed thesis A = [[0, I], [G1, G2]] this is expected; see [E1])",
+        eig(worst).real(), eig(worst).imag()));
+  }
+
+  // Column-major vec: vec(Aᵀ P) = (I ⊗ Aᵀ) vec(P), vec(P A) = (Aᵀ ⊗ I) vec(P).
+  const Eigen::Index n = A.rows();
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n * n, n * n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Eigen::Index row = i + n * j;  // entry (i, j) of the equation
+      for (Eigen::Index k = 0; k < n; ++k) {
+        K(row, k + n * j) += A(k, i);  // (Aᵀ P)(i, j) = Σk A(k, i) P(k, j)
+        K(row, i + n * k) += A(k, j);  // (P A)(i, j)  = Σk P(i, k) A(k, j)
+      }
+    }
+  }
+  const Eigen::VectorXd rhs = -Eigen::Map<const Eigen::VectorXd>(Q.data(), n * n);
+  const Eigen::VectorXd vec_p = K.fullPivLu().solve(rhs);
+  Eigen::MatrixXd P = Eigen::Map<const Eigen::MatrixXd>(vec_p.data(), n, n);
+  P = (0.5 * (P + P.transpose())).eval();
+
+  const double residual = (A.transpose() * P + P * A + Q).norm();
+  const double bound = 1e-8 * (2.0 * A.norm() * P.norm() + q_norm);
+  if (!(residual <= bound)) {
+    throw std::runtime_error(fmt::format(
+        "solve_continuous_lyapunov: residual ||A^T P + P A + Q||_F = {} exceeds the bound {} "
+        "= 1e-8 (2 ||A||_F ||P||_F + ||Q||_F); the system is numerically singular",
+        residual, bound));
+  }
+  if (Eigen::LLT<Eigen::MatrixXd>(P).info() != Eigen::Success) {
+    throw std::runtime_error(
+        "solve_continuous_lyapunov: computed P is not numerically positive definite");
+  }
+  return P;
+}
+
+Mat4 error_dynamics_matrix(const Mat2& G1, const Mat2& G2) {
+  Mat4 a = Mat4::Zero();
+  a.topRightCorner<2, 2>() = Mat2::Identity();  // ė1 = e2
+  a.bottomLeftCorner<2, 2>() = -G1;             // ė2 = −G1 e1 − G2 e2  [E1]
+  a.bottomRightCorner<2, 2>() = -G2;
+  return a;
+}
+
+Eigen::Matrix<double, 4, 2> error_input_matrix() {
+  Eigen::Matrix<double, 4, 2> b = Eigen::Matrix<double, 4, 2>::Zero();
+  b.bottomRows<2>() = Mat2::Identity();
+  return b;
+}
+
+}  // namespace fdcmac

@@ -1,0 +1,54 @@
+// The adapted parameter vector θ̂ = [p1, p2, p3 (, p4, p5)] of the adaptive baselines
+// (slotine_li, adaptive_ct): θ̂(0) from the controller's model, the projected Euler step of a
+// gradient law with diagonal gain Γ,
+//
+//   θ̂ ← Proj(θ̂ − Tc Γ g)        (g: the law's gradient, e.g. Yᵀ s for Slotine–Li)
+//
+// and what a run records of it: θ̂ in the trace and at the end of every lap, with the number of
+// projected steps in the lap.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fdcmac/model/arm.hpp"
+#include "fdcmac/model/arm_regressor.hpp"
+#include "fdcmac/control/parameter_projection.hpp"
+
+namespace fdcmac {
+
+class ParameterEstimate {
+ public:
+  // Γ = diag(adaptation[0..n)), n = 3, or 5 when the model has gravity. Throws
+  // std::invalid_argument for a negative or non-finite Γ entry or a bad projection floor.
+  ParameterEstimate(const Arm& model, const std::array<double, 5>& adaptation, double param_floor);
+
+  const ArmParameters& value() const { return theta_; }
+  const ParameterProjection& projection() const { return projection_; }
+  bool has_gravity() const { return theta_.size() == kArmParametersMax; }
+
+  // One projected Euler step θ̂ ← Proj(θ̂ − tc Γ gradient).
+  void descend(double tc, const ArmParameters& gradient);
+  bool projected() const { return projected_; }  // by the last descend()
+  void clear_projected() { projected_ = false; }
+  bool non_finite() const { return non_finite_; }  // ever, checked before the projection could hide it
+
+  // θ̂ in the trace: names with units, and the values.
+  std::vector<std::string> names() const { return arm_parameter_estimate_names(static_cast<int>(theta_.size())); }
+  int write(double* out) const;  // returns the count written
+  // iterations.csv: θ̂ at the lap's end and `param_projections`, the lap's projected steps.
+  std::vector<std::string> lap_column_names() const;
+  void lap_values(double* out);  // starts the next lap's count
+
+ private:
+  ArmParameters theta_;
+  ArmParameters gamma_;
+  ParameterProjection projection_;
+  bool projected_ = false;
+  bool non_finite_ = false;
+  std::uint64_t projections_lap_ = 0;
+};
+
+}  // namespace fdcmac

@@ -1,0 +1,88 @@
+// Running many experiments: a fixed pool of worker threads, resumable, interruptible, and
+// partitioned into shards for clusters (docs/sweeps.md, docs/cluster.md).
+//
+// - Workers take jobs by index from a shared counter; each job writes only its own directory
+//   (write_run: summary.json last), so the files of a run depend on its config alone and are
+//   byte-identical for any thread count (summary.json's wall_time_s aside).
+// - Stopping (a signal, or a failed job): no job starts after the stop is seen; jobs in flight
+//   finish and write their files. A job never started leaves its directory as it was.
+// - Resume: a job whose directory holds a summary.json with the config_hash of its config is
+//   complete and is skipped, not run again.
+// - Shards: job i (0-based, in command-line order) belongs to shard K of N (1-based) when
+//   i mod N = K − 1 — round-robin, so every shard gets a mix of the sweep's axes and the shard
+//   sizes differ by at most one.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fdcmac/experiment/experiment.hpp"
+
+namespace fdcmac {
+
+struct BatchJob {
+  ExperimentConfig config;
+  std::string dir;  // the run directory: <out>/<name>, or <out>/<name>/<id> for a sweep run
+};
+
+enum class JobState { not_started, skipped, done, failed };
+
+// What the caller learns about a job (the trace is written, then dropped, to bound memory).
+struct JobOutcome {
+  JobState state = JobState::not_started;
+  RunStatus status;
+  Table iterations;                // done jobs only
+  std::int64_t plant_steps = 0;    // done jobs only
+  std::int64_t control_steps = 0;  // done jobs only
+  double wall_time_s = 0.0;        // done jobs only
+  std::string error;               // failed jobs: what went wrong
+};
+
+struct BatchOptions {
+  unsigned threads = 1;
+  bool resume = false;
+  // Polled before each job is taken; typically interrupt_flag() (set by SIGINT/SIGTERM).
+  const std::atomic<int>* stop = nullptr;
+  // Called once per skipped, done or failed job, from a worker thread, one call at a time.
+  std::function<void(std::size_t job, const JobOutcome& outcome)> on_finished;
+};
+
+struct BatchReport {
+  std::vector<JobOutcome> outcomes;  // one per job, in job order
+  std::size_t done = 0, skipped = 0, failed = 0, not_started = 0;
+  bool stopped = false;  // the stop flag was seen while jobs remained
+};
+
+// Runs `jobs` on min(threads, jobs.size()) worker threads. Never throws for a job's failure:
+// that is recorded in its outcome and stops the batch as a stop request would.
+BatchReport run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& options);
+
+// Whether `dir` holds a completed run of the config whose config_hash is `hash`.
+enum class RunState { complete, missing, stale };  // stale: a summary of a different config
+RunState run_state(const std::string& dir, const std::string& hash);
+
+struct Shard {
+  std::size_t index = 1;  // K, 1-based
+  std::size_t count = 1;  // N
+  bool contains(std::size_t job) const { return job % count == index - 1; }
+};
+// Parses "K/N" with 1 <= K <= N; throws ConfigError.
+Shard parse_shard(const std::string& text);
+
+// SIGINT/SIGTERM handling for the life of the guard: the first signal stores its number in
+// interrupt_flag() and restores the default action, so a second Ctrl-C ends the process at once.
+class InterruptGuard {
+ public:
+  InterruptGuard();
+  ~InterruptGuard();
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+};
+// 0, or the number of the signal that asked the batch to stop.
+std::atomic<int>& interrupt_flag();
+
+}  // namespace fdcmac

@@ -1,0 +1,111 @@
+#include "fdcmac/experiment/experiment.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "fdcmac/io/atomic_file.hpp"
+#include "fdcmac/experiment/controller_factory.hpp"
+#include "fdcmac/io/csv.hpp"
+
+namespace fdcmac {
+namespace {
+
+std::string json_number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "null"; }
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    switch (ch) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(ch) < 0x20) out += fmt::format("\\u{:04x}", ch);
+        else out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+ExperimentResult run_experiment(const ExperimentConfig& config) {
+  const auto start = std::chrono::steady_clock::now();
+  Plant plant(config.plant(), config.plant_config.options);
+  const SquareTask task(config.task, config.plant());
+  std::unique_ptr<Controller> controller = make_controller(config);
+  SimulationOptions options;
+  options.dt = config.sim.dt;
+  options.control_every = config.control_every();
+  options.iterations = static_cast<int>(config.iterations);
+  options.max_joint_speed = config.sim.max_joint_speed;
+  options.max_torque = config.sim.max_torque;
+  options.recorder.trace_iterations = config.traced_iterations();
+  options.recorder.trace_stride = static_cast<int>(config.output.trace_stride);
+  ExperimentResult result;
+  result.simulation = simulate(plant, task, *controller, options);
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+std::string config_hash(const ExperimentConfig& config) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char ch : to_yaml(config)) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+std::string summary_json(const ExperimentConfig& config, const ExperimentResult& result) {
+  const SimulationResult& sim = result.simulation;
+  const RunStatus& st = sim.status;
+  std::string s = "{\n";
+  s += fmt::format("  \"fdcmac_version\": {},\n", json_string(FDCMAC_VERSION));
+  s += fmt::format("  \"name\": {},\n", json_string(config.name));
+  s += fmt::format("  \"config_hash\": {},\n", json_string(config_hash(config)));
+  s += fmt::format("  \"status\": {},\n", json_string(st.diverged ? "diverged" : "ok"));
+  if (st.diverged) {
+    s += fmt::format("  \"divergence\": {{\"iteration\": {}, \"t_s\": {}, \"reason\": {}}},\n", st.iteration,
+                     json_number(st.t), json_string(st.reason));
+  } else {
+    s += "  \"divergence\": null,\n";
+  }
+  s += fmt::format("  \"iterations_recorded\": {},\n", sim.iterations.rows());
+  s += fmt::format("  \"plant_steps\": {},\n", sim.plant_steps);
+  s += fmt::format("  \"control_steps\": {},\n", sim.control_steps);
+  s += "  \"final_iteration\": {";
+  const Table& it = sim.iterations;
+  if (it.rows() > 0) {
+    for (std::size_t c = 0; c < it.columns.size(); ++c) {
+      s += fmt::format("{}\n    {}: {}", c ? "," : "", json_string(it.columns[c]), json_number(it.at(it.rows() - 1, c)));
+    }
+    s += "\n  ";
+  }
+  s += "},\n";
+  // The only field that differs between two runs of the same config on the same build.
+  s += fmt::format("  \"wall_time_s\": {}\n", json_number(result.wall_time_s));
+  s += "}\n";
+  return s;
+}
+
+void write_run(const std::string& run_dir, const ExperimentConfig& config, const ExperimentResult& result) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(run_dir, ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot create directory {}: {}", run_dir, ec.message()));
+  const fs::path dir(run_dir);
+  // A stale summary from an earlier run must not vouch for files being replaced.
+  fs::remove(dir / "summary.json", ec);
+  write_file_atomically((dir / "config.yaml").string(), to_yaml(config));
+  write_file_atomically((dir / "iterations.csv").string(), to_csv(result.simulation.iterations));
+  write_file_atomically((dir / "trace.csv").string(), to_csv(result.simulation.trace));
+  write_file_atomically((dir / "summary.json").string(), summary_json(config, result));
+}
+
+}  // namespace fdcmac

@@ -1,0 +1,111 @@
+// Strict reading of YAML configuration (STYLE.md "Strict YAML").
+//
+// YamlDocument owns a parsed file plus any `key.path=value` overrides (from --set or a sweep);
+// it rejects malformed YAML and duplicate keys (yaml-cpp 0.7 accepts those silently) when
+// loading. MapReader reads one mapping: each typed getter validates type and range, and
+// finish() rejects every key nobody asked for, with a did-you-mean suggestion. Every error is
+// a ConfigError whose message is "<where>: <key.path>: expected <what>, got <value>", where
+// <where> is file:line:column (1-based) or the --set text that supplied the value.
+#pragma once
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "fdcmac/io/config_error.hpp"
+
+namespace fdcmac {
+
+class YamlDocument {
+ public:
+  // Throws ConfigError for a missing/unreadable file, malformed YAML or a duplicate key.
+  static YamlDocument from_file(const std::string& path);
+  static YamlDocument from_string(const std::string& text, const std::string& source_name);
+
+  // Applies "a.b.c=value": value is parsed as YAML (so 1.5, true, [0, 1.2] work); missing
+  // intermediate maps are created. `origin` describes where it came from (e.g. "--set").
+  void apply_override(const std::string& assignment, const std::string& origin = "--set");
+
+  const YAML::Node& root() const { return root_; }
+
+  // Takes the top-level key `key` out of the document and returns its value (undefined when
+  // absent), marks intact; e.g. the `sweep:` block, which parse_experiment does not accept.
+  YAML::Node remove_top_level(const std::string& key);
+  const std::string& source_name() const { return source_; }
+
+  // Where the node at key path `path` came from: "--set a.b=v" or "file:line:col".
+  std::string where(const std::string& path, const YAML::Node& node) const;
+
+ private:
+  YamlDocument(YAML::Node root, std::string source) : root_(std::move(root)), source_(std::move(source)) {}
+  YAML::Node root_;
+  std::string source_;
+  std::vector<std::pair<std::string, std::string>> overrides_;  // (key path, origin text)
+};
+
+// Closed/open interval check for numbers; the text goes into error messages.
+struct NumberRange {
+  double lo = -1e308;
+  double hi = 1e308;
+  bool lo_open = false;
+  bool hi_open = false;
+  static NumberRange any() { return {}; }
+  static NumberRange positive() { return {0.0, 1e308, true, false}; }
+  static NumberRange non_negative() { return {0.0, 1e308, false, false}; }
+  static NumberRange closed(double lo, double hi) { return {lo, hi, false, false}; }
+  bool contains(double v) const;
+  std::string describe() const;
+};
+
+class MapReader {
+ public:
+  // `node` may be null/undefined (the whole block omitted): every getter then returns its default.
+  MapReader(const YamlDocument& doc, const YAML::Node& node, std::string path);
+
+  bool has(const std::string& key);
+  double number(const std::string& key, double fallback, const NumberRange& range = NumberRange::any());
+  long long integer(const std::string& key, long long fallback, long long lo, long long hi);
+  bool boolean(const std::string& key, bool fallback);
+  std::string text(const std::string& key, const std::string& fallback);
+  std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed);
+  // A fixed-length list of numbers (e.g. a 2-vector), each in `range`.
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback,
+                              std::size_t length, const NumberRange& range = NumberRange::any());
+  // One number for all `length` entries, or a list of `length` numbers, each in `range`;
+  // `one_means` says what a single number stands for ("both joints", "for all five columns").
+  std::vector<double> numbers_or_one(const std::string& key, const std::vector<double>& fallback, std::size_t length,
+                                     const NumberRange& range, const std::string& one_means);
+  // A list of integers of any length >= 1, each in [lo, hi].
+  std::vector<long long> integers(const std::string& key, const std::vector<long long>& fallback, long long lo, long long hi);
+  // The raw node (for values with several accepted shapes); marks the key as known.
+  YAML::Node raw(const std::string& key);
+  MapReader child(const std::string& key);
+
+  // Throws for the first key present in the map that no getter asked for.
+  void finish() const;
+
+  // Error helpers, for validation that spans several keys.
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string where(const std::string& key) const;
+
+ private:
+  const YAML::Node* find(const std::string& key);  // marks as known; null if absent
+  [[noreturn]] void type_error(const std::string& key, const YAML::Node& value, const std::string& expected) const;
+
+  const YamlDocument* doc_;
+  YAML::Node node_;
+  std::string path_;
+  std::vector<std::pair<std::string, std::pair<YAML::Node, YAML::Node>>> entries_;  // key -> (key node, value node)
+  std::vector<std::string> known_;
+};
+
+// Levenshtein distance, for did-you-mean suggestions.
+std::size_t edit_distance(const std::string& a, const std::string& b);
+// "; did you mean 'x'?" or "" when nothing is close.
+std::string did_you_mean(const std::string& key, const std::vector<std::string>& candidates);
+
+}  // namespace fdcmac

@@ -1,0 +1,31 @@
+// Arm kinematics: forward and inverse kinematics of the two-link planar arm, its Jacobian and
+// the Jacobian's time derivative (SPEC §1, §2; thesis ch. 4.2 "using inverse kinematics").
+//
+//   p = [L1 c1 + L2 c12,  L1 s1 + L2 s12]                       (SPEC §1)
+//   ṗ = J(q) q̇,   p̈ = J(q) q̈ + J̇(q, q̇) q̇
+//
+// Only ArmParams::l1 and l2 are used. All functions are pure.
+#pragma once
+
+#include "fdcmac/model/arm.hpp"
+#include "fdcmac/model/types.hpp"
+
+namespace fdcmac {
+
+// End-effector position p(q).
+Vec2 forward_kinematics(const ArmParams& arm, const Vec2& q);
+
+// J(q) = ∂p/∂q.  det J = L1 L2 sin q2: singular when the arm is stretched or folded.
+Mat2 jacobian(const ArmParams& arm, const Vec2& q);
+
+// J̇(q, q̇) = d/dt J(q(t)).
+Mat2 jacobian_dot(const ArmParams& arm, const Vec2& q, const Vec2& dq);
+
+// Joint angles reaching p on the branch of SPEC §2 (q1 ∈ [0, π], q2 ∈ [−π, 0]):
+//   D  = (x² + y² − L1² − L2²) / (2 L1 L2),   q2 = −acos D
+//   q1 = atan2(y, x) − atan2(L2 sin q2, L1 + L2 cos q2), wrapped into (−π, π]
+// Throws std::domain_error naming the point if |D| > 1 (out of reach) or if q1 ∉ [0, π]
+// (reachable only on another branch). No tolerance on either test.
+Vec2 inverse_kinematics(const ArmParams& arm, const Vec2& p);
+
+}  // namespace fdcmac

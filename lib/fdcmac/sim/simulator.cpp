@@ -1,0 +1,122 @@
+#include "fdcmac/sim/simulator.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "fdcmac/model/arm_kinematics.hpp"
+
+namespace fdcmac {
+
+std::int64_t steps_per_lap(const SquareTask& task, double dt) {
+  if (!std::isfinite(dt) || dt <= 0.0) throw std::invalid_argument("simulate: dt must be finite and > 0");
+  const double ratio = task.lap_time() / dt;
+  const double whole = std::round(ratio);
+  if (whole < 1.0 || std::abs(ratio - whole) > 1e-9 * ratio) {
+    throw std::invalid_argument(fmt::format(
+        "simulate: the lap time {} s is not a whole number of steps of dt = {} s ({} steps)", task.lap_time(), dt, ratio));
+  }
+  return static_cast<std::int64_t>(whole);
+}
+
+SimulationResult simulate(const Arm& arm, const SquareTask& task, Controller& controller,
+                          const SimulationOptions& options) {
+  Plant plant(arm.params());
+  return simulate(plant, task, controller, options);
+}
+
+SimulationResult simulate(Plant& plant, const SquareTask& task, Controller& controller,
+                          const SimulationOptions& options) {
+  if (options.control_every < 1) throw std::invalid_argument("simulate: control_every must be >= 1");
+  if (options.iterations < 1) throw std::invalid_argument("simulate: iterations must be >= 1");
+  if (options.recorder.trace_stride < 1) throw std::invalid_argument("simulate: trace_stride must be >= 1");
+  const std::int64_t lap_steps = steps_per_lap(task, options.dt);
+  const double dt = options.dt;
+
+  // One lap of the exact reference, sampled at the plant steps.
+  std::vector<JointReference> ref(static_cast<std::size_t>(lap_steps));
+  std::vector<CartesianReference> cart(static_cast<std::size_t>(lap_steps));
+  for (std::int64_t k = 0; k < lap_steps; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    ref[static_cast<std::size_t>(k)] = task.joint(t);
+    cart[static_cast<std::size_t>(k)] = task.cartesian(t);
+  }
+
+  RecorderOptions recording = options.recorder;
+  recording.dt = dt;
+  Recorder recorder(plant, controller, recording);
+  SimulationResult result;
+  RunStatus& status = result.status;
+
+  Vec4 x;
+  x << ref[0].q, Vec2::Zero();  // at rest at qd(0) (SPEC §2)
+  Vec2 tau = Vec2::Zero();          // commanded, held over the control period
+  Vec2 tau_applied = Vec2::Zero();  // what the actuators deliver: sat(τ)
+  const ArmParams& geometry = plant.arm().params();
+  const bool disturbed = plant.options().disturbance.enabled();
+  auto diverge = [&](int lap, double t, std::string reason) {
+    status.diverged = true;
+    status.iteration = lap;
+    status.t = t;
+    status.reason = std::move(reason);
+  };
+
+  std::int64_t step = 0;
+  int since_control = 0;  // step mod control_every, counted (a 64-bit division per step costs ~10 ns)
+  for (int lap = 1; lap <= options.iterations && !status.diverged; ++lap) {
+    recorder.begin_lap(lap);
+    for (std::int64_t k = 0; k < lap_steps; ++k, ++step) {
+      const double t = static_cast<double>(step) * dt;
+      const JointReference& r = ref[static_cast<std::size_t>(k)];
+      const Vec2 q = x.head<2>();
+      const Vec2 dq = x.tail<2>();
+      const bool control_step = since_control == 0;
+      if (++since_control == options.control_every) since_control = 0;
+      plant.set_lap_phase(lap, k, lap_steps);
+      if (control_step) {
+        ControlInput in{t, q, dq, r};
+        plant.measure(q, dq, in.q, in.dq);
+        tau = controller.compute(in);
+        tau_applied = plant.saturate(tau);
+        ++result.control_steps;
+        if (!tau.allFinite()) {
+          diverge(lap, t, "non-finite torque");
+        } else if (tau.cwiseAbs().maxCoeff() > options.max_torque) {
+          diverge(lap, t, fmt::format("|tau| = {:.6g} N·m exceeds sim.max_torque = {} N·m", tau.cwiseAbs().maxCoeff(), options.max_torque));
+        } else if (auto fault = controller.fault()) {
+          diverge(lap, t, *fault);
+        }
+        if (status.diverged) break;
+      }
+      StepSample s;
+      s.t = t;
+      s.q = q;
+      s.dq = dq;
+      s.ref = &r;
+      s.cart = &cart[static_cast<std::size_t>(k)];
+      s.tau = tau;
+      s.tau_applied = tau_applied;
+      if (disturbed) s.disturbance = plant.disturbance(t);
+      s.p = forward_kinematics(geometry, q);
+      recorder.sample(s, static_cast<int>(k), control_step);
+
+      x = plant.step(t, x, dt, tau_applied);
+      ++result.plant_steps;
+      if (!x.allFinite()) {
+        diverge(lap, t + dt, "non-finite plant state");
+      } else if (x.tail<2>().cwiseAbs().maxCoeff() > options.max_joint_speed) {
+        diverge(lap, t + dt, fmt::format("|dq| = {:.6g} rad/s exceeds sim.max_joint_speed = {} rad/s",
+                                         x.tail<2>().cwiseAbs().maxCoeff(), options.max_joint_speed));
+      }
+      if (status.diverged) break;
+    }
+    recorder.end_lap();  // a diverged lap keeps its partial row; `samples` says how much it holds
+  }
+  result.iterations = std::move(recorder.iterations());
+  result.trace = std::move(recorder.trace());
+  return result;
+}
+
+}  // namespace fdcmac

@@ -1,0 +1,61 @@
+// Closed-loop simulation of the arm on the square task (SPEC §3).
+//
+// The plant is integrated with classical RK4 at step dt; the controller is sampled every
+// control_every steps (Tc = control_every·dt) and its torque held in between (zero-order hold).
+// The arm starts at rest exactly at qd(0). Laps (iterations) run back to back without reset.
+// Every plant step is checked for divergence (non-finite state, |q̇| or |τ| beyond its bound,
+// or a controller fault); a divergence stops the run and is reported in RunStatus — it is a
+// result, not an exception. The reference is exact and periodic, so one lap of it is
+// tabulated once and reused: every lap sees bit-identical references.
+// The Plant adds what the thesis leaves out (issue 7): the controller sees the measured state
+// (sensor noise) and its own commanded τ; the arm gets sat(τ) plus friction and disturbance.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "fdcmac/model/arm.hpp"
+#include "fdcmac/model/plant.hpp"
+#include "fdcmac/control/controller.hpp"
+#include "fdcmac/sim/recorder.hpp"
+#include "fdcmac/task/square_task.hpp"
+#include "fdcmac/io/table.hpp"
+
+namespace fdcmac {
+
+struct SimulationOptions {
+  double dt = 1e-3;               // s, plant step
+  int control_every = 1;          // plant steps per control period
+  int iterations = 50;            // laps
+  double max_joint_speed = 50.0;  // rad/s; beyond it the run is declared diverged
+  double max_torque = 1e4;        // N·m; likewise
+  RecorderOptions recorder;
+};
+
+struct RunStatus {
+  bool diverged = false;
+  int iteration = 0;   // 1-based lap in which it diverged
+  double t = 0.0;      // s since start
+  std::string reason;
+};
+
+struct SimulationResult {
+  RunStatus status;
+  Table iterations;
+  Table trace;
+  std::int64_t plant_steps = 0;
+  std::int64_t control_steps = 0;
+};
+
+// Throws std::invalid_argument when dt, control_every or iterations are invalid or the lap
+// time is not a whole number of plant steps.
+SimulationResult simulate(Plant& plant, const SquareTask& task, Controller& controller,
+                          const SimulationOptions& options);
+// The thesis's plant: `arm` with every Plant option off.
+SimulationResult simulate(const Arm& arm, const SquareTask& task, Controller& controller,
+                          const SimulationOptions& options);
+
+// Plant steps in one lap: lap_time/dt, which must be a whole number (to 1e-9 relative).
+std::int64_t steps_per_lap(const SquareTask& task, double dt);
+
+}  // namespace fdcmac

@@ -1,0 +1,149 @@
+// SquareTask: the square reference trajectory and its joint-space image (SPEC §2, ch. 4.2).
+#include "fdcmac/task/square_task.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/LU>
+#include <fmt/format.h>
+
+#include "fdcmac/model/arm_kinematics.hpp"
+
+namespace fdcmac {
+
+namespace {
+
+void check_positive(double value, const char* field) {
+  if (!std::isfinite(value) || !(value > 0.0)) {
+    throw std::invalid_argument(fmt::format(
+        "SquareTask: SquareTaskParams.{} must be finite and > 0, got {}", field, value));
+  }
+}
+
+void check_time(double t) {
+  if (!std::isfinite(t) || t < 0.0) {
+    throw std::invalid_argument(
+        fmt::format("SquareTask: time must be finite and >= 0, got {}", t));
+  }
+}
+
+// Throws std::domain_error saying which point and why if p is not trackable.
+void check_path_point(const ArmParams& arm, const Vec2& p, int side) {
+  Vec2 q;
+  try {
+    q = inverse_kinematics(arm, p);
+  } catch (const std::domain_error& e) {
+    throw std::domain_error(
+        fmt::format("SquareTask: side {} of the square is not trackable: {}", side, e.what()));
+  }
+  if (!(std::abs(std::sin(q(1))) >= SquareTask::kMinAbsSinQ2)) {
+    throw std::domain_error(fmt::format(
+        "SquareTask: side {} of the square passes point ({}, {}) where the arm is near-singular: "
+        "q2 = {} rad, |sin q2| = {} < {}",
+        side, p(0), p(1), q(1), std::abs(std::sin(q(1))), SquareTask::kMinAbsSinQ2));
+  }
+}
+
+}  // namespace
+
+SquareTask::SquareTask(const SquareTaskParams& params, const ArmParams& arm)
+    : arm_(arm), params_(params) {
+  Arm{arm};  // validates the link lengths (throws std::invalid_argument naming the field)
+  check_positive(params.side, "side");
+  check_positive(params.accel, "accel");
+  check_positive(params.section_time, "section_time");
+  if (!params.center.allFinite()) {
+    throw std::invalid_argument(fmt::format("SquareTask: SquareTaskParams.center must be finite, "
+                                            "got ({}, {})",
+                                            params.center(0), params.center(1)));
+  }
+  // Each side is covered by accelerating, cruising and decelerating for T each: 2 a T².
+  const double implied = 2.0 * params.accel * params.section_time * params.section_time;
+  if (!(std::abs(params.side - implied) <= 1e-9 * params.side)) {
+    throw std::invalid_argument(fmt::format(
+        "SquareTask: side = {} m is inconsistent with accel = {} m/s^2 and section_time = {} s, "
+        "which imply side = 2*accel*section_time^2 = {} m",
+        params.side, params.accel, params.section_time, implied));
+  }
+
+  // CCW: +x, +y, −x, −y; CW: +y, +x, −y, −x (SPEC §2).
+  const Vec2 ccw[4] = {Vec2(1, 0), Vec2(0, 1), Vec2(-1, 0), Vec2(0, -1)};
+  const Vec2 cw[4] = {Vec2(0, 1), Vec2(1, 0), Vec2(0, -1), Vec2(-1, 0)};
+  const double half = 0.5 * params.side;
+  corners_[0] = params.center + Vec2(-half, -half);
+  for (int k = 0; k < 4; ++k) {
+    directions_[k] = params.counter_clockwise ? ccw[k] : cw[k];
+    if (k > 0) {
+      corners_[k] = corners_[k - 1] + params.side * directions_[k - 1];
+    }
+  }
+
+  // Sides are straight segments, so sampling them in arc length (not time) covers them evenly.
+  // 1000 samples per side: at the default side this is 0.2 mm apart.
+  constexpr int kSamples = 1000;
+  for (int k = 0; k < 4; ++k) {
+    for (int i = 0; i < kSamples; ++i) {
+      const double s = params.side * static_cast<double>(i) / kSamples;
+      check_path_point(arm_, corners_[k] + s * directions_[k], k);
+    }
+  }
+}
+
+Vec2 SquareTask::corner(int k) const {
+  if (k < 0 || k > 3) {
+    throw std::out_of_range(fmt::format("SquareTask::corner: index {} not in 0..3", k));
+  }
+  return corners_[k];
+}
+
+CartesianReference SquareTask::cartesian(double t) const {
+  check_time(t);
+  const double a = params_.accel;
+  const double big_t = params_.section_time;
+  // fmod is exact, so t and t + k·lap (when both are representable) give the same lap time.
+  const double tl = std::fmod(t, lap_time());
+  // Clamp: tl / T can round up to 12 just below the lap end, or land one section off at a
+  // boundary; the polynomials below are continuous there, so either neighbour is correct.
+  const int n = std::clamp(static_cast<int>(std::floor(tl / big_t)), 0, 11);
+  const int side = n / 3;
+  const int section = n % 3;
+  const double u = std::clamp(tl - n * big_t, 0.0, big_t);
+
+  double s = 0.0;
+  double v = 0.0;
+  double acc = 0.0;
+  switch (section) {
+    case 0:  // accelerate from rest
+      s = 0.5 * a * u * u;
+      v = a * u;
+      acc = a;
+      break;
+    case 1:  // cruise at a T
+      s = 0.5 * a * big_t * big_t + a * big_t * u;
+      v = a * big_t;
+      acc = 0.0;
+      break;
+    default:  // decelerate to rest at the next corner
+      s = 1.5 * a * big_t * big_t + a * big_t * u - 0.5 * a * u * u;
+      v = a * big_t - a * u;
+      acc = -a;
+      break;
+  }
+  const Vec2& d = directions_[side];
+  return CartesianReference{corners_[side] + s * d, v * d, acc * d};
+}
+
+JointReference SquareTask::joint(double t) const {
+  const CartesianReference c = cartesian(t);
+  JointReference r;
+  r.q = inverse_kinematics(arm_, c.p);
+  // The constructor guarantees |sin q2| ≥ kMinAbsSinQ2, so J is invertible here; Eigen's
+  // fixed 2×2 inverse is the closed-form adjugate / det.
+  const Mat2 j_inv = jacobian(arm_, r.q).inverse();
+  r.dq = j_inv * c.dp;                                               // SPEC §2
+  r.ddq = j_inv * (c.ddp - jacobian_dot(arm_, r.q, r.dq) * r.dq);   // SPEC §2
+  return r;
+}
+
+}  // namespace fdcmac
