@@ -8,6 +8,9 @@ endif()
 option(FDCMAC_BUILD_TESTS "Build the Catch2 unit tests" ON)
 option(FDCMAC_BUILD_BENCH "Build the benchmark executables" ON)
 option(FDCMAC_SANITIZE "Instrument everything with AddressSanitizer and UBSan" OFF)
+# Precompiled headers (Eigen, fmt, yaml-cpp, Catch2, the standard library) cut a from-scratch
+# build by about half: every translation unit otherwise re-parses them.
+option(FDCMAC_PCH "Precompile the third-party headers every target includes" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

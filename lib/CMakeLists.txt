@@ -6,3 +6,8 @@ target_compile_features(fdcmac_core PUBLIC cxx_std_17)
 target_include_directories(fdcmac_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fdcmac_core PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt PRIVATE fdcmac_warnings)
 target_compile_definitions(fdcmac_core PUBLIC FDCMAC_VERSION="${PROJECT_VERSION}")
+if(FDCMAC_PCH)
+  target_precompile_headers(fdcmac_core PRIVATE
+    <algorithm> <cmath> <cstdint> <filesystem> <stdexcept> <string> <vector>
+    <Eigen/Core> <fmt/format.h> <yaml-cpp/yaml.h>)
+endif()

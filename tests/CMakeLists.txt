@@ -15,4 +15,24 @@ add_dependencies(fdcmac_tests fdcmac)
 if(FDCMAC_SANITIZE)
   set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
-catch_discover_tests(fdcmac_tests)
+if(FDCMAC_PCH)
+  # Catch2's single header is most of each test file's compile time. main.cpp defines
+  # CATCH_CONFIG_MAIN before it includes Catch2, which a precompiled catch.hpp would skip: it
+  # compiles on its own.
+  target_precompile_headers(fdcmac_tests PRIVATE
+    <algorithm> <cmath> <filesystem> <stdexcept> <string> <vector>
+    <catch2/catch.hpp> <Eigen/Core> <fmt/format.h> <yaml-cpp/yaml.h>)
+  set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+endif()
+
+# ctest labels and costs from the Catch2 tags (scripts/test):
+#   long          the beyond-the-thesis regression, ~100 s of -j 2 runs: COST makes ctest start it first;
+#   release_only  [regression] reruns and report checks, [plots] (Python), [slow] multi-million-step
+#                 learning runs: the Release pass runs them, the sanitizer pass does not;
+#   unit          everything else: both passes.
+# The three groups are disjoint and together every test case.
+catch_discover_tests(fdcmac_tests TEST_SPEC "[regression][beyond]"
+                     PROPERTIES LABELS "long;release_only" COST 1000)
+catch_discover_tests(fdcmac_tests TEST_SPEC "[regression]~[beyond],[plots],[slow]~[regression]"
+                     PROPERTIES LABELS "release_only" COST 100)
+catch_discover_tests(fdcmac_tests TEST_SPEC "~[regression]~[plots]~[slow]" PROPERTIES LABELS "unit")

@@ -4,7 +4,9 @@
 // option off the plant step is the thesis's (bit for bit).
 #include "fdcmac/model/plant.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -177,6 +179,56 @@ TEST_CASE("plant: the random disturbance is seeded, band-limited and has the con
     // 1/(T Δf), a few percent at T = 1000 s.
     CHECK(sd == Approx(d.std_dev(j)).epsilon(0.05));
     CHECK(std::abs(mean) < 0.05 * d.std_dev(j));
+  }
+}
+
+namespace {
+
+// The random torque straight from its definition, σ_j √(2/N) Σ_k sin(2π f_jk t + φ_jk).
+Vec2 random_torque_by_definition(const Disturbance& d, const DisturbanceParams& p, double t) {
+  Vec2 out;
+  for (int j = 0; j < 2; ++j) {
+    double sum = 0.0;
+    for (std::size_t k = 0; k < d.frequencies(j).size(); ++k) {
+      sum += std::sin(2.0 * kPi * d.frequencies(j)[k] * t + d.phases(j)[k]);
+    }
+    out(j) = p.std_dev(j) * std::sqrt(2.0 / p.components) * sum;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("plant: the random disturbance's recurrence stays on the direct sum over a long horizon", "[plant]") {
+  DisturbanceParams p;
+  p.type = DisturbanceParams::Type::random;
+  p.std_dev = Vec2(0.5, 0.2);
+  p.bandwidth = 2.0;
+  p.components = 32;
+  p.seed = 3;
+  const Disturbance d(p);
+  // The times one simulation asks for: per step k the recorder's t = k·dt, RK4's t + dt/2
+  // (twice) and t + dt, which need not equal the next k·dt to the last bit. 300 000 steps of
+  // 1 ms are 300 s, longer than a 50-lap run.
+  const double dt = 1e-3;
+  double worst = 0.0;
+  for (std::int64_t k = 0; k < 300000; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    for (double ts : {t, t + dt / 2, t + dt / 2, t + dt}) {
+      const Vec2 e = d(ts) - random_torque_by_definition(d, p, ts);
+      worst = std::max(worst, e.cwiseAbs().maxCoeff());
+    }
+  }
+  CAPTURE(worst);
+  // The sum is of order σ√(2N) = 4 N·m at most; the rotations' rounding, re-anchored every
+  // kReanchorEvery steps, stays within a few hundred ulp of that, far under the compare
+  // tolerance (rtol 1e-7, atol 1e-13 on N·m-sized values).
+  CHECK(worst < 1e-13);
+  // Out of order, backwards, far ahead and repeated: each is the direct sum.
+  for (double ts : {1e4, 5.0, 5.0, 5.0005, 4.9, 0.0, 123.456789, 123.456789 + 1e-12, 7.0}) {
+    const Vec2 e = d(ts) - random_torque_by_definition(d, p, ts);
+    CAPTURE(ts);
+    CHECK(e.cwiseAbs().maxCoeff() < 1e-14);
   }
 }
 

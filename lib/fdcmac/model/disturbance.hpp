@@ -6,6 +6,14 @@
 //              f_jk uniform in (0, bandwidth], φ_jk uniform in [0, 2π), from the seed.
 // The random torque is band-limited by construction and its time-averaged variance is σ_j²
 // (each term contributes ½·2/N). Same seed → the same d(t) on every platform.
+//
+// Cost: the random torque is evaluated without a sine per component. Each component keeps its
+// phasor (sin θ_k, cos θ_k) at the last time asked, θ_k = 2π f_k t + φ_k, and is advanced to the
+// next time t' by rotation, (s, c) ← (s cos α + c sin α, c cos α − s sin α), α = 2π f_k (t' − t):
+// by the stored rotation of the last step h (RK4 asks at steps of dt/2) and a Taylor-series
+// rotation for the sub-ulp remainder t' − t − h. Every kReanchorEvery rotations, and whenever
+// t' − t is neither ≈ h nor ≈ 0, the phasors are recomputed directly from the sum's definition,
+// which bounds the rounding drift of the rotations to ~kReanchorEvery ulp (≲ 1e-13 relative).
 #pragma once
 
 #include <limits>
@@ -21,17 +29,32 @@ class Disturbance {
 
   // d(t). The random torque remembers its last two evaluations: an RK4 step asks for t + dt/2
   // twice and the recorder asks for the step's t again, so each costs one evaluation.
+  // Any order of times is allowed; a far or backward jump costs one direct evaluation.
   Vec2 operator()(double t) const;
   bool enabled() const { return params_.enabled(); }
 
   // The random torque's components (frequency Hz, phase rad) of joint j, for tests.
   const std::vector<double>& frequencies(int joint) const { return freq_[joint]; }
+  const std::vector<double>& phases(int joint) const { return phase_[joint]; }
+
+  // Rotations between two direct evaluations of the random torque's phasors.
+  static constexpr int kReanchorEvery = 256;
 
  private:
   Vec2 sum_of_sinusoids(double t) const;
+  void set_phasors(double t) const;           // direct: sin, cos of every θ_k(t)
+  void set_step_rotation(double h) const;     // cos, sin of 2π f_k h
+  void rotate_phasors(double dt, bool by_step) const;
 
   DisturbanceParams params_;
   std::vector<double> freq_[2], phase_[2];
+  std::vector<double> omega_[2];                     // 2π f_k, rad/s
+  double omega_max_ = 0.0;                           // max_k 2π f_k, rad/s
+  // Phasor state at time phasor_t_ (NaN: none yet), and the rotation by step_h_.
+  mutable std::vector<double> sin_[2], cos_[2], step_cos_[2], step_sin_[2];
+  mutable double phasor_t_ = std::numeric_limits<double>::quiet_NaN();
+  mutable double step_h_ = std::numeric_limits<double>::quiet_NaN();
+  mutable int rotations_ = 0;
   mutable double memo_t_[2] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
   mutable Vec2 memo_d_[2];
   mutable int memo_next_ = 0;
