@@ -16,7 +16,6 @@ if [ -z "${FDCMAC_PARTS_LOG:-}" ]; then
   trap 'rm -f "$FDCMAC_PARTS_LOG"' EXIT
 fi
 
-
 part() {
   local name=$1 start
   shift

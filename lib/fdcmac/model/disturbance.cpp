@@ -63,9 +63,8 @@ Vec2 Disturbance::operator()(double t) const {
 
 namespace {
 
-// Rotation angles below this use the Taylor series; its first omitted terms, x⁵/120 and x⁶/720,
-// are below 1e-22 there, far under one ulp of 1.
-constexpr double kSmallAngle = 1e-4;
+// Below this angle x, sin x = x and cos x = 1 to the last bit (x²/2 < 2⁻⁵⁴, half an ulp of 1).
+constexpr double kTinyAngle = 1e-8;
 
 }  // namespace
 
@@ -77,7 +76,6 @@ void Disturbance::set_phasors(double t) const {
       cos_[j][k] = std::cos(theta);
     }
   }
-  phasor_t_ = t;
   rotations_ = 0;
 }
 
@@ -91,52 +89,53 @@ void Disturbance::set_step_rotation(double h) const {
   step_h_ = h;
 }
 
-// Advances every phasor by time dt (by_step: by step_h_ + dt, the stored rotation first).
-void Disturbance::rotate_phasors(double dt, bool by_step) const {
+// Advances every phasor by (steps·h + eps), steps 0 or 1, |ω eps| < kTinyAngle, and returns the
+// sum of the sines per joint. The rotation by ω h + x is (C − x S, S + x C) with (C, S) that of
+// ω h, exact to rounding as x² vanishes.
+Vec2 Disturbance::rotate_phasors(int steps, double eps) const {
+  Vec2 sum;
   for (int j = 0; j < 2; ++j) {
-    for (std::size_t k = 0; k < freq_[j].size(); ++k) {
-      double s = sin_[j][k], c = cos_[j][k];
-      if (by_step) {
-        const double cs = step_cos_[j][k], sn = step_sin_[j][k];
-        const double s1 = s * cs + c * sn;
-        c = c * cs - s * sn;
-        s = s1;
-      }
-      if (dt != 0.0) {
-        const double x = omega_[j][k] * dt, x2 = x * x;
-        const double sn = x * (1.0 - x2 / 6.0);             // sin x to x³
-        const double cs = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0);  // cos x to x⁴
-        const double s1 = s * cs + c * sn;
-        c = c * cs - s * sn;
-        s = s1;
-      }
-      sin_[j][k] = s;
-      cos_[j][k] = c;
+    const std::size_t n = freq_[j].size();
+    const double* __restrict omega = omega_[j].data();
+    const double* __restrict step_c = step_cos_[j].data();
+    const double* __restrict step_s = step_sin_[j].data();
+    double* __restrict sn = sin_[j].data();
+    double* __restrict cs = cos_[j].data();
+    double total = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double x = omega[k] * eps;
+      const double rc = steps ? step_c[k] - x * step_s[k] : 1.0;
+      const double rs = steps ? step_s[k] + x * step_c[k] : x;
+      const double s = sn[k] * rc + cs[k] * rs;
+      cs[k] = cs[k] * rc - sn[k] * rs;
+      sn[k] = s;
+      total += s;
     }
+    sum(j) = total;
   }
   ++rotations_;
+  return sum;
 }
 
 Vec2 Disturbance::sum_of_sinusoids(double t) const {
   const double delta = t - phasor_t_;  // NaN before the first evaluation
-  const double small = kSmallAngle / omega_max_;
-  if (rotations_ < kReanchorEvery && std::abs(delta - step_h_) <= small) {
-    rotate_phasors(delta - step_h_, true);
-  } else if (rotations_ < kReanchorEvery && std::abs(delta) <= small) {
-    rotate_phasors(delta, false);
+  const double tiny = kTinyAngle / omega_max_;
+  Vec2 sum;
+  if (rotations_ < kReanchorEvery && std::abs(delta - step_h_) < tiny) {
+    sum = rotate_phasors(1, delta - step_h_);
+  } else if (rotations_ < kReanchorEvery && std::abs(delta) < tiny) {
+    sum = rotate_phasors(0, delta);
   } else {
-    if (delta > 0.0 && std::abs(delta - step_h_) > small) set_step_rotation(delta);
+    if (delta > 0.0 && !(std::abs(delta - step_h_) < tiny)) set_step_rotation(delta);
     set_phasors(t);
+    for (int j = 0; j < 2; ++j) {
+      sum(j) = 0.0;
+      for (double s : sin_[j]) sum(j) += s;
+    }
   }
   phasor_t_ = t;
   const double scale = std::sqrt(2.0 / params_.components);
-  Vec2 d = Vec2::Zero();
-  for (int j = 0; j < 2; ++j) {
-    double sum = 0.0;
-    for (double s : sin_[j]) sum += s;
-    d(j) = params_.std_dev(j) * scale * sum;
-  }
-  return d;
+  return Vec2(params_.std_dev(0) * scale * sum(0), params_.std_dev(1) * scale * sum(1));
 }
 
 }  // namespace fdcmac

@@ -9,11 +9,13 @@
 //
 // Cost: the random torque is evaluated without a sine per component. Each component keeps its
 // phasor (sin θ_k, cos θ_k) at the last time asked, θ_k = 2π f_k t + φ_k, and is advanced to the
-// next time t' by rotation, (s, c) ← (s cos α + c sin α, c cos α − s sin α), α = 2π f_k (t' − t):
-// by the stored rotation of the last step h (RK4 asks at steps of dt/2) and a Taylor-series
-// rotation for the sub-ulp remainder t' − t − h. Every kReanchorEvery rotations, and whenever
-// t' − t is neither ≈ h nor ≈ 0, the phasors are recomputed directly from the sum's definition,
-// which bounds the rounding drift of the rotations to ~kReanchorEvery ulp (≲ 1e-13 relative).
+// next time t' by rotation, (s, c) ← (s cos α + c sin α, c cos α − s sin α), α = 2π f_k (t' − t),
+// built from the stored rotation of the last step h (RK4 asks at steps of dt/2) and the
+// first-order rotation of the rounding remainder t' − t − h (its angle is < 1e-8 rad, where
+// sin x = x and cos x = 1 in double precision). Every kReanchorEvery rotations, and whenever
+// t' − t is neither ≈ h nor ≈ 0, the phasors are recomputed from the definition, which bounds
+// the rotations' rounding drift to ~kReanchorEvery ulp of the sum; at a re-anchoring time d(t)
+// is the direct sum bit for bit.
 #pragma once
 
 #include <limits>
@@ -44,7 +46,7 @@ class Disturbance {
   Vec2 sum_of_sinusoids(double t) const;
   void set_phasors(double t) const;           // direct: sin, cos of every θ_k(t)
   void set_step_rotation(double h) const;     // cos, sin of 2π f_k h
-  void rotate_phasors(double dt, bool by_step) const;
+  Vec2 rotate_phasors(int steps, double eps) const;  // returns Σ_k sin θ_k per joint
 
   DisturbanceParams params_;
   std::vector<double> freq_[2], phase_[2];
