@@ -220,15 +220,16 @@ TEST_CASE("plant: the random disturbance's recurrence stays on the direct sum ov
     }
   }
   CAPTURE(worst);
-  // The sum is of order σ√(2N) = 4 N·m at most; the rotations' rounding, re-anchored every
-  // kReanchorEvery steps, stays within a few hundred ulp of that, far under the compare
-  // tolerance (rtol 1e-7, atol 1e-13 on N·m-sized values).
-  CHECK(worst < 1e-13);
+  // The direct sum is itself only as exact as its arguments: θ = 2π f t + φ reaches 3800 rad at
+  // 300 s, where one ulp is 4.5e-13 rad, so per component the two agree to ~1e-13 of the
+  // amplitude σ√(2/N) = 0.125 N·m (measured worst: 2.6e-13 N·m over the 32 components). That is
+  // far under the compare tolerance (rtol 1e-7, atol 1e-13 on torques of ~0.1 N·m).
+  CHECK(worst < 1e-12);
   // Out of order, backwards, far ahead and repeated: each is the direct sum.
   for (double ts : {1e4, 5.0, 5.0, 5.0005, 4.9, 0.0, 123.456789, 123.456789 + 1e-12, 7.0}) {
     const Vec2 e = d(ts) - random_torque_by_definition(d, p, ts);
     CAPTURE(ts);
-    CHECK(e.cwiseAbs().maxCoeff() < 1e-14);
+    CHECK(e.cwiseAbs().maxCoeff() < 1e-13);
   }
 }
 
