@@ -4,10 +4,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <unistd.h>
+
+#include "fdcmac/io/file_reader.hpp"
 
 namespace fdcmac::test {
 
@@ -39,12 +40,7 @@ inline void write_text(const std::string& path, const std::string& text) {
   out << text;
 }
 
-inline std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+inline std::string read_text(const std::string& path) { return read_file(path); }
 
 struct CommandResult {
   int status = -1;

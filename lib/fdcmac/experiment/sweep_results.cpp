@@ -13,8 +13,7 @@
 #include "fdcmac/experiment/batch.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/experiment/experiment.hpp"
-
-#include "fdcmac/io/atomic_file.hpp"
+#include "fdcmac/io/file_reader.hpp"
 
 namespace fdcmac {
 namespace {
@@ -43,9 +42,8 @@ RunRow read_run_row(const fs::path& dir) {
   RunRow row;
   const YAML::Node summary = YAML::LoadFile((dir / "summary.json").string());
   row.status = summary["status"].IsScalar() ? summary["status"].Scalar() : "unknown";
-  std::string text;
   const fs::path csv = dir / "iterations.csv";
-  if (!read_whole_file(csv, text)) throw std::runtime_error(fmt::format("cannot read {}", csv.string()));
+  const std::string text = read_file(csv.string());
   std::vector<std::string> lines;
   for (auto& line : split(text, '\n')) {
     if (!line.empty()) lines.push_back(line);

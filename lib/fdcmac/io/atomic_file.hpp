@@ -10,7 +10,4 @@ namespace fdcmac {
 // Throws std::runtime_error naming the path on any failure; the temporary is removed.
 void write_file_atomically(const std::string& path, const std::string& content);
 
-// The whole file as bytes; false if it cannot be opened or read.
-bool read_whole_file(const std::string& path, std::string& out);
-
 }  // namespace fdcmac

@@ -15,8 +15,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "fdcmac/io/config_error.hpp"
-
-#include "fdcmac/io/atomic_file.hpp"
+#include "fdcmac/io/file_reader.hpp"
 
 namespace fdcmac {
 namespace {
@@ -276,8 +275,16 @@ void compare_file(const fs::path& e_path, const fs::path& a_path, FileResult& re
     c.add(Kind::missing_file, "", 0, "", "");
     return;
   }
-  if (!read_whole_file(e_path, e_text)) return unreadable(c, "EXPECTED", "cannot read " + e_path.string());
-  if (!read_whole_file(a_path, a_text)) return unreadable(c, "ACTUAL", "cannot read " + a_path.string());
+  try {
+    e_text = read_file(e_path.string());
+  } catch (const FileReadError& ex) {
+    return unreadable(c, "EXPECTED", ex.what());
+  }
+  try {
+    a_text = read_file(a_path.string());
+  } catch (const FileReadError& ex) {
+    return unreadable(c, "ACTUAL", ex.what());
+  }
   switch (result.kind) {
     case FileKind::csv:
       compare_csv(e_text, a_text, c);
