@@ -27,10 +27,12 @@ void add_compare_command(CLI::App& app, CompareCommandOptions& options) {
   compare->footer(fmt::format(
       "Every file under EXPECTED must be in ACTUAL at the same path (missing: a difference; a file only in\n"
       "ACTUAL is listed in a note, not a difference).\n"
-      "  *.csv        same header (a missing or extra column is named), same number of rows, then each\n"
-      "               number with |actual - expected| <= atol + rtol*|expected| (nan equals nan), text exactly\n"
+      "  *.csv        same columns (a missing one is named), same number of rows, then each number with\n"
+      "               |actual - expected| <= atol + rtol*|expected| (nan equals nan), text exactly\n"
       "  *.json       values by key path, numbers with the same tolerance, strings exactly; wall_time_s is\n"
       "               never compared (the only field that differs between identical runs)\n"
+      "A column or key added in ACTUAL is a schema change: listed in a note and accepted (--strict: a\n"
+      "difference). Comparing nothing (no CSV, JSON or YAML file in EXPECTED) fails.\n"
       "  *.yaml       text, exactly (except the source: line of sweep-plan.yaml: the path the sweep was\n"
       "               started with)\n"
       "  other files  (figures, ...) skipped, listed in a note\n"
@@ -57,6 +59,7 @@ void add_compare_command(CLI::App& app, CompareCommandOptions& options) {
   compare->add_option("--max-rows", options.max_rows, "Differences shown per file (the rest are counted)")
       ->check(CLI::Range(std::size_t{0}, std::size_t{1000000}))
       ->capture_default_str();
+  compare->add_flag("--strict", options.strict, "Columns and keys added in ACTUAL are differences too (default: accepted, listed)");
   compare->add_flag("-v,--verbose", options.verbose,
                     "Also a line per matching file: values compared, how many not bit-identical, largest deviation");
 }
@@ -66,6 +69,7 @@ int compare_command(const CompareCommandOptions& options) {
   compare.rtol = options.rtol;
   compare.atol = options.atol;
   compare.ignore = options.ignore;
+  compare.strict = options.strict;
   CompareReport report;
   try {
     report = compare_results(options.expected, options.actual, compare);

@@ -25,6 +25,7 @@ struct CompareCommandOptions {
   std::vector<std::string> ignore;
   std::size_t max_rows = 10;
   bool verbose = false;
+  bool strict = false;
 };
 
 void add_compare_command(CLI::App& app, CompareCommandOptions& options);

@@ -4,11 +4,14 @@
 // hand-written trees in the format of docs/outputs.md and docs/sweeps.md, so it is fast under ASan.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/io/result_compare.hpp"
@@ -38,7 +41,7 @@ const char* const kSummary =
     "  \"final_iteration\": {\n"
     "    \"iteration\": 3,\n"
     "    \"rms_q_err_1_rad\": 0.0012,\n"
-    "    \"rms_q_err_2_rad\": nan\n"
+    "    \"rms_q_err_2_rad\": null\n"
     "  },\n"
     "  \"wall_time_s\": 0.41\n"
     "}\n";
@@ -242,7 +245,9 @@ TEST_CASE("compare: a missing column, an extra column, another order and a diffe
     edit(csv, "0.009598246813797659\n", "0.009598246813797659,0\n");
     edit(csv, "0.01347063114038575\n", "0.01347063114038575,0\n");
     edit(csv, "nan,0\n", "nan,0,0\n");
-    const Difference d = only_difference(compare_results(t.expected, t.actual));
+    CompareOptions strict;
+    strict.strict = true;  // by default an added column is accepted (next test case)
+    const Difference d = only_difference(compare_results(t.expected, t.actual, strict));
     CHECK(d.kind == Kind::extra_column);
     CHECK(describe(d) == "m3/iterations.csv: extra column collisions in ACTUAL (not in EXPECTED)");
   }
@@ -301,7 +306,9 @@ TEST_CASE("compare: summary.json by key path, wall_time_s never compared", "[com
   }
   SECTION("a missing and an extra key") {
     edit(json, "  \"iterations_recorded\": 3,\n", "  \"iterations_done\": 3,\n");
-    const CompareReport report = compare_results(t.expected, t.actual);
+    CompareOptions strict;
+    strict.strict = true;  // by default an added key is accepted (the schema-change test case)
+    const CompareReport report = compare_results(t.expected, t.actual, strict);
     const FileResult& f = result_for(report, "m3/summary.json");
     REQUIRE(f.differences.size() == 2);
     CHECK(describe(f.differences[0]) == "m3/summary.json: key iterations_recorded missing in ACTUAL (expected 3)");
@@ -313,6 +320,126 @@ TEST_CASE("compare: summary.json by key path, wall_time_s never compared", "[com
     CHECK(d.kind == Kind::unreadable);
     CHECK_THAT(describe(d), Contains("m3/summary.json: unreadable: ACTUAL: "));
   }
+}
+
+TEST_CASE("compare: a column or key added in ACTUAL is a schema change, listed and accepted, --strict fails on it", "[compare]") {
+  Trees t;
+  const fs::path csv = t.actual / "m3/iterations.csv";
+  const fs::path json = t.actual / "m3/summary.json";
+  // A new column in the middle (a new feature's per-lap column) and its final-iteration key.
+  edit(csv, "iteration,samples,", "iteration,cells_touched,samples,");
+  edit(csv, "1,12000,", "1,7,12000,");
+  edit(csv, "2,12000,", "2,8,12000,");
+  edit(csv, "3,12000,", "3,9,12000,");
+  edit(json, "    \"iteration\": 3,\n", "    \"iteration\": 3,\n    \"cells_touched\": 9,\n");
+  SECTION("accepted by default, and named in a note") {
+    const CompareReport report = compare_results(t.expected, t.actual);
+    const std::string text = format_report(report);
+    INFO(text);
+    CHECK(report.ok());
+    CHECK(result_for(report, "m3/iterations.csv").added.size() == 1);
+    CHECK(result_for(report, "m3/iterations.csv").values == 3 * 5);  // the common columns are compared
+    CHECK(result_for(report, "m3/summary.json").added.size() == 1);
+    CHECK_THAT(text, Contains("note: m3/iterations.csv: 1 column added in ACTUAL (a schema change, accepted; --strict fails on it): cells_touched") &&
+                         Contains("note: m3/summary.json: 1 key added in ACTUAL (a schema change, accepted; --strict fails on it): final_iteration.cells_touched"));
+  }
+  SECTION("--strict: each added column or key is a difference") {
+    CompareOptions strict;
+    strict.strict = true;
+    const CompareReport report = compare_results(t.expected, t.actual, strict);
+    CHECK(report.differing() == 2);
+    CHECK(result_for(report, "m3/iterations.csv").differences.at(0).kind == Kind::extra_column);
+    CHECK(result_for(report, "m3/summary.json").differences.at(0).kind == Kind::extra_key);
+  }
+  SECTION("a removed column still fails, and so do the columns both have in another order") {
+    edit(csv, "rms_q_err_1_rad,rms_q_err_2_rad", "rms_q_err_2_rad,rms_q_err_1_rad");
+    const CompareReport reordered = compare_results(t.expected, t.actual);
+    CHECK(result_for(reordered, "m3/iterations.csv").differences.at(0).kind == Kind::column_order);  // structural first
+    edit(csv, "rms_q_err_2_rad,rms_q_err_1_rad", "rms_q_err_2_rad,rms_q_err_1_radx");
+    edit(csv, "rms_q_err_2_rad,rms_q_err_1_radx", "rms_q_err_1_radx,rms_q_err_2_rad");
+    const CompareReport report = compare_results(t.expected, t.actual);
+    const FileResult& f = result_for(report, "m3/iterations.csv");
+    REQUIRE(f.differences.size() == 1);
+    CHECK(describe(f.differences[0]) == "m3/iterations.csv: column rms_q_err_1_rad missing in ACTUAL");
+  }
+  SECTION("the program: exit 0 by default, 1 with --strict") {
+    const std::string args = "compare \"" + t.expected.string() + "\" \"" + t.actual.string() + "\"";
+    auto r = test::run_cli(args, t.dir);
+    INFO(r.output);
+    CHECK(r.status == 0);
+    CHECK_THAT(r.output, Contains("1 column added in ACTUAL"));
+    r = test::run_cli(args + " --strict", t.dir);
+    CHECK(r.status == 1);
+    CHECK_THAT(r.output, Contains("extra column cells_touched in ACTUAL (not in EXPECTED)"));
+  }
+}
+
+TEST_CASE("compare: comparing nothing fails (an empty EXPECTED, figures only, everything ignored)", "[compare]") {
+  Trees t;
+  SECTION("an empty EXPECTED tree") {
+    const fs::path empty = t.dir.path() / "empty";
+    fs::create_directories(empty);
+    const CompareReport report = compare_results(empty, t.actual);
+    CHECK(report.files.empty());
+    CHECK_FALSE(report.ok());
+    CHECK_THAT(format_report(report), Contains("compare: 0 files, 0 differ\ncompare: FAILED: nothing compared"));
+    const auto r = test::run_cli("compare \"" + empty.string() + "\" \"" + t.actual.string() + "\"", t.dir);
+    INFO(r.output);
+    CHECK(r.status == 1);
+    CHECK_THAT(r.output, Contains("nothing compared"));
+  }
+  SECTION("figures only") {
+    const CompareReport report = compare_results(t.expected / "figures", t.actual / "figures");
+    CHECK(report.skipped.size() == 1);
+    CHECK_FALSE(report.ok());
+    CHECK_FALSE(compare_results(t.expected / "figures/fig5_1.png", t.actual / "figures/fig5_1.png").ok());
+  }
+  SECTION("everything ignored") {
+    CompareOptions options;
+    options.ignore = {"m3", "sw"};
+    CHECK_FALSE(compare_results(t.expected, t.actual, options).ok());
+  }
+}
+
+TEST_CASE("compare: a directory that cannot be listed is an error naming its path", "[compare][cli]") {
+  Trees t;
+  const fs::path locked = t.actual / "m3";
+  fs::permissions(locked, fs::perms::none);
+  // Root reads any directory: run the program as the unprivileged user 'nobody' then.
+  const bool root = ::geteuid() == 0;
+  if (root && std::system("command -v setpriv >/dev/null") != 0) {
+    fs::permissions(locked, fs::perms::owner_all);
+    WARN("setpriv missing: cannot drop root, skipped");
+    return;
+  }
+  const std::string log = t.dir.file("locked.log");
+  const std::string cmd = std::string(root ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "") + "\"" +
+                          FDCMAC_CLI_PATH + "\" compare \"" + t.expected.string() + "\" \"" + t.actual.string() + "\" >\"" +
+                          log + "\" 2>&1";
+  const int raw = std::system(cmd.c_str());
+  fs::permissions(locked, fs::perms::owner_all);
+  const std::string output = test::read_text(log);
+  INFO(output);
+  CHECK(WIFEXITED(raw));
+  CHECK(WEXITSTATUS(raw) == 2);
+  CHECK_THAT(output, Contains("compare: cannot read ACTUAL directory " + locked.string() + ": Permission denied"));
+}
+
+TEST_CASE("compare: JSON is read with the JSON reader: a YAML alias bomb is refused at once", "[compare]") {
+  test::TempDir dir("compare-bomb");
+  // Nine levels of ten aliases: 10^9 nodes when expanded by a YAML parser (issue 12.4).
+  std::string bomb = "a0: &a0 [x]\n";
+  for (int level = 1; level <= 9; ++level) {
+    bomb += fmt::format("a{}: &a{} [", level, level);
+    for (int k = 0; k < 10; ++k) bomb += fmt::format("{}*a{}", k ? ", " : "", level - 1);
+    bomb += "]\n";
+  }
+  test::write_text(dir.file("a.json"), bomb);
+  test::write_text(dir.file("b.json"), bomb);
+  const CompareReport report = compare_results(dir.file("a.json"), dir.file("b.json"));
+  REQUIRE(report.files.size() == 1);
+  REQUIRE(report.files[0].differences.size() == 1);
+  CHECK_THAT(describe(report.files[0].differences[0]), Contains("unreadable: EXPECTED: ") && Contains("malformed JSON"));
 }
 
 TEST_CASE("compare: YAML as text line by line, except the source path of sweep-plan.yaml", "[compare]") {

@@ -10,30 +10,9 @@
 #include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/experiment/controller_factory.hpp"
 #include "fdcmac/io/csv.hpp"
+#include "fdcmac/io/json.hpp"
 
 namespace fdcmac {
-namespace {
-
-std::string json_number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "null"; }
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    switch (ch) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(ch) < 0x20) out += fmt::format("\\u{:04x}", ch);
-        else out += ch;
-    }
-  }
-  return out + "\"";
-}
-
-}  // namespace
-
 ExperimentResult run_experiment(const ExperimentConfig& config) {
   const auto start = std::chrono::steady_clock::now();
   Plant plant(config.plant(), config.plant_config.options);
@@ -65,33 +44,24 @@ std::string config_hash(const ExperimentConfig& config) {
 std::string summary_json(const ExperimentConfig& config, const ExperimentResult& result) {
   const SimulationResult& sim = result.simulation;
   const RunStatus& st = sim.status;
-  std::string s = "{\n";
-  s += fmt::format("  \"fdcmac_version\": {},\n", json_string(FDCMAC_VERSION));
-  s += fmt::format("  \"name\": {},\n", json_string(config.name));
-  s += fmt::format("  \"config_hash\": {},\n", json_string(config_hash(config)));
-  s += fmt::format("  \"status\": {},\n", json_string(st.diverged ? "diverged" : "ok"));
-  if (st.diverged) {
-    s += fmt::format("  \"divergence\": {{\"iteration\": {}, \"t_s\": {}, \"reason\": {}}},\n", st.iteration,
-                     json_number(st.t), json_string(st.reason));
-  } else {
-    s += "  \"divergence\": null,\n";
-  }
-  s += fmt::format("  \"iterations_recorded\": {},\n", sim.iterations.rows());
-  s += fmt::format("  \"plant_steps\": {},\n", sim.plant_steps);
-  s += fmt::format("  \"control_steps\": {},\n", sim.control_steps);
-  s += "  \"final_iteration\": {";
+  Json s;
+  s["fdcmac_version"] = FDCMAC_VERSION;
+  s["name"] = config.name;
+  s["config_hash"] = config_hash(config);
+  s["status"] = st.diverged ? "diverged" : "ok";
+  s["divergence"] = nullptr;
+  if (st.diverged) s["divergence"] = Json{{"iteration", st.iteration}, {"t_s", st.t}, {"reason", st.reason}};
+  s["iterations_recorded"] = sim.iterations.rows();
+  s["plant_steps"] = sim.plant_steps;
+  s["control_steps"] = sim.control_steps;
+  Json& final_iteration = s["final_iteration"] = Json::object();
   const Table& it = sim.iterations;
   if (it.rows() > 0) {
-    for (std::size_t c = 0; c < it.columns.size(); ++c) {
-      s += fmt::format("{}\n    {}: {}", c ? "," : "", json_string(it.columns[c]), json_number(it.at(it.rows() - 1, c)));
-    }
-    s += "\n  ";
+    for (std::size_t c = 0; c < it.columns.size(); ++c) final_iteration[it.columns[c]] = it.at(it.rows() - 1, c);
   }
-  s += "},\n";
   // The only field that differs between two runs of the same config on the same build.
-  s += fmt::format("  \"wall_time_s\": {}\n", json_number(result.wall_time_s));
-  s += "}\n";
-  return s;
+  s["wall_time_s"] = result.wall_time_s;
+  return to_json_text(s, {"divergence"});
 }
 
 void write_run(const std::string& run_dir, const ExperimentConfig& config, const ExperimentResult& result) {

@@ -12,10 +12,10 @@
 
 #include <fmt/format.h>
 #include <fnmatch.h>
-#include <yaml-cpp/yaml.h>
 
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/io/file_reader.hpp"
+#include "fdcmac/io/json.hpp"
 
 namespace fdcmac {
 namespace {
@@ -48,12 +48,34 @@ bool ignored(const CompareOptions& options, const std::string& relative) {
                      [&](const std::string& p) { return matches_glob(p, relative); });
 }
 
-// The regular files under `root`, as sorted '/'-separated relative paths.
-std::vector<std::string> list_files(const fs::path& root) {
-  std::vector<std::string> out;
-  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
-    if (it->is_regular_file()) out.push_back(fs::relative(it->path(), root).generic_string());
+void add_files(const fs::path& root, const fs::path& dir, const char* side, std::vector<std::string>& out) {
+  std::error_code ec;
+  auto fail = [&](const fs::path& where) {
+    throw ConfigError(fmt::format("compare: cannot read {} directory {}: {}", side, where.string(), ec.message()));
+  };
+  fs::directory_iterator it(dir, ec);
+  if (ec) fail(dir);
+  for (; it != fs::directory_iterator(); it.increment(ec)) {
+    if (ec) fail(dir);
+    const fs::path path = it->path();
+    // A symbolic link to a file counts as the file; one to a directory is not followed (no
+    // cycles), and a dangling one is skipped.
+    const fs::file_status link = fs::symlink_status(path, ec);
+    if (ec) fail(path);
+    const fs::file_status status = fs::status(path, ec);
+    if (ec && status.type() != fs::file_type::not_found) fail(path);
+    ec.clear();
+    if (fs::is_directory(link)) add_files(root, path, side, out);
+    if (fs::is_regular_file(status)) out.push_back(path.lexically_relative(root).generic_string());
   }
+  if (ec) fail(dir);
+}
+
+// The regular files under `root`, as sorted '/'-separated relative paths. Throws ConfigError
+// naming the directory that cannot be listed (`side`: EXPECTED or ACTUAL).
+std::vector<std::string> list_files(const fs::path& root, const char* side) {
+  std::vector<std::string> out;
+  add_files(root, root, side, out);
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -74,7 +96,9 @@ class FileComparer {
     d.actual = std::move(actual);
     d.detail = std::move(detail);
     if (kind == Kind::text) d.deviation = kInf;
-    r_.differences.push_back(std::move(d));
+    // A column or key only in ACTUAL is a schema change: accepted and listed unless strict.
+    const bool added = kind == Kind::extra_column || kind == Kind::extra_key;
+    (added && !o_.strict ? r_.added : r_.differences).push_back(std::move(d));
   }
 
   // A cell or value: numbers with the tolerance, everything else as text.
@@ -159,14 +183,12 @@ void compare_csv(const std::string& e_text, const std::string& a_text, FileCompa
       common.emplace_back(i, it->second);
     }
   }
-  bool extra = false;
   for (const auto& name : ah) {
-    if (e_names.count(name) == 0) {
-      c.add(Kind::extra_column, name, 0, "", "");
-      extra = true;
-    }
+    if (e_names.count(name) == 0) c.add(Kind::extra_column, name, 0, "", "");
   }
-  if (common.size() == eh.size() && !extra && eh != ah) {
+  // Added columns may sit anywhere; the columns both have must keep their order.
+  const bool reordered = !std::is_sorted(common.begin(), common.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
+  if (common.size() == eh.size() && reordered) {
     c.add(Kind::column_order, "", 0, fmt::format("{}", fmt::join(eh, ",")), fmt::format("{}", fmt::join(ah, ",")));
   }
   if (e.size() != a.size()) c.add(Kind::row_count, "", 0, fmt::format("{}", e.size() - 1), fmt::format("{}", a.size() - 1));
@@ -177,27 +199,18 @@ void compare_csv(const std::string& e_text, const std::string& a_text, FileCompa
   }
 }
 
-const char* json_kind(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Map: return "an object";
-    case YAML::NodeType::Sequence: return "an array";
-    case YAML::NodeType::Null: return "null";
-    case YAML::NodeType::Undefined: return "nothing";
-    case YAML::NodeType::Scalar: break;
+const char* json_kind(const Json& n) {
+  switch (n.type()) {
+    case Json::value_t::object: return "an object";
+    case Json::value_t::array: return "an array";
+    case Json::value_t::null: return "null";
+    case Json::value_t::boolean: return "a boolean";
+    case Json::value_t::string: return "a string";
+    case Json::value_t::number_integer:
+    case Json::value_t::number_unsigned:
+    case Json::value_t::number_float: return "a number";
+    default: return "nothing";
   }
-  if (n.Tag() == "!") return "a string";  // quoted: yaml-cpp tags non-plain scalars "!"
-  if (n.Scalar() == "null") return "null";
-  if (n.Scalar() == "true" || n.Scalar() == "false") return "a boolean";
-  double v;
-  return parse_number(n.Scalar(), v) ? "a number" : "a string";
-}
-
-std::string json_text(const YAML::Node& n) {
-  if (n.IsScalar()) return n.Tag() == "!" ? fmt::format("\"{}\"", n.Scalar()) : n.Scalar();
-  if (n.IsNull()) return "null";
-  YAML::Emitter out;
-  out << YAML::Flow << YAML::DoubleQuoted << n;
-  return out.c_str();
 }
 
 std::string join_key(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
@@ -205,43 +218,41 @@ std::string join_key(const std::string& path, const std::string& key) { return p
 // The one field that differs between identical runs (docs/outputs.md).
 constexpr const char* kWallTimeKey = "wall_time_s";
 
-void compare_json(const YAML::Node& e, const YAML::Node& a, const std::string& path, FileComparer& c) {
+void compare_json(const Json& e, const Json& a, const std::string& path, FileComparer& c) {
   const std::string ek = json_kind(e), ak = json_kind(a);
   if (ek != ak) {
-    c.add(Kind::type, path, 0, json_text(e), json_text(a), fmt::format("expected {}, actual {}", ek, ak));
+    c.add(Kind::type, path, 0, json_value_text(e), json_value_text(a), fmt::format("expected {}, actual {}", ek, ak));
     return;
   }
-  if (e.IsMap()) {
-    std::set<std::string> seen;
-    for (const auto& kv : e) {
-      const std::string key = kv.first.Scalar();
-      seen.insert(key);
+  if (e.is_object()) {
+    for (auto it = e.begin(); it != e.end(); ++it) {
+      const std::string& key = it.key();
       if (key == kWallTimeKey) continue;
-      const YAML::Node av = a[key];
-      if (!av.IsDefined()) {
-        c.add(Kind::missing_key, join_key(path, key), 0, json_text(kv.second), "");
+      const auto av = a.find(key);
+      if (av == a.end()) {
+        c.add(Kind::missing_key, join_key(path, key), 0, json_value_text(it.value()), "");
         continue;
       }
-      compare_json(kv.second, av, join_key(path, key), c);
+      compare_json(it.value(), *av, join_key(path, key), c);
     }
-    for (const auto& kv : a) {
-      const std::string key = kv.first.Scalar();
-      if (seen.count(key) == 0 && key != kWallTimeKey) c.add(Kind::extra_key, join_key(path, key), 0, "", json_text(kv.second));
+    for (auto it = a.begin(); it != a.end(); ++it) {
+      if (!e.contains(it.key()) && it.key() != kWallTimeKey) c.add(Kind::extra_key, join_key(path, it.key()), 0, "", json_value_text(it.value()));
     }
     return;
   }
-  if (e.IsSequence()) {
+  if (e.is_array()) {
     if (e.size() != a.size()) {
-      c.add(Kind::type, path, 0, json_text(e), json_text(a), fmt::format("expected {} elements, actual {}", e.size(), a.size()));
+      c.add(Kind::type, path, 0, json_value_text(e), json_value_text(a), fmt::format("expected {} elements, actual {}", e.size(), a.size()));
     }
     for (std::size_t i = 0; i < std::min(e.size(), a.size()); ++i) {
       compare_json(e[i], a[i], fmt::format("{}[{}]", path, i), c);
     }
     return;
   }
-  if (e.IsNull()) return;
+  if (e.is_null()) return;
   // Strings exactly (a quoted "123" is text, never a number); numbers with the tolerance.
-  c.value(path, 0, e.Scalar(), a.Scalar(), ek != std::string("a string"));
+  if (e.is_string()) return c.value(path, 0, e.get<std::string>(), a.get<std::string>(), false);
+  c.value(path, 0, json_value_text(e), json_value_text(a), e.is_number());
 }
 
 std::vector<std::string> split_lines(const std::string& text) {
@@ -290,15 +301,15 @@ void compare_file(const fs::path& e_path, const fs::path& a_path, FileResult& re
       compare_csv(e_text, a_text, c);
       break;
     case FileKind::json: {
-      YAML::Node e, a;
+      Json e, a;
       try {
-        e = YAML::Load(e_text);
-      } catch (const YAML::Exception& ex) {
+        e = parse_json(e_text, e_path.string());
+      } catch (const JsonError& ex) {
         return unreadable(c, "EXPECTED", ex.what());
       }
       try {
-        a = YAML::Load(a_text);
-      } catch (const YAML::Exception& ex) {
+        a = parse_json(a_text, a_path.string());
+      } catch (const JsonError& ex) {
         return unreadable(c, "ACTUAL", ex.what());
       }
       compare_json(e, a, "", c);
@@ -419,8 +430,8 @@ CompareReport compare_results(const fs::path& expected, const fs::path& actual, 
     report.files.push_back(std::move(result));
     return report;
   }
-  const auto e_files = list_files(expected);
-  const auto a_files = list_files(actual);
+  const auto e_files = list_files(expected, "EXPECTED");
+  const auto a_files = list_files(actual, "ACTUAL");
   for (const auto& rel : e_files) {
     if (ignored(options, rel)) {
       report.ignored.push_back(rel);
@@ -484,6 +495,14 @@ std::string format_report(const CompareReport& report, std::size_t max_rows, boo
     if (f.differences.size() > shown) out += fmt::format("  ... and {} more differences in {}\n", f.differences.size() - shown, f.file);
   }
   const std::size_t listed = std::max<std::size_t>(max_rows, 1);
+  for (const auto& f : report.files) {
+    if (f.added.empty()) continue;
+    std::vector<std::string> names;
+    for (const auto& d : f.added) names.push_back(d.column);
+    const char* what = f.kind == FileKind::json ? "key" : "column";
+    out += fmt::format("note: {}: {} {}{} added in ACTUAL (a schema change, accepted; --strict fails on it): {}\n", f.file,
+                       names.size(), what, names.size() == 1 ? "" : "s", some(names, listed));
+  }
   if (!report.only_in_actual.empty()) {
     out += fmt::format("note: {} file{} only in ACTUAL (not compared, not a difference): {}\n", report.only_in_actual.size(),
                        report.only_in_actual.size() == 1 ? "" : "s", some(report.only_in_actual, listed));
@@ -497,6 +516,7 @@ std::string format_report(const CompareReport& report, std::size_t max_rows, boo
                        some(report.ignored, listed));
   }
   out += fmt::format("compare: {} files, {} differ\n", report.files.size(), report.differing());
+  if (report.files.empty()) out += "compare: FAILED: nothing compared (EXPECTED holds no CSV, JSON or YAML file that is not ignored)\n";
   return out;
 }
 

@@ -2,18 +2,24 @@
 // docs/regression.md): the regression check of stored results against a rerun.
 //
 // Every file under EXPECTED is looked up under ACTUAL at the same relative path:
-//   *.csv          same header (a column missing from or extra in ACTUAL is a difference, named),
-//                  same number of data rows, then every cell by column name and row: numbers
+//   *.csv          same columns (a column missing from ACTUAL is a difference, named; one added
+//                  in ACTUAL is a schema change, listed and accepted unless strict), the columns
+//                  both have in the same order, same number of data rows, then every cell by
+//                  column name and row: numbers
 //                  with |a − e| ≤ atol + rtol·|e| (NaN equals NaN; ±inf only equals itself),
 //                  other cells (text, empty) exactly. RFC 4180 quoting ("a,b", "" for ").
 //   *.json         values by key path (final_iteration.rms_q_err_1_rad, a[2]): numbers with the
-//                  tolerance, strings, null and structure exactly. The key `wall_time_s` is never
-//                  compared: it is the one field that differs between identical runs.
+//                  tolerance, strings, null and structure exactly; a key added in ACTUAL is a
+//                  schema change like an added column. The key `wall_time_s` is never compared:
+//                  it is the one field that differs between identical runs. Read with the JSON
+//                  reader (io/json), never with the YAML parser.
 //   *.yaml, *.yml  text, line by line, exactly (configs and plans are deterministic) — except the
 //                  `source:` line of a sweep-plan.yaml, the config path as given on the command
 //                  line, which depends on where the sweep was started, not on its results.
 //   anything else  (figures, notes) skipped, not even looked up; listed in CompareReport::skipped.
 // A file missing from ACTUAL is a difference; a file only in ACTUAL is listed, not a difference.
+// Comparing nothing fails: a report without a single compared file is not ok (an empty EXPECTED,
+// one of figures only, or everything ignored).
 //
 // The differences of a file are ordered worst first: structural ones (missing file, column,
 // key; row count; unreadable), then values by |a − e| / tolerance, largest first (a text
@@ -46,6 +52,8 @@ struct CompareOptions {
   // `figures` everything under a figures directory); one with `/` the whole relative path
   // (`ch6_payload/*/trace.csv`).
   std::vector<std::string> ignore;
+  // Added CSV columns and JSON keys in ACTUAL are differences too (`--strict`), not accepted.
+  bool strict = false;
 };
 
 enum class FileKind { csv, json, yaml, other };
@@ -56,12 +64,12 @@ struct Difference {
     missing_file,    // in EXPECTED, not in ACTUAL
     unreadable,      // a file cannot be read or parsed; `detail` says which side and why
     missing_column,  // a CSV column of EXPECTED is not in ACTUAL (`column`)
-    extra_column,    // a CSV column of ACTUAL is not in EXPECTED (`column`)
+    extra_column,    // a CSV column of ACTUAL is not in EXPECTED (`column`): added, see strict
     column_order,    // the same columns in another order (`expected`, `actual`: the headers)
     row_count,       // CSV data rows (`expected`, `actual`: the counts)
     line_count,      // YAML lines
     missing_key,     // a JSON key path of EXPECTED is not in ACTUAL (`column`)
-    extra_key,       // a JSON key path of ACTUAL is not in EXPECTED (`column`)
+    extra_key,       // a JSON key path of ACTUAL is not in EXPECTED (`column`): added, see strict
     type,            // JSON: another kind of value (null, number, string, object, array)
     value,           // a number beyond the tolerance
     text,            // a text cell, JSON string or YAML line that differs
@@ -97,6 +105,7 @@ struct FileResult {
   Difference closest;              // the number with the largest excess, within tolerance or not
   bool has_closest = false;        //   (valid when some number was not bit-identical)
   std::vector<Difference> differences;  // worst first; empty when the file matches
+  std::vector<Difference> added;        // columns or keys only in ACTUAL, accepted (not strict)
 
   bool differs() const { return !differences.empty(); }
 };
@@ -109,7 +118,8 @@ struct CompareReport {
   CompareOptions options;
 
   std::size_t differing() const;
-  bool ok() const { return differing() == 0; }
+  // No file differs, and at least one was compared: comparing nothing must not pass.
+  bool ok() const { return differing() == 0 && !files.empty(); }
 };
 
 // Compares two trees (two directories) or two files. Throws ConfigError when EXPECTED or ACTUAL
@@ -120,7 +130,8 @@ CompareReport compare_results(const std::filesystem::path& expected, const std::
 
 // The report as text: per differing file a heading and its differences, worst first, at most
 // max_rows of them and a count of the rest; notes on files only in ACTUAL, skipped or ignored;
-// then `compare: N files, M differ`. verbose adds a line per matching file with its largest
+// and on the columns and keys added in ACTUAL (accepted); then `compare: N files, M differ`, and
+// a line saying so when nothing was compared. verbose adds a line per matching file with its largest
 // deviations. Numbers in shortest round-trip form (fmt "{}").
 std::string format_report(const CompareReport& report, std::size_t max_rows = 10, bool verbose = false);
 
