@@ -59,6 +59,11 @@ int merge_command(const MergeOptions& options) {
       if (!table.missing.empty()) {
         fmt::print(stderr, "fdcmac: {}: {} of {} runs have no completed summary: {}\n", dir, table.missing.size(),
                    plan.runs.size(), some_ids(plan, table.missing));
+        // Runs with a summary whose files do not make a complete run: say why (the first few).
+        std::size_t shown = 0;
+        for (const auto& problem : table.problems) {
+          if (!problem.empty() && shown++ < 5) fmt::print(stderr, "fdcmac:   not complete: {}\n", problem);
+        }
       }
       if (!table.stale.empty()) {
         fmt::print(stderr, "fdcmac: {}: {} of {} runs hold a summary of a different config (the config changed since?): {}\n",

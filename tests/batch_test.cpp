@@ -14,11 +14,11 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/wait.h>
-#include <yaml-cpp/yaml.h>
 
 #include "fdcmac/experiment/batch.hpp"
 #include "fdcmac/experiment/sweep.hpp"
 #include "fdcmac/experiment/sweep_results.hpp"
+#include "fdcmac/io/json.hpp"
 #include "test_util.hpp"
 
 using namespace fdcmac;
@@ -273,10 +273,11 @@ TEST_CASE("batch: sweep.csv has one row per run in sweep order with values, stat
     CHECK(row[2] == "ok");
     const std::string id = fmt::format("payload={},gain={}", payloads[i / 3], gains[i % 3]);
     CHECK(row.back() == id);
-    // The metric equals the run's own summary.json (read here by yaml-cpp as JSON).
-    const YAML::Node summary = YAML::LoadFile((f.sweep_dir("out") / id / "summary.json").string());
-    CHECK(std::stod(row[pos_col]) == summary["final_iteration"]["max_pos_err_m"].as<double>());
-    CHECK(summary["config_hash"].as<std::string>().size() == 16);
+    // The metric equals the run's own summary.json.
+    const std::string summary_path = (f.sweep_dir("out") / id / "summary.json").string();
+    const Json summary = parse_json(test::read_text(summary_path), summary_path);
+    CHECK(std::stod(row[pos_col]) == summary["final_iteration"]["max_pos_err_m"].get<double>());
+    CHECK(summary["config_hash"].get<std::string>().size() == 16);
   }
   // The run's resolved config carries the swept values and the documented name.
   const std::string config = test::read_text((f.sweep_dir("out") / "payload=0.5,gain=1" / "config.yaml").string());

@@ -533,26 +533,6 @@ TEST_CASE("compare: two files, and bad arguments throw ConfigError", "[compare]"
   CHECK_THROWS_AS(compare_results(t.expected, t.actual, bad), ConfigError);
 }
 
-TEST_CASE("compare: the CSV reader handles quoted cells, doubled quotes, CRLF and a missing final newline", "[compare]") {
-  using Rows = std::vector<std::vector<std::string>>;
-  CHECK(parse_csv("a,b\n1,2\n") == Rows{{"a", "b"}, {"1", "2"}});
-  CHECK(parse_csv("a,b\r\n1,2") == Rows{{"a", "b"}, {"1", "2"}});
-  CHECK(parse_csv("run_dir,x\n\"p=0,g=1\",\"say \"\"hi\"\"\"\n") == Rows{{"run_dir", "x"}, {"p=0,g=1", "say \"hi\""}});
-  CHECK(parse_csv("a,b\n,\n") == Rows{{"a", "b"}, {"", ""}});
-  CHECK(parse_csv("a\n\"two\nlines\"\n") == Rows{{"a"}, {"two\nlines"}});
-  CHECK(parse_csv("") == Rows{});
-  CHECK_THROWS_WITH(parse_csv("a\n\"open\n"), Contains("line 2: a quoted cell is not closed"));
-  double v = 0;
-  CHECK((parse_number("1e-07", v) && v == 1e-7));
-  CHECK((parse_number("+3", v) && v == 3));
-  CHECK((parse_number("nan", v) && std::isnan(v)));
-  CHECK((parse_number("-inf", v) && std::isinf(v) && v < 0));
-  CHECK_FALSE(parse_number("", v));
-  CHECK_FALSE(parse_number("0.5x", v));
-  CHECK_FALSE(parse_number("ok", v));
-  CHECK_FALSE(parse_number("+", v));
-}
-
 TEST_CASE("compare: the fdcmac compare program exits 0 when equal, 1 on a difference, 2 on bad usage", "[compare][cli]") {
   Trees t;
   const std::string e = "\"" + t.expected.string() + "\"";

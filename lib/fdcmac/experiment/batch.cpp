@@ -7,7 +7,6 @@
 #include <thread>
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
 #include "fdcmac/io/config_error.hpp"
 
@@ -41,21 +40,6 @@ InterruptGuard::InterruptGuard() {
 InterruptGuard::~InterruptGuard() {
   sigaction(SIGINT, &g_previous_int, nullptr);
   sigaction(SIGTERM, &g_previous_term, nullptr);
-}
-
-RunState run_state(const std::string& dir, const std::string& hash) {
-  const std::filesystem::path summary = std::filesystem::path(dir) / "summary.json";
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(summary, ec)) return RunState::missing;
-  try {
-    // summary.json is JSON, which YAML 1.2 reads; it is written atomically, so never partial.
-    const YAML::Node root = YAML::LoadFile(summary.string());
-    const YAML::Node h = root["config_hash"];
-    if (!h.IsScalar()) return RunState::missing;
-    return h.Scalar() == hash ? RunState::complete : RunState::stale;
-  } catch (const YAML::Exception&) {
-    return RunState::missing;  // unreadable: treat as not done, it will be rewritten
-  }
 }
 
 Shard parse_shard(const std::string& text) {

@@ -6,8 +6,9 @@
 //   byte-identical for any thread count (summary.json's wall_time_s aside).
 // - Stopping (a signal, or a failed job): no job starts after the stop is seen; jobs in flight
 //   finish and write their files. A job never started leaves its directory as it was.
-// - Resume: a job whose directory holds a summary.json with the config_hash of its config is
-//   complete and is skipped, not run again.
+// - Resume: a job whose directory holds a complete run of its config (run_state, in
+//   experiment/run_directory.hpp: the files parse and agree with summary.json) is skipped, not
+//   run again.
 // - Shards: job i (0-based, in command-line order) belongs to shard K of N (1-based) when
 //   i mod N = K − 1 — round-robin, so every shard gets a mix of the sweep's axes and the shard
 //   sizes differ by at most one.
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "fdcmac/experiment/experiment.hpp"
+#include "fdcmac/experiment/run_directory.hpp"
 
 namespace fdcmac {
 
@@ -61,9 +63,6 @@ struct BatchReport {
 // that is recorded in its outcome and stops the batch as a stop request would.
 BatchReport run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& options);
 
-// Whether `dir` holds a completed run of the config whose config_hash is `hash`.
-enum class RunState { complete, missing, stale };  // stale: a summary of a different config
-RunState run_state(const std::string& dir, const std::string& hash);
 
 struct Shard {
   std::size_t index = 1;  // K, 1-based

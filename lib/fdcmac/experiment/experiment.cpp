@@ -9,6 +9,7 @@
 
 #include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/experiment/controller_factory.hpp"
+#include "fdcmac/experiment/run_directory.hpp"
 #include "fdcmac/io/csv.hpp"
 #include "fdcmac/io/json.hpp"
 
@@ -32,14 +33,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config) {
   return result;
 }
 
-std::string config_hash(const ExperimentConfig& config) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char ch : to_yaml(config)) {
-    h ^= ch;
-    h *= 1099511628211ull;
-  }
-  return fmt::format("{:016x}", h);
-}
+std::string config_hash(const ExperimentConfig& config) { return config_text_hash(to_yaml(config)); }
 
 std::string summary_json(const ExperimentConfig& config, const ExperimentResult& result) {
   const SimulationResult& sim = result.simulation;
@@ -71,11 +65,11 @@ void write_run(const std::string& run_dir, const ExperimentConfig& config, const
   if (ec) throw std::runtime_error(fmt::format("cannot create directory {}: {}", run_dir, ec.message()));
   const fs::path dir(run_dir);
   // A stale summary from an earlier run must not vouch for files being replaced.
-  fs::remove(dir / "summary.json", ec);
-  write_file_atomically((dir / "config.yaml").string(), to_yaml(config));
-  write_file_atomically((dir / "iterations.csv").string(), to_csv(result.simulation.iterations));
-  write_file_atomically((dir / "trace.csv").string(), to_csv(result.simulation.trace));
-  write_file_atomically((dir / "summary.json").string(), summary_json(config, result));
+  fs::remove(dir / kSummaryFile, ec);
+  write_file_atomically((dir / kConfigFile).string(), to_yaml(config));
+  write_file_atomically((dir / kIterationsFile).string(), to_csv(result.simulation.iterations));
+  write_file_atomically((dir / kTraceFile).string(), to_csv(result.simulation.trace));
+  write_file_atomically((dir / kSummaryFile).string(), summary_json(config, result));
 }
 
 }  // namespace fdcmac

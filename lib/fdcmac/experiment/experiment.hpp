@@ -1,10 +1,7 @@
-// One experiment from its resolved config to its files:
-//   <out>/<name>/config.yaml      the resolved config (re-runnable as is)
-//   <out>/<name>/iterations.csv   one row per lap (SPEC §8)
-//   <out>/<name>/trace.csv        decimated time trace of the traced laps
-//   <out>/<name>/summary.json     version, config hash, status, final-lap metrics, wall time
-// Each file is written atomically, summary.json last, so a run directory with a summary is
-// complete. A diverged run is a result (status "diverged"), not an error.
+// One experiment from its resolved config to its files in the run directory <out>/<name>/
+// (experiment/run_directory.hpp: config.yaml, iterations.csv, trace.csv, summary.json). Each file
+// is written atomically, summary.json last. A diverged run is a result (status "diverged"), not
+// an error.
 #pragma once
 
 #include <cstdint>
@@ -22,7 +19,7 @@ struct ExperimentResult {
 
 ExperimentResult run_experiment(const ExperimentConfig& config);
 
-// FNV-1a 64-bit hash of the resolved config text, as 16 hex digits.
+// FNV-1a 64-bit hash of the resolved config text, as 16 hex digits (config_text_hash(to_yaml)).
 std::string config_hash(const ExperimentConfig& config);
 
 // Writes the four files into `run_dir` (created if needed). Throws std::runtime_error on I/O failure.

@@ -13,51 +13,18 @@
 #include "fdcmac/experiment/batch.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/experiment/experiment.hpp"
-#include "fdcmac/io/file_reader.hpp"
+#include "fdcmac/experiment/run_directory.hpp"
+#include "fdcmac/io/csv.hpp"
 
 namespace fdcmac {
 namespace {
 
 namespace fs = std::filesystem;
 
-
-std::vector<std::string> split(const std::string& line, char sep) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const auto at = line.find(sep, start);
-    out.push_back(line.substr(start, at == std::string::npos ? std::string::npos : at - start));
-    if (at == std::string::npos) return out;
-    start = at + 1;
-  }
-}
-
 struct RunRow {
   std::string status;
   std::vector<std::pair<std::string, std::string>> metrics;  // column, cell text
 };
-
-// The final-iteration metrics: the last row of iterations.csv, cells copied as written.
-RunRow read_run_row(const fs::path& dir) {
-  RunRow row;
-  const YAML::Node summary = YAML::LoadFile((dir / "summary.json").string());
-  row.status = summary["status"].IsScalar() ? summary["status"].Scalar() : "unknown";
-  const fs::path csv = dir / "iterations.csv";
-  const std::string text = read_file(csv.string());
-  std::vector<std::string> lines;
-  for (auto& line : split(text, '\n')) {
-    if (!line.empty()) lines.push_back(line);
-  }
-  if (lines.empty()) throw std::runtime_error(fmt::format("{}: no header line", csv.string()));
-  if (lines.size() == 1) return row;  // no lap recorded
-  const auto header = split(lines.front(), ',');
-  const auto last = split(lines.back(), ',');
-  if (header.size() != last.size()) {
-    throw std::runtime_error(fmt::format("{}: the last row has {} cells for {} columns", csv.string(), last.size(), header.size()));
-  }
-  for (std::size_t c = 0; c < header.size(); ++c) row.metrics.emplace_back(header[c], last[c]);
-  return row;
-}
 
 std::string scalar_or(const YAML::Node& node, const std::string& fallback) {
   return node.IsScalar() ? node.Scalar() : fallback;
@@ -66,16 +33,6 @@ std::string scalar_or(const YAML::Node& node, const std::string& fallback) {
 }  // namespace
 
 std::string shard_csv_file(std::size_t k, std::size_t n) { return fmt::format("sweep-shard-{}-of-{}.csv", k, n); }
-
-std::string csv_cell(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char ch : text) {
-    if (ch == '"') out += '"';
-    out += ch;
-  }
-  return out + "\"";
-}
 
 SweepPlan make_plan(const Sweep& sweep, const std::vector<std::string>& overrides) {
   SweepPlan plan;
@@ -153,19 +110,19 @@ SweepTable build_sweep_table(const std::string& sweep_dir, const SweepPlan& plan
     const SweepPlan::Run& run = plan.runs.at(i);
     const fs::path dir = fs::path(sweep_dir) / run.id;
     RunRow row;
-    switch (run_state(dir.string(), run.config_hash)) {
+    const RunCheck check = check_run(dir.string(), run.config_hash);
+    switch (check.state) {
       case RunState::complete:
-        try {
-          row = read_run_row(dir);
-        } catch (const YAML::Exception& e) {
-          throw std::runtime_error(fmt::format("{}: {}", (dir / "summary.json").string(), e.what()));
-        }
+        // The final-iteration metrics: the last row of iterations.csv, cells copied as written.
+        row.status = check.status;
+        for (std::size_t c = 0; c < check.final_row.size(); ++c) row.metrics.emplace_back(check.columns[c], check.final_row[c]);
         if (row.status == "ok") ++table.ok;
         if (row.status == "diverged") ++table.diverged;
         break;
       case RunState::missing:
         row.status = "missing";
         table.missing.push_back(i);
+        table.problems.push_back(check.problem);
         break;
       case RunState::stale:
         row.status = "stale";

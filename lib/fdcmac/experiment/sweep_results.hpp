@@ -11,8 +11,8 @@
 //                              directory, i.e. the run id).
 //   sweep-shard-K-of-N.csv     the same, for the runs of shard K of N only.
 //
-// A row is built from the run directory alone (summary.json for status, iterations.csv for the
-// metrics), never from memory, so a sweep run in one process and one merged from shards give
+// A row is built from the run directory alone (check_run: summary.json for status, iterations.csv
+// for the metrics), never from memory, so a sweep run in one process and one merged from shards give
 // byte-identical sweep.csv files.
 #pragma once
 
@@ -49,17 +49,16 @@ SweepPlan read_plan(const std::string& sweep_dir);
 
 struct SweepTable {
   std::string csv;
-  std::vector<std::size_t> missing;  // run indices without a completed summary
+  std::vector<std::size_t> missing;  // run indices without a complete run (check_run)
+  std::vector<std::string> problems; // per missing run: why it is not complete (empty: no summary)
   std::vector<std::size_t> stale;    // run indices whose summary is of another config
   std::size_t ok = 0, diverged = 0;
 };
 
 // Builds the table of the runs `indices` (in that order) of `plan` from the run directories
 // under `sweep_dir`. Missing and stale runs get a row with that status and empty metrics.
-// Throws std::runtime_error when a completed run's iterations.csv cannot be read.
+// A run counts only when complete (experiment/run_directory.hpp: files that parse and agree with
+// its summary); a corrupt one is missing, with its problem.
 SweepTable build_sweep_table(const std::string& sweep_dir, const SweepPlan& plan, const std::vector<std::size_t>& indices);
-
-// RFC 4180 quoting: a cell with a comma, quote or line break is quoted, quotes doubled.
-std::string csv_cell(const std::string& text);
 
 }  // namespace fdcmac

@@ -1,7 +1,6 @@
 #include "fdcmac/io/result_compare.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -145,32 +144,24 @@ void unreadable(FileComparer& c, const std::string& side, const std::string& why
   c.add(Kind::unreadable, "", 0, "", "", fmt::format("{}: {}", side, why));
 }
 
+// Runs `read` (reading or parsing one side); an exception is an unreadable difference of that side.
+template <class Read>
+bool readable(FileComparer& c, const char* side, Read&& read) {
+  try {
+    read();
+    return true;
+  } catch (const std::exception& ex) {
+    unreadable(c, side, ex.what());
+    return false;
+  }
+}
+
 void compare_csv(const std::string& e_text, const std::string& a_text, FileComparer& c) {
-  std::vector<std::vector<std::string>> e, a;
-  try {
-    e = parse_csv(e_text);
-  } catch (const std::exception& ex) {
-    return unreadable(c, "EXPECTED", ex.what());
-  }
-  try {
-    a = parse_csv(a_text);
-  } catch (const std::exception& ex) {
-    return unreadable(c, "ACTUAL", ex.what());
-  }
-  if (e.empty()) return unreadable(c, "EXPECTED", "no header line");
-  if (a.empty()) return unreadable(c, "ACTUAL", "no header line");
-  const auto& eh = e.front();
-  const auto& ah = a.front();
-  for (std::size_t r = 1; r < e.size(); ++r) {
-    if (e[r].size() != eh.size()) {
-      return unreadable(c, "EXPECTED", fmt::format("data row {} has {} cells for {} columns", r, e[r].size(), eh.size()));
-    }
-  }
-  for (std::size_t r = 1; r < a.size(); ++r) {
-    if (a[r].size() != ah.size()) {
-      return unreadable(c, "ACTUAL", fmt::format("data row {} has {} cells for {} columns", r, a[r].size(), ah.size()));
-    }
-  }
+  CsvRows e, a;
+  if (!readable(c, "EXPECTED", [&] { e = parse_csv_rows(e_text); })) return;
+  if (!readable(c, "ACTUAL", [&] { a = parse_csv_rows(a_text); })) return;
+  const auto& eh = e.header;
+  const auto& ah = a.header;
   std::map<std::string, std::size_t> a_index;
   for (std::size_t i = 0; i < ah.size(); ++i) a_index.emplace(ah[i], i);
   const std::set<std::string> e_names(eh.begin(), eh.end());
@@ -191,11 +182,11 @@ void compare_csv(const std::string& e_text, const std::string& a_text, FileCompa
   if (common.size() == eh.size() && reordered) {
     c.add(Kind::column_order, "", 0, fmt::format("{}", fmt::join(eh, ",")), fmt::format("{}", fmt::join(ah, ",")));
   }
-  if (e.size() != a.size()) c.add(Kind::row_count, "", 0, fmt::format("{}", e.size() - 1), fmt::format("{}", a.size() - 1));
+  if (e.rows.size() != a.rows.size()) c.add(Kind::row_count, "", 0, fmt::format("{}", e.rows.size()), fmt::format("{}", a.rows.size()));
   // The rows both have, so a run cut short still shows where it departed.
-  const std::size_t rows = std::min(e.size(), a.size());
-  for (std::size_t r = 1; r < rows; ++r) {
-    for (const auto& [ei, ai] : common) c.value(eh[ei], r, e[r][ei], a[r][ai]);
+  const std::size_t rows = std::min(e.rows.size(), a.rows.size());
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (const auto& [ei, ai] : common) c.value(eh[ei], r + 1, e.rows[r][ei], a.rows[r][ai]);
   }
 }
 
@@ -286,32 +277,16 @@ void compare_file(const fs::path& e_path, const fs::path& a_path, FileResult& re
     c.add(Kind::missing_file, "", 0, "", "");
     return;
   }
-  try {
-    e_text = read_file(e_path.string());
-  } catch (const FileReadError& ex) {
-    return unreadable(c, "EXPECTED", ex.what());
-  }
-  try {
-    a_text = read_file(a_path.string());
-  } catch (const FileReadError& ex) {
-    return unreadable(c, "ACTUAL", ex.what());
-  }
+  if (!readable(c, "EXPECTED", [&] { e_text = read_file(e_path.string()); })) return;
+  if (!readable(c, "ACTUAL", [&] { a_text = read_file(a_path.string()); })) return;
   switch (result.kind) {
     case FileKind::csv:
       compare_csv(e_text, a_text, c);
       break;
     case FileKind::json: {
       Json e, a;
-      try {
-        e = parse_json(e_text, e_path.string());
-      } catch (const JsonError& ex) {
-        return unreadable(c, "EXPECTED", ex.what());
-      }
-      try {
-        a = parse_json(a_text, a_path.string());
-      } catch (const JsonError& ex) {
-        return unreadable(c, "ACTUAL", ex.what());
-      }
+      if (!readable(c, "EXPECTED", [&] { e = parse_json(e_text, e_path.string()); })) return;
+      if (!readable(c, "ACTUAL", [&] { a = parse_json(a_text, a_path.string()); })) return;
       compare_json(e, a, "", c);
       break;
     }
@@ -518,80 +493,6 @@ std::string format_report(const CompareReport& report, std::size_t max_rows, boo
   out += fmt::format("compare: {} files, {} differ\n", report.files.size(), report.differing());
   if (report.files.empty()) out += "compare: FAILED: nothing compared (EXPECTED holds no CSV, JSON or YAML file that is not ignored)\n";
   return out;
-}
-
-std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::vector<std::string> row;
-  std::string cell;
-  bool quoted_cell = false, in_quotes = false, row_open = false;
-  std::size_t line = 1, quote_line = 0;
-  auto end_row = [&] {
-    row.push_back(std::move(cell));
-    cell.clear();
-    rows.push_back(std::move(row));
-    row.clear();
-    row_open = quoted_cell = false;
-  };
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char ch = text[i];
-    if (in_quotes) {
-      if (ch == '"') {
-        if (i + 1 < text.size() && text[i + 1] == '"') {
-          cell += '"';
-          ++i;
-        } else {
-          in_quotes = false;
-        }
-      } else {
-        if (ch == '\n') ++line;
-        cell += ch;
-      }
-      continue;
-    }
-    switch (ch) {
-      case '"':
-        // A quote opens a quoted cell at its start; elsewhere it is taken literally.
-        if (cell.empty() && !quoted_cell) {
-          in_quotes = quoted_cell = row_open = true;
-          quote_line = line;
-        } else {
-          cell += ch;
-        }
-        break;
-      case ',':
-        row.push_back(std::move(cell));
-        cell.clear();
-        quoted_cell = false;
-        row_open = true;
-        break;
-      case '\r':
-        if (i + 1 < text.size() && text[i + 1] == '\n') break;
-        cell += ch;
-        row_open = true;
-        break;
-      case '\n':
-        end_row();
-        ++line;
-        break;
-      default:
-        cell += ch;
-        row_open = true;
-    }
-  }
-  if (in_quotes) throw std::runtime_error(fmt::format("line {}: a quoted cell is not closed", quote_line));
-  if (row_open || !cell.empty()) end_row();
-  return rows;
-}
-
-bool parse_number(const std::string& text, double& value) {
-  if (text.empty()) return false;
-  const char* first = text.data();
-  const char* last = text.data() + text.size();
-  if (*first == '+') ++first;  // from_chars rejects a leading '+'
-  if (first == last) return false;
-  const auto [ptr, ec] = std::from_chars(first, last, value);
-  return ec == std::errc() && ptr == last;
 }
 
 }  // namespace fdcmac

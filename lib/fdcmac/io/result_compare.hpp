@@ -31,6 +31,8 @@
 #include <string>
 #include <vector>
 
+#include "fdcmac/io/csv.hpp"  // parse_number, parse_csv
+
 namespace fdcmac {
 
 // The default tolerance of `fdcmac compare` and the regression test, from measurement
@@ -134,13 +136,5 @@ CompareReport compare_results(const std::filesystem::path& expected, const std::
 // a line saying so when nothing was compared. verbose adds a line per matching file with its largest
 // deviations. Numbers in shortest round-trip form (fmt "{}").
 std::string format_report(const CompareReport& report, std::size_t max_rows = 10, bool verbose = false);
-
-// A CSV text as rows of cells (RFC 4180: "quoted, cells" with "" for a quote; a line break
-// inside quotes is part of the cell; \r\n accepted). A final line break ends the last row; the
-// first row is the header. Throws std::runtime_error for an unterminated quote.
-std::vector<std::vector<std::string>> parse_csv(const std::string& text);
-
-// True when `text` is a whole number text: decimal, exponent, nan, inf (optionally signed).
-bool parse_number(const std::string& text, double& value);
 
 }  // namespace fdcmac
