@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "exit_codes.hpp"
+#include "standard_output.hpp"
 #include "fdcmac/io/config_error.hpp"
 
 namespace fdcmac::cli {
@@ -80,8 +81,8 @@ int compare_command(const CompareCommandOptions& options) {
     fmt::print(stderr, "fdcmac: error: {}\n", e.what());
     return kExitBadInput;
   }
-  fmt::print("{}", format_report(report, options.max_rows, options.verbose));
-  std::fflush(stdout);
+  print_out("{}", format_report(report, options.max_rows, options.verbose));
+  flush_out();
   return report.ok() ? kExitOk : kExitFailure;
 }
 

@@ -6,6 +6,7 @@
 #include "exit_codes.hpp"
 #include "merge_command.hpp"
 #include "run_command.hpp"
+#include "standard_output.hpp"
 
 int main(int argc, char** argv) {
   using namespace fdcmac::cli;
@@ -23,18 +24,19 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return check_standard_output(app.exit(e));
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return check_standard_output(app.exit(e));
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return check_standard_output(app.exit(e));
   } catch (const CLI::ParseError& e) {
     app.exit(e);  // prints the message
     return kExitBadInput;
   }
 
-  if (app.got_subcommand("run")) return run_command(run);
-  if (app.got_subcommand("merge")) return merge_command(merge);
-  if (app.got_subcommand("compare")) return compare_command(compare);
+  // Every command's report goes to stdout: a write error there fails the command (exit 1).
+  if (app.got_subcommand("run")) return check_standard_output(run_command(run));
+  if (app.got_subcommand("merge")) return check_standard_output(merge_command(merge));
+  if (app.got_subcommand("compare")) return check_standard_output(compare_command(compare));
   return kExitBadInput;
 }

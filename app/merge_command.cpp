@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "exit_codes.hpp"
+#include "standard_output.hpp"
 #include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/experiment/sweep_results.hpp"
@@ -78,7 +79,7 @@ int merge_command(const MergeOptions& options) {
       const fs::path csv = fs::path(dir) / kSweepCsvFile;
       write_file_atomically(csv.string(), table.csv);
       if (!options.quiet) {
-        fmt::print("{}: {} runs: {} ok, {} diverged, {} missing, {} stale -> {}\n", plan.name, plan.runs.size(), table.ok,
+        print_out("{}: {} runs: {} ok, {} diverged, {} missing, {} stale -> {}\n", plan.name, plan.runs.size(), table.ok,
                    table.diverged, table.missing.size(), table.stale.size(), csv.string());
       }
     } catch (const std::exception& e) {

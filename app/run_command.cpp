@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "exit_codes.hpp"
+#include "standard_output.hpp"
 #include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/experiment/batch.hpp"
 #include "fdcmac/io/config_error.hpp"
@@ -124,13 +125,13 @@ class Progress {
 
 void print_run_line(const ExperimentConfig& config, const std::string& dir, const JobOutcome& o) {
   if (o.state == JobState::skipped) {
-    fmt::print("{}: complete, skipped (--resume) -> {}\n", config.name, dir);
+    print_out("{}: complete, skipped (--resume) -> {}\n", config.name, dir);
     return;
   }
   const Table& it = o.iterations;
   const RunStatus& st = o.status;
   const std::size_t last = it.rows() - 1;
-  fmt::print("{}: {}, {} laps, last lap rms q err [{:.4g}, {:.4g}] rad, max pos err {:.4g} m, {:.3f} s -> {}\n",
+  print_out("{}: {}, {} laps, last lap rms q err [{:.4g}, {:.4g}] rad, max pos err {:.4g} m, {:.3f} s -> {}\n",
              config.name,
              st.diverged ? fmt::format("DIVERGED in lap {} at t = {} s ({})", st.iteration, st.t, st.reason) : "ok",
              it.rows(), it.at(last, it.column("rms_q_err_1_rad")), it.at(last, it.column("rms_q_err_2_rad")),
@@ -278,7 +279,7 @@ int run_command(const RunOptions& options) {
         if (options.quiet || planned[owner[k]].sweep || outcomes[k].state == JobState::failed) continue;
         progress.clear_locked();
         print_run_line(jobs[k].config, jobs[k].dir, outcomes[k]);
-        std::fflush(stdout);
+        flush_out();
       }
     };
     report = run_batch(jobs, batch);
@@ -317,7 +318,7 @@ int run_command(const RunOptions& options) {
       const fs::path csv = fs::path(p.dir) / file;
       write_file_atomically(csv.string(), table.csv);
       if (!options.quiet) {
-        fmt::print("{}: {}{} runs: {} ok, {} diverged ({} run now, {} skipped as complete) -> {}\n", p.sweep->name,
+        print_out("{}: {}{} runs: {} ok, {} diverged ({} run now, {} skipped as complete) -> {}\n", p.sweep->name,
                    shard ? fmt::format("shard {}/{}, {} of ", shard->index, shard->count, indices.size()) : "sweep of ",
                    p.sweep->runs.size(), table.ok, table.diverged, ran, skipped, csv.string());
       }

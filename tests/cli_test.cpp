@@ -1,7 +1,9 @@
 // End-to-end tests of the fdcmac program: real processes, real files.
+#include <cstdlib>
 #include <filesystem>
 
 #include <catch2/catch.hpp>
+#include <sys/wait.h>
 
 #include "test_util.hpp"
 
@@ -113,4 +115,36 @@ TEST_CASE("cli: --help and --version", "[cli]") {
   CHECK_THAT(version.output, Contains("fdcmac "));
   const auto none = test::run_cli("", dir);
   CHECK(none.status == 2);
+}
+
+TEST_CASE("cli: output to a full standard output exits 1 with a message on stderr", "[cli]") {
+  test::TempDir dir("cli-full");
+  const std::string config = dir.file("full.yaml");
+  test::write_text(config, "name: full\niterations: 1\ncontroller: {type: computed_torque, model: nominal}\n"
+                           "output: {trace_stride: 500}\n");
+  // stdout to /dev/full (every write fails with ENOSPC), stderr to a file.
+  auto to_full = [&](const std::string& args) {
+    const std::string log = dir.file("stderr.txt");
+    const std::string cmd = std::string("\"") + FDCMAC_CLI_PATH + "\" " + args + " >/dev/full 2>\"" + log + "\"";
+    const int raw = std::system(cmd.c_str());
+    test::CommandResult r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;  // -1: killed by a signal (abort)
+    r.output = test::read_text(log);
+    return r;
+  };
+  const std::string message = "fdcmac: error: cannot write to standard output: No space left on device";
+  auto r = to_full("run \"" + config + "\" --out \"" + dir.file("out") + "\"");
+  INFO(r.output);
+  CHECK(r.status == 1);
+  CHECK_THAT(r.output, Contains(message));
+  CHECK(fs::exists(dir.path() / "out" / "full" / "summary.json"));  // the run itself is written
+  // A report longer than stdio's buffer (fmt::print used to throw and abort here).
+  const std::string results = std::string(FDCMAC_SOURCE_DIR) + "/results/thesis";
+  r = to_full("compare -v \"" + results + "\" \"" + results + "\"");
+  INFO(r.output);
+  CHECK(r.status == 1);
+  CHECK_THAT(r.output, Contains(message));
+  r = to_full("--help");
+  CHECK(r.status == 1);
+  CHECK_THAT(r.output, Contains(message));
 }

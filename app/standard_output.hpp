@@ -1,0 +1,34 @@
+// Standard output that cannot fail silently or crash the program: a full disk (`> /dev/full`)
+// or another write error. fmt::print throws from the middle of a run (a worker thread's
+// progress line) once the buffer cannot be written, and a short output fails only at exit,
+// unseen. So lines go out with fwrite, whose error stays in ferror(stdout), and main checks
+// stdout once, after the command: flushed, or exit 1 with the reason on stderr.
+#pragma once
+
+#include <cerrno>
+#include <cstdio>
+#include <string>
+#include <utility>
+
+#include <fmt/format.h>
+
+namespace fdcmac::cli {
+
+void remember_write_error(int err);  // the first one is kept
+
+template <typename... T>
+void print_out(fmt::format_string<T...> format, T&&... args) {
+  const std::string text = fmt::format(format, std::forward<T>(args)...);
+  // stdio discards the buffer of a failed write: keep its errno for the message at the end.
+  if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size()) remember_write_error(errno);
+}
+
+// Flushes stdout now (progress lines), keeping a failure's errno for the end.
+void flush_out();
+
+// Flushes stdout (and std::cout, used by CLI11's help); on a write error prints
+// "fdcmac: error: cannot write to standard output: <errno text>" to stderr and returns
+// kExitFailure when `status` was kExitOk; otherwise returns `status`.
+int check_standard_output(int status);
+
+}  // namespace fdcmac::cli
