@@ -9,7 +9,6 @@ does it). Every number is read from the sweeps' sweep.csv (the last lap of every
 comparison comes from the rule printed beside it. The hand-written discussion,
 docs/beyond-discussion.md, is appended unchanged.
 """
-import csv
 import math
 import os
 import sys
@@ -17,7 +16,7 @@ import sys
 import generated_report
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "plot"))
-import fdplot  # noqa: E402  (its run-config reader; scripts/python provides matplotlib)
+import fdplot  # noqa: E402  (its CSV and run-config readers and labels; scripts/python provides matplotlib)
 
 # (directory, section title, what the swept parameter is, its unit)
 STUDIES = [
@@ -38,8 +37,7 @@ CONTROLLER_KEYS = ("controller.type", "controller.gain", "controller.method", "c
 
 def read_sweep(results, name):
     path = os.path.join(results, name, "sweep.csv")
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = fdplot.read_dicts(path)
     if not rows:
         raise SystemExit(f"beyond_report: {path} has no runs")
     keys = list(rows[0].keys())
@@ -69,14 +67,9 @@ def variant_name(row):
         if "arm.payload" in row:
             name += f", payload {row['arm.payload']} kg"
         return f"{name}, gain {gain}"
-    if kind == "computed_torque":
-        return f"computed torque (nominal), gain {gain}"
-    if kind == "slotine_li":
-        return "Slotine–Li (adaptive)"
-    if kind == "adaptive_ct":
-        return f"adaptive computed torque, gain {gain}"
-    if kind == "pd":
-        return "PD"
+    if kind in fdplot.CONTROLLER_NAMES:
+        label = fdplot.CONTROLLER_NAMES[kind]
+        return f"{label.report}, gain {gain}" if label.uses_gain else label.report
     return kind
 
 

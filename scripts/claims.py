@@ -9,19 +9,19 @@ RESULTS_DIR is laid out as `fdcmac run configs/thesis/*.yaml --out RESULTS_DIR` 
 does both). Every number in the report is read from those files; every verdict comes from the
 explicit rule printed beside it, so the report cannot drift from the stored results.
 """
-import csv
 import math
 import os
 import sys
 
 import generated_report
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "plot"))
+import fdplot  # noqa: E402  (the one CSV reader; scripts/python provides matplotlib)
+
 
 # ---------------------------------------------------------------- reading results
 
-def read_csv(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+read_csv = fdplot.read_dicts
 
 
 def laps(run_dir):

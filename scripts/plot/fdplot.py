@@ -5,6 +5,7 @@ Run the scripts with scripts/python, which finds a python3 that has matplotlib a
 """
 
 import argparse
+import collections
 import csv
 import json
 import math
@@ -18,8 +19,9 @@ try:
     matplotlib.use("Agg")  # headless: files only, no display needed
     import matplotlib.pyplot as plt
     import numpy as np
+    import yaml
 except ImportError as e:
-    sys.exit(f"{os.path.basename(sys.argv[0])}: {e}: needs python3-matplotlib and python3-numpy "
+    sys.exit(f"{os.path.basename(sys.argv[0])}: {e}: needs python3-matplotlib, python3-numpy and python3-yaml "
              "(scripts/setup installs them); run the scripts with scripts/python")
 
 plt.rcParams.update({
@@ -38,6 +40,30 @@ class DataError(Exception):
 
 # ---- reading ------------------------------------------------------------------------------------
 
+def read_csv(path):
+    """A CSV file (RFC 4180, as fdcmac writes it) as (header, rows): lists of cell texts, every
+    row as long as the header. The one CSV reader of the scripts."""
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f, strict=True))
+    except OSError as e:
+        raise DataError(f"{path}: {e.strerror}") from None
+    except csv.Error as e:
+        raise DataError(f"{path}: not CSV: {e}") from None
+    if not rows:
+        raise DataError(f"{path}: empty file (expected a header line)")
+    header, body = rows[0], rows[1:]
+    if any(len(r) != len(header) for r in body):
+        raise DataError(f"{path}: rows of different lengths (expected {len(header)} cells)")
+    return header, body
+
+
+def read_dicts(path):
+    """read_csv's rows as dicts {column: cell text}."""
+    header, body = read_csv(path)
+    return [dict(zip(header, r)) for r in body]
+
+
 class Table:
     """A CSV file with one header line, as columns: a column whose non-empty cells all parse as
     numbers is a float array (an empty cell is nan), any other column an array of strings."""
@@ -48,16 +74,7 @@ class Table:
 
     @classmethod
     def read(cls, path):
-        try:
-            with open(path, newline="") as f:
-                rows = list(csv.reader(f))
-        except OSError as e:
-            raise DataError(f"{path}: {e.strerror}") from None
-        if not rows:
-            raise DataError(f"{path}: empty file (expected a header line)")
-        header, body = rows[0], rows[1:]
-        if any(len(r) != len(header) for r in body):
-            raise DataError(f"{path}: rows of different lengths (expected {len(header)} cells)")
+        header, body = read_csv(path)
         cells = list(zip(*body)) if body else [()] * len(header)
         return cls({name: _column(c) for name, c in zip(header, cells)}, path)
 
@@ -88,29 +105,42 @@ def _column(cells):
         return np.array(cells, dtype=object)
 
 
+# All scalars as text, exactly as written (0.50 stays '0.50'): labels show the config's own text.
+_YAML_TEXT_LOADER = getattr(yaml, "CBaseLoader", yaml.BaseLoader)
+
+
 def read_config(path):
-    """The scalar keys of a resolved config.yaml as {'controller.gain': '0.5', ...}: top-level
-    keys and those up to two levels down ('controller.cmac_f.e_modification'), which is all the
-    labels need (no YAML library required)."""
-    keys, section, subsection = {}, None, None
-    with open(path) as f:
-        for line in f:
-            text = line.split(" #")[0].rstrip() if not line.lstrip().startswith("#") else ""
-            key, sep, value = text.strip().partition(":")
-            if not text.strip() or not sep:
-                continue
-            value = value.strip().strip('"')
-            indent = len(text) - len(text.lstrip(" "))
-            if indent == 0:
-                section = None if value else key
-                if value:
-                    keys[key] = value
-            elif indent == 2 and section:
-                subsection = None if value else key
-                if value:
-                    keys[f"{section}.{key}"] = value
-            elif indent == 4 and section and subsection and value:
-                keys[f"{section}.{subsection}.{key}"] = value
+    """The keys of a resolved config.yaml, flattened, as text: {'controller.gain': '0.5',
+    'controller.cmac_f.e_modification': '0.1', 'task.center': '[0, 1.2]'}. Read with a YAML parser
+    (python3-yaml), every scalar as written; a sequence as its flow text, a mapping as its keys."""
+    try:
+        with open(path) as f:
+            doc = yaml.load(f, Loader=_YAML_TEXT_LOADER)
+    except OSError as e:
+        raise DataError(f"{path}: {e.strerror}") from None
+    except yaml.YAMLError as e:
+        raise DataError(f"{path}: not YAML: {e}") from None
+    if doc is None:
+        return {}
+    if not isinstance(doc, dict):
+        raise DataError(f"{path}: not a config (expected a mapping of keys at the top level)")
+    keys = {}
+
+    def flow(value):
+        if isinstance(value, list):
+            return "[" + ", ".join(flow(v) for v in value) + "]"
+        if isinstance(value, dict):
+            return "{" + ", ".join(f"{k}: {flow(v)}" for k, v in value.items()) + "}"
+        return value
+
+    def flatten(prefix, mapping):
+        for key, value in mapping.items():
+            if isinstance(value, dict):
+                flatten(f"{prefix}{key}.", value)
+            elif value != "":
+                keys[f"{prefix}{key}"] = flow(value)
+
+    flatten("", doc)
     return keys
 
 
@@ -118,9 +148,16 @@ def read_config(path):
 LABELLED_KEYS = {"controller.type", "controller.method", "controller.gain", "controller.model",
                  "controller.cmac_m.e_modification", "controller.cmac_f.e_modification",
                 "controller.cmac_m.deadzone", "controller.cmac_f.deadzone"}
-# Controller types named in labels, and whether controller.gain is theirs.
-CONTROLLER_NAMES = {"computed_torque": ("computed torque", True), "adaptive_ct": ("adaptive CT", True),
-                    "slotine_li": ("Slotine–Li", False), "pd": ("PD", False)}
+# The one table of controller names: in figure labels ('computed torque (real model), gain 5'),
+# in report tables (docs/BEYOND.md: 'computed torque (nominal), gain 5'), and whether
+# controller.gain is theirs. forward_cmac is named by its method (Run.label, variant_name).
+ControllerName = collections.namedtuple("ControllerName", "plot report uses_gain")
+CONTROLLER_NAMES = {
+    "computed_torque": ControllerName("computed torque", "computed torque (nominal)", True),
+    "adaptive_ct": ControllerName("adaptive CT", "adaptive computed torque", True),
+    "slotine_li": ControllerName("Slotine–Li", "Slotine–Li (adaptive)", False),
+    "pd": ControllerName("PD", "PD", False),
+}
 
 
 class Run:
@@ -168,7 +205,7 @@ class Run:
                     if f"controller.cmac_{net}.{key}" in c:
                         parts[-1] += f" + {text} on C_{net.upper()} ({c[f'controller.cmac_{net}.{key}']})"
         elif kind in CONTROLLER_NAMES:
-            name, uses_gain = CONTROLLER_NAMES[kind]
+            name, _, uses_gain = CONTROLLER_NAMES[kind]
             parts = [f"{name} ({c.get('controller.model', '?')} model)"]
         else:
             parts = [] if self.swept else [self.name]
