@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "exit_codes.hpp"
+#include "standard_output.hpp"
 #include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/experiment/sweep_results.hpp"
@@ -59,6 +60,11 @@ int merge_command(const MergeOptions& options) {
       if (!table.missing.empty()) {
         fmt::print(stderr, "fdcmac: {}: {} of {} runs have no completed summary: {}\n", dir, table.missing.size(),
                    plan.runs.size(), some_ids(plan, table.missing));
+        // Runs with a summary whose files do not make a complete run: say why (the first few).
+        std::size_t shown = 0;
+        for (const auto& problem : table.problems) {
+          if (!problem.empty() && shown++ < 5) fmt::print(stderr, "fdcmac:   not complete: {}\n", problem);
+        }
       }
       if (!table.stale.empty()) {
         fmt::print(stderr, "fdcmac: {}: {} of {} runs hold a summary of a different config (the config changed since?): {}\n",
@@ -73,7 +79,7 @@ int merge_command(const MergeOptions& options) {
       const fs::path csv = fs::path(dir) / kSweepCsvFile;
       write_file_atomically(csv.string(), table.csv);
       if (!options.quiet) {
-        fmt::print("{}: {} runs: {} ok, {} diverged, {} missing, {} stale -> {}\n", plan.name, plan.runs.size(), table.ok,
+        print_out("{}: {} runs: {} ok, {} diverged, {} missing, {} stale -> {}\n", plan.name, plan.runs.size(), table.ok,
                    table.diverged, table.missing.size(), table.stale.size(), csv.string());
       }
     } catch (const std::exception& e) {

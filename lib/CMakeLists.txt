@@ -4,7 +4,7 @@ add_library(fdcmac_core STATIC ${FDCMAC_CORE_SOURCES})
 add_library(fdcmac::core ALIAS fdcmac_core)
 target_compile_features(fdcmac_core PUBLIC cxx_std_17)
 target_include_directories(fdcmac_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fdcmac_core PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt PRIVATE fdcmac_warnings)
+target_link_libraries(fdcmac_core PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json PRIVATE fdcmac_warnings)
 target_compile_definitions(fdcmac_core PUBLIC FDCMAC_VERSION="${PROJECT_VERSION}")
 if(FDCMAC_PCH)
   target_precompile_headers(fdcmac_core PRIVATE
