@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <mutex>
 #include <optional>
-#include <set>
 #include <thread>
 
 #include <fmt/format.h>
@@ -18,8 +17,7 @@
 #include "fdcmac/experiment/batch.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/experiment/experiment.hpp"
-#include "fdcmac/experiment/sweep.hpp"
-#include "fdcmac/experiment/sweep_results.hpp"
+#include "fdcmac/experiment/job_plan.hpp"
 
 namespace fdcmac::cli {
 namespace {
@@ -35,16 +33,6 @@ unsigned default_jobs() {
   const unsigned n = std::thread::hardware_concurrency();
   return n == 0 ? 1 : n;
 }
-
-// One config of the command line: a single experiment, or a sweep of many.
-struct Planned {
-  std::string path;
-  std::optional<Sweep> sweep;
-  ExperimentConfig config;  // single experiments only
-  std::string dir;          // the run directory, or the sweep directory
-  std::size_t first_job = 0;
-  std::size_t job_count = 0;
-};
 
 std::string format_duration(double seconds) {
   if (!(seconds >= 0.0) || seconds > 1e7) return "--";
@@ -137,29 +125,14 @@ void print_run_line(const ExperimentConfig& config, const std::string& dir, cons
              it.at(last, it.column("max_pos_err_m")), o.wall_time_s, dir);
 }
 
-// Writes `content` to `path` unless the file already holds exactly that (several shards on a
-// shared file system write the same plan).
-void write_if_changed(const fs::path& path, const std::string& content) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f != nullptr) {
-    std::string existing;
-    char buf[65536];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) existing.append(buf, n);
-    std::fclose(f);
-    if (existing == content) return;
-  }
-  write_file_atomically(path.string(), content);
-}
-
 }  // namespace
 
 void add_run_command(CLI::App& app, RunOptions& options) {
   options.jobs = default_jobs();
   CLI::App* run = app.add_subcommand("run", "Run experiments and sweeps from YAML config files");
-  run->add_option("configs", options.configs, "Experiment config files (YAML); a `sweep:` block makes one a sweep")
-      ->required()
-      ->check(CLI::ExistingFile);
+  run->add_option("configs", options.configs,
+                  "Experiment config files (YAML; - for standard input; pipes work); a `sweep:` block makes one a sweep")
+      ->required();
   run->add_option("-o,--out", options.out, "Output directory; each run writes <out>/<name>/ (a sweep run <out>/<name>/<id>/)")
       ->capture_default_str();
   run->add_option("-s,--set", options.overrides,
@@ -186,73 +159,61 @@ void add_run_command(CLI::App& app, RunOptions& options) {
   run->add_flag("--progress", options.progress, "Show progress on stderr even when it is not a terminal")->excludes(quiet);
 }
 
+// "planning <path>: k/N runs validated" on stderr while a large sweep is expanded, at most a
+// few times a second; wiped when planning ends.
+class PlanningProgress {
+ public:
+  explicit PlanningProgress(bool enabled) : enabled_(enabled) {}
+  ~PlanningProgress() { clear(); }
+  PlanProgress callback() {
+    if (!enabled_) return nullptr;
+    return [this](const std::string& path, std::size_t done, std::size_t total) {
+      const auto now = Clock::now();
+      if (done < total && now - last_ < std::chrono::milliseconds(250)) return;
+      last_ = now;
+      const std::string line = fmt::format("fdcmac: planning {}: {}/{} runs validated", path, done, total);
+      fmt::print(stderr, "\r{}{:{}}", line, "", width_ > line.size() ? width_ - line.size() : 0);
+      std::fflush(stderr);
+      width_ = line.size();
+    };
+  }
+  void clear() {
+    if (width_ == 0) return;
+    fmt::print(stderr, "\r{:{}}\r", "", width_);
+    std::fflush(stderr);
+    width_ = 0;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  const bool enabled_;
+  Clock::time_point last_ = Clock::now();
+  std::size_t width_ = 0;
+};
+
 int run_command(const RunOptions& options) {
+  const bool show_progress = options.progress || (!options.quiet && ::isatty(STDERR_FILENO) == 1);
   // Validate every config and every sweep run before running any, so bad input leaves nothing behind.
-  std::vector<Planned> planned;
   std::optional<Shard> shard;
+  JobPlan plan;
   try {
     if (!options.shard.empty()) shard = parse_shard(options.shard);
-    std::set<std::string> names;
-    for (const auto& path : options.configs) {
-      Planned p;
-      p.path = path;
-      p.sweep = load_sweep(path, options.overrides);
-      if (!p.sweep) p.config = load_experiment(path, options.overrides);
-      const std::string& name = p.sweep ? p.sweep->name : p.config.name;
-      if (!names.insert(name).second) {
-        throw ConfigError(fmt::format("{}: name: '{}' is used by another config of this command; names must differ", path, name));
-      }
-      p.dir = (fs::path(options.out) / name).string();
-      planned.push_back(std::move(p));
-    }
+    PlanningProgress planning(show_progress);
+    plan = plan_jobs(options.configs, options.overrides, options.out, shard, planning.callback());
   } catch (const ConfigError& e) {
     fmt::print(stderr, "fdcmac: error: {}\n", e.what());
     return kExitBadInput;
   }
+  const std::vector<BatchJob>& jobs = plan.jobs;
 
-  // All runs of the command in order; this process takes those of its shard.
-  std::vector<BatchJob> jobs;
-  std::vector<std::size_t> owner;         // batch job -> planned config
-  std::vector<std::size_t> sweep_index;   // batch job -> run index within its sweep
-  std::size_t global = 0;
-  for (std::size_t c = 0; c < planned.size(); ++c) {
-    Planned& p = planned[c];
-    p.first_job = jobs.size();
-    const std::size_t n = p.sweep ? p.sweep->runs.size() : 1;
-    for (std::size_t r = 0; r < n; ++r, ++global) {
-      if (shard && !shard->contains(global)) continue;
-      if (p.sweep) {
-        jobs.push_back({p.sweep->runs[r].config, (fs::path(p.dir) / p.sweep->runs[r].id).string()});
-      } else {
-        jobs.push_back({p.config, p.dir});
-      }
-      owner.push_back(c);
-      sweep_index.push_back(r);
-    }
-    p.job_count = jobs.size() - p.first_job;
-  }
-
-  // A sweep directory's plan comes first; a sweep.csv from an earlier run no longer vouches for it.
-  std::vector<SweepPlan> plans(planned.size());
   try {
-    for (std::size_t c = 0; c < planned.size(); ++c) {
-      const Planned& p = planned[c];
-      if (!p.sweep) continue;
-      plans[c] = make_plan(*p.sweep, options.overrides);
-      std::error_code ec;
-      fs::create_directories(p.dir, ec);
-      if (ec) throw std::runtime_error(fmt::format("cannot create directory {}: {}", p.dir, ec.message()));
-      write_if_changed(fs::path(p.dir) / kSweepPlanFile, plan_yaml(plans[c]));
-      fs::remove(fs::path(p.dir) / kSweepCsvFile, ec);
-      if (shard) fs::remove(fs::path(p.dir) / shard_csv_file(shard->index, shard->count), ec);
-    }
+    prepare_sweep_dirs(plan, shard);
   } catch (const std::exception& e) {
     fmt::print(stderr, "fdcmac: error: {}\n", e.what());
     return kExitFailure;
   }
 
   std::mutex out_mutex;
-  const bool show_progress = options.progress || (!options.quiet && ::isatty(STDERR_FILENO) == 1);
   Progress progress(show_progress, jobs.size(), out_mutex);
   std::vector<bool> finished(jobs.size(), false);
   std::vector<JobOutcome> outcomes(jobs.size());  // as reported, for the in-order printing
@@ -264,6 +225,13 @@ int run_command(const RunOptions& options) {
     batch.threads = options.jobs;
     batch.resume = options.resume;
     batch.stop = &interrupt_flag();
+    std::vector<bool> csv_discarded(plan.configs.size(), false);  // guarded by the batch's lock
+    batch.before_write = [&](std::size_t j) {
+      const std::size_t c = plan.owner[j];
+      if (!plan.configs[c].is_sweep || csv_discarded[c]) return;
+      discard_sweep_csv(plan.configs[c], shard);
+      csv_discarded[c] = true;
+    };
     batch.on_finished = [&](std::size_t j, const JobOutcome& outcome) {
       progress.finished(outcome.state == JobState::done);
       std::lock_guard<std::mutex> lock(out_mutex);
@@ -275,7 +243,7 @@ int run_command(const RunOptions& options) {
       }
       while (next_line < jobs.size() && finished[next_line]) {
         const std::size_t k = next_line++;
-        if (options.quiet || planned[owner[k]].sweep || outcomes[k].state == JobState::failed) continue;
+        if (options.quiet || plan.configs[plan.owner[k]].is_sweep || outcomes[k].state == JobState::failed) continue;
         progress.clear_locked();
         print_run_line(jobs[k].config, jobs[k].dir, outcomes[k]);
         std::fflush(stdout);
@@ -298,28 +266,26 @@ int run_command(const RunOptions& options) {
   }
 
   try {
-    for (std::size_t c = 0; c < planned.size(); ++c) {
-      const Planned& p = planned[c];
-      if (!p.sweep) continue;
+    for (const PlannedConfig& p : plan.configs) {
+      if (!p.is_sweep) continue;
       std::vector<std::size_t> indices;
       std::size_t ran = 0, skipped = 0;
       for (std::size_t j = p.first_job; j < p.first_job + p.job_count; ++j) {
-        indices.push_back(sweep_index[j]);
+        indices.push_back(plan.sweep_index[j]);
         if (report.outcomes[j].state == JobState::done) ++ran;
         if (report.outcomes[j].state == JobState::skipped) ++skipped;
       }
-      const SweepTable table = build_sweep_table(p.dir, plans[c], indices);
+      const SweepTable table = build_sweep_table(p.dir, p.plan, indices);
       if (!table.missing.empty() || !table.stale.empty()) {
         throw std::runtime_error(fmt::format("{}: {} runs have no completed summary after running", p.dir,
                                              table.missing.size() + table.stale.size()));
       }
-      const std::string file = shard ? shard_csv_file(shard->index, shard->count) : kSweepCsvFile;
-      const fs::path csv = fs::path(p.dir) / file;
+      const fs::path csv = fs::path(p.dir) / sweep_csv_name(shard);
       write_file_atomically(csv.string(), table.csv);
       if (!options.quiet) {
-        fmt::print("{}: {}{} runs: {} ok, {} diverged ({} run now, {} skipped as complete) -> {}\n", p.sweep->name,
+        fmt::print("{}: {}{} runs: {} ok, {} diverged ({} run now, {} skipped as complete) -> {}\n", p.name,
                    shard ? fmt::format("shard {}/{}, {} of ", shard->index, shard->count, indices.size()) : "sweep of ",
-                   p.sweep->runs.size(), table.ok, table.diverged, ran, skipped, csv.string());
+                   p.run_count, table.ok, table.diverged, ran, skipped, csv.string());
       }
     }
   } catch (const std::exception& e) {

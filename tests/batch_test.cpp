@@ -40,23 +40,6 @@ constexpr std::size_t kRuns = 12;
 
 std::string shell_quoted(const fs::path& p) { return "\"" + p.string() + "\""; }
 
-// Every file under `root` by relative path, summary.json without its wall_time_s line (the one
-// field that differs between two runs of the same config).
-std::map<std::string, std::string> tree(const fs::path& root, bool strip_wall_time = true) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(root)) {
-    if (!e.is_regular_file()) continue;
-    std::string text = test::read_text(e.path().string());
-    if (strip_wall_time && e.path().filename() == "summary.json") {
-      const auto at = text.find("\"wall_time_s\"");
-      REQUIRE(at != std::string::npos);
-      text.erase(at, text.find('\n', at) - at);
-    }
-    out[fs::relative(e.path(), root).string()] = text;
-  }
-  return out;
-}
-
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
   std::size_t start = 0;
@@ -101,23 +84,6 @@ std::size_t count_summaries(const fs::path& sweep_dir) {
     if (e.is_directory() && fs::exists(e.path() / "summary.json")) ++n;
   }
   return n;
-}
-
-// Runs the fdcmac program in the background, output to `log`; returns its pid.
-pid_t spawn_cli(const std::vector<std::string>& args, const std::string& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 1);
-    ::dup2(fd, 2);
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(FDCMAC_CLI_PATH));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(FDCMAC_CLI_PATH, argv.data());
-    ::_exit(127);
-  }
-  return pid;
 }
 
 struct Fixture {
@@ -201,8 +167,8 @@ TEST_CASE("batch: -j 1 and -j 2 give byte-identical outputs, and a run depends o
   const auto two = f.run("j2", "-j 2");
   INFO(two.output);
   REQUIRE(two.status == 0);
-  const auto a = tree(f.sweep_dir("j1"));
-  const auto b = tree(f.sweep_dir("j2"));
+  const auto a = test::tree(f.sweep_dir("j1"));
+  const auto b = test::tree(f.sweep_dir("j2"));
   CHECK(a.size() == 2 + 4 * kRuns);  // sweep-plan.yaml, sweep.csv, four files per run
   REQUIRE(a.size() == b.size());
   for (const auto& [path, text] : a) {
@@ -233,8 +199,8 @@ TEST_CASE("batch: the learning controller is deterministic across threads too", 
       "sweep:\n  arm.payload: [0, 1]\n  controller.type: [forward_cmac, computed_torque]\n");
   REQUIRE(f.run("j1", "-q -j 1").status == 0);
   REQUIRE(f.run("j2", "-q -j 2").status == 0);
-  const auto a = tree(f.sweep_dir("j1"));
-  const auto b = tree(f.sweep_dir("j2"));
+  const auto a = test::tree(f.sweep_dir("j1"));
+  const auto b = test::tree(f.sweep_dir("j2"));
   CHECK(a.size() == 2 + 4 * 4);
   CHECK(a == b);
   // The CMAC runs have columns computed torque lacks: the union, empty cells where absent.
@@ -295,12 +261,12 @@ TEST_CASE("batch: --resume after a simulated interruption reruns only the incomp
   fs::remove(sd / "payload=1.5,gain=5" / "summary.json");
   fs::remove_all(sd / "payload=0.5,gain=0.5");
   fs::remove(sd / "sweep.csv");
-  const auto before = tree(sd, false);  // with wall_time_s: a rerun would change it
+  const auto before = test::tree(sd, false);  // with wall_time_s: a rerun would change it
   const auto r = f.run("out", "-j 2 --resume");
   INFO(r.output);
   REQUIRE(r.status == 0);
   CHECK_THAT(r.output, Contains("12 ok, 0 diverged (3 run now, 9 skipped as complete)"));
-  const auto after = tree(sd, false);
+  const auto after = test::tree(sd, false);
   for (const auto& [path, text] : before) {
     if (fs::path(path).filename() != "summary.json") continue;
     CAPTURE(path);
@@ -331,12 +297,12 @@ TEST_CASE("batch: a shard, then --resume of the whole sweep, completes it withou
   CHECK(count_summaries(sd) == 4);
   CHECK_FALSE(fs::exists(sd / "sweep.csv"));
   CHECK(fs::exists(sd / "sweep-shard-2-of-3.csv"));
-  const auto before = tree(sd, false);
+  const auto before = test::tree(sd, false);
   const auto r = f.run("out", "--resume");
   INFO(r.output);
   REQUIRE(r.status == 0);
   CHECK_THAT(r.output, Contains("(8 run now, 4 skipped as complete)"));
-  const auto after = tree(sd, false);
+  const auto after = test::tree(sd, false);
   for (const auto& [path, text] : before) {
     if (fs::path(path).filename() != "summary.json") continue;
     CAPTURE(path);
@@ -429,7 +395,7 @@ TEST_CASE("batch: Ctrl-C stops the sweep cleanly with status 130 and --resume fi
   Fixture f(yaml.c_str());
   REQUIRE(f.run("ref", "-q").status == 0);
   const fs::path sd = f.sweep_dir("out");
-  const pid_t pid = spawn_cli({"run", f.config, "--out", (f.dir.path() / "out").string(), "-j", "1"}, f.dir.file("int.log"));
+  const pid_t pid = test::spawn_cli({"run", f.config, "--out", (f.dir.path() / "out").string(), "-j", "1"}, f.dir.file("int.log"));
   REQUIRE(pid > 0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (count_summaries(sd) == 0 && std::chrono::steady_clock::now() < deadline) {
@@ -456,12 +422,12 @@ TEST_CASE("batch: Ctrl-C stops the sweep cleanly with status 130 and --resume fi
       for (const char* file : {"config.yaml", "iterations.csv", "trace.csv"}) CHECK(fs::exists(e.path() / file));
     }
   }
-  const auto before = tree(sd, false);
+  const auto before = test::tree(sd, false);
   const auto r = f.run("out", "-j 2 --resume");
   INFO(r.output);
   REQUIRE(r.status == 0);
   CHECK_THAT(r.output, Contains(fmt::format("({} run now, {} skipped as complete)", 60 - complete, complete)));
-  const auto after = tree(sd, false);
+  const auto after = test::tree(sd, false);
   for (const auto& [path, text] : before) {
     if (fs::path(path).filename() != "summary.json") continue;
     CAPTURE(path);

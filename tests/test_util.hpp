@@ -4,9 +4,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include <catch2/catch.hpp>
+#include <fcntl.h>
+#include <sys/types.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace fdcmac::test {
@@ -51,15 +57,55 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-// Runs the fdcmac program with `args` (shell syntax), capturing its output.
-inline CommandResult run_cli(const std::string& args, const TempDir& scratch) {
+// Runs a shell command (sh syntax), capturing its output.
+inline CommandResult run_shell(const std::string& command, const TempDir& scratch) {
   const std::string log = scratch.file("cli-output.txt");
-  const std::string cmd = std::string("\"") + FDCMAC_CLI_PATH + "\" " + args + " >\"" + log + "\" 2>&1";
+  const std::string cmd = command + " >\"" + log + "\" 2>&1";
   const int raw = std::system(cmd.c_str());
   CommandResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   r.output = read_text(log);
   return r;
+}
+
+// Runs the fdcmac program with `args` (shell syntax), capturing its output.
+inline CommandResult run_cli(const std::string& args, const TempDir& scratch) {
+  return run_shell(std::string("\"") + FDCMAC_CLI_PATH + "\" " + args, scratch);
+}
+
+// Every file under `root` by relative path, summary.json without its wall_time_s line (the one
+// field that differs between two runs of the same config).
+inline std::map<std::string, std::string> tree(const std::filesystem::path& root, bool strip_wall_time = true) {
+  namespace fs = std::filesystem;
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (!e.is_regular_file()) continue;
+    std::string text = read_text(e.path().string());
+    if (strip_wall_time && e.path().filename() == "summary.json") {
+      const auto at = text.find("\"wall_time_s\"");
+      REQUIRE(at != std::string::npos);
+      text.erase(at, text.find('\n', at) - at);
+    }
+    out[fs::relative(e.path(), root).string()] = text;
+  }
+  return out;
+}
+
+// Runs the fdcmac program in the background, output to `log`; returns its pid.
+inline pid_t spawn_cli(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, 1);
+    ::dup2(fd, 2);
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(FDCMAC_CLI_PATH));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(FDCMAC_CLI_PATH, argv.data());
+    ::_exit(127);
+  }
+  return pid;
 }
 
 }  // namespace fdcmac::test

@@ -1,5 +1,7 @@
 #include "fdcmac/io/yaml_reader.hpp"
 
+#include <chrono>
+
 #include <catch2/catch.hpp>
 
 using namespace fdcmac;
@@ -86,4 +88,46 @@ TEST_CASE("yaml reader: edit distance and suggestions", "[config]") {
   CHECK(edit_distance("", "abc") == 3);
   CHECK(did_you_mean("itrations", {"iterations", "name"}) == "; did you mean 'iterations'?");
   CHECK(did_you_mean("zzzzzz", {"iterations", "name"}).empty());
+}
+
+namespace {
+
+// Nine levels of ten aliases: 1 KB of text whose expansion has 10^9 leaves.
+std::string alias_bomb() {
+  std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level <= 9; ++level) {
+    text += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
+    for (int i = 0; i < 10; ++i) text += std::string(i ? ", " : "") + "*a" + std::to_string(level - 1);
+    text += "]\n";
+  }
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("reliability: a YAML alias bomb is refused at its first anchor, at once", "[reliability][config]") {
+  const std::string bomb = alias_bomb();
+  CHECK(bomb.size() < 1100);
+  const auto start = std::chrono::steady_clock::now();
+  CHECK_THAT(error_of([&] { YamlDocument::from_string(bomb, "bomb.yaml"); }),
+             Contains("bomb.yaml:1:5: an anchor (&a0) is not accepted in a config"));
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(1));
+  // An alias alone, a merge key, and one in a --set value (a sweep value goes the same way).
+  CHECK_THAT(error_of([] { YamlDocument::from_string("a: 1\nb: *a\n", "alias.yaml"); }), Contains("alias.yaml:2:4: "));
+  CHECK_THAT(error_of([] { YamlDocument::from_string("base: &b {m1: 1}\narm:\n  <<: *b\n", "merge.yaml"); }),
+             Contains("merge.yaml:1:7: an anchor (&b)"));
+  auto doc = YamlDocument::from_string("arm: {m1: 1}\n", "o.yaml");
+  CHECK_THAT(error_of([&] { doc.apply_override("arm={m1: &x 2, m2: *x}"); }), Contains("--set arm={m1: &x 2, m2: *x}:1:6: an anchor (&x)"));
+  // '&' and '*' inside quoted text or comments are plain characters.
+  CHECK_NOTHROW(YamlDocument::from_string("name: \"a&b*c\"  # & and * in a comment\n", "q.yaml"));
+}
+
+TEST_CASE("reliability: a second YAML document is an error, not dropped", "[reliability][config]") {
+  CHECK_THAT(error_of([] { YamlDocument::from_string("iterations: 1\n---\niterations: 2\n", "two.yaml"); }),
+             Contains("two.yaml:2:1: a second YAML document ('---') is not accepted"));
+  CHECK_THAT(error_of([] { YamlDocument::from_string("iterations: 1\n...\n---\nname: x\n", "end.yaml"); }),
+             Contains("end.yaml:3:1: a second YAML document"));
+  // One document, with its markers, is fine.
+  const auto one = YamlDocument::from_string("---\niterations: 1\n...\n", "one.yaml");
+  CHECK(one.root()["iterations"].as<int>() == 1);
 }

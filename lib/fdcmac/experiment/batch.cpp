@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/io/config_error.hpp"
 
 namespace fdcmac {
@@ -98,10 +99,15 @@ BatchReport run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
       const BatchJob& job = jobs[i];
       JobOutcome outcome;
       try {
+        remove_stale_temp_files(job.dir);  // a kill -9 before a rename left them
         if (options.resume && run_state(job.dir, config_hash(job.config)) == RunState::complete) {
           outcome.state = JobState::skipped;
         } else {
           ExperimentResult result = run_experiment(job.config);
+          if (options.before_write) {
+            std::lock_guard<std::mutex> lock(mutex);
+            options.before_write(i);
+          }
           write_run(job.dir, job.config, result);
           outcome.state = JobState::done;
           outcome.status = result.simulation.status;

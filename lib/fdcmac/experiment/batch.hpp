@@ -8,6 +8,8 @@
 //   finish and write their files. A job never started leaves its directory as it was.
 // - Resume: a job whose directory holds a summary.json with the config_hash of its config is
 //   complete and is skipped, not run again.
+// - Leftovers: before a job is taken, the temporaries in its directory of processes no longer
+//   alive (a kill -9 between create and rename) are removed (remove_stale_temp_files).
 // - Shards: job i (0-based, in command-line order) belongs to shard K of N (1-based) when
 //   i mod N = K − 1 — round-robin, so every shard gets a mix of the sweep's axes and the shard
 //   sizes differ by at most one.
@@ -47,6 +49,9 @@ struct BatchOptions {
   bool resume = false;
   // Polled before each job is taken; typically interrupt_flag() (set by SIGINT/SIGTERM).
   const std::atomic<int>* stop = nullptr;
+  // Called just before a job's results are written into its directory (not for skipped jobs),
+  // from a worker thread, one call at a time.
+  std::function<void(std::size_t job)> before_write;
   // Called once per skipped, done or failed job, from a worker thread, one call at a time.
   std::function<void(std::size_t job, const JobOutcome& outcome)> on_finished;
 };

@@ -418,7 +418,7 @@ std::string to_yaml(const ExperimentConfig& c) {
 ExperimentConfig load_experiment(const std::string& path, const std::vector<std::string>& overrides) {
   YamlDocument doc = YamlDocument::from_file(path);
   for (const auto& o : overrides) doc.apply_override(o);
-  return parse_experiment(doc, std::filesystem::path(path).stem().string());
+  return parse_experiment(doc, default_config_name(path));
 }
 
 }  // namespace fdcmac

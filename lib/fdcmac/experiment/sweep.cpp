@@ -4,9 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -16,6 +14,8 @@ namespace {
 
 // A directory name must stay well inside NAME_MAX (255 bytes on Linux file systems).
 constexpr std::size_t kMaxIdLength = 200;
+// Runs between two progress reports while a sweep is expanded.
+constexpr std::size_t kProgressEvery = 256;
 
 const std::vector<std::string> kRangeKeys{"from", "to", "step", "count"};
 
@@ -267,15 +267,6 @@ class BlockParser {
   const YamlDocument& doc_;
 };
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(fmt::format("{}: cannot open config file", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ConfigError(fmt::format("{}: cannot read config file", path));
-  return text.str();
-}
-
 // The document of the experiment without its sweep block, after the --set overrides.
 YamlDocument base_document(const std::string& text, const std::string& source,
                            const std::vector<std::string>& overrides, YAML::Node* block) {
@@ -392,7 +383,8 @@ std::vector<SweepAxis> parse_sweep_block(const YamlDocument& doc, const YAML::No
 
 std::optional<Sweep> load_sweep_from_string(const std::string& text, const std::string& source,
                                             const std::string& default_name,
-                                            const std::vector<std::string>& overrides) {
+                                            const std::vector<std::string>& overrides,
+                                            const SweepProgress& progress) {
   YAML::Node block;
   YamlDocument base = base_document(text, source, overrides, &block);
   if (!block.IsDefined()) return std::nullopt;
@@ -429,7 +421,7 @@ std::optional<Sweep> load_sweep_from_string(const std::string& text, const std::
   }
   const std::vector<std::string> labels = run_id_labels(sweep.keys);
   std::map<std::string, std::size_t> ids;
-  sweep.runs.reserve(total);
+  // No reserve(total): a run is ~2 KB and total may be 10^6; memory grows with the runs validated.
   std::vector<std::size_t> digit(sweep.axes.size(), 0);
   for (std::size_t index = 0; index < total; ++index) {
     // Mixed-radix digits of `index`, the last axis fastest.
@@ -472,14 +464,13 @@ std::optional<Sweep> load_sweep_from_string(const std::string& text, const std::
     }
     run.config.name = run_name(sweep.name, run.id);
     sweep.runs.push_back(std::move(run));
+    if (progress && (index + 1 == total || (index + 1) % kProgressEvery == 0)) progress(index + 1, total);
   }
   return sweep;
 }
 
 std::optional<Sweep> load_sweep(const std::string& path, const std::vector<std::string>& overrides) {
-  // from_file first, for its messages about unreadable files; then the text for each run.
-  (void)YamlDocument::from_file(path);
-  return load_sweep_from_string(read_file(path), path, std::filesystem::path(path).stem().string(), overrides);
+  return load_sweep_from_string(read_config_text(path), path, default_config_name(path), overrides);
 }
 
 }  // namespace fdcmac

@@ -28,6 +28,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,13 +73,17 @@ inline constexpr std::size_t kMaxSweepRuns = 1000000;
 // naming <file>:<line>:<col> and the sweep key for every malformed entry.
 std::vector<SweepAxis> parse_sweep_block(const YamlDocument& doc, const YAML::Node& block);
 
+// Told, every so often while a sweep is expanded, how many of its `total` runs are validated.
+using SweepProgress = std::function<void(std::size_t done, std::size_t total)>;
+
 // The experiment in `text` (named `source` in messages, `default_name` when it has no name key)
 // with `overrides` applied: nullopt when it has no sweep block, else the expanded sweep with
 // every run validated. Throws ConfigError.
 std::optional<Sweep> load_sweep_from_string(const std::string& text, const std::string& source,
                                             const std::string& default_name,
-                                            const std::vector<std::string>& overrides = {});
-// Same, reading the file at `path` (default name: the file's stem).
+                                            const std::vector<std::string>& overrides = {},
+                                            const SweepProgress& progress = nullptr);
+// Same, reading the file at `path` (default name: default_config_name(path)); the file is read once.
 std::optional<Sweep> load_sweep(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // Labels of the swept keys in run ids: leaf names, or full paths where leaves clash.

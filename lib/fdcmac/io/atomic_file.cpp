@@ -9,14 +9,51 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <signal.h>
 #include <unistd.h>
 
 namespace fdcmac {
 
+namespace {
+
+constexpr const char* kTempMarker = ".tmp-";
+
+// The pid in a temporary's name ".<name>.tmp-<pid>", or 0 when the name is not one.
+long temp_file_pid(const std::string& name) {
+  const auto at = name.rfind(kTempMarker);
+  if (name.empty() || name[0] != '.' || at == std::string::npos) return 0;
+  const std::string digits = name.substr(at + std::strlen(kTempMarker));
+  if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return 0;
+  return std::stol(digits);
+}
+
+// kill(pid, 0) probes without sending: ESRCH means no such process (EPERM: alive, not ours).
+bool process_alive(long pid) { return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH; }
+
+}  // namespace
+
+std::string atomic_temp_path(const std::string& target, long pid) {
+  const std::filesystem::path t(target);
+  return (t.parent_path() / fmt::format(".{}{}{}", t.filename().string(), kTempMarker, pid)).string();
+}
+
+std::size_t remove_stale_temp_files(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::size_t removed = 0;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const long pid = temp_file_pid(it->path().filename().string());
+    if (pid <= 0 || process_alive(pid)) continue;
+    std::error_code rm;
+    if (fs::remove(it->path(), rm)) ++removed;
+  }
+  return removed;
+}
+
 void write_file_atomically(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  const fs::path tmp = target.parent_path() / fmt::format(".{}.tmp-{}", target.filename().string(), ::getpid());
+  const fs::path tmp = atomic_temp_path(path, ::getpid());
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) throw std::runtime_error(fmt::format("cannot create {}: {}", tmp.string(), std::strerror(errno)));
   const bool written = std::fwrite(content.data(), 1, content.size(), f) == content.size();

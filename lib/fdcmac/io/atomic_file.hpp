@@ -3,12 +3,21 @@
 // the target (rename is atomic within one file system).
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace fdcmac {
 
 // Throws std::runtime_error naming the path on any failure; the temporary is removed.
 void write_file_atomically(const std::string& path, const std::string& content);
+
+// The temporary of `target` written by process `pid`: <dir>/.<name>.tmp-<pid>.
+std::string atomic_temp_path(const std::string& target, long pid);
+
+// Removes the temporaries in `dir` (not below it) left by processes that no longer run — a
+// kill -9 between create and rename — and returns how many. A temporary of a live process
+// (this one included) stays: it is being written. A missing directory holds none.
+std::size_t remove_stale_temp_files(const std::string& dir);
 
 // The whole file as bytes; false if it cannot be opened or read.
 bool read_whole_file(const std::string& path, std::string& out);

@@ -1,11 +1,19 @@
 #include "fdcmac/io/yaml_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstring>
+#include <filesystem>
 #include <sstream>
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 namespace fdcmac {
 namespace {
@@ -43,24 +51,106 @@ void check_duplicate_keys(const YAML::Node& node, const std::string& source, con
   }
 }
 
+// Walks the parser's events (before any tree is built) and refuses what a config must not hold:
+// an anchor or alias, whose expansion is unbounded, and a second document.
+class StructureCheck : public YAML::EventHandler {
+ public:
+  explicit StructureCheck(const std::string& source) : source_(source) {}
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1) {
+      throw ConfigError(fmt::format("{}: a second YAML document ('---') is not accepted: a config is one document",
+                                    mark_text(source_, mark)));
+    }
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { refuse(mark, "an alias (*name)"); }
+  void OnAnchor(const YAML::Mark& mark, const std::string& name) override {
+    refuse(mark, fmt::format("an anchor (&{})", name));
+  }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+
+ private:
+  [[noreturn]] void refuse(const YAML::Mark& mark, const std::string& what) const {
+    throw ConfigError(fmt::format("{}: {} is not accepted in a config: anchors and aliases can expand without bound; "
+                                  "write the value out", mark_text(source_, mark), what));
+  }
+  const std::string& source_;
+  int documents_ = 0;
+};
+
 YAML::Node parse(const std::string& text, const std::string& source) {
   try {
+    // An anchor needs '&', an alias '*', a second document "---" or "...": without them (most
+    // configs, and every sweep run's re-read of one) the event pass cannot find anything.
+    if (text.find_first_of("&*") != std::string::npos || text.find("---") != std::string::npos ||
+        text.find("...") != std::string::npos) {
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      StructureCheck check(source);
+      while (parser.HandleNextDocument(check)) {
+      }
+    }
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(fmt::format("{}: malformed YAML: {}", mark_text(source, e.mark), e.msg));
   }
 }
 
+bool is_digits(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char ch) { return std::isdigit(ch) != 0; });
+}
+
+[[noreturn]] void read_error(const std::string& path, const char* verb, const std::string& why) {
+  throw ConfigError(fmt::format("{}: cannot {} config file: {}", path, verb, why));
+}
+
 }  // namespace
 
-YamlDocument YamlDocument::from_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(fmt::format("{}: cannot open config file", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ConfigError(fmt::format("{}: cannot read config file", path));
-  return from_string(text.str(), path);
+std::string read_config_text(const std::string& path) {
+  const bool standard_input = path == "-";
+  const int fd = standard_input ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) read_error(path, "open", std::strerror(errno));
+  struct FdCloser {
+    int fd;
+    bool owned;
+    ~FdCloser() {
+      if (owned) ::close(fd);
+    }
+  } closer{fd, !standard_input};
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) read_error(path, "read", std::strerror(EISDIR));
+  // read(2) until end of file: an error (EIO from /proc/self/mem, say) must not look like the end.
+  std::string text;
+  char buf[65536];
+  while (true) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) read_error(path, "read", std::strerror(errno));
+    if (n == 0) return text;
+    text.append(buf, static_cast<std::size_t>(n));
+    if (text.size() > kMaxConfigBytes) {
+      read_error(path, "read", fmt::format("more than {} bytes (a config is a few KB)", kMaxConfigBytes));
+    }
+  }
 }
+
+std::string default_config_name(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (path == "-" || path == "/dev/stdin") return "stdin";
+  // /dev/fd/N, /proc/self/fd/N, /proc/<pid>/fd/N: a descriptor, usually <(...); its stem is N.
+  const fs::path p(path);
+  if (is_digits(p.filename().string()) && p.parent_path().filename() == "fd") {
+    return p.filename() == "0" ? "stdin" : "pipe";
+  }
+  return p.stem().string();
+}
+
+YamlDocument YamlDocument::from_file(const std::string& path) { return from_string(read_config_text(path), path); }
 
 YamlDocument YamlDocument::from_string(const std::string& text, const std::string& source_name) {
   YAML::Node root = parse(text, source_name);

@@ -6,8 +6,13 @@
 // finish() rejects every key nobody asked for, with a did-you-mean suggestion. Every error is
 // a ConfigError whose message is "<where>: <key.path>: expected <what>, got <value>", where
 // <where> is file:line:column (1-based) or the --set text that supplied the value.
+//
+// A config is one YAML document without anchors or aliases: a second document (`---`) would
+// be dropped by the loader, and aliases let a 1 KB file expand to 10^9 nodes (an "alias bomb")
+// that every walk over the tree follows; both are refused at their file:line:column.
 #pragma once
 
+#include <cstddef>
 #include <map>
 #include <string>
 #include <utility>
@@ -18,6 +23,19 @@
 #include "fdcmac/io/config_error.hpp"
 
 namespace fdcmac {
+
+// Configs are a few KB; the bound stops an endless input (/dev/zero, a runaway pipe).
+inline constexpr std::size_t kMaxConfigBytes = std::size_t{16} << 20;
+
+// The whole text of the config `path`, read exactly once: "-" is standard input, and pipes,
+// FIFOs, process substitution (<(...)) and /dev/stdin work. Throws ConfigError
+// "<path>: cannot open config file: <errno text>" (or "cannot read", for a read error such as
+// /proc/self/mem's EIO, a directory, or more than kMaxConfigBytes).
+std::string read_config_text(const std::string& path);
+
+// The experiment name of a config without a `name:` key: the file's stem; "stdin" for "-" and
+// /dev/stdin; "pipe" for a descriptor path such as process substitution's /dev/fd/63.
+std::string default_config_name(const std::string& path);
 
 class YamlDocument {
  public:

@@ -45,6 +45,19 @@ void check_path_point(const ArmParams& arm, const Vec2& p, int side) {
   }
 }
 
+// Whether the path was already found trackable: it depends on the square's geometry and the
+// link lengths alone, so a sweep that varies neither (payload, gains, …) need not sample the
+// same 4000 points for every run — they were ~60% of planning a sweep run. Per thread, the
+// last geometry that passed; a failing one is sampled again, for its message.
+struct PathKey {
+  double cx, cy, side, l1, l2;
+  bool ccw;
+  bool operator==(const PathKey& o) const {
+    return cx == o.cx && cy == o.cy && side == o.side && l1 == o.l1 && l2 == o.l2 && ccw == o.ccw;
+  }
+};
+thread_local PathKey g_last_trackable{0, 0, 0, 0, 0, false};  // side 0 is never valid
+
 }  // namespace
 
 SquareTask::SquareTask(const SquareTaskParams& params, const ArmParams& arm)
@@ -82,12 +95,15 @@ SquareTask::SquareTask(const SquareTaskParams& params, const ArmParams& arm)
   // Sides are straight segments, so sampling them in arc length (not time) covers them evenly.
   // 1000 samples per side: at the default side this is 0.2 mm apart.
   constexpr int kSamples = 1000;
+  const PathKey key{params.center(0), params.center(1), params.side, arm.l1, arm.l2, params.counter_clockwise};
+  if (key == g_last_trackable) return;
   for (int k = 0; k < 4; ++k) {
     for (int i = 0; i < kSamples; ++i) {
       const double s = params.side * static_cast<double>(i) / kSamples;
       check_path_point(arm_, corners_[k] + s * directions_[k], k);
     }
   }
+  g_last_trackable = key;
 }
 
 Vec2 SquareTask::corner(int k) const {

@@ -1,0 +1,86 @@
+// Crash consistency (issue 12): a sweep killed with SIGKILL at any moment — while planning,
+// mid-run, between a temporary's create and its rename, while writing sweep.csv — and then
+// rerun with --resume ends with the tree of an uninterrupted run, byte for byte (summary.json's
+// wall_time_s aside), and no temporary file. The moments are drawn from a seeded generator over
+// the length of an uninterrupted run, so a failure reproduces from its printed seed and delay.
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <random>
+#include <thread>
+
+#include <catch2/catch.hpp>
+#include <sys/wait.h>
+
+#include "test_util.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// 8 one-lap computed-torque runs; a trace row every 20 steps makes each run's files ~0.3 MB,
+// so a kill often lands inside a write.
+const char* const kSweep =
+    "name: crash\niterations: 1\ncontroller: {type: computed_torque}\noutput: {trace_stride: 20}\n"
+    "sweep:\n  arm.payload: [0, 0.5, 1, 1.5]\n  controller.gain: [0.5, 2]\n";
+
+std::vector<std::string> temporaries(const fs::path& root) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (e.path().filename().string().find(".tmp-") != std::string::npos) out.push_back(e.path().string());
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("reliability: a sweep killed at 20 random moments and resumed ends byte-identical, without temporaries",
+          "[reliability][crash]") {
+  fdcmac::test::TempDir dir("crash");
+  const std::string config = dir.file("crash.yaml");
+  fdcmac::test::write_text(config, kSweep);
+  const auto start = std::chrono::steady_clock::now();
+  const auto ref = fdcmac::test::run_cli("run \"" + config + "\" --out \"" + dir.file("ref") + "\" -q -j 2", dir);
+  const double full_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  REQUIRE(ref.status == 0);
+  const auto expected = fdcmac::test::tree(dir.path() / "ref" / "crash");
+  REQUIRE(expected.count("sweep.csv") == 1);
+
+  constexpr unsigned kSeed = 20261215;
+  constexpr int kKills = 20;
+  std::mt19937 rng(kSeed);
+  // Moments over the whole uninterrupted run and a little beyond (a kill after the end is a
+  // complete run: --resume must then change nothing).
+  std::uniform_real_distribution<double> moment(0.0, 1.1 * full_s);
+  int killed_midway = 0;
+  for (int k = 0; k < kKills; ++k) {
+    const double delay = moment(rng);
+    const std::string jobs = k % 2 == 0 ? "1" : "2";
+    CAPTURE(kSeed, k, delay, jobs, full_s);
+    const fs::path out = dir.path() / ("out" + std::to_string(k));
+    const pid_t pid = fdcmac::test::spawn_cli({"run", config, "--out", out.string(), "-q", "-j", jobs},
+                                              dir.file("kill.log"));
+    REQUIRE(pid > 0);
+    std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+    ::kill(pid, SIGKILL);
+    int raw = 0;
+    REQUIRE(::waitpid(pid, &raw, 0) == pid);
+    if (WIFSIGNALED(raw)) ++killed_midway;
+
+    const auto resumed = fdcmac::test::run_cli("run \"" + config + "\" --out \"" + out.string() + "\" -q --resume -j 2", dir);
+    INFO(resumed.output);
+    REQUIRE(resumed.status == 0);
+    const fs::path sweep_dir = out / "crash";
+    CHECK(temporaries(sweep_dir).empty());
+    const auto actual = fdcmac::test::tree(sweep_dir);
+    CHECK(actual.size() == expected.size());
+    for (const auto& [path, text] : expected) {
+      CAPTURE(path);
+      REQUIRE(actual.count(path) == 1);
+      CHECK(actual.at(path) == text);
+    }
+    fs::remove_all(out);
+  }
+  // Most moments fall inside the run; a seed whose kills all came too late would test little.
+  CHECK(killed_midway >= kKills / 2);
+}
