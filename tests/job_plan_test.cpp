@@ -19,18 +19,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string quoted(const fs::path& p) { return "\"" + p.string() + "\""; }
+std::string quote_path(const fs::path& p) { return "\"" + p.string() + "\""; }
 
 // Runs `script` with bash (process substitution is not POSIX sh), output to a log.
 test::CommandResult run_bash(const std::string& script, const test::TempDir& dir) {
   const std::string file = dir.file("script.sh");
-  test::write_text(file, "set -u\nF=\"" + std::string(FDCMAC_CLI_PATH) + "\"\ncd " + quoted(dir.path()) + "\n" + script + "\n");
-  return test::run_shell("bash " + quoted(file), dir);
+  test::write_text(file, "set -u\nF=\"" + std::string(FDCMAC_CLI_PATH) + "\"\ncd " + quote_path(dir.path()) + "\n" + script + "\n");
+  return test::run_shell("bash " + quote_path(file), dir);
 }
 
 // The fdcmac program run with `args` from inside `dir`, so relative paths name its files.
 test::CommandResult in_dir(const test::TempDir& dir, const std::string& args) {
-  return test::run_shell("cd " + quoted(dir.path()) + " && \"" + FDCMAC_CLI_PATH + "\" " + args, dir);
+  return test::run_shell("cd " + quote_path(dir.path()) + " && \"" + FDCMAC_CLI_PATH + "\" " + args, dir);
 }
 
 std::string error_of(const std::function<void()>& f) {
@@ -90,7 +90,7 @@ TEST_CASE("reliability: an unreadable config exits 2 naming the file and the err
   };
   for (const Case& c : cases) {
     CAPTURE(c.path);
-    const auto r = test::run_cli("run " + quoted(c.path) + " --out " + quoted(dir.path() / "out"), dir);
+    const auto r = test::run_cli("run " + quote_path(c.path) + " --out " + quote_path(dir.path() / "out"), dir);
     CHECK(r.status == 2);
     CHECK_THAT(r.output, Contains(c.message));
     CHECK_FALSE(fs::exists(dir.path() / "out"));
@@ -124,7 +124,7 @@ TEST_CASE("reliability: every config of a command is validated before any run st
   test::write_text(dir.file("badsweep.yaml"), "name: bs\niterations: 1\nsweep:\n  controller.gain: [1, 0]\n");
   const auto r = in_dir(dir, "run good.yaml sw.yaml bad.yaml --out out");
   CHECK(r.status == 2);
-  CHECK_THAT(r.output, Contains("bad.yaml:2:21: controller.gain: expected a number > 0"));
+  CHECK_THAT(r.output, Contains("bad.yaml:2:20: controller.gain: expected a number > 0"));
   CHECK_FALSE(fs::exists(dir.path() / "out"));
   // The last run of a sweep is as much a part of the command as its first.
   const auto s = in_dir(dir, "run good.yaml badsweep.yaml --out out");

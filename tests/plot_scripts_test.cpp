@@ -14,19 +14,10 @@ namespace {
 namespace fs = std::filesystem;
 using fdcmac::test::CommandResult;
 using fdcmac::test::read_text;
+using fdcmac::test::run_shell;
 using fdcmac::test::TempDir;
 
 const std::string kSource = FDCMAC_SOURCE_DIR;
-
-// Runs a shell command, capturing stdout and stderr together.
-CommandResult run_shell(const std::string& command, const TempDir& scratch) {
-  const std::string log = scratch.file("shell-output.txt");
-  const int raw = std::system((command + " >\"" + log + "\" 2>&1").c_str());
-  CommandResult r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.output = read_text(log);
-  return r;
-}
 
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
