@@ -125,6 +125,38 @@ void print_run_line(const ExperimentConfig& config, const std::string& dir, cons
              it.at(last, it.column("max_pos_err_m")), o.wall_time_s, dir);
 }
 
+// "planning <path>: k/N runs validated" on stderr while a large sweep is expanded, at most a
+// few times a second; wiped when planning ends.
+class PlanningProgress {
+ public:
+  explicit PlanningProgress(bool enabled) : enabled_(enabled) {}
+  ~PlanningProgress() { clear(); }
+  PlanProgress callback() {
+    if (!enabled_) return nullptr;
+    return [this](const std::string& path, std::size_t done, std::size_t total) {
+      const auto now = Clock::now();
+      if (done < total && now - last_ < std::chrono::milliseconds(250)) return;
+      last_ = now;
+      const std::string line = fmt::format("fdcmac: planning {}: {}/{} runs validated", path, done, total);
+      fmt::print(stderr, "\r{}{:{}}", line, "", width_ > line.size() ? width_ - line.size() : 0);
+      std::fflush(stderr);
+      width_ = line.size();
+    };
+  }
+  void clear() {
+    if (width_ == 0) return;
+    fmt::print(stderr, "\r{:{}}\r", "", width_);
+    std::fflush(stderr);
+    width_ = 0;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  const bool enabled_;
+  Clock::time_point last_ = Clock::now();
+  std::size_t width_ = 0;
+};
+
 }  // namespace
 
 void add_run_command(CLI::App& app, RunOptions& options) {
@@ -158,38 +190,6 @@ void add_run_command(CLI::App& app, RunOptions& options) {
   CLI::Option* quiet = run->add_flag("-q,--quiet", options.quiet, "Print nothing but errors (no progress either)");
   run->add_flag("--progress", options.progress, "Show progress on stderr even when it is not a terminal")->excludes(quiet);
 }
-
-// "planning <path>: k/N runs validated" on stderr while a large sweep is expanded, at most a
-// few times a second; wiped when planning ends.
-class PlanningProgress {
- public:
-  explicit PlanningProgress(bool enabled) : enabled_(enabled) {}
-  ~PlanningProgress() { clear(); }
-  PlanProgress callback() {
-    if (!enabled_) return nullptr;
-    return [this](const std::string& path, std::size_t done, std::size_t total) {
-      const auto now = Clock::now();
-      if (done < total && now - last_ < std::chrono::milliseconds(250)) return;
-      last_ = now;
-      const std::string line = fmt::format("fdcmac: planning {}: {}/{} runs validated", path, done, total);
-      fmt::print(stderr, "\r{}{:{}}", line, "", width_ > line.size() ? width_ - line.size() : 0);
-      std::fflush(stderr);
-      width_ = line.size();
-    };
-  }
-  void clear() {
-    if (width_ == 0) return;
-    fmt::print(stderr, "\r{:{}}\r", "", width_);
-    std::fflush(stderr);
-    width_ = 0;
-  }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  const bool enabled_;
-  Clock::time_point last_ = Clock::now();
-  std::size_t width_ = 0;
-};
 
 int run_command(const RunOptions& options) {
   const bool show_progress = options.progress || (!options.quiet && ::isatty(STDERR_FILENO) == 1);

@@ -12,7 +12,6 @@
 namespace {
 
 namespace fs = std::filesystem;
-using fdcmac::test::CommandResult;
 using fdcmac::test::read_text;
 using fdcmac::test::run_shell;
 using fdcmac::test::TempDir;

@@ -5,16 +5,18 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "fdcmac/experiment/sweep.hpp"
 #include "fdcmac/io/config_error.hpp"
 
 namespace {
 
-// Planning a large sweep is linear but not instant (docs/reliability.md); the fuzzer checks the
-// first runs of one, as their validation is the same code for every run.
+// Planning a large sweep is linear but not instant (docs/reliability.md: ~6 ms a run under
+// ASan); the fuzzer checks the first runs of one, as their validation is the same code for
+// every run, and stays well inside libFuzzer's 1 s (wall clock) on a loaded machine.
 struct EnoughRuns {};
-constexpr std::size_t kRunsChecked = 256;
+constexpr std::size_t kRunsChecked = 16;
 
 }  // namespace
 
@@ -24,8 +26,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto on_run = [](std::size_t done, std::size_t) {
       if (done >= kRunsChecked) throw EnoughRuns{};
     };
-    (void)fdcmac::load_sweep_from_string(text, "fuzz.yaml", "fuzz", {}, on_run);
-    (void)fdcmac::load_sweep_from_string(text, "fuzz.yaml", "fuzz", {"controller.gain=2"}, on_run);
+    // Half the inputs with a --set on top, where overrides meet the file's keys and sweeps.
+    const std::vector<std::string> overrides = size % 2 ? std::vector<std::string>{"controller.gain=2"}
+                                                        : std::vector<std::string>{};
+    (void)fdcmac::load_sweep_from_string(text, "fuzz.yaml", "fuzz", overrides, on_run);
   } catch (const fdcmac::ConfigError&) {
   } catch (const EnoughRuns&) {
   }

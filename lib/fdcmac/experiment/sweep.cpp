@@ -15,7 +15,7 @@ namespace {
 // A directory name must stay well inside NAME_MAX (255 bytes on Linux file systems).
 constexpr std::size_t kMaxIdLength = 200;
 // Runs between two progress reports while a sweep is expanded.
-constexpr std::size_t kProgressEvery = 256;
+constexpr std::size_t kProgressEvery = 16;
 
 const std::vector<std::string> kRangeKeys{"from", "to", "step", "count"};
 
