@@ -1,8 +1,9 @@
 // `fdcmac run CONFIG... [--out DIR] [--set key.path=value ...] [-j N] [--resume] [--shard K/N]
 //              [--progress | --quiet]`
 //
-// Each CONFIG is one experiment, or a sweep when it has a `sweep:` block (docs/sweeps.md). Every
-// config and every sweep run is validated before anything runs (exit 2, nothing written). The
+// Each CONFIG is one experiment, or a sweep when it has a `sweep:` block (docs/sweeps.md); `-`
+// is standard input, and pipes or <(...) work (each read once). The plan (experiment/job_plan)
+// validates every config and every sweep run before anything runs (exit 2, nothing written). The
 // runs of all configs then go, in command-line order, to a pool of N worker threads (default:
 // the cores this process may use); a sweep writes <out>/<name>/<id>/ per run, then <out>/<name>/sweep.csv.
 // Exit status: 0 all done; 1 a run could not be written (other runs stop starting); 2 bad

@@ -187,6 +187,8 @@ TEST_CASE("reliability: the job plan holds each run once, in command-line order,
   CHECK(second.configs[1].plan.runs.size() == 2);  // the plan lists every run, whatever the shard
   CHECK_THAT(error_of([&] { plan_jobs({dir.file("one.yaml"), dir.file("one.yaml")}, {}, "o", std::nullopt); }),
              Contains("name: 'one' is used by another config of this command"));
+  CHECK_THAT(error_of([&] { plan_jobs({"-", "/dev/stdin"}, {}, "o", std::nullopt); }),
+             Contains("/dev/stdin: standard input is read once; give it once per command"));
 }
 
 TEST_CASE("reliability: planning a sweep takes time linear in its runs and reports progress", "[reliability][sweep]") {

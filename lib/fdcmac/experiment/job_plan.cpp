@@ -46,6 +46,13 @@ JobPlan plan_jobs(const std::vector<std::string>& paths, const std::vector<std::
   JobPlan plan;
   std::set<std::string> names;
   std::size_t global = 0;  // run index over the whole command, for the shard
+  bool stdin_named = false;
+  for (const auto& path : paths) {
+    if (default_config_name(path) != "stdin") continue;
+    // A second read of standard input would find it empty: a default experiment, silently.
+    if (stdin_named) throw ConfigError(fmt::format("{}: standard input is read once; give it once per command", path));
+    stdin_named = true;
+  }
   for (const auto& path : paths) {
     LoadedConfig loaded = load_config(path, overrides, progress);
     PlannedConfig c;
