@@ -11,6 +11,7 @@ option(FDCMAC_SANITIZE "Instrument everything with AddressSanitizer and UBSan" O
 # Precompiled headers (Eigen, fmt, yaml-cpp, Catch2, the standard library) cut a from-scratch
 # build by about half: every translation unit otherwise re-parses them.
 option(FDCMAC_PCH "Precompile the third-party headers every target includes" ON)
+option(FDCMAC_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; scripts/fuzz)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -27,8 +28,16 @@ if(FDCMAC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(FDCMAC_FUZZ)
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(lib)
 add_subdirectory(app)
+if(FDCMAC_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(FDCMAC_BUILD_TESTS)
   enable_testing()
