@@ -8,6 +8,8 @@
 #include <Eigen/LU>
 #include <catch2/catch.hpp>
 
+#include "controller_columns.hpp"
+
 #include "fdcmac/control/adaptive_computed_torque.hpp"
 #include "fdcmac/control/computed_torque.hpp"
 #include "fdcmac/experiment/controller_factory.hpp"
@@ -349,8 +351,7 @@ TEST_CASE("adaptive_ct: projection keeps the estimate in its box under a violent
     const ArmParameters& th = c.estimate();
     if (!c.projection().contains(th)) ++outside;
     least_det_margin = std::min(least_det_margin, mass_matrix_of(th, in.q).determinant() / (th(0) * th(1)));
-    std::vector<double> sig(c.signal_names().size());
-    c.signals(sig.data());
+    const std::vector<double> sig = test::trace_row(c).values;
     projected += sig.back() != 0.0;
   });
   CHECK(outside == 0);
@@ -366,8 +367,8 @@ TEST_CASE("make_controller builds each baseline from its controller.type", "[bas
   cfg.controller.type = "slotine_li";
   const auto sl = make_controller(cfg);
   REQUIRE(dynamic_cast<SlotineLi*>(sl.get()) != nullptr);
-  CHECK(sl->signal_names().front() == "p1_hat_kg_m2");
-  CHECK(sl->lap_column_names() == std::vector<std::string>{"p1_hat_kg_m2", "p2_hat_kg_m2", "p3_hat_kg_m2", "param_projections"});
+  CHECK(test::trace_row(*sl).names.front() == "p1_hat_kg_m2");
+  CHECK(test::lap_column_names(*sl) == std::vector<std::string>{"p1_hat_kg_m2", "p2_hat_kg_m2", "p3_hat_kg_m2", "param_projections"});
   cfg.controller.type = "adaptive_ct";
   cfg.controller.model = "nominal";
   cfg.payload = 1.0;

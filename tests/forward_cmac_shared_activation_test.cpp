@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "controller_columns.hpp"
+
 #include "forward_cmac_fixture.hpp"
 
 #include "fdcmac/control/forward_cmac.hpp"
@@ -114,8 +116,6 @@ TEST_CASE("forward cmac: a shared activation gives bit-identical torques, weight
   REQUIRE_FALSE(separate.shares_activation());
 
   const SquareTask task(SquareTaskParams{}, kArm);
-  const std::vector<std::string> lap_names = shared.lap_column_names();
-  std::vector<double> lap_s(lap_names.size()), lap_p(lap_names.size());
   int tau_mismatches = 0, y_mismatches = 0, lap_mismatches = 0;
   bool rejection_differs = false;
   for (int k = 0; k < 3000; ++k) {
@@ -129,9 +129,8 @@ TEST_CASE("forward cmac: a shared activation gives bit-identical torques, weight
     y_mismatches += shared.last_step().y == separate.last_step().y ? 0 : 1;
     rejection_differs = rejection_differs || shared.last_step().rejected != separate.last_step().rejected;
     if (k % 1000 == 999) {
-      shared.lap_values(lap_s.data());
-      separate.lap_values(lap_p.data());
-      lap_mismatches += lap_s == lap_p ? 0 : 1;
+      const test::ColumnRow lap_s = test::take_lap_row(shared), lap_p = test::take_lap_row(separate);
+      lap_mismatches += lap_s.values == lap_p.values && lap_s.names == lap_p.names ? 0 : 1;
     }
   }
   CHECK(tau_mismatches == 0);

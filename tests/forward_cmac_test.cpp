@@ -6,6 +6,8 @@
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 
+#include "controller_columns.hpp"
+
 #include "forward_cmac_fixture.hpp"
 
 #include "fdcmac/experiment/experiment.hpp"
@@ -85,12 +87,12 @@ TEST_CASE("forward cmac: with the model prior a fresh C_F stands for the model's
   const Vec2 tau = with_prior.compute(in);
   CHECK_THAT(tau(0), WithinRel(-cf(0) + feedback(0), 1e-12));
   CHECK_THAT(tau(1), WithinRel(-cf(1) + feedback(1), 1e-12));
-  CHECK_THAT(with_prior.forward_model()->cmac_f(0), WithinRel(cf(0), 1e-12));
+  CHECK_THAT(with_prior.forward_model().cmac_f(0), WithinRel(cf(0), 1e-12));
   CHECK(cf.norm() > 1.0);  // the gravity term dominates: the test tells the two apart
   const Vec2 tau0 = without.compute(in);
   CHECK_THAT(tau0(0), WithinRel(feedback(0), 1e-12));
   CHECK_THAT(tau0(1), WithinRel(feedback(1), 1e-12));
-  CHECK(without.forward_model()->cmac_f.isZero(0.0));
+  CHECK(without.forward_model().cmac_f.isZero(0.0));
 }
 
 TEST_CASE("forward cmac: sum of w̃ᵀη equals zᵀPB(C̃_F + C̃_M τ) (eq. 7.2.0.21–22)", "[forward_cmac]") {
@@ -195,8 +197,7 @@ TEST_CASE("forward cmac: an update that would make C_M indefinite is rejected an
   CHECK(second.y[2] == 1.0);
   // C_F did learn (it is never projected).
   CHECK(second.y[3] != 0.0);
-  double lap[4];
-  c.lap_values(lap);
+  const std::vector<double> lap = test::take_lap_row(c).values;
   CHECK(lap[0] == 2.0);  // both steps rejected this lap
 }
 

@@ -8,6 +8,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "controller_columns.hpp"
+
 #include "forward_cmac_fixture.hpp"
 
 #include "fdcmac/experiment/experiment.hpp"
@@ -267,17 +269,16 @@ TEST_CASE("robust update: in the deadzone the state-error term and e-modificatio
   CHECK(ci.cmac_m().weight(idle, 0) == 1.0 - tcb_m * 0.2);
   CHECK_THAT(co.cmac_m().weight(idle, 0), WithinRel(1.0 - tcb_m * (0.2 + 5.0 * zn), 1e-14));
   // The lap column counts the step in the deadzone.
-  const auto names = ci.lap_column_names();
+  const auto names = test::lap_column_names(ci);
   REQUIRE(names.size() == 8);
   CHECK(names[4] == "cmac_m_deadzone_steps");
   CHECK(names[5] == "cmac_m_emod_nu_mean");
   CHECK(names[6] == "cmac_f_deadzone_steps");
-  double lap[8];
-  ci.lap_values(lap);
+  std::vector<double> lap = test::take_lap_row(ci).values;
   CHECK(lap[4] == 1.0);
   CHECK(lap[5] == 0.0);
   CHECK(lap[6] == 1.0);
-  co.lap_values(lap);
+  lap = test::take_lap_row(co).values;
   CHECK(lap[4] == 0.0);
   CHECK_THAT(lap[5], WithinRel(5.0 * zn, 1e-12));
 }
@@ -493,7 +494,7 @@ TEST_CASE("robust update: all modifications at zero give the thesis update bit f
   CHECK(snapshot(c.cmac_f()) == snapshot(rf));
   CHECK(snapshot(d.cmac_m()) == snapshot(rm));
   CHECK(snapshot(d.cmac_f()) == snapshot(rf));
-  CHECK(c.lap_column_names().size() == 4);  // no new iterations.csv columns
+  CHECK(test::lap_column_names(c).size() == 4);  // no new iterations.csv columns
 }
 
 TEST_CASE("robust update: an e-modification decay factor <= 0 is a fault and leaves the weights unchanged", "[robust]") {

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include "fdcmac/control/computed_torque.hpp"
+#include "fdcmac/sim/lap_reference.hpp"
 
 using namespace fdcmac;
 
@@ -21,13 +22,11 @@ class ConstantTorque final : public Controller {
     last_t = in.t;
     return tau_;
   }
-  std::vector<std::string> signal_names() const override { return {"calls"}; }
-  void signals(double* out) const override { out[0] = calls; }
-  std::vector<std::string> lap_column_names() const override { return {"calls_in_lap"}; }
-  void lap_values(double* out) override {
-    out[0] = calls - calls_at_lap_start;
-    calls_at_lap_start = calls;
+  void trace_columns(ColumnSink& out) const override { out.put("calls", "count", "compute() calls so far", calls); }
+  void lap_columns(ColumnSink& out) const override {
+    out.put("calls_in_lap", "count", "compute() calls in the lap", calls - calls_at_lap_start);
   }
+  void start_lap() override { calls_at_lap_start = calls; }
   int calls = 0;
   int calls_at_lap_start = 0;
   double last_t = -1.0;
@@ -173,4 +172,43 @@ TEST_CASE("simulator: lap RMS metrics match a direct computation from the trace"
   CHECK_THAT(it.at(0, it.column("rms_tau_1_Nm")), Catch::Matchers::WithinRel(std::sqrt(sum_tau1 / 12000.0), 1e-12));
   CHECK_THAT(it.at(0, it.column("rms_q_err_2_rad")), Catch::Matchers::WithinRel(std::sqrt(sum_e2 / 12000.0), 1e-9));
   CHECK_THAT(it.at(0, it.column("max_pos_err_m")), Catch::Matchers::WithinRel(max_pos, 1e-9));
+}
+
+TEST_CASE("simulator: memory is reserved for the traced rows only, not per plant step", "[sim][memory]") {
+  const Arm arm(kArm);
+  const SquareTask task(kTask, kArm);
+  ConstantTorque c(Vec2::Zero());
+  SimulationOptions o = short_options(3);
+  o.recorder.trace_iterations = {2, 3, 2, 7};  // lap 2 twice, lap 7 beyond the run: 2 traced laps
+  o.recorder.trace_stride = 7;                 // 12000 steps: ⌈12000 / 7⌉ = 1715 rows per lap
+  const SimulationResult r = simulate(arm, task, c, o);
+  REQUIRE_FALSE(r.status.diverged);
+  const std::size_t rows = 2 * ((12000 + 6) / 7);
+  CHECK(r.trace.rows() == rows);
+  CHECK(r.trace.values.capacity() == rows * r.trace.columns.size());  // exactly, no growth slack
+  CHECK(r.iterations.values.capacity() == 3 * r.iterations.columns.size());
+  RecorderOptions ro;
+  ro.trace_iterations = {1, 1, 4};
+  ro.trace_stride = 10;
+  ro.lap_steps = 12000000;  // dt = 1 µs
+  ro.iterations = 3;
+  CHECK(traced_rows(ro) == 1200000);
+}
+
+TEST_CASE("lap reference: tabulated up to its limit, evaluated beyond it, the same values either way", "[sim][memory]") {
+  const SquareTask task(kTask, kArm);
+  LapReference table(task, 1e-3, 12000);
+  const double dt_fine = 12.0 / static_cast<double>(LapReference::kMaxTabulatedSteps + 1);
+  LapReference evaluated(task, dt_fine, LapReference::kMaxTabulatedSteps + 1);
+  CHECK(table.tabulated());
+  CHECK_FALSE(evaluated.tabulated());
+  for (std::int64_t k : {std::int64_t{0}, std::int64_t{1}, std::int64_t{4321}, std::int64_t{11999}}) {
+    const JointReference j = task.joint(static_cast<double>(k) * 1e-3);
+    CHECK(table.joint(k).q == j.q);
+    CHECK(table.joint(k).ddq == j.ddq);
+    CHECK(table.cartesian(k).p == task.cartesian(static_cast<double>(k) * 1e-3).p);
+    const double t = static_cast<double>(k) * dt_fine;
+    CHECK(evaluated.joint(k).dq == task.joint(t).dq);
+    CHECK(evaluated.cartesian(k).dp == task.cartesian(t).dp);
+  }
 }

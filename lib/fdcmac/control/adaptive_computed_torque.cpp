@@ -45,24 +45,16 @@ Vec2 AdaptiveComputedTorque::compute(const ControlInput& in) {
   return tau;
 }
 
-std::vector<std::string> AdaptiveComputedTorque::signal_names() const {
-  std::vector<std::string> names = estimate_.names();
-  names.insert(names.end(), {"E1_1_rad_s", "E1_2_rad_s", "ddq_est_1_rad_s2", "ddq_est_2_rad_s2", "param_projected"});
-  return names;
+void AdaptiveComputedTorque::trace_columns(ColumnSink& out) const {
+  estimate_.trace_columns(out);
+  out.put("E1_1_rad_s", "rad/s", "the filtered error E1 = e2 + ψ e1 that drives the update", E1_(0));
+  out.put("E1_2_rad_s", "rad/s", "the filtered error E1 = e2 + ψ e1 that drives the update", E1_(1));
+  out.put("ddq_est_1_rad_s2", "rad/s²", "the backward-difference estimate of q̈ (q̇_k − q̇_{k−1}) / Tc", ddq_est_(0));
+  out.put("ddq_est_2_rad_s2", "rad/s²", "the backward-difference estimate of q̈ (q̇_k − q̇_{k−1}) / Tc", ddq_est_(1));
+  out.put("param_projected", "—", "1 if this step's update of θ̂ was projected", estimate_.projected() ? 1.0 : 0.0);
 }
 
-void AdaptiveComputedTorque::signals(double* out) const {
-  int k = estimate_.write(out);
-  out[k++] = E1_(0);
-  out[k++] = E1_(1);
-  out[k++] = ddq_est_(0);
-  out[k++] = ddq_est_(1);
-  out[k] = estimate_.projected() ? 1.0 : 0.0;
-}
-
-std::vector<std::string> AdaptiveComputedTorque::lap_column_names() const { return estimate_.lap_column_names(); }
-
-void AdaptiveComputedTorque::lap_values(double* out) { estimate_.lap_values(out); }
+void AdaptiveComputedTorque::lap_columns(ColumnSink& out) const { estimate_.lap_columns(out); }
 
 std::optional<std::string> AdaptiveComputedTorque::fault() const {
   if (estimate_.non_finite() || non_finite_torque_) return std::string("non-finite parameter estimate or torque");

@@ -54,10 +54,9 @@ class AdaptiveComputedTorque final : public Controller {
 
   Vec2 compute(const ControlInput& in) override;
 
-  std::vector<std::string> signal_names() const override;  // θ̂ after the step's update
-  void signals(double* out) const override;
-  std::vector<std::string> lap_column_names() const override;  // θ̂ at lap end, projections
-  void lap_values(double* out) override;
+  void trace_columns(ColumnSink& out) const override;  // θ̂ after the step's update
+  void lap_columns(ColumnSink& out) const override;  // θ̂ at lap end, projections
+  void start_lap() override { estimate_.start_lap(); }
   std::optional<std::string> fault() const override;
 
   const ArmParameters& estimate() const { return estimate_.value(); }

@@ -289,13 +289,9 @@ Vec2 ForwardCmac::compute(const ControlInput& in) {
   return t.tau;
 }
 
-std::vector<std::string> ForwardCmac::signal_names() const {
+void ForwardCmac::trace_columns(ColumnSink& out) const {
   // Fig 5.3: ‖η‖ (state-error term) and ‖γφ(g − φᵀŵ)‖ (learning term) of each weight group,
-  // in weight-rate units before β (docs/outputs.md).
-  return {"eta_norm_cm", "learning_norm_cm", "eta_norm_cf", "learning_norm_cf", "projection_rejected"};
-}
-
-void ForwardCmac::signals(double* out) const {
+  // in weight-rate units before β.
   const StepTerms& t = terms_;
   const ForwardCmacGains& k = params_.gains;
   double eta_m = 0.0, learn_m = 0.0, eta_f = 0.0, learn_f = 0.0;
@@ -308,46 +304,55 @@ void ForwardCmac::signals(double* out) const {
     learn_f += std::pow(k.gamma[i] * (t.g[i] - t.y[i]), 2);
   }
   const double pm = std::sqrt(t.phi_m_sq), pf = std::sqrt(t.phi_f_sq);
-  out[0] = pm * std::sqrt(eta_m);
-  out[1] = pm * std::sqrt(learn_m);
-  out[2] = pf * std::sqrt(eta_f);
-  out[3] = pf * std::sqrt(learn_f);
-  out[4] = t.rejected ? 1.0 : 0.0;
+  const char* unit = "weight-rate units, before β";
+  out.put("eta_norm_cm", unit, "‖η‖ = ‖φ‖·‖ε‖ of C_M's state-error term (i = 1..3)", pm * std::sqrt(eta_m));
+  out.put("learning_norm_cm", unit, "‖γφ(g − φᵀŵ)‖ of C_M's learning term", pm * std::sqrt(learn_m));
+  out.put("eta_norm_cf", unit, "‖η‖ of C_F's state-error term (i = 4, 5)", pf * std::sqrt(eta_f));
+  out.put("learning_norm_cf", unit, "‖γφ(g − φᵀŵ)‖ of C_F's learning term", pf * std::sqrt(learn_f));
+  out.put("projection_rejected", "—", "1 if this step's C_M update was rejected", t.rejected ? 1.0 : 0.0);
 }
 
-std::vector<std::string> ForwardCmac::lap_column_names() const {
-  std::vector<std::string> names = {"projection_rejections", "clamped_inputs", "cells_touched", "collisions"};
-  // Only for the modifications that are on, so thesis outputs keep their columns.
-  for (int n = 0; n < 2; ++n) {
-    const RobustUpdateParams& rb = n == 0 ? params_.cmac_m.robust : params_.cmac_f.robust;
-    const std::string net = n == 0 ? "cmac_m" : "cmac_f";
-    if (rb.deadzone != 0.0) names.push_back(net + "_deadzone_steps");
-    if (rb.e_modification != 0.0) names.push_back(net + "_emod_nu_mean");
-    if (rb.smoothing != 0.0) names.push_back(net + (n == 0 ? "_smoothing_rms_dev_per_kg_m2" : "_smoothing_rms_dev_rad_s2"));
-  }
-  return names;
-}
-
-void ForwardCmac::lap_values(double* out) {
+void ForwardCmac::lap_columns(ColumnSink& out) const {
   const CmacStatistics sm = cm_.statistics(), sf = cf_.statistics();
   const std::uint64_t clamped = sm.clamped_inputs + sf.clamped_inputs;
-  out[0] = static_cast<double>(rejections_lap_);                   // this lap
-  out[1] = static_cast<double>(clamped - clamped_lap_start_);      // this lap
-  out[2] = static_cast<double>(sm.touched_rows + sf.touched_rows); // so far, both networks
-  out[3] = static_cast<double>(sm.collisions + sf.collisions);     // so far, both networks
-  rejections_lap_ = 0;
-  clamped_lap_start_ = clamped;
-  int k = 4;
+  out.put("projection_rejections", "count", "C_M updates rejected by the projection in this lap",
+          static_cast<double>(rejections_lap_));
+  out.put("clamped_inputs", "count", "network input components clamped to their domain in this lap (both networks)",
+          static_cast<double>(clamped - clamped_lap_start_));
+  out.put("cells_touched", "count", "distinct table rows addressed so far (both networks, cumulative)",
+          static_cast<double>(sm.touched_rows + sf.touched_rows));
+  out.put("collisions", "count",
+          "distinct lattice cells that hashed onto a row owned by another cell, so far (both networks)",
+          static_cast<double>(sm.collisions + sf.collisions));
+  // Only for the modifications that are on, so thesis outputs keep their columns.
   const double steps = static_cast<double>(control_steps_lap_);
   for (int n = 0; n < 2; ++n) {
     const RobustUpdateParams& rb = n == 0 ? params_.cmac_m.robust : params_.cmac_f.robust;
-    if (rb.deadzone != 0.0) out[k++] = static_cast<double>(deadzone_steps_lap_[n]);       // this lap
-    if (rb.e_modification != 0.0) out[k++] = steps > 0 ? emod_nu_sum_lap_[n] / steps : 0.0;  // lap mean of ν_e‖z‖
+    const bool m = n == 0;
+    if (rb.deadzone != 0.0) {
+      out.put(m ? "cmac_m_deadzone_steps" : "cmac_f_deadzone_steps", "count",
+              "control steps of the lap with ‖z‖ < `deadzone` (state-error learning off)",
+              static_cast<double>(deadzone_steps_lap_[n]));
+    }
+    if (rb.e_modification != 0.0) {
+      out.put(m ? "cmac_m_emod_nu_mean" : "cmac_f_emod_nu_mean", "— (as ν)",
+              "lap mean over control steps of the e-modification's extra leakage ν_e‖z‖ (0 in the deadzone)",
+              steps > 0 ? emod_nu_sum_lap_[n] / steps : 0.0);
+    }
     if (rb.smoothing != 0.0) {  // RMS of ŵ_l − w̄_l over the lap's steps, layers and columns
       const double terms = static_cast<double>(smoothing_terms_lap_[n]);
-      out[k++] = terms > 0 ? std::sqrt(smoothing_sq_sum_lap_[n] / terms) : 0.0;
+      out.put(m ? "cmac_m_smoothing_rms_dev_per_kg_m2" : "cmac_f_smoothing_rms_dev_rad_s2", m ? "1/(kg·m²)" : "rad/s²",
+              "RMS over the lap's control steps, active layers and columns of ŵ_l − w̄_l, the distance of an active "
+              "weight from the mean of its two adjacent layers' (before the step)",
+              terms > 0 ? std::sqrt(smoothing_sq_sum_lap_[n] / terms) : 0.0);
     }
   }
+}
+
+void ForwardCmac::start_lap() {
+  const CmacStatistics sm = cm_.statistics(), sf = cf_.statistics();
+  rejections_lap_ = 0;
+  clamped_lap_start_ = sm.clamped_inputs + sf.clamped_inputs;
   control_steps_lap_ = 0;
   deadzone_steps_lap_ = {};
   emod_nu_sum_lap_ = {};

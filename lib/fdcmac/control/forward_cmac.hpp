@@ -34,6 +34,7 @@
 #include "fdcmac/model/arm.hpp"
 #include "fdcmac/cmac/cmac.hpp"
 #include "fdcmac/control/controller.hpp"
+#include "fdcmac/control/forward_model_view.hpp"
 #include "fdcmac/cmac/robust_update.hpp"
 
 namespace fdcmac {
@@ -85,7 +86,7 @@ struct ForwardCmacParams {
   bool share_activation = true;
 };
 
-class ForwardCmac final : public Controller {
+class ForwardCmac final : public Controller, public ForwardModelSource {
  public:
   // `model` is the nominal model that gives the estimate g. Throws std::invalid_argument for
   // bad parameters and std::domain_error when A is not Hurwitz (from the Lyapunov solver).
@@ -93,11 +94,10 @@ class ForwardCmac final : public Controller {
 
   Vec2 compute(const ControlInput& in) override;
 
-  std::vector<std::string> signal_names() const override;
-  void signals(double* out) const override;
-  std::vector<std::string> lap_column_names() const override;
-  void lap_values(double* out) override;
-  const ForwardModelView* forward_model() const override { return &view_; }
+  void trace_columns(ColumnSink& out) const override;
+  void lap_columns(ColumnSink& out) const override;
+  void start_lap() override;
+  const ForwardModelView& forward_model() const override { return view_; }
   std::optional<std::string> fault() const override;
 
   const Mat4& lyapunov_p() const { return P_; }

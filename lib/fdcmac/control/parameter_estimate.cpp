@@ -19,7 +19,8 @@ ArmParameters adaptation_gains(const std::array<double, 5>& gamma, int count) {
 }  // namespace
 
 ParameterEstimate::ParameterEstimate(const Arm& model, const std::array<double, 5>& adaptation, double param_floor)
-    : theta_(arm_parameters(model)),
+    : names_(arm_parameter_estimate_names(arm_parameter_count(model.has_gravity()))),
+      theta_(arm_parameters(model)),
       gamma_(adaptation_gains(adaptation, arm_parameter_count(model.has_gravity()))),
       projection_(theta_, param_floor) {}
 
@@ -30,21 +31,19 @@ void ParameterEstimate::descend(double tc, const ArmParameters& gradient) {
   if (projected_) ++projections_lap_;
 }
 
-int ParameterEstimate::write(double* out) const {
-  for (Eigen::Index k = 0; k < theta_.size(); ++k) out[k] = theta_(k);
-  return static_cast<int>(theta_.size());
+void ParameterEstimate::trace_columns(ColumnSink& out) const {
+  for (Eigen::Index k = 0; k < theta_.size(); ++k) {
+    out.put(names_[static_cast<std::size_t>(k)], k < 3 ? "kg·m²" : "N·m",
+            "the estimate θ̂ = [p1, p2, p3 (, p4, p5)] after the step's update", theta_(k));
+  }
 }
 
-std::vector<std::string> ParameterEstimate::lap_column_names() const {
-  std::vector<std::string> n = names();
-  n.emplace_back("param_projections");
-  return n;
-}
-
-void ParameterEstimate::lap_values(double* out) {
-  const int k = write(out);
-  out[k] = static_cast<double>(projections_lap_);
-  projections_lap_ = 0;
+void ParameterEstimate::lap_columns(ColumnSink& out) const {
+  for (Eigen::Index k = 0; k < theta_.size(); ++k) {
+    out.put(names_[static_cast<std::size_t>(k)], k < 3 ? "kg·m²" : "N·m", "the estimate θ̂ at the lap's end", theta_(k));
+  }
+  out.put("param_projections", "count", "control steps of the lap whose update the projection changed",
+          static_cast<double>(projections_lap_));
 }
 
 }  // namespace fdcmac

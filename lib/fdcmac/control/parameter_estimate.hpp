@@ -16,6 +16,7 @@
 #include "fdcmac/model/arm.hpp"
 #include "fdcmac/model/arm_regressor.hpp"
 #include "fdcmac/control/parameter_projection.hpp"
+#include "fdcmac/io/column_sink.hpp"
 
 namespace fdcmac {
 
@@ -35,14 +36,14 @@ class ParameterEstimate {
   void clear_projected() { projected_ = false; }
   bool non_finite() const { return non_finite_; }  // ever, checked before the projection could hide it
 
-  // θ̂ in the trace: names with units, and the values.
-  std::vector<std::string> names() const { return arm_parameter_estimate_names(static_cast<int>(theta_.size())); }
-  int write(double* out) const;  // returns the count written
+  // θ̂ in the trace (after the step's update).
+  void trace_columns(ColumnSink& out) const;
   // iterations.csv: θ̂ at the lap's end and `param_projections`, the lap's projected steps.
-  std::vector<std::string> lap_column_names() const;
-  void lap_values(double* out);  // starts the next lap's count
+  void lap_columns(ColumnSink& out) const;
+  void start_lap() { projections_lap_ = 0; }
 
  private:
+  std::vector<std::string> names_;  // p1_hat_kg_m2 …, one per entry of θ̂
   ArmParameters theta_;
   ArmParameters gamma_;
   ParameterProjection projection_;

@@ -29,22 +29,14 @@ Vec2 SlotineLi::compute(const ControlInput& in) {
   return tau;
 }
 
-std::vector<std::string> SlotineLi::signal_names() const {
-  std::vector<std::string> names = estimate_.names();
-  names.insert(names.end(), {"s_1_rad_s", "s_2_rad_s", "param_projected"});
-  return names;
+void SlotineLi::trace_columns(ColumnSink& out) const {
+  estimate_.trace_columns(out);
+  out.put("s_1_rad_s", "rad/s", "the sliding variable s = e2 + Λ e1", s_(0));
+  out.put("s_2_rad_s", "rad/s", "the sliding variable s = e2 + Λ e1", s_(1));
+  out.put("param_projected", "—", "1 if this step's update of θ̂ was projected", estimate_.projected() ? 1.0 : 0.0);
 }
 
-void SlotineLi::signals(double* out) const {
-  int k = estimate_.write(out);
-  out[k++] = s_(0);
-  out[k++] = s_(1);
-  out[k] = estimate_.projected() ? 1.0 : 0.0;
-}
-
-std::vector<std::string> SlotineLi::lap_column_names() const { return estimate_.lap_column_names(); }
-
-void SlotineLi::lap_values(double* out) { estimate_.lap_values(out); }
+void SlotineLi::lap_columns(ColumnSink& out) const { estimate_.lap_columns(out); }
 
 std::optional<std::string> SlotineLi::fault() const {
   if (estimate_.non_finite() || non_finite_torque_) return std::string("non-finite parameter estimate");

@@ -4,60 +4,39 @@
 #include <cmath>
 
 namespace fdcmac {
-namespace {
 
-// ‖X̂ − X‖_F of symmetric 2×2 matrices stored as (11, 12, 22): the off-diagonal counts twice.
-double symmetric_frobenius(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d d = a - b;
-  return std::sqrt(d(0) * d(0) + 2.0 * d(1) * d(1) + d(2) * d(2));
+std::int64_t traced_rows(const RecorderOptions& options) {
+  std::vector<int> laps;
+  for (int lap : options.trace_iterations) {
+    if (lap >= 1 && lap <= options.iterations && std::find(laps.begin(), laps.end(), lap) == laps.end()) laps.push_back(lap);
+  }
+  const std::int64_t stride = options.trace_stride;
+  const std::int64_t per_lap = (options.lap_steps + stride - 1) / stride;  // steps 0, k, 2k, … < lap_steps
+  return static_cast<std::int64_t>(laps.size()) * per_lap;
 }
 
-}  // namespace
-
 Recorder::Recorder(const Plant& plant, Controller& controller, const RecorderOptions& options)
-    : plant_(plant), controller_(controller), options_(options) {
-  learning_ = controller.forward_model() != nullptr;
-  saturates_ = plant.options().saturates();
-  disturbed_ = plant.options().disturbance.enabled();
-  scheduled_ = plant.options().payload_schedule.enabled();
-  const std::vector<std::string> signal_names = controller.signal_names();
-  const std::vector<std::string> lap_names = controller.lap_column_names();
-  signal_count_ = signal_names.size();
-  lap_column_count_ = lap_names.size();
-
-  iterations_.columns = {"iteration", "samples",
-                         "rms_q_err_1_rad", "rms_q_err_2_rad", "rms_dq_err_1_rad_s", "rms_dq_err_2_rad_s",
-                         "rms_tau_1_Nm", "rms_tau_2_Nm", "max_tau_1_Nm", "max_tau_2_Nm",
-                         "rms_pos_err_m", "max_pos_err_m"};
-  if (learning_) {
-    // Names fixed by issue 4; units: M⁻¹ terms in 1/(kg·m²), −M⁻¹V in rad/s² (docs/outputs.md).
-    for (const char* c : {"rms_cmac_m_err", "rms_cmac_f_err", "rms_model_est_err"}) iterations_.columns.emplace_back(c);
+    : plant_(plant), controller_(controller), options_(options), plant_columns_(plant) {
+  if (const auto* learner = dynamic_cast<const ForwardModelSource*>(&controller)) {
+    score_ = std::make_unique<ForwardModelScore>(learner->forward_model());
   }
-  if (saturates_) {
-    for (const char* c : {"rms_tau_applied_1_Nm", "rms_tau_applied_2_Nm", "saturated_time_1_s", "saturated_time_2_s"}) {
-      iterations_.columns.emplace_back(c);
-    }
-  }
-  iterations_.columns.insert(iterations_.columns.end(), lap_names.begin(), lap_names.end());
-
-  trace_.columns = {"iteration", "t_s", "q_1_rad", "q_2_rad", "dq_1_rad_s", "dq_2_rad_s",
-                    "q_des_1_rad", "q_des_2_rad", "dq_des_1_rad_s", "dq_des_2_rad_s",
-                    "ddq_des_1_rad_s2", "ddq_des_2_rad_s2", "tau_1_Nm", "tau_2_Nm",
-                    "x_m", "y_m", "x_des_m", "y_des_m", "pos_err_m"};
-  if (learning_) {
-    for (const char* c : {"cmac_minv_11_per_kg_m2", "cmac_minv_12_per_kg_m2", "cmac_minv_22_per_kg_m2",
-                          "true_minv_11_per_kg_m2", "true_minv_12_per_kg_m2", "true_minv_22_per_kg_m2",
-                          "model_minv_11_per_kg_m2", "model_minv_12_per_kg_m2", "model_minv_22_per_kg_m2",
-                          "cmac_f_1_rad_s2", "cmac_f_2_rad_s2", "true_f_1_rad_s2", "true_f_2_rad_s2",
-                          "model_f_1_rad_s2", "model_f_2_rad_s2"}) {
-      trace_.columns.emplace_back(c);
-    }
-  }
-  if (saturates_) for (const char* c : {"tau_applied_1_Nm", "tau_applied_2_Nm"}) trace_.columns.emplace_back(c);
-  if (disturbed_) for (const char* c : {"tau_dist_1_Nm", "tau_dist_2_Nm"}) trace_.columns.emplace_back(c);
-  if (scheduled_) trace_.columns.emplace_back("carried_payload_kg");
-  trace_.columns.insert(trace_.columns.end(), signal_names.begin(), signal_names.end());
-  row_.resize(std::max(trace_.columns.size(), iterations_.columns.size()));
+  // Declaration pass: the same writers as every row, on a zero sample; values dropped.
+  const JointReference ref{};
+  const CartesianReference cart{};
+  StepSample zero;
+  zero.q = zero.dq = zero.tau = zero.tau_applied = zero.p = Vec2::Zero();
+  zero.ref = &ref;
+  zero.cart = &cart;
+  begin_lap(0);
+  lap_sink_.begin_declaration();
+  write_lap(lap_sink_);
+  lap_sink_.end_row();
+  trace_sink_.begin_declaration();
+  write_trace(trace_sink_, zero, 0.0);
+  trace_sink_.end_row();
+  controller.start_lap();
+  if (options.iterations > 0) iterations_.reserve_rows(static_cast<std::size_t>(options.iterations));
+  trace_.reserve_rows(static_cast<std::size_t>(traced_rows(options)));
 }
 
 void Recorder::begin_lap(int iteration) {
@@ -65,15 +44,13 @@ void Recorder::begin_lap(int iteration) {
   tracing_ = std::find(options_.trace_iterations.begin(), options_.trace_iterations.end(), iteration) !=
              options_.trace_iterations.end();
   samples_ = 0;
-  control_samples_ = 0;
   sum_e1_sq_.setZero();
   sum_e2_sq_.setZero();
   sum_tau_sq_.setZero();
   max_tau_.setZero();
-  sum_tau_applied_sq_.setZero();
-  saturated_steps_.setZero();
   sum_pos_sq_ = max_pos_ = 0.0;
-  sum_cm_err_sq_ = sum_cf_err_sq_ = sum_g_err_sq_ = 0.0;
+  if (score_) score_->start_lap();
+  plant_columns_.start_lap();
 }
 
 void Recorder::sample(const StepSample& s, int step_in_lap, bool control_step) {
@@ -85,94 +62,74 @@ void Recorder::sample(const StepSample& s, int step_in_lap, bool control_step) {
   sum_e2_sq_ += e2.cwiseAbs2();
   sum_tau_sq_ += s.tau.cwiseAbs2();
   max_tau_ = max_tau_.cwiseMax(s.tau.cwiseAbs());
-  if (saturates_) {
-    sum_tau_applied_sq_ += s.tau_applied.cwiseAbs2();
-    for (int j = 0; j < 2; ++j) saturated_steps_(j) += s.tau_applied(j) != s.tau(j) ? 1.0 : 0.0;
-  }
+  plant_columns_.sample(s.tau, s.tau_applied);
   sum_pos_sq_ += pos_err * pos_err;
   max_pos_ = std::max(max_pos_, pos_err);
-
-  const ForwardModelView* view = learning_ ? controller_.forward_model() : nullptr;
-  if (view != nullptr && control_step) {
-    const Arm& arm = plant_.arm();
-    // Local copies, both terms before any member store: the compiler then knows q2 is one
-    // value and fuses cos q2 (M⁻¹) and sin q2 (V) into one sincos (same results, one call).
-    const Vec2 q = s.q, dq = s.dq;
-    const Mat2 minv = arm.inverse_mass_matrix(q);
-    const Vec2 f = -(minv * arm.bias_vector(q, dq));
-    true_minv_ = Eigen::Vector3d(minv(0, 0), minv(0, 1), minv(1, 1));
-    true_f_ = f;
-    ++control_samples_;
-    const double cm = symmetric_frobenius(view->cmac_minv, true_minv_);
-    const double g = symmetric_frobenius(view->model_minv, true_minv_);
-    const double cf = (view->cmac_f - true_f_).norm();
-    sum_cm_err_sq_ += cm * cm;
-    sum_cf_err_sq_ += cf * cf;
-    sum_g_err_sq_ += g * g;
-  }
+  if (score_ && control_step) score_->sample(plant_.arm(), s.q, s.dq);
 
   if (!tracing_ || step_in_lap % options_.trace_stride != 0) return;
-  double* r = row_.data();
-  std::size_t k = 0;
-  auto put2 = [&](const Vec2& v) { r[k++] = v(0); r[k++] = v(1); };
-  r[k++] = iteration_;
-  r[k++] = s.t;
-  put2(s.q);
-  put2(s.dq);
-  put2(s.ref->q);
-  put2(s.ref->dq);
-  put2(s.ref->ddq);
-  put2(s.tau);
-  put2(s.p);
-  put2(s.cart->p);
-  r[k++] = pos_err;
-  if (view != nullptr) {
-    for (int i = 0; i < 3; ++i) r[k++] = view->cmac_minv(i);
-    for (int i = 0; i < 3; ++i) r[k++] = true_minv_(i);
-    for (int i = 0; i < 3; ++i) r[k++] = view->model_minv(i);
-    put2(view->cmac_f);
-    put2(true_f_);
-    put2(view->model_f);
-  }
-  if (saturates_) put2(s.tau_applied);
-  if (disturbed_) put2(s.disturbance);
-  if (scheduled_) r[k++] = plant_.carried_mass();
-  controller_.signals(r + k);
-  k += signal_count_;
-  trace_.values.insert(trace_.values.end(), r, r + k);
+  write_trace(trace_sink_, s, pos_err);
+  trace_sink_.end_row();
+}
+
+void Recorder::write_trace(ColumnSink& out, const StepSample& s, double pos_err) {
+  out.put("iteration", "—", "lap, from 1", iteration_);
+  out.put("t_s", "s", "time since the start of the run", s.t);
+  const char* q = "the true joint angle (with `plant.sensor_noise` the controller sees it plus noise)";
+  const char* dq = "the true joint rate";
+  out.put("q_1_rad", "rad", q, s.q(0));
+  out.put("q_2_rad", "rad", q, s.q(1));
+  out.put("dq_1_rad_s", "rad/s", dq, s.dq(0));
+  out.put("dq_2_rad_s", "rad/s", dq, s.dq(1));
+  out.put("q_des_1_rad", "rad", "reference qd", s.ref->q(0));
+  out.put("q_des_2_rad", "rad", "reference qd", s.ref->q(1));
+  out.put("dq_des_1_rad_s", "rad/s", "reference q̇d", s.ref->dq(0));
+  out.put("dq_des_2_rad_s", "rad/s", "reference q̇d", s.ref->dq(1));
+  out.put("ddq_des_1_rad_s2", "rad/s²", "reference q̈d", s.ref->ddq(0));
+  out.put("ddq_des_2_rad_s2", "rad/s²", "reference q̈d", s.ref->ddq(1));
+  const char* tau = "torque commanded by the controller (held since the last control step); the plant receives it "
+                    "unchanged unless `plant.torque_limit` clips it";
+  out.put("tau_1_Nm", "N·m", tau, s.tau(0));
+  out.put("tau_2_Nm", "N·m", tau, s.tau(1));
+  out.put("x_m", "m", "end-effector position p (forward kinematics of the true q)", s.p(0));
+  out.put("y_m", "m", "end-effector position p (forward kinematics of the true q)", s.p(1));
+  out.put("x_des_m", "m", "end-effector reference pd", s.cart->p(0));
+  out.put("y_des_m", "m", "end-effector reference pd", s.cart->p(1));
+  out.put("pos_err_m", "m", "end-effector position error ‖p − pd‖", pos_err);
+  if (score_) score_->trace_columns(out);
+  plant_columns_.trace_columns(out, s.tau_applied, s.disturbance);
+  controller_.trace_columns(out);
 }
 
 void Recorder::end_lap() {
-  double* r = row_.data();
-  std::size_t k = 0;
+  write_lap(lap_sink_);
+  lap_sink_.end_row();
+  controller_.start_lap();
+}
+
+void Recorder::write_lap(ColumnSink& out) {
   const double n = samples_ > 0 ? static_cast<double>(samples_) : 1.0;
-  r[k++] = iteration_;
-  r[k++] = static_cast<double>(samples_);
-  r[k++] = std::sqrt(sum_e1_sq_(0) / n);
-  r[k++] = std::sqrt(sum_e1_sq_(1) / n);
-  r[k++] = std::sqrt(sum_e2_sq_(0) / n);
-  r[k++] = std::sqrt(sum_e2_sq_(1) / n);
-  r[k++] = std::sqrt(sum_tau_sq_(0) / n);
-  r[k++] = std::sqrt(sum_tau_sq_(1) / n);
-  r[k++] = max_tau_(0);
-  r[k++] = max_tau_(1);
-  r[k++] = std::sqrt(sum_pos_sq_ / n);
-  r[k++] = max_pos_;
-  if (learning_) {
-    const double nc = control_samples_ > 0 ? static_cast<double>(control_samples_) : 1.0;
-    r[k++] = std::sqrt(sum_cm_err_sq_ / nc);
-    r[k++] = std::sqrt(sum_cf_err_sq_ / nc);
-    r[k++] = std::sqrt(sum_g_err_sq_ / nc);
-  }
-  if (saturates_) {
-    r[k++] = std::sqrt(sum_tau_applied_sq_(0) / n);
-    r[k++] = std::sqrt(sum_tau_applied_sq_(1) / n);
-    r[k++] = saturated_steps_(0) * options_.dt;
-    r[k++] = saturated_steps_(1) * options_.dt;
-  }
-  controller_.lap_values(r + k);
-  k += lap_column_count_;
-  iterations_.values.insert(iterations_.values.end(), r, r + k);
+  out.put("iteration", "—", "lap number, from 1", iteration_);
+  out.put("samples", "count",
+          "plant steps in the lap's statistics (12 000 at dt = 1 ms; fewer in a lap cut short by divergence)",
+          static_cast<double>(samples_));
+  const char* e1 = "RMS over the lap of e1 = q − qd per joint (Figs 5.2, 5.5, 5.7, 6.1)";
+  const char* e2 = "RMS of e2 = q̇ − q̇d per joint";
+  const char* tau = "RMS of τ (commanded) per joint (Fig 6.3)";
+  const char* max_tau = "max |τ| (commanded) per joint";
+  out.put("rms_q_err_1_rad", "rad", e1, std::sqrt(sum_e1_sq_(0) / n));
+  out.put("rms_q_err_2_rad", "rad", e1, std::sqrt(sum_e1_sq_(1) / n));
+  out.put("rms_dq_err_1_rad_s", "rad/s", e2, std::sqrt(sum_e2_sq_(0) / n));
+  out.put("rms_dq_err_2_rad_s", "rad/s", e2, std::sqrt(sum_e2_sq_(1) / n));
+  out.put("rms_tau_1_Nm", "N·m", tau, std::sqrt(sum_tau_sq_(0) / n));
+  out.put("rms_tau_2_Nm", "N·m", tau, std::sqrt(sum_tau_sq_(1) / n));
+  out.put("max_tau_1_Nm", "N·m", max_tau, max_tau_(0));
+  out.put("max_tau_2_Nm", "N·m", max_tau, max_tau_(1));
+  out.put("rms_pos_err_m", "m", "RMS of the end-effector position error ‖p − pd‖ (Figs 5.8, 6.2, 6.5)", std::sqrt(sum_pos_sq_ / n));
+  out.put("max_pos_err_m", "m", "max of the end-effector position error ‖p − pd‖", max_pos_);
+  if (score_) score_->lap_columns(out);
+  plant_columns_.lap_columns(out, n, options_.dt);
+  controller_.lap_columns(out);
 }
 
 }  // namespace fdcmac

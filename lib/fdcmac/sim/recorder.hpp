@@ -1,25 +1,33 @@
 // What a run records (SPEC §8): one row per lap in `iterations`, and for selected laps a
-// decimated time trace in `trace`. Fed by the simulator; knows the true plant so it can score
-// a learning controller's beliefs (ForwardModelView) against the real M⁻¹ and −M⁻¹(V + G) of
-// the arm as it is at that step (a scheduled payload changes it). Columns for the plant options
-// (applied torque and saturation time, disturbance, carried payload) appear only when the
-// option is on, so a thesis run's files are unchanged.
+// decimated time trace in `trace`. Fed by the simulator. Every column is declared once, where
+// its value is written (io/column_sink.hpp): the recorder's own, then those of a forward-model
+// learner's score against the true plant (sim/forward_model_score.hpp, when the controller is a
+// ForwardModelSource), of the plant options that are on (sim/plant_option_columns.hpp), and the
+// controller's. A declaration pass at construction fixes both schemas, so even a run with no
+// traced lap writes the trace's header.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "fdcmac/model/plant.hpp"
 #include "fdcmac/control/controller.hpp"
+#include "fdcmac/io/column_sink.hpp"
 #include "fdcmac/io/table.hpp"
+#include "fdcmac/model/plant.hpp"
+#include "fdcmac/sim/forward_model_score.hpp"
+#include "fdcmac/sim/plant_option_columns.hpp"
 
 namespace fdcmac {
 
 struct RecorderOptions {
   std::vector<int> trace_iterations;  // 1-based laps to trace
   int trace_stride = 10;              // keep every k-th plant step of a traced lap
-  double dt = 0.0;                    // s, plant step (set by the simulator; converts step counts to time)
+  // Set by the simulator:
+  double dt = 0.0;                    // s, plant step (converts step counts to time)
+  std::int64_t lap_steps = 0;         // plant steps per lap (0: unknown, nothing reserved)
+  int iterations = 0;                 // laps in the run
 };
 
 // One plant step as the recorder sees it: the state at t, the reference at t, the held torque.
@@ -34,9 +42,15 @@ struct StepSample {
   Vec2 p;  // end-effector position (forward kinematics of q)
 };
 
+// Rows of the trace: every `stride`-th of `lap_steps` steps in each distinct traced lap of
+// 1..iterations — what the recorder reserves, and nothing per untraced step.
+std::int64_t traced_rows(const RecorderOptions& options);
+
 class Recorder {
  public:
   Recorder(const Plant& plant, Controller& controller, const RecorderOptions& options);
+  Recorder(const Recorder&) = delete;  // the sinks refer to the tables
+  Recorder& operator=(const Recorder&) = delete;
 
   void begin_lap(int iteration);  // 1-based
   // `control_step`: the torque was computed at this sample (the controller's view is fresh).
@@ -45,33 +59,31 @@ class Recorder {
 
   Table& iterations() { return iterations_; }
   Table& trace() { return trace_; }
+  // The declared columns, with units and doc lines (docs/outputs.md is generated from them).
+  const std::vector<ColumnDecl>& iteration_columns() const { return lap_sink_.schema(); }
+  const std::vector<ColumnDecl>& trace_columns() const { return trace_sink_.schema(); }
 
  private:
+  void write_lap(ColumnSink& out);
+  void write_trace(ColumnSink& out, const StepSample& s, double pos_err);
+
   const Plant& plant_;
   Controller& controller_;
   RecorderOptions options_;
-  bool learning_ = false;
-  bool saturates_ = false, disturbed_ = false, scheduled_ = false;
-  std::size_t signal_count_ = 0;
-  std::size_t lap_column_count_ = 0;
+  std::unique_ptr<ForwardModelScore> score_;  // null unless the controller is a ForwardModelSource
+  PlantOptionColumns plant_columns_;
   bool tracing_ = false;
   int iteration_ = 0;
 
   // lap accumulators
   std::int64_t samples_ = 0;
-  std::int64_t control_samples_ = 0;
   Vec2 sum_e1_sq_, sum_e2_sq_, sum_tau_sq_, max_tau_;
-  Vec2 sum_tau_applied_sq_, saturated_steps_;
   double sum_pos_sq_ = 0.0, max_pos_ = 0.0;
-  double sum_cm_err_sq_ = 0.0, sum_cf_err_sq_ = 0.0, sum_g_err_sq_ = 0.0;
 
-  // true forward-model terms at the last control sample (for the trace)
-  Eigen::Vector3d true_minv_ = Eigen::Vector3d::Zero();
-  Vec2 true_f_ = Vec2::Zero();
-
-  std::vector<double> row_;
   Table iterations_;
   Table trace_;
+  ColumnSink lap_sink_{iterations_};
+  ColumnSink trace_sink_{trace_};
 };
 
 }  // namespace fdcmac

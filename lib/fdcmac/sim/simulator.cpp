@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "fdcmac/model/arm_kinematics.hpp"
+#include "fdcmac/sim/lap_reference.hpp"
 
 namespace fdcmac {
 
@@ -35,23 +36,18 @@ SimulationResult simulate(Plant& plant, const SquareTask& task, Controller& cont
   const std::int64_t lap_steps = steps_per_lap(task, options.dt);
   const double dt = options.dt;
 
-  // One lap of the exact reference, sampled at the plant steps.
-  std::vector<JointReference> ref(static_cast<std::size_t>(lap_steps));
-  std::vector<CartesianReference> cart(static_cast<std::size_t>(lap_steps));
-  for (std::int64_t k = 0; k < lap_steps; ++k) {
-    const double t = static_cast<double>(k) * dt;
-    ref[static_cast<std::size_t>(k)] = task.joint(t);
-    cart[static_cast<std::size_t>(k)] = task.cartesian(t);
-  }
+  LapReference reference(task, dt, lap_steps);  // one lap, the same every lap
 
   RecorderOptions recording = options.recorder;
   recording.dt = dt;
+  recording.lap_steps = lap_steps;
+  recording.iterations = options.iterations;
   Recorder recorder(plant, controller, recording);
   SimulationResult result;
   RunStatus& status = result.status;
 
   Vec4 x;
-  x << ref[0].q, Vec2::Zero();  // at rest at qd(0) (SPEC §2)
+  x << reference.joint(0).q, Vec2::Zero();  // at rest at qd(0) (SPEC §2)
   Vec2 tau = Vec2::Zero();          // commanded, held over the control period
   Vec2 tau_applied = Vec2::Zero();  // what the actuators deliver: sat(τ)
   const ArmParams& geometry = plant.arm().params();
@@ -69,7 +65,7 @@ SimulationResult simulate(Plant& plant, const SquareTask& task, Controller& cont
     recorder.begin_lap(lap);
     for (std::int64_t k = 0; k < lap_steps; ++k, ++step) {
       const double t = static_cast<double>(step) * dt;
-      const JointReference& r = ref[static_cast<std::size_t>(k)];
+      const JointReference& r = reference.joint(k);
       const Vec2 q = x.head<2>();
       const Vec2 dq = x.tail<2>();
       const bool control_step = since_control == 0;
@@ -95,7 +91,7 @@ SimulationResult simulate(Plant& plant, const SquareTask& task, Controller& cont
       s.q = q;
       s.dq = dq;
       s.ref = &r;
-      s.cart = &cart[static_cast<std::size_t>(k)];
+      s.cart = &reference.cartesian(k);
       s.tau = tau;
       s.tau_applied = tau_applied;
       if (disturbed) s.disturbance = plant.disturbance(t);

@@ -5,8 +5,9 @@
 // The arm starts at rest exactly at qd(0). Laps (iterations) run back to back without reset.
 // Every plant step is checked for divergence (non-finite state, |q̇| or |τ| beyond its bound,
 // or a controller fault); a divergence stops the run and is reported in RunStatus — it is a
-// result, not an exception. The reference is exact and periodic, so one lap of it is
-// tabulated once and reused: every lap sees bit-identical references.
+// result, not an exception. The reference is exact and periodic: one lap of it is tabulated
+// once and reused (or, for a lap of very many steps, evaluated per step; lap_reference.hpp), so
+// every lap sees bit-identical references.
 // The Plant adds what the thesis leaves out (issue 7): the controller sees the measured state
 // (sensor noise) and its own commanded τ; the arm gets sat(τ) plus friction and disturbance.
 #pragma once

@@ -1,0 +1,152 @@
+// docs/outputs.md's column tables are generated from the column declarations (ColumnSink::put in
+// the recorder, the forward-model score, the plant options and each controller): this test
+// builds a recorder for each case, renders the columns that case adds, and checks the blocks
+// between `<!-- columns: NAME -->` and `<!-- end columns -->` in the file. FDCMAC_WRITE_DOCS=1
+// rewrites the blocks instead (the prose around them is kept).
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include <catch2/catch.hpp>
+
+#include "fdcmac/control/adaptive_computed_torque.hpp"
+#include "fdcmac/control/computed_torque.hpp"
+#include "fdcmac/control/forward_cmac.hpp"
+#include "fdcmac/control/slotine_li.hpp"
+#include "fdcmac/sim/recorder.hpp"
+#include "forward_cmac_fixture.hpp"
+
+using namespace fdcmac;
+
+namespace {
+
+struct Schemas {
+  std::vector<ColumnDecl> iterations, trace;
+};
+
+Schemas schemas_of(const PlantOptions& options, std::unique_ptr<Controller> controller) {
+  const Plant plant(ArmParams{}, options);
+  Recorder recorder(plant, *controller, RecorderOptions{});
+  return {recorder.iteration_columns(), recorder.trace_columns()};
+}
+
+std::unique_ptr<Controller> computed_torque() { return std::make_unique<ComputedTorque>(Arm(ArmParams{}), ComputedTorqueParams{}); }
+
+std::unique_ptr<Controller> forward_cmac(bool robust) {
+  ForwardCmacParams p = test::small_params(3);
+  if (robust) {
+    for (CmacNetworkParams* n : {&p.cmac_m, &p.cmac_f}) n->robust = RobustUpdateParams{0.1, 0.01, 1.0};
+  }
+  return std::make_unique<ForwardCmac>(Arm(ArmParams{}), p);
+}
+
+// One markdown table of the columns in `cols` that are not in `base`; neighbours with the same
+// unit and doc line share a row.
+std::string render(const std::vector<ColumnDecl>& cols, const std::vector<ColumnDecl>& base, bool header = true) {
+  auto in_base = [&base](const ColumnDecl& c) {
+    for (const ColumnDecl& b : base) {
+      if (b.name == c.name) return true;
+    }
+    return false;
+  };
+  std::ostringstream out;
+  if (header) out << "| column | meaning | unit |\n|---|---|---|\n";
+  const ColumnDecl* open = nullptr;
+  std::string names;
+  auto flush = [&] {
+    if (open != nullptr) out << "| " << names << " | " << open->doc << " | " << open->unit << " |\n";
+  };
+  for (const ColumnDecl& c : cols) {
+    if (in_base(c)) continue;
+    if (open != nullptr && open->doc == c.doc && open->unit == c.unit) {
+      names += ", `" + c.name + "`";
+      continue;
+    }
+    flush();
+    open = &c;
+    names = "`" + c.name + "`";
+  }
+  flush();
+  return out.str();
+}
+
+std::map<std::string, std::string> generated_blocks() {
+  PlantOptions none;
+  PlantOptions limited;
+  limited.torque_limit = Vec2(5.0, 5.0);
+  PlantOptions disturbed;
+  disturbed.disturbance.type = DisturbanceParams::Type::constant;
+  PlantOptions scheduled;
+  scheduled.payload_schedule.mass = 0.5;
+  const Schemas base = schemas_of(none, computed_torque());
+  const Schemas fc = schemas_of(none, forward_cmac(false));
+  const Schemas robust = schemas_of(none, forward_cmac(true));
+  const Schemas sat = schemas_of(limited, computed_torque());
+  const Schemas dist = schemas_of(disturbed, computed_torque());
+  const Schemas pay = schemas_of(scheduled, computed_torque());
+  const Schemas sl = schemas_of(none, std::make_unique<SlotineLi>(Arm(ArmParams{}), SlotineLiParams{}));
+  const Schemas act = schemas_of(none, std::make_unique<AdaptiveComputedTorque>(Arm(ArmParams{}), AdaptiveComputedTorqueParams{}));
+  return {
+      {"iterations", render(base.iterations, {})},
+      {"iterations forward_cmac", render(fc.iterations, base.iterations)},
+      {"iterations robust", render(robust.iterations, fc.iterations)},
+      {"iterations torque_limit", render(sat.iterations, base.iterations)},
+      {"iterations slotine_li", render(sl.iterations, base.iterations)},
+      {"iterations adaptive_ct", render(act.iterations, base.iterations)},
+      {"trace", render(base.trace, {})},
+      {"trace forward_cmac", render(fc.trace, base.trace)},
+      {"trace plant options", render(sat.trace, base.trace) + render(dist.trace, base.trace, false) +
+                                  render(pay.trace, base.trace, false)},
+      {"trace slotine_li", render(sl.trace, base.trace)},
+      {"trace adaptive_ct", render(act.trace, base.trace)},
+  };
+}
+
+// `doc` with every block replaced by its generated text; the names of blocks it lacks in `missing`.
+std::string with_blocks(const std::string& doc, const std::map<std::string, std::string>& blocks, std::vector<std::string>& missing) {
+  std::string out = doc;
+  for (const auto& [name, text] : blocks) {
+    const std::string begin = "<!-- columns: " + name + " -->\n", end = "<!-- end columns -->";
+    const std::size_t b = out.find(begin);
+    const std::size_t e = b == std::string::npos ? b : out.find(end, b);
+    if (e == std::string::npos) {
+      missing.push_back(name);
+      continue;
+    }
+    out.replace(b + begin.size(), e - b - begin.size(), text);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("docs/outputs.md lists every declared column with its unit and meaning", "[docs][columns]") {
+  const std::string path = std::string(FDCMAC_SOURCE_DIR) + "/docs/outputs.md";
+  std::ifstream in(path, std::ios::binary);
+  REQUIRE(in.good());
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string doc = text.str();
+  std::vector<std::string> missing;
+  const std::string want = with_blocks(doc, generated_blocks(), missing);
+  CHECK(missing.empty());
+  const char* write = std::getenv("FDCMAC_WRITE_DOCS");
+  if (write != nullptr && std::string(write) == "1") {
+    std::ofstream(path, std::ios::binary) << want;
+    WARN("rewrote " << path);
+    return;
+  }
+  CHECK(doc == want);  // run with FDCMAC_WRITE_DOCS=1 to regenerate the tables
+}
+
+TEST_CASE("every declared column has a unit and a doc line", "[docs][columns]") {
+  const auto blocks = generated_blocks();
+  for (const auto& [name, table] : blocks) {
+    CAPTURE(name);
+    CHECK(table.find("|  |") == std::string::npos);  // an empty unit or doc cell
+    CHECK(table.find("| column | meaning | unit |\n|---|---|---|\n|") == 0);  // at least one column
+  }
+}
