@@ -21,7 +21,10 @@
 // two tables; C_F's addressing statistics are taken from C_M's) — the results are bit for bit
 // those of two activations.
 // Beyond the thesis, each network can add e-modification, a deadzone and weight smoothing
-// (robust_update.hpp, docs/cmac.md §8); all are off by default.
+// (robust_update.hpp, docs/cmac.md §8); all are off by default. Each network — its CMAC,
+// activation, weight step, robust modifications and lap statistics — is a CmacNetwork
+// (cmac_network.hpp); compute() is the control law (SPEC §6), then the weight step of both
+// networks, then the projection of C_M's step.
 #pragma once
 
 #include <array>
@@ -31,30 +34,13 @@
 
 #include <Eigen/Core>
 
-#include "fdcmac/model/arm.hpp"
 #include "fdcmac/cmac/cmac.hpp"
+#include "fdcmac/control/cmac_network.hpp"
 #include "fdcmac/control/controller.hpp"
 #include "fdcmac/control/forward_model_view.hpp"
-#include "fdcmac/cmac/robust_update.hpp"
+#include "fdcmac/model/arm.hpp"
 
 namespace fdcmac {
-
-// The signals a CMAC can take as inputs (ch. 7.1).
-enum class CmacSignal { q1, q2, dq1, dq2, q1d, q2d, dq1d, dq2d, ddq1d, ddq2d };
-inline constexpr int kCmacSignalCount = 10;
-const char* signal_name(CmacSignal s);
-// The signal with this config name; returns false when there is none.
-bool signal_from_name(const std::string& name, CmacSignal& out);
-const std::vector<std::string>& all_signal_names();
-// SPEC §5 default domain of a signal: q1, q1d ∈ [0, π]; q2, q2d ∈ [−π, 0]; rates ∈ [−1, 1].
-std::pair<double, double> default_signal_domain(CmacSignal s);
-double signal_value(CmacSignal s, const ControlInput& in);
-
-struct CmacNetworkParams {
-  std::vector<CmacSignal> inputs;  // one per CMAC input dimension, in order
-  CmacParams cmac;                 // domains and cells per input; outputs set by the controller
-  RobustUpdateParams robust;       // e-modification, deadzone, smoothing of this network (off)
-};
 
 // Weight-update coefficients of the five columns (Table 4.1).
 struct ForwardCmacGains {
@@ -91,6 +77,8 @@ class ForwardCmac final : public Controller, public ForwardModelSource {
   // `model` is the nominal model that gives the estimate g. Throws std::invalid_argument for
   // bad parameters and std::domain_error when A is not Hurwitz (from the Lyapunov solver).
   ForwardCmac(const Arm& model, const ForwardCmacParams& params);
+  ForwardCmac(const ForwardCmac&) = delete;  // C_F may use C_M's activation by reference
+  ForwardCmac& operator=(const ForwardCmac&) = delete;
 
   Vec2 compute(const ControlInput& in) override;
 
@@ -101,8 +89,8 @@ class ForwardCmac final : public Controller, public ForwardModelSource {
   std::optional<std::string> fault() const override;
 
   const Mat4& lyapunov_p() const { return P_; }
-  const Cmac& cmac_m() const { return cm_; }
-  const Cmac& cmac_f() const { return cf_; }
+  const Cmac& cmac_m() const { return cm_.cmac(); }
+  const Cmac& cmac_f() const { return cf_.cmac(); }
   std::uint64_t projection_rejections() const { return rejections_total_; }
   // C_M's activation also serves C_F (share_activation and equal inputs and addressing).
   bool shares_activation() const { return share_; }
@@ -124,27 +112,24 @@ class ForwardCmac final : public Controller, public ForwardModelSource {
   const StepTerms& last_step() const { return terms_; }
 
  private:
-  void gather(const CmacNetworkParams& net, const ControlInput& in, double* x) const;
+  // SPEC §6 with [E2], [E3], [E5], [E9]: fills terms_ (all but the weight step's) and view_ from
+  // the network outputs ym (C_M) and yf (C_F); returns τ.
+  Vec2 control_law(const ControlInput& in, const double* ym, const double* yf);
+  // Projection [E8]: C_M's prepared step is applied only if Ĉ_M at this input stays ≻ pd_floor·I.
+  bool projection_rejects() const;
 
   Arm model_;
   ForwardCmacParams params_;
   Mat4 P_;
   Eigen::Matrix<double, 2, 4> PBt_;  // (P B)ᵀ: zᵀPB = (PBt_ z)ᵀ
-  Cmac cm_, cf_;
-  CmacActivation act_m_, act_f_;  // act_f_ unused when share_
+  CmacNetwork cm_, cf_;
   bool share_ = false;
   StepTerms terms_;
   ForwardModelView view_;
   std::uint64_t rejections_total_ = 0, rejections_lap_ = 0;
   std::uint64_t clamped_lap_start_ = 0;
-  bool non_finite_ = false;
-  // Per-lap counts of the robust modifications, [C_M, C_F] (lap_values, only when on).
   std::uint64_t control_steps_lap_ = 0;
-  std::array<std::uint64_t, 2> deadzone_steps_lap_{};
-  std::array<double, 2> emod_nu_sum_lap_{};
-  std::array<double, 2> smoothing_sq_sum_lap_{};
-  std::array<std::uint64_t, 2> smoothing_terms_lap_{};
-  std::optional<std::string> robust_fault_;  // a decay factor ≤ 0 from the e-modification
+  bool non_finite_ = false;
 };
 
 }  // namespace fdcmac
