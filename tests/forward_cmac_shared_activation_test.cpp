@@ -116,6 +116,7 @@ TEST_CASE("forward cmac: a shared activation gives bit-identical torques, weight
   REQUIRE_FALSE(separate.shares_activation());
 
   const SquareTask task(SquareTaskParams{}, kArm);
+  test::ColumnRow lap_s, lap_p;
   int tau_mismatches = 0, y_mismatches = 0, lap_mismatches = 0;
   bool rejection_differs = false;
   for (int k = 0; k < 3000; ++k) {
@@ -129,7 +130,8 @@ TEST_CASE("forward cmac: a shared activation gives bit-identical torques, weight
     y_mismatches += shared.last_step().y == separate.last_step().y ? 0 : 1;
     rejection_differs = rejection_differs || shared.last_step().rejected != separate.last_step().rejected;
     if (k % 1000 == 999) {
-      const test::ColumnRow lap_s = test::take_lap_row(shared), lap_p = test::take_lap_row(separate);
+      lap_s = test::take_lap_row(shared);
+      lap_p = test::take_lap_row(separate);
       lap_mismatches += lap_s.values == lap_p.values && lap_s.names == lap_p.names ? 0 : 1;
     }
   }
@@ -148,5 +150,7 @@ TEST_CASE("forward cmac: a shared activation gives bit-identical torques, weight
   // The run exercised what it is meant to: clamping and hash collisions.
   CHECK(fp.clamped_inputs > 0);
   CHECK(fp.collisions > 0);
-  CHECK(lap_p[1] > 0.0);  // clamped_inputs column of the last "lap"
+  REQUIRE(lap_p.names.size() > 1);
+  CHECK(lap_p.names[1] == "clamped_inputs");
+  CHECK(lap_p.values[1] > 0.0);  // clamped_inputs column of the last "lap"
 }

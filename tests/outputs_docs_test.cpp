@@ -56,8 +56,13 @@ std::string render(const std::vector<ColumnDecl>& cols, const std::vector<Column
   if (header) out << "| column | meaning | unit |\n|---|---|---|\n";
   const ColumnDecl* open = nullptr;
   std::string names;
+  auto cell = [](const std::string& text) {  // a '|' in a cell must be escaped in markdown
+    std::string escaped;
+    for (char c : text) escaped += c == '|' ? std::string("\\|") : std::string(1, c);
+    return escaped;
+  };
   auto flush = [&] {
-    if (open != nullptr) out << "| " << names << " | " << open->doc << " | " << open->unit << " |\n";
+    if (open != nullptr) out << "| " << names << " | " << cell(open->doc) << " | " << cell(open->unit) << " |\n";
   };
   for (const ColumnDecl& c : cols) {
     if (in_base(c)) continue;

@@ -111,23 +111,36 @@ void CmacNetwork::activate(const ControlInput& in) {
 void CmacNetwork::share_activation(const CmacNetwork& twin) { twin_ = &twin; }
 
 void CmacNetwork::prepare_step(double z_norm, const double* epsilon, const double* g, const double* y) {
+  // Locals throughout, stored at the end: the members would alias epsilon, g and y for the
+  // compiler, which would then reload every coefficient in the loop.
   const RobustUpdateParams& rb = params_.robust;
-  in_deadzone_ = z_norm < rb.deadzone;
-  emod_nu_ = rb.e_modification != 0.0 && !in_deadzone_ ? rb.e_modification * z_norm : 0.0;
-  deadzone_steps_lap_ += in_deadzone_ ? 1 : 0;
-  emod_nu_sum_lap_ += emod_nu_;
+  const double tc = tc_;
+  const bool in_deadzone = z_norm < rb.deadzone;
+  const double emod_nu = rb.e_modification != 0.0 && !in_deadzone ? rb.e_modification * z_norm : 0.0;
+  deadzone_steps_lap_ += in_deadzone ? 1 : 0;
+  emod_nu_sum_lap_ += emod_nu;
 
-  valid_ = true;  // every decay factor 1 − c > 0
-  for (int j = 0; j < outputs_; ++j) {
-    const double eps = in_deadzone_ ? 0.0 : epsilon[j];
-    delta_[j] = tc_ * gains_.beta[j] * (eps + gains_.gamma[j] * (g[j] - y[j]));
-    if (emod_nu_ == 0.0) {
-      decay_[j] = tc_ * gains_.beta[j] * gains_.nu[j];  // < 1 (ForwardCmac's constructor)
+  double delta[kMaxOutputs] = {}, decay[kMaxOutputs] = {};
+  bool valid = true;  // every decay factor 1 − c > 0
+  const int m = outputs_;
+  for (int j = 0; j < kMaxOutputs && j < m; ++j) {
+    const double beta = gains_.beta[j];
+    const double eps = in_deadzone ? 0.0 : epsilon[j];
+    delta[j] = tc * beta * (eps + gains_.gamma[j] * (g[j] - y[j]));
+    if (emod_nu == 0.0) {
+      decay[j] = tc * beta * gains_.nu[j];  // < 1 (ForwardCmac's constructor)
     } else {
-      decay_[j] = tc_ * gains_.beta[j] * (gains_.nu[j] + emod_nu_);
-      valid_ = valid_ && decay_[j] < 1.0;  // NaN fails too
+      decay[j] = tc * beta * (gains_.nu[j] + emod_nu);
+      valid = valid && decay[j] < 1.0;  // NaN fails too
     }
   }
+  for (int j = 0; j < kMaxOutputs; ++j) {
+    delta_[j] = delta[j];
+    decay_[j] = decay[j];
+  }
+  in_deadzone_ = in_deadzone;
+  emod_nu_ = emod_nu;
+  valid_ = valid;
   // Fail, not clamp: a clamped factor 0 would silently erase the whole table, and a factor
   // ≤ 0 means ‖z‖ ≥ 1/(Tc·β·ν_e), far outside any run that is still tracking.
   if (!valid_ && !fault_) {
@@ -146,12 +159,6 @@ void CmacNetwork::prepare_step(double z_norm, const double* epsilon, const doubl
       smoothing_terms_lap_ += static_cast<std::uint64_t>(act.count);
     }
   }
-}
-
-double CmacNetwork::predicted_output(int j, double y_j) const {
-  double next = (1.0 - decay_[j]) * y_j + phi_sq_ * delta_[j];
-  if (params_.robust.smoothing != 0.0) next += per_layer_output_change(activation(), smooth_[j]);
-  return next;
 }
 
 void CmacNetwork::apply() {

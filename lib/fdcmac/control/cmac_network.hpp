@@ -77,7 +77,11 @@ class CmacNetwork {
   // not valid: apply() then does nothing and fault() says why.
   void prepare_step(double z_norm, const double* epsilon, const double* g, const double* y);
   // Output j at this input after the prepared step, from its value y_j before it.
-  double predicted_output(int j, double y_j) const;
+  double predicted_output(int j, double y_j) const {
+    double next = (1.0 - decay_[j]) * y_j + phi_sq_ * delta_[j];
+    if (params_.robust.smoothing != 0.0) next += per_layer_output_change(activation(), smooth_[j]);
+    return next;
+  }
   bool step_valid() const { return valid_; }
   void apply();
 

@@ -38,8 +38,7 @@ class ColumnSink {
 
   void put(std::string_view name, std::string_view unit, std::string_view doc, double value) {
     if (declaring_) {
-      schema_.push_back({std::string(name), std::string(unit), std::string(doc)});
-      table_.columns.emplace_back(name);
+      declare(name, unit, doc);
       return;
     }
     if (k_ >= schema_.size() || schema_[k_].name != name) mismatch(name);
@@ -64,7 +63,12 @@ class ColumnSink {
   Table& table() { return table_; }
 
  private:
-  [[noreturn]] void mismatch(std::string_view name) const {
+  [[gnu::noinline]] void declare(std::string_view name, std::string_view unit, std::string_view doc) {
+    schema_.push_back({std::string(name), std::string(unit), std::string(doc)});
+    table_.columns.emplace_back(name);
+  }
+
+  [[noreturn, gnu::noinline]] void mismatch(std::string_view name) const {
     throw std::logic_error("ColumnSink: column " + std::to_string(k_ + 1) + " is '" + std::string(name) + "', the schema has '" +
                            (k_ < schema_.size() ? schema_[k_].name : std::string("(none)")) + "'");
   }

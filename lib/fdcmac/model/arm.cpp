@@ -53,7 +53,8 @@ Mat2 Arm::coriolis_matrix(const Vec2& q, const Vec2& dq) const {
 }
 
 Vec2 Arm::inverse_dynamics(const Vec2& q, const Vec2& dq, const Vec2& ddq) const {
-  return mass_matrix_c(std::cos(q(1))) * ddq + bias_s(q, std::sin(q(1)), dq);
+  const SinCos t2 = sincos_memo(q(1));
+  return mass_matrix_c(t2.cos) * ddq + bias_s(q, t2.sin, dq);
 }
 
 double Arm::kinetic_energy(const Vec2& q, const Vec2& dq) const {

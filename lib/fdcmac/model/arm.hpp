@@ -14,12 +14,15 @@
 // is exactly that of the thesis.
 //
 // The parameters are fixed at construction (constant model); every member function is a pure
-// function of its arguments. The hot ones (forward_dynamics, state_derivative) are inline and
-// evaluate cos q2 / sin q2 once: they run four times per RK4 step.
+// function of its arguments. The hot ones (forward_dynamics, state_derivative, inverse_mass_matrix,
+// bias_vector) are inline and take cos q2 / sin q2 from one sincos, remembered for the next call
+// at the same q2 (trig_memo.hpp): they run four times per RK4 step and in the controller and
+// the recorder at the same state.
 #pragma once
 
 #include <cmath>
 
+#include "fdcmac/model/trig_memo.hpp"
 #include "fdcmac/model/types.hpp"
 
 namespace fdcmac {
@@ -47,12 +50,12 @@ class Arm {
   bool has_gravity() const { return p4_ != 0.0; }
 
   // M(q), symmetric positive definite for every q.  eq. 4.1.0.2
-  Mat2 mass_matrix(const Vec2& q) const { return mass_matrix_c(std::cos(q(1))); }
+  Mat2 mass_matrix(const Vec2& q) const { return mass_matrix_c(sincos_memo(q(1)).cos); }
 
   // M(q)⁻¹ in closed form (adjugate / det). det M = p1 p2 − p3² cos² q2, which is ≥ p1 p2 − p3²
   // = m1 m2 L1² L2² > 0, so M is invertible everywhere and no pivoting is needed.
   Mat2 inverse_mass_matrix(const Vec2& q) const {
-    return inverse_mass_matrix_c(std::cos(q(1)));
+    return inverse_mass_matrix_c(sincos_memo(q(1)).cos);
   }
 
   // F(q, q̇), the Coriolis/centripetal matrix.  eq. 4.1.0.3
@@ -68,14 +71,13 @@ class Arm {
 
   // V + G: every torque the arm needs besides M q̈ (the "bias" torque).
   Vec2 bias_vector(const Vec2& q, const Vec2& dq) const {
-    return bias_s(q, std::sin(q(1)), dq);
+    return bias_s(q, sincos_memo(q(1)).sin, dq);
   }
 
   // q̈ = M⁻¹ (τ − V − G).  eq. 4.1.0.1 solved for q̈
   Vec2 forward_dynamics(const Vec2& q, const Vec2& dq, const Vec2& tau) const {
-    const double c2 = std::cos(q(1));
-    const double s2 = std::sin(q(1));
-    return inverse_mass_matrix_c(c2) * (tau - bias_s(q, s2, dq));
+    const SinCos t2 = sincos_memo(q(1));
+    return inverse_mass_matrix_c(t2.cos) * (tau - bias_s(q, t2.sin, dq));
   }
 
   // τ = M q̈ + V + G.  eq. 4.1.0.1
@@ -89,11 +91,10 @@ class Arm {
   // Plant state derivative for x = [q1 q2 q̇1 q̇2]: ẋ = [q̇; M⁻¹(τ − V − G)].
   Vec4 state_derivative(const Vec4& x, const Vec2& tau) const {
     const Vec2 dq = x.tail<2>();
-    const double c2 = std::cos(x(1));
-    const double s2 = std::sin(x(1));
+    const SinCos t2 = sincos_memo(x(1));
     Vec4 dx;
     dx.head<2>() = dq;
-    dx.tail<2>() = inverse_mass_matrix_c(c2) * (tau - bias_s(x.head<2>(), s2, dq));
+    dx.tail<2>() = inverse_mass_matrix_c(t2.cos) * (tau - bias_s(x.head<2>(), t2.sin, dq));
     return dx;
   }
 

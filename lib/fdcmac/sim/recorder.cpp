@@ -10,6 +10,7 @@ std::int64_t traced_rows(const RecorderOptions& options) {
   for (int lap : options.trace_iterations) {
     if (lap >= 1 && lap <= options.iterations && std::find(laps.begin(), laps.end(), lap) == laps.end()) laps.push_back(lap);
   }
+  if (options.trace_stride < 1 || options.lap_steps < 1) return 0;
   const std::int64_t stride = options.trace_stride;
   const std::int64_t per_lap = (options.lap_steps + stride - 1) / stride;  // steps 0, k, 2k, … < lap_steps
   return static_cast<std::int64_t>(laps.size()) * per_lap;
