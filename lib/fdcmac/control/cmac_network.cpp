@@ -94,85 +94,11 @@ void CmacNetwork::check_robust() const {
   }
 }
 
-void CmacNetwork::activate(const ControlInput& in) {
-  if (twin_ != nullptr) {
-    net_.adopt_addressing_statistics(twin_->net_);  // it addressed exactly these cells
-    return;
-  }
-  // All ten values in CmacSignal order, then a table look-up per input: no branch per input.
-  const double all[kCmacSignalCount] = {in.q(0),      in.q(1),      in.dq(0),     in.dq(1),      in.ref.q(0),
-                                        in.ref.q(1),  in.ref.dq(0), in.ref.dq(1), in.ref.ddq(0), in.ref.ddq(1)};
-  double x[kCmacMaxInputs];
-  const std::size_t n = params_.inputs.size();
-  for (std::size_t i = 0; i < n; ++i) x[i] = all[static_cast<int>(params_.inputs[i])];
-  net_.activate(x, own_);
-}
-
 void CmacNetwork::share_activation(const CmacNetwork& twin) { twin_ = &twin; }
 
-void CmacNetwork::prepare_step(double z_norm, const double* epsilon, const double* g, const double* y) {
-  // Locals throughout, stored at the end: the members would alias epsilon, g and y for the
-  // compiler, which would then reload every coefficient in the loop.
-  const RobustUpdateParams& rb = params_.robust;
-  const double tc = tc_;
-  const bool in_deadzone = z_norm < rb.deadzone;
-  const double emod_nu = rb.e_modification != 0.0 && !in_deadzone ? rb.e_modification * z_norm : 0.0;
-  deadzone_steps_lap_ += in_deadzone ? 1 : 0;
-  emod_nu_sum_lap_ += emod_nu;
-
-  double delta[kMaxOutputs] = {}, decay[kMaxOutputs] = {};
-  bool valid = true;  // every decay factor 1 − c > 0
-  const int m = outputs_;
-  for (int j = 0; j < kMaxOutputs && j < m; ++j) {
-    const double beta = gains_.beta[j];
-    const double eps = in_deadzone ? 0.0 : epsilon[j];
-    delta[j] = tc * beta * (eps + gains_.gamma[j] * (g[j] - y[j]));
-    if (emod_nu == 0.0) {
-      decay[j] = tc * beta * gains_.nu[j];  // < 1 (ForwardCmac's constructor)
-    } else {
-      decay[j] = tc * beta * (gains_.nu[j] + emod_nu);
-      valid = valid && decay[j] < 1.0;  // NaN fails too
-    }
-  }
-  for (int j = 0; j < kMaxOutputs; ++j) {
-    delta_[j] = delta[j];
-    decay_[j] = decay[j];
-  }
-  in_deadzone_ = in_deadzone;
-  emod_nu_ = emod_nu;
-  valid_ = valid;
-  // Fail, not clamp: a clamped factor 0 would silently erase the whole table, and a factor
-  // ≤ 0 means ‖z‖ ≥ 1/(Tc·β·ν_e), far outside any run that is still tracking.
-  if (!valid_ && !fault_) {
-    fault_ = fmt::format("{} e-modification: decay factor 1 - Tc·beta·(nu + e_modification·|z|) <= 0 at |z| = {:.6g}; "
-                         "that network's weights were left unchanged", which_, z_norm);
-  }
-  const CmacActivation& act = activation();
-  phi_sq_ = twin_ != nullptr ? twin_->phi_sq_ : net_.phi_squared_norm(act);  // a function of the activation alone
-
-  // Weight smoothing: every increment from the weights before this step.
-  if (rb.smoothing != 0.0) {
-    double dev[kCmacMaxLayers];
-    for (int j = 0; j < outputs_; ++j) {
-      smoothing_increments(net_, act, j, tc_ * gains_.beta[j] * rb.smoothing, smooth_[j], dev);
-      for (int l = 0; l < act.count; ++l) smoothing_sq_sum_lap_ += dev[l] * dev[l];
-      smoothing_terms_lap_ += static_cast<std::uint64_t>(act.count);
-    }
-  }
-}
-
-void CmacNetwork::apply() {
-  if (!valid_) return;
-  const CmacActivation& act = activation();
-  for (int j = 0; j < outputs_; ++j) {
-    if (decay_[j] == 0.0) continue;
-    if (leakage_active_only_) net_.decay_active(act, j, decay_[j]);
-    else net_.decay_column(j, decay_[j]);
-  }
-  net_.update(act, delta_);
-  if (params_.robust.smoothing != 0.0) {
-    for (int j = 0; j < outputs_; ++j) net_.add_per_layer(act, j, smooth_[j]);
-  }
+void CmacNetwork::set_decay_fault(double z_norm) {
+  fault_ = fmt::format("{} e-modification: decay factor 1 - Tc·beta·(nu + e_modification·|z|) <= 0 at |z| = {:.6g}; "
+                       "that network's weights were left unchanged", which_, z_norm);
 }
 
 void CmacNetwork::lap_columns(ColumnSink& out, double control_steps) const {
