@@ -1,0 +1,205 @@
+// One of ForwardCmac's two networks (C_M with 3 outputs, C_F with 2; SPEC §5, §6): the CMAC
+// over its chosen control signals, its activation at the current step, the explicit-Euler
+// weight step of eq. 2.5.0.19 with the network's robust modifications, and its per-lap
+// statistics and columns. Per output i of the network, with z = [e1; e2]:
+//   ŵ ← (1 − Tcβν′) ŵ + φ · Tcβ(ε′ + γ(g − y))  (+ the smoothing increments, if on)
+// where ν′ = ν + ν_e‖z‖ (e-modification) and ε′ = ε, both with ε′ = 0 and ν′ = ν inside the
+// deadzone ‖z‖ < d0 (robust_update.hpp). The step is prepared first (increments, decay factors,
+// smoothing, all from the weights before the step), so the controller can predict the output
+// after it (the projection) before applying it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fdcmac/cmac/cmac.hpp"
+#include "fdcmac/cmac/robust_update.hpp"
+#include "fdcmac/control/controller.hpp"
+#include "fdcmac/io/column_sink.hpp"
+
+namespace fdcmac {
+
+// The signals a CMAC can take as inputs (ch. 7.1).
+enum class CmacSignal { q1, q2, dq1, dq2, q1d, q2d, dq1d, dq2d, ddq1d, ddq2d };
+inline constexpr int kCmacSignalCount = 10;
+const char* signal_name(CmacSignal s);
+// The signal with this config name; returns false when there is none.
+bool signal_from_name(const std::string& name, CmacSignal& out);
+const std::vector<std::string>& all_signal_names();
+// SPEC §5 default domain of a signal: q1, q1d ∈ [0, π]; q2, q2d ∈ [−π, 0]; rates ∈ [−1, 1].
+std::pair<double, double> default_signal_domain(CmacSignal s);
+double signal_value(CmacSignal s, const ControlInput& in);
+
+struct CmacNetworkParams {
+  std::vector<CmacSignal> inputs;  // one per CMAC input dimension, in order
+  CmacParams cmac;                 // domains and cells per input; outputs set by the controller
+  RobustUpdateParams robust;       // e-modification, deadzone, smoothing of this network (off)
+};
+
+// β, ν, γ of one network's outputs (entries of Table 4.1's five columns).
+struct NetworkGains {
+  std::array<double, 3> beta{}, nu{}, gamma{};
+};
+
+class CmacNetwork {
+ public:
+  static constexpr int kMaxOutputs = 3;
+
+  // `which`: "cmac_m" or "cmac_f" (messages, column names); `first_column`: the index of its
+  // first output among the controller's five (0 or 3, for messages). Throws
+  // std::invalid_argument when the network has no inputs or signals and domains differ.
+  CmacNetwork(const CmacNetworkParams& params, int outputs, const char* which, int first_column,
+              const NetworkGains& gains, double control_period, bool leakage_active_only);
+
+  // Throws std::invalid_argument for a robust parameter that is negative or not finite, or a
+  // smoothing gain Tc·β·ν_s > ½ (a layer-alternating pattern would flip sign).
+  void check_robust() const;
+
+  const char* name() const { return which_; }
+  const CmacNetworkParams& params() const { return params_; }
+  Cmac& cmac() { return net_; }
+  const Cmac& cmac() const { return net_; }
+  int outputs() const { return outputs_; }
+
+  // This step's activation at `in`. After share_activation(twin) it is twin's (activated
+  // first, every step), which addresses exactly the cells this one would (same inputs and
+  // addressing); this network then takes twin's addressing statistics and Σφ².
+  void activate(const ControlInput& in);
+  void share_activation(const CmacNetwork& twin);
+  const CmacActivation& activation() const { return twin_ != nullptr ? twin_->own_ : own_; }
+  void evaluate(double* y) const { net_.evaluate(activation(), y); }
+
+  // Prepares the weight step from ε, g and y of the network's outputs at ‖z‖; counts the lap's
+  // deadzone steps and e-modification. When a decay factor 1 − Tcβν′ would be ≤ 0 the step is
+  // not valid: apply() then does nothing and fault() says why.
+  void prepare_step(double z_norm, const double* epsilon, const double* g, const double* y);
+  // Output j at this input after the prepared step, from its value y_j before it.
+  double predicted_output(int j, double y_j) const {
+    double next = (1.0 - decay_[j]) * y_j + phi_sq_ * delta_[j];
+    if (params_.robust.smoothing != 0.0) next += per_layer_output_change(activation(), smooth_[j]);
+    return next;
+  }
+  bool step_valid() const { return valid_; }
+  void apply();
+
+  bool in_deadzone() const { return in_deadzone_; }
+  double emod_nu() const { return emod_nu_; }
+  double phi_squared() const { return phi_sq_; }
+  const std::optional<std::string>& fault() const { return fault_; }
+
+  // iterations.csv: the lap's counts of the modifications that are on (none in the thesis).
+  void lap_columns(ColumnSink& out, double control_steps) const;
+  void start_lap();
+
+ private:
+  void set_decay_fault(double z_norm);  // out of line: the message is formatted once, if ever
+
+  CmacNetworkParams params_;
+  const char* which_;
+  int first_column_;
+  int outputs_;
+  NetworkGains gains_;
+  double tc_;
+  bool leakage_active_only_;
+  Cmac net_;
+  CmacActivation own_;
+  const CmacNetwork* twin_ = nullptr;  // whose activation (and Σφ²) this one uses, if any
+
+  // The prepared step.
+  bool in_deadzone_ = false;
+  double emod_nu_ = 0.0;
+  bool valid_ = true;
+  double phi_sq_ = 0.0;
+  double delta_[kMaxOutputs] = {}, decay_[kMaxOutputs] = {};
+  double smooth_[kMaxOutputs][kCmacMaxLayers];
+  std::optional<std::string> fault_;  // the first decay factor ≤ 0
+
+  // This lap.
+  std::uint64_t deadzone_steps_lap_ = 0;
+  double emod_nu_sum_lap_ = 0.0;
+  double smoothing_sq_sum_lap_ = 0.0;
+  std::uint64_t smoothing_terms_lap_ = 0;
+};
+
+// The per-step members, inline: ForwardCmac::compute calls them once per control step each.
+
+inline void CmacNetwork::activate(const ControlInput& in) {
+  if (twin_ != nullptr) {
+    net_.adopt_addressing_statistics(twin_->net_);  // it addressed exactly these cells
+    return;
+  }
+  // All ten values in CmacSignal order, then a table look-up per input: no branch per input.
+  const double all[kCmacSignalCount] = {in.q(0),      in.q(1),      in.dq(0),     in.dq(1),      in.ref.q(0),
+                                        in.ref.q(1),  in.ref.dq(0), in.ref.dq(1), in.ref.ddq(0), in.ref.ddq(1)};
+  double x[kCmacMaxInputs];
+  const std::size_t n = params_.inputs.size();
+  for (std::size_t i = 0; i < n; ++i) x[i] = all[static_cast<int>(params_.inputs[i])];
+  net_.activate(x, own_);
+}
+
+inline void CmacNetwork::prepare_step(double z_norm, const double* epsilon, const double* g, const double* y) {
+  // Locals throughout, stored at the end: the members would alias epsilon, g and y for the
+  // compiler, which would then reload every coefficient in the loop.
+  const RobustUpdateParams& rb = params_.robust;
+  const double tc = tc_;
+  const bool in_deadzone = z_norm < rb.deadzone;
+  const double emod_nu = rb.e_modification != 0.0 && !in_deadzone ? rb.e_modification * z_norm : 0.0;
+  deadzone_steps_lap_ += in_deadzone ? 1 : 0;
+  emod_nu_sum_lap_ += emod_nu;
+
+  double delta[kMaxOutputs] = {}, decay[kMaxOutputs] = {};
+  bool valid = true;  // every decay factor 1 − c > 0
+  const int m = outputs_;
+  for (int j = 0; j < kMaxOutputs && j < m; ++j) {
+    const double beta = gains_.beta[j];
+    const double eps = in_deadzone ? 0.0 : epsilon[j];
+    delta[j] = tc * beta * (eps + gains_.gamma[j] * (g[j] - y[j]));
+    if (emod_nu == 0.0) {
+      decay[j] = tc * beta * gains_.nu[j];  // < 1 (ForwardCmac's constructor)
+    } else {
+      decay[j] = tc * beta * (gains_.nu[j] + emod_nu);
+      valid = valid && decay[j] < 1.0;  // NaN fails too
+    }
+  }
+  for (int j = 0; j < kMaxOutputs; ++j) {
+    delta_[j] = delta[j];
+    decay_[j] = decay[j];
+  }
+  in_deadzone_ = in_deadzone;
+  emod_nu_ = emod_nu;
+  valid_ = valid;
+  // Fail, not clamp: a clamped factor 0 would silently erase the whole table, and a factor
+  // ≤ 0 means ‖z‖ ≥ 1/(Tc·β·ν_e), far outside any run that is still tracking.
+  if (!valid_ && !fault_) set_decay_fault(z_norm);
+  const CmacActivation& act = activation();
+  phi_sq_ = twin_ != nullptr ? twin_->phi_sq_ : net_.phi_squared_norm(act);  // a function of the activation alone
+
+  // Weight smoothing: every increment from the weights before this step.
+  if (rb.smoothing != 0.0) {
+    double dev[kCmacMaxLayers];
+    for (int j = 0; j < outputs_; ++j) {
+      smoothing_increments(net_, act, j, tc_ * gains_.beta[j] * rb.smoothing, smooth_[j], dev);
+      for (int l = 0; l < act.count; ++l) smoothing_sq_sum_lap_ += dev[l] * dev[l];
+      smoothing_terms_lap_ += static_cast<std::uint64_t>(act.count);
+    }
+  }
+}
+
+inline void CmacNetwork::apply() {
+  if (!valid_) return;
+  const CmacActivation& act = activation();
+  for (int j = 0; j < outputs_; ++j) {
+    if (decay_[j] == 0.0) continue;
+    if (leakage_active_only_) net_.decay_active(act, j, decay_[j]);
+    else net_.decay_column(j, decay_[j]);
+  }
+  net_.update(act, delta_);
+  if (params_.robust.smoothing != 0.0) {
+    for (int j = 0; j < outputs_; ++j) net_.add_per_layer(act, j, smooth_[j]);
+  }
+}
+
+}  // namespace fdcmac
