@@ -17,6 +17,7 @@
 #include "fdcmac/model/rk4.hpp"
 #include "fdcmac/sim/simulator.hpp"
 #include "fdcmac/control/slotine_li.hpp"
+#include "fdcmac/control/adaptive_ct_config.hpp"
 #include "reference_data.hpp"
 
 using namespace fdcmac;
@@ -206,7 +207,7 @@ TEST_CASE("slotine_li: on the square with a 1 kg payload the tracking error fall
   // decrease is geometric, about 0.8 per lap after lap 2).
   const Arm plant(ArmParams{0.6, 1.6, 1.0, 1.0});
   SlotineLiParams p;
-  p.adaptation = ControllerConfig{}.adaptation;
+  p.adaptation = kDefaultAdaptation;
   SlotineLi c(Arm(ArmParams{}), p);
   const SimulationResult r = run_square(c, plant, 10);
   REQUIRE_FALSE(r.status.diverged);
@@ -281,7 +282,7 @@ TEST_CASE("adaptive_ct: on the square with a 1 kg payload the tracking error fal
   // lap 1 (measured 3.2e-2 m → 3.1e-6 m) and the estimates within 5 % of θ.
   const Arm plant(ArmParams{0.6, 1.6, 1.0, 1.0});
   AdaptiveComputedTorqueParams p;
-  p.adaptation = ControllerConfig{}.adaptation;
+  p.adaptation = kDefaultAdaptation;
   AdaptiveComputedTorque c(Arm(ArmParams{}), p);
   const SimulationResult r = run_square(c, plant, 10);
   REQUIRE_FALSE(r.status.diverged);
@@ -298,7 +299,7 @@ TEST_CASE("slotine_li and adaptive_ct: default gains on a vertical arm with a 1 
   const Arm plant(ArmParams{0.6, 1.6, 1.0, 1.0, 9.81});
   const Arm model(ArmParams{0.6, 0.6, 1.0, 1.0, 9.81});
   const ArmParameters theta = arm_parameters(plant);
-  const std::array<double, 5> gamma = ControllerConfig{}.adaptation;
+  const std::array<double, 5> gamma = kDefaultAdaptation;
   SlotineLi sl(model, SlotineLiParams{5.0, Vec2(20.0, 20.0), gamma, 0.2, 1e-3});
   AdaptiveComputedTorque act(model, AdaptiveComputedTorqueParams{0.5, 0.25, true, gamma, 0.2, 1e-3});
   for (Controller* c : {static_cast<Controller*>(&sl), static_cast<Controller*>(&act)}) {
@@ -361,15 +362,15 @@ TEST_CASE("adaptive_ct: projection keeps the estimate in its box under a violent
 
 TEST_CASE("make_controller builds each baseline from its controller.type", "[baseline]") {
   ExperimentConfig cfg;
-  cfg.controller.type = "pd";
+  cfg.controller.select("pd");
   CHECK(dynamic_cast<PdController*>(make_controller(cfg).get()) != nullptr);
-  cfg.controller.type = "slotine_li";
+  cfg.controller.select("slotine_li");
   const auto sl = make_controller(cfg);
   REQUIRE(dynamic_cast<SlotineLi*>(sl.get()) != nullptr);
   CHECK(sl->signal_names().front() == "p1_hat_kg_m2");
   CHECK(sl->lap_column_names() == std::vector<std::string>{"p1_hat_kg_m2", "p2_hat_kg_m2", "p3_hat_kg_m2", "param_projections"});
-  cfg.controller.type = "adaptive_ct";
-  cfg.controller.model = "nominal";
+  cfg.controller.select("adaptive_ct");
+  cfg.controller.get<AdaptiveCtConfig>().model = ModelChoice::nominal;
   cfg.payload = 1.0;
   const auto act = make_controller(cfg);
   REQUIRE(dynamic_cast<AdaptiveComputedTorque*>(act.get()) != nullptr);

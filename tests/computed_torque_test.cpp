@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "fdcmac/experiment/experiment.hpp"
+#include "fdcmac/control/computed_torque_config.hpp"
 #include "reference_data.hpp"
 
 using namespace fdcmac;
@@ -48,8 +49,8 @@ ExperimentResult run_ct(double gain, const std::string& model, double payload, i
   c.sim.control_period = dt;
   c.iterations = laps;
   c.payload = payload;
-  c.controller.gain = gain;
-  c.controller.model = model;
+  c.controller.get<ComputedTorqueConfig>().gain = gain;
+  c.controller.get<ComputedTorqueConfig>().model = model == "real" ? ModelChoice::real : ModelChoice::nominal;
   c.output.trace_iterations = {1};
   return run_experiment(c);
 }

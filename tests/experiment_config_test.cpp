@@ -1,4 +1,11 @@
 #include "fdcmac/experiment/experiment_config.hpp"
+#include "fdcmac/control/adaptive_ct_config.hpp"
+#include "fdcmac/control/computed_torque_config.hpp"
+#include "fdcmac/control/forward_cmac_config.hpp"
+#include "fdcmac/control/pd_config.hpp"
+#include "fdcmac/control/slotine_li_config.hpp"
+
+#include <filesystem>
 
 #include <catch2/catch.hpp>
 
@@ -53,8 +60,8 @@ TEST_CASE("experiment config: an empty file gives the SPEC defaults", "[config]"
   CHECK(c.task.counter_clockwise);
   CHECK(c.sim.dt == 1e-3);
   CHECK(c.sim.control_period == 1e-3);
-  CHECK(c.controller.type == "computed_torque");
-  CHECK(c.controller.feedforward);
+  CHECK(c.controller.type_name() == "computed_torque");
+  CHECK(c.controller.get<ComputedTorqueConfig>().feedforward);
   CHECK(c.traced_iterations() == std::vector<int>{1, 50});
 }
 
@@ -90,8 +97,8 @@ TEST_CASE("experiment config: the resolved config parses back to itself", "[conf
   CHECK(b.task.accel == a.task.accel);
   CHECK_FALSE(b.task.counter_clockwise);
   CHECK(b.control_every() == 4);
-  CHECK(b.controller.model == "nominal");
-  CHECK_FALSE(b.controller.feedforward);
+  CHECK(b.controller.get<ComputedTorqueConfig>().model == ModelChoice::nominal);
+  CHECK_FALSE(b.controller.get<ComputedTorqueConfig>().feedforward);
   CHECK(b.traced_iterations() == std::vector<int>{2, 3, 7});
 }
 
@@ -132,7 +139,7 @@ TEST_CASE("experiment config: --set overrides are validated like the file", "[co
   test::TempDir dir("config");
   const std::string path = dir.file("base.yaml");
   test::write_text(path, "iterations: 3\ncontroller: {gain: 0.5}\n");
-  CHECK(load_experiment(path, {"controller.gain=5"}).controller.gain == 5.0);
+  CHECK(load_experiment(path, {"controller.gain=5"}).controller.get<ComputedTorqueConfig>().gain == 5.0);
   CHECK(load_experiment(path).name == "base");  // default name: the file's stem
   auto error_of = [](const std::string& file, const std::vector<std::string>& overrides) {
     try {
@@ -155,25 +162,25 @@ TEST_CASE("experiment config: --set overrides are validated like the file", "[co
 
 TEST_CASE("experiment config: forward_cmac presets, overrides and networks", "[config]") {
   const ExperimentConfig m1 = parse_text("controller: {type: forward_cmac, method: 1}\n");
-  CHECK(m1.controller.beta == std::array<double, 5>{0.5, 0.5, 0.5, 1.0, 1.0});  // Table 4.1
-  CHECK(m1.controller.nu == std::array<double, 5>{0.5, 0.5, 0.5, 0.5, 0.5});
-  CHECK(m1.controller.gamma == std::array<double, 5>{0, 0, 0, 0, 0});
+  CHECK(m1.controller.get<ForwardCmacConfig>().beta == std::array<double, 5>{0.5, 0.5, 0.5, 1.0, 1.0});  // Table 4.1
+  CHECK(m1.controller.get<ForwardCmacConfig>().nu == std::array<double, 5>{0.5, 0.5, 0.5, 0.5, 0.5});
+  CHECK(m1.controller.get<ForwardCmacConfig>().gamma == std::array<double, 5>{0, 0, 0, 0, 0});
   const ExperimentConfig m3 = parse_text("controller: {type: forward_cmac, gain: 2, nu: 0.02, beta: [1, 2, 3, 4, 5]}\n");
-  CHECK(m3.controller.gamma == std::array<double, 5>{1000, 1000, 1000, 0, 0});
-  CHECK(m3.controller.nu == std::array<double, 5>{0.02, 0.02, 0.02, 0.02, 0.02});
-  CHECK(m3.controller.beta == std::array<double, 5>{1, 2, 3, 4, 5});
-  CHECK(m3.controller.g1 == 2.0 * Mat2::Identity());  // G1 = G2 = gain·I unless given
-  CHECK(m3.controller.cmac_m.inputs.size() == 10);
-  CHECK(m3.controller.cmac_m.domain[1] == std::pair<double, double>(-M_PI, 0.0));
+  CHECK(m3.controller.get<ForwardCmacConfig>().gamma == std::array<double, 5>{1000, 1000, 1000, 0, 0});
+  CHECK(m3.controller.get<ForwardCmacConfig>().nu == std::array<double, 5>{0.02, 0.02, 0.02, 0.02, 0.02});
+  CHECK(m3.controller.get<ForwardCmacConfig>().beta == std::array<double, 5>{1, 2, 3, 4, 5});
+  CHECK(m3.controller.get<ForwardCmacConfig>().g1 == 2.0 * Mat2::Identity());  // G1 = G2 = gain·I unless given
+  CHECK(m3.controller.get<ForwardCmacConfig>().cmac_m.inputs.size() == 10);
+  CHECK(m3.controller.get<ForwardCmacConfig>().cmac_m.domain[1] == std::pair<double, double>(-M_PI, 0.0));
   const ExperimentConfig net = parse_text(
       "controller:\n  type: forward_cmac\n  g1: [[1, 0], [0, 2]]\n  cmac_f:\n    inputs: [q2, dq1]\n"
       "    domain: {dq1: [-2, 2]}\n    cells: {q2: 12}\n    layers: 8\n    table_size: 4096\n");
-  CHECK(net.controller.g1(1, 1) == 2.0);
-  CHECK(net.controller.g2 == 0.5 * Mat2::Identity());
-  CHECK(net.controller.cmac_f.inputs == std::vector<std::string>{"q2", "dq1"});
-  CHECK(net.controller.cmac_f.domain[1] == std::pair<double, double>(-2.0, 2.0));
-  CHECK(net.controller.cmac_f.cells == std::vector<long long>{12, kDefaultCells});
-  CHECK(net.controller.cmac_f.layers == 8);
+  CHECK(net.controller.get<ForwardCmacConfig>().g1(1, 1) == 2.0);
+  CHECK(net.controller.get<ForwardCmacConfig>().g2 == 0.5 * Mat2::Identity());
+  CHECK(net.controller.get<ForwardCmacConfig>().cmac_f.inputs == std::vector<std::string>{"q2", "dq1"});
+  CHECK(net.controller.get<ForwardCmacConfig>().cmac_f.domain[1] == std::pair<double, double>(-2.0, 2.0));
+  CHECK(net.controller.get<ForwardCmacConfig>().cmac_f.cells == std::vector<long long>{12, kDefaultCells});
+  CHECK(net.controller.get<ForwardCmacConfig>().cmac_f.layers == 8);
   // The resolved config round-trips, networks and matrices included.
   const std::string yaml = to_yaml(net);
   CHECK(to_yaml(parse_experiment(YamlDocument::from_string(yaml, "r.yaml"), "r")) == yaml);
@@ -208,36 +215,36 @@ TEST_CASE("experiment config: bad forward_cmac keys get a precise message", "[co
 
 TEST_CASE("experiment config: robust update keys per network, resolved only when on", "[config][robust]") {
   const ExperimentConfig off = parse_text("controller: {type: forward_cmac}\n");
-  CHECK(off.controller.cmac_f.e_modification == 0.0);
-  CHECK(off.controller.cmac_m.deadzone == 0.0);
-  CHECK(off.controller.cmac_m.smoothing == 0.0);
+  CHECK(off.controller.get<ForwardCmacConfig>().cmac_f.e_modification == 0.0);
+  CHECK(off.controller.get<ForwardCmacConfig>().cmac_m.deadzone == 0.0);
+  CHECK(off.controller.get<ForwardCmacConfig>().cmac_m.smoothing == 0.0);
   const std::string off_yaml = to_yaml(off);
   CHECK(off_yaml.find("e_modification") == std::string::npos);  // thesis configs stay byte-identical
   CHECK(off_yaml.find("deadzone") == std::string::npos);
   CHECK(off_yaml.find("smoothing") == std::string::npos);
   const ExperimentConfig on = parse_text(
       "controller:\n  type: forward_cmac\n  cmac_m: {smoothing: 2000}\n  cmac_f: {e_modification: 0.5, deadzone: 2.0e-4, smoothing: 100}\n");
-  CHECK(on.controller.cmac_m.smoothing == 2000.0);  // Tc·β·ν_s = 1e-3·0.05·2000 = 0.1
-  CHECK(on.controller.cmac_m.e_modification == 0.0);
-  CHECK(on.controller.cmac_f.e_modification == 0.5);
-  CHECK(on.controller.cmac_f.deadzone == 2.0e-4);
-  CHECK(on.controller.cmac_f.smoothing == 100.0);
+  CHECK(on.controller.get<ForwardCmacConfig>().cmac_m.smoothing == 2000.0);  // Tc·β·ν_s = 1e-3·0.05·2000 = 0.1
+  CHECK(on.controller.get<ForwardCmacConfig>().cmac_m.e_modification == 0.0);
+  CHECK(on.controller.get<ForwardCmacConfig>().cmac_f.e_modification == 0.5);
+  CHECK(on.controller.get<ForwardCmacConfig>().cmac_f.deadzone == 2.0e-4);
+  CHECK(on.controller.get<ForwardCmacConfig>().cmac_f.smoothing == 100.0);
   const std::string yaml = to_yaml(on);
   CHECK_THAT(yaml, Contains("    smoothing: 2000\n  cmac_f:"));  // C_M has only its smoothing line
   CHECK_THAT(yaml, Contains("    e_modification: 0.5\n    deadzone: 0.0002\n    smoothing: 100\n"));
   const ExperimentConfig back = parse_experiment(YamlDocument::from_string(yaml, "r.yaml"), "r");
   CHECK(to_yaml(back) == yaml);
-  CHECK(back.controller.cmac_f.deadzone == 2.0e-4);
+  CHECK(back.controller.get<ForwardCmacConfig>().cmac_f.deadzone == 2.0e-4);
   // Accepted, and ignored, with computed torque (a sweep may vary controller.type).
   const ExperimentConfig ct = parse_text("controller:\n  cmac_f: {deadzone: 1}\n");
   CHECK(to_yaml(ct).find("deadzone") == std::string::npos);
 }
 
 TEST_CASE("experiment config: cmac_f_prior is read, checked and resolved only when on", "[config]") {
-  CHECK(parse_text("controller: {type: forward_cmac}\n").controller.cmac_f_prior == "none");
+  CHECK(parse_text("controller: {type: forward_cmac}\n").controller.get<ForwardCmacConfig>().cmac_f_prior == CmacFPrior::none);
   CHECK(to_yaml(parse_text("controller: {type: forward_cmac}\n")).find("cmac_f_prior") == std::string::npos);
   const ExperimentConfig on = parse_text("controller: {type: forward_cmac, cmac_f_prior: model}\n");
-  CHECK(on.controller.cmac_f_prior == "model");
+  CHECK(on.controller.get<ForwardCmacConfig>().cmac_f_prior == CmacFPrior::model);
   const std::string yaml = to_yaml(on);
   CHECK_THAT(yaml, Contains("  cmac_f_prior: model\n"));
   CHECK(to_yaml(parse_experiment(YamlDocument::from_string(yaml, "r.yaml"), "r")) == yaml);
@@ -248,13 +255,15 @@ TEST_CASE("experiment config: cmac_f_prior is read, checked and resolved only wh
 
 TEST_CASE("experiment config: baseline controller keys", "[config][baseline]") {
   const ExperimentConfig d = parse_text("");
-  CHECK(d.controller.kp == Vec2(100.0, 100.0));
-  CHECK(d.controller.kv == Vec2(20.0, 20.0));
-  CHECK(d.controller.lambda == 5.0);
-  CHECK(d.controller.kd == Vec2(20.0, 20.0));
-  CHECK(d.controller.adaptation == std::array<double, 5>{1000.0, 1000.0, 1000.0, 10.0, 10.0});
-  CHECK(d.controller.psi == 0.25);
-  CHECK(d.controller.param_floor == 0.2);
+  CHECK(d.controller.get<PdConfig>().kp == Vec2(100.0, 100.0));
+  CHECK(d.controller.get<PdConfig>().kv == Vec2(20.0, 20.0));
+  CHECK(d.controller.get<SlotineLiConfig>().lambda == 5.0);
+  CHECK(d.controller.get<SlotineLiConfig>().kd == Vec2(20.0, 20.0));
+  CHECK(d.controller.get<SlotineLiConfig>().adaptation == std::array<double, 5>{1000.0, 1000.0, 1000.0, 10.0, 10.0});
+  CHECK(d.controller.get<AdaptiveCtConfig>().adaptation == std::array<double, 5>{1000.0, 1000.0, 1000.0, 10.0, 10.0});
+  CHECK(d.controller.get<AdaptiveCtConfig>().psi == 0.25);
+  CHECK(d.controller.get<SlotineLiConfig>().param_floor == 0.2);
+  CHECK(d.controller.get<AdaptiveCtConfig>().param_floor == 0.2);
   // A thesis type's resolved config does not mention the baseline keys.
   for (const char* key : {"kp:", "kv:", "lambda:", "kd:", "adaptation:", "psi:", "param_floor:"}) {
     CAPTURE(key);
@@ -262,13 +271,13 @@ TEST_CASE("experiment config: baseline controller keys", "[config][baseline]") {
     CHECK(to_yaml(parse_text("controller: {type: forward_cmac}\n")).find(key) == std::string::npos);
   }
   const ExperimentConfig pd = parse_text("controller: {type: pd, kp: [50, 30], kv: 7}\n");
-  CHECK(pd.controller.kp == Vec2(50.0, 30.0));
-  CHECK(pd.controller.kv == Vec2(7.0, 7.0));
+  CHECK(pd.controller.get<PdConfig>().kp == Vec2(50.0, 30.0));
+  CHECK(pd.controller.get<PdConfig>().kv == Vec2(7.0, 7.0));
   const ExperimentConfig sl = parse_text("controller: {type: slotine_li, lambda: 2, kd: 4, adaptation: [1, 2, 3, 4, 5], param_floor: 0.5}\n");
-  CHECK(sl.controller.adaptation == std::array<double, 5>{1, 2, 3, 4, 5});
-  CHECK(sl.controller.param_floor == 0.5);
+  CHECK(sl.controller.get<SlotineLiConfig>().adaptation == std::array<double, 5>{1, 2, 3, 4, 5});
+  CHECK(sl.controller.get<SlotineLiConfig>().param_floor == 0.5);
   const ExperimentConfig act = parse_text("controller: {type: adaptive_ct, gain: 5, psi: 2, adaptation: 7}\n");
-  CHECK(act.controller.adaptation == std::array<double, 5>{7, 7, 7, 7, 7});
+  CHECK(act.controller.get<AdaptiveCtConfig>().adaptation == std::array<double, 5>{7, 7, 7, 7, 7});
   // Each resolved baseline config parses back to itself and carries its own keys only.
   for (const ExperimentConfig* c : {&pd, &sl, &act}) {
     const std::string yaml = to_yaml(*c);
@@ -303,5 +312,110 @@ TEST_CASE("experiment config: bad baseline keys get a precise message", "[config
   };
   check_messages(cases);
   // psi >= gain is fine for the types that do not use psi (a sweep may vary controller.type).
-  CHECK(parse_text("controller: {type: slotine_li, gain: 0.1}\n").controller.psi == 0.25);
+  CHECK(parse_text("controller: {type: slotine_li, gain: 0.1}\n").controller.get<AdaptiveCtConfig>().psi == 0.25);
+}
+
+namespace {
+
+std::string load_error(const std::string& yaml, const std::vector<std::string>& overrides) {
+  test::TempDir dir("limits");
+  const std::string path = dir.file("base.yaml");
+  test::write_text(path, yaml);
+  try {
+    load_experiment(path, overrides);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "<no error>";
+}
+
+}  // namespace
+
+TEST_CASE("config limits: a CMAC table larger than the CMAC accepts is refused when the config is read", "[config][limits]") {
+  // 2^27 doubles of table; a row of 3 outputs is padded to 4 doubles, of 2 outputs to 2.
+  CHECK(cmac_max_rows(3) == 33554432);
+  CHECK(cmac_max_rows(2) == 67108864);
+  CHECK(cmac_max_rows(1) == 134217728);
+  CHECK_THAT(load_error("iterations: 1\n", {"controller.cmac_m.table_size=67108864"}),
+             Contains("--set controller.cmac_m.table_size=67108864: controller.cmac_m.table_size: expected a whole number in [1, 33554432], got '67108864'"));
+  CHECK_THAT(load_error("iterations: 1\n", {"controller.cmac_f.table_size=67108865"}),
+             Contains("controller.cmac_f.table_size: expected a whole number in [1, 67108864]"));
+  CHECK(parse_text("controller:\n  cmac_f: {table_size: 67108864}\n").controller.get<ForwardCmacConfig>().cmac_f.table_size == 67108864);
+  // The CMAC constructor refuses one row more than the same limit.
+  CmacParams p;
+  p.inputs = {CmacInputDomain{0.0, 1.0, 8}};
+  p.outputs = 3;
+  p.table_size = cmac_max_rows(3) + 1;
+  CHECK_THROWS_AS(Cmac(p), std::invalid_argument);
+}
+
+TEST_CASE("config limits: a dense lattice larger than the CMAC accepts is refused with its key, whatever the type", "[config][limits]") {
+  // 64 layers × (1048575 + 1) cells = 2^26 rows: fits C_F (2 outputs), not C_M (3 outputs).
+  const char* dense = "  {inputs: [q1], cells: 1048575, layers: 64, hashed: false}\n";
+  CHECK_NOTHROW(parse_text(std::string("controller:\n  cmac_f:\n") + dense));
+  std::string message = "<no error>";
+  try {
+    parse_text(std::string("controller:\n  cmac_m:\n") + dense);
+  } catch (const ConfigError& e) {
+    message = e.what();
+  }
+  CHECK_THAT(message, Contains("bad.yaml:3:3: controller.cmac_m: dense addressing (hashed: false) needs 67108864 rows") &&
+                          Contains("more than the limit 33554432 for 3 outputs"));
+}
+
+TEST_CASE("config limits: a run of more plant steps or trace rows than documented is refused naming the key", "[config][limits]") {
+  CHECK_THAT(load_error("sim: {dt: 1.0e-300}\n", {}),
+             Contains("base.yaml:1:11: sim.dt: a lap of 12·task.section_time = 12 s in steps of sim.dt = 1e-300 s is 1.2e+301 plant steps per lap, more than the limit 20000000"));
+  CHECK_THAT(load_error("iterations: 50\n", {"sim.dt=1e-7"}), Contains("--set sim.dt=1e-7: sim.dt: ") && Contains("120000000 plant steps per lap"));
+  CHECK_THAT(load_error("iterations: 50\n", {"task.section_time=1e6", "task.accel=1e-13"}),
+             Contains("--set task.section_time=1e6: task.section_time: ") && Contains("12000000000 plant steps per lap"));
+  // 1000 laps of 1.2e6 steps (dt = 1e-5 s) is 1.2e9 > 1e9 steps.
+  CHECK_THAT(load_error("iterations: 1000\nsim: {dt: 1.0e-5}\n", {}),
+             Contains("base.yaml:1:13: iterations: 1000 laps × 1200000 plant steps per lap") && Contains("is 1200000000 plant steps, more than the limit 1000000000 per run"));
+  // Two traced laps of 1.2e7 steps (dt = 1e-6 s), every step kept: 2.4e7 rows > 1e7.
+  CHECK_THAT(load_error("iterations: 2\nsim: {dt: 1.0e-6}\noutput: {trace_stride: 1}\n", {}),
+             Contains("base.yaml:3:24: output.trace_stride: 2 traced laps of 12000000 plant steps, every 1th kept, make 24000000 rows"));
+  CHECK_NOTHROW(parse_text("iterations: 2\nsim: {dt: 1.0e-6}\n"));  // every 10th: 2.4e6 rows
+}
+
+TEST_CASE("config limits: a name longer than NAME_MAX is refused at validation", "[config][limits]") {
+  CHECK(parse_text("name: " + std::string(255, 'n') + "\n").name.size() == 255);
+  CHECK_THAT(load_error("name: " + std::string(300, 'n') + "\n", {}),
+             Contains("base.yaml:1:7: name: expected at most 255 characters (NAME_MAX: it names the output directory), got 300"));
+}
+
+TEST_CASE("config blame: an untrackable square is blamed on the key that makes it so, naming its --set", "[config][limits]") {
+  CHECK_THAT(load_error("iterations: 1\ntask: {center: [0.0, 1.2]}\n", {"arm.l1=1e308"}),
+             Contains("--set arm.l1=1e308: arm.l1: SquareTask: ") && Contains("; the default of this key makes it trackable"));
+  CHECK_THAT(load_error("iterations: 1\ntask: {center: [0.0, 1.2]}\n", {"task.accel=5"}),
+             Contains("--set task.accel=5: task.accel: SquareTask: ") && Contains("; the default of this key makes it trackable"));
+  CHECK_THAT(load_error("task:\n  side: 3.0\n", {}), Contains("base.yaml:2:9: task.side: SquareTask: "));
+  // Nothing single-handedly to blame: the centre, as before.
+  CHECK_THAT(load_error("task: {center: [0.0, 3.0]}\narm: {l1: 5}\n", {}), Contains("base.yaml:1:16: task.center: SquareTask"));
+}
+
+TEST_CASE("config blame: a section_time too small for sim.dt is blamed on task.section_time", "[config][limits]") {
+  // 12·1e-5 s = 1.2e-4 s, less than one step of 1e-3 s.
+  CHECK_THAT(load_error("task: {section_time: 1.0e-5}\n", {}),
+             Contains("base.yaml:1:22: task.section_time: expected a lap of at least one plant step"));
+  CHECK_THAT(load_error("task: {section_time: 0.00026}\n", {}),
+             Contains("task.section_time: expected a lap that is a whole number of plant steps"));
+  // With sim.dt given too, a lap that is not whole stays blamed on sim.dt.
+  CHECK_THAT(load_error("task: {section_time: 1.5}\nsim: {dt: 0.007, control_period: 0.007}\n", {}),
+             Contains("sim.dt: expected a step that divides the lap time 18 s"));
+}
+
+TEST_CASE("experiment config: every stored resolved config.yaml is what the writer writes for it", "[config][roundtrip]") {
+  // results/**/config.yaml were written by to_yaml; reading one and writing it again must give
+  // the same bytes, so the declarations still read and write every key the stored runs used.
+  namespace fs = std::filesystem;
+  std::size_t checked = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(std::string(FDCMAC_SOURCE_DIR) + "/results")) {
+    if (entry.path().filename() != "config.yaml") continue;
+    const std::string text = test::read_text(entry.path().string());
+    CAPTURE(entry.path().string());
+    CHECK(to_yaml(parse_experiment(YamlDocument::from_string(text, entry.path().string()), "stored")) == text);
+    ++checked;
+  }
+  CHECK(checked >= 300);  // 320 when written
 }

@@ -9,6 +9,7 @@
 #include "forward_cmac_fixture.hpp"
 
 #include "fdcmac/experiment/experiment.hpp"
+#include "fdcmac/control/forward_cmac_config.hpp"
 #include "reference_data.hpp"
 
 using namespace fdcmac;
@@ -292,12 +293,13 @@ namespace {
 ExperimentConfig method_config(int method, int laps) {
   ExperimentConfig c;
   c.iterations = laps;
-  c.controller.type = "forward_cmac";
-  c.controller.method = method;
+  c.controller.select("forward_cmac");
+  ForwardCmacConfig& f = c.controller.get<ForwardCmacConfig>();
+  f.method = method;
   const ForwardCmacGains g = method_preset(method);
-  c.controller.beta = g.beta;
-  c.controller.nu = g.nu;
-  c.controller.gamma = g.gamma;
+  f.beta = g.beta;
+  f.nu = g.nu;
+  f.gamma = g.gamma;
   c.output.trace_iterations = {1};
   return c;
 }
@@ -337,7 +339,7 @@ TEST_CASE("forward cmac: a diverging run ends in a recorded status with finite r
   // Nonlinear damping α‖u_w‖² at α = 10⁶ is far too stiff for a 1 ms zero-order hold: |τ|
   // explodes within a few steps (measured: diverged at t = 4 ms).
   ExperimentConfig c = method_config(3, 3);
-  c.controller.alpha = 1e6;
+  c.controller.get<ForwardCmacConfig>().alpha = 1e6;
   const ExperimentResult r = run_experiment(c);
   CHECK(r.simulation.status.diverged);
   CHECK_FALSE(r.simulation.status.reason.empty());

@@ -12,6 +12,7 @@
 
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/control/forward_cmac.hpp"
+#include "fdcmac/control/forward_cmac_config.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::WithinAbs;
@@ -524,10 +525,10 @@ TEST_CASE("robust update: bad parameters are rejected by the controller", "[robu
 TEST_CASE("robust update: a short method-3 run with the modifications on records their lap columns", "[robust][sim]") {
   ExperimentConfig cfg;
   cfg.iterations = 2;
-  cfg.controller.type = "forward_cmac";
-  cfg.controller.cmac_f.deadzone = 1e-3;
-  cfg.controller.cmac_f.e_modification = 0.5;
-  cfg.controller.cmac_m.smoothing = 10.0;
+  cfg.controller.select("forward_cmac");
+  cfg.controller.get<ForwardCmacConfig>().cmac_f.deadzone = 1e-3;
+  cfg.controller.get<ForwardCmacConfig>().cmac_f.e_modification = 0.5;
+  cfg.controller.get<ForwardCmacConfig>().cmac_m.smoothing = 10.0;
   cfg.output.trace_iterations = {1};
   const ExperimentResult r = run_experiment(cfg);
   REQUIRE_FALSE(r.simulation.status.diverged);

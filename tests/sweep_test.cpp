@@ -1,6 +1,7 @@
 // Sweep expansion (lib/fdcmac/sweep): lists, ranges, zip, nested keys, cartesian order, run ids,
 // and every malformed entry with a message naming file:line:column.
 #include "fdcmac/experiment/sweep.hpp"
+#include "fdcmac/control/computed_torque_config.hpp"
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
@@ -47,9 +48,9 @@ TEST_CASE("sweep: a list gives one run per value, in order, with the value appli
   CHECK(s.name == "s");
   CHECK(s.keys == std::vector<std::string>{"controller.gain"});
   CHECK(ids(s) == std::vector<std::string>{"gain=0.5", "gain=1", "gain=5"});
-  CHECK(s.runs[0].config.controller.gain == 0.5);
-  CHECK(s.runs[1].config.controller.gain == 1.0);
-  CHECK(s.runs[2].config.controller.gain == 5.0);
+  CHECK(s.runs[0].config.controller.get<ComputedTorqueConfig>().gain == 0.5);
+  CHECK(s.runs[1].config.controller.get<ComputedTorqueConfig>().gain == 1.0);
+  CHECK(s.runs[2].config.controller.get<ComputedTorqueConfig>().gain == 5.0);
   for (const auto& r : s.runs) {
     CAPTURE(r.id);
     CHECK(r.config.iterations == 2);  // the rest of the file applies to every run
@@ -69,8 +70,8 @@ TEST_CASE("sweep: cartesian product in the order written, the first entry slowes
     CAPTURE(i);
     CHECK(s.runs[i].index == i);
     CHECK(s.runs[i].config.payload == (i < 4 ? 0.0 : 1.5));
-    CHECK(s.runs[i].config.controller.gain == ((i / 2) % 2 == 0 ? 0.5 : 5.0));
-    CHECK(s.runs[i].config.controller.model == (i % 2 == 0 ? "real" : "nominal"));
+    CHECK(s.runs[i].config.controller.get<ComputedTorqueConfig>().gain == ((i / 2) % 2 == 0 ? 0.5 : 5.0));
+    CHECK(s.runs[i].config.controller.get<ComputedTorqueConfig>().model == (i % 2 == 0 ? ModelChoice::real : ModelChoice::nominal));
   }
 }
 
@@ -107,8 +108,8 @@ TEST_CASE("sweep: a count range spaces count values evenly, both ends included",
   const Sweep s = expand("sweep:\n  controller.gain: {from: 0.5, to: 5, count: 4}\n");
   REQUIRE(s.runs.size() == 4);
   CHECK(ids(s) == std::vector<std::string>{"gain=0.5", "gain=2", "gain=3.5", "gain=5"});
-  CHECK(s.runs[1].config.controller.gain == 2.0);
-  CHECK(s.runs[3].config.controller.gain == 5.0);
+  CHECK(s.runs[1].config.controller.get<ComputedTorqueConfig>().gain == 2.0);
+  CHECK(s.runs[3].config.controller.get<ComputedTorqueConfig>().gain == 5.0);
   const std::vector<double> down = count_values(1.0, 0.0, 5);
   CHECK(down == std::vector<double>{1.0, 0.75, 0.5, 0.25, 0.0});
 }
@@ -125,8 +126,8 @@ TEST_CASE("sweep: zip pairs lists element by element and is one factor of the pr
                       "payload=0,type=forward_cmac,gain=0.5", "payload=0,type=computed_torque,gain=0.5",
                       "payload=0,type=computed_torque,gain=5", "payload=1,type=forward_cmac,gain=0.5",
                       "payload=1,type=computed_torque,gain=0.5", "payload=1,type=computed_torque,gain=5"});
-  CHECK(s.runs[0].config.controller.type == "forward_cmac");
-  CHECK(s.runs[2].config.controller.gain == 5.0);
+  CHECK(s.runs[0].config.controller.type_name() == "forward_cmac");
+  CHECK(s.runs[2].config.controller.get<ComputedTorqueConfig>().gain == 5.0);
   CHECK(s.runs[2].values == std::vector<std::string>{"0", "computed_torque", "5"});
   // Several zip groups as a list; a zip may hold a range.
   const Sweep g = expand(
@@ -148,7 +149,7 @@ TEST_CASE("sweep: nested keys, as dotted paths or nested mappings, reach any con
   CHECK(nested.keys == std::vector<std::string>{"controller.gain", "controller.model"});
   CHECK(ids(nested) == std::vector<std::string>{"gain=1,model=real", "gain=1,model=nominal", "gain=2,model=real",
                                                 "gain=2,model=nominal"});
-  CHECK(nested.runs[3].config.controller.model == "nominal");
+  CHECK(nested.runs[3].config.controller.get<ComputedTorqueConfig>().model == ModelChoice::nominal);
 }
 
 TEST_CASE("sweep: run ids use full key paths where leaf names clash, and sanitised values", "[sweep]") {

@@ -88,7 +88,7 @@ int run_sweep_bench(const SweepBenchOptions& o) {
       for (std::size_t i = 0; i < jobs.size(); ++i) {
         control_steps += report.outcomes[i].control_steps;
         if (j == o.jobs.front() && rep == 0) {
-          auto& slot = per_type[jobs[i].config.controller.type];
+          auto& slot = per_type[jobs[i].config.controller.type_name()];
           slot.first += report.outcomes[i].wall_time_s;
           slot.second += 1;
         }

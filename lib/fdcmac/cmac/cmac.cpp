@@ -339,7 +339,7 @@ Cmac::Cmac(const CmacParams& params) : params_(params) {
   lattice_ = stride * static_cast<std::uint64_t>(q_);
 
   while ((1 << row_shift_) < m_) ++row_shift_;
-  const std::uint64_t max_rows = kCmacMaxTableWords >> row_shift_;
+  const std::uint64_t max_rows = cmac_max_rows(m_);
   if (hashed_) {
     if (params.table_size < 1 || params.table_size > max_rows)
       fail("table_size", "must be in 1.." + std::to_string(max_rows) + " for " +

@@ -44,6 +44,15 @@ inline constexpr int kCmacMaxCells = 1 << 20;  // per layer and input
 // Table limit, hashed or dense: rows × row stride (m rounded up to a power of two) doubles,
 // 2^27 doubles = 1 GiB; it also keeps row indices within 32 bits.
 inline constexpr std::uint64_t kCmacMaxTableWords = std::uint64_t{1} << 27;
+// The one limit on the rows of a table (hashed `table_size`, or the dense lattice
+// layers × Π(cells + 1)) for `outputs` outputs: kCmacMaxTableWords / (outputs rounded up to a
+// power of two); e.g. 2^25 rows for 3 outputs, 2^26 for 2. The constructor and config
+// validation both use it.
+constexpr std::uint64_t cmac_max_rows(int outputs) {
+  std::uint64_t stride = 1;
+  while (stride < static_cast<std::uint64_t>(outputs)) stride *= 2;
+  return kCmacMaxTableWords / stride;
+}
 
 struct CmacInputDomain {
   double lo = 0.0;

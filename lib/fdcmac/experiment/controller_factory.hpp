@@ -1,5 +1,6 @@
-// Builds the controller an experiment names (controller.type). A new controller is one new
-// file plus one line here.
+// Builds the controller an experiment names (controller.type) through the controller registry
+// (control/controller_registry.hpp): a new controller is its own control/<name>_config.* plus
+// one line in the registry's list.
 #pragma once
 
 #include <memory>

@@ -10,12 +10,11 @@
 #include <vector>
 
 #include "fdcmac/model/arm.hpp"
-#include "fdcmac/cmac/cmac.hpp"
-#include "fdcmac/control/forward_cmac.hpp"
+#include "fdcmac/control/controller_registry.hpp"
 #include "fdcmac/model/plant_config.hpp"
 #include "fdcmac/task/square_task.hpp"
 #include "fdcmac/model/types.hpp"
-#include "fdcmac/io/yaml_reader.hpp"
+#include "fdcmac/io/config_schema.hpp"
 
 namespace fdcmac {
 
@@ -24,63 +23,6 @@ struct SimConfig {
   double control_period = 1e-3;   // s, a whole multiple of dt
   double max_joint_speed = 50.0;  // rad/s, divergence bound
   double max_torque = 1e4;        // N·m, divergence bound
-};
-
-// One CMAC of the forward_cmac controller (SPEC §5): its input signals, and per input the
-// domain and cells per layer (resolved: one entry per input).
-// Defaults: this project's choice, the thesis gives none (docs/cmac-sizing.md).
-inline constexpr long long kDefaultCells = 8;
-inline constexpr long long kDefaultLayers = 16;
-inline constexpr long long kDefaultTableSize = 1 << 16;
-
-struct CmacNetworkConfig {
-  std::vector<std::string> inputs;                   // signal names (docs/config.md)
-  std::vector<std::pair<double, double>> domain;     // per input, in the signal's unit
-  std::vector<long long> cells;                      // per input
-  long long layers = kDefaultLayers;
-  long long table_size = kDefaultTableSize;
-  bool hashed = true;
-  // Robust weight-update modifications of this network (beyond the thesis; 0 = off).
-  double e_modification = 0.0;  // ν_e
-  double deadzone = 0.0;        // d0, units of ‖z‖
-  double smoothing = 0.0;       // ν_s
-};
-// All ten signals with their SPEC §5 domains and the default sizes.
-CmacNetworkConfig default_cmac_network();
-CmacParams to_cmac_params(const CmacNetworkConfig& network, int outputs);
-
-// Γ of the adaptive baselines: p1..p3 in (kg·m²)²/(N·m·s) … see docs/config.md for the choice.
-inline constexpr std::array<double, 5> kDefaultAdaptation{1000.0, 1000.0, 1000.0, 10.0, 10.0};
-
-struct ControllerConfig {
-  std::string type = "computed_torque";  // computed_torque | forward_cmac | pd | slotine_li | adaptive_ct
-  double gain = 0.5;                     // computed torque: Kp = Kv = gain·I; forward_cmac: G1 = G2 = gain·I
-  std::string model = "real";            // real | nominal: the masses of M̂, F̂ (CT) or of the estimate g (forward_cmac)
-  bool feedforward = true;               // include q̈d (SPEC §7)
-
-  // forward_cmac only (SPEC §6); resolved from `method` (Table 4.1) and the overrides.
-  long long method = 3;
-  Mat2 g1 = 0.5 * Mat2::Identity();
-  Mat2 g2 = 0.5 * Mat2::Identity();
-  double alpha = 0.01;
-  std::array<double, 5> beta = method_preset(3).beta;
-  std::array<double, 5> nu = method_preset(3).nu;
-  std::array<double, 5> gamma = method_preset(3).gamma;
-  Mat4 lyapunov_q = Mat4::Identity();
-  double pd_floor = 1e-2;                // 1/(kg·m²)
-  std::string leakage = "whole";         // whole | active
-  std::string cmac_f_prior = "none";     // none | model: Ĉ_F = g4,5 + C_F (beyond the thesis)
-  CmacNetworkConfig cmac_m = default_cmac_network();
-  CmacNetworkConfig cmac_f = default_cmac_network();
-
-  // Baselines (docs/config.md): pd, slotine_li, adaptive_ct.
-  Vec2 kp = Vec2(100.0, 100.0);          // pd: Kp diagonal, N·m/rad
-  Vec2 kv = Vec2(20.0, 20.0);            // pd: Kv diagonal, N·m·s/rad
-  double lambda = 5.0;                   // slotine_li: Λ = lambda·I, 1/s
-  Vec2 kd = Vec2(20.0, 20.0);            // slotine_li: K_D diagonal, N·m·s/rad
-  std::array<double, 5> adaptation = kDefaultAdaptation;  // slotine_li, adaptive_ct: Γ diagonal (p1..p5)
-  double psi = 0.25;                     // adaptive_ct: E1 = e2 + psi·e1, 1/s, 0 < psi < gain
-  double param_floor = 0.2;              // slotine_li, adaptive_ct: θ̂ ∈ [f θ0, θ0/f]
 };
 
 struct OutputConfig {
@@ -97,13 +39,35 @@ struct ExperimentConfig {
   PlantConfig plant_config;  // gravity (copied into arm.gravity and model.gravity) and plant options
   SquareTaskParams task;
   SimConfig sim;
-  ControllerConfig controller;
+  ControllerSection controller;  // controller.type and every registered controller's config
   OutputConfig output;
 
   ArmParams plant() const;                  // arm with payload added to m2
   int control_every() const;                // control_period / dt
+  ControllerSetting controller_setting() const;  // what the controller factory needs
   std::vector<int> traced_iterations() const;  // resolved, 1-based, sorted, unique
 };
+
+// The declarations of the section keys (reading, resolved YAML, docs/config.md): the top-level
+// keys, the arm of `arm:` (or, `nominal`, of `model:`), `arm.payload`, `task:`, `sim:` and
+// `output:` (bound to the whole config: its ranges depend on `iterations` and the lap).
+const ConfigSection<ExperimentConfig>& top_section();
+const ConfigSection<ExperimentConfig>& output_section();
+const ConfigSection<ArmParams>& arm_section(bool nominal);
+const ConfigSection<ExperimentConfig>& payload_section();
+const ConfigSection<SquareTaskParams>& task_section();
+const ConfigSection<SimConfig>& sim_section();
+
+// Limits on what one run may ask for (docs/config.md "Limits"), refused when the config is read.
+// The run directory <out>/<name>/ must be a valid file name: NAME_MAX (255 on Linux) bytes.
+inline constexpr std::size_t kMaxNameLength = 255;
+// Plant steps in one lap (12·task.section_time / sim.dt): the simulator samples the reference
+// once per lap step (96 bytes each), so 2·10^7 steps keep that under 2 GB.
+inline constexpr double kMaxLapSteps = 2e7;
+// Plant steps in one run (iterations × steps per lap): about 10 minutes at 0.4 µs per step.
+inline constexpr double kMaxRunSteps = 1e9;
+// Rows of trace.csv in one run (traced laps × steps per lap / trace_stride): about 4 GB of CSV.
+inline constexpr double kMaxTraceRows = 1e7;
 
 // `default_name` is used when the file has no `name` key (the CLI passes the file's stem).
 ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& default_name);

@@ -6,119 +6,122 @@
 
 namespace fdcmac {
 
-Vec2 read_joint_pair(MapReader& r, const std::string& key, const Vec2& fallback, const NumberRange& range) {
-  const std::vector<double> v = r.numbers_or_one(key, {fallback(0), fallback(1)}, 2, range, "both joints");
-  return Vec2(v[0], v[1]);
-}
-
 namespace {
 
-std::string pair_text(const Vec2& v) { return fmt::format("[{}, {}]", v(0), v(1)); }
+using Type = DisturbanceParams::Type;
+
+ConfigSection<FrictionParams> friction_section() {
+  const NumberRange non_negative = NumberRange::non_negative();
+  ConfigSection<FrictionParams> s;
+  s.pair("viscous", &FrictionParams::viscous, non_negative, {"B in τ_f = B q̇ + F_c sgn(q̇), per joint", "N·m·s/rad"});
+  s.pair("coulomb", &FrictionParams::coulomb, non_negative, {"F_c, per joint", "N·m"});
+  s.number("smoothing", &FrictionParams::smoothing, non_negative,
+           {"sgn(q̇) is replaced by tanh(q̇ / smoothing) when > 0, so RK4 keeps its order; 0 = the exact sign "
+            "(discontinuous at q̇ = 0)", "rad/s"});
+  return s;
+}
+
+ConfigSection<DisturbanceParams> disturbance_section() {
+  const NumberRange non_negative = NumberRange::non_negative();
+  const NumberRange positive = NumberRange::positive();
+  auto of = [](Type t) { return [t](const DisturbanceParams& d) { return d.type == t; }; };
+  ConfigSection<DisturbanceParams> s;
+  s.choice("type", &DisturbanceParams::type,
+           {{"none", Type::none}, {"constant", Type::constant}, {"sinusoid", Type::sinusoid}, {"random", Type::random}},
+           {"external torque d(t) added to the applied torque"});
+  s.pair("torque", &DisturbanceParams::torque, NumberRange::any(), {"constant: d = torque", "N·m"}).when(of(Type::constant));
+  s.pair("amplitude", &DisturbanceParams::amplitude, non_negative, {"sinusoid: A_j of d_j = A_j sin(2π f t + φ_j)", "N·m"})
+      .when(of(Type::sinusoid));
+  s.number("frequency", &DisturbanceParams::frequency, positive, {"sinusoid: f", "Hz"}).when(of(Type::sinusoid));
+  s.pair("phase", &DisturbanceParams::phase, NumberRange::any(), {"sinusoid: φ_j", "rad"}).when(of(Type::sinusoid));
+  s.pair("std", &DisturbanceParams::std_dev, non_negative,
+         {"random: σ_j of d_j = σ_j √(2/N) Σ_k sin(2π f_jk t + φ_jk), N = `components` sinusoids of frequencies uniform "
+          "in (0, bandwidth] and phases uniform in [0, 2π) drawn from the seed: band-limited, smooth, time-averaged "
+          "standard deviation σ_j, the same on every platform", "N·m"})
+      .when(of(Type::random));
+  s.number("bandwidth", &DisturbanceParams::bandwidth, positive, {"random: highest frequency", "Hz"}).when(of(Type::random));
+  s.integer("components", &DisturbanceParams::components, 1, 4096, {"random: sinusoids summed per joint, N"}).when(of(Type::random));
+  s.integer("seed", &DisturbanceParams::seed, 0, 1LL << 62, {"random: seed of the frequencies and phases"}).when(of(Type::random));
+  return s;
+}
+
+ConfigSection<SensorNoiseParams> sensor_noise_section() {
+  const NumberRange non_negative = NumberRange::non_negative();
+  ConfigSection<SensorNoiseParams> s;
+  s.pair("q_std", &SensorNoiseParams::q_std, non_negative,
+         {"standard deviation of the Gaussian noise on the q the controller measures at each control step (the "
+          "recorded errors are those of the true state)", "rad"});
+  s.pair("dq_std", &SensorNoiseParams::dq_std, non_negative, {"likewise on q̇", "rad/s"});
+  s.integer("seed", &SensorNoiseParams::seed, 0, 1LL << 62,
+            {"seed of the noise (mt19937-64 with Box–Muller: the same sequence everywhere)"});
+  return s;
+}
+
+ConfigSection<PayloadSchedule> payload_schedule_section() {
+  const NumberRange lap_fraction{0.0, 1.0, false, true};
+  ConfigSection<PayloadSchedule> s;
+  s.number("mass", &PayloadSchedule::mass, NumberRange::closed(0.0, 1000.0),
+           {"mass picked up and dropped at the end effector every lap (added to m2 on top of `arm.payload`); the "
+            "state is continuous at the switch", "kg"})
+      .default_is("`0` (off)");
+  s.number("pick_at", &PayloadSchedule::pick_at, lap_fraction,
+           {"lap fraction of the pick-up (0, 0.25, 0.5, 0.75 are the square's corners for the default task)"});
+  s.number("drop_at", &PayloadSchedule::drop_at, lap_fraction,
+           {"lap fraction of the drop-off; drop_at < pick_at carries it through the lap's start"})
+      .note("different from `pick_at`")
+      .then([](MapReader& r, PayloadSchedule& p) {
+        if (p.pick_at == p.drop_at) r.fail("drop_at", fmt::format("expected a lap fraction different from pick_at = {}", p.pick_at));
+      });
+  s.integer("from_iteration", &PayloadSchedule::from_iteration, 1, 100000, {"first lap in which the payload is handled"});
+  return s;
+}
+
+ConfigSection<PlantOptions> options_section() {
+  ConfigSection<PlantOptions> s;
+  s.section("friction", &PlantOptions::friction, friction_section(), {}).when([](const PlantOptions& o) { return o.friction.enabled(); });
+  s.section("disturbance", &PlantOptions::disturbance, disturbance_section(), {})
+      .when([](const PlantOptions& o) { return o.disturbance.enabled(); });
+  s.section("sensor_noise", &PlantOptions::sensor_noise, sensor_noise_section(), {})
+      .when([](const PlantOptions& o) { return o.sensor_noise.enabled(); });
+  s.pair("torque_limit", &PlantOptions::torque_limit, NumberRange::positive(),
+         {"actuator limit per joint: the plant gets τ clipped to ±limit, the controller keeps its commanded τ (what it "
+          "computes with). Adds the saturated time per lap and the applied torque to the outputs", "N·m"})
+      .when([](const PlantOptions& o) { return o.saturates(); })
+      .default_is("none")
+      // An infinite limit on one joint is written as a large finite one (YAML has .inf, our reader does not).
+      .writes_as([](const PlantOptions& o) {
+        auto finite = [](double v) { return std::isfinite(v) ? v : 1e300; };
+        return fmt::format("[{}, {}]", finite(o.torque_limit(0)), finite(o.torque_limit(1)));
+      });
+  s.section("payload_schedule", &PlantOptions::payload_schedule, payload_schedule_section(), {})
+      .when([](const PlantOptions& o) { return o.payload_schedule.enabled(); });
+  return s;
+}
 
 }  // namespace
 
+const ConfigSection<PlantConfig>& plant_section() {
+  static const ConfigSection<PlantConfig> section = [] {
+    ConfigSection<PlantConfig> s;
+    s.number("gravity", &PlantConfig::gravity, NumberRange::closed(0.0, 100.0),
+             {"g, along −y of the arm's plane (vertical arm): G(q) = [p4 c1 + p5 c12, p5 c12], p4 = (m1 + m2) L1 g, "
+              "p5 = m2 L2 g. Applies to the real arm **and** to the controller's model (the masses may differ, the world "
+              "does not); C_F then models −M⁻¹(V + G) and the model estimate g4,5 is −M̂⁻¹(V̂ + Ĝ)", "m/s²"});
+    s.embed(&PlantConfig::options, options_section());
+    return s;
+  }();
+  return section;
+}
+
 void read_plant_section(MapReader& plant, PlantConfig& out) {
-  const NumberRange non_negative = NumberRange::non_negative();
-  const NumberRange positive = NumberRange::positive();
-  out.gravity = plant.number("gravity", out.gravity, NumberRange::closed(0.0, 100.0));
-  PlantOptions& o = out.options;
-
-  MapReader friction = plant.child("friction");
-  o.friction.viscous = read_joint_pair(friction, "viscous", o.friction.viscous, non_negative);
-  o.friction.coulomb = read_joint_pair(friction, "coulomb", o.friction.coulomb, non_negative);
-  o.friction.smoothing = friction.number("smoothing", o.friction.smoothing, non_negative);
-  friction.finish();
-
-  MapReader dist = plant.child("disturbance");
-  const std::string type = dist.choice("type", to_string(o.disturbance.type), {"none", "constant", "sinusoid", "random"});
-  for (auto t : {DisturbanceParams::Type::none, DisturbanceParams::Type::constant, DisturbanceParams::Type::sinusoid,
-                 DisturbanceParams::Type::random}) {
-    if (type == to_string(t)) o.disturbance.type = t;
-  }
-  o.disturbance.torque = read_joint_pair(dist, "torque", o.disturbance.torque, NumberRange::any());
-  o.disturbance.amplitude = read_joint_pair(dist, "amplitude", o.disturbance.amplitude, non_negative);
-  o.disturbance.frequency = dist.number("frequency", o.disturbance.frequency, positive);
-  o.disturbance.phase = read_joint_pair(dist, "phase", o.disturbance.phase, NumberRange::any());
-  o.disturbance.std_dev = read_joint_pair(dist, "std", o.disturbance.std_dev, non_negative);
-  o.disturbance.bandwidth = dist.number("bandwidth", o.disturbance.bandwidth, positive);
-  o.disturbance.components = static_cast<int>(dist.integer("components", o.disturbance.components, 1, 4096));
-  o.disturbance.seed = static_cast<std::uint64_t>(dist.integer("seed", static_cast<long long>(o.disturbance.seed), 0, 1LL << 62));
-  dist.finish();
-
-  MapReader noise = plant.child("sensor_noise");
-  o.sensor_noise.q_std = read_joint_pair(noise, "q_std", o.sensor_noise.q_std, non_negative);
-  o.sensor_noise.dq_std = read_joint_pair(noise, "dq_std", o.sensor_noise.dq_std, non_negative);
-  o.sensor_noise.seed = static_cast<std::uint64_t>(noise.integer("seed", static_cast<long long>(o.sensor_noise.seed), 0, 1LL << 62));
-  noise.finish();
-
-  o.torque_limit = read_joint_pair(plant, "torque_limit", o.torque_limit, positive);
-
-  MapReader sched = plant.child("payload_schedule");
-  PayloadSchedule& s = o.payload_schedule;
-  s.mass = sched.number("mass", s.mass, NumberRange::closed(0.0, 1000.0));
-  s.pick_at = sched.number("pick_at", s.pick_at, NumberRange{0.0, 1.0, false, true});
-  s.drop_at = sched.number("drop_at", s.drop_at, NumberRange{0.0, 1.0, false, true});
-  if (s.pick_at == s.drop_at) sched.fail("drop_at", fmt::format("expected a lap fraction different from pick_at = {}", s.pick_at));
-  s.from_iteration = static_cast<int>(sched.integer("from_iteration", s.from_iteration, 1, 100000));
-  sched.finish();
-
+  plant_section().read(plant, out);
   plant.finish();
 }
 
 std::string plant_section_yaml(const PlantConfig& plant) {
   if (!plant.any()) return "";
-  const PlantOptions& o = plant.options;
   std::string s = "plant:\n";
-  auto line = [&s](const std::string& text) { s += text; s += '\n'; };
-  line(fmt::format("  gravity: {}", plant.gravity));
-  if (o.friction.enabled()) {
-    line("  friction:");
-    line(fmt::format("    viscous: {}", pair_text(o.friction.viscous)));
-    line(fmt::format("    coulomb: {}", pair_text(o.friction.coulomb)));
-    line(fmt::format("    smoothing: {}", o.friction.smoothing));
-  }
-  const DisturbanceParams& d = o.disturbance;
-  if (d.enabled()) {
-    line("  disturbance:");
-    line(fmt::format("    type: {}", to_string(d.type)));
-    switch (d.type) {
-      case DisturbanceParams::Type::constant:
-        line(fmt::format("    torque: {}", pair_text(d.torque)));
-        break;
-      case DisturbanceParams::Type::sinusoid:
-        line(fmt::format("    amplitude: {}", pair_text(d.amplitude)));
-        line(fmt::format("    frequency: {}", d.frequency));
-        line(fmt::format("    phase: {}", pair_text(d.phase)));
-        break;
-      case DisturbanceParams::Type::random:
-        line(fmt::format("    std: {}", pair_text(d.std_dev)));
-        line(fmt::format("    bandwidth: {}", d.bandwidth));
-        line(fmt::format("    components: {}", d.components));
-        line(fmt::format("    seed: {}", d.seed));
-        break;
-      case DisturbanceParams::Type::none:
-        break;
-    }
-  }
-  if (o.sensor_noise.enabled()) {
-    line("  sensor_noise:");
-    line(fmt::format("    q_std: {}", pair_text(o.sensor_noise.q_std)));
-    line(fmt::format("    dq_std: {}", pair_text(o.sensor_noise.dq_std)));
-    line(fmt::format("    seed: {}", o.sensor_noise.seed));
-  }
-  if (o.saturates()) {
-    // An infinite limit on one joint is written as a large finite one (YAML has .inf, our reader does not).
-    line(fmt::format("  torque_limit: [{}, {}]", std::isfinite(o.torque_limit(0)) ? o.torque_limit(0) : 1e300,
-                     std::isfinite(o.torque_limit(1)) ? o.torque_limit(1) : 1e300));
-  }
-  if (o.payload_schedule.enabled()) {
-    const PayloadSchedule& p = o.payload_schedule;
-    line("  payload_schedule:");
-    line(fmt::format("    mass: {}", p.mass));
-    line(fmt::format("    pick_at: {}", p.pick_at));
-    line(fmt::format("    drop_at: {}", p.drop_at));
-    line(fmt::format("    from_iteration: {}", p.from_iteration));
-  }
+  plant_section().write(plant, "  ", s);
   return s;
 }
 

@@ -1,12 +1,12 @@
-// The `plant:` section of an experiment config (docs/config.md): gravity and the PlantOptions.
-// Read strictly like every other section; written back only when something in it is on, so the
-// resolved config of a thesis run is unchanged.
+// The `plant:` section of an experiment config (docs/config.md): gravity and the PlantOptions,
+// each key declared once (plant_section) for reading, the resolved config and the docs. Written
+// back only when something in it is on, so the resolved config of a thesis run is unchanged.
 #pragma once
 
 #include <string>
 
 #include "fdcmac/model/plant_options.hpp"
-#include "fdcmac/io/yaml_reader.hpp"
+#include "fdcmac/io/config_schema.hpp"
 
 namespace fdcmac {
 
@@ -16,8 +16,8 @@ struct PlantConfig {
   bool any() const { return gravity != 0.0 || options.any(); }
 };
 
-// A per-joint value: one number (both joints) or a list [joint 1, joint 2], each in `range`.
-Vec2 read_joint_pair(MapReader& r, const std::string& key, const Vec2& fallback, const NumberRange& range);
+// The declarations of every `plant:` key (reading, resolved YAML, docs/config.md).
+const ConfigSection<PlantConfig>& plant_section();
 
 // Reads the keys of `plant` (a MapReader on the section) into `out`; calls plant.finish().
 void read_plant_section(MapReader& plant, PlantConfig& out);

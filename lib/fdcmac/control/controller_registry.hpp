@@ -1,0 +1,131 @@
+// Controllers by name (`controller.type`). Each controller owns its config struct, the
+// declarations of its keys and its factory, in control/<name>_config.{hpp,cpp}; the registry
+// (controller_registry.cpp) is the one list of them, so adding a controller touches one line
+// outside its own files. Every registered config is read from the one `controller:` section —
+// a sweep may vary controller.type, so every key is checked — but only the selected type's is
+// used and written.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fdcmac/control/controller.hpp"
+#include "fdcmac/io/config_schema.hpp"
+#include "fdcmac/model/arm.hpp"
+
+namespace fdcmac {
+
+// What a factory needs from the experiment, so control/ does not depend on experiment/.
+struct ControllerSetting {
+  ArmParams plant;               // the real plant's arm, payload included
+  ArmParams nominal;             // the controller's nominal model (the `model:` section)
+  double control_period = 1e-3;  // s: Tc
+};
+
+// `controller.model`: the masses of the controller's model.
+enum class ModelChoice { real, nominal };
+// "real" (ch. 6.1): the plant's true masses, payload included; "nominal" (ch. 6.2): the model's.
+const ArmParams& model_arm(ModelChoice choice, const ControllerSetting& setting);
+// Declares `model` in a controller's section; `uses` says what that controller takes from it.
+template <class C>
+void declare_model_key(ConfigSection<C>& s, ModelChoice C::*member, const std::string& uses) {
+  s.choice("model", member, {{"real", ModelChoice::real}, {"nominal", ModelChoice::nominal}},
+           {"`real`: the plant's masses (payload included); `nominal`: the `model` block. " + uses});
+}
+
+// Base of every controller's config struct.
+struct ControllerConfig {
+  virtual ~ControllerConfig() = default;
+  virtual std::unique_ptr<ControllerConfig> clone() const = 0;
+};
+template <class C>
+struct ControllerConfigBase : ControllerConfig {
+  std::unique_ptr<ControllerConfig> clone() const override { return std::make_unique<C>(static_cast<const C&>(*this)); }
+};
+
+// A registered controller, type-erased (built by controller_entry below).
+struct ControllerEntry {
+  std::string name;  // its controller.type
+  std::string doc;   // a paragraph for docs/config.md
+  std::function<std::unique_ptr<ControllerConfig>()> make_default;
+  // Reads its keys of `controller:` and checks the rules that hold for any type; with `active`
+  // also those that hold only when it runs (e.g. Hurwitz gains).
+  std::function<void(MapReader&, ControllerConfig&, double control_period, bool active)> read;
+  std::function<void(const ControllerConfig&, std::string& out, const std::function<bool(const std::string&)>& include)> write;
+  std::function<std::vector<KeyDoc>()> docs;  // its keys' rows, "controller." + key
+  std::function<bool(const std::string&)> declares;
+  std::function<std::unique_ptr<Controller>(const ControllerConfig&, const ControllerSetting&)> make;
+};
+
+// Binds a config struct C, its declarations, its cross-key checks and its factory.
+template <class C>
+ControllerEntry controller_entry(std::string name, std::string doc, const ConfigSection<C>& (*section)(),
+                                 void (*check)(MapReader&, const C&, double control_period, bool active),
+                                 std::unique_ptr<Controller> (*make)(const C&, const ControllerSetting&)) {
+  ControllerEntry e;
+  e.name = std::move(name);
+  e.doc = std::move(doc);
+  e.make_default = [] { return std::make_unique<C>(); };
+  e.read = [section, check](MapReader& r, ControllerConfig& c, double tc, bool active) {
+    C& config = static_cast<C&>(c);
+    section().read(r, config);
+    if (check != nullptr) check(r, config, tc, active);
+  };
+  e.write = [section](const ControllerConfig& c, std::string& out, const std::function<bool(const std::string&)>& include) {
+    section().write(static_cast<const C&>(c), "  ", out, include);
+  };
+  e.docs = [section] { return section().docs("controller.", C{}); };
+  e.declares = [section](const std::string& key) { return section().declares(key); };
+  e.make = [make](const ControllerConfig& c, const ControllerSetting& s) { return make(static_cast<const C&>(c), s); };
+  return e;
+}
+
+// Every controller, in the order `controller.type` lists them; the first is the default type.
+const std::vector<ControllerEntry>& controller_registry();
+
+// Keys every resolved config records whatever the type (the thesis's config.yaml always had
+// them), right after `type`: written from the selected type's config, or from the first
+// registered controller that declares the key when the selected one does not use it.
+inline const std::vector<std::string> kControllerKeysForEveryType{"gain", "model", "feedforward"};
+
+// The `controller:` section as configured: the selected type and every registered config.
+class ControllerSection {
+ public:
+  ControllerSection();  // the first type, every config at its defaults
+  ControllerSection(const ControllerSection& other);
+  ControllerSection& operator=(const ControllerSection& other);
+  ControllerSection(ControllerSection&&) = default;
+  ControllerSection& operator=(ControllerSection&&) = default;
+
+  const ControllerEntry& type() const { return controller_registry()[active_]; }
+  const std::string& type_name() const { return type().name; }
+  // Throws std::invalid_argument for a name that is not registered.
+  void select(const std::string& name);
+
+  // The config of controller C (selected or not); std::logic_error if C is not registered.
+  template <class C>
+  C& get() {
+    for (auto& c : configs_) {
+      if (auto* p = dynamic_cast<C*>(c.get())) return *p;
+    }
+    throw std::logic_error("ControllerSection::get: controller config not registered");
+  }
+  template <class C>
+  const C& get() const {
+    return const_cast<ControllerSection*>(this)->get<C>();
+  }
+
+  // Reads `type` and every registered controller's keys from `ctl` (no finish()).
+  void read(MapReader& ctl, double control_period);
+  // "controller:\n  type: …" and the selected type's keys, as the resolved config has them.
+  void write(std::string& out) const;
+  std::unique_ptr<Controller> make(const ControllerSetting& setting) const;
+
+ private:
+  std::size_t active_ = 0;
+  std::vector<std::unique_ptr<ControllerConfig>> configs_;  // one per registry entry, same order
+};
+
+}  // namespace fdcmac

@@ -1,0 +1,287 @@
+#include "fdcmac/control/forward_cmac_config.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <fmt/format.h>
+
+#include "fdcmac/control/lyapunov.hpp"
+
+namespace fdcmac {
+namespace {
+
+CmacSignal signal_of(const std::string& name) {
+  CmacSignal s{};
+  if (!signal_from_name(name, s)) throw std::invalid_argument("forward_cmac: unknown CMAC input '" + name + "'");
+  return s;
+}
+
+void read_inputs(MapReader& r, CmacNetworkConfig& n) {
+  const YAML::Node inputs = r.raw("inputs");
+  n.inputs.clear();
+  if (!inputs.IsDefined() || inputs.IsNull()) {
+    n.inputs = all_signal_names();
+    return;
+  }
+  const std::string expected = fmt::format("a non-empty list of distinct signal names from {}", fmt::join(all_signal_names(), ", "));
+  if (!inputs.IsSequence() || inputs.size() == 0 || inputs.size() > static_cast<std::size_t>(kCmacMaxInputs)) r.fail("inputs", "expected " + expected);
+  for (const auto& item : inputs) {
+    CmacSignal s{};
+    const std::string name = item.IsScalar() ? item.Scalar() : std::string("<not a name>");
+    if (!signal_from_name(name, s)) r.fail("inputs", fmt::format("expected {}, got '{}'{}", expected, name, did_you_mean(name, all_signal_names())));
+    if (std::find(n.inputs.begin(), n.inputs.end(), name) != n.inputs.end()) r.fail("inputs", fmt::format("'{}' is listed twice", name));
+    n.inputs.push_back(name);
+  }
+}
+
+// domain: {signal: [lo, hi]} overrides the SPEC default of each listed signal.
+void read_domain(MapReader& r, CmacNetworkConfig& n) {
+  MapReader domain = r.child("domain");
+  n.domain.clear();
+  for (const auto& name : n.inputs) {
+    const auto d = default_signal_domain(signal_of(name));
+    const std::vector<double> v = domain.numbers(name, {d.first, d.second}, 2);
+    if (!(v[0] < v[1])) domain.fail(name, fmt::format("expected [lo, hi] with lo < hi, got [{}, {}]", v[0], v[1]));
+    n.domain.emplace_back(v[0], v[1]);
+  }
+  domain.finish();
+}
+
+// cells: one number for every input, or {signal: cells}.
+void read_cells(MapReader& r, CmacNetworkConfig& n) {
+  n.cells.clear();
+  if (r.raw("cells").IsMap()) {
+    MapReader cell_map = r.child("cells");
+    for (const auto& name : n.inputs) n.cells.push_back(cell_map.integer(name, kDefaultCells, 1, kCmacMaxCells));
+    cell_map.finish();
+  } else {
+    n.cells.assign(n.inputs.size(), r.integer("cells", kDefaultCells, 1, kCmacMaxCells));
+  }
+}
+
+std::string per_input(const CmacNetworkConfig& n, const std::function<std::string(std::size_t)>& value) {
+  std::vector<std::string> items;
+  for (std::size_t i = 0; i < n.inputs.size(); ++i) items.push_back(fmt::format("{}: {}", n.inputs[i], value(i)));
+  return fmt::format("{{{}}}", fmt::join(items, ", "));
+}
+
+ConfigSection<CmacNetworkConfig> network_section(int outputs) {
+  using N = CmacNetworkConfig;
+  const auto max_rows = static_cast<long long>(cmac_max_rows(outputs));  // the CMAC's own limit
+  const auto off = [](double N::*m) { return [m](const N& n) { return n.*m != 0.0; }; };
+  ConfigSection<N> s;
+  s.custom("inputs", {"the input signals, in order, from `q1 q2 dq1 dq2 q1d q2d dq1d dq2d ddq1d ddq2d`"},
+           fmt::format("distinct, 1 … {}", kCmacMaxInputs), &read_inputs,
+           [](const N& n) { return fmt::format("[{}]", fmt::join(n.inputs, ", ")); })
+      .default_is("all ten");
+  s.custom("domain", {"`{signal: [lo, hi]}` per input; inputs outside are clamped and counted", "the signal's (rad, rad/s, rad/s²)"},
+           "lo < hi", &read_domain,
+           [](const N& n) {
+             return per_input(n, [&n](std::size_t i) { return fmt::format("[{}, {}]", number_text(n.domain[i].first), number_text(n.domain[i].second)); });
+           })
+      .default_is("q1, q1d: [0, π]; q2, q2d: [−π, 0]; rates: [−1, 1]");
+  s.custom("cells", {"cells per layer: one number for every input, or `{signal: cells}`"}, fmt::format("1 … {}", kCmacMaxCells),
+           &read_cells, [](const N& n) { return per_input(n, [&n](std::size_t i) { return fmt::format("{}", n.cells[i]); }); })
+      .default_is(fmt::format("`{}` ([cmac-sizing.md](cmac-sizing.md))", kDefaultCells));
+  s.integer("layers", &N::layers, 1, kCmacMaxLayers, {"Q, layers offset by 1/Q of a cell"});
+  // The CMAC's own row limit for this many outputs (cmac_max_rows), checked here with the key.
+  s.integer("table_size", &N::table_size, 1, max_rows, {"rows of the hashed weight table"})
+      .range_is(fmt::format("1 … {} for C_M (3 outputs), 1 … {} for C_F (2 outputs): 2^27 doubles of table",
+                            cmac_max_rows(kCmacMOutputs), cmac_max_rows(kCmacFOutputs)));
+  s.boolean("hashed", &N::hashed, {"`false`: dense addressing, one row per lattice cell, layers × Π(cells + 1) rows"})
+      .note("dense: the same row limit as `table_size`");
+  const NumberRange non_negative = NumberRange::non_negative();
+  s.number("e_modification", &N::e_modification, non_negative,
+           {"ν_e: e-modification, an extra leakage −ν_e‖z‖ŵ on this network's columns, on the rows `leakage` says "
+            "([cmac.md §8](cmac.md)); beyond the thesis", "— (as ν)"})
+      .when(off(&N::e_modification))
+      .default_is("`0` (off)");
+  s.number("deadzone", &N::deadzone, non_negative,
+           {"d0: while ‖z‖ < d0 this network's state-error term φε and e-modification are off; the learning term γ and "
+            "leakage ν stay on", "‖z‖, z = [e1; e2] (rad and rad/s)"})
+      .when(off(&N::deadzone))
+      .default_is("`0` (off)");
+  s.number("smoothing", &N::smoothing, non_negative,
+           {"ν_s: weight smoothing, each active weight leaks toward the mean of the active weights of its two adjacent "
+            "layers at rate β·ν_s", "— (as ν)"})
+      .when(off(&N::smoothing))
+      .default_is("`0` (off)")
+      .note("control_period·β·ν_s ≤ ½ for the network's columns");
+  return s;
+}
+
+// Checks that hold for any type (a sweep may vary controller.type), and with `active` those
+// that hold only when forward_cmac runs.
+void check(MapReader& r, const ForwardCmacConfig& c, double tc, bool active) {
+  auto smoothing = [&](const char* key, const CmacNetworkConfig& n, double beta_max) {
+    if (tc * beta_max * n.smoothing > 0.5) {
+      r.child(key).fail("smoothing", fmt::format("expected control_period·beta·smoothing <= 0.5 for every column of the network "
+                                                 "(larger steps flip the sign of a layer-alternating weight pattern), got {}",
+                                                 tc * beta_max * n.smoothing));
+    }
+  };
+  smoothing("cmac_m", c.cmac_m, std::max({c.beta[0], c.beta[1], c.beta[2]}));
+  smoothing("cmac_f", c.cmac_f, std::max(c.beta[3], c.beta[4]));
+  // Dense addressing: one row per lattice cell, against the CMAC's row limit (cmac_max_rows).
+  auto dense = [&](const char* key, const CmacNetworkConfig& n, int outputs) {
+    if (n.hashed) return;
+    double lattice = static_cast<double>(n.layers);
+    for (long long cells : n.cells) lattice *= static_cast<double>(cells + 1);
+    if (lattice > static_cast<double>(cmac_max_rows(outputs))) {
+      r.fail(key, fmt::format("dense addressing (hashed: false) needs {} rows (layers × Π(cells + 1)), more than the limit {} "
+                              "for {} outputs; use hashing or fewer cells", lattice, cmac_max_rows(outputs), outputs));
+    }
+  };
+  dense("cmac_m", c.cmac_m, kCmacMOutputs);
+  dense("cmac_f", c.cmac_f, kCmacFOutputs);
+  for (int i = 0; i < 5; ++i) {
+    if (tc * c.beta[i] * c.nu[i] >= 1.0) {
+      r.fail("nu", fmt::format("expected control_period·beta·nu < 1 for every column (the Euler leakage step), column {} has {}",
+                               i + 1, tc * c.beta[i] * c.nu[i]));
+    }
+  }
+  if (!active) return;
+  const Mat4 A = error_dynamics_matrix(c.g1, c.g2);
+  const Eigen::EigenSolver<Mat4> eig(A);
+  if (eig.eigenvalues().real().maxCoeff() >= 0.0) {
+    r.fail(r.has("g1") ? "g1" : "gain", "expected gains G1, G2 that make A = [[0, I], [-G1, -G2]] Hurwitz [E1]");
+  }
+  // The rest of what the CMAC checks (domains, the 2^62 lattice) it explains; the row limits
+  // were checked with their keys, so the probe has a one-row hashed table and allocates little.
+  for (const auto* key : {"cmac_m", "cmac_f"}) {
+    const bool m = key == std::string("cmac_m");
+    CmacParams probe_params = to_cmac_params(m ? c.cmac_m : c.cmac_f, m ? kCmacMOutputs : kCmacFOutputs);
+    probe_params.hashed = true;
+    probe_params.table_size = 1;
+    try {
+      Cmac probe(probe_params);
+    } catch (const std::invalid_argument& e) {
+      r.fail(key, e.what());
+    }
+  }
+}
+
+CmacNetworkParams network_params(const CmacNetworkConfig& n, int outputs) {
+  CmacNetworkParams net;
+  for (const auto& name : n.inputs) net.inputs.push_back(signal_of(name));
+  net.cmac = to_cmac_params(n, outputs);
+  net.robust = RobustUpdateParams{n.e_modification, n.deadzone, n.smoothing};
+  return net;
+}
+
+std::unique_ptr<Controller> make(const ForwardCmacConfig& c, const ControllerSetting& s) {
+  // The model estimate g: nominal masses (ch. 6.2, [E6]) or the plant's ("real", ch. 6.1).
+  return std::make_unique<ForwardCmac>(Arm(model_arm(c.model, s)), forward_cmac_params(c, s.control_period));
+}
+
+}  // namespace
+
+CmacNetworkConfig default_cmac_network() {
+  CmacNetworkConfig n;
+  n.inputs = all_signal_names();  // ch. 7.1: all ten signals
+  for (const auto& name : n.inputs) {
+    n.domain.push_back(default_signal_domain(signal_of(name)));
+    n.cells.push_back(kDefaultCells);
+  }
+  return n;
+}
+
+CmacParams to_cmac_params(const CmacNetworkConfig& n, int outputs) {
+  CmacParams p;
+  for (std::size_t i = 0; i < n.inputs.size(); ++i) {
+    p.inputs.push_back(CmacInputDomain{n.domain[i].first, n.domain[i].second, static_cast<int>(n.cells[i])});
+  }
+  p.outputs = outputs;
+  p.layers = static_cast<int>(n.layers);
+  p.table_size = static_cast<std::size_t>(n.table_size);
+  p.hashed = n.hashed;
+  return p;
+}
+
+const ConfigSection<CmacNetworkConfig>& cmac_network_section(int outputs) {
+  static const ConfigSection<CmacNetworkConfig> m = network_section(kCmacMOutputs);
+  static const ConfigSection<CmacNetworkConfig> f = network_section(kCmacFOutputs);
+  if (outputs == kCmacMOutputs) return m;
+  if (outputs == kCmacFOutputs) return f;
+  throw std::invalid_argument(fmt::format("cmac_network_section: a forward_cmac network has {} or {} outputs, got {}",
+                                          kCmacMOutputs, kCmacFOutputs, outputs));
+}
+
+const ConfigSection<ForwardCmacConfig>& forward_cmac_section() {
+  using F = ForwardCmacConfig;
+  static const ConfigSection<F> section = [] {
+    const NumberRange non_negative = NumberRange::non_negative();
+    ConfigSection<F> s;
+    s.number("gain", &F::gain, NumberRange::positive(), {"G1 = G2 = gain·I (unless `g1`, `g2` are given)", "1/s², 1/s"})
+        .then([](MapReader&, F& c) { c.g1 = c.g2 = c.gain * Mat2::Identity(); });
+    declare_model_key(s, &F::model, "Used for the model estimate g.");
+    s.boolean("feedforward", &F::feedforward, {"include q̈d in u_w (SPEC §7)"});
+    s.integer("method", &F::method, 1, 3, {"Table 4.1 preset of β, ν, γ: 1 state error, 2 model estimate, 3 proposed"})
+        .then([](MapReader&, F& c) {
+          const ForwardCmacGains preset = method_preset(static_cast<int>(c.method));
+          c.beta = preset.beta;
+          c.nu = preset.nu;
+          c.gamma = preset.gamma;
+        });
+    s.matrix<2>("g1", &F::g1, {"G1: a number s (s·I) or `[[a, b], [c, d]]`", "1/s²"})
+        .default_is("`gain`·I")
+        .note("A = [[0, I], [−G1, −G2]] Hurwitz [E1]");
+    s.matrix<2>("g2", &F::g2, {"G2, likewise", "1/s"}).default_is("`gain`·I").note("A Hurwitz [E1]");
+    s.number("alpha", &F::alpha, non_negative, {"α of the nonlinear damping u_ND = −α‖u_w‖² BᵀPz"});
+    s.five("beta", &F::beta, non_negative, "for all five columns", {"β1…β5: a number (all five) or a list of five"})
+        .default_is("from `method`");
+    s.five("nu", &F::nu, non_negative, "for all five columns", {"ν1…ν5 leakage"}).default_is("from `method`").note("Tc·β·ν < 1");
+    s.five("gamma", &F::gamma, non_negative, "for all five columns", {"γ1…γ5 learning-term weight"}).default_is("from `method`");
+    s.matrix<4>("lyapunov_q", &F::lyapunov_q, {"Q of AᵀP + PA = −Q: a number (s·I) or a 4×4 list"})
+        .default_is("I")
+        .range_is("symmetric positive definite")
+        .then([](MapReader& r, F& c) {
+          if (!c.lyapunov_q.isApprox(c.lyapunov_q.transpose(), 1e-12) || c.lyapunov_q.llt().info() != Eigen::Success) {
+            r.fail("lyapunov_q", "expected a symmetric positive definite 4×4 matrix");
+          }
+        });
+    s.number("pd_floor", &F::pd_floor, NumberRange::positive(), {"projection [E8]: least eigenvalue Ĉ_M may take", "1/(kg·m²)"});
+    s.choice("leakage", &F::leakage, {{"whole", Leakage::whole}, {"active", Leakage::active}},
+             {"`whole`: −νŵ decays every row of the table (SPEC §6); `active`: only the Q active rows"});
+    s.choice("cmac_f_prior", &F::cmac_f_prior, {{"none", CmacFPrior::none}, {"model", CmacFPrior::model}},
+             {"beyond the thesis: `model` makes Ĉ_F = g4,5 + C_F's output, so C_F starts from the model estimate "
+              "−M̂⁻¹(V̂ + Ĝ) and learns only its residual (the update law is unchanged: ∂Ĉ_F/∂ŵ is the same); `none` is "
+              "the thesis's Ĉ_F = C_F's output. Recorded only when `model`"})
+        .when([](const F& c) { return c.cmac_f_prior != CmacFPrior::none; });
+    s.section("cmac_m", &F::cmac_m, cmac_network_section(kCmacMOutputs), {"the network C_M, 3 outputs (M⁻¹) [E4]"}, false);
+    s.section("cmac_f", &F::cmac_f, cmac_network_section(kCmacFOutputs), {"the network C_F, 2 outputs (−M⁻¹V) [E4]"}, false);
+    return s;
+  }();
+  return section;
+}
+
+ForwardCmacParams forward_cmac_params(const ForwardCmacConfig& c, double control_period) {
+  ForwardCmacParams p;
+  p.G1 = c.g1;
+  p.G2 = c.g2;
+  p.alpha = c.alpha;
+  p.lyapunov_q = c.lyapunov_q;
+  p.gains.beta = c.beta;
+  p.gains.nu = c.nu;
+  p.gains.gamma = c.gamma;
+  p.pd_floor = c.pd_floor;
+  p.leakage_active_only = c.leakage == Leakage::active;
+  p.cmac_f_model_prior = c.cmac_f_prior == CmacFPrior::model;
+  p.feedforward = c.feedforward;
+  p.control_period = control_period;
+  p.cmac_m = network_params(c.cmac_m, kCmacMOutputs);
+  p.cmac_f = network_params(c.cmac_f, kCmacFOutputs);
+  return p;
+}
+
+ControllerEntry forward_cmac_controller() {
+  return controller_entry<ForwardCmacConfig>(
+      "forward_cmac",
+      "The thesis's neural-adaptive controller (SPEC §6): two CMACs learn the forward dynamics, C_M ≈ M⁻¹ and "
+      "C_F ≈ −M⁻¹V, from the model estimate g (`model`) and the state error.",
+      &forward_cmac_section, &check, &make);
+}
+
+}  // namespace fdcmac

@@ -1,0 +1,38 @@
+// `controller.type: slotine_li` (a baseline beyond the thesis): its config, key declarations
+// and factory.
+#pragma once
+
+#include <array>
+
+#include "fdcmac/control/controller_registry.hpp"
+#include "fdcmac/model/types.hpp"
+
+namespace fdcmac {
+
+// Γ of the adaptive baselines (slotine_li, adaptive_ct) for p1..p5; docs/config.md says why.
+inline constexpr std::array<double, 5> kDefaultAdaptation{1000.0, 1000.0, 1000.0, 10.0, 10.0};
+
+struct SlotineLiConfig final : ControllerConfigBase<SlotineLiConfig> {
+  ModelChoice model = ModelChoice::real;             // θ̂(0)
+  double lambda = 5.0;                               // Λ = lambda·I, 1/s
+  Vec2 kd = Vec2(20.0, 20.0);                        // K_D diagonal, N·m·s/rad
+  std::array<double, 5> adaptation = kDefaultAdaptation;  // Γ diagonal (p1..p5)
+  double param_floor = 0.2;                          // θ̂ ∈ [f θ0, θ0/f]
+};
+
+// The keys both adaptive baselines declare, Γ and the projection floor f; `gamma_unit` is Γ's
+// unit in that controller's update law.
+template <class C>
+void declare_adaptation_keys(ConfigSection<C>& s, std::array<double, 5> C::*adaptation, double C::*param_floor,
+                             const char* gamma_unit) {
+  s.five("adaptation", adaptation, NumberRange::non_negative(), "Γ of all five parameters p1..p5",
+         {"Γ = diag(γ1 … γ5) for p1 … p5, a number (all five) or a list of five; γ4, γ5 are used only with gravity",
+          gamma_unit})
+      .note("0 freezes that parameter");
+  s.number("param_floor", param_floor, NumberRange{0.0, 1.0, true, true}, {"f of the projection box [f θ̂(0), θ̂(0)/f]"});
+}
+
+const ConfigSection<SlotineLiConfig>& slotine_li_section();
+ControllerEntry slotine_li_controller();
+
+}  // namespace fdcmac
