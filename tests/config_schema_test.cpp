@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "test_util.hpp"
+
 using namespace fdcmac;
 using Catch::Matchers::Contains;
 
@@ -43,12 +45,7 @@ Widget read(const std::string& yaml) {
 }
 
 std::string error_of(const std::string& yaml) {
-  try {
-    read(yaml);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "<no error>";
+  return test::config_error_of([&] { read(yaml); });
 }
 
 std::string written(const Widget& w) {

@@ -14,6 +14,7 @@
 #include "fdcmac/control/slotine_li.hpp"
 #include "fdcmac/experiment/controller_factory.hpp"
 #include "fdcmac/experiment/experiment_config.hpp"
+#include "test_util.hpp"
 #include "fdcmac/control/adaptive_ct_config.hpp"
 #include "fdcmac/control/computed_torque_config.hpp"
 #include "fdcmac/control/forward_cmac_config.hpp"
@@ -28,12 +29,7 @@ namespace {
 ExperimentConfig parse(const std::string& text) { return parse_experiment(YamlDocument::from_string(text, "c.yaml"), "c"); }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "<no error>";
+  return test::config_error_of([&] { parse(text); });
 }
 
 // One config per type with every one of its keys away from the default.

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "fdcmac/experiment/experiment_config.hpp"
+#include "test_util.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::Contains;
@@ -14,12 +15,7 @@ ExperimentConfig parse(const std::string& text) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "<no error>";
+  return test::config_error_of([&] { parse(text); });
 }
 
 }  // namespace

@@ -9,7 +9,20 @@
 
 #include <unistd.h>
 
+#include "fdcmac/io/config_error.hpp"
+
 namespace fdcmac::test {
+
+// The message of the ConfigError that f() throws, or "<no error>".
+template <class F>
+std::string config_error_of(F&& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "<no error>";
+}
 
 // A fresh directory under the system temp dir, removed when the object goes out of scope.
 class TempDir {

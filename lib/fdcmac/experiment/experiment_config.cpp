@@ -220,7 +220,7 @@ void check_run_size(const ExperimentConfig& cfg, MapReader& top, MapReader& task
   if (lap_steps < 1.0) fail(fmt::format("expected a lap of at least one plant step, got {} ({} steps)", steps, lap_steps));
   if (lap_steps > kMaxLapSteps) {
     fail(fmt::format("{} is {} plant steps per lap, more than the limit {} (the reference is sampled once per lap step, "
-                     "96 bytes each: {} bytes)", steps, lap_steps, kMaxLapSteps, 96.0 * lap_steps));
+                     "96 bytes each: {:.3g} bytes)", steps, lap_steps, kMaxLapSteps, 96.0 * lap_steps));
   }
   if (std::abs(lap_steps - std::round(lap_steps)) > 1e-9 * lap_steps) {
     if (blame_section) fail(fmt::format("expected a lap that is a whole number of plant steps, got {} ({} steps)", steps, lap_steps));
