@@ -419,3 +419,29 @@ TEST_CASE("experiment config: every stored resolved config.yaml is what the writ
   }
   CHECK(checked >= 300);  // 320 when written
 }
+
+TEST_CASE("config limits: a run or sweep beyond a limit exits 2 at validation and writes nothing", "[config][limits][cli]") {
+  test::TempDir dir("limits-cli");
+  const std::string base = dir.file("base.yaml"), sweep = dir.file("sweep.yaml");
+  test::write_text(base, "iterations: 1\n");
+  // The first run of the sweep is fine; the second is beyond the CMAC's rows for 3 outputs.
+  test::write_text(sweep, "iterations: 1\nsweep:\n  controller.cmac_m.table_size: [65536, 67108864]\n");
+  const std::string out = dir.file("out");
+  struct Case {
+    std::string args;
+    std::string message;
+  };
+  const Case cases[] = {
+      {"\"" + base + "\" --set controller.cmac_m.table_size=67108864", "controller.cmac_m.table_size: expected a whole number in [1, 33554432]"},
+      {"\"" + sweep + "\"", "controller.cmac_m.table_size=67108864: controller.cmac_m.table_size: expected a whole number in [1, 33554432]"},
+      {"\"" + base + "\" --set sim.dt=1e-300", "--set sim.dt=1e-300: sim.dt: "},
+      {"\"" + base + "\" --set name=" + std::string(300, 'n'), "name: expected at most 255 characters"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.args);
+    const auto r = test::run_cli("run " + c.args + " --out \"" + out + "\" -q", dir);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Contains(c.message));
+    CHECK_FALSE(std::filesystem::exists(out));
+  }
+}
