@@ -445,3 +445,19 @@ TEST_CASE("config limits: a run or sweep beyond a limit exits 2 at validation an
     CHECK_FALSE(std::filesystem::exists(out));
   }
 }
+
+TEST_CASE("config limits: a refused rerun over a complete sweep directory leaves it as it was", "[config][limits][cli]") {
+  test::TempDir dir("limits-resweep");
+  const std::string sweep = dir.file("s.yaml"), out = dir.file("out");
+  test::write_text(sweep, "iterations: 1\noutput: {trace_iterations: [1]}\nsweep:\n  controller.gain: [0.5, 5]\n");
+  REQUIRE(test::run_cli("run \"" + sweep + "\" --out \"" + out + "\" -q", dir).status == 0);
+  const std::string csv = out + "/s/sweep.csv", plan = out + "/s/sweep-plan.yaml";
+  const std::string csv_before = test::read_text(csv), plan_before = test::read_text(plan);
+  REQUIRE_FALSE(csv_before.empty());
+  // Beyond C_F's 2^26 rows for every run: refused before any run starts.
+  const auto r = test::run_cli("run \"" + sweep + "\" --out \"" + out + "\" -q --set controller.cmac_f.table_size=67108865", dir);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Contains("controller.cmac_f.table_size: expected a whole number in [1, 67108864]"));
+  CHECK(test::read_text(csv) == csv_before);
+  CHECK(test::read_text(plan) == plan_before);
+}
