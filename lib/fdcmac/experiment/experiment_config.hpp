@@ -1,7 +1,10 @@
 // An experiment as configured: every key of docs/config.md, with SPEC defaults in the member
-// initialisers. parse_experiment() reads and validates a YamlDocument strictly (unknown keys,
-// types, ranges and cross-key rules, each error naming file:line:column and key);
-// to_yaml() writes the fully resolved config, which parses back to the same struct.
+// initialisers. Each key is declared once (io/config_schema.hpp): the sections below, the plant
+// options (model/plant_config) and each controller's own keys (control/<type>_config). From
+// those declarations parse_experiment() reads and validates a YamlDocument strictly (unknown
+// keys, types, ranges, cross-key rules and the limits, each error naming file:line:column and
+// key), to_yaml() writes the fully resolved config, which parses back to the same struct, and
+// config_docs renders the key tables of docs/config.md.
 #pragma once
 
 #include <array>
