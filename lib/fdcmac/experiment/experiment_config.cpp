@@ -1,6 +1,5 @@
 #include "fdcmac/experiment/experiment_config.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
