@@ -76,8 +76,9 @@ JobPlan plan_jobs(const std::vector<std::string>& paths, const std::vector<std::
           plan.jobs.push_back({std::move(run.config), (fs::path(c.dir) / run.id).string()});
           plan.owner.push_back(config_index);
           plan.sweep_index.push_back(r);
+        } else {
+          const ExperimentConfig dropped = std::move(run.config);  // another shard's: its hash is in the plan
         }
-        run.config = ExperimentConfig();  // a run of another shard: its hash is in the plan
       }
     } else {
       if (!shard || shard->contains(global)) {

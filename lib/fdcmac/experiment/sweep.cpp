@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <map>
 #include <stdexcept>
 
@@ -421,7 +420,8 @@ std::optional<Sweep> load_sweep_from_string(const std::string& text, const std::
   }
   const std::vector<std::string> labels = run_id_labels(sweep.keys);
   std::map<std::string, std::size_t> ids;
-  // No reserve(total): a run is ~2 KB and total may be 10^6; memory grows with the runs validated.
+  // No reserve(total): a run holds its resolved config (KBs) and total may be 10^6, so memory
+  // grows with the runs validated, not with the runs promised.
   std::vector<std::size_t> digit(sweep.axes.size(), 0);
   for (std::size_t index = 0; index < total; ++index) {
     // Mixed-radix digits of `index`, the last axis fastest.
