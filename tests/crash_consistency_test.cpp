@@ -24,6 +24,15 @@ const char* const kSweep =
     "name: crash\niterations: 1\ncontroller: {type: computed_torque}\noutput: {trace_stride: 20}\n"
     "sweep:\n  arm.payload: [0, 0.5, 1, 1.5]\n  controller.gain: [0.5, 2]\n";
 
+// The pid of a process that has ended (a child, reaped).
+long dead_pid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return child;
+}
+
 std::vector<std::string> temporaries(const fs::path& root) {
   std::vector<std::string> out;
   for (const auto& e : fs::recursive_directory_iterator(root)) {
@@ -83,4 +92,32 @@ TEST_CASE("reliability: a sweep killed at 20 random moments and resumed ends byt
   }
   // Most moments fall inside the run; a seed whose kills all came too late would test little.
   CHECK(killed_midway >= kKills / 2);
+}
+
+TEST_CASE("reliability: --resume removes the temporaries a killed process left, and keeps a live one's", "[reliability][crash]") {
+  fdcmac::test::TempDir dir("crash-temps");
+  const std::string config = dir.file("crash.yaml");
+  fdcmac::test::write_text(config, kSweep);
+  const std::string run = "run \"" + config + "\" --out \"" + dir.file("out") + "\" -q -j 2";
+  REQUIRE(fdcmac::test::run_cli(run, dir).status == 0);
+  const fs::path sd = dir.path() / "out" / "crash";
+  const fs::path complete = sd / "payload=0,gain=0.5";
+  const fs::path killed = sd / "payload=1,gain=2";
+  fs::remove(killed / "summary.json");  // as a kill -9 while rewriting it would leave it
+  const long dead = dead_pid();
+  const std::vector<fs::path> stale{killed / (".trace.csv.tmp-" + std::to_string(dead)),
+                                    complete / (".iterations.csv.tmp-" + std::to_string(dead)),
+                                    sd / (".sweep.csv.tmp-" + std::to_string(dead))};
+  const fs::path live = complete / (".trace.csv.tmp-" + std::to_string(::getpid()));  // this test is alive
+  for (const auto& f : stale) fdcmac::test::write_text(f.string(), std::string(4096, 'x'));
+  fdcmac::test::write_text(live.string(), "being written");
+  const auto r = fdcmac::test::run_cli(run + " --resume", dir);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  for (const auto& f : stale) {
+    CAPTURE(f.string());
+    CHECK_FALSE(fs::exists(f));
+  }
+  CHECK(fs::exists(live));
+  CHECK(fs::exists(killed / "summary.json"));
 }
