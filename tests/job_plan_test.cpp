@@ -221,3 +221,14 @@ TEST_CASE("reliability: planning a sweep takes time linear in its runs and repor
   CHECK(small_reports >= 1);
   CHECK(large_reports > small_reports);
 }
+
+TEST_CASE("reliability: planning shows its progress with --progress and says nothing otherwise off a terminal", "[reliability][cli]") {
+  test::TempDir dir("plan-progress");
+  test::write_text(dir.file("sw.yaml"), kTwoRunSweep);
+  const auto shown = in_dir(dir, "run sw.yaml --out out --progress");
+  CHECK(shown.status == 0);
+  CHECK_THAT(shown.output, Contains("fdcmac: planning sw.yaml: 2/2 runs validated"));
+  const auto plain = in_dir(dir, "run sw.yaml --out out2");  // stderr is a file here
+  CHECK(plain.status == 0);
+  CHECK(plain.output.find("planning") == std::string::npos);
+}
