@@ -4,6 +4,7 @@
 // failing command; planning linear in the number of runs.
 #include "fdcmac/experiment/job_plan.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
@@ -205,13 +206,29 @@ TEST_CASE("reliability: planning a sweep takes time linear in its runs and repor
     CHECK(plan.jobs.size() == static_cast<std::size_t>(runs));
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
+  // Best of two of each, so a burst of load from other processes does not decide the ratio;
+  // sizes small enough for an ASan build (~6 ms a run there, ~0.2 ms in Release).
   std::size_t small_reports = 0, large_reports = 0;
-  const double small = plan_seconds(1000, small_reports);
-  const double large = plan_seconds(4000, large_reports);
+  double small = 1e9, large = 1e9;
+  for (int repeat = 0; repeat < 2; ++repeat) {
+    small = std::min(small, plan_seconds(200, small_reports));
+    large = std::min(large, plan_seconds(800, large_reports));
+  }
   CAPTURE(small, large);
-  // 4× the runs: linear gives 4×; the quadratic planner measured 20.7 s at 40 000 runs against
-  // ~1.2 s expected from 1 000. Bound 8×: twice linear, for a machine shared with other builds.
+  // 4× the runs: linear gives 4×, quadratic 16×. Bound 8×: twice linear, for a machine shared
+  // with other builds.
   CHECK(large < 8.0 * small + 0.05);
   CHECK(small_reports >= 1);
   CHECK(large_reports > small_reports);
+}
+
+TEST_CASE("reliability: planning shows its progress with --progress and says nothing otherwise off a terminal", "[reliability][cli]") {
+  test::TempDir dir("plan-progress");
+  test::write_text(dir.file("sw.yaml"), kTwoRunSweep);
+  const auto shown = in_dir(dir, "run sw.yaml --out out --progress");
+  CHECK(shown.status == 0);
+  CHECK_THAT(shown.output, Contains("fdcmac: planning sw.yaml: 2/2 runs validated"));
+  const auto plain = in_dir(dir, "run sw.yaml --out out2");  // stderr is a file here
+  CHECK(plain.status == 0);
+  CHECK(plain.output.find("planning") == std::string::npos);
 }
