@@ -2,15 +2,12 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include "fdcmac/experiment/batch.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/experiment/run_directory.hpp"
