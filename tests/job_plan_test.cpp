@@ -2,6 +2,7 @@
 // job_plan, io/yaml_reader's read_config_text): each config read once, from any kind of file;
 // bad input refused before anything is written; a complete sweep directory left alone by a
 // failing command; planning linear in the number of runs.
+#include "fdcmac/control/computed_torque_config.hpp"
 #include "fdcmac/experiment/job_plan.hpp"
 
 #include <algorithm>
@@ -175,7 +176,7 @@ TEST_CASE("reliability: the job plan holds each run once, in command-line order,
   CHECK(all.jobs[0].dir == "o/one");
   CHECK(all.jobs[1].dir == "o/sw/gain=1");
   CHECK(all.jobs[2].dir == "o/sw/gain=2");
-  CHECK(all.jobs[2].config.controller.gain == 2.0);
+  CHECK(all.jobs[2].config.controller.get<ComputedTorqueConfig>().gain == 2.0);
   CHECK(all.owner == std::vector<std::size_t>{0, 1, 1});
   CHECK(all.sweep_index == std::vector<std::size_t>{0, 0, 1});
   REQUIRE(all.configs.size() == 2);
