@@ -64,8 +64,8 @@ const ConfigSection<SimConfig>& sim_section();
 // Limits on what one run may ask for (docs/config.md "Limits"), refused when the config is read.
 // The run directory <out>/<name>/ must be a valid file name: NAME_MAX (255 on Linux) bytes.
 inline constexpr std::size_t kMaxNameLength = 255;
-// Plant steps in one lap (12·task.section_time / sim.dt): the simulator samples the reference
-// once per lap step (96 bytes each), so 2·10^7 steps keep that under 2 GB.
+// Plant steps in one lap (12·task.section_time / sim.dt): a bound on one lap, the unit of every
+// per-lap metric (the reference is tabulated up to 2^17 steps, evaluated beyond: no memory).
 inline constexpr double kMaxLapSteps = 2e7;
 // Plant steps in one run (iterations × steps per lap): about 10 minutes at 0.4 µs per step.
 inline constexpr double kMaxRunSteps = 1e9;

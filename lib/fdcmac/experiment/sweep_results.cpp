@@ -12,6 +12,7 @@
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/experiment/run_directory.hpp"
 #include "fdcmac/io/csv.hpp"
+#include "fdcmac/io/yaml_reader.hpp"
 
 namespace fdcmac {
 namespace {
@@ -72,7 +73,9 @@ SweepPlan read_plan(const std::string& sweep_dir) {
                                   sweep_dir, kSweepPlanFile));
   }
   try {
-    const YAML::Node root = YAML::LoadFile(path.string());
+    // The strict reader: read errors named, anchors, aliases and a second document refused.
+    const YamlDocument doc = YamlDocument::from_file(path.string());
+    const YAML::Node root = doc.root();
     if (!root.IsMap() || scalar_or(root["format"], "") != "1" || !root["keys"].IsSequence() || !root["runs"].IsSequence()) {
       throw ConfigError(fmt::format("{}: not an fdcmac sweep plan of format 1", path.string()));
     }
