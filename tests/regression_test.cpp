@@ -9,10 +9,10 @@
 //   sweeps; trace.csv only where one was stored.
 // - Missing stored results FAIL, they never pass silently: run scripts/reproduce and commit
 //   results/thesis/. FDCMAC_REGRESSION_EXPECTED=DIR compares with another tree instead.
-// - The full rerun takes about 15 s of a Release build on 2 cores. Under AddressSanitizer (the
-//   second half of scripts/test, many times slower) only the cheap part runs: the single
-//   computed-torque experiments (no CMAC, no sweep), a few seconds; the CMAC runs and the sweeps
-//   are checked by the Release build.
+// - The full rerun takes about 15 s of a Release build on 2 cores. scripts/test runs these tests
+//   in its Release pass only (ctest label release_only); run by hand under AddressSanitizer
+//   (many times slower) only the cheap part runs: the single computed-torque experiments (no
+//   CMAC, no sweep), a few seconds.
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
