@@ -1,7 +1,7 @@
 # Sourced by scripts/reproduce and scripts/beyond: runs named parts (in the background with `&`
 # too) and prints how long each took, so a new study shows what it adds.
-#   part NAME CMD...      run CMD, record its wall time under NAME (fails the script if CMD fails
-#                         once parts_wait collects it)
+#   part NAME CMD...      run CMD, record its wall time under NAME, return CMD's status (in the
+#                         background, parts_wait collects it)
 #   parts_wait            wait for the background parts; exit 1 if any failed
 #   part_total NAME START record the wall time since START (parts_now) under NAME
 #   parts_print LABEL     print the table
@@ -17,11 +17,12 @@ if [ -z "${FDCMAC_PARTS_LOG:-}" ]; then
 fi
 
 part() {
-  local name=$1 start
+  local name=$1 start status=0
   shift
   start=$(parts_now)
-  "$@"
+  "$@" || status=$?
   printf '%s\t%s\n' "$name" "$(parts_seconds "$start")" >>"$FDCMAC_PARTS_LOG"
+  return "$status"
 }
 
 parts_wait() {
