@@ -15,6 +15,7 @@ using fdcmac::ArmParams;
 using fdcmac::kPi;
 using fdcmac::Mat2;
 using fdcmac::Vec2;
+using fdcmac::Json;
 using fdcmac::test::check_close;
 using fdcmac::test::reference_values;
 using fdcmac::test::to_mat2;
@@ -28,7 +29,7 @@ constexpr double kRefAbs = 1e-15;  // for reference zeros
 // The "fk" entries give Jdot but not the joint rates it was computed with; they are the qdot
 // of the "dynamics" entry at the same q (checked: with that qdot all Jdot entries match).
 Vec2 qdot_for(const Vec2& q) {
-  const YAML::Node& dyn = reference_values()["dynamics"];
+  const Json& dyn = reference_values()["dynamics"];
   for (std::size_t i = 0; i < dyn.size(); ++i) {
     if (to_vec2(dyn[i]["q"]) == q) return to_vec2(dyn[i]["qdot"]);
   }
@@ -40,7 +41,7 @@ Vec2 qdot_for(const Vec2& q) {
 
 TEST_CASE("Kinematics match the fk entries of reference_values.json", "[kinematics]") {
   const ArmParams arm;  // reference uses L1 = L2 = 1
-  const YAML::Node& entries = reference_values()["fk"];
+  const Json& entries = reference_values()["fk"];
   REQUIRE(entries.size() >= 5);
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const Vec2 q = to_vec2(entries[i]["q"]);
@@ -54,7 +55,7 @@ TEST_CASE("Kinematics match the fk entries of reference_values.json", "[kinemati
 
 TEST_CASE("Inverse kinematics matches the ik entries of reference_values.json", "[kinematics]") {
   const ArmParams arm;
-  const YAML::Node& entries = reference_values()["ik"];
+  const Json& entries = reference_values()["ik"];
   REQUIRE(entries.size() >= 5);
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const Vec2 p = to_vec2(entries[i]["x"]);

@@ -64,14 +64,14 @@ TEST_CASE("arm regressor: gravity columns are [c1, c12] and [0, c12]", "[baselin
 }
 
 TEST_CASE("arm regressor: Y theta = M a + F v with the reference M and F of reference_values.json", "[baseline][arm_regressor]") {
-  const YAML::Node& entries = test::reference_values()["dynamics"];
+  const Json& entries = test::reference_values()["dynamics"];
   REQUIRE(entries.size() >= 6);
   RandomArguments r;
   for (std::size_t i = 0; i < entries.size(); ++i) {
-    const YAML::Node& e = entries[i];
+    const Json& e = entries[i];
     ArmParams p;
-    p.m1 = e["m1"].as<double>();
-    p.m2 = e["m2"].as<double>();
+    p.m1 = e["m1"].get<double>();
+    p.m2 = e["m2"].get<double>();
     const ArmParameters theta = arm_parameters(Arm(p));
     const Vec2 q = test::to_vec2(e["q"]), dq = test::to_vec2(e["qdot"]);
     const Mat2 M = test::to_mat2(e["M"]), F = test::to_mat2(e["F"]);

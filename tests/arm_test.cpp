@@ -21,6 +21,7 @@ using fdcmac::ArmParams;
 using fdcmac::Mat2;
 using fdcmac::Vec2;
 using fdcmac::Vec4;
+using fdcmac::Json;
 using fdcmac::test::check_close;
 using fdcmac::test::reference_values;
 using fdcmac::test::to_mat2;
@@ -37,13 +38,13 @@ constexpr double kRefAbs = 1e-15;
 }  // namespace
 
 TEST_CASE("Arm matches every dynamics entry of reference_values.json", "[arm]") {
-  const YAML::Node& entries = reference_values()["dynamics"];
+  const Json& entries = reference_values()["dynamics"];
   REQUIRE(entries.size() >= 6);
   for (std::size_t i = 0; i < entries.size(); ++i) {
-    const YAML::Node& e = entries[i];
+    const Json& e = entries[i];
     ArmParams p;
-    p.m1 = e["m1"].as<double>();
-    p.m2 = e["m2"].as<double>();
+    p.m1 = e["m1"].get<double>();
+    p.m2 = e["m2"].get<double>();
     const Arm arm(p);
     const Vec2 q = to_vec2(e["q"]);
     const Vec2 dq = to_vec2(e["qdot"]);
@@ -55,8 +56,8 @@ TEST_CASE("Arm matches every dynamics entry of reference_values.json", "[arm]") 
     check_close(arm.inverse_mass_matrix(q), to_mat2(e["Minv"]), kRefRel, kRefAbs);
     const Vec2 minus_minv_v = -arm.inverse_mass_matrix(q) * arm.coriolis_matrix(q, dq) * dq;
     check_close(minus_minv_v, to_vec2(e["minus_Minv_F_qdot"]), kRefRel, kRefAbs);
-    CHECK_THAT(arm.kinetic_energy(q, dq), WithinRel(e["energy"].as<double>(), kRefRel) ||
-                                              WithinAbs(e["energy"].as<double>(), kRefAbs));
+    CHECK_THAT(arm.kinetic_energy(q, dq), WithinRel(e["energy"].get<double>(), kRefRel) ||
+                                              WithinAbs(e["energy"].get<double>(), kRefAbs));
     check_close(arm.forward_dynamics(q, dq, Vec2::Zero()), to_vec2(e["qddot_zero_torque"]),
                 kRefRel, kRefAbs);
   }

@@ -75,7 +75,7 @@ ArmParams scaled(const ArmParams& p, double factor) {
 
 TEST_CASE("pd: the torque law by hand", "[baseline][pd]") {
   // reference_values.json dynamics[2]: q = (1, -1), m1 = m2 = 0.6.
-  const YAML::Node entry = test::reference_values()["dynamics"][2];
+  const Json entry = test::reference_values()["dynamics"][2];
   ControlInput in;
   in.q = test::to_vec2(entry["q"]);
   in.dq = test::to_vec2(entry["qdot"]);

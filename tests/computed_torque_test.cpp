@@ -11,7 +11,7 @@ using Catch::Matchers::WithinRel;
 
 TEST_CASE("computed torque: law of eq. 2.2.0.10 at a fixed state, against reference M and V", "[computed_torque]") {
   // reference_values.json dynamics[2]: q = (1, -1), q̇ = (0.5, -0.3), m1 = m2 = 0.6.
-  const YAML::Node entry = test::reference_values()["dynamics"][2];
+  const Json entry = test::reference_values()["dynamics"][2];
   const Vec2 q = test::to_vec2(entry["q"]);
   const Vec2 dq = test::to_vec2(entry["qdot"]);
   const Mat2 M = test::to_mat2(entry["M"]);

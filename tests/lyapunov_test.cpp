@@ -14,16 +14,17 @@
 using Catch::Matchers::Contains;
 using fdcmac::Mat2;
 using fdcmac::Mat4;
+using fdcmac::Json;
 using fdcmac::test::check_close;
 using fdcmac::test::reference_values;
 using fdcmac::test::to_mat2;
 using fdcmac::test::to_matrix;
 
 TEST_CASE("Lyapunov P matches the lyapunov entries of reference_values.json", "[lyapunov]") {
-  const YAML::Node& entries = reference_values()["lyapunov"];
+  const Json& entries = reference_values()["lyapunov"];
   REQUIRE(entries.size() >= 2);
   for (std::size_t i = 0; i < entries.size(); ++i) {
-    const YAML::Node& e = entries[i];
+    const Json& e = entries[i];
     CAPTURE(i);
     const Mat4 a = fdcmac::error_dynamics_matrix(to_mat2(e["G1"]), to_mat2(e["G2"]));
     const Eigen::MatrixXd p = fdcmac::solve_continuous_lyapunov(a, to_matrix(e["Q"]));

@@ -1,5 +1,5 @@
 // Test helper: loads tests/data/reference_values.json (independently computed values, see
-// tests/data/README.md) with yaml-cpp, converts its arrays to Eigen, and compares matrices
+// tests/data/README.md) with the JSON reader (io/json), converts its arrays to Eigen, and compares matrices
 // entry by entry with explicit Catch2 matchers.
 #pragma once
 
@@ -8,47 +8,48 @@
 #include <Eigen/Core>
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
+#include "fdcmac/io/file_reader.hpp"
+#include "fdcmac/io/json.hpp"
 #include "fdcmac/model/types.hpp"
 
 namespace fdcmac::test {
 
 // The whole reference file, parsed once per test process.
-inline const YAML::Node& reference_values() {
-  static const YAML::Node root =
-      YAML::LoadFile(std::string(FDCMAC_TEST_DATA_DIR) + "/reference_values.json");
+inline const Json& reference_values() {
+  static const std::string path = std::string(FDCMAC_TEST_DATA_DIR) + "/reference_values.json";
+  static const Json root = parse_json(read_file(path), path);
   return root;
 }
 
 // A JSON array of numbers (vector) or of equal-length arrays (matrix, row-major).
-inline Eigen::MatrixXd to_matrix(const YAML::Node& node) {
-  REQUIRE(node.IsSequence());
-  if (node.size() > 0 && node[0].IsSequence()) {
+inline Eigen::MatrixXd to_matrix(const Json& node) {
+  REQUIRE(node.is_array());
+  if (node.size() > 0 && node[0].is_array()) {
     Eigen::MatrixXd m(node.size(), node[0].size());
     for (std::size_t i = 0; i < node.size(); ++i) {
       REQUIRE(node[i].size() == node[0].size());
       for (std::size_t j = 0; j < node[i].size(); ++j) {
-        m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = node[i][j].as<double>();
+        m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = node[i][j].get<double>();
       }
     }
     return m;
   }
   Eigen::MatrixXd v(node.size(), 1);
   for (std::size_t i = 0; i < node.size(); ++i) {
-    v(static_cast<Eigen::Index>(i), 0) = node[i].as<double>();
+    v(static_cast<Eigen::Index>(i), 0) = node[i].get<double>();
   }
   return v;
 }
 
-inline Vec2 to_vec2(const YAML::Node& node) {
+inline Vec2 to_vec2(const Json& node) {
   const Eigen::MatrixXd m = to_matrix(node);
   REQUIRE(m.rows() == 2);
   REQUIRE(m.cols() == 1);
   return m;
 }
 
-inline Mat2 to_mat2(const YAML::Node& node) {
+inline Mat2 to_mat2(const Json& node) {
   const Eigen::MatrixXd m = to_matrix(node);
   REQUIRE(m.rows() == 2);
   REQUIRE(m.cols() == 2);

@@ -20,6 +20,7 @@ using fdcmac::JointReference;
 using fdcmac::SquareTask;
 using fdcmac::SquareTaskParams;
 using fdcmac::Vec2;
+using fdcmac::Json;
 using fdcmac::test::check_close;
 using fdcmac::test::reference_values;
 using fdcmac::test::to_vec2;
@@ -131,7 +132,7 @@ TEST_CASE("SquareTask is periodic over laps", "[task]") {
 TEST_CASE("SquareTask joint reference starts at the reference IK of the first corner",
           "[task]") {
   const SquareTask task(SquareTaskParams{}, ArmParams{});
-  const YAML::Node& ik = reference_values()["ik"];
+  const Json& ik = reference_values()["ik"];
   bool found = false;
   for (std::size_t i = 0; i < ik.size(); ++i) {
     if (to_vec2(ik[i]["x"]) == Vec2(-0.1, 1.1)) {
