@@ -413,9 +413,16 @@ TEST_CASE("compare: a directory that cannot be listed is an error naming its pat
     return;
   }
   const std::string log = t.dir.file("locked.log");
-  const std::string cmd = std::string(root ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "") + "\"" +
-                          FDCMAC_CLI_PATH + "\" compare \"" + t.expected.string() + "\" \"" + t.actual.string() + "\" >\"" +
-                          log + "\" 2>&1";
+  const std::string as_user = std::string(root ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "") + "\"" +
+                              FDCMAC_CLI_PATH + "\" compare \"" + t.expected.string() + "\" ";
+  // The unprivileged user must reach the program and the trees at all (a build under a private
+  // directory or a umask of 077 would stop it earlier): check with EXPECTED against itself.
+  if (std::system((as_user + "\"" + t.expected.string() + "\" >/dev/null 2>&1").c_str()) != 0) {
+    fs::permissions(locked, fs::perms::owner_all);
+    WARN("the program or the test trees are not reachable without root here: skipped");
+    return;
+  }
+  const std::string cmd = as_user + "\"" + t.actual.string() + "\" >\"" + log + "\" 2>&1";
   const int raw = std::system(cmd.c_str());
   fs::permissions(locked, fs::perms::owner_all);
   const std::string output = test::read_text(log);
