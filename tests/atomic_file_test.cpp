@@ -13,23 +13,10 @@
 using namespace fdcmac;
 namespace fs = std::filesystem;
 
-namespace {
-
-// The pid of a process that has ended (a child, reaped): no process has it until it is reused.
-long dead_pid() {
-  const pid_t child = ::fork();
-  if (child == 0) ::_exit(0);
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  return child;
-}
-
-}  // namespace
-
 TEST_CASE("reliability: temporaries of dead processes are removed, a live process's stay", "[reliability][io]") {
   test::TempDir dir("atomic-stale");
   const std::string target = dir.file("trace.csv");
-  const long dead = dead_pid();
+  const long dead = test::dead_pid();
   const std::string stale = atomic_temp_path(target, dead);
   const std::string live = atomic_temp_path(target, ::getpid());
   const std::string parent_live = atomic_temp_path(dir.file("summary.json"), ::getppid());

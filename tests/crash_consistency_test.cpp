@@ -24,14 +24,6 @@ const char* const kSweep =
     "name: crash\niterations: 1\ncontroller: {type: computed_torque}\noutput: {trace_stride: 20}\n"
     "sweep:\n  arm.payload: [0, 0.5, 1, 1.5]\n  controller.gain: [0.5, 2]\n";
 
-// The pid of a process that has ended (a child, reaped).
-long dead_pid() {
-  const pid_t child = ::fork();
-  if (child == 0) ::_exit(0);
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  return child;
-}
 
 std::vector<std::string> temporaries(const fs::path& root) {
   std::vector<std::string> out;
@@ -104,7 +96,7 @@ TEST_CASE("reliability: --resume removes the temporaries a killed process left, 
   const fs::path complete = sd / "payload=0,gain=0.5";
   const fs::path killed = sd / "payload=1,gain=2";
   fs::remove(killed / "summary.json");  // as a kill -9 while rewriting it would leave it
-  const long dead = dead_pid();
+  const long dead = fdcmac::test::dead_pid();
   const std::vector<fs::path> stale{killed / (".trace.csv.tmp-" + std::to_string(dead)),
                                     complete / (".iterations.csv.tmp-" + std::to_string(dead)),
                                     sd / (".sweep.csv.tmp-" + std::to_string(dead))};

@@ -35,15 +35,6 @@ test::CommandResult in_dir(const test::TempDir& dir, const std::string& args) {
   return test::run_shell("cd " + quote_path(dir.path()) + " && \"" + FDCMAC_CLI_PATH + "\" " + args, dir);
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
-
 const char* const kTwoRunSweep =
     "name: sw\niterations: 1\ncontroller: {type: computed_torque}\noutput: {trace_stride: 500}\n"
     "sweep:\n  controller.gain: [1, 2]\n";
@@ -101,10 +92,10 @@ TEST_CASE("reliability: an unreadable config exits 2 naming the file and the err
     const std::string locked = dir.file("locked.yaml");
     test::write_text(locked, "iterations: 1\n");
     ::chmod(locked.c_str(), 0);
-    CHECK_THAT(error_of([&] { read_config_text(locked); }), Contains("locked.yaml: cannot open config file: Permission denied"));
+    CHECK_THAT(test::config_error_of([&] { read_config_text(locked); }), Contains("locked.yaml: cannot open config file: Permission denied"));
   }
   // An endless input is cut at the documented bound, not read until memory runs out.
-  CHECK_THAT(error_of([] { read_config_text("/dev/zero"); }), Contains("/dev/zero: cannot read config file: more than"));
+  CHECK_THAT(test::config_error_of([] { read_config_text("/dev/zero"); }), Contains("/dev/zero: cannot read config file: more than"));
 }
 
 TEST_CASE("reliability: default names of configs without a name key", "[reliability]") {
@@ -187,9 +178,9 @@ TEST_CASE("reliability: the job plan holds each run once, in command-line order,
   REQUIRE(second.jobs.size() == 1);
   CHECK(second.jobs[0].dir == "o/sw/gain=1");
   CHECK(second.configs[1].plan.runs.size() == 2);  // the plan lists every run, whatever the shard
-  CHECK_THAT(error_of([&] { plan_jobs({dir.file("one.yaml"), dir.file("one.yaml")}, {}, "o", std::nullopt); }),
+  CHECK_THAT(test::config_error_of([&] { plan_jobs({dir.file("one.yaml"), dir.file("one.yaml")}, {}, "o", std::nullopt); }),
              Contains("name: 'one' is used by another config of this command"));
-  CHECK_THAT(error_of([&] { plan_jobs({"-", "/dev/stdin"}, {}, "o", std::nullopt); }),
+  CHECK_THAT(test::config_error_of([&] { plan_jobs({"-", "/dev/stdin"}, {}, "o", std::nullopt); }),
              Contains("/dev/stdin: standard input is read once; give it once per command"));
 }
 

@@ -31,6 +31,15 @@ std::string config_error_of(F&& f) {
   return "<no error>";
 }
 
+// The pid of a process that has ended (a child, reaped): no process has it until it is reused.
+inline long dead_pid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return child;
+}
+
 // A fresh directory under the system temp dir, removed when the object goes out of scope.
 class TempDir {
  public:

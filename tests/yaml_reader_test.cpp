@@ -4,21 +4,10 @@
 
 #include <catch2/catch.hpp>
 
+#include "test_util.hpp"
+
 using namespace fdcmac;
 using Catch::Matchers::Contains;
-
-namespace {
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
-
-}  // namespace
 
 TEST_CASE("yaml reader: typed getters return file values and defaults", "[config]") {
   const auto doc = YamlDocument::from_string("a: 1.5\nb: 7\nc: true\nd: hello\ne: [1, 2]\n", "t.yaml");
@@ -36,9 +25,9 @@ TEST_CASE("yaml reader: errors name file, line, column, key and expectation", "[
   const auto doc = YamlDocument::from_string("top:\n  gain: -1\n  name: x\n", "cfg.yaml");
   MapReader top(doc, doc.root(), "");
   MapReader sub = top.child("top");
-  CHECK_THAT(error_of([&] { sub.number("gain", 1.0, NumberRange::positive()); }),
+  CHECK_THAT(test::config_error_of([&] { sub.number("gain", 1.0, NumberRange::positive()); }),
              Contains("cfg.yaml:2:9: top.gain: expected a number > 0, got '-1'"));
-  CHECK_THAT(error_of([&] { sub.integer("name", 1, 0, 5); }), Contains("cfg.yaml:3:9: top.name: expected a whole number"));
+  CHECK_THAT(test::config_error_of([&] { sub.integer("name", 1, 0, 5); }), Contains("cfg.yaml:3:9: top.name: expected a whole number"));
 }
 
 TEST_CASE("yaml reader: unknown key suggests the nearest known key", "[config]") {
@@ -46,21 +35,21 @@ TEST_CASE("yaml reader: unknown key suggests the nearest known key", "[config]")
   MapReader r(doc, doc.root(), "controller");
   r.number("gain", 1.0);
   r.text("type", "");
-  CHECK_THAT(error_of([&] { r.finish(); }), Contains("cfg.yaml:1:1: controller.gian: unknown key; did you mean 'gain'?"));
+  CHECK_THAT(test::config_error_of([&] { r.finish(); }), Contains("cfg.yaml:1:1: controller.gian: unknown key; did you mean 'gain'?"));
 }
 
 TEST_CASE("yaml reader: duplicate keys are rejected at any depth", "[config]") {
-  CHECK_THAT(error_of([] { YamlDocument::from_string("a: 1\nb: 2\na: 3\n", "d.yaml"); }),
+  CHECK_THAT(test::config_error_of([] { YamlDocument::from_string("a: 1\nb: 2\na: 3\n", "d.yaml"); }),
              Contains("d.yaml:3:1: a: duplicate key (first given at line 1)"));
-  CHECK_THAT(error_of([] { YamlDocument::from_string("arm:\n  m1: 1\n  m1: 2\n", "d.yaml"); }),
+  CHECK_THAT(test::config_error_of([] { YamlDocument::from_string("arm:\n  m1: 1\n  m1: 2\n", "d.yaml"); }),
              Contains("d.yaml:3:3: arm.m1: duplicate key"));
 }
 
 TEST_CASE("yaml reader: malformed YAML reports its position", "[config]") {
-  CHECK_THAT(error_of([] { YamlDocument::from_string("a: [1, 2\nb: 3\n", "m.yaml"); }), Contains("m.yaml:"));
-  CHECK_THAT(error_of([] { YamlDocument::from_string("a: [1, 2\nb: 3\n", "m.yaml"); }), Contains("malformed YAML"));
-  CHECK_THAT(error_of([] { YamlDocument::from_string("- 1\n- 2\n", "l.yaml"); }), Contains("expected a mapping"));
-  CHECK_THAT(error_of([] { YamlDocument::from_file("/nonexistent/x.yaml"); }), Contains("/nonexistent/x.yaml: cannot open"));
+  CHECK_THAT(test::config_error_of([] { YamlDocument::from_string("a: [1, 2\nb: 3\n", "m.yaml"); }), Contains("m.yaml:"));
+  CHECK_THAT(test::config_error_of([] { YamlDocument::from_string("a: [1, 2\nb: 3\n", "m.yaml"); }), Contains("malformed YAML"));
+  CHECK_THAT(test::config_error_of([] { YamlDocument::from_string("- 1\n- 2\n", "l.yaml"); }), Contains("expected a mapping"));
+  CHECK_THAT(test::config_error_of([] { YamlDocument::from_file("/nonexistent/x.yaml"); }), Contains("/nonexistent/x.yaml: cannot open"));
 }
 
 TEST_CASE("yaml reader: overrides replace, create and are named in errors", "[config]") {
@@ -77,10 +66,10 @@ TEST_CASE("yaml reader: overrides replace, create and are named in errors", "[co
   bad.apply_override("arm.m1=heavy");
   MapReader top2(bad, bad.root(), "");
   MapReader arm2 = top2.child("arm");
-  CHECK_THAT(error_of([&] { arm2.number("m1", 0.0, NumberRange::positive()); }),
+  CHECK_THAT(test::config_error_of([&] { arm2.number("m1", 0.0, NumberRange::positive()); }),
              Contains("--set arm.m1=heavy: arm.m1: expected a number > 0, got 'heavy'"));
-  CHECK_THAT(error_of([&] { bad.apply_override("nokey"); }), Contains("expected key.path=value"));
-  CHECK_THAT(error_of([&] { bad.apply_override("arm.m1.x=1"); }), Contains("arm.m1 is not a mapping"));
+  CHECK_THAT(test::config_error_of([&] { bad.apply_override("nokey"); }), Contains("expected key.path=value"));
+  CHECK_THAT(test::config_error_of([&] { bad.apply_override("arm.m1.x=1"); }), Contains("arm.m1 is not a mapping"));
 }
 
 TEST_CASE("yaml reader: edit distance and suggestions", "[config]") {
@@ -109,23 +98,23 @@ TEST_CASE("reliability: a YAML alias bomb is refused at its first anchor, at onc
   const std::string bomb = alias_bomb();
   CHECK(bomb.size() < 1100);
   const auto start = std::chrono::steady_clock::now();
-  CHECK_THAT(error_of([&] { YamlDocument::from_string(bomb, "bomb.yaml"); }),
+  CHECK_THAT(test::config_error_of([&] { YamlDocument::from_string(bomb, "bomb.yaml"); }),
              Contains("bomb.yaml:1:5: an anchor (&a0) is not accepted in a config"));
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(1));
   // An alias alone, a merge key, and one in a --set value (a sweep value goes the same way).
-  CHECK_THAT(error_of([] { YamlDocument::from_string("a: 1\nb: *a\n", "alias.yaml"); }), Contains("alias.yaml:2:4: "));
-  CHECK_THAT(error_of([] { YamlDocument::from_string("base: &b {m1: 1}\narm:\n  <<: *b\n", "merge.yaml"); }),
+  CHECK_THAT(test::config_error_of([] { YamlDocument::from_string("a: 1\nb: *a\n", "alias.yaml"); }), Contains("alias.yaml:2:4: "));
+  CHECK_THAT(test::config_error_of([] { YamlDocument::from_string("base: &b {m1: 1}\narm:\n  <<: *b\n", "merge.yaml"); }),
              Contains("merge.yaml:1:7: an anchor (&b)"));
   auto doc = YamlDocument::from_string("arm: {m1: 1}\n", "o.yaml");
-  CHECK_THAT(error_of([&] { doc.apply_override("arm={m1: &x 2, m2: *x}"); }), Contains("--set arm={m1: &x 2, m2: *x}:1:6: an anchor (&x)"));
+  CHECK_THAT(test::config_error_of([&] { doc.apply_override("arm={m1: &x 2, m2: *x}"); }), Contains("--set arm={m1: &x 2, m2: *x}:1:6: an anchor (&x)"));
   // '&' and '*' inside quoted text or comments are plain characters.
   CHECK_NOTHROW(YamlDocument::from_string("name: \"a&b*c\"  # & and * in a comment\n", "q.yaml"));
 }
 
 TEST_CASE("reliability: a second YAML document is an error, not dropped", "[reliability][config]") {
-  CHECK_THAT(error_of([] { YamlDocument::from_string("iterations: 1\n---\niterations: 2\n", "two.yaml"); }),
+  CHECK_THAT(test::config_error_of([] { YamlDocument::from_string("iterations: 1\n---\niterations: 2\n", "two.yaml"); }),
              Contains("two.yaml:2:1: a second YAML document ('---') is not accepted"));
-  CHECK_THAT(error_of([] { YamlDocument::from_string("iterations: 1\n...\n---\nname: x\n", "end.yaml"); }),
+  CHECK_THAT(test::config_error_of([] { YamlDocument::from_string("iterations: 1\n...\n---\nname: x\n", "end.yaml"); }),
              Contains("end.yaml:3:1: a second YAML document"));
   // One document, with its markers, is fine.
   const auto one = YamlDocument::from_string("---\niterations: 1\n...\n", "one.yaml");
