@@ -337,7 +337,7 @@ TEST_CASE("CMAC output is continuous, across cell borders too", "[cmac]") {
   }
 }
 
-TEST_CASE("CMAC learns smooth functions by the ch. 3.4 rule", "[cmac]") {
+TEST_CASE("CMAC learns smooth functions by the ch. 3.4 rule", "[cmac][slow]") {
   // delta = rate·(target − y) (update adds φ_l·delta to each active weight), rate halved six
   // times over the run. Accuracy is the RMS error on held-out points.
   SECTION("1-D sine, accuracy improving with cells (Lemma 7.1.0.2)") {
