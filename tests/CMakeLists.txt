@@ -10,6 +10,14 @@ target_compile_definitions(fdcmac_tests PRIVATE
   FDCMAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FDCMAC_CLI_PATH="$<TARGET_FILE:fdcmac>")
 add_dependencies(fdcmac_tests fdcmac)
+# The test files' own code is checks and small reference loops; its optimisation is most of their
+# compile time (Catch2's expanded assertions) and little of their run time, which is in the
+# library they test. So: -O1 beside a Release library, -O0 beside a sanitized one (-O1).
+if(FDCMAC_SANITIZE)
+  target_compile_options(fdcmac_tests PRIVATE -O0)
+elseif(CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_options(fdcmac_tests PRIVATE -O1)
+endif()
 # GCC 12 under -fsanitize=address reports a false -Wmaybe-uninitialized inside libstdc++'s
 # <regex>, which Catch2's main instantiates; it is not our code.
 if(FDCMAC_SANITIZE)
