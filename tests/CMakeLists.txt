@@ -20,7 +20,7 @@ elseif(CMAKE_BUILD_TYPE STREQUAL "Release")
 endif()
 # GCC 12 under -fsanitize=address reports a false -Wmaybe-uninitialized inside libstdc++'s
 # <regex>, which Catch2's main instantiates; it is not our code.
-if(FDCMAC_SANITIZE)
+if(FDCMAC_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
 if(FDCMAC_PCH)
