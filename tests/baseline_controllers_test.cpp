@@ -102,7 +102,7 @@ TEST_CASE("pd: the torque law by hand", "[baseline][pd]") {
   CHECK_THROWS_AS(PdController(Arm(ArmParams{}), PdParams{Vec2(0.0, 1.0), Vec2(1.0, 1.0), true}), std::invalid_argument);
 }
 
-TEST_CASE("slotine_li: V = sMs/2 + err Gamma^-1 err/2 does not rise along the closed loop", "[baseline][slotine_li]") {
+TEST_CASE("slotine_li: V = sMs/2 + err Gamma^-1 err/2 does not rise along the closed loop", "[baseline][slotine_li][slow]") {
   // Continuous time: V̇ = −sᵀK_D s ≤ 0 (slotine_li.hpp). At Tc = dt = 0.1 ms the zero-order hold
   // and the Euler step of θ̂ add O(Tc²) per step; the largest one-step rise measured is
   // 1.7e-6·V(0), so the bound 1e-5·V(0) leaves room and still fails for any sign error in the law
@@ -294,7 +294,7 @@ TEST_CASE("adaptive_ct: on the square with a 1 kg payload the tracking error fal
   CHECK((c.estimate() - theta).cwiseQuotient(theta).cwiseAbs().maxCoeff() < 0.05);
 }
 
-TEST_CASE("slotine_li and adaptive_ct: default gains on a vertical arm with a 1 kg payload", "[baseline][sim]") {
+TEST_CASE("slotine_li and adaptive_ct: default gains on a vertical arm with a 1 kg payload", "[baseline][sim][slow]") {
   // g = 9.81 m/s², plant m2 = 1.6 kg, θ̂(0) from m2 = 0.6 kg: p4, p5 start 8 N·m and 10 N·m low.
   // Measured over 10 laps: slotine_li 6.2e-2 m → 8.2e-5 m, adaptive_ct 0.58 m → 4.0e-4 m (the
   // projection acts in lap 1). Bounds: lap 10 below 1/50 of lap 1, and p4, p5 within 1 %.
