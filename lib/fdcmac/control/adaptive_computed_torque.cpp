@@ -51,7 +51,7 @@ void AdaptiveComputedTorque::trace_columns(ColumnSink& out) const {
   out.put("E1_2_rad_s", "rad/s", "the filtered error E1 = e2 + ψ e1 that drives the update", E1_(1));
   out.put("ddq_est_1_rad_s2", "rad/s²", "the backward-difference estimate of q̈ (q̇_k − q̇_{k−1}) / Tc", ddq_est_(0));
   out.put("ddq_est_2_rad_s2", "rad/s²", "the backward-difference estimate of q̈ (q̇_k − q̇_{k−1}) / Tc", ddq_est_(1));
-  out.put("param_projected", "—", "1 if this step's update of θ̂ was projected", estimate_.projected() ? 1.0 : 0.0);
+  estimate_.projected_column(out);
 }
 
 void AdaptiveComputedTorque::lap_columns(ColumnSink& out) const { estimate_.lap_columns(out); }

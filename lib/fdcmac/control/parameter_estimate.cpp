@@ -46,4 +46,8 @@ void ParameterEstimate::lap_columns(ColumnSink& out) const {
           static_cast<double>(projections_lap_));
 }
 
+void ParameterEstimate::projected_column(ColumnSink& out) const {
+  out.put("param_projected", "—", "1 if this step's update of θ̂ was projected", projected_ ? 1.0 : 0.0);
+}
+
 }  // namespace fdcmac

@@ -38,6 +38,8 @@ class ParameterEstimate {
 
   // θ̂ in the trace (after the step's update).
   void trace_columns(ColumnSink& out) const;
+  // `param_projected`: whether the last descend() was projected (a controller places it among its own trace columns).
+  void projected_column(ColumnSink& out) const;
   // iterations.csv: θ̂ at the lap's end and `param_projections`, the lap's projected steps.
   void lap_columns(ColumnSink& out) const;
   void start_lap() { projections_lap_ = 0; }

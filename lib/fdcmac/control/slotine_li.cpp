@@ -33,7 +33,7 @@ void SlotineLi::trace_columns(ColumnSink& out) const {
   estimate_.trace_columns(out);
   out.put("s_1_rad_s", "rad/s", "the sliding variable s = e2 + Λ e1", s_(0));
   out.put("s_2_rad_s", "rad/s", "the sliding variable s = e2 + Λ e1", s_(1));
-  out.put("param_projected", "—", "1 if this step's update of θ̂ was projected", estimate_.projected() ? 1.0 : 0.0);
+  estimate_.projected_column(out);
 }
 
 void SlotineLi::lap_columns(ColumnSink& out) const { estimate_.lap_columns(out); }
