@@ -1,0 +1,44 @@
+// The seam for an n-joint serial arm (issue 15): the rigid-body model every n-joint plant,
+// reference and controller works through, with dynamic-size Eigen types. The two-link closed
+// form (arm.hpp) stays the fixed-size fast path of the thesis runs; an adapter exposes it through
+// this interface too, so the n-joint code is checked against it. SI units, radians; the tool
+// frame is the last segment's tip.
+//   M(q) q̈ + V(q, q̇) + G(q) = τ        (SPEC §1, with G = 0 without gravity)
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace fdcmac {
+
+using VecX = Eigen::VectorXd;
+using MatX = Eigen::MatrixXd;
+
+class ArmDynamics {
+ public:
+  virtual ~ArmDynamics() = default;
+
+  virtual int joints() const = 0;
+  // Where the model came from, for messages ("two-link closed form", a file path, ...).
+  virtual std::string source() const = 0;
+
+  virtual MatX mass_matrix(const VecX& q) const = 0;                  // kg·m² (symmetric, PD)
+  virtual VecX coriolis_centrifugal(const VecX& q, const VecX& dq) const = 0;  // V(q, q̇), N·m
+  virtual VecX gravity(const VecX& q) const = 0;                      // G(q), N·m
+  // V + G in one call (what controllers and the plant use); implementations may fuse them.
+  virtual VecX bias(const VecX& q, const VecX& dq) const { return coriolis_centrifugal(q, dq) + gravity(q); }
+
+  virtual Eigen::Isometry3d tool_pose(const VecX& q) const = 0;      // base → tool, m
+  // Geometric Jacobian of the tool frame in the base frame: rows vx vy vz ωx ωy ωz.
+  virtual MatX jacobian(const VecX& q) const = 0;
+  // J̇(q, q̇) q̇ in the same rows (the acceleration bias of a task-space reference).
+  virtual VecX jacobian_dot_times_dq(const VecX& q, const VecX& dq) const = 0;
+
+  // The same arm with a point mass `kg` at the tool frame (SPEC §1's payload rule).
+  virtual std::unique_ptr<ArmDynamics> with_payload(double kg) const = 0;
+};
+
+}  // namespace fdcmac
