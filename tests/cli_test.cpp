@@ -41,7 +41,8 @@ TEST_CASE("cli: a 2-lap run writes the four files with the documented columns", 
   }
   CHECK(header_of((run / "iterations.csv").string()) ==
         "iteration,samples,rms_q_err_1_rad,rms_q_err_2_rad,rms_dq_err_1_rad_s,rms_dq_err_2_rad_s,"
-        "rms_tau_1_Nm,rms_tau_2_Nm,max_tau_1_Nm,max_tau_2_Nm,rms_pos_err_m,max_pos_err_m");
+        "rms_tau_1_Nm,rms_tau_2_Nm,max_tau_1_Nm,max_tau_2_Nm,rms_tau_norm_first_second_Nm,max_tau_norm_Nm,"
+        "rms_tau_norm_all_laps_Nm,rms_pos_err_m,max_pos_err_m");
   CHECK(line_count((run / "iterations.csv").string()) == 3);
   CHECK(header_of((run / "trace.csv").string()) ==
         "iteration,t_s,q_1_rad,q_2_rad,dq_1_rad_s,dq_2_rad_s,q_des_1_rad,q_des_2_rad,dq_des_1_rad_s,"

@@ -253,6 +253,32 @@ TEST_CASE("experiment config: cmac_f_prior is read, checked and resolved only wh
   check_messages(cases);
 }
 
+TEST_CASE("experiment config: projection and cmac_f_supervision are read, mapped and resolved only when not the default", "[config]") {
+  const ExperimentConfig d = parse_text("controller: {type: forward_cmac}\n");
+  CHECK(d.controller.get<ForwardCmacConfig>().projection == CmacMProjection::positive_definite);
+  CHECK(d.controller.get<ForwardCmacConfig>().cmac_f_supervision == CmacFSupervision::corrected);
+  CHECK(to_yaml(d).find("projection") == std::string::npos);
+  CHECK(to_yaml(d).find("cmac_f_supervision") == std::string::npos);
+  const ExperimentConfig on = parse_text("controller: {type: forward_cmac, projection: invertible, cmac_f_supervision: printed_target}\n");
+  const ForwardCmacConfig& f = on.controller.get<ForwardCmacConfig>();
+  CHECK(f.projection == CmacMProjection::invertible);
+  CHECK(f.cmac_f_supervision == CmacFSupervision::printed_target);
+  const ForwardCmacParams p = forward_cmac_params(f, 1e-3);
+  CHECK(p.projection == CmacMProjection::invertible);
+  CHECK(p.cmac_f_supervision == CmacFSupervision::printed_target);
+  const std::string yaml = to_yaml(on);
+  CHECK_THAT(yaml, Contains("  projection: invertible\n"));
+  CHECK_THAT(yaml, Contains("  cmac_f_supervision: printed_target\n"));
+  CHECK(to_yaml(parse_experiment(YamlDocument::from_string(yaml, "r.yaml"), "r")) == yaml);
+  CHECK(parse_text("controller: {projection: none, cmac_f_supervision: printed_sign}\n").controller.get<ForwardCmacConfig>().cmac_f_supervision ==
+        CmacFSupervision::printed_sign);
+  const Case cases[] = {
+      {"bad projection", "controller: {projection: definite}\n", "controller.projection: expected one of pd, invertible, none, got 'definite'"},
+      {"bad sign", "controller: {cmac_f_supervision: printed}\n",
+       "controller.cmac_f_supervision: expected one of corrected, printed_sign, printed_target, got 'printed'"}};
+  check_messages(cases);
+}
+
 TEST_CASE("experiment config: baseline controller keys", "[config][baseline]") {
   const ExperimentConfig d = parse_text("");
   CHECK(d.controller.get<PdConfig>().kp == Vec2(100.0, 100.0));

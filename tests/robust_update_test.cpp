@@ -271,7 +271,7 @@ TEST_CASE("robust update: in the deadzone the state-error term and e-modificatio
   CHECK_THAT(co.cmac_m().weight(idle, 0), WithinRel(1.0 - tcb_m * (0.2 + 5.0 * zn), 1e-14));
   // The lap column counts the step in the deadzone.
   const auto names = test::lap_column_names(ci);
-  REQUIRE(names.size() == 8);
+  REQUIRE(names.size() == 10);  // and the two Fig 5.3 means, last
   CHECK(names[4] == "cmac_m_deadzone_steps");
   CHECK(names[5] == "cmac_m_emod_nu_mean");
   CHECK(names[6] == "cmac_f_deadzone_steps");
@@ -495,7 +495,7 @@ TEST_CASE("robust update: all modifications at zero give the thesis update bit f
   CHECK(snapshot(c.cmac_f()) == snapshot(rf));
   CHECK(snapshot(d.cmac_m()) == snapshot(rm));
   CHECK(snapshot(d.cmac_f()) == snapshot(rf));
-  CHECK(test::lap_column_names(c).size() == 4);  // no new iterations.csv columns
+  CHECK(test::lap_column_names(c).size() == 4 + 2);  // no new iterations.csv columns beside the two Fig 5.3 means
 }
 
 TEST_CASE("robust update: an e-modification decay factor <= 0 is a fault and leaves the weights unchanged", "[robust]") {

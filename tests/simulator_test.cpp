@@ -174,6 +174,40 @@ TEST_CASE("simulator: lap RMS metrics match a direct computation from the trace"
   CHECK_THAT(it.at(0, it.column("max_pos_err_m")), Catch::Matchers::WithinRel(max_pos, 1e-9));
 }
 
+TEST_CASE("simulator: the torque measures of C5 match a direct computation from the trace", "[sim]") {
+  // Two laps, every step traced: RMS of ‖τ‖ over each lap's first second (1000 steps at 1 ms),
+  // peak ‖τ‖ per lap, and RMS of ‖τ‖ over all laps so far. The model's wrong masses make the
+  // two laps differ.
+  const Arm arm(ArmParams{0.6, 1.6, 1.0, 1.0});
+  const SquareTask task(kTask, kArm);
+  ComputedTorque c(Arm(kArm), ComputedTorqueParams{0.5, true});
+  SimulationOptions o = short_options(2);
+  o.recorder.trace_iterations = {1, 2};
+  o.recorder.trace_stride = 1;
+  const SimulationResult r = simulate(arm, task, c, o);
+  const Table& tr = r.trace;
+  REQUIRE(tr.rows() == 24000);
+  const Table& it = r.iterations;
+  double sum_all = 0.0;
+  for (int lap = 0; lap < 2; ++lap) {
+    double sum_first = 0.0, peak = 0.0;
+    for (std::size_t k = 0; k < 12000; ++k) {
+      const std::size_t i = static_cast<std::size_t>(lap) * 12000 + k;
+      const double sq = std::pow(tr.at(i, tr.column("tau_1_Nm")), 2) + std::pow(tr.at(i, tr.column("tau_2_Nm")), 2);
+      if (k < 1000) sum_first += sq;
+      peak = std::max(peak, std::sqrt(sq));
+      sum_all += sq;
+    }
+    const auto lap_row = static_cast<std::size_t>(lap);
+    CAPTURE(lap);
+    CHECK_THAT(it.at(lap_row, it.column("rms_tau_norm_first_second_Nm")), Catch::Matchers::WithinRel(std::sqrt(sum_first / 1000.0), 1e-12));
+    CHECK_THAT(it.at(lap_row, it.column("max_tau_norm_Nm")), Catch::Matchers::WithinRel(peak, 1e-12));
+    CHECK_THAT(it.at(lap_row, it.column("rms_tau_norm_all_laps_Nm")), Catch::Matchers::WithinRel(std::sqrt(sum_all / (12000.0 * (lap + 1))), 1e-12));
+  }
+  // Lap 2's first second differs from lap 1's (the transient of the start is gone).
+  CHECK(it.at(0, it.column("rms_tau_norm_first_second_Nm")) != it.at(1, it.column("rms_tau_norm_first_second_Nm")));
+}
+
 TEST_CASE("simulator: memory is reserved for the traced rows only, not per plant step", "[sim][memory]") {
   const Arm arm(kArm);
   const SquareTask task(kTask, kArm);

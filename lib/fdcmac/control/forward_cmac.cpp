@@ -28,6 +28,34 @@ NetworkGains network_gains(const ForwardCmacGains& k, int first, int n) {
   return g;
 }
 
+// C_F's gains; the printed sign of eq. 5.2.0.4–5 [E3] is a negative γ4,5.
+NetworkGains cmac_f_gains(const ForwardCmacParams& p) {
+  NetworkGains g = network_gains(p.gains, 3, 2);
+  if (p.cmac_f_supervision == CmacFSupervision::printed_sign) {
+    for (double& gamma : g.gamma) gamma = -gamma;
+  }
+  return g;
+}
+
+// Fig 5.3: ‖η‖ (state-error term) and ‖γφ(target − φᵀŵ)‖ (learning term) of each network's
+// step, in weight-rate units before β.
+struct TermNorms {
+  double eta_m, learning_m, eta_f, learning_f;
+};
+TermNorms term_norms(const ForwardCmac::StepTerms& t, const ForwardCmacGains& k) {
+  double eta_m = 0.0, learn_m = 0.0, eta_f = 0.0, learn_f = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    eta_m += t.epsilon[i] * t.epsilon[i];
+    learn_m += std::pow(k.gamma[i] * (t.g[i] - t.y[i]), 2);
+  }
+  for (int i = 3; i < 5; ++i) {
+    eta_f += t.epsilon[i] * t.epsilon[i];
+    learn_f += std::pow(k.gamma[i] * (t.target[i - 3] - t.y[i]), 2);
+  }
+  const double pm = std::sqrt(t.phi_m_sq), pf = std::sqrt(t.phi_f_sq);
+  return {pm * std::sqrt(eta_m), pm * std::sqrt(learn_m), pf * std::sqrt(eta_f), pf * std::sqrt(learn_f)};
+}
+
 }  // namespace
 
 ForwardCmacGains method_preset(int method) {
@@ -58,7 +86,7 @@ ForwardCmac::ForwardCmac(const Arm& model, const ForwardCmacParams& params)
     : model_(model),
       params_(params),
       cm_(params.cmac_m, 3, "cmac_m", 0, network_gains(params.gains, 0, 3), params.control_period, params.leakage_active_only),
-      cf_(params.cmac_f, 2, "cmac_f", 3, network_gains(params.gains, 3, 2), params.control_period, params.leakage_active_only) {
+      cf_(params.cmac_f, 2, "cmac_f", 3, cmac_f_gains(params), params.control_period, params.leakage_active_only) {
   const double tc = params.control_period;
   if (!std::isfinite(tc) || tc <= 0.0) throw std::invalid_argument("ForwardCmac: control_period must be > 0");
   if (!std::isfinite(params.alpha) || params.alpha < 0.0) throw std::invalid_argument("ForwardCmac: alpha must be >= 0");
@@ -100,11 +128,14 @@ Vec2 ForwardCmac::compute(const ControlInput& in) {
   StepTerms& t = terms_;
   ++control_steps_lap_;
   cm_.prepare_step(t.z_norm, t.epsilon.data(), t.g.data(), t.y.data());
-  cf_.prepare_step(t.z_norm, t.epsilon.data() + 3, t.g.data() + 3, t.y.data() + 3);
+  cf_.prepare_step(t.z_norm, t.epsilon.data() + 3, t.target.data(), t.y.data() + 3);
   t.in_deadzone = {cm_.in_deadzone(), cf_.in_deadzone()};
   t.emod_nu = {cm_.emod_nu(), cf_.emod_nu()};
   t.phi_m_sq = cm_.phi_squared();
   t.phi_f_sq = cf_.phi_squared();
+  const TermNorms norms = term_norms(t, params_.gains);
+  eta_norm_cm_sum_lap_ += norms.eta_m;
+  learning_norm_cm_sum_lap_ += norms.learning_m;
   t.rejected = cm_.step_valid() && projection_rejects();
   if (t.rejected) {
     ++rejections_lap_;
@@ -130,6 +161,9 @@ Vec2 ForwardCmac::control_law(const ControlInput& in, const double* ym, const do
   const Mat2 minv = model_.inverse_mass_matrix(in.q);
   const Vec2 f = -(minv * model_.bias_vector(in.q, in.dq));
   t.g = {minv(0, 0), minv(0, 1), minv(1, 1), f(0), f(1)};
+  // C_F's supervision target: g4,5, or the printed +M̂⁻¹V [E3].
+  const bool printed_target = params_.cmac_f_supervision == CmacFSupervision::printed_target;
+  t.target = printed_target ? std::array<double, 2>{-f(0), -f(1)} : std::array<double, 2>{f(0), f(1)};
 
   // eq. 7.2.0.15 with u_ND; [E2]: −Ĉ_F, Ĉ_F modelling −M⁻¹V. With the model prior (beyond the
   // thesis) Ĉ_F = g4,5 + the network's output: the network learns only the model's residual.
@@ -139,7 +173,7 @@ Vec2 ForwardCmac::control_law(const ControlInput& in, const double* ym, const do
   t.zPB = PBt_ * z;                                          // [ε4 ε5] = zᵀPB [E9]
   t.u_nd = -params_.alpha * t.u_w.squaredNorm() * t.zPB;    // −α‖u_w‖² BᵀPᵀz
   const Vec2 v = t.u_w + t.u_nd;
-  const double det = ym[0] * ym[2] - ym[1] * ym[1];         // Ĉ_M ≻ 0 is kept by the projection
+  const double det = ym[0] * ym[2] - ym[1] * ym[1];         // ≠ 0 is kept by the projection (unless `none`)
   t.tau = Vec2(ym[2] * v(0) - ym[1] * v(1), -ym[1] * v(0) + ym[0] * v(1)) / det;
 
   // eq. 7.2.0.21–22 [E5]: ε1 = τ1ε4, ε2 = τ2ε4 + τ1ε5, ε3 = τ2ε5.
@@ -156,33 +190,25 @@ Vec2 ForwardCmac::control_law(const ControlInput& in, const double* ym, const do
 }
 
 bool ForwardCmac::projection_rejects() const {
-  // Predict Ĉ_M at this input after the step; keep its least eigenvalue ≥ pd_floor.
+  if (params_.projection == CmacMProjection::none) return false;
+  // Predict Ĉ_M at this input after the step; keep its least eigenvalue ≥ pd_floor, or
+  // (invertible) its determinant away from 0 by the determinant of pd_floor·I.
   const std::array<double, 5>& y = terms_.y;
   const double next0 = cm_.predicted_output(0, y[0]), next1 = cm_.predicted_output(1, y[1]),
                next2 = cm_.predicted_output(2, y[2]);
-  return !(min_eigenvalue(next0, next1, next2) >= params_.pd_floor);
+  const double floor = params_.pd_floor;
+  if (params_.projection == CmacMProjection::invertible) return !(std::abs(next0 * next2 - next1 * next1) >= floor * floor);
+  return !(min_eigenvalue(next0, next1, next2) >= floor);
 }
 
 void ForwardCmac::trace_columns(ColumnSink& out) const {
-  // Fig 5.3: ‖η‖ (state-error term) and ‖γφ(g − φᵀŵ)‖ (learning term) of each weight group,
-  // in weight-rate units before β.
-  const StepTerms& t = terms_;
-  const ForwardCmacGains& k = params_.gains;
-  double eta_m = 0.0, learn_m = 0.0, eta_f = 0.0, learn_f = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    eta_m += t.epsilon[i] * t.epsilon[i];
-    learn_m += std::pow(k.gamma[i] * (t.g[i] - t.y[i]), 2);
-  }
-  for (int i = 3; i < 5; ++i) {
-    eta_f += t.epsilon[i] * t.epsilon[i];
-    learn_f += std::pow(k.gamma[i] * (t.g[i] - t.y[i]), 2);
-  }
-  const double pm = std::sqrt(t.phi_m_sq), pf = std::sqrt(t.phi_f_sq);
+  const TermNorms n = term_norms(terms_, params_.gains);
   const char* unit = "weight-rate units, before β";
-  out.put("eta_norm_cm", unit, "‖η‖ = ‖φ‖·‖ε‖ of C_M's state-error term (i = 1..3)", pm * std::sqrt(eta_m));
-  out.put("learning_norm_cm", unit, "‖γφ(g − φᵀŵ)‖ of C_M's learning term", pm * std::sqrt(learn_m));
-  out.put("eta_norm_cf", unit, "‖η‖ of C_F's state-error term (i = 4, 5)", pf * std::sqrt(eta_f));
-  out.put("learning_norm_cf", unit, "‖γφ(g − φᵀŵ)‖ of C_F's learning term", pf * std::sqrt(learn_f));
+  out.put("eta_norm_cm", unit, "‖η‖ = ‖φ‖·‖ε‖ of C_M's state-error term (i = 1..3)", n.eta_m);
+  out.put("learning_norm_cm", unit, "‖γφ(g − φᵀŵ)‖ of C_M's learning term", n.learning_m);
+  out.put("eta_norm_cf", unit, "‖η‖ of C_F's state-error term (i = 4, 5)", n.eta_f);
+  out.put("learning_norm_cf", unit, "‖γφ(g − φᵀŵ)‖ of C_F's learning term", n.learning_f);
+  const StepTerms& t = terms_;
   out.put("projection_rejected", "—", "1 if this step's C_M update was rejected", t.rejected ? 1.0 : 0.0);
 }
 
@@ -201,6 +227,11 @@ void ForwardCmac::lap_columns(ColumnSink& out) const {
   const double steps = static_cast<double>(control_steps_lap_);
   cm_.lap_columns(out, steps);
   cf_.lap_columns(out, steps);
+  const char* unit = "weight-rate units, before β";
+  out.put("mean_eta_norm_cm", unit, "mean over the lap's control steps of trace.csv's eta_norm_cm (Fig 5.3)",
+          steps > 0.0 ? eta_norm_cm_sum_lap_ / steps : 0.0);
+  out.put("mean_learning_norm_cm", unit, "mean over the lap's control steps of trace.csv's learning_norm_cm (Fig 5.3)",
+          steps > 0.0 ? learning_norm_cm_sum_lap_ / steps : 0.0);
 }
 
 void ForwardCmac::start_lap() {
@@ -208,6 +239,7 @@ void ForwardCmac::start_lap() {
   rejections_lap_ = 0;
   clamped_lap_start_ = sm.clamped_inputs + sf.clamped_inputs;
   control_steps_lap_ = 0;
+  eta_norm_cm_sum_lap_ = learning_norm_cm_sum_lap_ = 0.0;
   cm_.start_lap();
   cf_.start_lap();
 }

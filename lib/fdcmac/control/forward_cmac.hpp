@@ -52,6 +52,17 @@ struct ForwardCmacGains {
 // model estimate for C_M, state error for C_F). Throws std::invalid_argument for other values.
 ForwardCmacGains method_preset(int method);
 
+// Which C_M steps the projection admits (ch. 4.1, [E8]): the step is applied only if the
+// updated Ĉ_M at this input is positive definite with λ_min ≥ pd_floor (this project's
+// strengthening), or only invertible with |det Ĉ_M| ≥ pd_floor² (ch. 4.1 as printed: "only
+// updated if the result is not a singular matrix"), or always.
+enum class CmacMProjection { positive_definite, invertible, none };
+// The learning term of C_F (columns 4, 5) [E3]: `corrected` +γφ(g − φᵀŵ) with g = −M̂⁻¹V, the
+// uniform form of every column; `printed_sign` −γφ(g − φᵀŵ), the sign of eq. 5.2.0.4–5 as
+// printed with the same g (φᵀŵ runs away from g); `printed_target` +γφ(g′ − φᵀŵ) with the
+// printed g′ = +M̂⁻¹V (C_F learns the wrong sign, so −Ĉ_F doubles V instead of cancelling it).
+enum class CmacFSupervision { corrected, printed_sign, printed_target };
+
 struct ForwardCmacParams {
   Mat2 G1 = 0.5 * Mat2::Identity();
   Mat2 G2 = 0.5 * Mat2::Identity();
@@ -59,6 +70,8 @@ struct ForwardCmacParams {
   Mat4 lyapunov_q = Mat4::Identity();
   ForwardCmacGains gains = method_preset(3);
   double pd_floor = 1e-2;             // 1/(kg·m²): least eigenvalue Ĉ_M may take
+  CmacMProjection projection = CmacMProjection::positive_definite;
+  CmacFSupervision cmac_f_supervision = CmacFSupervision::corrected;
   bool leakage_active_only = false;   // false: leakage on the whole table (SPEC §6)
   bool feedforward = true;            // include q̈d in u_w (SPEC §7)
   // Beyond the thesis: Ĉ_F = g4,5 (the model estimate of −M⁻¹(V + G)) + C_F's output, so C_F
@@ -101,6 +114,7 @@ class ForwardCmac final : public Controller, public ForwardModelSource {
     Vec2 zPB;                        // [ε4 ε5]
     std::array<double, 5> epsilon{}; // ε1..ε5
     std::array<double, 5> g{};       // model estimate
+    std::array<double, 2> target{};  // C_F's supervision target: g4,5 (or +M̂⁻¹V, printed_target)
     std::array<double, 5> y{};       // network outputs before the update
     double phi_m_sq = 0.0, phi_f_sq = 0.0;  // Σφ² of each network
     bool rejected = false;
@@ -115,7 +129,8 @@ class ForwardCmac final : public Controller, public ForwardModelSource {
   // SPEC §6 with [E2], [E3], [E5], [E9]: fills terms_ (all but the weight step's) and view_ from
   // the network outputs ym (C_M) and yf (C_F); returns τ.
   Vec2 control_law(const ControlInput& in, const double* ym, const double* yf);
-  // Projection [E8]: C_M's prepared step is applied only if Ĉ_M at this input stays ≻ pd_floor·I.
+  // Projection [E8]: whether C_M's prepared step leaves Ĉ_M at this input outside what
+  // params_.projection admits (≻ pd_floor·I, or |det| ≥ pd_floor²).
   bool projection_rejects() const;
 
   Arm model_;
@@ -129,6 +144,7 @@ class ForwardCmac final : public Controller, public ForwardModelSource {
   std::uint64_t rejections_total_ = 0, rejections_lap_ = 0;
   std::uint64_t clamped_lap_start_ = 0;
   std::uint64_t control_steps_lap_ = 0;
+  double eta_norm_cm_sum_lap_ = 0.0, learning_norm_cm_sum_lap_ = 0.0;  // Fig 5.3's terms, summed over the lap
   bool non_finite_ = false;
 };
 

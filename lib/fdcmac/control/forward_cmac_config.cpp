@@ -243,6 +243,21 @@ const ConfigSection<ForwardCmacConfig>& forward_cmac_section() {
           }
         });
     s.number("pd_floor", &F::pd_floor, NumberRange::positive(), {"projection [E8]: least eigenvalue Ĉ_M may take", "1/(kg·m²)"});
+    s.choice("projection", &F::projection,
+             {{"pd", CmacMProjection::positive_definite}, {"invertible", CmacMProjection::invertible}, {"none", CmacMProjection::none}},
+             {"which C_M steps are applied: `pd` those that keep Ĉ_M at the input symmetric positive definite with λ_min ≥ "
+              "`pd_floor` ([E8], this project's strengthening); `invertible` those that keep det Ĉ_M ≥ `pd_floor`² in absolute value "
+              "(ch. 4.1 as printed: \"only updated if the result is not a singular matrix\"); `none` every step (ch. 4.3, 5 "
+              "state no projection). Recorded only when not `pd`"})
+        .when([](const F& c) { return c.projection != CmacMProjection::positive_definite; });
+    s.choice("cmac_f_supervision", &F::cmac_f_supervision,
+             {{"corrected", CmacFSupervision::corrected}, {"printed_sign", CmacFSupervision::printed_sign},
+              {"printed_target", CmacFSupervision::printed_target}},
+             {"C_F's learning term (γ4,5) [E3]: `corrected` +γφ(g − φᵀŵ) with g = −M̂⁻¹V, the form of every column; "
+              "`printed_sign` −γφ(g − φᵀŵ), the sign eq. 5.2.0.4–5 print, with the same g; `printed_target` "
+              "+γφ(M̂⁻¹V − φᵀŵ), the g eq. 5.2.0.4–5 name, so C_F learns +M̂⁻¹V and −Ĉ_F adds V instead of cancelling it "
+              "(§5.2: C_F \"could act as a large disturbance\"). Recorded only when not `corrected`"})
+        .when([](const F& c) { return c.cmac_f_supervision != CmacFSupervision::corrected; });
     s.choice("leakage", &F::leakage, {{"whole", Leakage::whole}, {"active", Leakage::active}},
              {"`whole`: −νŵ decays every row of the table (SPEC §6); `active`: only the Q active rows"});
     s.choice("cmac_f_prior", &F::cmac_f_prior, {{"none", CmacFPrior::none}, {"model", CmacFPrior::model}},
@@ -267,6 +282,8 @@ ForwardCmacParams forward_cmac_params(const ForwardCmacConfig& c, double control
   p.gains.nu = c.nu;
   p.gains.gamma = c.gamma;
   p.pd_floor = c.pd_floor;
+  p.projection = c.projection;
+  p.cmac_f_supervision = c.cmac_f_supervision;
   p.leakage_active_only = c.leakage == Leakage::active;
   p.cmac_f_model_prior = c.cmac_f_prior == CmacFPrior::model;
   p.feedforward = c.feedforward;

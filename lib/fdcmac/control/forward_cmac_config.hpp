@@ -58,6 +58,8 @@ struct ForwardCmacConfig final : ControllerConfigBase<ForwardCmacConfig> {
   std::array<double, 5> gamma = method_preset(3).gamma;
   Mat4 lyapunov_q = Mat4::Identity();
   double pd_floor = 1e-2;  // 1/(kg·m²)
+  CmacMProjection projection = CmacMProjection::positive_definite;      // [E8]
+  CmacFSupervision cmac_f_supervision = CmacFSupervision::corrected;    // [E3]
   Leakage leakage = Leakage::whole;
   CmacFPrior cmac_f_prior = CmacFPrior::none;  // beyond the thesis
   CmacNetworkConfig cmac_m = default_cmac_network();

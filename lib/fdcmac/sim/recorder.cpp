@@ -18,6 +18,7 @@ std::int64_t traced_rows(const RecorderOptions& options) {
 
 Recorder::Recorder(const Plant& plant, Controller& controller, const RecorderOptions& options)
     : plant_(plant), controller_(controller), options_(options), plant_columns_(plant) {
+  first_second_steps_ = options.dt > 0.0 ? std::llround(1.0 / options.dt) : 0;  // plant steps in 1 s
   if (const auto* learner = dynamic_cast<const ForwardModelSource*>(&controller)) {
     score_ = std::make_unique<ForwardModelScore>(learner->forward_model());
   }
@@ -50,6 +51,8 @@ void Recorder::begin_lap(int iteration) {
   sum_tau_sq_.setZero();
   max_tau_.setZero();
   sum_pos_sq_ = max_pos_ = 0.0;
+  samples_first_second_ = 0;
+  sum_tau_norm_sq_first_second_ = max_tau_norm_ = 0.0;
   if (score_) score_->start_lap();
   plant_columns_.start_lap();
 }
@@ -63,6 +66,14 @@ void Recorder::sample(const StepSample& s, int step_in_lap, bool control_step) {
   sum_e2_sq_ += e2.cwiseAbs2();
   sum_tau_sq_ += s.tau.cwiseAbs2();
   max_tau_ = max_tau_.cwiseMax(s.tau.cwiseAbs());
+  const double tau_sq = s.tau.squaredNorm();
+  if (step_in_lap < first_second_steps_) {
+    ++samples_first_second_;
+    sum_tau_norm_sq_first_second_ += tau_sq;
+  }
+  max_tau_norm_ = std::max(max_tau_norm_, std::sqrt(tau_sq));
+  ++samples_run_;
+  sum_tau_norm_sq_run_ += tau_sq;
   plant_columns_.sample(s.tau, s.tau_applied);
   sum_pos_sq_ += pos_err * pos_err;
   max_pos_ = std::max(max_pos_, pos_err);
@@ -126,6 +137,14 @@ void Recorder::write_lap(ColumnSink& out) {
   out.put("rms_tau_2_Nm", "N·m", tau, std::sqrt(sum_tau_sq_(1) / n));
   out.put("max_tau_1_Nm", "N·m", max_tau, max_tau_(0));
   out.put("max_tau_2_Nm", "N·m", max_tau, max_tau_(1));
+  const auto rms = [](double sum_sq, std::int64_t count) { return count > 0 ? std::sqrt(sum_sq / static_cast<double>(count)) : 0.0; };
+  out.put("rms_tau_norm_first_second_Nm", "N·m",
+          "RMS of ‖τ‖ (commanded, both joints) over the lap's first second (its first round(1 s / dt) plant steps): "
+          "the transient at the lap's start (C5, Fig 6.3: \"initial torque\")",
+          rms(sum_tau_norm_sq_first_second_, samples_first_second_));
+  out.put("max_tau_norm_Nm", "N·m", "max over the lap of ‖τ‖ (commanded, both joints)", max_tau_norm_);
+  out.put("rms_tau_norm_all_laps_Nm", "N·m", "RMS of ‖τ‖ (commanded, both joints) over every lap so far, from the run's start",
+          rms(sum_tau_norm_sq_run_, samples_run_));
   out.put("rms_pos_err_m", "m", "RMS of the end-effector position error ‖p − pd‖ (Figs 5.8, 6.2, 6.5)", std::sqrt(sum_pos_sq_ / n));
   out.put("max_pos_err_m", "m", "max of the end-effector position error ‖p − pd‖", max_pos_);
   if (score_) score_->lap_columns(out);

@@ -79,6 +79,10 @@ class Recorder {
   std::int64_t samples_ = 0;
   Vec2 sum_e1_sq_, sum_e2_sq_, sum_tau_sq_, max_tau_;
   double sum_pos_sq_ = 0.0, max_pos_ = 0.0;
+  // Torque measures of C5 (Fig 6.3): ‖τ‖² over the lap's first second, peak ‖τ‖, and ‖τ‖² over
+  // every lap so far.
+  std::int64_t first_second_steps_ = 0, samples_first_second_ = 0, samples_run_ = 0;
+  double sum_tau_norm_sq_first_second_ = 0.0, max_tau_norm_ = 0.0, sum_tau_norm_sq_run_ = 0.0;
 
   Table iterations_;
   Table trace_;
