@@ -6,9 +6,12 @@
 
 RESULTS_DIR is laid out as `fdcmac run configs/thesis/*.yaml --out RESULTS_DIR` and
 `fdcmac run configs/thesis/explain/*.yaml --out RESULTS_DIR/explain` leave it (scripts/reproduce
-does both). Every number in the report is read from those files; every verdict comes from the
+does both; explain/ holds the single-hypothesis runs and the hypothesis search's sweeps). Every number in the report is read from those files; every verdict comes from the
 explicit rule printed beside it, so the report cannot drift from the stored results.
 """
+import functools
+import itertools
+import json
 import math
 import os
 import sys
@@ -24,8 +27,9 @@ import fdplot  # noqa: E402  (the one CSV reader; scripts/python provides matplo
 read_csv = fdplot.read_dicts
 
 
+@functools.lru_cache(maxsize=None)
 def laps(run_dir):
-    """iterations.csv as a list of dicts of floats (empty cells -> nan)."""
+    """iterations.csv as a list of dicts of floats (empty cells -> nan); read once per run."""
     rows = read_csv(os.path.join(run_dir, "iterations.csv"))
     return [{k: float(v) if v != "" else math.nan for k, v in r.items()} for r in rows]
 
@@ -42,11 +46,22 @@ def sweep_rows(results, name):
 class Runs:
     """Run directories by thesis config name, with optional substitutes (a hypothesis's runs)."""
 
-    def __init__(self, results, substitute=None):
+    def __init__(self, results, substitute=None, traced=True):
         self.results, self.substitute = results, substitute or {}
+        self.traced = traced  # False: the substitutes' traces are not stored (the search)
 
     def __call__(self, name):
         return self.substitute.get(name, os.path.join(self.results, name))
+
+
+def learning_to_error(run_dir, it, lap, traced):
+    """C_M's mean ‖learning term‖ / mean ‖η‖ over lap `lap` (an index into `it`, Fig 5.3): from
+    the stored trace (every 10th step) if `traced`, else from the lap's means over every control
+    step (iterations.csv's mean_*_norm_cm; the search stores no traces)."""
+    if traced:
+        rows = trace(run_dir, int(it[lap]["iteration"]))
+        return (sum(r["learning_norm_cm"] for r in rows) / len(rows)) / (sum(r["eta_norm_cm"] for r in rows) / len(rows))
+    return it[lap]["mean_learning_norm_cm"] / it[lap]["mean_eta_norm_cm"]
 
 
 def tau_rms(lap_row):
@@ -112,6 +127,7 @@ def claim_c2(res, run):
     c = Claim("C2", "Method 2: both networks converge to the model estimate; learning term dominates lap 1, balances "
               "the error term by lap 50; RMS steady but not improving much; position error up to ~20 cm",
               "Figs 5.3, 5.4, 5.5, 5.8 (§5.2, 5.4)")
+    traced = run.traced
     run = run("method2")
     it = laps(run)
     first, last = it[0], it[-1]
@@ -120,11 +136,7 @@ def claim_c2(res, run):
     c.check("C_F converges to the model estimate", f"RMS ‖Ĉ_F − (−M⁻¹V)‖: lap 1 {first['rms_cmac_f_err']:.3g}, lap 50 "
             f"{last['rms_cmac_f_err']:.3g} rad/s²", "lap 50 < lap 1", last["rms_cmac_f_err"] < first["rms_cmac_f_err"])
 
-    def mean(rows, col):
-        return sum(r[col] for r in rows) / len(rows)
-    t1, t50 = trace(run, 1), trace(run, len(it))
-    r1 = mean(t1, "learning_norm_cm") / mean(t1, "eta_norm_cm")
-    r50 = mean(t50, "learning_norm_cm") / mean(t50, "eta_norm_cm")
+    r1, r50 = learning_to_error(run, it, 0, traced), learning_to_error(run, it, -1, traced)
     c.check("learning term dominates in lap 1", f"C_M: mean ‖learning‖ / mean ‖η‖ = {r1:.3g} in lap 1",
             "ratio > 1", r1 > 1)
     c.check("learning and error terms balance by lap 50", f"the same ratio is {r50:.3g} in lap 50", "ratio within [0.1, 10]",
@@ -244,6 +256,275 @@ def hypothesis_claims(res):
     return out
 
 
+# ---------------------------------------------------------------- the hypothesis search
+
+# The search's factors: (label, the swept key). Each factor's first level in its sweep is the
+# thesis configs' value, so the first combination is the default.
+FACTORS = [
+    ("q̈d feed-forward", "controller.feedforward"),
+    ("m2 error (kg)", "arm.payload"),
+    ("Tc (s)", "sim.control_period"),
+    ("C_M projection", "controller.projection"),
+    ("C_F supervision", "controller.cmac_f_supervision"),
+    ("method-1 β", "controller.beta"),
+]
+# Each thesis config the claims read -> (its search sweep, the swept keys that select its run
+# (the others do not enter it), fixed values of other swept keys).
+SEARCH_RUNS = {
+    "method1": ("search_method1", ["controller.feedforward", "arm.payload", "sim.control_period", "controller.projection",
+                                   "controller.beta"], {}),
+    "method2": ("search_method2", ["controller.feedforward", "arm.payload", "sim.control_period", "controller.projection",
+                                   "controller.cmac_f_supervision"], {}),
+    "method3": ("search_method3", ["controller.feedforward", "arm.payload", "sim.control_period", "controller.projection"], {}),
+    "ct_real_k0.5": ("search_ct", ["controller.feedforward", "arm.payload", "sim.control_period"], {"controller.gain": "0.5"}),
+    "ct_real_k5": ("search_ct", ["controller.feedforward", "arm.payload", "sim.control_period"], {"controller.gain": "5"}),
+}
+# The runs each claim reads (C6 reads the payload sweep, which the search leaves as it is).
+CLAIM_READS = {"C1": ["method1"], "C2": ["method2"], "C3": ["method1", "method2", "method3"],
+               "C4": ["ct_real_k0.5", "ct_real_k5"], "C5": ["method3", "ct_real_k0.5", "ct_real_k5"]}
+CLAIMS_C1_C5 = (claim_c1, claim_c2, claim_c3, claim_c4, claim_c5)
+
+
+def beta_label(text, first):
+    """A method-1 β level as its multiple of Table 4.1's (the first level)."""
+    ratio = json.loads(text)[0] / json.loads(first)[0]
+    return "Table 4.1" if ratio == 1 else f"×{ratio:.3g}"
+
+
+class Search:
+    """The search sweeps of RESULTS/explain: every combination of the factors' levels, each
+    with the run that stands in for every thesis config."""
+
+    def __init__(self, res):
+        self.res = res
+        self.sweeps = {}
+        for name, _, _ in SEARCH_RUNS.values():
+            path = os.path.join(res, "explain", name, "sweep.csv")
+            if not os.path.isfile(path):
+                self.levels = None
+                return
+            self.sweeps[name] = sweep_rows(os.path.join(res, "explain"), name)
+        self.levels = {}
+        for _, key in FACTORS:
+            seen = []
+            for rows in self.sweeps.values():
+                for r in rows:
+                    if key in r and r[key] not in seen:
+                        seen.append(r[key])
+            self.levels[key] = seen
+        self.runs = sum(len(rows) for rows in self.sweeps.values())
+
+    def available(self):
+        return self.levels is not None
+
+    def level_text(self, key, value):
+        if key == "controller.beta":
+            return beta_label(value, self.levels[key][0])
+        return {"true": "on", "false": "off"}.get(value, value)
+
+    def combinations(self):
+        keys = [key for _, key in FACTORS]
+        for values in itertools.product(*(self.levels[k] for k in keys)):
+            yield dict(zip(keys, values))
+
+    def row(self, config, combo):
+        sweep, keys, fixed = SEARCH_RUNS[config]
+        want = dict(fixed, **{k: combo[k] for k in keys})
+        for r in self.sweeps[sweep]:
+            if all(r[k] == v for k, v in want.items()):
+                return r
+        raise SystemExit(f"claims: {sweep} has no run with {want}")
+
+    def run_dir(self, config, combo):
+        return os.path.join(self.res, "explain", SEARCH_RUNS[config][0], self.row(config, combo)["run_dir"])
+
+
+@functools.lru_cache(maxsize=None)
+def diverged(run_dir):
+    with open(os.path.join(run_dir, "summary.json")) as f:
+        summary = json.load(f)
+    if summary["status"] == "ok":
+        return None
+    return f"diverged in lap {summary['iterations_recorded']}"
+
+
+def search_claims(res, search, combo, base):
+    """C1–C5 with the combination's runs in place of the thesis runs (C6 as in `base`). A claim
+    that reads a diverged run fails every check: the thesis's runs completed their 50 laps."""
+    sub = {name: search.run_dir(name, combo) for name in SEARCH_RUNS}
+    run = Runs(res, sub, traced=False)
+    out = []
+    for f, cid in zip(CLAIMS_C1_C5, ("C1", "C2", "C3", "C4", "C5")):
+        broken = [f"{name} {why}" for name in CLAIM_READS[cid] for why in [diverged(sub[name])] if why]
+        if broken:
+            c = Claim(cid, base[cid].statement, base[cid].figures)
+            for t, _, r, _ in base[cid].checks:
+                c.check(t, "; ".join(broken), r, False)
+            out.append(c)
+        else:
+            out.append(f(res, run))
+    out.append(base["C6"])
+    return out
+
+
+def passes(claims):
+    return sum(sum(x[3] for x in c.checks) for c in claims)
+
+
+# C5 under each torque measure: (name, column or function of a lap row, the "initial" and the
+# "after convergence" lap).
+def _tau_norm(col):
+    return lambda r: r[col]
+
+
+TORQUE_MEASURES = [
+    ("RMS ‖τ‖ over the lap (C5's rule)", tau_rms, "lap 1", "lap 50"),
+    ("RMS ‖τ‖ over the lap's first second", _tau_norm("rms_tau_norm_first_second_Nm"), "lap 1", "lap 50"),
+    ("peak ‖τ‖ over the lap", _tau_norm("max_tau_norm_Nm"), "lap 1", "lap 50"),
+    ("RMS ‖τ‖ over all laps so far", _tau_norm("rms_tau_norm_all_laps_Nm"), "lap 1", "laps 1–50"),
+]
+
+
+def torque_statements(search, combo, measure):
+    """Under `measure`: (method 3, CT 0.5, CT 5) initially and at the end; whether method 3 is
+    below both at both times (C5) and whether CT's initial torque grows from k = 0.5 to 5 by
+    > 1 % (§6.1: "the initial applied torque increased"). None if a run diverged."""
+    dirs = [search.run_dir(n, combo) for n in ("method3", "ct_real_k0.5", "ct_real_k5")]
+    if any(diverged(d) for d in dirs):
+        return None
+    values = [(measure(laps(d)[0]), measure(laps(d)[-1])) for d in dirs]
+    (m0, m1), (a0, a1), (b0, b1) = values
+    return values, m0 < min(a0, b0) and m1 < min(a1, b1), b0 > 1.01 * a0
+
+
+def combo_cells(search, combo):
+    return [search.level_text(key, combo[key]) for _, key in FACTORS]
+
+
+def render_search(res, base_claims):
+    search = Search(res)
+    if not search.available():
+        return []
+    base = {c.cid: c for c in base_claims}
+    default_total = passes(base_claims)
+    results = []
+    for i, combo in enumerate(search.combinations()):
+        claims = search_claims(res, search, combo, base)
+        results.append((passes(claims), i, combo, claims))
+    ranked = sorted(results, key=lambda x: (-x[0], x[1]))
+    n_checks = sum(len(c.checks) for c in base_claims)
+    first = results[0]
+    for name in SEARCH_RUNS:  # the default combination's runs are the thesis runs
+        mine, theirs = laps(search.run_dir(name, first[2])), laps(os.path.join(res, name))
+        if len(mine) != len(theirs) or any(a[k] != b[k] for a, b in zip(mine, theirs) for k in b):
+            raise SystemExit(f"claims: the search's default {name} run differs from results/thesis/{name}")
+    if first[0] != default_total:
+        raise SystemExit(f"claims: the search's default combination passes {first[0]} checks, the thesis runs {default_total}")
+
+    L = ["", "## Hypothesis search", "",
+         f"`configs/thesis/explain/search_*.yaml` ({search.runs} runs) vary every assumption below at once. For each "
+         "thesis config a claim reads, the search runs it over the factors that enter it (computed torque: feed-forward, "
+         "mass error, Tc; method 3 also the projection; method 2 also C_F's supervision; method 1 the projection and β), and each "
+         "combination of all six factors takes, for every config, its run at the combination's levels. C1–C5 are then "
+         "evaluated by the rules above; C6 reads the payload sweep, which the search does not vary, so its checks count "
+         "the same in every combination. A claim that reads a diverged run fails all its checks.", ""]
+    L += ["| factor | levels (first = the thesis configs') |", "|---|---|"]
+    for label, key in FACTORS:
+        L.append(f"| {label} (`{key}`) | " + ", ".join(search.level_text(key, v) for v in search.levels[key]) + " |")
+    L += ["", f"{len(results)} combinations. The default combination passes {default_total} of {n_checks} checks, "
+          "as above (its runs are the thesis configs' runs again, without traces: C2's ratio of the learning to the error "
+          "term is taken over every control step of the lap instead of every 10th)."]
+    L += ["", "Runs that diverged (a claim reading one fails all its checks), by sweep and by level:", "",
+          "| sweep | runs | diverged | diverged runs per level |", "|---|---|---|---|"]
+    for sweep, rows in search.sweeps.items():
+        bad = [r for r in rows if r["status"] != "ok"]
+        per = "; ".join(f"{label}: " + ", ".join(f"{search.level_text(key, v)} {sum(1 for r in bad if r[key] == v)}"
+                                                 for v in search.levels[key])
+                        for label, key in FACTORS if key in rows[0])
+        L.append(f"| `{sweep}` | {len(rows)} | {len(bad)} | {per} |")
+    hist = {}
+    for total, *_ in results:
+        hist[total] = hist.get(total, 0) + 1
+    L += ["", "Combinations by checks passed: " + ", ".join(f"{t} checks: {hist[t]}" for t in sorted(hist, reverse=True)) + "."]
+
+    top = 15
+    L += ["", f"### Ranked combinations (the best {min(top, len(ranked))}; ties in sweep order)", "",
+          "| rank | " + " | ".join(label for label, _ in FACTORS) + " | C1 | C2 | C3 | C4 | C5 | C6 | checks |",
+          "|" + "---|" * (len(FACTORS) + 8)]
+    for rank, (total, i, combo, claims) in enumerate(ranked[:top], 1):
+        cells = combo_cells(search, combo) + [f"{sum(x[3] for x in c.checks)}/{len(c.checks)}" for c in claims]
+        L.append(f"| {rank} | " + " | ".join(cells) + f" | {total} |")
+
+    total, _, combo, claims = ranked[0]
+    ties = sum(1 for r in ranked if r[0] == total)
+    desc = ", ".join(f"{label} {search.level_text(key, combo[key])}" for label, key in FACTORS)
+    L += ["", "### The best assumption set", "",
+          f"{desc}: {total} of {n_checks} checks (default: {default_total})" +
+          (f"; {ties} combinations tie at {total}, this is the first in sweep order" if ties > 1 else "") +
+          ". What it still fails:", "", "| claim | check | measured | rule |", "|---|---|---|---|"]
+    for c in claims:
+        L += [f"| {c.cid} | {t} | {m} | {r} |" for t, m, r, p in c.checks if not p]
+
+    L += ["", "### Each check the default fails: does any combination pass it?", "",
+          "| claim | check | combinations passing it | the best-ranked of them (its checks) |", "|---|---|---|---|"]
+    for ci, c in enumerate(base_claims):
+        for k, (t, _, _, p) in enumerate(c.checks):
+            if p:
+                continue
+            passing = [r for r in ranked if r[3][ci].checks[k][3]]
+            best = (", ".join(f"{label} {search.level_text(key, passing[0][2][key])}" for label, key in FACTORS) +
+                    f" ({passing[0][0]})") if passing else "none"
+            L.append(f"| {c.cid} | {t} | {len(passing)} of {len(results)} | {best} |")
+
+    L += ["", "### One factor at a time", "",
+          "Each level changed alone from the default combination:", "",
+          "| factor | level | C1 | C2 | C3 | C4 | C5 | C6 | checks (default " + str(default_total) + ") |", "|---|---|---|---|---|---|---|---|---|"]
+    by_combo = {tuple(r[2].items()): r for r in results}
+    default = first[2]
+    for label, key in FACTORS:
+        for v in search.levels[key][1:]:
+            r = by_combo.get(tuple(dict(default, **{key: v}).items()))
+            if r is None:
+                continue
+            L.append(f"| {label} | {search.level_text(key, v)} | " +
+                     " | ".join(f"{sum(x[3] for x in c.checks)}/{len(c.checks)}" for c in r[3]) + f" | {r[0]} |")
+
+    L += ["", "### C5 under each torque measure", "",
+          "C5 (§6.1: \"the torque applied at all time, including the initial torque and the torque after the system has "
+          "converged, for the proposed method is lower than the other two cases\") and §6.1's \"the initial applied torque "
+          "increased when the feedback gain was increased from 0.5 to 5\" (C4's last check), under each measure, for the "
+          "default combination and counted over all evaluated combinations:", "",
+          "| measure | initial: method 3, CT k = 0.5, CT k = 5 (N·m) | end: the same | default: method 3 lowest at both | "
+          "default: CT's initial torque grows with k | combinations with method 3 lowest at both | … and with both statements |",
+          "|---|---|---|---|---|---|---|"]
+    fits = []
+    for name, measure, first_lap, last_lap in TORQUE_MEASURES:
+        st = torque_statements(search, default, measure)
+        both = lowest = 0
+        for _, _, combo_i, _ in results:
+            r = torque_statements(search, combo_i, measure)
+            if r is None:
+                continue
+            lowest += r[1]
+            both += r[1] and r[2]
+        if st is None:
+            L.append(f"| {name} | diverged | | | | {lowest} | {both} |")
+            continue
+        (m0, m1), (a0, a1), (b0, b1) = st[0]
+        L.append(f"| {name} | {first_lap}: {m0:.4g}, {a0:.4g}, {b0:.4g} | {last_lap}: {m1:.4g}, {a1:.4g}, {b1:.4g} | "
+                 f"{'yes' if st[1] else 'no'} | {'yes' if st[2] else 'no'} | {lowest} of {len(results)} | {both} |")
+        fits.append((both, lowest, name))
+    best_fit = max(fits)
+    named = " and ".join(n for b, l, n in fits if (b, l) == best_fit[:2])
+    if best_fit[0] > 0:
+        L += ["", f"The measure that fits §6.1's wording best (the most combinations with both statements, ties by the "
+              f"most with method 3 lowest): {named}, {best_fit[0]} combinations with both."]
+    else:
+        L += ["", f"No measure makes both statements of §6.1 hold in any combination. The nearest fit (the most "
+              f"combinations with method 3 lowest at both times): {named}, {best_fit[1]} combinations."]
+    return L
+
+
 # ---------------------------------------------------------------- the report
 
 HEADER = """# Reproducing the thesis: claim by claim
@@ -293,6 +574,7 @@ def render(res):
             for c in hc:
                 for (t, m, r, p), (_, _, _, was) in zip(c.checks, base[c.cid].checks):
                     lines.append(f"| {c.cid} | {t} | {m} | {'yes' if p else 'no'} ({'yes' if was else 'no'}) |")
+    lines += render_search(res, claims)
     text = "\n".join(lines) + "\n"
     notes_path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "docs", "reproduction-discussion.md")
     if os.path.isfile(notes_path):

@@ -56,6 +56,7 @@ struct ThesisConfig {
   std::string name;
   bool sweep = false;
   bool computed_torque = false;
+  bool search = false;  // explain/search_*.yaml: the hypothesis search, regressed on a subset
   fs::path relative_dir() const { return group.empty() ? fs::path(name) : fs::path(group) / name; }
 };
 
@@ -77,6 +78,7 @@ std::vector<ThesisConfig> thesis_configs(const std::string& study = "thesis") {
       c.group = group;
       c.name = doc["name"] ? doc["name"].as<std::string>() : f.stem().string();
       c.sweep = static_cast<bool>(doc["sweep"]);
+      c.search = group == "explain" && f.stem().string().rfind("search", 0) == 0;
       c.computed_torque = doc["controller"] && doc["controller"]["type"] &&
                           doc["controller"]["type"].as<std::string>() == "computed_torque";
       out.push_back(c);
@@ -158,6 +160,8 @@ TEST_CASE("regression: rerunning the thesis configs reproduces results/thesis wi
     REQUIRE(fs::is_directory(stored));
   }
   std::vector<ThesisConfig> configs = thesis_configs();
+  // The hypothesis search is rerun on a deterministic subset (the test below).
+  configs.erase(std::remove_if(configs.begin(), configs.end(), [](const ThesisConfig& c) { return c.search; }), configs.end());
   if (FDCMAC_UNDER_ASAN) {
     // The heavy part (CMAC runs, the 54-run payload sweep) is left to the Release build.
     configs.erase(std::remove_if(configs.begin(), configs.end(),
@@ -166,6 +170,47 @@ TEST_CASE("regression: rerunning the thesis configs reproduces results/thesis wi
     WARN("under AddressSanitizer: rerunning only the single computed-torque configs; the Release build reruns all");
   }
   rerun_and_compare(configs, stored);
+}
+
+TEST_CASE("regression: a deterministic subset of the hypothesis search reproduces its stored runs", "[regression][search]") {
+  // The search's sweeps (configs/thesis/explain/search_*.yaml: 414 runs, about 40 s of CPU on 2
+  // cores) are rerun as shard 1 of kShards of each (`--shard`: run i is in shard i mod N + 1),
+  // and every rerun run is compared with its stored directory.
+  constexpr int kShards = 7;  // prime to every factor's level count (2, 3): every level is among the shard's runs
+  if (FDCMAC_UNDER_ASAN) {
+    WARN("under AddressSanitizer: the hypothesis search is rerun by the Release build only");
+    return;
+  }
+  const fs::path stored = stored_root();
+  std::vector<ThesisConfig> configs = thesis_configs();
+  configs.erase(std::remove_if(configs.begin(), configs.end(), [](const ThesisConfig& c) { return !c.search; }), configs.end());
+  REQUIRE(configs.size() == 4);  // computed torque, methods 1, 2, 3
+  test::TempDir out("search");
+  std::string files;
+  for (const auto& c : configs) files += " " + quoted(c.file);
+  const auto r = test::run_cli(fmt::format("run{} --out {} -j 2 --quiet --shard 1/{}", files, quoted(out.path()), kShards), out);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  for (const auto& c : configs) {
+    CAPTURE(c.file.string());
+    int compared = 0;
+    for (const auto& e : fs::directory_iterator(out.path() / c.name)) {
+      if (!e.is_directory()) continue;
+      const fs::path expected = stored / c.relative_dir() / e.path().filename();
+      CAPTURE(expected.string());
+      REQUIRE(fs::is_directory(expected));
+      const CompareReport report = compare_results(expected, e.path());
+      INFO(format_report(report));
+      CHECK(report.ok());
+      for (const char* name : {"config.yaml", "iterations.csv", "summary.json"}) {  // compared, not vacuous
+        CAPTURE(name);
+        CHECK(std::count_if(report.files.begin(), report.files.end(),
+                            [&](const FileResult& f) { return fs::path(f.file).filename() == name; }) == 1);
+      }
+      ++compared;
+    }
+    CHECK(compared >= 3);
+  }
 }
 
 TEST_CASE("regression: rerunning the beyond-the-thesis studies reproduces results/beyond within the default tolerance",
