@@ -13,15 +13,13 @@
 #include "forward_cmac_fixture.hpp"
 
 using namespace fdcmac;
-using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
-
-namespace {
-
 using test::input_at;
 using test::small_params;
 
-const ArmParams kArm{};
+namespace {
+
+const ArmParams kArm{};  // Table 4.2
 
 // Method 1 with a huge state-error step on C_M, no leakage: one step moves Ĉ_M far from I.
 ForwardCmacParams big_cm_step(CmacMProjection projection, double beta_m) {
