@@ -18,6 +18,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+# Header-only Boost.Math: Student t quantiles of the sweep summary (experiment/sample_statistics.cpp).
+find_package(Boost 1.74 REQUIRED)
 
 # Warnings for our own targets only (PRIVATE use), never for consumers.
 add_library(fdcmac_warnings INTERFACE)

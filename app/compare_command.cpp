@@ -32,6 +32,7 @@ void add_compare_command(CLI::App& app, CompareCommandOptions& options) {
       "               |actual - expected| <= atol + rtol*|expected| (nan equals nan), text exactly\n"
       "  *.json       values by key path, numbers with the same tolerance, strings exactly; wall_time_s is\n"
       "               never compared (the only field that differs between identical runs)\n"
+      "  provenance*.json  never compared (build, machine, command line, times: docs/regression.md)\n"
       "A column or key added in ACTUAL is a schema change: listed in a note and accepted (--strict: a\n"
       "difference). Comparing nothing (no CSV, JSON or YAML file in EXPECTED) fails.\n"
       "  *.yaml       text, exactly (except the source: line of sweep-plan.yaml: the path the sweep was\n"

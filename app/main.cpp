@@ -7,6 +7,8 @@
 #include "merge_command.hpp"
 #include "run_command.hpp"
 #include "standard_output.hpp"
+#include "summarize_command.hpp"
+#include "fdcmac/experiment/provenance.hpp"
 
 int main(int argc, char** argv) {
   using namespace fdcmac::cli;
@@ -15,11 +17,15 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   RunOptions run;
+  run.started_utc = fdcmac::utc_now_text();
+  run.command_line.assign(argv, argv + argc);
   add_run_command(app, run);
   MergeOptions merge;
   add_merge_command(app, merge);
   CompareCommandOptions compare;
   add_compare_command(app, compare);
+  SummarizeOptions summarize;
+  add_summarize_command(app, summarize);
 
   try {
     app.parse(argc, argv);
@@ -38,5 +44,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("run")) return check_standard_output(run_command(run));
   if (app.got_subcommand("merge")) return check_standard_output(merge_command(merge));
   if (app.got_subcommand("compare")) return check_standard_output(compare_command(compare));
+  if (app.got_subcommand("summarize")) return check_standard_output(summarize_command(summarize));
   return kExitBadInput;
 }

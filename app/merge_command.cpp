@@ -12,6 +12,7 @@
 #include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/experiment/sweep_results.hpp"
+#include "fdcmac/experiment/sweep_summary.hpp"
 
 namespace fdcmac::cli {
 namespace {
@@ -78,6 +79,7 @@ int merge_command(const MergeOptions& options) {
       }
       const fs::path csv = fs::path(dir) / kSweepCsvFile;
       write_file_atomically(csv.string(), table.csv);
+      write_sweep_summary(dir, plan, table.csv);
       if (!options.quiet) {
         print_out("{}: {} runs: {} ok, {} diverged, {} missing, {} stale -> {}\n", plan.name, plan.runs.size(), table.ok,
                    table.diverged, table.missing.size(), table.stale.size(), csv.string());

@@ -19,6 +19,7 @@
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/experiment/job_plan.hpp"
+#include "fdcmac/experiment/sweep_summary.hpp"
 
 namespace fdcmac::cli {
 namespace {
@@ -193,6 +194,8 @@ void add_run_command(CLI::App& app, RunOptions& options) {
 }
 
 int run_command(const RunOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  const Invocation invocation{options.command_line, options.overrides, options.started_utc};
   const bool show_progress = options.progress || (!options.quiet && ::isatty(STDERR_FILENO) == 1);
   // Validate every config and every sweep run before running any, so bad input leaves nothing behind.
   std::optional<Shard> shard;
@@ -225,6 +228,7 @@ int run_command(const RunOptions& options) {
     BatchOptions batch;
     batch.threads = options.jobs;
     batch.resume = options.resume;
+    batch.invocation = invocation;
     batch.stop = &interrupt_flag();
     std::vector<bool> csv_discarded(plan.configs.size(), false);  // guarded by the batch's lock
     batch.before_write = [&](std::size_t j) {
@@ -270,11 +274,12 @@ int run_command(const RunOptions& options) {
     for (const PlannedConfig& p : plan.configs) {
       if (!p.is_sweep) continue;
       std::vector<std::size_t> indices;
-      std::size_t ran = 0, skipped = 0;
+      std::vector<std::string> ran, skipped;  // run ids, for provenance.json
       for (std::size_t j = p.first_job; j < p.first_job + p.job_count; ++j) {
         indices.push_back(plan.sweep_index[j]);
-        if (report.outcomes[j].state == JobState::done) ++ran;
-        if (report.outcomes[j].state == JobState::skipped) ++skipped;
+        const std::string& id = p.plan.runs[plan.sweep_index[j]].id;
+        if (report.outcomes[j].state == JobState::done) ran.push_back(id);
+        if (report.outcomes[j].state == JobState::skipped) skipped.push_back(id);
       }
       const SweepTable table = build_sweep_table(p.dir, p.plan, indices);
       if (!table.missing.empty() || !table.stale.empty()) {
@@ -283,10 +288,14 @@ int run_command(const RunOptions& options) {
       }
       const fs::path csv = fs::path(p.dir) / sweep_csv_name(shard);
       write_file_atomically(csv.string(), table.csv);
+      if (!shard) write_sweep_summary(p.dir, p.plan, table.csv);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      write_file_atomically((fs::path(p.dir) / sweep_provenance_name(shard)).string(),
+                            sweep_provenance_json(invocation, wall, ran, skipped));
       if (!options.quiet) {
         print_out("{}: {}{} runs: {} ok, {} diverged ({} run now, {} skipped as complete) -> {}\n", p.name,
                    shard ? fmt::format("shard {}/{}, {} of ", shard->index, shard->count, indices.size()) : "sweep of ",
-                   p.run_count, table.ok, table.diverged, ran, skipped, csv.string());
+                   p.run_count, table.ok, table.diverged, ran.size(), skipped.size(), csv.string());
       }
     }
   } catch (const std::exception& e) {

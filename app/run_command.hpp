@@ -5,7 +5,8 @@
 // is standard input, and pipes or <(...) work (each read once). The plan (experiment/job_plan)
 // validates every config and every sweep run before anything runs (exit 2, nothing written). The
 // runs of all configs then go, in command-line order, to a pool of N worker threads (default:
-// the cores this process may use); a sweep writes <out>/<name>/<id>/ per run, then <out>/<name>/sweep.csv.
+// the cores this process may use); a sweep writes <out>/<name>/<id>/ per run, then <out>/<name>/sweep.csv
+// (and, with replicates, sweep-summary.csv) and provenance.json (provenance-shard-K-of-N.json for a shard).
 // Exit status: 0 all done; 1 a run could not be written (other runs stop starting); 2 bad
 // input; 128 + the signal number (130 for Ctrl-C, 143 for SIGTERM) when interrupted.
 #pragma once
@@ -27,6 +28,8 @@ struct RunOptions {
   unsigned jobs = 1;  // set to the number of cores by add_run_command
   bool resume = false;
   std::string shard;  // "K/N", empty for all runs
+  std::vector<std::string> command_line;  // argv, for provenance.json (set by main)
+  std::string started_utc;                // the process's start, for provenance.json (set by main)
 };
 
 void add_run_command(CLI::App& app, RunOptions& options);

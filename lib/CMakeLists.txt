@@ -4,10 +4,27 @@ add_library(fdcmac_core STATIC ${FDCMAC_CORE_SOURCES})
 add_library(fdcmac::core ALIAS fdcmac_core)
 target_compile_features(fdcmac_core PUBLIC cxx_std_17)
 target_include_directories(fdcmac_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fdcmac_core PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json PRIVATE fdcmac_warnings)
+target_link_libraries(fdcmac_core PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json PRIVATE Boost::headers fdcmac_warnings)
 target_compile_definitions(fdcmac_core PUBLIC FDCMAC_VERSION="${PROJECT_VERSION}")
 if(FDCMAC_PCH)
   target_precompile_headers(fdcmac_core PRIVATE
     <algorithm> <cmath> <cstdint> <filesystem> <stdexcept> <string> <vector>
     <Eigen/Core> <fmt/format.h> <yaml-cpp/yaml.h>)
 endif()
+
+# Build provenance (io/build_info.hpp, provenance.json): lib/build_info.cmake writes build_info.cpp
+# on every build — git revision and dirty state at build time, compiler, build type, flags — and
+# rewrites it only when that text changes. Run once here so the file exists at configure time.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" FDCMAC_BUILD_TYPE_UPPER)
+set(FDCMAC_BUILD_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${FDCMAC_BUILD_TYPE_UPPER}}")
+if(FDCMAC_SANITIZE)
+  string(APPEND FDCMAC_BUILD_FLAGS " -fsanitize=address,undefined")
+endif()
+set(FDCMAC_BUILD_INFO_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp)
+set(FDCMAC_BUILD_INFO_COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${FDCMAC_BUILD_INFO_CPP}
+    "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}" -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    "-DFLAGS=${FDCMAC_BUILD_FLAGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/build_info.cmake)
+execute_process(COMMAND ${FDCMAC_BUILD_INFO_COMMAND})
+add_custom_target(fdcmac_build_info COMMAND ${FDCMAC_BUILD_INFO_COMMAND} BYPRODUCTS ${FDCMAC_BUILD_INFO_CPP} VERBATIM)
+add_dependencies(fdcmac_core fdcmac_build_info)
+target_sources(fdcmac_core PRIVATE ${FDCMAC_BUILD_INFO_CPP})

@@ -6,7 +6,10 @@
 
 RESULTS_DIR is what `fdcmac run configs/beyond/*.yaml --out RESULTS_DIR` leaves (scripts/beyond
 does it). Every number is read from the sweeps' sweep.csv (the last lap of every run); every
-comparison comes from the rule printed beside it. The hand-written discussion,
+comparison comes from the rule printed beside it. A study with replicates (`seed: {count: N}`)
+reports mean ± 95 % CI half-width (Student t) over its replicates and compares controllers by a
+paired t test over the replicates (common random numbers: the same realisations for every
+controller, docs/seeds.md). The hand-written discussion,
 docs/beyond-discussion.md, is appended unchanged.
 """
 import math
@@ -30,6 +33,7 @@ STUDIES = [
     ("e_sensor_noise", "(e) Sensor noise, with a 1 kg payload the models do not know", "q̇ noise standard deviation", "rad/s"),
 ]
 BETTER = 0.9  # "lower" means below 0.9× the other's value; within ±10 % counts as "similar"
+ALPHA = 0.05  # significance level of the paired t tests of replicated studies (two-sided)
 
 
 CONTROLLER_KEYS = ("controller.type", "controller.gain", "controller.method", "controller.cmac_f_prior")
@@ -89,30 +93,114 @@ def cell(row, metric):
     return metric(row)
 
 
+def compared_pairs(variants):
+    """The (a, b) controller pairs a study compares: each method-3 variant against every other
+    controller at the same gain, and each robust method-3 variant against plain method 3."""
+    pairs = []
+    cmac = [v for v in variants if v.startswith("method 3")]
+    others = [v for v in variants if not v.startswith("method 3")]
+    for a in cmac:
+        gain = a.rsplit("gain ", 1)[-1]
+        for b in others:
+            if ", gain " in b and not b.endswith(f"gain {gain}"):
+                continue  # controllers with a gain are compared at the same gain only
+            pairs.append((a, b))
+    plain = [v for v in cmac if "e-mod" not in v and "deadzone" not in v]
+    for a in [v for v in cmac if v not in plain]:
+        gain = a.rsplit("gain ", 1)[-1]
+        pairs += [(a, b) for b in plain if b.endswith(f"gain {gain}")]
+    return pairs
+
+
+def variant_table(caption, param_text, unit, values, variants, text):
+    """A Markdown table, one row per controller variant, one column per swept value; text(v, x)
+    is a cell."""
+    return [f"{caption}:", "", f"| controller \\ {param_text} ({unit}) | " + " | ".join(values) + " |",
+            "|---|" + "---|" * len(values)] + \
+        [f"| {v} | " + " | ".join(text(v, x) for x in values) + " |" for v in variants] + [""]
+
+
+def section_head(name, title, param, param_text, unit, runs_text, laps):
+    return [f"## {title}", "",
+            f"`configs/beyond/{name}.yaml` — swept: `{param}` ({param_text}, {unit}); "
+            f"{runs_text} of {laps} laps; numbers from the last lap "
+            f"(`results/beyond/{name}/sweep.csv`).", "",
+            f"![{name}](../results/beyond/figures/{name}.png)", ""]
+
+
+def replicated_section(name, title, param_text, unit, keys, rows):
+    """A study with replicates: mean ± CI tables and paired t tests over the replicates."""
+    param = keys[0]
+    values = list(dict.fromkeys(r[param] for r in rows))
+    variants = list(dict.fromkeys(variant_name(r) for r in rows))
+    reps = list(dict.fromkeys(r["replicate"] for r in rows))
+    by = {}
+    for r in rows:
+        by.setdefault((variant_name(r), r[param]), {})[r["replicate"]] = r
+    out = section_head(name, title, param, param_text, unit,
+                       f"{len(rows)} runs ({len(values) * len(variants)} settings × {len(reps)} replicates, "
+                       f"each replicate its own random realisation, the same for every controller)",
+                       rows[0]["iteration"])
+
+    def ok_values(group, metric):
+        return [metric(r) if r["status"] == "ok" else math.nan for r in (group[k] for k in reps if k in group)]
+
+    def table(caption, metric, scale=1.0):
+        def text(v, x):
+            vals = ok_values(by.get((v, x), {}), metric)
+            diverged = sum(1 for e in vals if math.isnan(e))
+            mean, half = fdplot.mean_ci(vals)
+            t = "diverged" if diverged == len(vals) else f"{fmt(mean, scale)} ± {fmt(half, scale, 2)}"
+            return t + (f" ({diverged} diverged)" if 0 < diverged < len(vals) else "")
+        out.extend(variant_table(f"{caption}, mean ± 95 % CI half-width over the replicates (Student t)",
+                                 param_text, unit, values, variants, text))
+
+    error = lambda r: num(r["max_pos_err_m"])  # noqa: E731
+    table("Max end-effector position error in the last lap, mm", error, 1e3)
+    table("RMS torque ‖τ‖ in the last lap (both joints; commanded), N·m", tau_rms)
+
+    def compare(a, b):
+        lower = same = higher = 0
+        worst = ""
+        for x in values:
+            ea, eb = ok_values(by.get((a, x), {}), error), ok_values(by.get((b, x), {}), error)
+            n, diff, half, p = fdplot.paired_t(ea, eb)
+            if not (p < ALPHA):
+                same += 1
+            elif diff < 0:
+                lower += 1
+            else:
+                higher += 1
+            if x == values[-1]:
+                worst = (f"; at {x} {unit}: {fmt(diff, 1e3)} ± {fmt(half, 1e3, 2)} mm (p = {p:.2g}, {n} pairs)"
+                         if n >= 2 else f"; at {x} {unit}: {n} pairs with both ok")
+        return (f"- {a} against {b}: significantly lower error at {lower} of {len(values)} values, no significant "
+                f"difference at {same}, significantly higher at {higher}{worst}.")
+
+    out.append(f"Comparisons (paired t test over the {len(reps)} replicates of the difference in max position "
+               f"error, two-sided, {ALPHA:g} level, at each {param_text}; a pair with a diverged run is left out; "
+               f"the difference a − b at the largest value with its 95 % CI):")
+    out.append("")
+    out += [compare(a, b) for a, b in compared_pairs(variants)]
+    out.append("")
+    return out
+
+
 def study_section(results, name, title, param_text, unit):
     path, keys, rows = read_sweep(results, name)
+    if "replicate" in keys:
+        return replicated_section(name, title, param_text, unit, [k for k in keys if k != "replicate"], rows)
     param = keys[0]
     values = list(dict.fromkeys(r[param] for r in rows))
     variants = list(dict.fromkeys(variant_name(r) for r in rows))
     by = {(variant_name(r), r[param]): r for r in rows}
-    out = [f"## {title}", "",
-           f"`configs/beyond/{name}.yaml` — swept: `{param}` ({param_text}, {unit}); "
-           f"{len(rows)} runs of {rows[0]['iteration']} laps; numbers from the last lap "
-           f"(`results/beyond/{name}/sweep.csv`).", "",
-           f"![{name}](../results/beyond/figures/{name}.png)", ""]
+    out = section_head(name, title, param, param_text, unit, f"{len(rows)} runs", rows[0]["iteration"])
 
     def table(caption, metric):
-        out.append(f"{caption}:")
-        out.append("")
-        out.append(f"| controller \\ {param_text} ({unit}) | " + " | ".join(values) + " |")
-        out.append("|---|" + "---|" * len(values))
-        for v in variants:
-            cells = []
-            for x in values:
-                r = by.get((v, x))
-                cells.append("" if r is None else (cell(r, metric) if r["status"] == "ok" else "diverged"))
-            out.append(f"| {v} | " + " | ".join(cells) + " |")
-        out.append("")
+        def text(v, x):
+            r = by.get((v, x))
+            return "" if r is None else (cell(r, metric) if r["status"] == "ok" else "diverged")
+        out.extend(variant_table(caption, param_text, unit, values, variants, text))
 
     table("Max end-effector position error in the last lap, mm", lambda r: fmt(num(r["max_pos_err_m"]), 1e3))
     table("RMS torque ‖τ‖ in the last lap (both joints; commanded), N·m", lambda r: fmt(tau_rms(r)))
@@ -139,20 +227,7 @@ def study_section(results, name, title, param_text, unit):
 
     out.append(f"Comparisons (rule: \"lower\" = max position error below {BETTER}× the other's; a diverged run counts as infinite):")
     out.append("")
-    cmac = [v for v in variants if v.startswith("method 3")]
-    others = [v for v in variants if not v.startswith("method 3")]
-    for a in cmac:
-        gain = a.rsplit("gain ", 1)[-1]
-        for b in others:
-            if ", gain " in b and not b.endswith(f"gain {gain}"):
-                continue  # controllers with a gain are compared at the same gain only
-            out.append(compare(a, b))
-    plain = [v for v in cmac if "e-mod" not in v and "deadzone" not in v]
-    for a in [v for v in cmac if v not in plain]:
-        gain = a.rsplit("gain ", 1)[-1]
-        for b in plain:
-            if b.endswith(f"gain {gain}"):
-                out.append(compare(a, b))
+    out += [compare(a, b) for a, b in compared_pairs(variants)]
     out.append("")
     return out
 

@@ -106,12 +106,21 @@ TEST_CASE("plot scripts make every thesis figure from a small result tree", "[pl
 TEST_CASE("beyond-the-thesis figures and report are made from a small result tree", "[plots][beyond]") {
   TempDir scratch("beyond-plots");
   const std::string results = scratch.file("beyond");
-  // Every configs/beyond study at one lap per run: about two seconds.
-  auto r = fdcmac::test::run_cli("run " + quoted(kSource) + "/configs/beyond/*.yaml --out " + quoted(results) +
-                                     " --set iterations=1 --quiet",
-                                 scratch);
-  INFO(r.output);
-  REQUIRE(r.status == 0);
+  // Every configs/beyond study at one lap per run, the replicated ones (a2, e) with 2 replicates:
+  // about two seconds.
+  std::string single, replicated;
+  for (const auto& e : fs::directory_iterator(kSource + "/configs/beyond")) {
+    if (e.path().extension() != ".yaml") continue;
+    const bool has_seeds = read_text(e.path().string()).find("seed: {count:") != std::string::npos;
+    (has_seeds ? replicated : single) += " " + quoted(e.path().string());
+  }
+  for (const auto& [files, extra] : {std::pair{single, ""}, std::pair{replicated, " --set sweep.seed.count=2"}}) {
+    if (files.empty()) continue;
+    const auto r = fdcmac::test::run_cli("run" + files + " --out " + quoted(results) + " --set iterations=1 --quiet" + extra,
+                                         scratch);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+  }
 
   const std::string python = quoted(kSource + "/scripts/python");
   const std::string figures = scratch.file("figures");
@@ -138,10 +147,31 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
   for (const char* section : {"## (a1)", "## (a2)", "## (b)", "## (c)", "## (d)", "## (d2)", "## (d3)", "## (e)", "Slotine–Li"}) {
     CHECK(text.find(section) != std::string::npos);
   }
+  if (!replicated.empty()) {  // the studies with replicates: mean ± CI and paired tests
+    CHECK_THAT(text, Catch::Matchers::Contains("mean ± 95 % CI half-width over the replicates"));
+    CHECK_THAT(text, Catch::Matchers::Contains("paired t test over the 2 replicates"));
+  }
   // A stale report is detected.
   fdcmac::test::write_text(report, text + "tampered\n");
   const auto stale = run_shell(python + " " + quoted(kSource + "/scripts/beyond_report.py") + " " + quoted(results) +
                                    " --check " + quoted(report),
                                scratch);
   CHECK(stale.status == 1);
+}
+
+TEST_CASE("fdplot's Student t quantile and paired t test agree with scipy", "[plots][summary]") {
+  // tests/data/sweep_summary/expected.json holds scipy's t quantiles; the paired test of
+  // (1..5) against (1.5, 2.2, 3.9, 4.1, 5.8) is scipy.stats.ttest_rel's: t = -3.1623, p = 0.034109.
+  TempDir scratch("t-quantile");
+  const std::string code =
+      "import json, sys; sys.path.insert(0, '" + kSource + "/scripts/plot'); import fdplot\n"
+      "e = json.load(open('" + std::string(FDCMAC_TEST_DATA_DIR) + "/sweep_summary/expected.json'))['t975']\n"
+      "bad = [d for d, t in e.items() if abs(fdplot.t_quantile(0.975, int(d)) / t - 1) > 1e-9]\n"
+      "n, diff, half, p = fdplot.paired_t([1, 2, 3, 4, 5], [1.5, 2.2, 3.9, 4.1, 5.8])\n"
+      "bad += [] if n == 5 and abs(diff + 0.5) < 1e-12 and abs(p - 0.03410942316740964) < 1e-9 else ['paired']\n"
+      "print('bad:', bad); sys.exit(1 if bad else 0)\n";
+  fdcmac::test::write_text(scratch.file("check.py"), code);
+  const auto r = run_shell(quoted(kSource + "/scripts/python") + " " + quoted(scratch.file("check.py")), scratch);
+  INFO(r.output);
+  CHECK(r.status == 0);
 }

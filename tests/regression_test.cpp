@@ -55,6 +55,7 @@ struct ThesisConfig {
   std::string group;
   std::string name;
   bool sweep = false;
+  bool replicated = false;  // its sweep has `seed: {count: N}`: rerun for replicate 0 only
   bool computed_torque = false;
   fs::path relative_dir() const { return group.empty() ? fs::path(name) : fs::path(group) / name; }
 };
@@ -77,6 +78,7 @@ std::vector<ThesisConfig> thesis_configs(const std::string& study = "thesis") {
       c.group = group;
       c.name = doc["name"] ? doc["name"].as<std::string>() : f.stem().string();
       c.sweep = static_cast<bool>(doc["sweep"]);
+      c.replicated = c.sweep && doc["sweep"]["seed"].IsMap() && doc["sweep"]["seed"]["count"];
       c.computed_torque = doc["controller"] && doc["controller"]["type"] &&
                           doc["controller"]["type"].as<std::string>() == "computed_torque";
       out.push_back(c);
@@ -115,14 +117,20 @@ void rerun_and_compare(const std::vector<ThesisConfig>& configs, const fs::path&
 
   test::TempDir out("regression");
   for (const std::string group : {"", "explain"}) {
-    std::string files;
-    for (const auto& c : configs) {
-      if (c.group == group) files += " " + quoted(c.file);
+    // A replicated sweep (20 replicates of every point) is rerun for replicate 0 of every point,
+    // a deterministic subset of the same cost as the sweep before replicates (issue 14); each
+    // rerun run directory is compared with its stored one below.
+    for (const bool replicated : {false, true}) {
+      std::string files;
+      for (const auto& c : configs) {
+        if (c.group == group && c.replicated == replicated) files += " " + quoted(c.file);
+      }
+      if (files.empty()) continue;
+      const std::string subset = replicated ? " --set sweep.seed.count=1" : "";
+      const auto r = test::run_cli("run" + files + subset + " --out " + quoted(out.path() / group) + " -j 2 --quiet", out);
+      INFO(r.output);
+      REQUIRE(r.status == 0);
     }
-    if (files.empty()) continue;
-    const auto r = test::run_cli("run" + files + " --out " + quoted(out.path() / group) + " -j 2 --quiet", out);
-    INFO(r.output);
-    REQUIRE(r.status == 0);
   }
 
   for (const auto& c : configs) {
@@ -131,6 +139,22 @@ void rerun_and_compare(const std::vector<ThesisConfig>& configs, const fs::path&
     CAPTURE(c.file.string(), expected.string());
     if (!fs::is_directory(expected)) {
       FAIL_CHECK(fmt::format("{} is missing: {}", expected.string(), kHowToStore));
+      continue;
+    }
+    if (c.replicated) {
+      std::size_t runs = 0;
+      for (const auto& e : fs::directory_iterator(actual)) {
+        if (!e.is_directory()) continue;
+        const std::string id = e.path().filename().string();
+        CAPTURE(id);
+        CHECK(id.size() > 12);
+        CHECK(id.compare(id.size() - 12, 12, ",replicate=0") == 0);
+        const CompareReport run = compare_results(expected / id, e.path());
+        INFO(format_report(run));
+        CHECK(run.ok());
+        ++runs;
+      }
+      CHECK(runs >= 20);  // every point of the study
       continue;
     }
     const CompareReport report = compare_results(expected, actual);

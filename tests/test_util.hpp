@@ -91,13 +91,16 @@ inline CommandResult run_cli(const std::string& args, const TempDir& scratch) {
   return run_shell(std::string("\"") + FDCMAC_CLI_PATH + "\" " + args, scratch);
 }
 
-// Every file under `root` by relative path, summary.json without its wall_time_s line (the one
-// field that differs between two runs of the same config).
+// Every file under `root` by relative path, summary.json without its wall_time_s line and
+// without the provenance*.json files (what differs between two runs of the same config: times,
+// command line); with strip_wall_time false, every file as it is.
 inline std::map<std::string, std::string> tree(const std::filesystem::path& root, bool strip_wall_time = true) {
   namespace fs = std::filesystem;
   std::map<std::string, std::string> out;
   for (const auto& e : fs::recursive_directory_iterator(root)) {
     if (!e.is_regular_file()) continue;
+    const std::string name = e.path().filename().string();
+    if (strip_wall_time && name.rfind("provenance", 0) == 0 && e.path().extension() == ".json") continue;
     std::string text = read_text(e.path().string());
     if (strip_wall_time && e.path().filename() == "summary.json") {
       const auto at = text.find("\"wall_time_s\"");

@@ -351,6 +351,100 @@ _UNIT_SUFFIXES = [("_per_kg_m2", "1/(kg·m$^2$)"), ("_rad_s2", "rad/s$^2$"), ("_
                   ("_rad", "rad"), ("_Nm", "N·m"), ("_m", "m"), ("_s", "s")]
 
 
+# ---- replicates (issue 14: sweep: {seed: {count: N}}) -------------------------------------------
+
+SEED_KEYS = ("replicate", "seed")  # swept keys that make replicates, not settings
+
+
+def _betacf(a, b, x):
+    """Continued fraction of the regularised incomplete beta function (Numerical Recipes 6.4)."""
+    tiny, qab, qap, qam = 1e-300, a + b, a + 1.0, a - 1.0
+    c, d = 1.0, 1.0 - qab * x / qap
+    d = 1.0 / (d if abs(d) > tiny else tiny)
+    h = d
+    for m in range(1, 300):
+        m2 = 2 * m
+        for aa in (m * (b - m) * x / ((qam + m2) * (a + m2)), -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2))):
+            d = 1.0 + aa * d
+            d = 1.0 / (d if abs(d) > tiny else tiny)
+            c = 1.0 + aa / c
+            c = c if abs(c) > tiny else tiny
+            h *= d * c
+            if aa == 0:
+                break
+        if abs(d * c - 1.0) < 1e-15:
+            break
+    return h
+
+
+def t_cdf(t, dof):
+    """P(T <= t) for Student's t with dof degrees of freedom: 1 - I_x(dof/2, 1/2)/2, x = dof/(dof + t²)."""
+    x = dof / (dof + t * t)
+    a, b = dof / 2.0, 0.5
+    front = math.exp(math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b) + a * math.log(x) + b * math.log1p(-x))
+    ibeta = front * _betacf(a, b, x) / a if x < (a + 1.0) / (a + b + 2.0) else 1.0 - front * _betacf(b, a, 1.0 - x) / b
+    return 1.0 - 0.5 * ibeta if t >= 0 else 0.5 * ibeta
+
+
+def t_quantile(p, dof):
+    """The p quantile (p in (0.5, 1)) of Student's t, by bisection of t_cdf (the same numbers as
+    fdcmac's Boost.Math quantile to 1e-9 relative: tests/plot_scripts_test.cpp)."""
+    lo, hi = 0.0, 1.0
+    while t_cdf(hi, dof) < p:
+        hi *= 2.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if t_cdf(mid, dof) < p else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def mean_ci(values, level=0.95):
+    """(mean, half-width of the Student t confidence interval of the mean) of the finite values;
+    half-width nan for fewer than two."""
+    v = np.asarray([x for x in values if math.isfinite(x)], dtype=float)
+    if len(v) == 0:
+        return math.nan, math.nan
+    if len(v) < 2:
+        return float(v.mean()), math.nan
+    return float(v.mean()), t_quantile(0.5 + level / 2, len(v) - 1) * float(v.std(ddof=1)) / math.sqrt(len(v))
+
+
+def paired_t(a, b):
+    """Paired t test of a − b over replicates (pairs with a non-finite member left out):
+    (n, mean difference, its 95 % CI half-width, two-sided p)."""
+    d = np.asarray([x - y for x, y in zip(a, b) if math.isfinite(x) and math.isfinite(y)], dtype=float)
+    n = len(d)
+    if n < 2:
+        return n, (float(d.mean()) if n else math.nan), math.nan, math.nan
+    mean, sd = float(d.mean()), float(d.std(ddof=1))
+    half = t_quantile(0.975, n - 1) * sd / math.sqrt(n)
+    if sd == 0:
+        return n, mean, half, (1.0 if mean == 0 else 0.0)
+    t = mean / (sd / math.sqrt(n))
+    return n, mean, half, 2.0 * (1.0 - t_cdf(abs(t), n - 1))
+
+
+def replicate_sets(runs):
+    """Runs of a sweep grouped by their label without the replicate keys, in order of first
+    appearance: [(label, [runs])]."""
+    groups = {}
+    for run in runs:
+        groups.setdefault(run.label(skip=SEED_KEYS), []).append(run)
+    return list(groups.items())
+
+
+def band(ax, x, arrays, colour, label, **line):
+    """The mean of arrays (one per replicate, equal length) against x with its 95 % confidence
+    band (Student t, pointwise) shaded."""
+    a = np.asarray(arrays, dtype=float)
+    mean = a.mean(axis=0)
+    if len(a) >= 2:
+        half = t_quantile(0.975, len(a) - 1) * a.std(axis=0, ddof=1) / math.sqrt(len(a))
+        ax.fill_between(x, mean - half, mean + half, color=colour, alpha=0.2, linewidth=0)
+    ax.plot(x, mean, color=colour, label=f"{label} (mean of {len(a)}, 95 % CI)", **line)
+    return mean
+
+
 def column_label(name, note=""):
     """An axis label with the unit, from the table above or the column's unit suffix; note goes
     before the unit ('max position error, final iteration (m)')."""

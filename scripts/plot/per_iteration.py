@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Lap-by-lap metrics from iterations.csv of one or more runs, one panel per column, one line per
-run: RMS angle and angular velocity errors (--quantity errors: thesis Figs 5.2, 5.5, 5.7, 6.1),
+run (runs that differ only in replicate: their mean with a 95 % confidence band): RMS angle and angular velocity errors (--quantity errors: thesis Figs 5.2, 5.5, 5.7, 6.1),
 RMS torque (--quantity torque: Fig 6.3), or any columns (--columns). A sweep directory stands
 for all its runs.
 
@@ -27,7 +27,12 @@ def plot(runs, columns, title=None, yscale="auto"):
     for i, column in enumerate(columns):
         ax = axes[i // ncols][i % ncols]
         values = [run.iterations[column] for run in runs]
-        for k, (run, v) in enumerate(zip(runs, values)):
+        replicated = any(k in run.swept for run in runs for k in fdplot.SEED_KEYS)
+        for k, (label, group) in enumerate(fdplot.replicate_sets(runs) if replicated else []):
+            laps = min(len(r.iterations) for r in group)  # a diverged replicate ends early
+            fdplot.band(ax, group[0].iterations["iteration"][:laps], [r.iterations[column][:laps] for r in group],
+                        fdplot.color(k), label, linestyle=fdplot.LINE_STYLES[k % len(fdplot.LINE_STYLES)])
+        for k, (run, v) in enumerate([] if replicated else zip(runs, values)):
             ax.plot(run.iterations["iteration"], v, color=fdplot.color(k),
                     linestyle=fdplot.LINE_STYLES[k % len(fdplot.LINE_STYLES)],
                     marker=fdplot.MARKERS[k % len(fdplot.MARKERS)], markersize=3, label=run.label())

@@ -3,7 +3,9 @@
 swept keys, one panel per metric, from the sweep's sweep.csv: the model-estimate error against
 the payload (--y rms_model_est_err --where controller.type=forward_cmac: thesis Fig 6.4) or the
 end-effector position error against the payload (--y max_pos_err_m rms_pos_err_m: Fig 6.5).
-Runs that did not finish ok are left out (the figure says how many).
+Runs that did not finish ok are left out (the figure says how many). A sweep with replicates
+(`seed: {count: N}`) draws each line as the mean over the replicates with its 95 % confidence
+interval (Student t) as error bars.
 
   scripts/python scripts/plot/sweep_metric.py out/ch6_payload --x arm.payload --y max_pos_err_m
 """
@@ -43,7 +45,8 @@ def plot(sweep, x, ys, where=None, title=None, yscale="auto"):
         keep &= np.array([fdplot.cell_matches(v, value) for v in table[key]])
     failed = keep & (table["status"] != "ok")
     keep &= ~failed
-    others = [k for k in sweep.keys if k != x and k not in (where or {})]
+    replicated = any(k in fdplot.SEED_KEYS for k in sweep.keys)
+    others = [k for k in sweep.keys if k != x and k not in (where or {}) and k not in fdplot.SEED_KEYS]
     groups = {}  # the other keys' values -> rows, in sweep order
     for row in np.flatnonzero(keep):
         groups.setdefault(tuple(fdplot.cell_text(table[k][row]) for k in others), []).append(row)
@@ -65,14 +68,21 @@ def plot(sweep, x, ys, where=None, title=None, yscale="auto"):
         for g, rows in groups.items():
             rows = sorted(rows, key=lambda r: table[x][r])
             c, s = colours.index(colour_key(g)), styles.index(style_key(g))
+            style = dict(color=fdplot.color(c), linestyle=fdplot.LINE_STYLES[s % len(fdplot.LINE_STYLES)],
+                         marker=fdplot.MARKERS[c % len(fdplot.MARKERS)], markersize=7 - 1.5 * (c % 3),
+                         markerfacecolor="none",
+                         label=_group_label(sweep, rows[0], {x, *(where or {}), *fdplot.SEED_KEYS}))
+            if replicated:  # mean ± 95 % CI over the replicates at each x
+                xs = sorted(set(table[x][rows]))
+                stats = [fdplot.mean_ci([table[y][r] for r in rows if table[x][r] == v]) for v in xs]
+                drawn.append([m for m, _ in stats])
+                ax.errorbar(xs, drawn[-1], yerr=[0 if h != h else h for _, h in stats], capsize=3, **style)
+                continue
             drawn.append(table[y][rows])
-            ax.plot(table[x][rows], drawn[-1], color=fdplot.color(c),
-                    linestyle=fdplot.LINE_STYLES[s % len(fdplot.LINE_STYLES)],
-                    marker=fdplot.MARKERS[c % len(fdplot.MARKERS)], markersize=7 - 1.5 * (c % 3),
-                    markerfacecolor="none", label=_group_label(sweep, rows[0], {x, *(where or {})}))
+            ax.plot(table[x][rows], drawn[-1], **style)
         fdplot.set_scale(ax, drawn, yscale)
         ax.set_xlabel(fdplot.column_label(x))
-        ax.set_ylabel(fdplot.column_label(y, "final iteration"))
+        ax.set_ylabel(fdplot.column_label(y, "final iteration" + (", mean ± 95 % CI" if replicated else "")))
         if failed.any():
             ax.text(0.01, 0.99, f"{failed.sum()} runs not ok, not shown", transform=ax.transAxes,
                     va="top", fontsize=8, color="C3")

@@ -92,7 +92,7 @@ BatchReport run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
             std::lock_guard<std::mutex> lock(mutex);
             options.before_write(i);
           }
-          write_run(job.dir, job.config, result);
+          write_run(job.dir, job.config, result, options.invocation);
           outcome.state = JobState::done;
           outcome.status = result.simulation.status;
           outcome.iterations = std::move(result.simulation.iterations);

@@ -49,6 +49,7 @@ struct JobOutcome {
 struct BatchOptions {
   unsigned threads = 1;
   bool resume = false;
+  Invocation invocation;  // recorded in each run's provenance.json
   // Polled before each job is taken; typically interrupt_flag() (set by SIGINT/SIGTERM).
   const std::atomic<int>* stop = nullptr;
   // Called just before a job's results are written into its directory (not for skipped jobs),

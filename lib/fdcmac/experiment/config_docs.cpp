@@ -52,6 +52,7 @@ std::vector<std::pair<std::string, std::string>> config_docs_blocks() {
       {"top", key_table(top_section().docs("", ExperimentConfig{}))},
       {"arm", key_table(arm)},
       {"model", key_table(arm_section(true).docs("model.", ArmParams{}))},
+      {"perturbation", key_table(perturbation_section().docs("perturbation.", ArmPerturbation{}))},
       {"task", key_table(task_section().docs("task.", SquareTaskParams{}))},
       {"plant", key_table(plant_section().docs("plant.", PlantConfig{}))},
       {"sim", key_table(sim_section().docs("sim.", SimConfig{}))},

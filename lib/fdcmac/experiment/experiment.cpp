@@ -16,6 +16,7 @@
 namespace fdcmac {
 ExperimentResult run_experiment(const ExperimentConfig& config) {
   const auto start = std::chrono::steady_clock::now();
+  const std::string started_utc = utc_now_text();
   Plant plant(config.plant(), config.plant_config.options);
   const SquareTask task(config.task, config.plant());
   std::unique_ptr<Controller> controller = make_controller(config);
@@ -30,6 +31,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config) {
   ExperimentResult result;
   result.simulation = simulate(plant, task, *controller, options);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.started_utc = started_utc;
   return result;
 }
 
@@ -58,7 +60,8 @@ std::string summary_json(const ExperimentConfig& config, const ExperimentResult&
   return to_json_text(s, {"divergence"});
 }
 
-void write_run(const std::string& run_dir, const ExperimentConfig& config, const ExperimentResult& result) {
+void write_run(const std::string& run_dir, const ExperimentConfig& config, const ExperimentResult& result,
+               const Invocation& invocation) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(run_dir, ec);
@@ -69,6 +72,7 @@ void write_run(const std::string& run_dir, const ExperimentConfig& config, const
   write_file_atomically((dir / kConfigFile).string(), to_yaml(config));
   write_file_atomically((dir / kIterationsFile).string(), to_csv(result.simulation.iterations));
   write_file_atomically((dir / kTraceFile).string(), to_csv(result.simulation.trace));
+  write_file_atomically((dir / kProvenanceFile).string(), run_provenance_json(invocation, result.started_utc, result.wall_time_s));
   write_file_atomically((dir / kSummaryFile).string(), summary_json(config, result));
 }
 

@@ -7,8 +7,32 @@
 
 #include <fmt/format.h>
 
+#include "fdcmac/io/seed_stream.hpp"
+
 namespace fdcmac {
 namespace {
+
+// Every random source with a `seed` key of its own, named by the key path of its section (the
+// name its stream is derived from): f(name, enabled, seed).
+template <class Config, class F>
+void for_each_random_source(Config& c, F f) {
+  auto& o = c.plant_config.options;
+  f("plant.disturbance", o.disturbance.type == DisturbanceParams::Type::random, o.disturbance.seed);
+  f("plant.sensor_noise", o.sensor_noise.enabled(), o.sensor_noise.seed);
+  f("perturbation", c.perturbation.enabled(), c.perturbation.seed);
+}
+
+// `seed` and `replicate` are written when they are not the defaults or when a random source in
+// use draws from them (its seed is the derived one), so configs without a random element, or
+// whose every source pins its seed, keep the resolved text they had before these keys existed.
+bool seed_written(const ExperimentConfig& c) {
+  const ExperimentConfig defaults;
+  bool derived = false;
+  for_each_random_source(c, [&](const char* name, bool enabled, std::uint64_t seed) {
+    derived = derived || (enabled && seed == seed_stream(c.seed, static_cast<std::uint64_t>(c.replicate), name));
+  });
+  return derived || c.seed != defaults.seed || c.replicate != defaults.replicate;
+}
 
 const NumberRange kPositive = NumberRange::positive();
 
@@ -46,6 +70,15 @@ const ConfigSection<ExperimentConfig>& top_section() {
              [](const E& c) { return fmt::format("\"{}\"", c.name); })
         .default_is("the file name without extension");
     s.integer("iterations", &E::iterations, 1, 100000, {"laps of the square (thesis: 50), run back to back without reset"});
+    s.integer("seed", &E::seed, 0, 1LL << 62,
+              {"the run's seed: each random source (`plant.disturbance`, `plant.sensor_noise`, `perturbation`) draws "
+               "from seed_stream(seed, replicate, its key path), splitmix64 over the three (docs/seeds.md), unless its "
+               "own `seed` key pins it"})
+        .when(seed_written);
+    s.integer("replicate", &E::replicate, 0, kMaxReplicates - 1,
+              {"replicate index, 0-based: a sweep's `seed: {count: N}` runs replicates 0 … N−1 of every point, each "
+               "with its own streams and the same ones for every controller (common random numbers)"})
+        .when(seed_written);
     return s;
   }();
   return section;
@@ -238,12 +271,18 @@ void check_run_size(const ExperimentConfig& cfg, MapReader& top, MapReader& task
 }  // namespace
 
 ArmParams ExperimentConfig::plant() const {
-  ArmParams p = arm;
+  ArmParams p = perturbation.target == ArmPerturbation::Target::plant ? perturbed(arm, perturbation) : arm;
   p.m2 += payload;
   return p;
 }
 
-ControllerSetting ExperimentConfig::controller_setting() const { return ControllerSetting{plant(), model, sim.control_period}; }
+ArmParams ExperimentConfig::nominal_model() const {
+  return perturbation.target == ArmPerturbation::Target::model ? perturbed(model, perturbation) : model;
+}
+
+ControllerSetting ExperimentConfig::controller_setting() const {
+  return ControllerSetting{plant(), nominal_model(), sim.control_period};
+}
 
 int ExperimentConfig::control_every() const {
   return static_cast<int>(std::lround(sim.control_period / sim.dt));
@@ -269,6 +308,10 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   MapReader top(doc, doc.root(), "");
   cfg.name = default_name;
   top_section().read(top, cfg);
+  // A source's seed key defaults to its stream of (seed, replicate); given, it pins the source.
+  for_each_random_source(cfg, [&](const char* name, bool, std::uint64_t& seed) {
+    seed = seed_stream(cfg.seed, static_cast<std::uint64_t>(cfg.replicate), name);
+  });
 
   MapReader arm = top.child("arm");
   arm_section(false).read(arm, cfg.arm);
@@ -279,6 +322,10 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   cfg.model = cfg.arm;  // the nominal model defaults to the real arm (without payload)
   arm_section(true).read(model, cfg.model);
   model.finish();
+
+  MapReader perturbation = top.child("perturbation");
+  perturbation_section().read(perturbation, cfg.perturbation);
+  perturbation.finish();
 
   MapReader task = top.child("task");
   task_section().read(task, cfg.task);
@@ -316,6 +363,10 @@ std::string to_yaml(const ExperimentConfig& c) {
   payload_section().write(c, "  ", s);
   line("model:");
   arm_section(true).write(c.model, "  ", s);
+  if (c.perturbation.enabled()) {
+    line("perturbation:");
+    perturbation_section().write(c.perturbation, "  ", s);
+  }
   line("task:");
   task_section().write(c.task, "  ", s);
   s += plant_section_yaml(c.plant_config);

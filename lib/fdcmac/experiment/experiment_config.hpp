@@ -8,11 +8,13 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "fdcmac/model/arm.hpp"
+#include "fdcmac/model/arm_perturbation.hpp"
 #include "fdcmac/control/controller_registry.hpp"
 #include "fdcmac/model/plant_config.hpp"
 #include "fdcmac/task/square_task.hpp"
@@ -36,16 +38,22 @@ struct OutputConfig {
 struct ExperimentConfig {
   std::string name = "experiment";
   long long iterations = 50;
+  // Every random source's seed is seed_stream(seed, replicate, its key path) (io/seed_stream.hpp)
+  // unless the source's own `seed` key pins it.
+  std::uint64_t seed = 1;
+  long long replicate = 0;  // 0-based; a sweep's `seed: {count: N}` sets it
   ArmParams arm;            // the real plant without payload
   double payload = 0.0;     // kg added to the real plant's m2 only [E6]
   ArmParams model;          // the controller's nominal model; defaults to `arm`
+  ArmPerturbation perturbation;  // random factors on `model` or on `arm` (off by default)
   PlantConfig plant_config;  // gravity (copied into arm.gravity and model.gravity) and plant options
   SquareTaskParams task;
   SimConfig sim;
   ControllerSection controller;  // controller.type and every registered controller's config
   OutputConfig output;
 
-  ArmParams plant() const;                  // arm with payload added to m2
+  ArmParams plant() const;                  // arm (perturbed, if so configured) with payload added to m2
+  ArmParams nominal_model() const;          // model (perturbed, if so configured): what the controller knows
   int control_every() const;                // control_period / dt
   ControllerSetting controller_setting() const;  // what the controller factory needs
   std::vector<int> traced_iterations() const;  // resolved, 1-based, sorted, unique
@@ -60,6 +68,9 @@ const ConfigSection<ArmParams>& arm_section(bool nominal);
 const ConfigSection<ExperimentConfig>& payload_section();
 const ConfigSection<SquareTaskParams>& task_section();
 const ConfigSection<SimConfig>& sim_section();
+
+// Replicates of one config at most (a sweep's `seed: {count: N}`; as kMaxSweepRuns).
+inline constexpr long long kMaxReplicates = 1000000;
 
 // Limits on what one run may ask for (docs/config.md "Limits"), refused when the config is read.
 // The run directory <out>/<name>/ must be a valid file name: NAME_MAX (255 on Linux) bytes.

@@ -9,6 +9,7 @@
 #include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/io/file_reader.hpp"
+#include "fdcmac/experiment/sweep_summary.hpp"
 
 namespace fdcmac {
 namespace {
@@ -105,6 +106,10 @@ std::string sweep_csv_name(const std::optional<Shard>& shard) {
   return shard ? shard_csv_file(shard->index, shard->count) : std::string(kSweepCsvFile);
 }
 
+std::string sweep_provenance_name(const std::optional<Shard>& shard) {
+  return shard ? fmt::format("provenance-shard-{}-of-{}.json", shard->index, shard->count) : std::string(kProvenanceFile);
+}
+
 void prepare_sweep_dirs(const JobPlan& plan, const std::optional<Shard>& shard) {
   for (const PlannedConfig& c : plan.configs) {
     if (!c.is_sweep) continue;
@@ -114,6 +119,7 @@ void prepare_sweep_dirs(const JobPlan& plan, const std::optional<Shard>& shard) 
     remove_stale_temp_files(c.dir);  // of sweep-plan.yaml or sweep.csv, after a kill -9
     if (write_if_changed(fs::path(c.dir) / kSweepPlanFile, plan_yaml(c.plan))) {
       fs::remove(fs::path(c.dir) / kSweepCsvFile, ec);  // it vouched for the old plan
+      fs::remove(fs::path(c.dir) / kSweepSummaryFile, ec);  // and this summarised it
       if (shard) fs::remove(fs::path(c.dir) / sweep_csv_name(shard), ec);
     }
   }
@@ -122,6 +128,7 @@ void prepare_sweep_dirs(const JobPlan& plan, const std::optional<Shard>& shard) 
 void discard_sweep_csv(const PlannedConfig& config, const std::optional<Shard>& shard) {
   std::error_code ec;
   fs::remove(fs::path(config.dir) / sweep_csv_name(shard), ec);
+  if (!shard) fs::remove(fs::path(config.dir) / kSweepSummaryFile, ec);
 }
 
 }  // namespace fdcmac

@@ -10,7 +10,8 @@
 //
 // A sweep directory's sweep.csv vouches that every run directory of the plan is complete, so:
 // - prepare_sweep_dirs(), just before the runs start, writes sweep-plan.yaml only when its
-//   content changes, and then removes sweep.csv, which vouched for the old plan;
+//   content changes, and then removes sweep.csv, which vouched for the old plan (and
+//   sweep-summary.csv, made from it);
 // - discard_sweep_csv() removes it (or this shard's CSV) just before the first run of the sweep
 //   rewrites its directory (BatchOptions::before_write).
 // So over a complete sweep directory a command that fails validation, or a --resume that finds
@@ -71,5 +72,7 @@ void prepare_sweep_dirs(const JobPlan& plan, const std::optional<Shard>& shard);
 void discard_sweep_csv(const PlannedConfig& config, const std::optional<Shard>& shard);
 // The sweep CSV file of this command: sweep.csv, or sweep-shard-K-of-N.csv.
 std::string sweep_csv_name(const std::optional<Shard>& shard);
+// provenance.json, or provenance-shard-K-of-N.json for a shard: the sweep directory's provenance.
+std::string sweep_provenance_name(const std::optional<Shard>& shard);
 
 }  // namespace fdcmac

@@ -4,6 +4,9 @@
 //   config.yaml     the resolved config (re-runnable as is); its FNV-1a hash is the config_hash
 //   iterations.csv  one row per lap
 //   trace.csv       decimated time trace of the traced laps
+//   provenance.json build, machine, command line, times (experiment/provenance.hpp); written
+//                   just before summary.json; the one file that differs between identical runs,
+//                   never compared and not needed for a run to be complete (older runs lack it)
 //   summary.json    version, config hash, status, final-lap metrics, wall time; written last
 //
 // A run is complete only when its files agree with its summary — a summary alone is not enough
@@ -27,6 +30,7 @@ inline constexpr const char* kConfigFile = "config.yaml";
 inline constexpr const char* kIterationsFile = "iterations.csv";
 inline constexpr const char* kTraceFile = "trace.csv";
 inline constexpr const char* kSummaryFile = "summary.json";
+inline constexpr const char* kProvenanceFile = "provenance.json";
 
 // FNV-1a 64-bit hash of a resolved config's text, as 16 hex digits (the config_hash).
 std::string config_text_hash(const std::string& yaml_text);

@@ -98,7 +98,11 @@ class BlockParser {
         continue;
       }
       std::vector<Entry> entries;
-      entry(key, kv.first, value, "sweep." + key, entries);
+      if (key == "repeat" || (key == "seed" && is_replicate_count(value))) {
+        entries.push_back(replicate_entry(block, key, value));
+      } else {
+        entry(key, kv.first, value, "sweep." + key, entries);
+      }
       for (auto& e : entries) {
         all.push_back(e);
         axes.push_back(SweepAxis{{e.key}, {std::move(e.values)}});
@@ -193,6 +197,30 @@ class BlockParser {
     const std::string origin = "sweep " + doc_.where(yaml_path, range);
     for (double v : values) {
       const std::string text = fmt::format("{}", v);
+      e.values.push_back(SweepValue{text, text, origin});
+    }
+    return e;
+  }
+
+  // `seed: {count: N}` (a mapping with a count and no from/to) or `repeat: N`: replicates
+  // 0 … N−1 of every point, i.e. the top-level key `replicate` swept over them.
+  static bool is_replicate_count(const YAML::Node& value) {
+    return value.IsMap() && value["count"].IsDefined() && !value["from"].IsDefined() && !value["to"].IsDefined();
+  }
+  Entry replicate_entry(const YAML::Node& block, const std::string& key, const YAML::Node& value) {
+    long long count = 0;
+    if (key == "repeat") {
+      MapReader r(doc_, block, "sweep");
+      count = r.integer("repeat", 1, 1, kMaxReplicates);
+    } else {
+      MapReader r(doc_, value, "sweep.seed");
+      count = r.integer("count", 1, 1, kMaxReplicates);
+      r.finish();
+    }
+    Entry e{"replicate", "sweep." + key, value, {}};
+    const std::string origin = "sweep " + doc_.where("sweep." + key, value);
+    for (long long i = 0; i < count; ++i) {
+      const std::string text = fmt::format("{}", i);
       e.values.push_back(SweepValue{text, text, origin});
     }
     return e;

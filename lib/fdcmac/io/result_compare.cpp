@@ -45,6 +45,13 @@ bool ignored(const CompareOptions& options, const std::string& relative) {
                      [&](const std::string& p) { return matches_glob(p, relative); });
 }
 
+// provenance.json, provenance-shard-K-of-N.json (experiment/provenance.hpp): build, machine and
+// times, the one file that differs between identical runs — never compared.
+bool is_provenance(const std::string& relative) {
+  const std::string name = fs::path(relative).filename().string();
+  return ::fnmatch("provenance*.json", name.c_str(), 0) == 0;
+}
+
 void add_files(const fs::path& root, const fs::path& dir, const char* side, std::vector<std::string>& out) {
   std::error_code ec;
   auto fail = [&](const fs::path& where) {
@@ -406,6 +413,10 @@ CompareReport compare_results(const fs::path& expected, const fs::path& actual, 
   const auto e_files = list_files(expected, "EXPECTED");
   const auto a_files = list_files(actual, "ACTUAL");
   for (const auto& rel : e_files) {
+    if (is_provenance(rel)) {
+      report.provenance.push_back(rel);
+      continue;
+    }
     if (ignored(options, rel)) {
       report.ignored.push_back(rel);
       continue;
@@ -422,7 +433,7 @@ CompareReport compare_results(const fs::path& expected, const fs::path& actual, 
   }
   const std::set<std::string> in_e(e_files.begin(), e_files.end());
   for (const auto& rel : a_files) {
-    if (in_e.count(rel)) continue;
+    if (in_e.count(rel) || is_provenance(rel)) continue;
     if (ignored(options, rel)) {
       report.ignored.push_back(rel);
     } else {
@@ -483,6 +494,10 @@ std::string format_report(const CompareReport& report, std::size_t max_rows, boo
   if (!report.skipped.empty()) {
     out += fmt::format("note: {} file{} of EXPECTED skipped (not CSV, JSON or YAML): {}\n", report.skipped.size(),
                        report.skipped.size() == 1 ? "" : "s", some(report.skipped, listed));
+  }
+  if (!report.provenance.empty()) {
+    out += fmt::format("note: {} provenance file{} of EXPECTED not compared (build, machine, times: they differ between "
+                       "identical runs)\n", report.provenance.size(), report.provenance.size() == 1 ? "" : "s");
   }
   if (!report.ignored.empty()) {
     out += fmt::format("note: {} file{} ignored (--ignore): {}\n", report.ignored.size(), report.ignored.size() == 1 ? "" : "s",

@@ -117,6 +117,7 @@ struct CompareReport {
   std::vector<std::string> only_in_actual;  // files of ACTUAL not in EXPECTED (not compared)
   std::vector<std::string> skipped;      // files of EXPECTED of another kind (not compared)
   std::vector<std::string> ignored;      // files of either tree matching CompareOptions::ignore
+  std::vector<std::string> provenance;   // provenance*.json of EXPECTED: never compared
   CompareOptions options;
 
   std::size_t differing() const;

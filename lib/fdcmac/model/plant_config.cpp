@@ -41,7 +41,10 @@ ConfigSection<DisturbanceParams> disturbance_section() {
       .when(of(Type::random));
   s.number("bandwidth", &DisturbanceParams::bandwidth, positive, {"random: highest frequency", "Hz"}).when(of(Type::random));
   s.integer("components", &DisturbanceParams::components, 1, 4096, {"random: sinusoids summed per joint, N"}).when(of(Type::random));
-  s.integer("seed", &DisturbanceParams::seed, 0, 1LL << 62, {"random: seed of the frequencies and phases"}).when(of(Type::random));
+  s.integer("seed", &DisturbanceParams::seed, 0, 1LL << 62,
+            {"random: seed of the frequencies and phases; given, it pins them for every `replicate`"})
+      .when(of(Type::random))
+      .default_is("seed_stream(`seed`, `replicate`, \"plant.disturbance\")");
   return s;
 }
 
@@ -53,7 +56,9 @@ ConfigSection<SensorNoiseParams> sensor_noise_section() {
           "recorded errors are those of the true state)", "rad"});
   s.pair("dq_std", &SensorNoiseParams::dq_std, non_negative, {"likewise on q̇", "rad/s"});
   s.integer("seed", &SensorNoiseParams::seed, 0, 1LL << 62,
-            {"seed of the noise (mt19937-64 with Box–Muller: the same sequence everywhere)"});
+            {"seed of the noise (mt19937-64 with Box–Muller: the same sequence everywhere); given, it pins the noise "
+             "for every `replicate`"})
+      .default_is("seed_stream(`seed`, `replicate`, \"plant.sensor_noise\")");
   return s;
 }
 

@@ -1,0 +1,62 @@
+#include "summarize_command.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "exit_codes.hpp"
+#include "standard_output.hpp"
+#include "fdcmac/experiment/sweep_summary.hpp"
+#include "fdcmac/io/atomic_file.hpp"
+#include "fdcmac/io/config_error.hpp"
+#include "fdcmac/io/file_reader.hpp"
+
+namespace fdcmac::cli {
+
+void add_summarize_command(CLI::App& app, SummarizeOptions& options) {
+  CLI::App* cmd = app.add_subcommand(
+      "summarize", "Mean, std, min, max and 95 % Student t CI of every final-lap metric per group of a sweep's runs");
+  cmd->footer(
+      "Groups: the runs of sweep.csv that differ only in replicate and seed (default), or that share the values of\n"
+      "the --by keys. Per group: runs, ok, diverged, and mean_M, std_M (sample), min_M, max_M, ci95_lo_M,\n"
+      "ci95_hi_M (mean +- t(0.975, n-1) std / sqrt(n)) of each metric M over the ok runs (docs/outputs.md).");
+  cmd->add_option("dir", options.dir, "A sweep directory <out>/<name> (sweep-plan.yaml and sweep.csv)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--by", options.by, "Group by these swept keys (paths or run-id labels), comma-separated")
+      ->delimiter(',')
+      ->type_name("KEY,...");
+  cmd->add_option("-o,--out", options.out, "Write the CSV to FILE instead of standard output")->type_name("FILE");
+}
+
+int summarize_command(const SummarizeOptions& options) {
+  std::string csv;
+  try {
+    const SweepPlan plan = read_plan(options.dir);
+    const std::vector<std::string> keys = summary_keys(plan, options.by);
+    const std::string sweep_csv = (std::filesystem::path(options.dir) / kSweepCsvFile).string();
+    if (!std::filesystem::is_regular_file(sweep_csv)) {
+      throw ConfigError(fmt::format("{}: no sweep.csv (an incomplete sweep? run it with --resume, or `fdcmac merge` its "
+                                    "shards)", options.dir));
+    }
+    csv = summarize_sweep(read_file(sweep_csv), keys);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "fdcmac: error: {}\n", e.what());
+    return kExitBadInput;
+  }
+  if (options.out.empty()) {
+    print_out("{}", csv);
+    flush_out();
+    return kExitOk;
+  }
+  try {
+    write_file_atomically(options.out, csv);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "fdcmac: error: {}\n", e.what());
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace fdcmac::cli

@@ -1,0 +1,144 @@
+// The sweep summary (experiment/sweep_summary, sample_statistics): against numpy and scipy
+// (tests/data/sweep_summary/expected.json, written by make_expected.py there from sweep.csv), by
+// hand, and through `fdcmac summarize` and a replicated sweep.
+#include "fdcmac/experiment/sweep_summary.hpp"
+#include "fdcmac/experiment/sample_statistics.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include <catch2/catch.hpp>
+
+#include "fdcmac/io/csv.hpp"
+#include "fdcmac/io/json.hpp"
+#include "test_util.hpp"
+
+using namespace fdcmac;
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kData = std::string(FDCMAC_TEST_DATA_DIR) + "/sweep_summary";
+
+double cell_of(const CsvRows& csv, std::size_t row, const std::string& column) {
+  for (std::size_t c = 0; c < csv.header.size(); ++c) {
+    if (csv.header[c] == column) {
+      double v = std::nan("");
+      if (!parse_number(csv.rows[row][c], v)) return std::nan("");
+      return v;
+    }
+  }
+  FAIL("no column " << column);
+  return 0;
+}
+
+SweepPlan plan_of(std::vector<std::string> keys) {
+  SweepPlan p;
+  p.name = "s";
+  p.keys = std::move(keys);
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("sample statistics: by hand, and the Student t quantiles of scipy", "[summary]") {
+  // 1, 2, 3, 4: mean 2.5, s² = (2.25 + 0.25 + 0.25 + 2.25)/3 = 5/3, half-width t(0.975, 3)·s/2.
+  const SampleStats s = sample_stats({1.0, 2.0, 3.0, 4.0});
+  CHECK(s.n == 4);
+  CHECK(s.mean == 2.5);
+  CHECK(s.std_dev == Approx(std::sqrt(5.0 / 3.0)).epsilon(1e-15));
+  CHECK(s.min == 1.0);
+  CHECK(s.max == 4.0);
+  CHECK(s.ci95_hi - s.mean == Approx(3.182446305284263 * std::sqrt(5.0 / 3.0) / 2.0).epsilon(1e-12));
+  const SampleStats one = sample_stats({7.0});
+  CHECK(one.mean == 7.0);
+  CHECK(std::isnan(one.std_dev));
+  CHECK(std::isnan(one.ci95_lo));
+  CHECK(std::isnan(sample_stats({}).mean));
+  // Closed forms: t(p, 1) = tan(π(p − ½)); t(p, 2) = (2p − 1)·√(2 / (4p(1 − p))).
+  const double pi = std::acos(-1.0);
+  CHECK(student_t_975(1) == Approx(std::tan(pi * 0.475)).epsilon(1e-13));
+  CHECK(student_t_975(2) == Approx(0.95 * std::sqrt(2.0 / (4.0 * 0.975 * 0.025))).epsilon(1e-13));
+  // scipy (its own quantile is good to about 2e-11 relative: the closed forms above).
+  const Json expected = parse_json(test::read_text(kData + "/expected.json"), "expected.json");
+  for (const auto& [dof, t] : expected["t975"].items()) {
+    CAPTURE(dof);
+    CHECK(student_t_975(std::stoul(dof)) == Approx(t.get<double>()).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("sweep summary: a synthetic sweep's groups match numpy and scipy", "[summary]") {
+  const SweepPlan plan = plan_of({"controller.gain", "replicate"});
+  REQUIRE(has_replicates(plan));
+  const std::vector<std::string> keys = summary_keys(plan, {});
+  CHECK(keys == std::vector<std::string>{"controller.gain"});
+  const CsvRows csv = parse_csv_rows(summarize_sweep(test::read_text(kData + "/sweep.csv"), keys));
+  REQUIRE(csv.rows.size() == 2);
+  CHECK(csv.header.front() == "controller.gain");
+  const Json expected = parse_json(test::read_text(kData + "/expected.json"), "expected.json");
+  for (std::size_t row = 0; row < 2; ++row) {
+    const std::string gain = csv.rows[row][0];
+    CAPTURE(gain);
+    const Json& g = expected[gain];
+    for (const char* count : {"runs", "ok", "diverged"}) CHECK(cell_of(csv, row, count) == g[count].get<double>());
+    for (const char* metric : {"rms_q_err_1_rad", "max_tau_1_Nm", "rms_cmac_f_err"}) {
+      CAPTURE(metric);
+      if (!g.contains(metric)) {  // no ok run has it: empty cells
+        CHECK(std::isnan(cell_of(csv, row, std::string("mean_") + metric)));
+        continue;
+      }
+      for (const char* stat : {"mean", "std", "min", "max", "ci95_lo", "ci95_hi"}) {
+        CAPTURE(stat);
+        CHECK(cell_of(csv, row, fmt::format("{}_{}", stat, metric)) == Approx(g[metric][stat].get<double>()).epsilon(1e-12));
+      }
+    }
+  }
+  // iteration and samples are not metrics; run_dir is not either.
+  for (const auto& h : csv.header) CHECK_THAT(h, !Contains("iteration") && !Contains("samples") && !Contains("run_dir"));
+}
+
+TEST_CASE("sweep summary: --by groups by the keys given, by path or label, and refuses others", "[summary]") {
+  const SweepPlan plan = plan_of({"plant.disturbance.std", "controller.type", "replicate"});
+  CHECK(summary_keys(plan, {"type"}) == std::vector<std::string>{"controller.type"});
+  CHECK(summary_keys(plan, {"controller.type", "std"}) == std::vector<std::string>{"plant.disturbance.std", "controller.type"});
+  CHECK_THAT(test::config_error_of([&] { summary_keys(plan, {"controller.gain"}); }),
+             Contains("--by controller.gain: not a swept key of sweep 's' (swept: plant.disturbance.std, controller.type, replicate)"));
+  CHECK_FALSE(has_replicates(plan_of({"controller.gain"})));
+}
+
+TEST_CASE("summarize: a replicated sweep writes sweep-summary.csv, and the command prints it", "[summary][cli]") {
+  test::TempDir dir("summary");
+  test::write_text(dir.file("s.yaml"),
+                   "iterations: 2\ntask: {section_time: 0.25}\nsim: {dt: 0.005}\ncontroller: {type: computed_torque}\n"
+                   "plant: {sensor_noise: {q_std: 1e-3}}\n"
+                   "sweep:\n  controller.gain: [1, 5]\n  seed: {count: 3}\n");
+  const auto run = test::run_cli("run " + dir.file("s.yaml") + " --out " + dir.file("out") + " -j 2 --quiet", dir);
+  INFO(run.output);
+  REQUIRE(run.status == 0);
+  const std::string sweep_dir = dir.file("out/s");
+  const std::string written = test::read_text(sweep_dir + "/sweep-summary.csv");
+  const CsvRows csv = parse_csv_rows(written);
+  REQUIRE(csv.rows.size() == 2);
+  CHECK(cell_of(csv, 0, "runs") == 3);
+  // The replicates differ (each its own noise), and the summary is of them.
+  const CsvRows sweep = parse_csv_rows(test::read_text(sweep_dir + "/sweep.csv"));
+  std::vector<double> first;
+  for (std::size_t r = 0; r < 3; ++r) first.push_back(cell_of(sweep, r, "rms_q_err_1_rad"));
+  CHECK(first[0] != first[1]);
+  CHECK(cell_of(csv, 0, "mean_rms_q_err_1_rad") == Approx(sample_stats(first).mean).epsilon(1e-15));
+
+  const auto printed = test::run_cli("summarize " + sweep_dir, dir);
+  CHECK(printed.status == 0);
+  CHECK(printed.output == written);
+  const auto by = test::run_cli("summarize " + sweep_dir + " --by replicate --out " + dir.file("by.csv"), dir);
+  CHECK(by.status == 0);
+  CHECK(parse_csv_rows(test::read_text(dir.file("by.csv"))).rows.size() == 3);
+
+  const auto bad = test::run_cli("summarize " + sweep_dir + " --by controller.kp --out " + dir.file("bad.csv"), dir);
+  CHECK(bad.status == 2);
+  CHECK_THAT(bad.output, Contains("--by controller.kp: not a swept key of sweep 's' (swept: controller.gain, replicate)"));
+  CHECK_FALSE(fs::exists(dir.file("bad.csv")));
+  const auto not_sweep = test::run_cli("summarize " + dir.path().string(), dir);
+  CHECK(not_sweep.status == 2);
+}
