@@ -172,14 +172,17 @@ def replicated_section(name, title, param_text, unit, keys, rows):
             else:
                 higher += 1
             if x == values[-1]:
-                worst = (f"; at {x} {unit}: {fmt(diff, 1e3)} ± {fmt(half, 1e3, 2)} mm (p = {p:.2g}, {n} pairs)"
+                p_text = "p < 1e-15" if p < 1e-15 else f"p = {p:.2g}"  # 1 − CDF underflows below
+                worst = (f"; at {x} {unit}: {fmt(diff, 1e3)} ± {fmt(half, 1e3, 2)} mm ({p_text}, {n} pairs)"
                          if n >= 2 else f"; at {x} {unit}: {n} pairs with both ok")
         return (f"- {a} against {b}: significantly lower error at {lower} of {len(values)} values, no significant "
                 f"difference at {same}, significantly higher at {higher}{worst}.")
 
     out.append(f"Comparisons (paired t test over the {len(reps)} replicates of the difference in max position "
                f"error, two-sided, {ALPHA:g} level, at each {param_text}; a pair with a diverged run is left out; "
-               f"the difference a − b at the largest value with its 95 % CI):")
+               f"where the replicates are identical (no random element acts, e.g. a zero standard deviation) "
+               f"the difference is exact and counts by its sign; the difference a − b at the largest value "
+               f"with its 95 % CI):")
     out.append("")
     out += [compare(a, b) for a, b in compared_pairs(variants)]
     out.append("")

@@ -78,7 +78,8 @@ std::vector<ThesisConfig> thesis_configs(const std::string& study = "thesis") {
       c.group = group;
       c.name = doc["name"] ? doc["name"].as<std::string>() : f.stem().string();
       c.sweep = static_cast<bool>(doc["sweep"]);
-      c.replicated = c.sweep && doc["sweep"]["seed"].IsMap() && doc["sweep"]["seed"]["count"];
+      const YAML::Node seed = c.sweep && doc["sweep"].IsMap() ? doc["sweep"]["seed"] : YAML::Node();
+      c.replicated = seed.IsDefined() && seed.IsMap() && seed["count"].IsDefined();
       c.computed_torque = doc["controller"] && doc["controller"]["type"] &&
                           doc["controller"]["type"].as<std::string>() == "computed_torque";
       out.push_back(c);

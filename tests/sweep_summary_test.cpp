@@ -51,6 +51,11 @@ TEST_CASE("sample statistics: by hand, and the Student t quantiles of scipy", "[
   CHECK(s.min == 1.0);
   CHECK(s.max == 4.0);
   CHECK(s.ci95_hi - s.mean == Approx(3.182446305284263 * std::sqrt(5.0 / 3.0) / 2.0).epsilon(1e-12));
+  // Equal values: exactly that mean, exactly zero spread (a plain Σx/n of 20 × 0.1 is not 0.1).
+  const SampleStats equal = sample_stats(std::vector<double>(20, 0.1));
+  CHECK(equal.mean == 0.1);
+  CHECK(equal.std_dev == 0.0);
+  CHECK(equal.ci95_lo == 0.1);
   const SampleStats one = sample_stats({7.0});
   CHECK(one.mean == 7.0);
   CHECK(std::isnan(one.std_dev));

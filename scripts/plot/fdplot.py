@@ -398,15 +398,23 @@ def t_quantile(p, dof):
     return 0.5 * (lo + hi)
 
 
+def _mean_sd(v):
+    """Mean and sample std shifted by the first value (as fdcmac's sample_statistics): equal
+    values give exactly their value and a std of exactly 0."""
+    d = v - v[0]
+    return float(v[0] + d.mean()), (float(d.std(ddof=1)) if len(v) >= 2 else math.nan)
+
+
 def mean_ci(values, level=0.95):
     """(mean, half-width of the Student t confidence interval of the mean) of the finite values;
     half-width nan for fewer than two."""
     v = np.asarray([x for x in values if math.isfinite(x)], dtype=float)
     if len(v) == 0:
         return math.nan, math.nan
+    mean, sd = _mean_sd(v)
     if len(v) < 2:
-        return float(v.mean()), math.nan
-    return float(v.mean()), t_quantile(0.5 + level / 2, len(v) - 1) * float(v.std(ddof=1)) / math.sqrt(len(v))
+        return mean, math.nan
+    return mean, t_quantile(0.5 + level / 2, len(v) - 1) * sd / math.sqrt(len(v))
 
 
 def paired_t(a, b):
@@ -416,7 +424,7 @@ def paired_t(a, b):
     n = len(d)
     if n < 2:
         return n, (float(d.mean()) if n else math.nan), math.nan, math.nan
-    mean, sd = float(d.mean()), float(d.std(ddof=1))
+    mean, sd = _mean_sd(d)
     half = t_quantile(0.975, n - 1) * sd / math.sqrt(n)
     if sd == 0:
         return n, mean, half, (1.0 if mean == 0 else 0.0)

@@ -18,9 +18,11 @@ SampleStats sample_stats(const std::vector<double>& values) {
   SampleStats s{values.size(), nan, nan, nan, nan, nan, nan};
   if (values.empty()) return s;
   const double n = static_cast<double>(values.size());
-  double sum = 0.0;
-  for (double v : values) sum += v;
-  s.mean = sum / n;
+  // Shifted by the first value, x̄ = x₀ + Σ(x − x₀)/n: replicates that are all equal (a source
+  // that does not act at this setting) give exactly their value and a std of exactly 0.
+  double shifted = 0.0;
+  for (double v : values) shifted += v - values.front();
+  s.mean = values.front() + shifted / n;
   s.min = *std::min_element(values.begin(), values.end());
   s.max = *std::max_element(values.begin(), values.end());
   if (values.size() < 2) return s;
