@@ -5,7 +5,9 @@
 # deadzone on ‖z‖ is meant to help: the robust variant here is method 3 with a deadzone of 0.01
 # on C_F, the size of the noise in z at q̇ noise 0.01 rad/s (with the payload, ‖z‖ is a few
 # 1e-2 in late laps; on the payload-free thesis path about 2.7e-3, docs/cmac.md §8). Other
-# controllers as in a1_friction.yaml. docs/BEYOND.md.
+# controllers as in a1_friction.yaml. Every point is run for 20 replicates (issue 14), each with its
+# own noise sequence, the same for every controller and noise level (common random numbers;
+# docs/seeds.md). docs/BEYOND.md.
 name: e_sensor_noise
 iterations: 50
 arm: {m1: 0.6, m2: 0.6, l1: 1.0, l2: 1.0, payload: 1.0}
@@ -19,7 +21,7 @@ controller:
   lambda: 1.38
   kd: [4.8, 2.2]
 plant:
-  sensor_noise: {q_std: 1.0e-4, dq_std: 1.0e-3, seed: 1}
+  sensor_noise: {q_std: 1.0e-4, dq_std: 1.0e-3}
 output: {trace_iterations: [1, -1], trace_stride: 10}
 sweep:
   plant.sensor_noise.dq_std: [0, 0.001, 0.003, 0.01, 0.03]
@@ -27,3 +29,4 @@ sweep:
     controller.type: [forward_cmac, forward_cmac, forward_cmac, computed_torque, computed_torque, slotine_li]
     controller.gain: [0.5, 5, 0.5, 0.5, 5, 0.5]
     controller.cmac_f.deadzone: [0, 0, 0.01, 0, 0, 0]
+  seed: {count: 20}

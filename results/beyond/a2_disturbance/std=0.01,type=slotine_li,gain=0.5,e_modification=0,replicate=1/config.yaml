@@ -1,0 +1,51 @@
+# fdcmac resolved experiment config: every key with the value used (docs/config.md)
+name: "a2_disturbance_std-0.01_type-slotine_li_gain-0.5_e_modification-0_replicate-1"
+iterations: 50
+seed: 1
+replicate: 1
+arm:
+  m1: 0.6
+  m2: 0.6
+  l1: 1
+  l2: 1
+  payload: 0
+model:
+  m1: 0.6
+  m2: 0.6
+  l1: 1
+  l2: 1
+task:
+  center: [0, 1.2]
+  side: 0.2
+  accel: 0.1
+  section_time: 1
+  direction: ccw
+plant:
+  gravity: 0
+  friction:
+    viscous: [0.05, 0.05]
+    coulomb: [0.02, 0.02]
+    smoothing: 0.01
+  disturbance:
+    type: random
+    std: [0.01, 0.01]
+    bandwidth: 2
+    components: 32
+    seed: 4335495401242199210
+sim:
+  dt: 0.001
+  control_period: 0.001
+  max_joint_speed: 50
+  max_torque: 10000
+controller:
+  type: slotine_li
+  gain: 0.5
+  model: nominal
+  feedforward: true
+  lambda: 1.38
+  kd: [4.8, 2.2]
+  adaptation: [1000, 1000, 1000, 10, 10]
+  param_floor: 0.2
+output:
+  trace_iterations: [1, -1]
+  trace_stride: 10
