@@ -3,6 +3,7 @@
 // and interrupted then resumed; provenance in every run and sweep directory, written before
 // summary.json, with the resumed runs listed; compare passes over it.
 #include "fdcmac/experiment/provenance.hpp"
+#include "fdcmac/experiment/experiment.hpp"
 
 #include <filesystem>
 #include <regex>
@@ -112,3 +113,21 @@ TEST_CASE("provenance: a replicated random sweep is byte-identical at -j 1, -j 2
   CHECK(again["sweep"]["runs_run"] == Json::array({"gain=1,replicate=2", "gain=5,replicate=1"}));
   CHECK(again["sweep"]["runs_resumed"].size() == 4);
 }
+
+TEST_CASE("provenance: written before summary.json, so a run whose provenance fails has no summary", "[provenance]") {
+  test::TempDir dir("provenance-order");
+  const ExperimentConfig config = parse_experiment(
+      YamlDocument::from_string("iterations: 1\ntask: {section_time: 0.1, side: 0.02}\n", "p.yaml"), "p");
+  const ExperimentResult result = run_experiment(config);
+  const fs::path run = dir.path() / "p";
+  write_run(run.string(), config, result, Invocation{{"fdcmac"}, {}, "t0"});
+  CHECK(fs::is_regular_file(run / "provenance.json"));
+  CHECK(fs::is_regular_file(run / "summary.json"));
+  // A directory in the way of provenance.json: its write fails, and summary.json (written after
+  // it, and removed first) is not there to vouch for the run.
+  fs::remove(run / "provenance.json");
+  fs::create_directories(run / "provenance.json" / "in-the-way");
+  CHECK_THROWS(write_run(run.string(), config, result));
+  CHECK_FALSE(fs::exists(run / "summary.json"));
+}
+
