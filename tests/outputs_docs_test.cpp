@@ -39,6 +39,7 @@ std::unique_ptr<Controller> forward_cmac(bool robust) {
   ForwardCmacParams p = test::small_params(3);
   if (robust) {
     for (CmacNetworkParams* n : {&p.cmac_m, &p.cmac_f}) n->robust = RobustUpdateParams{0.1, 0.01, 1.0};
+    p.trained_fraction = true;  // the other beyond-the-thesis column of forward_cmac
   }
   return std::make_unique<ForwardCmac>(Arm(ArmParams{}), p);
 }

@@ -16,13 +16,13 @@ namespace {
 // Median ns per control step of the controller alone, on the reference path with a small
 // tracking error (as in a converged run), over one lap of control steps.
 double controller_ns(const ExperimentConfig& config, int repeats) {
-  const SquareTask task(config.task, config.plant());
-  const int steps = static_cast<int>(task.lap_time() / config.sim.control_period + 0.5);
+  const std::unique_ptr<Path> task = make_path(config.path, config.task, config.plant());
+  const int steps = static_cast<int>(task->lap_time() / config.sim.control_period + 0.5);
   std::vector<ControlInput> inputs(static_cast<std::size_t>(steps));
   for (int k = 0; k < steps; ++k) {
     ControlInput& in = inputs[static_cast<std::size_t>(k)];
     in.t = k * config.sim.control_period;
-    in.ref = task.joint(in.t);
+    in.ref = task->joint(in.t);
     in.q = in.ref.q + Vec2(1e-3, -2e-3);
     in.dq = in.ref.dq + Vec2(-1e-3, 1e-3);
   }
@@ -42,14 +42,14 @@ double controller_ns(const ExperimentConfig& config, int repeats) {
 // Median ns of one RK4 plant step (four evaluations of the forward dynamics).
 double plant_ns(const ExperimentConfig& config, int repeats) {
   const Arm plant(config.plant());
-  const SquareTask task(config.task, config.plant());
+  const std::unique_ptr<Path> task = make_path(config.path, config.task, config.plant());
   const Vec2 tau(0.05, 0.02);
   auto f = [&](const Vec4& s) { return plant.state_derivative(s, tau); };
   std::vector<double> samples;
   const int steps = 200000;
   for (int r = 0; r < repeats; ++r) {
     Vec4 x;
-    x << task.joint(0.0).q, Vec2::Zero();
+    x << task->joint(0.0).q, Vec2::Zero();
     const auto t0 = Clock::now();
     for (int k = 0; k < steps; ++k) x = rk4_step(x, config.sim.dt, f);
     const auto t1 = Clock::now();

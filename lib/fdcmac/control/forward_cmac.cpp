@@ -61,6 +61,7 @@ ForwardCmac::ForwardCmac(const Arm& model, const ForwardCmacParams& params)
       cf_(params.cmac_f, 2, "cmac_f", 3, network_gains(params.gains, 3, 2), params.control_period, params.leakage_active_only) {
   const double tc = params.control_period;
   if (!std::isfinite(tc) || tc <= 0.0) throw std::invalid_argument("ForwardCmac: control_period must be > 0");
+  if (params.trained_fraction) trained_m_.emplace(cm_.cmac().rows());
   if (!std::isfinite(params.alpha) || params.alpha < 0.0) throw std::invalid_argument("ForwardCmac: alpha must be >= 0");
   if (!std::isfinite(params.pd_floor) || params.pd_floor <= 0.0) throw std::invalid_argument("ForwardCmac: pd_floor must be > 0");
   for (int i = 0; i < 5; ++i) {
@@ -96,23 +97,30 @@ Vec2 ForwardCmac::compute(const ControlInput& in) {
   cf_.evaluate(yf);
   const Vec2 tau = control_law(in, ym, yf);
 
-  // The weight step of both networks (eq. 2.5.0.19), then the projection of C_M's.
+  // The weight step of both networks (eq. 2.5.0.19), then the projection of C_M's; none once
+  // learning is frozen (controller.learning_until).
   StepTerms& t = terms_;
   ++control_steps_lap_;
-  cm_.prepare_step(t.z_norm, t.epsilon.data(), t.g.data(), t.y.data());
-  cf_.prepare_step(t.z_norm, t.epsilon.data() + 3, t.g.data() + 3, t.y.data() + 3);
-  t.in_deadzone = {cm_.in_deadzone(), cf_.in_deadzone()};
-  t.emod_nu = {cm_.emod_nu(), cf_.emod_nu()};
-  t.phi_m_sq = cm_.phi_squared();
-  t.phi_f_sq = cf_.phi_squared();
-  t.rejected = cm_.step_valid() && projection_rejects();
-  if (t.rejected) {
-    ++rejections_lap_;
-    ++rejections_total_;
+  const bool learning = params_.learning_until == 0 || lap_ <= params_.learning_until;
+  if (learning) {
+    cm_.prepare_step(t.z_norm, t.epsilon.data(), t.g.data(), t.y.data());
+    cf_.prepare_step(t.z_norm, t.epsilon.data() + 3, t.g.data() + 3, t.y.data() + 3);
+    t.in_deadzone = {cm_.in_deadzone(), cf_.in_deadzone()};
+    t.emod_nu = {cm_.emod_nu(), cf_.emod_nu()};
+    t.phi_m_sq = cm_.phi_squared();
+    t.phi_f_sq = cf_.phi_squared();
+    t.rejected = cm_.step_valid() && projection_rejects();
+    if (t.rejected) {
+      ++rejections_lap_;
+      ++rejections_total_;
+    } else {
+      cm_.apply();  // nothing when a decay factor was invalid
+    }
+    cf_.apply();
   } else {
-    cm_.apply();  // nothing when a decay factor was invalid
+    t.rejected = false;
   }
-  cf_.apply();
+  if (trained_m_) trained_m_->visit(cm_.activation(), learning && cm_.step_valid() && !t.rejected);
 
   non_finite_ = !tau.allFinite() || !std::isfinite(ym[0] + ym[1] + ym[2] + yf[0] + yf[1]);
   return tau;
@@ -201,9 +209,17 @@ void ForwardCmac::lap_columns(ColumnSink& out) const {
   const double steps = static_cast<double>(control_steps_lap_);
   cm_.lap_columns(out, steps);
   cf_.lap_columns(out, steps);
+  if (trained_m_) {
+    out.put("cmac_m_trained_fraction", "—",
+            "of this lap's active C_M rows (over control steps and layers), the fraction updated in an earlier lap "
+            "(with `trained_fraction`)",
+            trained_m_->fraction());
+  }
 }
 
 void ForwardCmac::start_lap() {
+  ++lap_;
+  if (trained_m_) trained_m_->start_lap();
   const CmacStatistics sm = cm_.cmac().statistics(), sf = cf_.cmac().statistics();
   rejections_lap_ = 0;
   clamped_lap_start_ = sm.clamped_inputs + sf.clamped_inputs;

@@ -29,6 +29,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,7 @@
 
 #include "fdcmac/cmac/cmac.hpp"
 #include "fdcmac/control/cmac_network.hpp"
+#include "fdcmac/control/trained_cells.hpp"
 #include "fdcmac/control/controller.hpp"
 #include "fdcmac/control/forward_model_view.hpp"
 #include "fdcmac/model/arm.hpp"
@@ -65,6 +67,12 @@ struct ForwardCmacParams {
   // starts from the model and learns its residual; the thesis's Ĉ_F = C_F's output when false.
   bool cmac_f_model_prior = false;
   double control_period = 1e-3;       // s: Tc, the Euler step of the weights
+  // Beyond the thesis: learn in laps 1 … learning_until only, then freeze both networks (no
+  // weight step, no leakage, no projection); 0 learns throughout.
+  long long learning_until = 0;
+  // Beyond the thesis: report per lap the fraction of C_M's active rows trained in an earlier
+  // lap (TrainedCells, column cmac_m_trained_fraction).
+  bool trained_fraction = false;
   CmacNetworkParams cmac_m;           // 3 outputs
   CmacNetworkParams cmac_f;           // 2 outputs
   // Performance only, not a config key: compute one activation for both networks when their
@@ -129,6 +137,8 @@ class ForwardCmac final : public Controller, public ForwardModelSource {
   std::uint64_t rejections_total_ = 0, rejections_lap_ = 0;
   std::uint64_t clamped_lap_start_ = 0;
   std::uint64_t control_steps_lap_ = 0;
+  std::optional<TrainedCells> trained_m_;  // with params.trained_fraction
+  long long lap_ = 0;  // the current lap: start_lap() is called before lap 1 and after every lap
   bool non_finite_ = false;
 };
 

@@ -250,6 +250,15 @@ const ConfigSection<ForwardCmacConfig>& forward_cmac_section() {
               "−M̂⁻¹(V̂ + Ĝ) and learns only its residual (the update law is unchanged: ∂Ĉ_F/∂ŵ is the same); `none` is "
               "the thesis's Ĉ_F = C_F's output. Recorded only when `model`"})
         .when([](const F& c) { return c.cmac_f_prior != CmacFPrior::none; });
+    s.integer("learning_until", &F::learning_until, 0, 100000,
+              {"beyond the thesis: learn in laps 1 … N only, then freeze both networks (no weight step, leakage or "
+               "projection), e.g. to test a learned model on a new path (`task.path_schedule`); 0 learns throughout. "
+               "Recorded only when not 0"})
+        .when([](const F& c) { return c.learning_until != 0; });
+    s.boolean("trained_fraction", &F::trained_fraction,
+              {"beyond the thesis: add the per-lap column `cmac_m_trained_fraction` (of the lap's active C_M rows, the "
+               "fraction trained in an earlier lap: how much of a new path the old one trained). Recorded only when true"})
+        .when([](const F& c) { return c.trained_fraction; });
     s.section("cmac_m", &F::cmac_m, cmac_network_section(kCmacMOutputs), {"the network C_M, 3 outputs (M⁻¹) [E4]"}, false);
     s.section("cmac_f", &F::cmac_f, cmac_network_section(kCmacFOutputs), {"the network C_F, 2 outputs (−M⁻¹V) [E4]"}, false);
     return s;
@@ -271,6 +280,8 @@ ForwardCmacParams forward_cmac_params(const ForwardCmacConfig& c, double control
   p.cmac_f_model_prior = c.cmac_f_prior == CmacFPrior::model;
   p.feedforward = c.feedforward;
   p.control_period = control_period;
+  p.learning_until = c.learning_until;
+  p.trained_fraction = c.trained_fraction;
   p.cmac_m = network_params(c.cmac_m, kCmacMOutputs);
   p.cmac_f = network_params(c.cmac_f, kCmacFOutputs);
   return p;

@@ -60,6 +60,8 @@ struct ForwardCmacConfig final : ControllerConfigBase<ForwardCmacConfig> {
   double pd_floor = 1e-2;  // 1/(kg·m²)
   Leakage leakage = Leakage::whole;
   CmacFPrior cmac_f_prior = CmacFPrior::none;  // beyond the thesis
+  long long learning_until = 0;                // beyond the thesis: freeze learning after this lap; 0 never
+  bool trained_fraction = false;               // beyond the thesis: the cmac_m_trained_fraction column
   CmacNetworkConfig cmac_m = default_cmac_network();
   CmacNetworkConfig cmac_f = default_cmac_network();
 };

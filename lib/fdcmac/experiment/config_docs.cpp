@@ -23,11 +23,23 @@ std::string controller_blocks() {
   return s;
 }
 
+// The square's keys and the path keys, then one table per other kind of path.
+std::string task_blocks() {
+  std::vector<KeyDoc> rows = path_schedule_docs("task.");
+  for (auto& row : task_section().docs("task.", SquareTaskParams{})) rows.insert(rows.end() - 1, row);
+  std::string s = key_table(rows);
+  for (PathKind kind : {PathKind::circle, PathKind::figure_eight, PathKind::polygon, PathKind::waypoints, PathKind::file,
+                        PathKind::joint_sinusoids, PathKind::random}) {
+    s += fmt::format("\n### `task.path: {}`\n\n{}", path_kind_name(kind), key_table(path_docs(kind, "task.")));
+  }
+  return s;
+}
+
 std::string limits_table() {
   std::string s = "| limit | value | keys |\n|---|---|---|\n";
   s += fmt::format("| run name | {} characters (NAME_MAX: it names the run directory) | `name` |\n", kMaxNameLength);
-  s += fmt::format("| plant steps per lap, 12·`task.section_time` / `sim.dt` | {:.0f} (the reference is sampled once per lap "
-                   "step, 96 bytes each) | `sim.dt`, `task.section_time` |\n", kMaxLapSteps);
+  s += fmt::format("| plant steps per lap, the lap time (the square's 12·`task.section_time`) / `sim.dt` | {:.0f} (the reference is sampled once per lap "
+                   "step, 96 bytes each) | `sim.dt`, `task.section_time`, `task.period` |\n", kMaxLapSteps);
   s += fmt::format("| plant steps per run, `iterations` × steps per lap | {:.0f} | `iterations`, `sim.dt` |\n", kMaxRunSteps);
   s += fmt::format("| rows of trace.csv per run, traced laps × steps per lap / `trace_stride` | {:.0f} | `output.trace_stride` |\n",
                    kMaxTraceRows);
@@ -52,7 +64,7 @@ std::vector<std::pair<std::string, std::string>> config_docs_blocks() {
       {"top", key_table(top_section().docs("", ExperimentConfig{}))},
       {"arm", key_table(arm)},
       {"model", key_table(arm_section(true).docs("model.", ArmParams{}))},
-      {"task", key_table(task_section().docs("task.", SquareTaskParams{}))},
+      {"task", task_blocks()},
       {"plant", key_table(plant_section().docs("plant.", PlantConfig{}))},
       {"sim", key_table(sim_section().docs("sim.", SimConfig{}))},
       {"controllers", controller_blocks()},

@@ -14,10 +14,22 @@
 #include "fdcmac/io/json.hpp"
 
 namespace fdcmac {
+
+ConfiguredPaths make_paths(const ExperimentConfig& config) {
+  ConfiguredPaths out;
+  out.owned.push_back(make_path(config.path, config.task, config.plant()));
+  out.schedule.push_back({1, out.owned.back().get()});
+  for (const PathScheduleEntry& e : config.path_schedule) {
+    out.owned.push_back(make_path(e.path, config.task, config.plant()));
+    out.schedule.push_back({static_cast<int>(e.from_iteration), out.owned.back().get()});
+  }
+  return out;
+}
+
 ExperimentResult run_experiment(const ExperimentConfig& config) {
   const auto start = std::chrono::steady_clock::now();
   Plant plant(config.plant(), config.plant_config.options);
-  const SquareTask task(config.task, config.plant());
+  const ConfiguredPaths paths = make_paths(config);
   std::unique_ptr<Controller> controller = make_controller(config);
   SimulationOptions options;
   options.dt = config.sim.dt;
@@ -28,7 +40,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config) {
   options.recorder.trace_iterations = config.traced_iterations();
   options.recorder.trace_stride = static_cast<int>(config.output.trace_stride);
   ExperimentResult result;
-  result.simulation = simulate(plant, task, *controller, options);
+  result.simulation = simulate(plant, paths.schedule, *controller, options);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

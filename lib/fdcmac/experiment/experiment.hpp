@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <vector>
 #include <string>
 
 #include "fdcmac/experiment/experiment_config.hpp"
@@ -18,6 +20,14 @@ struct ExperimentResult {
 };
 
 ExperimentResult run_experiment(const ExperimentConfig& config);
+
+// The configured path and the scheduled ones (task.path, task.path_schedule), built on the real
+// plant's arm, and the schedule that simulate() takes (pointing into `owned`).
+struct ConfiguredPaths {
+  std::vector<std::unique_ptr<Path>> owned;
+  std::vector<ScheduledPath> schedule;
+};
+ConfiguredPaths make_paths(const ExperimentConfig& config);
 
 // FNV-1a 64-bit hash of the resolved config text, as 16 hex digits (config_text_hash(to_yaml)).
 std::string config_hash(const ExperimentConfig& config);

@@ -70,7 +70,7 @@ const ConfigSection<ExperimentConfig>& output_section() {
              [](const E& c) { return fmt::format("{}", c.output.trace_stride); })
         .note(fmt::format("at most {:.0f} rows of trace.csv per run ([limits](#limits))", kMaxTraceRows))
         .then([](MapReader& r, E& c) {
-          const double lap_steps = std::round(12.0 * c.task.section_time / c.sim.dt);
+          const double lap_steps = std::round(c.lap_time() / c.sim.dt);
           const std::size_t laps = c.traced_iterations().size();
           const double rows = static_cast<double>(laps) * std::ceil(lap_steps / static_cast<double>(c.output.trace_stride));
           if (rows > kMaxTraceRows) {
@@ -94,37 +94,6 @@ const ConfigSection<ExperimentConfig>& payload_section() {
   static const ConfigSection<ExperimentConfig> section = [] {
     ConfigSection<ExperimentConfig> s;
     s.number("payload", &ExperimentConfig::payload, NumberRange::non_negative(), {"mass added to the real plant's m2 only [E6]", "kg"});
-    return s;
-  }();
-  return section;
-}
-
-// side = 2·accel·T² (accelerate T, cruise T, decelerate T): any one follows from the others.
-const ConfigSection<SquareTaskParams>& task_section() {
-  using P = SquareTaskParams;
-  static const ConfigSection<P> section = [] {
-    ConfigSection<P> s;
-    s.point("center", &P::center, {"centre of the square `[x, y]`", "m"})
-        .default_is("`[0, 1.2]` [E11]")
-        .range_is("the whole path must be reachable on the branch q1 ∈ [0, π], q2 ∈ [−π, 0], away from the singularity");
-    s.number("side", &P::side, kPositive, {"side length", "m"});
-    s.number("accel", &P::accel, kPositive, {"magnitude of the acceleration and deceleration sections", "m/s²"});
-    s.number("section_time", &P::section_time, kPositive,
-             {"duration of each of the three sections of a side (accelerate, cruise, decelerate)", "s"})
-        .then([](MapReader& r, P& task) {
-          const bool has_side = r.has("side");
-          const bool has_accel = r.has("accel");
-          const double T2 = task.section_time * task.section_time;
-          if (has_side && !has_accel) task.accel = task.side / (2.0 * T2);
-          if (!has_side) task.side = 2.0 * task.accel * T2;
-          if (std::abs(task.side - 2.0 * task.accel * T2) > 1e-9 * task.side) {
-            r.fail("side", fmt::format("a side of {} m does not match accel = {} m/s² and section_time = {} s, which cover "
-                                       "2·accel·section_time² = {} m; give two of the three", task.side, task.accel,
-                                       task.section_time, 2.0 * task.accel * T2));
-          }
-        });
-    s.choice("direction", &P::counter_clockwise, {{"ccw", true}, {"cw", false}},
-             {"`ccw` (first side +x) or `cw` (first side +y), from the corner centre − (side/2, side/2)"});
     return s;
   }();
   return section;
@@ -208,14 +177,17 @@ void check_trackable(const ExperimentConfig& cfg, MapReader& arm, MapReader& tas
 // A lap that is too long, too short or not whole is blamed on task.section_time when that was
 // given and sim.dt was not, else on sim.dt.
 void check_run_size(const ExperimentConfig& cfg, MapReader& top, MapReader& task, MapReader& sim) {
-  const double lap_time = 12.0 * cfg.task.section_time;  // 4 sides × 3 sections
+  const double lap_time = cfg.lap_time();
   const double lap_steps = lap_time / cfg.sim.dt;
-  const bool blame_section = task.has("section_time") && (!sim.has("dt") || lap_steps < 1.0);
+  const bool square = cfg.path.kind == PathKind::square;
+  const bool blame_section = square && task.has("section_time") && (!sim.has("dt") || lap_steps < 1.0);
   auto fail = [&](const std::string& message) {
     if (blame_section) task.fail("section_time", message);
     sim.fail("dt", message);
   };
-  const std::string steps = fmt::format("a lap of 12·task.section_time = {} s in steps of sim.dt = {} s", lap_time, cfg.sim.dt);
+  const std::string steps = square ? fmt::format("a lap of 12·task.section_time = {} s in steps of sim.dt = {} s", lap_time, cfg.sim.dt)
+                                   : fmt::format("a lap of {} s (task.path: {}) in steps of sim.dt = {} s", lap_time,
+                                                 path_kind_name(cfg.path.kind), cfg.sim.dt);
   if (lap_steps < 1.0) fail(fmt::format("expected a lap of at least one plant step, got {} ({} steps)", steps, lap_steps));
   if (lap_steps > kMaxLapSteps) {
     fail(fmt::format("{} is {} plant steps per lap, more than the limit {} (the reference is sampled once per lap step, "
@@ -242,6 +214,8 @@ ArmParams ExperimentConfig::plant() const {
   p.m2 += payload;
   return p;
 }
+
+double ExperimentConfig::lap_time() const { return path_lap_time(path, task); }
 
 ControllerSetting ExperimentConfig::controller_setting() const { return ControllerSetting{plant(), model, sim.control_period}; }
 
@@ -281,8 +255,11 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   model.finish();
 
   MapReader task = top.child("task");
-  task_section().read(task, cfg.task);
-  check_trackable(cfg, arm, task);
+  read_path(task, cfg.path, cfg.task, cfg.plant());
+  cfg.path_schedule = read_path_schedule(task, cfg.task, cfg.lap_time(), cfg.plant());
+  bool uses_square = cfg.path.kind == PathKind::square;
+  for (const PathScheduleEntry& e : cfg.path_schedule) uses_square = uses_square || e.path.kind == PathKind::square;
+  if (uses_square) check_trackable(cfg, arm, task);
   task.finish();
 
   MapReader plant = top.child("plant");
@@ -317,7 +294,7 @@ std::string to_yaml(const ExperimentConfig& c) {
   line("model:");
   arm_section(true).write(c.model, "  ", s);
   line("task:");
-  task_section().write(c.task, "  ", s);
+  s += path_yaml(c.path, c.task, c.path_schedule, "  ");
   s += plant_section_yaml(c.plant_config);
   line("sim:");
   sim_section().write(c.sim, "  ", s);

@@ -15,6 +15,7 @@
 #include "fdcmac/model/arm.hpp"
 #include "fdcmac/control/controller_registry.hpp"
 #include "fdcmac/model/plant_config.hpp"
+#include "fdcmac/task/path_config.hpp"
 #include "fdcmac/task/square_task.hpp"
 #include "fdcmac/model/types.hpp"
 #include "fdcmac/io/config_schema.hpp"
@@ -40,31 +41,33 @@ struct ExperimentConfig {
   double payload = 0.0;     // kg added to the real plant's m2 only [E6]
   ArmParams model;          // the controller's nominal model; defaults to `arm`
   PlantConfig plant_config;  // gravity (copied into arm.gravity and model.gravity) and plant options
-  SquareTaskParams task;
+  SquareTaskParams task;     // the square's keys of `task:` (SPEC §2)
+  PathConfig path;           // task.path and, when not the square, that path's keys
+  std::vector<PathScheduleEntry> path_schedule;  // task.path_schedule
   SimConfig sim;
   ControllerSection controller;  // controller.type and every registered controller's config
   OutputConfig output;
 
   ArmParams plant() const;                  // arm with payload added to m2
+  double lap_time() const;                  // s: of task.path (every scheduled path has the same)
   int control_every() const;                // control_period / dt
   ControllerSetting controller_setting() const;  // what the controller factory needs
   std::vector<int> traced_iterations() const;  // resolved, 1-based, sorted, unique
 };
 
 // The declarations of the section keys (reading, resolved YAML, docs/config.md): the top-level
-// keys, the arm of `arm:` (or, `nominal`, of `model:`), `arm.payload`, `task:`, `sim:` and
+// keys, the arm of `arm:` (or, `nominal`, of `model:`), `arm.payload`, `sim:` and
 // `output:` (bound to the whole config: its ranges depend on `iterations` and the lap).
 const ConfigSection<ExperimentConfig>& top_section();
 const ConfigSection<ExperimentConfig>& output_section();
 const ConfigSection<ArmParams>& arm_section(bool nominal);
 const ConfigSection<ExperimentConfig>& payload_section();
-const ConfigSection<SquareTaskParams>& task_section();
 const ConfigSection<SimConfig>& sim_section();
 
 // Limits on what one run may ask for (docs/config.md "Limits"), refused when the config is read.
 // The run directory <out>/<name>/ must be a valid file name: NAME_MAX (255 on Linux) bytes.
 inline constexpr std::size_t kMaxNameLength = 255;
-// Plant steps in one lap (12·task.section_time / sim.dt): a bound on one lap, the unit of every
+// Plant steps in one lap (the lap time / sim.dt; the square's is 12·task.section_time): a bound on one lap, the unit of every
 // per-lap metric (the reference is tabulated up to 2^17 steps, evaluated beyond: no memory).
 inline constexpr double kMaxLapSteps = 2e7;
 // Plant steps in one run (iterations × steps per lap): about 10 minutes at 0.4 µs per step.

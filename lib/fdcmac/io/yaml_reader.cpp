@@ -332,6 +332,41 @@ std::vector<double> MapReader::numbers_or_one(const std::string& key, const std:
   return std::vector<double>(length, out);
 }
 
+std::vector<std::vector<double>> MapReader::number_rows(const std::string& key, const std::vector<std::vector<double>>& fallback,
+                                                        std::size_t row_length, std::size_t min_rows, const NumberRange& range) {
+  const YAML::Node* v = find(key);
+  if (v == nullptr) return fallback;
+  const std::string each = fmt::format("a list of {} numbers, each {}", row_length, range.describe());
+  if (!v->IsSequence() || v->size() < min_rows) type_error(key, *v, fmt::format("a list of at least {} entries, each {}", min_rows, each));
+  std::vector<std::vector<double>> out(v->size(), std::vector<double>(row_length));
+  for (std::size_t i = 0; i < v->size(); ++i) {
+    const YAML::Node row = (*v)[i];
+    if (!row.IsSequence() || row.size() != row_length) {
+      throw ConfigError(fmt::format("{}: {}[{}]: expected {}, got {}", doc_->where(key_path(key), row), key_path(key), i, each,
+                                    scalar_text(row)));
+    }
+    for (std::size_t j = 0; j < row_length; ++j) {
+      const YAML::Node item = row[j];
+      if (!item.IsScalar() || !YAML::convert<double>::decode(item, out[i][j]) || !range.contains(out[i][j])) {
+        throw ConfigError(fmt::format("{}: {}[{}][{}]: expected {}, got {}", doc_->where(key_path(key), item), key_path(key), i,
+                                      j, range.describe(), scalar_text(item)));
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<MapReader> MapReader::maps(const std::string& key) {
+  const YAML::Node* v = find(key);
+  std::vector<MapReader> out;
+  if (v == nullptr || v->IsNull()) return out;
+  if (!v->IsSequence()) type_error(key, *v, "a list of mappings");
+  for (std::size_t i = 0; i < v->size(); ++i) out.emplace_back(*doc_, (*v)[i], fmt::format("{}[{}]", key_path(key), i));
+  return out;
+}
+
+const std::string& MapReader::source_name() const { return doc_->source_name(); }
+
 std::vector<long long> MapReader::integers(const std::string& key, const std::vector<long long>& fallback, long long lo, long long hi) {
   const YAML::Node* v = find(key);
   if (v == nullptr) return fallback;

@@ -98,6 +98,15 @@ class MapReader {
                                      const NumberRange& range, const std::string& one_means);
   // A list of integers of any length >= 1, each in [lo, hi].
   std::vector<long long> integers(const std::string& key, const std::vector<long long>& fallback, long long lo, long long hi);
+  // A list of at least `min_rows` lists of `row_length` numbers each (e.g. points [[x, y], …]);
+  // an error names the entry, key[i] or key[i][j].
+  std::vector<std::vector<double>> number_rows(const std::string& key, const std::vector<std::vector<double>>& fallback,
+                                               std::size_t row_length, std::size_t min_rows,
+                                               const NumberRange& range = NumberRange::any());
+  // A list of mappings (e.g. a schedule), each read as key[i]; empty when absent.
+  std::vector<MapReader> maps(const std::string& key);
+  // The file the document was read from ("--set" text for a value given on the command line).
+  const std::string& source_name() const;
   // The raw node (for values with several accepted shapes); marks the key as known.
   YAML::Node raw(const std::string& key);
   MapReader child(const std::string& key);

@@ -2,7 +2,7 @@
 
 namespace fdcmac {
 
-LapReference::LapReference(const SquareTask& task, double dt, std::int64_t lap_steps) : task_(task), dt_(dt) {
+LapReference::LapReference(const Path& task, double dt, std::int64_t lap_steps) : task_(task), dt_(dt) {
   if (lap_steps > kMaxTabulatedSteps) return;
   joint_.resize(static_cast<std::size_t>(lap_steps));
   cart_.resize(static_cast<std::size_t>(lap_steps));

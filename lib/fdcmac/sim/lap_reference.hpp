@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "fdcmac/task/square_task.hpp"
+#include "fdcmac/task/path.hpp"
 
 namespace fdcmac {
 
@@ -16,7 +16,7 @@ class LapReference {
  public:
   static constexpr std::int64_t kMaxTabulatedSteps = std::int64_t{1} << 17;  // 12.6 MB of table
 
-  LapReference(const SquareTask& task, double dt, std::int64_t lap_steps);
+  LapReference(const Path& task, double dt, std::int64_t lap_steps);
 
   bool tabulated() const { return !joint_.empty(); }
 
@@ -33,7 +33,7 @@ class LapReference {
   }
 
  private:
-  const SquareTask& task_;
+  const Path& task_;
   double dt_;
   std::vector<JointReference> joint_;
   std::vector<CartesianReference> cart_;

@@ -11,7 +11,7 @@
 
 namespace fdcmac {
 
-std::int64_t steps_per_lap(const SquareTask& task, double dt) {
+std::int64_t steps_per_lap(const Path& task, double dt) {
   if (!std::isfinite(dt) || dt <= 0.0) throw std::invalid_argument("simulate: dt must be finite and > 0");
   const double ratio = task.lap_time() / dt;
   const double whole = std::round(ratio);
@@ -22,21 +22,41 @@ std::int64_t steps_per_lap(const SquareTask& task, double dt) {
   return static_cast<std::int64_t>(whole);
 }
 
-SimulationResult simulate(const Arm& arm, const SquareTask& task, Controller& controller,
+SimulationResult simulate(const Arm& arm, const Path& task, Controller& controller,
                           const SimulationOptions& options) {
   Plant plant(arm.params());
   return simulate(plant, task, controller, options);
 }
 
-SimulationResult simulate(Plant& plant, const SquareTask& task, Controller& controller,
+SimulationResult simulate(Plant& plant, const Path& task, Controller& controller,
+                          const SimulationOptions& options) {
+  return simulate(plant, std::vector<ScheduledPath>{{1, &task}}, controller, options);
+}
+
+SimulationResult simulate(Plant& plant, const std::vector<ScheduledPath>& paths, Controller& controller,
                           const SimulationOptions& options) {
   if (options.control_every < 1) throw std::invalid_argument("simulate: control_every must be >= 1");
   if (options.iterations < 1) throw std::invalid_argument("simulate: iterations must be >= 1");
   if (options.recorder.trace_stride < 1) throw std::invalid_argument("simulate: trace_stride must be >= 1");
-  const std::int64_t lap_steps = steps_per_lap(task, options.dt);
+  if (paths.empty() || paths.front().from_iteration != 1) throw std::invalid_argument("simulate: the first path must start at lap 1");
+  const std::int64_t lap_steps = steps_per_lap(*paths.front().path, options.dt);
   const double dt = options.dt;
 
-  LapReference reference(task, dt, lap_steps);  // one lap, the same every lap
+  // One lap of each path, the same every lap it runs.
+  std::vector<LapReference> references;
+  references.reserve(paths.size());
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    if (i > 0 && paths[i].from_iteration <= paths[i - 1].from_iteration) {
+      throw std::invalid_argument("simulate: scheduled paths must start at increasing laps");
+    }
+    if (steps_per_lap(*paths[i].path, dt) != lap_steps) {
+      throw std::invalid_argument(fmt::format("simulate: the path from lap {} has a lap of {} s, not {} steps like the first",
+                                              paths[i].from_iteration, paths[i].path->lap_time(), lap_steps));
+    }
+    references.emplace_back(*paths[i].path, dt, lap_steps);
+  }
+  std::size_t active = 0;
+  LapReference* current = &references[0];
 
   RecorderOptions recording = options.recorder;
   recording.dt = dt;
@@ -47,7 +67,7 @@ SimulationResult simulate(Plant& plant, const SquareTask& task, Controller& cont
   RunStatus& status = result.status;
 
   Vec4 x;
-  x << reference.joint(0).q, Vec2::Zero();  // at rest at qd(0) (SPEC §2)
+  x << current->joint(0).q, Vec2::Zero();  // at rest at qd(0) (SPEC §2)
   Vec2 tau = Vec2::Zero();          // commanded, held over the control period
   Vec2 tau_applied = Vec2::Zero();  // what the actuators deliver: sat(τ)
   const ArmParams& geometry = plant.arm().params();
@@ -62,10 +82,11 @@ SimulationResult simulate(Plant& plant, const SquareTask& task, Controller& cont
   std::int64_t step = 0;
   int since_control = 0;  // step mod control_every, counted (a 64-bit division per step costs ~10 ns)
   for (int lap = 1; lap <= options.iterations && !status.diverged; ++lap) {
+    while (active + 1 < paths.size() && paths[active + 1].from_iteration <= lap) current = &references[++active];
     recorder.begin_lap(lap);
     for (std::int64_t k = 0; k < lap_steps; ++k, ++step) {
       const double t = static_cast<double>(step) * dt;
-      const JointReference& r = reference.joint(k);
+      const JointReference& r = current->joint(k);
       const Vec2 q = x.head<2>();
       const Vec2 dq = x.tail<2>();
       const bool control_step = since_control == 0;
@@ -91,7 +112,7 @@ SimulationResult simulate(Plant& plant, const SquareTask& task, Controller& cont
       s.q = q;
       s.dq = dq;
       s.ref = &r;
-      s.cart = &reference.cartesian(k);
+      s.cart = &current->cartesian(k);
       s.tau = tau;
       s.tau_applied = tau_applied;
       if (disturbed) s.disturbance = plant.disturbance(t);

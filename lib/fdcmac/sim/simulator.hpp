@@ -1,4 +1,5 @@
-// Closed-loop simulation of the arm on the square task (SPEC §3).
+// Closed-loop simulation of the arm on a reference path (SPEC §3; the square of §2, or another
+// path of task/, or a schedule of them).
 //
 // The plant is integrated with classical RK4 at step dt; the controller is sampled every
 // control_every steps (Tc = control_every·dt) and its torque held in between (zero-order hold).
@@ -14,12 +15,13 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "fdcmac/model/arm.hpp"
 #include "fdcmac/model/plant.hpp"
 #include "fdcmac/control/controller.hpp"
 #include "fdcmac/sim/recorder.hpp"
-#include "fdcmac/task/square_task.hpp"
+#include "fdcmac/task/path.hpp"
 #include "fdcmac/io/table.hpp"
 
 namespace fdcmac {
@@ -48,15 +50,27 @@ struct SimulationResult {
   std::int64_t control_steps = 0;
 };
 
+// One entry of a path schedule: `path` from lap `from_iteration` (1-based) on.
+struct ScheduledPath {
+  int from_iteration = 1;
+  const Path* path = nullptr;
+};
+
 // Throws std::invalid_argument when dt, control_every or iterations are invalid or the lap
 // time is not a whole number of plant steps.
-SimulationResult simulate(Plant& plant, const SquareTask& task, Controller& controller,
+SimulationResult simulate(Plant& plant, const Path& task, Controller& controller,
+                          const SimulationOptions& options);
+// The same with the path switched at given laps (nothing else is reset: the state carries on
+// from where the last lap left it, the controller keeps what it learned). The first entry is
+// from lap 1; entries in increasing from_iteration; every path's lap the same number of steps
+// (the lap is the unit of every per-lap column). Throws std::invalid_argument otherwise.
+SimulationResult simulate(Plant& plant, const std::vector<ScheduledPath>& paths, Controller& controller,
                           const SimulationOptions& options);
 // The thesis's plant: `arm` with every Plant option off.
-SimulationResult simulate(const Arm& arm, const SquareTask& task, Controller& controller,
+SimulationResult simulate(const Arm& arm, const Path& task, Controller& controller,
                           const SimulationOptions& options);
 
 // Plant steps in one lap: lap_time/dt, which must be a whole number (to 1e-9 relative).
-std::int64_t steps_per_lap(const SquareTask& task, double dt);
+std::int64_t steps_per_lap(const Path& task, double dt);
 
 }  // namespace fdcmac

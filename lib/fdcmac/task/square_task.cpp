@@ -1,14 +1,14 @@
 // SquareTask: the square reference trajectory and its joint-space image (SPEC §2, ch. 4.2).
 #include "fdcmac/task/square_task.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include <Eigen/LU>
 #include <fmt/format.h>
 
 #include "fdcmac/model/arm_kinematics.hpp"
+#include "fdcmac/task/path_ik.hpp"
+#include "fdcmac/task/side_profile.hpp"
 
 namespace fdcmac {
 
@@ -115,51 +115,17 @@ Vec2 SquareTask::corner(int k) const {
 
 CartesianReference SquareTask::cartesian(double t) const {
   check_time(t);
-  const double a = params_.accel;
-  const double big_t = params_.section_time;
   // fmod is exact, so t and t + k·lap (when both are representable) give the same lap time.
   const double tl = std::fmod(t, lap_time());
-  // Clamp: tl / T can round up to 12 just below the lap end, or land one section off at a
-  // boundary; the polynomials below are continuous there, so either neighbour is correct.
-  const int n = std::clamp(static_cast<int>(std::floor(tl / big_t)), 0, 11);
-  const int side = n / 3;
-  const int section = n % 3;
-  const double u = std::clamp(tl - n * big_t, 0.0, big_t);
-
-  double s = 0.0;
-  double v = 0.0;
-  double acc = 0.0;
-  switch (section) {
-    case 0:  // accelerate from rest
-      s = 0.5 * a * u * u;
-      v = a * u;
-      acc = a;
-      break;
-    case 1:  // cruise at a T
-      s = 0.5 * a * big_t * big_t + a * big_t * u;
-      v = a * big_t;
-      acc = 0.0;
-      break;
-    default:  // decelerate to rest at the next corner
-      s = 1.5 * a * big_t * big_t + a * big_t * u - 0.5 * a * u * u;
-      v = a * big_t - a * u;
-      acc = -a;
-      break;
-  }
-  const Vec2& d = directions_[side];
-  return CartesianReference{corners_[side] + s * d, v * d, acc * d};
+  const SideTime st = locate_side(tl, params_.section_time, 4);
+  const ScalarReference s = side_profile(st.section, st.u, params_.accel, params_.section_time);
+  const Vec2& d = directions_[st.side];
+  return CartesianReference{corners_[st.side] + s.s * d, s.ds * d, s.dds * d};
 }
 
 JointReference SquareTask::joint(double t) const {
-  const CartesianReference c = cartesian(t);
-  JointReference r;
-  r.q = inverse_kinematics(arm_, c.p);
-  // The constructor guarantees |sin q2| ≥ kMinAbsSinQ2, so J is invertible here; Eigen's
-  // fixed 2×2 inverse is the closed-form adjugate / det.
-  const Mat2 j_inv = jacobian(arm_, r.q).inverse();
-  r.dq = j_inv * c.dp;                                               // SPEC §2
-  r.ddq = j_inv * (c.ddp - jacobian_dot(arm_, r.q, r.dq) * r.dq);   // SPEC §2
-  return r;
+  // The constructor guarantees |sin q2| ≥ kMinAbsSinQ2, so J is invertible on the path.
+  return joint_reference(arm_, cartesian(t));
 }
 
 }  // namespace fdcmac

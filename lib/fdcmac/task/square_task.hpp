@@ -9,11 +9,12 @@
 // One lap (one iteration) is 4 sides = 12 T. The joint reference is exact and analytic:
 //   qd = IK(pd),  q̇d = J⁻¹ ṗd,  q̈d = J⁻¹ (p̈d − J̇ q̇d)               (SPEC §2)
 // The whole path is checked at construction (reachable on the IK branch, away from the
-// singularity), so cartesian() and joint() never throw for t ≥ 0.
+// singularity), so cartesian() and joint() never throw for t ≥ 0. It is a Path (path.hpp).
 #pragma once
 
 #include "fdcmac/model/arm.hpp"
 #include "fdcmac/model/types.hpp"
+#include "fdcmac/task/path.hpp"
 
 namespace fdcmac {
 
@@ -25,15 +26,7 @@ struct SquareTaskParams {
   bool counter_clockwise = true;
 };
 
-struct CartesianReference {
-  Vec2 p, dp, ddp;
-};
-
-struct JointReference {
-  Vec2 q, dq, ddq;
-};
-
-class SquareTask {
+class SquareTask : public Path {
  public:
   // Smallest |sin q2| accepted anywhere on the path: J⁻¹ grows like 1/(L1 L2 |sin q2|).
   static constexpr double kMinAbsSinQ2 = 1e-3;
@@ -46,7 +39,7 @@ class SquareTask {
 
   const SquareTaskParams& params() const { return params_; }
   double side_time() const { return 3.0 * params_.section_time; }
-  double lap_time() const { return 12.0 * params_.section_time; }
+  double lap_time() const override { return 12.0 * params_.section_time; }
 
   // Corner k = 0..3 in the order visited; corner 0 = centre + (−side/2, −side/2).
   // Throws std::out_of_range for other k.
@@ -54,10 +47,10 @@ class SquareTask {
 
   // Cartesian reference at time t ≥ 0 (periodic over laps). Throws std::invalid_argument if
   // t is negative or not finite.
-  CartesianReference cartesian(double t) const;
+  CartesianReference cartesian(double t) const override;
 
   // Joint reference at time t ≥ 0 (same conditions as cartesian()).
-  JointReference joint(double t) const;
+  JointReference joint(double t) const override;
 
  private:
   ArmParams arm_;

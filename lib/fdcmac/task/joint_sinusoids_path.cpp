@@ -1,0 +1,53 @@
+// JointSinusoidsPath (lib/fdcmac/task/joint_sinusoids_path.hpp).
+#include "fdcmac/task/joint_sinusoids_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "fdcmac/model/arm_kinematics.hpp"
+#include "fdcmac/task/cartesian_path.hpp"
+
+namespace fdcmac {
+
+JointSinusoidsPath::JointSinusoidsPath(const JointSinusoidsParams& params, const ArmParams& arm)
+    : arm_(arm), params_(params) {
+  Arm{arm};
+  const double period = params.period;
+  if (!std::isfinite(period) || !(period > 0.0)) {
+    throw std::invalid_argument(fmt::format("JointSinusoidsPath: the period must be finite and > 0, got {}", period));
+  }
+  for (int j = 0; j < 2; ++j) {
+    const SinusoidSum& sum = params.joints[static_cast<std::size_t>(j)];
+    if (!std::isfinite(sum.offset)) throw std::invalid_argument(fmt::format("JointSinusoidsPath: joint {} offset is not finite", j + 1));
+    for (std::size_t k = 0; k < sum.terms.size(); ++k) {
+      const SinusoidTerm& term = sum.terms[k];
+      if (!std::isfinite(term.amplitude) || !std::isfinite(term.phase) || !std::isfinite(term.frequency) || term.frequency < 0.0) {
+        throw std::invalid_argument(fmt::format("JointSinusoidsPath: joint {} term {}: expected finite values and a frequency >= 0", j + 1, k + 1));
+      }
+      const double cycles = term.frequency * period;
+      if (std::abs(cycles - std::round(cycles)) > 1e-9 * std::max(1.0, cycles)) {
+        throw std::invalid_argument(fmt::format(
+            "JointSinusoidsPath: joint {} term {}: frequency {} Hz makes {} cycles per lap of {} s; expected a whole number "
+            "(the reference must repeat every lap)", j + 1, k + 1, term.frequency, cycles, period));
+      }
+    }
+  }
+}
+
+JointReference JointSinusoidsPath::joint(double t) const {
+  const double tl = time_in_lap(t, params_.period, "JointSinusoidsPath");
+  const ScalarReference a = params_.joints[0].at(tl);
+  const ScalarReference b = params_.joints[1].at(tl);
+  return JointReference{Vec2(a.s, b.s), Vec2(a.ds, b.ds), Vec2(a.dds, b.dds)};
+}
+
+CartesianReference JointSinusoidsPath::cartesian(double t) const {
+  const JointReference r = joint(t);
+  const Mat2 j = jacobian(arm_, r.q);
+  return CartesianReference{forward_kinematics(arm_, r.q), j * r.dq, j * r.ddq + jacobian_dot(arm_, r.q, r.dq) * r.dq};
+}
+
+}  // namespace fdcmac

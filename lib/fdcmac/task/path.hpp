@@ -1,0 +1,32 @@
+// Path: the seam between a reference trajectory and the simulator. A path is periodic — one
+// lap (one iteration) every lap_time() seconds — and gives, at any t ≥ 0, the end-effector
+// reference (p, ṗ, p̈) and the joint reference (qd, q̇d, q̈d), both exact and analytic.
+// A Cartesian path (cartesian_path.hpp: circle, figure-eight, polygon, waypoints, file) gets
+// its joint reference from the IK step of path_ik.hpp; a joint-space path (joint_sinusoids) its
+// Cartesian one from forward kinematics. The square of the thesis (square_task.hpp) implements
+// it with its own arithmetic, unchanged. check_path (path_check.hpp) is the one load-time check.
+#pragma once
+
+#include "fdcmac/model/types.hpp"
+
+namespace fdcmac {
+
+struct CartesianReference {
+  Vec2 p, dp, ddp;  // m, m/s, m/s²
+};
+
+struct JointReference {
+  Vec2 q, dq, ddq;  // rad, rad/s, rad/s²
+};
+
+class Path {
+ public:
+  virtual ~Path() = default;
+  virtual double lap_time() const = 0;  // s, > 0
+  // References at time t ≥ 0 (periodic over laps). Throw std::invalid_argument if t is negative
+  // or not finite; a path checked at load never throws otherwise.
+  virtual CartesianReference cartesian(double t) const = 0;
+  virtual JointReference joint(double t) const = 0;
+};
+
+}  // namespace fdcmac

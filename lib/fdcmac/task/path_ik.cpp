@@ -1,0 +1,20 @@
+// The IK step of every Cartesian path (lib/fdcmac/task/path_ik.hpp).
+#include "fdcmac/task/path_ik.hpp"
+
+#include <Eigen/LU>
+
+#include "fdcmac/model/arm_kinematics.hpp"
+
+namespace fdcmac {
+
+JointReference joint_reference(const ArmParams& arm, const CartesianReference& c) {
+  JointReference r;
+  r.q = inverse_kinematics(arm, c.p);
+  // Eigen's fixed 2×2 inverse is the closed-form adjugate / det.
+  const Mat2 j_inv = jacobian(arm, r.q).inverse();
+  r.dq = j_inv * c.dp;                                               // SPEC §2
+  r.ddq = j_inv * (c.ddp - jacobian_dot(arm, r.q, r.dq) * r.dq);   // SPEC §2
+  return r;
+}
+
+}  // namespace fdcmac

@@ -1,0 +1,161 @@
+// Tests for the path keys of `task:` (lib/fdcmac/task/path_config.hpp) through the experiment
+// reader: every kind parses and round-trips through the resolved YAML, a square config writes
+// exactly what it wrote before paths existed, and bad input — unknown keys, fewer than 3
+// waypoints, an unreachable path, a schedule that overlaps or goes backwards, a CSV with a bad
+// row or column — is an error naming file:line:column and key (and, for a CSV, its row), and
+// the CLI exits 2 writing nothing.
+#include <filesystem>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "fdcmac/control/forward_cmac_config.hpp"
+#include "fdcmac/experiment/experiment.hpp"
+#include "fdcmac/experiment/experiment_config.hpp"
+#include "test_util.hpp"
+
+using namespace fdcmac;
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+
+namespace {
+
+ExperimentConfig parse_text(const std::string& text) {
+  return parse_experiment(YamlDocument::from_string(text, "paths.yaml"), "paths");
+}
+
+std::string error_of(const std::string& text) {
+  return test::config_error_of([&] { parse_text(text); });
+}
+
+// Parses, writes, parses the written text, writes again: the two texts must be equal.
+std::string round_trip(const std::string& text) {
+  const std::string once = to_yaml(parse_text(text));
+  CHECK(to_yaml(parse_text(once)) == once);
+  return once;
+}
+
+}  // namespace
+
+TEST_CASE("path config: a square config writes no path line and the same task keys as before", "[config][paths]") {
+  const std::string yaml = to_yaml(parse_text("task: {side: 0.4}\n"));
+  CHECK_THAT(yaml, Contains("task:\n  center: [0, 1.2]\n  side: 0.4\n  accel: 0.2\n  section_time: 1\n  direction: ccw\nsim:"));
+  CHECK(yaml.find("\n  path:") == std::string::npos);
+  // `path: square` given explicitly is the same config.
+  CHECK(to_yaml(parse_text("task: {path: square, side: 0.4}\n")) == yaml);
+  CHECK(parse_text("").lap_time() == 12.0);
+}
+
+TEST_CASE("path config: every kind parses, keeps its lap time and round-trips", "[config][paths]") {
+  struct Kind {
+    const char* yaml;
+    PathKind kind;
+    double lap;
+  };
+  const Kind kinds[] = {
+      {"task: {path: circle, radius: 0.12, period: 10, start_angle: 1, direction: cw, timing: constant_speed}\n",
+       PathKind::circle, 10.0},
+      {"task: {path: figure_eight, half_width: 0.15, center: [0.1, 1.1]}\n", PathKind::figure_eight, 12.0},
+      {"task: {path: polygon, corners: [[-0.1, 1.1], [0.1, 1.1], [0, 1.3]], section_time: 1.5}\n", PathKind::polygon, 13.5},
+      {"task: {path: waypoints, points: [[-0.1, 1.1], [0.1, 1.1], [0.1, 1.3], [0, 1.25]], times: [0, 2, 5, 8], period: 10}\n",
+       PathKind::waypoints, 10.0},
+      {"task: {path: joint_sinusoids, period: 8, joints: [{offset: 1.2, terms: [{amplitude: 0.2, frequency: 0.125}]}, "
+       "{offset: -1.6, terms: [{amplitude: 0.3, frequency: 0.25, phase: 0.3}]}]}\n",
+       PathKind::joint_sinusoids, 8.0},
+      {"task: {path: random, seed: 7, count: 5, radius: 0.08}\n", PathKind::random, 12.0},
+  };
+  for (const Kind& k : kinds) {
+    CAPTURE(k.yaml);
+    const ExperimentConfig c = parse_text(k.yaml);
+    CHECK(c.path.kind == k.kind);
+    CHECK(c.lap_time() == k.lap);
+    const std::string yaml = round_trip(k.yaml);
+    CHECK_THAT(yaml, Contains("  path: " + path_kind_name(k.kind) + "\n"));
+    CHECK_THAT(yaml, Contains("  max_speed: 1\n"));
+    CHECK(yaml.find("  side:") == std::string::npos);
+    CHECK(make_paths(c).owned.front()->lap_time() == k.lap);
+  }
+  // Waypoint times default to equal spacing over the period.
+  const ExperimentConfig w = parse_text("task: {path: waypoints, points: [[-0.1, 1.1], [0.1, 1.1], [0, 1.3]], period: 9}\n");
+  CHECK(w.path.waypoints.times == std::vector<double>{0.0, 3.0, 6.0});
+}
+
+TEST_CASE("path config: bad path keys name file, line, column and key", "[config][paths]") {
+  CHECK_THAT(error_of("task: {path: circel}\n"), Contains("paths.yaml:1:14: task.path: expected one of square, circle") &&
+                                                      Contains("did you mean 'circle'"));
+  CHECK_THAT(error_of("task:\n  path: circle\n  side: 0.2\n"), Contains("paths.yaml:3:3: task.side: unknown key"));
+  CHECK_THAT(error_of("task:\n  path: waypoints\n  points: [[0, 1.1], [0.1, 1.2]]\n"),
+             Contains("paths.yaml:3:11: task.points: expected a list of at least 3 entries"));
+  CHECK_THAT(error_of("task:\n  path: polygon\n  corners: [[0, 1.1], [0.1], [0, 1.3]]\n"),
+             Contains("task.corners[1]: expected a list of 2 numbers"));
+  CHECK_THAT(error_of("task:\n  path: waypoints\n  points: [[0, 1.1], [0.1, 1.2], [0, 1.3]]\n  times: [0, 5, 4]\n"),
+             Contains("paths.yaml:4:10: task.times: WaypointsPath: times must increase"));
+  CHECK_THAT(error_of("task:\n  path: circle\n  center: [0, 2.5]\n"),
+             Contains("paths.yaml:2:9: task.path: the circle path is not trackable at t = 0 s, p = (0.1, 2.5) m: not reachable"));
+  CHECK_THAT(error_of("task:\n  path: circle\n  period: 0.5\n  timing: constant_speed\n"),
+             Contains("task.path: the circle path is not trackable at t = 0 s") && Contains("max_speed = 1 m/s"));
+  CHECK_THAT(error_of("task:\n  path: joint_sinusoids\n"), Contains("task.joints: expected the two joints' sinusoids"));
+  CHECK_THAT(error_of("task:\n  path: joint_sinusoids\n  joints: [{offset: 1, terms: [{amplitude: 1, frequency: 0.375}]}, {offset: -1}]\n"),
+             Contains("task.joints: JointSinusoidsPath: joint 1 term 1: frequency 0.375 Hz makes 4.5 cycles"));
+}
+
+TEST_CASE("path config: a path schedule switches paths and refuses overlaps and bad laps", "[config][paths]") {
+  const std::string ok = "iterations: 20\ntask:\n  path_schedule:\n    - {from_iteration: 11, path: circle, start_angle: -2.356}\n"
+                         "    - {from_iteration: 15, path: square}\n";
+  const ExperimentConfig c = parse_text(ok);
+  REQUIRE(c.path_schedule.size() == 2);
+  CHECK(c.path_schedule[0].from_iteration == 11);
+  CHECK(c.path_schedule[0].path.kind == PathKind::circle);
+  CHECK(c.path_schedule[1].path.kind == PathKind::square);
+  const std::string yaml = round_trip(ok);
+  CHECK_THAT(yaml, Contains("  path_schedule:\n    - from_iteration: 11\n      path: circle\n      center: [0, 1.2]\n"));
+  const ConfiguredPaths paths = make_paths(c);
+  REQUIRE(paths.schedule.size() == 3);
+  CHECK(paths.schedule[2].from_iteration == 15);
+
+  const std::string head = "iterations: 20\ntask:\n  path_schedule:\n";
+  CHECK_THAT(error_of(head + "    - {from_iteration: 11, path: circle}\n    - {from_iteration: 11, path: square}\n"),
+             Contains("paths.yaml:5:24: task.path_schedule[1].from_iteration: expected entries in increasing order") &&
+                 Contains("must not overlap or go backwards"));
+  CHECK_THAT(error_of(head + "    - {from_iteration: 11, path: circle}\n    - {from_iteration: 5, path: square}\n"),
+             Contains("task.path_schedule[1].from_iteration: expected entries in increasing order of from_iteration, after lap 11: got 5"));
+  // An entry beyond the run's laps never runs (a shortened run keeps its schedule).
+  CHECK(parse_text(head + "    - {from_iteration: 21, path: circle}\n").path_schedule.size() == 1);
+  CHECK_THAT(error_of(head + "    - {from_iteration: 1, path: circle}\n"), Contains("task.path_schedule[0].from_iteration"));
+  CHECK_THAT(error_of(head + "    - {path: circle}\n"), Contains("task.path_schedule[0].from_iteration: expected the first lap"));
+  CHECK_THAT(error_of(head + "    - {from_iteration: 5, path: circle, period: 10}\n"),
+             Contains("task.path_schedule[0].path: expected a lap of 12 s like the first path") && Contains("got 10 s"));
+  CHECK_THAT(error_of(head + "    - {from_iteration: 5, path: circle, side: 1}\n"), Contains("task.path_schedule[0].side: unknown key"));
+}
+
+TEST_CASE("path config: controller.learning_until is written only when set", "[config][paths]") {
+  CHECK(to_yaml(parse_text("")).find("learning_until") == std::string::npos);
+  const ExperimentConfig c = parse_text("iterations: 60\ncontroller: {type: forward_cmac, learning_until: 50}\n");
+  CHECK_THAT(to_yaml(c), Contains("  learning_until: 50\n"));
+  CHECK_THAT(error_of("controller: {learning_until: -1}\n"), Contains("controller.learning_until"));
+}
+
+TEST_CASE("path config: a file path reads its CSV relative to the config, errors name the row", "[config][paths]") {
+  namespace fs = std::filesystem;
+  test::TempDir dir("path-file");
+  test::write_text(dir.file("samples.csv"), "t,x,y\n0,0.1,1.2\n4,-0.05,1.29\n8,-0.05,1.11\n");
+  test::write_text(dir.file("ok.yaml"), "task:\n  path: file\n  file: samples.csv\n");
+  const ExperimentConfig c = load_experiment(dir.file("ok.yaml"));
+  CHECK(c.path.file.samples.t.size() == 3);
+  CHECK_THAT(to_yaml(c), Contains("  file: \"samples.csv\"\n  period: 12\n"));
+
+  test::write_text(dir.file("bad.csv"), "t,x,y\n0,0.1,1.2\n4,-0.05\n8,-0.05,1.11\n");
+  test::write_text(dir.file("bad.yaml"), "iterations: 2\ntask:\n  path: file\n  file: bad.csv\n");
+  CHECK_THAT(test::config_error_of([&] { load_experiment(dir.file("bad.yaml")); }),
+             Contains("bad.yaml:4:9: task.file: bad.csv: data row 2 has 2 cells for 3 columns"));
+  test::write_text(dir.file("late.csv"), "t,x,y\n0,0.1,1.2\n4,-0.05,1.29\n3,-0.05,1.11\n");
+  test::write_text(dir.file("late.yaml"), "iterations: 2\ntask:\n  path: file\n  file: late.csv\n");
+  CHECK_THAT(test::config_error_of([&] { load_experiment(dir.file("late.yaml")); }),
+             Contains("task.file: late.csv: data row 3 (line 4), column 't': expected times strictly increasing"));
+  // The CLI: exit 2, nothing written.
+  const std::string out = dir.file("out");
+  const auto r = test::run_cli("run \"" + dir.file("late.yaml") + "\" --out \"" + out + "\"", dir);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Contains("data row 3 (line 4)"));
+  CHECK_FALSE(fs::exists(out));
+}
