@@ -157,6 +157,132 @@ def study_section(results, name, title, param_text, unit):
     return out
 
 
+# (f): the three sweeps of the generalization study and the new paths' names in their configs
+GENERALIZATION = ("f_generalization", "f_generalization_scratch", "f_generalization_payload")
+NEW_PATHS = (("circle", "circle through the square's corners"), ("figure_eight", "figure-eight (Gerono)"),
+             ("random", "random min-jerk (seed 1)"))
+
+
+def laps_of(results, study, run_dir):
+    return fdplot.read_dicts(os.path.join(results, study, run_dir, "iterations.csv"))
+
+
+def kind_in(text):
+    return next((k for k, _ in NEW_PATHS if f"path: {k}" in text), None)
+
+
+def generalization_section(results):
+    """(f): lap 1 and lap 10 on the new path for each case, the Ĉ_M error there and the fraction
+    of C_M's active rows the square trained; the statements follow from the printed rules."""
+    for name in GENERALIZATION:
+        if not os.path.isfile(os.path.join(results, name, "sweep.csv")):
+            raise SystemExit(f"beyond_report: {results}/{name}/sweep.csv is missing (run scripts/beyond)")
+    transfer = fdplot.read_dicts(os.path.join(results, GENERALIZATION[0], "sweep.csv"))
+    scratch = fdplot.read_dicts(os.path.join(results, GENERALIZATION[1], "sweep.csv"))
+    payload = fdplot.read_dicts(os.path.join(results, GENERALIZATION[2], "sweep.csv"))
+    switch = 50  # laps on the square before the new path (configs/beyond/f_generalization.yaml)
+    cases = {}  # (kind, case) -> [lap rows on the new path]
+    square_last = None
+    for r in transfer:
+        laps = laps_of(results, GENERALIZATION[0], r["run_dir"])
+        square_last = laps[switch - 1] if len(laps) >= switch else square_last
+        frozen = r.get("controller.learning_until", "0") not in ("", "0")
+        cases[(kind_in(r["task.path_schedule"]), "frozen" if frozen else "on")] = laps[switch:]
+    for r in scratch:
+        kind = kind_in(r["task"])
+        cases[(kind, "scratch" if r["controller.type"] == "forward_cmac" else "ct")] = laps_of(results, GENERALIZATION[1], r["run_dir"])
+    for r in payload:
+        frozen = r.get("controller.learning_until", "0") not in ("", "0")
+        cases[("payload", "frozen" if frozen else "on")] = laps_of(results, GENERALIZATION[2], r["run_dir"])[switch:]
+    case_names = {"on": "method 3 from the square, learning on", "frozen": "method 3 from the square, frozen",
+                  "scratch": "method 3 from scratch", "ct": "computed torque (nominal model), gain 0.5"}
+
+    def at(kind, case, lap, column, scale=1.0):
+        laps = cases.get((kind, case), [])
+        if lap > len(laps) or column not in laps[lap - 1] or laps[lap - 1][column] == "":
+            return math.nan
+        return num(laps[lap - 1][column]) * scale
+
+    out = ["## (f) Generalization: a path the networks have not seen", "",
+           "`configs/beyond/f_generalization.yaml`: method 3 (nominal model, gain 0.5) runs 50 laps of the square, then 10 laps "
+           "of a new path without any reset (`task.path_schedule`), learning on or frozen after lap 50 "
+           "(`controller.learning_until: 50`); `f_generalization_scratch.yaml` runs the same paths from the first lap "
+           "(method 3 from scratch, computed torque); `f_generalization_payload.yaml` keeps the square and adds a 1 kg "
+           "payload from lap 51 instead. Every new path has the square's 12 s lap and starts at rest where the square "
+           "stops. \"lap k\" is the k-th lap on the new path (lap 50 + k of a transfer run). ‖Ĉ_M − M⁻¹‖ is the lap's RMS "
+           "of `rms_cmac_m_err`; in a frozen run lap 1 is the learned Ĉ_M on the new path before any learning there. "
+           "\"trained\" is `cmac_m_trained_fraction`: of the lap's active C_M rows, the fraction updated in an earlier lap.", "",
+           "![f_generalization](../results/beyond/figures/f_generalization.png)", "",
+           "![f_generalization_laps](../results/beyond/figures/f_generalization_laps.png)", ""]
+    if square_last is not None:
+        out += [f"On the square at lap 50: RMS / max position error {fmt(num(square_last['rms_pos_err_m']), 1e3)} / "
+                f"{fmt(num(square_last['max_pos_err_m']), 1e3)} mm, ‖Ĉ_M − M⁻¹‖ {fmt(num(square_last['rms_cmac_m_err']))} "
+                "1/(kg·m²).", ""]
+    out += ["| new path | controller | lap 1: RMS / max error (mm) | lap 10: RMS / max error (mm) | "
+            "‖Ĉ_M − M⁻¹‖ lap 1 (1/(kg·m²)) | trained, lap 1 |", "|---|---|---|---|---|---|"]
+    rows_of = [(k, text) for k, text in NEW_PATHS] + [("payload", "the square with 1 kg (a new payload, not a new path)")]
+    for kind, text in rows_of:
+        for case in ("on", "frozen", "scratch", "ct"):
+            if (kind, case) not in cases:
+                continue
+            err = lambda lap: f"{fmt(at(kind, case, lap, 'rms_pos_err_m', 1e3))} / {fmt(at(kind, case, lap, 'max_pos_err_m', 1e3))}"
+            out.append(f"| {text} | {case_names[case]} | {err(1)} | {err(10)} | {fmt(at(kind, case, 1, 'rms_cmac_m_err'))} | "
+                       f"{fmt(at(kind, case, 1, 'cmac_m_trained_fraction'), 1.0, 2)} |")
+    out.append("")
+
+    def ratio_range(num_case, den_case, lap, column, den_lap=None):
+        ratios = [at(k, num_case, lap, column) / at(k, den_case, den_lap or lap, column) for k, _ in NEW_PATHS]
+        ratios = [x for x in ratios if not math.isnan(x)]
+        return (min(ratios), max(ratios)) if ratios else (math.nan, math.nan)
+
+    def span(lo_hi):
+        lo, hi = lo_hi
+        return f"{lo:.2g}×" if f"{lo:.2g}" == f"{hi:.2g}" else f"{lo:.2g}–{hi:.2g}×"
+
+    on1 = ratio_range("on", "scratch", 1, "rms_pos_err_m")
+    on10 = ratio_range("on", "scratch", 10, "rms_pos_err_m")
+    fr1 = ratio_range("frozen", "scratch", 1, "rms_pos_err_m")
+    fr10 = ratio_range("frozen", "scratch", 10, "rms_pos_err_m")
+    cm_fr = ratio_range("frozen", "scratch", 1, "rms_cmac_m_err")
+    trained = [at(k, "frozen", 1, "cmac_m_trained_fraction") for k, _ in NEW_PATHS]
+
+    def verdict(lo_hi):
+        lo, hi = lo_hi
+        if hi < BETTER:
+            return "lower"
+        if lo > 1.0 / BETTER:
+            return "higher"
+        return "mixed or similar"
+
+    out += [f"What the numbers say (rule: \"lower\" = below {BETTER}× on every new path, \"higher\" = above 1/{BETTER}×; "
+            "ratios are to method 3 from scratch on the same path, by RMS position error unless said):", "",
+            f"- Learning on, the square's networks give a {verdict(on1)} first-lap error than fresh ones "
+            f"({span(on1)}), and by lap 10 the difference is {verdict(on10)} ({span(on10)}).",
+            f"- Frozen after lap 50, the first lap on the new path is {verdict(fr1)} ({span(fr1)}) and lap 10 "
+            f"{verdict(fr10)} ({span(fr10)}) than from scratch"
+            + ("; frozen, the error does not shrink from lap 1 to lap 10 on any new path." if all(
+                at(k, "frozen", 10, "rms_pos_err_m") >= BETTER * at(k, "frozen", 1, "rms_pos_err_m") for k, _ in NEW_PATHS)
+               else "."),
+            f"- Frozen on the new path, the learned Ĉ_M is {span(cm_fr)} as far from M⁻¹ as the untrained network in its "
+            f"first lap (whose output is the constant it starts from: {verdict(cm_fr)}), with "
+            f"{fmt(min(trained), 100, 2)}–{fmt(max(trained), 100, 2)} % of the rows the new path activates trained on the "
+            "square. (Both are measured along the states each run visits.)"
+            + (" So the square's weights are not M⁻¹ off the square; a likely reason: a row's weights fit the square's "
+               "states through its cell, not M⁻¹ over the cell. What carries over is a head start for learning, not a model."
+               if cm_fr[0] > 1.0 / BETTER else ""),
+            f"- Computed torque with the nominal model (here the exact model: no payload) at the same gain tracks every new "
+            f"path to {fmt(max(at(k, 'ct', 1, 'max_pos_err_m', 1e3) for k, _ in NEW_PATHS))} mm from the first lap.",
+            f"- A 1 kg payload on the known square, learning on: lap 1 RMS {fmt(at('payload', 'on', 1, 'rms_pos_err_m', 1e3))} mm "
+            f"({fmt(at('payload', 'frozen', 1, 'rms_pos_err_m', 1e3))} mm frozen), "
+            + ("more than on any new path" if at("payload", "on", 1, "rms_pos_err_m") > max(
+                at(k, "on", 1, "rms_pos_err_m") for k, _ in NEW_PATHS) else "not more than on every new path")
+            + f" ({fmt(max(at(k, 'on', 1, 'rms_pos_err_m', 1e3) for k, _ in NEW_PATHS))} mm at most)"
+            + (": for these networks a change of the dynamics costs more than a change of the path." if at(
+                "payload", "on", 1, "rms_pos_err_m") > max(at(k, "on", 1, "rms_pos_err_m") for k, _ in NEW_PATHS) else "."),
+            ""]
+    return out
+
+
 def report(results):
     lines = ["# Beyond the thesis", "",
              "<!-- Generated by scripts/beyond_report.py from results/beyond/ (scripts/beyond); "
@@ -176,6 +302,7 @@ def report(results):
         if not os.path.isfile(os.path.join(results, name, "sweep.csv")):
             raise SystemExit(f"beyond_report: {results}/{name}/sweep.csv is missing (run scripts/beyond)")
         lines += study_section(results, name, title, param_text, unit)
+    lines += generalization_section(results)
     discussion = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "docs", "beyond-discussion.md")
     if os.path.isfile(discussion):
         with open(discussion) as f:

@@ -1,6 +1,7 @@
 // Tests for the Cartesian paths of lib/fdcmac/task/ (circle_path, figure_eight_path, lap_phase,
 // polygon_path, side_profile, waypoints_path, random_path) and the load-time check
 // (path_check): closed forms, finite differences, periodicity and the errors.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -180,6 +181,19 @@ TEST_CASE("random_waypoints is seeded, inside its disk, ordered by angle and at 
   }
   p.seed = 43;
   CHECK(random_waypoints(p).points[0] != a.points[0]);
+  // With a start point: it comes first, then the same drawn points, from its angle on.
+  p.seed = 42;
+  p.has_start = true;
+  p.start = Vec2(-0.1, 1.1);  // angle −3π/4 about the centre
+  const WaypointsParams s = random_waypoints(p);
+  REQUIRE(s.points.size() == 8);
+  CHECK(s.points[0] == p.start);
+  auto turn = [](const Vec2& q) {
+    const double a = std::atan2(q(1) - 1.2, q(0)) + 0.75 * kPi;
+    return a < 0 ? a + 2 * kPi : a;
+  };
+  for (std::size_t i = 2; i < 8; ++i) CHECK(turn(s.points[i]) > turn(s.points[i - 1]));
+  for (const Vec2& q : a.points) CHECK(std::find(s.points.begin(), s.points.end(), q) != s.points.end());
   p.count = 2;
   CHECK_THROWS_WITH(random_waypoints(p), Contains("at least 3 points"));
 }

@@ -106,9 +106,10 @@ TEST_CASE("plot scripts make every thesis figure from a small result tree", "[pl
 TEST_CASE("beyond-the-thesis figures and report are made from a small result tree", "[plots][beyond]") {
   TempDir scratch("beyond-plots");
   const std::string results = scratch.file("beyond");
-  // Every configs/beyond study at one lap per run: about two seconds.
+  // Every configs/beyond study at one lap per run: about two seconds (tracing that one lap: the
+  // generalization study traces lap -10 of its 60).
   auto r = fdcmac::test::run_cli("run " + quoted(kSource) + "/configs/beyond/*.yaml --out " + quoted(results) +
-                                     " --set iterations=1 --quiet",
+                                     " --set iterations=1 --set 'output.trace_iterations=[1]' --quiet",
                                  scratch);
   INFO(r.output);
   REQUIRE(r.status == 0);
@@ -120,7 +121,7 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
                               scratch);
   INFO("beyond.py output:\n" << made.output);
   CHECK(made.status == 0);
-  for (const char* study : {"a1_friction", "a2_disturbance", "b_torque_limit", "c_pick_place", "d_gravity", "d2_gravity_exact_model", "d3_gravity_model_prior", "e_sensor_noise"}) {
+  for (const char* study : {"a1_friction", "a2_disturbance", "b_torque_limit", "c_pick_place", "d_gravity", "d2_gravity_exact_model", "d3_gravity_model_prior", "e_sensor_noise", "f_generalization"}) {
     for (const char* suffix : {"", "_laps"}) {
       const fs::path file = fs::path(figures) / (std::string(study) + suffix + ".png");
       INFO(file.string());
@@ -135,7 +136,7 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
   INFO(written.output);
   CHECK(written.status == 0);
   const std::string text = read_text(report);
-  for (const char* section : {"## (a1)", "## (a2)", "## (b)", "## (c)", "## (d)", "## (d2)", "## (d3)", "## (e)", "Slotine–Li"}) {
+  for (const char* section : {"## (a1)", "## (a2)", "## (b)", "## (c)", "## (d)", "## (d2)", "## (d3)", "## (e)", "## (f)", "Slotine–Li"}) {
     CHECK(text.find(section) != std::string::npos);
   }
   // A stale report is detected.

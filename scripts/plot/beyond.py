@@ -12,6 +12,7 @@ import os
 import sys
 
 import fdplot
+import path
 import per_iteration
 import sweep_metric
 
@@ -43,8 +44,37 @@ def hardest(sweep, key):
     return last, [r for r in sweep.runs() if r.swept[key] == last]
 
 
+GENERALIZATION = ("f_generalization", "f_generalization_payload")
+
+
+def generalization_figures(results, out):
+    """(f): the end-effector path on the new paths with learning on (the first and last traced
+    laps: 51 and 60), and the per-lap error, Ĉ_M error and trained fraction of every transfer run."""
+    runs = fdplot.Sweep(os.path.join(results, GENERALIZATION[0])).runs()
+    payload = fdplot.Sweep(os.path.join(results, GENERALIZATION[1])).runs()
+    for r in runs + payload:  # short labels: the new path's kind (or the payload) and learning on/frozen
+        schedule = r.swept.get("task.path_schedule", "")
+        kind = next((k for k in ("circle", "figure_eight", "random") if f"path: {k}" in schedule), "square + 1 kg")
+        frozen = r.swept.get("controller.learning_until", "0") not in ("", "0")
+        r.swept = {"new": kind, "learning": "frozen" if frozen else "on"}
+    learning = [r for r in runs if r.swept["learning"] == "on"]
+    written = []
+    fig = path.plot(learning, laps=(-2, -1),
+                    title="Beyond the thesis (f): method 3 after 50 laps of the square, on a new path with learning on")
+    written.extend(fdplot.save(fig, os.path.join(out, "f_generalization.png"), quiet=True))
+    fig = per_iteration.plot(runs + payload, ["rms_pos_err_m", "rms_cmac_m_err", "cmac_m_trained_fraction"],
+                             title="Beyond the thesis (f): 50 laps of the square, then a new path (or a 1 kg payload), "
+                                   "learning on or frozen (learning_until=50)")
+    written.extend(fdplot.save(fig, os.path.join(out, "f_generalization_laps.png"), quiet=True))
+    return written
+
+
 def figures(results, out):
     written, failed = [], []
+    try:
+        written.extend(generalization_figures(results, out))
+    except fdplot.DataError as e:
+        failed.append(f"{GENERALIZATION[0]}: {e}")
     for name, (key, ys, caption) in STUDIES.items():
         path = os.path.join(results, name)
         try:

@@ -199,6 +199,17 @@ const ConfigSection<RandomPathParams>& random_section() {
               {"points drawn uniformly in the disk, visited in order of angle at equal times (rest-to-rest minimum jerk)"});
     period_key(s);
     s.integer("seed", &RandomPathParams::seed, 0, 9007199254740991LL, {"seed of the draw (SplitMix64)"});
+    s.custom("start", {"a first point `[x, y]` before the drawn ones (e.g. where a scheduled path's predecessor stops); "
+                       "the drawn points follow in order of angle from it", "m"},
+             "any", [](MapReader& r, RandomPathParams& p) {
+               if (!r.has("start")) return;
+               const std::vector<double> v = r.numbers("start", {0.0, 0.0}, 2);
+               p.has_start = true;
+               p.start = Vec2(v[0], v[1]);
+             },
+             [](const RandomPathParams& p) { return fmt::format("[{}, {}]", number_text(p.start(0)), number_text(p.start(1))); })
+        .when([](const RandomPathParams& p) { return p.has_start; })
+        .default_is("none");
     return s;
   }();
   return section;

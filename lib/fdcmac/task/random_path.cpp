@@ -40,9 +40,17 @@ WaypointsParams random_waypoints(const RandomPathParams& params) {
     const double angle = 2.0 * kPi * unit(state);
     drawn.push_back({angle, r});
   }
-  std::sort(drawn.begin(), drawn.end(), [](const Polar& a, const Polar& b) { return a.angle < b.angle; });
+  // Visited in order of angle, from the start point's angle when there is one.
+  const Vec2 from_start = params.start - params.center;
+  const double first = params.has_start ? std::atan2(from_start(1), from_start(0)) : 0.0;
+  auto turn = [first](const Polar& p) {
+    const double a = std::fmod(p.angle - first, 2.0 * kPi);
+    return a < 0.0 ? a + 2.0 * kPi : a;
+  };
+  std::sort(drawn.begin(), drawn.end(), [&](const Polar& a, const Polar& b) { return turn(a) < turn(b); });
   WaypointsParams w;
   w.period = params.period;
+  if (params.has_start) w.points.push_back(params.start);
   for (const Polar& d : drawn) w.points.push_back(params.center + d.r * Vec2(std::cos(d.angle), std::sin(d.angle)));
   w.times = equal_times(w.points.size(), params.period);
   return w;
