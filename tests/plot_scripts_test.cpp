@@ -146,3 +146,22 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
                                scratch);
   CHECK(stale.status == 1);
 }
+
+TEST_CASE("the path plot draws desired and actual end-effector paths of any run", "[plots][paths]") {
+  TempDir scratch("path-plot");
+  const std::string config = scratch.file("fig8.yaml");
+  fdcmac::test::write_text(config, "name: fig8\niterations: 2\ntask: {path: figure_eight, period: 6}\n"
+                                   "controller: {type: computed_torque}\noutput: {trace_iterations: [1, 2]}\n");
+  auto r = fdcmac::test::run_cli("run " + quoted(config) + " --out " + quoted(scratch.file("out")) + " --quiet", scratch);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const std::string figure = scratch.file("path.png");
+  const auto made = run_shell("env MPLBACKEND=Agg " + quoted(kSource + "/scripts/python") + " " +
+                                  quoted(kSource + "/scripts/plot/path.py") + " " + quoted(scratch.file("out/fig8")) +
+                                  " --out " + quoted(figure),
+                              scratch);
+  INFO(made.output);
+  CHECK(made.status == 0);
+  CHECK(non_empty_file(figure));
+  CHECK(non_empty_file(scratch.file("path.pdf")));
+}

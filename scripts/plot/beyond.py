@@ -59,7 +59,8 @@ def generalization_figures(results, out):
         r.swept = {"new": kind, "learning": "frozen" if frozen else "on"}
     learning = [r for r in runs if r.swept["learning"] == "on"]
     written = []
-    fig = path.plot(learning, laps=(-2, -1),
+    traced = {int(k) for k in learning[0].trace["iteration"]}  # 1, 51, 60; 1 alone in a one-lap test run
+    fig = path.plot(learning, laps=(-2, -1) if len(traced) > 2 else (-1,),
                     title="Beyond the thesis (f): method 3 after 50 laps of the square, on a new path with learning on")
     written.extend(fdplot.save(fig, os.path.join(out, "f_generalization.png"), quiet=True))
     fig = per_iteration.plot(runs + payload, ["rms_pos_err_m", "rms_cmac_m_err", "cmac_m_trained_fraction"],
