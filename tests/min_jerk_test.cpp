@@ -25,7 +25,7 @@ TEST_CASE("min_jerk meets the rest-to-rest boundary conditions", "[task]") {
   CHECK_THAT(min_jerk(e).s, WithinAbs(0.0, 1e-16));
   CHECK_THAT(min_jerk(e).ds, WithinAbs(0.0, 1e-10));
   CHECK_THAT(min_jerk(e).dds, WithinAbs(0.0, 1e-4));  // 60 τ near 0
-  CHECK_THAT(min_jerk(1.0 - e).s, WithinAbs(1.0, 1e-14));  // a few ulps of the Horner sum near 1
+  CHECK_THAT(min_jerk(1.0 - e).s, WithinAbs(1.0, 1e-14));  // measured 1.8e-15: ~8 ulps of the Horner sum near 1
   CHECK_THAT(min_jerk(1.0 - e).ds, WithinAbs(0.0, 1e-10));
   CHECK_THAT(min_jerk(1.0 - e).dds, WithinAbs(0.0, 1e-4));
 }
@@ -51,7 +51,7 @@ TEST_CASE("min_jerk is point-symmetric about the midpoint", "[task]") {
     CAPTURE(tau);
     const ScalarReference a = min_jerk(tau);
     const ScalarReference b = min_jerk(1.0 - tau);
-    CHECK_THAT(a.s + b.s, WithinAbs(1.0, 1e-14));  // measured ≤ 4e-16: rounding of s near 0 and 1
+    CHECK_THAT(a.s + b.s, WithinAbs(1.0, 1e-14));  // measured 1.4e-15: rounding of s near 1
     CHECK_THAT(a.ds - b.ds, WithinAbs(0.0, 1e-14));
     CHECK_THAT(a.dds + b.dds, WithinAbs(0.0, 1e-13));
   }
