@@ -23,7 +23,9 @@ struct PathTolerances {
 
 // Checks at `times` (away from any point where p̈ jumps). h = 1e-6 s: for the paths tested
 // (|p| ~ 1 m, speeds ≤ 0.2 m/s, lap ≥ 4 s), FD rounding ε|p|/h ≈ 2e-10 and truncation
-// h²|p'''|/6 ≲ 1e-12: the defaults above are ~50× the worst measured error.
+// h²|p'''|/6 ≲ 1e-12, so ṗ is checked to 1e-8 (50× the rounding estimate) and p̈ (a
+// difference of ṗ, whose own rounding is larger) to 1e-7; bounds from this error model, not
+// calibrated per path.
 inline void check_path_properties(const Path& path, const ArmParams& arm, const std::vector<double>& times,
                                   const PathTolerances& tol = {}) {
   constexpr double h = 1e-6;
