@@ -128,3 +128,21 @@ TEST_CASE("perturbation: the controller's model or the real plant, p = 0 the sam
   CHECK_THAT(text, Contains("perturbation:\n  fraction: 0.1\n  target: plant\n  distribution: normal\n  seed: "));
   CHECK(to_yaml(parse_text(text)) == text);
 }
+
+TEST_CASE("seeds: a random path draws from its stream unless its seed is given, in the schedule too", "[seeds][paths]") {
+  const ExperimentConfig c = parse_text("seed: 5\nreplicate: 2\ntask: {path: random}\n");
+  CHECK(c.path.random.seed == seed_stream(5, 2, "task.path"));
+  CHECK(parse_text("replicate: 2\ntask: {path: random, seed: 9}\n").path.random.seed == 9u);
+  CHECK(path_schedule_source(1) == "task.path_schedule.1");
+  const std::string schedule = "seed: 5\ntask:\n  path: random\n  period: 12\n  path_schedule:\n"
+                               "    - {from_iteration: 2, path: random, period: 12}\n"
+                               "    - {from_iteration: 3, path: random, period: 12, seed: 4}\n";
+  const ExperimentConfig s = parse_text(schedule);
+  REQUIRE(s.path_schedule.size() == 2);
+  CHECK(s.path_schedule[0].path.random.seed == seed_stream(5, 0, "task.path_schedule.0"));
+  CHECK(s.path_schedule[1].path.random.seed == 4u);
+  // Derived seeds are written with `seed`, so the resolved config runs as it ran.
+  const ExperimentConfig back = parse_text(to_yaml(s));
+  CHECK(back.path_schedule[0].path.random.seed == s.path_schedule[0].path.random.seed);
+  CHECK(back.path.random.seed == s.path.random.seed);
+}

@@ -106,8 +106,8 @@ TEST_CASE("plot scripts make every thesis figure from a small result tree", "[pl
 TEST_CASE("beyond-the-thesis figures and report are made from a small result tree", "[plots][beyond]") {
   TempDir scratch("beyond-plots");
   const std::string results = scratch.file("beyond");
-  // Every configs/beyond study at one lap per run, the replicated ones (a2, e) with 2 replicates:
-  // about two seconds.
+  // Every configs/beyond study at one lap per run, the replicated ones (a2, e) with 2 replicates,
+  // tracing that one lap (the generalization study traces lap -10 of its 60): about two seconds.
   std::string single, replicated;
   for (const auto& e : fs::directory_iterator(kSource + "/configs/beyond")) {
     if (e.path().extension() != ".yaml") continue;
@@ -116,7 +116,7 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
   }
   for (const auto& [files, extra] : {std::pair{single, ""}, std::pair{replicated, " --set sweep.seed.count=2"}}) {
     if (files.empty()) continue;
-    const auto r = fdcmac::test::run_cli("run" + files + " --out " + quoted(results) + " --set iterations=1 --quiet" + extra,
+    const auto r = fdcmac::test::run_cli("run" + files + " --out " + quoted(results) + " --set iterations=1 --set 'output.trace_iterations=[1]' --quiet" + extra,
                                          scratch);
     INFO(r.output);
     REQUIRE(r.status == 0);
@@ -129,7 +129,7 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
                               scratch);
   INFO("beyond.py output:\n" << made.output);
   CHECK(made.status == 0);
-  for (const char* study : {"a1_friction", "a2_disturbance", "b_torque_limit", "c_pick_place", "d_gravity", "d2_gravity_exact_model", "d3_gravity_model_prior", "e_sensor_noise"}) {
+  for (const char* study : {"a1_friction", "a2_disturbance", "b_torque_limit", "c_pick_place", "d_gravity", "d2_gravity_exact_model", "d3_gravity_model_prior", "e_sensor_noise", "f_generalization"}) {
     for (const char* suffix : {"", "_laps"}) {
       const fs::path file = fs::path(figures) / (std::string(study) + suffix + ".png");
       INFO(file.string());
@@ -144,7 +144,7 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
   INFO(written.output);
   CHECK(written.status == 0);
   const std::string text = read_text(report);
-  for (const char* section : {"## (a1)", "## (a2)", "## (b)", "## (c)", "## (d)", "## (d2)", "## (d3)", "## (e)", "Slotine–Li"}) {
+  for (const char* section : {"## (a1)", "## (a2)", "## (b)", "## (c)", "## (d)", "## (d2)", "## (d3)", "## (e)", "## (f)", "Slotine–Li"}) {
     CHECK(text.find(section) != std::string::npos);
   }
   if (!replicated.empty()) {  // the studies with replicates: mean ± CI and paired tests
@@ -174,4 +174,23 @@ TEST_CASE("fdplot's Student t quantile and paired t test agree with scipy", "[pl
   const auto r = run_shell(quoted(kSource + "/scripts/python") + " " + quoted(scratch.file("check.py")), scratch);
   INFO(r.output);
   CHECK(r.status == 0);
+}
+
+TEST_CASE("the path plot draws desired and actual end-effector paths of any run", "[plots][paths]") {
+  TempDir scratch("path-plot");
+  const std::string config = scratch.file("fig8.yaml");
+  fdcmac::test::write_text(config, "name: fig8\niterations: 2\ntask: {path: figure_eight, period: 6}\n"
+                                   "controller: {type: computed_torque}\noutput: {trace_iterations: [1, 2]}\n");
+  auto r = fdcmac::test::run_cli("run " + quoted(config) + " --out " + quoted(scratch.file("out")) + " --quiet", scratch);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const std::string figure = scratch.file("path.png");
+  const auto made = run_shell("env MPLBACKEND=Agg " + quoted(kSource + "/scripts/python") + " " +
+                                  quoted(kSource + "/scripts/plot/path.py") + " " + quoted(scratch.file("out/fig8")) +
+                                  " --out " + quoted(figure),
+                              scratch);
+  INFO(made.output);
+  CHECK(made.status == 0);
+  CHECK(non_empty_file(figure));
+  CHECK(non_empty_file(scratch.file("path.pdf")));
 }

@@ -62,6 +62,8 @@ struct ForwardCmacConfig final : ControllerConfigBase<ForwardCmacConfig> {
   CmacFSupervision cmac_f_supervision = CmacFSupervision::corrected;    // [E3]
   Leakage leakage = Leakage::whole;
   CmacFPrior cmac_f_prior = CmacFPrior::none;  // beyond the thesis
+  long long learning_until = 0;                // beyond the thesis: freeze learning after this lap; 0 never
+  bool trained_fraction = false;               // beyond the thesis: the cmac_m_trained_fraction column
   CmacNetworkConfig cmac_m = default_cmac_network();
   CmacNetworkConfig cmac_f = default_cmac_network();
 };
