@@ -19,6 +19,22 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
+# n-joint arms from robot descriptions (issue 15): Orocos KDL for the dynamics, urdfdom for the
+# URDF parser (docs/architecture.md says why not kdl_parser). Found by header and library: the
+# Debian CMake packages add nothing we need.
+find_path(FDCMAC_KDL_INCLUDE_DIR kdl/chaindynparam.hpp)
+find_library(FDCMAC_KDL_LIBRARY orocos-kdl)
+find_path(FDCMAC_URDFDOM_INCLUDE_DIR urdf_parser/urdf_parser.h)
+find_library(FDCMAC_URDFDOM_LIBRARY urdfdom_model)
+find_library(FDCMAC_CONSOLE_BRIDGE_LIBRARY console_bridge)
+foreach(found FDCMAC_KDL_INCLUDE_DIR FDCMAC_KDL_LIBRARY FDCMAC_URDFDOM_INCLUDE_DIR FDCMAC_URDFDOM_LIBRARY
+              FDCMAC_CONSOLE_BRIDGE_LIBRARY)
+  if(NOT ${found})
+    message(FATAL_ERROR "fdcmac: ${found} not found: install the Debian packages liborocos-kdl-dev "
+                        "and liburdfdom-dev (scripts/setup installs them)")
+  endif()
+endforeach()
+
 # Warnings for our own targets only (PRIVATE use), never for consumers.
 add_library(fdcmac_warnings INTERFACE)
 target_compile_options(fdcmac_warnings INTERFACE -Wall -Wextra -Wpedantic)

@@ -9,12 +9,9 @@
 
 #include "fdcmac/io/column_sink.hpp"
 #include "fdcmac/model/arm_dynamics.hpp"
+#include "fdcmac/task/joint_reference_n.hpp"
 
 namespace fdcmac {
-
-struct JointReferenceN {
-  VecX q, dq, ddq;  // rad, rad/s, rad/s²
-};
 
 struct ControlInputN {
   double t = 0.0;  // s since the start of the run

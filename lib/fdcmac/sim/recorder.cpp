@@ -44,12 +44,7 @@ void Recorder::begin_lap(int iteration) {
   iteration_ = iteration;
   tracing_ = std::find(options_.trace_iterations.begin(), options_.trace_iterations.end(), iteration) !=
              options_.trace_iterations.end();
-  samples_ = 0;
-  sum_e1_sq_.setZero();
-  sum_e2_sq_.setZero();
-  sum_tau_sq_.setZero();
-  max_tau_.setZero();
-  sum_pos_sq_ = max_pos_ = 0.0;
+  metrics_.reset();
   if (score_) score_->start_lap();
   plant_columns_.start_lap();
 }
@@ -58,14 +53,8 @@ void Recorder::sample(const StepSample& s, int step_in_lap, bool control_step) {
   const Vec2 e1 = s.q - s.ref->q;
   const Vec2 e2 = s.dq - s.ref->dq;
   const double pos_err = (s.p - s.cart->p).norm();
-  ++samples_;
-  sum_e1_sq_ += e1.cwiseAbs2();
-  sum_e2_sq_ += e2.cwiseAbs2();
-  sum_tau_sq_ += s.tau.cwiseAbs2();
-  max_tau_ = max_tau_.cwiseMax(s.tau.cwiseAbs());
+  metrics_.sample(e1, e2, s.tau, pos_err);
   plant_columns_.sample(s.tau, s.tau_applied);
-  sum_pos_sq_ += pos_err * pos_err;
-  max_pos_ = std::max(max_pos_, pos_err);
   if (score_ && control_step) score_->sample(plant_.arm(), s.q, s.dq);
 
   if (!tracing_ || step_in_lap % options_.trace_stride != 0) return;
@@ -74,29 +63,7 @@ void Recorder::sample(const StepSample& s, int step_in_lap, bool control_step) {
 }
 
 void Recorder::write_trace(ColumnSink& out, const StepSample& s, double pos_err) {
-  out.put("iteration", "—", "lap, from 1", iteration_);
-  out.put("t_s", "s", "time since the start of the run", s.t);
-  const char* q = "the true joint angle (with `plant.sensor_noise` the controller sees it plus noise)";
-  const char* dq = "the true joint rate";
-  out.put("q_1_rad", "rad", q, s.q(0));
-  out.put("q_2_rad", "rad", q, s.q(1));
-  out.put("dq_1_rad_s", "rad/s", dq, s.dq(0));
-  out.put("dq_2_rad_s", "rad/s", dq, s.dq(1));
-  out.put("q_des_1_rad", "rad", "reference qd", s.ref->q(0));
-  out.put("q_des_2_rad", "rad", "reference qd", s.ref->q(1));
-  out.put("dq_des_1_rad_s", "rad/s", "reference q̇d", s.ref->dq(0));
-  out.put("dq_des_2_rad_s", "rad/s", "reference q̇d", s.ref->dq(1));
-  out.put("ddq_des_1_rad_s2", "rad/s²", "reference q̈d", s.ref->ddq(0));
-  out.put("ddq_des_2_rad_s2", "rad/s²", "reference q̈d", s.ref->ddq(1));
-  const char* tau = "torque commanded by the controller (held since the last control step); the plant receives it "
-                    "unchanged unless `plant.torque_limit` clips it";
-  out.put("tau_1_Nm", "N·m", tau, s.tau(0));
-  out.put("tau_2_Nm", "N·m", tau, s.tau(1));
-  out.put("x_m", "m", "end-effector position p (forward kinematics of the true q)", s.p(0));
-  out.put("y_m", "m", "end-effector position p (forward kinematics of the true q)", s.p(1));
-  out.put("x_des_m", "m", "end-effector reference pd", s.cart->p(0));
-  out.put("y_des_m", "m", "end-effector reference pd", s.cart->p(1));
-  out.put("pos_err_m", "m", "end-effector position error ‖p − pd‖", pos_err);
+  put_joint_trace(out, names_, iteration_, s.t, s.q, s.dq, s.ref->q, s.ref->dq, s.ref->ddq, s.tau, s.p, s.cart->p, pos_err);
   if (score_) score_->trace_columns(out);
   plant_columns_.trace_columns(out, s.tau_applied, s.disturbance);
   controller_.trace_columns(out);
@@ -109,25 +76,8 @@ void Recorder::end_lap() {
 }
 
 void Recorder::write_lap(ColumnSink& out) {
-  const double n = samples_ > 0 ? static_cast<double>(samples_) : 1.0;
-  out.put("iteration", "—", "lap number, from 1", iteration_);
-  out.put("samples", "count",
-          "plant steps in the lap's statistics (12 000 at dt = 1 ms; fewer in a lap cut short by divergence)",
-          static_cast<double>(samples_));
-  const char* e1 = "RMS over the lap of e1 = q − qd per joint (Figs 5.2, 5.5, 5.7, 6.1)";
-  const char* e2 = "RMS of e2 = q̇ − q̇d per joint";
-  const char* tau = "RMS of τ (commanded) per joint (Fig 6.3)";
-  const char* max_tau = "max |τ| (commanded) per joint";
-  out.put("rms_q_err_1_rad", "rad", e1, std::sqrt(sum_e1_sq_(0) / n));
-  out.put("rms_q_err_2_rad", "rad", e1, std::sqrt(sum_e1_sq_(1) / n));
-  out.put("rms_dq_err_1_rad_s", "rad/s", e2, std::sqrt(sum_e2_sq_(0) / n));
-  out.put("rms_dq_err_2_rad_s", "rad/s", e2, std::sqrt(sum_e2_sq_(1) / n));
-  out.put("rms_tau_1_Nm", "N·m", tau, std::sqrt(sum_tau_sq_(0) / n));
-  out.put("rms_tau_2_Nm", "N·m", tau, std::sqrt(sum_tau_sq_(1) / n));
-  out.put("max_tau_1_Nm", "N·m", max_tau, max_tau_(0));
-  out.put("max_tau_2_Nm", "N·m", max_tau, max_tau_(1));
-  out.put("rms_pos_err_m", "m", "RMS of the end-effector position error ‖p − pd‖ (Figs 5.8, 6.2, 6.5)", std::sqrt(sum_pos_sq_ / n));
-  out.put("max_pos_err_m", "m", "max of the end-effector position error ‖p − pd‖", max_pos_);
+  metrics_.write(out, names_, iteration_);
+  const double n = metrics_.count();
   if (score_) score_->lap_columns(out);
   plant_columns_.lap_columns(out, n, options_.dt);
   controller_.lap_columns(out);

@@ -17,6 +17,7 @@
 #include "fdcmac/io/table.hpp"
 #include "fdcmac/model/plant.hpp"
 #include "fdcmac/sim/forward_model_score.hpp"
+#include "fdcmac/sim/joint_metrics.hpp"
 #include "fdcmac/sim/plant_option_columns.hpp"
 
 namespace fdcmac {
@@ -75,10 +76,8 @@ class Recorder {
   bool tracing_ = false;
   int iteration_ = 0;
 
-  // lap accumulators
-  std::int64_t samples_ = 0;
-  Vec2 sum_e1_sq_, sum_e2_sq_, sum_tau_sq_, max_tau_;
-  double sum_pos_sq_ = 0.0, max_pos_ = 0.0;
+  JointColumnNames names_{2};
+  JointLapMetrics<Vec2> metrics_{2};  // the lap's joint-space statistics
 
   Table iterations_;
   Table trace_;

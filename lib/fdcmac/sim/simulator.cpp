@@ -11,16 +11,18 @@
 
 namespace fdcmac {
 
-std::int64_t steps_per_lap(const SquareTask& task, double dt) {
+std::int64_t steps_per_lap(double lap_time, double dt) {
   if (!std::isfinite(dt) || dt <= 0.0) throw std::invalid_argument("simulate: dt must be finite and > 0");
-  const double ratio = task.lap_time() / dt;
+  const double ratio = lap_time / dt;
   const double whole = std::round(ratio);
   if (whole < 1.0 || std::abs(ratio - whole) > 1e-9 * ratio) {
     throw std::invalid_argument(fmt::format(
-        "simulate: the lap time {} s is not a whole number of steps of dt = {} s ({} steps)", task.lap_time(), dt, ratio));
+        "simulate: the lap time {} s is not a whole number of steps of dt = {} s ({} steps)", lap_time, dt, ratio));
   }
   return static_cast<std::int64_t>(whole);
 }
+
+std::int64_t steps_per_lap(const SquareTask& task, double dt) { return steps_per_lap(task.lap_time(), dt); }
 
 SimulationResult simulate(const Arm& arm, const SquareTask& task, Controller& controller,
                           const SimulationOptions& options) {
@@ -77,10 +79,8 @@ SimulationResult simulate(Plant& plant, const SquareTask& task, Controller& cont
         tau = controller.compute(in);
         tau_applied = plant.saturate(tau);
         ++result.control_steps;
-        if (!tau.allFinite()) {
-          diverge(lap, t, "non-finite torque");
-        } else if (tau.cwiseAbs().maxCoeff() > options.max_torque) {
-          diverge(lap, t, fmt::format("|tau| = {:.6g} N·m exceeds sim.max_torque = {} N·m", tau.cwiseAbs().maxCoeff(), options.max_torque));
+        if (std::string why = torque_divergence(tau, options); !why.empty()) {
+          diverge(lap, t, std::move(why));
         } else if (auto fault = controller.fault()) {
           diverge(lap, t, *fault);
         }
@@ -100,13 +100,10 @@ SimulationResult simulate(Plant& plant, const SquareTask& task, Controller& cont
 
       x = plant.step(t, x, dt, tau_applied);
       ++result.plant_steps;
-      if (!x.allFinite()) {
-        diverge(lap, t + dt, "non-finite plant state");
-      } else if (x.tail<2>().cwiseAbs().maxCoeff() > options.max_joint_speed) {
-        diverge(lap, t + dt, fmt::format("|dq| = {:.6g} rad/s exceeds sim.max_joint_speed = {} rad/s",
-                                         x.tail<2>().cwiseAbs().maxCoeff(), options.max_joint_speed));
+      if (std::string why = state_divergence(x, x.tail<2>(), options); !why.empty()) {
+        diverge(lap, t + dt, std::move(why));
+        break;
       }
-      if (status.diverged) break;
     }
     recorder.end_lap();  // a diverged lap keeps its partial row; `samples` says how much it holds
   }

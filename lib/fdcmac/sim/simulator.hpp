@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "fdcmac/model/arm.hpp"
 #include "fdcmac/model/plant.hpp"
 #include "fdcmac/control/controller.hpp"
@@ -58,5 +60,25 @@ SimulationResult simulate(const Arm& arm, const SquareTask& task, Controller& co
 
 // Plant steps in one lap: lap_time/dt, which must be a whole number (to 1e-9 relative).
 std::int64_t steps_per_lap(const SquareTask& task, double dt);
+std::int64_t steps_per_lap(double lap_time, double dt);
+
+// The divergence rules of every simulator (two-link and n-joint): why a commanded torque or a
+// new plant state ends the run, or "" if it does not.
+template <class Vec>
+std::string torque_divergence(const Vec& tau, const SimulationOptions& options) {
+  if (!tau.allFinite()) return "non-finite torque";
+  if (tau.cwiseAbs().maxCoeff() > options.max_torque) {
+    return fmt::format("|tau| = {:.6g} N·m exceeds sim.max_torque = {} N·m", tau.cwiseAbs().maxCoeff(), options.max_torque);
+  }
+  return {};
+}
+template <class State, class Rates>
+std::string state_divergence(const State& x, const Rates& dq, const SimulationOptions& options) {
+  if (!x.allFinite()) return "non-finite plant state";
+  if (dq.cwiseAbs().maxCoeff() > options.max_joint_speed) {
+    return fmt::format("|dq| = {:.6g} rad/s exceeds sim.max_joint_speed = {} rad/s", dq.cwiseAbs().maxCoeff(), options.max_joint_speed);
+  }
+  return {};
+}
 
 }  // namespace fdcmac

@@ -1,0 +1,68 @@
+// UrdfArm: an n-joint serial arm read from a URDF robot description, its dynamics computed by
+// Orocos KDL (issue 15). The description is parsed with urdfdom and converted to a KDL::Chain
+// here (not with kdl_parser, whose Debian package pulls in ROS; see docs/architecture.md):
+//   each child link L of joint J becomes one KDL::Segment whose frame is L's link frame:
+//     joint axis and origin from J's <origin> (in the parent link frame), f_tip = J's <origin>,
+//     inertia = L's <inertial> with its COM relative to L's link frame — KDL expresses a
+//     segment's inertia in the segment's (tip) frame, which with this construction is the link
+//     frame, so a point mass at the far end of a link has COM (L, 0, 0), not 0 (the
+//     factor-of-two trap of issue 15).
+//   The root link is the fixed base (its inertia is ignored); fixed joints are kept as
+//   Joint::None segments; the tool frame is the frame of the last link of the chain.
+//   M(q) q̈ + V(q, q̇) + G(q) = τ:  M = ChainDynParam::JntToMass, V = JntToCoriolis,
+//   G = JntToGravity (gravity a base-frame vector), J = ChainJntToJacSolver (reference point the
+//   tool, base axes: rows vx vy vz ωx ωy ωz), J̇q̇ = ChainJntToJacDotSolver (hybrid).
+// The payload is a point mass at the tool frame (SPEC §1's rule for every arm).
+// Joint limits, damping and friction in the file are ignored (the plant options model friction).
+// Not thread-safe: the KDL solvers keep workspaces, so each run owns its own UrdfArm.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fdcmac/model/arm_dynamics.hpp"
+
+namespace fdcmac {
+
+class UrdfArm final : public ArmDynamics {
+ public:
+  // Reads and converts the file. Throws ConfigError naming the file: it cannot be read, the XML
+  // or URDF is malformed (urdfdom's message), a link has more than one child (not a serial
+  // chain), a joint is floating or planar, there is no movable joint, or M(0) is not positive
+  // definite (a movable joint moves no mass). `gravity`: m/s², base frame (e.g. (0, 0, −9.81)).
+  static std::unique_ptr<UrdfArm> from_file(const std::string& path, const Eigen::Vector3d& gravity);
+  // The same from the text of a description; `source` names it in messages.
+  static std::unique_ptr<UrdfArm> from_string(const std::string& xml, const std::string& source,
+                                               const Eigen::Vector3d& gravity);
+
+  ~UrdfArm() override;
+
+  int joints() const override;
+  std::string source() const override;
+  const std::vector<std::string>& joint_names() const;
+  const Eigen::Vector3d& gravity_vector() const;
+  double payload() const;  // kg at the tool frame
+
+  MatX mass_matrix(const VecX& q) const override;
+  VecX coriolis_centrifugal(const VecX& q, const VecX& dq) const override;
+  VecX gravity(const VecX& q) const override;
+
+  Eigen::Isometry3d tool_pose(const VecX& q) const override;
+  MatX jacobian(const VecX& q) const override;
+  VecX jacobian_dot_times_dq(const VecX& q, const VecX& dq) const override;
+
+  // U(q) = −Σ m_i g · c_i(q) over every link's centre of mass c_i (payload included): the
+  // potential whose gradient is G, for energy checks.
+  double potential_energy(const VecX& q) const;
+
+  std::unique_ptr<ArmDynamics> with_payload(double kg) const override;
+
+  struct Impl;
+
+ private:
+  explicit UrdfArm(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fdcmac

@@ -1,0 +1,112 @@
+// JointMetrics: the recorder's joint-space columns for any joint count — one lap's statistics
+// (RMS of e1 = q − qd, e2 = q̇ − q̇d and τ per joint, max |τ| per joint, RMS and max of the tool
+// position error) and one trace row's state, reference and torque. Shared by the two-link
+// Recorder (Vec = Vec2, names and arithmetic exactly as before) and the n-joint RecorderN
+// (Vec = VecX), so both write the same columns (docs/outputs.md) the same way. Column names
+// number joints from 1 (`q_3_rad`, `rms_tau_6_Nm`); they are built once, not per row.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <fmt/format.h>
+
+#include "fdcmac/io/column_sink.hpp"
+
+namespace fdcmac {
+
+// Per-joint column names, made once for a joint count.
+struct JointColumnNames {
+  explicit JointColumnNames(int joints);
+  int joints;
+  std::vector<std::string> q, dq, q_des, dq_des, ddq_des, tau;                 // trace
+  std::vector<std::string> rms_q_err, rms_dq_err, rms_tau, max_tau;            // per lap
+};
+
+// The tool position's axes: `x_m`, `y_m` (planar) or `x_m`, `y_m`, `z_m`.
+inline const char* const kAxisNames[] = {"x_m", "y_m", "z_m"};
+inline const char* const kAxisDesNames[] = {"x_des_m", "y_des_m", "z_des_m"};
+
+template <class Vec>
+class JointLapMetrics {
+ public:
+  explicit JointLapMetrics(int joints) : joints_(joints) { reset(); }
+
+  void reset() {
+    samples_ = 0;
+    sum_e1_sq_ = Vec::Zero(joints_);
+    sum_e2_sq_ = Vec::Zero(joints_);
+    sum_tau_sq_ = Vec::Zero(joints_);
+    max_tau_ = Vec::Zero(joints_);
+    sum_pos_sq_ = max_pos_ = 0.0;
+  }
+
+  void sample(const Vec& e1, const Vec& e2, const Vec& tau, double pos_err) {
+    ++samples_;
+    sum_e1_sq_ += e1.cwiseAbs2();
+    sum_e2_sq_ += e2.cwiseAbs2();
+    sum_tau_sq_ += tau.cwiseAbs2();
+    max_tau_ = max_tau_.cwiseMax(tau.cwiseAbs());
+    sum_pos_sq_ += pos_err * pos_err;
+    max_pos_ = std::max(max_pos_, pos_err);
+  }
+
+  std::int64_t samples() const { return samples_; }
+  // The divisor of every RMS: the samples, or 1 for an empty lap.
+  double count() const { return samples_ > 0 ? static_cast<double>(samples_) : 1.0; }
+
+  // `iteration`, `samples`, the per-joint RMS and max columns, then the position error's.
+  void write(ColumnSink& out, const JointColumnNames& names, int iteration) const {
+    const double n = count();
+    out.put("iteration", "—", "lap number, from 1", iteration);
+    out.put("samples", "count",
+            "plant steps in the lap's statistics (12 000 at dt = 1 ms; fewer in a lap cut short by divergence)",
+            static_cast<double>(samples_));
+    const char* e1 = "RMS over the lap of e1 = q − qd per joint (Figs 5.2, 5.5, 5.7, 6.1)";
+    const char* e2 = "RMS of e2 = q̇ − q̇d per joint";
+    const char* tau = "RMS of τ (commanded) per joint (Fig 6.3)";
+    const char* max_tau = "max |τ| (commanded) per joint";
+    for (int i = 0; i < joints_; ++i) out.put(names.rms_q_err[i], "rad", e1, std::sqrt(sum_e1_sq_(i) / n));
+    for (int i = 0; i < joints_; ++i) out.put(names.rms_dq_err[i], "rad/s", e2, std::sqrt(sum_e2_sq_(i) / n));
+    for (int i = 0; i < joints_; ++i) out.put(names.rms_tau[i], "N·m", tau, std::sqrt(sum_tau_sq_(i) / n));
+    for (int i = 0; i < joints_; ++i) out.put(names.max_tau[i], "N·m", max_tau, max_tau_(i));
+    out.put("rms_pos_err_m", "m", "RMS of the end-effector position error ‖p − pd‖ (Figs 5.8, 6.2, 6.5)",
+            std::sqrt(sum_pos_sq_ / n));
+    out.put("max_pos_err_m", "m", "max of the end-effector position error ‖p − pd‖", max_pos_);
+  }
+
+ private:
+  int joints_;
+  std::int64_t samples_ = 0;
+  Vec sum_e1_sq_, sum_e2_sq_, sum_tau_sq_, max_tau_;
+  double sum_pos_sq_ = 0.0, max_pos_ = 0.0;
+};
+
+// One trace row's joint-space part: `iteration`, `t_s`, q, q̇, qd, q̇d, q̈d, τ per joint, the
+// tool position p and its reference pd (2 or 3 axes), ‖p − pd‖.
+template <class Vec, class Pos>
+void put_joint_trace(ColumnSink& out, const JointColumnNames& names, int iteration, double t, const Vec& q,
+                     const Vec& dq, const Vec& q_des, const Vec& dq_des, const Vec& ddq_des, const Vec& tau,
+                     const Pos& p, const Pos& p_des, double pos_err) {
+  const int n = names.joints;
+  out.put("iteration", "—", "lap, from 1", iteration);
+  out.put("t_s", "s", "time since the start of the run", t);
+  const char* q_doc = "the true joint angle (with `plant.sensor_noise` the controller sees it plus noise)";
+  for (int i = 0; i < n; ++i) out.put(names.q[i], "rad", q_doc, q(i));
+  for (int i = 0; i < n; ++i) out.put(names.dq[i], "rad/s", "the true joint rate", dq(i));
+  for (int i = 0; i < n; ++i) out.put(names.q_des[i], "rad", "reference qd", q_des(i));
+  for (int i = 0; i < n; ++i) out.put(names.dq_des[i], "rad/s", "reference q̇d", dq_des(i));
+  for (int i = 0; i < n; ++i) out.put(names.ddq_des[i], "rad/s²", "reference q̈d", ddq_des(i));
+  const char* tau_doc = "torque commanded by the controller (held since the last control step); the plant receives it "
+                        "unchanged unless `plant.torque_limit` clips it";
+  for (int i = 0; i < n; ++i) out.put(names.tau[i], "N·m", tau_doc, tau(i));
+  for (int a = 0; a < p.size(); ++a) out.put(kAxisNames[a], "m", "end-effector position p (forward kinematics of the true q)", p(a));
+  for (int a = 0; a < p.size(); ++a) out.put(kAxisDesNames[a], "m", "end-effector reference pd", p_des(a));
+  out.put("pos_err_m", "m", "end-effector position error ‖p − pd‖", pos_err);
+}
+
+}  // namespace fdcmac
