@@ -15,6 +15,7 @@
 #include "fdcmac/control/pd_n.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
+#include "fdcmac/task/joint_task.hpp"
 
 using Catch::Matchers::Contains;
 using fdcmac::ComputedTorqueN;

@@ -11,7 +11,7 @@
 
 namespace fdcmac {
 
-SimulationResult simulate_n(const PlantN& plant, const JointTask& task, ControllerN& controller,
+SimulationResult simulate_n(const PlantN& plant, const JointReferenceSource& task, ControllerN& controller,
                             const SimulationOptions& options) {
   if (options.control_every < 1) throw std::invalid_argument("simulate: control_every must be >= 1");
   if (options.iterations < 1) throw std::invalid_argument("simulate: iterations must be >= 1");

@@ -9,13 +9,13 @@
 #include "fdcmac/control/controller_n.hpp"
 #include "fdcmac/model/plant_n.hpp"
 #include "fdcmac/sim/simulator.hpp"
-#include "fdcmac/task/joint_task.hpp"
+#include "fdcmac/task/joint_reference_n.hpp"
 
 namespace fdcmac {
 
 // Throws std::invalid_argument as simulate() does, and when the task's and the plant's joint
 // counts differ.
-SimulationResult simulate_n(const PlantN& plant, const JointTask& task, ControllerN& controller,
+SimulationResult simulate_n(const PlantN& plant, const JointReferenceSource& task, ControllerN& controller,
                             const SimulationOptions& options);
 
 }  // namespace fdcmac

@@ -25,17 +25,17 @@ struct MinJerkCycle {
 
 using JointSignal = std::variant<MinJerkCycle, SinusoidSum>;
 
-class JointTask {
+class JointTask final : public JointReferenceSource {
  public:
   // Throws std::invalid_argument: lap_time not finite and > 0, no joint, a cycle with fewer
   // than 2 points or a dwell not in [0, lap_time / points).
   JointTask(double lap_time, std::vector<JointSignal> joints);
 
-  int joints() const { return static_cast<int>(joints_.size()); }
-  double lap_time() const { return lap_time_; }
+  int joints() const override { return static_cast<int>(joints_.size()); }
+  double lap_time() const override { return lap_time_; }
 
   // The reference at t ≥ 0 (s since the start of the run).
-  JointReferenceN at(double t) const;
+  JointReferenceN at(double t) const override;
   // One joint's value and time derivatives at t.
   ScalarReference joint(int i, double t) const;
 
