@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "bench_arms.hpp"
 #include "bench_timing.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/experiment/controller_factory.hpp"
@@ -67,12 +68,16 @@ void add_run_bench(CLI::App& app, RunBenchOptions& options) {
       ->check(CLI::ExistingFile);
   cmd->add_option("-r,--repeats", options.repeats, "Repetitions; the median is printed")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_flag("--machine", options.machine, "One line per figure: case=<run|plant|controller> config=<name> ns=<median>");
+  cmd->add_flag("--arms", options.arms,
+                "Also the n-joint arms (n = 2 closed form and URDF, 3, 6): ns per control step of simulate_n with computed torque");
+  cmd->add_option("--robots", options.robots, "Directory of the shipped robot descriptions (with --arms)")
+      ->check(CLI::ExistingDirectory)->capture_default_str();
 }
 
 int run_run_bench(const RunBenchOptions& options) {
   std::vector<std::string> paths = options.configs;
-  if (paths.empty()) paths = {"configs/thesis/method3.yaml", "configs/thesis/ct_real_k0.5.yaml"};
-  if (!options.machine) {
+  if (paths.empty() && !options.arms) paths = {"configs/thesis/method3.yaml", "configs/thesis/ct_real_k0.5.yaml"};
+  if (!options.machine && !paths.empty()) {
     fmt::print("{:<16} {:>12} {:>14} {:>12} {:>14} {:>16}\n", "config", "run wall s", "ns/ctrl step", "plant ns", "controller ns",
                "rest ns (rec.)");
   }
@@ -105,12 +110,13 @@ int run_run_bench(const RunBenchOptions& options) {
                  per_step - plant - ctrl);
     }
   }
-  if (!options.machine) {
+  if (!options.machine && !paths.empty()) {
     fmt::print("run: the whole experiment (reference table, simulation, recording; no file output), median of {}.\n"
                "plant: the RK4 steps of one control period; controller: one compute() on the path; rest: the\n"
                "simulator loop and the recorder (end-effector kinematics, lap statistics, trace rows).\n",
                options.repeats);
   }
+  if (options.arms) return run_arms_bench(options.robots, options.repeats, options.machine);
   return 0;
 }
 

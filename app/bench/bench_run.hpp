@@ -13,6 +13,8 @@ struct RunBenchOptions {
   std::vector<std::string> configs;  // default: configs/thesis/method3.yaml and ct_real_k0.5.yaml
   int repeats = 5;
   bool machine = false;
+  bool arms = false;                   // also the n-joint cases (bench_arms.hpp)
+  std::string robots = "configs/robots";
 };
 
 void add_run_bench(CLI::App& app, RunBenchOptions& options);

@@ -1,12 +1,20 @@
 #include "fdcmac/control/computed_torque_config.hpp"
 
 #include "fdcmac/control/computed_torque.hpp"
+#include "fdcmac/control/computed_torque_n.hpp"
 
 namespace fdcmac {
 namespace {
 
 std::unique_ptr<Controller> make(const ComputedTorqueConfig& c, const ControllerSetting& s) {
   return std::make_unique<ComputedTorque>(Arm(model_arm(c.model, s)), ComputedTorqueParams{c.gain, c.feedforward});
+}
+
+// With arm.description: Kp = Kv = gain·I in n joints, the same law.
+std::unique_ptr<ControllerN> make_n(const ComputedTorqueConfig& c, const ControllerSettingN& s) {
+  std::unique_ptr<ArmDynamics> model = model_dynamics(c.model, s);
+  const VecX k = VecX::Constant(model->joints(), c.gain);
+  return std::make_unique<ComputedTorqueN>(std::move(model), ComputedTorqueNParams{k, k, c.feedforward});
 }
 
 }  // namespace
@@ -24,9 +32,13 @@ const ConfigSection<ComputedTorqueConfig>& computed_torque_section() {
 }
 
 ControllerEntry computed_torque_controller() {
-  return controller_entry<ComputedTorqueConfig>(
+  ControllerEntry e = controller_entry<ComputedTorqueConfig>(
       "computed_torque", "τ = M̂(q)(q̈d − Kv e2 − Kp e1) + F̂(q, q̇) (SPEC §7), with the model `model` names.",
       &computed_torque_section, nullptr, &make);
+  e.make_n = [](const ControllerConfig& c, const ControllerSettingN& s) {
+    return make_n(static_cast<const ComputedTorqueConfig&>(c), s);
+  };
+  return e;
 }
 
 }  // namespace fdcmac

@@ -32,6 +32,10 @@ const ArmParams& model_arm(ModelChoice choice, const ControllerSetting& setting)
   return choice == ModelChoice::real ? setting.plant : setting.nominal;
 }
 
+std::unique_ptr<ArmDynamics> model_dynamics(ModelChoice choice, const ControllerSettingN& setting) {
+  return (choice == ModelChoice::real ? setting.plant : setting.nominal)->with_payload(0.0);
+}
+
 ControllerSection::ControllerSection() {
   for (const auto& e : controller_registry()) configs_.push_back(e.make_default());
 }
@@ -83,6 +87,19 @@ void ControllerSection::write(std::string& out) const {
 
 std::unique_ptr<Controller> ControllerSection::make(const ControllerSetting& setting) const {
   return type().make(*configs_[active_], setting);
+}
+
+std::unique_ptr<ControllerN> ControllerSection::make_n(const ControllerSettingN& setting) const {
+  if (!type().make_n) throw std::logic_error("ControllerSection::make_n: " + type_name() + " has no n-joint law");
+  return type().make_n(*configs_[active_], setting);
+}
+
+std::string ControllerSection::n_joint_types() {
+  std::string names;
+  for (const auto& e : controller_registry()) {
+    if (e.make_n) names += (names.empty() ? "" : ", ") + e.name;
+  }
+  return names;
 }
 
 }  // namespace fdcmac

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "fdcmac/control/controller.hpp"
+#include "fdcmac/control/controller_n.hpp"
 #include "fdcmac/io/config_schema.hpp"
 #include "fdcmac/model/arm.hpp"
 
@@ -24,10 +25,20 @@ struct ControllerSetting {
   double control_period = 1e-3;  // s: Tc
 };
 
+// What an n-joint factory needs (issue 15): the real plant's dynamics (payload included) and the
+// nominal model's; the factory takes its own copy (model_dynamics).
+struct ControllerSettingN {
+  const ArmDynamics* plant = nullptr;
+  const ArmDynamics* nominal = nullptr;
+  double control_period = 1e-3;  // s: Tc
+};
+
 // `controller.model`: the masses of the controller's model.
 enum class ModelChoice { real, nominal };
 // "real" (ch. 6.1): the plant's true masses, payload included; "nominal" (ch. 6.2): the model's.
 const ArmParams& model_arm(ModelChoice choice, const ControllerSetting& setting);
+// The n-joint controller's own copy of the chosen model (the solvers keep workspaces).
+std::unique_ptr<ArmDynamics> model_dynamics(ModelChoice choice, const ControllerSettingN& setting);
 // Declares `model` in a controller's section; `uses` says what that controller takes from it.
 template <class C>
 void declare_model_key(ConfigSection<C>& s, ModelChoice C::*member, const std::string& uses) {
@@ -57,6 +68,8 @@ struct ControllerEntry {
   std::function<std::vector<KeyDoc>()> docs;  // its keys' rows, "controller." + key
   std::function<bool(const std::string&)> declares;
   std::function<std::unique_ptr<Controller>(const ControllerConfig&, const ControllerSetting&)> make;
+  // The n-joint law (arm.description), or empty: the controller supports the two-link arm only.
+  std::function<std::unique_ptr<ControllerN>(const ControllerConfig&, const ControllerSettingN&)> make_n;
 };
 
 // Binds a config struct C, its declarations, its cross-key checks and its factory.
@@ -122,6 +135,10 @@ class ControllerSection {
   // "controller:\n  type: …" and the selected type's keys, as the resolved config has them.
   void write(std::string& out) const;
   std::unique_ptr<Controller> make(const ControllerSetting& setting) const;
+  // The selected type's n-joint law; std::logic_error if it has none (the config reader refuses that).
+  std::unique_ptr<ControllerN> make_n(const ControllerSettingN& setting) const;
+  // The types with an n-joint law, for messages.
+  static std::string n_joint_types();
 
  private:
   std::size_t active_ = 0;

@@ -48,11 +48,16 @@ std::string end_marker(const std::string& name) { return fmt::format("<!-- end g
 std::vector<std::pair<std::string, std::string>> config_docs_blocks() {
   std::vector<KeyDoc> arm = arm_section(false).docs("arm.", ArmParams{});
   for (auto& row : payload_section().docs("arm.", ExperimentConfig{})) arm.push_back(row);
+  for (auto& row : arm_description_section().docs("arm.", DescriptionConfig{})) arm.push_back(row);
+  std::vector<KeyDoc> model = arm_section(true).docs("model.", ArmParams{});
+  for (auto& row : model_description_section().docs("model.", DescriptionConfig{})) model.push_back(row);
+  std::vector<KeyDoc> task = task_section().docs("task.", SquareTaskParams{});
+  for (auto& row : joint_task_section().docs("joint_task.", DescriptionConfig{})) task.push_back(row);
   return {
       {"top", key_table(top_section().docs("", ExperimentConfig{}))},
       {"arm", key_table(arm)},
-      {"model", key_table(arm_section(true).docs("model.", ArmParams{}))},
-      {"task", key_table(task_section().docs("task.", SquareTaskParams{}))},
+      {"model", key_table(model)},
+      {"task", key_table(task)},
       {"plant", key_table(plant_section().docs("plant.", PlantConfig{}))},
       {"sim", key_table(sim_section().docs("sim.", SimConfig{}))},
       {"controllers", controller_blocks()},

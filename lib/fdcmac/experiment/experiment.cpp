@@ -9,16 +9,14 @@
 
 #include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/experiment/controller_factory.hpp"
+#include "fdcmac/experiment/experiment_n.hpp"
 #include "fdcmac/experiment/run_directory.hpp"
 #include "fdcmac/io/csv.hpp"
 #include "fdcmac/io/json.hpp"
 
 namespace fdcmac {
-ExperimentResult run_experiment(const ExperimentConfig& config) {
-  const auto start = std::chrono::steady_clock::now();
-  Plant plant(config.plant(), config.plant_config.options);
-  const SquareTask task(config.task, config.plant());
-  std::unique_ptr<Controller> controller = make_controller(config);
+
+SimulationOptions simulation_options(const ExperimentConfig& config) {
   SimulationOptions options;
   options.dt = config.sim.dt;
   options.control_every = config.control_every();
@@ -27,8 +25,17 @@ ExperimentResult run_experiment(const ExperimentConfig& config) {
   options.max_torque = config.sim.max_torque;
   options.recorder.trace_iterations = config.traced_iterations();
   options.recorder.trace_stride = static_cast<int>(config.output.trace_stride);
+  return options;
+}
+
+ExperimentResult run_experiment(const ExperimentConfig& config) {
+  if (config.description.given()) return run_experiment_n(config);
+  const auto start = std::chrono::steady_clock::now();
+  Plant plant(config.plant(), config.plant_config.options);
+  const SquareTask task(config.task, config.plant());
+  std::unique_ptr<Controller> controller = make_controller(config);
   ExperimentResult result;
-  result.simulation = simulate(plant, task, *controller, options);
+  result.simulation = simulate(plant, task, *controller, simulation_options(config));
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

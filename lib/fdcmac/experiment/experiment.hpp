@@ -18,6 +18,8 @@ struct ExperimentResult {
 };
 
 ExperimentResult run_experiment(const ExperimentConfig& config);
+// The simulator's options from the config's sim: and output: sections (both pipelines).
+SimulationOptions simulation_options(const ExperimentConfig& config);
 
 // FNV-1a 64-bit hash of the resolved config text, as 16 hex digits (config_text_hash(to_yaml)).
 std::string config_hash(const ExperimentConfig& config);

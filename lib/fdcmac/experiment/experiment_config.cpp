@@ -273,11 +273,14 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   MapReader arm = top.child("arm");
   arm_section(false).read(arm, cfg.arm);
   payload_section().read(arm, cfg);
+  cfg.description.base = std::filesystem::path(doc.source_name()).parent_path().string();
+  arm_description_section().read(arm, cfg.description);
   arm.finish();
 
   MapReader model = top.child("model");
   cfg.model = cfg.arm;  // the nominal model defaults to the real arm (without payload)
   arm_section(true).read(model, cfg.model);
+  model_description_section().read(model, cfg.description);
   model.finish();
 
   MapReader task = top.child("task");
@@ -288,6 +291,28 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   MapReader plant = top.child("plant");
   read_plant_section(plant, cfg.plant_config);
   cfg.arm.gravity = cfg.model.gravity = cfg.plant_config.gravity;  // one world for plant and model
+  if (cfg.description.given() && cfg.plant_config.options.any()) {
+    top.fail("plant", "expected no plant options (friction, disturbance, sensor noise, torque limit, payload schedule) "
+                      "with arm.description: the n-joint plant does not model them yet");
+  }
+
+  MapReader joint_task = top.child("joint_task");
+  if (cfg.description.given()) {
+    joint_task_section().read(joint_task, cfg.description);
+    for (const char* key : {"from", "to"}) {
+      if (!joint_task.has(key)) {
+        top.fail("joint_task", fmt::format("expected joint_task.{}: {} joint angles, with arm.description", key, cfg.description.joints));
+      }
+    }
+    const double half_lap = 6.0 * cfg.task.section_time;
+    if (!(cfg.description.dwell < half_lap)) {
+      joint_task.fail("dwell", fmt::format("expected less than half the lap, 6·task.section_time = {} s, got {} s", half_lap,
+                                           cfg.description.dwell));
+    }
+  } else if (top.has("joint_task")) {
+    top.fail("joint_task", "expected arm.description too: joint_task is the reference of an arm from a robot description");
+  }
+  joint_task.finish();
 
   MapReader sim = top.child("sim");
   sim_section().read(sim, cfg.sim);
@@ -296,6 +321,10 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
 
   MapReader ctl = top.child("controller");
   cfg.controller.read(ctl, cfg.sim.control_period);
+  if (cfg.description.given() && !cfg.controller.type().make_n) {
+    ctl.fail("type", fmt::format("expected a controller with an n-joint law for arm.description ({}), got '{}'",
+                                 ControllerSection::n_joint_types(), cfg.controller.type_name()));
+  }
   ctl.finish();
 
   MapReader out = top.child("output");
@@ -314,10 +343,16 @@ std::string to_yaml(const ExperimentConfig& c) {
   line("arm:");
   arm_section(false).write(c.arm, "  ", s);
   payload_section().write(c, "  ", s);
+  arm_description_section().write(c.description, "  ", s);
   line("model:");
   arm_section(true).write(c.model, "  ", s);
+  model_description_section().write(c.description, "  ", s);
   line("task:");
   task_section().write(c.task, "  ", s);
+  if (c.description.given()) {  // nothing for the two-link configs: their resolved YAML is unchanged
+    line("joint_task:");
+    joint_task_section().write(c.description, "  ", s);
+  }
   s += plant_section_yaml(c.plant_config);
   line("sim:");
   sim_section().write(c.sim, "  ", s);

@@ -14,6 +14,7 @@
 
 #include "fdcmac/model/arm.hpp"
 #include "fdcmac/control/controller_registry.hpp"
+#include "fdcmac/experiment/description_config.hpp"
 #include "fdcmac/model/plant_config.hpp"
 #include "fdcmac/task/square_task.hpp"
 #include "fdcmac/model/types.hpp"
@@ -44,6 +45,7 @@ struct ExperimentConfig {
   SimConfig sim;
   ControllerSection controller;  // controller.type and every registered controller's config
   OutputConfig output;
+  DescriptionConfig description;  // arm.description, model.description, joint_task (n-joint arms)
 
   ArmParams plant() const;                  // arm with payload added to m2
   int control_every() const;                // control_period / dt

@@ -17,7 +17,7 @@ std::int64_t traced_rows(const RecorderOptions& options) {
 }
 
 Recorder::Recorder(const Plant& plant, Controller& controller, const RecorderOptions& options)
-    : plant_(plant), controller_(controller), options_(options), plant_columns_(plant) {
+    : RecorderTables(options), plant_(plant), controller_(controller), plant_columns_(plant) {
   if (const auto* learner = dynamic_cast<const ForwardModelSource*>(&controller)) {
     score_ = std::make_unique<ForwardModelScore>(learner->forward_model());
   }
@@ -29,21 +29,13 @@ Recorder::Recorder(const Plant& plant, Controller& controller, const RecorderOpt
   zero.ref = &ref;
   zero.cart = &cart;
   begin_lap(0);
-  lap_sink_.begin_declaration();
-  write_lap(lap_sink_);
-  lap_sink_.end_row();
-  trace_sink_.begin_declaration();
-  write_trace(trace_sink_, zero, 0.0);
-  trace_sink_.end_row();
+  declare([this](ColumnSink& out) { write_lap(out); }, [&](ColumnSink& out) { write_trace(out, zero, 0.0); });
   controller.start_lap();
-  if (options.iterations > 0) iterations_.reserve_rows(static_cast<std::size_t>(options.iterations));
-  trace_.reserve_rows(static_cast<std::size_t>(traced_rows(options)));
+  reserve_rows();
 }
 
 void Recorder::begin_lap(int iteration) {
-  iteration_ = iteration;
-  tracing_ = std::find(options_.trace_iterations.begin(), options_.trace_iterations.end(), iteration) !=
-             options_.trace_iterations.end();
+  set_lap(iteration);
   metrics_.reset();
   if (score_) score_->start_lap();
   plant_columns_.start_lap();
@@ -57,7 +49,7 @@ void Recorder::sample(const StepSample& s, int step_in_lap, bool control_step) {
   plant_columns_.sample(s.tau, s.tau_applied);
   if (score_ && control_step) score_->sample(plant_.arm(), s.q, s.dq);
 
-  if (!tracing_ || step_in_lap % options_.trace_stride != 0) return;
+  if (!traced_step(step_in_lap)) return;
   write_trace(trace_sink_, s, pos_err);
   trace_sink_.end_row();
 }

@@ -7,6 +7,7 @@
 // traced lap writes the trace's header.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -47,16 +48,12 @@ struct StepSample {
 // 1..iterations — what the recorder reserves, and nothing per untraced step.
 std::int64_t traced_rows(const RecorderOptions& options);
 
-class Recorder {
+// What both recorders (the two-link Recorder, the n-joint RecorderN) keep alike: the options,
+// the two tables and their sinks, the lap and whether it is traced, and the declaration pass.
+class RecorderTables {
  public:
-  Recorder(const Plant& plant, Controller& controller, const RecorderOptions& options);
-  Recorder(const Recorder&) = delete;  // the sinks refer to the tables
-  Recorder& operator=(const Recorder&) = delete;
-
-  void begin_lap(int iteration);  // 1-based
-  // `control_step`: the torque was computed at this sample (the controller's view is fresh).
-  void sample(const StepSample& s, int step_in_lap, bool control_step);
-  void end_lap();
+  RecorderTables(const RecorderTables&) = delete;  // the sinks refer to the tables
+  RecorderTables& operator=(const RecorderTables&) = delete;
 
   Table& iterations() { return iterations_; }
   Table& trace() { return trace_; }
@@ -64,25 +61,62 @@ class Recorder {
   const std::vector<ColumnDecl>& iteration_columns() const { return lap_sink_.schema(); }
   const std::vector<ColumnDecl>& trace_columns() const { return trace_sink_.schema(); }
 
+ protected:
+  explicit RecorderTables(const RecorderOptions& options) : options_(options) {}
+  ~RecorderTables() = default;
+
+  // Sets the lap (1-based; 0 for the declaration pass) and whether it is traced.
+  void set_lap(int iteration) {
+    iteration_ = iteration;
+    tracing_ = std::find(options_.trace_iterations.begin(), options_.trace_iterations.end(), iteration) !=
+               options_.trace_iterations.end();
+  }
+  bool traced_step(std::int64_t step_in_lap) const { return tracing_ && step_in_lap % options_.trace_stride == 0; }
+  // The declaration pass: each row writer once, on the sink it fixes the schema of (values dropped).
+  template <class LapWriter, class TraceWriter>
+  void declare(LapWriter&& write_lap, TraceWriter&& write_trace) {
+    lap_sink_.begin_declaration();
+    write_lap(lap_sink_);
+    lap_sink_.end_row();
+    trace_sink_.begin_declaration();
+    write_trace(trace_sink_);
+    trace_sink_.end_row();
+  }
+  // Room for every lap's row and every traced row, so no row reallocates.
+  void reserve_rows() {
+    if (options_.iterations > 0) iterations_.reserve_rows(static_cast<std::size_t>(options_.iterations));
+    trace_.reserve_rows(static_cast<std::size_t>(traced_rows(options_)));
+  }
+
+  RecorderOptions options_;
+  bool tracing_ = false;
+  int iteration_ = 0;
+  Table iterations_;
+  Table trace_;
+  ColumnSink lap_sink_{iterations_};
+  ColumnSink trace_sink_{trace_};
+};
+
+class Recorder final : public RecorderTables {
+ public:
+  Recorder(const Plant& plant, Controller& controller, const RecorderOptions& options);
+
+  void begin_lap(int iteration);  // 1-based
+  // `control_step`: the torque was computed at this sample (the controller's view is fresh).
+  void sample(const StepSample& s, int step_in_lap, bool control_step);
+  void end_lap();
+
  private:
   void write_lap(ColumnSink& out);
   void write_trace(ColumnSink& out, const StepSample& s, double pos_err);
 
   const Plant& plant_;
   Controller& controller_;
-  RecorderOptions options_;
   std::unique_ptr<ForwardModelScore> score_;  // null unless the controller is a ForwardModelSource
   PlantOptionColumns plant_columns_;
-  bool tracing_ = false;
-  int iteration_ = 0;
 
   JointColumnNames names_{2};
   JointLapMetrics<Vec2> metrics_{2};  // the lap's joint-space statistics
-
-  Table iterations_;
-  Table trace_;
-  ColumnSink lap_sink_{iterations_};
-  ColumnSink trace_sink_{trace_};
 };
 
 }  // namespace fdcmac

@@ -1,12 +1,10 @@
 // RecorderN (lib/fdcmac/sim/recorder_n.hpp).
 #include "fdcmac/sim/recorder_n.hpp"
 
-#include <algorithm>
-
 namespace fdcmac {
 
 RecorderN::RecorderN(int joints, ControllerN& controller, const RecorderOptions& options)
-    : controller_(controller), options_(options), names_(joints), metrics_(joints) {
+    : RecorderTables(options), controller_(controller), names_(joints), metrics_(joints) {
   // Declaration pass on a zero sample, as the two-link Recorder does.
   JointReferenceN ref{VecX::Zero(joints), VecX::Zero(joints), VecX::Zero(joints)};
   StepSampleN zero;
@@ -14,28 +12,20 @@ RecorderN::RecorderN(int joints, ControllerN& controller, const RecorderOptions&
   zero.ref = &ref;
   zero.p = zero.p_des = Eigen::Vector3d::Zero();
   begin_lap(0);
-  lap_sink_.begin_declaration();
-  write_lap(lap_sink_);
-  lap_sink_.end_row();
-  trace_sink_.begin_declaration();
-  write_trace(trace_sink_, zero, 0.0);
-  trace_sink_.end_row();
+  declare([this](ColumnSink& out) { write_lap(out); }, [&](ColumnSink& out) { write_trace(out, zero, 0.0); });
   controller.start_lap();
-  if (options.iterations > 0) iterations_.reserve_rows(static_cast<std::size_t>(options.iterations));
-  trace_.reserve_rows(static_cast<std::size_t>(traced_rows(options)));
+  reserve_rows();
 }
 
 void RecorderN::begin_lap(int iteration) {
-  iteration_ = iteration;
-  tracing_ = std::find(options_.trace_iterations.begin(), options_.trace_iterations.end(), iteration) !=
-             options_.trace_iterations.end();
+  set_lap(iteration);
   metrics_.reset();
 }
 
 void RecorderN::sample(const StepSampleN& s, std::int64_t step_in_lap) {
   const double pos_err = (s.p - s.p_des).norm();
   metrics_.sample(s.q - s.ref->q, s.dq - s.ref->dq, s.tau, pos_err);
-  if (!tracing_ || step_in_lap % options_.trace_stride != 0) return;
+  if (!traced_step(step_in_lap)) return;
   write_trace(trace_sink_, s, pos_err);
   trace_sink_.end_row();
 }

@@ -22,35 +22,21 @@ struct StepSampleN {
   Eigen::Vector3d p, p_des;  // tool position at q and at qd
 };
 
-class RecorderN {
+class RecorderN final : public RecorderTables {
  public:
   RecorderN(int joints, ControllerN& controller, const RecorderOptions& options);
-  RecorderN(const RecorderN&) = delete;  // the sinks refer to the tables
-  RecorderN& operator=(const RecorderN&) = delete;
 
   void begin_lap(int iteration);  // 1-based
   void sample(const StepSampleN& s, std::int64_t step_in_lap);
   void end_lap();
-
-  Table& iterations() { return iterations_; }
-  Table& trace() { return trace_; }
-  const std::vector<ColumnDecl>& iteration_columns() const { return lap_sink_.schema(); }
-  const std::vector<ColumnDecl>& trace_columns() const { return trace_sink_.schema(); }
 
  private:
   void write_lap(ColumnSink& out);
   void write_trace(ColumnSink& out, const StepSampleN& s, double pos_err);
 
   ControllerN& controller_;
-  RecorderOptions options_;
   JointColumnNames names_;
   JointLapMetrics<VecX> metrics_;
-  bool tracing_ = false;
-  int iteration_ = 0;
-  Table iterations_;
-  Table trace_;
-  ColumnSink lap_sink_{iterations_};
-  ColumnSink trace_sink_{trace_};
 };
 
 }  // namespace fdcmac

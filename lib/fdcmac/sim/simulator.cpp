@@ -24,6 +24,21 @@ std::int64_t steps_per_lap(double lap_time, double dt) {
 
 std::int64_t steps_per_lap(const SquareTask& task, double dt) { return steps_per_lap(task.lap_time(), dt); }
 
+std::int64_t checked_lap_steps(const SimulationOptions& options, double lap_time) {
+  if (options.control_every < 1) throw std::invalid_argument("simulate: control_every must be >= 1");
+  if (options.iterations < 1) throw std::invalid_argument("simulate: iterations must be >= 1");
+  if (options.recorder.trace_stride < 1) throw std::invalid_argument("simulate: trace_stride must be >= 1");
+  return steps_per_lap(lap_time, options.dt);
+}
+
+RecorderOptions recorder_options(const SimulationOptions& options, std::int64_t lap_steps) {
+  RecorderOptions recording = options.recorder;
+  recording.dt = options.dt;
+  recording.lap_steps = lap_steps;
+  recording.iterations = options.iterations;
+  return recording;
+}
+
 SimulationResult simulate(const Arm& arm, const SquareTask& task, Controller& controller,
                           const SimulationOptions& options) {
   Plant plant(arm.params());
@@ -32,19 +47,12 @@ SimulationResult simulate(const Arm& arm, const SquareTask& task, Controller& co
 
 SimulationResult simulate(Plant& plant, const SquareTask& task, Controller& controller,
                           const SimulationOptions& options) {
-  if (options.control_every < 1) throw std::invalid_argument("simulate: control_every must be >= 1");
-  if (options.iterations < 1) throw std::invalid_argument("simulate: iterations must be >= 1");
-  if (options.recorder.trace_stride < 1) throw std::invalid_argument("simulate: trace_stride must be >= 1");
-  const std::int64_t lap_steps = steps_per_lap(task, options.dt);
+  const std::int64_t lap_steps = checked_lap_steps(options, task.lap_time());
   const double dt = options.dt;
 
   LapReference reference(task, dt, lap_steps);  // one lap, the same every lap
 
-  RecorderOptions recording = options.recorder;
-  recording.dt = dt;
-  recording.lap_steps = lap_steps;
-  recording.iterations = options.iterations;
-  Recorder recorder(plant, controller, recording);
+  Recorder recorder(plant, controller, recorder_options(options, lap_steps));
   SimulationResult result;
   RunStatus& status = result.status;
 

@@ -62,6 +62,13 @@ SimulationResult simulate(const Arm& arm, const SquareTask& task, Controller& co
 std::int64_t steps_per_lap(const SquareTask& task, double dt);
 std::int64_t steps_per_lap(double lap_time, double dt);
 
+// What every simulator (two-link and n-joint) checks first: control_every, iterations and
+// trace_stride ≥ 1 and a whole lap (steps_per_lap); returns the plant steps per lap. Throws
+// std::invalid_argument.
+std::int64_t checked_lap_steps(const SimulationOptions& options, double lap_time);
+// The recorder's options of such a run: the configured ones plus dt, the lap and the laps.
+RecorderOptions recorder_options(const SimulationOptions& options, std::int64_t lap_steps);
+
 // The divergence rules of every simulator (two-link and n-joint): why a commanded torque or a
 // new plant state ends the run, or "" if it does not.
 template <class Vec>

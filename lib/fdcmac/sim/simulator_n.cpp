@@ -13,22 +13,14 @@ namespace fdcmac {
 
 SimulationResult simulate_n(const PlantN& plant, const JointReferenceSource& task, ControllerN& controller,
                             const SimulationOptions& options) {
-  if (options.control_every < 1) throw std::invalid_argument("simulate: control_every must be >= 1");
-  if (options.iterations < 1) throw std::invalid_argument("simulate: iterations must be >= 1");
-  if (options.recorder.trace_stride < 1) throw std::invalid_argument("simulate: trace_stride must be >= 1");
   const int n = plant.joints();
   if (task.joints() != n) {
     throw std::invalid_argument(fmt::format("simulate: the task has {} joint references, the arm ({}) has {} joints",
                                             task.joints(), plant.arm().source(), n));
   }
-  const std::int64_t lap_steps = steps_per_lap(task.lap_time(), options.dt);
+  const std::int64_t lap_steps = checked_lap_steps(options, task.lap_time());
   const double dt = options.dt;
-
-  RecorderOptions recording = options.recorder;
-  recording.dt = dt;
-  recording.lap_steps = lap_steps;
-  recording.iterations = options.iterations;
-  RecorderN recorder(n, controller, recording);
+  RecorderN recorder(n, controller, recorder_options(options, lap_steps));
   SimulationResult result;
   RunStatus& status = result.status;
   auto diverge = [&](int lap, double t, std::string reason) {

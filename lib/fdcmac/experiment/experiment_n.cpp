@@ -1,0 +1,28 @@
+// run_experiment_n (lib/fdcmac/experiment/experiment_n.hpp).
+#include "fdcmac/experiment/experiment_n.hpp"
+
+#include <chrono>
+
+#include "fdcmac/model/plant_n.hpp"
+#include "fdcmac/model/urdf_arm.hpp"
+#include "fdcmac/sim/simulator_n.hpp"
+
+namespace fdcmac {
+
+ExperimentResult run_experiment_n(const ExperimentConfig& config) {
+  const auto start = std::chrono::steady_clock::now();
+  const DescriptionConfig& d = config.description;
+  const Eigen::Vector3d g(0.0, 0.0, -config.plant_config.gravity);
+  const std::unique_ptr<UrdfArm> arm = UrdfArm::from_file(d.arm, g);
+  const std::unique_ptr<UrdfArm> nominal = UrdfArm::from_file(d.model.empty() ? d.arm : d.model, g);
+  const PlantN plant(arm->with_payload(config.payload));
+  const JointTask task = d.task(12.0 * config.task.section_time);
+  std::unique_ptr<ControllerN> controller =
+      config.controller.make_n(ControllerSettingN{&plant.arm(), nominal.get(), config.sim.control_period});
+  ExperimentResult result;
+  result.simulation = simulate_n(plant, task, *controller, simulation_options(config));
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace fdcmac
