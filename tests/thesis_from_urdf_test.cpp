@@ -20,7 +20,7 @@
 
 using fdcmac::VecX;
 
-TEST_CASE("Thesis computed-torque runs from two_link.urdf agree with results/thesis to 1e-9", "[thesis_from_urdf]") {
+TEST_CASE("Thesis computed-torque runs from two_link.urdf agree with results/thesis to 1e-9", "[thesis_from_urdf][slow]") {
   const std::string root = FDCMAC_SOURCE_DIR;
   const std::string urdf = root + "/configs/robots/two_link.urdf";
   constexpr int kLaps = 10;

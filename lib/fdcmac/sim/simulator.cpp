@@ -62,12 +62,6 @@ SimulationResult simulate(Plant& plant, const SquareTask& task, Controller& cont
   Vec2 tau_applied = Vec2::Zero();  // what the actuators deliver: sat(τ)
   const ArmParams& geometry = plant.arm().params();
   const bool disturbed = plant.options().disturbance.enabled();
-  auto diverge = [&](int lap, double t, std::string reason) {
-    status.diverged = true;
-    status.iteration = lap;
-    status.t = t;
-    status.reason = std::move(reason);
-  };
 
   std::int64_t step = 0;
   int since_control = 0;  // step mod control_every, counted (a 64-bit division per step costs ~10 ns)
@@ -87,12 +81,10 @@ SimulationResult simulate(Plant& plant, const SquareTask& task, Controller& cont
         tau = controller.compute(in);
         tau_applied = plant.saturate(tau);
         ++result.control_steps;
-        if (std::string why = torque_divergence(tau, options); !why.empty()) {
-          diverge(lap, t, std::move(why));
-        } else if (auto fault = controller.fault()) {
-          diverge(lap, t, *fault);
+        if (std::string why = control_divergence(tau, controller, options); !why.empty()) {
+          status.stop(lap, t, std::move(why));
+          break;
         }
-        if (status.diverged) break;
       }
       StepSample s;
       s.t = t;
@@ -109,7 +101,7 @@ SimulationResult simulate(Plant& plant, const SquareTask& task, Controller& cont
       x = plant.step(t, x, dt, tau_applied);
       ++result.plant_steps;
       if (std::string why = state_divergence(x, x.tail<2>(), options); !why.empty()) {
-        diverge(lap, t + dt, std::move(why));
+        status.stop(lap, t + dt, std::move(why));
         break;
       }
     }

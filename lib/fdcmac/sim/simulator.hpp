@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -40,6 +41,13 @@ struct RunStatus {
   int iteration = 0;   // 1-based lap in which it diverged
   double t = 0.0;      // s since start
   std::string reason;
+
+  void stop(int lap, double at, std::string why) {
+    diverged = true;
+    iteration = lap;
+    t = at;
+    reason = std::move(why);
+  }
 };
 
 struct SimulationResult {
@@ -78,6 +86,15 @@ std::string torque_divergence(const Vec& tau, const SimulationOptions& options) 
     return fmt::format("|tau| = {:.6g} N·m exceeds sim.max_torque = {} N·m", tau.cwiseAbs().maxCoeff(), options.max_torque);
   }
   return {};
+}
+// After a control step: the torque's divergence, else the controller's fault, else "".
+template <class Vec, class Law>
+std::string control_divergence(const Vec& tau, const Law& controller, const SimulationOptions& options) {
+  std::string why = torque_divergence(tau, options);
+  if (why.empty()) {
+    if (auto fault = controller.fault()) why = *fault;
+  }
+  return why;
 }
 template <class State, class Rates>
 std::string state_divergence(const State& x, const Rates& dq, const SimulationOptions& options) {

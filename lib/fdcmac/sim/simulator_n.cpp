@@ -23,12 +23,6 @@ SimulationResult simulate_n(const PlantN& plant, const JointReferenceSource& tas
   RecorderN recorder(n, controller, recorder_options(options, lap_steps));
   SimulationResult result;
   RunStatus& status = result.status;
-  auto diverge = [&](int lap, double t, std::string reason) {
-    status.diverged = true;
-    status.iteration = lap;
-    status.t = t;
-    status.reason = std::move(reason);
-  };
 
   VecX x = VecX::Zero(2 * n);
   x.head(n) = task.at(0.0).q;  // at rest at qd(0)
@@ -50,12 +44,10 @@ SimulationResult simulate_n(const PlantN& plant, const JointReferenceSource& tas
       if (control_step) {
         tau = controller.compute(ControlInputN{t, s.q, s.dq, r});
         ++result.control_steps;
-        if (std::string why = torque_divergence(tau, options); !why.empty()) {
-          diverge(lap, t, std::move(why));
-        } else if (auto fault = controller.fault()) {
-          diverge(lap, t, *fault);
+        if (std::string why = control_divergence(tau, controller, options); !why.empty()) {
+          status.stop(lap, t, std::move(why));
+          break;
         }
-        if (status.diverged) break;
       }
       s.tau = tau;
       s.p = plant.arm().tool_pose(s.q).translation();
@@ -65,7 +57,7 @@ SimulationResult simulate_n(const PlantN& plant, const JointReferenceSource& tas
       x = plant.step(x, dt, tau);
       ++result.plant_steps;
       if (std::string why = state_divergence(x, x.tail(n), options); !why.empty()) {
-        diverge(lap, t + dt, std::move(why));
+        status.stop(lap, t + dt, std::move(why));
         break;
       }
     }
