@@ -304,6 +304,8 @@ TEST_CASE("ur5.urdf agrees with a DH computation of the published UR5 parameters
     check_spd(m);
     check_close(m, dh.mass(q), 1e-10, 1e-12);
     check_close(arm->gravity(q), dh.gravity(q, kGravityZ), 1e-10, 1e-12);
+    // The one-pass bias is V + G.
+    check_close(arm->bias(q, dq), arm->coriolis_centrifugal(q, dq) + arm->gravity(q), 1e-12, 1e-12);
     check_close(arm->coriolis_centrifugal(q, dq),
                 christoffel_v([&](const VecX& x) { return dh.mass(x); }, q, dq), 1e-6, 1e-7);
     // Payload: a point mass at the flange adds −m J_toolᵀ g⃗ to G.

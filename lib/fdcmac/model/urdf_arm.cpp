@@ -11,6 +11,7 @@
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/chainjnttojacdotsolver.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/frames.hpp>
@@ -31,14 +32,19 @@ struct UrdfArm::Impl {
         gravity(g),
         payload(kg),
         dynamics(chain, KDL::Vector(g(0), g(1), g(2))),
+        rne(chain, KDL::Vector(g(0), g(1), g(2))),
         fk(chain),
         jac(chain),
         jac_dot(chain),
         q(chain.getNrOfJoints()),
         dq(chain.getNrOfJoints()),
         out(chain.getNrOfJoints()),
+        zero(chain.getNrOfJoints()),
+        no_wrenches(chain.getNrOfSegments(), KDL::Wrench::Zero()),
         m(chain.getNrOfJoints()),
-        j(chain.getNrOfJoints()) {}
+        j(chain.getNrOfJoints()) {
+    zero.data.setZero();
+  }
 
   // The KDL solvers keep a reference to `chain`: Impl lives behind a pointer and never moves.
   KDL::Chain chain;
@@ -47,11 +53,13 @@ struct UrdfArm::Impl {
   Eigen::Vector3d gravity;
   double payload;
   KDL::ChainDynParam dynamics;
+  KDL::ChainIdSolver_RNE rne;  // V + G in one pass: the inverse dynamics at q̈ = 0
   KDL::ChainFkSolverPos_recursive fk;
   KDL::ChainJntToJacSolver jac;
   KDL::ChainJntToJacDotSolver jac_dot;
   // Workspaces.
-  KDL::JntArray q, dq, out;
+  KDL::JntArray q, dq, out, zero;
+  KDL::Wrenches no_wrenches;
   KDL::JntSpaceInertiaMatrix m;
   KDL::Jacobian j;
 
@@ -218,6 +226,13 @@ VecX UrdfArm::coriolis_centrifugal(const VecX& q, const VecX& dq) const {
   impl_->load(q, impl_->q, "q");
   impl_->load(dq, impl_->dq, "dq");
   impl_->check(impl_->dynamics.JntToCoriolis(impl_->q, impl_->dq, impl_->out), "JntToCoriolis");
+  return impl_->out.data;
+}
+
+VecX UrdfArm::bias(const VecX& q, const VecX& dq) const {
+  impl_->load(q, impl_->q, "q");
+  impl_->load(dq, impl_->dq, "dq");
+  impl_->check(impl_->rne.CartToJnt(impl_->q, impl_->dq, impl_->zero, impl_->no_wrenches, impl_->out), "CartToJnt");
   return impl_->out.data;
 }
 

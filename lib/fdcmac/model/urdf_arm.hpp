@@ -10,7 +10,7 @@
 //   The root link is the fixed base (its inertia is ignored); fixed joints are kept as
 //   Joint::None segments; the tool frame is the frame of the last link of the chain.
 //   M(q) q̈ + V(q, q̇) + G(q) = τ:  M = ChainDynParam::JntToMass, V = JntToCoriolis,
-//   G = JntToGravity (gravity a base-frame vector), J = ChainJntToJacSolver (reference point the
+//   G = JntToGravity (gravity a base-frame vector), V + G = ChainIdSolver_RNE at q̈ = 0, J = ChainJntToJacSolver (reference point the
 //   tool, base axes: rows vx vy vz ωx ωy ωz), J̇q̇ = ChainJntToJacDotSolver (hybrid).
 // The payload is a point mass at the tool frame (SPEC §1's rule for every arm).
 // Joint limits, damping and friction in the file are ignored (the plant options model friction).
@@ -47,6 +47,9 @@ class UrdfArm final : public ArmDynamics {
   MatX mass_matrix(const VecX& q) const override;
   VecX coriolis_centrifugal(const VecX& q, const VecX& dq) const override;
   VecX gravity(const VecX& q) const override;
+  // V + G in one recursive Newton–Euler pass (ChainIdSolver_RNE at q̈ = 0): half the work of
+  // JntToCoriolis + JntToGravity, each an RNE pass of its own.
+  VecX bias(const VecX& q, const VecX& dq) const override;
 
   Eigen::Isometry3d tool_pose(const VecX& q) const override;
   MatX jacobian(const VecX& q) const override;
