@@ -266,13 +266,20 @@ TEST_CASE("regression: with every plant option off the stored thesis runs are re
     const auto r = test::run_cli("run " + quoted(config) + " --out " + quoted(out.path()) + " --quiet", out);
     INFO(r.output);
     REQUIRE(r.status == 0);
-    for (const char* file : {"config.yaml", "iterations.csv", "trace.csv"}) {
-      const fs::path expected = stored / name / file;
-      CAPTURE(expected.string());
-      REQUIRE(fs::is_regular_file(expected));
-      const std::string a = test::read_text(expected.string());
-      CHECK(a.size() > 100);
-      CHECK(a == test::read_text((out.path() / name / file).string()));
+    // Every stored value equal (zero tolerance: the same double), config.yaml line for line; a
+    // column added since the run was stored (e.g. the torque measures of issue 16) is accepted,
+    // as `fdcmac compare` accepts it.
+    CompareOptions exact;
+    exact.rtol = exact.atol = 0.0;
+    const CompareReport report = compare_results(stored / name, out.path() / name, exact);
+    INFO(format_report(report));
+    CHECK(report.ok());
+    for (const char* file : {"config.yaml", "iterations.csv", "trace.csv"}) {  // compared, not vacuous
+      CAPTURE(file);
+      REQUIRE(fs::is_regular_file(stored / name / file));
+      CHECK(test::read_text((stored / name / file).string()).size() > 100);
+      CHECK(std::count_if(report.files.begin(), report.files.end(),
+                          [&](const FileResult& f) { return fs::path(f.file).filename() == file; }) == 1);
     }
   }
 }

@@ -9,6 +9,7 @@
 
 #include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/experiment/controller_factory.hpp"
+#include "fdcmac/experiment/experiment_n.hpp"
 #include "fdcmac/experiment/run_directory.hpp"
 #include "fdcmac/io/csv.hpp"
 #include "fdcmac/io/json.hpp"
@@ -26,12 +27,7 @@ ConfiguredPaths make_paths(const ExperimentConfig& config) {
   return out;
 }
 
-ExperimentResult run_experiment(const ExperimentConfig& config) {
-  const auto start = std::chrono::steady_clock::now();
-  const std::string started_utc = utc_now_text();
-  Plant plant(config.plant(), config.plant_config.options);
-  const ConfiguredPaths paths = make_paths(config);
-  std::unique_ptr<Controller> controller = make_controller(config);
+SimulationOptions simulation_options(const ExperimentConfig& config) {
   SimulationOptions options;
   options.dt = config.sim.dt;
   options.control_every = config.control_every();
@@ -40,8 +36,18 @@ ExperimentResult run_experiment(const ExperimentConfig& config) {
   options.max_torque = config.sim.max_torque;
   options.recorder.trace_iterations = config.traced_iterations();
   options.recorder.trace_stride = static_cast<int>(config.output.trace_stride);
+  return options;
+}
+
+ExperimentResult run_experiment(const ExperimentConfig& config) {
+  if (config.description.given()) return run_experiment_n(config);
+  const auto start = std::chrono::steady_clock::now();
+  const std::string started_utc = utc_now_text();
+  Plant plant(config.plant(), config.plant_config.options);
+  const ConfiguredPaths paths = make_paths(config);
+  std::unique_ptr<Controller> controller = make_controller(config);
   ExperimentResult result;
-  result.simulation = simulate(plant, paths.schedule, *controller, options);
+  result.simulation = simulate(plant, paths.schedule, *controller, simulation_options(config));
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.started_utc = started_utc;
   return result;

@@ -23,6 +23,8 @@ struct ExperimentResult {
 };
 
 ExperimentResult run_experiment(const ExperimentConfig& config);
+// The simulator's options from the config's sim: and output: sections (both pipelines).
+SimulationOptions simulation_options(const ExperimentConfig& config);
 
 // The configured path and the scheduled ones (task.path, task.path_schedule), built on the real
 // plant's arm, and the schedule that simulate() takes (pointing into `owned`).

@@ -16,6 +16,7 @@
 #include "fdcmac/model/arm.hpp"
 #include "fdcmac/model/arm_perturbation.hpp"
 #include "fdcmac/control/controller_registry.hpp"
+#include "fdcmac/experiment/description_config.hpp"
 #include "fdcmac/model/plant_config.hpp"
 #include "fdcmac/task/path_config.hpp"
 #include "fdcmac/task/square_task.hpp"
@@ -54,6 +55,7 @@ struct ExperimentConfig {
   SimConfig sim;
   ControllerSection controller;  // controller.type and every registered controller's config
   OutputConfig output;
+  DescriptionConfig description;  // arm.description, model.description, joint_task (n-joint arms)
 
   ArmParams plant() const;                  // arm (perturbed, if so configured) with payload added to m2
   ArmParams nominal_model() const;          // model (perturbed, if so configured): what the controller knows

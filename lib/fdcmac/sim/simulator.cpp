@@ -11,15 +11,32 @@
 
 namespace fdcmac {
 
-std::int64_t steps_per_lap(const Path& task, double dt) {
+std::int64_t steps_per_lap(const Path& task, double dt) { return steps_per_lap(task.lap_time(), dt); }
+
+std::int64_t steps_per_lap(double lap_time, double dt) {
   if (!std::isfinite(dt) || dt <= 0.0) throw std::invalid_argument("simulate: dt must be finite and > 0");
-  const double ratio = task.lap_time() / dt;
+  const double ratio = lap_time / dt;
   const double whole = std::round(ratio);
   if (whole < 1.0 || std::abs(ratio - whole) > 1e-9 * ratio) {
     throw std::invalid_argument(fmt::format(
-        "simulate: the lap time {} s is not a whole number of steps of dt = {} s ({} steps)", task.lap_time(), dt, ratio));
+        "simulate: the lap time {} s is not a whole number of steps of dt = {} s ({} steps)", lap_time, dt, ratio));
   }
   return static_cast<std::int64_t>(whole);
+}
+
+std::int64_t checked_lap_steps(const SimulationOptions& options, double lap_time) {
+  if (options.control_every < 1) throw std::invalid_argument("simulate: control_every must be >= 1");
+  if (options.iterations < 1) throw std::invalid_argument("simulate: iterations must be >= 1");
+  if (options.recorder.trace_stride < 1) throw std::invalid_argument("simulate: trace_stride must be >= 1");
+  return steps_per_lap(lap_time, options.dt);
+}
+
+RecorderOptions recorder_options(const SimulationOptions& options, std::int64_t lap_steps) {
+  RecorderOptions recording = options.recorder;
+  recording.dt = options.dt;
+  recording.lap_steps = lap_steps;
+  recording.iterations = options.iterations;
+  return recording;
 }
 
 SimulationResult simulate(const Arm& arm, const Path& task, Controller& controller,
@@ -35,11 +52,8 @@ SimulationResult simulate(Plant& plant, const Path& task, Controller& controller
 
 SimulationResult simulate(Plant& plant, const std::vector<ScheduledPath>& paths, Controller& controller,
                           const SimulationOptions& options) {
-  if (options.control_every < 1) throw std::invalid_argument("simulate: control_every must be >= 1");
-  if (options.iterations < 1) throw std::invalid_argument("simulate: iterations must be >= 1");
-  if (options.recorder.trace_stride < 1) throw std::invalid_argument("simulate: trace_stride must be >= 1");
   if (paths.empty() || paths.front().from_iteration != 1) throw std::invalid_argument("simulate: the first path must start at lap 1");
-  const std::int64_t lap_steps = steps_per_lap(*paths.front().path, options.dt);
+  const std::int64_t lap_steps = checked_lap_steps(options, paths.front().path->lap_time());
   const double dt = options.dt;
 
   // One lap of each path, the same every lap it runs.
@@ -58,11 +72,7 @@ SimulationResult simulate(Plant& plant, const std::vector<ScheduledPath>& paths,
   std::size_t active = 0;
   LapReference* current = &references[0];
 
-  RecorderOptions recording = options.recorder;
-  recording.dt = dt;
-  recording.lap_steps = lap_steps;
-  recording.iterations = options.iterations;
-  Recorder recorder(plant, controller, recording);
+  Recorder recorder(plant, controller, recorder_options(options, lap_steps));
   SimulationResult result;
   RunStatus& status = result.status;
 
@@ -72,12 +82,6 @@ SimulationResult simulate(Plant& plant, const std::vector<ScheduledPath>& paths,
   Vec2 tau_applied = Vec2::Zero();  // what the actuators deliver: sat(τ)
   const ArmParams& geometry = plant.arm().params();
   const bool disturbed = plant.options().disturbance.enabled();
-  auto diverge = [&](int lap, double t, std::string reason) {
-    status.diverged = true;
-    status.iteration = lap;
-    status.t = t;
-    status.reason = std::move(reason);
-  };
 
   std::int64_t step = 0;
   int since_control = 0;  // step mod control_every, counted (a 64-bit division per step costs ~10 ns)
@@ -98,14 +102,10 @@ SimulationResult simulate(Plant& plant, const std::vector<ScheduledPath>& paths,
         tau = controller.compute(in);
         tau_applied = plant.saturate(tau);
         ++result.control_steps;
-        if (!tau.allFinite()) {
-          diverge(lap, t, "non-finite torque");
-        } else if (tau.cwiseAbs().maxCoeff() > options.max_torque) {
-          diverge(lap, t, fmt::format("|tau| = {:.6g} N·m exceeds sim.max_torque = {} N·m", tau.cwiseAbs().maxCoeff(), options.max_torque));
-        } else if (auto fault = controller.fault()) {
-          diverge(lap, t, *fault);
+        if (std::string why = control_divergence(tau, controller, options); !why.empty()) {
+          status.stop(lap, t, std::move(why));
+          break;
         }
-        if (status.diverged) break;
       }
       StepSample s;
       s.t = t;
@@ -121,13 +121,10 @@ SimulationResult simulate(Plant& plant, const std::vector<ScheduledPath>& paths,
 
       x = plant.step(t, x, dt, tau_applied);
       ++result.plant_steps;
-      if (!x.allFinite()) {
-        diverge(lap, t + dt, "non-finite plant state");
-      } else if (x.tail<2>().cwiseAbs().maxCoeff() > options.max_joint_speed) {
-        diverge(lap, t + dt, fmt::format("|dq| = {:.6g} rad/s exceeds sim.max_joint_speed = {} rad/s",
-                                         x.tail<2>().cwiseAbs().maxCoeff(), options.max_joint_speed));
+      if (std::string why = state_divergence(x, x.tail<2>(), options); !why.empty()) {
+        status.stop(lap, t + dt, std::move(why));
+        break;
       }
-      if (status.diverged) break;
     }
     recorder.end_lap();  // a diverged lap keeps its partial row; `samples` says how much it holds
   }

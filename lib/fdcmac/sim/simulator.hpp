@@ -16,6 +16,9 @@
 #include <cstdint>
 #include <string>
 #include <vector>
+#include <utility>
+
+#include <fmt/format.h>
 
 #include "fdcmac/model/arm.hpp"
 #include "fdcmac/model/plant.hpp"
@@ -40,6 +43,13 @@ struct RunStatus {
   int iteration = 0;   // 1-based lap in which it diverged
   double t = 0.0;      // s since start
   std::string reason;
+
+  void stop(int lap, double at, std::string why) {
+    diverged = true;
+    iteration = lap;
+    t = at;
+    reason = std::move(why);
+  }
 };
 
 struct SimulationResult {
@@ -72,5 +82,41 @@ SimulationResult simulate(const Arm& arm, const Path& task, Controller& controll
 
 // Plant steps in one lap: lap_time/dt, which must be a whole number (to 1e-9 relative).
 std::int64_t steps_per_lap(const Path& task, double dt);
+std::int64_t steps_per_lap(double lap_time, double dt);
+
+// What every simulator (two-link and n-joint) checks first: control_every, iterations and
+// trace_stride ≥ 1 and a whole lap (steps_per_lap); returns the plant steps per lap. Throws
+// std::invalid_argument.
+std::int64_t checked_lap_steps(const SimulationOptions& options, double lap_time);
+// The recorder's options of such a run: the configured ones plus dt, the lap and the laps.
+RecorderOptions recorder_options(const SimulationOptions& options, std::int64_t lap_steps);
+
+// The divergence rules of every simulator (two-link and n-joint): why a commanded torque or a
+// new plant state ends the run, or "" if it does not.
+template <class Vec>
+std::string torque_divergence(const Vec& tau, const SimulationOptions& options) {
+  if (!tau.allFinite()) return "non-finite torque";
+  if (tau.cwiseAbs().maxCoeff() > options.max_torque) {
+    return fmt::format("|tau| = {:.6g} N·m exceeds sim.max_torque = {} N·m", tau.cwiseAbs().maxCoeff(), options.max_torque);
+  }
+  return {};
+}
+// After a control step: the torque's divergence, else the controller's fault, else "".
+template <class Vec, class Law>
+std::string control_divergence(const Vec& tau, const Law& controller, const SimulationOptions& options) {
+  std::string why = torque_divergence(tau, options);
+  if (why.empty()) {
+    if (auto fault = controller.fault()) why = *fault;
+  }
+  return why;
+}
+template <class State, class Rates>
+std::string state_divergence(const State& x, const Rates& dq, const SimulationOptions& options) {
+  if (!x.allFinite()) return "non-finite plant state";
+  if (dq.cwiseAbs().maxCoeff() > options.max_joint_speed) {
+    return fmt::format("|dq| = {:.6g} rad/s exceeds sim.max_joint_speed = {} rad/s", dq.cwiseAbs().maxCoeff(), options.max_joint_speed);
+  }
+  return {};
+}
 
 }  // namespace fdcmac
