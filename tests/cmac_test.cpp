@@ -782,7 +782,7 @@ TEST_CASE("CMAC validates its parameters and arguments", "[cmac]") {
   p = ok;
   p.outputs = 0;
   throws_naming(p, "CmacParams.outputs");
-  p.outputs = 9;
+  p.outputs = fdcmac::kCmacMaxOutputs + 1;
   throws_naming(p, "CmacParams.outputs");
   p = ok;
   p.layers = 0;

@@ -22,7 +22,7 @@ constexpr std::uint64_t kMaxLatticeCells = std::uint64_t{1} << 62;  // keys stay
 constexpr double kRenormaliseBelow = 0x1p-256;
 // Σ of raw activations below this takes the log-domain fallback (1/Σ must stay finite).
 constexpr double kMinActivationSum = 1e-280;
-constexpr std::size_t kTableAlignment = 64;  // one cache line; rows of ≤ 8 doubles never straddle
+constexpr std::size_t kTableAlignment = 64;  // one cache line; rows of ≤ 8 doubles never straddle (wider rows start on one)
 
 [[noreturn]] void fail(const std::string& field, const std::string& what) {
   throw std::invalid_argument("CmacParams." + field + ": " + what);
@@ -268,6 +268,8 @@ FDCMAC_ROW_KERNELS(1)
 FDCMAC_ROW_KERNELS(2)
 FDCMAC_ROW_KERNELS(4)
 FDCMAC_ROW_KERNELS(8)
+FDCMAC_ROW_KERNELS(16)
+FDCMAC_ROW_KERNELS(32)
 #undef FDCMAC_ROW_KERNELS
 
 // Whether some layer in the bit set `foreign` shares its row with another layer. Each test is
@@ -542,7 +544,9 @@ void Cmac::evaluate(const CmacActivation& a, double* y) const {
     case 0: evaluate1(t, a, m_, scale_.data(), y); break;
     case 1: evaluate2(t, a, m_, scale_.data(), y); break;
     case 2: evaluate4(t, a, m_, scale_.data(), y); break;
-    default: evaluate8(t, a, m_, scale_.data(), y); break;
+    case 3: evaluate8(t, a, m_, scale_.data(), y); break;
+    case 4: evaluate16(t, a, m_, scale_.data(), y); break;
+    default: evaluate32(t, a, m_, scale_.data(), y); break;
   }
 }
 
@@ -555,7 +559,9 @@ void Cmac::update(const CmacActivation& a, const double* delta) {
     case 0: update1(t, a, m_, d); break;
     case 1: update2(t, a, m_, d); break;
     case 2: update4(t, a, m_, d); break;
-    default: update8(t, a, m_, d); break;
+    case 3: update8(t, a, m_, d); break;
+    case 4: update16(t, a, m_, d); break;
+    default: update32(t, a, m_, d); break;
   }
 }
 

@@ -38,7 +38,8 @@
 namespace fdcmac {
 
 inline constexpr int kCmacMaxInputs = 16;
-inline constexpr int kCmacMaxOutputs = 8;
+// 32: C_M of a 7-joint arm has 7·8/2 = 28 outputs (ForwardCmacN).
+inline constexpr int kCmacMaxOutputs = 32;
 inline constexpr int kCmacMaxLayers = 64;
 inline constexpr int kCmacMaxCells = 1 << 20;  // per layer and input
 // Table limit, hashed or dense: rows × row stride (m rounded up to a power of two) doubles,

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -10,15 +11,21 @@ namespace {
 
 const char* const kSignalNames[kCmacSignalCount] = {"q1", "q2", "dq1", "dq2", "q1d", "q2d", "dq1d", "dq2d", "ddq1d", "ddq2d"};
 
-Cmac make_cmac(const CmacNetworkParams& net, int outputs, const char* which) {
-  if (net.inputs.empty()) throw std::invalid_argument(fmt::format("ForwardCmac: {} has no inputs", which));
-  if (net.inputs.size() != net.cmac.inputs.size()) {
+Cmac make_cmac(std::size_t signals, const CmacParams& cmac, int outputs, const char* which) {
+  if (signals == 0) throw std::invalid_argument(fmt::format("ForwardCmac: {} has no inputs", which));
+  if (signals != cmac.inputs.size()) {
     throw std::invalid_argument(fmt::format("ForwardCmac: {} has {} signals but {} input domains", which,
-                                            net.inputs.size(), net.cmac.inputs.size()));
+                                            signals, cmac.inputs.size()));
   }
-  CmacParams p = net.cmac;
+  CmacParams p = cmac;
   p.outputs = outputs;
   return Cmac(p);
+}
+
+std::vector<int> indices(const std::vector<CmacSignal>& signals) {
+  std::vector<int> index;
+  for (CmacSignal s : signals) index.push_back(static_cast<int>(s));
+  return index;
 }
 
 }  // namespace
@@ -68,17 +75,24 @@ double signal_value(CmacSignal s, const ControlInput& in) {
 
 CmacNetwork::CmacNetwork(const CmacNetworkParams& params, int outputs, const char* which, int first_column,
                          const NetworkGains& gains, double control_period, bool leakage_active_only)
-    : params_(params),
+    : CmacNetwork(indices(params.inputs), params.cmac, params.robust, outputs, which, first_column, gains, control_period,
+                  leakage_active_only) {}
+
+CmacNetwork::CmacNetwork(std::vector<int> signal_index, const CmacParams& cmac, const RobustUpdateParams& robust, int outputs,
+                         const char* which, int first_column, const NetworkGains& gains, double control_period,
+                         bool leakage_active_only)
+    : signal_index_(std::move(signal_index)),
+      robust_(robust),
       which_(which),
       first_column_(first_column),
       outputs_(outputs),
       gains_(gains),
       tc_(control_period),
       leakage_active_only_(leakage_active_only),
-      net_(make_cmac(params, outputs, which)) {}
+      net_(make_cmac(signal_index_.size(), cmac, outputs, which)) {}
 
 void CmacNetwork::check_robust() const {
-  const RobustUpdateParams& rb = params_.robust;
+  const RobustUpdateParams& rb = robust_;
   for (double v : {rb.e_modification, rb.deadzone, rb.smoothing}) {
     if (!(v >= 0.0) || !std::isfinite(v)) {
       throw std::invalid_argument(fmt::format("ForwardCmac: {} e_modification, deadzone, smoothing must be finite and >= 0", which_));
@@ -96,6 +110,11 @@ void CmacNetwork::check_robust() const {
 
 void CmacNetwork::share_activation(const CmacNetwork& twin) { twin_ = &twin; }
 
+bool CmacNetwork::step_coefficients_wide(bool in_deadzone, double emod_nu, const double* epsilon, const double* g,
+                                         const double* y) {
+  return step_coefficients<kMaxOutputs>(in_deadzone, emod_nu, epsilon, g, y);
+}
+
 void CmacNetwork::set_decay_fault(double z_norm) {
   fault_ = fmt::format("{} e-modification: decay factor 1 - Tc·beta·(nu + e_modification·|z|) <= 0 at |z| = {:.6g}; "
                        "that network's weights were left unchanged", which_, z_norm);
@@ -103,7 +122,7 @@ void CmacNetwork::set_decay_fault(double z_norm) {
 
 void CmacNetwork::lap_columns(ColumnSink& out, double control_steps) const {
   // Only for the modifications that are on, so thesis outputs keep their columns.
-  const RobustUpdateParams& rb = params_.robust;
+  const RobustUpdateParams& rb = robust_;
   const bool m = first_column_ == 0;
   if (rb.deadzone != 0.0) {
     out.put(m ? "cmac_m_deadzone_steps" : "cmac_f_deadzone_steps", "count",

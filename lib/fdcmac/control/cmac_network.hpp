@@ -1,12 +1,14 @@
-// One of ForwardCmac's two networks (C_M with 3 outputs, C_F with 2; SPEC §5, §6): the CMAC
-// over its chosen control signals, its activation at the current step, the explicit-Euler
+// One of a forward CMAC controller's two networks (ForwardCmac: C_M with 3 outputs, C_F with 2;
+// ForwardCmacN: n(n+1)/2 and n; SPEC §5, §6): the CMAC over its chosen control signals, its activation at the current step, the explicit-Euler
 // weight step of eq. 2.5.0.19 with the network's robust modifications, and its per-lap
 // statistics and columns. Per output i of the network, with z = [e1; e2]:
 //   ŵ ← (1 − Tcβν′) ŵ + φ · Tcβ(ε′ + γ(g − y))  (+ the smoothing increments, if on)
 // where ν′ = ν + ν_e‖z‖ (e-modification) and ε′ = ε, both with ε′ = 0 and ν′ = ν inside the
 // deadzone ‖z‖ < d0 (robust_update.hpp). The step is prepared first (increments, decay factors,
 // smoothing, all from the weights before the step), so the controller can predict the output
-// after it (the projection) before applying it.
+// after it (the projection) before applying it. The network reads its inputs from the
+// controller's signal vector by index (two-link: CmacSignal order; n joints: cmac_signal_n.hpp,
+// which is the same order for n = 2).
 #pragma once
 
 #include <array>
@@ -39,27 +41,31 @@ struct CmacNetworkParams {
   RobustUpdateParams robust;       // e-modification, deadzone, smoothing of this network (off)
 };
 
-// β, ν, γ of one network's outputs (entries of Table 4.1's five columns).
+// β, ν, γ of one network's outputs (entries of Table 4.1's five columns, or their n-joint
+// generalization).
 struct NetworkGains {
-  std::array<double, 3> beta{}, nu{}, gamma{};
+  std::array<double, kCmacMaxOutputs> beta{}, nu{}, gamma{};
 };
 
 class CmacNetwork {
  public:
-  static constexpr int kMaxOutputs = 3;
+  static constexpr int kMaxOutputs = kCmacMaxOutputs;
 
   // `which`: "cmac_m" or "cmac_f" (messages, column names); `first_column`: the index of its
-  // first output among the controller's five (0 or 3, for messages). Throws
-  // std::invalid_argument when the network has no inputs or signals and domains differ.
+  // first output among the controller's columns (0, or C_M's output count, for messages).
+  // Throws std::invalid_argument when the network has no inputs or signals and domains differ.
   CmacNetwork(const CmacNetworkParams& params, int outputs, const char* which, int first_column,
               const NetworkGains& gains, double control_period, bool leakage_active_only);
+  // The same from the indices of its inputs in the controller's signal vector.
+  CmacNetwork(std::vector<int> signal_index, const CmacParams& cmac, const RobustUpdateParams& robust, int outputs,
+              const char* which, int first_column, const NetworkGains& gains, double control_period,
+              bool leakage_active_only);
 
   // Throws std::invalid_argument for a robust parameter that is negative or not finite, or a
   // smoothing gain Tc·β·ν_s > ½ (a layer-alternating pattern would flip sign).
   void check_robust() const;
 
   const char* name() const { return which_; }
-  const CmacNetworkParams& params() const { return params_; }
   Cmac& cmac() { return net_; }
   const Cmac& cmac() const { return net_; }
   int outputs() const { return outputs_; }
@@ -68,6 +74,8 @@ class CmacNetwork {
   // first, every step), which addresses exactly the cells this one would (same inputs and
   // addressing); this network then takes twin's addressing statistics and Σφ².
   void activate(const ControlInput& in);
+  // The same from the controller's signal vector `all` (indexed by the network's signal indices).
+  void activate_signals(const double* all);
   void share_activation(const CmacNetwork& twin);
   const CmacActivation& activation() const { return twin_ != nullptr ? twin_->own_ : own_; }
   void evaluate(double* y) const { net_.evaluate(activation(), y); }
@@ -79,7 +87,7 @@ class CmacNetwork {
   // Output j at this input after the prepared step, from its value y_j before it.
   double predicted_output(int j, double y_j) const {
     double next = (1.0 - decay_[j]) * y_j + phi_sq_ * delta_[j];
-    if (params_.robust.smoothing != 0.0) next += per_layer_output_change(activation(), smooth_[j]);
+    if (robust_.smoothing != 0.0) next += per_layer_output_change(activation(), smooth_[j]);
     return next;
   }
   bool step_valid() const { return valid_; }
@@ -96,8 +104,14 @@ class CmacNetwork {
 
  private:
   void set_decay_fault(double z_norm);  // out of line: the message is formatted once, if ever
+  // prepare_step's increments and decay factors of outputs j < min(kBound, outputs); returns
+  // whether every decay factor is < 1. Locals, stored at the end (see prepare_step).
+  template <int kBound>
+  bool step_coefficients(bool in_deadzone, double emod_nu, const double* epsilon, const double* g, const double* y);
+  bool step_coefficients_wide(bool in_deadzone, double emod_nu, const double* epsilon, const double* g, const double* y);
 
-  CmacNetworkParams params_;
+  std::vector<int> signal_index_;  // per input: its index in the controller's signal vector
+  RobustUpdateParams robust_;
   const char* which_;
   int first_column_;
   int outputs_;
@@ -126,48 +140,67 @@ class CmacNetwork {
 
 // The per-step members, inline: ForwardCmac::compute calls them once per control step each.
 
-inline void CmacNetwork::activate(const ControlInput& in) {
+inline void CmacNetwork::activate_signals(const double* all) {
   if (twin_ != nullptr) {
     net_.adopt_addressing_statistics(twin_->net_);  // it addressed exactly these cells
     return;
   }
-  // All ten values in CmacSignal order, then a table look-up per input: no branch per input.
-  const double all[kCmacSignalCount] = {in.q(0),      in.q(1),      in.dq(0),     in.dq(1),      in.ref.q(0),
-                                        in.ref.q(1),  in.ref.dq(0), in.ref.dq(1), in.ref.ddq(0), in.ref.ddq(1)};
+  // A table look-up per input: no branch per input.
   double x[kCmacMaxInputs];
-  const std::size_t n = params_.inputs.size();
-  for (std::size_t i = 0; i < n; ++i) x[i] = all[static_cast<int>(params_.inputs[i])];
+  const std::size_t n = signal_index_.size();
+  for (std::size_t i = 0; i < n; ++i) x[i] = all[signal_index_[i]];
   net_.activate(x, own_);
 }
 
-inline void CmacNetwork::prepare_step(double z_norm, const double* epsilon, const double* g, const double* y) {
-  // Locals throughout, stored at the end: the members would alias epsilon, g and y for the
-  // compiler, which would then reload every coefficient in the loop.
-  const RobustUpdateParams& rb = params_.robust;
-  const double tc = tc_;
-  const bool in_deadzone = z_norm < rb.deadzone;
-  const double emod_nu = rb.e_modification != 0.0 && !in_deadzone ? rb.e_modification * z_norm : 0.0;
-  deadzone_steps_lap_ += in_deadzone ? 1 : 0;
-  emod_nu_sum_lap_ += emod_nu;
+inline void CmacNetwork::activate(const ControlInput& in) {
+  if (twin_ != nullptr) {
+    net_.adopt_addressing_statistics(twin_->net_);
+    return;
+  }
+  // All ten values in CmacSignal order.
+  const double all[kCmacSignalCount] = {in.q(0),      in.q(1),      in.dq(0),     in.dq(1),      in.ref.q(0),
+                                        in.ref.q(1),  in.ref.dq(0), in.ref.dq(1), in.ref.ddq(0), in.ref.ddq(1)};
+  activate_signals(all);
+}
 
-  double delta[kMaxOutputs] = {}, decay[kMaxOutputs] = {};
+template <int kBound>
+inline bool CmacNetwork::step_coefficients(bool in_deadzone, double emod_nu, const double* epsilon, const double* g,
+                                           const double* y) {
+  const double tc = tc_;
+  double delta[kBound] = {}, decay[kBound] = {};
   bool valid = true;  // every decay factor 1 − c > 0
   const int m = outputs_;
-  for (int j = 0; j < kMaxOutputs && j < m; ++j) {
+  for (int j = 0; j < kBound && j < m; ++j) {
     const double beta = gains_.beta[j];
     const double eps = in_deadzone ? 0.0 : epsilon[j];
     delta[j] = tc * beta * (eps + gains_.gamma[j] * (g[j] - y[j]));
     if (emod_nu == 0.0) {
-      decay[j] = tc * beta * gains_.nu[j];  // < 1 (ForwardCmac's constructor)
+      decay[j] = tc * beta * gains_.nu[j];  // < 1 (the controller's constructor)
     } else {
       decay[j] = tc * beta * (gains_.nu[j] + emod_nu);
       valid = valid && decay[j] < 1.0;  // NaN fails too
     }
   }
-  for (int j = 0; j < kMaxOutputs; ++j) {
+  for (int j = 0; j < kBound && j < m; ++j) {  // entries ≥ m are never read
     delta_[j] = delta[j];
     decay_[j] = decay[j];
   }
+  return valid;
+}
+
+inline void CmacNetwork::prepare_step(double z_norm, const double* epsilon, const double* g, const double* y) {
+  // Locals throughout, stored at the end: the members would alias epsilon, g and y for the
+  // compiler, which would then reload every coefficient in the loop.
+  const RobustUpdateParams& rb = robust_;
+  const bool in_deadzone = z_norm < rb.deadzone;
+  const double emod_nu = rb.e_modification != 0.0 && !in_deadzone ? rb.e_modification * z_norm : 0.0;
+  deadzone_steps_lap_ += in_deadzone ? 1 : 0;
+  emod_nu_sum_lap_ += emod_nu;
+
+  // The two-link networks (≤ 3 outputs) take a loop the compiler unrolls completely, inline;
+  // wider ones an out-of-line call.
+  const bool valid = outputs_ <= 3 ? step_coefficients<3>(in_deadzone, emod_nu, epsilon, g, y)
+                                   : step_coefficients_wide(in_deadzone, emod_nu, epsilon, g, y);
   in_deadzone_ = in_deadzone;
   emod_nu_ = emod_nu;
   valid_ = valid;
@@ -197,7 +230,7 @@ inline void CmacNetwork::apply() {
     else net_.decay_column(j, decay_[j]);
   }
   net_.update(act, delta_);
-  if (params_.robust.smoothing != 0.0) {
+  if (robust_.smoothing != 0.0) {
     for (int j = 0; j < outputs_; ++j) net_.add_per_layer(act, j, smooth_[j]);
   }
 }

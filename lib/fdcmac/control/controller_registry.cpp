@@ -56,12 +56,19 @@ void ControllerSection::select(const std::string& name) {
   throw std::invalid_argument("ControllerSection::select: unknown controller.type '" + name + "'");
 }
 
-void ControllerSection::read(MapReader& ctl, double control_period) {
+const std::shared_ptr<const ArmDynamics>& model_arm(ModelChoice choice, const ControllerSettingN& setting) {
+  return choice == ModelChoice::real ? setting.plant : setting.nominal;
+}
+
+void ControllerSection::read(MapReader& ctl, double control_period, int joints) {
   const auto& registry = controller_registry();
   std::vector<std::string> names;
   for (const auto& e : registry) names.push_back(e.name);
   select(ctl.choice("type", type_name(), names));
-  for (std::size_t i = 0; i < registry.size(); ++i) registry[i].read(ctl, *configs_[i], control_period, i == active_);
+  for (std::size_t i = 0; i < registry.size(); ++i) {
+    configs_[i]->set_joints(joints);
+    registry[i].read(ctl, *configs_[i], control_period, i == active_);
+  }
 }
 
 void ControllerSection::write(std::string& out) const {
@@ -83,6 +90,13 @@ void ControllerSection::write(std::string& out) const {
 
 std::unique_ptr<Controller> ControllerSection::make(const ControllerSetting& setting) const {
   return type().make(*configs_[active_], setting);
+}
+
+std::unique_ptr<ControllerN> ControllerSection::make_n(const ControllerSettingN& setting) const {
+  if (!type().make_n) {
+    throw std::invalid_argument(fmt::format("controller.type '{}' has no n-joint form (it runs on the two-link arm only)", type_name()));
+  }
+  return type().make_n(*configs_[active_], setting);
 }
 
 }  // namespace fdcmac

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "fdcmac/control/controller.hpp"
+#include "fdcmac/control/controller_n.hpp"
 #include "fdcmac/io/config_schema.hpp"
 #include "fdcmac/model/arm.hpp"
 
@@ -24,10 +25,18 @@ struct ControllerSetting {
   double control_period = 1e-3;  // s: Tc
 };
 
+// What an n-joint factory needs (issue 15): the arms as ArmDynamics.
+struct ControllerSettingN {
+  std::shared_ptr<const ArmDynamics> plant;    // the real plant's arm, payload included
+  std::shared_ptr<const ArmDynamics> nominal;  // the controller's model (the `model:` section)
+  double control_period = 1e-3;                // s: Tc
+};
+
 // `controller.model`: the masses of the controller's model.
 enum class ModelChoice { real, nominal };
 // "real" (ch. 6.1): the plant's true masses, payload included; "nominal" (ch. 6.2): the model's.
 const ArmParams& model_arm(ModelChoice choice, const ControllerSetting& setting);
+const std::shared_ptr<const ArmDynamics>& model_arm(ModelChoice choice, const ControllerSettingN& setting);
 // Declares `model` in a controller's section; `uses` says what that controller takes from it.
 template <class C>
 void declare_model_key(ConfigSection<C>& s, ModelChoice C::*member, const std::string& uses) {
@@ -39,6 +48,10 @@ void declare_model_key(ConfigSection<C>& s, ModelChoice C::*member, const std::s
 struct ControllerConfig {
   virtual ~ControllerConfig() = default;
   virtual std::unique_ptr<ControllerConfig> clone() const = 0;
+  // The arm's joint count (issue 15), set before the keys are read: context, not a key. A config
+  // whose defaults or checks depend on it (forward_cmac's network inputs) overrides this.
+  virtual void set_joints(int n) { joints = n; }
+  int joints = 2;
 };
 template <class C>
 struct ControllerConfigBase : ControllerConfig {
@@ -57,6 +70,8 @@ struct ControllerEntry {
   std::function<std::vector<KeyDoc>()> docs;  // its keys' rows, "controller." + key
   std::function<bool(const std::string&)> declares;
   std::function<std::unique_ptr<Controller>(const ControllerConfig&, const ControllerSetting&)> make;
+  // Its n-joint form (issue 15; config read with set_joints(n)); empty for a two-link-only type.
+  std::function<std::unique_ptr<ControllerN>(const ControllerConfig&, const ControllerSettingN&)> make_n;
 };
 
 // Binds a config struct C, its declarations, its cross-key checks and its factory.
@@ -117,11 +132,15 @@ class ControllerSection {
     return const_cast<ControllerSection*>(this)->get<C>();
   }
 
-  // Reads `type` and every registered controller's keys from `ctl` (no finish()).
-  void read(MapReader& ctl, double control_period);
+  // Reads `type` and every registered controller's keys from `ctl` (no finish()), for an arm of
+  // `joints` joints (each config's set_joints first).
+  void read(MapReader& ctl, double control_period, int joints = 2);
   // "controller:\n  type: …" and the selected type's keys, as the resolved config has them.
   void write(std::string& out) const;
   std::unique_ptr<Controller> make(const ControllerSetting& setting) const;
+  // The selected type's n-joint controller; std::invalid_argument naming the type when it has
+  // no n-joint form.
+  std::unique_ptr<ControllerN> make_n(const ControllerSettingN& setting) const;
 
  private:
   std::size_t active_ = 0;

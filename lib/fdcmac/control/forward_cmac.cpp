@@ -98,7 +98,6 @@ Vec2 ForwardCmac::compute(const ControlInput& in) {
 
   // The weight step of both networks (eq. 2.5.0.19), then the projection of C_M's.
   StepTerms& t = terms_;
-  ++control_steps_lap_;
   cm_.prepare_step(t.z_norm, t.epsilon.data(), t.g.data(), t.y.data());
   cf_.prepare_step(t.z_norm, t.epsilon.data() + 3, t.g.data() + 3, t.y.data() + 3);
   t.in_deadzone = {cm_.in_deadzone(), cf_.in_deadzone()};
@@ -106,10 +105,8 @@ Vec2 ForwardCmac::compute(const ControlInput& in) {
   t.phi_m_sq = cm_.phi_squared();
   t.phi_f_sq = cf_.phi_squared();
   t.rejected = cm_.step_valid() && projection_rejects();
-  if (t.rejected) {
-    ++rejections_lap_;
-    ++rejections_total_;
-  } else {
+  counts_.count_step(t.rejected);
+  if (!t.rejected) {
     cm_.apply();  // nothing when a decay factor was invalid
   }
   cf_.apply();
@@ -164,52 +161,17 @@ bool ForwardCmac::projection_rejects() const {
 }
 
 void ForwardCmac::trace_columns(ColumnSink& out) const {
-  // Fig 5.3: ‖η‖ (state-error term) and ‖γφ(g − φᵀŵ)‖ (learning term) of each weight group,
-  // in weight-rate units before β.
   const StepTerms& t = terms_;
-  const ForwardCmacGains& k = params_.gains;
-  double eta_m = 0.0, learn_m = 0.0, eta_f = 0.0, learn_f = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    eta_m += t.epsilon[i] * t.epsilon[i];
-    learn_m += std::pow(k.gamma[i] * (t.g[i] - t.y[i]), 2);
-  }
-  for (int i = 3; i < 5; ++i) {
-    eta_f += t.epsilon[i] * t.epsilon[i];
-    learn_f += std::pow(k.gamma[i] * (t.g[i] - t.y[i]), 2);
-  }
-  const double pm = std::sqrt(t.phi_m_sq), pf = std::sqrt(t.phi_f_sq);
-  const char* unit = "weight-rate units, before β";
-  out.put("eta_norm_cm", unit, "‖η‖ = ‖φ‖·‖ε‖ of C_M's state-error term (i = 1..3)", pm * std::sqrt(eta_m));
-  out.put("learning_norm_cm", unit, "‖γφ(g − φᵀŵ)‖ of C_M's learning term", pm * std::sqrt(learn_m));
-  out.put("eta_norm_cf", unit, "‖η‖ of C_F's state-error term (i = 4, 5)", pf * std::sqrt(eta_f));
-  out.put("learning_norm_cf", unit, "‖γφ(g − φᵀŵ)‖ of C_F's learning term", pf * std::sqrt(learn_f));
-  out.put("projection_rejected", "—", "1 if this step's C_M update was rejected", t.rejected ? 1.0 : 0.0);
+  forward_cmac_trace_columns(out, ForwardCmacTraceTerms{t.epsilon.data(), t.g.data(), t.y.data(), params_.gains.gamma.data(), 3, 5,
+                                                        t.phi_m_sq, t.phi_f_sq, t.rejected});
 }
 
 void ForwardCmac::lap_columns(ColumnSink& out) const {
-  const CmacStatistics sm = cm_.cmac().statistics(), sf = cf_.cmac().statistics();
-  const std::uint64_t clamped = sm.clamped_inputs + sf.clamped_inputs;
-  out.put("projection_rejections", "count", "C_M updates rejected by the projection in this lap",
-          static_cast<double>(rejections_lap_));
-  out.put("clamped_inputs", "count", "network input components clamped to their domain in this lap (both networks)",
-          static_cast<double>(clamped - clamped_lap_start_));
-  out.put("cells_touched", "count", "distinct table rows addressed so far (both networks, cumulative)",
-          static_cast<double>(sm.touched_rows + sf.touched_rows));
-  out.put("collisions", "count",
-          "distinct lattice cells that hashed onto a row owned by another cell, so far (both networks)",
-          static_cast<double>(sm.collisions + sf.collisions));
-  const double steps = static_cast<double>(control_steps_lap_);
-  cm_.lap_columns(out, steps);
-  cf_.lap_columns(out, steps);
+  forward_cmac_lap_columns(out, cm_, cf_, counts_);
 }
 
 void ForwardCmac::start_lap() {
-  const CmacStatistics sm = cm_.cmac().statistics(), sf = cf_.cmac().statistics();
-  rejections_lap_ = 0;
-  clamped_lap_start_ = sm.clamped_inputs + sf.clamped_inputs;
-  control_steps_lap_ = 0;
-  cm_.start_lap();
-  cf_.start_lap();
+  counts_.start_lap(cm_, cf_);
 }
 
 std::optional<std::string> ForwardCmac::fault() const {

@@ -36,6 +36,7 @@
 
 #include "fdcmac/cmac/cmac.hpp"
 #include "fdcmac/control/cmac_network.hpp"
+#include "fdcmac/control/forward_cmac_columns.hpp"
 #include "fdcmac/control/controller.hpp"
 #include "fdcmac/control/forward_model_view.hpp"
 #include "fdcmac/model/arm.hpp"
@@ -91,7 +92,7 @@ class ForwardCmac final : public Controller, public ForwardModelSource {
   const Mat4& lyapunov_p() const { return P_; }
   const Cmac& cmac_m() const { return cm_.cmac(); }
   const Cmac& cmac_f() const { return cf_.cmac(); }
-  std::uint64_t projection_rejections() const { return rejections_total_; }
+  std::uint64_t projection_rejections() const { return counts_.rejections_total; }
   // C_M's activation also serves C_F (share_activation and equal inputs and addressing).
   bool shares_activation() const { return share_; }
 
@@ -126,9 +127,7 @@ class ForwardCmac final : public Controller, public ForwardModelSource {
   bool share_ = false;
   StepTerms terms_;
   ForwardModelView view_;
-  std::uint64_t rejections_total_ = 0, rejections_lap_ = 0;
-  std::uint64_t clamped_lap_start_ = 0;
-  std::uint64_t control_steps_lap_ = 0;
+  ForwardCmacCounts counts_;
   bool non_finite_ = false;
 };
 

@@ -1,12 +1,15 @@
 #include "fdcmac/control/forward_cmac_config.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
+#include "fdcmac/control/cmac_signal_n.hpp"
+#include "fdcmac/control/forward_cmac_n_config.hpp"
 #include "fdcmac/control/lyapunov.hpp"
 
 namespace fdcmac {
@@ -18,30 +21,38 @@ CmacSignal signal_of(const std::string& name) {
   return s;
 }
 
+// The signal `name` on an arm of `joints` joints, if it has one (cmac_signal_n.hpp; for two
+// joints the ten signals of CmacSignal).
+std::optional<CmacSignalN> joint_signal_of(const std::string& name, int joints) {
+  const std::optional<CmacSignalN> s = parse_joint_signal(name);
+  if (!s || s->joint > joints) return std::nullopt;
+  return s;
+}
+
 void read_inputs(MapReader& r, CmacNetworkConfig& n) {
   const YAML::Node inputs = r.raw("inputs");
   n.inputs.clear();
   if (!inputs.IsDefined() || inputs.IsNull()) {
-    n.inputs = all_signal_names();
+    n.inputs = default_joint_signal_names(n.joints);
     return;
   }
-  const std::string expected = fmt::format("a non-empty list of distinct signal names from {}", fmt::join(all_signal_names(), ", "));
+  const std::vector<std::string> names = all_joint_signal_names(n.joints);
+  const std::string expected = fmt::format("a non-empty list of distinct signal names from {}", fmt::join(names, ", "));
   if (!inputs.IsSequence() || inputs.size() == 0 || inputs.size() > static_cast<std::size_t>(kCmacMaxInputs)) r.fail("inputs", "expected " + expected);
   for (const auto& item : inputs) {
-    CmacSignal s{};
     const std::string name = item.IsScalar() ? item.Scalar() : std::string("<not a name>");
-    if (!signal_from_name(name, s)) r.fail("inputs", fmt::format("expected {}, got '{}'{}", expected, name, did_you_mean(name, all_signal_names())));
+    if (!joint_signal_of(name, n.joints)) r.fail("inputs", fmt::format("expected {}, got '{}'{}", expected, name, did_you_mean(name, names)));
     if (std::find(n.inputs.begin(), n.inputs.end(), name) != n.inputs.end()) r.fail("inputs", fmt::format("'{}' is listed twice", name));
     n.inputs.push_back(name);
   }
 }
 
-// domain: {signal: [lo, hi]} overrides the SPEC default of each listed signal.
+// domain: {signal: [lo, hi]} overrides the default of each listed signal.
 void read_domain(MapReader& r, CmacNetworkConfig& n) {
   MapReader domain = r.child("domain");
   n.domain.clear();
   for (const auto& name : n.inputs) {
-    const auto d = default_signal_domain(signal_of(name));
+    const auto d = default_joint_signal_domain(*joint_signal_of(name, n.joints), n.joints);
     const std::vector<double> v = domain.numbers(name, {d.first, d.second}, 2);
     if (!(v[0] < v[1])) domain.fail(name, fmt::format("expected [lo, hi] with lo < hi, got [{}, {}]", v[0], v[1]));
     n.domain.emplace_back(v[0], v[1]);
@@ -72,16 +83,17 @@ ConfigSection<CmacNetworkConfig> network_section(int outputs) {
   const auto max_rows = static_cast<long long>(cmac_max_rows(outputs));  // the CMAC's own limit
   const auto off = [](double N::*m) { return [m](const N& n) { return n.*m != 0.0; }; };
   ConfigSection<N> s;
-  s.custom("inputs", {"the input signals, in order, from `q1 q2 dq1 dq2 q1d q2d dq1d dq2d ddq1d ddq2d`"},
+  s.custom("inputs", {"the input signals, in order, from `q1 q2 dq1 dq2 q1d q2d dq1d dq2d ddq1d ddq2d`; on an n-joint arm "
+                       "`q<k> dq<k> q<k>d dq<k>d ddq<k>d` for joints k = 1 … n"},
            fmt::format("distinct, 1 … {}", kCmacMaxInputs), &read_inputs,
            [](const N& n) { return fmt::format("[{}]", fmt::join(n.inputs, ", ")); })
-      .default_is("all ten");
+      .default_is(fmt::format("all ten; n joints: all 5n if 5n ≤ {}, else q1 … qn, dq1 … dqn", kCmacMaxInputs));
   s.custom("domain", {"`{signal: [lo, hi]}` per input; inputs outside are clamped and counted", "the signal's (rad, rad/s, rad/s²)"},
            "lo < hi", &read_domain,
            [](const N& n) {
              return per_input(n, [&n](std::size_t i) { return fmt::format("[{}, {}]", number_text(n.domain[i].first), number_text(n.domain[i].second)); });
            })
-      .default_is("q1, q1d: [0, π]; q2, q2d: [−π, 0]; rates: [−1, 1]");
+      .default_is("q1, q1d: [0, π]; q2, q2d: [−π, 0]; rates: [−1, 1]; n ≠ 2 joints: angles [−π, π]");
   s.custom("cells", {"cells per layer: one number for every input, or `{signal: cells}`"}, fmt::format("1 … {}", kCmacMaxCells),
            &read_cells, [](const N& n) { return per_input(n, [&n](std::size_t i) { return fmt::format("{}", n.cells[i]); }); })
       .default_is(fmt::format("`{}` ([cmac-sizing.md](cmac-sizing.md))", kDefaultCells));
@@ -143,6 +155,7 @@ void check(MapReader& r, const ForwardCmacConfig& c, double tc, bool active) {
     }
   }
   if (!active) return;
+  check_forward_cmac_n(r, c);  // nothing on two joints
   const Mat4 A = error_dynamics_matrix(c.g1, c.g2);
   const Eigen::EigenSolver<Mat4> eig(A);
   if (eig.eigenvalues().real().maxCoeff() >= 0.0) {
@@ -178,14 +191,22 @@ std::unique_ptr<Controller> make(const ForwardCmacConfig& c, const ControllerSet
 
 }  // namespace
 
-CmacNetworkConfig default_cmac_network() {
+CmacNetworkConfig default_cmac_network(int joints) {
   CmacNetworkConfig n;
-  n.inputs = all_signal_names();  // ch. 7.1: all ten signals
+  n.joints = joints;
+  n.inputs = default_joint_signal_names(joints);  // ch. 7.1: all ten signals for two joints
   for (const auto& name : n.inputs) {
-    n.domain.push_back(default_signal_domain(signal_of(name)));
+    n.domain.push_back(default_joint_signal_domain(*joint_signal_of(name, joints), joints));
     n.cells.push_back(kDefaultCells);
   }
   return n;
+}
+
+void ForwardCmacConfig::set_joints(int n) {
+  if (n == joints) return;
+  ControllerConfig::set_joints(n);
+  cmac_m = default_cmac_network(n);
+  cmac_f = default_cmac_network(n);
 }
 
 CmacParams to_cmac_params(const CmacNetworkConfig& n, int outputs) {
@@ -277,11 +298,15 @@ ForwardCmacParams forward_cmac_params(const ForwardCmacConfig& c, double control
 }
 
 ControllerEntry forward_cmac_controller() {
-  return controller_entry<ForwardCmacConfig>(
+  ControllerEntry e = controller_entry<ForwardCmacConfig>(
       "forward_cmac",
       "The thesis's neural-adaptive controller (SPEC §6): two CMACs learn the forward dynamics, C_M ≈ M⁻¹ and "
       "C_F ≈ −M⁻¹V, from the model estimate g (`model`) and the state error.",
       &forward_cmac_section, &check, &make);
+  e.make_n = [](const ControllerConfig& c, const ControllerSettingN& s) {
+    return make_forward_cmac_n(static_cast<const ForwardCmacConfig&>(c), s);
+  };
+  return e;
 }
 
 }  // namespace fdcmac

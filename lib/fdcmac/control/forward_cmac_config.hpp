@@ -25,6 +25,7 @@ inline constexpr int kCmacMOutputs = 3;
 inline constexpr int kCmacFOutputs = 2;
 
 struct CmacNetworkConfig {
+  int joints = 2;  // the arm's joint count: context for reading (which signals exist), not a key
   std::vector<std::string> inputs;                // signal names (docs/config.md)
   std::vector<std::pair<double, double>> domain;  // per input, in the signal's unit
   std::vector<long long> cells;                   // per input
@@ -36,8 +37,9 @@ struct CmacNetworkConfig {
   double deadzone = 0.0;        // d0, units of ‖z‖
   double smoothing = 0.0;       // ν_s
 };
-// All ten signals with their SPEC §5 domains and the default sizes.
-CmacNetworkConfig default_cmac_network();
+// The default inputs of an arm of `joints` joints (two: all ten signals with their SPEC §5
+// domains; cmac_signal_n.hpp) and the default sizes.
+CmacNetworkConfig default_cmac_network(int joints = 2);
 CmacParams to_cmac_params(const CmacNetworkConfig& network, int outputs);
 // The declarations of a network's keys, for a network of `outputs` outputs (its row limit).
 const ConfigSection<CmacNetworkConfig>& cmac_network_section(int outputs);
@@ -62,6 +64,8 @@ struct ForwardCmacConfig final : ControllerConfigBase<ForwardCmacConfig> {
   CmacFPrior cmac_f_prior = CmacFPrior::none;  // beyond the thesis
   CmacNetworkConfig cmac_m = default_cmac_network();
   CmacNetworkConfig cmac_f = default_cmac_network();
+  // On another joint count the networks' defaults are that arm's (default_cmac_network(n)).
+  void set_joints(int n) override;
 };
 
 const ConfigSection<ForwardCmacConfig>& forward_cmac_section();

@@ -1,0 +1,83 @@
+#include "bench_forward_cmac_n.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "bench_timing.hpp"
+#include "fdcmac/control/forward_cmac_n.hpp"
+
+namespace fdcmac::bench {
+namespace {
+
+// M = diag(2, 3, …) + 0.1 off the diagonal, V + G constant: the controller's cost only.
+class ConstantArm final : public ArmDynamics {
+ public:
+  explicit ConstantArm(int n) : m_(MatX::Constant(n, n, 0.1)), bias_(VecX::LinSpaced(n, 1.0, 2.0)) {
+    for (int i = 0; i < n; ++i) m_(i, i) = 2.0 + i;
+  }
+  int joints() const override { return static_cast<int>(bias_.size()); }
+  std::string source() const override { return "bench constant arm"; }
+  MatX mass_matrix(const VecX&) const override { return m_; }
+  VecX coriolis_centrifugal(const VecX&, const VecX&) const override { return bias_; }
+  VecX gravity(const VecX&) const override { return VecX::Zero(bias_.size()); }
+  VecX bias(const VecX&, const VecX&) const override { return bias_; }
+  Eigen::Isometry3d tool_pose(const VecX&) const override { return Eigen::Isometry3d::Identity(); }
+  MatX jacobian(const VecX&) const override { return MatX::Zero(6, bias_.size()); }
+  VecX jacobian_dot_times_dq(const VecX&, const VecX&) const override { return VecX::Zero(6); }
+  std::unique_ptr<ArmDynamics> with_payload(double) const override { return std::make_unique<ConstantArm>(joints()); }
+
+ private:
+  MatX m_;
+  VecX bias_;
+};
+
+// Mean ns per compute over `steps` steps of a smooth reference with a small offset.
+double run_once(int joints, int method, int steps) {
+  ForwardCmacNParams p;
+  p.joints = joints;
+  p.gains = method_preset_n(method, joints);
+  p.cmac_m = p.cmac_f = default_cmac_network_n(joints);
+  ForwardCmacN c(std::make_shared<ConstantArm>(joints), p);
+  ControlInputN in;
+  in.q = in.dq = in.ref.q = in.ref.dq = in.ref.ddq = VecX::Zero(joints);
+  const auto start = Clock::now();
+  for (int k = 0; k < steps; ++k) {
+    const double t = 1e-3 * k;
+    for (int i = 0; i < joints; ++i) {
+      const double w = 1.0 + 0.2 * i;
+      in.ref.q(i) = 0.5 * std::sin(w * t);
+      in.ref.dq(i) = 0.5 * w * std::cos(w * t);
+      in.ref.ddq(i) = -0.5 * w * w * std::sin(w * t);
+      in.q(i) = in.ref.q(i) + 0.01 * std::cos(i + t);
+      in.dq(i) = in.ref.dq(i) - 0.01 * std::sin(i + t);
+    }
+    keep(c.compute(in)(0));
+  }
+  return elapsed_ns(start, Clock::now()) / steps;
+}
+
+}  // namespace
+
+void add_forward_cmac_n_bench(CLI::App& app, ForwardCmacNBenchOptions& o) {
+  CLI::App* cmd = app.add_subcommand("cmac-n", "ns per n-joint forward CMAC control step (controller only, constant arm model)");
+  cmd->add_option("--joints", o.joints, "joint counts to measure")->check(CLI::Range(1, kForwardCmacMaxJoints));
+  cmd->add_option("--steps", o.steps, "control steps per run")->check(CLI::Range(100, 10000000));
+  cmd->add_option("--repeats", o.repeats, "runs per case (median reported)")->check(CLI::Range(1, 1000));
+  cmd->add_option("--method", o.method, "Table 4.1 method")->check(CLI::Range(1, 3));
+}
+
+int run_forward_cmac_n_bench(const ForwardCmacNBenchOptions& o) {
+  fmt::print("fdcmac-bench cmac-n: ForwardCmacN::compute, method {}, default networks (16 layers, 2^16 rows), {} steps, median of {}\n",
+             o.method, o.steps, o.repeats);
+  fmt::print("{:>6} {:>8} {:>10} {:>14}\n", "joints", "inputs", "C_M outs", "ns/step");
+  for (int n : o.joints) {
+    std::vector<double> runs;
+    for (int r = 0; r < o.repeats; ++r) runs.push_back(run_once(n, o.method, o.steps));
+    fmt::print("{:>6} {:>8} {:>10} {:>14.1f}\n", n, default_cmac_network_n(n).inputs.size(), cmac_m_outputs(n), median(runs));
+  }
+  return 0;
+}
+
+}  // namespace fdcmac::bench

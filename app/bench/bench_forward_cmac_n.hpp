@@ -1,0 +1,22 @@
+// fdcmac-bench cmac-n: ns per ForwardCmacN::compute (both networks, the control law, the
+// projection) on n joints, with a model whose M and V + G are constant, so the figure is the
+// controller's own cost without the arm model's (which the n-joint plant's bench reports).
+#pragma once
+
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace fdcmac::bench {
+
+struct ForwardCmacNBenchOptions {
+  std::vector<int> joints{2, 3, 6};
+  int steps = 20000;
+  int repeats = 9;
+  int method = 3;
+};
+
+void add_forward_cmac_n_bench(CLI::App& app, ForwardCmacNBenchOptions& options);
+int run_forward_cmac_n_bench(const ForwardCmacNBenchOptions& options);
+
+}  // namespace fdcmac::bench

@@ -1,0 +1,59 @@
+#include "fdcmac/control/forward_cmac_columns.hpp"
+
+#include <cmath>
+
+namespace fdcmac {
+
+void forward_cmac_trace_columns(ColumnSink& out, const ForwardCmacTraceTerms& t) {
+  // Fig 5.3: ‖η‖ (state-error term) and ‖γφ(g − φᵀŵ)‖ (learning term) of each weight group.
+  double eta_m = 0.0, learn_m = 0.0, eta_f = 0.0, learn_f = 0.0;
+  for (int i = 0; i < t.cm_columns; ++i) {
+    eta_m += t.epsilon[i] * t.epsilon[i];
+    learn_m += std::pow(t.gamma[i] * (t.g[i] - t.y[i]), 2);
+  }
+  for (int i = t.cm_columns; i < t.columns; ++i) {
+    eta_f += t.epsilon[i] * t.epsilon[i];
+    learn_f += std::pow(t.gamma[i] * (t.g[i] - t.y[i]), 2);
+  }
+  const double pm = std::sqrt(t.phi_m_sq), pf = std::sqrt(t.phi_f_sq);
+  const char* unit = "weight-rate units, before β";
+  out.put("eta_norm_cm", unit, "‖η‖ = ‖φ‖·‖ε‖ of C_M's state-error term (its columns: M⁻¹'s upper triangle)", pm * std::sqrt(eta_m));
+  out.put("learning_norm_cm", unit, "‖γφ(g − φᵀŵ)‖ of C_M's learning term", pm * std::sqrt(learn_m));
+  out.put("eta_norm_cf", unit, "‖η‖ of C_F's state-error term (its columns: −M⁻¹(V + G))", pf * std::sqrt(eta_f));
+  out.put("learning_norm_cf", unit, "‖γφ(g − φᵀŵ)‖ of C_F's learning term", pf * std::sqrt(learn_f));
+  out.put("projection_rejected", "—", "1 if this step's C_M update was rejected", t.rejected ? 1.0 : 0.0);
+}
+
+namespace {
+
+// Input components both networks clamped so far.
+std::uint64_t clamped_inputs(const CmacNetwork& cm, const CmacNetwork& cf) {
+  return cm.cmac().statistics().clamped_inputs + cf.cmac().statistics().clamped_inputs;
+}
+
+}  // namespace
+
+void ForwardCmacCounts::start_lap(CmacNetwork& cm, CmacNetwork& cf) {
+  rejections_lap = 0;
+  clamped_lap_start = clamped_inputs(cm, cf);
+  control_steps_lap = 0;
+  cm.start_lap();
+  cf.start_lap();
+}
+
+void forward_cmac_lap_columns(ColumnSink& out, const CmacNetwork& cm, const CmacNetwork& cf, const ForwardCmacCounts& counts) {
+  const CmacStatistics sm = cm.cmac().statistics(), sf = cf.cmac().statistics();
+  out.put("projection_rejections", "count", "C_M updates rejected by the projection in this lap",
+          static_cast<double>(counts.rejections_lap));
+  out.put("clamped_inputs", "count", "network input components clamped to their domain in this lap (both networks)",
+          static_cast<double>(clamped_inputs(cm, cf) - counts.clamped_lap_start));
+  out.put("cells_touched", "count", "distinct table rows addressed so far (both networks, cumulative)",
+          static_cast<double>(sm.touched_rows + sf.touched_rows));
+  out.put("collisions", "count", "distinct lattice cells that hashed onto a row owned by another cell, so far (both networks)",
+          static_cast<double>(sm.collisions + sf.collisions));
+  const double steps = static_cast<double>(counts.control_steps_lap);
+  cm.lap_columns(out, steps);
+  cf.lap_columns(out, steps);
+}
+
+}  // namespace fdcmac

@@ -1,0 +1,44 @@
+// The diagnostic columns of a forward CMAC controller, for any joint count (ForwardCmacN; the
+// two-link ForwardCmac writes the same names): the trace's Fig 5.3 norms and the lap's
+// projection and addressing counts, then each network's robust-option columns.
+#pragma once
+
+#include <cstdint>
+
+#include "fdcmac/control/cmac_network.hpp"
+#include "fdcmac/io/column_sink.hpp"
+
+namespace fdcmac {
+
+// One control step's terms, per column: C_M's `cm_columns` first, then C_F's, `columns` in all.
+struct ForwardCmacTraceTerms {
+  const double* epsilon;  // ε
+  const double* g;        // model estimate
+  const double* y;        // outputs before the update
+  const double* gamma;    // γ
+  int cm_columns, columns;
+  double phi_m_sq, phi_f_sq;  // Σφ² of each network
+  bool rejected;              // the projection rejected C_M's step
+};
+
+// ‖η‖ = ‖φ‖·‖ε‖ and ‖γφ(g − φᵀŵ)‖ of each network (weight-rate units, before β), and the
+// projection flag.
+void forward_cmac_trace_columns(ColumnSink& out, const ForwardCmacTraceTerms& t);
+
+// A forward CMAC controller's step and projection counts, per lap and in all.
+struct ForwardCmacCounts {
+  std::uint64_t rejections_total = 0, rejections_lap = 0;
+  std::uint64_t clamped_lap_start = 0;  // both networks' clamped inputs when the lap started
+  std::uint64_t control_steps_lap = 0;
+  void count_step(bool rejected) {
+    ++control_steps_lap;
+    rejections_lap += rejected ? 1 : 0;
+    rejections_total += rejected ? 1 : 0;
+  }
+  // Zeroes the lap's counts and starts both networks' laps.
+  void start_lap(CmacNetwork& cm, CmacNetwork& cf);
+};
+
+void forward_cmac_lap_columns(ColumnSink& out, const CmacNetwork& cm, const CmacNetwork& cf, const ForwardCmacCounts& counts);
+
+}  // namespace fdcmac

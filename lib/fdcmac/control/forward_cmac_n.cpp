@@ -1,0 +1,262 @@
+#include "fdcmac/control/forward_cmac_n.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+#include <fmt/format.h>
+
+#include "fdcmac/control/forward_cmac.hpp"
+#include "fdcmac/control/lyapunov.hpp"
+
+namespace fdcmac {
+namespace {
+
+void check_size(const MatX& m, Eigen::Index rows, int joints, const char* what) {
+  if (m.rows() != rows || m.cols() != rows) {
+    throw std::invalid_argument(fmt::format("ForwardCmacN: {} must be {}x{} for a {}-joint arm, got {}x{}", what, rows, rows, joints,
+                                            m.rows(), m.cols()));
+  }
+}
+
+std::vector<int> signal_indices(const CmacNetworkParamsN& net, int joints, const char* which) {
+  std::vector<int> index;
+  for (const CmacSignalN& s : net.inputs) {
+    if (s.joint < 1 || s.joint > joints) {
+      throw std::invalid_argument(fmt::format("ForwardCmacN: {} input '{}' names joint {}, but the arm has {} joints (1 … {})",
+                                              which, joint_signal_name(s), s.joint, joints, joints));
+    }
+    index.push_back(joint_signal_index(s, joints));
+  }
+  return index;
+}
+
+// β, ν, γ of columns first … first + count − 1.
+NetworkGains network_gains(const ForwardCmacGainsN& k, int first, int count) {
+  NetworkGains g;
+  for (int j = 0; j < count; ++j) {
+    const auto c = static_cast<std::size_t>(first + j);
+    g.beta[static_cast<std::size_t>(j)] = k.beta[c];
+    g.nu[static_cast<std::size_t>(j)] = k.nu[c];
+    g.gamma[static_cast<std::size_t>(j)] = k.gamma[c];
+  }
+  return g;
+}
+
+void check_joints(int joints) {
+  if (joints < 1 || joints > kForwardCmacMaxJoints) {
+    throw std::invalid_argument(fmt::format("ForwardCmacN: joints must be 1 … {}, got {}", kForwardCmacMaxJoints, joints));
+  }
+}
+
+// Fills the defaults of empty members.
+ForwardCmacNParams resolved(ForwardCmacNParams p) {
+  check_joints(p.joints);
+  const int n = p.joints;
+  if (p.G1.size() == 0) p.G1 = 0.5 * MatX::Identity(n, n);
+  if (p.G2.size() == 0) p.G2 = 0.5 * MatX::Identity(n, n);
+  if (p.lyapunov_q.size() == 0) p.lyapunov_q = MatX::Identity(2 * n, 2 * n);
+  if (p.gains.beta.empty()) p.gains = method_preset_n(3, n);
+  return p;
+}
+
+std::unique_ptr<CmacNetwork> make_network(const CmacNetworkParamsN& net, int joints, int outputs, const char* which, int first,
+                                          const ForwardCmacNParams& p) {
+  return std::make_unique<CmacNetwork>(signal_indices(net, joints, which), net.cmac, net.robust, outputs, which, first,
+                                       network_gains(p.gains, first, outputs), p.control_period, p.leakage_active_only);
+}
+
+}  // namespace
+
+ForwardCmacGainsN method_preset_n(int method, int joints) {
+  check_joints(joints);
+  const ForwardCmacGains five = method_preset(method);
+  ForwardCmacGainsN g;
+  const int nm = cmac_m_outputs(joints);
+  for (int c = 0; c < nm + joints; ++c) {
+    const int preset_column = c < nm ? 0 : 3;  // Table 4.1 is uniform within C_M (1–3) and C_F (4, 5)
+    g.beta.push_back(five.beta[static_cast<std::size_t>(preset_column)]);
+    g.nu.push_back(five.nu[static_cast<std::size_t>(preset_column)]);
+    g.gamma.push_back(five.gamma[static_cast<std::size_t>(preset_column)]);
+  }
+  return g;
+}
+
+CmacNetworkParamsN default_cmac_network_n(int joints) {
+  check_joints(joints);
+  CmacNetworkParamsN net;
+  for (const std::string& name : default_joint_signal_names(joints)) {
+    const CmacSignalN s = *parse_joint_signal(name);
+    const auto d = default_joint_signal_domain(s, joints);
+    net.inputs.push_back(s);
+    net.cmac.inputs.push_back(CmacInputDomain{d.first, d.second, 8});  // kDefaultCells (forward_cmac_config.hpp)
+  }
+  net.cmac.layers = 16;
+  net.cmac.table_size = std::size_t{1} << 16;
+  return net;
+}
+
+ForwardCmacN::ForwardCmacN(std::shared_ptr<const ArmDynamics> model, const ForwardCmacNParams& params)
+    : model_(std::move(model)), params_(resolved(params)), n_(params_.joints), nm_(cmac_m_outputs(n_)) {
+  const ForwardCmacNParams& p = params_;
+  if (model_ == nullptr) throw std::invalid_argument("ForwardCmacN: no model");
+  if (model_->joints() != n_) {
+    throw std::invalid_argument(fmt::format("ForwardCmacN: the model ({}) has {} joints, the controller {}", model_->source(),
+                                            model_->joints(), n_));
+  }
+  check_size(p.G1, n_, n_, "G1");
+  check_size(p.G2, n_, n_, "G2");
+  check_size(p.lyapunov_q, 2 * n_, n_, "lyapunov_q");
+  const auto columns = static_cast<std::size_t>(nm_ + n_);
+  if (p.gains.beta.size() != columns || p.gains.nu.size() != columns || p.gains.gamma.size() != columns) {
+    throw std::invalid_argument(fmt::format("ForwardCmacN: beta, nu, gamma need {} columns each (n(n+1)/2 + n for n = {})",
+                                            columns, n_));
+  }
+  const double tc = p.control_period;
+  if (!std::isfinite(tc) || tc <= 0.0) throw std::invalid_argument("ForwardCmacN: control_period must be > 0");
+  if (!std::isfinite(p.alpha) || p.alpha < 0.0) throw std::invalid_argument("ForwardCmacN: alpha must be >= 0");
+  if (!std::isfinite(p.pd_floor) || p.pd_floor <= 0.0) throw std::invalid_argument("ForwardCmacN: pd_floor must be > 0");
+  for (std::size_t i = 0; i < columns; ++i) {
+    const double b = p.gains.beta[i], v = p.gains.nu[i], g = p.gains.gamma[i];
+    if (!(b >= 0.0) || !(v >= 0.0) || !(g >= 0.0) || !std::isfinite(b * v * g + b + v + g)) {
+      throw std::invalid_argument(fmt::format("ForwardCmacN: beta, nu, gamma[{}] must be finite and >= 0", i + 1));
+    }
+    if (tc * b * v >= 1.0) {
+      throw std::invalid_argument(fmt::format("ForwardCmacN: Tc·beta·nu[{}] = {} must be < 1 (the Euler leakage step)", i + 1, tc * b * v));
+    }
+  }
+  cm_ = make_network(p.cmac_m, n_, nm_, "cmac_m", 0, p);
+  cf_ = make_network(p.cmac_f, n_, n_, "cmac_f", nm_, p);
+  cm_->check_robust();
+  cf_->check_robust();
+  share_ = p.share_activation && p.cmac_m.inputs == p.cmac_f.inputs && same_addressing(p.cmac_m.cmac, p.cmac_f.cmac);
+  if (share_) cf_->share_activation(*cm_);
+
+  G1_ = p.G1;
+  G2_ = p.G2;
+  P_ = solve_continuous_lyapunov(error_dynamics_matrix_n(p.G1, p.G2), p.lyapunov_q);  // [E1]
+  PBt_ = (P_ * error_input_matrix(n_)).transpose();
+
+  // Ĉ_M = I and Ĉ_F = 0 at the start (ch. 4.1).
+  for (int i = 0; i < n_; ++i) {
+    for (int j = i; j < n_; ++j) cm_->cmac().set_constant_output(upper_triangle_index(i, j, n_), i == j ? 1.0 : 0.0);
+    cf_->cmac().set_constant_output(i, 0.0);
+  }
+  terms_.epsilon.assign(columns, 0.0);
+  terms_.g.assign(columns, 0.0);
+  terms_.y.assign(columns, 0.0);
+}
+
+VecX ForwardCmacN::compute(const ControlInputN& in) {
+  if (in.q.size() != n_ || in.dq.size() != n_ || in.ref.q.size() != n_ || in.ref.dq.size() != n_ || in.ref.ddq.size() != n_) {
+    throw std::invalid_argument(fmt::format("ForwardCmacN: a {}-joint controller got a state or reference of another size", n_));
+  }
+  double signals[kCmacSignalKinds * kForwardCmacMaxJoints];
+  joint_signal_values(in, signals);
+  cm_->activate_signals(signals);
+  cf_->activate_signals(signals);  // C_M's activation when shared
+  double ym[kCmacMaxOutputs], yf[kCmacMaxOutputs];
+  cm_->evaluate(ym);
+  cf_->evaluate(yf);
+  const VecJ tau = control_law(in, ym, yf);
+
+  StepTerms& t = terms_;
+  cm_->prepare_step(t.z_norm, t.epsilon.data(), t.g.data(), t.y.data());
+  cf_->prepare_step(t.z_norm, t.epsilon.data() + nm_, t.g.data() + nm_, t.y.data() + nm_);
+  t.phi_m_sq = cm_->phi_squared();
+  t.phi_f_sq = cf_->phi_squared();
+  t.rejected = cm_->step_valid() && projection_rejects();
+  counts_.count_step(t.rejected);
+  if (!t.rejected) {
+    cm_->apply();
+  }
+  cf_->apply();
+
+  double outputs = 0.0;
+  for (int j = 0; j < nm_; ++j) outputs += ym[j];
+  for (int j = 0; j < n_; ++j) outputs += yf[j];
+  non_finite_ = !tau.allFinite() || !std::isfinite(outputs);
+  return tau;
+}
+
+VecJ ForwardCmacN::control_law(const ControlInputN& in, const double* ym, const double* yf) {
+  StepTerms& t = terms_;
+  const int n = n_;
+  t.e1 = in.q - in.ref.q;
+  t.e2 = in.dq - in.ref.dq;
+  Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 2 * kForwardCmacMaxJoints, 1> z(2 * n);
+  z << t.e1, t.e2;
+
+  // Model estimate g [E3]: the nominal model's M⁻¹ and −M⁻¹(V + G) at the measured state.
+  const MatJ M = model_->mass_matrix(in.q);
+  const Eigen::LLT<MatJ> m_llt(M);
+  const MatJ minv = m_llt.solve(MatJ::Identity(n, n));
+  const VecJ f = -(minv * model_->bias(in.q, in.dq));
+  for (int i = 0; i < n; ++i) {
+    for (int j = i; j < n; ++j) t.g[static_cast<std::size_t>(upper_triangle_index(i, j, n))] = minv(i, j);
+    t.g[static_cast<std::size_t>(nm_ + i)] = f(i);
+  }
+
+  VecJ cf_out(n);
+  for (int i = 0; i < n; ++i) cf_out(i) = params_.cmac_f_model_prior ? f(i) + yf[i] : yf[i];
+  t.u_w = -cf_out - G1_ * t.e1 - G2_ * t.e2;
+  if (params_.feedforward) t.u_w += in.ref.ddq;
+  t.zPB = PBt_ * z;                                       // ε_F = BᵀPz [E9]
+  t.u_nd = -params_.alpha * t.u_w.squaredNorm() * t.zPB;  // −α‖u_w‖² BᵀPz
+  MatJ cm(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = i; j < n; ++j) cm(i, j) = cm(j, i) = ym[upper_triangle_index(i, j, n)];
+  }
+  t.tau = cm.ldlt().solve(t.u_w + t.u_nd);
+
+  // ∂(ε_Fᵀ Ĉ_M τ)/∂Ĉ_M(i, j) over the upper triangle [E5]: τ_j ε_i + τ_i ε_j off the diagonal.
+  for (int i = 0; i < n; ++i) {
+    for (int j = i; j < n; ++j) {
+      const double e = i == j ? t.tau(i) * t.zPB(i) : t.tau(j) * t.zPB(i) + t.tau(i) * t.zPB(j);
+      t.epsilon[static_cast<std::size_t>(upper_triangle_index(i, j, n))] = e;
+    }
+    t.epsilon[static_cast<std::size_t>(nm_ + i)] = t.zPB(i);
+    t.y[static_cast<std::size_t>(nm_ + i)] = cf_out(i);
+  }
+  for (int j = 0; j < nm_; ++j) t.y[static_cast<std::size_t>(j)] = ym[j];
+  t.z_norm = z.norm();
+  return t.tau;
+}
+
+bool ForwardCmacN::projection_rejects() const {
+  // Ĉ_M at this input after the step; accept iff Ĉ_M − pd_floor·I has a Cholesky factor.
+  const int n = n_;
+  MatJ next(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = i; j < n; ++j) {
+      const int c = upper_triangle_index(i, j, n);
+      next(i, j) = next(j, i) = cm_->predicted_output(c, terms_.y[static_cast<std::size_t>(c)]);
+    }
+  }
+  if (!next.allFinite()) return true;
+  next.diagonal().array() -= params_.pd_floor;
+  return Eigen::LLT<MatJ>(next).info() != Eigen::Success;
+}
+
+void ForwardCmacN::trace_columns(ColumnSink& out) const {
+  const StepTerms& t = terms_;
+  forward_cmac_trace_columns(out, ForwardCmacTraceTerms{t.epsilon.data(), t.g.data(), t.y.data(), params_.gains.gamma.data(), nm_,
+                                                        nm_ + n_, t.phi_m_sq, t.phi_f_sq, t.rejected});
+}
+
+void ForwardCmacN::lap_columns(ColumnSink& out) const {
+  forward_cmac_lap_columns(out, *cm_, *cf_, counts_);
+}
+
+void ForwardCmacN::start_lap() {
+  counts_.start_lap(*cm_, *cf_);
+}
+
+std::optional<std::string> ForwardCmacN::fault() const {
+  if (non_finite_) return std::string("non-finite CMAC output or torque");
+  if (cm_->fault()) return cm_->fault();
+  if (cf_->fault()) return cf_->fault();
+  return std::nullopt;
+}
+
+}  // namespace fdcmac

@@ -1,0 +1,441 @@
+// Tests for the n-joint forward CMAC (lib/fdcmac/control/forward_cmac_n.*, cmac_signal_n.*) and
+// the 2n×2n error system (control/lyapunov): against ForwardCmac on the two-link arm, a hand
+// computation on three joints, closed-form P, the projection, and the errors.
+#include "fdcmac/control/forward_cmac_n.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <random>
+#include <stdexcept>
+
+#include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
+
+#include "fdcmac/control/forward_cmac.hpp"
+#include "fdcmac/control/lyapunov.hpp"
+#include "fdcmac/model/arm.hpp"
+#include "fdcmac/task/square_task.hpp"
+#include "forward_cmac_fixture.hpp"
+
+using namespace fdcmac;
+using Catch::Matchers::Contains;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+// The two-link closed form behind ArmDynamics, for these tests only: M and V + G from Arm.
+class TwoLinkArm final : public ArmDynamics {
+ public:
+  explicit TwoLinkArm(const ArmParams& p) : arm_(p) {}
+  int joints() const override { return 2; }
+  std::string source() const override { return "two-link closed form (test)"; }
+  MatX mass_matrix(const VecX& q) const override { return arm_.mass_matrix(Vec2(q)); }
+  VecX coriolis_centrifugal(const VecX& q, const VecX& dq) const override { return arm_.coriolis_vector(Vec2(q), Vec2(dq)); }
+  VecX gravity(const VecX& q) const override { return arm_.gravity_vector(Vec2(q)); }
+  Eigen::Isometry3d tool_pose(const VecX&) const override { return Eigen::Isometry3d::Identity(); }
+  MatX jacobian(const VecX&) const override { return MatX::Zero(6, 2); }
+  VecX jacobian_dot_times_dq(const VecX&, const VecX&) const override { return VecX::Zero(6); }
+  std::unique_ptr<ArmDynamics> with_payload(double) const override { return std::make_unique<TwoLinkArm>(arm_.params()); }
+
+ private:
+  Arm arm_;
+};
+
+// A constant SPD M and a constant bias V + G: enough for the controller's algebra.
+class ConstantArm final : public ArmDynamics {
+ public:
+  ConstantArm(MatX m, VecX bias) : m_(std::move(m)), bias_(std::move(bias)) {}
+  int joints() const override { return static_cast<int>(bias_.size()); }
+  std::string source() const override { return "constant test arm"; }
+  MatX mass_matrix(const VecX&) const override { return m_; }
+  VecX coriolis_centrifugal(const VecX&, const VecX&) const override { return bias_; }
+  VecX gravity(const VecX&) const override { return VecX::Zero(bias_.size()); }
+  Eigen::Isometry3d tool_pose(const VecX&) const override { return Eigen::Isometry3d::Identity(); }
+  MatX jacobian(const VecX&) const override { return MatX::Zero(6, bias_.size()); }
+  VecX jacobian_dot_times_dq(const VecX&, const VecX&) const override { return VecX::Zero(6); }
+  std::unique_ptr<ArmDynamics> with_payload(double) const override { return std::make_unique<ConstantArm>(m_, bias_); }
+
+ private:
+  MatX m_;
+  VecX bias_;
+};
+
+std::shared_ptr<const ArmDynamics> constant_arm(int n) {
+  MatX m = MatX::Zero(n, n);
+  VecX bias(n);
+  for (int i = 0; i < n; ++i) {
+    m(i, i) = 2.0 + i;
+    bias(i) = 1.0 + i;
+  }
+  return std::make_shared<ConstantArm>(m, bias);
+}
+
+// Method 3 with the default networks of n joints.
+ForwardCmacNParams default_params(int n) {
+  ForwardCmacNParams p;
+  p.joints = n;
+  p.gains = method_preset_n(3, n);
+  p.cmac_m = p.cmac_f = default_cmac_network_n(n);
+  return p;
+}
+
+// The two-link network (signals, domains, sizes, robust options) as an n-joint one: the signal
+// named alike.
+CmacNetworkParamsN as_n(const CmacNetworkParams& net) {
+  CmacNetworkParamsN out;
+  for (CmacSignal s : net.inputs) out.inputs.push_back(*parse_joint_signal(signal_name(s)));
+  out.cmac = net.cmac;
+  out.robust = net.robust;
+  return out;
+}
+
+ForwardCmacNParams as_n(const ForwardCmacParams& p) {
+  ForwardCmacNParams out;
+  out.joints = 2;
+  out.G1 = p.G1;
+  out.G2 = p.G2;
+  out.alpha = p.alpha;
+  out.lyapunov_q = p.lyapunov_q;
+  out.gains.beta.assign(p.gains.beta.begin(), p.gains.beta.end());
+  out.gains.nu.assign(p.gains.nu.begin(), p.gains.nu.end());
+  out.gains.gamma.assign(p.gains.gamma.begin(), p.gains.gamma.end());
+  out.pd_floor = p.pd_floor;
+  out.leakage_active_only = p.leakage_active_only;
+  out.feedforward = p.feedforward;
+  out.cmac_f_model_prior = p.cmac_f_model_prior;
+  out.control_period = p.control_period;
+  out.cmac_m = as_n(p.cmac_m);
+  out.cmac_f = as_n(p.cmac_f);
+  return out;
+}
+
+ControlInputN as_n(const ControlInput& in) {
+  ControlInputN out;
+  out.t = in.t;
+  out.q = in.q;
+  out.dq = in.dq;
+  out.ref.q = in.ref.q;
+  out.ref.dq = in.ref.dq;
+  out.ref.ddq = in.ref.ddq;
+  return out;
+}
+
+// Relative difference, against a floor for values near 0.
+double rel_diff(double a, double b) { return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-3}); }
+
+// Runs both controllers on the same open-loop inputs (the square's reference with a slowly
+// turning offset) and returns the largest relative difference of τ, ε, g and y over the run.
+double largest_difference(const ForwardCmacParams& p, const ArmParams& arm, int steps) {
+  ForwardCmac two(Arm(arm), p);
+  ForwardCmacN n(std::make_shared<TwoLinkArm>(arm), as_n(p));
+  const SquareTask task(SquareTaskParams{}, arm);
+  double worst = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    const double t = 1e-3 * k;
+    const ControlInput in = test::input_at(task, t, Vec2(0.05 * std::sin(3 * t), -0.04 * std::cos(2 * t)),
+                                           Vec2(0.02 * std::cos(t), 0.03 * std::sin(5 * t)));
+    const Vec2 tau2 = two.compute(in);
+    const VecX taun = n.compute(as_n(in));
+    for (int i = 0; i < 2; ++i) worst = std::max(worst, rel_diff(tau2(i), taun(i)));
+    const auto& a = two.last_step();
+    const auto& b = n.last_step();
+    for (std::size_t c = 0; c < 5; ++c) {
+      worst = std::max({worst, rel_diff(a.epsilon[c], b.epsilon[c]), rel_diff(a.g[c], b.g[c]), rel_diff(a.y[c], b.y[c])});
+    }
+    REQUIRE(a.rejected == b.rejected);
+  }
+  CHECK(two.projection_rejections() == n.projection_rejections());
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("forward cmac n: joint signal names parse, print and index in the two-link order", "[forward_cmac_n]") {
+  for (const char* name : {"q3", "dq6d", "ddq2d", "q3d", "dq1", "q12"}) {
+    const auto s = parse_joint_signal(name);
+    REQUIRE(s);
+    CHECK(joint_signal_name(*s) == name);
+  }
+  CHECK(parse_joint_signal("dq6d")->kind == CmacSignalKind::dqd);
+  CHECK(parse_joint_signal("dq6d")->joint == 6);
+  CHECK(parse_joint_signal("ddq2d")->kind == CmacSignalKind::ddqd);
+  for (const char* bad : {"q0", "q", "qq1", "dq01", "ddq2", "q1dd", "x1", "q-1", "d1"}) {
+    CAPTURE(bad);
+    CHECK_FALSE(parse_joint_signal(bad));
+  }
+  // n = 2: the same names in the same order as the two-link CmacSignal.
+  CHECK(all_joint_signal_names(2) == all_signal_names());
+  for (const std::string& name : all_signal_names()) {
+    CmacSignal s{};
+    REQUIRE(signal_from_name(name, s));
+    CHECK(joint_signal_index(*parse_joint_signal(name), 2) == static_cast<int>(s));
+    const auto d2 = default_signal_domain(s);
+    const auto dn = default_joint_signal_domain(*parse_joint_signal(name), 2);
+    CHECK(d2 == dn);
+  }
+  CHECK(all_joint_signal_names(3).size() == 15);
+  CHECK(default_joint_signal_names(3).size() == 15);  // 5n ≤ 16 inputs
+  const std::vector<std::string> six = default_joint_signal_names(6);
+  CHECK(six == std::vector<std::string>{"q1", "q2", "q3", "q4", "q5", "q6", "dq1", "dq2", "dq3", "dq4", "dq5", "dq6"});
+  CHECK(default_joint_signal_domain({CmacSignalKind::q, 4}, 6) == std::pair<double, double>(-M_PI, M_PI));
+  CHECK(default_joint_signal_domain({CmacSignalKind::ddqd, 4}, 6) == std::pair<double, double>(-1.0, 1.0));
+}
+
+TEST_CASE("forward cmac n: C_M columns are the upper triangle row by row", "[forward_cmac_n]") {
+  CHECK(cmac_m_outputs(2) == 3);
+  CHECK(cmac_m_outputs(6) == 21);
+  // n = 3: (1,1) (1,2) (1,3) (2,2) (2,3) (3,3).
+  int expected = 0;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i; j < 3; ++j) CHECK(upper_triangle_index(i, j, 3) == expected++);
+  }
+  CHECK(upper_triangle_index(5, 5, 6) == 20);
+}
+
+TEST_CASE("forward cmac n: method presets are Table 4.1's per network", "[forward_cmac_n]") {
+  for (int method = 1; method <= 3; ++method) {
+    const ForwardCmacGains five = method_preset(method);
+    const ForwardCmacGainsN two = method_preset_n(method, 2);
+    for (std::size_t c = 0; c < 5; ++c) {
+      CHECK(two.beta[c] == five.beta[c]);
+      CHECK(two.nu[c] == five.nu[c]);
+      CHECK(two.gamma[c] == five.gamma[c]);
+    }
+    const ForwardCmacGainsN six = method_preset_n(method, 6);
+    REQUIRE(six.beta.size() == 27);
+    CHECK(six.beta[20] == five.beta[0]);
+    CHECK(six.beta[21] == five.beta[3]);
+    CHECK(six.nu[26] == five.nu[4]);
+  }
+  CHECK_THROWS_AS(method_preset_n(4, 3), std::invalid_argument);
+  CHECK_THROWS_AS(method_preset_n(3, 8), std::invalid_argument);
+}
+
+TEST_CASE("forward cmac n: 2n x 2n Lyapunov P in closed form and with a rounding-level residual", "[forward_cmac_n][lyapunov]") {
+  // G1 = a·I, G2 = b·I, Q = I decouple into n copies of A1 = [[0, 1], [−a, −b]], whose P solves
+  //   −2a p12 = −1,  p11 − a p22 − b p12 = 0,  2 p12 − 2 b p22 = −1.
+  const double a = 0.7, b = 1.3;
+  const double p12 = 1.0 / (2.0 * a), p22 = (2.0 * p12 + 1.0) / (2.0 * b), p11 = a * p22 + b * p12;
+  for (int n : {1, 3, 6, 7}) {
+    CAPTURE(n);
+    const MatX A = error_dynamics_matrix_n(a * MatX::Identity(n, n), b * MatX::Identity(n, n));
+    const MatX P = solve_continuous_lyapunov(A, MatX::Identity(2 * n, 2 * n));
+    MatX expected = MatX::Zero(2 * n, 2 * n);
+    for (int i = 0; i < n; ++i) {
+      expected(i, i) = p11;
+      expected(i, n + i) = expected(n + i, i) = p12;
+      expected(n + i, n + i) = p22;
+    }
+    CHECK((P - expected).norm() <= 1e-12 * expected.norm());
+    const MatX B = error_input_matrix(n);
+    CHECK(B.rows() == 2 * n);
+    CHECK(B.topRows(n).isZero(0.0));
+    CHECK(B.bottomRows(n) == MatX::Identity(n, n));
+  }
+  // Random SPD gains (A is then Hurwitz: ë + G2ė + G1e = 0 with the energy ½ėᵀė + ½eᵀG1e).
+  std::mt19937 rng(15);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int n : {3, 6}) {
+    CAPTURE(n);
+    MatX r1(n, n), r2(n, n), rq(2 * n, 2 * n);
+    for (Eigen::Index i = 0; i < r1.size(); ++i) r1(i) = u(rng), r2(i) = u(rng);
+    for (Eigen::Index i = 0; i < rq.size(); ++i) rq(i) = u(rng);
+    const MatX G1 = r1 * r1.transpose() + 0.5 * MatX::Identity(n, n), G2 = r2 * r2.transpose() + 0.5 * MatX::Identity(n, n);
+    const MatX Q = rq * rq.transpose() + MatX::Identity(2 * n, 2 * n);
+    const MatX A = error_dynamics_matrix_n(G1, G2);
+    CHECK(A.topLeftCorner(n, n).isZero(0.0));
+    CHECK(A.topRightCorner(n, n) == MatX::Identity(n, n));
+    CHECK(A.bottomLeftCorner(n, n) == -G1);
+    CHECK(A.bottomRightCorner(n, n) == -G2);
+    const MatX P = solve_continuous_lyapunov(A, Q);
+    const double residual = (A.transpose() * P + P * A + Q).norm();
+    CHECK(residual <= 1e-12 * (A.norm() * P.norm() + Q.norm()));
+    CHECK((P - P.transpose()).norm() == 0.0);
+    CHECK(Eigen::SelfAdjointEigenSolver<MatX>(P).eigenvalues().minCoeff() > 0.0);
+  }
+  // The two-link forms are the n = 2 assembly, exactly.
+  Mat2 g1, g2;
+  g1 << 0.5, 0.1, 0.2, 0.7;
+  g2 << 0.9, -0.3, 0.0, 1.1;
+  CHECK(MatX(error_dynamics_matrix(g1, g2)) == error_dynamics_matrix_n(g1, g2));
+  CHECK(MatX(error_input_matrix()) == error_input_matrix(2));
+  CHECK_THROWS_AS(error_dynamics_matrix_n(MatX::Identity(3, 3), MatX::Identity(2, 2)), std::invalid_argument);
+}
+
+TEST_CASE("forward cmac n: on the two-link arm its torques and weight steps are ForwardCmac's to 1e-12", "[forward_cmac_n]") {
+  // Same inputs, same parameters: τ, ε, g and the network outputs y of every step agree to
+  // rounding (M⁻¹ and τ come from LLᵀ/LDLᵀ here, from the 2×2 adjugate there), so the weights
+  // the two have learnt agree too (y is read from them each step).
+  ArmParams arm;
+  SECTION("method 3, the small dense networks") {
+    CHECK(largest_difference(test::small_params(3), arm, 3000) <= 1e-12);
+  }
+  SECTION("method 1 and 2, vertical arm, model prior, active leakage") {
+    // Method 1 learns C_M from the state error alone, and its Ĉ_M grows ill-conditioned: the two
+    // solves' rounding, amplified by κ(Ĉ_M), reaches 1e-10 relative (measured 1.0e-10).
+    arm.gravity = 9.81;
+    for (int method : {1, 2}) {
+      CAPTURE(method);
+      ForwardCmacParams p = test::small_params(method);
+      p.cmac_f_model_prior = true;
+      p.leakage_active_only = true;
+      CHECK(largest_difference(p, arm, 2000) <= (method == 1 ? 1e-9 : 1e-12));
+    }
+  }
+  SECTION("the default hashed networks of all ten signals, and every robust option") {
+    ForwardCmacParams p;
+    CmacNetworkParams net;
+    for (const std::string& name : all_signal_names()) {
+      CmacSignal s{};
+      signal_from_name(name, s);
+      net.inputs.push_back(s);
+      const auto d = default_signal_domain(s);
+      net.cmac.inputs.push_back({d.first, d.second, 8});
+    }
+    p.cmac_m = p.cmac_f = net;
+    p.cmac_m.robust = RobustUpdateParams{0.5, 0.01, 2.0};
+    p.cmac_f.robust = RobustUpdateParams{0.2, 0.0, 0.0};
+    CHECK(largest_difference(p, arm, 2000) <= 1e-12);
+  }
+}
+
+TEST_CASE("forward cmac n: torque, epsilon and g on three joints by hand", "[forward_cmac_n]") {
+  // Fresh networks: Ĉ_M = I, Ĉ_F = 0, so τ = u_w + u_ND. G1 = G2 = 0.5·I and Q = I give per joint
+  // p11 = 2, p12 = 1, p22 = 3 (the closed form above), so ε_F,i = (BᵀPz)_i = e1_i + 3 e2_i.
+  const ForwardCmacNParams p = default_params(3);
+  ForwardCmacN c(constant_arm(3), p);
+  ControlInputN in;
+  in.ref.q = Eigen::Vector3d(0.3, -0.4, 1.1);
+  in.ref.dq = Eigen::Vector3d(0.05, -0.02, 0.1);
+  in.ref.ddq = Eigen::Vector3d(0.01, 0.03, -0.02);
+  const Eigen::Vector3d e1(0.02, -0.01, 0.015), e2(-0.03, 0.04, 0.01);
+  in.q = in.ref.q + e1;
+  in.dq = in.ref.dq + e2;
+  const VecX tau = c.compute(in);
+
+  double uw[3], eps[3], sq = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    uw[i] = in.ref.ddq(i) - 0.5 * e1(i) - 0.5 * e2(i);
+    eps[i] = e1(i) + 3.0 * e2(i);
+    sq += uw[i] * uw[i];
+  }
+  double t[3];
+  for (int i = 0; i < 3; ++i) t[i] = uw[i] - 0.01 * sq * eps[i];
+  for (int i = 0; i < 3; ++i) CHECK_THAT(tau(i), WithinRel(t[i], 1e-12));
+  const auto& s = c.last_step();
+  // C_M columns (1,1) (1,2) (1,3) (2,2) (2,3) (3,3).
+  const double em[6] = {t[0] * eps[0], t[1] * eps[0] + t[0] * eps[1], t[2] * eps[0] + t[0] * eps[2],
+                        t[1] * eps[1], t[2] * eps[1] + t[1] * eps[2], t[2] * eps[2]};
+  for (int k = 0; k < 6; ++k) CHECK_THAT(s.epsilon[static_cast<std::size_t>(k)], WithinRel(em[k], 1e-12));
+  for (int i = 0; i < 3; ++i) CHECK_THAT(s.epsilon[static_cast<std::size_t>(6 + i)], WithinRel(eps[i], 1e-12));
+  // g: M = diag(2, 3, 4), V + G = (1, 2, 3): M⁻¹ = diag(1/2, 1/3, 1/4), −M⁻¹(V + G) = −(1/2, 2/3, 3/4).
+  const double g[9] = {0.5, 0.0, 0.0, 1.0 / 3.0, 0.0, 0.25, -0.5, -2.0 / 3.0, -0.75};
+  for (int k = 0; k < 9; ++k) CHECK_THAT(s.g[static_cast<std::size_t>(k)], WithinAbs(g[k], 1e-15));
+  const double y[9] = {1, 0, 0, 1, 0, 1, 0, 0, 0};  // Σφ = 1 to rounding
+  for (int k = 0; k < 9; ++k) CHECK_THAT(s.y[static_cast<std::size_t>(k)], WithinAbs(y[k], 1e-15));
+  CHECK(c.shares_activation());
+  CHECK_FALSE(c.fault());
+}
+
+TEST_CASE("forward cmac n: a step that would make C_M indefinite is rejected and counted", "[forward_cmac_n]") {
+  ForwardCmacNParams p = default_params(3);
+  p.gains = method_preset_n(1, 3);
+  std::fill(p.gains.beta.begin(), p.gains.beta.begin() + 6, 1e4);  // a huge state-error step on C_M
+  std::fill(p.gains.nu.begin(), p.gains.nu.end(), 0.0);
+  ForwardCmacN c(constant_arm(3), p);
+  ControlInputN in;
+  in.ref.q = Eigen::Vector3d(0.3, -0.4, 1.1);
+  in.ref.dq = Eigen::Vector3d(0.5, -0.2, 0.1);
+  in.ref.ddq = Eigen::Vector3d(0.1, 0.3, -0.2);
+  in.q = in.ref.q + Eigen::Vector3d(0.2, 0.2, -0.3);
+  in.dq = in.ref.dq + Eigen::Vector3d(0.5, -0.5, 0.4);
+  c.compute(in);
+  const auto first = c.last_step();
+  // The predicted Ĉ_M = I + Σφ²·Tc·β·ε (no leakage): check independently that it is indefinite.
+  const double s = first.phi_m_sq * 1e-3 * 1e4;
+  Eigen::Matrix3d next = Eigen::Matrix3d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i; j < 3; ++j) {
+      next(i, j) += s * first.epsilon[static_cast<std::size_t>(upper_triangle_index(i, j, 3))];
+      next(j, i) = next(i, j);
+    }
+  }
+  REQUIRE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(next).eigenvalues()(0) < p.pd_floor);
+  CHECK(first.rejected);
+  CHECK(c.projection_rejections() == 1);
+  c.compute(in);
+  const auto& second = c.last_step();
+  const double identity[6] = {1, 0, 0, 1, 0, 1};
+  for (int k = 0; k < 6; ++k) CHECK(second.y[static_cast<std::size_t>(k)] == first.y[static_cast<std::size_t>(k)]);
+  for (int k = 0; k < 6; ++k) CHECK_THAT(second.y[static_cast<std::size_t>(k)], WithinAbs(identity[k], 1e-15));
+  CHECK(second.y[6] != 0.0);  // C_F learnt: it is never projected
+  // A small step is accepted.
+  std::fill(p.gains.beta.begin(), p.gains.beta.begin() + 6, 0.5);
+  ForwardCmacN small(constant_arm(3), p);
+  small.compute(in);
+  CHECK_FALSE(small.last_step().rejected);
+}
+
+TEST_CASE("forward cmac n: inputs naming a joint beyond the arm and sizes of another n are rejected", "[forward_cmac_n]") {
+  ForwardCmacNParams p = default_params(6);
+  p.cmac_f.inputs.back() = *parse_joint_signal("q7");
+  CHECK_THROWS_WITH(ForwardCmacN(constant_arm(6), p), Contains("cmac_f input 'q7' names joint 7, but the arm has 6 joints"));
+  p.cmac_f = default_cmac_network_n(6);
+  CHECK_NOTHROW(ForwardCmacN(constant_arm(6), p));
+  CHECK_THROWS_WITH(ForwardCmacN(constant_arm(3), p), Contains("has 3 joints, the controller 6"));
+  ForwardCmacNParams g = p;
+  g.G1 = MatX::Identity(2, 2);
+  CHECK_THROWS_WITH(ForwardCmacN(constant_arm(6), g), Contains("G1 must be 6x6 for a 6-joint arm, got 2x2"));
+  g = p;
+  g.lyapunov_q = MatX::Identity(6, 6);
+  CHECK_THROWS_WITH(ForwardCmacN(constant_arm(6), g), Contains("lyapunov_q must be 12x12"));
+  g = p;
+  g.gains.beta.pop_back();
+  CHECK_THROWS_WITH(ForwardCmacN(constant_arm(6), g), Contains("27 columns"));
+  g = p;
+  g.G1 = -MatX::Identity(6, 6);
+  CHECK_THROWS_AS(ForwardCmacN(constant_arm(6), g), std::domain_error);
+  g = p;
+  g.joints = 8;
+  CHECK_THROWS_WITH(ForwardCmacN(constant_arm(6), g), Contains("joints must be 1 … 7, got 8"));
+  ForwardCmacN c(constant_arm(6), p);
+  ControlInputN in;
+  in.q = in.dq = in.ref.q = in.ref.dq = in.ref.ddq = VecX::Zero(5);
+  CHECK_THROWS_AS(c.compute(in), std::invalid_argument);
+}
+
+TEST_CASE("forward cmac n: method 3 on six joints keeps C_M positive definite and stays finite", "[forward_cmac_n]") {
+  // Open loop on a smooth reference with a decaying offset: nothing goes non-finite, and Ĉ_M at
+  // each step's input keeps λ_min ≥ pd_floor. (The projection guarantees that only at the input
+  // it checked; here the inputs move slowly and C_M learns toward the model's M⁻¹ ≻ 0.14·I.)
+  const ForwardCmacNParams p = default_params(6);
+  ForwardCmacN c(constant_arm(6), p);
+  ControlInputN in;
+  in.q.resize(6);
+  in.dq.resize(6);
+  in.ref.q.resize(6);
+  in.ref.dq.resize(6);
+  in.ref.ddq.resize(6);
+  for (int k = 0; k < 2000; ++k) {
+    const double t = 1e-3 * k;
+    for (int i = 0; i < 6; ++i) {
+      const double w = 1.0 + 0.2 * i;
+      in.ref.q(i) = 0.5 * std::sin(w * t);
+      in.ref.dq(i) = 0.5 * w * std::cos(w * t);
+      in.ref.ddq(i) = -0.5 * w * w * std::sin(w * t);
+      in.q(i) = in.ref.q(i) + 0.1 * std::exp(-t) * std::cos(i + t);
+      in.dq(i) = in.ref.dq(i) - 0.1 * std::exp(-t) * std::sin(i + t);
+    }
+    const VecX tau = c.compute(in);
+    REQUIRE(tau.allFinite());
+    const auto& s = c.last_step();
+    MatX cm(6, 6);
+    for (int i = 0; i < 6; ++i) {
+      for (int j = i; j < 6; ++j) cm(i, j) = cm(j, i) = s.y[static_cast<std::size_t>(upper_triangle_index(i, j, 6))];
+    }
+    REQUIRE(Eigen::SelfAdjointEigenSolver<MatX>(cm).eigenvalues().minCoeff() >= p.pd_floor * (1 - 1e-9));
+  }
+  CHECK_FALSE(c.fault());
+}
