@@ -76,8 +76,9 @@ TEST_CASE("forward cmac n config: the two-link keys give the n-joint defaults an
   CHECK(p.cmac_m.inputs.size() == 12);
   CHECK(p.cmac_m.inputs[6] == CmacSignalN{CmacSignalKind::dq, 1});
 
+  const DiagonalArm arm(6);
   ControllerSettingN setting;
-  setting.plant = setting.nominal = std::make_shared<DiagonalArm>(6);
+  setting.plant = setting.nominal = &arm;
   const std::unique_ptr<ControllerN> controller = s.make_n(setting);
   REQUIRE(controller != nullptr);
   CHECK(dynamic_cast<ForwardCmacN&>(*controller).joints() == 6);
@@ -127,7 +128,8 @@ TEST_CASE("forward cmac n config: n-joint errors name the key, file, line and co
 
 TEST_CASE("forward cmac n config: a type without an n-joint form says so", "[forward_cmac_n][config]") {
   const ControllerSection s = read_controller("controller: {type: slotine_li}\n", 3);
+  const DiagonalArm arm(3);
   ControllerSettingN setting;
-  setting.plant = setting.nominal = std::make_shared<DiagonalArm>(3);
-  CHECK_THROWS_WITH(s.make_n(setting), Contains("controller.type 'slotine_li' has no n-joint form"));
+  setting.plant = setting.nominal = &arm;
+  CHECK_THROWS_WITH(s.make_n(setting), Contains("slotine_li has no n-joint law"));
 }

@@ -102,7 +102,8 @@ ForwardCmacNParams forward_cmac_n_params(const ForwardCmacConfig& c, double cont
 
 std::unique_ptr<ControllerN> make_forward_cmac_n(const ForwardCmacConfig& c, const ControllerSettingN& s) {
   // The model estimate g: nominal model (ch. 6.2) or the plant's ("real", ch. 6.1).
-  return std::make_unique<ForwardCmacN>(model_arm(c.model, s), forward_cmac_n_params(c, s.control_period));
+  // Its own copy of the model (the solvers keep workspaces).
+  return std::make_unique<ForwardCmacN>(model_dynamics(c.model, s), forward_cmac_n_params(c, s.control_period));
 }
 
 }  // namespace fdcmac
