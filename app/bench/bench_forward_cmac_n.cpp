@@ -7,6 +7,10 @@
 
 #include "bench_timing.hpp"
 #include "fdcmac/control/forward_cmac_n.hpp"
+#include "fdcmac/io/config_error.hpp"
+#include "fdcmac/model/urdf_arm.hpp"
+#include "fdcmac/sim/simulator_n.hpp"
+#include "fdcmac/task/joint_task.hpp"
 
 namespace fdcmac::bench {
 namespace {
@@ -58,6 +62,62 @@ double run_once(int joints, int method, int steps) {
   return elapsed_ns(start, Clock::now()) / steps;
 }
 
+ForwardCmacNParams method_params(int joints, int method) {
+  ForwardCmacNParams p;
+  p.joints = joints;
+  p.gains = method_preset_n(method, joints);
+  p.G1 = p.G2 = MatX::Identity(joints, joints);  // gain 1
+  p.cmac_m = p.cmac_f = default_cmac_network_n(joints);
+  return p;
+}
+
+// Every joint swings between two angles and back in a 4 s lap (min-jerk, 0.2 s dwell).
+JointTask swing(const VecX& from, const VecX& to) {
+  std::vector<JointSignal> joints;
+  for (Eigen::Index i = 0; i < from.size(); ++i) joints.emplace_back(MinJerkCycle{{from(i), to(i)}, 0.2});
+  return JointTask(4.0, std::move(joints));
+}
+
+struct UrdfCase {
+  const char* name;
+  const char* file;
+  Eigen::Vector3d gravity;
+  std::vector<double> from, to;
+};
+
+// ns per control step of simulate_n (two laps) and of compute() alone; medians of `repeats`.
+void run_urdf_case(const std::string& robots, const UrdfCase& c, int method, int repeats) {
+  const std::string path = robots + "/" + c.file;
+  const PlantN plant(UrdfArm::from_file(path, c.gravity));
+  const int n = plant.joints();
+  const JointTask task = swing(Eigen::Map<const VecX>(c.from.data(), n), Eigen::Map<const VecX>(c.to.data(), n));
+  SimulationOptions o;
+  o.iterations = 2;
+  o.recorder.trace_iterations = {};
+  std::vector<double> whole, ctrl;
+  for (int r = 0; r < repeats; ++r) {
+    ForwardCmacN fc(UrdfArm::from_file(path, c.gravity), method_params(n, method));
+    const auto t0 = Clock::now();
+    const SimulationResult result = simulate_n(plant, task, fc, o);
+    whole.push_back(elapsed_ns(t0, Clock::now()) / static_cast<double>(result.control_steps));
+    ForwardCmacN alone(UrdfArm::from_file(path, c.gravity), method_params(n, method));
+    ControlInputN in;
+    const int steps = 4000;
+    double sum = 0.0;
+    const auto t1 = Clock::now();
+    for (int k = 0; k < steps; ++k) {
+      in.t = 1e-3 * k;
+      in.ref = task.at(in.t);
+      in.q = in.ref.q + VecX::Constant(n, 1e-3);
+      in.dq = in.ref.dq;
+      sum += alone.compute(in)(0);
+    }
+    ctrl.push_back(elapsed_ns(t1, Clock::now()) / steps);
+    keep(sum);
+  }
+  fmt::print("{:<22} {:>6} {:>16.1f} {:>16.1f}\n", c.name, n, median(whole), median(ctrl));
+}
+
 }  // namespace
 
 void add_forward_cmac_n_bench(CLI::App& app, ForwardCmacNBenchOptions& o) {
@@ -66,6 +126,7 @@ void add_forward_cmac_n_bench(CLI::App& app, ForwardCmacNBenchOptions& o) {
   cmd->add_option("--steps", o.steps, "control steps per run")->check(CLI::Range(100, 10000000));
   cmd->add_option("--repeats", o.repeats, "runs per case (median reported)")->check(CLI::Range(1, 1000));
   cmd->add_option("--method", o.method, "Table 4.1 method")->check(CLI::Range(1, 3));
+  cmd->add_option("--robots", o.robots, "directory of the shipped robot descriptions (\"\": skip the URDF arms)");
 }
 
 int run_forward_cmac_n_bench(const ForwardCmacNBenchOptions& o) {
@@ -77,6 +138,22 @@ int run_forward_cmac_n_bench(const ForwardCmacNBenchOptions& o) {
     for (int r = 0; r < o.repeats; ++r) runs.push_back(run_once(n, o.method, o.steps));
     fmt::print("{:>6} {:>8} {:>10} {:>14.1f}\n", n, default_cmac_network_n(n).inputs.size(), cmac_m_outputs(n), median(runs));
   }
+  if (o.robots.empty()) return 0;
+  const UrdfCase cases[] = {
+      {"three_link_planar.urdf", "three_link_planar.urdf", {0.0, -9.81, 0.0}, {0.3, -0.8, 0.5}, {1.2, -1.6, 1.1}},
+      {"ur5.urdf", "ur5.urdf", {0.0, 0.0, -9.81}, {0.0, -1.2, 1.0, -1.4, -1.57, 0.0}, {0.8, -1.6, 1.6, -0.9, -1.0, 0.6}},
+  };
+  fmt::print("\nmethod {}, gain 1, real model, gravity, two 4 s min-jerk laps at dt = Tc = 1 ms; median of {}\n", o.method,
+             o.repeats);
+  fmt::print("{:<22} {:>6} {:>16} {:>16}\n", "arm", "joints", "ns/ctrl step", "controller ns");
+  try {
+    for (const UrdfCase& c : cases) run_urdf_case(o.robots, c, o.method, o.repeats);
+  } catch (const ConfigError& e) {
+    fmt::print(stderr, "fdcmac-bench: error: {}\n", e.what());
+    return 2;
+  }
+  fmt::print("ns/ctrl step: the whole simulate_n step (plant RK4 with KDL, controller, recorder);\n"
+             "controller ns: compute() alone with its own KDL model (M, V + G, a Cholesky inverse) on the reference.\n");
   return 0;
 }
 

@@ -1,8 +1,11 @@
 // fdcmac-bench cmac-n: ns per ForwardCmacN::compute (both networks, the control law, the
 // projection) on n joints, with a model whose M and V + G are constant, so the figure is the
-// controller's own cost without the arm model's (which the n-joint plant's bench reports).
+// controller's own cost without the arm model's; then, on the shipped three-link arm and the
+// UR5 (KDL), the whole closed-loop control step of simulate_n with method 3 (plant RK4 +
+// controller with its KDL model + recorder) and the controller alone on the same model.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +17,7 @@ struct ForwardCmacNBenchOptions {
   int steps = 20000;
   int repeats = 9;
   int method = 3;
+  std::string robots = "configs/robots";  // the shipped descriptions; "" skips the URDF arms
 };
 
 void add_forward_cmac_n_bench(CLI::App& app, ForwardCmacNBenchOptions& options);
