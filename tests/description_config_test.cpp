@@ -74,7 +74,7 @@ TEST_CASE("bad n-joint configs are refused with the place, the key and what was 
   refuses("joint_task: {from: [0.3], to: [1.2]}\n", "joint_task: expected arm.description too");
   refuses("arm: {description: ../robots/three_link_planar.urdf}\njoint_task: {from: [0, 0, 0], to: [1, 1, 1]}\n"
           "controller: {type: pd}\n",
-          "controller.type: expected a controller with an n-joint law for arm.description (computed_torque), got 'pd'");
+          "controller.type: expected a controller with an n-joint law for arm.description (computed_torque, forward_cmac), got 'pd'");
   refuses("arm: {description: ../robots/three_link_planar.urdf}\njoint_task: {from: [0, 0, 0], to: [1, 1, 1], dwell: 6}\n"
           "controller: {type: computed_torque}\n",
           "joint_task.dwell: expected less than half the lap");

@@ -60,12 +60,15 @@ void ControllerSection::select(const std::string& name) {
   throw std::invalid_argument("ControllerSection::select: unknown controller.type '" + name + "'");
 }
 
-void ControllerSection::read(MapReader& ctl, double control_period) {
+void ControllerSection::read(MapReader& ctl, double control_period, int joints) {
   const auto& registry = controller_registry();
   std::vector<std::string> names;
   for (const auto& e : registry) names.push_back(e.name);
   select(ctl.choice("type", type_name(), names));
-  for (std::size_t i = 0; i < registry.size(); ++i) registry[i].read(ctl, *configs_[i], control_period, i == active_);
+  for (std::size_t i = 0; i < registry.size(); ++i) {
+    configs_[i]->set_joints(joints);
+    registry[i].read(ctl, *configs_[i], control_period, i == active_);
+  }
 }
 
 void ControllerSection::write(std::string& out) const {

@@ -50,6 +50,10 @@ void declare_model_key(ConfigSection<C>& s, ModelChoice C::*member, const std::s
 struct ControllerConfig {
   virtual ~ControllerConfig() = default;
   virtual std::unique_ptr<ControllerConfig> clone() const = 0;
+  // The arm's joint count (issue 15), set before the keys are read: context, not a key. A config
+  // whose defaults or checks depend on it (forward_cmac's network inputs) overrides this.
+  virtual void set_joints(int n) { joints = n; }
+  int joints = 2;
 };
 template <class C>
 struct ControllerConfigBase : ControllerConfig {
@@ -130,8 +134,9 @@ class ControllerSection {
     return const_cast<ControllerSection*>(this)->get<C>();
   }
 
-  // Reads `type` and every registered controller's keys from `ctl` (no finish()).
-  void read(MapReader& ctl, double control_period);
+  // Reads `type` and every registered controller's keys from `ctl` (no finish()), for an arm of
+  // `joints` joints (each config's set_joints first).
+  void read(MapReader& ctl, double control_period, int joints = 2);
   // "controller:\n  type: …" and the selected type's keys, as the resolved config has them.
   void write(std::string& out) const;
   std::unique_ptr<Controller> make(const ControllerSetting& setting) const;

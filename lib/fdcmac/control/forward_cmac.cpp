@@ -37,25 +37,6 @@ NetworkGains cmac_f_gains(const ForwardCmacParams& p) {
   return g;
 }
 
-// Fig 5.3: ‖η‖ (state-error term) and ‖γφ(target − φᵀŵ)‖ (learning term) of each network's
-// step, in weight-rate units before β.
-struct TermNorms {
-  double eta_m, learning_m, eta_f, learning_f;
-};
-TermNorms term_norms(const ForwardCmac::StepTerms& t, const ForwardCmacGains& k) {
-  double eta_m = 0.0, learn_m = 0.0, eta_f = 0.0, learn_f = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    eta_m += t.epsilon[i] * t.epsilon[i];
-    learn_m += std::pow(k.gamma[i] * (t.g[i] - t.y[i]), 2);
-  }
-  for (int i = 3; i < 5; ++i) {
-    eta_f += t.epsilon[i] * t.epsilon[i];
-    learn_f += std::pow(k.gamma[i] * (t.target[i - 3] - t.y[i]), 2);
-  }
-  const double pm = std::sqrt(t.phi_m_sq), pf = std::sqrt(t.phi_f_sq);
-  return {pm * std::sqrt(eta_m), pm * std::sqrt(learn_m), pf * std::sqrt(eta_f), pf * std::sqrt(learn_f)};
-}
-
 }  // namespace
 
 ForwardCmacGains method_preset(int method) {
@@ -128,7 +109,6 @@ Vec2 ForwardCmac::compute(const ControlInput& in) {
   // The weight step of both networks (eq. 2.5.0.19), then the projection of C_M's; none once
   // learning is frozen (controller.learning_until).
   StepTerms& t = terms_;
-  ++control_steps_lap_;
   const bool learning = params_.learning_until == 0 || lap_ <= params_.learning_until;
   if (learning) {
     cm_.prepare_step(t.z_norm, t.epsilon.data(), t.g.data(), t.y.data());
@@ -137,21 +117,17 @@ Vec2 ForwardCmac::compute(const ControlInput& in) {
     t.emod_nu = {cm_.emod_nu(), cf_.emod_nu()};
     t.phi_m_sq = cm_.phi_squared();
     t.phi_f_sq = cf_.phi_squared();
-    const TermNorms norms = term_norms(t, params_.gains);
+    const ForwardCmacTermNorms norms = term_norms();
     eta_norm_cm_sum_lap_ += norms.eta_m;
     learning_norm_cm_sum_lap_ += norms.learning_m;
     t.rejected = cm_.step_valid() && projection_rejects();
-    if (t.rejected) {
-      ++rejections_lap_;
-      ++rejections_total_;
-    } else {
-      cm_.apply();  // nothing when a decay factor was invalid
-    }
+    if (!t.rejected) cm_.apply();  // nothing when a decay factor was invalid
     cf_.apply();
   } else {
     t.rejected = false;
     t.phi_m_sq = t.phi_f_sq = 0.0;  // no weight step acts: the trace's term norms are zero
   }
+  counts_.count_step(t.rejected);
   if (trained_m_) trained_m_->visit(cm_.activation(), learning && cm_.step_valid() && !t.rejected);
 
   non_finite_ = !tau.allFinite() || !std::isfinite(ym[0] + ym[1] + ym[2] + yf[0] + yf[1]);
@@ -211,31 +187,25 @@ bool ForwardCmac::projection_rejects() const {
 }
 
 void ForwardCmac::trace_columns(ColumnSink& out) const {
-  const TermNorms n = term_norms(terms_, params_.gains);
-  const char* unit = "weight-rate units, before β";
-  out.put("eta_norm_cm", unit, "‖η‖ = ‖φ‖·‖ε‖ of C_M's state-error term (i = 1..3)", n.eta_m);
-  out.put("learning_norm_cm", unit, "‖γφ(g − φᵀŵ)‖ of C_M's learning term", n.learning_m);
-  out.put("eta_norm_cf", unit, "‖η‖ of C_F's state-error term (i = 4, 5)", n.eta_f);
-  out.put("learning_norm_cf", unit, "‖γφ(g − φᵀŵ)‖ of C_F's learning term", n.learning_f);
+  std::array<double, 5> target;
+  forward_cmac_trace_columns(out, trace_terms(target));
+}
+
+ForwardCmacTraceTerms ForwardCmac::trace_terms(std::array<double, 5>& target) const {
+  // The learning term's g per column: the model estimate for C_M, C_F's supervision target [E3].
   const StepTerms& t = terms_;
-  out.put("projection_rejected", "—", "1 if this step's C_M update was rejected", t.rejected ? 1.0 : 0.0);
+  target = {t.g[0], t.g[1], t.g[2], t.target[0], t.target[1]};
+  return {t.epsilon.data(), target.data(), t.y.data(), params_.gains.gamma.data(), 3, 5, t.phi_m_sq, t.phi_f_sq, t.rejected};
+}
+
+ForwardCmacTermNorms ForwardCmac::term_norms() const {
+  std::array<double, 5> target;
+  return forward_cmac_term_norms(trace_terms(target));
 }
 
 void ForwardCmac::lap_columns(ColumnSink& out) const {
-  const CmacStatistics sm = cm_.cmac().statistics(), sf = cf_.cmac().statistics();
-  const std::uint64_t clamped = sm.clamped_inputs + sf.clamped_inputs;
-  out.put("projection_rejections", "count", "C_M updates rejected by the projection in this lap",
-          static_cast<double>(rejections_lap_));
-  out.put("clamped_inputs", "count", "network input components clamped to their domain in this lap (both networks)",
-          static_cast<double>(clamped - clamped_lap_start_));
-  out.put("cells_touched", "count", "distinct table rows addressed so far (both networks, cumulative)",
-          static_cast<double>(sm.touched_rows + sf.touched_rows));
-  out.put("collisions", "count",
-          "distinct lattice cells that hashed onto a row owned by another cell, so far (both networks)",
-          static_cast<double>(sm.collisions + sf.collisions));
-  const double steps = static_cast<double>(control_steps_lap_);
-  cm_.lap_columns(out, steps);
-  cf_.lap_columns(out, steps);
+  forward_cmac_lap_columns(out, cm_, cf_, counts_);
+  const double steps = static_cast<double>(counts_.control_steps_lap);
   const char* unit = "weight-rate units, before β";
   out.put("mean_eta_norm_cm", unit, "mean over the lap's control steps of trace.csv's eta_norm_cm (Fig 5.3)",
           steps > 0.0 ? eta_norm_cm_sum_lap_ / steps : 0.0);
@@ -252,13 +222,8 @@ void ForwardCmac::lap_columns(ColumnSink& out) const {
 void ForwardCmac::start_lap() {
   ++lap_;
   if (trained_m_) trained_m_->start_lap();
-  const CmacStatistics sm = cm_.cmac().statistics(), sf = cf_.cmac().statistics();
-  rejections_lap_ = 0;
-  clamped_lap_start_ = sm.clamped_inputs + sf.clamped_inputs;
-  control_steps_lap_ = 0;
+  counts_.start_lap(cm_, cf_);
   eta_norm_cm_sum_lap_ = learning_norm_cm_sum_lap_ = 0.0;
-  cm_.start_lap();
-  cf_.start_lap();
 }
 
 std::optional<std::string> ForwardCmac::fault() const {

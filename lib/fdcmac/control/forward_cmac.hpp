@@ -37,6 +37,7 @@
 
 #include "fdcmac/cmac/cmac.hpp"
 #include "fdcmac/control/cmac_network.hpp"
+#include "fdcmac/control/forward_cmac_columns.hpp"
 #include "fdcmac/control/trained_cells.hpp"
 #include "fdcmac/control/controller.hpp"
 #include "fdcmac/control/forward_model_view.hpp"
@@ -112,7 +113,7 @@ class ForwardCmac final : public Controller, public ForwardModelSource {
   const Mat4& lyapunov_p() const { return P_; }
   const Cmac& cmac_m() const { return cm_.cmac(); }
   const Cmac& cmac_f() const { return cf_.cmac(); }
-  std::uint64_t projection_rejections() const { return rejections_total_; }
+  std::uint64_t projection_rejections() const { return counts_.rejections_total; }
   // C_M's activation also serves C_F (share_activation and equal inputs and addressing).
   bool shares_activation() const { return share_; }
 
@@ -140,6 +141,9 @@ class ForwardCmac final : public Controller, public ForwardModelSource {
   // Projection [E8]: whether C_M's prepared step leaves Ĉ_M at this input outside what
   // params_.projection admits (≻ pd_floor·I, or |det| ≥ pd_floor²).
   bool projection_rejects() const;
+  // This step's terms for the Fig 5.3 norms (`target` holds each column's learning target).
+  ForwardCmacTraceTerms trace_terms(std::array<double, 5>& target) const;
+  ForwardCmacTermNorms term_norms() const;
 
   Arm model_;
   ForwardCmacParams params_;
@@ -149,9 +153,7 @@ class ForwardCmac final : public Controller, public ForwardModelSource {
   bool share_ = false;
   StepTerms terms_;
   ForwardModelView view_;
-  std::uint64_t rejections_total_ = 0, rejections_lap_ = 0;
-  std::uint64_t clamped_lap_start_ = 0;
-  std::uint64_t control_steps_lap_ = 0;
+  ForwardCmacCounts counts_;
   double eta_norm_cm_sum_lap_ = 0.0, learning_norm_cm_sum_lap_ = 0.0;  // Fig 5.3's terms, summed over the lap
   std::optional<TrainedCells> trained_m_;  // with params.trained_fraction
   long long lap_ = 0;  // the current lap: start_lap() is called before lap 1 and after every lap

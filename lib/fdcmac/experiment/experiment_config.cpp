@@ -358,7 +358,8 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   sim.finish();
 
   MapReader ctl = top.child("controller");
-  cfg.controller.read(ctl, cfg.sim.control_period);
+  // The joint count decides which CMAC input signals exist and their defaults (forward_cmac).
+  cfg.controller.read(ctl, cfg.sim.control_period, cfg.description.given() ? cfg.description.joints : 2);
   if (cfg.description.given() && !cfg.controller.type().make_n) {
     ctl.fail("type", fmt::format("expected a controller with an n-joint law for arm.description ({}), got '{}'",
                                  ControllerSection::n_joint_types(), cfg.controller.type_name()));
