@@ -126,11 +126,12 @@ TEST_CASE("PolygonPath stops at every corner of a triangle", "[task][paths]") {
                     Contains("corners 1 and 2 are the same point"));
 }
 
-TEST_CASE("WaypointsPath stops at each point at its time with zero velocity and acceleration", "[task][paths]") {
+TEST_CASE("WaypointsPath with profile stop stops at each point at its time with zero velocity and acceleration", "[task][paths]") {
   WaypointsParams p;
   p.points = {Vec2(-0.1, 1.1), Vec2(0.1, 1.15), Vec2(0.05, 1.3), Vec2(-0.12, 1.25)};
   p.times = {0.0, 2.0, 5.0, 7.5};
   p.period = 10.0;
+  p.profile = WaypointsProfile::stop;  // the spline profile (the default) is tested in waypoints_spline_test.cpp
   const WaypointsPath path(p, ArmParams{});
   for (std::size_t i = 0; i < 4; ++i) {
     CAPTURE(i);
@@ -167,6 +168,7 @@ TEST_CASE("random_waypoints is seeded, inside its disk, ordered by angle and at 
   p.seed = 42;
   const WaypointsParams a = random_waypoints(p);
   const WaypointsParams b = random_waypoints(p);
+  CHECK(a.profile == WaypointsProfile::stop);  // rest at every point, as the stored f_* results were made
   REQUIRE(a.points.size() == 7);
   double last_angle = -10.0;
   for (std::size_t i = 0; i < 7; ++i) {

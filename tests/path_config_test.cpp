@@ -80,6 +80,15 @@ TEST_CASE("path config: every kind parses, keeps its lap time and round-trips", 
   CHECK(w.path.waypoints.times == std::vector<double>{0.0, 3.0, 6.0});
 }
 
+TEST_CASE("path config: the waypoints profile defaults to spline, reads stop and names a bad value", "[config][paths]") {
+  const std::string base = "task: {path: waypoints, points: [[-0.1, 1.1], [0.1, 1.1], [0, 1.3]]";
+  CHECK(parse_text(base + "}\n").path.waypoints.profile == WaypointsProfile::spline);
+  CHECK_THAT(round_trip(base + "}\n"), Contains("  profile: spline\n"));
+  CHECK(parse_text(base + ", profile: stop}\n").path.waypoints.profile == WaypointsProfile::stop);
+  CHECK_THAT(round_trip(base + ", profile: stop}\n"), Contains("  profile: stop\n"));
+  CHECK_THAT(error_of(base + ", profile: stopp}\n"), Contains("paths.yaml:1:") && Contains("task.profile: expected one of spline, stop"));
+}
+
 TEST_CASE("path config: bad path keys name file, line, column and key", "[config][paths]") {
   CHECK_THAT(error_of("task: {path: circel}\n"), Contains("paths.yaml:1:14: task.path: expected one of square, circle") &&
                                                       Contains("did you mean 'circle'"));

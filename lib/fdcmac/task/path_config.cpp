@@ -24,6 +24,8 @@ const std::vector<std::pair<std::string, PathKind>>& kind_names() {
 
 const std::vector<std::pair<std::string, LapTiming>> kTimings{{"rest_to_rest", LapTiming::rest_to_rest},
                                                               {"constant_speed", LapTiming::constant_speed}};
+const std::vector<std::pair<std::string, WaypointsProfile>> kProfiles{{"spline", WaypointsProfile::spline},
+                                                                     {"stop", WaypointsProfile::stop}};
 const std::vector<std::pair<std::string, bool>> kDirections{{"ccw", true}, {"cw", false}};
 const char* kTimingDoc = "`rest_to_rest`: the angle follows the minimum-jerk quintic over the lap, so each lap starts and ends "
                          "at rest (C², starts smoothly from the arm's rest); `constant_speed`: constant angular rate";
@@ -96,7 +98,7 @@ const ConfigSection<PolygonParams>& polygon_section() {
 const ConfigSection<WaypointsParams>& waypoints_section() {
   static const ConfigSection<WaypointsParams> section = [] {
     ConfigSection<WaypointsParams> s;
-    s.custom("points", {"waypoints `[[x, y], …]`, joined by rest-to-rest minimum-jerk segments, back to the first", "m"},
+    s.custom("points", {"waypoints `[[x, y], …]`, visited in order and back to the first (see `profile`)", "m"},
              "at least 3 points",
              [](MapReader& r, WaypointsParams& p) {
                p.points = read_points(r, "points", p.points);
@@ -114,6 +116,10 @@ const ConfigSection<WaypointsParams>& waypoints_section() {
              },
              [](const WaypointsParams& p) { return fmt::format("[{}]", fmt::join(p.times, ", ")); })
         .default_is("equally spaced over `period`");
+    s.choice("profile", &WaypointsParams::profile, kProfiles,
+             {"`spline`: the periodic minimum-jerk interpolant (min ∫‖p⃛‖² dt through the points at their times: a "
+              "C⁴ piecewise quintic, not stopping); `stop`: a rest-to-rest minimum-jerk quintic per segment (C², at rest at "
+              "every point)"});
     return s;
   }();
   return section;

@@ -50,6 +50,7 @@ WaypointsParams random_waypoints(const RandomPathParams& params) {
   std::sort(drawn.begin(), drawn.end(), [&](const Polar& a, const Polar& b) { return turn(a) < turn(b); });
   WaypointsParams w;
   w.period = params.period;
+  w.profile = WaypointsProfile::stop;  // rest at every point: the stored f_* results were made so
   if (params.has_start) w.points.push_back(params.start);
   for (const Polar& d : drawn) w.points.push_back(params.center + d.r * Vec2(std::cos(d.angle), std::sin(d.angle)));
   w.times = equal_times(w.points.size(), params.period);

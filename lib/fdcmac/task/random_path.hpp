@@ -3,7 +3,8 @@
 // path is star-shaped and does not cross itself) — after a given start point, if any, from
 // the start's angle on (so a path scheduled after another can begin where that one stopped) —
 // reached at equal times over the lap, joined
-// by rest-to-rest minimum-jerk segments (waypoints_path.hpp). The draw uses SplitMix64 and its
+// by rest-to-rest minimum-jerk segments (waypoints_path.hpp, profile `stop`, not the waypoints
+// path's default `spline`: the stored results/beyond/f_* were made with it). The draw uses SplitMix64 and its
 // own mapping to [0, 1) (not std::uniform_real_distribution, whose output the standard leaves
 // to the library), so a seed gives the same path on every platform.
 #pragma once
