@@ -94,7 +94,8 @@ TEST_CASE("WaypointsPath spline is C4 at every knot and across the lap, its deri
   CHECK(largest_fifth_jump > 0.1);  // p⁽⁵⁾ jumps: a spline, not one quintic
   // Central differences across the knots themselves too (a C² jump there would show as O(1/h)).
   std::vector<double> times = fdcmac::test::spread_times(p.period, 30);
-  times.insert(times.end(), p.times.begin(), p.times.end());
+  times.insert(times.end(), p.times.begin() + 1, p.times.end());
+  times.push_back(p.period);  // knot 0, where laps join (t − h must stay ≥ 0)
   fdcmac::test::check_path_properties(path, ArmParams{}, times);
   fdcmac::test::check_c2_across_lap(path);
 }
@@ -102,7 +103,8 @@ TEST_CASE("WaypointsPath spline is C4 at every knot and across the lap, its deri
 // The error of cardinal quintic-spline interpolation (uniform knots, spacing h) is at most
 // (K_6/π⁶) h⁶ ‖f⁽⁶⁾‖∞ with the Favard constant K_6 = 61π⁶/46080 (Subbotin; Schoenberg's cardinal
 // splines). Each coordinate of the circle c + R(cos ωt, sin ωt) has ‖f⁽⁶⁾‖ = Rω⁶, ωh = 2π/n:
-// per coordinate |e| ≤ (61/46080) R (2π/n)⁶, ×√2 for the distance.
+// per coordinate |e| ≤ (61/46080) R (2π/n)⁶, ×√2 for the distance. Measured (R = 0.1 m):
+// n = 8: 2.1e-6 m (bound 4.4e-5 m); n = 16: 2.6e-8 m (bound 6.9e-7 m): the h⁶ rate (÷ 80 ≈ 2⁶).
 TEST_CASE("WaypointsPath spline through points on a circle at equal times stays within the cardinal-spline bound",
           "[task][paths][spline]") {
   const double radius = 0.1, period = 12.0, omega = 2.0 * kPi / period;
@@ -122,7 +124,7 @@ TEST_CASE("WaypointsPath spline through points on a circle at equal times stays 
     WARN("circle n = " << n << ": max |p − circle| = " << worst << " m (bound " << bound << " m), max |speed − Rω| = "
                        << worst_speed << " m/s");
     CHECK(worst < bound);
-    CHECK(worst_speed < radius * omega * 1e-2);
+    CHECK(worst_speed < radius * omega * 1e-3);  // measured 5.4e-5 Rω at n = 8, 7.6e-7 Rω at n = 16
   }
 }
 
