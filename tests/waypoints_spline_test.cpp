@@ -121,8 +121,6 @@ TEST_CASE("WaypointsPath spline through points on a circle at equal times stays 
     }
     const double bound = std::sqrt(2.0) * 61.0 / 46080.0 * radius * std::pow(2.0 * kPi / static_cast<double>(n), 6);
     CAPTURE(worst, bound, worst_speed);
-    WARN("circle n = " << n << ": max |p − circle| = " << worst << " m (bound " << bound << " m), max |speed − Rω| = "
-                       << worst_speed << " m/s");
     CHECK(worst < bound);
     CHECK(worst_speed < radius * omega * 1e-3);  // measured 5.4e-5 Rω at n = 8, 7.6e-7 Rω at n = 16
   }
@@ -137,8 +135,8 @@ TEST_CASE("WaypointsPath spline has less jerk than the stop profile and is stati
   // The stop profile: p⃛ = D m‴(τ/Δ)/Δ³ with ∫₀¹ m‴² = ∫(60 − 360s + 360s²)² ds = 720, so Σ 720‖D_i‖²/Δ_i⁵.
   double j_stop = 0.0;
   for (std::size_t i = 0; i < 4; ++i) j_stop += 720.0 * (p.points[(i + 1) % 4] - p.points[i]).squaredNorm() / std::pow(duration(p, i), 5);
-  WARN("jerk integral: spline " << j_spline << " m²/s⁵, stop " << j_stop << " m²/s⁵");
-  CHECK(j_spline < j_stop);
+  CAPTURE(j_spline, j_stop);
+  CHECK(j_spline < j_stop);  // measured: 0.0157 vs 1.43 m²/s⁵, 91× less
   // φ = sin⁵(π τ/Δ_i) on each segment: zero at the knots with its first four derivatives, so
   // spline + ε φ u is again a C⁴ periodic interpolant. sin⁵x = (10 sin x − 5 sin 3x + sin 5x)/16,
   // φ‴ = (π/Δ)³ (−10 cos x + 135 cos 3x − 125 cos 5x)/16.
