@@ -100,9 +100,10 @@ TEST_CASE("WaypointsPath spline is C4 at every knot and across the lap, its deri
   fdcmac::test::check_c2_across_lap(path);
 }
 
-// The error of cardinal quintic-spline interpolation (uniform knots, spacing h) is at most
-// (K_6/π⁶) h⁶ ‖f⁽⁶⁾‖∞ with the Favard constant K_6 = 61π⁶/46080 (Subbotin; Schoenberg's cardinal
-// splines). Each coordinate of the circle c + R(cos ωt, sin ωt) has ‖f⁽⁶⁾‖ = Rω⁶, ωh = 2π/n:
+// The error of quintic spline interpolation at uniform knots (spacing h, periodic: the
+// cardinal case) is at most K_6 (h/π)⁶ ‖f⁽⁶⁾‖∞ with the Favard constant K_6 = 61π⁶/46080, the
+// known sharp constant for odd-degree cardinal interpolation (quoted from the literature, not
+// re-derived here: the measured errors below sit 20× under it and fall at the h⁶ rate). Each coordinate of the circle c + R(cos ωt, sin ωt) has ‖f⁽⁶⁾‖ = Rω⁶, ωh = 2π/n:
 // per coordinate |e| ≤ (61/46080) R (2π/n)⁶, ×√2 for the distance. Measured (R = 0.1 m):
 // n = 8: 2.1e-6 m (bound 4.4e-5 m); n = 16: 2.6e-8 m (bound 6.9e-7 m): the h⁶ rate (÷ 80 ≈ 2⁶).
 TEST_CASE("WaypointsPath spline through points on a circle at equal times stays within the cardinal-spline bound",
