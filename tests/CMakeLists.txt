@@ -32,6 +32,15 @@ if(FDCMAC_PCH)
     <catch2/catch.hpp> <Eigen/Core> <fmt/format.h> <yaml-cpp/yaml.h>)
   set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
+# Unity build (FDCMAC_UNITY): the test files compile 8 to a translation unit, which parses the
+# headers once per batch and instantiates Catch2's and Eigen's templates once per batch instead of
+# once per file. Names at file scope (anonymous namespaces included) must therefore be unique
+# across test files: share a helper in a tests/*.hpp or give it a name that says whose it is.
+# main.cpp stays alone for the same reason it skips the precompiled header.
+if(FDCMAC_UNITY)
+  set_target_properties(fdcmac_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  set_source_files_properties(main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 
 # ctest labels and costs from the Catch2 tags (scripts/test):
 #   long          the beyond-the-thesis regression, ~100 s of -j 2 runs: COST makes ctest start it first;

@@ -23,8 +23,8 @@ using fdcmac::test::to_vec2;
 
 namespace {
 
-constexpr double kRefRel = 1e-12;  // independent double-precision values: a few ulps apart
-constexpr double kRefAbs = 1e-15;  // for reference zeros
+using fdcmac::test::kRefAbs;
+using fdcmac::test::kRefRel;
 
 // The "fk" entries give Jdot but not the joint rates it was computed with; they are the qdot
 // of the "dynamics" entry at the same q (checked: with that qdot all Jdot entries match).

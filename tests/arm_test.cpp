@@ -27,15 +27,8 @@ using fdcmac::test::reference_values;
 using fdcmac::test::to_mat2;
 using fdcmac::test::to_vec2;
 
-namespace {
-
-// The reference file is an independent double-precision computation: agreement to 1e-12
-// relative leaves room for a few ulps of different operation order, nothing more. Reference
-// zeros are compared absolutely.
-constexpr double kRefRel = 1e-12;
-constexpr double kRefAbs = 1e-15;
-
-}  // namespace
+using fdcmac::test::kRefAbs;
+using fdcmac::test::kRefRel;
 
 TEST_CASE("Arm matches every dynamics entry of reference_values.json", "[arm]") {
   const Json& entries = reference_values()["dynamics"];

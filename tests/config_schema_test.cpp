@@ -44,7 +44,7 @@ Widget read(const std::string& yaml) {
   return w;
 }
 
-std::string error_of(const std::string& yaml) {
+std::string widget_error_of(const std::string& yaml) {
   return test::config_error_of([&] { read(yaml); });
 }
 
@@ -73,12 +73,12 @@ TEST_CASE("config schema: absent keys keep the member initialisers, given ones a
 }
 
 TEST_CASE("config schema: each declared kind refuses bad values with file, line, column and key", "[config][schema]") {
-  CHECK_THAT(error_of("size: 0\n"), Contains("w.yaml:1:7: size: expected a number > 0, got '0'"));
-  CHECK_THAT(error_of("count: 10\n"), Contains("w.yaml:1:8: count: expected a whole number in [1, 9], got '10'"));
-  CHECK_THAT(error_of("on: perhaps\n"), Contains("on: expected true or false, got 'perhaps'"));
-  CHECK_THAT(error_of("shape: squar\n"), Contains("shape: expected one of round, square, got 'squar'; did you mean 'square'?"));
-  CHECK_THAT(error_of("pair: [1, -1]\n"), Contains("w.yaml:1:11: pair[1]: expected a number >= 0, got '-1'"));
-  CHECK_THAT(error_of("sise: 1\n"), Contains("w.yaml:1:1: sise: unknown key; did you mean 'size'?"));
+  CHECK_THAT(widget_error_of("size: 0\n"), Contains("w.yaml:1:7: size: expected a number > 0, got '0'"));
+  CHECK_THAT(widget_error_of("count: 10\n"), Contains("w.yaml:1:8: count: expected a whole number in [1, 9], got '10'"));
+  CHECK_THAT(widget_error_of("on: perhaps\n"), Contains("on: expected true or false, got 'perhaps'"));
+  CHECK_THAT(widget_error_of("shape: squar\n"), Contains("shape: expected one of round, square, got 'squar'; did you mean 'square'?"));
+  CHECK_THAT(widget_error_of("pair: [1, -1]\n"), Contains("w.yaml:1:11: pair[1]: expected a number >= 0, got '-1'"));
+  CHECK_THAT(widget_error_of("sise: 1\n"), Contains("w.yaml:1:1: sise: unknown key; did you mean 'size'?"));
 }
 
 TEST_CASE("config schema: the writer writes every key in declaration order, conditional ones only when on", "[config][schema]") {

@@ -15,7 +15,7 @@ using Catch::Matchers::StartsWith;
 
 namespace {
 
-std::string error_of(const std::string& path, const std::string& what = "file") {
+std::string read_error_of(const std::string& path, const std::string& what = "file") {
   try {
     read_file(path, what);
   } catch (const FileReadError& e) {
@@ -40,17 +40,17 @@ TEST_CASE("file reader: returns every byte, across buffer boundaries and with NU
 TEST_CASE("file reader: a missing file names the path, the role and the errno text", "[io]") {
   test::TempDir dir("file-reader");
   const std::string path = dir.file("absent.yaml");
-  CHECK(error_of(path, "config file") == path + ": cannot open config file: " + std::strerror(ENOENT));
+  CHECK(read_error_of(path, "config file") == path + ": cannot open config file: " + std::strerror(ENOENT));
 }
 
 TEST_CASE("file reader: a directory is a read error, not an empty file", "[io]") {
   test::TempDir dir("file-reader");
-  CHECK(error_of(dir.path().string()) == dir.path().string() + ": cannot read file: " + std::strerror(EISDIR));
+  CHECK(read_error_of(dir.path().string()) == dir.path().string() + ": cannot read file: " + std::strerror(EISDIR));
 }
 
 TEST_CASE("file reader: an unreadable pseudo-file is a read error, not an empty file", "[io]") {
   // Reading /proc/self/mem at offset 0 fails with EIO (the page is not mapped).
-  CHECK_THAT(error_of("/proc/self/mem"), StartsWith("/proc/self/mem: cannot read file: "));
+  CHECK_THAT(read_error_of("/proc/self/mem"), StartsWith("/proc/self/mem: cannot read file: "));
 }
 
 TEST_CASE("file reader: reads a pipe to its end (process substitution, /dev/stdin)", "[io]") {

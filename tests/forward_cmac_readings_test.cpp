@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include "controller_columns.hpp"
+#include "arm_table_4_2.hpp"
 #include "forward_cmac_fixture.hpp"
 
 using namespace fdcmac;
@@ -19,7 +20,7 @@ using test::small_params;
 
 namespace {
 
-const ArmParams kArm{};  // Table 4.2
+using test::kArm;
 
 // Method 1 with a huge state-error step on C_M, no leakage: one step moves Ĉ_M far from I.
 ForwardCmacParams big_cm_step(CmacMProjection projection, double beta_m) {

@@ -8,6 +8,7 @@
 
 #include "controller_columns.hpp"
 
+#include "arm_table_4_2.hpp"
 #include "forward_cmac_fixture.hpp"
 
 #include "fdcmac/control/forward_cmac.hpp"
@@ -17,7 +18,7 @@ using namespace fdcmac;
 
 namespace {
 
-const ArmParams kArm{};
+using test::kArm;
 
 // The thesis's ten inputs with SPEC §5 domains, hashed into a small table so that rows collide
 // and layers may share rows (the paths where a shared activation could most plausibly differ).

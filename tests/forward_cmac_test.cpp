@@ -8,6 +8,7 @@
 
 #include "controller_columns.hpp"
 
+#include "arm_table_4_2.hpp"
 #include "forward_cmac_fixture.hpp"
 
 #include "fdcmac/experiment/experiment.hpp"
@@ -24,7 +25,7 @@ using test::input_at;
 using test::small_network;
 using test::small_params;
 
-const ArmParams kArm{};
+using test::kArm;
 
 }  // namespace
 

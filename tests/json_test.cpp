@@ -13,7 +13,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-std::string error_of(const std::string& text) {
+std::string json_error_of(const std::string& text) {
   try {
     parse_json(text, "x.json");
   } catch (const JsonError& e) {
@@ -72,16 +72,16 @@ TEST_CASE("json: what the writer writes, the reader reads back with the same val
 }
 
 TEST_CASE("json: malformed text, a repeated key and deep nesting are refused, naming the source", "[io][json]") {
-  CHECK_THAT(error_of("{\"a\": [1, 2\n"), Contains("x.json: malformed JSON: ") && Contains("line 2"));
-  CHECK_THAT(error_of("{\"a\": nan}"), Contains("x.json: malformed JSON: "));
-  CHECK_THAT(error_of("{\"a\": 1, \"b\": {\"a\": 2}, \"a\": 3}"), Contains("x.json: key \"a\" appears twice in one object"));
-  CHECK(error_of("{\"a\": 1, \"b\": {\"a\": 2}}") == "<no error>");  // the same key in another object is fine
+  CHECK_THAT(json_error_of("{\"a\": [1, 2\n"), Contains("x.json: malformed JSON: ") && Contains("line 2"));
+  CHECK_THAT(json_error_of("{\"a\": nan}"), Contains("x.json: malformed JSON: "));
+  CHECK_THAT(json_error_of("{\"a\": 1, \"b\": {\"a\": 2}, \"a\": 3}"), Contains("x.json: key \"a\" appears twice in one object"));
+  CHECK(json_error_of("{\"a\": 1, \"b\": {\"a\": 2}}") == "<no error>");  // the same key in another object is fine
   const std::string deep = std::string(kMaxJsonDepth + 1, '[') + std::string(kMaxJsonDepth + 1, ']');
-  CHECK_THAT(error_of(deep), Contains("x.json: nested deeper than"));
+  CHECK_THAT(json_error_of(deep), Contains("x.json: nested deeper than"));
   const std::string ok = std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']');
-  CHECK(error_of(ok) == "<no error>");
+  CHECK(json_error_of(ok) == "<no error>");
   // A YAML alias bomb is not JSON: refused at once instead of expanded (issue 12.4).
-  CHECK_THAT(error_of("a: &a [1, 1]\nb: &b [*a, *a]\nc: [*b, *b]\n"), Contains("x.json: malformed JSON: "));
+  CHECK_THAT(json_error_of("a: &a [1, 1]\nb: &b [*a, *a]\nc: [*b, *b]\n"), Contains("x.json: malformed JSON: "));
 }
 
 TEST_CASE("json: every stored summary.json re-written through the writer gives its bytes back", "[io][json]") {

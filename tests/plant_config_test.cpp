@@ -10,18 +10,18 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-ExperimentConfig parse(const std::string& text) {
+ExperimentConfig parse_plant_yaml(const std::string& text) {
   return parse_experiment(YamlDocument::from_string(text, "plant.yaml"), "p");
 }
 
-std::string error_of(const std::string& text) {
-  return test::config_error_of([&] { parse(text); });
+std::string plant_error_of(const std::string& text) {
+  return test::config_error_of([&] { parse_plant_yaml(text); });
 }
 
 }  // namespace
 
 TEST_CASE("plant config: every option is off by default and the resolved config has no plant section", "[plant][config]") {
-  const ExperimentConfig c = parse("iterations: 2\n");
+  const ExperimentConfig c = parse_plant_yaml("iterations: 2\n");
   CHECK_FALSE(c.plant_config.any());
   CHECK(c.arm.gravity == 0.0);
   CHECK(to_yaml(c).find("plant:") == std::string::npos);
@@ -36,7 +36,7 @@ TEST_CASE("plant config: all keys are read, copied to both arms, and parse back 
       "  sensor_noise: {q_std: 1e-4, dq_std: [1e-3, 2e-3], seed: 9}\n"
       "  torque_limit: [3, 1.5]\n"
       "  payload_schedule: {mass: 2, pick_at: 0.5, drop_at: 0.0, from_iteration: 4}\n";
-  const ExperimentConfig a = parse(text);
+  const ExperimentConfig a = parse_plant_yaml(text);
   const PlantOptions& o = a.plant_config.options;
   CHECK(a.arm.gravity == 9.81);
   CHECK(a.model.gravity == 9.81);
@@ -54,7 +54,7 @@ TEST_CASE("plant config: all keys are read, copied to both arms, and parse back 
   CHECK(to_yaml(b) == yaml);
   CHECK(b.plant_config.options.payload_schedule.drop_at == 0.0);
 
-  const ExperimentConfig r = parse("plant: {disturbance: {type: random, std: 0.2, bandwidth: 3, components: 8, seed: 4}}\n");
+  const ExperimentConfig r = parse_plant_yaml("plant: {disturbance: {type: random, std: 0.2, bandwidth: 3, components: 8, seed: 4}}\n");
   const std::string ry = to_yaml(r);
   CHECK_THAT(ry, Contains("type: random") && Contains("std: [0.2, 0.2]") && Contains("components: 8"));
   CHECK(to_yaml(parse_experiment(YamlDocument::from_string(ry, "r.yaml"), "p")) == ry);
@@ -83,6 +83,6 @@ TEST_CASE("plant config: bad values name the file, line, column and key", "[plan
   };
   for (const Case& c : cases) {
     CAPTURE(c.yaml);
-    CHECK_THAT(error_of(c.yaml), Contains(c.message));
+    CHECK_THAT(plant_error_of(c.yaml), Contains(c.message));
   }
 }

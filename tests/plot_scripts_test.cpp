@@ -16,14 +16,14 @@ using fdcmac::test::read_text;
 using fdcmac::test::run_shell;
 using fdcmac::test::TempDir;
 
-const std::string kSource = FDCMAC_SOURCE_DIR;
+const std::string kSourceDir = FDCMAC_SOURCE_DIR;
 
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
 // The thesis results layout (method1..3, ch6_compare, ch6_payload) at 2 laps per run, with the
 // payload sweep cut to 2 payloads x 2 gains x 2 controllers: about a second.
 void make_small_results(const TempDir& scratch, const std::string& out) {
-  const std::string thesis = kSource + "/configs/thesis/";
+  const std::string thesis = kSourceDir + "/configs/thesis/";
   std::string configs;
   for (const char* name : {"method1", "method2", "method3", "ch6_compare"})
     configs += quoted(thesis + name + ".yaml") + " ";
@@ -49,7 +49,7 @@ bool non_empty_file(const fs::path& p) {
 
 TEST_CASE("plot scripts make every thesis figure from a small result tree", "[plots]") {
   TempDir scratch("plots");
-  const std::string python = kSource + "/scripts/python";
+  const std::string python = kSourceDir + "/scripts/python";
 
   // The interpreter finder: fails with its message (which packages to install) when no python3
   // with matplotlib and numpy is there.
@@ -61,7 +61,7 @@ TEST_CASE("plot scripts make every thesis figure from a small result tree", "[pl
   make_small_results(scratch, results);
 
   const std::string figures = scratch.file("figures");
-  const auto made = run_shell("env MPLBACKEND=Agg " + quoted(kSource + "/scripts/figures") + " " +
+  const auto made = run_shell("env MPLBACKEND=Agg " + quoted(kSourceDir + "/scripts/figures") + " " +
                                   quoted(results) + " --out " + quoted(figures),
                               scratch);
   INFO("scripts/figures output:\n" << made.output);
@@ -80,7 +80,7 @@ TEST_CASE("plot scripts make every thesis figure from a small result tree", "[pl
 
   // (No SECTIONs: Catch would make the figures again for each.)
   {  // a figure script on a user's own run directory
-    const std::string script = quoted(kSource + "/scripts/plot/weight_terms.py");
+    const std::string script = quoted(kSourceDir + "/scripts/plot/weight_terms.py");
     const auto r = run_shell(quoted(python) + " " + script + " " + quoted(results + "/method3") +
                                  " --laps -1 --out " + quoted(scratch.file("own/terms.png")),
                              scratch);
@@ -91,7 +91,7 @@ TEST_CASE("plot scripts make every thesis figure from a small result tree", "[pl
   }
 
   {  // a results tree without the runs is reported, not a traceback
-    const auto r = run_shell(quoted(kSource + "/scripts/figures") + " " +
+    const auto r = run_shell(quoted(kSourceDir + "/scripts/figures") + " " +
                                  quoted(scratch.file("empty")) + " --only fig5_2 --out " +
                                  quoted(scratch.file("none")),
                              scratch);
@@ -107,15 +107,15 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
   TempDir scratch("beyond-plots");
   const std::string results = scratch.file("beyond");
   // Every configs/beyond study at one lap per run: about two seconds.
-  auto r = fdcmac::test::run_cli("run " + quoted(kSource) + "/configs/beyond/*.yaml --out " + quoted(results) +
+  auto r = fdcmac::test::run_cli("run " + quoted(kSourceDir) + "/configs/beyond/*.yaml --out " + quoted(results) +
                                      " --set iterations=1 --quiet",
                                  scratch);
   INFO(r.output);
   REQUIRE(r.status == 0);
 
-  const std::string python = quoted(kSource + "/scripts/python");
+  const std::string python = quoted(kSourceDir + "/scripts/python");
   const std::string figures = scratch.file("figures");
-  const auto made = run_shell("env MPLBACKEND=Agg " + python + " " + quoted(kSource + "/scripts/plot/beyond.py") + " " +
+  const auto made = run_shell("env MPLBACKEND=Agg " + python + " " + quoted(kSourceDir + "/scripts/plot/beyond.py") + " " +
                                   quoted(results) + " --out " + quoted(figures),
                               scratch);
   INFO("beyond.py output:\n" << made.output);
@@ -129,7 +129,7 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
   }
 
   const std::string report = scratch.file("BEYOND.md");
-  const auto written = run_shell(python + " " + quoted(kSource + "/scripts/beyond_report.py") + " " + quoted(results) +
+  const auto written = run_shell(python + " " + quoted(kSourceDir + "/scripts/beyond_report.py") + " " + quoted(results) +
                                      " --write " + quoted(report),
                                  scratch);
   INFO(written.output);
@@ -140,7 +140,7 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
   }
   // A stale report is detected.
   fdcmac::test::write_text(report, text + "tampered\n");
-  const auto stale = run_shell(python + " " + quoted(kSource + "/scripts/beyond_report.py") + " " + quoted(results) +
+  const auto stale = run_shell(python + " " + quoted(kSourceDir + "/scripts/beyond_report.py") + " " + quoted(results) +
                                    " --check " + quoted(report),
                                scratch);
   CHECK(stale.status == 1);

@@ -15,6 +15,12 @@
 
 namespace fdcmac::test {
 
+// The reference file is an independent double-precision computation: agreement to 1e-12
+// relative leaves room for a few ulps of different operation order, nothing more. Reference
+// zeros are compared absolutely.
+inline constexpr double kRefRel = 1e-12;
+inline constexpr double kRefAbs = 1e-15;
+
 // The whole reference file, parsed once per test process.
 inline const Json& reference_values() {
   static const std::string path = std::string(FDCMAC_TEST_DATA_DIR) + "/reference_values.json";

@@ -10,6 +10,7 @@
 
 #include "controller_columns.hpp"
 
+#include "arm_table_4_2.hpp"
 #include "forward_cmac_fixture.hpp"
 
 #include "fdcmac/experiment/experiment.hpp"
@@ -22,7 +23,7 @@ using Catch::Matchers::WithinRel;
 
 namespace {
 
-const ArmParams kArm{};
+using test::kArm;
 
 using test::input_at;
 using test::small_network;

@@ -8,6 +8,7 @@
 
 #include "fdcmac/control/computed_torque.hpp"
 #include "fdcmac/sim/lap_reference.hpp"
+#include "arm_table_4_2.hpp"
 
 using namespace fdcmac;
 
@@ -56,7 +57,7 @@ SimulationOptions short_options(int laps) {
   return o;
 }
 
-const ArmParams kArm{};
+using test::kArm;
 const SquareTaskParams kTask{};
 
 }  // namespace
