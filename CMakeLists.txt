@@ -31,12 +31,18 @@ if(FDCMAC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# ASan/UBSan everywhere; libFuzzer's coverage instrumentation (fuzzer-no-link) only where the
+# fuzzers explore: the library and the fuzz targets. The unit tests and the program built in the
+# same tree do not use it, and it costs them compile time and a hook on every comparison they run.
 if(FDCMAC_FUZZ)
-  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
 add_subdirectory(lib)
+if(FDCMAC_FUZZ)
+  target_compile_options(fdcmac_core PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 add_subdirectory(app)
 if(FDCMAC_FUZZ)
   add_subdirectory(tests/fuzz)
