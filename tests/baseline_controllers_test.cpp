@@ -202,7 +202,10 @@ std::vector<double> column(const Table& t, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("slotine_li: on the square with a 1 kg payload the tracking error falls lap by lap", "[baseline][slotine_li][sim]") {
+// The two 10-lap square runs below are [slow] (Release only, scripts/test): 120 000 closed-loop steps
+// each, the longest baseline cases under the sanitizers; the one-lap case after them runs the same controllers,
+// simulator and lap columns under ASan.
+TEST_CASE("slotine_li: on the square with a 1 kg payload the tracking error falls lap by lap", "[baseline][slotine_li][sim][slow]") {
   // Plant m2 = 1.6 kg, θ̂(0) from the nominal m2 = 0.6 kg (p2, p3 off by a factor 2.7), default
   // gains. Each lap's RMS position error must be below the previous lap's, and the 10th lap's
   // max error below 1/5 of the first's and below 2e-4 m (measured: 1.09e-3 m → 9.1e-5 m; the
@@ -278,7 +281,7 @@ TEST_CASE("adaptive_ct: the update by hand on the second step", "[baseline][adap
   CHECK_THROWS_AS(AdaptiveComputedTorque(model, AdaptiveComputedTorqueParams{k, k, true, {}, 0.2, Tc}), std::invalid_argument);
 }
 
-TEST_CASE("adaptive_ct: on the square with a 1 kg payload the tracking error falls", "[baseline][adaptive_ct][sim]") {
+TEST_CASE("adaptive_ct: on the square with a 1 kg payload the tracking error falls", "[baseline][adaptive_ct][sim][slow]") {
   // As the slotine_li case, at the thesis gain 0.5 (Kp = Kv = 0.5). The nominal computed torque
   // law itself has a lap-1 error of several cm here; adaptation must bring lap 10 below 1/100 of
   // lap 1 (measured 3.2e-2 m → 3.1e-6 m) and the estimates within 5 % of θ.
@@ -292,6 +295,31 @@ TEST_CASE("adaptive_ct: on the square with a 1 kg payload the tracking error fal
   CHECK(max.back() < max.front() / 100.0);
   const ArmParameters theta = arm_parameters(plant);
   CHECK((c.estimate() - theta).cwiseQuotient(theta).cwiseAbs().maxCoeff() < 0.05);
+}
+
+TEST_CASE("slotine_li and adaptive_ct: one lap on the square with a 1 kg payload", "[baseline][sim]") {
+  // The set-up of the two 10-lap cases above, one lap each (their steps under the sanitizers):
+  // the estimate has adapted (no claim on its direction after one lap: slotine_li's p3 overshoots),
+  // stays finite, and the lap columns carry θ̂ at the end of the lap.
+  const Arm plant(ArmParams{0.6, 1.6, 1.0, 1.0});
+  const ArmParameters theta0 = arm_parameters(Arm(ArmParams{}));
+  SlotineLiParams sp;
+  sp.adaptation = kDefaultAdaptation;
+  SlotineLi sl(Arm(ArmParams{}), sp);
+  AdaptiveComputedTorqueParams ap;
+  ap.adaptation = kDefaultAdaptation;
+  AdaptiveComputedTorque act(Arm(ArmParams{}), ap);
+  for (Controller* c : {static_cast<Controller*>(&sl), static_cast<Controller*>(&act)}) {
+    const SimulationResult r = run_square(*c, plant, 1);
+    REQUIRE_FALSE(r.status.diverged);
+    REQUIRE(r.iterations.rows() == 1);
+    const ArmParameters estimate = c == &sl ? sl.estimate() : act.estimate();
+    CAPTURE(c == &sl);
+    CHECK(estimate.allFinite());
+    CHECK((estimate - theta0).cwiseAbs().maxCoeff() > 0.0);
+    CHECK(column(r.iterations, "p2_hat_kg_m2").back() == estimate(1));
+    CHECK(column(r.iterations, "p3_hat_kg_m2").back() == estimate(2));
+  }
 }
 
 TEST_CASE("slotine_li and adaptive_ct: default gains on a vertical arm with a 1 kg payload", "[baseline][sim][slow]") {

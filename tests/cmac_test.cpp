@@ -207,9 +207,14 @@ TEST_CASE("CMAC basis: partition of unity, non-negative, Q cells, equal to its d
       for (double r : ref.raw) ref_sum += r;
       for (int l = 0; l < a.count; ++l) {
         const auto ll = static_cast<std::size_t>(l);
-        CAPTURE(s, l, fmt::format("{}", fmt::join(x, ", ")));
-        REQUIRE(a.phi[ll] >= 0.0);
-        REQUIRE(a.row[ll] == reference_row(c.p, ref.key[ll], net));
+        const auto want_row = reference_row(c.p, ref.key[ll], net);
+        // The two REQUIREs and their CAPTURE run only if one would fail: formatting the point
+        // for every (case, sample, layer) was most of this test's time under the sanitizers.
+        if (!(a.phi[ll] >= 0.0) || a.row[ll] != want_row) {
+          CAPTURE(s, l, fmt::format("{}", fmt::join(x, ", ")));
+          REQUIRE(a.phi[ll] >= 0.0);
+          REQUIRE(a.row[ll] == want_row);
+        }
         worst_phi = std::max(worst_phi, std::abs(a.phi[ll] - ref.raw[ll] / ref_sum));
         sum += a.phi[ll];
       }
@@ -672,11 +677,14 @@ TEST_CASE("CMAC decay_column and decay_active match brute force", "[cmac]") {
         const double want = ref[r][k];
         const double scale = env[r][k];
         const double got = net.weight(r, k);
-        CAPTURE(s, r, k, want, got, scale);
-        if (scale == 0.0)
+        // CAPTURE only where it is read: stringifying six values for all 640 000 (s, r, k) was
+        // most of this test's time, under the sanitizers over 20 s.
+        if (scale == 0.0) {
+          CAPTURE(s, r, k, want, got, scale);
           REQUIRE(got == 0.0);
-        else
+        } else {
           worst = std::max(worst, std::abs(got - want) / scale);
+        }
       }
   }
   const std::string worst_text = fmt::format("{:.3e}", worst);
