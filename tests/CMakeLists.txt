@@ -46,10 +46,14 @@ endif()
 #   long          the beyond-the-thesis regression, ~100 s of -j 2 runs: COST makes ctest start it first;
 #   release_only  [regression] reruns and report checks, [plots] (Python), [slow] multi-million-step
 #                 learning runs: the Release pass runs them, the sanitizer pass does not;
-#   unit          everything else: both passes.
-# The three groups are disjoint and together every test case.
+#   unit          everything else: both passes. Its closed-loop and sweep cases ([sim], [batch]: the
+#                 longest under the sanitizers) get a COST, so that a clean clone's ctest, which has
+#                 no timings yet, starts them first and the short ones fill the end (-j 2).
+# The groups are disjoint and together every test case.
 catch_discover_tests(fdcmac_tests TEST_SPEC "[regression][beyond]"
                      PROPERTIES LABELS "long;release_only" COST 1000)
 catch_discover_tests(fdcmac_tests TEST_SPEC "[regression]~[beyond],[plots],[slow]~[regression]"
                      PROPERTIES LABELS "release_only" COST 100)
-catch_discover_tests(fdcmac_tests TEST_SPEC "~[regression]~[plots]~[slow]" PROPERTIES LABELS "unit")
+catch_discover_tests(fdcmac_tests TEST_SPEC "[sim]~[regression]~[plots]~[slow],[batch]~[sim]~[regression]~[plots]~[slow]"
+                     PROPERTIES LABELS "unit" COST 10)
+catch_discover_tests(fdcmac_tests TEST_SPEC "~[sim]~[batch]~[regression]~[plots]~[slow]" PROPERTIES LABELS "unit")
