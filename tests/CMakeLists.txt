@@ -32,14 +32,28 @@ if(FDCMAC_PCH)
     <catch2/catch.hpp> <Eigen/Core> <fmt/format.h> <yaml-cpp/yaml.h>)
   set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
-# Unity build (FDCMAC_UNITY): the test files compile 8 to a translation unit, which parses the
-# headers once per batch and instantiates Catch2's and Eigen's templates once per batch instead of
-# once per file. Names at file scope (anonymous namespaces included) must therefore be unique
-# across test files: share a helper in a tests/*.hpp or give it a name that says whose it is.
-# main.cpp stays alone for the same reason it skips the precompiled header.
+# Unity build (FDCMAC_UNITY): the test files listed below compile about 8 to a translation unit,
+# which parses the headers once per group and instantiates Catch2's and Eigen's templates once per
+# group instead of once per file (30 % less CPU for these files). Files in one group must not define
+# the same name at file scope (anonymous namespaces included): share a helper in a tests/*.hpp or
+# give it a name that says whose it is. A test file in no group (a new one, main.cpp) compiles on
+# its own; add it to a group once it builds there.
 if(FDCMAC_UNITY)
-  set_target_properties(fdcmac_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
-  set_source_files_properties(main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  set_target_properties(fdcmac_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  set(FDCMAC_TEST_UNITY_GROUPS
+      "architecture arm_kinematics arm_regressor arm atomic_file baseline_controllers batch cli"
+      "cmac column_sink computed_torque config_docs config_schema controller_registry crash_consistency csv"
+      "experiment_config file_reader forward_cmac_readings forward_cmac_shared_activation forward_cmac forward_model_score job_plan json"
+      "lyapunov outputs_docs plant_config plant plot_scripts regression reproduction_report result_compare"
+      "rk4 robust_update run_directory shipped_configs simulator square_task sweep trig_memo yaml_reader")
+  set(group 0)
+  foreach(names IN LISTS FDCMAC_TEST_UNITY_GROUPS)
+    separate_arguments(names)
+    foreach(name IN LISTS names)
+      set_source_files_properties(${name}_test.cpp PROPERTIES UNITY_GROUP tests_${group})
+    endforeach()
+    math(EXPR group "${group} + 1")
+  endforeach()
 endif()
 
 # ctest labels and costs from the Catch2 tags (scripts/test):
