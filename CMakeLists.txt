@@ -11,6 +11,9 @@ option(FDCMAC_SANITIZE "Instrument everything with AddressSanitizer and UBSan" O
 # Precompiled headers (Eigen, fmt, yaml-cpp, Catch2, the standard library) cut a from-scratch
 # build by about half: every translation unit otherwise re-parses them.
 option(FDCMAC_PCH "Precompile the third-party headers every target includes" ON)
+# Unity build of the test executable (tests/CMakeLists.txt): its files compile several to a
+# translation unit, so Catch2's assertion templates are compiled once per batch, not per file.
+option(FDCMAC_UNITY "Compile the test files in batches (CMake unity build)" ON)
 option(FDCMAC_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; scripts/fuzz)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -46,12 +49,18 @@ if(FDCMAC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# ASan/UBSan everywhere; libFuzzer's coverage instrumentation (fuzzer-no-link) only where the
+# fuzzers explore: the library and the fuzz targets. The unit tests and the program built in the
+# same tree do not use it, and it costs them compile time and a hook on every comparison they run.
 if(FDCMAC_FUZZ)
-  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
 add_subdirectory(lib)
+if(FDCMAC_FUZZ)
+  target_compile_options(fdcmac_core PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 add_subdirectory(app)
 if(FDCMAC_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -16,14 +16,14 @@ using fdcmac::test::read_text;
 using fdcmac::test::run_shell;
 using fdcmac::test::TempDir;
 
-const std::string kSource = FDCMAC_SOURCE_DIR;
+const std::string kSourceDir = FDCMAC_SOURCE_DIR;
 
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
 // The thesis results layout (method1..3, ch6_compare, ch6_payload) at 2 laps per run, with the
 // payload sweep cut to 2 payloads x 2 gains x 2 controllers: about a second.
 void make_small_results(const TempDir& scratch, const std::string& out) {
-  const std::string thesis = kSource + "/configs/thesis/";
+  const std::string thesis = kSourceDir + "/configs/thesis/";
   std::string configs;
   for (const char* name : {"method1", "method2", "method3", "ch6_compare"})
     configs += quoted(thesis + name + ".yaml") + " ";
@@ -49,7 +49,7 @@ bool non_empty_file(const fs::path& p) {
 
 TEST_CASE("plot scripts make every thesis figure from a small result tree", "[plots]") {
   TempDir scratch("plots");
-  const std::string python = kSource + "/scripts/python";
+  const std::string python = kSourceDir + "/scripts/python";
 
   // The interpreter finder: fails with its message (which packages to install) when no python3
   // with matplotlib and numpy is there.
@@ -61,7 +61,7 @@ TEST_CASE("plot scripts make every thesis figure from a small result tree", "[pl
   make_small_results(scratch, results);
 
   const std::string figures = scratch.file("figures");
-  const auto made = run_shell("env MPLBACKEND=Agg " + quoted(kSource + "/scripts/figures") + " " +
+  const auto made = run_shell("env MPLBACKEND=Agg " + quoted(kSourceDir + "/scripts/figures") + " " +
                                   quoted(results) + " --out " + quoted(figures),
                               scratch);
   INFO("scripts/figures output:\n" << made.output);
@@ -80,7 +80,7 @@ TEST_CASE("plot scripts make every thesis figure from a small result tree", "[pl
 
   // (No SECTIONs: Catch would make the figures again for each.)
   {  // a figure script on a user's own run directory
-    const std::string script = quoted(kSource + "/scripts/plot/weight_terms.py");
+    const std::string script = quoted(kSourceDir + "/scripts/plot/weight_terms.py");
     const auto r = run_shell(quoted(python) + " " + script + " " + quoted(results + "/method3") +
                                  " --laps -1 --out " + quoted(scratch.file("own/terms.png")),
                              scratch);
@@ -91,7 +91,7 @@ TEST_CASE("plot scripts make every thesis figure from a small result tree", "[pl
   }
 
   {  // a results tree without the runs is reported, not a traceback
-    const auto r = run_shell(quoted(kSource + "/scripts/figures") + " " +
+    const auto r = run_shell(quoted(kSourceDir + "/scripts/figures") + " " +
                                  quoted(scratch.file("empty")) + " --only fig5_2 --out " +
                                  quoted(scratch.file("none")),
                              scratch);
@@ -109,7 +109,7 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
   // Every configs/beyond study at one lap per run, the replicated ones (a2, e) with 2 replicates,
   // tracing that one lap (the generalization study traces lap -10 of its 60): about two seconds.
   std::string single, replicated;
-  for (const auto& e : fs::directory_iterator(kSource + "/configs/beyond")) {
+  for (const auto& e : fs::directory_iterator(kSourceDir + "/configs/beyond")) {
     if (e.path().extension() != ".yaml") continue;
     const bool has_seeds = read_text(e.path().string()).find("seed: {count:") != std::string::npos;
     (has_seeds ? replicated : single) += " " + quoted(e.path().string());
@@ -122,9 +122,9 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
     REQUIRE(r.status == 0);
   }
 
-  const std::string python = quoted(kSource + "/scripts/python");
+  const std::string python = quoted(kSourceDir + "/scripts/python");
   const std::string figures = scratch.file("figures");
-  const auto made = run_shell("env MPLBACKEND=Agg " + python + " " + quoted(kSource + "/scripts/plot/beyond.py") + " " +
+  const auto made = run_shell("env MPLBACKEND=Agg " + python + " " + quoted(kSourceDir + "/scripts/plot/beyond.py") + " " +
                                   quoted(results) + " --out " + quoted(figures),
                               scratch);
   INFO("beyond.py output:\n" << made.output);
@@ -138,7 +138,7 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
   }
 
   const std::string report = scratch.file("BEYOND.md");
-  const auto written = run_shell(python + " " + quoted(kSource + "/scripts/beyond_report.py") + " " + quoted(results) +
+  const auto written = run_shell(python + " " + quoted(kSourceDir + "/scripts/beyond_report.py") + " " + quoted(results) +
                                      " --write " + quoted(report),
                                  scratch);
   INFO(written.output);
@@ -153,7 +153,7 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
   }
   // A stale report is detected.
   fdcmac::test::write_text(report, text + "tampered\n");
-  const auto stale = run_shell(python + " " + quoted(kSource + "/scripts/beyond_report.py") + " " + quoted(results) +
+  const auto stale = run_shell(python + " " + quoted(kSourceDir + "/scripts/beyond_report.py") + " " + quoted(results) +
                                    " --check " + quoted(report),
                                scratch);
   CHECK(stale.status == 1);
@@ -164,14 +164,14 @@ TEST_CASE("fdplot's Student t quantile and paired t test agree with scipy", "[pl
   // (1..5) against (1.5, 2.2, 3.9, 4.1, 5.8) is scipy.stats.ttest_rel's: t = -3.1623, p = 0.034109.
   TempDir scratch("t-quantile");
   const std::string code =
-      "import json, sys; sys.path.insert(0, '" + kSource + "/scripts/plot'); import fdplot\n"
+      "import json, sys; sys.path.insert(0, '" + kSourceDir + "/scripts/plot'); import fdplot\n"
       "e = json.load(open('" + std::string(FDCMAC_TEST_DATA_DIR) + "/sweep_summary/expected.json'))['t975']\n"
       "bad = [d for d, t in e.items() if abs(fdplot.t_quantile(0.975, int(d)) / t - 1) > 1e-9]\n"
       "n, diff, half, p = fdplot.paired_t([1, 2, 3, 4, 5], [1.5, 2.2, 3.9, 4.1, 5.8])\n"
       "bad += [] if n == 5 and abs(diff + 0.5) < 1e-12 and abs(p - 0.03410942316740964) < 1e-9 else ['paired']\n"
       "print('bad:', bad); sys.exit(1 if bad else 0)\n";
   fdcmac::test::write_text(scratch.file("check.py"), code);
-  const auto r = run_shell(quoted(kSource + "/scripts/python") + " " + quoted(scratch.file("check.py")), scratch);
+  const auto r = run_shell(quoted(kSourceDir + "/scripts/python") + " " + quoted(scratch.file("check.py")), scratch);
   INFO(r.output);
   CHECK(r.status == 0);
 }
@@ -185,8 +185,8 @@ TEST_CASE("the path plot draws desired and actual end-effector paths of any run"
   INFO(r.output);
   REQUIRE(r.status == 0);
   const std::string figure = scratch.file("path.png");
-  const auto made = run_shell("env MPLBACKEND=Agg " + quoted(kSource + "/scripts/python") + " " +
-                                  quoted(kSource + "/scripts/plot/path.py") + " " + quoted(scratch.file("out/fig8")) +
+  const auto made = run_shell("env MPLBACKEND=Agg " + quoted(kSourceDir + "/scripts/python") + " " +
+                                  quoted(kSourceDir + "/scripts/plot/path.py") + " " + quoted(scratch.file("out/fig8")) +
                                   " --out " + quoted(figure),
                               scratch);
   INFO(made.output);
