@@ -3,6 +3,7 @@
 // rerun with --resume ends with the tree of an uninterrupted run, byte for byte (summary.json's
 // wall_time_s aside), and no temporary file. The moments are drawn from a seeded generator over
 // the length of an uninterrupted run, so a failure reproduces from its printed seed and delay.
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -40,10 +41,17 @@ TEST_CASE("reliability: a sweep killed at 20 random moments and resumed ends byt
   fdcmac::test::TempDir dir("crash");
   const std::string config = dir.file("crash.yaml");
   fdcmac::test::write_text(config, kSweep);
-  const auto start = std::chrono::steady_clock::now();
-  const auto ref = fdcmac::test::run_cli("run \"" + config + "\" --out \"" + dir.file("ref") + "\" -q -j 2", dir);
-  const double full_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  REQUIRE(ref.status == 0);
+  // The uninterrupted run's duration: the shortest of three, so that a reference slowed by other
+  // load (CI builds beside the tests) does not put most kill moments after the killed runs' end.
+  double full_s = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    fs::remove_all(dir.path() / "ref");
+    const auto start = std::chrono::steady_clock::now();
+    const auto ref = fdcmac::test::run_cli("run \"" + config + "\" --out \"" + dir.file("ref") + "\" -q -j 2", dir);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    REQUIRE(ref.status == 0);
+    full_s = i == 0 ? seconds : std::min(full_s, seconds);
+  }
   const auto expected = fdcmac::test::tree(dir.path() / "ref" / "crash");
   REQUIRE(expected.count("sweep.csv") == 1);
 
