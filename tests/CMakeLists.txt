@@ -45,7 +45,10 @@ if(FDCMAC_UNITY)
       "cmac column_sink computed_torque config_docs config_schema controller_registry crash_consistency csv"
       "experiment_config file_reader forward_cmac_readings forward_cmac_shared_activation forward_cmac forward_model_score job_plan json"
       "lyapunov outputs_docs plant_config plant plot_scripts regression reproduction_report result_compare"
-      "rk4 robust_update run_directory shipped_configs simulator square_task sweep trig_memo yaml_reader")
+      "rk4 robust_update run_directory shipped_configs simulator square_task sweep trig_memo yaml_reader"
+      "arm_perturbation cartesian_paths description_config experiment_seeds file_path forward_cmac_n_config joint_task"
+      "forward_cmac_n forward_cmac_n_sim joint_sinusoids_path min_jerk path_config provenance seed_stream urdf_arm"
+      "path_schedule simulator_n sinusoid_sum sweep_summary thesis_from_urdf two_link_dynamics waypoints_spline")
   set(group 0)
   foreach(names IN LISTS FDCMAC_TEST_UNITY_GROUPS)
     separate_arguments(names)

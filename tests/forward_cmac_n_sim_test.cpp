@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "robot_files.hpp"
+
 #include "fdcmac/control/forward_cmac_n.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
@@ -15,9 +17,10 @@
 
 using namespace fdcmac;
 
+using fdcmac::test::robot;
+
 namespace {
 
-std::string robot(const std::string& name) { return std::string(FDCMAC_SOURCE_DIR) + "/configs/robots/" + name; }
 
 std::vector<double> column(const Table& t, const std::string& name) {
   const auto it = std::find(t.columns.begin(), t.columns.end(), name);

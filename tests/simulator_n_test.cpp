@@ -11,6 +11,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "robot_files.hpp"
+
 #include "fdcmac/control/computed_torque_n.hpp"
 #include "fdcmac/control/pd_n.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
@@ -33,9 +35,10 @@ using fdcmac::Table;
 using fdcmac::UrdfArm;
 using fdcmac::VecX;
 
+using fdcmac::test::robot;
+
 namespace {
 
-std::string robot(const std::string& name) { return std::string(FDCMAC_SOURCE_DIR) + "/configs/robots/" + name; }
 
 double column_max(const Table& t, const std::string& name) {
   const auto it = std::find(t.columns.begin(), t.columns.end(), name);

@@ -1,6 +1,7 @@
 // Tests for fdcmac::SinusoidSum (lib/fdcmac/task/sinusoid_sum.hpp): closed-form values,
 // exact derivatives against central differences, and periodicity.
 #include "fdcmac/task/sinusoid_sum.hpp"
+#include "fdcmac/model/types.hpp"
 
 #include <cmath>
 
@@ -10,10 +11,9 @@ using Catch::Matchers::WithinAbs;
 using fdcmac::ScalarReference;
 using fdcmac::SinusoidSum;
 using fdcmac::SinusoidTerm;
+using fdcmac::kPi;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 SinusoidSum two_terms() {
   SinusoidSum sum;

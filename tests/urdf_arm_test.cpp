@@ -16,6 +16,8 @@
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 
+#include "robot_files.hpp"
+
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/model/plant_n.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
@@ -33,9 +35,10 @@ using fdcmac::test::check_close;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
+using fdcmac::test::robot;
+
 namespace {
 
-std::string robot(const std::string& name) { return std::string(FDCMAC_SOURCE_DIR) + "/configs/robots/" + name; }
 
 const Vector3d kGravityY(0.0, -9.81, 0.0);  // the planar arms' vertical plane
 const Vector3d kGravityZ(0.0, 0.0, -9.81);  // the UR5, base z up
