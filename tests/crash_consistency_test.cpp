@@ -36,7 +36,7 @@ std::vector<std::string> temporaries(const fs::path& root) {
 
 }  // namespace
 
-TEST_CASE("reliability: a sweep killed at 20 random moments and resumed ends byte-identical, without temporaries",
+TEST_CASE("reliability: a sweep killed at 20 or more random moments, 10 of them mid-run, and resumed ends byte-identical, without temporaries",
           "[reliability][crash]") {
   fdcmac::test::TempDir dir("crash");
   const std::string config = dir.file("crash.yaml");
@@ -56,13 +56,19 @@ TEST_CASE("reliability: a sweep killed at 20 random moments and resumed ends byt
   REQUIRE(expected.count("sweep.csv") == 1);
 
   constexpr unsigned kSeed = 20261215;
+  // At least kKills kills at seeded random moments, and more until kMidway of them landed inside
+  // a run (at most kMaxKills): how many land after the end depends on the machine's load (CI
+  // builds beside the tests), not on the code.
   constexpr int kKills = 20;
+  constexpr int kMidway = 10;
+  constexpr int kMaxKills = 60;
   std::mt19937 rng(kSeed);
   // Moments over the whole uninterrupted run and a little beyond (a kill after the end is a
   // complete run: --resume must then change nothing).
   std::uniform_real_distribution<double> moment(0.0, 1.1 * full_s);
   int killed_midway = 0;
-  for (int k = 0; k < kKills; ++k) {
+  int k = 0;
+  for (; (k < kKills || killed_midway < kMidway) && k < kMaxKills; ++k) {
     const double delay = moment(rng);
     const std::string jobs = k % 2 == 0 ? "1" : "2";
     CAPTURE(kSeed, k, delay, jobs, full_s);
@@ -91,7 +97,8 @@ TEST_CASE("reliability: a sweep killed at 20 random moments and resumed ends byt
     fs::remove_all(out);
   }
   // Most moments fall inside the run; a seed whose kills all came too late would test little.
-  CHECK(killed_midway >= kKills / 2);
+  CAPTURE(k);
+  CHECK(killed_midway >= kMidway);
 }
 
 TEST_CASE("reliability: --resume removes the temporaries a killed process left, and keeps a live one's", "[reliability][crash]") {
