@@ -1,6 +1,8 @@
 // UrdfArm: URDF (urdfdom) → KDL::Chain → M, V, G, FK, J, J̇q̇ (see the header for the frames).
 #include "fdcmac/model/urdf_arm.hpp"
 
+#include "fdcmac/model/urdf_arm_impl.hpp"
+
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
@@ -23,60 +25,6 @@
 #include "fdcmac/io/file_reader.hpp"
 
 namespace fdcmac {
-
-struct UrdfArm::Impl {
-  Impl(KDL::Chain c, std::vector<std::string> names, std::string src, const Eigen::Vector3d& g, double kg)
-      : chain(std::move(c)),
-        joint_names(std::move(names)),
-        source(std::move(src)),
-        gravity(g),
-        payload(kg),
-        dynamics(chain, KDL::Vector(g(0), g(1), g(2))),
-        rne(chain, KDL::Vector(g(0), g(1), g(2))),
-        fk(chain),
-        jac(chain),
-        jac_dot(chain),
-        q(chain.getNrOfJoints()),
-        dq(chain.getNrOfJoints()),
-        out(chain.getNrOfJoints()),
-        zero(chain.getNrOfJoints()),
-        no_wrenches(chain.getNrOfSegments(), KDL::Wrench::Zero()),
-        m(chain.getNrOfJoints()),
-        j(chain.getNrOfJoints()) {
-    zero.data.setZero();
-  }
-
-  // The KDL solvers keep a reference to `chain`: Impl lives behind a pointer and never moves.
-  KDL::Chain chain;
-  std::vector<std::string> joint_names;
-  std::string source;
-  Eigen::Vector3d gravity;
-  double payload;
-  KDL::ChainDynParam dynamics;
-  KDL::ChainIdSolver_RNE rne;  // V + G in one pass: the inverse dynamics at q̈ = 0
-  KDL::ChainFkSolverPos_recursive fk;
-  KDL::ChainJntToJacSolver jac;
-  KDL::ChainJntToJacDotSolver jac_dot;
-  // Workspaces.
-  KDL::JntArray q, dq, out, zero;
-  KDL::Wrenches no_wrenches;
-  KDL::JntSpaceInertiaMatrix m;
-  KDL::Jacobian j;
-
-  int n() const { return static_cast<int>(chain.getNrOfJoints()); }
-
-  void load(const VecX& v, KDL::JntArray& into, const char* what) const {
-    if (v.size() != n()) {
-      throw std::invalid_argument(fmt::format("UrdfArm ({}): {} has {} entries, the arm has {} joints",
-                                              source, what, v.size(), n()));
-    }
-    into.data = v;
-  }
-
-  void check(int status, const char* solver) const {
-    if (status < 0) throw std::runtime_error(fmt::format("UrdfArm ({}): KDL {} failed with status {}", source, solver, status));
-  }
-};
 
 namespace {
 

@@ -1,0 +1,78 @@
+// UrdfArm::Impl: the KDL chain of a UrdfArm, its solvers and workspaces. Private to the model
+// folder's KDL code (model/urdf_arm*.cpp); nothing outside lib/fdcmac/model includes it, so KDL
+// stays out of every other translation unit.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <kdl/chain.hpp>
+#include <kdl/chaindynparam.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/chainjnttojacdotsolver.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <kdl/frames.hpp>
+#include <kdl/jntspaceinertiamatrix.hpp>
+
+#include "fdcmac/model/urdf_arm.hpp"
+
+namespace fdcmac {
+
+struct UrdfArm::Impl {
+  Impl(KDL::Chain c, std::vector<std::string> names, std::string src, const Eigen::Vector3d& g, double kg)
+      : chain(std::move(c)),
+        joint_names(std::move(names)),
+        source(std::move(src)),
+        gravity(g),
+        payload(kg),
+        dynamics(chain, KDL::Vector(g(0), g(1), g(2))),
+        rne(chain, KDL::Vector(g(0), g(1), g(2))),
+        fk(chain),
+        jac(chain),
+        jac_dot(chain),
+        q(chain.getNrOfJoints()),
+        dq(chain.getNrOfJoints()),
+        out(chain.getNrOfJoints()),
+        zero(chain.getNrOfJoints()),
+        no_wrenches(chain.getNrOfSegments(), KDL::Wrench::Zero()),
+        m(chain.getNrOfJoints()),
+        j(chain.getNrOfJoints()) {
+    zero.data.setZero();
+  }
+
+  // The KDL solvers keep a reference to `chain`: Impl lives behind a pointer and never moves.
+  KDL::Chain chain;
+  std::vector<std::string> joint_names;
+  std::string source;
+  Eigen::Vector3d gravity;
+  double payload;
+  KDL::ChainDynParam dynamics;
+  KDL::ChainIdSolver_RNE rne;  // V + G in one pass: the inverse dynamics at q̈ = 0
+  KDL::ChainFkSolverPos_recursive fk;
+  KDL::ChainJntToJacSolver jac;
+  KDL::ChainJntToJacDotSolver jac_dot;
+  // Workspaces.
+  KDL::JntArray q, dq, out, zero;
+  KDL::Wrenches no_wrenches;
+  KDL::JntSpaceInertiaMatrix m;
+  KDL::Jacobian j;
+
+  int n() const { return static_cast<int>(chain.getNrOfJoints()); }
+
+  void load(const VecX& v, KDL::JntArray& into, const char* what) const {
+    if (v.size() != n()) {
+      throw std::invalid_argument(fmt::format("UrdfArm ({}): {} has {} entries, the arm has {} joints",
+                                              source, what, v.size(), n()));
+    }
+    into.data = v;
+  }
+
+  void check(int status, const char* solver) const {
+    if (status < 0) throw std::runtime_error(fmt::format("UrdfArm ({}): KDL {} failed with status {}", source, solver, status));
+  }
+};
+
+}  // namespace fdcmac
