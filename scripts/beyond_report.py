@@ -12,6 +12,7 @@ paired t test over the replicates (common random numbers: the same realisations 
 controller, docs/seeds.md). The hand-written discussion,
 docs/beyond-discussion.md, is appended unchanged.
 """
+import json
 import math
 import os
 import sys
@@ -361,6 +362,106 @@ def generalization_section(results):
     return out
 
 
+# (g): the thesis's chapter-6 question on other arms (issue 15 item 6): (directory, arm, lap time)
+OTHER_ARMS = (("g_three_link", "the three-link planar arm (horizontal)"), ("g_ur5", "the UR5 (vertical, gravity 9.81 m/s²)"))
+
+
+def other_arm_variant(row):
+    """Method 3 in the thesis's form, method 3 started from the model, or computed torque."""
+    gain = row.get("controller.gain", "")
+    if row.get("controller.type") == "computed_torque":
+        return f"computed torque (nominal), gain {gain}"
+    if row.get("controller.cmac_m_prior", "none") == "model":
+        return f"method 3 from the model (tuned C_F), gain {gain}"
+    return f"method 3 (thesis form), gain {gain}"
+
+
+def divergence_text(results, name, row):
+    with open(os.path.join(results, name, row["run_dir"], "summary.json")) as f:
+        d = json.load(f).get("divergence") or {}
+    return f"diverged (lap {d.get('iteration', '?')}, t = {d.get('t_s', math.nan):.3g} s)" if d else "diverged"
+
+
+def other_arm_section(results, name, arm):
+    """(g) for one arm: last-lap and lap-1 max tool position error per payload, RMS torque, and the
+    comparison of each method-3 variant with computed torque at the same gain."""
+    path, keys, rows = read_sweep(results, name)
+    payloads = list(dict.fromkeys(r["arm.payload"] for r in rows))
+    variants = list(dict.fromkeys(other_arm_variant(r) for r in rows))
+    by = {(other_arm_variant(r), r["arm.payload"]): r for r in rows}
+    laps = {id(r): laps_of(results, name, r["run_dir"]) for r in rows}
+    lap_count = max(int(r["iteration"]) for r in rows if r["status"] == "ok")
+    out = [f"### {arm}", "",
+           f"`configs/beyond/{name}.yaml` — swept: `arm.payload` (kg, at the tool, unknown to the nominal model) × "
+           f"controller × gain; {len(rows)} runs of {lap_count} laps (`results/beyond/{name}/sweep.csv`).", "",
+           f"![{name}](../results/beyond/figures/{name}.png)", "",
+           f"![{name}_laps](../results/beyond/figures/{name}_laps.png)", ""]
+
+    def text(v, x, lap):
+        r = by.get((v, x))
+        if r is None:
+            return ""
+        if r["status"] != "ok":
+            return divergence_text(results, name, r)
+        rows_ = laps[id(r)]
+        return fmt(num(rows_[lap]["max_pos_err_m"]), 1e3)
+
+    out.extend(variant_table("Max tool position error in lap 1, mm", "payload", "kg", payloads, variants,
+                             lambda v, x: text(v, x, 0)))
+    out.extend(variant_table(f"Max tool position error in the last lap (lap {lap_count}), mm", "payload", "kg", payloads,
+                             variants, lambda v, x: text(v, x, -1)))
+
+    def torque(v, x):
+        r = by.get((v, x))
+        if r is None or r["status"] != "ok":
+            return "—"
+        k, total = 1, 0.0
+        while f"rms_tau_{k}_Nm" in r:
+            total += num(r[f"rms_tau_{k}_Nm"]) ** 2
+            k += 1
+        return fmt(math.sqrt(total))
+    out.extend(variant_table("RMS torque ‖τ‖ in the last lap (all joints; commanded), N·m", "payload", "kg", payloads,
+                             variants, torque))
+    out.append(f"Comparisons (rule: \"lower\" = last-lap max position error below {BETTER}× the other's; a diverged "
+               "run counts as infinite):")
+    out.append("")
+    for a in [v for v in variants if v.startswith("method 3")]:
+        gain = a.rsplit("gain ", 1)[-1]
+        b = f"computed torque (nominal), gain {gain}"
+        lower = similar = higher = 0
+        for x in payloads:
+            ra, rb = by.get((a, x)), by.get((b, x))
+            if ra is None or rb is None:
+                continue
+            ea = num(ra["max_pos_err_m"]) if ra["status"] == "ok" else math.inf
+            eb = num(rb["max_pos_err_m"]) if rb["status"] == "ok" else math.inf
+            if ea < BETTER * eb:
+                lower += 1
+            elif eb < BETTER * ea:
+                higher += 1
+            else:
+                similar += 1
+        out.append(f"- {a} against {b}: lower error at {lower} of {lower + similar + higher} payloads, similar at "
+                   f"{similar}, higher at {higher}.")
+    out.append("")
+    return out
+
+
+def other_arms_section(results):
+    out = ["## (g) Other arms: method 3 against computed torque with a payload the model does not know", "",
+           "The thesis's chapter-6 question (gains 0.5, 1, 5; payloads 0–2 kg) on the n-joint arms of issue 15, on a "
+           "joint-space task (`joint_task`: a min-jerk swing between two configurations and back, 6 s a lap). Three "
+           "controllers per gain: method 3 as the thesis defines it (Ĉ_M starts at I, Ĉ_F at 0, Table 4.1's gains); "
+           "method 3 started from the nominal model (`cmac_m_prior: model`, `cmac_f_prior: model`) with C_F over the "
+           "joint angles only and β_F = 5000, ν_F = 0 (the changes the UR5 needed, see the discussion); computed torque "
+           "with the nominal model. Numbers are the tool position's max error, from each run's iterations.csv.", ""]
+    for name, arm in OTHER_ARMS:
+        if not os.path.isfile(os.path.join(results, name, "sweep.csv")):
+            raise SystemExit(f"beyond_report: {results}/{name}/sweep.csv is missing (run scripts/beyond)")
+        out += other_arm_section(results, name, arm)
+    return out
+
+
 def report(results):
     lines = ["# Beyond the thesis", "",
              "<!-- Generated by scripts/beyond_report.py from results/beyond/ (scripts/beyond); "
@@ -381,6 +482,7 @@ def report(results):
             raise SystemExit(f"beyond_report: {results}/{name}/sweep.csv is missing (run scripts/beyond)")
         lines += study_section(results, name, title, param_text, unit)
     lines += generalization_section(results)
+    lines += other_arms_section(results)
     discussion = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "docs", "beyond-discussion.md")
     if os.path.isfile(discussion):
         with open(discussion) as f:

@@ -133,3 +133,20 @@ TEST_CASE("forward cmac n config: a type without an n-joint form says so", "[for
   setting.plant = setting.nominal = &arm;
   CHECK_THROWS_WITH(s.make_n(setting), Contains("slotine_li has no n-joint law"));
 }
+
+TEST_CASE("forward cmac n config: the resolved config writes G1, G2 and Q in the n-joint form", "[forward_cmac_n][config]") {
+  // A number s (s·I): the only form an n-joint arm reads; the written config reads back.
+  std::string text;
+  read_controller("controller: {type: forward_cmac, gain: 2, lyapunov_q: 3, cmac_m_prior: model}\n", 3).write(text);
+  CHECK_THAT(text, Contains("g1: 2\n"));
+  CHECK_THAT(text, Contains("g2: 2\n"));
+  CHECK_THAT(text, Contains("lyapunov_q: 3\n"));
+  CHECK_THAT(text, Contains("cmac_m_prior: model\n"));
+  const ForwardCmacConfig back = read_controller(text, 3).get<ForwardCmacConfig>();
+  CHECK(back.g1 == 2.0 * Mat2::Identity());
+  CHECK(back.cmac_m_prior == CmacMPrior::model);
+  CHECK(forward_cmac_n_params(back, 1e-3).cmac_m_model_prior);
+  std::string two;
+  read_controller("controller: {type: forward_cmac, gain: 2}\n", 2).write(two);
+  CHECK_THAT(two, Contains("g1: [[2, 0], [0, 2]]\n"));
+}

@@ -105,6 +105,10 @@ ForwardCmacNParams as_n(const ForwardCmacParams& p) {
   out.leakage_active_only = p.leakage_active_only;
   out.feedforward = p.feedforward;
   out.cmac_f_model_prior = p.cmac_f_model_prior;
+  out.cmac_m_model_prior = p.cmac_m_model_prior;
+  out.projection = p.projection;
+  out.cmac_f_supervision = p.cmac_f_supervision;
+  out.learning_until = p.learning_until;
   out.control_period = p.control_period;
   out.cmac_m = as_n(p.cmac_m);
   out.cmac_f = as_n(p.cmac_f);
@@ -284,6 +288,20 @@ TEST_CASE("forward cmac n: on the two-link arm its torques and weight steps are 
       CHECK(largest_difference(p, arm, 2000) <= (method == 1 ? 1e-9 : 1e-12));
     }
   }
+  SECTION("the issue-16 options and C_M's model prior, vertical arm") {
+    arm.gravity = 9.81;
+    for (int variant = 0; variant < 5; ++variant) {
+      CAPTURE(variant);
+      ForwardCmacParams p = test::small_params(variant == 4 ? 1 : 3);
+      p.cmac_m_model_prior = variant == 0 || variant == 4;
+      p.cmac_f_model_prior = variant == 0;
+      if (variant == 1) p.projection = CmacMProjection::invertible;
+      if (variant == 4) p.projection = CmacMProjection::none;
+      if (variant == 2) p.cmac_f_supervision = CmacFSupervision::printed_sign;
+      if (variant == 3) p.cmac_f_supervision = CmacFSupervision::printed_target;
+      CHECK(largest_difference(p, arm, 2000) <= (variant == 4 ? 1e-9 : 1e-12));
+    }
+  }
   SECTION("the default hashed networks of all ten signals, and every robust option") {
     ForwardCmacParams p;
     CmacNetworkParams net;
@@ -438,4 +456,106 @@ TEST_CASE("forward cmac n: method 3 on six joints keeps C_M positive definite an
     REQUIRE(Eigen::SelfAdjointEigenSolver<MatX>(cm).eigenvalues().minCoeff() >= p.pd_floor * (1 - 1e-9));
   }
   CHECK_FALSE(c.fault());
+}
+
+TEST_CASE("forward cmac n: with C_M's model prior fresh networks give Ĉ_M = M̂⁻¹ exactly and computed torque's τ", "[forward_cmac_n]") {
+  // M full and SPD, bias b = V + G. Both priors, fresh networks (weights 0): Ĉ_M = M⁻¹,
+  // Ĉ_F = −M⁻¹b, so τ = M(u_w + u_ND) with u_w = M⁻¹b + q̈d − G1 e1 − G2 e2, i.e. computed
+  // torque b + M(q̈d − 0.5 e1 − 0.5 e2) plus M·u_ND.
+  Eigen::Matrix3d m;
+  m << 2.0, 0.3, 0.1, 0.3, 3.0, 0.2, 0.1, 0.2, 4.0;
+  const Eigen::Vector3d b(1.0, 2.0, 3.0);
+  ForwardCmacNParams p = default_params(3);
+  p.cmac_m_model_prior = p.cmac_f_model_prior = true;
+  ForwardCmacN c(std::make_shared<ConstantArm>(m, b), p);
+  ControlInputN in;
+  in.ref.q = Eigen::Vector3d(0.3, -0.4, 1.1);
+  in.ref.dq = Eigen::Vector3d(0.05, -0.02, 0.1);
+  in.ref.ddq = Eigen::Vector3d(0.01, 0.03, -0.02);
+  const Eigen::Vector3d e1(0.02, -0.01, 0.015), e2(-0.03, 0.04, 0.01);
+  in.q = in.ref.q + e1;
+  in.dq = in.ref.dq + e2;
+  const VecX tau = c.compute(in);
+  const Eigen::Matrix3d minv = m.inverse();  // the adjugate, not the controller's LLᵀ
+  const auto& s = c.last_step();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i; j < 3; ++j) {
+      const auto k = static_cast<std::size_t>(upper_triangle_index(i, j, 3));
+      CHECK_THAT(s.y[k], WithinAbs(minv(i, j), 1e-15));
+      CHECK(s.y[k] == s.g[k]);  // the network adds exactly 0
+    }
+  }
+  const Eigen::Vector3d uw = minv * b + in.ref.ddq - 0.5 * e1 - 0.5 * e2;
+  const Eigen::Vector3d eps = e1 + 3.0 * e2;  // BᵀPz for G1 = G2 = 0.5·I, Q = I
+  const Eigen::Vector3d expected = m * (uw - 0.01 * uw.squaredNorm() * eps);
+  for (int i = 0; i < 3; ++i) CHECK_THAT(tau(i), WithinRel(expected(i), 1e-12));
+  // Computed torque's part, without u_ND, is b + M(q̈d − 0.5 e1 − 0.5 e2).
+  const Eigen::Vector3d ct = b + m * (in.ref.ddq - 0.5 * e1 - 0.5 * e2);
+  CHECK((m * uw - ct).norm() < 1e-12);
+}
+
+TEST_CASE("forward cmac n: projection none and invertible admit the steps pd rejects", "[forward_cmac_n]") {
+  // The huge state-error step of the test above: indefinite (pd rejects it). With `none` it is
+  // applied; with `invertible` it is applied iff |det| of the predicted Ĉ_M ≥ pd_floor³.
+  ForwardCmacNParams p = default_params(3);
+  p.gains = method_preset_n(1, 3);
+  std::fill(p.gains.beta.begin(), p.gains.beta.begin() + 6, 1e4);
+  std::fill(p.gains.nu.begin(), p.gains.nu.end(), 0.0);
+  ControlInputN in;
+  in.ref.q = Eigen::Vector3d(0.3, -0.4, 1.1);
+  in.ref.dq = Eigen::Vector3d(0.5, -0.2, 0.1);
+  in.ref.ddq = Eigen::Vector3d(0.1, 0.3, -0.2);
+  in.q = in.ref.q + Eigen::Vector3d(0.2, 0.2, -0.3);
+  in.dq = in.ref.dq + Eigen::Vector3d(0.5, -0.5, 0.4);
+  for (CmacMProjection mode : {CmacMProjection::positive_definite, CmacMProjection::invertible, CmacMProjection::none}) {
+    p.projection = mode;
+    ForwardCmacN c(constant_arm(3), p);
+    c.compute(in);
+    const auto first = c.last_step();
+    const double s = first.phi_m_sq * 1e-3 * 1e4;
+    Eigen::Matrix3d next = Eigen::Matrix3d::Identity();
+    for (int i = 0; i < 3; ++i) {
+      for (int j = i; j < 3; ++j) {
+        next(i, j) += s * first.epsilon[static_cast<std::size_t>(upper_triangle_index(i, j, 3))];
+        next(j, i) = next(i, j);
+      }
+    }
+    const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(next).eigenvalues()(0);
+    REQUIRE(lmin < 0.0);
+    const bool expected = mode == CmacMProjection::positive_definite ||
+                          (mode == CmacMProjection::invertible && std::abs(next.determinant()) < std::pow(p.pd_floor, 3));
+    CHECK(first.rejected == expected);
+    c.compute(in);
+    CHECK((c.last_step().y[0] == first.y[0]) == expected);  // applied: Ĉ_M moved
+  }
+}
+
+TEST_CASE("forward cmac n: printed_target supervises C_F with +M̂⁻¹(V + G), learning_until freezes the weights", "[forward_cmac_n]") {
+  ForwardCmacNParams p = default_params(3);
+  p.cmac_f_supervision = CmacFSupervision::printed_target;
+  p.learning_until = 1;
+  ForwardCmacN c(constant_arm(3), p);
+  ControlInputN in;
+  in.ref.q = Eigen::Vector3d(0.3, -0.4, 1.1);
+  in.ref.dq = in.ref.ddq = Eigen::Vector3d(0.1, 0.1, 0.1);
+  in.q = in.ref.q + Eigen::Vector3d(0.02, -0.01, 0.015);
+  in.dq = in.ref.dq;
+  c.start_lap();  // lap 1: learning
+  c.compute(in);
+  const auto& s = c.last_step();
+  // M = diag(2, 3, 4), V + G = (1, 2, 3): g_F = −(1/2, 2/3, 3/4); the printed target is its negative.
+  const double target[3] = {0.5, 2.0 / 3.0, 0.75};
+  for (int i = 0; i < 3; ++i) {
+    CHECK_THAT(s.target[static_cast<std::size_t>(6 + i)], WithinAbs(target[i], 1e-15));
+    CHECK(s.g[static_cast<std::size_t>(6 + i)] == -s.target[static_cast<std::size_t>(6 + i)]);
+  }
+  c.compute(in);
+  const std::vector<double> learnt = c.last_step().y;
+  CHECK(learnt[0] != 1.0);  // C_M moved in lap 1
+  c.start_lap();  // lap 2: frozen
+  c.compute(in);
+  const std::vector<double> frozen = c.last_step().y;
+  c.compute(in);
+  CHECK(c.last_step().y == frozen);
+  CHECK(c.last_step().phi_m_sq == 0.0);
 }

@@ -90,10 +90,12 @@ ForwardCmac::ForwardCmac(const Arm& model, const ForwardCmacParams& params)
   P_ = solve_continuous_lyapunov(A, params.lyapunov_q);
   PBt_ = (P_ * error_input_matrix()).transpose();
   if (share_) cf_.share_activation(cm_);
-  // Ĉ_M = I and Ĉ_F = 0 at the start (ch. 4.1).
-  cm_.cmac().set_constant_output(0, 1.0);
+  // Ĉ_M = I and Ĉ_F = 0 at the start (ch. 4.1); with C_M's model prior C_M starts at 0
+  // (Ĉ_M = M̂⁻¹).
+  const double diagonal = params.cmac_m_model_prior ? 0.0 : 1.0;
+  cm_.cmac().set_constant_output(0, diagonal);
   cm_.cmac().set_constant_output(1, 0.0);
-  cm_.cmac().set_constant_output(2, 1.0);
+  cm_.cmac().set_constant_output(2, diagonal);
   cf_.cmac().set_constant_output(0, 0.0);
   cf_.cmac().set_constant_output(1, 0.0);
 }
@@ -153,21 +155,29 @@ Vec2 ForwardCmac::control_law(const ControlInput& in, const double* ym, const do
   // eq. 7.2.0.15 with u_ND; [E2]: −Ĉ_F, Ĉ_F modelling −M⁻¹V. With the model prior (beyond the
   // thesis) Ĉ_F = g4,5 + the network's output: the network learns only the model's residual.
   const Vec2 cf_out = params_.cmac_f_model_prior ? Vec2(f(0) + yf[0], f(1) + yf[1]) : Vec2(yf[0], yf[1]);
+  // Likewise Ĉ_M = M̂⁻¹ + the network's output with C_M's model prior.
+  t.cm_network = {ym[0], ym[1], ym[2]};
+  const double* cmo = ym;
+  double cm_sum[3];
+  if (params_.cmac_m_model_prior) {
+    for (int j = 0; j < 3; ++j) cm_sum[j] = t.g[static_cast<std::size_t>(j)] + ym[j];
+    cmo = cm_sum;
+  }
   const Vec2 ddq_ff = params_.feedforward ? in.ref.ddq : Vec2::Zero();
   t.u_w = -cf_out + ddq_ff - params_.G1 * t.e1 - params_.G2 * t.e2;
   t.zPB = PBt_ * z;                                          // [ε4 ε5] = zᵀPB [E9]
   t.u_nd = -params_.alpha * t.u_w.squaredNorm() * t.zPB;    // −α‖u_w‖² BᵀPᵀz
   const Vec2 v = t.u_w + t.u_nd;
-  const double det = ym[0] * ym[2] - ym[1] * ym[1];         // ≠ 0 is kept by the projection (unless `none`)
-  t.tau = Vec2(ym[2] * v(0) - ym[1] * v(1), -ym[1] * v(0) + ym[0] * v(1)) / det;
+  const double det = cmo[0] * cmo[2] - cmo[1] * cmo[1];     // ≠ 0 is kept by the projection (unless `none`)
+  t.tau = Vec2(cmo[2] * v(0) - cmo[1] * v(1), -cmo[1] * v(0) + cmo[0] * v(1)) / det;
 
   // eq. 7.2.0.21–22 [E5]: ε1 = τ1ε4, ε2 = τ2ε4 + τ1ε5, ε3 = τ2ε5.
   const double e4 = t.zPB(0), e5 = t.zPB(1);
   t.epsilon = {t.tau(0) * e4, t.tau(1) * e4 + t.tau(0) * e5, t.tau(1) * e5, e4, e5};
-  t.y = {ym[0], ym[1], ym[2], cf_out(0), cf_out(1)};
+  t.y = {cmo[0], cmo[1], cmo[2], cf_out(0), cf_out(1)};
   t.z_norm = z.norm();
 
-  view_.cmac_minv = Eigen::Vector3d(ym[0], ym[1], ym[2]);
+  view_.cmac_minv = Eigen::Vector3d(cmo[0], cmo[1], cmo[2]);
   view_.cmac_f = cf_out;
   view_.model_minv = Eigen::Vector3d(t.g[0], t.g[1], t.g[2]);
   view_.model_f = f;
@@ -178,9 +188,15 @@ bool ForwardCmac::projection_rejects() const {
   if (params_.projection == CmacMProjection::none) return false;
   // Predict Ĉ_M at this input after the step; keep its least eigenvalue ≥ pd_floor, or
   // (invertible) its determinant away from 0 by the determinant of pd_floor·I.
-  const std::array<double, 5>& y = terms_.y;
-  const double next0 = cm_.predicted_output(0, y[0]), next1 = cm_.predicted_output(1, y[1]),
-               next2 = cm_.predicted_output(2, y[2]);
+  // With C_M's model prior the network's part is predicted (its leakage decays only that) and
+  // M̂⁻¹ added.
+  const std::array<double, 3>& y = terms_.cm_network;
+  double next0 = cm_.predicted_output(0, y[0]), next1 = cm_.predicted_output(1, y[1]), next2 = cm_.predicted_output(2, y[2]);
+  if (params_.cmac_m_model_prior) {
+    next0 += terms_.g[0];
+    next1 += terms_.g[1];
+    next2 += terms_.g[2];
+  }
   const double floor = params_.pd_floor;
   if (params_.projection == CmacMProjection::invertible) return !(std::abs(next0 * next2 - next1 * next1) >= floor * floor);
   return !(min_eigenvalue(next0, next1, next2) >= floor);

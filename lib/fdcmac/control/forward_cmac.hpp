@@ -80,6 +80,8 @@ struct ForwardCmacParams {
   // Beyond the thesis: Ĉ_F = g4,5 (the model estimate of −M⁻¹(V + G)) + C_F's output, so C_F
   // starts from the model and learns its residual; the thesis's Ĉ_F = C_F's output when false.
   bool cmac_f_model_prior = false;
+  // Beyond the thesis: Ĉ_M = g1–3 (the model estimate M̂⁻¹) + C_M's output, C_M starting at 0.
+  bool cmac_m_model_prior = false;
   double control_period = 1e-3;       // s: Tc, the Euler step of the weights
   // Beyond the thesis: learn in laps 1 … learning_until only, then freeze both networks (no
   // weight step, no leakage, no projection); 0 learns throughout.
@@ -124,7 +126,8 @@ class ForwardCmac final : public Controller, public ForwardModelSource {
     std::array<double, 5> epsilon{}; // ε1..ε5
     std::array<double, 5> g{};       // model estimate
     std::array<double, 2> target{};  // C_F's supervision target: g4,5 (or +M̂⁻¹V, printed_target)
-    std::array<double, 5> y{};       // network outputs before the update
+    std::array<double, 5> y{};       // network outputs before the update (Ĉ_M, Ĉ_F: with a prior, the sum)
+    std::array<double, 3> cm_network{};  // C_M's own output (y1–3 without cmac_m_model_prior's M̂⁻¹)
     double phi_m_sq = 0.0, phi_f_sq = 0.0;  // Σφ² of each network
     bool rejected = false;
     // Robust modifications, per network [C_M, C_F]:

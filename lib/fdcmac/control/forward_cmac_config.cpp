@@ -124,6 +124,20 @@ ConfigSection<CmacNetworkConfig> network_section(int outputs) {
   return s;
 }
 
+// The YAML text of a G1, G2 or Q: the matrix on two joints, the number s of s·I on another
+// joint count (the only form an n-joint arm reads; check_forward_cmac_n).
+template <int N>
+std::string gain_matrix_text(const Eigen::Matrix<double, N, N>& m, int joints) {
+  if (joints != 2) return number_text(m(0, 0));
+  std::vector<std::string> rows;
+  for (int i = 0; i < N; ++i) {
+    std::vector<double> row;
+    for (int j = 0; j < N; ++j) row.push_back(m(i, j));
+    rows.push_back(fmt::format("[{}]", fmt::join(row, ", ")));
+  }
+  return fmt::format("[{}]", fmt::join(rows, ", "));
+}
+
 // Checks that hold for any type (a sweep may vary controller.type), and with `active` those
 // that hold only when forward_cmac runs.
 void check(MapReader& r, const ForwardCmacConfig& c, double tc, bool active) {
@@ -248,8 +262,12 @@ const ConfigSection<ForwardCmacConfig>& forward_cmac_section() {
         });
     s.matrix<2>("g1", &F::g1, {"G1: a number s (s·I) or `[[a, b], [c, d]]`", "1/s²"})
         .default_is("`gain`·I")
-        .note("A = [[0, I], [−G1, −G2]] Hurwitz [E1]");
-    s.matrix<2>("g2", &F::g2, {"G2, likewise", "1/s"}).default_is("`gain`·I").note("A Hurwitz [E1]");
+        .note("A = [[0, I], [−G1, −G2]] Hurwitz [E1]")
+        .writes_as([](const F& c) { return gain_matrix_text(c.g1, c.joints); });
+    s.matrix<2>("g2", &F::g2, {"G2, likewise", "1/s"})
+        .default_is("`gain`·I")
+        .note("A Hurwitz [E1]")
+        .writes_as([](const F& c) { return gain_matrix_text(c.g2, c.joints); });
     s.number("alpha", &F::alpha, non_negative, {"α of the nonlinear damping u_ND = −α‖u_w‖² BᵀPz"});
     s.five("beta", &F::beta, non_negative, "for all five columns", {"β1…β5: a number (all five) or a list of five"})
         .default_is("from `method`");
@@ -258,6 +276,7 @@ const ConfigSection<ForwardCmacConfig>& forward_cmac_section() {
     s.matrix<4>("lyapunov_q", &F::lyapunov_q, {"Q of AᵀP + PA = −Q: a number (s·I) or a 4×4 list"})
         .default_is("I")
         .range_is("symmetric positive definite")
+        .writes_as([](const F& c) { return gain_matrix_text(c.lyapunov_q, c.joints); })
         .then([](MapReader& r, F& c) {
           if (!c.lyapunov_q.isApprox(c.lyapunov_q.transpose(), 1e-12) || c.lyapunov_q.llt().info() != Eigen::Success) {
             r.fail("lyapunov_q", "expected a symmetric positive definite 4×4 matrix");
@@ -286,6 +305,12 @@ const ConfigSection<ForwardCmacConfig>& forward_cmac_section() {
               "−M̂⁻¹(V̂ + Ĝ) and learns only its residual (the update law is unchanged: ∂Ĉ_F/∂ŵ is the same); `none` is "
               "the thesis's Ĉ_F = C_F's output. Recorded only when `model`"})
         .when([](const F& c) { return c.cmac_f_prior != CmacFPrior::none; });
+    s.choice("cmac_m_prior", &F::cmac_m_prior, {{"none", CmacMPrior::none}, {"model", CmacMPrior::model}},
+             {"beyond the thesis: `model` makes Ĉ_M = M̂⁻¹ (g1–3, the model estimate's upper triangle) + C_M's output, which "
+              "starts at 0, so Ĉ_M starts from the model instead of I and C_M learns only its residual; the update law is "
+              "unchanged and the projection and the learning term γ(g − Ĉ_M) act on the sum; `none` is the thesis's "
+              "Ĉ_M = C_M's output. Recorded only when `model`"})
+        .when([](const F& c) { return c.cmac_m_prior != CmacMPrior::none; });
     s.integer("learning_until", &F::learning_until, 0, 100000,
               {"beyond the thesis: learn in laps 1 … N only, then freeze both networks (no weight step, leakage or "
                "projection), e.g. to test a learned model on a new path (`task.path_schedule`); 0 learns throughout. "
@@ -316,6 +341,7 @@ ForwardCmacParams forward_cmac_params(const ForwardCmacConfig& c, double control
   p.cmac_f_supervision = c.cmac_f_supervision;
   p.leakage_active_only = c.leakage == Leakage::active;
   p.cmac_f_model_prior = c.cmac_f_prior == CmacFPrior::model;
+  p.cmac_m_model_prior = c.cmac_m_prior == CmacMPrior::model;
   p.feedforward = c.feedforward;
   p.control_period = control_period;
   p.learning_until = c.learning_until;

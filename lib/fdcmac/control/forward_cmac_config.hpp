@@ -46,6 +46,7 @@ const ConfigSection<CmacNetworkConfig>& cmac_network_section(int outputs);
 
 enum class Leakage { whole, active };  // −νŵ on every row of the table, or on the Q active rows
 enum class CmacFPrior { none, model };  // Ĉ_F = C_F's output, or g4,5 + C_F's output
+enum class CmacMPrior { none, model };  // Ĉ_M = C_M's output, or M̂⁻¹ (g1–3) + C_M's output
 
 struct ForwardCmacConfig final : ControllerConfigBase<ForwardCmacConfig> {
   double gain = 0.5;                      // G1 = G2 = gain·I unless g1, g2 are given
@@ -64,6 +65,7 @@ struct ForwardCmacConfig final : ControllerConfigBase<ForwardCmacConfig> {
   CmacFSupervision cmac_f_supervision = CmacFSupervision::corrected;    // [E3]
   Leakage leakage = Leakage::whole;
   CmacFPrior cmac_f_prior = CmacFPrior::none;  // beyond the thesis
+  CmacMPrior cmac_m_prior = CmacMPrior::none;  // beyond the thesis
   long long learning_until = 0;                // beyond the thesis: freeze learning after this lap; 0 never
   bool trained_fraction = false;               // beyond the thesis: the cmac_m_trained_fraction column
   CmacNetworkConfig cmac_m = default_cmac_network();

@@ -62,8 +62,13 @@ ForwardCmacNParams resolved(ForwardCmacNParams p) {
 
 std::unique_ptr<CmacNetwork> make_network(const CmacNetworkParamsN& net, int joints, int outputs, const char* which, int first,
                                           const ForwardCmacNParams& p) {
-  return std::make_unique<CmacNetwork>(signal_indices(net, joints, which), net.cmac, net.robust, outputs, which, first,
-                                       network_gains(p.gains, first, outputs), p.control_period, p.leakage_active_only);
+  NetworkGains gains = network_gains(p.gains, first, outputs);
+  // C_F's printed sign of eq. 5.2.0.4–5 [E3] is a negative γ (as ForwardCmac's cmac_f_gains).
+  if (first > 0 && p.cmac_f_supervision == CmacFSupervision::printed_sign) {
+    for (int j = 0; j < outputs; ++j) gains.gamma[static_cast<std::size_t>(j)] = -gains.gamma[static_cast<std::size_t>(j)];
+  }
+  return std::make_unique<CmacNetwork>(signal_indices(net, joints, which), net.cmac, net.robust, outputs, which, first, gains,
+                                       p.control_period, p.leakage_active_only);
 }
 
 }  // namespace
@@ -137,14 +142,19 @@ ForwardCmacN::ForwardCmacN(std::shared_ptr<const ArmDynamics> model, const Forwa
   P_ = solve_continuous_lyapunov(error_dynamics_matrix_n(p.G1, p.G2), p.lyapunov_q);  // [E1]
   PBt_ = (P_ * error_input_matrix(n_)).transpose();
 
-  // Ĉ_M = I and Ĉ_F = 0 at the start (ch. 4.1).
+  // Ĉ_M = I and Ĉ_F = 0 at the start (ch. 4.1); with C_M's model prior C_M starts at 0, so
+  // Ĉ_M starts at M̂⁻¹.
+  const double diagonal = p.cmac_m_model_prior ? 0.0 : 1.0;
   for (int i = 0; i < n_; ++i) {
-    for (int j = i; j < n_; ++j) cm_->cmac().set_constant_output(upper_triangle_index(i, j, n_), i == j ? 1.0 : 0.0);
+    for (int j = i; j < n_; ++j) cm_->cmac().set_constant_output(upper_triangle_index(i, j, n_), i == j ? diagonal : 0.0);
     cf_->cmac().set_constant_output(i, 0.0);
   }
+  if (p.trained_fraction) trained_m_.emplace(cm_->cmac().rows());
   terms_.epsilon.assign(columns, 0.0);
   terms_.g.assign(columns, 0.0);
   terms_.y.assign(columns, 0.0);
+  terms_.target.assign(columns, 0.0);
+  terms_.cm_network.assign(static_cast<std::size_t>(nm_), 0.0);
 }
 
 VecX ForwardCmacN::compute(const ControlInputN& in) {
@@ -160,17 +170,27 @@ VecX ForwardCmacN::compute(const ControlInputN& in) {
   cf_->evaluate(yf);
   const VecJ tau = control_law(in, ym, yf);
 
+  // The weight step of both networks, then the projection of C_M's; none once learning is
+  // frozen (learning_until), as in ForwardCmac.
   StepTerms& t = terms_;
-  cm_->prepare_step(t.z_norm, t.epsilon.data(), t.g.data(), t.y.data());
-  cf_->prepare_step(t.z_norm, t.epsilon.data() + nm_, t.g.data() + nm_, t.y.data() + nm_);
-  t.phi_m_sq = cm_->phi_squared();
-  t.phi_f_sq = cf_->phi_squared();
-  t.rejected = cm_->step_valid() && projection_rejects();
-  counts_.count_step(t.rejected);
-  if (!t.rejected) {
-    cm_->apply();
+  const bool learning = params_.learning_until == 0 || lap_ <= params_.learning_until;
+  if (learning) {
+    cm_->prepare_step(t.z_norm, t.epsilon.data(), t.target.data(), t.y.data());
+    cf_->prepare_step(t.z_norm, t.epsilon.data() + nm_, t.target.data() + nm_, t.y.data() + nm_);
+    t.phi_m_sq = cm_->phi_squared();
+    t.phi_f_sq = cf_->phi_squared();
+    const ForwardCmacTermNorms norms = forward_cmac_term_norms(trace_terms());
+    eta_norm_cm_sum_lap_ += norms.eta_m;
+    learning_norm_cm_sum_lap_ += norms.learning_m;
+    t.rejected = cm_->step_valid() && projection_rejects();
+    if (!t.rejected) cm_->apply();
+    cf_->apply();
+  } else {
+    t.rejected = false;
+    t.phi_m_sq = t.phi_f_sq = 0.0;  // no weight step acts: the trace's term norms are zero
   }
-  cf_->apply();
+  counts_.count_step(t.rejected);
+  if (trained_m_) trained_m_->visit(cm_->activation(), learning && cm_->step_valid() && !t.rejected);
 
   double outputs = 0.0;
   for (int j = 0; j < nm_; ++j) outputs += ym[j];
@@ -192,9 +212,15 @@ VecJ ForwardCmacN::control_law(const ControlInputN& in, const double* ym, const 
   const Eigen::LLT<MatJ> m_llt(M);
   const MatJ minv = m_llt.solve(MatJ::Identity(n, n));
   const VecJ f = -(minv * model_->bias(in.q, in.dq));
+  // C_F's supervision target: g_F, or the printed +M̂⁻¹(V + G) [E3].
+  const double target_sign = params_.cmac_f_supervision == CmacFSupervision::printed_target ? -1.0 : 1.0;
   for (int i = 0; i < n; ++i) {
-    for (int j = i; j < n; ++j) t.g[static_cast<std::size_t>(upper_triangle_index(i, j, n))] = minv(i, j);
+    for (int j = i; j < n; ++j) {
+      const auto c = static_cast<std::size_t>(upper_triangle_index(i, j, n));
+      t.g[c] = t.target[c] = minv(i, j);
+    }
     t.g[static_cast<std::size_t>(nm_ + i)] = f(i);
+    t.target[static_cast<std::size_t>(nm_ + i)] = target_sign * f(i);
   }
 
   VecJ cf_out(n);
@@ -203,9 +229,15 @@ VecJ ForwardCmacN::control_law(const ControlInputN& in, const double* ym, const 
   if (params_.feedforward) t.u_w += in.ref.ddq;
   t.zPB = PBt_ * z;                                       // ε_F = BᵀPz [E9]
   t.u_nd = -params_.alpha * t.u_w.squaredNorm() * t.zPB;  // −α‖u_w‖² BᵀPz
+  // Ĉ_M: C_M's output, plus M̂⁻¹ with the model prior.
+  const bool m_prior = params_.cmac_m_model_prior;
   MatJ cm(n, n);
   for (int i = 0; i < n; ++i) {
-    for (int j = i; j < n; ++j) cm(i, j) = cm(j, i) = ym[upper_triangle_index(i, j, n)];
+    for (int j = i; j < n; ++j) {
+      const int c = upper_triangle_index(i, j, n);
+      t.cm_network[static_cast<std::size_t>(c)] = ym[c];
+      cm(i, j) = cm(j, i) = m_prior ? minv(i, j) + ym[c] : ym[c];
+    }
   }
   t.tau = cm.ldlt().solve(t.u_w + t.u_nd);
 
@@ -218,38 +250,70 @@ VecJ ForwardCmacN::control_law(const ControlInputN& in, const double* ym, const 
     t.epsilon[static_cast<std::size_t>(nm_ + i)] = t.zPB(i);
     t.y[static_cast<std::size_t>(nm_ + i)] = cf_out(i);
   }
-  for (int j = 0; j < nm_; ++j) t.y[static_cast<std::size_t>(j)] = ym[j];
+  for (int i = 0; i < n; ++i) {
+    for (int j = i; j < n; ++j) t.y[static_cast<std::size_t>(upper_triangle_index(i, j, n))] = cm(i, j);
+  }
   t.z_norm = z.norm();
   return t.tau;
 }
 
 bool ForwardCmacN::projection_rejects() const {
-  // Ĉ_M at this input after the step; accept iff Ĉ_M − pd_floor·I has a Cholesky factor.
+  if (params_.projection == CmacMProjection::none) return false;
+  // Ĉ_M at this input after the step: the network's predicted output (its leakage decays the
+  // network's part only), plus M̂⁻¹ with the model prior.
   const int n = n_;
+  const StepTerms& t = terms_;
   MatJ next(n, n);
   for (int i = 0; i < n; ++i) {
     for (int j = i; j < n; ++j) {
-      const int c = upper_triangle_index(i, j, n);
-      next(i, j) = next(j, i) = cm_->predicted_output(c, terms_.y[static_cast<std::size_t>(c)]);
+      const auto c = static_cast<std::size_t>(upper_triangle_index(i, j, n));
+      const double prior = params_.cmac_m_model_prior ? t.g[c] : 0.0;
+      next(i, j) = next(j, i) = prior + cm_->predicted_output(static_cast<int>(c), t.cm_network[c]);
     }
   }
   if (!next.allFinite()) return true;
+  if (params_.projection == CmacMProjection::invertible) {
+    // |det Ĉ_M| ≥ det(pd_floor·I) = pd_floorⁿ (ch. 4.1: "not a singular matrix").
+    return !(std::abs(next.partialPivLu().determinant()) >= std::pow(params_.pd_floor, n));
+  }
+  // Accept iff Ĉ_M − pd_floor·I has a Cholesky factor (λ_min > pd_floor).
   next.diagonal().array() -= params_.pd_floor;
   return Eigen::LLT<MatJ>(next).info() != Eigen::Success;
 }
 
-void ForwardCmacN::trace_columns(ColumnSink& out) const {
+ForwardCmacTraceTerms ForwardCmacN::trace_terms() const {
+  // The learning term's g per column: the model estimate for C_M, C_F's supervision target [E3].
   const StepTerms& t = terms_;
-  forward_cmac_trace_columns(out, ForwardCmacTraceTerms{t.epsilon.data(), t.g.data(), t.y.data(), params_.gains.gamma.data(), nm_,
-                                                        nm_ + n_, t.phi_m_sq, t.phi_f_sq, t.rejected});
+  return ForwardCmacTraceTerms{t.epsilon.data(), t.target.data(), t.y.data(), params_.gains.gamma.data(), nm_, nm_ + n_,
+                               t.phi_m_sq, t.phi_f_sq, t.rejected};
+}
+
+void ForwardCmacN::trace_columns(ColumnSink& out) const {
+  forward_cmac_trace_columns(out, trace_terms());
 }
 
 void ForwardCmacN::lap_columns(ColumnSink& out) const {
+  // The two-link controller's columns (ForwardCmac::lap_columns), in its order.
   forward_cmac_lap_columns(out, *cm_, *cf_, counts_);
+  const double steps = static_cast<double>(counts_.control_steps_lap);
+  const char* unit = "weight-rate units, before β";
+  out.put("mean_eta_norm_cm", unit, "mean over the lap's control steps of trace.csv's eta_norm_cm (Fig 5.3)",
+          steps > 0.0 ? eta_norm_cm_sum_lap_ / steps : 0.0);
+  out.put("mean_learning_norm_cm", unit, "mean over the lap's control steps of trace.csv's learning_norm_cm (Fig 5.3)",
+          steps > 0.0 ? learning_norm_cm_sum_lap_ / steps : 0.0);
+  if (trained_m_) {
+    out.put("cmac_m_trained_fraction", "—",
+            "of this lap's active C_M rows (over control steps and layers), the fraction updated in an earlier lap "
+            "(with `trained_fraction`)",
+            trained_m_->fraction());
+  }
 }
 
 void ForwardCmacN::start_lap() {
+  ++lap_;
+  if (trained_m_) trained_m_->start_lap();
   counts_.start_lap(*cm_, *cf_);
+  eta_norm_cm_sum_lap_ = learning_norm_cm_sum_lap_ = 0.0;
 }
 
 std::optional<std::string> ForwardCmacN::fault() const {

@@ -14,7 +14,13 @@
 // column, robust options per network) is CmacNetwork's, exactly as in ForwardCmac; g is the
 // nominal model's M⁻¹ and −M⁻¹(V + G) at the measured state. Projection [E8]: C_M's step is
 // applied only if Ĉ_M at this input after it has λ_min > pd_floor, checked by a Cholesky
-// factorisation of Ĉ_M − pd_floor·I (LLᵀ exists iff that matrix is positive definite).
+// factorisation of Ĉ_M − pd_floor·I (LLᵀ exists iff that matrix is positive definite);
+// `invertible`: only if |det Ĉ_M| ≥ pd_floorⁿ (the determinant of pd_floor·I; n = 2: the two-link
+// pd_floor²); `none`: every step.
+// Beyond the thesis, as on the two-link arm: Ĉ_F = g_F + C_F's output (cmac_f_model_prior) and
+// Ĉ_M = M̂⁻¹ + C_M's output (cmac_m_model_prior; C_M then starts at 0, so Ĉ_M starts at M̂⁻¹).
+// The update law is unchanged (∂Ĉ/∂ŵ = φ either way); the learning term γ(g − Ĉ) and the
+// projection act on the sum.
 //
 // Against ForwardCmac on the two-link arm (tests/forward_cmac_n_test.cpp): the same torques and
 // weights to ~1e-12 relative, not bit for bit — M⁻¹ and τ come from factorisations here, from the
@@ -32,9 +38,11 @@
 #include "fdcmac/cmac/cmac.hpp"
 #include "fdcmac/cmac/robust_update.hpp"
 #include "fdcmac/control/cmac_network.hpp"
+#include "fdcmac/control/forward_cmac.hpp"
 #include "fdcmac/control/forward_cmac_columns.hpp"
 #include "fdcmac/control/cmac_signal_n.hpp"
 #include "fdcmac/control/controller_n.hpp"
+#include "fdcmac/control/trained_cells.hpp"
 #include "fdcmac/model/arm_dynamics.hpp"
 
 namespace fdcmac {
@@ -75,6 +83,11 @@ struct ForwardCmacNParams {
   bool leakage_active_only = false;
   bool feedforward = true;
   bool cmac_f_model_prior = false;
+  bool cmac_m_model_prior = false;  // Ĉ_M = M̂⁻¹ + C_M's output (beyond the thesis)
+  CmacMProjection projection = CmacMProjection::positive_definite;    // [E8]
+  CmacFSupervision cmac_f_supervision = CmacFSupervision::corrected;  // [E3]
+  long long learning_until = 0;   // learn in laps 1 … learning_until only; 0 throughout
+  bool trained_fraction = false;  // the lap column cmac_m_trained_fraction (TrainedCells)
   double control_period = 1e-3;  // s
   CmacNetworkParamsN cmac_m, cmac_f;
   bool share_activation = true;  // performance only (as ForwardCmacParams::share_activation)
@@ -111,6 +124,8 @@ class ForwardCmacN final : public ControllerN {
   struct StepTerms {
     VecJ e1, e2, u_w, u_nd, tau, zPB;  // zPB = BᵀPz = ε_F
     std::vector<double> epsilon, g, y;  // per column: C_M's, then C_F's
+    std::vector<double> target;         // the learning term's g: g, with C_F's supervision target [E3]
+    std::vector<double> cm_network;     // C_M's own output (without the model prior)
     double phi_m_sq = 0.0, phi_f_sq = 0.0;
     bool rejected = false;
     double z_norm = 0.0;
@@ -120,6 +135,7 @@ class ForwardCmacN final : public ControllerN {
  private:
   VecJ control_law(const ControlInputN& in, const double* ym, const double* yf);
   bool projection_rejects() const;
+  ForwardCmacTraceTerms trace_terms() const;
 
   std::shared_ptr<const ArmDynamics> model_;
   ForwardCmacNParams params_;
@@ -132,6 +148,9 @@ class ForwardCmacN final : public ControllerN {
   StepTerms terms_;
   ForwardCmacCounts counts_;
   bool non_finite_ = false;
+  long long lap_ = 0;
+  double eta_norm_cm_sum_lap_ = 0.0, learning_norm_cm_sum_lap_ = 0.0;  // Fig 5.3 norms over the lap
+  std::optional<TrainedCells> trained_m_;                             // with params.trained_fraction
 };
 
 }  // namespace fdcmac

@@ -93,6 +93,11 @@ ForwardCmacNParams forward_cmac_n_params(const ForwardCmacConfig& c, double cont
   p.pd_floor = c.pd_floor;
   p.leakage_active_only = c.leakage == Leakage::active;
   p.cmac_f_model_prior = c.cmac_f_prior == CmacFPrior::model;
+  p.cmac_m_model_prior = c.cmac_m_prior == CmacMPrior::model;
+  p.projection = c.projection;
+  p.cmac_f_supervision = c.cmac_f_supervision;
+  p.learning_until = c.learning_until;
+  p.trained_fraction = c.trained_fraction;
   p.feedforward = c.feedforward;
   p.control_period = control_period;
   p.cmac_m = network_params_n(c.cmac_m, cmac_m_outputs(n));
