@@ -35,7 +35,16 @@ STUDIES = {
                        "(e) sensor noise (q: 1e-4 rad), 1 kg payload the models do not know"),
     "d2_gravity_exact_model": ("plant.gravity", ["max_pos_err_m", "rms_tau_1_Nm", "rms_tau_2_Nm"],
                                "(d2) vertical arm, exact model: methods 2 and 3 learning gravity"),
+    "g_three_link": ("arm.payload", ["max_pos_err_m", "rms_tau_1_Nm", "rms_tau_2_Nm"],
+                     "(g) three-link planar arm, a payload the nominal model does not know"),
+    "g_ur5": ("arm.payload", ["max_pos_err_m", "rms_tau_2_Nm", "rms_tau_3_Nm"],
+              "(g) UR5 with gravity, a payload the nominal model does not know"),
 }
+
+
+# (g): the zipped controller keys that name a variant (the rest follow cmac_m_prior)
+OTHER_ARMS = ("g_three_link", "g_ur5")
+OTHER_ARMS_KEYS = ("arm.payload", "controller.type", "controller.gain", "controller.cmac_m_prior")
 
 
 def hardest(sweep, key):
@@ -80,6 +89,8 @@ def figures(results, out):
         path = os.path.join(results, name)
         try:
             sweep = fdplot.Sweep(path)
+            if name in OTHER_ARMS:  # the zipped β, ν and C_F inputs go with cmac_m_prior: not in the labels
+                sweep.keys = [k for k in sweep.keys if k in OTHER_ARMS_KEYS]
             fig = sweep_metric.plot(sweep, key, ys, title=f"Beyond the thesis {caption}:\n"
                                                         f"last-lap metrics against {key}")
             written.extend(fdplot.save(fig, os.path.join(out, f"{name}.png"), quiet=True))
