@@ -7,6 +7,9 @@
 //   lyapunov_q    a number s (s·I of 2n×2n); a 4×4 matrix only on two joints
 //   beta, nu, gamma  one value for all of C_M's columns (entries 1–3) and one for C_F's (4, 5);
 //                 on two joints the five columns as they are
+// The resolved config.yaml writes g1, g2 and lyapunov_q as that number s on n ≠ 2 joints. Every
+// other key means on n joints what it means on two (projection, cmac_f_supervision,
+// cmac_m_prior, cmac_f_prior, learning_until, trained_fraction, leakage, the networks' keys).
 #pragma once
 
 #include <memory>
