@@ -70,6 +70,7 @@ std::vector<std::pair<std::string, std::string>> config_docs_blocks() {
       {"perturbation", key_table(perturbation_section().docs("perturbation.", ArmPerturbation{}))},
       {"task", task_blocks()},
       {"joint_task", key_table(joint_task_section().docs("joint_task.", DescriptionConfig{}))},
+      {"task_placement", key_table(placement_section().docs("task.placement.", CartesianTaskConfig{}))},
       {"plant", key_table(plant_section().docs("plant.", PlantConfig{}))},
       {"sim", key_table(sim_section().docs("sim.", SimConfig{}))},
       {"controllers", controller_blocks()},

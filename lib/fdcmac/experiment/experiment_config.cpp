@@ -7,7 +7,9 @@
 
 #include <fmt/format.h>
 
+#include "fdcmac/experiment/experiment_n.hpp"
 #include "fdcmac/io/seed_stream.hpp"
+#include "fdcmac/model/urdf_arm.hpp"
 
 namespace fdcmac {
 namespace {
@@ -245,6 +247,42 @@ void check_run_size(const ExperimentConfig& cfg, MapReader& top, MapReader& task
   }
 }
 
+// With arm.description, `task.path` selects the Cartesian reference (task.placement's keys);
+// without it the n-joint arm follows joint_task and task.placement is refused.
+void read_cartesian_task(ExperimentConfig& cfg, MapReader& task) {
+  if (!cfg.description.given()) {
+    if (task.has("placement")) task.fail("placement", "expected arm.description too: task.placement places a path for an arm from a description");
+    return;
+  }
+  cfg.cartesian.given = task.has("path");
+  cfg.cartesian.joints = cfg.description.joints;
+  if (!cfg.cartesian.given) {
+    if (task.has("placement")) task.fail("placement", "expected task.path too: task.placement places that path (without it the arm follows joint_task)");
+    return;
+  }
+  if (cfg.path.kind == PathKind::joint_sinusoids) {
+    task.fail("path", "expected a Cartesian path with arm.description: joint_sinusoids is the two-link arm's joint-space path "
+                      "(an arm from a description takes joint_task)");
+  }
+  MapReader placement = task.child("placement");
+  placement_section().read(placement, cfg.cartesian);
+  placement.finish();
+}
+
+// The Cartesian reference built once at load on the arm's kinematics, as the run will: its first
+// unreachable, unconverged or near-singular sample is blamed on task.path, a placement the arm's
+// IK cannot take on task.placement.
+void check_cartesian_task(const ExperimentConfig& cfg, MapReader& task) {
+  const std::unique_ptr<UrdfArm> arm = UrdfArm::from_file(cfg.description.arm, Eigen::Vector3d::Zero());
+  try {
+    make_cartesian_reference(cfg, *arm);
+  } catch (const std::invalid_argument& e) {
+    task.fail("placement", e.what());
+  } catch (const std::domain_error& e) {
+    task.fail("path", fmt::format("the {} path is not trackable by {}: {}", path_kind_name(cfg.path.kind), arm->source(), e.what()));
+  }
+}
+
 }  // namespace
 
 ArmParams ExperimentConfig::plant() const {
@@ -310,17 +348,19 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   perturbation.finish();
 
   MapReader task = top.child("task");
-  read_path(task, cfg.path, cfg.task, cfg.plant());
+  // An arm from a description checks its path on its own kinematics (check_cartesian_task).
+  const bool described = cfg.description.given();
+  if (described && task.has("path_schedule")) {
+    task.fail("path_schedule", "expected no path_schedule with arm.description: an n-joint arm follows one path");
+  }
+  read_path(task, cfg.path, cfg.task, cfg.plant(), !described);
   cfg.path_schedule = read_path_schedule(task, cfg.task, cfg.lap_time(), cfg.plant(), [&](std::size_t i) {
     return seed_stream(cfg.seed, static_cast<std::uint64_t>(cfg.replicate), path_schedule_source(i));
   });
   bool uses_square = cfg.path.kind == PathKind::square;
   for (const PathScheduleEntry& e : cfg.path_schedule) uses_square = uses_square || e.path.kind == PathKind::square;
-  if (uses_square) check_trackable(cfg, arm, task);
-  if (cfg.description.given() && (cfg.path.kind != PathKind::square || !cfg.path_schedule.empty())) {
-    task.fail("path", "expected no path or path_schedule with arm.description: an arm from a description follows "
-                      "joint_task (the Cartesian paths need the two-link IK)");
-  }
+  if (uses_square && !described) check_trackable(cfg, arm, task);
+  read_cartesian_task(cfg, task);
   task.finish();
   if (cfg.description.given() && cfg.perturbation.enabled()) {
     top.fail("perturbation", "expected no perturbation with arm.description: it scales the two-link arm's masses and lengths");
@@ -335,7 +375,10 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   }
 
   MapReader joint_task = top.child("joint_task");
-  if (cfg.description.given()) {
+  if (cfg.cartesian.given && top.has("joint_task")) {
+    top.fail("joint_task", "expected no joint_task with task.path: the reference is that path, placed by task.placement");
+  }
+  if (cfg.description.given() && !cfg.cartesian.given) {
     joint_task_section().read(joint_task, cfg.description);
     for (const char* key : {"from", "to"}) {
       if (!joint_task.has(key)) {
@@ -356,6 +399,7 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   sim_section().read(sim, cfg.sim);
   check_run_size(cfg, top, task, sim);
   sim.finish();
+  if (cfg.cartesian.given) check_cartesian_task(cfg, task);
 
   MapReader ctl = top.child("controller");
   // The joint count decides which CMAC input signals exist and their defaults (forward_cmac).
@@ -391,8 +435,13 @@ std::string to_yaml(const ExperimentConfig& c) {
     perturbation_section().write(c.perturbation, "  ", s);
   }
   line("task:");
+  if (c.cartesian.given && c.path.kind == PathKind::square) line("  path: square");  // it selects the reference
   s += path_yaml(c.path, c.task, c.path_schedule, "  ");
-  if (c.description.given()) {  // nothing for the two-link configs: their resolved YAML is unchanged
+  if (c.cartesian.given) {
+    line("  placement:");
+    placement_section().write(c.cartesian, "    ", s);
+  }
+  if (c.description.given() && !c.cartesian.given) {  // nothing for the two-link configs: their resolved YAML is unchanged
     line("joint_task:");
     joint_task_section().write(c.description, "  ", s);
   }

@@ -19,6 +19,7 @@
 #include "fdcmac/experiment/description_config.hpp"
 #include "fdcmac/model/plant_config.hpp"
 #include "fdcmac/task/path_config.hpp"
+#include "fdcmac/task/path_placement_config.hpp"
 #include "fdcmac/task/square_task.hpp"
 #include "fdcmac/model/types.hpp"
 #include "fdcmac/io/config_schema.hpp"
@@ -56,6 +57,7 @@ struct ExperimentConfig {
   ControllerSection controller;  // controller.type and every registered controller's config
   OutputConfig output;
   DescriptionConfig description;  // arm.description, model.description, joint_task (n-joint arms)
+  CartesianTaskConfig cartesian;  // with arm.description: task.path given and task.placement
 
   ArmParams plant() const;                  // arm (perturbed, if so configured) with payload added to m2
   ArmParams nominal_model() const;          // model (perturbed, if so configured): what the controller knows

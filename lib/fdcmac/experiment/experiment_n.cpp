@@ -7,8 +7,14 @@
 #include "fdcmac/model/plant_n.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
 #include "fdcmac/sim/simulator_n.hpp"
+#include "fdcmac/task/path_placement_config.hpp"
 
 namespace fdcmac {
+
+std::unique_ptr<CartesianJointReference> make_cartesian_reference(const ExperimentConfig& config, const ArmDynamics& arm) {
+  return std::make_unique<CartesianJointReference>(arm, make_plane_path(config.path, config.task), config.cartesian.placement,
+                                                   config.path.limits, config.sim.dt);
+}
 
 ExperimentResult run_experiment_n(const ExperimentConfig& config) {
   const auto start = std::chrono::steady_clock::now();
@@ -18,11 +24,18 @@ ExperimentResult run_experiment_n(const ExperimentConfig& config) {
   const std::unique_ptr<UrdfArm> arm = UrdfArm::from_file(d.arm, g);
   const std::unique_ptr<UrdfArm> nominal = UrdfArm::from_file(d.model.empty() ? d.arm : d.model, g);
   const PlantN plant(arm->with_payload(config.payload));
-  const JointTask task = d.task(12.0 * config.task.section_time);
+  // The reference: joint_task, or task.path placed in the workspace (the arm's kinematics,
+  // which the payload does not change).
+  std::unique_ptr<JointReferenceSource> task;
+  if (config.cartesian.given) {
+    task = make_cartesian_reference(config, *arm);
+  } else {
+    task = std::make_unique<JointTask>(d.task(12.0 * config.task.section_time));
+  }
   std::unique_ptr<ControllerN> controller =
       config.controller.make_n(ControllerSettingN{&plant.arm(), nominal.get(), config.sim.control_period});
   ExperimentResult result;
-  result.simulation = simulate_n(plant, task, *controller, simulation_options(config));
+  result.simulation = simulate_n(plant, *task, *controller, simulation_options(config));
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.started_utc = started_utc;
   return result;

@@ -267,7 +267,7 @@ void with_kind(C& path, F&& f) {
 // Reads `path` and the chosen kind's keys (the square's into *square when given), then builds
 // the path on `arm` and checks it: a constructor's complaint is blamed on the kind's main key,
 // check_path's (reach, singularity, limits) on `path`.
-void read_kind(MapReader& r, PathConfig& path, SquareTaskParams* square, const ArmParams& arm) {
+void read_kind(MapReader& r, PathConfig& path, SquareTaskParams* square, const ArmParams& arm, bool check_on_arm = true) {
   std::vector<std::string> allowed;
   for (const auto& n : kind_names()) allowed.push_back(n.first);
   const std::string name = r.choice("path", path_kind_name(path.kind), allowed);
@@ -281,7 +281,11 @@ void read_kind(MapReader& r, PathConfig& path, SquareTaskParams* square, const A
   with_kind(path, [&](const auto& section, auto& params) { section.read(r, params); });
   limits_section().read(r, path.limits);
   try {
-    make_path(path, SquareTaskParams{}, arm);
+    if (check_on_arm) {
+      make_path(path, SquareTaskParams{}, arm);
+    } else {
+      make_unchecked_path(path, arm);
+    }
   } catch (const std::invalid_argument& e) {
     r.fail(blamed_key(path.kind), e.what());
   } catch (const std::domain_error& e) {
@@ -329,8 +333,8 @@ std::string path_kind_name(PathKind kind) {
   return "?";
 }
 
-void read_path(MapReader& r, PathConfig& path, SquareTaskParams& square, const ArmParams& arm) {
-  read_kind(r, path, &square, arm);
+void read_path(MapReader& r, PathConfig& path, SquareTaskParams& square, const ArmParams& arm, bool check_on_arm) {
+  read_kind(r, path, &square, arm, check_on_arm);
 }
 
 std::string path_schedule_source(std::size_t index) { return fmt::format("task.path_schedule.{}", index); }
@@ -425,22 +429,26 @@ double path_lap_time(const PathConfig& path, const SquareTaskParams& square) {
   return 0.0;
 }
 
-std::unique_ptr<Path> make_path(const PathConfig& path, const SquareTaskParams& square, const ArmParams& arm) {
-  std::unique_ptr<Path> out;
+std::unique_ptr<Path> make_unchecked_path(const PathConfig& path, const ArmParams& arm) {
   switch (path.kind) {
-    case PathKind::square: return std::make_unique<SquareTask>(square, arm);  // checks itself
-    case PathKind::circle: out = std::make_unique<CirclePath>(path.circle, arm); break;
-    case PathKind::figure_eight: out = std::make_unique<FigureEightPath>(path.figure_eight, arm); break;
-    case PathKind::polygon: out = std::make_unique<PolygonPath>(path.polygon, arm); break;
-    case PathKind::waypoints: out = std::make_unique<WaypointsPath>(path.waypoints, arm); break;
-    case PathKind::file: out = std::make_unique<FilePath>(path.file, arm); break;
-    case PathKind::joint_sinusoids: out = std::make_unique<JointSinusoidsPath>(path.joint_sinusoids, arm); break;
+    case PathKind::circle: return std::make_unique<CirclePath>(path.circle, arm);
+    case PathKind::figure_eight: return std::make_unique<FigureEightPath>(path.figure_eight, arm);
+    case PathKind::polygon: return std::make_unique<PolygonPath>(path.polygon, arm);
+    case PathKind::waypoints: return std::make_unique<WaypointsPath>(path.waypoints, arm);
+    case PathKind::file: return std::make_unique<FilePath>(path.file, arm);
+    case PathKind::joint_sinusoids: return std::make_unique<JointSinusoidsPath>(path.joint_sinusoids, arm);
     case PathKind::random: {
       RandomPathParams r = path.random;
-      out = std::make_unique<WaypointsPath>(random_waypoints(r), arm);
-      break;
+      return std::make_unique<WaypointsPath>(random_waypoints(r), arm);
     }
+    case PathKind::square: break;
   }
+  throw std::invalid_argument("make_unchecked_path: the square checks itself (SquareTask)");
+}
+
+std::unique_ptr<Path> make_path(const PathConfig& path, const SquareTaskParams& square, const ArmParams& arm) {
+  if (path.kind == PathKind::square) return std::make_unique<SquareTask>(square, arm);  // checks itself
+  std::unique_ptr<Path> out = make_unchecked_path(path, arm);
   check_path(*out, path.limits);
   return out;
 }

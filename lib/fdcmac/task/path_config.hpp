@@ -57,8 +57,9 @@ std::string path_kind_name(PathKind kind);
 // Reads `path` and the chosen kind's keys from the `task:` mapping: the square's into `square`,
 // another's into `path` (a file path's CSV is read here, relative to the config file; its errors
 // name the file, data row, line and column) and checks that one on `arm` (check_path). The
-// caller checks the square and finishes `r`.
-void read_path(MapReader& r, PathConfig& path, SquareTaskParams& square, const ArmParams& arm);
+// caller checks the square and finishes `r`. With check_on_arm false (an n-joint arm, whose
+// reference checks the path on its own arm) only the kind's parameters are checked.
+void read_path(MapReader& r, PathConfig& path, SquareTaskParams& square, const ArmParams& arm, bool check_on_arm = true);
 // Reads `path_schedule`: entries in increasing from_iteration (≥ 2), each path checked on `arm`
 // and with the lap time `lap_time` of the first path. A random entry without its own `seed`
 // draws with random_seed(K), K its index from 0.
@@ -80,5 +81,7 @@ double path_lap_time(const PathConfig& path, const SquareTaskParams& square);
 // Builds the path; for a kind other than the square also checks it (check_path). Throws
 // std::invalid_argument or std::domain_error (the check's message) when it is not trackable.
 std::unique_ptr<Path> make_path(const PathConfig& path, const SquareTaskParams& square, const ArmParams& arm);
+// The same for a kind other than the square, without check_path (its constructor's checks only).
+std::unique_ptr<Path> make_unchecked_path(const PathConfig& path, const ArmParams& arm);
 
 }  // namespace fdcmac

@@ -1,0 +1,82 @@
+// CartesianJointReference: a Cartesian path (the square of SPEC §2 or any path of the library,
+// task/path.hpp) placed in an n-joint arm's workspace (task/path_placement.hpp) with a fixed tool
+// orientation, as the joint reference the n-joint simulator follows (issue 15 item 4):
+//   qd = IK(p_base, R_tool)        analytic for a planar arm of 2 or 3 joints (task/arm_ik.hpp:
+//                                  two joints hold the point only, three also the tool yaw),
+//                                  damped least squares for six joints, warm-started along the lap
+//                                  from `start`, each sample to `ik_tolerance` (m, rad)
+//   q̇d = J_r⁻¹ ẋ_r,   q̈d = J_r⁻¹ (ẍ_r − (J̇ q̇d)_r)
+// where _r keeps the task rows of the geometric Jacobian (vx vy; vx vy ωz; all six) and
+// ẋ = [ṗ; 0], ẍ = [p̈; 0] (fixed orientation: ω = ω̇ = 0). J_r is square, so J_r⁻¹ = J⁺.
+// Tabulated once at construction at N = lap / sample_period points (sample_period: the plant
+// step, at which the simulator asks; at most 2^17 points, then lap / 2^17): a sample time is a
+// look-up, any other t is solved from the nearest sample (the same branch). Joint angles are
+// continued along the lap (an analytic angle is taken within π of the previous sample's), so q(t)
+// is continuous; the lap must close: the solution after the last sample, back at the first point,
+// must be the first sample's (else the path winds around a joint or changes branch).
+// Every sample is checked at construction: on the arm's plane (planar arms), reachable, the IK
+// converged, σ_min(J_r) ≥ min_singular_value, |ṗ| ≤ max_speed, |p̈| ≤ max_accel, and the FK of qd
+// back on the placed point within ik_tolerance; the first failure throws std::domain_error
+// "at t = … s, p = (x, y, z) m (path point (u, v) m): why".
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fdcmac/model/arm_dynamics.hpp"
+#include "fdcmac/task/arm_ik.hpp"
+#include "fdcmac/task/joint_reference_n.hpp"
+#include "fdcmac/task/path.hpp"
+#include "fdcmac/task/path_check.hpp"
+#include "fdcmac/task/path_placement.hpp"
+
+namespace fdcmac {
+
+class CartesianJointReference final : public JointReferenceSource {
+ public:
+  enum class Ik { analytic_planar, numerical };
+
+  // Keeps a reference to `arm` (which must outlive this). Throws std::invalid_argument for an
+  // arm without an IK here (neither planar with 2 or 3 joints nor six joints), a tool orientation
+  // a planar three-joint arm cannot hold (not a rotation about z), a `start` of the wrong length
+  // or a bad sample_period / tolerance; std::domain_error for the first bad sample (above).
+  CartesianJointReference(const ArmDynamics& arm, std::unique_ptr<Path> path, const PathPlacement& placement,
+                          const PathLimits& limits, double sample_period);
+
+  int joints() const override { return arm_.joints(); }
+  double lap_time() const override { return lap_; }
+  JointReferenceN at(double t) const override;
+
+  Ik ik() const { return ik_; }
+  std::size_t samples() const { return table_.size(); }
+  // The placed Cartesian reference at t (base frame).
+  PlacedPoint cartesian(double t) const;
+  // The task Jacobian J_r(q) (rows above).
+  MatX task_jacobian(const VecX& q) const;
+  // Smallest σ of J_r over the tabulated lap.
+  double min_singular_value() const { return min_sigma_; }
+
+ private:
+  // The exact reference at lap time tl, its angles continued from `near` (none: the first
+  // sample, started from `start` or taken in (−π, π]); σ_min(J_r) into *sigma. Throws
+  // std::domain_error "why".
+  JointReferenceN solve(double tl, const VecX* near, double* sigma = nullptr) const;
+
+  const ArmDynamics& arm_;
+  std::unique_ptr<Path> path_;
+  PathPlacement placement_;
+  PathLimits limits_;
+  Ik ik_ = Ik::numerical;
+  std::optional<PlanarArm> planar_;
+  Eigen::Matrix3d tool_R_;
+  double tool_yaw_ = 0.0;
+  std::vector<int> rows_;
+  double lap_ = 0.0;
+  double step_ = 0.0;  // s between samples
+  std::vector<JointReferenceN> table_;
+  double min_sigma_ = 0.0;
+};
+
+}  // namespace fdcmac

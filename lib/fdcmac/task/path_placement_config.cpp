@@ -1,0 +1,123 @@
+// `task.placement:` and the plane path of an n-joint Cartesian reference (path_placement_config.hpp).
+#include "fdcmac/task/path_placement_config.hpp"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "fdcmac/task/polygon_path.hpp"
+
+namespace fdcmac {
+namespace {
+
+using C = CartesianTaskConfig;
+
+std::string vector_text(const double* v, std::size_t n) {
+  std::vector<std::string> items;
+  for (std::size_t i = 0; i < n; ++i) items.push_back(number_text(v[i]));
+  return fmt::format("[{}]", fmt::join(items, ", "));
+}
+
+// A 3-vector key of the placement.
+template <class F>
+auto triple_reader(const char* key, F member) {
+  return [key, member](MapReader& r, C& c) {
+    Eigen::Vector3d& v = member(c.placement);
+    const std::vector<double> read = r.numbers(key, {v(0), v(1), v(2)}, 3);
+    v = Eigen::Vector3d(read[0], read[1], read[2]);
+  };
+}
+
+bool planar_count(const C& c) { return c.joints == 2 || c.joints == 3; }
+
+}  // namespace
+
+const ConfigSection<CartesianTaskConfig>& placement_section() {
+  static const ConfigSection<C> section = [] {
+    ConfigSection<C> s;
+    s.custom("origin", {"where the path's plane origin (its point [0, 0]) lies in the arm's base frame `[x, y, z]`", "m"}, "any",
+             triple_reader("origin", [](PathPlacement& p) -> Eigen::Vector3d& { return p.origin; }),
+             [](const C& c) { return vector_text(c.placement.origin.data(), 3); });
+    s.custom("rotation", {"orientation of the path's plane in the base frame `[roll, pitch, yaw]`, R = Rz(yaw) Ry(pitch) "
+                          "Rx(roll): a path point [x, y] is at origin + R [x, y, 0]", "rad"}, "any",
+             triple_reader("rotation", [](PathPlacement& p) -> Eigen::Vector3d& { return p.rotation; }),
+             [](const C& c) { return vector_text(c.placement.rotation.data(), 3); });
+    s.custom("tool_orientation", {"the fixed orientation of the tool frame in the base frame along the whole path "
+                                  "`[roll, pitch, yaw]` (as `rotation`); a planar three-joint arm holds `[0, 0, yaw]` only", "rad"},
+             "3 or 6 joints (a two-joint arm cannot hold one)",
+             [](MapReader& r, C& c) {
+               if (c.joints == 2 && r.has("tool_orientation")) {
+                 r.fail("tool_orientation", "expected no tool_orientation on a two-joint arm: the point alone fixes its pose");
+               }
+               triple_reader("tool_orientation", [](PathPlacement& p) -> Eigen::Vector3d& { return p.tool_orientation; })(r, c);
+             },
+             [](const C& c) { return vector_text(c.placement.tool_orientation.data(), 3); })
+        .when([](const C& c) { return c.joints != 2; });
+    s.custom("elbow", {"planar arms (analytic IK): the sign of the elbow angle between links 1 and 2 (q2 on an arm "
+                       "without offsets); `negative` is the thesis's branch q2 ∈ [−π, 0]"},
+             "`negative`, `positive`; 2 or 3 joints",
+             [](MapReader& r, C& c) {
+               if (!planar_count(c) && r.has("elbow")) {
+                 r.fail("elbow", fmt::format("expected no elbow on a {}-joint arm: its numerical IK takes the branch of `start`", c.joints));
+               }
+               c.placement.elbow_positive = r.choice("elbow", c.placement.elbow_positive ? "positive" : "negative",
+                                                     {"negative", "positive"}) == "positive";
+             },
+             [](const C& c) { return std::string(c.placement.elbow_positive ? "positive" : "negative"); })
+        .when(planar_count);
+    s.custom("start", {"six-joint arms (numerical IK): the joint angles the damped-least-squares IK starts from at the first "
+                       "point; the lap is solved from there along the path, so this picks the branch", "rad"},
+             "6 numbers; 6 joints",
+             [](MapReader& r, C& c) {
+               if (c.joints != 6) {
+                 if (r.has("start")) {
+                   r.fail("start", fmt::format("expected no start on a {}-joint arm: its analytic IK takes the branch of `elbow`", c.joints));
+                 }
+                 return;
+               }
+               if (!r.has("start")) r.fail("start", "expected the IK's start guess: 6 joint angles (it picks the branch)");
+               c.placement.start = r.numbers("start", {}, 6);
+             },
+             [](const C& c) { return vector_text(c.placement.start.data(), c.placement.start.size()); })
+        .when([](const C& c) { return c.joints == 6; })
+        .default_is("required with 6 joints");
+    s.custom("ik_tolerance", {"every sample's tool pose error after the IK: position (m) and orientation (rad) each at most this"},
+             "(0, 1e-3]",
+             [](MapReader& r, C& c) {
+               c.placement.ik_tolerance = r.number("ik_tolerance", c.placement.ik_tolerance, NumberRange::closed(0.0, 1e-3));
+               if (!(c.placement.ik_tolerance > 0.0)) r.fail("ik_tolerance", "expected a tolerance > 0");
+             },
+             [](const C& c) { return number_text(c.placement.ik_tolerance); });
+    s.custom("min_singular_value", {"singularity margin: the smallest singular value of the task Jacobian (rows vx vy; vx vy ωz; "
+                                    "all six) allowed anywhere on the path (m/rad, or 1 for the ω rows)"},
+             "≥ 0",
+             [](MapReader& r, C& c) {
+               c.placement.min_singular_value =
+                   r.number("min_singular_value", c.placement.min_singular_value, NumberRange::non_negative());
+             },
+             [](const C& c) { return number_text(c.placement.min_singular_value); });
+    return s;
+  }();
+  return section;
+}
+
+std::unique_ptr<Path> make_plane_path(const PathConfig& path, const SquareTaskParams& square) {
+  const ArmParams any_arm;  // a CartesianPath holds a two-link arm for its joint(); only cartesian() is used here
+  if (path.kind == PathKind::joint_sinusoids) {
+    throw std::invalid_argument("joint_sinusoids is a joint-space path of the two-link arm: an arm from a description "
+                                "takes joint_task for a joint-space lap");
+  }
+  if (path.kind != PathKind::square) return make_unchecked_path(path, any_arm);
+  // The square (square_task.cpp): from centre − (side/2, side/2), sides +x +y −x −y (ccw) or
+  // +y +x −y −x (cw); as a polygon, each side has a = side / (2T²) = accel.
+  const double h = 0.5 * square.side;
+  const Vec2 c = square.center;
+  PolygonParams polygon;
+  polygon.section_time = square.section_time;
+  polygon.corners = square.counter_clockwise
+                        ? std::vector<Vec2>{c + Vec2(-h, -h), c + Vec2(h, -h), c + Vec2(h, h), c + Vec2(-h, h)}
+                        : std::vector<Vec2>{c + Vec2(-h, -h), c + Vec2(-h, h), c + Vec2(h, h), c + Vec2(h, -h)};
+  return std::make_unique<PolygonPath>(polygon, any_arm);
+}
+
+}  // namespace fdcmac

@@ -1,0 +1,242 @@
+// Tests of the Cartesian references for n-joint arms (task/arm_ik, task/path_placement,
+// task/cartesian_joint_reference): the analytic planar IK against an independent closed-form FK,
+// the two-link URDF arm on the thesis square against the closed-form SquareJointReference (≤ 1e-9),
+// the three-link and UR5 references by finite differences of q(t) against q̇d, q̈d and by the FK
+// of q(t) against the placed path, and the load-time rejections (first bad time and point).
+#include "fdcmac/task/cartesian_joint_reference.hpp"
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "fdcmac/model/types.hpp"
+#include "fdcmac/model/urdf_arm.hpp"
+#include "fdcmac/task/circle_path.hpp"
+#include "fdcmac/task/path_placement_config.hpp"
+#include "fdcmac/task/square_joint_reference.hpp"
+#include "robot_files.hpp"
+
+using Catch::Matchers::Contains;
+using Catch::Matchers::WithinAbs;
+using fdcmac::CartesianJointReference;
+using fdcmac::PathPlacement;
+using fdcmac::VecX;
+
+namespace {
+
+std::unique_ptr<fdcmac::UrdfArm> cjr_arm(const char* file) {
+  return fdcmac::UrdfArm::from_file(fdcmac::test::robot(file), Eigen::Vector3d::Zero());
+}
+
+std::unique_ptr<fdcmac::Path> cjr_square(const fdcmac::SquareTaskParams& square) {
+  return fdcmac::make_plane_path(fdcmac::PathConfig{}, square);
+}
+
+std::unique_ptr<fdcmac::Path> cjr_circle(Eigen::Vector2d center, double radius, double period) {
+  fdcmac::CircleParams c;
+  c.center = center;
+  c.radius = radius;
+  c.period = period;
+  return std::make_unique<fdcmac::CirclePath>(c, fdcmac::ArmParams{});
+}
+
+fdcmac::SquareTaskParams cjr_centred(double x, double y) {
+  fdcmac::SquareTaskParams s;
+  s.center = Eigen::Vector2d(x, y);
+  return s;
+}
+
+// The independent planar FK: p = Σ l_i (cos θ_i, sin θ_i), θ_i = q_1 + … + q_i (the shipped
+// planar arms have no offsets and their base at the origin).
+Eigen::Vector2d cjr_planar_fk(const std::vector<double>& l, const VecX& q) {
+  Eigen::Vector2d p = Eigen::Vector2d::Zero();
+  double theta = 0.0;
+  for (std::size_t i = 0; i < l.size(); ++i) {
+    theta += q(static_cast<Eigen::Index>(i));
+    p += l[i] * Eigen::Vector2d(std::cos(theta), std::sin(theta));
+  }
+  return p;
+}
+
+// Central differences of q(t) and q̇d(t) against q̇d(t), q̈d(t) at t (inside a smooth piece), and
+// the FK of q(t) against the placed path. With h = 1e-4 s the truncation error is h²/6·|q⃛| ≲ 1e-8
+// rad/s and the rounding 1e-16/h ≈ 1e-12; the bounds are 1e-6 (q̇) and 1e-5 (q̈, its rounding is
+// |q̇|·1e-16/h on top of the IK tolerance 1e-10/h ≈ 1e-6 for the numerical IK).
+void cjr_check_consistency(const CartesianJointReference& ref, const fdcmac::ArmDynamics& arm, double t,
+                           const Eigen::Matrix3d* tool) {
+  CAPTURE(t);
+  const double h = 1e-4;
+  const fdcmac::JointReferenceN r = ref.at(t), a = ref.at(t + h), b = ref.at(t - h);
+  const VecX dq_fd = (a.q - b.q) / (2.0 * h);
+  const VecX ddq_fd = (a.dq - b.dq) / (2.0 * h);
+  CAPTURE(r.q.transpose(), r.dq.transpose(), dq_fd.transpose(), r.ddq.transpose(), ddq_fd.transpose());
+  CHECK((dq_fd - r.dq).cwiseAbs().maxCoeff() < 1e-6);
+  CHECK((ddq_fd - r.ddq).cwiseAbs().maxCoeff() < 1e-5);
+  const Eigen::Isometry3d pose = arm.tool_pose(r.q);
+  CHECK((pose.translation() - ref.cartesian(t).p).norm() < 1e-10);
+  if (tool != nullptr) CHECK(Eigen::AngleAxisd(*tool * pose.linear().transpose()).angle() < 1e-10);
+  // The Cartesian velocity and acceleration: J q̇ = [ṗ; 0], J q̈ + J̇ q̇ = [p̈; 0] in the task rows.
+  const fdcmac::PlacedPoint x = ref.cartesian(t);
+  const VecX v = arm.jacobian(r.q) * r.dq;
+  const VecX acc = arm.jacobian(r.q) * r.ddq + arm.jacobian_dot_times_dq(r.q, r.dq);
+  CHECK((v.head<3>() - x.dp).norm() < 1e-12);
+  CHECK((acc.head<3>() - x.ddp).norm() < 1e-11);
+  if (tool != nullptr) {
+    CHECK(v.tail<3>().norm() < 1e-12);
+    CHECK(acc.tail<3>().norm() < 1e-11);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("rpy_rotation is Rz(yaw) Ry(pitch) Rx(roll)", "[cartesian_joint_reference]") {
+  // Hand values: yaw π/2 turns x into y; pitch π/2 turns z into x; roll π/2 turns y into z.
+  const double h = fdcmac::kPi / 2;
+  CHECK((fdcmac::rpy_rotation({0, 0, h}) * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm() < 1e-15);
+  CHECK((fdcmac::rpy_rotation({0, h, 0}) * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitX()).norm() < 1e-15);
+  CHECK((fdcmac::rpy_rotation({h, 0, 0}) * Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitZ()).norm() < 1e-15);
+  // Order: roll first, then pitch, then yaw (about fixed axes): x →(roll) x →(pitch π/2) −z →(yaw) −z.
+  CHECK((fdcmac::rpy_rotation({h, h, h}) * Eigen::Vector3d::UnitX() + Eigen::Vector3d::UnitZ()).norm() < 1e-15);
+  // The placement: [x, y] ↦ origin + R [x, y, 0].
+  PathPlacement p;
+  p.origin = {0.1, 0.2, 0.3};
+  p.rotation = {h, 0, 0};  // the path's plane becomes the base's x–z plane
+  const fdcmac::PlacedPoint x = fdcmac::place(p, fdcmac::CartesianReference{{1, 2}, {3, 4}, {5, 6}});
+  CHECK((x.p - Eigen::Vector3d(1.1, 0.2, 2.3)).norm() < 1e-15);
+  CHECK((x.dp - Eigen::Vector3d(3, 0, 4)).norm() < 1e-15);
+  CHECK((x.ddp - Eigen::Vector3d(5, 0, 6)).norm() < 1e-15);
+}
+
+TEST_CASE("PlanarArm reads the shipped planar arms and inverts their FK", "[cartesian_joint_reference]") {
+  std::string why;
+  const auto three = fdcmac::PlanarArm::from(*cjr_arm("three_link_planar.urdf"), why);
+  REQUIRE(three);
+  CHECK_THAT(three->length(0), WithinAbs(0.5, 1e-15));
+  CHECK_THAT(three->length(1), WithinAbs(0.4, 1e-15));
+  CHECK_THAT(three->length(2), WithinAbs(0.3, 1e-15));
+  const auto two = fdcmac::PlanarArm::from(*cjr_arm("two_link.urdf"), why);
+  REQUIRE(two);
+  CHECK_THAT(two->length(0), WithinAbs(1.0, 1e-15));
+  CHECK_FALSE(fdcmac::PlanarArm::from(*cjr_arm("ur5.urdf"), why));
+  CHECK_THAT(why, Contains("2 or 3 joints"));
+
+  // IK then the independent FK: the point, the tool angle θ3 = φ, the elbow's sign.
+  for (bool positive : {false, true}) {
+    for (const auto& [x, y, phi] : {std::tuple{0.6, 0.5, 0.3}, std::tuple{-0.2, 0.7, 2.0}, std::tuple{0.4, -0.3, -1.0}}) {
+      CAPTURE(positive, x, y, phi);
+      const VecX q = three->solve({x, y}, phi, positive);
+      CHECK((cjr_planar_fk({0.5, 0.4, 0.3}, q) - Eigen::Vector2d(x, y)).norm() < 1e-14);
+      CHECK_THAT(std::remainder(q.sum() - phi, 2 * fdcmac::kPi), WithinAbs(0.0, 1e-14));
+      CHECK((std::sin(q(1)) > 0) == positive);
+    }
+  }
+  CHECK_THROWS_WITH(three->solve({2.0, 0.0}, 0.0, false), Contains("out of reach"));
+}
+
+TEST_CASE("The two-link URDF arm on the thesis square agrees with SquareJointReference to 1e-9", "[cartesian_joint_reference]") {
+  const auto arm = cjr_arm("two_link.urdf");
+  for (bool ccw : {true, false}) {
+    CAPTURE(ccw);
+    fdcmac::SquareTaskParams params;
+    params.counter_clockwise = ccw;
+    const fdcmac::SquareTask square(params, fdcmac::ArmParams{});
+    const fdcmac::SquareJointReference closed(square);
+    const CartesianJointReference ref(*arm, cjr_square(params), PathPlacement{}, fdcmac::PathLimits{}, 1e-3);
+    CHECK(ref.ik() == CartesianJointReference::Ik::analytic_planar);
+    CHECK(ref.samples() == 12000);
+    CHECK(ref.lap_time() == closed.lap_time());
+    double worst = 0.0;
+    // Every tabulated sample, the samples of a later lap, and times between samples (solved).
+    for (int k = 0; k < 12000; k += 7) {
+      for (double t : {k * 1e-3, 12.0 * 3 + k * 1e-3, k * 1e-3 + 3.3e-4}) {
+        const fdcmac::JointReferenceN a = ref.at(t), b = closed.at(t);
+        worst = std::max({worst, (a.q - b.q).cwiseAbs().maxCoeff(), (a.dq - b.dq).cwiseAbs().maxCoeff(),
+                          (a.ddq - b.ddq).cwiseAbs().maxCoeff()});
+      }
+    }
+    CAPTURE(worst);
+    CHECK(worst <= 1e-9);
+  }
+}
+
+TEST_CASE("Three-link planar arm: the square and a circle with a fixed tool angle", "[cartesian_joint_reference]") {
+  const auto arm = cjr_arm("three_link_planar.urdf");
+  PathPlacement p;
+  p.tool_orientation = {0, 0, 0.6};
+  fdcmac::SquareTaskParams square;
+  square.center = {0.55, 0.45};
+  const CartesianJointReference ref(*arm, cjr_square(square), p, fdcmac::PathLimits{}, 1e-3);
+  REQUIRE(ref.ik() == CartesianJointReference::Ik::analytic_planar);
+  const Eigen::Matrix3d tool = fdcmac::rpy_rotation(p.tool_orientation);
+  // Inside the sections (the square's p̈ jumps at their ends), on and off the samples.
+  for (double t : {0.5, 1.5, 2.5004, 4.25, 7.77, 11.5}) cjr_check_consistency(ref, *arm, t, &tool);
+  // The elbow-down (negative) branch throughout the lap.
+  for (int k = 0; k < 12000; k += 100) CHECK(ref.at(k * 1e-3).q(1) < 0.0);
+
+  p.elbow_positive = true;
+  const CartesianJointReference up(*arm, cjr_circle({0.5, 0.4}, 0.1, 6.0), p, fdcmac::PathLimits{}, 1e-3);
+  for (double t : {0.3, 1.7, 3.00005, 5.9}) cjr_check_consistency(up, *arm, t, &tool);
+  for (int k = 0; k < 6000; k += 100) CHECK(up.at(k * 1e-3).q(1) > 0.0);
+}
+
+TEST_CASE("UR5: damped least squares along the square, tool pointing down", "[cartesian_joint_reference]") {
+  const auto arm = cjr_arm("ur5.urdf");
+  PathPlacement p;
+  p.origin = {0.45, 0.1, 0.3};
+  p.tool_orientation = {fdcmac::kPi, 0, 0};
+  p.start = {0.3, -1.2, 1.6, -1.9, -1.57, 0.0};
+  fdcmac::SquareTaskParams square;
+  square.center = {0, 0};
+  const CartesianJointReference ref(*arm, cjr_square(square), p, fdcmac::PathLimits{}, 1e-3);
+  REQUIRE(ref.ik() == CartesianJointReference::Ik::numerical);
+  const Eigen::Matrix3d tool = fdcmac::rpy_rotation(p.tool_orientation);
+  for (double t : {0.5, 1.5, 2.5004, 4.25, 7.77, 11.5}) cjr_check_consistency(ref, *arm, t, &tool);
+  // The branch of `start`: the solution stays near it (no joint moves by more than 1 rad).
+  for (int k = 0; k < 12000; k += 100) {
+    const VecX q = ref.at(k * 1e-3).q;
+    CHECK((q - Eigen::Map<const VecX>(p.start.data(), 6)).cwiseAbs().maxCoeff() < 1.0);
+  }
+  // A vertical plane (the x–z plane through the origin) works as well.
+  p.rotation = {fdcmac::kPi / 2, 0, 0};
+  const CartesianJointReference vertical(*arm, cjr_circle({0, 0}, 0.08, 6.0), p, fdcmac::PathLimits{}, 1e-3);
+  for (double t : {0.3, 1.7, 3.00005, 5.9}) cjr_check_consistency(vertical, *arm, t, &tool);
+}
+
+TEST_CASE("Unreachable, singular, off-plane and winding paths are refused at the first bad sample", "[cartesian_joint_reference]") {
+  const auto two = cjr_arm("two_link.urdf");
+  const auto three = cjr_arm("three_link_planar.urdf");
+  const auto ur5 = cjr_arm("ur5.urdf");
+  const fdcmac::PathLimits limits;
+  fdcmac::SquareTaskParams far;
+  far.center = {0, 3.0};
+  CHECK_THROWS_WITH(CartesianJointReference(*two, cjr_square(far), PathPlacement{}, limits, 1e-3),
+                    Contains("at t = 0 s, p = (") && Contains("out of reach"));
+  // The square's far corner at 1.99 m: |sin q2| ≈ 0.2 there, so σ_min of J ≈ 0.1 < 0.2.
+  fdcmac::SquareTaskParams edge;
+  edge.center = {0, 1.89};
+  PathPlacement strict;
+  strict.min_singular_value = 0.2;
+  CHECK_THROWS_WITH(CartesianJointReference(*two, cjr_square(edge), strict, limits, 1e-3), Contains("too near a singularity"));
+  PathPlacement lifted;
+  lifted.origin = {0, 0, 0.01};
+  CHECK_THROWS_WITH(CartesianJointReference(*three, cjr_square(cjr_centred(0.55, 0.45)), lifted, limits, 1e-3),
+                    Contains("at t = 0 s") && Contains("not in the arm's plane z = 0 m"));
+  // A circle around the base: joint 1 gains 2π over the lap.
+  CHECK_THROWS_WITH(CartesianJointReference(*three, cjr_circle({0, 0}, 0.5, 8.0), PathPlacement{}, limits, 1e-3),
+                    Contains("at t = 8 s") && Contains("the lap does not close: joint 1"));
+  PathPlacement tilted;
+  tilted.tool_orientation = {0.1, 0, 0};
+  CHECK_THROWS_AS(CartesianJointReference(*three, cjr_square(cjr_centred(0.55, 0.45)), tilted, limits, 1e-3), std::invalid_argument);
+  PathPlacement ur5_far;
+  ur5_far.origin = {1.2, 0, 0.3};
+  ur5_far.tool_orientation = {fdcmac::kPi, 0, 0};
+  ur5_far.start = {0.3, -1.2, 1.6, -1.9, -1.57, 0.0};
+  fdcmac::SquareTaskParams at_origin;
+  at_origin.center = {0, 0};
+  CHECK_THROWS_WITH(CartesianJointReference(*ur5, cjr_square(at_origin), ur5_far, limits, 1e-3),
+                    Contains("at t = 0 s") && Contains("the IK did not converge"));
+  ur5_far.start.pop_back();
+  CHECK_THROWS_AS(CartesianJointReference(*ur5, cjr_square(at_origin), ur5_far, limits, 1e-3), std::invalid_argument);
+}

@@ -1,0 +1,142 @@
+// Tests of `task.placement` and the choice of reference for an arm from a description
+// (task/path_placement_config, experiment/experiment_config, experiment/experiment_n): task.path
+// selects the Cartesian reference, its keys are read strictly and written back (round trip), bad
+// placements and untrackable paths are refused at load with the place, the key and the first bad
+// sample, and computed torque with the real model tracks the example squares to micrometres.
+#include "fdcmac/task/path_placement_config.hpp"
+
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "fdcmac/experiment/experiment.hpp"
+#include "fdcmac/experiment/experiment_config.hpp"
+#include "fdcmac/io/config_error.hpp"
+#include "fdcmac/io/yaml_reader.hpp"
+
+using Catch::Matchers::Contains;
+using fdcmac::ConfigError;
+using fdcmac::ExperimentConfig;
+
+namespace {
+
+const std::string kPlacementSource = std::string(FDCMAC_SOURCE_DIR) + "/configs/examples/inline.yaml";
+
+ExperimentConfig placement_parse(const std::string& text) {
+  return fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(text, kPlacementSource), "inline");
+}
+
+const std::string kThreeLinkSquare =
+    "arm: {description: ../robots/three_link_planar.urdf}\n"
+    "task: {path: square, center: [0.55, 0.45], placement: {tool_orientation: [0, 0, 0.6]}}\n"
+    "controller: {type: computed_torque, gain: 5}\n";
+
+const std::string kUr5 = "arm: {description: ../robots/ur5.urdf}\ncontroller: {type: computed_torque, gain: 5}\n";
+
+// The column `name` of lap `row` (0-based) of a per-lap table.
+double placement_column(const fdcmac::Table& t, std::size_t row, const std::string& name) {
+  const auto it = std::find(t.columns.begin(), t.columns.end(), name);
+  REQUIRE(it != t.columns.end());
+  return t.at(row, static_cast<std::size_t>(it - t.columns.begin()));
+}
+
+}  // namespace
+
+TEST_CASE("task.path with arm.description selects the placed Cartesian reference", "[path_placement_config]") {
+  const ExperimentConfig c = placement_parse(kThreeLinkSquare);
+  CHECK(c.cartesian.given);
+  CHECK(c.cartesian.joints == 3);
+  CHECK(c.cartesian.placement.tool_orientation == Eigen::Vector3d(0, 0, 0.6));
+  CHECK_FALSE(c.cartesian.placement.elbow_positive);
+  const std::string yaml = fdcmac::to_yaml(c);
+  CHECK_THAT(yaml, Contains("task:\n  path: square\n  center: [0.55, 0.45]\n"));
+  CHECK_THAT(yaml, Contains("  placement:\n    origin: [0, 0, 0]\n    rotation: [0, 0, 0]\n    tool_orientation: [0, 0, 0.6]\n"
+                            "    elbow: negative\n    ik_tolerance: 1e-10\n    min_singular_value: 0.01\n"));
+  CHECK(yaml.find("joint_task") == std::string::npos);
+  CHECK(yaml.find("start:") == std::string::npos);
+  // The resolved config parses back to itself (from anywhere).
+  const ExperimentConfig again = fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(yaml, "/tmp/elsewhere/config.yaml"), "x");
+  CHECK(fdcmac::to_yaml(again) == yaml);
+
+  // Six joints: start (required) and the tool orientation, no elbow; a circle as well.
+  const ExperimentConfig u = placement_parse(
+      kUr5 + "task: {path: circle, center: [0, 0], radius: 0.08, period: 12, placement: {origin: [0.45, 0.1, 0.3], "
+             "tool_orientation: [3.141592653589793, 0, 0], start: [0.3, -1.2, 1.6, -1.9, -1.57, 0]}}\n");
+  CHECK(u.cartesian.placement.start.size() == 6);
+  const std::string uy = fdcmac::to_yaml(u);
+  CHECK_THAT(uy, Contains("    start: [0.3, -1.2, 1.6, -1.9, -1.57, 0]\n"));
+  CHECK(uy.find("elbow") == std::string::npos);
+  CHECK(fdcmac::to_yaml(fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(uy, "/tmp/elsewhere/config.yaml"), "x")) == uy);
+
+  // Without task.path the n-joint arm keeps joint_task; a two-link config writes nothing new.
+  const ExperimentConfig j = placement_parse("arm: {description: ../robots/three_link_planar.urdf}\n"
+                                             "joint_task: {from: [0.3, -0.8, 0.5], to: [1.2, -1.6, 1.1]}\n");
+  CHECK_FALSE(j.cartesian.given);
+  CHECK(fdcmac::to_yaml(j).find("placement") == std::string::npos);
+  const std::string plain = fdcmac::to_yaml(placement_parse("controller: {type: computed_torque}\n"));
+  CHECK(plain.find("placement") == std::string::npos);
+  CHECK(plain.find("path:") == std::string::npos);
+}
+
+TEST_CASE("bad placements and untrackable paths are refused at load with the key and the first bad sample",
+          "[path_placement_config]") {
+  const auto refuses = [](const std::string& text, const std::string& what) {
+    CAPTURE(text);
+    CHECK_THROWS_MATCHES(placement_parse(text), ConfigError,
+                         Catch::Matchers::Predicate<ConfigError>(
+                             [&](const ConfigError& e) {
+                               const std::string m = e.what();
+                               return m.find(kPlacementSource + ":") == 0 && m.find(what) != std::string::npos;
+                             },
+                             what));
+  };
+  refuses("task: {placement: {origin: [0, 0, 0]}}\n", "task.placement: expected arm.description too");
+  refuses("arm: {description: ../robots/three_link_planar.urdf}\njoint_task: {from: [0, 0, 0], to: [1, 1, 1]}\n"
+          "task: {placement: {origin: [0, 0, 0]}}\n",
+          "task.placement: expected task.path too");
+  refuses(kThreeLinkSquare + "joint_task: {from: [0, 0, 0], to: [1, 1, 1]}\n", "joint_task: expected no joint_task with task.path");
+  refuses("arm: {description: ../robots/two_link.urdf}\ntask: {path: square, placement: {tool_orientation: [0, 0, 1]}}\n",
+          "task.placement.tool_orientation: expected no tool_orientation on a two-joint arm");
+  refuses(kUr5 + "task: {path: square, center: [0, 0], placement: {origin: [0.45, 0.1, 0.3]}}\n",
+          "task.placement.start: expected the IK's start guess");
+  refuses(kUr5 + "task: {path: square, placement: {elbow: positive, start: [0, 0, 0, 0, 0, 0]}}\n",
+          "task.placement.elbow: expected no elbow on a 6-joint arm");
+  refuses("arm: {description: ../robots/three_link_planar.urdf}\ntask: {path: square, placement: {start: [0, 0, 0]}}\n",
+          "task.placement.start: expected no start on a 3-joint arm");
+  refuses("arm: {description: ../robots/three_link_planar.urdf}\ntask: {path: square, placement: {ik_tolerance: 0}}\n",
+          "task.placement.ik_tolerance: expected a tolerance > 0");
+  refuses("arm: {description: ../robots/three_link_planar.urdf}\ntask: {path: square, center: [0.55, 0.45], "
+          "placement: {tool_orientation: [0.2, 0, 0]}}\n",
+          "task.placement: CartesianJointReference: a planar arm holds its tool turned about z only");
+  // The square at the thesis's centre (0, 1.2) is beyond the three-link arm's 1.2 m reach.
+  refuses("arm: {description: ../robots/three_link_planar.urdf}\ntask: {path: square}\n",
+          "task.path: the square path is not trackable by " + std::string(FDCMAC_SOURCE_DIR) +
+              "/configs/robots/three_link_planar.urdf: at t = 0 s, p = (");
+  refuses("arm: {description: ../robots/three_link_planar.urdf}\ntask: {path: circle, center: [0, 0], radius: 0.5}\n",
+          "the lap does not close: joint 1");
+  refuses(kUr5 + "task: {path: square, center: [1.0, 0], placement: {origin: [0.45, 0.1, 0.3], "
+                 "tool_orientation: [3.141592653589793, 0, 0], start: [0.3, -1.2, 1.6, -1.9, -1.57, 0]}}\n",
+          "the IK did not converge");
+  refuses("arm: {description: ../robots/three_link_planar.urdf}\n"
+          "task: {path: joint_sinusoids, joints: [{offset: 0}, {offset: 0}]}\n",
+          "task.path: expected a Cartesian path with arm.description");
+  refuses("arm: {description: ../robots/three_link_planar.urdf}\ntask: {path: square, path_schedule: []}\n",
+          "task.path_schedule: expected no path_schedule with arm.description");
+}
+
+TEST_CASE("Computed torque with the real model tracks the example squares to micrometres", "[path_placement_config][sim]") {
+  for (const char* name : {"three_link_square", "ur5_square"}) {
+    CAPTURE(name);
+    const ExperimentConfig c =
+        fdcmac::load_experiment(std::string(FDCMAC_SOURCE_DIR) + "/configs/examples/" + name + ".yaml", {"iterations=2"});
+    REQUIRE(c.cartesian.given);
+    const fdcmac::ExperimentResult r = fdcmac::run_experiment(c);
+    REQUIRE_FALSE(r.simulation.status.diverged);
+    REQUIRE(r.simulation.iterations.rows() == 2);
+    for (std::size_t lap = 0; lap < 2; ++lap) {
+      const double worst = placement_column(r.simulation.iterations, lap, "max_pos_err_m");
+      CAPTURE(lap, worst);
+      CHECK(worst < 1e-6);
+    }
+  }
+}
