@@ -184,9 +184,10 @@ TEST_CASE("Three-link planar arm: the square and a circle with a fixed tool angl
 TEST_CASE("UR5: damped least squares along the square, tool pointing down", "[cartesian_joint_reference]") {
   const auto arm = cjr_arm("ur5.urdf");
   PathPlacement p;
-  p.origin = {0.45, 0.1, 0.3};
-  p.tool_orientation = {fdcmac::kPi, 0, 0};
-  p.start = {0.3, -1.2, 1.6, -1.9, -1.57, 0.0};
+  // Under the tool at the UR home pose, which points it down (roll π, yaw π/2 there).
+  p.origin = {-0.49, -0.11, 0.35};
+  p.tool_orientation = {fdcmac::kPi, 0, fdcmac::kPi / 2};
+  p.start = {0, -fdcmac::kPi / 2, fdcmac::kPi / 2, -fdcmac::kPi / 2, -fdcmac::kPi / 2, 0};
   fdcmac::SquareTaskParams square;
   square.center = {0, 0};
   const CartesianJointReference ref(*arm, cjr_square(square), p, fdcmac::PathLimits{}, 1e-3);
@@ -230,9 +231,9 @@ TEST_CASE("Unreachable, singular, off-plane and winding paths are refused at the
   tilted.tool_orientation = {0.1, 0, 0};
   CHECK_THROWS_AS(CartesianJointReference(*three, cjr_square(cjr_centred(0.55, 0.45)), tilted, limits, 1e-3), std::invalid_argument);
   PathPlacement ur5_far;
-  ur5_far.origin = {1.2, 0, 0.3};
-  ur5_far.tool_orientation = {fdcmac::kPi, 0, 0};
-  ur5_far.start = {0.3, -1.2, 1.6, -1.9, -1.57, 0.0};
+  ur5_far.origin = {-2.0, 0, 0.35};  // beyond the UR5's reach of about 0.95 m
+  ur5_far.tool_orientation = {fdcmac::kPi, 0, fdcmac::kPi / 2};
+  ur5_far.start = {0, -fdcmac::kPi / 2, fdcmac::kPi / 2, -fdcmac::kPi / 2, -fdcmac::kPi / 2, 0};
   fdcmac::SquareTaskParams at_origin;
   at_origin.center = {0, 0};
   CHECK_THROWS_WITH(CartesianJointReference(*ur5, cjr_square(at_origin), ur5_far, limits, 1e-3),

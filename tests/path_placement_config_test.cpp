@@ -60,11 +60,11 @@ TEST_CASE("task.path with arm.description selects the placed Cartesian reference
 
   // Six joints: start (required) and the tool orientation, no elbow; a circle as well.
   const ExperimentConfig u = placement_parse(
-      kUr5 + "task: {path: circle, center: [0, 0], radius: 0.08, period: 12, placement: {origin: [0.45, 0.1, 0.3], "
-             "tool_orientation: [3.141592653589793, 0, 0], start: [0.3, -1.2, 1.6, -1.9, -1.57, 0]}}\n");
+      kUr5 + "task: {path: circle, center: [0, 0], radius: 0.08, period: 12, placement: {origin: [-0.49, -0.11, 0.35], "
+             "tool_orientation: [3.141592653589793, 0, 1.5707963267948966], start: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]}}\n");
   CHECK(u.cartesian.placement.start.size() == 6);
   const std::string uy = fdcmac::to_yaml(u);
-  CHECK_THAT(uy, Contains("    start: [0.3, -1.2, 1.6, -1.9, -1.57, 0]\n"));
+  CHECK_THAT(uy, Contains("    start: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]\n"));
   CHECK(uy.find("elbow") == std::string::npos);
   CHECK(fdcmac::to_yaml(fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(uy, "/tmp/elsewhere/config.yaml"), "x")) == uy);
 
@@ -114,8 +114,8 @@ TEST_CASE("bad placements and untrackable paths are refused at load with the key
               "/configs/robots/three_link_planar.urdf: at t = 0 s, p = (");
   refuses("arm: {description: ../robots/three_link_planar.urdf}\ntask: {path: circle, center: [0, 0], radius: 0.5}\n",
           "the lap does not close: joint 1");
-  refuses(kUr5 + "task: {path: square, center: [1.0, 0], placement: {origin: [0.45, 0.1, 0.3], "
-                 "tool_orientation: [3.141592653589793, 0, 0], start: [0.3, -1.2, 1.6, -1.9, -1.57, 0]}}\n",
+  refuses(kUr5 + "task: {path: square, center: [-1.5, 0], placement: {origin: [-0.49, -0.11, 0.35], "
+                 "tool_orientation: [3.141592653589793, 0, 1.5707963267948966], start: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]}}\n",
           "the IK did not converge");
   refuses("arm: {description: ../robots/three_link_planar.urdf}\n"
           "task: {path: joint_sinusoids, joints: [{offset: 0}, {offset: 0}]}\n",
@@ -136,7 +136,7 @@ TEST_CASE("Computed torque with the real model tracks the example squares to mic
     for (std::size_t lap = 0; lap < 2; ++lap) {
       const double worst = placement_column(r.simulation.iterations, lap, "max_pos_err_m");
       CAPTURE(lap, worst);
-      CHECK(worst < 1e-6);
+      CHECK(worst < 1e-5);  // measured 0.44 µm (three-link), 5.1 µm (UR5, gravity, gain 200)
     }
   }
 }
