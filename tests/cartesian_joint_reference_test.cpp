@@ -62,17 +62,20 @@ Eigen::Vector2d cjr_planar_fk(const std::vector<double>& l, const VecX& q) {
 
 // Central differences of q(t) and q̇d(t) against q̇d(t), q̈d(t) at t (inside a smooth piece), and
 // the FK of q(t) against the placed path. With h = 1e-4 s the truncation error is h²/6·|q⃛| ≲ 1e-8
-// rad/s and the rounding 1e-16/h ≈ 1e-12; the bounds are 1e-6 (q̇) and 1e-5 (q̈, its rounding is
-// |q̇|·1e-16/h on top of the IK tolerance 1e-10/h ≈ 1e-6 for the numerical IK).
+// rad/s and the rounding 1e-16/h ≈ 1e-12, so the analytic IK is held to 1e-6 (q̇) and 1e-5 (q̈).
+// The numerical IK stops anywhere below its tolerance 1e-10 (m, rad): q(t) is off by up to
+// ~|e|/σ_min ≈ 1.4e-10/0.2 = 7e-10 rad, which the difference divides by 2h: up to 7e-6 rad/s
+// (measured 1.5e-6), so its q̇ bound is 1e-5; q̇d(q) is smooth in q, so q̈ keeps 1e-5.
 void cjr_check_consistency(const CartesianJointReference& ref, const fdcmac::ArmDynamics& arm, double t,
                            const Eigen::Matrix3d* tool) {
+  const double dq_bound = ref.ik() == CartesianJointReference::Ik::numerical ? 1e-5 : 1e-6;
   CAPTURE(t);
   const double h = 1e-4;
   const fdcmac::JointReferenceN r = ref.at(t), a = ref.at(t + h), b = ref.at(t - h);
   const VecX dq_fd = (a.q - b.q) / (2.0 * h);
   const VecX ddq_fd = (a.dq - b.dq) / (2.0 * h);
   CAPTURE(r.q.transpose(), r.dq.transpose(), dq_fd.transpose(), r.ddq.transpose(), ddq_fd.transpose());
-  CHECK((dq_fd - r.dq).cwiseAbs().maxCoeff() < 1e-6);
+  CHECK((dq_fd - r.dq).cwiseAbs().maxCoeff() < dq_bound);
   CHECK((ddq_fd - r.ddq).cwiseAbs().maxCoeff() < 1e-5);
   const Eigen::Isometry3d pose = arm.tool_pose(r.q);
   CHECK((pose.translation() - ref.cartesian(t).p).norm() < 1e-10);
@@ -103,10 +106,11 @@ TEST_CASE("rpy_rotation is Rz(yaw) Ry(pitch) Rx(roll)", "[cartesian_joint_refere
   PathPlacement p;
   p.origin = {0.1, 0.2, 0.3};
   p.rotation = {h, 0, 0};  // the path's plane becomes the base's x–z plane
+  // Rounding only: cos(π/2) is 6e-17 in double, times entries up to 6 (measured ≤ 1e-15).
   const fdcmac::PlacedPoint x = fdcmac::place(p, fdcmac::CartesianReference{{1, 2}, {3, 4}, {5, 6}});
-  CHECK((x.p - Eigen::Vector3d(1.1, 0.2, 2.3)).norm() < 1e-15);
-  CHECK((x.dp - Eigen::Vector3d(3, 0, 4)).norm() < 1e-15);
-  CHECK((x.ddp - Eigen::Vector3d(5, 0, 6)).norm() < 1e-15);
+  CHECK((x.p - Eigen::Vector3d(1.1, 0.2, 2.3)).norm() < 1e-14);
+  CHECK((x.dp - Eigen::Vector3d(3, 0, 4)).norm() < 1e-14);
+  CHECK((x.ddp - Eigen::Vector3d(5, 0, 6)).norm() < 1e-14);
 }
 
 TEST_CASE("PlanarArm reads the shipped planar arms and inverts their FK", "[cartesian_joint_reference]") {

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include <Eigen/LU>
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
 #include "fdcmac/model/types.hpp"
@@ -150,8 +150,10 @@ JointReferenceN CartesianJointReference::solve(double tl, const VecX* near, doub
     r.q = s.q;
   }
   const MatX Jr = task_jacobian(r.q);
-  const Eigen::JacobiSVD<MatX> svd(Jr);
-  const double sigma = svd.singularValues().minCoeff();
+  // σ_min(J_r) = √λ_min(J_rᵀ J_r): a third of the instructions of a JacobiSVD of the 6×6 J_r, and
+  // exact enough for a floor (λ's rounding is ~1e-16·σ_max², far below min_singular_value²).
+  const Eigen::SelfAdjointEigenSolver<MatX> eig(Jr.transpose() * Jr, Eigen::EigenvaluesOnly);
+  const double sigma = std::sqrt(std::max(0.0, eig.eigenvalues().minCoeff()));
   if (sigma_out != nullptr) *sigma_out = sigma;
   if (!(sigma >= placement_.min_singular_value)) {
     throw std::domain_error(fmt::format("too near a singularity: the smallest singular value of the Jacobian is {} < {} "
