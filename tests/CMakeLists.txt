@@ -48,7 +48,7 @@ if(FDCMAC_UNITY)
       "rk4 robust_update run_directory shipped_configs simulator square_task sweep trig_memo yaml_reader"
       "arm_perturbation cartesian_paths description_config experiment_seeds file_path forward_cmac_n_config joint_task"
       "forward_cmac_n forward_cmac_n_sim joint_sinusoids_path min_jerk path_config provenance seed_stream urdf_arm"
-      "path_schedule simulator_n sinusoid_sum sweep_summary thesis_from_urdf two_link_dynamics waypoints_spline")
+      "path_schedule rigid_body_chain simulator_n sinusoid_sum sweep_summary thesis_from_urdf two_link_dynamics waypoints_spline")
   set(group 0)
   foreach(names IN LISTS FDCMAC_TEST_UNITY_GROUPS)
     separate_arguments(names)

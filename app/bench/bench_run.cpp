@@ -69,7 +69,7 @@ void add_run_bench(CLI::App& app, RunBenchOptions& options) {
   cmd->add_option("-r,--repeats", options.repeats, "Repetitions; the median is printed")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_flag("--machine", options.machine, "One line per figure: case=<run|plant|controller> config=<name> ns=<median>");
   cmd->add_flag("--arms", options.arms,
-                "Also the n-joint arms (n = 2 closed form and URDF, 3, 6): ns per control step of simulate_n with computed torque");
+                "Also the n-joint arms (n = 2 closed form and URDF, 3, 6): ns per control step of simulate_n with computed torque and method 3");
   cmd->add_option("--robots", options.robots, "Directory of the shipped robot descriptions (with --arms)")
       ->check(CLI::ExistingDirectory)->capture_default_str();
 }

@@ -188,10 +188,13 @@ VecJ ForwardCmacN::control_law(const ControlInputN& in, const double* ym, const 
   z << t.e1, t.e2;
 
   // Model estimate g [E3]: the nominal model's M⁻¹ and −M⁻¹(V + G) at the measured state.
-  const MatJ M = model_->mass_matrix(in.q);
+  MatJ M(n, n);
+  VecJ bias(n);
+  model_->mass_matrix_into(in.q, M);  // allocation-free forms
+  model_->bias_into(in.q, in.dq, bias);
   const Eigen::LLT<MatJ> m_llt(M);
   const MatJ minv = m_llt.solve(MatJ::Identity(n, n));
-  const VecJ f = -(minv * model_->bias(in.q, in.dq));
+  const VecJ f = -(minv * bias);
   for (int i = 0; i < n; ++i) {
     for (int j = i; j < n; ++j) t.g[static_cast<std::size_t>(upper_triangle_index(i, j, n))] = minv(i, j);
     t.g[static_cast<std::size_t>(nm_ + i)] = f(i);

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -36,6 +37,20 @@ class ArmDynamics {
   virtual MatX jacobian(const VecX& q) const = 0;
   // J̇(q, q̇) q̇ in the same rows (the acceleration bias of a task-space reference).
   virtual VecX jacobian_dot_times_dq(const VecX& q, const VecX& dq) const = 0;
+
+  // Allocation-free forms for per-step code (issue 15 item 7): the outputs are sized by the
+  // caller (n, n×n); the defaults go through the forms above, implementations override them.
+  virtual void mass_matrix_into(const Eigen::Ref<const VecX>& q, Eigen::Ref<MatX> m) const { m = mass_matrix(q); }
+  virtual void bias_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq, Eigen::Ref<VecX> out) const {
+    out = bias(q, dq);
+  }
+  // q̈ = M⁻¹ (τ − V − G) (Cholesky).
+  virtual void forward_dynamics_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq,
+                                     const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> ddq) const {
+    ddq = mass_matrix(q).llt().solve(tau - bias(q, dq));
+  }
+  // The tool frame's origin in the base frame, m (tool_pose's translation).
+  virtual Eigen::Vector3d tool_position(const Eigen::Ref<const VecX>& q) const { return tool_pose(q).translation(); }
 
   // The same arm with a point mass `kg` at the tool frame (SPEC §1's payload rule).
   virtual std::unique_ptr<ArmDynamics> with_payload(double kg) const = 0;

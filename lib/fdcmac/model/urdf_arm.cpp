@@ -146,7 +146,7 @@ std::unique_ptr<UrdfArm> UrdfArm::from_string(const std::string& xml, const std:
   }
   auto arm = std::unique_ptr<UrdfArm>(
       new UrdfArm(std::make_unique<Impl>(std::move(chain), std::move(names), source, gravity, 0.0)));
-  const MatX m0 = arm->mass_matrix(VecX::Zero(arm->joints()));
+  const MatX m0 = arm->mass_matrix_kdl(VecX::Zero(arm->joints()));
   if (Eigen::LLT<MatX>(m0).info() != Eigen::Success || !(m0.diagonal().minCoeff() > 0.0)) {
     throw ConfigError(fmt::format("{}: the mass matrix at q = 0 is not positive definite: some "
                                   "movable joint moves no mass or inertia",
@@ -165,9 +165,39 @@ const Eigen::Vector3d& UrdfArm::gravity_vector() const { return impl_->gravity; 
 double UrdfArm::payload() const { return impl_->payload; }
 
 MatX UrdfArm::mass_matrix(const VecX& q) const {
+  MatX m(impl_->n(), impl_->n());
+  mass_matrix_into(q, m);
+  return m;
+}
+
+MatX UrdfArm::mass_matrix_kdl(const VecX& q) const {
   impl_->load(q, impl_->q, "q");
   impl_->check(impl_->dynamics.JntToMass(impl_->q, impl_->m), "JntToMass");
   return impl_->m.data;
+}
+
+void UrdfArm::mass_matrix_into(const Eigen::Ref<const VecX>& q, Eigen::Ref<MatX> m) const {
+  impl_->check_size(q, "q");
+  impl_->fast.mass_matrix(q, m);
+}
+
+void UrdfArm::bias_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq, Eigen::Ref<VecX> out) const {
+  impl_->check_size(q, "q");
+  impl_->check_size(dq, "dq");
+  impl_->fast.bias(q, dq, out);
+}
+
+void UrdfArm::forward_dynamics_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq,
+                                    const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> ddq) const {
+  impl_->check_size(q, "q");
+  impl_->check_size(dq, "dq");
+  impl_->check_size(tau, "tau");
+  impl_->fast.forward_dynamics(q, dq, tau, ddq);
+}
+
+Eigen::Vector3d UrdfArm::tool_position(const Eigen::Ref<const VecX>& q) const {
+  impl_->check_size(q, "q");
+  return impl_->fast.tool_position(q);
 }
 
 VecX UrdfArm::coriolis_centrifugal(const VecX& q, const VecX& dq) const {
@@ -178,6 +208,12 @@ VecX UrdfArm::coriolis_centrifugal(const VecX& q, const VecX& dq) const {
 }
 
 VecX UrdfArm::bias(const VecX& q, const VecX& dq) const {
+  VecX out(impl_->n());
+  bias_into(q, dq, out);
+  return out;
+}
+
+VecX UrdfArm::bias_kdl(const VecX& q, const VecX& dq) const {
   impl_->load(q, impl_->q, "q");
   impl_->load(dq, impl_->dq, "dq");
   impl_->check(impl_->rne.CartToJnt(impl_->q, impl_->dq, impl_->zero, impl_->no_wrenches, impl_->out), "CartToJnt");

@@ -9,9 +9,13 @@
 //     factor-of-two trap of issue 15).
 //   The root link is the fixed base (its inertia is ignored); fixed joints are kept as
 //   Joint::None segments; the tool frame is the frame of the last link of the chain.
-//   M(q) q̈ + V(q, q̇) + G(q) = τ:  M = ChainDynParam::JntToMass, V = JntToCoriolis,
-//   G = JntToGravity (gravity a base-frame vector), V + G = ChainIdSolver_RNE at q̈ = 0, J = ChainJntToJacSolver (reference point the
-//   tool, base axes: rows vx vy vz ωx ωy ωz), J̇q̇ = ChainJntToJacDotSolver (hybrid).
+//   M(q) q̈ + V(q, q̇) + G(q) = τ:  V = JntToCoriolis, G = JntToGravity (gravity a base-frame
+//   vector), J = ChainJntToJacSolver (reference point the tool, base axes: rows vx vy vz ωx ωy
+//   ωz), J̇q̇ = ChainJntToJacDotSolver (hybrid), FK = ChainFkSolverPos_recursive. M, V + G, q̈ and
+//   the tool position — the per-step calls — come from a RigidBodyChain built from the KDL chain
+//   (model/rigid_body_chain.hpp: composite rigid bodies, RNE, Cholesky; allocation-free), ~4×
+//   faster than KDL's JntToMass + ChainIdSolver_RNE; KDL's values stay available
+//   (mass_matrix_kdl, bias_kdl) and the tests hold the two to ~1e-12.
 // The payload is a point mass at the tool frame (SPEC §1's rule for every arm).
 // Joint limits, damping and friction in the file are ignored (the plant options model friction).
 // Not thread-safe: the KDL solvers keep workspaces, so each run owns its own UrdfArm.
@@ -47,9 +51,18 @@ class UrdfArm final : public ArmDynamics {
   MatX mass_matrix(const VecX& q) const override;
   VecX coriolis_centrifugal(const VecX& q, const VecX& dq) const override;
   VecX gravity(const VecX& q) const override;
-  // V + G in one recursive Newton–Euler pass (ChainIdSolver_RNE at q̈ = 0): half the work of
-  // JntToCoriolis + JntToGravity, each an RNE pass of its own.
+  // V + G in one recursive Newton–Euler pass (RigidBodyChain::bias at q̈ = 0).
   VecX bias(const VecX& q, const VecX& dq) const override;
+
+  // KDL's own M (ChainDynParam::JntToMass) and V + G (ChainIdSolver_RNE at q̈ = 0), for checks.
+  MatX mass_matrix_kdl(const VecX& q) const;
+  VecX bias_kdl(const VecX& q, const VecX& dq) const;
+
+  void mass_matrix_into(const Eigen::Ref<const VecX>& q, Eigen::Ref<MatX> m) const override;
+  void bias_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq, Eigen::Ref<VecX> out) const override;
+  void forward_dynamics_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq,
+                             const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> ddq) const override;
+  Eigen::Vector3d tool_position(const Eigen::Ref<const VecX>& q) const override;
 
   Eigen::Isometry3d tool_pose(const VecX& q) const override;
   MatX jacobian(const VecX& q) const override;

@@ -17,9 +17,15 @@
 #include <kdl/frames.hpp>
 #include <kdl/jntspaceinertiamatrix.hpp>
 
+#include "fdcmac/model/rigid_body_chain.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
 
 namespace fdcmac {
+
+// The chain's bodies for RigidBodyChain (model/urdf_arm_chain.cpp). Throws std::logic_error for a
+// joint that does not move its segment about the segment's tip frame origin (never the case for
+// the chains UrdfArm builds from URDF).
+RigidBodyChain rigid_body_chain_from_kdl(const KDL::Chain& chain, const Eigen::Vector3d& gravity, const std::string& source);
 
 struct UrdfArm::Impl {
   Impl(KDL::Chain c, std::vector<std::string> names, std::string src, const Eigen::Vector3d& g, double kg)
@@ -39,7 +45,8 @@ struct UrdfArm::Impl {
         zero(chain.getNrOfJoints()),
         no_wrenches(chain.getNrOfSegments(), KDL::Wrench::Zero()),
         m(chain.getNrOfJoints()),
-        j(chain.getNrOfJoints()) {
+        j(chain.getNrOfJoints()),
+        fast(rigid_body_chain_from_kdl(chain, g, source)) {
     zero.data.setZero();
   }
 
@@ -59,6 +66,9 @@ struct UrdfArm::Impl {
   KDL::Wrenches no_wrenches;
   KDL::JntSpaceInertiaMatrix m;
   KDL::Jacobian j;
+  // M, V + G, q̈ and the tool position without KDL's per-call overhead (the hot path of the
+  // n-joint plant and controllers; checked against the KDL solvers above in the tests).
+  RigidBodyChain fast;
 
   int n() const { return static_cast<int>(chain.getNrOfJoints()); }
 
@@ -68,6 +78,13 @@ struct UrdfArm::Impl {
                                               source, what, v.size(), n()));
     }
     into.data = v;
+  }
+
+  void check_size(const Eigen::Ref<const VecX>& v, const char* what) const {
+    if (v.size() != n()) {
+      throw std::invalid_argument(fmt::format("UrdfArm ({}): {} has {} entries, the arm has {} joints",
+                                              source, what, v.size(), n()));
+    }
   }
 
   void check(int status, const char* solver) const {

@@ -4,7 +4,8 @@
 namespace fdcmac {
 
 RecorderN::RecorderN(int joints, ControllerN& controller, const RecorderOptions& options)
-    : RecorderTables(options), controller_(controller), names_(joints), metrics_(joints, first_second_steps(options)) {
+    : RecorderTables(options), controller_(controller), names_(joints), metrics_(joints, first_second_steps(options)),
+      e1_(VecX::Zero(joints)), e2_(VecX::Zero(joints)) {
   // Declaration pass on a zero sample, as the two-link Recorder does.
   JointReferenceN ref{VecX::Zero(joints), VecX::Zero(joints), VecX::Zero(joints)};
   StepSampleN zero;
@@ -24,7 +25,9 @@ void RecorderN::begin_lap(int iteration) {
 
 void RecorderN::sample(const StepSampleN& s, std::int64_t step_in_lap) {
   const double pos_err = (s.p - s.p_des).norm();
-  metrics_.sample(s.q - s.ref->q, s.dq - s.ref->dq, s.tau, pos_err, step_in_lap);
+  e1_ = s.q - s.ref->q;  // into workspaces: no temporaries allocated per step
+  e2_ = s.dq - s.ref->dq;
+  metrics_.sample(e1_, e2_, s.tau, pos_err, step_in_lap);
   if (!traced_step(step_in_lap)) return;
   write_trace(trace_sink_, s, pos_err);
   trace_sink_.end_row();

@@ -37,6 +37,7 @@ class RecorderN final : public RecorderTables {
   ControllerN& controller_;
   JointColumnNames names_;
   JointLapMetrics<VecX> metrics_;
+  VecX e1_, e2_;  // q − qd, q̇ − q̇d of the sample
 };
 
 }  // namespace fdcmac

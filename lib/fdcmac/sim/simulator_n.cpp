@@ -29,6 +29,11 @@ SimulationResult simulate_n(const PlantN& plant, const JointReferenceSource& tas
   VecX tau = VecX::Zero(n);
   std::int64_t step = 0;
   int since_control = 0;
+  // Reused every step (same sizes: assignments do not allocate).
+  StepSampleN s;
+  s.q = s.dq = VecX::Zero(n);
+  ControlInputN in;
+  in.q = in.dq = VecX::Zero(n);
   for (int lap = 1; lap <= options.iterations && !status.diverged; ++lap) {
     recorder.begin_lap(lap);
     for (std::int64_t k = 0; k < lap_steps; ++k, ++step) {
@@ -36,13 +41,16 @@ SimulationResult simulate_n(const PlantN& plant, const JointReferenceSource& tas
       const JointReferenceN r = task.at(static_cast<double>(k) * dt);  // the same every lap
       const bool control_step = since_control == 0;
       if (++since_control == options.control_every) since_control = 0;
-      StepSampleN s;
       s.t = t;
       s.q = x.head(n);
       s.dq = x.tail(n);
       s.ref = &r;
       if (control_step) {
-        tau = controller.compute(ControlInputN{t, s.q, s.dq, r});
+        in.t = t;
+        in.q = s.q;
+        in.dq = s.dq;
+        in.ref = r;
+        tau = controller.compute(in);
         ++result.control_steps;
         if (std::string why = control_divergence(tau, controller, options); !why.empty()) {
           status.stop(lap, t, std::move(why));
@@ -50,11 +58,11 @@ SimulationResult simulate_n(const PlantN& plant, const JointReferenceSource& tas
         }
       }
       s.tau = tau;
-      s.p = plant.arm().tool_pose(s.q).translation();
-      s.p_des = plant.arm().tool_pose(r.q).translation();
+      s.p = plant.arm().tool_position(s.q);
+      s.p_des = plant.arm().tool_position(r.q);
       recorder.sample(s, k);
 
-      x = plant.step(x, dt, tau);
+      plant.step_in_place(x, dt, tau);
       ++result.plant_steps;
       if (std::string why = state_divergence(x, x.tail(n), options); !why.empty()) {
         status.stop(lap, t + dt, std::move(why));

@@ -1,0 +1,81 @@
+// RigidBodyChain: the dynamics of a serial chain of rigid bodies, one joint (revolute or
+// prismatic) per body, allocation-free per call (issue 15 item 7: the n-joint plant's RK4 through
+// KDL's JntToMass + RNE cost ~4× what this does). UrdfArm builds one from its KDL chain
+// (fixed segments merged into the body before them) and checks it against KDL in its tests.
+//
+// Frames: body i's frame is placed in its parent's (body i−1, or the base) by
+//   x_parent = R_i(q_i) x_i + p_i(q_i),  R_i = R0_i Rot(a_i, q_i), p_i = p0_i   (revolute)
+//                                        R_i = R0_i,            p_i = p0_i + R0_i a_i q_i (prismatic)
+// with a_i the unit joint axis in body i's frame (Rodrigues: Rot(a, θ) = cθ I + sθ [a]× + (1 − cθ) a aᵀ).
+// Spatial vectors in body coordinates (Featherstone, Rigid Body Dynamics Algorithms, 2008, ch. 2):
+// motion [ω; v] (v the velocity of the body point at the frame origin), force [n; f] (n about the
+// origin). A body's inertia is (m, h = m c, I_o) with c its centre of mass and I_o its rotational
+// inertia about the frame origin, so  I·[ω; v] = [I_o ω + h × v; m v − h × ω].
+//   bias (RNE at q̈ = 0, base acceleration −g):  V_i = X_i V_{i−1} + S_i q̇_i,
+//     A_i = X_i A_{i−1} + V_i ×m S_i q̇_i,  F_i = I_i A_i + V_i ×f I_i V_i,  backward:
+//     τ_i = S_iᵀ F_i,  F_{i−1} += X_iᵀ F_i                                 → V(q, q̇) + G(q)
+//   mass matrix (composite rigid bodies): Ic_i = I_i + X_{i+1}ᵀ Ic_{i+1} X_{i+1},
+//     M_ii = S_iᵀ Ic_i S_i,  M_ji = S_jᵀ (X_{j+1}ᵀ ⋯ X_iᵀ Ic_i S_i)  for j < i
+//   forward dynamics: q̈ = M⁻¹ (τ − V − G) by a Cholesky factorisation (M ≻ 0).
+// Not thread-safe: the calls share workspaces (each run owns its arm).
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace fdcmac {
+
+// A body's rigid-body inertia about its frame origin, in its frame: m (kg), h = m c (kg·m),
+// I_o (kg·m²).
+struct BodyInertia {
+  double m = 0.0;
+  Eigen::Vector3d h = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+};
+
+struct ChainBody {
+  Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();  // body axes in the parent at q = 0
+  Eigen::Vector3d p0 = Eigen::Vector3d::Zero();      // body origin in the parent at q = 0, m
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   // unit joint axis in the body frame
+  bool prismatic = false;
+  BodyInertia inertia;
+};
+
+class RigidBodyChain {
+ public:
+  RigidBodyChain() = default;
+  // `tool`: the tool frame in the last body's frame; `gravity`: m/s², base frame. Throws
+  // std::invalid_argument without bodies or for an axis that is not a unit vector.
+  RigidBodyChain(std::vector<ChainBody> bodies, const Eigen::Isometry3d& tool, const Eigen::Vector3d& gravity);
+
+  int joints() const { return static_cast<int>(bodies_.size()); }
+  const std::vector<ChainBody>& bodies() const { return bodies_; }
+
+  // Outputs are sized by the caller (n, n×n); nothing is allocated.
+  void mass_matrix(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::MatrixXd> m) const;
+  void bias(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
+            Eigen::Ref<Eigen::VectorXd> out) const;
+  void forward_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
+                        const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::Ref<Eigen::VectorXd> ddq) const;
+  // The tool frame's origin in the base frame, m.
+  Eigen::Vector3d tool_position(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+
+ private:
+  void place(const Eigen::Ref<const Eigen::VectorXd>& q) const;  // R_i, p_i of every body
+
+  std::vector<ChainBody> bodies_;
+  Eigen::Isometry3d tool_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d gravity_ = Eigen::Vector3d::Zero();
+  // Workspaces.
+  mutable std::vector<Eigen::Matrix3d> R_;
+  mutable std::vector<Eigen::Vector3d> p_, w_, v_, dw_, dv_, n_, f_;
+  mutable std::vector<BodyInertia> composite_;
+  mutable Eigen::MatrixXd m_;
+  mutable Eigen::VectorXd rhs_;
+  mutable Eigen::LLT<Eigen::MatrixXd> llt_;
+};
+
+}  // namespace fdcmac

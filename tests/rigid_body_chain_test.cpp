@@ -1,0 +1,184 @@
+// Tests for fdcmac::RigidBodyChain (lib/fdcmac/model/rigid_body_chain.hpp), the allocation-free
+// M, V + G, q̈ and tool position behind UrdfArm: on every shipped robot (with and without a
+// payload) against KDL's own solvers (JntToMass, ChainIdSolver_RNE, ChainFkSolverPos) and
+// q̈ against M⁻¹(τ − V − G) from KDL's values, to ~1e-12; on hand-built chains against closed
+// forms (a prismatic joint under gravity, a pendulum); and the allocation-free forms of
+// ArmDynamics against the by-value forms.
+#include "fdcmac/model/rigid_body_chain.hpp"
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <catch2/catch.hpp>
+
+#include "robot_files.hpp"
+
+#include "fdcmac/model/plant_n.hpp"
+#include "fdcmac/model/two_link_dynamics.hpp"
+#include "fdcmac/model/urdf_arm.hpp"
+
+using fdcmac::BodyInertia;
+using fdcmac::ChainBody;
+using fdcmac::MatX;
+using fdcmac::RigidBodyChain;
+using fdcmac::UrdfArm;
+using fdcmac::VecX;
+using fdcmac::test::robot;
+using Eigen::Vector3d;
+using Approx = Catch::Detail::Approx;
+
+namespace {
+
+struct RobotCase {
+  const char* file;
+  Vector3d gravity;
+};
+
+const RobotCase kRobots[] = {
+    {"two_link.urdf", Vector3d(0.0, -9.81, 0.0)},
+    {"three_link_planar.urdf", Vector3d(0.0, -9.81, 0.0)},
+    {"ur5.urdf", Vector3d(0.0, 0.0, -9.81)},
+};
+
+double relative(const MatX& a, const MatX& b) { return (a - b).norm() / std::max(1.0, b.norm()); }
+
+// ‖a − b‖ / ‖b‖ for vectors whose norm may be small: relative to max(‖b‖, scale).
+double relative_to(const VecX& a, const VecX& b, double scale) { return (a - b).norm() / std::max(scale, b.norm()); }
+
+void check_against_kdl(const UrdfArm& arm, unsigned seed) {
+  const int n = arm.joints();
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> angle(-3.14159, 3.14159), rate(-3.0, 3.0), torque(-20.0, 20.0);
+  for (int s = 0; s < 20; ++s) {
+    VecX q(n), dq(n), tau(n);
+    for (int i = 0; i < n; ++i) {
+      q(i) = angle(gen);
+      dq(i) = rate(gen);
+      tau(i) = torque(gen);
+    }
+    const MatX m_kdl = arm.mass_matrix_kdl(q);
+    const VecX b_kdl = arm.bias_kdl(q, dq);
+    CHECK(relative(arm.mass_matrix(q), m_kdl) < 1e-12);
+    CHECK(relative_to(arm.bias(q, dq), b_kdl, 1.0) < 1e-12);
+    // The brief's check: q̈ = M⁻¹(τ − V − G) with M, V + G from KDL.
+    const VecX ddq_kdl = m_kdl.llt().solve(tau - b_kdl);
+    VecX ddq(n);
+    arm.forward_dynamics_into(q, dq, tau, ddq);
+    CHECK(relative_to(ddq, ddq_kdl, 1.0) < 1e-12);
+    CHECK((arm.tool_position(q) - arm.tool_pose(q).translation()).norm() < 1e-12);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("RigidBodyChain M, V + G, q̈ and tool position agree with KDL on every shipped robot", "[rigid_body_chain]") {
+  unsigned seed = 11;
+  for (const RobotCase& c : kRobots) {
+    INFO(c.file);
+    const auto arm = UrdfArm::from_file(robot(c.file), c.gravity);
+    check_against_kdl(*arm, seed++);
+    const auto loaded = arm->with_payload(1.5);
+    check_against_kdl(dynamic_cast<const UrdfArm&>(*loaded), seed++);
+    const auto no_gravity = UrdfArm::from_file(robot(c.file), Vector3d::Zero());
+    check_against_kdl(*no_gravity, seed++);
+  }
+}
+
+TEST_CASE("RigidBodyChain: a prismatic joint carrying a point mass under gravity", "[rigid_body_chain]") {
+  // One body of m = 2 kg at c = (0.1, 0, 0) sliding along its x axis, tilted 30° about the base
+  // y axis: M = m, V = 0, G = −m g·a with a the slide axis in the base frame.
+  const double m = 2.0, tilt = M_PI / 6.0;
+  ChainBody b;
+  b.R0 = Eigen::AngleAxisd(tilt, Vector3d::UnitY()).toRotationMatrix();
+  b.axis = Vector3d::UnitX();
+  b.prismatic = true;
+  b.inertia.m = m;
+  b.inertia.h = m * Vector3d(0.1, 0.0, 0.0);
+  const Vector3d g(0.0, 0.0, -9.81);
+  const RigidBodyChain chain({b}, Eigen::Isometry3d::Identity(), g);
+  VecX q(1), dq(1), out(1);
+  q << 0.3;
+  dq << 1.7;
+  MatX M(1, 1);
+  chain.mass_matrix(q, M);
+  CHECK(M(0, 0) == Approx(m).epsilon(1e-15));
+  chain.bias(q, dq, out);
+  const Vector3d a_base = b.R0 * Vector3d::UnitX();  // (cos 30°, 0, −sin 30°)
+  CHECK(out(0) == Approx(-m * g.dot(a_base)).epsilon(1e-14));
+  CHECK(out(0) == Approx(-m * 9.81 * std::sin(tilt)).epsilon(1e-14));  // gravity pulls down the slope
+  CHECK((chain.tool_position(q) - 0.3 * a_base).norm() < 1e-15);
+}
+
+TEST_CASE("RigidBodyChain: a pendulum about z with a point mass, hand-computed", "[rigid_body_chain]") {
+  // Link 1 revolute about z at the base, a point mass m1 at (L, 0, 0) of its frame; link 2's frame
+  // at (L, 0, 0) rotating about z, a point mass m2 at (L2, 0, 0): the thesis two-link arm with
+  // point masses, M = [[m1 L² + m2 (L² + L2² + 2 L L2 c2), m2 (L2² + L L2 c2)], [·, m2 L2²]],
+  // V = [−m2 L L2 s2 (2 q̇1 q̇2 + q̇2²), m2 L L2 s2 q̇1²], gravity along −y: G = [(m1 + m2) g L c1 + m2 g L2 c12, m2 g L2 c12].
+  const double m1 = 1.3, m2 = 0.7, L = 0.4, L2 = 0.3, gv = 9.81;
+  ChainBody b1, b2;
+  b1.inertia.m = m1;
+  b1.inertia.h = m1 * Vector3d(L, 0.0, 0.0);
+  b1.inertia.I = m1 * L * L * Vector3d(0.0, 1.0, 1.0).asDiagonal();  // point mass: I_o = m(|c|² I − c cᵀ)
+  b2.p0 = Vector3d(L, 0.0, 0.0);
+  b2.inertia.m = m2;
+  b2.inertia.h = m2 * Vector3d(L2, 0.0, 0.0);
+  b2.inertia.I = m2 * L2 * L2 * Vector3d(0.0, 1.0, 1.0).asDiagonal();
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+  tool.translation() = Vector3d(L2, 0.0, 0.0);
+  const RigidBodyChain chain({b1, b2}, tool, Vector3d(0.0, -gv, 0.0));
+  VecX q(2), dq(2), out(2);
+  q << 0.4, -1.1;
+  dq << 0.8, -1.5;
+  const double c1 = std::cos(q(0)), c2 = std::cos(q(1)), s2 = std::sin(q(1)), c12 = std::cos(q(0) + q(1));
+  MatX M(2, 2), expected(2, 2);
+  chain.mass_matrix(q, M);
+  expected << m1 * L * L + m2 * (L * L + L2 * L2 + 2.0 * L * L2 * c2), m2 * (L2 * L2 + L * L2 * c2),
+      m2 * (L2 * L2 + L * L2 * c2), m2 * L2 * L2;
+  CHECK(relative(M, expected) < 1e-14);
+  chain.bias(q, dq, out);
+  VecX v(2);
+  v << -m2 * L * L2 * s2 * (2.0 * dq(0) * dq(1) + dq(1) * dq(1)) + (m1 + m2) * gv * L * c1 + m2 * gv * L2 * c12,
+      m2 * L * L2 * s2 * dq(0) * dq(0) + m2 * gv * L2 * c12;
+  CHECK(relative_to(out, v, 1.0) < 1e-14);
+  const Vector3d tip(L * c1 + L2 * c12, L * std::sin(q(0)) + L2 * std::sin(q(0) + q(1)), 0.0);
+  CHECK((chain.tool_position(q) - tip).norm() < 1e-15);
+}
+
+TEST_CASE("ArmDynamics allocation-free forms equal the by-value forms", "[rigid_body_chain]") {
+  const fdcmac::TwoLinkDynamics two(fdcmac::ArmParams{});  // the defaults of the seam
+  const auto ur5 = UrdfArm::from_file(robot("ur5.urdf"), Vector3d(0.0, 0.0, -9.81));
+  for (const fdcmac::ArmDynamics* arm : {static_cast<const fdcmac::ArmDynamics*>(&two), static_cast<const fdcmac::ArmDynamics*>(ur5.get())}) {
+    const int n = arm->joints();
+    const VecX q = VecX::LinSpaced(n, 0.3, -0.9), dq = VecX::LinSpaced(n, -1.0, 0.5), tau = VecX::LinSpaced(n, 2.0, -1.0);
+    MatX m(n, n);
+    VecX b(n), ddq(n);
+    arm->mass_matrix_into(q, m);
+    arm->bias_into(q, dq, b);
+    arm->forward_dynamics_into(q, dq, tau, ddq);
+    CHECK(m == arm->mass_matrix(q));
+    CHECK(b == arm->bias(q, dq));
+    CHECK(relative_to(ddq, arm->mass_matrix(q).llt().solve(tau - arm->bias(q, dq)), 1.0) < 1e-15);
+    CHECK(arm->tool_position(q) == arm->tool_pose(q).translation());
+  }
+}
+
+TEST_CASE("PlantN step_in_place equals rk4_step's arithmetic through step", "[rigid_body_chain]") {
+  const fdcmac::PlantN plant(UrdfArm::from_file(robot("ur5.urdf"), Vector3d(0.0, 0.0, -9.81)));
+  VecX x(12);
+  x << 0.1, -1.2, 1.0, -1.4, -1.57, 0.0, 0.2, -0.1, 0.3, 0.0, 0.5, -0.4;
+  const VecX tau = VecX::LinSpaced(6, 5.0, -1.0);
+  // The classical RK4 written out here on the plant's own state_derivative.
+  const double dt = 1e-3;
+  const VecX k1 = plant.state_derivative(x, tau);
+  const VecX k2 = plant.state_derivative(x + 0.5 * dt * k1, tau);
+  const VecX k3 = plant.state_derivative(x + 0.5 * dt * k2, tau);
+  const VecX k4 = plant.state_derivative(x + dt * k3, tau);
+  const VecX expected = x + (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  VecX y = x;
+  plant.step_in_place(y, dt, tau);
+  CHECK((y - expected).norm() <= 1e-15 * expected.norm());
+  CHECK(plant.step(x, dt, tau) == y);
+}
