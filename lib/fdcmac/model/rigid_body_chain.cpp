@@ -80,6 +80,10 @@ void RigidBodyChain::place(const Eigen::Ref<const Eigen::VectorXd>& q) const {
 void RigidBodyChain::bias(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
                           Eigen::Ref<Eigen::VectorXd> out) const {
   place(q);
+  placed_bias(dq, out);
+}
+
+void RigidBodyChain::placed_bias(const Eigen::Ref<const Eigen::VectorXd>& dq, Eigen::Ref<Eigen::VectorXd> out) const {
   const std::size_t n = bodies_.size();
   // Base: at rest, spatial acceleration [0; −g] (gravity as an upward acceleration of the base).
   Vector3d w = Vector3d::Zero(), v = Vector3d::Zero(), dw = Vector3d::Zero(), dv = -gravity_;
@@ -121,6 +125,10 @@ void RigidBodyChain::bias(const Eigen::Ref<const Eigen::VectorXd>& q, const Eige
 
 void RigidBodyChain::mass_matrix(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::MatrixXd> m) const {
   place(q);
+  placed_mass_matrix(m);
+}
+
+void RigidBodyChain::placed_mass_matrix(Eigen::Ref<Eigen::MatrixXd> m) const {
   const std::size_t n = bodies_.size();
   for (std::size_t i = n; i-- > 0;) {
     composite_[i] = bodies_[i].inertia;
@@ -146,8 +154,9 @@ void RigidBodyChain::mass_matrix(const Eigen::Ref<const Eigen::VectorXd>& q, Eig
 
 void RigidBodyChain::forward_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
                                       const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::Ref<Eigen::VectorXd> ddq) const {
-  mass_matrix(q, m_);
-  bias(q, dq, rhs_);
+  place(q);  // once for both
+  placed_mass_matrix(m_);
+  placed_bias(dq, rhs_);
   ddq = tau - rhs_;
   llt_.compute(m_);
   llt_.solveInPlace(ddq);

@@ -65,6 +65,9 @@ class RigidBodyChain {
 
  private:
   void place(const Eigen::Ref<const Eigen::VectorXd>& q) const;  // R_i, p_i of every body
+  // M and V + G at the placement of the last place().
+  void placed_mass_matrix(Eigen::Ref<Eigen::MatrixXd> m) const;
+  void placed_bias(const Eigen::Ref<const Eigen::VectorXd>& dq, Eigen::Ref<Eigen::VectorXd> out) const;
 
   std::vector<ChainBody> bodies_;
   Eigen::Isometry3d tool_ = Eigen::Isometry3d::Identity();

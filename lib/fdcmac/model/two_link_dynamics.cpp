@@ -12,7 +12,7 @@ namespace fdcmac {
 
 namespace {
 
-Vec2 joint_vector(const VecX& v, const char* what) {
+Vec2 joint_vector(const Eigen::Ref<const VecX>& v, const char* what) {
   if (v.size() != 2) {
     throw std::invalid_argument(
         fmt::format("TwoLinkDynamics: {} has {} entries, the two-link arm has 2 joints", what, v.size()));
@@ -38,6 +38,14 @@ VecX TwoLinkDynamics::gravity(const VecX& q) const {
 
 VecX TwoLinkDynamics::bias(const VecX& q, const VecX& dq) const {
   return arm_.bias_vector(joint_vector(q, "q"), joint_vector(dq, "dq"));
+}
+
+void TwoLinkDynamics::mass_matrix_into(const Eigen::Ref<const VecX>& q, Eigen::Ref<MatX> m) const {
+  m = arm_.mass_matrix(joint_vector(q, "q"));
+}
+
+void TwoLinkDynamics::bias_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq, Eigen::Ref<VecX> out) const {
+  out = arm_.bias_vector(joint_vector(q, "q"), joint_vector(dq, "dq"));
 }
 
 Eigen::Isometry3d TwoLinkDynamics::tool_pose(const VecX& q) const {

@@ -29,6 +29,9 @@ class TwoLinkDynamics final : public ArmDynamics {
   VecX coriolis_centrifugal(const VecX& q, const VecX& dq) const override;
   VecX gravity(const VecX& q) const override;
   VecX bias(const VecX& q, const VecX& dq) const override;
+  // The same values without allocating (the forward dynamics keeps the default Cholesky solve).
+  void mass_matrix_into(const Eigen::Ref<const VecX>& q, Eigen::Ref<MatX> m) const override;
+  void bias_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq, Eigen::Ref<VecX> out) const override;
 
   Eigen::Isometry3d tool_pose(const VecX& q) const override;
   MatX jacobian(const VecX& q) const override;

@@ -177,26 +177,30 @@ MatX UrdfArm::mass_matrix_kdl(const VecX& q) const {
 }
 
 void UrdfArm::mass_matrix_into(const Eigen::Ref<const VecX>& q, Eigen::Ref<MatX> m) const {
-  impl_->check_size(q, "q");
+  impl_->check_size(q.size(), "q");
+  impl_->check_size(m.rows(), "m's rows");
+  impl_->check_size(m.cols(), "m's columns");
   impl_->fast.mass_matrix(q, m);
 }
 
 void UrdfArm::bias_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq, Eigen::Ref<VecX> out) const {
-  impl_->check_size(q, "q");
-  impl_->check_size(dq, "dq");
+  impl_->check_size(q.size(), "q");
+  impl_->check_size(dq.size(), "dq");
+  impl_->check_size(out.size(), "the output");
   impl_->fast.bias(q, dq, out);
 }
 
 void UrdfArm::forward_dynamics_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq,
                                     const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> ddq) const {
-  impl_->check_size(q, "q");
-  impl_->check_size(dq, "dq");
-  impl_->check_size(tau, "tau");
+  impl_->check_size(q.size(), "q");
+  impl_->check_size(dq.size(), "dq");
+  impl_->check_size(tau.size(), "tau");
+  impl_->check_size(ddq.size(), "the output");
   impl_->fast.forward_dynamics(q, dq, tau, ddq);
 }
 
 Eigen::Vector3d UrdfArm::tool_position(const Eigen::Ref<const VecX>& q) const {
-  impl_->check_size(q, "q");
+  impl_->check_size(q.size(), "q");
   return impl_->fast.tool_position(q);
 }
 

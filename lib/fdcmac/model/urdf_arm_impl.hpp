@@ -80,10 +80,10 @@ struct UrdfArm::Impl {
     into.data = v;
   }
 
-  void check_size(const Eigen::Ref<const VecX>& v, const char* what) const {
-    if (v.size() != n()) {
+  void check_size(Eigen::Index size, const char* what) const {
+    if (size != n()) {
       throw std::invalid_argument(fmt::format("UrdfArm ({}): {} has {} entries, the arm has {} joints",
-                                              source, what, v.size(), n()));
+                                              source, what, size, n()));
     }
   }
 
