@@ -152,8 +152,8 @@ int run_forward_cmac_n_bench(const ForwardCmacNBenchOptions& o) {
     fmt::print(stderr, "fdcmac-bench: error: {}\n", e.what());
     return 2;
   }
-  fmt::print("ns/ctrl step: the whole simulate_n step (plant RK4 with KDL, controller, recorder);\n"
-             "controller ns: compute() alone with its own KDL model (M, V + G, a Cholesky inverse) on the reference.\n");
+  fmt::print("ns/ctrl step: the whole simulate_n step (plant RK4 through RigidBodyChain, controller, recorder);\n"
+             "controller ns: compute() alone with its own UrdfArm model (M, V + G, a Cholesky inverse) on the reference.\n");
   return 0;
 }
 
