@@ -208,10 +208,13 @@ VecJ ForwardCmacN::control_law(const ControlInputN& in, const double* ym, const 
   z << t.e1, t.e2;
 
   // Model estimate g [E3]: the nominal model's M⁻¹ and −M⁻¹(V + G) at the measured state.
-  const MatJ M = model_->mass_matrix(in.q);
+  MatJ M(n, n);
+  VecJ bias(n);
+  model_->mass_matrix_into(in.q, M);  // allocation-free forms
+  model_->bias_into(in.q, in.dq, bias);
   const Eigen::LLT<MatJ> m_llt(M);
   const MatJ minv = m_llt.solve(MatJ::Identity(n, n));
-  const VecJ f = -(minv * model_->bias(in.q, in.dq));
+  const VecJ f = -(minv * bias);
   // C_F's supervision target: g_F, or the printed +M̂⁻¹(V + G) [E3].
   const double target_sign = params_.cmac_f_supervision == CmacFSupervision::printed_target ? -1.0 : 1.0;
   for (int i = 0; i < n; ++i) {
