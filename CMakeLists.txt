@@ -40,6 +40,15 @@ foreach(found FDCMAC_KDL_INCLUDE_DIR FDCMAC_KDL_LIBRARY FDCMAC_URDFDOM_INCLUDE_D
   endif()
 endforeach()
 
+# lld links in a fraction of GNU ld's time (the test executable: several seconds each build);
+# used when installed (scripts/setup installs it), the default linker otherwise. Linking does not
+# change the generated code, so results are the same either way.
+option(FDCMAC_LLD "Link with lld when it is installed" ON)
+find_program(FDCMAC_LD_LLD NAMES ld.lld)
+if(FDCMAC_LLD AND FDCMAC_LD_LLD)
+  add_link_options(-fuse-ld=lld)
+endif()
+
 # Warnings for our own targets only (PRIVATE use), never for consumers.
 add_library(fdcmac_warnings INTERFACE)
 target_compile_options(fdcmac_warnings INTERFACE -Wall -Wextra -Wpedantic)

@@ -44,7 +44,7 @@ if(FDCMAC_UNITY)
       "architecture arm_kinematics arm_regressor arm atomic_file baseline_controllers batch cli"
       "cmac column_sink computed_torque config_docs config_schema controller_registry crash_consistency csv"
       "experiment_config file_reader forward_cmac_readings forward_cmac_shared_activation forward_cmac forward_model_score job_plan json"
-      "lyapunov outputs_docs plant_config plant plot_scripts regression reproduction_report result_compare"
+      "hurwitz lyapunov outputs_docs plant_config plant plot_scripts regression reproduction_report result_compare"
       "rk4 robust_update run_directory shipped_configs simulator square_task sweep trig_memo yaml_reader"
       "arm_perturbation cartesian_paths description_config experiment_seeds file_path forward_cmac_n_config joint_task"
       "forward_cmac_n forward_cmac_n_sim joint_sinusoids_path min_jerk path_config provenance seed_stream urdf_arm"

@@ -5,11 +5,11 @@
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
 #include "fdcmac/control/cmac_signal_n.hpp"
 #include "fdcmac/control/forward_cmac_n_config.hpp"
+#include "fdcmac/control/hurwitz.hpp"
 #include "fdcmac/control/lyapunov.hpp"
 
 namespace fdcmac {
@@ -156,9 +156,7 @@ void check(MapReader& r, const ForwardCmacConfig& c, double tc, bool active) {
   }
   if (!active) return;
   check_forward_cmac_n(r, c);  // nothing on two joints
-  const Mat4 A = error_dynamics_matrix(c.g1, c.g2);
-  const Eigen::EigenSolver<Mat4> eig(A);
-  if (eig.eigenvalues().real().maxCoeff() >= 0.0) {
+  if (!is_hurwitz(error_dynamics_matrix(c.g1, c.g2))) {
     r.fail(r.has("g1") ? "g1" : "gain", "expected gains G1, G2 that make A = [[0, I], [-G1, -G2]] Hurwitz [E1]");
   }
   // The rest of what the CMAC checks (domains, the 2^62 lattice) it explains; the row limits

@@ -5,9 +5,10 @@
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <fmt/format.h>
+
+#include "fdcmac/control/hurwitz.hpp"
 
 namespace fdcmac {
 
@@ -37,16 +38,12 @@ Eigen::MatrixXd solve_continuous_lyapunov(const Eigen::MatrixXd& A, const Eigen:
     throw std::invalid_argument("solve_continuous_lyapunov: Q must be positive definite");
   }
 
-  const Eigen::VectorXcd eig = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
-  Eigen::Index worst = 0;
-  for (Eigen::Index i = 1; i < eig.size(); ++i) {
-    if (eig(i).real() > eig(worst).real()) worst = i;
-  }
-  if (!(eig(worst).real() < 0.0)) {
+  const std::complex<double> worst = rightmost_eigenvalue(A);
+  if (!(worst.real() < 0.0)) {
     throw std::domain_error(fmt::format(
         "solve_continuous_lyapunov: A is not Hurwitz: eigenvalue {} + {}i has real part >= 0 "
         "(with the printed thesis A = [[0, I], [G1, G2]] this is expected; see [E1])",
-        eig(worst).real(), eig(worst).imag()));
+        worst.real(), worst.imag()));
   }
 
   // Column-major vec: vec(Aᵀ P) = (I ⊗ Aᵀ) vec(P), vec(P A) = (Aᵀ ⊗ I) vec(P).

@@ -26,6 +26,8 @@ namespace fdcmac {
 //    (a guard against a numerically singular system, far above rounding: the tests show the
 //    residual is a few ε ‖Q‖), or if P is not numerically positive definite.
 //
+// The Hurwitz test asks rightmost_eigenvalue (control/hurwitz.hpp).
+//
 // Algorithm: the Kronecker form (I ⊗ Aᵀ + Aᵀ ⊗ I) vec(P) = −vec(Q), an n²×n² linear system
 // solved by full-pivot LU, then P ← (P + Pᵀ)/2 to remove the rounding asymmetry. Cost
 // O(n⁶) time and O(n⁴) memory: fine for the n ≤ 8 used here (n = 4: a 16×16 solve, done once
