@@ -5,6 +5,13 @@ target_link_libraries(fdcmac PRIVATE fdcmac::core CLI11::CLI11 fdcmac_warnings)
 if(FDCMAC_PCH)
   target_precompile_headers(fdcmac PRIVATE <string> <vector> <CLI/CLI.hpp> <Eigen/Core> <fmt/format.h>)
 endif()
+# Unity build (FDCMAC_UNITY): every subcommand file includes CLI11, whose header-only code each
+# translation unit compiled again (10-14 CPU s per file in Release); one translation unit for the
+# whole program compiles it once. A new file joins it by itself; names at file scope (anonymous
+# namespaces included) must then differ between the files, or the build fails naming the clash.
+if(FDCMAC_UNITY)
+  set_target_properties(fdcmac PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 0)
+endif()
 
 if(FDCMAC_BUILD_BENCH)
   # Benchmarks print figures; they are never timed assertions.
