@@ -551,6 +551,57 @@ TEST_CASE("CMAC touched and collision counts agree with brute force", "[cmac]") 
   CHECK_FALSE(net.statistics().collisions_saturated);
 }
 
+TEST_CASE("CMAC activation along a smooth walk: rows, shared rows and counts as from scratch", "[cmac]") {
+  // Small steps, so most activations keep every input's cell and layer band (the rows are then
+  // taken from the previous activation without recomputing any key) and some cross one; a
+  // 3-input, Q = 16 net in a 97-row table, so layers share rows often. Each activation is
+  // checked against the definition (reference_basis, cmac_hashed_row), and the touched and
+  // collision counts against brute force, as in the random-point test above.
+  const CmacParams p = make_params({{0, 1, 5}, {-1, 1, 4}, {0, 2, 3}}, 2, 16, true, 97);
+  Cmac net(p);
+  std::map<std::uint64_t, std::uint64_t> owner;
+  std::set<std::uint64_t> cells;
+  std::uint64_t collisions = 0;
+  CmacActivation a;
+  int unchanged = 0, shared = 0;
+  std::vector<std::uint64_t> previous_keys;
+  for (int s = 0; s < 4000; ++s) {
+    if (s == 2500) {  // forgets the owners and the memo: the counts start again
+      net.reset_statistics();
+      owner.clear();
+      cells.clear();
+      collisions = 0;
+    }
+    const double t = 1e-3 * s;
+    const std::array<double, 3> x{0.5 + 0.45 * std::sin(3.0 * t), 0.9 * std::cos(2.0 * t), 1.0 + 0.8 * std::sin(t + 1.0)};
+    net.activate(x.data(), a);
+    const Reference ref = reference_basis(p, x.data());
+    std::set<std::uint64_t> rows;
+    for (int l = 0; l < p.layers; ++l) {
+      const std::uint64_t key = ref.key[l];
+      const std::uint64_t row = fdcmac::cmac_hashed_row(key, 97);
+      REQUIRE(a.row[l] == row);
+      rows.insert(row);
+      if (cells.insert(key).second) {
+        if (owner.find(row) == owner.end())
+          owner.emplace(row, key);
+        else
+          ++collisions;
+      }
+    }
+    REQUIRE(a.shared_rows == (rows.size() < 16u));
+    shared += a.shared_rows;
+    unchanged += ref.key == previous_keys;
+    previous_keys = ref.key;
+    const auto st = net.statistics();
+    REQUIRE(st.touched_rows == owner.size());
+    REQUIRE(st.collisions == collisions);
+  }
+  CHECK(unchanged > 3000);  // the walk exercised unchanged activations (measured: 3796 of 4000)
+  CHECK(unchanged < 3990);  // and changed ones
+  CHECK(shared > 100);      // and shared rows (measured: 2722)
+}
+
 TEST_CASE("CMAC clamps out-of-domain inputs and counts them", "[cmac]") {
   const CmacParams p = make_params({{0, 1, 4}, {-2, 2, 3}, {5, 6, 2}}, 1, 8);
   Cmac net(p);

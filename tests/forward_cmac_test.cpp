@@ -348,3 +348,21 @@ TEST_CASE("forward cmac: a diverging run ends in a recorded status with finite r
   const Table& it = r.simulation.iterations;
   for (double v : it.values) CHECK(std::isfinite(v));
 }
+
+TEST_CASE("forward cmac: Fig 5.3's term norms by hand, per network's columns", "[forward_cmac]") {
+  // Columns 0..2 (C_M) and 3..4 (C_F): ‖φ‖·‖ε‖ and ‖φ‖·‖γ(g − y)‖ with Σφ² = 0.25 (‖φ‖ = 0.5)
+  // and 0.16 (‖φ‖ = 0.4), from a 3-4-12 and a 6-8 triangle: ‖(3, 4, 12)‖ = 13, ‖(6, 8)‖ = 10.
+  const double epsilon[5] = {3.0, -4.0, 12.0, 6.0, -8.0};
+  const double gamma[5] = {2.0, 2.0, 2.0, 0.5, 0.5};
+  const double g[5] = {1.5, 0.0, 6.0, 12.0, 0.0};
+  const double y[5] = {0.0, 2.0, 0.0, 0.0, 16.0};  // γ(g − y) = (3, −4, 12, 6, −8)
+  CHECK(eta_term_norm(0.25, epsilon, 0, 3) == 6.5);
+  CHECK(learning_term_norm(0.25, gamma, g, y, 0, 3) == 6.5);
+  CHECK_THAT(eta_term_norm(0.16, epsilon, 3, 5), WithinRel(4.0, 1e-15));
+  CHECK_THAT(learning_term_norm(0.16, gamma, g, y, 3, 5), WithinRel(4.0, 1e-15));
+  const ForwardCmacTermNorms n = forward_cmac_term_norms({epsilon, g, y, gamma, 3, 5, 0.25, 0.16, false});
+  CHECK(n.eta_m == 6.5);
+  CHECK(n.learning_m == 6.5);
+  CHECK(n.eta_f == eta_term_norm(0.16, epsilon, 3, 5));
+  CHECK(n.learning_f == learning_term_norm(0.16, gamma, g, y, 3, 5));
+}

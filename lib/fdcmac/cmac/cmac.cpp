@@ -17,9 +17,6 @@ namespace {
 
 constexpr std::uint64_t kEmptyRow = ~std::uint64_t{0};  // owner of a never-activated row
 constexpr std::uint64_t kMaxLatticeCells = std::uint64_t{1} << 62;  // keys stay < kEmptyRow
-// Lazy column scale floor: far above the smallest normal double (2^-1022), so s·u and u = w/s
-// neither underflow nor overflow for any weight of magnitude < 2^700.
-constexpr double kRenormaliseBelow = 0x1p-256;
 // Σ of raw activations below this takes the log-domain fallback (1/Σ must stay finite).
 constexpr double kMinActivationSum = 1e-280;
 constexpr std::size_t kTableAlignment = 64;  // one cache line; rows of ≤ 8 doubles never straddle (wider rows start on one)
@@ -413,6 +410,25 @@ void Cmac::compute_basis(const double* x, CmacActivation& a) {
   stats_.clamped_inputs += static_cast<std::uint64_t>(out.clamped);
   if (!(sum >= kMinActivationSum)) fallback_basis(gs, bs, a);
 
+  // The layer keys are a function of (k_i, b_i) alone: when no input has changed its cell or
+  // its layer band since the previous activation, every key, row and foreign bit is the
+  // previous one (what the key memo below would find, layer by layer), so skip to the rows.
+  std::int32_t changed = memo_kb_valid_ ? 0 : 1;
+  for (int i = 0; i < n_; ++i) {
+    const auto ii = static_cast<std::size_t>(i);
+    changed |= (ks[i] ^ memo_k_[ii]) | (bs[i] ^ memo_b_[ii]);
+  }
+  if (changed == 0) {
+    for (int l = 0; l < Q; ++l) a.row[static_cast<std::size_t>(l)] = memo_row_[static_cast<std::size_t>(l)];
+    a.shared_rows = memo_shared_;
+    return;
+  }
+  for (int i = 0; i < n_; ++i) {
+    memo_k_[static_cast<std::size_t>(i)] = ks[i];
+    memo_b_[static_cast<std::size_t>(i)] = bs[i];
+  }
+  memo_kb_valid_ = true;
+
   // Layer l's key is layer 0's plus l·Π(r_i + 1) plus the strides of the inputs whose cell has
   // moved up by then (from l = Q − b_i on); inc[Q] absorbs b_i = 0 (no move).
   std::uint64_t inc[kCmacMaxLayers + 1];
@@ -532,6 +548,7 @@ void Cmac::note_foreign(std::uint64_t key) {
 }
 
 void Cmac::clear_memo() {
+  memo_kb_valid_ = false;
   memo_key_.fill(kEmptyRow);  // never equal to a key (keys < 2^62)
   memo_row_.fill(0);
   memo_foreign_ = 0;
@@ -578,13 +595,10 @@ static void check_decay(const char* function, double c) {
                                 std::to_string(c));
 }
 
-void Cmac::decay_column(int j, double c) {
+void Cmac::decay_column_fail(int j, double c) const {
   check_column("decay_column", j);
   check_decay("decay_column", c);
-  const auto jj = static_cast<std::size_t>(j);
-  scale_[jj] *= 1.0 - c;
-  if (scale_[jj] < kRenormaliseBelow) renormalise(j);
-  inv_scale_[jj] = 1.0 / scale_[jj];
+  throw std::logic_error("Cmac::decay_column: called with a valid column and factor");  // unreachable
 }
 
 void Cmac::renormalise(int j) {
@@ -635,14 +649,10 @@ void Cmac::set_constant_output(int j, double value) {
   inv_scale_[static_cast<std::size_t>(j)] = 1.0;
 }
 
-double Cmac::phi_squared_norm(const CmacActivation& a) const {
+double Cmac::phi_squared_norm_shared(const CmacActivation& a) {
   const auto phi = [&](int l) { return a.phi[static_cast<std::size_t>(l)]; };
   const auto row = [&](int l) { return a.row[static_cast<std::size_t>(l)]; };
   double s = 0.0;
-  if (!a.shared_rows) {
-    for (int l = 0; l < a.count; ++l) s += phi(l) * phi(l);
-    return s;
-  }
   // An update adds (Σ_{l on r} φ_l)·δ to row r, which the output sees with weight Σ_{l on r} φ_l.
   for (int l = 0; l < a.count; ++l) {
     bool seen = false;

@@ -113,8 +113,14 @@ class Cmac {
   void update(const CmacActivation& a, const double* delta);
 
   // w_j ← (1 − c)·w_j for every row, O(1) amortised (lazy scale). Requires 0 ≤ c < 1, else throws
-  // std::invalid_argument.
-  void decay_column(int j, double c);
+  // std::invalid_argument. Inline: the weight step calls it per leaking column every step.
+  void decay_column(int j, double c) {
+    if (j < 0 || j >= m_ || !(c >= 0.0 && c < 1.0)) decay_column_fail(j, c);
+    const auto jj = static_cast<std::size_t>(j);
+    scale_[jj] *= 1.0 - c;
+    if (scale_[jj] < kRenormaliseBelow) renormalise(j);
+    inv_scale_[jj] = 1.0 / scale_[jj];
+  }
 
   // w_j ← (1 − c)·w_j for the distinct active rows of `a` only (a row shared by two layers is
   // decayed once). Requires 0 ≤ c < 1.
@@ -132,7 +138,17 @@ class Cmac {
 
   // Σ_l φ_l² — the gain of update(a, δ) on the output at a itself: y ← y + phi_squared_norm(a)·δ.
   // When layers share rows it is Σ_rows (Σ_{l on row} φ_l)², which keeps that prediction exact.
-  double phi_squared_norm(const CmacActivation& a) const;
+  // Inline: the weight step calls it once per control step. The sum runs over l in order.
+  double phi_squared_norm(const CmacActivation& a) const {
+    if (a.shared_rows) return phi_squared_norm_shared(a);
+    double s = 0.0;
+    if (a.count == 16) {  // the default Q: a loop of known length, unrolled
+      for (int l = 0; l < 16; ++l) s += a.phi[static_cast<std::size_t>(l)] * a.phi[static_cast<std::size_t>(l)];
+      return s;
+    }
+    for (int l = 0; l < a.count; ++l) s += a.phi[static_cast<std::size_t>(l)] * a.phi[static_cast<std::size_t>(l)];
+    return s;
+  }
 
   CmacStatistics statistics() const { return stats_; }
   // For a network that uses the activations of `twin` instead of its own (same_addressing, and
@@ -157,6 +173,12 @@ class Cmac {
   struct AlignedFree {
     void operator()(double* p) const;
   };
+  // Lazy column scale floor: far above the smallest normal double (2^-1022), so s·u and u = w/s
+  // neither underflow nor overflow for any weight of magnitude < 2^700.
+  static constexpr double kRenormaliseBelow = 0x1p-256;
+
+  [[noreturn]] void decay_column_fail(int j, double c) const;  // throws the message for a bad j or c
+  static double phi_squared_norm_shared(const CmacActivation& a);  // some layers share a row
 
   template <int kLayers>
   void compute_basis(const double* x, CmacActivation& a);
@@ -193,6 +215,9 @@ class Cmac {
   std::array<std::uint32_t, kCmacMaxLayers> memo_row_{};
   std::uint64_t memo_foreign_ = 0;
   bool memo_shared_ = false;  // its CmacActivation::shared_rows
+  // The previous activation's cell k_i and layer band b_i per input (the keys' only inputs).
+  std::array<std::int32_t, kCmacMaxInputs> memo_k_{}, memo_b_{};
+  bool memo_kb_valid_ = false;
   std::vector<std::uint64_t> foreign_;  // open-addressing set of colliding keys
   std::uint64_t foreign_count_ = 0;
   CmacStatistics stats_;

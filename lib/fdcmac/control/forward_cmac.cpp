@@ -117,9 +117,9 @@ Vec2 ForwardCmac::compute(const ControlInput& in) {
     t.emod_nu = {cm_.emod_nu(), cf_.emod_nu()};
     t.phi_m_sq = cm_.phi_squared();
     t.phi_f_sq = cf_.phi_squared();
-    const ForwardCmacTermNorms norms = term_norms();
-    eta_norm_cm_sum_lap_ += norms.eta_m;
-    learning_norm_cm_sum_lap_ += norms.learning_m;
+    // Fig 5.3's C_M norms (trace_terms' columns 0 … 2, whose learning target is g).
+    eta_norm_cm_sum_lap_ += eta_term_norm(t.phi_m_sq, t.epsilon.data(), 0, 3);
+    learning_norm_cm_sum_lap_ += learning_term_norm(t.phi_m_sq, params_.gains.gamma.data(), t.g.data(), t.y.data(), 0, 3);
     t.rejected = cm_.step_valid() && projection_rejects();
     if (!t.rejected) cm_.apply();  // nothing when a decay factor was invalid
     cf_.apply();
@@ -196,11 +196,6 @@ ForwardCmacTraceTerms ForwardCmac::trace_terms(std::array<double, 5>& target) co
   const StepTerms& t = terms_;
   target = {t.g[0], t.g[1], t.g[2], t.target[0], t.target[1]};
   return {t.epsilon.data(), target.data(), t.y.data(), params_.gains.gamma.data(), 3, 5, t.phi_m_sq, t.phi_f_sq, t.rejected};
-}
-
-ForwardCmacTermNorms ForwardCmac::term_norms() const {
-  std::array<double, 5> target;
-  return forward_cmac_term_norms(trace_terms(target));
 }
 
 void ForwardCmac::lap_columns(ColumnSink& out) const {

@@ -143,7 +143,6 @@ class ForwardCmac final : public Controller, public ForwardModelSource {
   bool projection_rejects() const;
   // This step's terms for the Fig 5.3 norms (`target` holds each column's learning target).
   ForwardCmacTraceTerms trace_terms(std::array<double, 5>& target) const;
-  ForwardCmacTermNorms term_norms() const;
 
   Arm model_;
   ForwardCmacParams params_;

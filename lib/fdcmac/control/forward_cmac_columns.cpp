@@ -5,17 +5,9 @@
 namespace fdcmac {
 
 ForwardCmacTermNorms forward_cmac_term_norms(const ForwardCmacTraceTerms& t) {
-  double eta_m = 0.0, learn_m = 0.0, eta_f = 0.0, learn_f = 0.0;
-  for (int i = 0; i < t.cm_columns; ++i) {
-    eta_m += t.epsilon[i] * t.epsilon[i];
-    learn_m += std::pow(t.gamma[i] * (t.g[i] - t.y[i]), 2);
-  }
-  for (int i = t.cm_columns; i < t.columns; ++i) {
-    eta_f += t.epsilon[i] * t.epsilon[i];
-    learn_f += std::pow(t.gamma[i] * (t.g[i] - t.y[i]), 2);
-  }
-  const double pm = std::sqrt(t.phi_m_sq), pf = std::sqrt(t.phi_f_sq);
-  return {pm * std::sqrt(eta_m), pm * std::sqrt(learn_m), pf * std::sqrt(eta_f), pf * std::sqrt(learn_f)};
+  const int m = t.cm_columns, n = t.columns;
+  return {eta_term_norm(t.phi_m_sq, t.epsilon, 0, m), learning_term_norm(t.phi_m_sq, t.gamma, t.g, t.y, 0, m),
+          eta_term_norm(t.phi_f_sq, t.epsilon, m, n), learning_term_norm(t.phi_f_sq, t.gamma, t.g, t.y, m, n)};
 }
 
 void forward_cmac_trace_columns(ColumnSink& out, const ForwardCmacTraceTerms& t) {

@@ -3,6 +3,7 @@
 // projection and addressing counts, then each network's robust-option columns.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "fdcmac/control/cmac_network.hpp"
@@ -27,6 +28,19 @@ struct ForwardCmacTermNorms {
   double eta_m, learning_m, eta_f, learning_f;
 };
 ForwardCmacTermNorms forward_cmac_term_norms(const ForwardCmacTraceTerms& t);
+// The two halves of one network's norms, over columns first … last − 1 (sums in column order),
+// inline so the controller's per-step lap sums take only what they use:
+//   ‖φ‖·‖ε‖ = √(Σφ²)·√(Σ ε_i²)   and   ‖φ‖·‖γ(g − y)‖ = √(Σφ²)·√(Σ (γ_i(g_i − y_i))²).
+inline double eta_term_norm(double phi_sq, const double* epsilon, int first, int last) {
+  double sum = 0.0;
+  for (int i = first; i < last; ++i) sum += epsilon[i] * epsilon[i];
+  return std::sqrt(phi_sq) * std::sqrt(sum);
+}
+inline double learning_term_norm(double phi_sq, const double* gamma, const double* g, const double* y, int first, int last) {
+  double sum = 0.0;
+  for (int i = first; i < last; ++i) sum += std::pow(gamma[i] * (g[i] - y[i]), 2);
+  return std::sqrt(phi_sq) * std::sqrt(sum);
+}
 
 // The four norms and the projection flag.
 void forward_cmac_trace_columns(ColumnSink& out, const ForwardCmacTraceTerms& t);
