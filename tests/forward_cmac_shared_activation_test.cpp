@@ -155,3 +155,35 @@ TEST_CASE("forward cmac: a shared activation gives bit-identical torques, weight
   CHECK(lap_p.names[1] == "clamped_inputs");
   CHECK(lap_p.values[1] > 0.0);  // clamped_inputs column of the last "lap"
 }
+
+TEST_CASE("CMAC network: its inputs are the chosen signals, read in place or gathered", "[cmac][shared_activation]") {
+  // The ten signals in CmacSignal order (read in place) and a reordered subset (gathered by
+  // index): each network's activation must be its CMAC's activation at exactly those values.
+  const ControlInput in{0.3, Vec2(1.1, -1.9), Vec2(0.2, -0.4), JointReference{Vec2(1.0, -2.0), Vec2(0.25, -0.35), Vec2(0.6, -0.7)}};
+  const double all[kCmacSignalCount] = {1.1, -1.9, 0.2, -0.4, 1.0, -2.0, 0.25, -0.35, 0.6, -0.7};
+  for (int s = 0; s < kCmacSignalCount; ++s) CHECK(signal_value(static_cast<CmacSignal>(s), in) == all[s]);
+
+  const CmacNetworkParams every = ten_inputs(16, 1u << 12);
+  CmacNetworkParams subset;
+  subset.inputs = {CmacSignal::dq2, CmacSignal::q1, CmacSignal::ddq1d};
+  for (CmacSignal s : subset.inputs) {
+    const auto d = default_signal_domain(s);
+    subset.cmac.inputs.push_back({d.first, d.second, 6});
+  }
+  subset.cmac.layers = 8;
+  const NetworkGains gains{};
+  for (const CmacNetworkParams* p : {&every, &subset}) {
+    CmacNetwork net(*p, 2, "cmac_f", 3, gains, 1e-3, false);
+    net.activate(in);
+    std::vector<double> x;
+    for (CmacSignal s : p->inputs) x.push_back(all[static_cast<int>(s)]);
+    CmacParams cp = p->cmac;
+    cp.outputs = 2;
+    Cmac direct(cp);
+    CmacActivation a;
+    direct.activate(x.data(), a);
+    CHECK(net.activation().count == a.count);
+    CHECK(net.activation().row == a.row);
+    CHECK(net.activation().phi == a.phi);
+  }
+}

@@ -28,6 +28,12 @@ std::vector<int> indices(const std::vector<CmacSignal>& signals) {
   return index;
 }
 
+bool is_identity(const std::vector<int>& index) {
+  for (std::size_t i = 0; i < index.size(); ++i)
+    if (index[i] != static_cast<int>(i)) return false;
+  return true;
+}
+
 }  // namespace
 
 const char* signal_name(CmacSignal s) { return kSignalNames[static_cast<int>(s)]; }
@@ -82,6 +88,7 @@ CmacNetwork::CmacNetwork(std::vector<int> signal_index, const CmacParams& cmac, 
                          const char* which, int first_column, const NetworkGains& gains, double control_period,
                          bool leakage_active_only)
     : signal_index_(std::move(signal_index)),
+      identity_signals_(is_identity(signal_index_)),
       robust_(robust),
       which_(which),
       first_column_(first_column),

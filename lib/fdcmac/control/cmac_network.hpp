@@ -111,6 +111,7 @@ class CmacNetwork {
   bool step_coefficients_wide(bool in_deadzone, double emod_nu, const double* epsilon, const double* g, const double* y);
 
   std::vector<int> signal_index_;  // per input: its index in the controller's signal vector
+  bool identity_signals_;          // signal_index_[i] = i for every input
   RobustUpdateParams robust_;
   const char* which_;
   int first_column_;
@@ -143,6 +144,10 @@ class CmacNetwork {
 inline void CmacNetwork::activate_signals(const double* all) {
   if (twin_ != nullptr) {
     net_.adopt_addressing_statistics(twin_->net_);  // it addressed exactly these cells
+    return;
+  }
+  if (identity_signals_) {  // inputs 0 … n − 1 are the vector's first n signals (the default)
+    net_.activate(all, own_);
     return;
   }
   // A table look-up per input: no branch per input.
