@@ -1,6 +1,6 @@
 // RigidBodyChain: the dynamics of a serial chain of rigid bodies, one joint (revolute or
-// prismatic) per body, allocation-free per call (issue 15 item 7: the n-joint plant's RK4 through
-// KDL's JntToMass + RNE cost ~4× what this does). UrdfArm builds one from its KDL chain
+// prismatic) per body, allocation-free per call (issue 15 item 7: one q̈ of the UR5 through KDL's
+// JntToMass + RNE took 31.9k instructions, through this 12.4k). UrdfArm builds one from its KDL chain
 // (fixed segments merged into the body before them) and checks it against KDL in its tests.
 //
 // Frames: body i's frame is placed in its parent's (body i−1, or the base) by

@@ -13,8 +13,9 @@
 //   vector), J = ChainJntToJacSolver (reference point the tool, base axes: rows vx vy vz ωx ωy
 //   ωz), J̇q̇ = ChainJntToJacDotSolver (hybrid), FK = ChainFkSolverPos_recursive. M, V + G, q̈ and
 //   the tool position — the per-step calls — come from a RigidBodyChain built from the KDL chain
-//   (model/rigid_body_chain.hpp: composite rigid bodies, RNE, Cholesky; allocation-free), ~4×
-//   faster than KDL's JntToMass + ChainIdSolver_RNE; KDL's values stay available
+//   (model/rigid_body_chain.hpp: composite rigid bodies, RNE, Cholesky; allocation-free): on the
+//   UR5 12.4k instructions per q̈ against 31.9k through KDL's JntToMass + ChainIdSolver_RNE
+//   (callgrind, issue 15 item 7); KDL's values stay available
 //   (mass_matrix_kdl, bias_kdl) and the tests hold the two to ~1e-12.
 // The payload is a point mass at the tool frame (SPEC §1's rule for every arm).
 // Joint limits, damping and friction in the file are ignored (the plant options model friction).
