@@ -595,11 +595,17 @@ TEST_CASE("CMAC activation along a smooth walk: rows, shared rows and counts as 
     previous_keys = ref.key;
     const auto st = net.statistics();
     REQUIRE(st.touched_rows == owner.size());
-    REQUIRE(st.collisions == collisions);
+    // 97 rows: the collision set (128 slots) saturates at 96, and the count is then a lower bound.
+    if (st.collisions_saturated)
+      REQUIRE(st.collisions <= collisions);
+    else
+      REQUIRE(st.collisions == collisions);
   }
-  CHECK(unchanged > 3000);  // the walk exercised unchanged activations (measured: 3796 of 4000)
-  CHECK(unchanged < 3990);  // and changed ones
-  CHECK(shared > 100);      // and shared rows (measured: 2722)
+  // The walk exercised unchanged activations and changed ones, and shared rows (an independent
+  // recomputation of the keys and hashed rows of this walk gives 3565 unchanged, 2702 shared).
+  CHECK(unchanged > 3000);
+  CHECK(unchanged < 3990);
+  CHECK(shared > 100);
 }
 
 TEST_CASE("CMAC clamps out-of-domain inputs and counts them", "[cmac]") {

@@ -172,7 +172,8 @@ TEST_CASE("CMAC network: its inputs are the chosen signals, read in place or gat
   }
   subset.cmac.layers = 8;
   const NetworkGains gains{};
-  for (const CmacNetworkParams* p : {&every, &subset}) {
+  const CmacNetworkParams* const networks[] = {&every, &subset};
+  for (const CmacNetworkParams* p : networks) {
     CmacNetwork net(*p, 2, "cmac_f", 3, gains, 1e-3, false);
     net.activate(in);
     std::vector<double> x;
