@@ -4,14 +4,22 @@
 // experiment with a description runs the n-joint pipeline end to end on the shipped robots.
 #include "fdcmac/experiment/description_config.hpp"
 
+#include <cmath>
+#include <filesystem>
 #include <string>
 
 #include <catch2/catch.hpp>
 
+#include "test_util.hpp"
+
+#include "fdcmac/control/pd_config.hpp"
+#include "fdcmac/control/slotine_li_config.hpp"
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/experiment/experiment_config.hpp"
 #include "fdcmac/io/config_error.hpp"
+#include "fdcmac/io/file_reader.hpp"
 #include "fdcmac/io/yaml_reader.hpp"
+#include "fdcmac/model/types.hpp"
 
 using Catch::Matchers::Contains;
 using fdcmac::ConfigError;
@@ -41,10 +49,15 @@ TEST_CASE("arm.description and joint_task are read, resolved and written back", 
   CHECK(c.description.from == std::vector<double>{0.3, -0.8, 0.5});
   CHECK(c.description.dwell == 1.0);
   const std::string yaml = fdcmac::to_yaml(c);
-  CHECK_THAT(yaml, Contains("  description: \"" + c.description.arm + "\"\n"));
+  // The resolved config names the run directory's copy of the description (copy_descriptions).
+  CHECK_THAT(yaml, Contains("  description: \"arm_description.urdf\"\n"));
   CHECK_THAT(yaml, Contains("joint_task:\n  from: [0.3, -0.8, 0.5]\n  to: [1.2, -1.6, 1.1]\n  dwell: 1\n"));
-  // The resolved config parses back to the same resolved config (from anywhere: the path is absolute).
-  const ExperimentConfig again = fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(yaml, "/tmp/elsewhere/config.yaml"), "x");
+  // It parses back to the same resolved config beside that copy.
+  const fdcmac::test::TempDir tmp("description-roundtrip");
+  const std::string dir = tmp.path().string();
+  fdcmac::copy_descriptions(c.description, dir);
+  const ExperimentConfig again = fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(yaml, dir + "/config.yaml"), "x");
+  CHECK(again.description.arm == dir + "/arm_description.urdf");
   CHECK(fdcmac::to_yaml(again) == yaml);
   // Without a description nothing of it is written.
   const std::string plain = fdcmac::to_yaml(parse("controller: {type: computed_torque}\n"));
@@ -73,8 +86,9 @@ TEST_CASE("bad n-joint configs are refused with the place, the key and what was 
           "model.description: expected a model of the arm's 3 joints");
   refuses("joint_task: {from: [0.3], to: [1.2]}\n", "joint_task: expected arm.description too");
   refuses("arm: {description: ../robots/three_link_planar.urdf}\njoint_task: {from: [0, 0, 0], to: [1, 1, 1]}\n"
-          "controller: {type: pd}\n",
-          "controller.type: expected a controller with an n-joint law for arm.description (computed_torque, forward_cmac), got 'pd'");
+          "controller: {type: adaptive_ct}\n",
+          "controller.type: expected a controller with an n-joint law for arm.description (computed_torque, forward_cmac, pd, "
+          "slotine_li), got 'adaptive_ct'");
   refuses("arm: {description: ../robots/three_link_planar.urdf}\njoint_task: {from: [0, 0, 0], to: [1, 1, 1], dwell: 6}\n"
           "controller: {type: computed_torque}\n",
           "joint_task.dwell: expected less than half the lap");
@@ -92,4 +106,128 @@ TEST_CASE("an experiment with arm.description runs the n-joint pipeline", "[desc
   // Exact model, gain 5 on a slow swing: joint errors of micro-radians.
   const std::size_t c3 = static_cast<std::size_t>(std::find(cols.begin(), cols.end(), "rms_q_err_3_rad") - cols.begin());
   CHECK(r.simulation.iterations.at(1, c3) < 1e-4);
+}
+
+TEST_CASE("joint_task.sinusoids is read, checked and written back", "[description_config]") {
+  const std::string arm = "arm: {description: ../robots/three_link_planar.urdf}\ncontroller: {type: computed_torque}\n";
+  const ExperimentConfig c = parse(arm +
+                                   "task: {section_time: 0.5}\n"
+                                   "joint_task:\n  sinusoids:\n"
+                                   "    - {offset: 0.3, amplitudes: [0.4, 0.1], cycles: [1, 3], phases: [0, 0.5]}\n"
+                                   "    - {offset: -0.8, amplitudes: [0.2], cycles: [2]}\n"
+                                   "    - {amplitudes: [0.3], cycles: [1], phases: [1.5]}\n");
+  REQUIRE(c.description.sinusoids.size() == 3);
+  CHECK(c.description.sinusoids[1].phases == std::vector<double>{0.0});
+  CHECK(c.description.sinusoids[2].offset == 0.0);
+  // The lap is 12·0.5 = 6 s; joint 1 at t: 0.3 + 0.4 sin(2π t/6) + 0.1 sin(2π 3t/6 + 0.5), by hand.
+  const fdcmac::JointTask task = c.description.task(6.0);
+  const double t = 1.3, w = 2.0 * fdcmac::kPi / 6.0;
+  const fdcmac::ScalarReference j1 = task.joint(0, t);
+  CHECK(j1.s == Approx(0.3 + 0.4 * std::sin(w * t) + 0.1 * std::sin(3 * w * t + 0.5)).epsilon(1e-14));
+  CHECK(j1.ds == Approx(0.4 * w * std::cos(w * t) + 0.3 * w * std::cos(3 * w * t + 0.5)).epsilon(1e-14));
+  CHECK(j1.dds == Approx(-0.4 * w * w * std::sin(w * t) - 0.9 * w * w * std::sin(3 * w * t + 0.5)).epsilon(1e-14));
+  // Periodic with the lap, and q̇d the derivative of qd (central difference).
+  CHECK(task.joint(2, t + 6.0).s == Approx(task.joint(2, t).s).epsilon(1e-12));
+  const double h = 1e-6;
+  CHECK(task.joint(1, t).ds == Approx((task.joint(1, t + h).s - task.joint(1, t - h).s) / (2 * h)).epsilon(1e-7));
+  const std::string yaml = fdcmac::to_yaml(c);
+  CHECK_THAT(yaml, Contains("joint_task:\n  sinusoids: [{offset: 0.3, amplitudes: [0.4, 0.1], cycles: [1, 3], phases: [0, 0.5]}, "
+                            "{offset: -0.8, amplitudes: [0.2], cycles: [2], phases: [0]}, "
+                            "{offset: 0, amplitudes: [0.3], cycles: [1], phases: [1.5]}]\n"));
+  CHECK(yaml.find("  from:") == std::string::npos);
+  CHECK(yaml.find("  dwell:") == std::string::npos);
+}
+
+TEST_CASE("bad joint_task.sinusoids are refused at the key", "[description_config]") {
+  const std::string arm = "arm: {description: ../robots/three_link_planar.urdf}\ncontroller: {type: computed_torque}\n";
+  const auto refuses = [&](const std::string& task, const std::string& what) {
+    CAPTURE(task);
+    try {
+      parse(arm + task);
+      FAIL("accepted");
+    } catch (const ConfigError& e) {
+      CHECK_THAT(std::string(e.what()), Contains(kSource + ":") && Contains(what));
+    }
+  };
+  const std::string ok = "{amplitudes: [0.1], cycles: [1]}";
+  refuses("joint_task: {sinusoids: [" + ok + ", " + ok + "]}\n", "joint_task.sinusoids: expected 3 entries (one per joint of the arm), got 2");
+  refuses("joint_task: {sinusoids: [" + ok + ", " + ok + ", {amplitudes: [0.1, 0.2], cycles: [1]}]}\n",
+          "joint_task.sinusoids[2].amplitudes: expected a list of 1 numbers");
+  refuses("joint_task: {sinusoids: [" + ok + ", " + ok + ", {amplitudes: [0.1], cycles: [1], phases: [0, 1]}]}\n",
+          "joint_task.sinusoids[2].phases: expected a list of 1 numbers");
+  refuses("joint_task: {sinusoids: [" + ok + ", " + ok + ", {amplitudes: [0.1], cycles: [0.5]}]}\n", "joint_task.sinusoids[2].cycles");
+  refuses("joint_task: {sinusoids: [" + ok + ", " + ok + ", {amplitudes: [0.1]}]}\n", "joint_task.sinusoids[2].cycles: expected a list");
+  refuses("joint_task: {sinusoids: [" + ok + ", " + ok + ", {amplitudes: [0.1], cycles: [1], freq: 2}]}\n", "freq");
+  refuses("joint_task: {from: [0, 0, 0], sinusoids: [" + ok + ", " + ok + ", " + ok + "]}\n",
+          "joint_task.from: expected either sinusoids or from/to/dwell, not both");
+}
+
+TEST_CASE("pd and slotine_li on an n-joint arm: per-joint gains, their errors and the n-joint keys", "[description_config]") {
+  const std::string arm = "arm: {description: ../robots/three_link_planar.urdf}\n"
+                          "joint_task: {from: [0.3, -0.8, 0.5], to: [1.2, -1.6, 1.1]}\n";
+  const ExperimentConfig pd = parse(arm + "controller: {type: pd, kp: [300, 200, 100], kv: 30}\n");
+  CHECK(pd.controller.get<fdcmac::PdConfig>().kp_joints == Eigen::Vector3d(300, 200, 100));
+  CHECK(pd.controller.get<fdcmac::PdConfig>().kv_joints == Eigen::Vector3d(30, 30, 30));
+  const std::string pd_yaml = fdcmac::to_yaml(pd);
+  CHECK_THAT(pd_yaml, Contains("  kp: [300, 200, 100]\n  kv: 30\n"));
+  const ExperimentConfig sl = parse(arm + "controller: {type: slotine_li, kd: [5, 6, 7], lambda: 4, link_adaptation: [1, 2, 3]}\n");
+  const auto& slc = sl.controller.get<fdcmac::SlotineLiConfig>();
+  CHECK(slc.kd_joints == Eigen::Vector3d(5, 6, 7));
+  CHECK(slc.link_adaptation == Eigen::Vector3d(1, 2, 3));
+  CHECK_THAT(fdcmac::to_yaml(sl), Contains("  kd: [5, 6, 7]\n") && Contains("  link_adaptation: [1, 2, 3]\n"));
+  // Defaults on n joints: the two-link defaults per joint; link_adaptation written on n joints.
+  const ExperimentConfig sl0 = parse(arm + "controller: {type: slotine_li}\n");
+  CHECK(sl0.controller.get<fdcmac::SlotineLiConfig>().kd_joints == Eigen::Vector3d(20, 20, 20));
+  CHECK_THAT(fdcmac::to_yaml(sl0), Contains("  kd: 20\n") && Contains("  link_adaptation: [10, 10, 10]\n"));
+
+  const auto refuses = [&](const std::string& ctl, const std::string& what) {
+    CAPTURE(ctl);
+    try {
+      parse(arm + ctl);
+      FAIL("accepted");
+    } catch (const ConfigError& e) {
+      CHECK_THAT(std::string(e.what()), Contains(kSource + ":") && Contains(what));
+    }
+  };
+  refuses("controller: {type: pd, kp: [1, 2]}\n", "controller.kp: expected a number > 0 (every joint) or a list of 3 such numbers");
+  refuses("controller: {type: pd, kv: [1, 2, 3, 4]}\n", "controller.kv: expected a number > 0 (every joint) or a list of 3");
+  refuses("controller: {type: slotine_li, kd: [1, 2]}\n", "controller.kd: expected");
+  refuses("controller: {type: slotine_li, adaptation: 5}\n", "controller.adaptation: expected no `adaptation` on a 3-joint arm");
+  refuses("controller: {type: slotine_li, param_floor: 0.5}\n", "controller.param_floor: expected no `param_floor`");
+  refuses("controller: {type: slotine_li, link_adaptation: [1, 2]}\n", "controller.link_adaptation: expected");
+  refuses("controller: {type: slotine_li, link_adaptation: -1}\n", "controller.link_adaptation: expected");
+}
+
+TEST_CASE("the two-link resolved config of pd and slotine_li is unchanged", "[description_config]") {
+  const std::string pd = fdcmac::to_yaml(parse("controller: {type: pd, kp: [50, 30], kv: 7}\n"));
+  CHECK_THAT(pd, Contains("  kp: [50, 30]\n  kv: 7\n"));
+  const std::string sl = fdcmac::to_yaml(parse("controller: {type: slotine_li}\n"));
+  CHECK_THAT(sl, Contains("  kd: 20\n"));
+  CHECK(sl.find("link_adaptation") == std::string::npos);
+  // And the two-joint message is still the pair's.
+  try {
+    parse("controller: {type: pd, kp: [1, 2, 3]}\n");
+    FAIL("accepted");
+  } catch (const ConfigError& e) {
+    CHECK_THAT(std::string(e.what()), Contains("controller.kp: expected a number > 0 (both joints) or a list of 2 such numbers"));
+  }
+}
+
+TEST_CASE("a run directory's config.yaml re-runs to the same results, also after the directory moved", "[description_config][sim]") {
+  const fdcmac::test::TempDir tmp("description-rerun");
+  ExperimentConfig c = parse(kThreeLink + "iterations: 1\nsim: {dt: 0.002}\noutput: {trace_iterations: [], trace_stride: 100}\n"
+                             "model: {description: ../robots/three_link_planar.urdf}\n");
+  const std::string first = tmp.file("first");
+  fdcmac::write_run(first, c, fdcmac::run_experiment(c));
+  const std::string moved = tmp.file("moved");
+  std::filesystem::rename(first, moved);
+  CHECK(std::filesystem::exists(moved + "/arm_description.urdf"));
+  CHECK(std::filesystem::exists(moved + "/model_description.urdf"));
+  const ExperimentConfig again = fdcmac::load_experiment(moved + "/config.yaml");
+  const std::string second = tmp.file("second");
+  fdcmac::write_run(second, again, fdcmac::run_experiment(again));
+  for (const char* f : {"config.yaml", "iterations.csv", "arm_description.urdf"}) {
+    CAPTURE(f);
+    CHECK(fdcmac::read_file(moved + "/" + f) == fdcmac::read_file(second + "/" + f));
+  }
 }

@@ -1,5 +1,6 @@
 // An experiment on an n-joint arm from a robot description (issue 15): `arm.description` (a
-// URDF file, path relative to the config file), optionally `model.description` (the
+// URDF file, path relative to the config file; the resolved config names the run directory's
+// copy, see copy_descriptions), optionally `model.description` (the
 // controller's model, for deliberate model error; default: the arm's file without the payload)
 // and `joint_task:` (the joint-space reference, read only with a description). Each key is
 // declared once here (reading, resolved YAML, docs/config.md); nothing is written for a config
@@ -16,15 +17,30 @@
 
 namespace fdcmac {
 
+// joint_task.sinusoids: one joint's q_j = offset + Σ_k A_k sin(2π c_k t / T_lap + φ_k), c_k
+// whole cycles per lap, so the reference repeats every lap exactly.
+struct JointSinusoidConfig {
+  double offset = 0.0;              // rad
+  std::vector<double> amplitudes;   // rad
+  std::vector<long long> cycles;    // per lap, ≥ 1
+  std::vector<double> phases;       // rad, default 0
+};
+
+// The names of the descriptions' copies in a run directory (copy_descriptions).
+inline constexpr const char* kArmDescriptionCopy = "arm_description.urdf";
+inline constexpr const char* kModelDescriptionCopy = "model_description.urdf";
+
 struct DescriptionConfig {
   std::string arm;    // absolute path of arm.description; empty: the two-link closed form
   std::string model;  // absolute path of model.description; empty: `arm`
   std::string base;   // directory relative paths are resolved against (the config file's)
   int joints = 0;     // of the arm's description, once read
-  // joint_task: every joint moves from `from` to `to` and back in one lap (min-jerk), resting
+  // joint_task, min-jerk: every joint moves from `from` to `to` and back in one lap, resting
   // `dwell` s at each end.
   std::vector<double> from, to;  // rad, one per joint
   double dwell = 0.5;            // s
+  // joint_task, sinusoids: one entry per joint (instead of from/to/dwell).
+  std::vector<JointSinusoidConfig> sinusoids;
 
   bool given() const { return !arm.empty(); }
   // The reference for a lap of `lap_time` s.
@@ -37,5 +53,14 @@ const ConfigSection<DescriptionConfig>& arm_description_section();
 const ConfigSection<DescriptionConfig>& model_description_section();
 // The keys of `joint_task:`.
 const ConfigSection<DescriptionConfig>& joint_task_section();
+// After joint_task_section().read with a description: one of the two forms (from and to, or
+// sinusoids), the dwell below half the lap. Fails at the key (or at `top`'s joint_task).
+void check_joint_task(MapReader& top, MapReader& joint_task, const DescriptionConfig& d, double lap_time);
+
+// The resolved config.yaml of a run is re-runnable where it lies and movable with its run
+// directory: write_run copies each description into the run directory (kArmDescriptionCopy,
+// kModelDescriptionCopy), and the resolved config names the copy, relative to itself. The copy
+// also keeps the exact robot a stored result was computed with, should configs/robots change.
+void copy_descriptions(const DescriptionConfig& d, const std::string& run_dir);
 
 }  // namespace fdcmac

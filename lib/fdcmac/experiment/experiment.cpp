@@ -87,6 +87,7 @@ void write_run(const std::string& run_dir, const ExperimentConfig& config, const
   const fs::path dir(run_dir);
   // A stale summary from an earlier run must not vouch for files being replaced.
   fs::remove(dir / kSummaryFile, ec);
+  copy_descriptions(config.description, run_dir);  // the files config.yaml names (description_config.hpp)
   write_file_atomically((dir / kConfigFile).string(), to_yaml(config));
   write_file_atomically((dir / kIterationsFile).string(), to_csv(result.simulation.iterations));
   write_file_atomically((dir / kTraceFile).string(), to_csv(result.simulation.trace));

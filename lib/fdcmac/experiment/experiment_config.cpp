@@ -337,16 +337,7 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   MapReader joint_task = top.child("joint_task");
   if (cfg.description.given()) {
     joint_task_section().read(joint_task, cfg.description);
-    for (const char* key : {"from", "to"}) {
-      if (!joint_task.has(key)) {
-        top.fail("joint_task", fmt::format("expected joint_task.{}: {} joint angles, with arm.description", key, cfg.description.joints));
-      }
-    }
-    const double half_lap = 6.0 * cfg.task.section_time;
-    if (!(cfg.description.dwell < half_lap)) {
-      joint_task.fail("dwell", fmt::format("expected less than half the lap, 6·task.section_time = {} s, got {} s", half_lap,
-                                           cfg.description.dwell));
-    }
+    check_joint_task(top, joint_task, cfg.description, 12.0 * cfg.task.section_time);
   } else if (top.has("joint_task")) {
     top.fail("joint_task", "expected arm.description too: joint_task is the reference of an arm from a robot description");
   }

@@ -61,6 +61,39 @@ class UrdfArm final : public ArmDynamics {
 
   std::unique_ptr<ArmDynamics> with_payload(double kg) const override;
 
+  // The dynamics written linear in the inertial parameters (model/urdf_arm_regressor.cpp, for
+  // Slotine–Li on n joints): 10 per segment s of the chain, in the segment's frame,
+  //   θ_s = [m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]   (kg, kg·m, kg·m²)
+  // with I the rotational inertia about the segment frame's origin (not the COM), so the
+  // dynamics are linear in θ. Column k of Y is the inverse dynamics of the chain whose only
+  // inertia is the unit parameter e_k (a KDL recursive Newton–Euler pass), and with the
+  // Christoffel C (Ṁ − 2C skew) by polarisation of the symmetric Coriolis form:
+  //   Y(q, q̇, v, a) θ = M(q) a + C(q, q̇) v + G(q),
+  //   C(q, q̇) v = ¼ [V(q, q̇ + v) − V(q, q̇ − v)],  V the velocity terms (q̈ = 0, no gravity).
+  // Three RNE passes per column: 30 per segment per call. Not thread-safe (KDL workspaces).
+  class Regressor {
+   public:
+    Regressor(Regressor&&) noexcept;
+    Regressor& operator=(Regressor&&) noexcept;
+    ~Regressor();
+    int joints() const;
+    int parameters() const;  // 10 × segments
+    // θ of the arm the regressor was built from (payload included).
+    const VecX& parameters_of_arm() const;
+    // "seg2_m_kg", "seg2_mcx_kg_m", …, "seg2_izz_kg_m2" (segment names from the description).
+    const std::vector<std::string>& parameter_names() const;
+    // Y(q, q̇, v, a): joints × parameters, N·m per unit of each parameter.
+    MatX operator()(const VecX& q, const VecX& dq, const VecX& v, const VecX& a) const;
+
+    struct Impl;
+
+   private:
+    friend class UrdfArm;
+    explicit Regressor(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
+  };
+  Regressor regressor() const;
+
   struct Impl;
 
  private:

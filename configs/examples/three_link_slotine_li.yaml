@@ -1,0 +1,15 @@
+# Slotine–Li on an n-joint arm: the three-link planar arm (configs/robots/three_link_planar.urdf)
+# carrying a 1 kg payload the nominal model does not know, following a sum of sinusoids per joint
+# (persistently exciting, whole cycles per 12 s lap). The regressor is built numerically from
+# the description (10 inertial parameters per segment, UrdfArm::Regressor); θ̂ starts at the
+# nominal model's parameters and adapts by θ̂̇ = −Γ Yᵀ s. Shows the tracking error falling lap by
+# lap while mass_hat_total_kg (iterations.csv) climbs toward the arm's mass plus the payload.
+name: three_link_slotine_li
+iterations: 10
+arm: {description: ../robots/three_link_planar.urdf, payload: 1.0}
+joint_task:
+  sinusoids:
+    - {offset: 0.7, amplitudes: [0.5, 0.1], cycles: [1, 3]}
+    - {offset: -1.2, amplitudes: [0.4, 0.1], cycles: [1, 4], phases: [1.0, 0.0]}
+    - {offset: 0.8, amplitudes: [0.3, 0.1], cycles: [2, 5], phases: [0.5, 2.0]}
+controller: {type: slotine_li, model: nominal, lambda: 5, kd: 20, link_adaptation: 10}

@@ -1,0 +1,13 @@
+# Slotine–Li on the six-joint UR5 (configs/robots/ur5.urdf) with gravity, carrying a 1 kg payload
+# the nominal model does not know: θ̂ (70 inertial parameters: 10 for each of its 7 segments,
+# the tool's included) starts at the nominal model's and adapts by θ̂̇ = −Γ Yᵀ s, Y built
+# numerically from the description. Shows the adaptive law on a vertical industrial arm, and
+# its cost: 3 RNE passes per parameter per control step (docs/architecture.md gives µs/step).
+name: ur5_slotine_li
+iterations: 3
+arm: {description: ../robots/ur5.urdf, payload: 1.0}
+joint_task: {from: [0.0, -1.2, 1.0, -1.4, -1.57, 0.0], to: [0.8, -1.6, 1.6, -0.9, -1.0, 0.6], dwell: 1.0}
+plant: {gravity: 9.81}
+sim: {dt: 0.001, control_period: 0.001}
+controller: {type: slotine_li, model: nominal, lambda: 10, kd: 20, link_adaptation: 10}
+output: {trace_iterations: [-1], trace_stride: 10}

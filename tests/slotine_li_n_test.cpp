@@ -1,0 +1,173 @@
+// Tests for SlotineLiN (control/slotine_li_n), Slotine–Li on an n-joint arm with the numerically
+// built regressor: with Γ = 0 and θ̂ = θ it is the exact-model law and tracks to micrometres;
+// on two joints its torque is the two-link law's; with adaptation and a payload the model does
+// not know, the tracking error falls lap by lap; V = ½ sᵀ M s + ½ θ̃ᵀ Γ⁻¹ θ̃ does not grow.
+#include "fdcmac/control/slotine_li_n.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "robot_files.hpp"
+
+#include "fdcmac/control/slotine_li.hpp"
+#include "fdcmac/model/arm_regressor.hpp"
+#include "fdcmac/model/plant_n.hpp"
+#include "fdcmac/sim/simulator_n.hpp"
+#include "fdcmac/task/joint_task.hpp"
+
+using fdcmac::ControlInputN;
+using fdcmac::ControllerN;
+using fdcmac::JointTask;
+using fdcmac::PlantN;
+using fdcmac::SimulationOptions;
+using fdcmac::SimulationResult;
+using fdcmac::SlotineLiN;
+using fdcmac::SlotineLiNParams;
+using fdcmac::UrdfArm;
+using fdcmac::VecX;
+using fdcmac::test::robot;
+
+namespace {
+
+const Eigen::Vector3d kSlotineGravity(0.0, -9.81, 0.0);  // the planar arm in its vertical plane
+
+double slotine_column(const fdcmac::Table& t, const std::string& name, std::size_t row) {
+  const auto it = std::find(t.columns.begin(), t.columns.end(), name);
+  REQUIRE(it != t.columns.end());
+  return t.at(row, static_cast<std::size_t>(it - t.columns.begin()));
+}
+
+// Every joint swings between two angles and back in one lap (min-jerk, a dwell at each end).
+JointTask slotine_swing(double lap_time) {
+  const std::vector<double> from{0.3, -0.8, 0.5}, to{1.2, -1.6, 1.1};
+  std::vector<fdcmac::JointSignal> joints;
+  for (std::size_t i = 0; i < from.size(); ++i) joints.emplace_back(fdcmac::MinJerkCycle{{from[i], to[i]}, 0.1 * lap_time});
+  return JointTask(lap_time, std::move(joints));
+}
+
+SimulationOptions slotine_options(int laps) {
+  SimulationOptions o;
+  o.dt = 1e-3;
+  o.iterations = laps;
+  o.recorder.trace_iterations = {};
+  return o;
+}
+
+// SlotineLiN with the arm's own regressor; θ̂(0) = θ of `model`.
+SlotineLiN slotine_on(const UrdfArm& model, double lambda, double kd, double gamma) {
+  UrdfArm::Regressor y = model.regressor();
+  VecX theta0 = y.parameters_of_arm();
+  const int p = y.parameters();
+  return SlotineLiN(std::move(y), std::move(theta0),
+                    SlotineLiNParams{lambda, VecX::Constant(model.joints(), kd), VecX::Constant(p, gamma), 1e-3});
+}
+
+// Records V = ½ sᵀ M(q) s + ½ θ̃ᵀ Γ⁻¹ θ̃ at every control step, before the law's own step.
+class LyapunovProbe final : public ControllerN {
+ public:
+  LyapunovProbe(SlotineLiN& law, const UrdfArm& plant, double lambda, double gamma)
+      : law_(law), plant_(plant), theta_(plant.regressor().parameters_of_arm()), lambda_(lambda), gamma_(gamma) {}
+  VecX compute(const ControlInputN& in) override {
+    const VecX s = (in.dq - in.ref.dq) + lambda_ * (in.q - in.ref.q);
+    const VecX err = law_.estimate() - theta_;
+    values.push_back(0.5 * s.dot(plant_.mass_matrix(in.q) * s) + 0.5 * err.squaredNorm() / gamma_);
+    return law_.compute(in);
+  }
+  std::vector<double> values;
+
+ private:
+  SlotineLiN& law_;
+  const UrdfArm& plant_;
+  VecX theta_;
+  double lambda_, gamma_;
+};
+
+}  // namespace
+
+TEST_CASE("SlotineLiN with the exact parameters and no adaptation tracks the three-link arm to micrometres", "[slotine_li_n][sim]") {
+  const auto arm = UrdfArm::from_file(robot("three_link_planar.urdf"), kSlotineGravity);
+  const PlantN plant(arm->with_payload(0.5));
+  const auto& real = dynamic_cast<const UrdfArm&>(plant.arm());
+  SlotineLiN law = slotine_on(real, 20.0, 50.0, 0.0);
+  const SimulationResult r = simulate_n(plant, slotine_swing(4.0), law, slotine_options(2));
+  REQUIRE_FALSE(r.status.diverged);
+  for (int j = 1; j <= 3; ++j) {
+    const double rms = slotine_column(r.iterations, fmt::format("rms_q_err_{}_rad", j), 1);
+    CAPTURE(j, rms);
+    CHECK(rms < 2e-5);
+  }
+  CHECK(slotine_column(r.iterations, "max_pos_err_m", 1) < 2e-5);
+  CHECK(law.estimate() == real.regressor().parameters_of_arm());  // Γ = 0 froze θ̂
+}
+
+TEST_CASE("SlotineLiN on two joints gives the two-link law's torque", "[slotine_li_n]") {
+  // two_link.urdf is the thesis arm; the two-link law with θ̂(0) = θ of the same arm.
+  const auto arm = UrdfArm::from_file(robot("two_link.urdf"), kSlotineGravity);
+  SlotineLiN n_law = slotine_on(*arm, 5.0, 20.0, 0.0);
+  fdcmac::SlotineLiParams p;
+  p.lambda = 5.0;
+  p.kd = fdcmac::Vec2(20.0, 20.0);
+  fdcmac::SlotineLi two_law(fdcmac::Arm(fdcmac::ArmParams{0.6, 0.6, 1.0, 1.0, 9.81}), p);
+  ControlInputN in;
+  in.q = fdcmac::Vec2(0.4, -1.0);
+  in.dq = fdcmac::Vec2(0.3, 0.2);
+  in.ref.q = fdcmac::Vec2(0.5, -1.1);
+  in.ref.dq = fdcmac::Vec2(0.1, 0.0);
+  in.ref.ddq = fdcmac::Vec2(-0.7, 0.4);
+  fdcmac::ControlInput in2;
+  in2.q = in.q;
+  in2.dq = in.dq;
+  in2.ref.q = in.ref.q;
+  in2.ref.dq = in.ref.dq;
+  in2.ref.ddq = in.ref.ddq;
+  const VecX tau = n_law.compute(in);
+  const fdcmac::Vec2 expected = two_law.compute(in2);
+  CHECK(tau(0) == Approx(expected(0)).epsilon(1e-12));
+  CHECK(tau(1) == Approx(expected(1)).epsilon(1e-12));
+  CHECK(n_law.sliding_variable()(0) == Approx(two_law.sliding_variable()(0)).epsilon(1e-15));
+}
+
+TEST_CASE("SlotineLiN adapts to a payload the model does not know: the error falls lap by lap", "[slotine_li_n][sim]") {
+  const auto model = UrdfArm::from_file(robot("three_link_planar.urdf"), kSlotineGravity);
+  const PlantN plant(model->with_payload(1.0));
+  const auto measure = [&](double gamma) {
+    SlotineLiN law = slotine_on(*model, 5.0, 20.0, gamma);
+    const SimulationResult r = simulate_n(plant, slotine_swing(4.0), law, slotine_options(8));
+    REQUIRE_FALSE(r.status.diverged);
+    std::vector<double> rms;
+    for (std::size_t lap = 0; lap < 8; ++lap) rms.push_back(slotine_column(r.iterations, "rms_q_err_2_rad", lap));
+    return std::make_pair(rms, slotine_column(r.iterations, "mass_hat_total_kg", 7));
+  };
+  const auto [fixed, fixed_mass] = measure(0.0);
+  const auto [adapted, adapted_mass] = measure(10.0);
+  CAPTURE(fixed, adapted, fixed_mass, adapted_mass);
+  // Without adaptation the error repeats every lap; with it, it falls and ends far below.
+  CHECK(fixed.back() == Approx(fixed[1]).epsilon(0.01));
+  for (std::size_t lap = 2; lap < adapted.size(); ++lap) CHECK(adapted[lap] < adapted[lap - 1]);
+  CHECK(adapted.back() < 0.2 * fixed.back());
+  // The estimated total mass moved toward the truth (model + 1 kg).
+  CHECK(adapted_mass > fixed_mass + 0.3);
+}
+
+TEST_CASE("SlotineLiN: V = ½ sᵀ M s + ½ θ̃ᵀ Γ⁻¹ θ̃ does not grow along a run", "[slotine_li_n][sim]") {
+  const auto model = UrdfArm::from_file(robot("three_link_planar.urdf"), kSlotineGravity);
+  const PlantN plant(model->with_payload(1.0));
+  const auto& real = dynamic_cast<const UrdfArm&>(plant.arm());
+  const double lambda = 5.0, gamma = 10.0;
+  SlotineLiN law = slotine_on(*model, lambda, 20.0, gamma);
+  LyapunovProbe probe(law, real, lambda, gamma);
+  const SimulationResult r = simulate_n(plant, slotine_swing(4.0), probe, slotine_options(2));
+  REQUIRE_FALSE(r.status.diverged);
+  const std::vector<double>& v = probe.values;
+  REQUIRE(v.size() == 8000);
+  // Continuous time: V̇ = −sᵀ K_D s ≤ 0. Sampled at Tc with Euler on θ̂ and a zero-order hold on τ,
+  // a step may rise by the integration error only, O(Tc²) relative to V.
+  double worst_rise = 0.0;
+  for (std::size_t k = 1; k < v.size(); ++k) worst_rise = std::max(worst_rise, (v[k] - v[k - 1]) / v[0]);
+  CAPTURE(v.front(), v.back(), worst_rise);
+  CHECK(worst_rise < 1e-6);
+  CHECK(v.back() < 0.9 * v.front());
+}
