@@ -215,7 +215,7 @@ TEST_CASE("the two-link resolved config of pd and slotine_li is unchanged", "[de
 
 TEST_CASE("a run directory's config.yaml re-runs to the same results, also after the directory moved", "[description_config][sim]") {
   const fdcmac::test::TempDir tmp("description-rerun");
-  ExperimentConfig c = parse(kThreeLink + "iterations: 1\nsim: {dt: 0.002}\noutput: {trace_iterations: [], trace_stride: 100}\n"
+  ExperimentConfig c = parse(kThreeLink + "iterations: 1\nsim: {dt: 0.002}\noutput: {trace_iterations: [1], trace_stride: 100}\n"
                              "model: {description: ../robots/three_link_planar.urdf}\n");
   const std::string first = tmp.file("first");
   fdcmac::write_run(first, c, fdcmac::run_experiment(c));
@@ -226,7 +226,7 @@ TEST_CASE("a run directory's config.yaml re-runs to the same results, also after
   const ExperimentConfig again = fdcmac::load_experiment(moved + "/config.yaml");
   const std::string second = tmp.file("second");
   fdcmac::write_run(second, again, fdcmac::run_experiment(again));
-  for (const char* f : {"config.yaml", "iterations.csv", "arm_description.urdf"}) {
+  for (const char* f : {"config.yaml", "iterations.csv", "trace.csv", "arm_description.urdf"}) {
     CAPTURE(f);
     CHECK(fdcmac::read_file(moved + "/" + f) == fdcmac::read_file(second + "/" + f));
   }
