@@ -3,7 +3,9 @@
 # (persistently exciting, whole cycles per 12 s lap). The regressor is built numerically from
 # the description (10 inertial parameters per segment, UrdfArm::Regressor); θ̂ starts at the
 # nominal model's parameters and adapts by θ̂̇ = −Γ Yᵀ s. Shows the tracking error falling lap by
-# lap while mass_hat_total_kg (iterations.csv) climbs toward the arm's mass plus the payload.
+# lap (measured: max_pos_err_m 39 mm in lap 1, 0.15 mm in lap 10). θ̂ need not reach θ: the 40
+# parameters are not all identifiable on a horizontal planar arm (mass_hat_total_kg stays near
+# the nominal), Slotine–Li only needs Y θ̂ to match Y θ along the path.
 name: three_link_slotine_li
 iterations: 10
 arm: {description: ../robots/three_link_planar.urdf, payload: 1.0}

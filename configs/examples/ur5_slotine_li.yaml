@@ -2,9 +2,10 @@
 # the nominal model does not know: θ̂ (70 inertial parameters: 10 for each of its 7 segments,
 # the tool's included) starts at the nominal model's and adapts by θ̂̇ = −Γ Yᵀ s, Y built
 # numerically from the description. Shows the adaptive law on a vertical industrial arm, and
-# its cost: 3 RNE passes per parameter per control step (docs/architecture.md gives µs/step).
+# its cost: 3 KDL RNE passes per parameter, 210 per control step, 1.45 M instructions
+# (callgrind), some 0.3–0.5 ms per step: too slow for a 50-lap study, so one lap here.
 name: ur5_slotine_li
-iterations: 3
+iterations: 1
 arm: {description: ../robots/ur5.urdf, payload: 1.0}
 joint_task: {from: [0.0, -1.2, 1.0, -1.4, -1.57, 0.0], to: [0.8, -1.6, 1.6, -0.9, -1.0, 0.6], dwell: 1.0}
 plant: {gravity: 9.81}
