@@ -127,9 +127,9 @@ TEST_CASE("forward cmac n config: n-joint errors name the key, file, line and co
 }
 
 TEST_CASE("forward cmac n config: a type without an n-joint form says so", "[forward_cmac_n][config]") {
-  const ControllerSection s = read_controller("controller: {type: slotine_li}\n", 3);
+  const ControllerSection s = read_controller("controller: {type: adaptive_ct}\n", 3);
   const DiagonalArm arm(3);
   ControllerSettingN setting;
   setting.plant = setting.nominal = &arm;
-  CHECK_THROWS_WITH(s.make_n(setting), Contains("slotine_li has no n-joint law"));
+  CHECK_THROWS_WITH(s.make_n(setting), Contains("adaptive_ct has no n-joint law"));
 }
