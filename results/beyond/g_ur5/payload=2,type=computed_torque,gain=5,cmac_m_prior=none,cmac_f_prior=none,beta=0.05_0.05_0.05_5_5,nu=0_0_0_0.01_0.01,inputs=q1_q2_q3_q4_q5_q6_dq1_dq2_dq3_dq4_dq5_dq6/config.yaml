@@ -7,7 +7,7 @@ arm:
   l1: 1
   l2: 1
   payload: 2
-  description: "/work/wt-study/configs/robots/ur5.urdf"
+  description: "arm_description.urdf"
 model:
   m1: 0.6
   m2: 0.6
