@@ -113,6 +113,25 @@ def compared_pairs(variants):
     return pairs
 
 
+def count_lower(by, a, b, values):
+    """(lower, similar, higher): at how many of `values` variant a's last-lap max position error is
+    below BETTER× b's, within, or above (a diverged run counts as infinite; a missing pair is skipped)."""
+    lower = similar = higher = 0
+    for x in values:
+        ra, rb = by.get((a, x)), by.get((b, x))
+        if ra is None or rb is None:
+            continue
+        ea = num(ra["max_pos_err_m"]) if ra["status"] == "ok" else math.inf
+        eb = num(rb["max_pos_err_m"]) if rb["status"] == "ok" else math.inf
+        if ea < BETTER * eb:
+            lower += 1
+        elif eb < BETTER * ea:
+            higher += 1
+        else:
+            similar += 1
+    return lower, similar, higher
+
+
 def variant_table(caption, param_text, unit, values, variants, text):
     """A Markdown table, one row per controller variant, one column per swept value; text(v, x)
     is a cell."""
@@ -213,19 +232,7 @@ def study_section(results, name, title, param_text, unit):
               lambda r: fmt(num(r["saturated_time_1_s"]), 1.0, 3))
 
     def compare(a, b):
-        lower = similar = higher = 0
-        for x in values:
-            ra, rb = by.get((a, x)), by.get((b, x))
-            if ra is None or rb is None:
-                continue
-            ea = num(ra["max_pos_err_m"]) if ra["status"] == "ok" else math.inf
-            eb = num(rb["max_pos_err_m"]) if rb["status"] == "ok" else math.inf
-            if ea < BETTER * eb:
-                lower += 1
-            elif eb < BETTER * ea:
-                higher += 1
-            else:
-                similar += 1
+        lower, similar, higher = count_lower(by, a, b, values)
         n = lower + similar + higher
         return f"- {a} against {b}: lower error at {lower} of {n} values, similar at {similar}, higher at {higher}."
 
@@ -428,19 +435,7 @@ def other_arm_section(results, name, arm):
     for a in [v for v in variants if v.startswith("method 3")]:
         gain = a.rsplit("gain ", 1)[-1]
         b = f"computed torque (nominal), gain {gain}"
-        lower = similar = higher = 0
-        for x in payloads:
-            ra, rb = by.get((a, x)), by.get((b, x))
-            if ra is None or rb is None:
-                continue
-            ea = num(ra["max_pos_err_m"]) if ra["status"] == "ok" else math.inf
-            eb = num(rb["max_pos_err_m"]) if rb["status"] == "ok" else math.inf
-            if ea < BETTER * eb:
-                lower += 1
-            elif eb < BETTER * ea:
-                higher += 1
-            else:
-                similar += 1
+        lower, similar, higher = count_lower(by, a, b, payloads)
         out.append(f"- {a} against {b}: lower error at {lower} of {lower + similar + higher} payloads, similar at "
                    f"{similar}, higher at {higher}.")
     out.append("")

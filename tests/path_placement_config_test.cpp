@@ -9,6 +9,9 @@
 
 #include <catch2/catch.hpp>
 
+#include "test_util.hpp"
+
+#include "fdcmac/experiment/description_config.hpp"
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/experiment/experiment_config.hpp"
 #include "fdcmac/io/config_error.hpp"
@@ -54,8 +57,12 @@ TEST_CASE("task.path with arm.description selects the placed Cartesian reference
                             "    elbow: negative\n    ik_tolerance: 1e-10\n    min_singular_value: 0.01\n"));
   CHECK(yaml.find("joint_task") == std::string::npos);
   CHECK(yaml.find("start:") == std::string::npos);
-  // The resolved config parses back to itself (from anywhere).
-  const ExperimentConfig again = fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(yaml, "/tmp/elsewhere/config.yaml"), "x");
+  // The resolved config parses back to itself in a run directory (beside its copy of the
+  // description, which the resolved config names: copy_descriptions).
+  const fdcmac::test::TempDir run("placement-roundtrip");
+  const std::string dir = run.path().string();
+  fdcmac::copy_descriptions(c.description, dir);
+  const ExperimentConfig again = fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(yaml, dir + "/config.yaml"), "x");
   CHECK(fdcmac::to_yaml(again) == yaml);
 
   // Six joints: start (required) and the tool orientation, no elbow; a circle as well.
@@ -66,7 +73,10 @@ TEST_CASE("task.path with arm.description selects the placed Cartesian reference
   const std::string uy = fdcmac::to_yaml(u);
   CHECK_THAT(uy, Contains("    start: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]\n"));
   CHECK(uy.find("elbow") == std::string::npos);
-  CHECK(fdcmac::to_yaml(fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(uy, "/tmp/elsewhere/config.yaml"), "x")) == uy);
+  const fdcmac::test::TempDir run6("placement-roundtrip-ur5");
+  fdcmac::copy_descriptions(u.description, run6.path().string());
+  CHECK(fdcmac::to_yaml(fdcmac::parse_experiment(
+            fdcmac::YamlDocument::from_string(uy, run6.path().string() + "/config.yaml"), "x")) == uy);
 
   // Without task.path the n-joint arm keeps joint_task; a two-link config writes nothing new.
   const ExperimentConfig j = placement_parse("arm: {description: ../robots/three_link_planar.urdf}\n"

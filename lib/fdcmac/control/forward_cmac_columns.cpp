@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "fdcmac/control/trained_cells.hpp"
+
 namespace fdcmac {
 
 ForwardCmacTermNorms forward_cmac_term_norms(const ForwardCmacTraceTerms& t) {
@@ -50,6 +52,22 @@ void forward_cmac_lap_columns(ColumnSink& out, const CmacNetwork& cm, const Cmac
   const double steps = static_cast<double>(counts.control_steps_lap);
   cm.lap_columns(out, steps);
   cf.lap_columns(out, steps);
+}
+
+void forward_cmac_term_mean_columns(ColumnSink& out, const ForwardCmacCounts& counts, double eta_norm_cm_sum,
+                                    double learning_norm_cm_sum, const TrainedCells* trained_m) {
+  const double steps = static_cast<double>(counts.control_steps_lap);
+  const char* unit = "weight-rate units, before β";
+  out.put("mean_eta_norm_cm", unit, "mean over the lap's control steps of trace.csv's eta_norm_cm (Fig 5.3)",
+          steps > 0.0 ? eta_norm_cm_sum / steps : 0.0);
+  out.put("mean_learning_norm_cm", unit, "mean over the lap's control steps of trace.csv's learning_norm_cm (Fig 5.3)",
+          steps > 0.0 ? learning_norm_cm_sum / steps : 0.0);
+  if (trained_m != nullptr) {
+    out.put("cmac_m_trained_fraction", "—",
+            "of this lap's active C_M rows (over control steps and layers), the fraction updated in an earlier lap "
+            "(with `trained_fraction`)",
+            trained_m->fraction());
+  }
 }
 
 }  // namespace fdcmac

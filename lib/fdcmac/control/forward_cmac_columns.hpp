@@ -61,4 +61,11 @@ struct ForwardCmacCounts {
 
 void forward_cmac_lap_columns(ColumnSink& out, const CmacNetwork& cm, const CmacNetwork& cf, const ForwardCmacCounts& counts);
 
+class TrainedCells;
+// The columns that follow forward_cmac_lap_columns in both controllers: the lap means of
+// Fig 5.3's C_M terms (from their sums over the lap's control steps) and, with
+// `trained_fraction` (`trained_m` not null), C_M's trained fraction.
+void forward_cmac_term_mean_columns(ColumnSink& out, const ForwardCmacCounts& counts, double eta_norm_cm_sum,
+                                    double learning_norm_cm_sum, const TrainedCells* trained_m);
+
 }  // namespace fdcmac

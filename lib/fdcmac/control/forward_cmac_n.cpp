@@ -298,18 +298,8 @@ void ForwardCmacN::trace_columns(ColumnSink& out) const {
 void ForwardCmacN::lap_columns(ColumnSink& out) const {
   // The two-link controller's columns (ForwardCmac::lap_columns), in its order.
   forward_cmac_lap_columns(out, *cm_, *cf_, counts_);
-  const double steps = static_cast<double>(counts_.control_steps_lap);
-  const char* unit = "weight-rate units, before β";
-  out.put("mean_eta_norm_cm", unit, "mean over the lap's control steps of trace.csv's eta_norm_cm (Fig 5.3)",
-          steps > 0.0 ? eta_norm_cm_sum_lap_ / steps : 0.0);
-  out.put("mean_learning_norm_cm", unit, "mean over the lap's control steps of trace.csv's learning_norm_cm (Fig 5.3)",
-          steps > 0.0 ? learning_norm_cm_sum_lap_ / steps : 0.0);
-  if (trained_m_) {
-    out.put("cmac_m_trained_fraction", "—",
-            "of this lap's active C_M rows (over control steps and layers), the fraction updated in an earlier lap "
-            "(with `trained_fraction`)",
-            trained_m_->fraction());
-  }
+  forward_cmac_term_mean_columns(out, counts_, eta_norm_cm_sum_lap_, learning_norm_cm_sum_lap_,
+                                 trained_m_ ? &*trained_m_ : nullptr);
 }
 
 void ForwardCmacN::start_lap() {
