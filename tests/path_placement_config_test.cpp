@@ -134,7 +134,7 @@ TEST_CASE("bad placements and untrackable paths are refused at load with the key
           "task.path_schedule: expected no path_schedule with arm.description");
 }
 
-TEST_CASE("Computed torque with the real model tracks the example squares to micrometres", "[path_placement_config][sim]") {
+TEST_CASE("Computed torque with the real model tracks the example squares to micrometres", "[path_placement_config][sim][slow]") {
   for (const char* name : {"three_link_square", "ur5_square"}) {
     CAPTURE(name);
     const ExperimentConfig c =
