@@ -154,6 +154,29 @@ double largest_difference(const ForwardCmacParams& p, const ArmParams& arm, int 
   return worst;
 }
 
+// Three joints off a reference by small errors e1 = kHandE1, e2 = kHandE2: the by-hand cases.
+const Eigen::Vector3d kHandE1(0.02, -0.01, 0.015), kHandE2(-0.03, 0.04, 0.01);
+ControlInputN hand_input() {
+  ControlInputN in;
+  in.ref.q = Eigen::Vector3d(0.3, -0.4, 1.1);
+  in.ref.dq = Eigen::Vector3d(0.05, -0.02, 0.1);
+  in.ref.ddq = Eigen::Vector3d(0.01, 0.03, -0.02);
+  in.q = in.ref.q + kHandE1;
+  in.dq = in.ref.dq + kHandE2;
+  return in;
+}
+
+// Three joints far off a fast reference: a step the projection has to act on.
+ControlInputN large_error_input() {
+  ControlInputN in;
+  in.ref.q = Eigen::Vector3d(0.3, -0.4, 1.1);
+  in.ref.dq = Eigen::Vector3d(0.5, -0.2, 0.1);
+  in.ref.ddq = Eigen::Vector3d(0.1, 0.3, -0.2);
+  in.q = in.ref.q + Eigen::Vector3d(0.2, 0.2, -0.3);
+  in.dq = in.ref.dq + Eigen::Vector3d(0.5, -0.5, 0.4);
+  return in;
+}
+
 }  // namespace
 
 TEST_CASE("forward cmac n: joint signal names parse, print and index in the two-link order", "[forward_cmac_n]") {
@@ -324,13 +347,8 @@ TEST_CASE("forward cmac n: torque, epsilon and g on three joints by hand", "[for
   // p11 = 2, p12 = 1, p22 = 3 (the closed form above), so ε_F,i = (BᵀPz)_i = e1_i + 3 e2_i.
   const ForwardCmacNParams p = default_params(3);
   ForwardCmacN c(constant_arm(3), p);
-  ControlInputN in;
-  in.ref.q = Eigen::Vector3d(0.3, -0.4, 1.1);
-  in.ref.dq = Eigen::Vector3d(0.05, -0.02, 0.1);
-  in.ref.ddq = Eigen::Vector3d(0.01, 0.03, -0.02);
-  const Eigen::Vector3d e1(0.02, -0.01, 0.015), e2(-0.03, 0.04, 0.01);
-  in.q = in.ref.q + e1;
-  in.dq = in.ref.dq + e2;
+  const Eigen::Vector3d e1 = kHandE1, e2 = kHandE2;
+  ControlInputN in = hand_input();
   const VecX tau = c.compute(in);
 
   double uw[3], eps[3], sq = 0.0;
@@ -363,12 +381,7 @@ TEST_CASE("forward cmac n: a step that would make C_M indefinite is rejected and
   std::fill(p.gains.beta.begin(), p.gains.beta.begin() + 6, 1e4);  // a huge state-error step on C_M
   std::fill(p.gains.nu.begin(), p.gains.nu.end(), 0.0);
   ForwardCmacN c(constant_arm(3), p);
-  ControlInputN in;
-  in.ref.q = Eigen::Vector3d(0.3, -0.4, 1.1);
-  in.ref.dq = Eigen::Vector3d(0.5, -0.2, 0.1);
-  in.ref.ddq = Eigen::Vector3d(0.1, 0.3, -0.2);
-  in.q = in.ref.q + Eigen::Vector3d(0.2, 0.2, -0.3);
-  in.dq = in.ref.dq + Eigen::Vector3d(0.5, -0.5, 0.4);
+  ControlInputN in = large_error_input();
   c.compute(in);
   const auto first = c.last_step();
   // The predicted Ĉ_M = I + Σφ²·Tc·β·ε (no leakage): check independently that it is indefinite.
@@ -468,13 +481,8 @@ TEST_CASE("forward cmac n: with C_M's model prior fresh networks give Ĉ_M = M̂
   ForwardCmacNParams p = default_params(3);
   p.cmac_m_model_prior = p.cmac_f_model_prior = true;
   ForwardCmacN c(std::make_shared<ConstantArm>(m, b), p);
-  ControlInputN in;
-  in.ref.q = Eigen::Vector3d(0.3, -0.4, 1.1);
-  in.ref.dq = Eigen::Vector3d(0.05, -0.02, 0.1);
-  in.ref.ddq = Eigen::Vector3d(0.01, 0.03, -0.02);
-  const Eigen::Vector3d e1(0.02, -0.01, 0.015), e2(-0.03, 0.04, 0.01);
-  in.q = in.ref.q + e1;
-  in.dq = in.ref.dq + e2;
+  const Eigen::Vector3d e1 = kHandE1, e2 = kHandE2;
+  ControlInputN in = hand_input();
   const VecX tau = c.compute(in);
   const Eigen::Matrix3d minv = m.inverse();  // the adjugate, not the controller's LLᵀ
   const auto& s = c.last_step();
@@ -501,12 +509,7 @@ TEST_CASE("forward cmac n: projection none and invertible admit the steps pd rej
   p.gains = method_preset_n(1, 3);
   std::fill(p.gains.beta.begin(), p.gains.beta.begin() + 6, 1e4);
   std::fill(p.gains.nu.begin(), p.gains.nu.end(), 0.0);
-  ControlInputN in;
-  in.ref.q = Eigen::Vector3d(0.3, -0.4, 1.1);
-  in.ref.dq = Eigen::Vector3d(0.5, -0.2, 0.1);
-  in.ref.ddq = Eigen::Vector3d(0.1, 0.3, -0.2);
-  in.q = in.ref.q + Eigen::Vector3d(0.2, 0.2, -0.3);
-  in.dq = in.ref.dq + Eigen::Vector3d(0.5, -0.5, 0.4);
+  ControlInputN in = large_error_input();
   for (CmacMProjection mode : {CmacMProjection::positive_definite, CmacMProjection::invertible, CmacMProjection::none}) {
     p.projection = mode;
     ForwardCmacN c(constant_arm(3), p);
