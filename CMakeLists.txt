@@ -11,10 +11,12 @@ option(FDCMAC_SANITIZE "Instrument everything with AddressSanitizer and UBSan" O
 # Precompiled headers (Eigen, fmt, yaml-cpp, Catch2, the standard library) cut a from-scratch
 # build by about half: every translation unit otherwise re-parses them.
 option(FDCMAC_PCH "Precompile the third-party headers every target includes" ON)
-# Unity build of the test executable (tests/CMakeLists.txt) and the program (app/CMakeLists.txt):
-# their files compile several to a translation unit, so Catch2's assertion templates and CLI11's
-# header-only code are compiled once per batch, not once per file.
-option(FDCMAC_UNITY "Compile the test files and the program's files in batches (CMake unity build)" ON)
+# Unity build of the library (lib/CMakeLists.txt), the test executable (tests/CMakeLists.txt), the
+# program and the benchmarks (app/CMakeLists.txt): their files compile several to a translation
+# unit, so the templates every file uses (Eigen, fmt, yaml-cpp, Catch2's assertions, CLI11's
+# header-only code) are compiled once per batch, not once per file. Off, each file compiles alone
+# (quicker rebuilds of one edited file).
+option(FDCMAC_UNITY "Compile the library, test, program and benchmark files in batches (CMake unity build)" ON)
 option(FDCMAC_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; scripts/fuzz)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

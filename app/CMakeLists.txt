@@ -20,5 +20,10 @@ if(FDCMAC_BUILD_BENCH)
   if(FDCMAC_BENCH_SOURCES)
     add_executable(fdcmac-bench ${FDCMAC_BENCH_SOURCES})
     target_link_libraries(fdcmac-bench PRIVATE fdcmac::core CLI11::CLI11 fdcmac_warnings)
+    # One translation unit, like the program: its six files each compiled CLI11 and the
+    # simulation headers again (75 CPU s, Release).
+    if(FDCMAC_UNITY)
+      set_target_properties(fdcmac-bench PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 0)
+    endif()
   endif()
 endif()

@@ -14,9 +14,18 @@ set(FDCMAC_DESCRIPTION_INCLUDES ${FDCMAC_KDL_INCLUDE_DIR} ${FDCMAC_URDFDOM_INCLU
 list(REMOVE_ITEM FDCMAC_DESCRIPTION_INCLUDES ${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES})
 file(GLOB FDCMAC_DESCRIPTION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fdcmac/model/urdf_arm*.cpp)
 set_source_files_properties(${FDCMAC_DESCRIPTION_SOURCES} PROPERTIES INCLUDE_DIRECTORIES
-  "${FDCMAC_DESCRIPTION_INCLUDES}")
+  "${FDCMAC_DESCRIPTION_INCLUDES}" SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(fdcmac_core PRIVATE ${FDCMAC_URDFDOM_LIBRARY} ${FDCMAC_KDL_LIBRARY} ${FDCMAC_CONSOLE_BRIDGE_LIBRARY})
 target_compile_definitions(fdcmac_core PUBLIC FDCMAC_VERSION="${PROJECT_VERSION}")
+# Unity build (FDCMAC_UNITY): the library's files compile 8 to a translation unit, in path order
+# (so mostly one folder's files together). Each file otherwise instantiated the same Eigen, fmt,
+# yaml-cpp and std::function templates again (ConfigSection<T> in every *_config.cpp): 432 CPU s
+# of Release compile in 91 translation units, 204 s in 12 batches. Names at file scope
+# (anonymous namespaces included) must differ within a batch, or the build fails naming the clash.
+# model/urdf_arm*.cpp, with their own include directories (above), compile alone.
+if(FDCMAC_UNITY)
+  set_target_properties(fdcmac_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 8)
+endif()
 if(FDCMAC_PCH)
   target_precompile_headers(fdcmac_core PRIVATE
     <algorithm> <cmath> <cstdint> <filesystem> <stdexcept> <string> <vector>
