@@ -62,8 +62,9 @@ endif()
 
 # ctest labels and costs from the Catch2 tags (scripts/test):
 #   long          the beyond-the-thesis regression, ~100 s of -j 2 runs: COST makes ctest start it first;
-#   release_only  [regression] reruns and report checks, [plots] (Python), [slow] multi-million-step
-#                 learning runs: the Release pass runs them, the sanitizer pass does not;
+#   release_only  [regression] reruns and report checks, [plots] (Python), [slow] long learning
+#                 runs and physics checks (scripts/test lists them and why): the Release pass runs
+#                 them, the sanitizer pass does not;
 #   unit          everything else: both passes. Its closed-loop and sweep cases ([sim], [batch]: the
 #                 longest under the sanitizers) get a COST, so that a clean clone's ctest, which has
 #                 no timings yet, starts them first and the short ones fill the end (-j 2).
