@@ -60,6 +60,11 @@ if(FDCMAC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# With clang, four UBSan checks stay out of Eigen's functions (tests/sanitizer_ignorelist.txt says
+# which and why): with them the sanitized tests ran Eigen's accessors as calls.
+if((FDCMAC_SANITIZE OR FDCMAC_FUZZ) AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  add_compile_options(-fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/sanitizer_ignorelist.txt)
+endif()
 
 # ASan/UBSan everywhere; libFuzzer's coverage instrumentation (fuzzer-no-link) only where the
 # fuzzers explore: the library and the fuzz targets. The unit tests and the program built in the

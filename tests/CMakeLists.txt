@@ -62,8 +62,8 @@ endif()
 
 # ctest labels and costs from the Catch2 tags (scripts/test):
 #   long          the beyond-the-thesis regression, ~100 s of -j 2 runs: COST makes ctest start it first;
-#   release_only  [regression] reruns and report checks, [plots] (Python), [slow] long learning
-#                 runs and physics checks (scripts/test lists them and why): the Release pass runs
+#   release_only  [regression] reruns and report checks, [plots] (Python), [slow] the longest learning
+#                 runs and closed loops (scripts/test lists them and why): the Release pass runs
 #                 them, the sanitizer pass does not;
 #   unit          everything else: both passes. Its closed-loop and sweep cases ([sim], [batch]: the
 #                 longest under the sanitizers) get a COST, so that a clean clone's ctest, which has

@@ -102,7 +102,7 @@ TEST_CASE("pd: the torque law by hand", "[baseline][pd]") {
   CHECK_THROWS_AS(PdController(Arm(ArmParams{}), PdParams{Vec2(0.0, 1.0), Vec2(1.0, 1.0), true}), std::invalid_argument);
 }
 
-TEST_CASE("slotine_li: V = sMs/2 + err Gamma^-1 err/2 does not rise along the closed loop", "[baseline][slotine_li][slow]") {
+TEST_CASE("slotine_li: V = sMs/2 + err Gamma^-1 err/2 does not rise along the closed loop", "[baseline][slotine_li]") {
   // Continuous time: V̇ = −sᵀK_D s ≤ 0 (slotine_li.hpp). At Tc = dt = 0.1 ms the zero-order hold
   // and the Euler step of θ̂ add O(Tc²) per step; the largest one-step rise measured is
   // 1.7e-6·V(0), so the bound 1e-5·V(0) leaves room and still fails for any sign error in the law
@@ -202,10 +202,7 @@ std::vector<double> column(const Table& t, const std::string& name) {
 
 }  // namespace
 
-// The two 10-lap square runs below are [slow] (Release only, scripts/test): 120 000 closed-loop steps
-// each, the longest baseline cases under the sanitizers; the one-lap case after them runs the same controllers,
-// simulator and lap columns under ASan.
-TEST_CASE("slotine_li: on the square with a 1 kg payload the tracking error falls lap by lap", "[baseline][slotine_li][sim][slow]") {
+TEST_CASE("slotine_li: on the square with a 1 kg payload the tracking error falls lap by lap", "[baseline][slotine_li][sim]") {
   // Plant m2 = 1.6 kg, θ̂(0) from the nominal m2 = 0.6 kg (p2, p3 off by a factor 2.7), default
   // gains. Each lap's RMS position error must be below the previous lap's, and the 10th lap's
   // max error below 1/5 of the first's and below 2e-4 m (measured: 1.09e-3 m → 9.1e-5 m; the
@@ -281,7 +278,7 @@ TEST_CASE("adaptive_ct: the update by hand on the second step", "[baseline][adap
   CHECK_THROWS_AS(AdaptiveComputedTorque(model, AdaptiveComputedTorqueParams{k, k, true, {}, 0.2, Tc}), std::invalid_argument);
 }
 
-TEST_CASE("adaptive_ct: on the square with a 1 kg payload the tracking error falls", "[baseline][adaptive_ct][sim][slow]") {
+TEST_CASE("adaptive_ct: on the square with a 1 kg payload the tracking error falls", "[baseline][adaptive_ct][sim]") {
   // As the slotine_li case, at the thesis gain 0.5 (Kp = Kv = 0.5). The nominal computed torque
   // law itself has a lap-1 error of several cm here; adaptation must bring lap 10 below 1/100 of
   // lap 1 (measured 3.2e-2 m → 3.1e-6 m) and the estimates within 5 % of θ.
@@ -322,7 +319,7 @@ TEST_CASE("slotine_li and adaptive_ct: one lap on the square with a 1 kg payload
   }
 }
 
-TEST_CASE("slotine_li and adaptive_ct: default gains on a vertical arm with a 1 kg payload", "[baseline][sim][slow]") {
+TEST_CASE("slotine_li and adaptive_ct: default gains on a vertical arm with a 1 kg payload", "[baseline][sim]") {
   // g = 9.81 m/s², plant m2 = 1.6 kg, θ̂(0) from m2 = 0.6 kg: p4, p5 start 8 N·m and 10 N·m low.
   // Measured over 10 laps: slotine_li 6.2e-2 m → 8.2e-5 m, adaptive_ct 0.58 m → 4.0e-4 m (the
   // projection acts in lap 1). Bounds: lap 10 below 1/50 of lap 1, and p4, p5 within 1 %.

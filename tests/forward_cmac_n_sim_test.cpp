@@ -59,7 +59,7 @@ SimulationResult run(const std::string& file, const Eigen::Vector3d& g, const Ve
 
 }  // namespace
 
-TEST_CASE("forward cmac n: method 3 runs the three-link arm with gravity end to end", "[forward_cmac_n][simulator_n][slow]") {
+TEST_CASE("forward cmac n: method 3 runs the three-link arm with gravity end to end", "[forward_cmac_n][simulator_n]") {
   VecX a(3), b(3);
   a << 0.3, -0.8, 0.5;
   b << 1.2, -1.6, 1.1;

@@ -72,7 +72,7 @@ SimulationResult run_ct(const std::string& file, const Eigen::Vector3d& g, const
 
 }  // namespace
 
-TEST_CASE("ComputedTorqueN with the exact model tracks the three-link arm to micrometres", "[simulator_n][slow]") {
+TEST_CASE("ComputedTorqueN with the exact model tracks the three-link arm to micrometres", "[simulator_n]") {
   VecX a(3), b(3);
   a << 0.3, -0.8, 0.5;
   b << 1.2, -1.6, 1.1;
@@ -99,7 +99,7 @@ TEST_CASE("ComputedTorqueN with the exact model tracks the three-link arm to mic
   }
 }
 
-TEST_CASE("ComputedTorqueN with the exact model tracks the UR5 to micrometres", "[simulator_n][slow]") {
+TEST_CASE("ComputedTorqueN with the exact model tracks the UR5 to micrometres", "[simulator_n]") {
   VecX a(6), b(6);
   a << 0.0, -1.2, 1.0, -1.4, -1.57, 0.0;
   b << 0.8, -1.6, 1.6, -0.9, -1.0, 0.6;
@@ -133,7 +133,7 @@ TEST_CASE("ComputedTorqueN reduces to the two-link law on the closed form", "[si
   CHECK(std::abs(tau(1) - expected(1)) <= 1e-12 * std::abs(expected(1)));
 }
 
-TEST_CASE("PdN with gravity compensation holds the UR5 at a pose", "[simulator_n][slow]") {
+TEST_CASE("PdN with gravity compensation holds the UR5 at a pose", "[simulator_n]") {
   const Eigen::Vector3d g(0.0, 0.0, -9.81);
   const PlantN plant(UrdfArm::from_file(robot("ur5.urdf"), g));
   VecX q0(6), q1(6);

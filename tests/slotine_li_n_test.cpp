@@ -154,7 +154,7 @@ TEST_CASE("SlotineLiN adapts to a payload the model does not know: the error fal
   CHECK(adapted_mass > fixed_mass + 0.3);
 }
 
-TEST_CASE("SlotineLiN: V = ½ sᵀ M s + ½ θ̃ᵀ Γ⁻¹ θ̃ does not grow along a run", "[slotine_li_n][sim][slow]") {
+TEST_CASE("SlotineLiN: V = ½ sᵀ M s + ½ θ̃ᵀ Γ⁻¹ θ̃ does not grow along a run", "[slotine_li_n][sim]") {
   const auto model = UrdfArm::from_file(robot("three_link_planar.urdf"), kSlotineGravity);
   const PlantN plant(model->with_payload(1.0));
   const auto& real = dynamic_cast<const UrdfArm&>(plant.arm());

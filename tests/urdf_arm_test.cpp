@@ -343,7 +343,7 @@ TEST_CASE("UrdfArm J̇q̇ agrees with a central difference of J(q(t)) q̇", "[ur
   }
 }
 
-TEST_CASE("UrdfArm unforced plant conserves T + U under RK4, with and without gravity", "[urdf_arm][slow]") {
+TEST_CASE("UrdfArm unforced plant conserves T + U under RK4, with and without gravity", "[urdf_arm]") {
   for (const char* name : {"three_link_planar.urdf", "ur5.urdf"}) {
     for (const Vector3d& g : {kNoGravity, std::string(name) == "ur5.urdf" ? kGravityZ : kGravityY}) {
       CAPTURE(name, g.transpose());
