@@ -56,27 +56,23 @@ endif()
 add_library(fdcmac_warnings INTERFACE)
 target_compile_options(fdcmac_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
-if(FDCMAC_SANITIZE)
+# ASan/UBSan everywhere, in a sanitizer tree and in a fuzz tree alike. With clang, four UBSan
+# checks stay out of Eigen's functions (tests/sanitizer_ignorelist.txt says which and why): with
+# them the sanitized tests ran Eigen's accessors as calls.
+if(FDCMAC_SANITIZE OR FDCMAC_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
-endif()
-# With clang, four UBSan checks stay out of Eigen's functions (tests/sanitizer_ignorelist.txt says
-# which and why): with them the sanitized tests ran Eigen's accessors as calls.
-if((FDCMAC_SANITIZE OR FDCMAC_FUZZ) AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  add_compile_options(-fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/sanitizer_ignorelist.txt)
-endif()
-
-# ASan/UBSan everywhere; libFuzzer's coverage instrumentation (fuzzer-no-link) only where the
-# fuzzers explore: the library and the fuzz targets. The unit tests and the program built in the
-# same tree do not use it, and it costs them compile time and a hook on every comparison they run.
-# In the library it leaves out the out-of-line template code of Eigen, the standard library and
-# fmt (tests/fuzz/coverage_ignorelist.txt says why).
-if(FDCMAC_FUZZ)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_compile_options(-fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/sanitizer_ignorelist.txt)
+  endif()
 endif()
 
 add_subdirectory(lib)
+# libFuzzer's coverage instrumentation (fuzzer-no-link) only where the fuzzers explore: the
+# library and the fuzz targets. The unit tests and the program built in the same tree do not use
+# it, and it costs them compile time and a hook on every comparison they run. In the library it
+# leaves out the out-of-line template code of Eigen, the standard library and fmt
+# (tests/fuzz/coverage_ignorelist.txt says why).
 if(FDCMAC_FUZZ)
   target_compile_options(fdcmac_core PRIVATE -fsanitize=fuzzer-no-link
     -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
