@@ -19,8 +19,8 @@ import sys
 
 import generated_report
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "plot"))
-import fdplot  # noqa: E402  (its CSV and run-config readers and labels; scripts/python provides matplotlib)
+from fdcmac import labels, stats  # scripts/python puts python/ on the path
+from fdcmac.results import read_config, read_rows
 
 # (directory, section title, what the swept parameter is, its unit)
 STUDIES = [
@@ -42,14 +42,14 @@ CONTROLLER_KEYS = ("controller.type", "controller.gain", "controller.method", "c
 
 def read_sweep(results, name):
     path = os.path.join(results, name, "sweep.csv")
-    rows = fdplot.read_dicts(path)
+    rows = read_rows(path)
     if not rows:
         raise SystemExit(f"beyond_report: {path} has no runs")
     keys = list(rows[0].keys())
     keys = keys[: keys.index("status")]
     for r in rows:
         # a run of a sweep that does not sweep the controller keys still has them in its config
-        config = fdplot.read_config(os.path.join(results, name, r["run_dir"], "config.yaml"))
+        config = read_config(os.path.join(results, name, r["run_dir"], "config.yaml"))
         for k in CONTROLLER_KEYS:
             if k in config:
                 r.setdefault(k, config[k])
@@ -72,8 +72,8 @@ def variant_name(row):
         if "arm.payload" in row:
             name += f", payload {row['arm.payload']} kg"
         return f"{name}, gain {gain}"
-    if kind in fdplot.CONTROLLER_NAMES:
-        label = fdplot.CONTROLLER_NAMES[kind]
+    if kind in labels.CONTROLLER_NAMES:
+        label = labels.CONTROLLER_NAMES[kind]
         return f"{label.report}, gain {gain}" if label.uses_gain else label.report
     return kind
 
@@ -169,7 +169,7 @@ def replicated_section(name, title, param_text, unit, keys, rows):
         def text(v, x):
             vals = ok_values(by.get((v, x), {}), metric)
             diverged = sum(1 for e in vals if math.isnan(e))
-            mean, half = fdplot.mean_ci(vals)
+            mean, half = stats.mean_ci(vals)
             t = "diverged" if diverged == len(vals) else f"{fmt(mean, scale)} ± {fmt(half, scale, 2)}"
             return t + (f" ({diverged} diverged)" if 0 < diverged < len(vals) else "")
         out.extend(variant_table(f"{caption}, mean ± 95 % CI half-width over the replicates (Student t)",
@@ -184,7 +184,7 @@ def replicated_section(name, title, param_text, unit, keys, rows):
         worst = ""
         for x in values:
             ea, eb = ok_values(by.get((a, x), {}), error), ok_values(by.get((b, x), {}), error)
-            n, diff, half, p = fdplot.paired_t(ea, eb)
+            n, diff, half, p = stats.paired_t(ea, eb)
             if not (p < ALPHA):
                 same += 1
             elif diff < 0:
@@ -250,7 +250,7 @@ NEW_PATHS = (("circle", "circle through the square's corners"), ("figure_eight",
 
 
 def laps_of(results, study, run_dir):
-    return fdplot.read_dicts(os.path.join(results, study, run_dir, "iterations.csv"))
+    return read_rows(os.path.join(results, study, run_dir, "iterations.csv"))
 
 
 def kind_in(text):
@@ -263,9 +263,9 @@ def generalization_section(results):
     for name in GENERALIZATION:
         if not os.path.isfile(os.path.join(results, name, "sweep.csv")):
             raise SystemExit(f"beyond_report: {results}/{name}/sweep.csv is missing (run scripts/beyond)")
-    transfer = fdplot.read_dicts(os.path.join(results, GENERALIZATION[0], "sweep.csv"))
-    scratch = fdplot.read_dicts(os.path.join(results, GENERALIZATION[1], "sweep.csv"))
-    payload = fdplot.read_dicts(os.path.join(results, GENERALIZATION[2], "sweep.csv"))
+    transfer = read_rows(os.path.join(results, GENERALIZATION[0], "sweep.csv"))
+    scratch = read_rows(os.path.join(results, GENERALIZATION[1], "sweep.csv"))
+    payload = read_rows(os.path.join(results, GENERALIZATION[2], "sweep.csv"))
     switch = 50  # laps on the square before the new path (configs/beyond/f_generalization.yaml)
     cases = {}  # (kind, case) -> [lap rows on the new path]
     square_last = None

@@ -18,13 +18,12 @@ import sys
 
 import generated_report
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "plot"))
-import fdplot  # noqa: E402  (the one CSV reader; scripts/python provides matplotlib)
+from fdcmac.results import read_rows  # scripts/python puts python/ on the path
 
 
 # ---------------------------------------------------------------- reading results
 
-read_csv = fdplot.read_dicts
+read_csv = read_rows
 
 
 @functools.lru_cache(maxsize=None)

@@ -11,7 +11,9 @@ import argparse
 import os
 import sys
 
-import fdplot
+import fdcmac
+from fdcmac import labels, style
+from fdcmac.results import cell_text
 import path
 import per_iteration
 import sweep_metric
@@ -35,9 +37,9 @@ STUDIES = {
                        "(e) sensor noise (q: 1e-4 rad), 1 kg payload the models do not know"),
     "d2_gravity_exact_model": ("plant.gravity", ["max_pos_err_m", "rms_tau_1_Nm", "rms_tau_2_Nm"],
                                "(d2) vertical arm, exact model: methods 2 and 3 learning gravity"),
-    "g_three_link": ("arm.payload", ["max_pos_err_m", "rms_tau_1_Nm", "rms_tau_2_Nm"],
+    "g_three_link": ("arm.payload", ["max_pos_err_m", "rms_tau_*_Nm", "max_tau_*_Nm"],
                      "(g) three-link planar arm, a payload the nominal model does not know"),
-    "g_ur5": ("arm.payload", ["max_pos_err_m", "rms_tau_2_Nm", "rms_tau_3_Nm"],
+    "g_ur5": ("arm.payload", ["max_pos_err_m", "rms_tau_*_Nm", "max_tau_*_Nm"],
               "(g) UR5 with gravity, a payload the nominal model does not know"),
 }
 
@@ -49,7 +51,7 @@ OTHER_ARMS_KEYS = ("arm.payload", "controller.type", "controller.gain", "control
 
 def hardest(sweep, key):
     """The runs at the last value of the swept key (the hardest setting of each study)."""
-    last = fdplot.cell_text(sweep.table[key][len(sweep.table) - 1])
+    last = cell_text(sweep.table[key].iloc[len(sweep.table) - 1])
     return last, [r for r in sweep.runs() if r.swept[key] == last]
 
 
@@ -59,8 +61,8 @@ GENERALIZATION = ("f_generalization", "f_generalization_payload")
 def generalization_figures(results, out):
     """(f): the end-effector path on the new paths with learning on (the first and last traced
     laps: 51 and 60), and the per-lap error, Ĉ_M error and trained fraction of every transfer run."""
-    runs = fdplot.Sweep(os.path.join(results, GENERALIZATION[0])).runs()
-    payload = fdplot.Sweep(os.path.join(results, GENERALIZATION[1])).runs()
+    runs = fdcmac.Sweep(os.path.join(results, GENERALIZATION[0])).runs()
+    payload = fdcmac.Sweep(os.path.join(results, GENERALIZATION[1])).runs()
     for r in runs + payload:  # short labels: the new path's kind (or the payload) and learning on/frozen
         schedule = r.swept.get("task.path_schedule", "")
         kind = next((k for k in ("circle", "figure_eight", "random") if f"path: {k}" in schedule), "square + 1 kg")
@@ -71,11 +73,11 @@ def generalization_figures(results, out):
     traced = {int(k) for k in learning[0].trace["iteration"]}  # 1, 51, 60; 1 alone in a one-lap test run
     fig = path.plot(learning, laps=(-2, -1) if len(traced) > 2 else (-1,),
                     title="Beyond the thesis (f): method 3 after 50 laps of the square, on a new path with learning on")
-    written.extend(fdplot.save(fig, os.path.join(out, "f_generalization.png"), quiet=True))
+    written.extend(style.save(fig, os.path.join(out, "f_generalization.png"), quiet=True))
     fig = per_iteration.plot(runs + payload, ["rms_pos_err_m", "rms_cmac_m_err", "cmac_m_trained_fraction"],
                              title="Beyond the thesis (f): 50 laps of the square, then a new path (or a 1 kg payload), "
                                    "learning on or frozen (learning_until=50)")
-    written.extend(fdplot.save(fig, os.path.join(out, "f_generalization_laps.png"), quiet=True))
+    written.extend(style.save(fig, os.path.join(out, "f_generalization_laps.png"), quiet=True))
     return written
 
 
@@ -83,22 +85,24 @@ def figures(results, out):
     written, failed = [], []
     try:
         written.extend(generalization_figures(results, out))
-    except fdplot.DataError as e:
+    except fdcmac.DataError as e:
         failed.append(f"{GENERALIZATION[0]}: {e}")
     for name, (key, ys, caption) in STUDIES.items():
         path = os.path.join(results, name)
         try:
-            sweep = fdplot.Sweep(path)
+            sweep = fdcmac.Sweep(path)
             if name in OTHER_ARMS:  # the zipped β, ν and C_F inputs go with cmac_m_prior: not in the labels
                 sweep.keys = [k for k in sweep.keys if k in OTHER_ARMS_KEYS]
+            what = labels.column_label(key).rsplit(" (", 1)[0]
             fig = sweep_metric.plot(sweep, key, ys, title=f"Beyond the thesis {caption}:\n"
-                                                        f"last-lap metrics against {key}")
-            written.extend(fdplot.save(fig, os.path.join(out, f"{name}.png"), quiet=True))
+                                                        f"last-lap metrics against the {what}")
+            written.extend(style.save(fig, os.path.join(out, f"{name}.png"), quiet=True))
             value, runs = hardest(sweep, key)
-            fig = per_iteration.plot(runs, ["max_pos_err_m", "rms_tau_1_Nm"],
-                                     title=f"Beyond the thesis {caption}:\nlap by lap at {key} = {value}")
-            written.extend(fdplot.save(fig, os.path.join(out, f"{name}_laps.png"), quiet=True))
-        except fdplot.DataError as e:
+            at = labels.key_words(key, value) if key != "arm.payload" else f"a payload of {value} kg"
+            fig = per_iteration.plot(runs, ["max_pos_err_m", "rms_tau_1_Nm"], worst=name in OTHER_ARMS,
+                                     title=f"Beyond the thesis {caption}:\nlap by lap at {at}")
+            written.extend(style.save(fig, os.path.join(out, f"{name}_laps.png"), quiet=True))
+        except fdcmac.DataError as e:
             failed.append(f"{name}: {e}")
     return written, failed
 

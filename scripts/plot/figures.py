@@ -15,7 +15,8 @@ import os
 import sys
 
 import estimates
-import fdplot
+import fdcmac
+from fdcmac import labels, style
 import lap_traces
 import per_iteration
 import sweep_metric
@@ -35,11 +36,11 @@ def thesis_figures(results):
 
     @functools.lru_cache(maxsize=None)
     def run(name):
-        return fdplot.Run(os.path.join(results, name))
+        return fdcmac.Run(os.path.join(results, name))
 
     @functools.lru_cache(maxsize=None)
     def sweep(name):
-        return fdplot.Sweep(os.path.join(results, name))
+        return fdcmac.Sweep(os.path.join(results, name))
 
     def methods():
         return [run(f"method{k}") for k in (1, 2, 3)]
@@ -52,8 +53,8 @@ def thesis_figures(results):
 
     def est(number, k, caption):  # caption: "{last}" stands for the last traced lap, "50th"
         r = run(f"method{k}")
-        caption = caption.format(last=fdplot.ordinal(last_lap(r)))
-        return estimates.plot(r, (1, -1), title(number, caption, r.label()))
+        caption = caption.format(last=labels.ordinal(last_lap(r)))
+        return estimates.plot(r, (1, -1), title(number, caption, labels.run_label(r)))
 
     def rms(number, runs, caption, quantity="errors"):
         return per_iteration.plot(runs, per_iteration.QUANTITIES[quantity], title(number, caption))
@@ -66,7 +67,7 @@ def thesis_figures(results):
 
     def position(number, runs, caption):
         return lap_traces.plot(runs, "pos_err_m", (-1,), title(
-            number, caption, r"end-effector position error $\|p - p_d\|$ in the last iteration, "
+            number, caption, r"end-effector position error $\|p - p_d\|$ in the last lap, "
                              f"{last_lap(runs[0])}"))
 
     def payload(number, caption, ys, where, note):
@@ -80,7 +81,7 @@ def thesis_figures(results):
                                "RMS error of the angles and angular velocities for the Method 1")),
         ("fig5_3", lambda: weight_terms.plot(run("method2"), (1, -1), title(
             "5.3", "Comparing method 2 values of the state error term with the learning term in "
-                   "the weight update", f"{run('method2').label()}; iterations 1 and "
+                   "the weight update", f"{labels.run_label(run('method2'))}; laps 1 and "
                                         f"{last_lap(run('method2'))}"))),
         ("fig5_4", lambda: est("5.4", 2, "Comparing method 2 CMAC estimates with their actual "
                                          "values for the 1st and {last} iteration")),
@@ -120,8 +121,8 @@ def make_one(results, out, stem):
     """Makes and saves one figure: (the paths written, or None, the error text)."""
     make = dict(thesis_figures(results))[stem]
     try:
-        return fdplot.save(make(), os.path.join(out, stem), quiet=True), None
-    except fdplot.DataError as e:
+        return style.save(make(), os.path.join(out, stem), quiet=True), None
+    except fdcmac.DataError as e:
         return None, str(e)
 
 

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Lap-by-lap metrics from iterations.csv of one or more runs, one panel per column, one line per
-run (runs that differ only in replicate: their mean with a 95 % confidence band): RMS angle and angular velocity errors (--quantity errors: thesis Figs 5.2, 5.5, 5.7, 6.1),
-RMS torque (--quantity torque: Fig 6.3), or any columns (--columns). A sweep directory stands
-for all its runs.
+run (runs that differ only in replicate: their mean with a 95 % confidence band): RMS angle and
+angular velocity errors of every joint (--quantity errors: thesis Figs 5.2, 5.5, 5.7, 6.1), RMS
+torque (--quantity torque: Fig 6.3), or any columns (--columns; a per-joint column stands for every
+joint of the arm). --worst-joint draws one panel per quantity: the largest value over the joints.
+A sweep directory stands for all its runs.
 
   scripts/python scripts/plot/per_iteration.py RUN_DIR --out rms.png
   scripts/python scripts/plot/per_iteration.py out/ch6_compare --quantity torque --out tau.png
@@ -10,54 +12,92 @@ for all its runs.
 
 import os
 
-import fdplot
+import fdcmac
+from fdcmac import labels, stats, style
+from fdcmac.results import column_values
 
 QUANTITIES = {
-    "errors": ["rms_q_err_1_rad", "rms_q_err_2_rad", "rms_dq_err_1_rad_s", "rms_dq_err_2_rad_s"],
-    "torque": ["rms_tau_1_Nm", "rms_tau_2_Nm"],
+    "errors": ["rms_q_err_1_rad", "rms_dq_err_1_rad_s"],
+    "torque": ["rms_tau_1_Nm"],
     "position": ["rms_pos_err_m", "max_pos_err_m"],
 }
+WORDS = {"errors": "RMS angle and angular velocity errors", "torque": "RMS torque",
+         "position": "end-effector position error"}
 
 
-def plot(runs, columns, title=None, yscale="auto"):
-    ncols = 1 if len(columns) == 1 else 2
+def expand(columns, joints, worst=False):
+    """The columns to draw: a per-joint column as every joint's (or, worst, as the worst joint)."""
+    out = []
+    for c in columns:
+        if labels.joint_of(c) is None or "*" in c:
+            out.append(c)
+        elif worst and joints > 1:
+            out.append(labels.per_joint(c, 1)[0].replace(f"_{labels.joint_of(c)}_", "_*_", 1))
+        else:
+            out.extend(labels.per_joint(c, joints))
+    return out
+
+
+def plot(runs, columns, title=None, yscale="auto", worst=False, what=None):
+    joints = max(r.joints for r in runs)
+    columns = expand(columns, joints, worst)
+    ncols = 1 if len(columns) == 1 else (2 if joints <= 2 or len(columns) % 3 else 3)
     nrows = (len(columns) + ncols - 1) // ncols
-    title = title or "Per-iteration metrics" + (f": {runs[0].label()}" if len(runs) == 1 else "")
-    fig, axes = fdplot.figure(nrows, ncols, title, (4.6, 2.8))
+    what = what or "; ".join(labels.column_label(c).rsplit(" (", 1)[0] for c in columns[:3]) + \
+        ("; …" if len(columns) > 3 else "")
+    title = title or f"{what[0].upper()}{what[1:]}, lap by lap" + (
+        f": {labels.run_label(runs[0])}" if len(runs) == 1 else "")
+    fig, axes = style.figure(nrows, ncols, title, (4.6, 2.6))
+    replicated = any(k in run.swept for run in runs for k in stats.SEED_KEYS)
+    groups = replicate_sets(runs) if replicated else [(None, [r]) for r in runs]
+    styles = style.Styles([g[0].config or g[0].swept for _, g in groups],
+                          [label or labels.run_label(g[0], others=runs) for label, g in groups])
+    panels = []
     for i, column in enumerate(columns):
         ax = axes[i // ncols][i % ncols]
-        values = [run.iterations[column] for run in runs]
-        replicated = any(k in run.swept for run in runs for k in fdplot.SEED_KEYS)
-        for k, (label, group) in enumerate(fdplot.replicate_sets(runs) if replicated else []):
+        drawn = []
+        for k, (label, group) in enumerate(groups):
             laps = min(len(r.iterations) for r in group)  # a diverged replicate ends early
-            fdplot.band(ax, group[0].iterations["iteration"][:laps], [r.iterations[column][:laps] for r in group],
-                        fdplot.color(k), label, linestyle=fdplot.LINE_STYLES[k % len(fdplot.LINE_STYLES)])
-        for k, (run, v) in enumerate([] if replicated else zip(runs, values)):
-            ax.plot(run.iterations["iteration"], v, color=fdplot.color(k),
-                    linestyle=fdplot.LINE_STYLES[k % len(fdplot.LINE_STYLES)],
-                    marker=fdplot.MARKERS[k % len(fdplot.MARKERS)], markersize=3, label=run.label())
-        fdplot.set_scale(ax, values, yscale)
-        ax.set_ylabel(fdplot.column_label(column))
-        ax.set_xlabel("iteration")
-    for j in range(len(columns), nrows * ncols):
-        axes[j // ncols][j % ncols].set_visible(False)
-    axes[0][0].legend()
-    return fig
+            x = group[0].iterations["iteration"][:laps]
+            values = [column_values(r.iterations, column, joints)[:laps] for r in group]
+            if replicated:
+                drawn.append(style.band(ax, x, values, styles[k], styles[k]["label"]))
+            else:
+                ax.plot(x, values[0], linestyle=style.MEASURED, markersize=3, **styles[k])
+                drawn.append(values[0])
+        panels.append((ax, drawn))
+        ax.set_ylabel(labels.column_label(column, joints=joints))
+        style.lap_axis(ax)
+    style.set_scales(panels, yscale)
+    style.hide_unused(axes, len(columns))
+    return style.finish(fig)
+
+
+def replicate_sets(runs):
+    """Runs of a sweep grouped by their label without the replicate keys, in order of first
+    appearance: [(label, [runs])]."""
+    groups = {}
+    for run in runs:
+        groups.setdefault(labels.run_label(run, skip=stats.SEED_KEYS, others=runs), []).append(run)
+    return list(groups.items())
 
 
 def main(argv=None):
-    p = fdplot.parser(__doc__, "run directories or sweep directories", "FIRST_DIR/<quantity>.png",
-                      many=True)
+    p = fdcmac.plotcli.parser(__doc__, "run directories or sweep directories", "FIRST_DIR/<quantity>.png",
+                              many=True)
     p.add_argument("--quantity", choices=sorted(QUANTITIES), default="errors",
                    help="which columns: " + "; ".join(f"{k}: {' '.join(v)}"
                                                      for k, v in QUANTITIES.items()))
     p.add_argument("--columns", nargs="+", metavar="COL", help="iterations.csv columns instead")
+    p.add_argument("--worst-joint", action="store_true",
+                   help="one panel per per-joint quantity: its largest value over the joints")
     a = p.parse_args(argv)
     columns = a.columns or QUANTITIES[a.quantity]
-    fig = plot(fdplot.load_runs(a.inputs), columns, a.title, a.yscale)
+    fig = plot(fdcmac.load_runs(a.inputs), columns, a.title, a.yscale, a.worst_joint,
+               None if a.columns else WORDS[a.quantity])
     default = os.path.join(a.inputs[0], ("metrics" if a.columns else a.quantity) + ".png")
-    fdplot.save(fig, a.out or default)
+    style.save(fig, a.out or default)
 
 
 if __name__ == "__main__":
-    fdplot.run_main(main)
+    fdcmac.plotcli.run_main(main)

@@ -8,36 +8,38 @@ C_F (before beta), from trace.csv of a forward_cmac run; one column per lap (def
 
 import os
 
-import fdplot
+import fdcmac
+from fdcmac import labels, style
 
-GROUPS = [("cm", r"$C_M$ update terms"), ("cf", r"$C_F$ update terms")]
+GROUPS = [("cm", r"$C_M$"), ("cf", r"$C_F$")]
 
 
 def plot(run, laps=(1, -1), title=None, yscale="auto"):
     run.require_cmac("the weight-update terms")
     laps = run.laps(laps)
-    title = title or f"{run.label()}: state-error term and learning term of the weight update"
-    fig, axes = fdplot.lap_figure(len(GROUPS), [lap for lap, _ in laps], title, (4.6, 2.8))
+    title = title or f"{labels.run_label(run)}: state-error term and learning term of the weight update"
+    fig, axes = style.lap_figure(len(GROUPS), [lap for lap, _ in laps], title, (4.6, 2.6))
+    panels = []
     for row, (group, name) in enumerate(GROUPS):
         for col, (lap, rows) in enumerate(laps):
             ax, t = axes[row][col], rows["lap_time_s"]
             eta, learning = rows["eta_norm_" + group], rows["learning_norm_" + group]
-            ax.plot(t, learning, color="C1",
+            ax.plot(t, learning, style.MEASURED, color="#d62728",
                     label=r"learning term $\|\gamma\phi(g-\phi^T\hat w)\|$")
-            ax.plot(t, eta, color="C0", alpha=0.85, label=r"state-error term $\|\eta\|$")
-            fdplot.set_scale(ax, [eta, learning], yscale)
-        axes[row][0].set_ylabel(f"{name}\n(weight-rate units, before β)")
-    axes[0][0].legend()
-    return fig
+            ax.plot(t, eta, style.MEASURED, color="#1f77b4", alpha=0.85, label=r"state-error term $\|\eta\|$")
+            panels.append((ax, [eta, learning]))
+        axes[row][0].set_ylabel(f"{name} update terms\n(weight-rate units, before β)")
+    style.set_scales(panels, yscale)
+    return style.finish(fig)
 
 
 def main(argv=None):
-    p = fdplot.parser(__doc__, "a forward_cmac run directory", "DIR/weight_terms.png")
-    fdplot.add_laps_arg(p, [1, -1])
+    p = fdcmac.plotcli.parser(__doc__, "a forward_cmac run directory", "DIR/weight_terms.png")
+    fdcmac.plotcli.add_laps_arg(p, [1, -1])
     a = p.parse_args(argv)
-    fig = plot(fdplot.Run(a.input), a.laps, a.title, a.yscale)
-    fdplot.save(fig, a.out or os.path.join(a.input, "weight_terms.png"))
+    fig = plot(fdcmac.Run(a.input), a.laps, a.title, a.yscale)
+    style.save(fig, a.out or os.path.join(a.input, "weight_terms.png"))
 
 
 if __name__ == "__main__":
-    fdplot.run_main(main)
+    fdcmac.plotcli.run_main(main)
