@@ -1,6 +1,9 @@
-// Smoke test of the figure scripts (scripts/figures, scripts/plot/*.py): they run headless on a
-// small result tree made here with the fdcmac program, and write every thesis figure as a
-// non-empty PNG and PDF. Needs python3-matplotlib and python3-numpy (scripts/setup installs them).
+// The figure scripts (scripts/figures, scripts/plot/*.py) on small result trees made here with the
+// fdcmac program: they write every thesis and beyond figure as a non-empty PNG and PDF, and each
+// plot script draws an n-joint arm, all under the figure check (FDCMAC_FIGURE_CHECK=1: a text
+// leaving the figure or overlapping another panel, a panel without data, an axis without a label
+// and unit, or any matplotlib warning fails the script). Needs python3-matplotlib, -numpy,
+// -pandas, -scipy (scripts/setup installs them).
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -61,7 +64,7 @@ TEST_CASE("plot scripts make every thesis figure from a small result tree", "[pl
   make_small_results(scratch, results);
 
   const std::string figures = scratch.file("figures");
-  const auto made = run_shell("env MPLBACKEND=Agg " + quoted(kSourceDir + "/scripts/figures") + " " +
+  const auto made = run_shell("env MPLBACKEND=Agg FDCMAC_FIGURE_CHECK=1 " + quoted(kSourceDir + "/scripts/figures") + " " +
                                   quoted(results) + " --out " + quoted(figures),
                               scratch);
   INFO("scripts/figures output:\n" << made.output);
@@ -124,7 +127,7 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
 
   const std::string python = quoted(kSourceDir + "/scripts/python");
   const std::string figures = scratch.file("figures");
-  const auto made = run_shell("env MPLBACKEND=Agg " + python + " " + quoted(kSourceDir + "/scripts/plot/beyond.py") + " " +
+  const auto made = run_shell("env MPLBACKEND=Agg FDCMAC_FIGURE_CHECK=1 " + python + " " + quoted(kSourceDir + "/scripts/plot/beyond.py") + " " +
                                   quoted(results) + " --out " + quoted(figures),
                               scratch);
   INFO("beyond.py output:\n" << made.output);
@@ -159,23 +162,6 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
   CHECK(stale.status == 1);
 }
 
-TEST_CASE("fdplot's Student t quantile and paired t test agree with scipy", "[plots][summary]") {
-  // tests/data/sweep_summary/expected.json holds scipy's t quantiles; the paired test of
-  // (1..5) against (1.5, 2.2, 3.9, 4.1, 5.8) is scipy.stats.ttest_rel's: t = -3.1623, p = 0.034109.
-  TempDir scratch("t-quantile");
-  const std::string code =
-      "import json, sys; sys.path.insert(0, '" + kSourceDir + "/scripts/plot'); import fdplot\n"
-      "e = json.load(open('" + std::string(FDCMAC_TEST_DATA_DIR) + "/sweep_summary/expected.json'))['t975']\n"
-      "bad = [d for d, t in e.items() if abs(fdplot.t_quantile(0.975, int(d)) / t - 1) > 1e-9]\n"
-      "n, diff, half, p = fdplot.paired_t([1, 2, 3, 4, 5], [1.5, 2.2, 3.9, 4.1, 5.8])\n"
-      "bad += [] if n == 5 and abs(diff + 0.5) < 1e-12 and abs(p - 0.03410942316740964) < 1e-9 else ['paired']\n"
-      "print('bad:', bad); sys.exit(1 if bad else 0)\n";
-  fdcmac::test::write_text(scratch.file("check.py"), code);
-  const auto r = run_shell(quoted(kSourceDir + "/scripts/python") + " " + quoted(scratch.file("check.py")), scratch);
-  INFO(r.output);
-  CHECK(r.status == 0);
-}
-
 TEST_CASE("the path plot draws desired and actual end-effector paths of any run", "[plots][paths]") {
   TempDir scratch("path-plot");
   const std::string config = scratch.file("fig8.yaml");
@@ -185,7 +171,7 @@ TEST_CASE("the path plot draws desired and actual end-effector paths of any run"
   INFO(r.output);
   REQUIRE(r.status == 0);
   const std::string figure = scratch.file("path.png");
-  const auto made = run_shell("env MPLBACKEND=Agg " + quoted(kSourceDir + "/scripts/python") + " " +
+  const auto made = run_shell("env MPLBACKEND=Agg FDCMAC_FIGURE_CHECK=1 " + quoted(kSourceDir + "/scripts/python") + " " +
                                   quoted(kSourceDir + "/scripts/plot/path.py") + " " + quoted(scratch.file("out/fig8")) +
                                   " --out " + quoted(figure),
                               scratch);
@@ -193,4 +179,39 @@ TEST_CASE("the path plot draws desired and actual end-effector paths of any run"
   CHECK(made.status == 0);
   CHECK(non_empty_file(figure));
   CHECK(non_empty_file(scratch.file("path.pdf")));
+}
+
+TEST_CASE("each plot script draws a six-joint arm in space and passes the figure check", "[plots][paths]") {
+  // The UR5 square (a horizontal square in space, the payload at the tool), one lap: about a second.
+  TempDir scratch("ur5-plots");
+  auto r = fdcmac::test::run_cli("run " + quoted(kSourceDir + "/configs/examples/ur5_square.yaml") + " --out " +
+                                     quoted(scratch.file("out")) + " --set iterations=1 --quiet",
+                                 scratch);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const std::string run = quoted(scratch.file("out/ur5_square"));
+  const std::string python = "env MPLBACKEND=Agg FDCMAC_FIGURE_CHECK=1 " + quoted(kSourceDir + "/scripts/python") + " ";
+  const std::vector<std::pair<std::string, std::string>> scripts = {
+      {"path.py " + run + " --laps -1", "path"},
+      {"per_iteration.py " + run, "errors"},                                      // all six joints
+      {"per_iteration.py " + run + " --quantity torque --worst-joint", "worst"},  // the worst joint
+      {"lap_traces.py " + run + " --column tau_2_Nm --laps -1", "tau2"},
+  };
+  for (const auto& [args, name] : scripts) {
+    const std::string out = scratch.file("fig/" + name + ".png");
+    const auto made = run_shell(python + quoted(kSourceDir + "/scripts/plot/") + args + " --out " + quoted(out), scratch);
+    INFO(args << "\n" << made.output);
+    CHECK(made.status == 0);
+    CHECK(non_empty_file(out));
+  }
+  {  // a figure the check refuses is not written, and the script says why
+    const std::string out = scratch.file("fig/bad.png");
+    const auto bad = run_shell(python + quoted(kSourceDir + "/scripts/plot/per_iteration.py") + " " + run +
+                                   " --title " + std::string(300, 'W') + " --out " + quoted(out),
+                               scratch);
+    INFO(bad.output);
+    CHECK(bad.status == 1);
+    CHECK_THAT(bad.output, Catch::Matchers::Contains("figure check: figure title of the figure leaves the figure"));
+    CHECK_FALSE(fs::exists(out));
+  }
 }

@@ -114,6 +114,13 @@ def problems(fig):
     for i, ax in enumerate(fig.axes):
         if ax not in panels:
             continue
+        for axis in _axes_of(ax):  # tick labels of one axis running into each other
+            boxes = [(t.label1.get_text(), t.label1.get_window_extent(renderer)) for t in _drawn_ticks(axis)
+                     if t.label1.get_visible() and t.label1.get_text()]
+            for (ta, a), (tb, b) in zip(boxes, boxes[1:]):
+                if _overlap(a, b):
+                    found.append(f"{_name(ax, i)}: the {axis.axis_name} tick labels '{ta}' and '{tb}' overlap")
+                    break
         if not _has_data(ax):
             found.append(f"{_name(ax, i)} has no data")
         for axis in _axes_of(ax):

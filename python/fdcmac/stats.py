@@ -6,14 +6,18 @@ the two."""
 import math
 
 import numpy as np
-from scipy import stats as _stats
 
 SEED_KEYS = ("replicate", "seed")  # swept keys that make replicates, not settings
 
 
+def _t():
+    from scipy import stats  # on first use: importing it costs a third of a second
+    return stats.t
+
+
 def t_quantile(p, dof):
     """The p quantile of Student's t with dof degrees of freedom."""
-    return float(_stats.t.ppf(p, dof))
+    return float(_t().ppf(p, dof))
 
 
 def _finite(values):
@@ -62,4 +66,4 @@ def paired_t(a, b):
     if sd == 0:
         return n, mean, half, (1.0 if mean == 0 else 0.0)
     t = mean / (sd / math.sqrt(n))
-    return n, mean, half, float(2.0 * _stats.t.sf(abs(t), n - 1))
+    return n, mean, half, float(2.0 * _t().sf(abs(t), n - 1))

@@ -109,3 +109,28 @@ def test_one_scale_type_across_panels():
     fig, axes = style.figure(1, 2, "scales", (3, 2), legend=False)
     style.set_scales([(axes[0][0], [wide]), (axes[0][1], [narrow - 1.5])])  # negative values: linear
     assert axes[0][0].get_yscale() == axes[0][1].get_yscale() == "linear"
+
+
+def test_tick_labels_running_into_each_other_are_found():
+    fig = good_figure()
+    ax = fig.axes[0]
+    ax.set_xticks(np.linspace(1, 3, 40))
+    assert any("tick labels" in p and "overlap" in p for p in figcheck.problems(fig))
+
+
+def test_a_path_is_drawn_in_its_own_plane():
+    """A square in the vertical x–z plane is drawn in x–z (in x–y it would be a line), a square in
+    a tilted plane in 3-D, a planar arm's path in x–y."""
+    import importlib.util
+    import pandas as pd
+    from conftest import ROOT
+    spec = importlib.util.spec_from_file_location("path", os.path.join(ROOT, "scripts", "plot", "path.py"))
+    path = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(path)
+    t = np.linspace(0, 1, 50)
+    square = {"x_des_m": np.cos(6 * t), "y_des_m": np.full(50, 0.3), "z_des_m": np.sin(6 * t)}
+    assert path.plane([[(1, pd.DataFrame(square))]]) == ["x", "z"]
+    tilted = dict(square, y_des_m=0.5 * np.sin(6 * t))
+    assert path.plane([[(1, pd.DataFrame(tilted))]]) == ["x", "y", "z"]
+    planar = {k: v for k, v in square.items() if k != "z_des_m"}
+    assert path.plane([[(1, pd.DataFrame(planar))]]) == ["x", "y"]

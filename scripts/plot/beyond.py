@@ -81,6 +81,19 @@ def generalization_figures(results, out):
     return written
 
 
+def sheet():
+    """stem -> (the configs that made its inputs, one line on what it shows): docs/figures.md"""
+    lines = {"f_generalization": ("f_generalization", "(f) Method 3 after 50 laps of the square: the end-effector path on "
+                                                     "new paths with learning on, first and last traced lap"),
+             "f_generalization_laps": ("f_generalization f_generalization_payload",
+                                       "(f) Position error, Ĉ_M error and trained fraction lap by lap, learning on or frozen after lap 50")}
+    for name, (key, _, caption) in STUDIES.items():
+        what = labels.column_label(key).rsplit(" (", 1)[0]
+        lines[name] = (name, f"{caption}: last-lap position error and torque against the {what}, one line per controller")
+        lines[f"{name}_laps"] = (name, f"{caption}: lap by lap at the hardest setting")
+    return lines
+
+
 def figures(results, out):
     written, failed = [], []
     try:

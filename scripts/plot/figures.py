@@ -117,6 +117,26 @@ def thesis_figures(results):
     ]
 
 
+# stem -> (the configs that made its inputs, one line on what it shows): docs/figures.md
+SHEET = {
+    "fig5_1": ("method1", "Method 1: the CMAC estimates of M⁻¹ and −M⁻¹V beside their true values, first and last lap"),
+    "fig5_2": ("method1", "Method 1: RMS angle and angular velocity errors of both joints, lap by lap"),
+    "fig5_3": ("method2", "Method 2: the state-error term against the learning term of the weight update, first and last lap"),
+    "fig5_4": ("method2", "Method 2: the CMAC estimates beside their true values, first and last lap"),
+    "fig5_5": ("method2", "Method 2: RMS angle and angular velocity errors, lap by lap"),
+    "fig5_6": ("method3", "Method 3: the CMAC estimates beside their true values, first and last lap"),
+    "fig5_7": ("method3", "Method 3: RMS angle and angular velocity errors, lap by lap"),
+    "fig5_8": ("method1 method2 method3", "The three methods' end-effector position error within the last lap"),
+    "fig5_9": ("method1 method2 method3", "Joint 1 torque of the three methods in the first and last lap"),
+    "fig5_10": ("method1 method2 method3", "Joint 2 torque of the three methods in the first and last lap"),
+    "fig6_1": ("ch6_compare", "FD-CMAC method 3 against computed torque (real model, gains 0.5 and 5): RMS errors lap by lap"),
+    "fig6_2": ("ch6_compare", "The same three controllers' position error within the last lap"),
+    "fig6_3": ("ch6_compare", "The same three controllers' RMS torque of both joints, lap by lap"),
+    "fig6_4": ("ch6_payload", "The model estimate's error ‖g − M⁻¹‖ in the last lap against the payload, FD-CMAC method 3"),
+    "fig6_5": ("ch6_payload", "Computed torque (nominal model): last-lap max and RMS position error against the payload"),
+}
+
+
 def make_one(results, out, stem):
     """Makes and saves one figure: (the paths written, or None, the error text)."""
     make = dict(thesis_figures(results))[stem]

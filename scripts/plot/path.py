@@ -11,6 +11,7 @@ runs. Any run with a trace: the square of the thesis or a path of task.path (doc
 import os
 
 import numpy as np
+from matplotlib.ticker import MaxNLocator
 
 import fdcmac
 from fdcmac import labels, style
@@ -57,6 +58,8 @@ def plot(runs, laps=(1, -1), title=None):
             ax.plot(*actual, linestyle=style.MEASURED, linewidth=1.2, **line)
         if not three_d:
             ax.set_aspect("equal", adjustable="datalim")
+        for axis in (ax.xaxis, ax.yaxis):
+            axis.set_major_locator(MaxNLocator(5))
         ax.set_xlabel(f"{axes_drawn[0]} (m)")
         ax.set_ylabel(f"{axes_drawn[1]} (m)")
         if three_d:
