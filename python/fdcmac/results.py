@@ -37,25 +37,48 @@ class Frame(pd.DataFrame):
 
 
 def read_csv(path):
-    """A CSV file as fdcmac writes it (RFC 4180, one header line) as a Frame: numeric columns as
-    float64 or int64 read with round-trip precision, an empty cell NaN in a numeric column and ''
-    in a text column."""
+    """A CSV file as fdcmac writes it (RFC 4180, one header line) as a Frame: a column of whole
+    numbers as int64, of other numbers as float64 (an empty cell NaN), any other column as text
+    ('' for an empty cell). Every float is the double nearest the cell's decimal text (Python's
+    correctly rounded parsing, what pandas' float_precision='round_trip' gives), so the Frame
+    equals the file bit for bit."""
+    rows = read_rows_raw(path)
+    header, body = rows[0], rows[1:]
+    columns = {}
+    for k, name in enumerate(header):
+        cells = [r[k] for r in body]
+        columns[name] = _column(cells)
+    frame = Frame(columns, columns=header) if header else Frame()
+    frame.path = path
+    return frame
+
+
+def _column(cells):
+    if cells and all(c.isdigit() or (c[:1] == "-" and c[1:].isdigit()) for c in cells):
+        return np.array([int(c) for c in cells], dtype=np.int64)
     try:
-        df = pd.read_csv(path, float_precision="round_trip", keep_default_na=False, na_values=[""])
+        return np.array([float(c) if c != "" else math.nan for c in cells], dtype=np.float64)
+    except ValueError:
+        return np.array(cells, dtype=object)
+
+
+def read_rows_raw(path):
+    """The header and rows of a CSV file as lists of cell texts, every row as long as the header."""
+    import csv
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f, strict=True))
     except FileNotFoundError:
         raise DataError(f"{path}: No such file or directory") from None
     except OSError as e:
         raise DataError(f"{path}: {e.strerror}") from None
-    except pd.errors.EmptyDataError:
-        raise DataError(f"{path}: empty file (expected a header line)") from None
-    except (pd.errors.ParserError, UnicodeDecodeError) as e:
+    except (csv.Error, UnicodeDecodeError) as e:
         raise DataError(f"{path}: not CSV: {e}") from None
-    for name in df.columns:
-        if df[name].dtype == object:
-            df[name] = df[name].fillna("")
-    frame = Frame(df)
-    frame.path = path
-    return frame
+    if not rows:
+        raise DataError(f"{path}: empty file (expected a header line)")
+    if any(len(r) != len(rows[0]) for r in rows[1:]):
+        raise DataError(f"{path}: rows of different lengths (expected {len(rows[0])} cells)")
+    return rows
 
 
 # Every scalar as written (0.50 stays '0.50'): labels show the config's own text.
@@ -253,13 +276,20 @@ class Sweep:
     def runs(self):
         """The runs in sweep order, each knowing its swept values (run.swept)."""
         if self._runs is None:
-            self._runs = [self.run(i) for i in range(len(self.table))]
+            runs = [self.run(i) for i in range(len(self.table))]
+            self._runs = runs
         return self._runs
 
     def run(self, row):
-        run = Run(os.path.join(self.path, self.table["run_dir"].iloc[row]))
-        run.swept = {k: cell_text(self.table[k].iloc[row]) for k in self.keys}
-        return run
+        """The run of one row of sweep.csv (read once)."""
+        if self._runs is not None:
+            return self._runs[row]
+        cache = self.__dict__.setdefault("_by_row", {})
+        if row not in cache:
+            run = Run(os.path.join(self.path, self.table["run_dir"].iloc[row]))
+            run.swept = {k: cell_text(self.table[k].iloc[row]) for k in self.keys}
+            cache[row] = run
+        return cache[row]
 
 
 def is_sweep(path):
@@ -397,18 +427,6 @@ def column_values(df, name, joints=None):
 
 def read_rows(path):
     """A CSV file as a list of {column: cell text} (the reports format numbers from the text as
-    written); every row as long as the header."""
-    import csv
-    try:
-        with open(path, newline="") as f:
-            rows = list(csv.reader(f, strict=True))
-    except OSError as e:
-        raise DataError(f"{path}: {e.strerror}") from None
-    except csv.Error as e:
-        raise DataError(f"{path}: not CSV: {e}") from None
-    if not rows:
-        raise DataError(f"{path}: empty file (expected a header line)")
-    header, body = rows[0], rows[1:]
-    if any(len(r) != len(header) for r in body):
-        raise DataError(f"{path}: rows of different lengths (expected {len(header)} cells)")
-    return [dict(zip(header, r)) for r in body]
+    written)."""
+    rows = read_rows_raw(path)
+    return [dict(zip(rows[0], r)) for r in rows[1:]]

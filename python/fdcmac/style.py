@@ -151,7 +151,7 @@ def figure(nrows, ncols, title, panel_size=(4.6, 2.5), legend=True, projection=N
     if legend:
         fig.legend_axes = fig.add_subplot(gs[nrows, :])
         fig.legend_axes.set_axis_off()
-    width = max(40, int(size[0] * 11.5))
+    width = max(40, int(size[0] * 12.5))
     fig.suptitle("\n".join(textwrap.fill(line, width) for line in title.split("\n")), fontsize=10)
     return fig, axes
 

@@ -88,7 +88,7 @@ def sheet():
              "f_generalization_laps": ("f_generalization f_generalization_payload",
                                        "(f) Position error, Ĉ_M error and trained fraction lap by lap, learning on or frozen after lap 50")}
     for name, (key, _, caption) in STUDIES.items():
-        what = labels.column_label(key).rsplit(" (", 1)[0]
+        what = labels.column_label(key, urdf=name in OTHER_ARMS).rsplit(" (", 1)[0]  # (g): URDF arms
         lines[name] = (name, f"{caption}: last-lap position error and torque against the {what}, one line per controller")
         lines[f"{name}_laps"] = (name, f"{caption}: lap by lap at the hardest setting")
     return lines
@@ -106,7 +106,7 @@ def figures(results, out):
             sweep = fdcmac.Sweep(path)
             if name in OTHER_ARMS:  # the zipped β, ν and C_F inputs go with cmac_m_prior: not in the labels
                 sweep.keys = [k for k in sweep.keys if k in OTHER_ARMS_KEYS]
-            what = labels.column_label(key).rsplit(" (", 1)[0]
+            what = labels.column_label(key, urdf=sweep.run(0).urdf).rsplit(" (", 1)[0]
             fig = sweep_metric.plot(sweep, key, ys, title=f"Beyond the thesis {caption}:\n"
                                                         f"last-lap metrics against the {what}")
             written.extend(style.save(fig, os.path.join(out, f"{name}.png"), quiet=True))
