@@ -131,3 +131,35 @@ TEST_CASE("provenance: written before summary.json, so a run whose provenance fa
   CHECK_FALSE(fs::exists(run / "summary.json"));
 }
 
+
+TEST_CASE("provenance: inside a Slurm job the job, array-job and array-task ids are recorded, outside none", "[provenance]") {
+  Fixture f;
+  test::write_text(f.config, "name: rs\niterations: 1\ntask: {section_time: 0.1, side: 0.02}\nsim: {dt: 0.001}\n"
+                             "controller: {type: computed_torque}\nsweep:\n  controller.gain: [1, 5]\n");
+  const std::string run = "run \"" + f.config + "\" -q -j 1 --out ";
+  // As a Slurm array task sees its variables (an array task's SLURM_JOB_ID is its own job id).
+  const auto in_job = test::run_shell("env SLURM_JOB_ID=1042 SLURM_ARRAY_JOB_ID=1040 SLURM_ARRAY_TASK_ID=3 \"" +
+                                      std::string(FDCMAC_CLI_PATH) + "\" " + run + "\"" + f.dir.file("in") + "\"",
+                                      f.dir);
+  INFO(in_job.output);
+  REQUIRE(in_job.status == 0);
+  const Json expected{{"name", "slurm"}, {"job_id", "1042"}, {"array_job_id", "1040"}, {"array_task_id", "3"}};
+  const fs::path sweep = f.sweep("in");
+  CHECK(parse_json(test::read_text((sweep / "provenance.json").string()), "p")["scheduler"] == expected);
+  CHECK(parse_json(test::read_text((sweep / "gain=1" / "provenance.json").string()), "p")["scheduler"] ==
+        expected);
+  // A plain (non-array) job has no array ids; outside a job there is no scheduler key at all.
+  const auto plain = test::run_shell("env -u SLURM_ARRAY_JOB_ID -u SLURM_ARRAY_TASK_ID SLURM_JOB_ID=7 \"" +
+                                     std::string(FDCMAC_CLI_PATH) + "\" " + run + "\"" + f.dir.file("plain") + "\"",
+                                     f.dir);
+  REQUIRE(plain.status == 0);
+  CHECK(parse_json(test::read_text((f.sweep("plain") / "provenance.json").string()), "p")["scheduler"] ==
+        Json{{"name", "slurm"}, {"job_id", "7"}});
+  const auto outside = test::run_shell("env -u SLURM_JOB_ID -u SLURM_ARRAY_JOB_ID -u SLURM_ARRAY_TASK_ID \"" +
+                                       std::string(FDCMAC_CLI_PATH) + "\" " + run + "\"" + f.dir.file("out") + "\"",
+                                       f.dir);
+  REQUIRE(outside.status == 0);
+  CHECK_FALSE(parse_json(test::read_text((f.sweep("out") / "provenance.json").string()), "p").contains("scheduler"));
+  CHECK_FALSE(parse_json(test::read_text((f.sweep("out") / "gain=5" / "provenance.json").string()), "p")
+                  .contains("scheduler"));
+}

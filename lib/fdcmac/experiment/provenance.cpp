@@ -1,6 +1,7 @@
 #include "fdcmac/experiment/provenance.hpp"
 
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <thread>
@@ -27,6 +28,20 @@ std::string cpu_model() {
   return "unknown";
 }
 
+// The Slurm job this process runs in (docs/cluster.md), from the variables Slurm sets in a job:
+// empty outside one. The ids are kept as the text Slurm gave; an array task also has its array's.
+Json scheduler_json() {
+  const char* job = std::getenv("SLURM_JOB_ID");
+  if (job == nullptr || *job == '\0') return Json::object();
+  Json s{{"name", "slurm"}, {"job_id", job}};
+  for (const auto& [key, variable] : {std::pair{"array_job_id", "SLURM_ARRAY_JOB_ID"},
+                                      std::pair{"array_task_id", "SLURM_ARRAY_TASK_ID"}}) {
+    const char* value = std::getenv(variable);
+    if (value != nullptr && *value != '\0') s[key] = value;
+  }
+  return s;
+}
+
 Json common_json(const Invocation& invocation) {
   const BuildInfo& b = build_info();
   Json j;
@@ -48,6 +63,7 @@ Json common_json(const Invocation& invocation) {
   j["invocation"] = Json{{"command_line", invocation.command_line},
                          {"overrides", invocation.overrides},
                          {"started_utc", invocation.started_utc}};
+  if (Json s = scheduler_json(); !s.empty()) j["scheduler"] = std::move(s);
   return j;
 }
 

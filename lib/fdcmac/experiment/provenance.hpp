@@ -5,6 +5,8 @@
 //   build      revision, dirty (git at build time, "unknown" without git), compiler, build_type, flags
 //   machine    cpu (/proc/cpuinfo model name), cores (hardware threads), os (uname), host
 //   invocation command_line (argv), overrides (--set), started_utc (the process's start)
+//   scheduler  only inside a Slurm job: name "slurm", job_id (SLURM_JOB_ID), and for an array
+//              task array_job_id and array_task_id (SLURM_ARRAY_JOB_ID, SLURM_ARRAY_TASK_ID)
 //   run dir:   started_utc, wall_time_s of the run
 //   sweep dir: wall_time_s of the command, runs_run and runs_resumed (ids skipped by --resume as
 //              complete: their directories keep the provenance of the run that made them)
