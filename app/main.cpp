@@ -6,6 +6,7 @@
 #include "exit_codes.hpp"
 #include "merge_command.hpp"
 #include "run_command.hpp"
+#include "slurm_command.hpp"
 #include "standard_output.hpp"
 #include "summarize_command.hpp"
 #include "fdcmac/experiment/provenance.hpp"
@@ -26,6 +27,8 @@ int main(int argc, char** argv) {
   add_compare_command(app, compare);
   SummarizeOptions summarize;
   add_summarize_command(app, summarize);
+  SlurmOptions slurm;
+  add_slurm_command(app, slurm);
 
   try {
     app.parse(argc, argv);
@@ -45,5 +48,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("merge")) return check_standard_output(merge_command(merge));
   if (app.got_subcommand("compare")) return check_standard_output(compare_command(compare));
   if (app.got_subcommand("summarize")) return check_standard_output(summarize_command(summarize));
+  if (app.got_subcommand("slurm")) return check_standard_output(slurm_command(slurm));
   return kExitBadInput;
 }
