@@ -9,6 +9,7 @@
 #include "slurm_command.hpp"
 #include "standard_output.hpp"
 #include "summarize_command.hpp"
+#include "table_command.hpp"
 #include "fdcmac/experiment/provenance.hpp"
 
 int main(int argc, char** argv) {
@@ -29,6 +30,8 @@ int main(int argc, char** argv) {
   add_summarize_command(app, summarize);
   SlurmOptions slurm;
   add_slurm_command(app, slurm);
+  TableOptions table;
+  add_table_command(app, table);
 
   try {
     app.parse(argc, argv);
@@ -49,5 +52,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("compare")) return check_standard_output(compare_command(compare));
   if (app.got_subcommand("summarize")) return check_standard_output(summarize_command(summarize));
   if (app.got_subcommand("slurm")) return check_standard_output(slurm_command(slurm));
+  if (app.got_subcommand("table")) return check_standard_output(table_command(table));
   return kExitBadInput;
 }

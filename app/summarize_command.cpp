@@ -27,6 +27,9 @@ void add_summarize_command(CLI::App& app, SummarizeOptions& options) {
   cmd->add_option("--by", options.by, "Group by these swept keys (paths or run-id labels), comma-separated")
       ->delimiter(',')
       ->type_name("KEY,...");
+  cmd->add_option("--metrics", options.metrics, "Only these final-lap metrics (sweep.csv column names), comma-separated")
+      ->delimiter(',')
+      ->type_name("METRIC,...");
   cmd->add_option("-o,--out", options.out, "Write the CSV to FILE instead of standard output")->type_name("FILE");
 }
 
@@ -40,7 +43,7 @@ int summarize_command(const SummarizeOptions& options) {
       throw ConfigError(fmt::format("{}: no sweep.csv (an incomplete sweep? run it with --resume, or `fdcmac merge` its "
                                     "shards)", options.dir));
     }
-    csv = summarize_sweep(read_file(sweep_csv), keys);
+    csv = summarize_sweep(read_file(sweep_csv), keys, options.metrics);
   } catch (const std::exception& e) {
     fmt::print(stderr, "fdcmac: error: {}\n", e.what());
     return kExitBadInput;

@@ -147,3 +147,34 @@ TEST_CASE("summarize: a replicated sweep writes sweep-summary.csv, and the comma
   const auto not_sweep = test::run_cli("summarize " + dir.path().string(), dir);
   CHECK(not_sweep.status == 2);
 }
+
+TEST_CASE("sweep summary: --metrics keeps only the metrics named, in their order, and refuses others", "[summary]") {
+  // Two groups (gain 1: 1 and 3; gain 5: 2 alone, its diverged run counted, not averaged).
+  const std::string sweep_csv =
+      "gain,replicate,status,iteration,a_m,b_rad\n"
+      "1,0,ok,2,1,10\n"
+      "1,1,ok,2,3,30\n"
+      "5,0,ok,2,2,20\n"
+      "5,1,diverged,1,9,90\n";
+  // b_rad of gain 1: mean 20, s = sqrt(((10-20)² + (30-20)²)/1) = 14.142135623730951,
+  // CI 20 ± t(0.975, 1) s / sqrt 2 = 20 ± 10 t(0.975, 1), where t with 1 degree of freedom is the
+  // Cauchy distribution: t(0.975, 1) = tan(0.475 π) = 12.706204736174696.
+  const std::string b_only = summarize_sweep(sweep_csv, {"gain"}, {"b_rad"});
+  const CsvRows csv = parse_csv_rows(b_only);
+  CHECK(csv.header == std::vector<std::string>{"gain", "runs", "ok", "diverged", "mean_b_rad", "std_b_rad", "min_b_rad", "max_b_rad",
+                                               "ci95_lo_b_rad", "ci95_hi_b_rad"});
+  REQUIRE(csv.rows.size() == 2);
+  CHECK(csv.rows[1] == std::vector<std::string>{"5", "2", "1", "1", "20", "", "20", "20", "", ""});
+  CHECK(cell_of(csv, 0, "mean_b_rad") == 20.0);
+  CHECK(cell_of(csv, 0, "std_b_rad") == Approx(std::sqrt(200.0)).epsilon(1e-15));
+  CHECK(cell_of(csv, 0, "ci95_hi_b_rad") == Approx(20.0 + 127.06204736174696).epsilon(1e-12));
+  // In the order given; every metric when none is named.
+  const CsvRows both = parse_csv_rows(summarize_sweep(sweep_csv, {"gain"}, {"b_rad", "a_m"}));
+  CHECK(both.header[4] == "mean_b_rad");
+  CHECK(both.header[10] == "mean_a_m");
+  CHECK(parse_csv_rows(summarize_sweep(sweep_csv, {"gain"})).header.size() == 4 + 12);
+  CHECK_THAT(test::config_error_of([&] { summarize_sweep(sweep_csv, {"gain"}, {"a_m", "c_m"}); }),
+             Contains("--metrics c_m: not a final-lap metric of sweep.csv (metrics: a_m, b_rad)"));
+  CHECK_THAT(test::config_error_of([&] { summarize_sweep(sweep_csv, {"gain"}, {"iteration"}); }),
+             Contains("--metrics iteration: not a final-lap metric"));
+}

@@ -59,7 +59,8 @@ std::vector<std::string> summary_keys(const SweepPlan& plan, const std::vector<s
   return ordered;
 }
 
-std::string summarize_sweep(const std::string& sweep_csv, const std::vector<std::string>& keys) {
+std::string summarize_sweep(const std::string& sweep_csv, const std::vector<std::string>& keys,
+                            const std::vector<std::string>& metrics) {
   const CsvRows csv = parse_csv_rows(sweep_csv);
   std::vector<std::size_t> key_cols;
   for (const auto& k : keys) key_cols.push_back(column_of(csv, k));
@@ -68,6 +69,19 @@ std::string summarize_sweep(const std::string& sweep_csv, const std::vector<std:
   for (std::size_t c = status_col + 1; c < csv.header.size(); ++c) {
     const std::string& name = csv.header[c];
     if (name != "run_dir" && name != "iteration" && name != "samples") metric_cols.push_back(c);
+  }
+  if (!metrics.empty()) {
+    std::vector<std::size_t> chosen;
+    for (const auto& m : metrics) {
+      const auto it = std::find_if(metric_cols.begin(), metric_cols.end(), [&](std::size_t c) { return csv.header[c] == m; });
+      if (it == metric_cols.end()) {
+        std::vector<std::string> names;
+        for (std::size_t c : metric_cols) names.push_back(csv.header[c]);
+        throw ConfigError(fmt::format("--metrics {}: not a final-lap metric of sweep.csv (metrics: {})", m, fmt::join(names, ", ")));
+      }
+      chosen.push_back(*it);
+    }
+    metric_cols = chosen;
   }
 
   struct Group {

@@ -29,9 +29,12 @@ bool has_replicates(const SweepPlan& plan);
 // that is not swept, and the swept keys.
 std::vector<std::string> summary_keys(const SweepPlan& plan, const std::vector<std::string>& by);
 
-// The summary CSV of `sweep_csv` (the text of the plan's sweep.csv), grouped by `keys`.
-// Throws std::runtime_error when sweep.csv lacks a key or status column.
-std::string summarize_sweep(const std::string& sweep_csv, const std::vector<std::string>& keys);
+// The summary CSV of `sweep_csv` (the text of the plan's sweep.csv), grouped by `keys`, of the
+// final-lap metrics `metrics` in that order (empty: every metric, in sweep.csv's order).
+// Throws std::runtime_error when sweep.csv lacks a key or status column, and ConfigError naming
+// a name of `metrics` that is not a metric column of sweep.csv, with the metrics it has.
+std::string summarize_sweep(const std::string& sweep_csv, const std::vector<std::string>& keys,
+                            const std::vector<std::string>& metrics = {});
 
 // After sweep.csv (text `sweep_csv`) is written into `sweep_dir`: when the sweep has replicates,
 // writes <sweep_dir>/sweep-summary.csv (default keys), atomically. Returns whether it did.
