@@ -151,15 +151,14 @@ RunTable run_table(const std::string& tree, const RunTableOptions& options) {
   for (const auto& k : all_keys) {
     bool shown = std::find(options.keys.begin(), options.keys.end(), k) != options.keys.end();
     if (!shown && options.changed && k != "name") {
+      // Two values among the runs that have the key. A key that only some runs have, all with one
+      // value, belongs to a section another key chooses (controller.method of forward_cmac runs
+      // beside computed-torque runs): controller.type already shows that difference.
       std::set<std::string> values;
-      std::size_t present = 0;
       for (const auto& r : runs) {
-        if (const auto it = r.config.find(k); it != r.config.end()) {
-          values.insert(it->second);
-          ++present;
-        }
+        if (const auto it = r.config.find(k); it != r.config.end()) values.insert(it->second);
       }
-      shown = values.size() > 1 || present < runs.size();
+      shown = values.size() > 1;
     }
     if (shown) keys.push_back(k);
   }

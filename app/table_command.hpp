@@ -9,10 +9,11 @@
 //   run      the relative path
 //   status   summary.json's status (ok, diverged)
 //   <key>    config keys of the run's resolved config.yaml, as dotted paths (controller.gain,
-//            task.center): those of --keys, and with --changed every key whose value differs
-//            between runs or is missing from some (but `name`, which every run of a sweep has its
-//            own of, and the run column already tells); a value is its YAML text, a list in flow
-//            form ([0, 1.2]); empty where a run lacks the key;
+//            task.center): those of --keys, and with --changed every key that has two values or
+//            more among the runs that have it (but `name`, which every run of a sweep has its own
+//            of, and the run column already tells; a key only some runs have, with one value,
+//            belongs to a section that another key, such as controller.type, chooses); a value is
+//            its YAML text, a list in flow form ([0, 1.2]); empty where a run lacks the key;
 //   <metric> final-lap metrics of summary.json's final_iteration, --metrics (default
 //            rms_pos_err_m, max_pos_err_m): the number's shortest round-trip text, empty for null
 //            or where a run lacks it.

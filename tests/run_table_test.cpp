@@ -16,7 +16,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // Three runs: a and b differ in controller.gain, and b diverged; sweep/c is another controller,
-// with a key the others lack (controller.model) and without cells_touched. logs/ is no run.
+// with a key the others lack (controller.model: one value, so not a changed key) and without
+// cells_touched. logs/ is no run.
 struct HandTree {
   test::TempDir dir{"run-table"};
   fs::path root = dir.path() / "tree";
@@ -48,12 +49,12 @@ TEST_CASE("table: one row per run, the changed keys and the chosen metrics, as C
     CHECK(r.status == 0);
     return r.output;
   };
-  CHECK(table(t.tree(), "--changed --metrics rms_pos_err_m,cells_touched") ==
+  CHECK(table(t.tree(), "--changed --keys controller.model --metrics rms_pos_err_m,cells_touched") ==
         "run,status,controller.type,controller.gain,controller.model,rms_pos_err_m,cells_touched\n"
         "a,ok,pd,1,,0.25,834\n"
         "b,diverged,pd,5,,0.001,7\n"
         "sweep/c,ok,computed_torque,1,nominal,2.5e-05,\n");
-  CHECK(table(t.tree(), "--changed --metrics rms_pos_err_m,cells_touched --format markdown") ==
+  CHECK(table(t.tree(), "--changed --keys controller.model --metrics rms_pos_err_m,cells_touched --format markdown") ==
         "| run | status | controller.type | controller.gain | controller.model | rms_pos_err_m | cells_touched |\n"
         "| --- | --- | --- | --- | --- | --- | --- |\n"
         "| a | ok | pd | 1 |  | 0.25 | 834 |\n"
@@ -81,11 +82,11 @@ TEST_CASE("table: the command prints the table, and refuses bad input with exit 
   INFO(md.output);
   CHECK(md.status == 0);
   CHECK(md.output ==
-        "| run | status | controller.type | controller.gain | controller.model | max_pos_err_m |\n"
-        "| --- | --- | --- | --- | --- | --- |\n"
-        "| a | ok | pd | 1 |  | 0.5 |\n"
-        "| b | diverged | pd | 5 |  |  |\n"
-        "| sweep/c | ok | computed_torque | 1 | nominal | 3 |\n");
+        "| run | status | controller.type | controller.gain | max_pos_err_m |\n"
+        "| --- | --- | --- | --- | --- |\n"
+        "| a | ok | pd | 1 | 0.5 |\n"
+        "| b | diverged | pd | 5 |  |\n"
+        "| sweep/c | ok | computed_torque | 1 | 3 |\n");
   const auto refused = [&](const std::string& args, const std::string& message) {
     const auto r = test::run_cli("table " + args + " --out \"" + t.dir.file("t.csv") + "\"", t.dir);
     INFO(args << "\n" << r.output);
