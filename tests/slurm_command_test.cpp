@@ -165,3 +165,18 @@ TEST_CASE("slurm: an sbatch that fails is reported with exit 1", "[slurm]") {
   CHECK(missing.status == 1);
   CHECK_THAT(missing.output, Contains("cannot run /nonexistent/sbatch: No such file or directory"));
 }
+
+TEST_CASE("slurm: the real-Slurm test says plainly when it cannot run, and fails unless told to skip", "[slurm]") {
+  fdcmac::test::TempDir dir("slurm-cannot-run");
+  // Debian's daemons are in /usr/sbin: without it on PATH munged is not found, as on a machine
+  // without the packages (a non-root user is refused the same way, before the daemons).
+  const std::string script = std::string(FDCMAC_SOURCE_DIR) + "/tests/slurm/run_test.sh";
+  const std::string run = "env PATH=/usr/bin:/bin bash \"" + script + "\" \"" + FDCMAC_CLI_PATH + "\"";
+  const auto refused = fdcmac::test::run_shell("env -u FDCMAC_SKIP_SLURM_TEST " + run, dir);
+  CHECK(refused.status == 1);
+  CHECK_THAT(refused.output, Contains("slurm test: cannot run: "));
+  CHECK_THAT(refused.output, Contains("(set FDCMAC_SKIP_SLURM_TEST=1 to skip it explicitly)"));
+  const auto skipped = fdcmac::test::run_shell("env FDCMAC_SKIP_SLURM_TEST=1 " + run, dir);
+  CHECK(skipped.status == 0);
+  CHECK_THAT(skipped.output, Contains("slurm test: SKIPPED (FDCMAC_SKIP_SLURM_TEST=1): "));
+}
