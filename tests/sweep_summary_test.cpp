@@ -146,6 +146,15 @@ TEST_CASE("summarize: a replicated sweep writes sweep-summary.csv, and the comma
   CHECK_FALSE(fs::exists(dir.file("bad.csv")));
   const auto not_sweep = test::run_cli("summarize " + dir.path().string(), dir);
   CHECK(not_sweep.status == 2);
+
+  // --metrics: those columns only (6 per metric), or exit 2 naming the unknown one, nothing written.
+  const auto picked = test::run_cli("summarize " + sweep_dir + " --metrics max_pos_err_m", dir);
+  CHECK(picked.status == 0);
+  CHECK(parse_csv_rows(picked.output).header.size() == 1 + 3 + 6);
+  const auto unknown = test::run_cli("summarize " + sweep_dir + " --metrics max_pos_err --out " + dir.file("m.csv"), dir);
+  CHECK(unknown.status == 2);
+  CHECK_THAT(unknown.output, Contains("--metrics max_pos_err: not a final-lap metric of sweep.csv (metrics: rms_q_err_1_rad, "));
+  CHECK_FALSE(fs::exists(dir.file("m.csv")));
 }
 
 TEST_CASE("sweep summary: --metrics keeps only the metrics named, in their order, and refuses others", "[summary]") {
