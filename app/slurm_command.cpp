@@ -119,7 +119,7 @@ std::string parsable_job_id(const std::string& output) {
   return id;
 }
 
-// Submits `script`; returns its job id, or throws std::runtime_error with sbatch's failure.
+// Runs one sbatch `command`; returns the job id it printed, or throws std::runtime_error with its failure.
 std::string submit(const std::vector<std::string>& command) {
   const Submission s = run_captured(command);
   if (s.status < 0) throw std::runtime_error(fmt::format("cannot run {}: {}", command[0], s.error));
