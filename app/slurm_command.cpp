@@ -269,8 +269,9 @@ int slurm_command(const SlurmOptions& options) {
     write_file_atomically(array_path, scripts.array);
     write_file_atomically(merge_path, scripts.merge);
     const std::string array_job = submit(array_cmd);
-    print_out("{}: array job {}: shards {} of {} ({} runs), logs {}/shard-<K>.log\n", sweep.name, array_job, shards,
-              options.shards, sweep.run_count, scripts.dir);
+    const bool one = shards.find_first_not_of("0123456789") == std::string::npos;
+    print_out("{}: array job {}: shard{} {} of {} ({} runs), logs {}/shard-<K>.log\n", sweep.name, array_job, one ? "" : "s",
+              shards, options.shards, sweep.run_count, scripts.dir);
     flush_out();
     std::string merge_job;
     try {

@@ -101,7 +101,7 @@ TEST_CASE("slurm: submits the array, then the merge after it (afterany), and pri
   const auto again = f.slurm("--shards 3 --tasks 2");
   INFO(again.output);
   REQUIRE(again.status == 0);
-  CHECK_THAT(again.output, Contains("sl: array job 102: shards 2 of 3"));
+  CHECK_THAT(again.output, Contains("sl: array job 102: shard 2 of 3 (6 runs)"));
   CHECK_THAT(f.calls(), Contains("--parsable --array=2 " + s + "/array.sbatch\n--parsable --dependency=afterany:102 " + s +
                                  "/merge.sbatch\n"));
 }
