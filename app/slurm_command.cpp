@@ -119,7 +119,7 @@ std::string parsable_job_id(const std::string& output) {
   return id;
 }
 
-// Submits `script`; returns its job id, or throws std::runtime_error with sbatch's failure.
+// Runs one sbatch `command`; returns the job id it printed, or throws std::runtime_error with its failure.
 std::string submit(const std::vector<std::string>& command) {
   const Submission s = run_captured(command);
   if (s.status < 0) throw std::runtime_error(fmt::format("cannot run {}: {}", command[0], s.error));
@@ -269,8 +269,9 @@ int slurm_command(const SlurmOptions& options) {
     write_file_atomically(array_path, scripts.array);
     write_file_atomically(merge_path, scripts.merge);
     const std::string array_job = submit(array_cmd);
-    print_out("{}: array job {}: shards {} of {} ({} runs), logs {}/shard-<K>.log\n", sweep.name, array_job, shards,
-              options.shards, sweep.run_count, scripts.dir);
+    const bool one = shards.find_first_not_of("0123456789") == std::string::npos;
+    print_out("{}: array job {}: shard{} {} of {} ({} runs), logs {}/shard-<K>.log\n", sweep.name, array_job, one ? "" : "s",
+              shards, options.shards, sweep.run_count, scripts.dir);
     flush_out();
     std::string merge_job;
     try {
