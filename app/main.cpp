@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "compare_command.hpp"
+#include "describe_command.hpp"
 #include "exit_codes.hpp"
 #include "merge_command.hpp"
 #include "run_command.hpp"
@@ -26,6 +27,8 @@ int main(int argc, char** argv) {
   add_compare_command(app, compare);
   SummarizeOptions summarize;
   add_summarize_command(app, summarize);
+  DescribeOptions describe;
+  add_describe_command(app, describe);
 
   try {
     app.parse(argc, argv);
@@ -45,5 +48,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("merge")) return check_standard_output(merge_command(merge));
   if (app.got_subcommand("compare")) return check_standard_output(compare_command(compare));
   if (app.got_subcommand("summarize")) return check_standard_output(summarize_command(summarize));
+  if (app.got_subcommand("describe")) return check_standard_output(describe_command(describe));
   return kExitBadInput;
 }

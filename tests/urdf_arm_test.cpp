@@ -381,7 +381,7 @@ TEST_CASE("UrdfArm rejects bad descriptions with the file and the reason", "[urd
   };
   rejects("<robot name='x'><link name='a'/><link name='b'>" + link + "</link><link name='c'>" + link + "</link>" +
               joint("j1", "continuous", "a", "b") + joint("j2", "continuous", "a", "c") + "</robot>",
-          "link 'a' has 2 child links ('b', 'c')");
+          "the candidate tips: 'b' (1 of the 2 movable joints), 'c' (1 of the 2 movable joints)");
   rejects("<robot name='x'><link name='a'/><link name='b'>" + link + "</link>" + joint("j", "fixed", "a", "b") + "</robot>",
           "no movable joint");
   rejects("<robot name='x'><link name='a'/><link name='b'>" + link + "</link>" + joint("j", "floating", "a", "b") + "</robot>",
@@ -391,4 +391,182 @@ TEST_CASE("UrdfArm rejects bad descriptions with the file and the reason", "[urd
   const auto arm = UrdfArm::from_file(robot("two_link.urdf"), kNoGravity);
   CHECK_THROWS_WITH(arm->mass_matrix(VecX::Zero(3)), Contains("q has 3 entries, the arm has 2 joints"));
   CHECK_THROWS_WITH(arm->with_payload(-0.1), Contains("payload must be finite and >= 0"));
+}
+
+// ---- Chains out of trees (issue 28 item 1) and the checks at load (item 2, issue 25) ----
+
+namespace {
+
+// M, V + G (both paths), FK and J equal, bit for bit.
+void check_same_dynamics(const UrdfArm& a, const UrdfArm& b) {
+  REQUIRE(a.joints() == b.joints());
+  for (const auto& [q, dq] : states(a.joints(), 5, 28)) {
+    CHECK(a.mass_matrix(q) == b.mass_matrix(q));
+    CHECK(a.mass_matrix_kdl(q) == b.mass_matrix_kdl(q));
+    CHECK(a.bias(q, dq) == b.bias(q, dq));
+    CHECK(a.bias_kdl(q, dq) == b.bias_kdl(q, dq));
+    CHECK(a.gravity(q) == b.gravity(q));
+    CHECK(a.tool_position(q) == b.tool_position(q));
+    CHECK(a.jacobian(q) == b.jacobian(q));
+  }
+}
+
+std::string two_links(const std::string& inertial_b, const std::string& axis = "0 0 1") {
+  return "<robot name='x'><link name='a'/><link name='b'>" + inertial_b +
+         "</link><joint name='j' type='revolute'><parent link='a'/><child link='b'/><axis xyz='" + axis +
+         "'/><limit lower='-1' upper='1' effort='1' velocity='1'/></joint></robot>";
+}
+
+std::string inertial(const std::string& mass, const std::string& ixx, const std::string& iyy, const std::string& izz,
+                     const std::string& ixy = "0") {
+  return "<inertial><mass value='" + mass + "'/><inertia ixx='" + ixx + "' ixy='" + ixy + "' ixz='0' iyy='" + iyy +
+         "' iyz='0' izz='" + izz + "'/></inertial>";
+}
+
+}  // namespace
+
+TEST_CASE("a chain taken out of a tree has the hand-pruned chain's dynamics bit for bit", "[urdf_arm]") {
+  SECTION("Franka Panda: self-collision frames off the chain, tip the flange") {
+    UrdfArm::Selection tip;
+    tip.tip = "panda_link8";
+    const auto tree = UrdfArm::from_file(robot("franka_panda.urdf"), kGravityZ, tip);
+    const auto pruned = UrdfArm::from_file(std::string(FDCMAC_SOURCE_DIR) + "/tests/data/franka_panda_pruned.urdf", kGravityZ);
+    CHECK(tree->joints() == 7);
+    CHECK(tree->tip_link() == "panda_link8");
+    CHECK(tree->base_link() == "panda_link0");
+    CHECK(tree->ignored_links().size() == 8);  // panda_link0_sc … panda_link7_sc
+    check_same_dynamics(*tree, *pruned);
+  }
+  SECTION("three-link gripper: fingers past the tip ignored, rotated base frame kept") {
+    UrdfArm::Selection tip;
+    tip.tip = "hand";
+    const auto tree = UrdfArm::from_file(robot("three_link_gripper.urdf"), kGravityZ, tip);
+    const auto pruned =
+        UrdfArm::from_file(std::string(FDCMAC_SOURCE_DIR) + "/tests/data/three_link_gripper_pruned.urdf", kGravityZ);
+    check_same_dynamics(*tree, *pruned);
+    // The base frame turned by Rx(π/2) lifted 0.2 m: the arm's plane is the world's x–z plane,
+    // at q = 0 the tool is at (1.2, 0, 0.2) and joint 1 lifts it: at q1 = π/2 it is at (0, 0, 1.4).
+    check_close(tree->tool_position(VecX::Zero(3)), Vector3d(1.2, 0.0, 0.2), 1e-14, 1e-14);
+    VecX q = VecX::Zero(3);
+    q(0) = M_PI / 2;
+    check_close(tree->tool_position(q), Vector3d(0.0, 0.0, 1.4), 1e-14, 1e-14);
+    // Gravity (0, 0, −9.81) in the world acts in the arm's plane: G1 at q = 0 is the whole
+    // arm's moment about joint 1, Σ m_i g x_i (a rigid arm held horizontal), hand included.
+    const double moment = 9.81 * (2.0 * 0.25 + 1.5 * 0.7 + 1.0 * 1.05 + 0.4 * 1.22);
+    CHECK(tree->gravity(VecX::Zero(3))(0) == Approx(moment).epsilon(1e-12));
+  }
+  SECTION("a serial description through the chain keys is the chain of the old walk") {
+    UrdfArm::Selection both;
+    both.base = "base";
+    both.tip = "tool";
+    check_same_dynamics(*UrdfArm::from_file(robot("ur5.urdf"), kGravityZ, both), *UrdfArm::from_file(robot("ur5.urdf"), kGravityZ));
+  }
+}
+
+TEST_CASE("the default tip is the one leaf after every movable joint, else the candidates are listed", "[urdf_arm]") {
+  // Kinova Gen3 and ROS-Industrial's UR5 are serial below their root; the tip is their end effector.
+  CHECK(UrdfArm::from_file(robot("kinova_gen3_7dof.urdf"), kGravityZ)->tip_link() == "EndEffector_Link");
+  CHECK(UrdfArm::from_file(robot("kinova_gen3_6dof.urdf"), kGravityZ)->tip_link() == "end_effector_link");
+  const auto ur5 = UrdfArm::from_file(robot("ur5_ros_industrial.urdf"), kGravityZ);
+  CHECK(ur5->tip_link() == "ee_link");
+  CHECK(ur5->base_link() == "world");
+  // Panda: two leaves after joint 7 (panda_link7_sc and panda_link8).
+  CHECK_THROWS_WITH(UrdfArm::from_file(robot("franka_panda.urdf"), kGravityZ),
+                    Contains("franka_panda.urdf: the description is a tree with no single tip below 'panda_link0'") &&
+                        Contains("'panda_link7_sc' (7 of the 7 movable joints)") && Contains("'panda_link8' (7 of the 7 movable joints)"));
+  // The gripper: each finger's leaf misses the other finger's joint.
+  CHECK_THROWS_WITH(UrdfArm::from_file(robot("three_link_gripper.urdf"), kGravityZ),
+                    Contains("'left_finger' (4 of the 5 movable joints)") && Contains("'right_finger' (4 of the 5 movable joints)"));
+  UrdfArm::Selection bad;
+  bad.tip = "panda_link9";
+  CHECK_THROWS_WITH(UrdfArm::from_file(robot("franka_panda.urdf"), kGravityZ, bad),
+                    Contains("the chain's tip 'panda_link9' is no link of the description; its links: "));
+  UrdfArm::Selection above;
+  above.base = "panda_link3";
+  above.tip = "panda_link1";
+  CHECK_THROWS_WITH(UrdfArm::from_file(robot("franka_panda.urdf"), kGravityZ, above),
+                    Contains("the chain's tip 'panda_link1' does not hang below its base 'panda_link3'"));
+  try {
+    UrdfArm::from_file(robot("franka_panda.urdf"), kGravityZ, bad);
+  } catch (const fdcmac::UrdfChainError& e) {
+    CHECK(e.key() == "tip");
+  }
+}
+
+TEST_CASE("a chain from a named base drops the links above it; lump_past_tip adds the fingers to the hand", "[urdf_arm]") {
+  UrdfArm::Selection sel;
+  sel.base = "base";
+  sel.tip = "hand";
+  const auto from_base = UrdfArm::from_file(robot("three_link_gripper.urdf"), kGravityZ, sel);
+  // In the base frame (turned by Rx(π/2)), gravity (0, 0, −9.81) of that frame is along the
+  // joint axes: no gravity torque at all.
+  CHECK(from_base->gravity(VecX::Zero(3)).norm() < 1e-12);
+  check_close(from_base->tool_position(VecX::Zero(3)), Vector3d(1.2, 0.0, 0.0), 1e-14, 1e-14);
+  sel.base.clear();
+  sel.lump_past_tip = true;
+  const auto lumped = UrdfArm::from_file(robot("three_link_gripper.urdf"), kGravityZ, sel);
+  CHECK(lumped->ignored_links().empty());
+  // Fingers of 0.05 kg each with COM 0.07 m past the hand frame: G1 grows by 0.1·g·1.27.
+  const double moment = 9.81 * (2.0 * 0.25 + 1.5 * 0.7 + 1.0 * 1.05 + 0.4 * 1.22 + 0.1 * 1.27);
+  CHECK(lumped->gravity(VecX::Zero(3))(0) == Approx(moment).epsilon(1e-12));
+  const std::vector<UrdfArm::Segment> segs = lumped->segments();
+  CHECK(segs.back().link == "hand");
+  CHECK(segs.back().mass == Approx(0.5).epsilon(1e-15));
+}
+
+TEST_CASE("description limits: the joints' position, velocity and effort limits are read", "[urdf_arm]") {
+  const auto gen3 = UrdfArm::from_file(robot("kinova_gen3_7dof.urdf"), kGravityZ);
+  const auto& l = gen3->joint_limits();
+  REQUIRE(l.size() == 7);
+  CHECK_FALSE(l[0].position);  // continuous
+  CHECK(l[0].effort == 39.0);
+  CHECK(l[0].velocity == 0.8727);
+  CHECK(l[1].position);
+  CHECK(l[1].lower == -2.41);
+  CHECK(l[1].upper == 2.41);
+  CHECK(l[6].effort == 9.0);
+}
+
+TEST_CASE("a description's inertials are checked at load, naming the link and the value", "[urdf_arm][reliability]") {
+  const auto refused = [](const std::string& xml, const std::string& what) {
+    CAPTURE(xml);
+    CHECK_THROWS_WITH(UrdfArm::from_string(xml, "bad.urdf", kNoGravity), Contains("bad.urdf: link 'b': ") && Contains(what));
+  };
+  refused(two_links(inertial("-1", "1", "1", "1")), "expected a mass > 0 kg (or mass 0 with a zero inertia, a massless frame), got mass -1 kg");
+  refused(two_links(inertial("0", "1", "1", "1")), "got mass 0 kg with inertia [ixx 1, ixy 0, ixz 0, iyy 1, iyz 0, izz 1] kg m^2");
+  refused(two_links(inertial("1", "-0.1", "1", "1")), "is not positive semi-definite (principal moments -0.1, 1, 1 kg m^2)");
+  refused(two_links(inertial("1", "1", "1", "3")), "break the triangle inequality 3 > 1 + 1");
+  refused(two_links(inertial("1", "1", "1", "1", "2")), "not positive semi-definite");
+  // A massless frame (mass 0, inertia 0, as Kinova's end effector link) and a slender rod
+  // (a zero moment about its axis) load.
+  CHECK_NOTHROW(UrdfArm::from_file(robot("kinova_gen3_6dof.urdf"), kNoGravity));
+  CHECK_NOTHROW(UrdfArm::from_string(two_links(inertial("1", "0", "1", "1")), "rod.urdf", kNoGravity));
+  // urdfdom logs a malformed inertial and keeps the link without it: refused as malformed.
+  CHECK_THROWS_WITH(UrdfArm::from_string(two_links(inertial("nan", "1", "1", "1")), "bad.urdf", kNoGravity),
+                    Contains("bad.urdf: not a valid URDF robot description") && Contains("mass [nan] is not a float"));
+}
+
+TEST_CASE("hostile descriptions are refused quickly with the element named", "[urdf_arm][reliability]") {
+  const std::string rod = inertial("1", "0", "1", "1");
+  CHECK_THROWS_WITH(UrdfArm::from_string(two_links(rod, "0 0 0"), "bad.urdf", kNoGravity),
+                    Contains("bad.urdf: joint 'j': expected a non-zero axis, got <axis xyz=\"0 0 0\"/>"));
+  // A link with two parent joints: urdfdom keeps one and the links loop; refused before any walk.
+  const std::string loop =
+      "<robot name='x'><link name='a'/><link name='b'>" + rod + "</link><link name='c'>" + rod +
+      "</link><joint name='j1' type='continuous'><parent link='a'/><child link='b'/><axis xyz='0 0 1'/></joint>"
+      "<joint name='j2' type='continuous'><parent link='b'/><child link='c'/><axis xyz='0 0 1'/></joint>"
+      "<joint name='j3' type='continuous'><parent link='c'/><child link='b'/><axis xyz='0 0 1'/></joint></robot>";
+  CHECK_THROWS_WITH(UrdfArm::from_string(loop, "loop.urdf", kNoGravity),
+                    Contains("loop.urdf: link 'b' is the child of two joints, 'j1' and 'j3'"));
+  // 30 000 joints: refused from the text, before urdfdom builds anything.
+  std::string big = "<robot name='x'><link name='l0'/>";
+  for (int i = 1; i <= 30000; ++i) {
+    big += "<link name='l" + std::to_string(i) + "'/><joint name='j" + std::to_string(i) +
+           "' type='continuous'><parent link='l" + std::to_string(i - 1) + "'/><child link='l" + std::to_string(i) +
+           "'/><axis xyz='0 0 1'/></joint>";
+  }
+  big += "</robot>";
+  CHECK_THROWS_WITH(UrdfArm::from_string(big, "big.urdf", kNoGravity),
+                    Contains("big.urdf: the robot description has more than 1000 <joint> elements"));
+  CHECK_THROWS_WITH(UrdfArm::from_file("", kNoGravity), Contains("expected a robot description file path, got an empty string"));
 }

@@ -1,7 +1,10 @@
 // DescriptionConfig: arm.description, model.description, joint_task (description_config.hpp).
 #include "fdcmac/experiment/description_config.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <new>
 
 #include <fmt/format.h>
 
@@ -22,15 +25,61 @@ std::string resolve(const std::string& given, const std::string& base) {
   return fs::absolute(p).lexically_normal().string();
 }
 
-// Reads `description`, loads the file to check it; returns its joint count (0 when absent).
-int read_description(MapReader& r, const std::string& base, std::string& path) {
+// Reads `description` (the file once, bounded), loads it with the chain's keys to check it;
+// returns its joint count (0 when absent). Every exception the loader can throw becomes an
+// error at the key: at `base` or `tip` for a chain that cannot be taken, else at `description`.
+int read_description(MapReader& r, const std::string& base, std::string& path, std::string& text,
+                     const UrdfChainSelection& chain) {
   if (!r.has("description")) return 0;
-  path = resolve(r.text("description", ""), base);
+  const std::string given = r.text("description", "");
+  if (given.empty()) r.fail("description", "expected the path of a URDF robot description file, got an empty string");
   try {
-    return UrdfArm::from_file(path, Eigen::Vector3d::Zero())->joints();
+    path = resolve(given, base);
+    text = read_file(path, "robot description", kMaxDescriptionBytes);
+    return UrdfArm::from_string(text, path, Eigen::Vector3d::Zero(), chain)->joints();
+  } catch (const UrdfChainError& e) {
+    r.fail(r.has(e.key()) ? e.key() : "description", e.what());
   } catch (const ConfigError& e) {
     r.fail("description", e.what());
+  } catch (const FileReadError& e) {
+    r.fail("description", e.what());
+  } catch (const std::bad_alloc&) {
+    r.fail("description", fmt::format("{}: out of memory while loading the robot description", path.empty() ? given : path));
+  } catch (const std::exception& e) {
+    r.fail("description", fmt::format("{}: cannot load the robot description: {}", path.empty() ? given : path, e.what()));
   }
+}
+
+// base, tip, lump_past_tip of `arm:` or `model:`, bound to one of the two selections.
+void chain_keys(ConfigSection<DescriptionConfig>& s, UrdfChainSelection DescriptionConfig::*m, const char* whose) {
+  using D = DescriptionConfig;
+  auto name_key = [&](const char* key, std::string UrdfChainSelection::*field, const std::string& what, const char* fallback) {
+    s.custom(key, {what}, "a link name of the description",
+             [key, m, field](MapReader& r, D& d) {
+               if (!r.has(key)) return;
+               (d.*m).*field = r.text(key, "");
+               if (((d.*m).*field).empty()) r.fail(key, "expected a link name, got an empty string");
+             },
+             [m, field](const D& d) { return fmt::format("\"{}\"", (d.*m).*field); })
+        .when([m, field](const D& d) { return !((d.*m).*field).empty(); })
+        .default_is(fallback);
+  };
+  name_key("base", &UrdfChainSelection::base,
+           fmt::format("the link the {} chain starts from, fixed in the world (as KDL's Tree::getChain); links above it are "
+                       "not part of the arm, its own inertia is carried by the world", whose),
+           "the description's root link");
+  name_key("tip", &UrdfChainSelection::tip,
+           fmt::format("the link the {} chain ends at, the tool frame; links below it (fingers) and links off the chain are "
+                       "ignored", whose),
+           "the one leaf below `base` after every movable joint (several or none: an error listing the candidate tips)");
+  s.custom("lump_past_tip",
+           {fmt::format("lump the links hanging below `tip` (fingers, at their zero position) into the tip body of the {} "
+                        "chain as one rigid inertia, instead of ignoring them", whose)},
+           "`true`, `false`",
+           [m](MapReader& r, D& d) { (d.*m).lump_past_tip = r.boolean("lump_past_tip", (d.*m).lump_past_tip); },
+           [m](const D& d) { return std::string((d.*m).lump_past_tip ? "true" : "false"); })
+      .when([m](const D& d) { return (d.*m).lump_past_tip; })
+      .default_is("`false`");
 }
 
 std::string quoted(const std::string& s) { return fmt::format("\"{}\"", s); }
@@ -73,13 +122,21 @@ std::string sinusoids_text(const DescriptionConfig& d) {
   return fmt::format("[{}]", fmt::join(joints, ", "));
 }
 
-// Copies a description into the run directory (read first: the source may be that very copy).
-void copy_into(const std::string& from, const std::string& run_dir, const char* name) {
-  const std::string text = read_file(from, "robot description");
+// Writes a description's bytes, as read with the config, into the run directory.
+void copy_into(const std::string& text, const std::string& run_dir, const char* name) {
   write_file_atomically((std::filesystem::path(run_dir) / name).string(), text);
 }
 
 }  // namespace
+
+std::unique_ptr<UrdfArm> DescriptionConfig::load_arm(const Eigen::Vector3d& gravity) const {
+  return UrdfArm::from_string(arm_text, arm, gravity, arm_chain);
+}
+
+std::unique_ptr<UrdfArm> DescriptionConfig::load_model(const Eigen::Vector3d& gravity) const {
+  if (model.empty()) return load_arm(gravity);
+  return UrdfArm::from_string(model_text, model, gravity, model_chain);
+}
 
 JointTask DescriptionConfig::task(double lap_time) const {
   std::vector<JointSignal> joints_of;
@@ -117,20 +174,64 @@ void check_joint_task(MapReader& top, MapReader& joint_task, const DescriptionCo
   }
 }
 
+void check_position_limits(const UrdfArm& arm, const JointReferenceSource& reference, double dt, MapReader& r, const std::string& key) {
+  const double lap = reference.lap_time();
+  const long long samples = std::min<long long>(100000, static_cast<long long>(std::ceil(lap / dt)));
+  const auto& limits = arm.joint_limits();
+  for (long long k = 0; k <= samples; ++k) {
+    const double t = lap * static_cast<double>(k) / static_cast<double>(samples);
+    const Eigen::VectorXd q = reference.at(t).q;
+    for (std::size_t j = 0; j < limits.size(); ++j) {
+      const UrdfArm::JointLimit& l = limits[j];
+      const double v = q(static_cast<Eigen::Index>(j));
+      if (l.position && !(v >= l.lower && v <= l.upper)) {
+        r.fail(key, fmt::format("the reference leaves joint {} ('{}')'s position limits [{}, {}] of {}: q_d = {} at t = {} s",
+                                j + 1, arm.joint_names()[j], number_text(l.lower), number_text(l.upper), arm.source(),
+                                number_text(v), number_text(t)));
+      }
+    }
+  }
+}
+
+void check_joint_task_limits(const UrdfArm& arm, const DescriptionConfig& d, double lap_time, double dt, MapReader& joint_task) {
+  const auto& limits = arm.joint_limits();
+  for (const auto& [key, angles] : {std::pair<const char*, const std::vector<double>*>{"from", &d.from}, {"to", &d.to}}) {
+    for (std::size_t j = 0; j < angles->size() && j < limits.size(); ++j) {
+      const UrdfArm::JointLimit& l = limits[j];
+      const double v = (*angles)[j];
+      if (l.position && !(v >= l.lower && v <= l.upper)) {
+        joint_task.fail(key, fmt::format("entry {} = {} rad is outside joint {} ('{}')'s position limits [{}, {}] of {}", j + 1,
+                                         number_text(v), j + 1, arm.joint_names()[j], number_text(l.lower),
+                                         number_text(l.upper), arm.source()));
+      }
+    }
+  }
+  check_position_limits(arm, d.task(lap_time), dt, joint_task, d.sinusoids.empty() ? "to" : "sinusoids");
+}
+
 void copy_descriptions(const DescriptionConfig& d, const std::string& run_dir) {
   if (!d.given()) return;
-  copy_into(d.arm, run_dir, kArmDescriptionCopy);
-  if (!d.model.empty()) copy_into(d.model, run_dir, kModelDescriptionCopy);
+  copy_into(d.arm_text, run_dir, kArmDescriptionCopy);
+  if (!d.model.empty()) copy_into(d.model_text, run_dir, kModelDescriptionCopy);
 }
 
 const ConfigSection<DescriptionConfig>& arm_description_section() {
   using D = DescriptionConfig;
   static const ConfigSection<D> section = [] {
     ConfigSection<D> s;
-    s.custom("description", {"a URDF robot description of the real arm (any serial chain, KDL dynamics); the n-joint pipeline "
+    chain_keys(s, &D::arm_chain, "arm's");
+    s.custom("description", {"a URDF robot description of the real arm (a serial chain out of the description's tree: "
+                             "`arm.base` to `arm.tip`; KDL dynamics); the n-joint pipeline "
                              "runs instead of the two-link closed form, `arm.m1` … `l2` are not used, the task is `joint_task`"},
              "a file path, relative to the config file",
-             [](MapReader& r, D& d) { d.joints = read_description(r, d.base, d.arm); },
+             [](MapReader& r, D& d) {
+               d.joints = read_description(r, d.base, d.arm, d.arm_text, d.arm_chain);
+               if (!r.has("description")) {
+                 for (const char* key : {"base", "tip", "lump_past_tip"}) {
+                   if (r.has(key)) r.fail(key, "expected arm.description too: it chooses the chain of a robot description");
+                 }
+               }
+             },
              [](const D&) { return quoted(kArmDescriptionCopy); })
         .note("the resolved config.yaml names the run directory's copy, `arm_description.urdf`")
         .when([](const D& d) { return d.given(); })
@@ -144,12 +245,20 @@ const ConfigSection<DescriptionConfig>& model_description_section() {
   using D = DescriptionConfig;
   static const ConfigSection<D> section = [] {
     ConfigSection<D> s;
+    chain_keys(s, &D::model_chain, "model's");
     s.custom("description", {"a URDF description of the controller's nominal model (`controller.model: nominal`)"},
              "a file path, relative to the config file; the same joint count as `arm.description`",
              [](MapReader& r, D& d) {
-               if (!r.has("description")) return;
+               if (!r.has("description")) {
+                 for (const char* key : {"base", "tip", "lump_past_tip"}) {
+                   if (r.has(key)) {
+                     r.fail(key, "expected model.description too: without it the model is the arm's description and chain");
+                   }
+                 }
+                 return;
+               }
                if (!d.given()) r.fail("description", "expected arm.description too: a model description needs an arm description");
-               const int n = read_description(r, d.base, d.model);
+               const int n = read_description(r, d.base, d.model, d.model_text, d.model_chain);
                if (n != d.joints) {
                  r.fail("description", fmt::format("expected a model of the arm's {} joints, {} has {}", d.joints, d.model, n));
                }

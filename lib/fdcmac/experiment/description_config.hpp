@@ -12,7 +12,12 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
+#include <Eigen/Core>
+
 #include "fdcmac/io/config_schema.hpp"
+#include "fdcmac/model/urdf_arm.hpp"
 #include "fdcmac/task/joint_task.hpp"
 
 namespace fdcmac {
@@ -33,6 +38,11 @@ inline constexpr const char* kModelDescriptionCopy = "model_description.urdf";
 struct DescriptionConfig {
   std::string arm;    // absolute path of arm.description; empty: the two-link closed form
   std::string model;  // absolute path of model.description; empty: `arm`
+  // The descriptions' bytes, read once when the config is read (validation, the run and the
+  // run directory's copy all use these; issue 25).
+  std::string arm_text, model_text;
+  // arm.base / arm.tip / arm.lump_past_tip, and the same keys of model: (with model.description).
+  UrdfChainSelection arm_chain, model_chain;
   std::string base;   // directory relative paths are resolved against (the config file's)
   int joints = 0;     // of the arm's description, once read
   // joint_task, min-jerk: every joint moves from `from` to `to` and back in one lap, resting
@@ -43,6 +53,10 @@ struct DescriptionConfig {
   std::vector<JointSinusoidConfig> sinusoids;
 
   bool given() const { return !arm.empty(); }
+  // The arm's and the controller model's UrdfArm from the bytes read (the model defaults to the
+  // arm's description and chain). `gravity`: m/s², base frame.
+  std::unique_ptr<UrdfArm> load_arm(const Eigen::Vector3d& gravity) const;
+  std::unique_ptr<UrdfArm> load_model(const Eigen::Vector3d& gravity) const;
   // The reference for a lap of `lap_time` s.
   JointTask task(double lap_time) const;
 };
@@ -56,6 +70,15 @@ const ConfigSection<DescriptionConfig>& joint_task_section();
 // After joint_task_section().read with a description: one of the two forms (from and to, or
 // sinusoids), the dwell below half the lap. Fails at the key (or at `top`'s joint_task).
 void check_joint_task(MapReader& top, MapReader& joint_task, const DescriptionConfig& d, double lap_time);
+
+// The reference against the description's position limits (issue 28 item 3), sampled every
+// `dt` s over one lap (at most 100 000 samples): the first sample of a joint outside its
+// [lower, upper] fails at `key` of `r`, naming the joint, the time and the value. Continuous
+// joints and joints without <limit> are not checked.
+void check_position_limits(const UrdfArm& arm, const JointReferenceSource& reference, double dt, MapReader& r, const std::string& key);
+// The same for joint_task: a min-jerk swing's `from` or `to` outside a limit fails at that key
+// (the swing's extremes are its end points), sinusoids by sampling at `sinusoids`.
+void check_joint_task_limits(const UrdfArm& arm, const DescriptionConfig& d, double lap_time, double dt, MapReader& joint_task);
 
 // The resolved config.yaml of a run is re-runnable where it lies and movable with its run
 // directory: write_run copies each description into the run directory (kArmDescriptionCopy,

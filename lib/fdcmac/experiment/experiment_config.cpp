@@ -273,9 +273,9 @@ void read_cartesian_task(ExperimentConfig& cfg, MapReader& task) {
 // unreachable, unconverged or near-singular sample is blamed on task.path, a placement the arm's
 // IK cannot take on task.placement.
 void check_cartesian_task(const ExperimentConfig& cfg, MapReader& task) {
-  const std::unique_ptr<UrdfArm> arm = UrdfArm::from_file(cfg.description.arm, Eigen::Vector3d::Zero());
+  const std::unique_ptr<UrdfArm> arm = cfg.description.load_arm(Eigen::Vector3d::Zero());
   try {
-    make_cartesian_reference(cfg, *arm);
+    check_position_limits(*arm, *make_cartesian_reference(cfg, *arm), cfg.sim.dt, task, "path");
   } catch (const std::invalid_argument& e) {
     task.fail("placement", e.what());
   } catch (const std::domain_error& e) {
@@ -391,6 +391,10 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   check_run_size(cfg, top, task, sim);
   sim.finish();
   if (cfg.cartesian.given) check_cartesian_task(cfg, task);
+  if (cfg.description.given() && !cfg.cartesian.given) {
+    check_joint_task_limits(*cfg.description.load_arm(Eigen::Vector3d::Zero()), cfg.description, 12.0 * cfg.task.section_time,
+                            cfg.sim.dt, joint_task);
+  }
 
   MapReader ctl = top.child("controller");
   // The joint count decides which CMAC input signals exist and their defaults (forward_cmac).

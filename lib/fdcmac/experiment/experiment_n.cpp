@@ -21,8 +21,8 @@ ExperimentResult run_experiment_n(const ExperimentConfig& config) {
   const std::string started_utc = utc_now_text();
   const DescriptionConfig& d = config.description;
   const Eigen::Vector3d g(0.0, 0.0, -config.plant_config.gravity);
-  const std::unique_ptr<UrdfArm> arm = UrdfArm::from_file(d.arm, g);
-  const std::unique_ptr<UrdfArm> nominal = UrdfArm::from_file(d.model.empty() ? d.arm : d.model, g);
+  const std::unique_ptr<UrdfArm> arm = d.load_arm(g);  // the bytes read with the config (read once)
+  const std::unique_ptr<UrdfArm> nominal = d.load_model(g);
   const PlantN plant(arm->with_payload(config.payload));
   // The reference: joint_task, or task.path placed in the workspace (the arm's kinematics,
   // which the payload does not change).

@@ -3,7 +3,10 @@
 
 #include "fdcmac/model/urdf_arm_impl.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 #include <utility>
@@ -19,6 +22,7 @@
 #include <kdl/frames.hpp>
 #include <kdl/jntspaceinertiamatrix.hpp>
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <urdf_parser/urdf_parser.h>
 
 #include "fdcmac/io/config_error.hpp"
@@ -95,57 +99,282 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
     throw ConfigError(fmt::format("{}: not a valid URDF robot description: {}", source, e.what()));
   }
   console_bridge::restorePreviousOutputHandler();
-  if (!model) {
+  // urdfdom logs some errors (a malformed <inertial>) and still returns a model without them.
+  if (!model || !errors.text().empty()) {
     throw ConfigError(fmt::format("{}: not a valid URDF robot description: {}", source,
                                   errors.text().empty() ? "urdfdom gave no reason" : errors.text()));
   }
   return model;
 }
 
+
+// The bounds checked on the text, before urdfdom builds anything (a description of 30 000
+// joints must cost nothing to refuse). `<joint` also counts a transmission's joint references
+// and comments: an upper bound on the joints.
+void check_size_bounds(const std::string& xml, const std::string& source) {
+  if (xml.size() > kMaxDescriptionBytes) {
+    throw ConfigError(fmt::format("{}: the robot description has {} bytes, more than the limit {}", source, xml.size(),
+                                  kMaxDescriptionBytes));
+  }
+  std::size_t joints = 0;
+  for (std::size_t at = xml.find("<joint"); at != std::string::npos; at = xml.find("<joint", at + 6)) {
+    if (++joints > kMaxDescriptionJoints) {
+      throw ConfigError(fmt::format("{}: the robot description has more than {} <joint> elements (the limit of a description)",
+                                    source, kMaxDescriptionJoints));
+    }
+  }
+}
+
+// Every link is the child of at most one joint, and no joint is its own link's parent: the
+// links form a tree (urdfdom keeps the last parent of a link with two, which makes a loop).
+void check_tree(const urdf::ModelInterface& model, const std::string& source) {
+  std::map<std::string, std::string> parent_of;
+  for (const auto& [name, joint] : model.joints_) {
+    if (joint->child_link_name == joint->parent_link_name) {
+      throw ConfigError(fmt::format("{}: joint '{}' has link '{}' as both parent and child", source, name, joint->child_link_name));
+    }
+    const auto [it, fresh] = parent_of.emplace(joint->child_link_name, name);
+    if (!fresh) {
+      throw ConfigError(fmt::format("{}: link '{}' is the child of two joints, '{}' and '{}'; a robot description is a tree "
+                                    "(every link at most one parent joint)",
+                                    source, joint->child_link_name, it->second, name));
+    }
+  }
+}
+
+std::string number(double x) { return fmt::format("{}", x); }
+
+// mass > 0 (or a massless frame: mass 0, inertia 0), the inertia about the COM symmetric
+// positive semi-definite, its principal moments satisfying the triangle inequalities.
+void check_inertial(const urdf::Link& link, const std::string& source) {
+  if (!link.inertial) return;
+  const urdf::Inertial& i = *link.inertial;
+  const double values[] = {i.mass, i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz};
+  Eigen::Matrix3d in;
+  in << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
+  const std::string tensor = fmt::format("[ixx {}, ixy {}, ixz {}, iyy {}, iyz {}, izz {}] kg m^2", number(i.ixx), number(i.ixy),
+                                         number(i.ixz), number(i.iyy), number(i.iyz), number(i.izz));
+  for (double v : values) {
+    if (!std::isfinite(v)) throw ConfigError(fmt::format("{}: link '{}': its inertial has a non-finite value: mass {} kg, inertia {}", source, link.name, number(i.mass), tensor));
+  }
+  const bool zero_inertia = in.isZero(0.0);
+  if (i.mass == 0.0 && zero_inertia) return;  // a massless frame
+  if (!(i.mass > 0.0)) {
+    throw ConfigError(fmt::format("{}: link '{}': expected a mass > 0 kg (or mass 0 with a zero inertia, a massless frame), "
+                                  "got mass {} kg with inertia {}",
+                                  source, link.name, number(i.mass), tensor));
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(in, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d p = eig.eigenvalues();  // ascending
+  const double scale = std::max(p.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
+  const double tol = 1e-9 * scale;
+  if (p(0) < -tol) {
+    throw ConfigError(fmt::format("{}: link '{}': its inertia {} is not positive semi-definite (principal moments {}, {}, {} kg m^2)",
+                                  source, link.name, tensor, number(p(0)), number(p(1)), number(p(2))));
+  }
+  // Ascending p: p(2) <= p(0) + p(1) is the one inequality that can fail.
+  if (p(2) > p(0) + p(1) + tol) {
+    throw ConfigError(fmt::format("{}: link '{}': its inertia {} is not that of a physical body: the principal moments {}, {}, {} "
+                                  "kg m^2 break the triangle inequality {} > {} + {}",
+                                  source, link.name, tensor, number(p(0)), number(p(1)), number(p(2)), number(p(2)),
+                                  number(p(0)), number(p(1))));
+  }
+}
+
+void check_axis(const urdf::Joint& joint, const std::string& source) {
+  if (joint.type == urdf::Joint::FIXED || joint.type == urdf::Joint::FLOATING) return;
+  const Eigen::Vector3d a(joint.axis.x, joint.axis.y, joint.axis.z);
+  if (!a.allFinite() || !(a.norm() > 1e-9)) {
+    throw ConfigError(fmt::format("{}: joint '{}': expected a non-zero axis, got <axis xyz=\"{} {} {}\"/>", source, joint.name,
+                                  number(a(0)), number(a(1)), number(a(2))));
+  }
+}
+
+std::string link_list(const urdf::ModelInterface& model) {
+  std::vector<std::string> names;
+  for (const auto& [name, link] : model.links_) {
+    if (names.size() == 20) {
+      names.push_back(fmt::format("… ({} in all)", model.links_.size()));
+      break;
+    }
+    names.push_back("'" + name + "'");
+  }
+  return fmt::format("{}", fmt::join(names, ", "));
+}
+
+urdf::LinkConstSharedPtr find_link(const urdf::ModelInterface& model, const std::string& name, const char* role,
+                                   const std::string& source) {
+  const auto it = model.links_.find(name);
+  if (it == model.links_.end()) {
+    throw UrdfChainError(fmt::format("{}: the chain's {} '{}' is no link of the description; its links: {}", source, role, name,
+                                     link_list(model)),
+                         role);
+  }
+  return it->second;
+}
+
+bool movable(const urdf::Joint& j) { return j.type != urdf::Joint::FIXED; }
+
+// The leaves below `base` with the number of movable joints on their path from it, and the
+// number of movable joints below `base` (depth first, bounded by the links visited once each).
+void leaves_below(const urdf::LinkConstSharedPtr& link, int depth, std::vector<std::pair<urdf::LinkConstSharedPtr, int>>& leaves,
+                  int& movable_joints) {
+  std::vector<std::pair<urdf::LinkConstSharedPtr, int>> stack{{link, depth}};
+  std::size_t visited = 0;
+  while (!stack.empty()) {
+    const auto [l, d] = stack.back();
+    stack.pop_back();
+    if (++visited > kMaxDescriptionJoints + 1) break;  // a tree of at most that many joints
+    if (l->child_links.empty()) leaves.emplace_back(l, d);
+    for (auto c = l->child_links.rbegin(); c != l->child_links.rend(); ++c) {
+      const bool m = movable(*(*c)->parent_joint);
+      movable_joints += m ? 1 : 0;
+      stack.emplace_back(*c, d + (m ? 1 : 0));
+    }
+  }
+}
+
+urdf::LinkConstSharedPtr default_tip(const urdf::LinkConstSharedPtr& base, const std::string& source) {
+  std::vector<std::pair<urdf::LinkConstSharedPtr, int>> leaves;
+  int all = 0;
+  leaves_below(base, 0, leaves, all);
+  std::vector<urdf::LinkConstSharedPtr> full;
+  for (const auto& [leaf, d] : leaves) {
+    if (d == all) full.push_back(leaf);
+  }
+  if (full.size() == 1 && all > 0) return full.front();
+  std::vector<std::string> candidates;
+  for (const auto& [leaf, d] : leaves) {
+    if (d > 0) candidates.push_back(fmt::format("'{}' ({} of the {} movable joints)", leaf->name, d, all));
+  }
+  if (candidates.empty()) {
+    throw ConfigError(fmt::format("{}: the robot description has no movable joint (revolute, continuous or prismatic) below "
+                                  "link '{}'",
+                                  source, base->name));
+  }
+  throw UrdfChainError(fmt::format("{}: the description is a tree with no single tip below '{}' (no one leaf after every "
+                                   "movable joint): name the chain's tip link (`tip`); the candidate tips: {}",
+                                   source, base->name, fmt::join(candidates, ", ")),
+                       "tip");
+}
+
+// The links from below `base` down to `tip`, in order.
+std::vector<urdf::LinkConstSharedPtr> path_between(const urdf::LinkConstSharedPtr& base, const urdf::LinkConstSharedPtr& tip,
+                                                   const std::string& source) {
+  std::vector<urdf::LinkConstSharedPtr> path;
+  urdf::LinkConstSharedPtr at = tip;
+  while (at != base) {
+    const urdf::LinkConstSharedPtr parent = at->getParent();
+    if (!parent || path.size() > kMaxDescriptionJoints) {
+      throw UrdfChainError(fmt::format("{}: the chain's tip '{}' does not hang below its base '{}'", source, tip->name, base->name), "tip");
+    }
+    path.push_back(at);
+    at = parent;
+  }
+  if (path.empty()) throw UrdfChainError(fmt::format("{}: the chain's base and tip are the same link '{}'", source, base->name), "tip");
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+void collect_below(const urdf::Link& link, std::vector<const urdf::Link*>& out) {
+  for (const auto& c : link.child_links) {
+    if (out.size() > kMaxDescriptionJoints + 1) return;
+    out.push_back(c.get());
+    collect_below(*c, out);
+  }
+}
+
+// The links hanging below `link` at their joints' zero positions, as one rigid inertia in
+// `link`'s frame.
+KDL::RigidBodyInertia subtree_inertia(const urdf::Link& link) {
+  KDL::RigidBodyInertia sum = KDL::RigidBodyInertia::Zero();
+  std::vector<std::pair<const urdf::Link*, KDL::Frame>> stack{{&link, KDL::Frame::Identity()}};
+  std::size_t visited = 0;
+  while (!stack.empty() && ++visited <= kMaxDescriptionJoints + 1) {
+    const auto [l, f] = stack.back();
+    stack.pop_back();
+    for (const auto& c : l->child_links) {
+      const KDL::Frame fc = f * to_kdl(c->parent_joint->parent_to_joint_origin_transform);
+      sum = sum + fc * link_inertia(*c);
+      stack.emplace_back(c.get(), fc);
+    }
+  }
+  return sum;
+}
+
+UrdfArm::JointLimit joint_limit(const urdf::Joint& joint) {
+  UrdfArm::JointLimit l;
+  if (!joint.limits) return l;
+  l.position = joint.type != urdf::Joint::CONTINUOUS && joint.limits->upper > joint.limits->lower;
+  l.lower = joint.limits->lower;
+  l.upper = joint.limits->upper;
+  l.velocity = std::abs(joint.limits->velocity);
+  l.effort = std::abs(joint.limits->effort);
+  return l;
+}
+
 }  // namespace
 
-std::unique_ptr<UrdfArm> UrdfArm::from_file(const std::string& path, const Eigen::Vector3d& gravity) {
+std::unique_ptr<UrdfArm> UrdfArm::from_file(const std::string& path, const Eigen::Vector3d& gravity,
+                                             const Selection& selection) {
+  if (path.empty()) throw ConfigError("expected a robot description file path, got an empty string");
   std::string xml;
   try {
-    xml = read_file(path, "robot description");
+    xml = read_file(path, "robot description", kMaxDescriptionBytes);
   } catch (const FileReadError& e) {
     throw ConfigError(e.what());
   }
-  return from_string(xml, path, gravity);
+  return from_string(xml, path, gravity, selection);
 }
 
 std::unique_ptr<UrdfArm> UrdfArm::from_string(const std::string& xml, const std::string& source,
-                                               const Eigen::Vector3d& gravity) {
+                                               const Eigen::Vector3d& gravity, const Selection& selection) {
   if (!gravity.allFinite()) throw std::invalid_argument(fmt::format("UrdfArm ({}): gravity must be finite", source));
+  check_size_bounds(xml, source);
   const urdf::ModelInterfaceSharedPtr model = parse(xml, source);
+  check_tree(*model, source);
+  for (const auto& [name, link] : model->links_) check_inertial(*link, source);
+  for (const auto& [name, joint] : model->joints_) check_axis(*joint, source);
+
+  const urdf::LinkConstSharedPtr base = selection.base.empty() ? model->getRoot() : find_link(*model, selection.base, "base", source);
+  if (!base) throw ConfigError(fmt::format("{}: the robot description has no root link", source));
+  const urdf::LinkConstSharedPtr tip = selection.tip.empty() ? default_tip(base, source) : find_link(*model, selection.tip, "tip", source);
+  const std::vector<urdf::LinkConstSharedPtr> path = path_between(base, tip, source);
+
   KDL::Chain chain;
   std::vector<std::string> names;
-  urdf::LinkConstSharedPtr link = model->getRoot();
-  if (!link) throw ConfigError(fmt::format("{}: the robot description has no root link", source));
-  // Walk from the base: every link has at most one child (a serial chain).
-  while (!link->child_links.empty()) {
-    if (link->child_links.size() > 1) {
-      std::string children;
-      for (const auto& c : link->child_links) children += (children.empty() ? "'" : ", '") + c->name + "'";
-      throw ConfigError(fmt::format("{}: link '{}' has {} child links ({}); fdcmac needs a serial "
-                                    "chain (every link at most one child)",
-                                    source, link->name, link->child_links.size(), children));
-    }
-    const urdf::LinkConstSharedPtr child = link->child_links.front();
+  Impl::Info info;
+  info.base = base->name;
+  info.tip = tip->name;
+  for (const urdf::LinkConstSharedPtr& child : path) {
     const urdf::Joint& joint = *child->parent_joint;
     const KDL::Frame origin = to_kdl(joint.parent_to_joint_origin_transform);
     const KDL::Joint kdl_joint = to_kdl_joint(joint, origin, source);
-    if (kdl_joint.getType() != KDL::Joint::None) names.push_back(joint.name);
-    chain.addSegment(KDL::Segment(child->name, kdl_joint, origin, link_inertia(*child)));
-    link = child;
+    KDL::RigidBodyInertia inertia = link_inertia(*child);
+    if (child == tip && selection.lump_past_tip) inertia = inertia + subtree_inertia(*child);
+    if (kdl_joint.getType() != KDL::Joint::None) {
+      names.push_back(joint.name);
+      info.limits.push_back(joint_limit(joint));
+    }
+    chain.addSegment(KDL::Segment(child->name, kdl_joint, origin, inertia));
   }
   if (names.empty()) {
-    throw ConfigError(fmt::format("{}: the robot description has no movable joint (revolute, "
-                                  "continuous or prismatic) from its root link '{}'",
-                                  source, model->getRoot()->name));
+    throw UrdfChainError(fmt::format("{}: the chain from '{}' to '{}' has no movable joint (revolute, continuous or prismatic)",
+                                     source, base->name, tip->name),
+                         "tip");
   }
-  auto arm = std::unique_ptr<UrdfArm>(
-      new UrdfArm(std::make_unique<Impl>(std::move(chain), std::move(names), source, gravity, 0.0)));
+  // Every link not on the chain (the base counts as on it), nor lumped into the tip.
+  std::vector<const urdf::Link*> kept{base.get()};
+  for (const auto& l : path) kept.push_back(l.get());
+  if (selection.lump_past_tip) collect_below(*tip, kept);
+  for (const auto& [name, link] : model->links_) {
+    if (std::find(kept.begin(), kept.end(), link.get()) == kept.end()) {
+      info.ignored.emplace_back(name, link->inertial ? link->inertial->mass : 0.0);
+    }
+  }
+  auto impl = std::make_unique<Impl>(std::move(chain), std::move(names), source, gravity, 0.0);
+  impl->info = std::move(info);
+  auto arm = std::unique_ptr<UrdfArm>(new UrdfArm(std::move(impl)));
   const MatX m0 = arm->mass_matrix_kdl(VecX::Zero(arm->joints()));
   if (Eigen::LLT<MatX>(m0).info() != Eigen::Success || !(m0.diagonal().minCoeff() > 0.0)) {
     throw ConfigError(fmt::format("{}: the mass matrix at q = 0 is not positive definite: some "
@@ -161,6 +390,33 @@ UrdfArm::~UrdfArm() = default;
 int UrdfArm::joints() const { return impl_->n(); }
 std::string UrdfArm::source() const { return impl_->source; }
 const std::vector<std::string>& UrdfArm::joint_names() const { return impl_->joint_names; }
+const std::vector<UrdfArm::JointLimit>& UrdfArm::joint_limits() const { return impl_->info.limits; }
+const std::string& UrdfArm::base_link() const { return impl_->info.base; }
+const std::string& UrdfArm::tip_link() const { return impl_->info.tip; }
+const std::vector<std::pair<std::string, double>>& UrdfArm::ignored_links() const { return impl_->info.ignored; }
+
+std::vector<UrdfArm::Segment> UrdfArm::segments() const {
+  std::vector<Segment> out;
+  for (unsigned s = 0; s < impl_->chain.getNrOfSegments(); ++s) {
+    const KDL::Segment& seg = impl_->chain.getSegment(s);
+    Segment o;
+    o.link = seg.getName();
+    o.joint = seg.getJoint().getName();
+    o.movable = seg.getJoint().getType() != KDL::Joint::None;
+    const KDL::RigidBodyInertia& i = seg.getInertia();
+    o.mass = i.getMass();
+    const KDL::Vector c = i.getCOG();
+    o.com = Eigen::Vector3d(c(0), c(1), c(2));
+    // KDL keeps the rotational inertia about the frame origin: I_com = I_o − m (|c|² 1 − c cᵀ).
+    const KDL::RotationalInertia r = i.getRotationalInertia();
+    for (int k = 0; k < 3; ++k) {
+      for (int l = 0; l < 3; ++l) o.inertia(k, l) = r.data[3 * k + l];
+    }
+    o.inertia -= o.mass * (o.com.squaredNorm() * Eigen::Matrix3d::Identity() - o.com * o.com.transpose());
+    out.push_back(o);
+  }
+  return out;
+}
 const Eigen::Vector3d& UrdfArm::gravity_vector() const { return impl_->gravity; }
 double UrdfArm::payload() const { return impl_->payload; }
 
@@ -284,8 +540,9 @@ std::unique_ptr<ArmDynamics> UrdfArm::with_payload(double kg) const {
     const KDL::RigidBodyInertia inertia = s == last ? seg.getInertia() + KDL::RigidBodyInertia(kg) : seg.getInertia();
     loaded.addSegment(KDL::Segment(seg.getName(), seg.getJoint(), seg.getFrameToTip(), inertia));
   }
-  return std::unique_ptr<UrdfArm>(new UrdfArm(std::make_unique<Impl>(
-      std::move(loaded), impl_->joint_names, impl_->source, impl_->gravity, impl_->payload + kg)));
+  auto impl = std::make_unique<Impl>(std::move(loaded), impl_->joint_names, impl_->source, impl_->gravity, impl_->payload + kg);
+  impl->info = impl_->info;
+  return std::unique_ptr<UrdfArm>(new UrdfArm(std::move(impl)));
 }
 
 }  // namespace fdcmac

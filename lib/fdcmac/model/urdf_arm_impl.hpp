@@ -52,6 +52,12 @@ struct UrdfArm::Impl {
 
   // The KDL solvers keep a reference to `chain`: Impl lives behind a pointer and never moves.
   KDL::Chain chain;
+  // What the description says beyond the chain's dynamics (copied by with_payload).
+  struct Info {
+    std::vector<UrdfArm::JointLimit> limits;
+    std::string base, tip;
+    std::vector<std::pair<std::string, double>> ignored;
+  } info;
   std::vector<std::string> joint_names;
   std::string source;
   Eigen::Vector3d gravity;

@@ -1,0 +1,61 @@
+// `fdcmac describe` (app/describe_command.hpp): the chain, masses, limits, M and G of a robot
+// description, against values computed here by hand, and its refusals (exit 2).
+#include <catch2/catch.hpp>
+
+#include "robot_files.hpp"
+#include "test_util.hpp"
+
+using namespace fdcmac;
+using Catch::Matchers::Contains;
+
+TEST_CASE("describe: the gripper's chain, masses and gravity torques", "[cli][describe]") {
+  test::TempDir dir("describe");
+  const auto r = test::run_cli("describe \"" + test::robot("three_link_gripper.urdf") + "\" --tip hand", dir);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, Contains("chain: base 'world' -> tip 'hand' (the tool frame), 3 movable joints"));
+  CHECK_THAT(r.output, Contains("links not on the chain (ignored, 0.1 kg in all): left_finger (0.05 kg), right_finger (0.05 kg)"));
+  // Joint 1's limits as written in the file.
+  CHECK_THAT(r.output, Contains("joint1") && Contains("-3") && Contains("60"));
+  // 2.0 + 1.5 + 1.0 + 0.4 kg move.
+  CHECK_THAT(r.output, Contains("moving mass 4.9 kg"));
+  // The arm held horizontal in the world's x–z plane: G_i = g Σ_{k ≥ i} m_k (x_k − x_i), by hand:
+  //   G1 = 9.81 (2·0.25 + 1.5·0.7 + 1·1.05 + 0.4·1.22)  = 30.29328
+  //   G2 = 9.81 (1.5·0.2 + 1·0.55 + 0.4·0.72)          = 11.16378
+  //   G3 = 9.81 (1·0.15 + 0.4·0.32)                    =  2.72718
+  CHECK_THAT(r.output, Contains("gravity torques G(q) N m: [30.2933, 11.1638, 2.72718]"));
+  CHECK_THAT(r.output, Contains("tool position (base frame) m: [1.2, 0, 0.2]"));
+  CHECK_THAT(r.output, Contains("condition number"));
+}
+
+TEST_CASE("describe: a published 7-joint arm and the tip candidates of a tree", "[cli][describe]") {
+  test::TempDir dir("describe");
+  const auto gen3 = test::run_cli("describe \"" + test::robot("kinova_gen3_7dof.urdf") + "\"", dir);
+  INFO(gen3.output);
+  REQUIRE(gen3.status == 0);
+  CHECK_THAT(gen3.output, Contains("chain: base 'base_link' -> tip 'EndEffector_Link' (the tool frame), 7 movable joints"));
+  // The masses of the seven moving links as published: 1.3773 + 2·1.1636 + 0.9302 + 2·0.6781 + 0.5006.
+  CHECK_THAT(gen3.output, Contains("moving mass 6.4915 kg"));
+  const auto panda = test::run_cli("describe \"" + test::robot("franka_panda.urdf") + "\"", dir);
+  CHECK(panda.status == 2);
+  CHECK_THAT(panda.output, Contains("fdcmac: error: ") && Contains("'panda_link8' (7 of the 7 movable joints)"));
+  CHECK_THAT(panda.output, !Contains("chain:"));
+}
+
+TEST_CASE("describe: refusals exit 2 and print no report", "[cli][describe][reliability]") {
+  test::TempDir dir("describe");
+  const std::string bad = dir.file("bad.urdf");
+  test::write_text(bad, "<robot name='x'><link name='a'/><link name='b'><inertial><mass value='-2'/>"
+                        "<inertia ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/></inertial></link>"
+                        "<joint name='j' type='continuous'><parent link='a'/><child link='b'/><axis xyz='0 0 1'/></joint></robot>");
+  const auto r = test::run_cli("describe \"" + bad + "\"", dir);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Contains("bad.urdf: link 'b': expected a mass > 0 kg") && Contains("got mass -2 kg"));
+  CHECK_THAT(r.output, !Contains("chain:"));
+  const auto q = test::run_cli("describe \"" + test::robot("ur5.urdf") + "\" --q 0,1", dir);
+  CHECK(q.status == 2);
+  CHECK_THAT(q.output, Contains("--q: expected 6 angles (one per movable joint"));
+  const auto missing = test::run_cli("describe \"" + dir.file("none.urdf") + "\"", dir);
+  CHECK(missing.status == 2);
+  CHECK_THAT(missing.output, Contains("none.urdf") && Contains("robot description"));
+}
