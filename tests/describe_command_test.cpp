@@ -1,5 +1,8 @@
 // `fdcmac describe` (app/describe_command.hpp): the chain, masses, limits, M and G of a robot
 // description, against values computed here by hand, and its refusals (exit 2).
+#include <filesystem>
+#include <string>
+
 #include <catch2/catch.hpp>
 
 #include "robot_files.hpp"
@@ -58,4 +61,42 @@ TEST_CASE("describe: refusals exit 2 and print no report", "[cli][describe][reli
   const auto missing = test::run_cli("describe \"" + dir.file("none.urdf") + "\"", dir);
   CHECK(missing.status == 2);
   CHECK_THAT(missing.output, Contains("none.urdf") && Contains("robot description"));
+}
+
+TEST_CASE("run: a reference outside a description's position limits exits 2 and writes nothing", "[cli][reliability]") {
+  test::TempDir dir("limits");
+  const std::string config = dir.file("panda.yaml");
+  test::write_text(config, "name: panda\narm: {description: \"" + test::robot("franka_panda.urdf") +
+                               "\", tip: panda_link8}\n"
+                               "joint_task: {from: [0, -0.4, 0, -2, 0, 1.6, 0.8], to: [0.6, 0.2, 0.4, -1.5, 0.4, 4.0, 1.2]}\n"
+                               "controller: {type: computed_torque}\n");
+  const auto r = test::run_cli("run \"" + config + "\" --out \"" + dir.file("out") + "\"", dir);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Contains("panda.yaml:3:") && Contains("joint_task.to: entry 6 = 4 rad is outside joint 6 ('panda_joint6')'s "
+                                                           "position limits [-0.0175, 3.7525]"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("out")));
+}
+
+// Each published arm under computed torque (real model) and method 3 (the model as both
+// networks' prior), one lap of the shipped example (12 s, 1 ms): CT tracks to well under a
+// millimetre, method 3 stays within centimetres and does not diverge. ~2.5 s in all.
+TEST_CASE("run: computed torque and method 3 on every published arm", "[cli][robots]") {
+  test::TempDir dir("robots");
+  for (const std::string robot : {"kinova_gen3_7dof", "franka_panda", "kinova_gen3_6dof", "ur5_ros_industrial"}) {
+    for (const std::string law : {"computed_torque", "forward_cmac"}) {
+      const std::string name = robot + "_" + law;
+      CAPTURE(name);
+      const auto r = test::run_cli("run \"" + std::string(FDCMAC_SOURCE_DIR) + "/configs/examples/" + name +
+                                       ".yaml\" --set iterations=1 --out \"" + dir.file("out") + "\"",
+                                   dir);
+      INFO(r.output);
+      REQUIRE(r.status == 0);
+      const std::string summary = test::read_text(dir.file("out") + "/" + name + "/summary.json");
+      CHECK_THAT(summary, Contains("\"status\": \"ok\""));
+      const auto at = r.output.find("max pos err ");
+      REQUIRE(at != std::string::npos);
+      const double err = std::stod(r.output.substr(at + 12));
+      CHECK(err < (law == "computed_torque" ? 2e-4 : 0.05));
+    }
+  }
 }

@@ -231,3 +231,44 @@ TEST_CASE("a run directory's config.yaml re-runs to the same results, also after
     CHECK(fdcmac::read_file(moved + "/" + f) == fdcmac::read_file(second + "/" + f));
   }
 }
+
+TEST_CASE("arm.base and arm.tip take a chain out of a tree, written back to config.yaml", "[description_config]") {
+  const ExperimentConfig c = parse("arm: {description: ../robots/franka_panda.urdf, tip: panda_link8}\n"
+                                   "joint_task: {from: [0, -0.4, 0, -2, 0, 1.6, 0.8], to: [0.6, 0.2, 0.4, -1.5, 0.4, 2, 1.2]}\n"
+                                   "controller: {type: computed_torque}\n");
+  CHECK(c.description.joints == 7);
+  CHECK(c.description.arm_chain.tip == "panda_link8");
+  const std::string yaml = fdcmac::to_yaml(c);
+  CHECK_THAT(yaml, Contains("tip: \"panda_link8\""));
+  CHECK(yaml.find("lump_past_tip") == std::string::npos);
+  CHECK(c.description.load_arm(Eigen::Vector3d::Zero())->tip_link() == "panda_link8");
+  // The model defaults to the arm's description and chain.
+  CHECK(c.description.load_model(Eigen::Vector3d::Zero())->tip_link() == "panda_link8");
+}
+
+TEST_CASE("robot description refusals are placed at their key", "[description_config][reliability]") {
+  const auto refuses = [](const std::string& text, const std::string& what) {
+    CAPTURE(text);
+    CHECK_THROWS_WITH(parse(text), Contains(kSource + ":") && Contains(what));
+  };
+  const std::string task7 = "joint_task: {from: [0, -0.4, 0, -2, 0, 1.6, 0.8], to: [0.6, 0.2, 0.4, -1.5, 0.4, 2, 1.2]}\n";
+  refuses("arm: {description: \"\"}\n", "arm.description: expected the path of a URDF robot description file, got an empty string");
+  refuses("arm: {description: ../robots/franka_panda.urdf}\n" + task7,  // no `tip` given: at description
+          "arm.description: " + std::string(FDCMAC_SOURCE_DIR) + "/configs/robots/franka_panda.urdf: the description is a tree "
+          "with no single tip below 'panda_link0'");
+  refuses("arm: {description: ../robots/franka_panda.urdf, tip: hand}\n" + task7,
+          "arm.tip: " + std::string(FDCMAC_SOURCE_DIR) + "/configs/robots/franka_panda.urdf: the chain's tip 'hand' is no link");
+  refuses("arm: {description: ../robots/franka_panda.urdf, base: panda_link9, tip: panda_link8}\n" + task7,
+          "arm.base: " + std::string(FDCMAC_SOURCE_DIR) + "/configs/robots/franka_panda.urdf: the chain's base 'panda_link9' is no link");
+  refuses("arm: {tip: panda_link8}\n", "arm.tip: expected arm.description too");
+  refuses(kThreeLink + "model: {tip: tool}\n", "model.tip: expected model.description too");
+  // Joint 4 of the Panda lies in [-3.0718, -0.0698] rad.
+  refuses("arm: {description: ../robots/franka_panda.urdf, tip: panda_link8}\n"
+          "joint_task: {from: [0, -0.4, 0, 0.5, 0, 1.6, 0.8], to: [0.6, 0.2, 0.4, -1.5, 0.4, 2, 1.2]}\n",
+          "joint_task.from: entry 4 = 0.5 rad is outside joint 4 ('panda_joint4')'s position limits [-3.0718, -0.0698]");
+  // A sinusoid that leaves joint 2's [-2.41, 2.41] rad of the Kinova Gen3 at its peak, t = T/4.
+  std::string sines = "arm: {description: ../robots/kinova_gen3_7dof.urdf}\njoint_task:\n  sinusoids:\n";
+  for (int j = 0; j < 7; ++j) sines += std::string("    - {offset: 0, amplitudes: [") + (j == 1 ? "2.5" : "0.1") + "], cycles: [1]}\n";
+  refuses(sines + "task: {section_time: 1}\nsim: {dt: 0.001}\n",
+          "joint_task.sinusoids: the reference leaves joint 2 ('Actuator2')'s position limits [-2.41, 2.41] of");
+}
