@@ -7,6 +7,7 @@
 #include <string>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include "exit_codes.hpp"
@@ -66,6 +67,9 @@ void print_report(const UrdfArm& arm, const DescribeOptions& o) {
   for (int i = 0; i < n; ++i) q(i) = o.q[static_cast<std::size_t>(i)];
   fmt::print("\nat q = {} rad, gravity {:.6g} m/s^2 along the base's -z:\n", vec_text(q), o.gravity);
   fmt::print("  tool position (base frame) m: {}\n", vec_text(arm.tool_position(q)));
+  // [roll, pitch, yaw] with R = Rz(yaw) Ry(pitch) Rx(roll), as task.placement.tool_orientation.
+  const Eigen::Vector3d ypr = arm.tool_pose(q).linear().eulerAngles(2, 1, 0);
+  fmt::print("  tool orientation [roll, pitch, yaw] rad: {}\n", vec_text(Eigen::Vector3d(ypr(2), ypr(1), ypr(0))));
   const Eigen::MatrixXd m = arm.mass_matrix(q);
   fmt::print("  M(q) kg m^2 (rows):\n");
   for (int r = 0; r < n; ++r) fmt::print("    {}\n", vec_text(m.row(r).transpose()));

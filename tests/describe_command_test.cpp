@@ -79,7 +79,7 @@ TEST_CASE("run: a reference outside a description's position limits exits 2 and 
 
 // Each published arm under computed torque (real model) and method 3 (the model as both
 // networks' prior), one lap of the shipped example (12 s, 1 ms): CT tracks to well under a
-// millimetre, method 3 stays within centimetres and does not diverge. ~2.5 s in all.
+// millimetre, method 3 stays within centimetres and does not diverge. ~4 s in all.
 TEST_CASE("run: computed torque and method 3 on every published arm", "[cli][robots]") {
   test::TempDir dir("robots");
   for (const std::string robot : {"kinova_gen3_7dof", "franka_panda", "kinova_gen3_6dof", "ur5_ros_industrial"}) {
@@ -98,5 +98,19 @@ TEST_CASE("run: computed torque and method 3 on every published arm", "[cli][rob
       const double err = std::stod(r.output.substr(at + 12));
       CHECK(err < (law == "computed_torque" ? 2e-4 : 0.05));
     }
+  }
+  // The square in a vertical plane (the base's x–z plane) under gravity on the 6-joint arms:
+  // computed torque at gain 200 holds the tool to micrometres (5.5 and 3.0 µm measured).
+  for (const std::string robot : {"kinova_gen3_6dof", "ur5_ros_industrial"}) {
+    const std::string name = robot + "_vertical_square";
+    CAPTURE(name);
+    const auto r = test::run_cli("run \"" + std::string(FDCMAC_SOURCE_DIR) + "/configs/examples/" + name +
+                                     ".yaml\" --set iterations=1 --out \"" + dir.file("out") + "\"",
+                                 dir);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    const auto at = r.output.find("max pos err ");
+    REQUIRE(at != std::string::npos);
+    CHECK(std::stod(r.output.substr(at + 12)) < 2e-5);
   }
 }
