@@ -77,40 +77,36 @@ TEST_CASE("run: a reference outside a description's position limits exits 2 and 
   CHECK_FALSE(std::filesystem::exists(dir.file("out")));
 }
 
+namespace {
+
+// One lap of configs/examples/NAME.yaml: its status ok, the one-line result's max pos err (m).
+double example_tool_error(const std::string& name, const test::TempDir& dir) {
+  CAPTURE(name);
+  const auto r = test::run_cli("run \"" + std::string(FDCMAC_SOURCE_DIR) + "/configs/examples/" + name +
+                                   ".yaml\" --set iterations=1 --out \"" + dir.file("out") + "\"",
+                               dir);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(test::read_text(dir.file("out") + "/" + name + "/summary.json"), Contains("\"status\": \"ok\""));
+  const auto at = r.output.find("max pos err ");
+  REQUIRE(at != std::string::npos);
+  return std::stod(r.output.substr(at + 12));
+}
+
+}  // namespace
+
 // Each published arm under computed torque (real model) and method 3 (the model as both
 // networks' prior), one lap of the shipped example (12 s, 1 ms): CT tracks to well under a
 // millimetre, method 3 stays within centimetres and does not diverge. ~4 s in all.
 TEST_CASE("run: computed torque and method 3 on every published arm", "[cli][robots]") {
   test::TempDir dir("robots");
   for (const std::string robot : {"kinova_gen3_7dof", "franka_panda", "kinova_gen3_6dof", "ur5_ros_industrial"}) {
-    for (const std::string law : {"computed_torque", "forward_cmac"}) {
-      const std::string name = robot + "_" + law;
-      CAPTURE(name);
-      const auto r = test::run_cli("run \"" + std::string(FDCMAC_SOURCE_DIR) + "/configs/examples/" + name +
-                                       ".yaml\" --set iterations=1 --out \"" + dir.file("out") + "\"",
-                                   dir);
-      INFO(r.output);
-      REQUIRE(r.status == 0);
-      const std::string summary = test::read_text(dir.file("out") + "/" + name + "/summary.json");
-      CHECK_THAT(summary, Contains("\"status\": \"ok\""));
-      const auto at = r.output.find("max pos err ");
-      REQUIRE(at != std::string::npos);
-      const double err = std::stod(r.output.substr(at + 12));
-      CHECK(err < (law == "computed_torque" ? 2e-4 : 0.05));
-    }
+    CHECK(example_tool_error(robot + "_computed_torque", dir) < 2e-4);
+    CHECK(example_tool_error(robot + "_forward_cmac", dir) < 0.05);
   }
   // The square in a vertical plane (the base's x–z plane) under gravity on the 6-joint arms:
   // computed torque at gain 200 holds the tool to micrometres (5.5 and 3.0 µm measured).
   for (const std::string robot : {"kinova_gen3_6dof", "ur5_ros_industrial"}) {
-    const std::string name = robot + "_vertical_square";
-    CAPTURE(name);
-    const auto r = test::run_cli("run \"" + std::string(FDCMAC_SOURCE_DIR) + "/configs/examples/" + name +
-                                     ".yaml\" --set iterations=1 --out \"" + dir.file("out") + "\"",
-                                 dir);
-    INFO(r.output);
-    REQUIRE(r.status == 0);
-    const auto at = r.output.find("max pos err ");
-    REQUIRE(at != std::string::npos);
-    CHECK(std::stod(r.output.substr(at + 12)) < 2e-5);
+    CHECK(example_tool_error(robot + "_vertical_square", dir) < 2e-5);
   }
 }
