@@ -272,3 +272,17 @@ TEST_CASE("robot description refusals are placed at their key", "[description_co
   refuses(sines + "task: {section_time: 1}\nsim: {dt: 0.001}\n",
           "joint_task.sinusoids: the reference leaves joint 2 ('Actuator2')'s position limits [-2.41, 2.41] of");
 }
+
+TEST_CASE("model.tip and model.lump_past_tip choose the model's chain, written back", "[description_config]") {
+  const ExperimentConfig c = parse("arm: {description: ../robots/three_link_gripper.urdf, tip: hand}\n"
+                                   "model: {description: ../robots/three_link_gripper.urdf, tip: hand, lump_past_tip: true}\n"
+                                   "joint_task: {from: [0, 0, 0], to: [0.5, 0.5, 0.5]}\ncontroller: {type: computed_torque}\n");
+  const std::string yaml = fdcmac::to_yaml(c);
+  CHECK_THAT(yaml, Contains("model:\n") && Contains("lump_past_tip: true"));
+  const auto arm = c.description.load_arm(Eigen::Vector3d(0, 0, -9.81));
+  const auto model = c.description.load_model(Eigen::Vector3d(0, 0, -9.81));
+  // The model carries the two 0.05 kg fingers in its hand, the arm ignores them: G1 at q = 0
+  // differs by their moment about joint 1, 0.1 kg · 9.81 · 1.27 m.
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(3);
+  CHECK(model->gravity(q)(0) - arm->gravity(q)(0) == Approx(0.1 * 9.81 * 1.27).epsilon(1e-12));
+}
