@@ -51,17 +51,20 @@ void print_report(const UrdfArm& arm, const DescribeOptions& o) {
   fmt::print("\nsegments (inertia about the centre of mass, in the link frame's axes):\n");
   fmt::print("  {:<24} {:<24} {:>10} {:<32} {:<44} {}\n", "link", "joint above", "mass_kg", "com_m [x, y, z]",
              "inertia_kg_m2 [ixx, iyy, izz, ixy, ixz, iyz]", "principal_kg_m2");
-  double total = 0.0;
+  double total = 0.0;  // the segments a joint moves: from the first movable one on
+  bool moving = false;
   for (const UrdfArm::Segment& s : arm.segments()) {
+    moving = moving || s.movable;
     const Eigen::Matrix3d& I = s.inertia;
     Eigen::VectorXd six(6);
     six << I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2);
     const Eigen::Vector3d principal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I, Eigen::EigenvaluesOnly).eigenvalues();
     fmt::print("  {:<24} {:<24} {:>10.6g} {:<32} {:<44} {}\n", s.link, s.joint + (s.movable ? "" : " (fixed)"), s.mass,
                vec_text(s.com), vec_text(six), vec_text(principal));
-    total += s.mass;
+    if (moving) total += s.mass;
   }
-  fmt::print("  moving mass {:.6g} kg (the base '{}' is fixed)\n", total, arm.base_link());
+  fmt::print("  moving mass {:.6g} kg (the segments before the first movable joint are fixed with the base '{}')\n", total,
+             arm.base_link());
 
   Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
   for (int i = 0; i < n; ++i) q(i) = o.q[static_cast<std::size_t>(i)];

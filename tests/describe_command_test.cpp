@@ -39,6 +39,10 @@ TEST_CASE("describe: a published 7-joint arm and the tip candidates of a tree", 
   CHECK_THAT(gen3.output, Contains("chain: base 'base_link' -> tip 'EndEffector_Link' (the tool frame), 7 movable joints"));
   // The masses of the seven moving links as published: 1.3773 + 2·1.1636 + 0.9302 + 2·0.6781 + 0.5006.
   CHECK_THAT(gen3.output, Contains("moving mass 6.4915 kg"));
+  // ROS-Industrial's UR5 hangs base_link (4 kg) from world by a fixed joint: it does not move.
+  // 3.7 + 8.393 + 2.275 + 2·1.219 + 0.1879 kg do.
+  const auto ur5 = test::run_cli("describe \"" + test::robot("ur5_ros_industrial.urdf") + "\"", dir);
+  CHECK_THAT(ur5.output, Contains("moving mass 16.9939 kg"));
   const auto panda = test::run_cli("describe \"" + test::robot("franka_panda.urdf") + "\"", dir);
   CHECK(panda.status == 2);
   CHECK_THAT(panda.output, Contains("fdcmac: error: ") && Contains("'panda_link8' (7 of the 7 movable joints)"));
