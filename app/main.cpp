@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "compare_command.hpp"
+#include "describe_command.hpp"
 #include "exit_codes.hpp"
 #include "merge_command.hpp"
 #include "run_command.hpp"
@@ -32,6 +33,8 @@ int main(int argc, char** argv) {
   add_slurm_command(app, slurm);
   TableOptions table;
   add_table_command(app, table);
+  DescribeOptions describe;
+  add_describe_command(app, describe);
 
   try {
     app.parse(argc, argv);
@@ -53,5 +56,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("summarize")) return check_standard_output(summarize_command(summarize));
   if (app.got_subcommand("slurm")) return check_standard_output(slurm_command(slurm));
   if (app.got_subcommand("table")) return check_standard_output(table_command(table));
+  if (app.got_subcommand("describe")) return check_standard_output(describe_command(describe));
   return kExitBadInput;
 }
