@@ -76,10 +76,10 @@ int compare_command(const CompareCommandOptions& options) {
   try {
     report = compare_results(options.expected, options.actual, compare);
   } catch (const ConfigError& e) {
-    fmt::print(stderr, "fdcmac: error: {}\n", e.what());
+    print_err("fdcmac: error: {}\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "fdcmac: error: {}\n", e.what());
+    print_err("fdcmac: error: {}\n", e.what());
     return kExitBadInput;
   }
   print_out("{}", format_report(report, options.max_rows, options.verbose));

@@ -46,7 +46,7 @@ int merge_command(const MergeOptions& options) {
   try {
     for (const auto& dir : options.dirs) plans.push_back(read_plan(dir));
   } catch (const ConfigError& e) {
-    fmt::print(stderr, "fdcmac: error: {}\n", e.what());
+    print_err("fdcmac: error: {}\n", e.what());
     return kExitBadInput;
   }
   int status = kExitOk;
@@ -59,21 +59,21 @@ int merge_command(const MergeOptions& options) {
       const SweepTable table = build_sweep_table(dir, plan, all);
       const bool incomplete = !table.missing.empty() || !table.stale.empty();
       if (!table.missing.empty()) {
-        fmt::print(stderr, "fdcmac: {}: {} of {} runs have no completed summary: {}\n", dir, table.missing.size(),
+        print_err("fdcmac: {}: {} of {} runs have no completed summary: {}\n", dir, table.missing.size(),
                    plan.runs.size(), some_ids(plan, table.missing));
         // Runs with a summary whose files do not make a complete run: say why (the first few).
         std::size_t shown = 0;
         for (const auto& problem : table.problems) {
-          if (!problem.empty() && shown++ < 5) fmt::print(stderr, "fdcmac:   not complete: {}\n", problem);
+          if (!problem.empty() && shown++ < 5) print_err("fdcmac:   not complete: {}\n", problem);
         }
       }
       if (!table.stale.empty()) {
-        fmt::print(stderr, "fdcmac: {}: {} of {} runs hold a summary of a different config (the config changed since?): {}\n",
+        print_err("fdcmac: {}: {} of {} runs hold a summary of a different config (the config changed since?): {}\n",
                    dir, table.stale.size(), plan.runs.size(), some_ids(plan, table.stale));
       }
       if (incomplete && !options.allow_missing) {
         status = kExitFailure;
-        fmt::print(stderr, "fdcmac: {}: sweep.csv not written; run the missing runs (e.g. `fdcmac run {} --resume`) "
+        print_err("fdcmac: {}: sweep.csv not written; run the missing runs (e.g. `fdcmac run {} --resume`) "
                    "or pass --allow-missing\n", dir, plan.source.empty() ? "CONFIG" : plan.source);
         continue;
       }
@@ -85,7 +85,7 @@ int merge_command(const MergeOptions& options) {
                    table.diverged, table.missing.size(), table.stale.size(), csv.string());
       }
     } catch (const std::exception& e) {
-      fmt::print(stderr, "fdcmac: error: {}: {}\n", dir, e.what());
+      print_err("fdcmac: error: {}: {}\n", dir, e.what());
       status = kExitFailure;
     }
   }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <thread>
 
@@ -59,8 +60,7 @@ class Progress {
   // With the output mutex held: wipes the progress line before other text is printed.
   void clear_locked() {
     if (enabled_ && width_ > 0) {
-      fmt::print(stderr, "\r{:{}}\r", "", width_);
-      std::fflush(stderr);
+      print_err("\r{:{}}\r", "", width_);
       width_ = 0;
     }
   }
@@ -94,8 +94,7 @@ class Progress {
     const std::string eta = rate > 0.0 ? format_duration(static_cast<double>(total_ - finished) / rate) : "--";
     const std::string line = fmt::format("fdcmac: {}/{} runs, {:.2f} runs/s, ETA {}", finished, total_, rate, eta);
     const std::size_t pad = width_ > line.size() ? width_ - line.size() : 0;
-    fmt::print(stderr, "\r{}{:{}}", line, "", pad);
-    std::fflush(stderr);
+    print_err("\r{}{:{}}", line, "", pad);
     width_ = line.size();
   }
 
@@ -140,15 +139,13 @@ class PlanningProgress {
       if (done < total && now - last_ < std::chrono::milliseconds(250)) return;
       last_ = now;
       const std::string line = fmt::format("fdcmac: planning {}: {}/{} runs validated", path, done, total);
-      fmt::print(stderr, "\r{}{:{}}", line, "", width_ > line.size() ? width_ - line.size() : 0);
-      std::fflush(stderr);
+      print_err("\r{}{:{}}", line, "", width_ > line.size() ? width_ - line.size() : 0);
       width_ = line.size();
     };
   }
   void clear() {
     if (width_ == 0) return;
-    fmt::print(stderr, "\r{:{}}\r", "", width_);
-    std::fflush(stderr);
+    print_err("\r{:{}}\r", "", width_);
     width_ = 0;
   }
 
@@ -205,7 +202,13 @@ int run_command(const RunOptions& options) {
     PlanningProgress planning(show_progress);
     plan = plan_jobs(options.configs, options.overrides, options.out, shard, planning.callback());
   } catch (const ConfigError& e) {
-    fmt::print(stderr, "fdcmac: error: {}\n", e.what());
+    print_err("fdcmac: error: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    print_err("fdcmac: error: out of memory while validating the configs (nothing written)\n");
+    return kExitBadInput;
+  } catch (const std::exception& e) {  // a loader's own exception type: still bad input, nothing written
+    print_err("fdcmac: error: {}\n", e.what());
     return kExitBadInput;
   }
   const std::vector<BatchJob>& jobs = plan.jobs;
@@ -213,7 +216,7 @@ int run_command(const RunOptions& options) {
   try {
     prepare_sweep_dirs(plan, shard);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "fdcmac: error: {}\n", e.what());
+    print_err("fdcmac: error: {}\n", e.what());
     return kExitFailure;
   }
 
@@ -244,7 +247,7 @@ int run_command(const RunOptions& options) {
       outcomes[j] = outcome;
       if (outcome.state == JobState::failed) {
         progress.clear_locked();
-        fmt::print(stderr, "fdcmac: error: {}: {}\n", jobs[j].config.name, outcome.error);
+        print_err("fdcmac: error: {}: {}\n", jobs[j].config.name, outcome.error);
       }
       while (next_line < jobs.size() && finished[next_line]) {
         const std::size_t k = next_line++;
@@ -260,12 +263,12 @@ int run_command(const RunOptions& options) {
 
   if (report.failed > 0) {
     if (report.not_started > 0) {
-      fmt::print(stderr, "fdcmac: stopped after the failure above: {} of {} runs not started\n", report.not_started, jobs.size());
+      print_err("fdcmac: stopped after the failure above: {} of {} runs not started\n", report.not_started, jobs.size());
     }
     return kExitFailure;
   }
   if (const int signo = interrupt_flag().load(); signo != 0) {
-    fmt::print(stderr, "fdcmac: interrupted: {} of {} runs complete ({} not started); rerun the same command with --resume "
+    print_err("fdcmac: interrupted: {} of {} runs complete ({} not started); rerun the same command with --resume "
                "to finish\n", report.done + report.skipped, jobs.size(), report.not_started);
     return kExitInterruptedBase + signo;
   }
@@ -289,9 +292,13 @@ int run_command(const RunOptions& options) {
       const fs::path csv = fs::path(p.dir) / sweep_csv_name(shard);
       write_file_atomically(csv.string(), table.csv);
       if (!shard) write_sweep_summary(p.dir, p.plan, table.csv);
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      write_file_atomically((fs::path(p.dir) / sweep_provenance_name(shard)).string(),
-                            sweep_provenance_json(invocation, wall, ran, skipped));
+      // A --resume that ran nothing keeps the provenance of the command that did the work.
+      const fs::path provenance = fs::path(p.dir) / sweep_provenance_name(shard);
+      std::error_code ec;
+      if (!ran.empty() || !fs::is_regular_file(provenance, ec)) {
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        write_file_atomically(provenance.string(), sweep_provenance_json(invocation, wall, ran, skipped));
+      }
       if (!options.quiet) {
         print_out("{}: {}{} runs: {} ok, {} diverged ({} run now, {} skipped as complete) -> {}\n", p.name,
                    shard ? fmt::format("shard {}/{}, {} of ", shard->index, shard->count, indices.size()) : "sweep of ",
@@ -299,7 +306,7 @@ int run_command(const RunOptions& options) {
       }
     }
   } catch (const std::exception& e) {
-    fmt::print(stderr, "fdcmac: error: {}\n", e.what());
+    print_err("fdcmac: error: {}\n", e.what());
     return kExitFailure;
   }
   return kExitOk;

@@ -16,6 +16,13 @@ void remember_write_error(int err) {
   g_first_error.compare_exchange_strong(none, err);
 }
 
+void write_err(const std::string& text) noexcept {
+  const int saved = errno;
+  if (std::fwrite(text.data(), 1, text.size(), stderr) == text.size()) std::fflush(stderr);
+  std::clearerr(stderr);  // a later line may still get through (a pipe read again)
+  errno = saved;
+}
+
 void flush_out() {
   if (std::fflush(stdout) != 0) remember_write_error(errno);
 }
@@ -29,7 +36,7 @@ int check_standard_output(int status) {
   if (flushed && !std::ferror(stdout) && std::cout.good()) return status;
   if (err == 0) err = g_first_error.load();
   const std::string why = err != 0 ? std::strerror(err) : "write error";
-  std::fprintf(stderr, "fdcmac: error: cannot write to standard output: %s\n", why.c_str());
+  print_err("fdcmac: error: cannot write to standard output: {}\n", why);
   return status == kExitOk ? kExitFailure : status;
 }
 

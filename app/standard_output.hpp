@@ -23,6 +23,21 @@ void print_out(fmt::format_string<T...> format, T&&... args) {
   if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size()) remember_write_error(errno);
 }
 
+// A line for standard error (errors, progress) that cannot throw or crash: fmt::print(stderr)
+// throws std::system_error once stderr is full (`2>/dev/full`) or closed (`2>&-`), which inside
+// a catch handler or a progress thread ends in std::terminate (exit 134). The message is written
+// with fwrite and flushed; a write that fails is dropped, and the command's exit status stays
+// the one it was going to return.
+void write_err(const std::string& text) noexcept;
+
+template <typename... T>
+void print_err(fmt::format_string<T...> format, T&&... args) noexcept {
+  try {
+    write_err(fmt::format(format, std::forward<T>(args)...));
+  } catch (...) {  // formatting itself (bad_alloc): nothing can be said
+  }
+}
+
 // Flushes stdout now (progress lines), keeping a failure's errno for the end.
 void flush_out();
 

@@ -33,16 +33,28 @@ void add_summarize_command(CLI::App& app, SummarizeOptions& options) {
 int summarize_command(const SummarizeOptions& options) {
   std::string csv;
   try {
+    const std::string sweep_csv = (std::filesystem::path(options.dir) / kSweepCsvFile).string();
+    if (!options.out.empty()) {
+      // Refused before anything is read or written: an output that is not a regular file, or
+      // that is one of this command's inputs (the sweep's own sweep.csv or sweep-plan.yaml).
+      check_output_target(options.out);
+      for (const std::string& input : {sweep_csv, (std::filesystem::path(options.dir) / kSweepPlanFile).string()}) {
+        if (same_file(options.out, input)) {
+          throw ConfigError(fmt::format("--out {}: is {}, an input of this command; name another file", options.out, input));
+        }
+      }
+    }
     const SweepPlan plan = read_plan(options.dir);
     const std::vector<std::string> keys = summary_keys(plan, options.by);
-    const std::string sweep_csv = (std::filesystem::path(options.dir) / kSweepCsvFile).string();
     if (!std::filesystem::is_regular_file(sweep_csv)) {
       throw ConfigError(fmt::format("{}: no sweep.csv (an incomplete sweep? run it with --resume, or `fdcmac merge` its "
                                     "shards)", options.dir));
     }
-    csv = summarize_sweep(read_file(sweep_csv), keys);
+    const std::string text = read_file(sweep_csv, "sweep table");
+    check_sweep_csv(text, plan, sweep_csv);
+    csv = summarize_sweep(text, keys);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "fdcmac: error: {}\n", e.what());
+    print_err("fdcmac: error: {}\n", e.what());
     return kExitBadInput;
   }
   if (options.out.empty()) {
@@ -53,7 +65,7 @@ int summarize_command(const SummarizeOptions& options) {
   try {
     write_file_atomically(options.out, csv);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "fdcmac: error: {}\n", e.what());
+    print_err("fdcmac: error: {}\n", e.what());
     return kExitFailure;
   }
   return kExitOk;

@@ -149,3 +149,64 @@ TEST_CASE("cli: output to a full standard output exits 1 with a message on stder
   CHECK(r.status == 1);
   CHECK_THAT(r.output, Contains(message));
 }
+
+TEST_CASE("reliability: errors and progress survive a full or closed stderr, exit status kept", "[reliability][cli]") {
+  test::TempDir dir("stderr");
+  test::write_text(dir.file("bad.yaml"), "iterations: -1\n");
+  test::write_text(dir.file("ok.yaml"), "name: ok\niterations: 1\ntask: {section_time: 0.25}\nsim: {dt: 0.005}\n"
+                                        "controller: {type: computed_torque}\n");
+  struct Case {
+    std::string args;
+    int status;
+  };
+  const std::vector<Case> cases = {
+      {"run " + dir.file("bad.yaml") + " --out " + dir.file("o1"), 2},
+      {"run " + dir.file("ok.yaml") + " --out " + dir.file("o2") + " --progress", 0},
+      {"run " + dir.file("ok.yaml") + " --out /dev/null/x --progress", 1},
+      {"summarize " + dir.path().string(), 2},
+      {"merge " + dir.path().string(), 2},
+      {"compare " + dir.file("bad.yaml") + " " + dir.file("ok.yaml"), 1},
+      {"run --no-such-option", 2},
+  };
+  for (const Case& c : cases) {
+    for (const char* redirect : {" 2>/dev/full", " 2>&-"}) {
+      const std::string cmd = std::string("\"") + FDCMAC_CLI_PATH + "\" " + c.args + " >/dev/null" + redirect;
+      INFO(cmd);
+      const int raw = std::system(cmd.c_str());
+      REQUIRE(WIFEXITED(raw));  // not killed by SIGABRT (std::terminate)
+      CHECK(WEXITSTATUS(raw) == c.status);
+    }
+  }
+  // With stderr closed, no file opened later receives the messages (descriptor 2 stays taken).
+  const std::string cmd = std::string("\"") + FDCMAC_CLI_PATH + "\" run " + dir.file("ok.yaml") + " --out " + dir.file("o3") +
+                          " --progress >/dev/null 2>&-";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  for (const auto& [name, text] : test::tree(dir.path() / "o3", false)) {
+    INFO(name);
+    CHECK(text.find("runs/s") == std::string::npos);
+  }
+}
+
+TEST_CASE("reliability: --resume over a complete sweep keeps its provenance.json", "[reliability][cli]") {
+  test::TempDir dir("resume-provenance");
+  test::write_text(dir.file("s.yaml"), "iterations: 1\ntask: {section_time: 0.25}\nsim: {dt: 0.005}\n"
+                                       "controller: {type: computed_torque}\nsweep:\n  controller.gain: [1, 5]\n");
+  const std::string run = "run " + dir.file("s.yaml") + " --out " + dir.file("out") + " --quiet";
+  REQUIRE(test::run_cli(run, dir).status == 0);
+  const auto before = test::tree(dir.path() / "out", false);
+  REQUIRE(before.count("s/provenance.json") == 1);
+  const auto resumed = test::run_cli(run + " --resume", dir);
+  CHECK(resumed.status == 0);
+  CHECK(test::tree(dir.path() / "out", false) == before);  // provenance.json and every run as they were
+}
+
+TEST_CASE("reliability: a sweep run name longer than 255 characters is refused at validation", "[reliability][cli]") {
+  test::TempDir dir("long-run-name");
+  const std::string name(250, 'n');
+  test::write_text(dir.file("s.yaml"), "name: " + name + "\niterations: 1\ncontroller: {type: computed_torque}\n"
+                                       "sweep:\n  controller.gain: [1, 5]\n");
+  const auto r = test::run_cli("run " + dir.file("s.yaml") + " --out " + dir.file("out"), dir);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Contains("characters: the sweep name, '_' and the run id) is longer than the 255"));
+  CHECK_FALSE(fs::exists(dir.file("out")));
+}

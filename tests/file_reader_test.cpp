@@ -68,3 +68,28 @@ TEST_CASE("file reader: reads a pipe to its end (process substitution, /dev/stdi
   ::close(fds[0]);
   CHECK(read_back == text);
 }
+
+TEST_CASE("reliability: every read is bounded: /dev/zero and a file over the bound are refused at once", "[reliability][io]") {
+  CHECK_THAT(read_error_of("/dev/zero"), Contains("/dev/zero: cannot read file: more than 1073741824 bytes"));
+  test::TempDir dir("bounded-read");
+  // A sparse file of 1 GiB + 1 byte: refused from its size, before any byte is read.
+  const std::string big = dir.file("big.csv");
+  test::write_text(big, "");
+  REQUIRE(::truncate(big.c_str(), (1LL << 30) + 1) == 0);
+  CHECK_THAT(read_error_of(big), Contains("big.csv: cannot read file: more than 1073741824 bytes"));
+  test::write_text(dir.file("small"), "0123456789");
+  CHECK_THROWS_WITH(read_file(dir.file("small"), "path samples", 9), Contains("cannot read path samples: more than 9 bytes"));
+  CHECK(read_file(dir.file("small"), "path samples", 10) == "0123456789");
+}
+
+TEST_CASE("reliability: read_file_chunks stops when asked and counts the bytes read", "[reliability][io]") {
+  test::TempDir dir("chunks");
+  test::write_text(dir.file("a"), std::string(200000, 'x'));
+  std::size_t seen = 0;
+  const std::size_t read = read_file_chunks(dir.file("a"), "file", 1 << 20, [&](const char*, std::size_t n) {
+    seen += n;
+    return false;
+  });
+  CHECK(read == seen);
+  CHECK(seen < 200000);
+}

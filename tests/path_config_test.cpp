@@ -4,10 +4,13 @@
 // waypoints, an unreachable path, a schedule that overlaps or goes backwards, a CSV with a bad
 // row or column — is an error naming file:line:column and key (and, for a CSV, its row), and
 // the CLI exits 2 writing nothing.
+#include <cmath>
 #include <filesystem>
 #include <string>
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
+#include <sys/stat.h>
 
 #include "fdcmac/control/forward_cmac_config.hpp"
 #include "fdcmac/experiment/experiment.hpp"
@@ -151,7 +154,7 @@ TEST_CASE("path config: a file path reads its CSV relative to the config, errors
   test::write_text(dir.file("ok.yaml"), "task:\n  path: file\n  file: samples.csv\n");
   const ExperimentConfig c = load_experiment(dir.file("ok.yaml"));
   CHECK(c.path.file.samples.t.size() == 3);
-  CHECK_THAT(to_yaml(c), Contains("  file: \"samples.csv\"\n  period: 12\n"));
+  CHECK_THAT(to_yaml(c), Contains("  file: \"path_samples.csv\"\n  period: 12\n"));  // the run directory's copy
 
   test::write_text(dir.file("bad.csv"), "t,x,y\n0,0.1,1.2\n4,-0.05\n8,-0.05,1.11\n");
   test::write_text(dir.file("bad.yaml"), "iterations: 2\ntask:\n  path: file\n  file: bad.csv\n");
@@ -167,4 +170,103 @@ TEST_CASE("path config: a file path reads its CSV relative to the config, errors
   CHECK(r.status == 2);
   CHECK_THAT(r.output, Contains("data row 3 (line 4)"));
   CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("reliability: a path file is bounded, read once, copied into the run and part of the config hash",
+          "[reliability][config][paths][cli]") {
+  namespace fs = std::filesystem;
+  test::TempDir dir("path-file-hardening");
+  const std::string samples = "t,x,y\n0,0.1,1.2\n4,-0.05,1.29\n8,-0.05,1.11\n";
+  // A quote and a backslash in the file's name: config.yaml stays valid YAML and names the copy.
+  const std::string odd = "odd\"name\\x.csv";
+  test::write_text(dir.file(odd), samples);
+  const std::string config = "name: pf\niterations: 1\nsim: {dt: 0.005}\noutput: {trace_stride: 100}\n"
+                             "controller: {type: computed_torque}\ntask:\n  path: file\n  file: 'odd\"name\\x.csv'\n";
+  test::write_text(dir.file("pf.yaml"), config);
+  const ExperimentConfig c = load_experiment(dir.file("pf.yaml"));
+  CHECK(c.path.file.text == samples);
+  const auto r = test::run_cli("run " + dir.file("pf.yaml") + " --out " + dir.file("out") + " --quiet", dir);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const fs::path run = dir.path() / "out" / "pf";
+  CHECK(test::read_text((run / "path_samples.csv").string()) == samples);
+  CHECK_THAT(test::read_text((run / "config.yaml").string()), Contains("  file: \"path_samples.csv\"\n"));
+  // The resolved config runs as is from anywhere: its path file is beside it.
+  fs::rename(run, dir.path() / "moved");
+  const auto again = test::run_cli("run " + (dir.path() / "moved" / "config.yaml").string() + " --out " + dir.file("again") +
+                                   " --quiet", dir);
+  INFO(again.output);
+  CHECK(again.status == 0);
+  CHECK(test::tree(dir.path() / "again" / "pf") == test::tree(dir.path() / "moved"));
+  // The hash covers the bytes: an edited file is another config, and --resume reruns it.
+  const std::string hash = config_hash(c);
+  test::write_text(dir.file(odd), "t,x,y\n0,0.1,1.2\n4,-0.05,1.28\n8,-0.05,1.11\n");
+  CHECK(config_hash(load_experiment(dir.file("pf.yaml"))) != hash);
+  const auto resumed = test::run_cli("run " + dir.file("pf.yaml") + " --out " + dir.file("again") + " --resume", dir);
+  CHECK(resumed.status == 0);
+  CHECK_THAT(resumed.output, !Contains("skipped"));
+  CHECK_THAT(test::read_text(dir.file("again/pf/path_samples.csv")), Contains("1.28"));
+  // Bounded: /dev/zero is refused at the key, exit 2, nothing written.
+  test::write_text(dir.file("zero.yaml"), "task:\n  path: file\n  file: /dev/zero\n");
+  const auto zero = test::run_cli("run " + dir.file("zero.yaml") + " --out " + dir.file("zero"), dir);
+  CHECK(zero.status == 2);
+  CHECK_THAT(zero.output, Contains("zero.yaml:3:9: task.file: /dev/zero: cannot read path samples: more than 16777216 bytes"));
+  CHECK_FALSE(fs::exists(dir.file("zero")));
+}
+
+TEST_CASE("reliability: a FIFO as a sweep's path file is read once, not once per run", "[reliability][config][paths][cli]") {
+  test::TempDir dir("path-fifo");
+  const std::string fifo = dir.file("samples.fifo");
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  test::write_text(dir.file("s.yaml"), "iterations: 1\nsim: {dt: 0.005}\noutput: {trace_stride: 100}\n"
+                                       "controller: {type: computed_torque}\ntask:\n  path: file\n  file: samples.fifo\n"
+                                       "sweep:\n  controller.gain: [1, 2, 3]\n");
+  // One writer, once: a second open for reading would block for ever (the test would hang).
+  const std::string cmd = "(printf 't,x,y\\n0,0.1,1.2\\n4,-0.05,1.29\\n8,-0.05,1.11\\n' > " + fifo + " &) ; \"" +
+                          FDCMAC_CLI_PATH + "\" run " + dir.file("s.yaml") + " --out " + dir.file("out") + " --quiet";
+  const auto r = test::run_shell(cmd, dir);
+  INFO(r.output);
+  CHECK(r.status == 0);
+  CHECK(std::filesystem::exists(dir.file("out/s/sweep.csv")));
+}
+
+TEST_CASE("reliability: path inputs are bounded: points, schedule entries, angle magnitudes", "[reliability][config][paths]") {
+  std::string points = "[";
+  for (int i = 0; i <= 10000; ++i) points += fmt::format("{}[{}, 1.2],", i ? " " : "", 0.1 * std::sin(i));
+  points.back() = ']';
+  CHECK_THAT(error_of("task:\n  path: waypoints\n  points: " + points + "\n"),
+             Contains("paths.yaml:3:11: task.points: expected at most 10000 points, got 10001"));
+  std::string schedule = "iterations: 2\ntask:\n  path_schedule:\n";
+  for (int i = 0; i < 1001; ++i) schedule += fmt::format("    - {{from_iteration: {}, path: square}}\n", i + 2);
+  CHECK_THAT(error_of(schedule), Contains("paths.yaml:4:5: task.path_schedule: expected at most 1000 entries, got 1001"));
+  CHECK_THAT(error_of("task:\n  path: circle\n  start_angle: 1e300\n"), Contains("task.start_angle"));
+  CHECK_THAT(error_of("task:\n  path: circle\n  start_angle: 1e300\n"), Contains("1000000"));
+  CHECK_NOTHROW(parse_text("task:\n  path: circle\n  start_angle: -1e6\n"));
+  CHECK_THAT(error_of("task:\n  path: joint_sinusoids\n  joints: [{terms: [{amplitude: 0.1, frequency: 0.25, phase: 1e300}]}, "
+                      "{terms: []}]\n"),
+             Contains("phase"));
+}
+
+TEST_CASE("reliability: the path check samples every waypoint segment, however short", "[reliability][config][paths]") {
+  // A rest-to-rest segment of 1 mm in 1 ms peaks at 1.875 m/s and 5.77e3 m/s² (the quintic
+  // 10τ³ − 15τ⁴ + 6τ⁵: peak rate 15/8, peak curvature 10/√3 of d/Δ and d/Δ²), beyond max_speed
+  // 1 m/s and max_accel 10 m/s². It lies between two of the lap's 4000 samples (3 ms apart,
+  // t = 6.000 and 6.003 s, where it is at rest), so only a sample inside it sees it.
+  const std::string text = "task:\n  path: waypoints\n  profile: stop\n  period: 12\n"
+                           "  points: [[0.1, 1.2], [0.0, 1.25], [0.001, 1.25], [-0.05, 1.15]]\n  times: [0, 6, 6.001, 9]\n";
+  const std::string e = error_of(text);
+  CHECK_THAT(e, Contains("task.path: the waypoints path is not trackable at t = 6.000"));
+  CHECK_THAT(e, Contains("> max_"));
+  // The same points with the short segment slowed to 10 ms (0.19 m/s, 58 m/s²): only the
+  // acceleration limit is crossed, and raising it accepts the path.
+  CHECK_NOTHROW(parse_text("task:\n  path: waypoints\n  profile: stop\n  period: 12\n  max_accel: 100\n"
+                           "  points: [[0.1, 1.2], [0.0, 1.25], [0.001, 1.25], [-0.05, 1.15]]\n  times: [0, 6, 6.01, 9]\n"));
+}
+
+TEST_CASE("reliability: a path's lap too long for sim.dt is blamed on task.period at its line:column", "[reliability][config][paths]") {
+  const std::string e = error_of("task:\n  path: circle\n  period: 1e300\n");
+  CHECK_THAT(e, Contains("paths.yaml:3:11: task.period: "));
+  CHECK_THAT(e, Contains("plant steps per lap, more than the limit"));
+  // With sim.dt given too, the step is blamed, as for the square.
+  CHECK_THAT(error_of("sim: {dt: 0.001}\ntask:\n  path: circle\n  period: 1e300\n"), Contains("sim.dt"));
 }

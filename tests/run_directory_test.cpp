@@ -2,6 +2,7 @@
 // with its summary, so `--resume` and `merge` never take a corrupt run for a done one (issue 12.7).
 #include "fdcmac/experiment/run_directory.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -139,4 +140,49 @@ TEST_CASE("run directory: --resume reruns a run whose iterations.csv is corrupt,
     CHECK(test::read_text(csv) == good);
     CHECK(test::read_text((sweep / "sweep.csv").string()) == sweep_csv);
   }
+}
+
+TEST_CASE("reliability: a run is complete only with the trace rows its config implies and a status its divergence agrees with",
+          "[reliability][batch]") {
+  WrittenRun w;
+  std::string expected_problem;
+  SECTION("trace.csv cut at a line break") {
+    const std::string trace = test::read_text(w.file(kTraceFile));
+    const std::size_t cut = trace.rfind('\n', trace.size() - 2) + 1;  // the last row removed, whole
+    test::write_text(w.file(kTraceFile), trace.substr(0, cut));
+    expected_problem = "trace.csv: ";
+  }
+  SECTION("trace.csv with a row added") {
+    const std::string trace = test::read_text(w.file(kTraceFile));
+    test::write_text(w.file(kTraceFile), trace + trace.substr(trace.rfind('\n', trace.size() - 2) + 1));
+    expected_problem = "trace.csv: ";
+  }
+  SECTION("status ok with a divergence record") {
+    w.replace(kSummaryFile, "\"divergence\": null", "\"divergence\": {\"iteration\": 1, \"t_s\": 1, \"reason\": \"x\"}");
+    expected_problem = "summary.json: status ok, but a divergence is recorded";
+  }
+  SECTION("status diverged without a divergence record") {
+    w.replace(kSummaryFile, "\"status\": \"ok\"", "\"status\": \"diverged\"");
+    expected_problem = "summary.json: status diverged, but no divergence is recorded";
+  }
+  const RunCheck c = check_run(w.run, w.hash);
+  CHECK(c.state == RunState::missing);
+  CHECK_THAT(c.problem, Contains(expected_problem));
+}
+
+TEST_CASE("reliability: the trace row count a run must have is the recorder's, by hand", "[reliability][batch]") {
+  WrittenRun w;
+  // Default lap: 12 section times of 1 s at dt 1e-3 s (docs/config.md): 12 000 steps, every 500th
+  // kept in each of the two traced laps (trace_iterations [1, -1]): 2 · 24 rows and a header.
+  const std::string trace = test::read_text(w.file(kTraceFile));
+  CHECK(std::count(trace.begin(), trace.end(), '\n') == 2 * 24 + 1);
+  CHECK(check_run(w.run, w.hash).state == RunState::complete);
+}
+
+TEST_CASE("reliability: config_content_hash is the text's hash without files and covers each file's bytes", "[reliability][batch]") {
+  CHECK(config_content_hash("a", {}) == config_text_hash("a"));
+  // FNV-1a 64 of "a", NUL, "1", NUL, "b": the text and one file of one byte.
+  CHECK(config_content_hash("a", {"b"}) == config_text_hash(std::string("a\0" "1\0" "b", 5)));
+  CHECK(config_content_hash("a", {"b"}) != config_content_hash("a", {"c"}));
+  CHECK(config_content_hash("a", {"b", ""}) != config_content_hash("a", {"b"}));
 }

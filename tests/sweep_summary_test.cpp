@@ -8,7 +8,9 @@
 #include <filesystem>
 
 #include <catch2/catch.hpp>
+#include <sys/stat.h>
 
+#include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/io/csv.hpp"
 #include "fdcmac/io/json.hpp"
 #include "test_util.hpp"
@@ -146,4 +148,117 @@ TEST_CASE("summarize: a replicated sweep writes sweep-summary.csv, and the comma
   CHECK_FALSE(fs::exists(dir.file("bad.csv")));
   const auto not_sweep = test::run_cli("summarize " + dir.path().string(), dir);
   CHECK(not_sweep.status == 2);
+}
+
+namespace {
+
+// A small sweep of two runs, run once per test binary (2 laps of 3 s at dt 5 ms).
+const std::string& small_sweep_dir() {
+  static test::TempDir dir("summary-checks");
+  static const std::string sweep = [] {
+    test::write_text(dir.file("s.yaml"), "iterations: 2\ntask: {section_time: 0.25}\nsim: {dt: 0.005}\n"
+                                         "controller: {type: computed_torque}\nsweep:\n  controller.gain: [1, 5]\n");
+    const auto run = test::run_cli("run " + dir.file("s.yaml") + " --out " + dir.file("out") + " --quiet", dir);
+    REQUIRE(run.status == 0);
+    return dir.file("out/s");
+  }();
+  return sweep;
+}
+
+}  // namespace
+
+TEST_CASE("reliability: summarize refuses a corrupt sweep.csv, naming file, row and column", "[reliability][summary][cli]") {
+  const std::string sweep_dir = small_sweep_dir();
+  const std::string csv_path = sweep_dir + "/sweep.csv";
+  const std::string good = test::read_text(csv_path);
+  const CsvRows rows = parse_csv_rows(good);
+  const SweepPlan plan = read_plan(sweep_dir);
+  REQUIRE_NOTHROW(check_sweep_csv(good, plan, csv_path));
+  std::size_t metric = 0;
+  for (std::size_t c = 0; c < rows.header.size(); ++c) {
+    if (rows.header[c] == "rms_q_err_1_rad") metric = c;
+  }
+  REQUIRE(metric > 0);
+  // Row 2 (line 3) with one cell replaced, or rows removed/added.
+  auto with_cell = [&](std::size_t column, const std::string& value) {
+    CsvRows changed = rows;
+    changed.rows[1][column] = value;
+    std::string text;
+    for (const auto* r : {&changed.header, &changed.rows[0], &changed.rows[1]}) {
+      for (std::size_t c = 0; c < r->size(); ++c) text += (c ? "," : "") + csv_cell((*r)[c]);
+      text += "\n";
+    }
+    return text;
+  };
+  std::size_t status = 0;
+  for (std::size_t c = 0; c < rows.header.size(); ++c) {
+    if (rows.header[c] == "status") status = c;
+  }
+  const std::string at = csv_path + ": row 2 (line 3), column ";
+  struct Case {
+    std::string text, message;
+  };
+  const std::string first_two_lines = good.substr(0, good.find('\n', good.find('\n') + 1) + 1);
+  const std::vector<Case> cases = {
+      {with_cell(metric, "abc"), at + "rms_q_err_1_rad: expected a number, got 'abc'"},
+      {with_cell(metric, "nan"), at + "rms_q_err_1_rad: expected a finite number in an ok run, got 'nan'"},
+      {with_cell(metric, "inf"), at + "rms_q_err_1_rad: expected a finite number in an ok run, got 'inf'"},
+      {with_cell(status, "fine"), at + "status: expected ok, diverged, missing or stale, got 'fine'"},
+      {with_cell(0, "7"), at + "controller.gain: expected the plan's value '5', got '7'"},
+      {first_two_lines, csv_path + ": 1 rows, but the plan (sweep-plan.yaml) has 2 runs: run 'gain=5' has no row"},
+      {good + good.substr(good.find('\n') + 1), csv_path + ": row 3 (line 4), column run_dir: a row beyond the plan's 2 runs"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.message);
+    CHECK_THROWS_WITH(check_sweep_csv(c.text, plan, csv_path), Contains(c.message));
+    // And through the command: exit 2, the message, nothing written.
+    test::write_text(csv_path, c.text);
+    test::TempDir scratch("summary-checks-cli");
+    const auto r = test::run_cli("summarize " + sweep_dir + " --out " + scratch.file("o.csv"), scratch);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Contains(c.message));
+    CHECK_FALSE(fs::exists(scratch.file("o.csv")));
+  }
+  // A diverged run's metrics may be inf or nan: counted as diverged, not averaged.
+  CHECK_NOTHROW(check_sweep_csv(with_cell(status, "diverged"), plan, csv_path));
+  CHECK_NOTHROW(check_sweep_csv(with_cell(metric, "inf").replace(with_cell(metric, "inf").rfind(",ok,"), 4, ",diverged,"), plan, csv_path));
+  test::write_text(csv_path, good);
+}
+
+TEST_CASE("reliability: summarize --out refuses a device, FIFO, directory, symlink or its own input", "[reliability][summary][cli]") {
+  const std::string sweep_dir = small_sweep_dir();
+  const std::string before = test::read_text(sweep_dir + "/sweep.csv");
+  test::TempDir dir("summary-out");
+  REQUIRE(::mkfifo(dir.file("fifo").c_str(), 0600) == 0);
+  fs::create_directory(dir.file("dir"));
+  test::write_text(dir.file("target.csv"), "keep\n");
+  fs::create_symlink(dir.file("target.csv"), dir.file("link.csv"));
+  struct Case {
+    std::string out, kind;
+  };
+  for (const Case& c : {Case{dir.file("fifo"), "FIFO"}, Case{dir.file("dir"), "directory"},
+                        Case{dir.file("link.csv"), "symbolic link"}}) {
+    const auto r = test::run_cli("summarize " + sweep_dir + " --out " + c.out, dir);
+    INFO(r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Contains(c.out + ": refusing to replace a " + c.kind + " with a regular file"));
+  }
+  CHECK(fs::is_fifo(dir.file("fifo")));
+  CHECK(fs::is_symlink(dir.file("link.csv")));
+  CHECK(test::read_text(dir.file("target.csv")) == "keep\n");
+  // /dev/null is only checked, never written (the refusal comes before any write).
+  const auto null = test::run_cli("summarize " + sweep_dir + " --out /dev/null", dir);
+  CHECK(null.status == 2);
+  CHECK_THAT(null.output, Contains("/dev/null: refusing to replace a character device"));
+  CHECK(fs::is_character_file("/dev/null"));
+  // The sweep's own files, by any name.
+  for (const std::string& own : {sweep_dir + "/sweep.csv", sweep_dir + "/../s/sweep-plan.yaml"}) {
+    const auto r = test::run_cli("summarize " + sweep_dir + " --out " + own, dir);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Contains("an input of this command"));
+  }
+  CHECK(test::read_text(sweep_dir + "/sweep.csv") == before);
+  // The library's writer refuses the same targets (exit 1 where a command writes them).
+  CHECK_THROWS_WITH(write_file_atomically(dir.file("fifo"), "x"), Contains("refusing to replace a FIFO"));
+  CHECK_THROWS_WITH(write_file_atomically(dir.file("link.csv"), "x"), Contains("refusing to replace a symbolic link"));
 }

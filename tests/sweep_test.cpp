@@ -236,3 +236,21 @@ TEST_CASE("sweep: invalid entries are rejected with file:line:col and a clear me
     CHECK_THAT(expand_error(c.yaml), Contains(c.message));
   }
 }
+
+TEST_CASE("reliability: each sweep run parses the experiment without the sweep block, errors keep their line:column",
+          "[reliability][sweep]") {
+  // 2 000 explicit values: each run used to re-parse the whole text, lists included (quadratic).
+  std::string values;
+  for (int i = 1; i <= 2000; ++i) values += fmt::format("{}{}", i > 1 ? ", " : "", i);
+  const std::string text = "iterations: 1\nsweep:\n  controller.gain:\n    [" + values + "]\n"
+                           "  # a comment in the block\n\ncontroller: {type: computed_torque}\n";
+  const Sweep s = expand(text);
+  REQUIRE(s.runs.size() == 2000);
+  CHECK(s.runs[1999].values[0] == "2000");
+  CHECK(s.runs[1999].config.controller.type().name == std::string("computed_torque"));
+  // A bad key after the block is reported at its own line (7), as in the file.
+  CHECK_THAT(expand_error("iterations: 1\nsweep:\n  controller.gain: [1, 2]\n\n# note\n\ncontroller: {type: nope}\n"),
+             Contains("s.yaml:7:"));
+  // A flow-style document cannot be cut: it is parsed whole, and still works.
+  CHECK(expand("{iterations: 1, sweep: {controller.gain: [1, 2]}}").runs.size() == 2);
+}

@@ -12,6 +12,7 @@
 #include "fdcmac/experiment/experiment_n.hpp"
 #include "fdcmac/experiment/run_directory.hpp"
 #include "fdcmac/io/csv.hpp"
+#include "fdcmac/io/file_reader.hpp"
 #include "fdcmac/io/json.hpp"
 
 namespace fdcmac {
@@ -53,7 +54,23 @@ ExperimentResult run_experiment(const ExperimentConfig& config) {
   return result;
 }
 
-std::string config_hash(const ExperimentConfig& config) { return config_text_hash(to_yaml(config)); }
+std::vector<ReferencedFile> referenced_files(const ExperimentConfig& config) {
+  std::vector<ReferencedFile> files;
+  const DescriptionConfig& d = config.description;
+  if (d.given()) files.push_back({kArmDescriptionCopy, read_file(d.arm, "robot description")});
+  if (d.given() && !d.model.empty()) files.push_back({kModelDescriptionCopy, read_file(d.model, "robot description")});
+  if (config.path.kind == PathKind::file) files.push_back({config.path.file.copy, config.path.file.text});
+  for (const PathScheduleEntry& e : config.path_schedule) {
+    if (e.path.kind == PathKind::file) files.push_back({e.path.file.copy, e.path.file.text});
+  }
+  return files;
+}
+
+std::string config_hash(const ExperimentConfig& config) {
+  std::vector<std::string> contents;
+  for (ReferencedFile& f : referenced_files(config)) contents.push_back(std::move(f.bytes));
+  return config_content_hash(to_yaml(config), contents);
+}
 
 std::string summary_json(const ExperimentConfig& config, const ExperimentResult& result) {
   const SimulationResult& sim = result.simulation;
@@ -88,6 +105,9 @@ void write_run(const std::string& run_dir, const ExperimentConfig& config, const
   // A stale summary from an earlier run must not vouch for files being replaced.
   fs::remove(dir / kSummaryFile, ec);
   copy_descriptions(config.description, run_dir);  // the files config.yaml names (description_config.hpp)
+  for (const ReferencedFile& f : referenced_files(config)) {  // and the path files, from the bytes read at load
+    if (f.copy != kArmDescriptionCopy && f.copy != kModelDescriptionCopy) write_file_atomically((dir / f.copy).string(), f.bytes);
+  }
   write_file_atomically((dir / kConfigFile).string(), to_yaml(config));
   write_file_atomically((dir / kIterationsFile).string(), to_csv(result.simulation.iterations));
   write_file_atomically((dir / kTraceFile).string(), to_csv(result.simulation.trace));

@@ -34,10 +34,21 @@ struct ConfiguredPaths {
 };
 ConfiguredPaths make_paths(const ExperimentConfig& config);
 
-// FNV-1a 64-bit hash of the resolved config text, as 16 hex digits (config_text_hash(to_yaml)).
+// The files a resolved config names besides itself, by the names of their copies in the run
+// directory, with their bytes: the robot descriptions (kArmDescriptionCopy, kModelDescriptionCopy)
+// and the path files (task.file: kPathFileCopy; a schedule entry's: path_file_copy_name(K)).
+struct ReferencedFile {
+  std::string copy;   // the name in the run directory (what config.yaml names)
+  std::string bytes;
+};
+std::vector<ReferencedFile> referenced_files(const ExperimentConfig& config);
+
+// The config hash: FNV-1a 64 of the resolved config text and of the bytes of every file it
+// references (config_content_hash), as 16 hex digits; an edited description or path file is a
+// different config (--resume reruns it). A config that references no file hashes as its text.
 std::string config_hash(const ExperimentConfig& config);
 
-// Writes the files into `run_dir` (created if needed): config.yaml, iterations.csv, trace.csv,
+// Writes the files into `run_dir` (created if needed): the referenced files' copies, config.yaml, iterations.csv, trace.csv,
 // provenance.json (of `invocation`), summary.json last. Throws std::runtime_error on I/O failure.
 void write_run(const std::string& run_dir, const ExperimentConfig& config, const ExperimentResult& result,
                const Invocation& invocation = {});

@@ -214,15 +214,17 @@ void check_trackable(const ExperimentConfig& cfg, MapReader& arm, MapReader& tas
 }
 
 // The steps and rows a config implies, against the documented limits (12·section_time per lap).
-// A lap that is too long, too short or not whole is blamed on task.section_time when that was
-// given and sim.dt was not, else on sim.dt.
+// A lap that is too long, too short or not whole is blamed on the key of the lap time —
+// task.section_time (the square) or task.period (another path) — when that was given and sim.dt
+// was not (or the lap is shorter than a step), else on sim.dt.
 void check_run_size(const ExperimentConfig& cfg, MapReader& top, MapReader& task, MapReader& sim) {
   const double lap_time = cfg.lap_time();
   const double lap_steps = lap_time / cfg.sim.dt;
   const bool square = cfg.path.kind == PathKind::square;
-  const bool blame_section = square && task.has("section_time") && (!sim.has("dt") || lap_steps < 1.0);
+  const char* lap_key = square ? "section_time" : "period";
+  const bool blame_section = task.has(lap_key) && (!sim.has("dt") || lap_steps < 1.0);
   auto fail = [&](const std::string& message) {
-    if (blame_section) task.fail("section_time", message);
+    if (blame_section) task.fail(lap_key, message);
     sim.fail("dt", message);
   };
   const std::string steps = square ? fmt::format("a lap of 12·task.section_time = {} s in steps of sim.dt = {} s", lap_time, cfg.sim.dt)

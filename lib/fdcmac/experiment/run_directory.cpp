@@ -1,5 +1,6 @@
 #include "fdcmac/experiment/run_directory.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -7,9 +8,13 @@
 
 #include <fmt/format.h>
 
+#include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/io/csv.hpp"
 #include "fdcmac/io/file_reader.hpp"
 #include "fdcmac/io/json.hpp"
+#include "fdcmac/io/yaml_reader.hpp"
+#include "fdcmac/sim/recorder.hpp"
+#include "fdcmac/sim/simulator.hpp"
 
 namespace fdcmac {
 namespace {
@@ -69,23 +74,88 @@ void check_iterations(const fs::path& csv, const Json& summary, RunCheck& out) {
   out.columns = std::move(rows.header);
 }
 
-void check_trace(const fs::path& trace) {
-  std::string text;
+// The data rows of trace.csv a complete run has: [lo, hi].
+struct RowRange {
+  std::int64_t lo = 0, hi = 0;
+};
+
+RowRange expected_trace_rows(const ExperimentConfig& config, const Json& divergence) {
+  const SimulationOptions sim = simulation_options(config);
+  RecorderOptions rec = sim.recorder;
+  rec.lap_steps = steps_per_lap(config.lap_time(), config.sim.dt);
+  rec.iterations = sim.iterations;
+  if (!divergence.is_object()) {
+    const std::int64_t rows = traced_rows(rec);
+    return {rows, rows};
+  }
+  const Json& lap = member(divergence, "iteration");
+  if (!lap.is_number_integer() || lap.get<std::int64_t>() < 1 || lap.get<std::int64_t>() > sim.iterations) {
+    throw Incomplete(fmt::format("{}: divergence.iteration is not a lap of the run", kSummaryFile));
+  }
+  rec.iterations = static_cast<int>(lap.get<std::int64_t>()) - 1;
+  const std::int64_t before = traced_rows(rec);
+  rec.iterations += 1;
+  return {before, traced_rows(rec)};
+}
+
+void check_trace(const fs::path& trace, RowRange rows) {
+  std::int64_t lines = 0;
+  char last = '\n';
   try {
-    text = read_file(trace.string());
+    read_file_chunks(trace.string(), "file", kMaxInputFileBytes, [&](const char* data, std::size_t n) {
+      lines += std::count(data, data + n, '\n');
+      last = data[n - 1];
+      return lines <= rows.hi + 1;  // more than a complete trace: stop reading
+    });
   } catch (const std::exception& e) {
     throw Incomplete(e.what());
   }
-  if (text.empty() || text.back() != '\n') throw Incomplete(fmt::format("{}: empty or not ending in a line break", trace.string()));
+  if (lines == 0 || last != '\n') throw Incomplete(fmt::format("{}: empty or not ending in a line break", trace.string()));
+  const std::int64_t data_rows = lines - 1;
+  if (data_rows < rows.lo || data_rows > rows.hi) {
+    throw Incomplete(fmt::format("{}: {} data rows, but the config and {} imply {}", trace.string(), data_rows, kSummaryFile,
+                                 rows.lo == rows.hi ? fmt::format("{}", rows.lo) : fmt::format("{} to {}", rows.lo, rows.hi)));
+  }
+}
+
+// The status and the divergence record say the same: ok with null, diverged with an object.
+void check_status(const fs::path& summary_path, const std::string& status, const Json& divergence) {
+  if (status == "ok" && !divergence.is_null()) {
+    throw Incomplete(fmt::format("{}: status ok, but a divergence is recorded", summary_path.string()));
+  }
+  if (status == "diverged" && !divergence.is_object()) {
+    throw Incomplete(fmt::format("{}: status diverged, but no divergence is recorded", summary_path.string()));
+  }
+}
+
+}  // namespace
+
+namespace {
+
+constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
+
+std::uint64_t fnv1a(std::uint64_t h, const char* data, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= 1099511628211ull;
+  }
+  return h;
 }
 
 }  // namespace
 
 std::string config_text_hash(const std::string& yaml_text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char ch : yaml_text) {
-    h ^= ch;
-    h *= 1099511628211ull;
+  return fmt::format("{:016x}", fnv1a(kFnvOffset, yaml_text.data(), yaml_text.size()));
+}
+
+std::string config_content_hash(const std::string& yaml_text, const std::vector<std::string>& files) {
+  std::uint64_t h = fnv1a(kFnvOffset, yaml_text.data(), yaml_text.size());
+  for (const std::string& bytes : files) {
+    const std::string size = fmt::format("{}", bytes.size());
+    h = fnv1a(h, "", 1);
+    h = fnv1a(h, size.data(), size.size());
+    h = fnv1a(h, "", 1);
+    h = fnv1a(h, bytes.data(), bytes.size());
   }
   return fmt::format("{:016x}", h);
 }
@@ -113,19 +183,29 @@ RunCheck check_run(const std::string& dir, const std::string& hash) {
     if (!status.is_string() || (status != "ok" && status != "diverged")) {
       throw Incomplete(fmt::format("{}: status is neither ok nor diverged", summary_path.string()));
     }
+    const Json& divergence = member(summary, "divergence");
+    check_status(summary_path, status.get<std::string>(), divergence);
     const fs::path config = root / kConfigFile;
+    ExperimentConfig resolved;
     try {
-      if (config_text_hash(read_file(config.string())) != hash) {
-        throw Incomplete(fmt::format("{}: not the config of config_hash {}", config.string(), hash));
+      // The resolved config, read as a config (it names the copies beside it), hashed with them.
+      const std::string text = read_file(config.string(), "config file", kMaxConfigBytes);
+      resolved = parse_experiment(YamlDocument::from_string(text, config.string()), "run");
+      std::vector<std::string> contents;
+      for (ReferencedFile& f : referenced_files(resolved)) contents.push_back(std::move(f.bytes));
+      if (config_content_hash(text, contents) != hash) {
+        throw Incomplete(fmt::format("{}: not the config of config_hash {} (or a file it names was edited)", config.string(), hash));
       }
-    } catch (const FileReadError& e) {
-      throw Incomplete(e.what());
+    } catch (const Incomplete&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw Incomplete(fmt::format("{}: {}", config.string(), e.what()));
     }
     check_iterations(root / kIterationsFile, summary, out);
-    check_trace(root / kTraceFile);
+    check_trace(root / kTraceFile, expected_trace_rows(resolved, divergence));
     out.status = status.get<std::string>();
     out.state = RunState::complete;
-  } catch (const Incomplete& e) {
+  } catch (const std::exception& e) {  // Incomplete, or what a file's content made a reader throw
     out = RunCheck{};
     out.problem = e.what();
   }

@@ -13,12 +13,16 @@
 // (issue 12.7: an iterations.csv edited to `x,y` or cut inside a quote must not pass as done):
 //   - summary.json is JSON with config_hash equal to the config's, status ok or diverged, and
 //     iterations_recorded and final_iteration;
-//   - config.yaml hashes to that config_hash;
+//   - status agrees with the divergence record (ok: null; diverged: an object with its lap);
+//   - config.yaml parses, and hashes with the copies of the files it references (descriptions,
+//     path files) to that config_hash;
 //   - iterations.csv is RFC 4180 with one cell per column in every row, has
 //     iterations_recorded data rows, and its last row is final_iteration: the same columns in
 //     the same order, the same numbers (null in JSON for nan or inf in the CSV);
-//   - trace.csv is there, with a header, ending in a line break (files are written whole and
-//     renamed into place, so a trace is complete or absent; it is not parsed: it is MBs).
+//   - trace.csv is there, ending in a line break, with the data rows the config and summary
+//     imply: every trace_stride-th step of each traced lap (traced_rows); for a run diverged in
+//     lap L, all of each traced lap before L and at most one lap's worth in L (the rows of
+//     the diverged lap up to the step it stopped). Its lines are counted, not parsed (it is MBs).
 #pragma once
 
 #include <string>
@@ -32,8 +36,13 @@ inline constexpr const char* kTraceFile = "trace.csv";
 inline constexpr const char* kSummaryFile = "summary.json";
 inline constexpr const char* kProvenanceFile = "provenance.json";
 
-// FNV-1a 64-bit hash of a resolved config's text, as 16 hex digits (the config_hash).
+// FNV-1a 64-bit hash of a resolved config's text, as 16 hex digits.
 std::string config_text_hash(const std::string& yaml_text);
+// The config_hash of a resolved config's text and the bytes of the files it references, in
+// order: config_text_hash(yaml_text) when there are none (so the hash of every config without a
+// description or path file is what it always was), else FNV-1a 64 over the text and, per file,
+// a NUL, its size in decimal, a NUL and its bytes.
+std::string config_content_hash(const std::string& yaml_text, const std::vector<std::string>& files);
 
 enum class RunState {
   complete,

@@ -26,7 +26,75 @@ std::size_t column_of(const CsvRows& csv, const std::string& name) {
   return static_cast<std::size_t>(it - csv.header.begin());
 }
 
+// The 1-based line on which each record of `text` starts (a quoted cell may hold a line break).
+std::vector<std::size_t> record_lines(const std::string& text) {
+  std::vector<std::size_t> starts{1};
+  std::size_t line = 1;
+  bool quoted = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (ch == '"') quoted = !quoted;
+    if (ch != '\n') continue;
+    ++line;
+    if (!quoted && i + 1 < text.size()) starts.push_back(line);
+  }
+  return starts;
+}
+
 }  // namespace
+
+bool is_sweep_status(const std::string& status) {
+  return status == "ok" || status == "diverged" || status == "missing" || status == "stale";
+}
+
+void check_sweep_csv(const std::string& sweep_csv, const SweepPlan& plan, const std::string& file) {
+  CsvRows csv;
+  try {
+    csv = parse_csv_rows(sweep_csv);
+  } catch (const std::exception& e) {
+    throw ConfigError(fmt::format("{}: {}", file, e.what()));
+  }
+  auto find = [&](const std::string& name) {
+    const auto it = std::find(csv.header.begin(), csv.header.end(), name);
+    if (it == csv.header.end()) throw ConfigError(fmt::format("{}: line 1: no column '{}'", file, name));
+    return static_cast<std::size_t>(it - csv.header.begin());
+  };
+  std::vector<std::size_t> key_cols;
+  for (const auto& k : plan.keys) key_cols.push_back(find(k));
+  const std::size_t status_col = find("status");
+  const std::size_t dir_col = find("run_dir");
+  const std::vector<std::size_t> lines = record_lines(sweep_csv);
+  for (std::size_t r = 0; r < csv.rows.size(); ++r) {
+    const auto& row = csv.rows[r];
+    const std::size_t line = r + 1 < lines.size() ? lines[r + 1] : 0;
+    auto fail = [&](std::size_t c, const std::string& why) {
+      throw ConfigError(fmt::format("{}: row {} (line {}), column {}: {}", file, r + 1, line, csv.header[c], why));
+    };
+    if (r >= plan.runs.size()) {
+      fail(dir_col, fmt::format("a row beyond the plan's {} runs (sweep-plan.yaml)", plan.runs.size()));
+    }
+    const SweepPlan::Run& run = plan.runs[r];
+    if (row[dir_col] != run.id) fail(dir_col, fmt::format("expected run '{}' of the plan here, got '{}'", run.id, row[dir_col]));
+    for (std::size_t k = 0; k < key_cols.size(); ++k) {
+      if (row[key_cols[k]] != run.values[k]) {
+        fail(key_cols[k], fmt::format("expected the plan's value '{}', got '{}'", run.values[k], row[key_cols[k]]));
+      }
+    }
+    const std::string& status = row[status_col];
+    if (!is_sweep_status(status)) fail(status_col, fmt::format("expected ok, diverged, missing or stale, got '{}'", status));
+    for (std::size_t c = status_col + 1; c < csv.header.size(); ++c) {
+      if (c == dir_col || row[c].empty()) continue;
+      double v = 0.0;
+      if (!parse_number(row[c], v)) fail(c, fmt::format("expected a number, got '{}'", row[c]));
+      if (status == "ok" && !std::isfinite(v)) fail(c, fmt::format("expected a finite number in an ok run, got '{}'", row[c]));
+      if (status == "missing" || status == "stale") fail(c, fmt::format("expected no metric in a {} row, got '{}'", status, row[c]));
+    }
+  }
+  if (csv.rows.size() < plan.runs.size()) {
+    throw ConfigError(fmt::format("{}: {} rows, but the plan (sweep-plan.yaml) has {} runs: run '{}' has no row", file,
+                                  csv.rows.size(), plan.runs.size(), plan.runs[csv.rows.size()].id));
+  }
+}
 
 bool has_replicates(const SweepPlan& plan) {
   return std::find(plan.keys.begin(), plan.keys.end(), "replicate") != plan.keys.end();

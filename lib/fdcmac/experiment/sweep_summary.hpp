@@ -33,6 +33,19 @@ std::vector<std::string> summary_keys(const SweepPlan& plan, const std::vector<s
 // Throws std::runtime_error when sweep.csv lacks a key or status column.
 std::string summarize_sweep(const std::string& sweep_csv, const std::vector<std::string>& keys);
 
+// The statuses a sweep.csv row may carry: ok and diverged (a completed run), missing and stale
+// (written by `fdcmac merge --allow-missing`: counted in `runs`, neither ok nor diverged).
+bool is_sweep_status(const std::string& status);
+
+// Checks `sweep_csv` (the text of file `file`) against the sweep's plan before it is summarized,
+// throwing ConfigError "FILE: row R (line L), column C: ..." (R the 1-based data row) on:
+// malformed CSV; a header without the plan's keys, status or run_dir; a row count other than the
+// plan's or a row whose run_dir or key values are not the plan's run at that place (a row missing,
+// added or moved); an unknown status; and in an ok row, a metric cell that is not a finite number
+// (empty is allowed: a run without that column). A diverged run's metrics are counted, not averaged
+// (their last lap is not a final lap): their cells must be empty or numbers, inf and nan included.
+void check_sweep_csv(const std::string& sweep_csv, const SweepPlan& plan, const std::string& file);
+
 // After sweep.csv (text `sweep_csv`) is written into `sweep_dir`: when the sweep has replicates,
 // writes <sweep_dir>/sweep-summary.csv (default keys), atomically. Returns whether it did.
 bool write_sweep_summary(const std::string& sweep_dir, const SweepPlan& plan, const std::string& sweep_csv);

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace fdcmac {
@@ -28,7 +29,29 @@ long temp_file_pid(const std::string& name) {
 // kill(pid, 0) probes without sending: ESRCH means no such process (EPERM: alive, not ours).
 bool process_alive(long pid) { return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH; }
 
+const char* file_kind(mode_t mode) {
+  if (S_ISDIR(mode)) return "directory";
+  if (S_ISLNK(mode)) return "symbolic link";
+  if (S_ISFIFO(mode)) return "FIFO";
+  if (S_ISCHR(mode)) return "character device";
+  if (S_ISBLK(mode)) return "block device";
+  if (S_ISSOCK(mode)) return "socket";
+  return "file that is not a regular file";
+}
+
 }  // namespace
+
+void check_output_target(const std::string& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0 || S_ISREG(st.st_mode)) return;  // missing (or unreadable: the write says why)
+  throw OutputTargetError(fmt::format("{}: refusing to replace a {} with a regular file (an output must be a regular file or "
+                                      "not exist yet)", path, file_kind(st.st_mode)));
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  struct stat sa {}, sb {};
+  return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
 
 std::string atomic_temp_path(const std::string& target, long pid) {
   const std::filesystem::path t(target);
@@ -51,6 +74,7 @@ std::size_t remove_stale_temp_files(const std::string& dir) {
 void write_file_atomically(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
   const fs::path target(path);
+  check_output_target(path);
   const fs::path tmp = atomic_temp_path(path, ::getpid());
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) throw std::runtime_error(fmt::format("cannot create {}: {}", tmp.string(), std::strerror(errno)));

@@ -6,6 +6,22 @@ namespace fdcmac {
 
 std::string number_text(double v) { return fmt::format("{}", v); }
 
+std::string yaml_quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char ch : text) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (u < 0x20 || u == 0x7f) {
+      out += fmt::format("\\x{:02x}", u);
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
 std::string range_text(const NumberRange& r) {
   const bool has_lo = r.lo > -1e307;
   const bool has_hi = r.hi < 1e307;

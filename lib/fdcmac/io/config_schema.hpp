@@ -39,6 +39,9 @@ struct KeyInfo {
 
 // fmt "{}": the shortest text that reads back to the same double (the resolved config's format).
 std::string number_text(double v);
+// A YAML double-quoted scalar of `text`: `"` and `\` escaped, control characters as \xNN, so any
+// string (a path with a quote or backslash) reads back as itself.
+std::string yaml_quoted(const std::string& text);
 // A range in the docs' notation: "> 0", "≥ 0", "[0, 100]", "(0, 1)", "any".
 std::string range_text(const NumberRange& range);
 // The Markdown table of `rows` (header: key, meaning, unit, default, range).

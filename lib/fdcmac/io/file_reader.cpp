@@ -2,6 +2,8 @@
 
 #include <cerrno>
 #include <cstring>
+#include <map>
+#include <mutex>
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -22,14 +24,20 @@ struct FileDescriptor {
 
 }  // namespace
 
-std::string read_file(const std::string& path, const std::string& what, std::size_t max_bytes) {
+std::size_t read_file_chunks(const std::string& path, const std::string& what, std::size_t max_bytes,
+                             const std::function<bool(const char*, std::size_t)>& chunk) {
   const bool standard_input = path == "-";
   FileDescriptor file{standard_input ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC), !standard_input};
   if (file.fd < 0) throw FileReadError(fmt::format("{}: cannot open {}: {}", path, what, std::strerror(errno)));
   auto fail = [&](const std::string& why) { throw FileReadError(fmt::format("{}: cannot read {}: {}", path, what, why)); };
+  auto too_large = [&] { fail(fmt::format("more than {} bytes (the limit of this input)", max_bytes)); };
   struct stat st {};
-  if (::fstat(file.fd, &st) == 0 && S_ISDIR(st.st_mode)) fail(std::strerror(EISDIR));
-  std::string text;
+  if (::fstat(file.fd, &st) == 0) {
+    if (S_ISDIR(st.st_mode)) fail(std::strerror(EISDIR));
+    if (S_ISBLK(st.st_mode)) fail("a block device, not a file");
+    if (S_ISREG(st.st_mode) && static_cast<unsigned long long>(st.st_size) > max_bytes) too_large();
+  }
+  std::size_t total = 0;
   char buffer[1 << 16];
   for (;;) {
     const ssize_t n = ::read(file.fd, buffer, sizeof buffer);
@@ -38,9 +46,32 @@ std::string read_file(const std::string& path, const std::string& what, std::siz
       if (errno == EINTR) continue;  // a signal arrived before any byte: read again
       fail(std::strerror(errno));
     }
-    text.append(buffer, static_cast<std::size_t>(n));
-    if (text.size() > max_bytes) fail(fmt::format("more than {} bytes", max_bytes));
+    total += static_cast<std::size_t>(n);
+    if (total > max_bytes) too_large();
+    if (!chunk(buffer, static_cast<std::size_t>(n))) break;
   }
+  return total;
+}
+
+std::string read_file(const std::string& path, const std::string& what, std::size_t max_bytes) {
+  std::string text;
+  read_file_chunks(path, what, max_bytes, [&text](const char* data, std::size_t n) {
+    text.append(data, n);
+    return true;
+  });
+  return text;
+}
+
+std::string read_file_once(const std::string& path, const std::string& what, std::size_t max_bytes) {
+  struct stat st {};
+  if (path != "-" && ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode)) return read_file(path, what, max_bytes);
+  static std::mutex mutex;
+  static std::map<std::string, std::string> kept;  // one-shot sources read so far, by path
+  std::lock_guard<std::mutex> lock(mutex);
+  const auto it = kept.find(path);
+  if (it != kept.end()) return it->second;
+  std::string text = read_file(path, what, max_bytes);
+  kept.emplace(path, text);
   return text;
 }
 

@@ -1,11 +1,16 @@
-// The one whole-file reader. Read errors are detected and named: `text << in.rdbuf()` does not
-// set bad() when read() fails (a directory, /proc/self/mem, an I/O error), so a failed read would
-// look like a short or empty file. Reads with read(2) until end of file, so pipes, process
-// substitutions (/dev/fd/N), FIFOs and standard input ("-") work; each file is read exactly once.
+// The one whole-file reader for every input (configs, robot descriptions, path CSVs, sweep
+// files, results). Read errors are detected and named: `text << in.rdbuf()` does not set bad()
+// when read() fails (a directory, /proc/self/mem, an I/O error), so a failed read would look
+// like a short or empty file. Reads with read(2) until end of file, so pipes, process
+// substitutions (/dev/fd/N), FIFOs and standard input ("-") work, and each file is read exactly
+// once: a caller that needs the bytes twice (validation, then the run's copy) keeps them.
+// Every read is bounded: a regular file larger than the bound is refused from its size, before
+// a byte is read; an endless source (/dev/zero, a runaway pipe) is refused once the bound is
+// passed. Directories and block devices are refused.
 #pragma once
 
 #include <cstddef>
-#include <limits>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -17,10 +22,27 @@ class FileReadError : public std::runtime_error {
   explicit FileReadError(const std::string& message) : std::runtime_error(message) {}
 };
 
+// The bound of a read that names none: 1 GiB (docs/reliability.md "Limits"). Inputs that should
+// be small name a smaller one (configs and path files: 16 MiB).
+inline constexpr std::size_t kMaxInputFileBytes = std::size_t{1} << 30;
+
 // The whole file as bytes; "-" is standard input. `what` names the file's role in the message
-// ("config file", "file"). More than `max_bytes` is a read error (a bound for inputs that
-// should be small, read from a pipe that may never end).
+// ("config file", "file"). More than `max_bytes` is a read error.
 std::string read_file(const std::string& path, const std::string& what = "file",
-                      std::size_t max_bytes = std::numeric_limits<std::size_t>::max());
+                      std::size_t max_bytes = kMaxInputFileBytes);
+
+// read_file for an input a command may need more than once (a path file named by every run of a
+// sweep): a source that cannot be read twice — a FIFO, a pipe (/dev/fd/N), a character device,
+// standard input — is read once per process and its bytes returned again to every later call
+// with the same path (so a FIFO does not hang the second read). A regular file is read each
+// time (its bytes are not kept: a sweep's run directories hold thousands of copies).
+std::string read_file_once(const std::string& path, const std::string& what = "file",
+                           std::size_t max_bytes = kMaxInputFileBytes);
+
+// The file in pieces, for inputs that need not be held (a trace's line count): `chunk` gets
+// each piece as read and returns false to stop reading. The same checks and messages as
+// read_file; returns the bytes read.
+std::size_t read_file_chunks(const std::string& path, const std::string& what, std::size_t max_bytes,
+                             const std::function<bool(const char*, std::size_t)>& chunk);
 
 }  // namespace fdcmac

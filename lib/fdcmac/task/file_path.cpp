@@ -42,6 +42,9 @@ PathSamples parse_path_samples(const std::string& text, const std::string& sourc
     throw std::invalid_argument(fmt::format("{}: line 1: expected the header 't,x,y' or 't,x,y,dx,dy,ddx,ddy', got '{}'", source,
                                             fmt::join(csv.header, ",")));
   }
+  if (csv.rows.size() > kMaxPathFileRows) {
+    throw std::invalid_argument(fmt::format("{}: expected at most {} data rows, got {}", source, kMaxPathFileRows, csv.rows.size()));
+  }
   PathSamples s;
   std::vector<std::vector<double>*> columns{&s.t, &s.x, &s.y, &s.dx, &s.dy, &s.ddx, &s.ddy};
   for (std::size_t r = 0; r < csv.rows.size(); ++r) {
@@ -67,7 +70,8 @@ PathSamples parse_path_samples(const std::string& text, const std::string& sourc
 FilePath::FilePath(const FilePathParams& params, const ArmParams& arm)
     : CartesianPath(arm, params.period, "FilePath"),
       x_(spline(checked(params), params.samples.x, params.samples.dx, params.samples.ddx, params.period)),
-      y_(spline(params.samples, params.samples.y, params.samples.dy, params.samples.ddy, params.period)) {}
+      y_(spline(params.samples, params.samples.y, params.samples.dy, params.samples.ddy, params.period)),
+      t_(params.samples.t) {}
 
 CartesianReference FilePath::at_lap_time(double tl) const {
   const ScalarReference x = x_.at(tl);

@@ -6,6 +6,7 @@
 // given values and derivatives.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -21,13 +22,24 @@ struct PathSamples {
 
 // Parses the CSV text (io/csv). Throws std::invalid_argument naming `source`, the data row and
 // its line, and the column: a header other than the two above, a cell that is not a finite
-// number, fewer than 3 rows, a negative first time, or times not strictly increasing.
+// number, fewer than 3 or more than kMaxPathFileRows rows, a negative first time, or times not strictly increasing.
 PathSamples parse_path_samples(const std::string& text, const std::string& source);
+
+// A path file's size limit, as a config's (docs/reliability.md "Limits"): a larger file, an
+// endless pipe or /dev/zero is refused when the config is read.
+inline constexpr std::size_t kMaxPathFileBytes = std::size_t{16} << 20;
+// At most this many samples: the load-time check samples each piece (path_check.hpp).
+inline constexpr std::size_t kMaxPathFileRows = 100000;
 
 struct FilePathParams {
   std::string file;      // as configured (relative to the config file)
   double period = 12.0;  // s, one lap; must exceed the last sample's time
   PathSamples samples;   // read at load
+  // The file's bytes, read once: parsed into `samples`, part of the config hash and copied into
+  // the run directory as `copy`, the name the resolved config.yaml gives (so it runs as is, and
+  // an edited file is a different config).
+  std::string text;
+  std::string copy;
 };
 
 class FilePath : public CartesianPath {
@@ -36,11 +48,14 @@ class FilePath : public CartesianPath {
   // PeriodicSpline does).
   FilePath(const FilePathParams& params, const ArmParams& arm);
 
+ std::vector<double> segment_starts() const override { return t_; }
+
  protected:
   CartesianReference at_lap_time(double tl) const override;
 
  private:
   PeriodicSpline x_, y_;
+  std::vector<double> t_;  // the samples' times
 };
 
 }  // namespace fdcmac

@@ -7,6 +7,8 @@
 // it with its own arithmetic, unchanged. check_path (path_check.hpp) is the one load-time check.
 #pragma once
 
+#include <vector>
+
 #include "fdcmac/model/types.hpp"
 
 namespace fdcmac {
@@ -27,6 +29,10 @@ class Path {
   // or not finite; a path checked at load never throws otherwise.
   virtual CartesianReference cartesian(double t) const = 0;
   virtual JointReference joint(double t) const = 0;
+  // The times in [0, lap_time) where the path's pieces start (a waypoint, a file's sample), for
+  // the load-time check to sample every piece whatever its length (path_check.hpp); empty for a
+  // path of one smooth piece.
+  virtual std::vector<double> segment_starts() const { return {}; }
 };
 
 }  // namespace fdcmac

@@ -5,7 +5,10 @@
 //     the stretched or folded arm would ask for unbounded joint speeds,
 //   - |ṗ| ≤ max_speed and |p̈| ≤ max_accel.
 // The first failing sample is reported with its time and point. N = 4000 per lap: at the
-// default limit of 1 m/s and a 12 s lap, samples are at most 3 mm apart.
+// default limit of 1 m/s and a 12 s lap, samples are at most 3 mm apart. A path of pieces
+// (Path::segment_starts: waypoints, a file's samples) is sampled besides at kSegmentSamples
+// points of each piece, its ends and midpoint included, so a piece shorter than T/N (a waypoint
+// segment of 1 ms) cannot slip between the lap's samples.
 #pragma once
 
 #include <stdexcept>
@@ -19,6 +22,8 @@ struct PathLimits {
   double max_accel = 10.0;        // m/s², end-effector acceleration
   double min_abs_sin_q2 = 0.05;   // the singularity margin: |q2| ≥ 2.9° from stretched or folded
 };
+
+inline constexpr int kSegmentSamples = 16;
 
 // Throws std::domain_error "at t = … s, p = (x, y) m: <why>" for the first bad sample.
 void check_path(const Path& path, const PathLimits& limits, int samples = 4000);

@@ -41,6 +41,9 @@ std::vector<Vec2> read_points(MapReader& r, const char* key, const std::vector<V
   for (const Vec2& p : fallback) rows.push_back({p(0), p(1)});
   std::vector<Vec2> out;
   for (const auto& row : r.number_rows(key, rows, 2, 3)) out.emplace_back(row[0], row[1]);
+  if (out.size() > kMaxPathPoints) {
+    r.fail(key, fmt::format("expected at most {} points, got {}", kMaxPathPoints, out.size()));
+  }
   return out;
 }
 
@@ -51,7 +54,8 @@ void period_key(ConfigSection<P>& s, const char* meaning = "duration of one lap 
 
 template <class P>
 void angle_curve_keys(ConfigSection<P>& s) {
-  s.number("start_angle", &P::start_angle, NumberRange::any(), {"angle θ at the start of each lap", "rad"});
+  s.number("start_angle", &P::start_angle, NumberRange::closed(-kMaxAngleMagnitude, kMaxAngleMagnitude),
+           {"angle θ at the start of each lap", "rad"});
   s.choice("direction", &P::counter_clockwise, kDirections, {"`ccw` (θ increasing) or `cw`"});
   s.choice("timing", &P::timing, kTimings, {kTimingDoc});
 }
@@ -138,12 +142,16 @@ const ConfigSection<FilePathParams>& file_section() {
                fs::path where(p.file);
                if (where.is_relative()) where = fs::path(r.source_name()).parent_path() / where;
                try {
-                 p.samples = parse_path_samples(read_file(where.string(), "path samples"), p.file);
+                 p.text = read_file_once(where.string(), "path samples", kMaxPathFileBytes);
+                 p.samples = parse_path_samples(p.text, p.file);
                } catch (const std::exception& e) {
                  r.fail("file", e.what());
                }
+               p.copy = kPathFileCopy;  // a schedule entry renames its copy (read_path_schedule)
              },
-             [](const FilePathParams& p) { return fmt::format("\"{}\"", p.file); })
+             [](const FilePathParams& p) { return yaml_quoted(p.copy.empty() ? p.file : p.copy); })
+        .note("the resolved config.yaml names the run directory's copy, `path_samples.csv` "
+              "(`path_schedule_K_samples.csv` for entry K of a schedule)")
         .default_is("— (required)");
     period_key(s, "duration of one lap; the samples' times lie in [0, period)");
     return s;
@@ -179,7 +187,7 @@ const ConfigSection<JointSinusoidsParams>& joint_sinusoids_section() {
                    SinusoidTerm t;
                    t.amplitude = term.number("amplitude", 0.0);
                    t.frequency = term.number("frequency", 0.0, NumberRange::non_negative());
-                   t.phase = term.number("phase", 0.0);
+                   t.phase = term.number("phase", 0.0, NumberRange::closed(-kMaxAngleMagnitude, kMaxAngleMagnitude));
                    term.finish();
                    sum.terms.push_back(t);
                  }
@@ -280,6 +288,11 @@ void read_kind(MapReader& r, PathConfig& path, SquareTaskParams* square, const A
   }
   with_kind(path, [&](const auto& section, auto& params) { section.read(r, params); });
   limits_section().read(r, path.limits);
+  if (path.kind == PathKind::waypoints && path.waypoints.profile == WaypointsProfile::spline &&
+      path.waypoints.points.size() > WaypointsPath::kMaxSplinePoints) {  // blamed on the points, not on their times
+    r.fail("points", fmt::format("expected at most {} points for the spline profile (its solve is dense), got {}; use "
+                                 "`profile: stop` for more", WaypointsPath::kMaxSplinePoints, path.waypoints.points.size()));
+  }
   try {
     if (check_on_arm) {
       make_path(path, SquareTaskParams{}, arm);
@@ -337,6 +350,10 @@ void read_path(MapReader& r, PathConfig& path, SquareTaskParams& square, const A
   read_kind(r, path, &square, arm, check_on_arm);
 }
 
+std::string path_file_copy_name(std::size_t schedule_entry) {
+  return fmt::format("path_schedule_{}_samples.csv", schedule_entry);
+}
+
 std::string path_schedule_source(std::size_t index) { return fmt::format("task.path_schedule.{}", index); }
 
 std::vector<PathScheduleEntry> read_path_schedule(MapReader& r, const SquareTaskParams& square, double lap_time,
@@ -344,7 +361,11 @@ std::vector<PathScheduleEntry> read_path_schedule(MapReader& r, const SquareTask
                                                   const std::function<std::uint64_t(std::size_t)>& random_seed) {
   std::vector<PathScheduleEntry> schedule;
   long long last = 1;
-  for (MapReader& e : r.maps("path_schedule")) {
+  std::vector<MapReader> entries = r.maps("path_schedule");
+  if (entries.size() > kMaxPathScheduleEntries) {
+    r.fail("path_schedule", fmt::format("expected at most {} entries, got {}", kMaxPathScheduleEntries, entries.size()));
+  }
+  for (MapReader& e : entries) {
     PathScheduleEntry entry;
     entry.path.random.seed = random_seed(schedule.size());  // unless the entry gives `seed`
     if (!e.has("from_iteration")) e.fail("from_iteration", "expected the first lap of this path (a schedule entry needs it)");
@@ -357,6 +378,7 @@ std::vector<PathScheduleEntry> read_path_schedule(MapReader& r, const SquareTask
     last = entry.from_iteration;
     if (!e.has("path")) e.fail("path", "expected the path this entry switches to");
     read_kind(e, entry.path, nullptr, arm);
+    if (entry.path.kind == PathKind::file) entry.path.file.copy = path_file_copy_name(schedule.size());
     const double entry_lap = path_lap_time(entry.path, square);
     if (std::abs(entry_lap - lap_time) > 1e-12 * lap_time) {
       e.fail("path", fmt::format("expected a lap of {} s like the first path (a lap is the unit of every per-lap column), "

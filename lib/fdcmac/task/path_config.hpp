@@ -43,6 +43,19 @@ struct PathConfig {
   PathLimits limits;
 };
 
+// Input bounds (docs/reliability.md "Limits"): validation and memory stay proportional to them.
+inline constexpr std::size_t kMaxPathPoints = 10000;          // waypoints or polygon corners
+inline constexpr std::size_t kMaxPathScheduleEntries = 1000;  // task.path_schedule entries
+// Angles and phases (start_angle, a sinusoid's phase), rad: beyond this |value| sin and cos lose
+// more than 1e-10 of their argument's precision, and at 1e300 they are constant while the rate
+// is not. Refused at the key.
+inline constexpr double kMaxAngleMagnitude = 1e6;
+
+// The names of the path files' copies in a run directory: `path_samples.csv` for task.file and
+// `path_schedule_K_samples.csv` for entry K of the schedule.
+std::string path_file_copy_name(std::size_t schedule_entry);
+inline constexpr const char* kPathFileCopy = "path_samples.csv";
+
 struct PathScheduleEntry {
   long long from_iteration = 1;  // first lap (1-based) on this path
   PathConfig path;

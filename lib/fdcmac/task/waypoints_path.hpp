@@ -60,6 +60,8 @@ class WaypointsPath : public CartesianPath {
   // τ = t − t_i ∈ [0, Δ_i] (m/s^k): both sides of a knot, for tests and the jerk.
   Vec2 segment_derivative(std::size_t i, double tau, int k) const;
 
+ std::vector<double> segment_starts() const override { return params_.times; }
+
  protected:
   CartesianReference at_lap_time(double tl) const override;
 
