@@ -239,6 +239,11 @@ TEST_CASE("reliability: path inputs are bounded: points, schedule entries, angle
   std::string schedule = "iterations: 2\ntask:\n  path_schedule:\n";
   for (int i = 0; i < 1001; ++i) schedule += fmt::format("    - {{from_iteration: {}, path: square}}\n", i + 2);
   CHECK_THAT(error_of(schedule), Contains("paths.yaml:4:5: task.path_schedule: expected at most 1000 entries, got 1001"));
+  // Only the entries a run reaches are built (and tabulated): memory grows with the laps run.
+  const ExperimentConfig three = parse_text("iterations: 3\ntask:\n  path_schedule:\n    - {from_iteration: 2, path: square}\n"
+                                            "    - {from_iteration: 3, path: square}\n    - {from_iteration: 4, path: square}\n");
+  CHECK(three.path_schedule.size() == 3);
+  CHECK(make_paths(three).schedule.size() == 3);  // the path and the entries of laps 2 and 3
   CHECK_THAT(error_of("task:\n  path: circle\n  start_angle: 1e300\n"), Contains("task.start_angle"));
   CHECK_THAT(error_of("task:\n  path: circle\n  start_angle: 1e300\n"), Contains("1000000"));
   CHECK_NOTHROW(parse_text("task:\n  path: circle\n  start_angle: -1e6\n"));

@@ -22,6 +22,9 @@ ConfiguredPaths make_paths(const ExperimentConfig& config) {
   out.owned.push_back(make_path(config.path, config.task, config.plant()));
   out.schedule.push_back({1, out.owned.back().get()});
   for (const PathScheduleEntry& e : config.path_schedule) {
+    // An entry after the last lap never runs: it is validated, but neither built nor tabulated,
+    // so a run's memory grows with the entries it reaches (docs/reliability.md "Limits").
+    if (e.from_iteration > config.iterations) break;
     out.owned.push_back(make_path(e.path, config.task, config.plant()));
     out.schedule.push_back({static_cast<int>(e.from_iteration), out.owned.back().get()});
   }
