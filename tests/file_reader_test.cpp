@@ -70,7 +70,9 @@ TEST_CASE("file reader: reads a pipe to its end (process substitution, /dev/stdi
 }
 
 TEST_CASE("reliability: every read is bounded: /dev/zero and a file over the bound are refused at once", "[reliability][io]") {
-  CHECK_THAT(read_error_of("/dev/zero"), Contains("/dev/zero: cannot read file: more than 1073741824 bytes"));
+  // An endless source: refused once the bound is passed (a 1 MiB bound here; the default 1 GiB
+  // takes seconds of reading to reach, the same code path).
+  CHECK_THROWS_WITH(read_file("/dev/zero", "file", std::size_t{1} << 20), Contains("/dev/zero: cannot read file: more than 1048576 bytes"));
   test::TempDir dir("bounded-read");
   // A sparse file of 1 GiB + 1 byte: refused from its size, before any byte is read.
   const std::string big = dir.file("big.csv");
