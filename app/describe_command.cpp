@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "exit_codes.hpp"
+#include "standard_output.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
 
@@ -27,8 +28,8 @@ std::string limit_text(bool given, double v) { return given ? fmt::format("{:.6g
 
 void print_report(const UrdfArm& arm, const DescribeOptions& o) {
   const int n = arm.joints();
-  fmt::print("robot description: {}\n", arm.source());
-  fmt::print("chain: base '{}' -> tip '{}' (the tool frame), {} movable joints\n", arm.base_link(), arm.tip_link(), n);
+  print_out("robot description: {}\n", arm.source());
+  print_out("chain: base '{}' -> tip '{}' (the tool frame), {} movable joints\n", arm.base_link(), arm.tip_link(), n);
   if (!arm.ignored_links().empty()) {
     std::string ignored;
     double mass = 0.0;
@@ -36,20 +37,20 @@ void print_report(const UrdfArm& arm, const DescribeOptions& o) {
       ignored += fmt::format("{}{} ({:.6g} kg)", ignored.empty() ? "" : ", ", name, kg);
       mass += kg;
     }
-    fmt::print("links not on the chain (ignored, {:.6g} kg in all): {}\n", mass, ignored);
+    print_out("links not on the chain (ignored, {:.6g} kg in all): {}\n", mass, ignored);
   }
-  fmt::print("\njoints (limits as the description gives them; - none):\n");
-  fmt::print("  {:<3} {:<24} {:>12} {:>12} {:>14} {:>12}\n", "#", "joint", "lower", "upper", "velocity", "effort");
+  print_out("\njoints (limits as the description gives them; - none):\n");
+  print_out("  {:<3} {:<24} {:>12} {:>12} {:>14} {:>12}\n", "#", "joint", "lower", "upper", "velocity", "effort");
   const auto& limits = arm.joint_limits();
   for (int i = 0; i < n; ++i) {
     const UrdfArm::JointLimit& l = limits[static_cast<std::size_t>(i)];
-    fmt::print("  {:<3} {:<24} {:>12} {:>12} {:>14} {:>12}\n", i + 1, arm.joint_names()[static_cast<std::size_t>(i)],
+    print_out("  {:<3} {:<24} {:>12} {:>12} {:>14} {:>12}\n", i + 1, arm.joint_names()[static_cast<std::size_t>(i)],
                limit_text(l.position, l.lower), limit_text(l.position, l.upper), limit_text(l.velocity > 0, l.velocity),
                limit_text(l.effort > 0, l.effort));
   }
-  fmt::print("  (rad and rad/s, N m; m and m/s, N for a prismatic joint)\n");
-  fmt::print("\nsegments (inertia about the centre of mass, in the link frame's axes):\n");
-  fmt::print("  {:<24} {:<24} {:>10} {:<32} {:<44} {}\n", "link", "joint above", "mass_kg", "com_m [x, y, z]",
+  print_out("  (rad and rad/s, N m; m and m/s, N for a prismatic joint)\n");
+  print_out("\nsegments (inertia about the centre of mass, in the link frame's axes):\n");
+  print_out("  {:<24} {:<24} {:>10} {:<32} {:<44} {}\n", "link", "joint above", "mass_kg", "com_m [x, y, z]",
              "inertia_kg_m2 [ixx, iyy, izz, ixy, ixz, iyz]", "principal_kg_m2");
   double total = 0.0;  // the segments a joint moves: from the first movable one on
   bool moving = false;
@@ -59,26 +60,26 @@ void print_report(const UrdfArm& arm, const DescribeOptions& o) {
     Eigen::VectorXd six(6);
     six << I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2);
     const Eigen::Vector3d principal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I, Eigen::EigenvaluesOnly).eigenvalues();
-    fmt::print("  {:<24} {:<24} {:>10.6g} {:<32} {:<44} {}\n", s.link, s.joint + (s.movable ? "" : " (fixed)"), s.mass,
+    print_out("  {:<24} {:<24} {:>10.6g} {:<32} {:<44} {}\n", s.link, s.joint + (s.movable ? "" : " (fixed)"), s.mass,
                vec_text(s.com), vec_text(six), vec_text(principal));
     if (moving) total += s.mass;
   }
-  fmt::print("  moving mass {:.6g} kg (the segments before the first movable joint are fixed with the base '{}')\n", total,
+  print_out("  moving mass {:.6g} kg (the segments before the first movable joint are fixed with the base '{}')\n", total,
              arm.base_link());
 
   Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
   for (int i = 0; i < n; ++i) q(i) = o.q[static_cast<std::size_t>(i)];
-  fmt::print("\nat q = {} rad, gravity {:.6g} m/s^2 along the base's -z:\n", vec_text(q), o.gravity);
-  fmt::print("  tool position (base frame) m: {}\n", vec_text(arm.tool_position(q)));
+  print_out("\nat q = {} rad, gravity {:.6g} m/s^2 along the base's -z:\n", vec_text(q), o.gravity);
+  print_out("  tool position (base frame) m: {}\n", vec_text(arm.tool_position(q)));
   // [roll, pitch, yaw] with R = Rz(yaw) Ry(pitch) Rx(roll), as task.placement.tool_orientation.
   const Eigen::Vector3d ypr = arm.tool_pose(q).linear().eulerAngles(2, 1, 0);
-  fmt::print("  tool orientation [roll, pitch, yaw] rad: {}\n", vec_text(Eigen::Vector3d(ypr(2), ypr(1), ypr(0))));
+  print_out("  tool orientation [roll, pitch, yaw] rad: {}\n", vec_text(Eigen::Vector3d(ypr(2), ypr(1), ypr(0))));
   const Eigen::MatrixXd m = arm.mass_matrix(q);
-  fmt::print("  M(q) kg m^2 (rows):\n");
-  for (int r = 0; r < n; ++r) fmt::print("    {}\n", vec_text(m.row(r).transpose()));
+  print_out("  M(q) kg m^2 (rows):\n");
+  for (int r = 0; r < n; ++r) print_out("    {}\n", vec_text(m.row(r).transpose()));
   const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m, Eigen::EigenvaluesOnly).eigenvalues();
-  fmt::print("  eigenvalues of M: {:.6g} ... {:.6g} kg m^2, condition number {:.6g}\n", ev(0), ev(n - 1), ev(n - 1) / ev(0));
-  fmt::print("  gravity torques G(q) N m: {}\n", vec_text(arm.gravity(q)));
+  print_out("  eigenvalues of M: {:.6g} ... {:.6g} kg m^2, condition number {:.6g}\n", ev(0), ev(n - 1), ev(n - 1) / ev(0));
+  print_out("  gravity torques G(q) N m: {}\n", vec_text(arm.gravity(q)));
 }
 
 }  // namespace
@@ -120,13 +121,13 @@ int describe_command(const DescribeOptions& options) {
     if (o.q.empty()) o.q.assign(static_cast<std::size_t>(arm->joints()), 0.0);
     print_report(*arm, o);
   } catch (const ConfigError& e) {
-    std::fprintf(stderr, "fdcmac: error: %s\n", e.what());
+    print_err("fdcmac: error: {}\n", e.what());
     return kExitBadInput;
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "fdcmac: error: %s: out of memory while loading the robot description\n", options.description.c_str());
+    print_err("fdcmac: error: {}: out of memory while loading the robot description\n", options.description);
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "fdcmac: error: %s: %s\n", options.description.c_str(), e.what());
+    print_err("fdcmac: error: {}: {}\n", options.description, e.what());
     return kExitBadInput;
   }
   return kExitOk;

@@ -241,7 +241,7 @@ int slurm_command(const SlurmOptions& options) {
     }
     if (!options.tasks.empty()) check_task_list(options.tasks, options.shards);
   } catch (const ConfigError& e) {
-    fmt::print(stderr, "fdcmac: error: {}\n", e.what());
+    print_err("fdcmac: error: {}\n", e.what());
     return kExitBadInput;
   }
 
@@ -283,7 +283,7 @@ int slurm_command(const SlurmOptions& options) {
     print_out("{}: merge job {}: after job {} ends (afterany) -> {}/sweep.csv, log {}/merge-{}.log\n", sweep.name, merge_job,
               array_job, std::filesystem::absolute(sweep.dir).lexically_normal().string(), scripts.dir, merge_job);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "fdcmac: error: {}\n", e.what());
+    print_err("fdcmac: error: {}\n", e.what());
     return kExitFailure;
   }
   return kExitOk;

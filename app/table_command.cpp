@@ -234,7 +234,7 @@ int table_command(const TableOptions& options) {
     const RunTable t = run_table(options.tree, table);
     text = options.format == "markdown" ? run_table_markdown(t) : run_table_csv(t);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "fdcmac: error: {}\n", e.what());
+    print_err("fdcmac: error: {}\n", e.what());
     return kExitBadInput;
   }
   if (options.out.empty()) {
@@ -245,7 +245,7 @@ int table_command(const TableOptions& options) {
   try {
     write_file_atomically(options.out, text);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "fdcmac: error: {}\n", e.what());
+    print_err("fdcmac: error: {}\n", e.what());
     return kExitFailure;
   }
   return kExitOk;
