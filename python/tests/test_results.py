@@ -43,6 +43,13 @@ def test_loaded_values_are_the_csv_bit_for_bit(rel):
     assert checked > 40
 
 
+def test_the_same_values_as_pandas_round_trip_parsing():
+    import pandas as pd
+    path = os.path.join(THESIS, "method3", "trace.csv")
+    a = pd.read_csv(path, float_precision="round_trip").to_numpy()
+    assert a.tobytes() == fdcmac.read_csv(path).to_numpy(dtype=a.dtype).tobytes()
+
+
 def test_default_pandas_parsing_would_not_be_exact():
     """The reason for round-trip parsing: pandas' default float parser misreads some cells."""
     import pandas as pd
