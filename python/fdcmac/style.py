@@ -242,24 +242,25 @@ def finish(fig, extra=()):
 
 def save(fig, out, quiet=False):
     """Writes out as PNG and PDF (out with either extension, or none), prints both paths unless
-    quiet; returns them. With FDCMAC_FIGURE_CHECK set, a figure with a problem (figcheck) is not
-    written: raises DataError naming the problems."""
+    quiet; returns them. With FDCMAC_FIGURE_CHECK set, a figure with a problem (figcheck) is
+    removed again: raises DataError naming the problems."""
     from . import figcheck
     from .results import DataError
     base, ext = os.path.splitext(out)
     if ext.lower() not in (".png", ".pdf"):
         base = out
-    if CHECK:
-        found = figcheck.problems(fig)
-        if found:
-            plt.close(fig)
-            raise DataError(f"{base}: figure check: " + "; ".join(found))
     os.makedirs(os.path.dirname(base) or ".", exist_ok=True)
     paths = [base + ".png", base + ".pdf"]
     fig.savefig(paths[0], dpi=DPI)
     fig.set_layout_engine("none")  # keep the layout just computed: the PDF needs no second pass
-    fig.savefig(paths[1], metadata={"CreationDate": None})
+    fig.savefig(paths[1], metadata={"CreationDate": None})  # no date: the same figure, the same bytes
+    # checked as written (the check draws again, so it comes last: the files do not depend on it)
+    found = figcheck.problems(fig) if CHECK else []
     plt.close(fig)
+    if found:
+        for p in paths:
+            os.remove(p)
+        raise DataError(f"{base}: figure check: " + "; ".join(found))
     if not quiet:
         print("\n".join(paths))
     return paths

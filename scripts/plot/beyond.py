@@ -51,8 +51,9 @@ OTHER_ARMS_KEYS = ("arm.payload", "controller.type", "controller.gain", "control
 
 def hardest(sweep, key):
     """The runs at the last value of the swept key (the hardest setting of each study)."""
-    last = cell_text(sweep.table[key].iloc[len(sweep.table) - 1])
-    return last, [r for r in sweep.runs() if r.swept[key] == last]
+    column = sweep.table[key]
+    last = cell_text(column.iloc[len(sweep.table) - 1])
+    return last, [sweep.run(i) for i in range(len(sweep.table)) if cell_text(column.iloc[i]) == last]
 
 
 GENERALIZATION = ("f_generalization", "f_generalization_payload")
