@@ -2,8 +2,9 @@
 // fdcmac program: they write every thesis and beyond figure as a non-empty PNG and PDF, and each
 // plot script draws an n-joint arm, all under the figure check (FDCMAC_FIGURE_CHECK=1: a text
 // leaving the figure or overlapping another panel, a panel without data, an axis without a label
-// and unit, or any matplotlib warning fails the script). Needs python3-matplotlib, -numpy,
-// -pandas, -scipy (scripts/setup installs them).
+// and unit, or any matplotlib warning fails the script). The check draws each figure once more:
+// the five cases took 62 CPU s (121 s wall at load 20; the six-joint case 19 s of it, the
+// contact sheet 6 s). Needs python3-matplotlib, -numpy, -pandas, -scipy (scripts/setup installs them).
 #include <catch2/catch.hpp>
 
 #include <filesystem>
