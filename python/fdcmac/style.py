@@ -196,15 +196,27 @@ def set_scales(panels, yscale="auto"):
     log when every panel's values are >= 0 with a positive part and some panel's span more than
     a factor 30. On a log axis of a time trace (>= 200 values) the bottom leaves out the tail of
     near-zero samples (e.g. the zero error at t = 0). Returns the scale."""
+    scales = [yscale] * len(panels)
     if yscale == "auto":
         choices = [choose_scale(arrays) for _, arrays in panels]
         values = [np.concatenate([np.ravel(np.asarray(a, dtype=float)) for a in arrays] or [np.zeros(0)])
                   for _, arrays in panels]
-        all_positive = all(len(v[np.isfinite(v)]) and (v[np.isfinite(v)] >= 0).all()
-                           and (v[np.isfinite(v)] > 0).any() for v in values)
-        yscale = "log" if all_positive and "log" in choices else "linear"
-    if yscale == "log":
-        for ax, arrays in panels:
+        positive = all(len(v[np.isfinite(v)]) and (v[np.isfinite(v)] > 0).all() for v in values)
+        if "log" not in choices:
+            scales = ["linear"] * len(panels)
+        elif positive:  # every value can be drawn on a log axis: all panels log
+            scales = ["log"] * len(panels)
+        else:  # zeros or negative values in some panel: each panel its own, and the figure says so
+            scales = choices
+            if len(set(choices)) > 1 and panels:
+                fig = panels[0][0].figure
+                if fig._suptitle is not None:
+                    fig._suptitle.set_text(fig._suptitle.get_text() +
+                                           "\n(y axes: log where the values span more than a factor 30, "
+                                           "linear where they hold zeros or less)")
+        yscale = "log" if "log" in scales else "linear"
+    for (ax, arrays), scale in zip(panels, scales):
+        if scale == "log":
             v = np.concatenate([np.ravel(np.asarray(a, dtype=float)) for a in arrays] or [np.zeros(0)])
             pos = v[np.isfinite(v) & (v > 0)]
             if not len(pos):

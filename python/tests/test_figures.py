@@ -106,8 +106,13 @@ def test_one_scale_type_across_panels():
     wide, narrow = np.logspace(-6, 0, 50), np.linspace(1, 2, 50)
     style.set_scales([(axes[0][0], [wide]), (axes[0][1], [narrow])])
     assert axes[0][0].get_yscale() == axes[0][1].get_yscale() == "log"
+    # negative values cannot be drawn on a log axis: each panel its own scale, and the title says so
     fig, axes = style.figure(1, 2, "scales", (3, 2), legend=False)
-    style.set_scales([(axes[0][0], [wide]), (axes[0][1], [narrow - 1.5])])  # negative values: linear
+    style.set_scales([(axes[0][0], [wide]), (axes[0][1], [narrow - 1.5])])
+    assert (axes[0][0].get_yscale(), axes[0][1].get_yscale()) == ("log", "linear")
+    assert "log where the values span more than a factor 30" in fig._suptitle.get_text()
+    fig, axes = style.figure(1, 2, "scales", (3, 2), legend=False)
+    style.set_scales([(axes[0][0], [narrow]), (axes[0][1], [narrow - 1.5])])  # no wide span: linear
     assert axes[0][0].get_yscale() == axes[0][1].get_yscale() == "linear"
 
 
