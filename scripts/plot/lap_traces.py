@@ -32,9 +32,9 @@ def plot(runs, column, laps=(1, -1), title=None, yscale="auto", stack=False):
         for col, (lap, rows) in enumerate(run_laps[: len(lap_numbers)]):
             ax = axes[row][col]
             values.setdefault(ax, []).append(rows[column])
-            if lap != lap_numbers[col]:
-                line["label"] += f" (lap {lap})"
-            ax.plot(rows["lap_time_s"], rows[column], linestyle=style.MEASURED, **line)
+            label = line["label"] + ("" if lap == lap_numbers[col] else f" (lap {lap})")
+            ax.plot(rows["lap_time_s"], rows[column], linestyle=style.MEASURED,
+                    **dict(line, label=label))
             if stack and len(runs) > 1:
                 ax.set_title(f"lap (iteration) {lap_numbers[col]}: {styles[k]['label']}", fontsize=8)
         axes[row][0].set_ylabel(labels.column_label(column))
