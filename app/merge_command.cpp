@@ -81,8 +81,8 @@ int merge_command(const MergeOptions& options) {
       write_file_atomically(csv.string(), table.csv);
       write_sweep_summary(dir, plan, table.csv);
       if (!options.quiet) {
-        print_out("{}: {} runs: {} ok, {} diverged, {} missing, {} stale -> {}\n", plan.name, plan.runs.size(), table.ok,
-                   table.diverged, table.missing.size(), table.stale.size(), csv.string());
+        print_out("{}: {} runs: {} ok, {} diverged, {} failed, {} missing, {} stale -> {}\n", plan.name, plan.runs.size(),
+                   table.ok, table.diverged, table.failed, table.missing.size(), table.stale.size(), csv.string());
       }
     } catch (const std::exception& e) {
       fmt::print(stderr, "fdcmac: error: {}: {}\n", dir, e.what());

@@ -1,12 +1,14 @@
 #include "run_command.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <vector>
 
 #include <fmt/format.h>
 #include <sched.h>
@@ -120,11 +122,31 @@ void print_run_line(const ExperimentConfig& config, const std::string& dir, cons
   const Table& it = o.iterations;
   const RunStatus& st = o.status;
   const std::size_t last = it.rows() - 1;
-  print_out("{}: {}, {} laps, last lap rms q err [{:.4g}, {:.4g}] rad, max pos err {:.4g} m, {:.3f} s -> {}\n",
-             config.name,
-             st.diverged ? fmt::format("DIVERGED in lap {} at t = {} s ({})", st.iteration, st.t, st.reason) : "ok",
-             it.rows(), it.at(last, it.column("rms_q_err_1_rad")), it.at(last, it.column("rms_q_err_2_rad")),
-             it.at(last, it.column("max_pos_err_m")), o.wall_time_s, dir);
+  // Every joint's last-lap RMS error: all of them on two joints, the worst and the count beyond.
+  std::vector<double> joint_errors;
+  for (int j = 1; it.column(fmt::format("rms_q_err_{}_rad", j)) < it.columns.size(); ++j) {
+    joint_errors.push_back(it.at(last, it.column(fmt::format("rms_q_err_{}_rad", j))));
+  }
+  std::string joints;
+  if (joint_errors.size() <= 2) {
+    joints = fmt::format("[{:.4g}] rad", fmt::join(joint_errors, ", "));
+  } else {
+    // The first worst joint; a NaN error is the worst.
+    std::size_t worst = 0;
+    for (std::size_t j = 1; j < joint_errors.size(); ++j) {
+      if (!(joint_errors[j] <= joint_errors[worst]) && !std::isnan(joint_errors[worst])) worst = j;
+    }
+    joints = fmt::format("worst {:.4g} rad (joint {} of {})", joint_errors[worst], worst + 1, joint_errors.size());
+  }
+  std::string status = "ok";
+  if (st.diverged) {
+    status = fmt::format("DIVERGED in lap {} at t = {} s ({})", st.iteration, st.t, st.reason);
+  } else if (o.failure) {
+    status = fmt::format("FAILED: lap {} rms pos err {:.4g} m > sim.fail_error {:.4g} m", o.failure->iteration,
+                         o.failure->rms_pos_err, o.failure->bound);
+  }
+  print_out("{}: {}, {} laps, last lap rms q err {}, max pos err {:.4g} m, {:.3f} s -> {}\n", config.name, status,
+             it.rows(), joints, it.at(last, it.column("max_pos_err_m")), o.wall_time_s, dir);
 }
 
 // "planning <path>: k/N runs validated" on stderr while a large sweep is expanded, at most a
@@ -293,9 +315,9 @@ int run_command(const RunOptions& options) {
       write_file_atomically((fs::path(p.dir) / sweep_provenance_name(shard)).string(),
                             sweep_provenance_json(invocation, wall, ran, skipped));
       if (!options.quiet) {
-        print_out("{}: {}{} runs: {} ok, {} diverged ({} run now, {} skipped as complete) -> {}\n", p.name,
+        print_out("{}: {}{} runs: {} ok, {} diverged, {} failed ({} run now, {} skipped as complete) -> {}\n", p.name,
                    shard ? fmt::format("shard {}/{}, {} of ", shard->index, shard->count, indices.size()) : "sweep of ",
-                   p.run_count, table.ok, table.diverged, ran.size(), skipped.size(), csv.string());
+                   p.run_count, table.ok, table.diverged, table.failed, ran.size(), skipped.size(), csv.string());
       }
     }
   } catch (const std::exception& e) {

@@ -19,7 +19,7 @@ void add_summarize_command(CLI::App& app, SummarizeOptions& options) {
       "summarize", "Mean, std, min, max and 95 % Student t CI of every final-lap metric per group of a sweep's runs");
   cmd->footer(
       "Groups: the runs of sweep.csv that differ only in replicate and seed (default), or that share the values of\n"
-      "the --by keys. Per group: runs, ok, diverged, and mean_M, std_M (sample), min_M, max_M, ci95_lo_M,\n"
+      "the --by keys. Per group: runs, ok, diverged, failed, and mean_M, std_M (sample), min_M, max_M, ci95_lo_M,\n"
       "ci95_hi_M (mean +- t(0.975, n-1) std / sqrt(n)) of each metric M over the ok runs (docs/outputs.md).");
   cmd->add_option("dir", options.dir, "A sweep directory <out>/<name> (sweep-plan.yaml and sweep.csv)")
       ->required()

@@ -89,6 +89,9 @@ def tau_rms(row):
 
 
 def cell(row, metric):
+    """The metric of an ok run; a failed run's (it completed, off its path) marked so; "diverged"."""
+    if row["status"] == "failed":
+        return f"failed: {metric(row)}"
     if row["status"] != "ok":
         return "diverged"
     return metric(row)
@@ -222,7 +225,7 @@ def study_section(results, name, title, param_text, unit):
     def table(caption, metric):
         def text(v, x):
             r = by.get((v, x))
-            return "" if r is None else (cell(r, metric) if r["status"] == "ok" else "diverged")
+            return "" if r is None else cell(r, metric)
         out.extend(variant_table(caption, param_text, unit, values, variants, text))
 
     table("Max end-effector position error in the last lap, mm", lambda r: fmt(num(r["max_pos_err_m"]), 1e3))
@@ -385,7 +388,11 @@ def other_arm_variant(row):
 
 def divergence_text(results, name, row):
     with open(os.path.join(results, name, row["run_dir"], "summary.json")) as f:
-        d = json.load(f).get("divergence") or {}
+        summary = json.load(f)
+    d = summary.get("divergence") or {}
+    if summary.get("status") == "failed":
+        e = summary.get("failure") or {}
+        return f"failed (RMS {fmt(e.get('rms_pos_err_m', math.nan), 1e3)} > {fmt(e.get('fail_error_m', math.nan), 1e3)})"
     return f"diverged (lap {d.get('iteration', '?')}, t = {d.get('t_s', math.nan):.3g} s)" if d else "diverged"
 
 

@@ -345,6 +345,8 @@ def diverged(run_dir):
         summary = json.load(f)
     if summary["status"] == "ok":
         return None
+    if summary["status"] == "failed":  # completed, but off its path (docs/outputs.md, Status)
+        return f"failed: last-lap RMS position error {summary['failure']['rms_pos_err_m']:.3g} m"
     return f"diverged in lap {summary['iterations_recorded']}"
 
 

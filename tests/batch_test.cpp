@@ -163,7 +163,7 @@ TEST_CASE("batch: -j 1 and -j 2 give byte-identical outputs, and a run depends o
   const auto one = f.run("j1", "-j 1");
   INFO(one.output);
   REQUIRE(one.status == 0);
-  CHECK_THAT(one.output, Contains("sw: sweep of 12 runs: 12 ok, 0 diverged (12 run now, 0 skipped as complete)"));
+  CHECK_THAT(one.output, Contains("sw: sweep of 12 runs: 12 ok, 0 diverged, 0 failed (12 run now, 0 skipped as complete)"));
   const auto two = f.run("j2", "-j 2");
   INFO(two.output);
   REQUIRE(two.status == 0);
@@ -266,7 +266,7 @@ TEST_CASE("batch: --resume after a simulated interruption reruns only the incomp
   const auto r = f.run("out", "-j 2 --resume");
   INFO(r.output);
   REQUIRE(r.status == 0);
-  CHECK_THAT(r.output, Contains("12 ok, 0 diverged (3 run now, 9 skipped as complete)"));
+  CHECK_THAT(r.output, Contains("12 ok, 0 diverged, 0 failed (3 run now, 9 skipped as complete)"));
   const auto after = test::tree(sd, false);
   for (const auto& [path, text] : before) {
     if (fs::path(path).filename() != "summary.json") continue;
@@ -336,7 +336,7 @@ TEST_CASE("batch: shards run separately are disjoint and covering, and merge reb
   const auto m = test::run_cli("merge " + shell_quoted(sd), f.dir);
   INFO(m.output);
   REQUIRE(m.status == 0);
-  CHECK_THAT(m.output, Contains("sw: 12 runs: 12 ok, 0 diverged, 0 missing, 0 stale"));
+  CHECK_THAT(m.output, Contains("sw: 12 runs: 12 ok, 0 diverged, 0 failed, 0 missing, 0 stale"));
   CHECK(test::read_text((sd / "sweep.csv").string()) == test::read_text((f.sweep_dir("ref") / "sweep.csv").string()));
   // The merge also equals the single process's when run on the single process's directory.
   const std::string ref_csv = test::read_text((f.sweep_dir("ref") / "sweep.csv").string());

@@ -81,14 +81,20 @@ void cjr_check_consistency(const CartesianJointReference& ref, const fdcmac::Arm
   CHECK((pose.translation() - ref.cartesian(t).p).norm() < 1e-10);
   if (tool != nullptr) CHECK(Eigen::AngleAxisd(*tool * pose.linear().transpose()).angle() < 1e-10);
   // The Cartesian velocity and acceleration: J q̇ = [ṗ; 0], J q̈ + J̇ q̇ = [p̈; 0] in the task rows.
+  // Exact IKs (planar, six joints): to rounding. The redundant reference is one integrated
+  // trajectory whose task error e the feedback holds at the RK4 error, ~1e-11 m: J q̇ − ẋ = −ė
+  // and J q̈ + J̇ q̇ − ẍ = −ë then measure up to 1.2e-9 m/s and 8.7e-8 m/s² (the circle below),
+  // so 1e-8 and 1e-6 there.
+  const bool redundant = ref.ik() == CartesianJointReference::Ik::redundant;
+  const double v_bound = redundant ? 1e-8 : 1e-12, a_bound = redundant ? 1e-6 : 1e-11;
   const fdcmac::PlacedPoint x = ref.cartesian(t);
   const VecX v = arm.jacobian(r.q) * r.dq;
   const VecX acc = arm.jacobian(r.q) * r.ddq + arm.jacobian_dot_times_dq(r.q, r.dq);
-  CHECK((v.head<3>() - x.dp).norm() < 1e-12);
-  CHECK((acc.head<3>() - x.ddp).norm() < 1e-11);
+  CHECK((v.head<3>() - x.dp).norm() < v_bound);
+  CHECK((acc.head<3>() - x.ddp).norm() < a_bound);
   if (tool != nullptr) {
-    CHECK(v.tail<3>().norm() < 1e-12);
-    CHECK(acc.tail<3>().norm() < 1e-11);
+    CHECK(v.tail<3>().norm() < v_bound);
+    CHECK(acc.tail<3>().norm() < a_bound);
   }
 }
 
@@ -244,4 +250,96 @@ TEST_CASE("Unreachable, singular, off-plane and winding paths are refused at the
                     Contains("at t = 0 s") && Contains("the IK did not converge"));
   ur5_far.start.pop_back();
   CHECK_THROWS_AS(CartesianJointReference(*ur5, cjr_square(at_origin), ur5_far, limits, 1e-3), std::invalid_argument);
+}
+
+namespace {
+
+// The Panda-like seven-joint arm of tests/data (its header: the Panda's kinematic chain, made-up
+// inertias), at the Panda's "ready" pose, whose tool points down (roll π, yaw −π/4).
+std::unique_ptr<fdcmac::UrdfArm> cjr_seven() {
+  return fdcmac::UrdfArm::from_file(std::string(FDCMAC_SOURCE_DIR) + "/tests/data/panda_like_7dof.urdf", Eigen::Vector3d::Zero());
+}
+
+PathPlacement cjr_seven_vertical() {
+  PathPlacement p;
+  p.origin = {0.3, 0.0, 0.5};
+  p.rotation = {fdcmac::kPi / 2, 0, 0};  // the path's plane is the base's x–z plane: vertical
+  p.tool_orientation = {fdcmac::kPi, 0, -fdcmac::kPi / 4};
+  p.start = {0, -fdcmac::kPi / 4, 0, -3 * fdcmac::kPi / 4, 0, fdcmac::kPi / 2, fdcmac::kPi / 4};
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("Seven joints: a circle in a vertical plane by the redundant IK, on the path, consistent and bounded",
+          "[cartesian_joint_reference]") {
+  const auto arm = cjr_seven();
+  const PathPlacement p = cjr_seven_vertical();
+  const double period = 6.0, dt = 1e-3;
+  const CartesianJointReference ref(*arm, cjr_circle({0, 0}, 0.1, period), p, fdcmac::PathLimits{}, dt);
+  REQUIRE(ref.ik() == CartesianJointReference::Ik::redundant);
+  REQUIRE(ref.samples() == 6000);
+  CHECK(ref.settling_laps() >= 1);
+  CHECK(ref.settling_laps() < 30);
+  const Eigen::Matrix3d tool = fdcmac::rpy_rotation(p.tool_orientation);
+  // Off the samples (RK4 from the nearest one) and on them: finite differences, FK, J q̇ = ẋ.
+  for (double t : {0.3, 1.7, 3.00005, 4.2, 5.9}) cjr_check_consistency(ref, *arm, t, &tool);
+  // Every sample on the path to 1e-9 m and on the tool orientation; the self-motion bounded and
+  // the lap repeating, walked at the plant step over 50 laps.
+  const VecX posture = Eigen::Map<const VecX>(p.start.data(), 7);
+  double worst_fk = 0.0, worst_posture = 0.0, worst_step = 0.0;
+  VecX previous = ref.at(0.0).q;
+  for (std::int64_t k = 1; k <= 50 * 6000; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    const fdcmac::JointReferenceN r = ref.at(t);
+    worst_step = std::max(worst_step, (r.q - previous).cwiseAbs().maxCoeff());
+    previous = r.q;
+    worst_posture = std::max(worst_posture, (r.q - posture).cwiseAbs().maxCoeff());
+    if (k <= 6000) worst_fk = std::max(worst_fk, (arm->tool_pose(r.q).translation() - ref.cartesian(t).p).norm());
+  }
+  CAPTURE(worst_fk, worst_posture, worst_step);
+  CHECK(worst_fk < 1e-9);
+  // The circle (0.2 m across) needs the joints to move by tenths of a radian about the posture.
+  CHECK(worst_posture < 1.0);
+  // No jump at the lap's end either: a step is |q̇|·dt ≲ 1e-3 rad.
+  CHECK(worst_step < 2e-3);
+}
+
+TEST_CASE("Seven joints: the self-motion is pulled toward task.placement.posture", "[cartesian_joint_reference]") {
+  const auto arm = cjr_seven();
+  PathPlacement p = cjr_seven_vertical();
+  const auto mean_distance = [&](const CartesianJointReference& ref, const VecX& to) {
+    double sum = 0.0;
+    for (int k = 0; k < 60; ++k) sum += std::abs(ref.at(k * 0.1).q(2) - to(2));
+    return sum / 60.0;
+  };
+  const VecX start = Eigen::Map<const VecX>(p.start.data(), 7);
+  const CartesianJointReference near_start(*arm, cjr_circle({0, 0}, 0.1, 6.0), p, fdcmac::PathLimits{}, 1e-3);
+  // Joint 3 (the Panda's elbow roll) 0.4 rad away: the self-motion follows it there.
+  p.posture = p.start;
+  p.posture[2] = 0.4;
+  const VecX posture = Eigen::Map<const VecX>(p.posture.data(), 7);
+  const CartesianJointReference pulled(*arm, cjr_circle({0, 0}, 0.1, 6.0), p, fdcmac::PathLimits{}, 1e-3);
+  // The self-motion is one direction here (7 − 6): joint 3 cannot reach 0.4 rad alone without
+  // the others leaving their posture, so the pull balances them: measured 0.27 of 0.4 rad left.
+  CAPTURE(mean_distance(near_start, posture), mean_distance(pulled, posture));
+  CHECK(mean_distance(pulled, posture) < 0.75 * mean_distance(near_start, posture));
+  CHECK(mean_distance(near_start, start) < 0.1);
+}
+
+TEST_CASE("Branch checks: a start far from the lap's, and the message of an arm without an IK", "[cartesian_joint_reference]") {
+  const auto ur5 = cjr_arm("ur5.urdf");
+  PathPlacement p;
+  p.origin = {-0.49, -0.11, 0.35};
+  p.tool_orientation = {fdcmac::kPi, 0, fdcmac::kPi / 2};
+  // The UR home pose with the wrist-1 joint a full turn off: the IK lands a turn away from it.
+  p.start = {0, -fdcmac::kPi / 2, fdcmac::kPi / 2, -fdcmac::kPi / 2, -fdcmac::kPi / 2, 0};
+  fdcmac::SquareTaskParams square;
+  square.center = {0, 0};
+  CHECK_NOTHROW(CartesianJointReference(*ur5, cjr_square(square), p, fdcmac::PathLimits{}, 1e-3));
+  // A start guess 1.2 rad off on the shoulder: DLS still lands on the same solution family,
+  // but the lap's first sample is then more than π/4 from the start the user wrote.
+  p.start[0] = 1.2;
+  CHECK_THROWS_WITH(CartesianJointReference(*ur5, cjr_square(square), p, fdcmac::PathLimits{}, 1e-3),
+                    Contains("at t = 0 s: the lap starts far from task.placement.start: joint 1 at") && Contains("start 1.2 rad"));
 }

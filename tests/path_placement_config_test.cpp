@@ -117,7 +117,7 @@ TEST_CASE("bad placements and untrackable paths are refused at load with the key
           "task.placement.ik_tolerance: expected a tolerance > 0");
   refuses("arm: {description: ../robots/three_link_planar.urdf}\ntask: {path: square, center: [0.55, 0.45], "
           "placement: {tool_orientation: [0.2, 0, 0]}}\n",
-          "task.placement: CartesianJointReference: a planar arm holds its tool turned about z only");
+          "task.placement: a planar arm holds its tool turned about z only");
   // The square at the thesis's centre (0, 1.2) is beyond the three-link arm's 1.2 m reach.
   refuses("arm: {description: ../robots/three_link_planar.urdf}\ntask: {path: square}\n",
           "task.path: the square path is not trackable by " + std::string(FDCMAC_SOURCE_DIR) +
@@ -149,4 +149,61 @@ TEST_CASE("Computed torque with the real model tracks the example squares to mic
       CHECK(worst < 1e-5);  // measured 0.44 µm (three-link), 5.1 µm (UR5, gravity, gain 200)
     }
   }
+}
+
+namespace {
+
+// A four-joint spatial arm (the first four joints of tests/data/panda_like_7dof.urdf): no IK here.
+const char* const kFourJoints = R"(<?xml version="1.0"?>
+<robot name="four">
+  <link name="base"/>
+  <joint name="j1" type="continuous"><parent link="base"/><child link="l1"/><origin xyz="0 0 0.333"/><axis xyz="0 0 1"/></joint>
+  <link name="l1"><inertial><mass value="3"/><inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="j2" type="continuous"><parent link="l1"/><child link="l2"/><origin rpy="-1.5707963267948966 0 0"/><axis xyz="0 0 1"/></joint>
+  <link name="l2"><inertial><mass value="3"/><inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="j3" type="continuous"><parent link="l2"/><child link="l3"/><origin xyz="0 -0.316 0" rpy="1.5707963267948966 0 0"/><axis xyz="0 0 1"/></joint>
+  <link name="l3"><inertial><mass value="2"/><inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="j4" type="continuous"><parent link="l3"/><child link="l4"/><origin xyz="0.0825 0 0" rpy="1.5707963267948966 0 0"/><axis xyz="0 0 1"/></joint>
+  <link name="l4"><inertial><origin xyz="0 0.2 0"/><mass value="2"/><inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.01"/></inertial></link>
+</robot>
+)";
+
+const std::string kSeven = "arm: {description: ../../tests/data/panda_like_7dof.urdf}\ncontroller: {type: computed_torque, gain: 5}\n";
+const std::string kSevenCircle =
+    "task:\n  path: circle\n  center: [0, 0]\n  radius: 0.1\n  period: 6\n  placement:\n"
+    "    origin: [0.3, 0, 0.5]\n    rotation: [1.5707963267948966, 0, 0]\n"
+    "    tool_orientation: [3.141592653589793, 0, -0.7853981633974483]\n"
+    "    start: [0, -0.7853981633974483, 0, -2.356194490192345, 0, 1.5707963267948966, 0.7853981633974483]\n";
+
+}  // namespace
+
+TEST_CASE("redundant arms: a 7-joint Cartesian path loads, and the messages say what each IK takes", "[path_placement_config]") {
+  const ExperimentConfig c = placement_parse(kSeven + kSevenCircle);
+  REQUIRE(c.cartesian.given);
+  CHECK(c.cartesian.placement.posture == c.cartesian.placement.start);  // posture defaults to start
+  const std::string yaml = fdcmac::to_yaml(c);
+  CHECK_THAT(yaml, Contains("    posture: [0, -0.7853981633974483, 0, -2.356194490192345, 0, 1.5707963267948966, 0.7853981633974483]\n"));
+  const auto error_of = [](const std::string& text) { return fdcmac::test::config_error_of([&] { placement_parse(text); }); };
+  CHECK_THAT(error_of(kSeven + kSevenCircle + "    elbow: positive\n"),
+             Contains("task.placement.elbow: expected no elbow on a 7-joint arm: the analytic IK of planar arms of 2 or 3 "
+                      "joints takes `elbow`, the numerical IK of arms of 6 joints or more takes `start`, and beyond 6 joints "
+                      "`posture`"));
+  CHECK_THAT(error_of(kSeven + kSevenCircle + "    posture: [0, 0, 0]\n"),
+             Contains("inline.yaml:13:14: task.placement.posture: expected a list of 7 numbers"));
+  CHECK_THAT(error_of(kUr5 + "task: {path: square, placement: {posture: [0, 0, 0, 0, 0, 0], start: [0, 0, 0, 0, 0, 0]}}\n"),
+             Contains("task.placement.posture: expected no posture on a 6-joint arm: it has no self-motion"));
+  // An arm with no IK: the message lists what is supported, and names no internal class.
+  const fdcmac::test::TempDir tmp("four-joints");
+  fdcmac::test::write_text(tmp.file("four.urdf"), kFourJoints);
+  const std::string four = fdcmac::test::config_error_of([&] {
+    fdcmac::parse_experiment(fdcmac::YamlDocument::from_string("arm: {description: four.urdf}\ncontroller: {type: computed_torque}\n"
+                                                               "task: {path: square, center: [0, 0], placement: {origin: [0.4, 0, 0.4]}}\n",
+                                                               tmp.file("four.yaml")),
+                             "four");
+  });
+  CHECK_THAT(four, Contains("four.yaml:3:") && Contains("task.placement: no IK for ") && Contains("(4 joints, ") &&
+                       Contains("Cartesian paths are supported on planar arms of 2 or 3 revolute joints about the base's z "
+                                "(analytic IK) and on arms of 6 joints or more") &&
+                       Contains("give this arm a joint_task instead"));
+  CHECK_THAT(four, !Contains("CartesianJointReference"));
 }

@@ -104,7 +104,7 @@ TEST_CASE("run directory: a run is complete only if its files parse and match it
   }
   SECTION("summary.json with an unknown status") {
     w.replace(kSummaryFile, "\"status\": \"ok\"", "\"status\": \"fine\"");
-    expected_problem = "summary.json: status is neither ok nor diverged";
+    expected_problem = "summary.json: status is none of ok, diverged, failed";
   }
   const RunCheck c = check_run(w.run, w.hash);
   CHECK(c.state == RunState::missing);

@@ -2,6 +2,8 @@
 # vertical arm (gravity), joint friction, a band-limited random torque, sensor noise, torque
 # limits, and a 0.5 kg payload picked up at the second corner and dropped at the fourth from lap
 # 3 on. The controller's model knows gravity but not the payload, the friction or the rest.
+# Method 3 does not hold this arm up: the run ends with status `failed` (its last lap about 2.8 m
+# RMS off the square, above sim.fail_error, half the 2 m reach; docs/outputs.md "Status").
 #   fdcmac run configs/examples/vertical_arm_with_everything.yaml
 #   fdcmac run configs/examples/vertical_arm_with_everything.yaml --set controller.type=slotine_li
 name: vertical_arm_with_everything

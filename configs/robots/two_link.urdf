@@ -1,8 +1,9 @@
 <?xml version="1.0"?>
 <!-- The thesis's two-link planar arm (SPEC §1, thesis Table 4.2): L1 = L2 = 1 m, point masses
      m1 = m2 = 0.6 kg at the far end of each link, no link inertia. Both joints rotate about z;
-     the arm moves in the x-y plane (give gravity along -y for the vertical arm, as the closed
-     form does). A link's <inertial> origin is relative to its own link frame, which sits at the
+     the arm moves in the x-y plane: for the vertical arm give plant.gravity: [0, -9.81, 0]
+     (along -y, as the closed form's number g does; a number with this file is along -z, normal
+     to the plane, and exerts no torque). A link's <inertial> origin is relative to its own link frame, which sits at the
      joint it turns on: the mass at the end of link i is at (Li, 0, 0). The tool frame is the tip
      of link 2. Must agree with the closed form (model/arm.hpp) to 1e-12 (tests/urdf_arm_test.cpp). -->
 <robot name="two_link">

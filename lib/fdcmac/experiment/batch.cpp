@@ -95,6 +95,7 @@ BatchReport run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
           write_run(job.dir, job.config, result, options.invocation);
           outcome.state = JobState::done;
           outcome.status = result.simulation.status;
+          outcome.failure = result.failure;
           outcome.iterations = std::move(result.simulation.iterations);
           outcome.plant_steps = result.simulation.plant_steps;
           outcome.control_steps = result.simulation.control_steps;

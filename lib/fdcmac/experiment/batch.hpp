@@ -39,6 +39,7 @@ enum class JobState { not_started, skipped, done, failed };
 struct JobOutcome {
   JobState state = JobState::not_started;
   RunStatus status;
+  std::optional<TrackingFailure> failure;  // done jobs: completed but not tracking (status failed)
   Table iterations;                // done jobs only
   std::int64_t plant_steps = 0;    // done jobs only
   std::int64_t control_steps = 0;  // done jobs only

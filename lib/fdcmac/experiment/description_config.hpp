@@ -5,8 +5,9 @@
 // and `joint_task:` (the joint-space reference, read only with a description). Each key is
 // declared once here (reading, resolved YAML, docs/config.md); nothing is written for a config
 // without a description, so the two-link configs' resolved YAML is unchanged.
-// Gravity (`plant.gravity`, m/s²) acts along the base's −z (the URDF convention, z up): a
-// planar arm in the x–y plane is then horizontal, as the thesis's.
+// Gravity (`plant.gravity`, m/s², model/plant_config.hpp) is a base-frame vector, or a number g
+// along the base's −z (the URDF convention, z up: a planar arm in the x–y plane is then
+// horizontal, as the thesis's).
 #pragma once
 
 #include <string>

@@ -13,6 +13,8 @@
 #include "fdcmac/experiment/run_directory.hpp"
 #include "fdcmac/io/csv.hpp"
 #include "fdcmac/io/json.hpp"
+#include "fdcmac/model/arm_reach.hpp"
+#include "fdcmac/model/two_link_dynamics.hpp"
 
 namespace fdcmac {
 
@@ -48,6 +50,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config) {
   std::unique_ptr<Controller> controller = make_controller(config);
   ExperimentResult result;
   result.simulation = simulate(plant, paths.schedule, *controller, simulation_options(config));
+  result.failure = tracking_failure(result.simulation, fail_error_bound(config.sim.fail_error, arm_reach(TwoLinkDynamics(config.plant()))));
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.started_utc = started_utc;
   return result;
@@ -62,9 +65,14 @@ std::string summary_json(const ExperimentConfig& config, const ExperimentResult&
   s["fdcmac_version"] = FDCMAC_VERSION;
   s["name"] = config.name;
   s["config_hash"] = config_hash(config);
-  s["status"] = st.diverged ? "diverged" : "ok";
+  s["status"] = status_name(st, result.failure);
   s["divergence"] = nullptr;
   if (st.diverged) s["divergence"] = Json{{"iteration", st.iteration}, {"t_s", st.t}, {"reason", st.reason}};
+  // Only a failed run has the key, so the summaries of the other runs are as before.
+  if (result.failure) {
+    const TrackingFailure& f = *result.failure;
+    s["failure"] = Json{{"iteration", f.iteration}, {"rms_pos_err_m", f.rms_pos_err}, {"fail_error_m", f.bound}};
+  }
   s["iterations_recorded"] = sim.iterations.rows();
   s["plant_steps"] = sim.plant_steps;
   s["control_steps"] = sim.control_steps;
@@ -75,7 +83,7 @@ std::string summary_json(const ExperimentConfig& config, const ExperimentResult&
   }
   // The only field that differs between two runs of the same config on the same build.
   s["wall_time_s"] = result.wall_time_s;
-  return to_json_text(s, {"divergence"});
+  return to_json_text(s, {"divergence", "failure"});
 }
 
 void write_run(const std::string& run_dir, const ExperimentConfig& config, const ExperimentResult& result,

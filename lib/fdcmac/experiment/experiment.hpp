@@ -2,22 +2,26 @@
 // (experiment/run_directory.hpp: config.yaml, iterations.csv, trace.csv, provenance.json,
 // summary.json). Each file
 // is written atomically, summary.json last. A diverged run is a result (status "diverged"), not
-// an error.
+// an error; so is one that completes without following its path (status "failed",
+// experiment/tracking_failure.hpp).
 #pragma once
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 #include <string>
 
 #include "fdcmac/experiment/experiment_config.hpp"
 #include "fdcmac/experiment/provenance.hpp"
+#include "fdcmac/experiment/tracking_failure.hpp"
 #include "fdcmac/sim/simulator.hpp"
 
 namespace fdcmac {
 
 struct ExperimentResult {
   SimulationResult simulation;
+  std::optional<TrackingFailure> failure;  // completed, but the last lap exceeds sim.fail_error
   double wall_time_s = 0.0;
   std::string started_utc;  // for provenance.json
 };

@@ -158,6 +158,11 @@ const ConfigSection<SimConfig>& sim_section() {
         });
     s.number("max_joint_speed", &SimConfig::max_joint_speed, kPositive, {"divergence bound on \\|q̇\\|", "rad/s"});
     s.number("max_torque", &SimConfig::max_torque, kPositive, {"divergence bound on \\|τ\\|", "N·m"});
+    s.number("fail_error", &SimConfig::fail_error, kPositive,
+             {"tracking-failure bound: a run that does not diverge but whose last lap's RMS position error "
+              "`rms_pos_err_m` exceeds it ends with status `failed` ([Status](outputs.md#status))", "m"})
+        .when([](const SimConfig& c) { return c.fail_error > 0.0; })
+        .default_is("half the arm's reach (1 m on the thesis's arm)");
     return s;
   }();
   return section;
@@ -367,6 +372,7 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   }
 
   MapReader plant = top.child("plant");
+  cfg.plant_config.described = cfg.description.given();  // which forms plant.gravity takes
   read_plant_section(plant, cfg.plant_config);
   cfg.arm.gravity = cfg.model.gravity = cfg.plant_config.gravity;  // one world for plant and model
   if (cfg.description.given() && cfg.plant_config.options.any()) {

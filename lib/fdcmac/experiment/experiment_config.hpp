@@ -31,6 +31,7 @@ struct SimConfig {
   double control_period = 1e-3;   // s, a whole multiple of dt
   double max_joint_speed = 50.0;  // rad/s, divergence bound
   double max_torque = 1e4;        // N·m, divergence bound
+  double fail_error = 0.0;        // m, tracking-failure bound; 0: half the arm's reach (tracking_failure.hpp)
 };
 
 struct OutputConfig {

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "fdcmac/experiment/provenance.hpp"
+#include "fdcmac/model/arm_reach.hpp"
 #include "fdcmac/model/plant_n.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
 #include "fdcmac/sim/simulator_n.hpp"
@@ -20,7 +21,7 @@ ExperimentResult run_experiment_n(const ExperimentConfig& config) {
   const auto start = std::chrono::steady_clock::now();
   const std::string started_utc = utc_now_text();
   const DescriptionConfig& d = config.description;
-  const Eigen::Vector3d g(0.0, 0.0, -config.plant_config.gravity);
+  const Eigen::Vector3d g = config.plant_config.gravity_in_base();
   const std::unique_ptr<UrdfArm> arm = UrdfArm::from_file(d.arm, g);
   const std::unique_ptr<UrdfArm> nominal = UrdfArm::from_file(d.model.empty() ? d.arm : d.model, g);
   const PlantN plant(arm->with_payload(config.payload));
@@ -36,6 +37,7 @@ ExperimentResult run_experiment_n(const ExperimentConfig& config) {
       config.controller.make_n(ControllerSettingN{&plant.arm(), nominal.get(), config.sim.control_period});
   ExperimentResult result;
   result.simulation = simulate_n(plant, *task, *controller, simulation_options(config));
+  result.failure = tracking_failure(result.simulation, fail_error_bound(config.sim.fail_error, arm_reach(*arm)));
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.started_utc = started_utc;
   return result;

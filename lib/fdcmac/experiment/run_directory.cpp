@@ -110,8 +110,8 @@ RunCheck check_run(const std::string& dir, const std::string& hash) {
       return out;
     }
     const Json& status = member(summary, "status");
-    if (!status.is_string() || (status != "ok" && status != "diverged")) {
-      throw Incomplete(fmt::format("{}: status is neither ok nor diverged", summary_path.string()));
+    if (!status.is_string() || (status != "ok" && status != "diverged" && status != "failed")) {
+      throw Incomplete(fmt::format("{}: status is none of ok, diverged, failed", summary_path.string()));
     }
     const fs::path config = root / kConfigFile;
     try {

@@ -11,7 +11,7 @@
 //
 // A run is complete only when its files agree with its summary — a summary alone is not enough
 // (issue 12.7: an iterations.csv edited to `x,y` or cut inside a quote must not pass as done):
-//   - summary.json is JSON with config_hash equal to the config's, status ok or diverged, and
+//   - summary.json is JSON with config_hash equal to the config's, status ok, diverged or failed, and
 //     iterations_recorded and final_iteration;
 //   - config.yaml hashes to that config_hash;
 //   - iterations.csv is RFC 4180 with one cell per column in every row, has
@@ -44,7 +44,7 @@ enum class RunState {
 struct RunCheck {
   RunState state = RunState::missing;
   std::string problem;                 // missing: why it is not complete; empty when there is no summary
-  std::string status;                  // complete: "ok" or "diverged"
+  std::string status;                  // complete: "ok", "diverged" or "failed"
   std::vector<std::string> columns;    // complete: the header of iterations.csv
   std::vector<std::string> final_row;  // complete: its last row, cells as written (empty: no lap)
 };

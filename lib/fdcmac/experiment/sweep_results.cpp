@@ -118,6 +118,7 @@ SweepTable build_sweep_table(const std::string& sweep_dir, const SweepPlan& plan
         for (std::size_t c = 0; c < check.final_row.size(); ++c) row.metrics.emplace_back(check.columns[c], check.final_row[c]);
         if (row.status == "ok") ++table.ok;
         if (row.status == "diverged") ++table.diverged;
+        if (row.status == "failed") ++table.failed;
         break;
       case RunState::missing:
         row.status = "missing";

@@ -4,7 +4,7 @@
 //                              (identically) by every process running part of the sweep;
 //                              `fdcmac merge` reads it to know which runs make the sweep.
 //   sweep.csv                  one row per run, in sweep order: the swept values (one column per
-//                              key path), status (ok | diverged), the final-iteration metrics
+//                              key path), status (ok | diverged | failed), the final-iteration metrics
 //                              (the last row of the run's iterations.csv, copied verbatim; the
 //                              union of the runs' columns, in order of first appearance, empty
 //                              where a run lacks one) and run_dir (relative to the sweep
@@ -52,7 +52,7 @@ struct SweepTable {
   std::vector<std::size_t> missing;  // run indices without a complete run (check_run)
   std::vector<std::string> problems; // per missing run: why it is not complete (empty: no summary)
   std::vector<std::size_t> stale;    // run indices whose summary is of another config
-  std::size_t ok = 0, diverged = 0;
+  std::size_t ok = 0, diverged = 0, failed = 0;
 };
 
 // Builds the table of the runs `indices` (in that order) of `plan` from the run directories

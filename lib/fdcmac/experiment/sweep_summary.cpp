@@ -72,7 +72,7 @@ std::string summarize_sweep(const std::string& sweep_csv, const std::vector<std:
 
   struct Group {
     std::vector<std::string> values;
-    std::size_t runs = 0, ok = 0, diverged = 0;
+    std::size_t runs = 0, ok = 0, diverged = 0, failed = 0;
     std::vector<std::vector<double>> metrics;  // per metric column: the ok runs' values
   };
   std::vector<Group> groups;
@@ -81,10 +81,11 @@ std::string summarize_sweep(const std::string& sweep_csv, const std::vector<std:
     std::vector<std::string> values;
     for (std::size_t c : key_cols) values.push_back(row[c]);
     auto [it, fresh] = index.emplace(values, groups.size());
-    if (fresh) groups.push_back(Group{values, 0, 0, 0, std::vector<std::vector<double>>(metric_cols.size())});
+    if (fresh) groups.push_back(Group{values, 0, 0, 0, 0, std::vector<std::vector<double>>(metric_cols.size())});
     Group& g = groups[it->second];
     ++g.runs;
     if (row[status_col] == "diverged") ++g.diverged;
+    if (row[status_col] == "failed") ++g.failed;
     if (row[status_col] != "ok") continue;
     ++g.ok;
     for (std::size_t m = 0; m < metric_cols.size(); ++m) {
@@ -94,7 +95,7 @@ std::string summarize_sweep(const std::string& sweep_csv, const std::vector<std:
   }
 
   std::vector<std::string> header = keys;
-  for (const char* c : {"runs", "ok", "diverged"}) header.emplace_back(c);
+  for (const char* c : {"runs", "ok", "diverged", "failed"}) header.emplace_back(c);
   for (std::size_t c : metric_cols) {
     for (const char* stat : {"mean", "std", "min", "max", "ci95_lo", "ci95_hi"}) header.push_back(fmt::format("{}_{}", stat, csv.header[c]));
   }
@@ -106,7 +107,7 @@ std::string summarize_sweep(const std::string& sweep_csv, const std::vector<std:
   line(header);
   for (const Group& g : groups) {
     std::vector<std::string> cells = g.values;
-    for (std::size_t n : {g.runs, g.ok, g.diverged}) cells.push_back(fmt::format("{}", n));
+    for (std::size_t n : {g.runs, g.ok, g.diverged, g.failed}) cells.push_back(fmt::format("{}", n));
     for (const auto& values : g.metrics) {
       const SampleStats s = sample_stats(values);
       for (double v : {s.mean, s.std_dev, s.min, s.max, s.ci95_lo, s.ci95_hi}) cells.push_back(cell(v));

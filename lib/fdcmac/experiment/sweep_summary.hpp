@@ -2,11 +2,12 @@
 // the runs of sweep.csv grouped by the values of the `by` keys — by default every swept key but
 // `replicate` and `seed`, i.e. each group is the runs that differ only in seed — and per group:
 //   <key columns>  the group's values, in the sweep's key order
-//   runs, ok, diverged
+//   runs, ok, diverged, failed
 //   per final-lap metric M of sweep.csv (every numeric column after `status`, but iteration and
 //   samples): mean_M, std_M, min_M, max_M, ci95_lo_M, ci95_hi_M over the group's ok runs
 //   (experiment/sample_statistics.hpp: sample std, Student t interval of the mean); a diverged
-//   run's last lap is not a final lap of the same kind, so it is counted, not averaged. A cell
+//   run's last lap is not a final lap of the same kind, and a failed run did not follow its path
+//   (experiment/tracking_failure.hpp), so both are counted, not averaged. A cell
 //   is empty where the value is undefined (std and CI of one run) or no ok run has the metric.
 // Groups are in the order of their first run in sweep.csv. M keeps its unit suffix at the end.
 #pragma once

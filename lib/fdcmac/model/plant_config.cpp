@@ -108,10 +108,39 @@ ConfigSection<PlantOptions> options_section() {
 const ConfigSection<PlantConfig>& plant_section() {
   static const ConfigSection<PlantConfig> section = [] {
     ConfigSection<PlantConfig> s;
-    s.number("gravity", &PlantConfig::gravity, NumberRange::closed(0.0, 100.0),
-             {"g, along −y of the arm's plane (vertical arm): G(q) = [p4 c1 + p5 c12, p5 c12], p4 = (m1 + m2) L1 g, "
-              "p5 = m2 L2 g. Applies to the real arm **and** to the controller's model (the masses may differ, the world "
-              "does not); C_F then models −M⁻¹(V + G) and the model estimate g4,5 is −M̂⁻¹(V̂ + Ĝ)", "m/s²"});
+    s.custom("gravity",
+             {"g, a number: along −y of the arm's plane on the two-link closed form (vertical arm): G(q) = [p4 c1 + p5 c12, "
+              "p5 c12], p4 = (m1 + m2) L1 g, p5 = m2 L2 g; along the base's −z with `arm.description` (the URDF convention, "
+              "z up: a planar arm in the base's x–y plane stays horizontal). Or, with `arm.description`, the vector "
+              "`[gx, gy, gz]` in the base frame (a planar arm about x, in the y–z plane, hangs under `[0, -9.81, 0]`); "
+              "the resolved config of a described arm always writes the vector. Applies to the real arm **and** to the "
+              "controller's model (the masses may differ, the world does not); C_F then models −M⁻¹(V + G) and the model "
+              "estimate g4,5 is −M̂⁻¹(V̂ + Ĝ)", "m/s²"},
+             "a number in [0, 100]; with `arm.description` also a list of 3 numbers of norm ≤ 100",
+             [](MapReader& r, PlantConfig& p) {
+               if (!r.has("gravity")) return;
+               if (!r.raw("gravity").IsSequence()) {
+                 p.gravity = r.number("gravity", p.gravity, NumberRange::closed(0.0, 100.0));
+                 return;
+               }
+               if (!p.described) {
+                 r.fail("gravity", "expected a number g in [0, 100] on the two-link arm (its closed form pulls along −y of its "
+                                   "plane); a vector [gx, gy, gz] in the base frame needs arm.description "
+                                   "(configs/robots/two_link.urdf describes this arm)");
+               }
+               const std::vector<double> v = r.numbers("gravity", {}, 3);
+               const Eigen::Vector3d g(v[0], v[1], v[2]);
+               if (!(g.norm() <= 100.0)) {
+                 r.fail("gravity", fmt::format("expected a vector of norm at most 100 m/s^2, got norm {}", g.norm()));
+               }
+               p.gravity_vector = g;
+             },
+             [](const PlantConfig& p) {
+               if (!p.described) return number_text(p.gravity);
+               const Eigen::Vector3d g = p.gravity_in_base();
+               return fmt::format("[{}, {}, {}]", number_text(g(0)), number_text(g(1)), number_text(g(2)));
+             })
+        .default_is("`0`");
     s.embed(&PlantConfig::options, options_section());
     return s;
   }();
@@ -124,7 +153,7 @@ void read_plant_section(MapReader& plant, PlantConfig& out) {
 }
 
 std::string plant_section_yaml(const PlantConfig& plant) {
-  if (!plant.any()) return "";
+  if (!plant.any() && !plant.described) return "";
   std::string s = "plant:\n";
   plant_section().write(plant, "  ", s);
   return s;

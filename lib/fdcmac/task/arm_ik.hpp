@@ -11,11 +11,13 @@
 //       cos γ = (r² − l_1² − l_2²)/(2 l_1 l_2),  γ = ±acos (the `elbow` sign; γ = q2 on an arm
 //       without offsets, the thesis's branch is −),  β_1 = atan2(w) − atan2(l_2 sin γ, l_1 + l_2 cos γ),
 //       q_1 = β_1 − α_1,  q_2 = γ + α_1 − α_2,  q_3 = θ_3 − q_1 − q_2.
-//   - solve_pose: damped least squares on the 6-D pose error of a six-joint arm,
+//   - solve_pose: damped least squares on the 6-D pose error of an arm of six joints or more,
 //       e = [p* − p(q); rotation vector of R* R(q)ᵀ],  Δq = Jᵀ (J Jᵀ + λ² I)⁻¹ e,  λ = 1e-3,
 //     each step at most 0.5 rad (max-norm), until |e_p| ≤ tol (m) and |e_R| ≤ tol (rad). λ keeps
 //     the step bounded near a singularity and does not move the solution (e = 0 at the fixed point).
-//     Cost per iteration: one tool pose, one Jacobian, one 6×6 solve.
+//     Cost per iteration: one tool pose, one Jacobian, one 6×6 solve. On a redundant arm (n > 6)
+//     Δq is the minimum-norm step, so the solution is the one nearest the start to first order;
+//     the posture along a lap is the reference's business (task/cartesian_joint_reference.hpp).
 #pragma once
 
 #include <optional>
@@ -69,7 +71,8 @@ struct PoseSolve {
 Eigen::Matrix<double, 6, 1> pose_error(const ArmDynamics& arm, const Eigen::VectorXd& q, const Eigen::Vector3d& p,
                                        const Eigen::Matrix3d& R);
 
-// Damped least squares from `start` to the tool pose (p, R), at most `max_iterations` steps.
+// Damped least squares from `start` (one angle per joint, 6 joints or more) to the tool pose
+// (p, R), at most `max_iterations` steps. Throws std::invalid_argument for fewer joints.
 PoseSolve solve_pose(const ArmDynamics& arm, const Eigen::Vector3d& p, const Eigen::Matrix3d& R, const Eigen::VectorXd& start,
                      double tolerance, int max_iterations = 100);
 

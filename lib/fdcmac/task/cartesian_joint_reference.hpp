@@ -8,6 +8,21 @@
 //   q̇d = J_r⁻¹ ẋ_r,   q̈d = J_r⁻¹ (ẍ_r − (J̇ q̇d)_r)
 // where _r keeps the task rows of the geometric Jacobian (vx vy; vx vy ωz; all six) and
 // ẋ = [ṗ; 0], ẍ = [p̈; 0] (fixed orientation: ω = ω̇ = 0). J_r is square, so J_r⁻¹ = J⁺.
+// Redundant arms (7 joints or more, issue 28 item 5): the six task rows leave n − 6 directions
+// of self-motion, which a point-by-point IK would leave to chance. The reference is instead the
+// solution of the second-order closed-loop IK (J⁺ = Jᵀ(J Jᵀ)⁻¹, N = I − J⁺J the null-space
+// projector, e the pose error of arm_ik.hpp, q_p = `posture`, default `start`):
+//   q̈d = J⁺ (ẍ + K_d (ẋ − J q̇d) + K_p e − J̇ q̇d) + N (k_p (q_p − qd) − k_d q̇d)
+// with K_p = ω_t², K_d = 2ω_t, ω_t = 50 rad/s (the task error decays in 0.1 s and stays at the
+// integration error), k_p = ω_n², k_d = 2ω_n, ω_n = max(2 rad/s, 8 / lap) (the posture pull
+// settles within a lap). It starts at damped least squares from `start` (q̇d = J⁺ẋ) and is
+// integrated by RK4 at the sample period lap after lap until a lap repeats (q and q̇ back to
+// their values at its start within 1e-9), at most 30 laps; that lap is the table. So J q̇d = ẋ
+// and J q̈d + J̇ q̇d = ẍ hold up to the feedback of e, q(t) is the integral of q̇d(t), which is
+// that of q̈d(t), and the self-motion is a damped pull toward the posture, bounded for ever.
+// Every reference (all arms) passes a branch check: between two samples each joint moves as its
+// velocity says, |q_{k+1} − q_k − (q̇_k + q̇_{k+1}) Δt/2| ≤ 0.01 rad (a jump to another IK branch
+// moves it by far more), and with `start` the lap's first sample lies within π/4 of it per joint.
 // Tabulated once at construction at N = lap / sample_period points (sample_period: the plant
 // step, at which the simulator asks; at most 2^17 points, then lap / 2^17): a sample time is a
 // look-up, any other t is solved from the nearest sample (the same branch). Joint angles are
@@ -36,10 +51,10 @@ namespace fdcmac {
 
 class CartesianJointReference final : public JointReferenceSource {
  public:
-  enum class Ik { analytic_planar, numerical };
+  enum class Ik { analytic_planar, numerical, redundant };
 
   // Keeps a reference to `arm` (which must outlive this). Throws std::invalid_argument for an
-  // arm without an IK here (neither planar with 2 or 3 joints nor six joints), a tool orientation
+  // arm without an IK here (neither planar with 2 or 3 joints nor 6 joints or more), a tool orientation
   // a planar three-joint arm cannot hold (not a rotation about z), a `start` of the wrong length
   // or a bad sample_period / tolerance; std::domain_error for the first bad sample (above).
   CartesianJointReference(const ArmDynamics& arm, std::unique_ptr<Path> path, const PathPlacement& placement,
@@ -57,12 +72,26 @@ class CartesianJointReference final : public JointReferenceSource {
   MatX task_jacobian(const VecX& q) const;
   // Smallest σ of J_r over the tabulated lap.
   double min_singular_value() const { return min_sigma_; }
+  // Redundant arms: the laps integrated until one repeated (0 for the other IKs).
+  int settling_laps() const { return settling_laps_; }
 
  private:
   // The exact reference at lap time tl, its angles continued from `near` (none: the first
   // sample, started from `start` or taken in (−π, π]); σ_min(J_r) into *sigma. Throws
   // std::domain_error "why".
   JointReferenceN solve(double tl, const VecX* near, double* sigma = nullptr) const;
+  // The placed point at lap time tl, finite and within max_speed and max_accel (else throws
+  // std::domain_error "why").
+  PlacedPoint checked_point(double tl) const;
+  // σ_min(J_r(q)); throws std::domain_error below min_singular_value.
+  double checked_sigma(const VecX& q) const;
+  // Redundant arms: q̈d of the closed-loop IK above at time t (any, wrapped into the lap), and
+  // one RK4 step of h from `from` at time t; the table, lap after lap until one repeats.
+  VecX redundant_acceleration(double t, const VecX& q, const VecX& dq) const;
+  JointReferenceN redundant_step(const JointReferenceN& from, double t, double h) const;
+  void tabulate_redundant();
+  // The branch check above (all IKs); throws std::domain_error "at t = … s: why".
+  void check_branch() const;
 
   const ArmDynamics& arm_;
   std::unique_ptr<Path> path_;
@@ -77,6 +106,10 @@ class CartesianJointReference final : public JointReferenceSource {
   double step_ = 0.0;  // s between samples
   std::vector<JointReferenceN> table_;
   double min_sigma_ = 0.0;
+  VecX posture_;                          // redundant arms: q_p
+  double task_kp_ = 0.0, task_kd_ = 0.0;  // 1/s², 1/s
+  double null_kp_ = 0.0, null_kd_ = 0.0;  // 1/s², 1/s
+  int settling_laps_ = 0;
 };
 
 }  // namespace fdcmac

@@ -30,6 +30,10 @@ auto triple_reader(const char* key, F member) {
 
 bool planar_count(const C& c) { return c.joints == 2 || c.joints == 3; }
 
+// What the IKs take, for the messages of keys given on an arm that has no use for them.
+constexpr const char* kSupported = "the analytic IK of planar arms of 2 or 3 joints takes `elbow`, the numerical IK of arms of "
+                                   "6 joints or more takes `start`, and beyond 6 joints `posture`";
+
 }  // namespace
 
 const ConfigSection<CartesianTaskConfig>& placement_section() {
@@ -58,29 +62,45 @@ const ConfigSection<CartesianTaskConfig>& placement_section() {
              "`negative`, `positive`; 2 or 3 joints",
              [](MapReader& r, C& c) {
                if (!planar_count(c) && r.has("elbow")) {
-                 r.fail("elbow", fmt::format("expected no elbow on a {}-joint arm: its numerical IK takes the branch of `start`", c.joints));
+                 r.fail("elbow", fmt::format("expected no elbow on a {}-joint arm: {}", c.joints, kSupported));
                }
                c.placement.elbow_positive = r.choice("elbow", c.placement.elbow_positive ? "positive" : "negative",
                                                      {"negative", "positive"}) == "positive";
              },
              [](const C& c) { return std::string(c.placement.elbow_positive ? "positive" : "negative"); })
         .when(planar_count);
-    s.custom("start", {"six-joint arms (numerical IK): the joint angles the damped-least-squares IK starts from at the first "
-                       "point; the lap is solved from there along the path, so this picks the branch", "rad"},
-             "6 numbers; 6 joints",
+    s.custom("start", {"arms of 6 joints or more (numerical IK): the joint angles the damped-least-squares IK starts from at "
+                       "the first point; the lap is solved from there along the path, so this picks the branch (the lap's "
+                       "first sample must lie within π/4 of it per joint)", "rad"},
+             "one number per joint; 6 joints or more",
              [](MapReader& r, C& c) {
-               if (c.joints != 6) {
-                 if (r.has("start")) {
-                   r.fail("start", fmt::format("expected no start on a {}-joint arm: its analytic IK takes the branch of `elbow`", c.joints));
+               if (c.joints < 6) {
+                 if (r.has("start")) r.fail("start", fmt::format("expected no start on a {}-joint arm: {}", c.joints, kSupported));
+                 return;
+               }
+               if (!r.has("start")) {
+                 r.fail("start", fmt::format("expected the IK's start guess: {} joint angles (it picks the branch)", c.joints));
+               }
+               c.placement.start = r.numbers("start", {}, static_cast<std::size_t>(c.joints));
+             },
+             [](const C& c) { return vector_text(c.placement.start.data(), c.placement.start.size()); })
+        .when([](const C& c) { return c.joints >= 6; })
+        .default_is("required with 6 joints or more");
+    s.custom("posture", {"arms of 7 joints or more: the joint angles the self-motion is pulled toward (the null-space term of "
+                         "the redundant IK, task/cartesian_joint_reference.hpp); a lap that repeats is found from `start`", "rad"},
+             "one number per joint; 7 joints or more",
+             [](MapReader& r, C& c) {
+               if (c.joints < 7) {
+                 if (r.has("posture")) {
+                   r.fail("posture", fmt::format("expected no posture on a {}-joint arm: it has no self-motion ({})", c.joints, kSupported));
                  }
                  return;
                }
-               if (!r.has("start")) r.fail("start", "expected the IK's start guess: 6 joint angles (it picks the branch)");
-               c.placement.start = r.numbers("start", {}, 6);
+               c.placement.posture = r.numbers("posture", c.placement.start, static_cast<std::size_t>(c.joints));
              },
-             [](const C& c) { return vector_text(c.placement.start.data(), c.placement.start.size()); })
-        .when([](const C& c) { return c.joints == 6; })
-        .default_is("required with 6 joints");
+             [](const C& c) { return vector_text(c.placement.posture.data(), c.placement.posture.size()); })
+        .when([](const C& c) { return c.joints >= 7; })
+        .default_is("`start`");
     s.custom("ik_tolerance", {"every sample's tool pose error after the IK: position (m) and orientation (rad) each at most this"},
              "(0, 1e-3]",
              [](MapReader& r, C& c) {

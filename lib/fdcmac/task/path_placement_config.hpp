@@ -2,7 +2,8 @@
 // joint_sinusoids; `square` for the thesis's) makes the reference that path placed in the arm's
 // workspace (task/cartesian_joint_reference.hpp) instead of `joint_task`. Which keys apply
 // depends on the arm's joint count: `elbow` (2 or 3 joints, analytic IK), `tool_orientation`
-// (3 or 6; a two-joint arm cannot hold one), `start` (6 joints, numerical IK; required there).
+// (3 or 6 and more; a two-joint arm cannot hold one), `start` (6 joints or more, numerical IK;
+// required there), `posture` (7 joints or more, the redundant arm's self-motion target).
 // Each key is declared once here; nothing is written for a two-link or a joint_task config.
 #pragma once
 
