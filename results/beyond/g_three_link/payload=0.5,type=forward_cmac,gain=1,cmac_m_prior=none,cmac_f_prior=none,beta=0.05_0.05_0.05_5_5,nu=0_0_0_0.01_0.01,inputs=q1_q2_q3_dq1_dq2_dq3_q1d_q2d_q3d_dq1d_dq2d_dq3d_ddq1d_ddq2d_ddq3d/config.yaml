@@ -23,6 +23,8 @@ joint_task:
   from: [0.3, -0.8, 0.5]
   to: [1.2, -1.6, 1.1]
   dwell: 1
+plant:
+  gravity: [0, 0, 0]
 sim:
   dt: 0.001
   control_period: 0.001

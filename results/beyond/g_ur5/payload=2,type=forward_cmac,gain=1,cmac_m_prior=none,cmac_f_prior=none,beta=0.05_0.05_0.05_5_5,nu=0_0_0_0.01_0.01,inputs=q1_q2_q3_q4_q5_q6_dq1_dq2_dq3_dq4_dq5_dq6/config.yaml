@@ -24,7 +24,7 @@ joint_task:
   to: [0.8, -1.6, 1.6, -0.9, -1, 0.6]
   dwell: 1
 plant:
-  gravity: 9.81
+  gravity: [0, 0, -9.81]
 sim:
   dt: 0.001
   control_period: 0.001
