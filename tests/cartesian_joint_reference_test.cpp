@@ -98,6 +98,16 @@ void cjr_check_consistency(const CartesianJointReference& ref, const fdcmac::Arm
   }
 }
 
+// The UR5 placement of the tests: under the tool at the UR home pose, which points it down
+// (roll π, yaw π/2 there), started from that pose.
+PathPlacement cjr_ur5_home() {
+  PathPlacement p;
+  p.origin = {-0.49, -0.11, 0.35};
+  p.tool_orientation = {fdcmac::kPi, 0, fdcmac::kPi / 2};
+  p.start = {0, -fdcmac::kPi / 2, fdcmac::kPi / 2, -fdcmac::kPi / 2, -fdcmac::kPi / 2, 0};
+  return p;
+}
+
 }  // namespace
 
 TEST_CASE("rpy_rotation is Rz(yaw) Ry(pitch) Rx(roll)", "[cartesian_joint_reference]") {
@@ -193,11 +203,7 @@ TEST_CASE("Three-link planar arm: the square and a circle with a fixed tool angl
 
 TEST_CASE("UR5: damped least squares along the square, tool pointing down", "[cartesian_joint_reference]") {
   const auto arm = cjr_arm("ur5.urdf");
-  PathPlacement p;
-  // Under the tool at the UR home pose, which points it down (roll π, yaw π/2 there).
-  p.origin = {-0.49, -0.11, 0.35};
-  p.tool_orientation = {fdcmac::kPi, 0, fdcmac::kPi / 2};
-  p.start = {0, -fdcmac::kPi / 2, fdcmac::kPi / 2, -fdcmac::kPi / 2, -fdcmac::kPi / 2, 0};
+  PathPlacement p = cjr_ur5_home();
   fdcmac::SquareTaskParams square;
   square.center = {0, 0};
   const CartesianJointReference ref(*arm, cjr_square(square), p, fdcmac::PathLimits{}, 1e-3);
@@ -329,11 +335,7 @@ TEST_CASE("Seven joints: the self-motion is pulled toward task.placement.posture
 
 TEST_CASE("Branch checks: a start far from the lap's, and the message of an arm without an IK", "[cartesian_joint_reference]") {
   const auto ur5 = cjr_arm("ur5.urdf");
-  PathPlacement p;
-  p.origin = {-0.49, -0.11, 0.35};
-  p.tool_orientation = {fdcmac::kPi, 0, fdcmac::kPi / 2};
-  // The UR home pose with the wrist-1 joint a full turn off: the IK lands a turn away from it.
-  p.start = {0, -fdcmac::kPi / 2, fdcmac::kPi / 2, -fdcmac::kPi / 2, -fdcmac::kPi / 2, 0};
+  PathPlacement p = cjr_ur5_home();
   fdcmac::SquareTaskParams square;
   square.center = {0, 0};
   CHECK_NOTHROW(CartesianJointReference(*ur5, cjr_square(square), p, fdcmac::PathLimits{}, 1e-3));

@@ -121,44 +121,43 @@ Eigen::Matrix<double, 6, 1> pose_error(const ArmDynamics& arm, const Eigen::Vect
   return e;
 }
 
-PoseSolve solve_pose(const ArmDynamics& arm, const Eigen::Vector3d& p, const Eigen::Matrix3d& R, const Eigen::VectorXd& start,
-                     double tolerance, int max_iterations) {
-  if (arm.joints() < 6) throw std::invalid_argument(fmt::format("solve_pose: expected an arm of 6 joints or more, got {}", arm.joints()));
-  if (start.size() != arm.joints()) throw std::invalid_argument("solve_pose: start has not one angle per joint");
+namespace {
+
+// The damped-least-squares loop of solve_pose, on a Jacobian of type Jac (6×6 fixed for six
+// joints, whose algebra the stored results were computed with; 6×n dynamic beyond) and a step of
+// type Step.
+template <class Jac, class Step>
+PoseSolve damped_least_squares(const ArmDynamics& arm, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
+                               const Eigen::VectorXd& start, double tolerance, int max_iterations) {
   constexpr double kLambda2 = 1e-6;  // λ = 1e-3
   constexpr double kMaxStep = 0.5;   // rad per iteration, max-norm
   PoseSolve s;
   s.q = start;
-  if (arm.joints() > 6) {
-    // Redundant: the same step with a 6×n Jacobian, the minimum-norm correction (the solution
-    // nearest `start` to first order); the six-joint loop below keeps its fixed-size algebra.
-    for (;; ++s.iterations) {
-      const Eigen::Matrix<double, 6, 1> e = pose_error(arm, s.q, p, R);
-      s.position_error = e.head<3>().norm();
-      s.orientation_error = e.tail<3>().norm();
-      s.converged = s.position_error <= tolerance && s.orientation_error <= tolerance;
-      if (s.converged || s.iterations == max_iterations || !e.allFinite()) return s;
-      const MatX J = arm.jacobian(s.q);
-      const Eigen::Matrix<double, 6, 6> A = J * J.transpose() + kLambda2 * Eigen::Matrix<double, 6, 6>::Identity();
-      VecX dq = J.transpose() * A.partialPivLu().solve(e);
-      const double largest = dq.cwiseAbs().maxCoeff();
-      if (largest > kMaxStep) dq *= kMaxStep / largest;
-      s.q += dq;
-    }
-  }
   for (;; ++s.iterations) {
     const Eigen::Matrix<double, 6, 1> e = pose_error(arm, s.q, p, R);
     s.position_error = e.head<3>().norm();
     s.orientation_error = e.tail<3>().norm();
     s.converged = s.position_error <= tolerance && s.orientation_error <= tolerance;
     if (s.converged || s.iterations == max_iterations || !e.allFinite()) return s;
-    const Eigen::Matrix<double, 6, 6> J = arm.jacobian(s.q);
+    const Jac J = arm.jacobian(s.q);
     const Eigen::Matrix<double, 6, 6> A = J * J.transpose() + kLambda2 * Eigen::Matrix<double, 6, 6>::Identity();
-    Eigen::Matrix<double, 6, 1> dq = J.transpose() * A.partialPivLu().solve(e);
+    Step dq = J.transpose() * A.partialPivLu().solve(e);
     const double largest = dq.cwiseAbs().maxCoeff();
     if (largest > kMaxStep) dq *= kMaxStep / largest;
     s.q += dq;
   }
+}
+
+}  // namespace
+
+PoseSolve solve_pose(const ArmDynamics& arm, const Eigen::Vector3d& p, const Eigen::Matrix3d& R, const Eigen::VectorXd& start,
+                     double tolerance, int max_iterations) {
+  if (arm.joints() < 6) throw std::invalid_argument(fmt::format("solve_pose: expected an arm of 6 joints or more, got {}", arm.joints()));
+  if (start.size() != arm.joints()) throw std::invalid_argument("solve_pose: start has not one angle per joint");
+  // Redundant arms: the same step with a 6×n Jacobian is the minimum-norm correction (the
+  // solution nearest `start` to first order).
+  if (arm.joints() > 6) return damped_least_squares<MatX, VecX>(arm, p, R, start, tolerance, max_iterations);
+  return damped_least_squares<Eigen::Matrix<double, 6, 6>, Eigen::Matrix<double, 6, 1>>(arm, p, R, start, tolerance, max_iterations);
 }
 
 }  // namespace fdcmac
