@@ -93,7 +93,7 @@ TEST_CASE("json: every stored summary.json re-written through the writer gives i
       if (e.path().filename() != "summary.json") continue;
       const std::string text = read_file(e.path().string());
       CAPTURE(e.path().string());
-      CHECK(to_json_text(parse_json(text, e.path().string()), {"divergence"}) == text);
+      CHECK(to_json_text(parse_json(text, e.path().string()), {"divergence", "failure"}) == text);
       ++files;
     }
   }
