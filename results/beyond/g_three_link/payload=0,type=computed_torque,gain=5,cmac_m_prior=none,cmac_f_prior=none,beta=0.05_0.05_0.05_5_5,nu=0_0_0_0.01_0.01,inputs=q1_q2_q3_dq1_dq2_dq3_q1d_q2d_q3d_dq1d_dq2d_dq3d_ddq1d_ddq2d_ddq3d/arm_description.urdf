@@ -3,7 +3,8 @@
      thesis's at a smaller scale): lengths 0.5, 0.4, 0.3 m, masses 2.0, 1.5, 1.0 kg, each rod's
      centre of mass at its middle (Li/2, 0, 0) with inertia m Li^2 / 12 about the COM (about y
      and z; zero about the rod's own axis x). All joints rotate about z; the arm moves in the
-     x-y plane (gravity, if any, along -y). The tool frame is the tip of link 3.
+     x-y plane (for a vertical arm, plant.gravity: [0, -9.81, 0]; a number is along -z, normal
+     to the plane). The tool frame is the tip of link 3.
      Closed-form check (tests/urdf_arm_test.cpp): M = sum_k m_k Jk^T Jk + (m_k Lk^2/12) wk^T wk with
      Jk the Jacobian of rod k's COM and wk = [1..1 (k ones), 0..]; V = sum_k m_k Jk^T (dJk dq). -->
 <robot name="three_link_planar">
