@@ -10,6 +10,10 @@
 #include "fdcmac/experiment/controller_factory.hpp"
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/model/rk4.hpp"
+#include "fdcmac/model/two_link_dynamics.hpp"
+#include "fdcmac/sim/simulator_n.hpp"
+#include "fdcmac/task/square_joint_reference.hpp"
+#include "fdcmac/task/square_task.hpp"
 
 namespace fdcmac::bench {
 namespace {
@@ -60,6 +64,29 @@ double plant_ns(const ExperimentConfig& config, int repeats) {
   return median(samples);
 }
 
+// Median ns per control step of the same experiment through the n-joint pipeline: the closed-form
+// two-link dynamics as an ArmDynamics (TwoLinkDynamics) with the config's n-joint law on the
+// thesis square (SquareJointReference), recorded without a trace. The like-for-like figure of
+// the two instantiations of one pipeline (docs/architecture.md).
+double n2_closed_form_ns(const ExperimentConfig& config, int repeats) {
+  const PlantN plant(std::make_unique<TwoLinkDynamics>(config.plant()));
+  const TwoLinkDynamics nominal(config.nominal_model());
+  const SquareTask square(config.task, config.plant());
+  const SquareJointReference reference(square);
+  SimulationOptions options = simulation_options(config);
+  options.recorder.trace_iterations = {};
+  std::vector<double> samples;
+  for (int r = 0; r < repeats; ++r) {
+    const std::unique_ptr<ControllerN> controller =
+        config.controller.make_n(ControllerSettingN{&plant.arm(), &nominal, config.sim.control_period});
+    const auto t0 = Clock::now();
+    const SimulationResult result = simulate_n(plant, reference, *controller, options);
+    const auto t1 = Clock::now();
+    samples.push_back(elapsed_ns(t0, t1) / static_cast<double>(result.control_steps));
+  }
+  return median(samples);
+}
+
 }  // namespace
 
 void add_run_bench(CLI::App& app, RunBenchOptions& options) {
@@ -78,8 +105,8 @@ int run_run_bench(const RunBenchOptions& options) {
   std::vector<std::string> paths = options.configs;
   if (paths.empty() && !options.arms) paths = {"configs/thesis/method3.yaml", "configs/thesis/ct_real_k0.5.yaml"};
   if (!options.machine && !paths.empty()) {
-    fmt::print("{:<16} {:>12} {:>14} {:>12} {:>14} {:>16}\n", "config", "run wall s", "ns/ctrl step", "plant ns", "controller ns",
-               "rest ns (rec.)");
+    fmt::print("{:<16} {:>12} {:>14} {:>12} {:>14} {:>16} {:>12}\n", "config", "run wall s", "ns/ctrl step", "plant ns", "controller ns",
+               "rest ns (rec.)", "n2 ns/step");
   }
   for (const auto& path : paths) {
     ExperimentConfig config;
@@ -102,18 +129,21 @@ int run_run_bench(const RunBenchOptions& options) {
     const double per_step = wall * 1e9 / static_cast<double>(control_steps);
     const double plant = plant_ns(config, options.repeats) * config.control_every();
     const double ctrl = controller_ns(config, options.repeats);
+    const double n2 = n2_closed_form_ns(config, options.repeats);
     if (options.machine) {
-      fmt::print("case=run config={} ns={:.1f}\ncase=plant config={} ns={:.1f}\ncase=controller config={} ns={:.1f}\n",
-                 config.name, per_step, config.name, plant, config.name, ctrl);
+      fmt::print("case=run config={} ns={:.1f}\ncase=plant config={} ns={:.1f}\ncase=controller config={} ns={:.1f}\n"
+                 "case=n2_closed_form config={} ns={:.1f}\n",
+                 config.name, per_step, config.name, plant, config.name, ctrl, config.name, n2);
     } else {
-      fmt::print("{:<16} {:>12.3f} {:>14.1f} {:>12.1f} {:>14.1f} {:>16.1f}\n", config.name, wall, per_step, plant, ctrl,
-                 per_step - plant - ctrl);
+      fmt::print("{:<16} {:>12.3f} {:>14.1f} {:>12.1f} {:>14.1f} {:>16.1f} {:>12.1f}\n", config.name, wall, per_step, plant, ctrl,
+                 per_step - plant - ctrl, n2);
     }
   }
   if (!options.machine && !paths.empty()) {
     fmt::print("run: the whole experiment (reference table, simulation, recording; no file output), median of {}.\n"
                "plant: the RK4 steps of one control period; controller: one compute() on the path; rest: the\n"
-               "simulator loop and the recorder (end-effector kinematics, lap statistics, trace rows).\n",
+               "simulator loop and the recorder (end-effector kinematics, lap statistics, trace rows). n2: the same\n"
+               "experiment through the n-joint pipeline (the closed form as an ArmDynamics, no trace), ns per control step.\n",
                options.repeats);
   }
   if (options.arms) return run_arms_bench(options.robots, options.repeats, options.machine);
