@@ -41,7 +41,7 @@ endif()
 if(FDCMAC_UNITY)
   set_target_properties(fdcmac_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
   set(FDCMAC_TEST_UNITY_GROUPS
-      "architecture arm_kinematics arm_regressor arm atomic_file baseline_controllers batch cli"
+      "architecture arm_kinematics arm_model arm_regressor arm atomic_file baseline_controllers batch cli"
       "cmac column_sink computed_torque config_docs config_schema controller_registry crash_consistency csv"
       "experiment_config file_reader forward_cmac_readings forward_cmac_shared_activation forward_cmac forward_model_score job_plan json"
       "hurwitz lyapunov outputs_docs plant_config plant plot_scripts regression reproduction_report result_compare"

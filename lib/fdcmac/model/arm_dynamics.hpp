@@ -13,10 +13,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace fdcmac {
+#include "fdcmac/model/types.hpp"
 
-using VecX = Eigen::VectorXd;
-using MatX = Eigen::MatrixXd;
+namespace fdcmac {
 
 class ArmDynamics {
  public:

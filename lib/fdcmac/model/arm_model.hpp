@@ -1,0 +1,55 @@
+// ArmTraits: what every stage of the pipeline (plant, reference, controller seam, recorder,
+// simulator) needs to know about an arm model type, declared once. The pipeline is written as
+// templates on the model type (docs/architecture.md, "One pipeline"): the thesis's closed-form
+// two-link Arm (model/arm.hpp), with fixed-size 2-vectors, 2×2 matrices and 4-vector states, so
+// its instantiation is exactly the arithmetic of the thesis runs; and ArmDynamics
+// (model/arm_dynamics.hpp), any serial chain, with dynamic sizes. The joint count is a trait of
+// the model (kJoints, Eigen::Dynamic when only the instance knows it), never a free parameter.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "fdcmac/model/types.hpp"
+
+namespace fdcmac {
+
+class Arm;
+class ArmDynamics;
+
+template <class Model>
+struct ArmTraits;
+
+template <>
+struct ArmTraits<Arm> {
+  static constexpr int kJoints = 2;
+  using Vec = Vec2;    // one entry per joint: q, q̇, τ
+  using Mat = Mat2;    // joint × joint: M, M⁻¹
+  using State = Vec4;  // x = [q; q̇]
+};
+
+template <>
+struct ArmTraits<ArmDynamics> {
+  static constexpr int kJoints = Eigen::Dynamic;
+  using Vec = VecX;
+  using Mat = MatX;
+  using State = VecX;
+};
+
+template <class Model>
+using ArmVec = typename ArmTraits<Model>::Vec;
+template <class Model>
+using ArmMat = typename ArmTraits<Model>::Mat;
+template <class Model>
+using ArmState = typename ArmTraits<Model>::State;
+
+// A per-joint vector of the model type, zero: fixed sizes need no count, dynamic ones take `joints`.
+template <class Vec>
+Vec zero_joints(int joints) {
+  if constexpr (Vec::SizeAtCompileTime == Eigen::Dynamic) {
+    return Vec::Zero(joints);
+  } else {
+    return Vec::Zero();
+  }
+}
+
+}  // namespace fdcmac
