@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "fdcmac/control/controller_n.hpp"
+#include "fdcmac/control/controller.hpp"
 
 namespace fdcmac {
 

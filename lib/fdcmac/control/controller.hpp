@@ -1,6 +1,8 @@
-// The seam between the simulator and every control law.
+// The seam between the simulator and every control law, one for every arm model type
+// (model/arm_model.hpp): Controller on the two-link arm (fixed-size vectors), ControllerN on a
+// chain (dynamic-size vectors).
 //
-// Once per control period the simulator hands a Controller the measured state and the
+// Once per control period the simulator hands a controller the measured state and the
 // reference and holds the torque it returns for the period (zero-order hold, SPEC §3). A
 // controller knows nothing of files: it declares and writes its own diagnostic columns (trace
 // and per lap, each with its name, unit, doc line and value in one ColumnSink::put), and the
@@ -12,24 +14,28 @@
 #include <string>
 
 #include "fdcmac/io/column_sink.hpp"
-#include "fdcmac/model/types.hpp"
-#include "fdcmac/task/square_task.hpp"
+#include "fdcmac/model/arm_model.hpp"
+#include "fdcmac/task/joint_reference.hpp"
 
 namespace fdcmac {
 
-struct ControlInput {
-  double t = 0.0;  // s since the start of the run
-  Vec2 q = Vec2::Zero();
-  Vec2 dq = Vec2::Zero();
-  JointReference ref;
+template <class Model>
+struct ControlInputT {
+  using Vec = ArmVec<Model>;
+  double t = 0.0;                    // s since the start of the run
+  Vec q = zero_joints<Vec>(0);       // measured, rad
+  Vec dq = zero_joints<Vec>(0);      // measured, rad/s
+  JointReferenceT<Vec> ref;
 };
 
-class Controller {
+template <class Model>
+class ControllerT {
  public:
-  virtual ~Controller() = default;
+  using Vec = ArmVec<Model>;
+  virtual ~ControllerT() = default;
 
-  // One control step; may advance internal learning state. Called every Tc.
-  virtual Vec2 compute(const ControlInput& in) = 0;
+  // One control step; may advance internal learning state. Called every Tc. N·m, one per joint.
+  virtual Vec compute(const ControlInputT<Model>& in) = 0;
 
   // Diagnostic signals of the last compute(), written to trace.csv beside the state.
   virtual void trace_columns(ColumnSink& /*out*/) const {}
@@ -42,5 +48,10 @@ class Controller {
   // A reason to stop the run (e.g. non-finite weights), checked after every compute().
   virtual std::optional<std::string> fault() const { return std::nullopt; }
 };
+
+using ControlInput = ControlInputT<Arm>;
+using Controller = ControllerT<Arm>;
+using ControlInputN = ControlInputT<ArmDynamics>;
+using ControllerN = ControllerT<ArmDynamics>;
 
 }  // namespace fdcmac

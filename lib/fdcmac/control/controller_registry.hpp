@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "fdcmac/control/controller.hpp"
-#include "fdcmac/control/controller_n.hpp"
+#include "fdcmac/model/arm_dynamics.hpp"
 #include "fdcmac/io/config_schema.hpp"
 #include "fdcmac/model/arm.hpp"
 

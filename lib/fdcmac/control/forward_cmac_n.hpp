@@ -41,7 +41,7 @@
 #include "fdcmac/control/forward_cmac.hpp"
 #include "fdcmac/control/forward_cmac_columns.hpp"
 #include "fdcmac/control/cmac_signal_n.hpp"
-#include "fdcmac/control/controller_n.hpp"
+#include "fdcmac/control/controller.hpp"
 #include "fdcmac/control/trained_cells.hpp"
 #include "fdcmac/model/arm_dynamics.hpp"
 

@@ -6,7 +6,8 @@
 
 #include <memory>
 
-#include "fdcmac/control/controller_n.hpp"
+#include "fdcmac/control/controller.hpp"
+#include "fdcmac/model/arm_dynamics.hpp"
 
 namespace fdcmac {
 

@@ -12,7 +12,7 @@
 // products of inertia) have no sign, so a box [f θ0, θ0/f] has no meaning for them.
 #pragma once
 
-#include "fdcmac/control/controller_n.hpp"
+#include "fdcmac/control/controller.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
 
 namespace fdcmac {

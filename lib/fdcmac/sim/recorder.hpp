@@ -18,6 +18,7 @@
 #include "fdcmac/io/column_sink.hpp"
 #include "fdcmac/io/table.hpp"
 #include "fdcmac/model/plant.hpp"
+#include "fdcmac/task/path.hpp"
 #include "fdcmac/sim/forward_model_score.hpp"
 #include "fdcmac/sim/joint_metrics.hpp"
 #include "fdcmac/sim/plant_option_columns.hpp"

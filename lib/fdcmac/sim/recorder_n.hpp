@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "fdcmac/control/controller_n.hpp"
+#include "fdcmac/control/controller.hpp"
 #include "fdcmac/io/column_sink.hpp"
 #include "fdcmac/io/table.hpp"
 #include "fdcmac/sim/joint_metrics.hpp"

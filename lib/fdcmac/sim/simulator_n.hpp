@@ -6,10 +6,10 @@
 // a divergence a recorded result. Writes the same tables (sim/recorder_n.hpp).
 #pragma once
 
-#include "fdcmac/control/controller_n.hpp"
+#include "fdcmac/control/controller.hpp"
 #include "fdcmac/model/plant_n.hpp"
 #include "fdcmac/sim/simulator.hpp"
-#include "fdcmac/task/joint_reference_n.hpp"
+#include "fdcmac/task/joint_reference.hpp"
 
 namespace fdcmac {
 

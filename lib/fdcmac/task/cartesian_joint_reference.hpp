@@ -27,7 +27,7 @@
 
 #include "fdcmac/model/arm_dynamics.hpp"
 #include "fdcmac/task/arm_ik.hpp"
-#include "fdcmac/task/joint_reference_n.hpp"
+#include "fdcmac/task/joint_reference.hpp"
 #include "fdcmac/task/path.hpp"
 #include "fdcmac/task/path_check.hpp"
 #include "fdcmac/task/path_placement.hpp"

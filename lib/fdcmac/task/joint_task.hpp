@@ -12,7 +12,7 @@
 #include <variant>
 #include <vector>
 
-#include "fdcmac/task/joint_reference_n.hpp"
+#include "fdcmac/task/joint_reference.hpp"
 #include "fdcmac/task/scalar_reference.hpp"
 #include "fdcmac/task/sinusoid_sum.hpp"
 

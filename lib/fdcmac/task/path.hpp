@@ -8,15 +8,12 @@
 #pragma once
 
 #include "fdcmac/model/types.hpp"
+#include "fdcmac/task/joint_reference.hpp"
 
 namespace fdcmac {
 
 struct CartesianReference {
   Vec2 p, dp, ddp;  // m, m/s, m/s²
-};
-
-struct JointReference {
-  Vec2 q, dq, ddq;  // rad, rad/s, rad/s²
 };
 
 class Path {

@@ -4,7 +4,7 @@
 // SquareTask::joint(t), copied.
 #pragma once
 
-#include "fdcmac/task/joint_reference_n.hpp"
+#include "fdcmac/task/joint_reference.hpp"
 #include "fdcmac/task/square_task.hpp"
 
 namespace fdcmac {
