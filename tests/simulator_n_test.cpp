@@ -1,4 +1,4 @@
-// Tests for the n-joint pipeline (sim/simulator_n, sim/recorder_n, model/plant_n,
+// Tests for the n-joint pipeline (sim/simulator_n, RecorderN, model/plant_n,
 // control/computed_torque_n, control/pd_n): computed torque with the exact model tracks to
 // micrometres on the three-link and the six-joint arm, PD with gravity compensation regulates
 // the UR5, the tables' columns per joint, divergence as a result, the checks.

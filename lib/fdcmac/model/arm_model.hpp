@@ -25,6 +25,7 @@ struct ArmTraits<Arm> {
   using Vec = Vec2;    // one entry per joint: q, q̇, τ
   using Mat = Mat2;    // joint × joint: M, M⁻¹
   using State = Vec4;  // x = [q; q̇]
+  using Point = Vec2;  // tool position: the plane's x, y
 };
 
 template <>
@@ -33,6 +34,7 @@ struct ArmTraits<ArmDynamics> {
   using Vec = VecX;
   using Mat = MatX;
   using State = VecX;
+  using Point = Eigen::Vector3d;  // tool position in the base frame
 };
 
 template <class Model>
@@ -41,6 +43,8 @@ template <class Model>
 using ArmMat = typename ArmTraits<Model>::Mat;
 template <class Model>
 using ArmState = typename ArmTraits<Model>::State;
+template <class Model>
+using ArmPoint = typename ArmTraits<Model>::Point;
 
 // A per-joint vector of the model type, zero: fixed sizes need no count, dynamic ones take `joints`.
 template <class Vec>

@@ -52,7 +52,9 @@ class JointLapMetrics {
     sum_tau_norm_sq_first_second_ = max_tau_norm_ = 0.0;
   }
 
-  void sample(const Vec& e1, const Vec& e2, const Vec& tau, double pos_err, std::int64_t step_in_lap) {
+  // e1, e2: per-joint vectors or expressions of them (evaluated here, so nothing is allocated).
+  template <class E1, class E2>
+  void sample(const E1& e1, const E2& e2, const Vec& tau, double pos_err, std::int64_t step_in_lap) {
     ++samples_;
     sum_e1_sq_ += e1.cwiseAbs2();
     sum_e2_sq_ += e2.cwiseAbs2();

@@ -16,67 +16,107 @@ std::int64_t traced_rows(const RecorderOptions& options) {
   return static_cast<std::int64_t>(laps.size()) * per_lap;
 }
 
-Recorder::Recorder(const Plant& plant, Controller& controller, const RecorderOptions& options)
-    : RecorderTables(options),
-      plant_(plant),
-      controller_(controller),
-      plant_columns_(plant),
-      metrics_(2, first_second_steps(options)) {
+PlantRecording<Arm>::PlantRecording(const Plant& plant, const Controller& controller) : plant_(plant), plant_columns_(plant) {
   if (const auto* learner = dynamic_cast<const ForwardModelSource*>(&controller)) {
     score_ = std::make_unique<ForwardModelScore>(learner->forward_model());
   }
-  // Declaration pass: the same writers as every row, on a zero sample; values dropped.
-  const JointReference ref{};
-  const CartesianReference cart{};
-  StepSample zero;
-  zero.q = zero.dq = zero.tau = zero.tau_applied = zero.p = Vec2::Zero();
-  zero.ref = &ref;
-  zero.cart = &cart;
-  begin_lap(0);
-  declare([this](ColumnSink& out) { write_lap(out); }, [&](ColumnSink& out) { write_trace(out, zero, 0.0); });
-  controller.start_lap();
-  reserve_rows();
 }
 
-void Recorder::begin_lap(int iteration) {
-  set_lap(iteration);
-  metrics_.reset();
+void PlantRecording<Arm>::start_lap() {
   if (score_) score_->start_lap();
   plant_columns_.start_lap();
 }
 
-void Recorder::sample(const StepSample& s, int step_in_lap, bool control_step) {
-  const Vec2 e1 = s.q - s.ref->q;
-  const Vec2 e2 = s.dq - s.ref->dq;
-  const double pos_err = (s.p - s.cart->p).norm();
-  metrics_.sample(e1, e2, s.tau, pos_err, step_in_lap);
-  plant_columns_.sample(s.tau, s.tau_applied);
-  if (score_ && control_step) score_->sample(plant_.arm(), s.q, s.dq);
+void PlantRecording<Arm>::trace_columns(ColumnSink& out, const StepSample& s) const {
+  if (score_) score_->trace_columns(out);
+  plant_columns_.trace_columns(out, s.tau_applied, s.disturbance);
+}
 
-  if (!traced_step(step_in_lap)) return;
+void PlantRecording<Arm>::lap_columns(ColumnSink& out, double samples, double dt) const {
+  if (score_) score_->lap_columns(out);
+  plant_columns_.lap_columns(out, samples, dt);
+}
+
+namespace {
+
+int joints_of(const Plant& /*plant*/) { return ArmTraits<Arm>::kJoints; }
+int joints_of(const PlantN& plant) { return plant.joints(); }
+
+}  // namespace
+
+template <class Model>
+RecorderT<Model>::RecorderT(const PlantType& plant, ControllerT<Model>& controller, const RecorderOptions& options)
+    : options_(options),
+      controller_(controller),
+      plant_parts_(plant, controller),
+      names_(joints_of(plant)),
+      metrics_(joints_of(plant), first_second_steps(options)) {
+  // Declaration pass: the same writers as every row, on a zero sample; values dropped.
+  const int n = joints_of(plant);
+  const Vec zero = zero_joints<Vec>(n);
+  const JointReferenceT<Vec> ref{zero, zero, zero};
+  const typename StepSampleT<Model>::Point origin = StepSampleT<Model>::Point::Zero();
+  StepSampleT<Model> s;
+  s.q = s.dq = s.tau = s.tau_applied = zero;
+  s.ref = &ref;
+  s.p = origin;
+  s.p_des = &origin;
+  begin_lap(0);
+  lap_sink_.begin_declaration();
+  write_lap(lap_sink_);
+  lap_sink_.end_row();
+  trace_sink_.begin_declaration();
+  write_trace(trace_sink_, s, 0.0);
+  trace_sink_.end_row();
+  controller.start_lap();
+  // Room for every lap's row and every traced row, so no row reallocates.
+  if (options_.iterations > 0) iterations_.reserve_rows(static_cast<std::size_t>(options_.iterations));
+  trace_.reserve_rows(static_cast<std::size_t>(traced_rows(options_)));
+}
+
+template <class Model>
+void RecorderT<Model>::begin_lap(int iteration) {
+  iteration_ = iteration;
+  tracing_ = std::find(options_.trace_iterations.begin(), options_.trace_iterations.end(), iteration) !=
+             options_.trace_iterations.end();
+  metrics_.reset();
+  plant_parts_.start_lap();
+}
+
+template <class Model>
+void RecorderT<Model>::sample(const StepSampleT<Model>& s, std::int64_t step_in_lap, bool control_step) {
+  const double pos_err = (s.p - *s.p_des).norm();
+  // e1 = q − qd and e2 = q̇ − q̇d as expressions: evaluated inside the sums, nothing allocated.
+  metrics_.sample(s.q - s.ref->q, s.dq - s.ref->dq, s.tau, pos_err, step_in_lap);
+  plant_parts_.sample(s, control_step);
+
+  if (!tracing_ || step_in_lap % options_.trace_stride != 0) return;
   write_trace(trace_sink_, s, pos_err);
   trace_sink_.end_row();
 }
 
-void Recorder::write_trace(ColumnSink& out, const StepSample& s, double pos_err) {
-  put_joint_trace(out, names_, iteration_, s.t, s.q, s.dq, s.ref->q, s.ref->dq, s.ref->ddq, s.tau, s.p, s.cart->p, pos_err);
-  if (score_) score_->trace_columns(out);
-  plant_columns_.trace_columns(out, s.tau_applied, s.disturbance);
+template <class Model>
+void RecorderT<Model>::write_trace(ColumnSink& out, const StepSampleT<Model>& s, double pos_err) {
+  put_joint_trace(out, names_, iteration_, s.t, s.q, s.dq, s.ref->q, s.ref->dq, s.ref->ddq, s.tau, s.p, *s.p_des, pos_err);
+  plant_parts_.trace_columns(out, s);
   controller_.trace_columns(out);
 }
 
-void Recorder::end_lap() {
+template <class Model>
+void RecorderT<Model>::end_lap() {
   write_lap(lap_sink_);
   lap_sink_.end_row();
   controller_.start_lap();
 }
 
-void Recorder::write_lap(ColumnSink& out) {
+template <class Model>
+void RecorderT<Model>::write_lap(ColumnSink& out) {
   metrics_.write(out, names_, iteration_);
-  const double n = metrics_.count();
-  if (score_) score_->lap_columns(out);
-  plant_columns_.lap_columns(out, n, options_.dt);
+  plant_parts_.lap_columns(out, metrics_.count(), options_.dt);
   controller_.lap_columns(out);
 }
+
+template class RecorderT<Arm>;
+template class RecorderT<ArmDynamics>;
 
 }  // namespace fdcmac

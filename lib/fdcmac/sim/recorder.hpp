@@ -1,10 +1,13 @@
 // What a run records (SPEC §8): one row per lap in `iterations`, and for selected laps a
-// decimated time trace in `trace`. Fed by the simulator. Every column is declared once, where
-// its value is written (io/column_sink.hpp): the recorder's own, then those of a forward-model
-// learner's score against the true plant (sim/forward_model_score.hpp, when the controller is a
-// ForwardModelSource), of the plant options that are on (sim/plant_option_columns.hpp), and the
-// controller's. A declaration pass at construction fixes both schemas, so even a run with no
-// traced lap writes the trace's header.
+// decimated time trace in `trace`. Fed by the simulator; one recorder for every arm model type
+// (model/arm_model.hpp): Recorder on the two-link arm, RecorderN on a chain. Every column is
+// declared once, where its value is written (io/column_sink.hpp): the joint-space columns
+// (sim/joint_metrics.hpp: per joint, numbered from 1, and the tool position in two or three
+// axes), then the parts that need the true plant (PlantRecording: a forward-model learner's
+// score against the plant, sim/forward_model_score.hpp, when the controller is a
+// ForwardModelSource, and the columns of the plant options that are on,
+// sim/plant_option_columns.hpp), then the controller's. A declaration pass at construction fixes
+// both schemas, so even a run with no traced lap writes the trace's header.
 #pragma once
 
 #include <algorithm>
@@ -14,14 +17,18 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "fdcmac/control/controller.hpp"
 #include "fdcmac/io/column_sink.hpp"
 #include "fdcmac/io/table.hpp"
+#include "fdcmac/model/arm_model.hpp"
 #include "fdcmac/model/plant.hpp"
-#include "fdcmac/task/path.hpp"
+#include "fdcmac/model/plant_n.hpp"
 #include "fdcmac/sim/forward_model_score.hpp"
 #include "fdcmac/sim/joint_metrics.hpp"
 #include "fdcmac/sim/plant_option_columns.hpp"
+#include "fdcmac/task/joint_reference.hpp"
 
 namespace fdcmac {
 
@@ -35,16 +42,21 @@ struct RecorderOptions {
 };
 
 // One plant step as the recorder sees it: the state at t, the reference at t, the held torque.
-struct StepSample {
+template <class Model>
+struct StepSampleT {
+  using Vec = ArmVec<Model>;
+  using Point = ArmPoint<Model>;
   double t = 0.0;
-  Vec2 q, dq;
-  const JointReference* ref = nullptr;
-  const CartesianReference* cart = nullptr;
-  Vec2 tau;                            // commanded
-  Vec2 tau_applied;                    // delivered, sat(τ)
-  Vec2 disturbance = Vec2::Zero();     // d(t)
-  Vec2 p;  // end-effector position (forward kinematics of q)
+  Vec q, dq;
+  const JointReferenceT<Vec>* ref = nullptr;
+  Vec tau;                                 // commanded
+  Vec tau_applied;                         // delivered, sat(τ)
+  Vec disturbance = zero_joints<Vec>(0);   // d(t)
+  Point p;                                 // tool position (forward kinematics of q)
+  const Point* p_des = nullptr;            // its reference
 };
+using StepSample = StepSampleT<Arm>;
+using StepSampleN = StepSampleT<ArmDynamics>;
 
 // Rows of the trace: every `stride`-th of `lap_steps` steps in each distinct traced lap of
 // 1..iterations — what the recorder reserves, and nothing per untraced step.
@@ -54,12 +66,66 @@ inline std::int64_t first_second_steps(const RecorderOptions& options) {
   return options.dt > 0.0 ? std::llround(1.0 / options.dt) : 0;
 }
 
-// What both recorders (the two-link Recorder, the n-joint RecorderN) keep alike: the options,
-// the two tables and their sinks, the lap and whether it is traced, and the declaration pass.
-class RecorderTables {
+// The plant a recorder is built on, per model type (one PlantT once the plant is one template).
+template <class Model>
+struct PlantOf;
+template <>
+struct PlantOf<Arm> {
+  using type = Plant;
+};
+template <>
+struct PlantOf<ArmDynamics> {
+  using type = PlantN;
+};
+
+// The recorder's parts that need the true plant: the forward-model score and the plant-option
+// columns. The two-link plant has them; a chain's plant has neither options nor a scored
+// learner yet, so its parts write nothing.
+template <class Model>
+class PlantRecording;
+
+template <>
+class PlantRecording<Arm> {
  public:
-  RecorderTables(const RecorderTables&) = delete;  // the sinks refer to the tables
-  RecorderTables& operator=(const RecorderTables&) = delete;
+  PlantRecording(const Plant& plant, const Controller& controller);
+  void start_lap();
+  void sample(const StepSample& s, bool control_step) {
+    plant_columns_.sample(s.tau, s.tau_applied);
+    if (score_ && control_step) score_->sample(plant_.arm(), s.q, s.dq);
+  }
+  void trace_columns(ColumnSink& out, const StepSample& s) const;
+  void lap_columns(ColumnSink& out, double samples, double dt) const;
+
+ private:
+  const Plant& plant_;
+  std::unique_ptr<ForwardModelScore> score_;  // null unless the controller is a ForwardModelSource
+  PlantOptionColumns plant_columns_;
+};
+
+template <>
+class PlantRecording<ArmDynamics> {
+ public:
+  PlantRecording(const PlantN& /*plant*/, const ControllerN& /*controller*/) {}
+  void start_lap() {}
+  void sample(const StepSampleN& /*s*/, bool /*control_step*/) {}
+  void trace_columns(ColumnSink& /*out*/, const StepSampleN& /*s*/) const {}
+  void lap_columns(ColumnSink& /*out*/, double /*samples*/, double /*dt*/) const {}
+};
+
+template <class Model>
+class RecorderT {
+ public:
+  using Vec = ArmVec<Model>;
+  using PlantType = typename PlantOf<Model>::type;
+
+  RecorderT(const PlantType& plant, ControllerT<Model>& controller, const RecorderOptions& options);
+  RecorderT(const RecorderT&) = delete;  // the sinks refer to the tables
+  RecorderT& operator=(const RecorderT&) = delete;
+
+  void begin_lap(int iteration);  // 1-based
+  // `control_step`: the torque was computed at this sample (the controller's view is fresh).
+  void sample(const StepSampleT<Model>& s, std::int64_t step_in_lap, bool control_step);
+  void end_lap();
 
   Table& iterations() { return iterations_; }
   Table& trace() { return trace_; }
@@ -67,32 +133,9 @@ class RecorderTables {
   const std::vector<ColumnDecl>& iteration_columns() const { return lap_sink_.schema(); }
   const std::vector<ColumnDecl>& trace_columns() const { return trace_sink_.schema(); }
 
- protected:
-  explicit RecorderTables(const RecorderOptions& options) : options_(options) {}
-  ~RecorderTables() = default;
-
-  // Sets the lap (1-based; 0 for the declaration pass) and whether it is traced.
-  void set_lap(int iteration) {
-    iteration_ = iteration;
-    tracing_ = std::find(options_.trace_iterations.begin(), options_.trace_iterations.end(), iteration) !=
-               options_.trace_iterations.end();
-  }
-  bool traced_step(std::int64_t step_in_lap) const { return tracing_ && step_in_lap % options_.trace_stride == 0; }
-  // The declaration pass: each row writer once, on the sink it fixes the schema of (values dropped).
-  template <class LapWriter, class TraceWriter>
-  void declare(LapWriter&& write_lap, TraceWriter&& write_trace) {
-    lap_sink_.begin_declaration();
-    write_lap(lap_sink_);
-    lap_sink_.end_row();
-    trace_sink_.begin_declaration();
-    write_trace(trace_sink_);
-    trace_sink_.end_row();
-  }
-  // Room for every lap's row and every traced row, so no row reallocates.
-  void reserve_rows() {
-    if (options_.iterations > 0) iterations_.reserve_rows(static_cast<std::size_t>(options_.iterations));
-    trace_.reserve_rows(static_cast<std::size_t>(traced_rows(options_)));
-  }
+ private:
+  void write_lap(ColumnSink& out);
+  void write_trace(ColumnSink& out, const StepSampleT<Model>& s, double pos_err);
 
   RecorderOptions options_;
   bool tracing_ = false;
@@ -101,28 +144,15 @@ class RecorderTables {
   Table trace_;
   ColumnSink lap_sink_{iterations_};
   ColumnSink trace_sink_{trace_};
+  ControllerT<Model>& controller_;
+  PlantRecording<Model> plant_parts_;
+  JointColumnNames names_;
+  JointLapMetrics<Vec> metrics_;  // the lap's joint-space statistics
 };
 
-class Recorder final : public RecorderTables {
- public:
-  Recorder(const Plant& plant, Controller& controller, const RecorderOptions& options);
-
-  void begin_lap(int iteration);  // 1-based
-  // `control_step`: the torque was computed at this sample (the controller's view is fresh).
-  void sample(const StepSample& s, int step_in_lap, bool control_step);
-  void end_lap();
-
- private:
-  void write_lap(ColumnSink& out);
-  void write_trace(ColumnSink& out, const StepSample& s, double pos_err);
-
-  const Plant& plant_;
-  Controller& controller_;
-  std::unique_ptr<ForwardModelScore> score_;  // null unless the controller is a ForwardModelSource
-  PlantOptionColumns plant_columns_;
-
-  JointColumnNames names_{2};
-  JointLapMetrics<Vec2> metrics_;  // the lap's joint-space statistics
-};
+using Recorder = RecorderT<Arm>;
+using RecorderN = RecorderT<ArmDynamics>;
+extern template class RecorderT<Arm>;
+extern template class RecorderT<ArmDynamics>;
 
 }  // namespace fdcmac

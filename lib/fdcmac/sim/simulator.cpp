@@ -112,12 +112,12 @@ SimulationResult simulate(Plant& plant, const std::vector<ScheduledPath>& paths,
       s.q = q;
       s.dq = dq;
       s.ref = &r;
-      s.cart = &current->cartesian(k);
+      s.p_des = &current->cartesian(k).p;
       s.tau = tau;
       s.tau_applied = tau_applied;
       if (disturbed) s.disturbance = plant.disturbance(t);
       s.p = forward_kinematics(geometry, q);
-      recorder.sample(s, static_cast<int>(k), control_step);
+      recorder.sample(s, k, control_step);
 
       x = plant.step(t, x, dt, tau_applied);
       ++result.plant_steps;

@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "fdcmac/sim/recorder_n.hpp"
+#include "fdcmac/sim/recorder.hpp"
 
 namespace fdcmac {
 
@@ -20,7 +20,7 @@ SimulationResult simulate_n(const PlantN& plant, const JointReferenceSource& tas
   }
   const std::int64_t lap_steps = checked_lap_steps(options, task.lap_time());
   const double dt = options.dt;
-  RecorderN recorder(n, controller, recorder_options(options, lap_steps));
+  RecorderN recorder(plant, controller, recorder_options(options, lap_steps));
   SimulationResult result;
   RunStatus& status = result.status;
 
@@ -32,6 +32,8 @@ SimulationResult simulate_n(const PlantN& plant, const JointReferenceSource& tas
   // Reused every step (same sizes: assignments do not allocate).
   StepSampleN s;
   s.q = s.dq = VecX::Zero(n);
+  Eigen::Vector3d p_des;
+  s.p_des = &p_des;
   ControlInputN in;
   in.q = in.dq = VecX::Zero(n);
   for (int lap = 1; lap <= options.iterations && !status.diverged; ++lap) {
@@ -59,8 +61,8 @@ SimulationResult simulate_n(const PlantN& plant, const JointReferenceSource& tas
       }
       s.tau = tau;
       s.p = plant.arm().tool_position(s.q);
-      s.p_des = plant.arm().tool_position(r.q);
-      recorder.sample(s, k);
+      p_des = plant.arm().tool_position(r.q);
+      recorder.sample(s, k, control_step);
 
       plant.step_in_place(x, dt, tau);
       ++result.plant_steps;

@@ -3,7 +3,7 @@
 // control_every steps and its torque held, the arm at rest at qd(0), laps back to back, the
 // reference of step k of every lap evaluated at k·dt (so every lap sees the same values), every
 // step checked for divergence (torque_divergence, state_divergence, the controller's fault),
-// a divergence a recorded result. Writes the same tables (sim/recorder_n.hpp).
+// a divergence a recorded result. Writes the same tables (sim/recorder.hpp, RecorderN).
 #pragma once
 
 #include "fdcmac/control/controller.hpp"
