@@ -19,6 +19,9 @@ TEST_CASE("ArmTraits: the closed-form arm has two joints and fixed sizes, a chai
   STATIC_REQUIRE(std::is_same_v<ArmVec<ArmDynamics>, Eigen::Matrix<double, Eigen::Dynamic, 1>>);
   STATIC_REQUIRE(std::is_same_v<ArmMat<ArmDynamics>, Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic>>);
   STATIC_REQUIRE(std::is_same_v<ArmState<ArmDynamics>, Eigen::Matrix<double, Eigen::Dynamic, 1>>);
+  // The tool position: the plane's x, y for the planar closed form, the base frame's x, y, z for a chain.
+  STATIC_REQUIRE(std::is_same_v<ArmPoint<Arm>, Eigen::Matrix<double, 2, 1>>);
+  STATIC_REQUIRE(std::is_same_v<ArmPoint<ArmDynamics>, Eigen::Matrix<double, 3, 1>>);
 }
 
 TEST_CASE("zero_joints: two zeros for the closed-form arm, n for a chain", "[arm_model]") {
