@@ -152,7 +152,7 @@ TEST_CASE("summarize: a replicated sweep writes sweep-summary.csv, and the comma
   // --metrics: those columns only (6 per metric), or exit 2 naming the unknown one, nothing written.
   const auto picked = test::run_cli("summarize " + sweep_dir + " --metrics max_pos_err_m", dir);
   CHECK(picked.status == 0);
-  CHECK(parse_csv_rows(picked.output).header.size() == 1 + 3 + 6);
+  CHECK(parse_csv_rows(picked.output).header.size() == 1 + 4 + 6);  // the group key; runs, ok, diverged, failed; 6 per metric
   const auto unknown = test::run_cli("summarize " + sweep_dir + " --metrics max_pos_err --out " + dir.file("m.csv"), dir);
   CHECK(unknown.status == 2);
   CHECK_THAT(unknown.output, Contains("--metrics max_pos_err: not a final-lap metric of sweep.csv (metrics: rms_q_err_1_rad, "));
@@ -172,18 +172,18 @@ TEST_CASE("sweep summary: --metrics keeps only the metrics named, in their order
   // Cauchy distribution: t(0.975, 1) = tan(0.475 π) = 12.706204736174696.
   const std::string b_only = summarize_sweep(sweep_csv, {"gain"}, {"b_rad"});
   const CsvRows csv = parse_csv_rows(b_only);
-  CHECK(csv.header == std::vector<std::string>{"gain", "runs", "ok", "diverged", "mean_b_rad", "std_b_rad", "min_b_rad", "max_b_rad",
-                                               "ci95_lo_b_rad", "ci95_hi_b_rad"});
+  CHECK(csv.header == std::vector<std::string>{"gain", "runs", "ok", "diverged", "failed", "mean_b_rad", "std_b_rad", "min_b_rad",
+                                               "max_b_rad", "ci95_lo_b_rad", "ci95_hi_b_rad"});
   REQUIRE(csv.rows.size() == 2);
-  CHECK(csv.rows[1] == std::vector<std::string>{"5", "2", "1", "1", "20", "", "20", "20", "", ""});
+  CHECK(csv.rows[1] == std::vector<std::string>{"5", "2", "1", "1", "0", "20", "", "20", "20", "", ""});
   CHECK(cell_of(csv, 0, "mean_b_rad") == 20.0);
   CHECK(cell_of(csv, 0, "std_b_rad") == Approx(std::sqrt(200.0)).epsilon(1e-15));
   CHECK(cell_of(csv, 0, "ci95_hi_b_rad") == Approx(20.0 + 127.06204736174696).epsilon(1e-12));
   // In the order given; every metric when none is named.
   const CsvRows both = parse_csv_rows(summarize_sweep(sweep_csv, {"gain"}, {"b_rad", "a_m"}));
-  CHECK(both.header[4] == "mean_b_rad");
-  CHECK(both.header[10] == "mean_a_m");
-  CHECK(parse_csv_rows(summarize_sweep(sweep_csv, {"gain"})).header.size() == 4 + 12);
+  CHECK(both.header[5] == "mean_b_rad");
+  CHECK(both.header[11] == "mean_a_m");
+  CHECK(parse_csv_rows(summarize_sweep(sweep_csv, {"gain"})).header.size() == 5 + 12);
   CHECK_THAT(test::config_error_of([&] { summarize_sweep(sweep_csv, {"gain"}, {"a_m", "c_m"}); }),
              Contains("--metrics c_m: not a final-lap metric of sweep.csv (metrics: a_m, b_rad)"));
   CHECK_THAT(test::config_error_of([&] { summarize_sweep(sweep_csv, {"gain"}, {"iteration"}); }),
