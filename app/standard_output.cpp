@@ -3,9 +3,11 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <exception>
 #include <iostream>
 
 #include "exit_codes.hpp"
+#include "fdcmac/io/atomic_file.hpp"
 
 namespace fdcmac::cli {
 
@@ -38,6 +40,21 @@ int check_standard_output(int status) {
   const std::string why = err != 0 ? std::strerror(err) : "write error";
   print_err("fdcmac: error: cannot write to standard output: {}\n", why);
   return status == kExitOk ? kExitFailure : status;
+}
+
+int print_or_write(const std::string& out, const std::string& text) {
+  if (out.empty()) {
+    print_out("{}", text);
+    flush_out();
+    return kExitOk;
+  }
+  try {
+    write_file_atomically(out, text);
+  } catch (const std::exception& e) {
+    print_err("fdcmac: error: {}\n", e.what());
+    return kExitFailure;
+  }
+  return kExitOk;
 }
 
 }  // namespace fdcmac::cli

@@ -46,4 +46,8 @@ void flush_out();
 // kExitFailure when `status` was kExitOk; otherwise returns `status`.
 int check_standard_output(int status);
 
+// A command's report: on standard output when `out` is empty, else written atomically to `out`.
+// Returns kExitOk, or kExitFailure (the error printed) when the file cannot be written.
+int print_or_write(const std::string& out, const std::string& text);
+
 }  // namespace fdcmac::cli

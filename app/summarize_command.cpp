@@ -60,18 +60,7 @@ int summarize_command(const SummarizeOptions& options) {
     print_err("fdcmac: error: {}\n", e.what());
     return kExitBadInput;
   }
-  if (options.out.empty()) {
-    print_out("{}", csv);
-    flush_out();
-    return kExitOk;
-  }
-  try {
-    write_file_atomically(options.out, csv);
-  } catch (const std::exception& e) {
-    print_err("fdcmac: error: {}\n", e.what());
-    return kExitFailure;
-  }
-  return kExitOk;
+  return print_or_write(options.out, csv);
 }
 
 }  // namespace fdcmac::cli

@@ -11,7 +11,6 @@
 #include "exit_codes.hpp"
 #include "standard_output.hpp"
 #include "fdcmac/experiment/run_directory.hpp"
-#include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/io/csv.hpp"
 #include "fdcmac/io/file_reader.hpp"
@@ -237,18 +236,7 @@ int table_command(const TableOptions& options) {
     print_err("fdcmac: error: {}\n", e.what());
     return kExitBadInput;
   }
-  if (options.out.empty()) {
-    print_out("{}", text);
-    flush_out();
-    return kExitOk;
-  }
-  try {
-    write_file_atomically(options.out, text);
-  } catch (const std::exception& e) {
-    print_err("fdcmac: error: {}\n", e.what());
-    return kExitFailure;
-  }
-  return kExitOk;
+  return print_or_write(options.out, text);
 }
 
 }  // namespace fdcmac::cli
