@@ -12,7 +12,6 @@
 #include "fdcmac/experiment/experiment_n.hpp"
 #include "fdcmac/experiment/run_directory.hpp"
 #include "fdcmac/io/csv.hpp"
-#include "fdcmac/io/file_reader.hpp"
 #include "fdcmac/io/json.hpp"
 #include "fdcmac/model/arm_reach.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
@@ -63,8 +62,9 @@ ExperimentResult run_experiment(const ExperimentConfig& config) {
 std::vector<ReferencedFile> referenced_files(const ExperimentConfig& config) {
   std::vector<ReferencedFile> files;
   const DescriptionConfig& d = config.description;
-  if (d.given()) files.push_back({kArmDescriptionCopy, read_file(d.arm, "robot description")});
-  if (d.given() && !d.model.empty()) files.push_back({kModelDescriptionCopy, read_file(d.model, "robot description")});
+  // The descriptions' bytes as read with the config (read once: a FIFO or pipe is not read again).
+  if (d.given()) files.push_back({kArmDescriptionCopy, d.arm_text});
+  if (d.given() && !d.model.empty()) files.push_back({kModelDescriptionCopy, d.model_text});
   if (config.path.kind == PathKind::file) files.push_back({config.path.file.copy, config.path.file.text});
   for (const PathScheduleEntry& e : config.path_schedule) {
     if (e.path.kind == PathKind::file) files.push_back({e.path.file.copy, e.path.file.text});
