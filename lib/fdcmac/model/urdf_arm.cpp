@@ -86,6 +86,22 @@ class CollectErrors : public console_bridge::OutputHandler {
   std::string text_;
 };
 
+// urdfdom links its tree downwards with shared pointers (a link's child_links). In a file where
+// a link is the child of two joints those links form a cycle that is never freed (LeakSanitizer
+// found it): the model urdfdom returns is held by a deleter that clears every link's children
+// first.
+urdf::ModelInterfaceSharedPtr without_cycles_on_release(urdf::ModelInterfaceSharedPtr parsed) {
+  if (!parsed) return parsed;
+  urdf::ModelInterface* const raw = parsed.get();
+  return urdf::ModelInterfaceSharedPtr(raw, [parsed = std::move(parsed)](urdf::ModelInterface* m) mutable {
+    for (auto& [name, link] : m->links_) {
+      link->child_links.clear();
+      link->child_joints.clear();
+    }
+    parsed.reset();
+  });
+}
+
 urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source) {
   static std::mutex console_mutex;
   const std::lock_guard<std::mutex> lock(console_mutex);
@@ -93,7 +109,7 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
   console_bridge::useOutputHandler(&errors);
   urdf::ModelInterfaceSharedPtr model;
   try {
-    model = urdf::parseURDF(xml);
+    model = without_cycles_on_release(urdf::parseURDF(xml));
   } catch (const std::exception& e) {
     console_bridge::restorePreviousOutputHandler();
     throw ConfigError(fmt::format("{}: not a valid URDF robot description: {}", source, e.what()));
