@@ -3,12 +3,16 @@ include(Catch)
 
 # One executable; each lib/fdcmac/<name> has its tests/<name>_test.cpp.
 file(GLOB FDCMAC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(fdcmac_tests main.cpp ${FDCMAC_TEST_SOURCES})
+# The source tree's and the program's paths live in one generated file (tests/test_paths.hpp says
+# why): the configure step fills in the source root, the generate step the program's path.
+set(FDCMAC_TEST_SOURCE_DIR "${PROJECT_SOURCE_DIR}")
+configure_file(test_paths.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp.gen @ONLY)
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp INPUT ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp.gen)
+add_executable(fdcmac_tests main.cpp ${FDCMAC_TEST_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp)
+target_include_directories(fdcmac_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fdcmac_tests PRIVATE fdcmac::core Catch2::Catch2 fdcmac_warnings)
-target_compile_definitions(fdcmac_tests PRIVATE
-  FDCMAC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  FDCMAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  FDCMAC_CLI_PATH="$<TARGET_FILE:fdcmac>")
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
+                            SKIP_PRECOMPILE_HEADERS ON)
 add_dependencies(fdcmac_tests fdcmac)
 # The test files' own code is checks and small reference loops; its optimisation is most of their
 # compile time (Catch2's expanded assertions) and little of their run time, which is in the

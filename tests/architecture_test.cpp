@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <catch2/catch.hpp>
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 
@@ -26,7 +27,7 @@ int layer_of(const std::string& folder) {
 }  // namespace
 
 TEST_CASE("architecture: every library file lives in a known folder and includes none above it", "[architecture]") {
-  const fs::path lib = fs::path(FDCMAC_SOURCE_DIR) / "lib" / "fdcmac";
+  const fs::path lib = fs::path(fdcmac::test::source_path()) / "lib" / "fdcmac";
   const std::regex include_re(R"re(#include\s+"fdcmac/([a-z_]+)/)re");
   std::size_t files = 0, includes = 0;
   for (const auto& e : fs::recursive_directory_iterator(lib)) {
@@ -56,7 +57,7 @@ TEST_CASE("architecture: every library file lives in a known folder and includes
 }
 
 TEST_CASE("architecture: the layer order in docs/architecture.md is the one this test enforces", "[architecture]") {
-  std::ifstream in(fs::path(FDCMAC_SOURCE_DIR) / "docs" / "architecture.md");
+  std::ifstream in(fs::path(fdcmac::test::source_path()) / "docs" / "architecture.md");
   REQUIRE(in);
   std::stringstream text;
   text << in.rdbuf();

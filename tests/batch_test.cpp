@@ -20,6 +20,7 @@
 #include "fdcmac/experiment/sweep_results.hpp"
 #include "fdcmac/io/json.hpp"
 #include "test_util.hpp"
+#include "test_paths.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::Contains;
@@ -352,7 +353,7 @@ TEST_CASE("batch: two shards through GNU parallel merge into the single-process 
   Fixture f;
   REQUIRE(f.run("ref", "-q").status == 0);
   const std::string cmd = fmt::format("parallel --will-cite --halt now,fail=1 \"{}\" run {} --out {} -q -j 1 --shard {{}}/2 ::: 1 2",
-                                      FDCMAC_CLI_PATH, shell_quoted(f.config), shell_quoted(f.dir.path() / "par"));
+                                      fdcmac::test::cli_path(), shell_quoted(f.config), shell_quoted(f.dir.path() / "par"));
   const std::string log = f.dir.file("parallel.log");
   const int raw = std::system((cmd + " >" + shell_quoted(log) + " 2>&1").c_str());
   INFO(cmd << "\n" << test::read_text(log));

@@ -17,6 +17,7 @@
 #include "fdcmac/task/path_placement_config.hpp"
 #include "fdcmac/task/square_joint_reference.hpp"
 #include "robot_files.hpp"
+#include "test_paths.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
@@ -263,7 +264,7 @@ namespace {
 // The Panda-like seven-joint arm of tests/data (its header: the Panda's kinematic chain, made-up
 // inertias), at the Panda's "ready" pose, whose tool points down (roll π, yaw −π/4).
 std::unique_ptr<fdcmac::UrdfArm> cjr_seven() {
-  return fdcmac::UrdfArm::from_file(std::string(FDCMAC_SOURCE_DIR) + "/tests/data/panda_like_7dof.urdf", Eigen::Vector3d::Zero());
+  return fdcmac::UrdfArm::from_file(fdcmac::test::source_path() + "/tests/data/panda_like_7dof.urdf", Eigen::Vector3d::Zero());
 }
 
 PathPlacement cjr_seven_vertical() {

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 
 #include "test_util.hpp"
+#include "test_paths.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::Contains;
@@ -126,7 +127,7 @@ TEST_CASE("cli: output to a full standard output exits 1 with a message on stder
   // stdout to /dev/full (every write fails with ENOSPC), stderr to a file.
   auto to_full = [&](const std::string& args) {
     const std::string log = dir.file("stderr.txt");
-    const std::string cmd = std::string("\"") + FDCMAC_CLI_PATH + "\" " + args + " >/dev/full 2>\"" + log + "\"";
+    const std::string cmd = std::string("\"") + fdcmac::test::cli_path() + "\" " + args + " >/dev/full 2>\"" + log + "\"";
     const int raw = std::system(cmd.c_str());
     test::CommandResult r;
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;  // -1: killed by a signal (abort)
@@ -140,7 +141,7 @@ TEST_CASE("cli: output to a full standard output exits 1 with a message on stder
   CHECK_THAT(r.output, Contains(message));
   CHECK(fs::exists(dir.path() / "out" / "full" / "summary.json"));  // the run itself is written
   // A report longer than stdio's buffer (fmt::print used to throw and abort here).
-  const std::string results = std::string(FDCMAC_SOURCE_DIR) + "/results/thesis";
+  const std::string results = fdcmac::test::source_path() + "/results/thesis";
   r = to_full("compare -v \"" + results + "\" \"" + results + "\"");
   INFO(r.output);
   CHECK(r.status == 1);
@@ -170,7 +171,7 @@ TEST_CASE("reliability: errors and progress survive a full or closed stderr, exi
   };
   for (const Case& c : cases) {
     for (const char* redirect : {" 2>/dev/full", " 2>&-"}) {
-      const std::string cmd = std::string("\"") + FDCMAC_CLI_PATH + "\" " + c.args + " >/dev/null" + redirect;
+      const std::string cmd = std::string("\"") + fdcmac::test::cli_path() + "\" " + c.args + " >/dev/null" + redirect;
       INFO(cmd);
       const int raw = std::system(cmd.c_str());
       REQUIRE(WIFEXITED(raw));  // not killed by SIGABRT (std::terminate)
@@ -178,7 +179,7 @@ TEST_CASE("reliability: errors and progress survive a full or closed stderr, exi
     }
   }
   // With stderr closed, no file opened later receives the messages (descriptor 2 stays taken).
-  const std::string cmd = std::string("\"") + FDCMAC_CLI_PATH + "\" run " + dir.file("ok.yaml") + " --out " + dir.file("o3") +
+  const std::string cmd = std::string("\"") + fdcmac::test::cli_path() + "\" run " + dir.file("ok.yaml") + " --out " + dir.file("o3") +
                           " --progress >/dev/null 2>&-";
   REQUIRE(std::system(cmd.c_str()) == 0);
   for (const auto& [name, text] : test::tree(dir.path() / "o3", false)) {

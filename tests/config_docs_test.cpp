@@ -10,12 +10,13 @@
 #include "fdcmac/control/controller_registry.hpp"
 #include "fdcmac/experiment/experiment_config.hpp"
 #include "test_util.hpp"
+#include "test_paths.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::Contains;
 
 TEST_CASE("config docs: docs/config.md's key tables match the declarations", "[config][docs]") {
-  const std::string path = std::string(FDCMAC_SOURCE_DIR) + "/docs/config.md";
+  const std::string path = fdcmac::test::source_path() + "/docs/config.md";
   const std::string text = test::read_text(path);
   const std::string rendered = render_config_docs(text);
   const char* write = std::getenv("FDCMAC_WRITE_DOCS");
@@ -28,7 +29,7 @@ TEST_CASE("config docs: docs/config.md's key tables match the declarations", "[c
 }
 
 TEST_CASE("config docs: every declared controller key has a row, and every row's key reads", "[config][docs]") {
-  const std::string text = render_config_docs(test::read_text(std::string(FDCMAC_SOURCE_DIR) + "/docs/config.md"));
+  const std::string text = render_config_docs(test::read_text(fdcmac::test::source_path() + "/docs/config.md"));
   for (const auto& e : controller_registry()) {
     CAPTURE(e.name);
     CHECK_THAT(text, Contains("### `controller.type: " + e.name + "`"));

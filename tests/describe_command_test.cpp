@@ -7,6 +7,7 @@
 
 #include "robot_files.hpp"
 #include "test_util.hpp"
+#include "test_paths.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::Contains;
@@ -86,7 +87,7 @@ namespace {
 // One lap of configs/examples/NAME.yaml: its status ok, the one-line result's max pos err (m).
 double example_tool_error(const std::string& name, const test::TempDir& dir) {
   CAPTURE(name);
-  const auto r = test::run_cli("run \"" + std::string(FDCMAC_SOURCE_DIR) + "/configs/examples/" + name +
+  const auto r = test::run_cli("run \"" + fdcmac::test::source_path() + "/configs/examples/" + name +
                                    ".yaml\" --set iterations=1 --out \"" + dir.file("out") + "\"",
                                dir);
   INFO(r.output);

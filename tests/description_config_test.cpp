@@ -20,6 +20,7 @@
 #include "fdcmac/io/file_reader.hpp"
 #include "fdcmac/io/yaml_reader.hpp"
 #include "fdcmac/model/types.hpp"
+#include "test_paths.hpp"
 
 using Catch::Matchers::Contains;
 using fdcmac::ConfigError;
@@ -28,7 +29,7 @@ using fdcmac::ExperimentConfig;
 namespace {
 
 // As if the text were configs/examples/inline.yaml: descriptions resolve against configs/examples.
-const std::string kSource = std::string(FDCMAC_SOURCE_DIR) + "/configs/examples/inline.yaml";
+const std::string kSource = fdcmac::test::source_path() + "/configs/examples/inline.yaml";
 
 ExperimentConfig parse(const std::string& text) {
   return fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(text, kSource), "inline");
@@ -45,7 +46,7 @@ TEST_CASE("arm.description and joint_task are read, resolved and written back", 
   const ExperimentConfig c = parse(kThreeLink);
   REQUIRE(c.description.given());
   CHECK(c.description.joints == 3);
-  CHECK(c.description.arm == std::string(FDCMAC_SOURCE_DIR) + "/configs/robots/three_link_planar.urdf");
+  CHECK(c.description.arm == fdcmac::test::source_path() + "/configs/robots/three_link_planar.urdf");
   CHECK(c.description.from == std::vector<double>{0.3, -0.8, 0.5});
   CHECK(c.description.dwell == 1.0);
   const std::string yaml = fdcmac::to_yaml(c);
@@ -77,7 +78,7 @@ TEST_CASE("bad n-joint configs are refused with the place, the key and what was 
                              what));
   };
   refuses("arm: {description: ../robots/none.urdf}\njoint_task: {from: [0], to: [1]}\n",
-          "arm.description: " + std::string(FDCMAC_SOURCE_DIR) + "/configs/robots/none.urdf: cannot open robot description");
+          "arm.description: " + fdcmac::test::source_path() + "/configs/robots/none.urdf: cannot open robot description");
   refuses("arm: {description: ../robots/three_link_planar.urdf}\njoint_task: {from: [0.3, -0.8], to: [1.2, -1.6, 1.1]}\n",
           "joint_task.from: expected a list of 3 numbers");
   refuses("arm: {description: ../robots/three_link_planar.urdf}\njoint_task: {to: [1.2, -1.6, 1.1]}\n",
@@ -254,12 +255,12 @@ TEST_CASE("robot description refusals are placed at their key", "[description_co
   const std::string task7 = "joint_task: {from: [0, -0.4, 0, -2, 0, 1.6, 0.8], to: [0.6, 0.2, 0.4, -1.5, 0.4, 2, 1.2]}\n";
   refuses("arm: {description: \"\"}\n", "arm.description: expected the path of a URDF robot description file, got an empty string");
   refuses("arm: {description: ../robots/franka_panda.urdf}\n" + task7,  // no `tip` given: at description
-          "arm.description: " + std::string(FDCMAC_SOURCE_DIR) + "/configs/robots/franka_panda.urdf: the description is a tree "
+          "arm.description: " + fdcmac::test::source_path() + "/configs/robots/franka_panda.urdf: the description is a tree "
           "with no single tip below 'panda_link0'");
   refuses("arm: {description: ../robots/franka_panda.urdf, tip: hand}\n" + task7,
-          "arm.tip: " + std::string(FDCMAC_SOURCE_DIR) + "/configs/robots/franka_panda.urdf: the chain's tip 'hand' is no link");
+          "arm.tip: " + fdcmac::test::source_path() + "/configs/robots/franka_panda.urdf: the chain's tip 'hand' is no link");
   refuses("arm: {description: ../robots/franka_panda.urdf, base: panda_link9, tip: panda_link8}\n" + task7,
-          "arm.base: " + std::string(FDCMAC_SOURCE_DIR) + "/configs/robots/franka_panda.urdf: the chain's base 'panda_link9' is no link");
+          "arm.base: " + fdcmac::test::source_path() + "/configs/robots/franka_panda.urdf: the chain's base 'panda_link9' is no link");
   refuses("arm: {tip: panda_link8}\n", "arm.tip: expected arm.description too");
   refuses(kThreeLink + "model: {tip: tool}\n", "model.tip: expected model.description too");
   // Joint 4 of the Panda lies in [-3.0718, -0.0698] rad.

@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include "test_util.hpp"
+#include "test_paths.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::Contains;
@@ -436,7 +437,7 @@ TEST_CASE("experiment config: every stored resolved config.yaml is what the writ
   // the same bytes, so the declarations still read and write every key the stored runs used.
   namespace fs = std::filesystem;
   std::size_t checked = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(std::string(FDCMAC_SOURCE_DIR) + "/results")) {
+  for (const auto& entry : fs::recursive_directory_iterator(fdcmac::test::source_path() + "/results")) {
     if (entry.path().filename() != "config.yaml") continue;
     const std::string text = test::read_text(entry.path().string());
     CAPTURE(entry.path().string());

@@ -14,6 +14,7 @@
 #include <sys/stat.h>
 
 #include "test_util.hpp"
+#include "test_paths.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::Contains;
@@ -26,13 +27,13 @@ std::string quote_path(const fs::path& p) { return "\"" + p.string() + "\""; }
 // Runs `script` with bash (process substitution is not POSIX sh), output to a log.
 test::CommandResult run_bash(const std::string& script, const test::TempDir& dir) {
   const std::string file = dir.file("script.sh");
-  test::write_text(file, "set -u\nF=\"" + std::string(FDCMAC_CLI_PATH) + "\"\ncd " + quote_path(dir.path()) + "\n" + script + "\n");
+  test::write_text(file, "set -u\nF=\"" + fdcmac::test::cli_path() + "\"\ncd " + quote_path(dir.path()) + "\n" + script + "\n");
   return test::run_shell("bash " + quote_path(file), dir);
 }
 
 // The fdcmac program run with `args` from inside `dir`, so relative paths name its files.
 test::CommandResult in_dir(const test::TempDir& dir, const std::string& args) {
-  return test::run_shell("cd " + quote_path(dir.path()) + " && \"" + FDCMAC_CLI_PATH + "\" " + args, dir);
+  return test::run_shell("cd " + quote_path(dir.path()) + " && \"" + fdcmac::test::cli_path() + "\" " + args, dir);
 }
 
 const char* const kTwoRunSweep =

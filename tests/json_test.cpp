@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include "fdcmac/io/file_reader.hpp"
+#include "test_paths.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::Contains;
@@ -89,7 +90,7 @@ TEST_CASE("json: every stored summary.json re-written through the writer gives i
   namespace fs = std::filesystem;
   std::size_t files = 0;
   for (const char* tree : {"results/thesis", "results/beyond"}) {
-    for (const auto& e : fs::recursive_directory_iterator(fs::path(FDCMAC_SOURCE_DIR) / tree)) {
+    for (const auto& e : fs::recursive_directory_iterator(fs::path(fdcmac::test::source_path()) / tree)) {
       if (e.path().filename() != "summary.json") continue;
       const std::string text = read_file(e.path().string());
       CAPTURE(e.path().string());

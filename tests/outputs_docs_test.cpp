@@ -18,6 +18,7 @@
 #include "fdcmac/control/slotine_li.hpp"
 #include "fdcmac/sim/recorder.hpp"
 #include "forward_cmac_fixture.hpp"
+#include "test_paths.hpp"
 
 using namespace fdcmac;
 
@@ -130,7 +131,7 @@ std::string with_blocks(const std::string& doc, const std::map<std::string, std:
 }  // namespace
 
 TEST_CASE("docs/outputs.md lists every declared column with its unit and meaning", "[docs][columns]") {
-  const std::string path = std::string(FDCMAC_SOURCE_DIR) + "/docs/outputs.md";
+  const std::string path = fdcmac::test::source_path() + "/docs/outputs.md";
   std::ifstream in(path, std::ios::binary);
   REQUIRE(in.good());
   std::stringstream text;

@@ -16,6 +16,7 @@
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/experiment/experiment_config.hpp"
 #include "test_util.hpp"
+#include "test_paths.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::Contains;
@@ -223,7 +224,7 @@ TEST_CASE("reliability: a FIFO as a sweep's path file is read once, not once per
                                        "sweep:\n  controller.gain: [1, 2, 3]\n");
   // One writer, once: a second open for reading would block for ever (the test would hang).
   const std::string cmd = "(printf 't,x,y\\n0,0.1,1.2\\n4,-0.05,1.29\\n8,-0.05,1.11\\n' > " + fifo + " &) ; \"" +
-                          FDCMAC_CLI_PATH + "\" run " + dir.file("s.yaml") + " --out " + dir.file("out") + " --quiet";
+                          fdcmac::test::cli_path() + "\" run " + dir.file("s.yaml") + " --out " + dir.file("out") + " --quiet";
   const auto r = test::run_shell(cmd, dir);
   INFO(r.output);
   CHECK(r.status == 0);

@@ -16,6 +16,7 @@
 #include "fdcmac/experiment/experiment_config.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/io/yaml_reader.hpp"
+#include "test_paths.hpp"
 
 using Catch::Matchers::Contains;
 using fdcmac::ConfigError;
@@ -23,7 +24,7 @@ using fdcmac::ExperimentConfig;
 
 namespace {
 
-const std::string kPlacementSource = std::string(FDCMAC_SOURCE_DIR) + "/configs/examples/inline.yaml";
+const std::string kPlacementSource = fdcmac::test::source_path() + "/configs/examples/inline.yaml";
 
 ExperimentConfig placement_parse(const std::string& text) {
   return fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(text, kPlacementSource), "inline");
@@ -120,7 +121,7 @@ TEST_CASE("bad placements and untrackable paths are refused at load with the key
           "task.placement: a planar arm holds its tool turned about z only");
   // The square at the thesis's centre (0, 1.2) is beyond the three-link arm's 1.2 m reach.
   refuses("arm: {description: ../robots/three_link_planar.urdf}\ntask: {path: square}\n",
-          "task.path: the square path is not trackable by " + std::string(FDCMAC_SOURCE_DIR) +
+          "task.path: the square path is not trackable by " + fdcmac::test::source_path() +
               "/configs/robots/three_link_planar.urdf: at t = 0 s, p = (");
   refuses("arm: {description: ../robots/three_link_planar.urdf}\ntask: {path: circle, center: [0, 0], radius: 0.5}\n",
           "the lap does not close: joint 1");
@@ -138,7 +139,7 @@ TEST_CASE("Computed torque with the real model tracks the example squares to mic
   for (const char* name : {"three_link_square", "ur5_square"}) {
     CAPTURE(name);
     const ExperimentConfig c =
-        fdcmac::load_experiment(std::string(FDCMAC_SOURCE_DIR) + "/configs/examples/" + name + ".yaml", {"iterations=2"});
+        fdcmac::load_experiment(fdcmac::test::source_path() + "/configs/examples/" + name + ".yaml", {"iterations=2"});
     REQUIRE(c.cartesian.given);
     const fdcmac::ExperimentResult r = fdcmac::run_experiment(c);
     REQUIRE_FALSE(r.simulation.status.diverged);

@@ -11,6 +11,7 @@
 #include "fdcmac/io/csv.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
 #include "test_util.hpp"
+#include "test_paths.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::Contains;
@@ -154,7 +155,7 @@ TEST_CASE("plant.gravity: a number on a described arm is the vector (0, 0, -g), 
                              "joint_task: {from: [0, -1.2, 1.0, -1.4, -1.5, 0], to: [0.4, -0.9, 1.3, -1.6, -1.2, 0.3], dwell: 0.2}\n"
                              "task: {section_time: 0.25, side: 0.0125, accel: 0.1}\n"
                              "iterations: 1\ncontroller: {type: computed_torque, gain: 5}\n";
-  const std::string examples = std::string(FDCMAC_SOURCE_DIR) + "/configs/examples";
+  const std::string examples = fdcmac::test::source_path() + "/configs/examples";
   const ExperimentConfig number = parse_in(examples, common + "plant: {gravity: 9.81}\n");
   const ExperimentConfig vector = parse_in(examples, common + "plant: {gravity: [0, 0, -9.81]}\n");
   const ExperimentConfig none = parse_in(examples, common);

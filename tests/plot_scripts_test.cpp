@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "test_util.hpp"
+#include "test_paths.hpp"
 
 namespace {
 
@@ -20,7 +21,7 @@ using fdcmac::test::read_text;
 using fdcmac::test::run_shell;
 using fdcmac::test::TempDir;
 
-const std::string kSourceDir = FDCMAC_SOURCE_DIR;
+const std::string kSourceDir = fdcmac::test::source_path();
 
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 

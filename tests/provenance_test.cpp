@@ -14,6 +14,7 @@
 #include "fdcmac/io/json.hpp"
 #include "fdcmac/io/result_compare.hpp"
 #include "test_util.hpp"
+#include "test_paths.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::Contains;
@@ -139,7 +140,7 @@ TEST_CASE("provenance: inside a Slurm job the job, array-job and array-task ids 
   const std::string run = "run \"" + f.config + "\" -q -j 1 --out ";
   // As a Slurm array task sees its variables (an array task's SLURM_JOB_ID is its own job id).
   const auto in_job = test::run_shell("env SLURM_JOB_ID=1042 SLURM_ARRAY_JOB_ID=1040 SLURM_ARRAY_TASK_ID=3 \"" +
-                                      std::string(FDCMAC_CLI_PATH) + "\" " + run + "\"" + f.dir.file("in") + "\"",
+                                      fdcmac::test::cli_path() + "\" " + run + "\"" + f.dir.file("in") + "\"",
                                       f.dir);
   INFO(in_job.output);
   REQUIRE(in_job.status == 0);
@@ -150,13 +151,13 @@ TEST_CASE("provenance: inside a Slurm job the job, array-job and array-task ids 
         expected);
   // A plain (non-array) job has no array ids; outside a job there is no scheduler key at all.
   const auto plain = test::run_shell("env -u SLURM_ARRAY_JOB_ID -u SLURM_ARRAY_TASK_ID SLURM_JOB_ID=7 \"" +
-                                     std::string(FDCMAC_CLI_PATH) + "\" " + run + "\"" + f.dir.file("plain") + "\"",
+                                     fdcmac::test::cli_path() + "\" " + run + "\"" + f.dir.file("plain") + "\"",
                                      f.dir);
   REQUIRE(plain.status == 0);
   CHECK(parse_json(test::read_text((f.sweep("plain") / "provenance.json").string()), "p")["scheduler"] ==
         Json{{"name", "slurm"}, {"job_id", "7"}});
   const auto outside = test::run_shell("env -u SLURM_JOB_ID -u SLURM_ARRAY_JOB_ID -u SLURM_ARRAY_TASK_ID \"" +
-                                       std::string(FDCMAC_CLI_PATH) + "\" " + run + "\"" + f.dir.file("out") + "\"",
+                                       fdcmac::test::cli_path() + "\" " + run + "\"" + f.dir.file("out") + "\"",
                                        f.dir);
   REQUIRE(outside.status == 0);
   CHECK_FALSE(parse_json(test::read_text((f.sweep("out") / "provenance.json").string()), "p").contains("scheduler"));

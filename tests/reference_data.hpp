@@ -12,6 +12,7 @@
 #include "fdcmac/io/file_reader.hpp"
 #include "fdcmac/io/json.hpp"
 #include "fdcmac/model/types.hpp"
+#include "test_paths.hpp"
 
 namespace fdcmac::test {
 
@@ -23,7 +24,7 @@ inline constexpr double kRefAbs = 1e-15;
 
 // The whole reference file, parsed once per test process.
 inline const Json& reference_values() {
-  static const std::string path = std::string(FDCMAC_TEST_DATA_DIR) + "/reference_values.json";
+  static const std::string path = fdcmac::test::data_path() + "/reference_values.json";
   static const Json root = parse_json(read_file(path), path);
   return root;
 }

@@ -25,6 +25,7 @@
 
 #include "fdcmac/io/result_compare.hpp"
 #include "test_util.hpp"
+#include "test_paths.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define FDCMAC_UNDER_ASAN 1
@@ -42,7 +43,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kSource = FDCMAC_SOURCE_DIR;
+const fs::path kSource = fdcmac::test::source_path();
 
 fs::path stored_root() {
   const char* other = std::getenv("FDCMAC_REGRESSION_EXPECTED");

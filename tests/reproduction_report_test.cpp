@@ -8,13 +8,14 @@
 #include <catch2/catch.hpp>
 
 #include "test_util.hpp"
+#include "test_paths.hpp"
 
 namespace {
 
 // Runs `script RESULTS --check DOC` (paths relative to the source tree); returns its exit status.
 int check_report(const std::string& script, const std::string& results, const std::string& doc) {
   fdcmac::test::TempDir dir("report");
-  const std::string root = FDCMAC_SOURCE_DIR;
+  const std::string root = fdcmac::test::source_path();
   const std::string log = dir.file("report.txt");
   const std::string cmd = "\"" + root + "/scripts/python\" \"" + root + "/" + script + "\" \"" + root + "/" + results +
                           "\" --check \"" + root + "/" + doc + "\" >\"" + log + "\" 2>&1";

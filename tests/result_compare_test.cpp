@@ -16,6 +16,7 @@
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/io/result_compare.hpp"
 #include "test_util.hpp"
+#include "test_paths.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::Contains;
@@ -414,7 +415,7 @@ TEST_CASE("compare: a directory that cannot be listed is an error naming its pat
   }
   const std::string log = t.dir.file("locked.log");
   const std::string as_user = std::string(root ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "") + "\"" +
-                              FDCMAC_CLI_PATH + "\" compare \"" + t.expected.string() + "\" ";
+                              fdcmac::test::cli_path() + "\" compare \"" + t.expected.string() + "\" ";
   // The unprivileged user must reach the program and the trees at all (a build under a private
   // directory or a umask of 077 would stop it earlier): check with EXPECTED against itself.
   if (std::system((as_user + "\"" + t.expected.string() + "\" >/dev/null 2>&1").c_str()) != 0) {

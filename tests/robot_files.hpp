@@ -2,9 +2,10 @@
 #pragma once
 
 #include <string>
+#include "test_paths.hpp"
 
 namespace fdcmac::test {
 
-inline std::string robot(const std::string& name) { return std::string(FDCMAC_SOURCE_DIR) + "/configs/robots/" + name; }
+inline std::string robot(const std::string& name) { return fdcmac::test::source_path() + "/configs/robots/" + name; }
 
 }  // namespace fdcmac::test

@@ -9,12 +9,13 @@
 
 #include "fdcmac/experiment/experiment_config.hpp"
 #include "fdcmac/experiment/sweep.hpp"
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 
 TEST_CASE("shipped configs: every file under configs/ is a valid experiment or sweep", "[config]") {
   std::vector<fs::path> files;
-  for (const auto& e : fs::recursive_directory_iterator(fs::path(FDCMAC_SOURCE_DIR) / "configs")) {
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(fdcmac::test::source_path()) / "configs")) {
     if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());

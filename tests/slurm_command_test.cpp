@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include "test_util.hpp"
+#include "test_paths.hpp"
 
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
@@ -73,9 +74,9 @@ TEST_CASE("slurm: --dry-run prints both scripts and the sbatch commands, and wri
   // The shard count is the literal 4, not the array's size: a lone resubmitted task is shard K of 4.
   CHECK_THAT(r.output, Contains("--resume \\\n  -j \"${SLURM_CPUS_PER_TASK:-1}\" --shard "
                                 "\"${SLURM_ARRAY_TASK_ID:?submit this script with sbatch}/4\"\n"));
-  CHECK_THAT(r.output, Contains("exec " + std::string(FDCMAC_CLI_PATH) + " run " + f.config + " --out " + f.dir.file("out") +
+  CHECK_THAT(r.output, Contains("exec " + fdcmac::test::cli_path() + " run " + f.config + " --out " + f.dir.file("out") +
                                 " --set 'task.center=[0, 1.2]' --resume \\\n"));
-  CHECK_THAT(r.output, Contains("exec " + std::string(FDCMAC_CLI_PATH) + " merge " + (f.dir.path() / "out" / "sl").string() + "\n"));
+  CHECK_THAT(r.output, Contains("exec " + fdcmac::test::cli_path() + " merge " + (f.dir.path() / "out" / "sl").string() + "\n"));
   CHECK_THAT(r.output, Contains(f.sbatch + " --parsable --time=00:10:00 " + s + "/array.sbatch\n"));
   CHECK_THAT(r.output, Contains(f.sbatch + " --parsable --dependency=afterany:ARRAY_JOB_ID --time=00:10:00 " + s + "/merge.sbatch\n"));
   CHECK_FALSE(fs::exists(f.dir.path() / "out"));
@@ -170,8 +171,8 @@ TEST_CASE("slurm: the real-Slurm test says plainly when it cannot run, and fails
   fdcmac::test::TempDir dir("slurm-cannot-run");
   // Debian's daemons are in /usr/sbin: without it on PATH munged is not found, as on a machine
   // without the packages (a non-root user is refused the same way, before the daemons).
-  const std::string script = std::string(FDCMAC_SOURCE_DIR) + "/tests/slurm/run_test.sh";
-  const std::string run = "env PATH=/usr/bin:/bin bash \"" + script + "\" \"" + FDCMAC_CLI_PATH + "\"";
+  const std::string script = fdcmac::test::source_path() + "/tests/slurm/run_test.sh";
+  const std::string run = "env PATH=/usr/bin:/bin bash \"" + script + "\" \"" + fdcmac::test::cli_path() + "\"";
   const auto refused = fdcmac::test::run_shell("env -u FDCMAC_SKIP_SLURM_TEST " + run, dir);
   CHECK(refused.status == 1);
   CHECK_THAT(refused.output, Contains("slurm test: cannot run: "));

@@ -14,6 +14,7 @@
 #include "fdcmac/io/csv.hpp"
 #include "fdcmac/io/json.hpp"
 #include "test_util.hpp"
+#include "test_paths.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::Contains;
@@ -21,7 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kData = std::string(FDCMAC_TEST_DATA_DIR) + "/sweep_summary";
+const std::string kData = fdcmac::test::data_path() + "/sweep_summary";
 
 double cell_of(const CsvRows& csv, std::size_t row, const std::string& column) {
   for (std::size_t c = 0; c < csv.header.size(); ++c) {

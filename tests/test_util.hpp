@@ -17,6 +17,7 @@
 
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/io/file_reader.hpp"
+#include "test_paths.hpp"
 
 namespace fdcmac::test {
 
@@ -88,7 +89,7 @@ inline CommandResult run_shell(const std::string& command, const TempDir& scratc
 
 // Runs the fdcmac program with `args` (shell syntax), capturing its output.
 inline CommandResult run_cli(const std::string& args, const TempDir& scratch) {
-  return run_shell(std::string("\"") + FDCMAC_CLI_PATH + "\" " + args, scratch);
+  return run_shell(std::string("\"") + fdcmac::test::cli_path() + "\" " + args, scratch);
 }
 
 // Every file under `root` by relative path, summary.json without its wall_time_s line and
@@ -120,10 +121,10 @@ inline pid_t spawn_cli(const std::vector<std::string>& args, const std::string& 
     ::dup2(fd, 1);
     ::dup2(fd, 2);
     std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(FDCMAC_CLI_PATH));
+    argv.push_back(const_cast<char*>(fdcmac::test::cli_path().c_str()));
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    ::execv(FDCMAC_CLI_PATH, argv.data());
+    ::execv(fdcmac::test::cli_path().c_str(), argv.data());
     ::_exit(127);
   }
   return pid;

@@ -17,11 +17,12 @@
 #include "fdcmac/model/urdf_arm.hpp"
 #include "fdcmac/sim/simulator_n.hpp"
 #include "fdcmac/task/square_joint_reference.hpp"
+#include "test_paths.hpp"
 
 using fdcmac::VecX;
 
 TEST_CASE("Thesis computed-torque runs from two_link.urdf agree with results/thesis to 1e-9", "[thesis_from_urdf][slow]") {
-  const std::string root = FDCMAC_SOURCE_DIR;
+  const std::string root = fdcmac::test::source_path();
   const std::string urdf = root + "/configs/robots/two_link.urdf";
   constexpr int kLaps = 10;
   for (const auto& [name, gain] : {std::pair<const char*, double>{"ct_real_k0.5", 0.5}, {"ct_real_k5", 5.0}}) {

@@ -22,6 +22,7 @@
 #include "fdcmac/model/plant_n.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
 #include "reference_data.hpp"
+#include "test_paths.hpp"
 
 using Catch::Matchers::Contains;
 using fdcmac::ArmDynamics;
@@ -430,7 +431,7 @@ TEST_CASE("a chain taken out of a tree has the hand-pruned chain's dynamics bit 
     UrdfArm::Selection tip;
     tip.tip = "panda_link8";
     const auto tree = UrdfArm::from_file(robot("franka_panda.urdf"), kGravityZ, tip);
-    const auto pruned = UrdfArm::from_file(std::string(FDCMAC_SOURCE_DIR) + "/tests/data/franka_panda_pruned.urdf", kGravityZ);
+    const auto pruned = UrdfArm::from_file(fdcmac::test::source_path() + "/tests/data/franka_panda_pruned.urdf", kGravityZ);
     CHECK(tree->joints() == 7);
     CHECK(tree->tip_link() == "panda_link8");
     CHECK(tree->base_link() == "panda_link0");
@@ -442,7 +443,7 @@ TEST_CASE("a chain taken out of a tree has the hand-pruned chain's dynamics bit 
     tip.tip = "hand";
     const auto tree = UrdfArm::from_file(robot("three_link_gripper.urdf"), kGravityZ, tip);
     const auto pruned =
-        UrdfArm::from_file(std::string(FDCMAC_SOURCE_DIR) + "/tests/data/three_link_gripper_pruned.urdf", kGravityZ);
+        UrdfArm::from_file(fdcmac::test::source_path() + "/tests/data/three_link_gripper_pruned.urdf", kGravityZ);
     check_same_dynamics(*tree, *pruned);
     // The base frame turned by Rx(π/2) lifted 0.2 m: the arm's plane is the world's x–z plane,
     // at q = 0 the tool is at (1.2, 0, 0.2) and joint 1 lifts it: at q1 = π/2 it is at (0, 0, 1.4).
