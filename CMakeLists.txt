@@ -52,6 +52,11 @@ if(FDCMAC_LLD AND FDCMAC_LD_LLD)
   add_link_options(-fuse-ld=lld)
 endif()
 
+# __FILE__ relative to the source tree (Catch2 puts it in every assertion): with the absolute path
+# a unity batch's test files, included by absolute path, compiled differently in every clone, so
+# a clone in another folder missed the compiler cache on all of them (docs/regression.md).
+add_compile_options(-fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
+
 # Warnings for our own targets only (PRIVATE use), never for consumers.
 add_library(fdcmac_warnings INTERFACE)
 target_compile_options(fdcmac_warnings INTERFACE -Wall -Wextra -Wpedantic)
