@@ -21,6 +21,7 @@
 #include "fdcmac/control/slotine_li.hpp"
 #include "fdcmac/control/adaptive_ct_config.hpp"
 #include "reference_data.hpp"
+#include "two_link_models.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::WithinAbs;
@@ -76,30 +77,35 @@ ArmParams scaled(const ArmParams& p, double factor) {
 }  // namespace
 
 
-TEST_CASE("pd: the torque law by hand", "[baseline][pd]") {
-  // reference_values.json dynamics[2]: q = (1, -1), m1 = m2 = 0.6.
+TEMPLATE_TEST_CASE("pd: the torque law by hand", "[baseline][pd]", Arm, ArmDynamics) {
+  // reference_values.json dynamics[2]: q = (1, -1), m1 = m2 = 0.6. On both model types: the closed
+  // form, and two_link.urdf through ArmDynamics (its M, G by Newton–Euler).
+  using Model = test::TwoLinkModel<TestType>;
   const Json entry = test::reference_values()["dynamics"][2];
-  ControlInput in;
-  in.q = test::to_vec2(entry["q"]);
-  in.dq = test::to_vec2(entry["qdot"]);
-  in.ref.q = in.q - Vec2(0.01, -0.02);   // e1 = (0.01, -0.02)
-  in.ref.dq = in.dq - Vec2(0.03, 0.04);  // e2 = (0.03, 0.04)
-  in.ref.ddq = Vec2(0.2, -0.1);
+  const Vec2 q = test::to_vec2(entry["q"]);
+  const Vec2 dq = test::to_vec2(entry["qdot"]);
+  // e1 = (0.01, -0.02), e2 = (0.03, 0.04)
+  const ControlInputT<TestType> in =
+      test::two_link_input<TestType>(q, dq, q - Vec2(0.01, -0.02), dq - Vec2(0.03, 0.04), Vec2(0.2, -0.1));
   const Mat2 M = test::to_mat2(entry["M"]);
-  PdController pd(Arm(ArmParams{}), PdParams{Vec2(100.0, 50.0), Vec2(20.0, 10.0), false});
-  const Vec2 tau = pd.compute(in);
+  const PdParamsT<TestType> gains{Model::vec(Vec2(100.0, 50.0)), Model::vec(Vec2(20.0, 10.0)), false};
+  PdT<TestType> pd(Model::make(), gains);
+  const ArmVec<TestType> tau = pd.compute(in);
   CHECK_THAT(tau(0), WithinRel(-100.0 * 0.01 - 20.0 * 0.03, 1e-12));
   CHECK_THAT(tau(1), WithinRel(-50.0 * -0.02 - 10.0 * 0.04, 1e-12));
-  PdController ff(Arm(ArmParams{}), PdParams{Vec2(100.0, 50.0), Vec2(20.0, 10.0), true});
-  const Vec2 expected_ff = Vec2(-1.6, 0.6) + M * in.ref.ddq;
+  PdParamsT<TestType> with_ff = gains;
+  with_ff.feedforward = true;
+  PdT<TestType> ff(Model::make(), with_ff);
+  const Vec2 expected_ff = Vec2(-1.6, 0.6) + M * Vec2(0.2, -0.1);
   CHECK_THAT(ff.compute(in)(0), WithinRel(expected_ff(0), 1e-12));
   CHECK_THAT(ff.compute(in)(1), WithinRel(expected_ff(1), 1e-12));
   // Gravity compensation: G(q) = [p4 c1 + p5 c12, p5 c12], p4 = 1.2·9.81, p5 = 0.6·9.81 (q1 + q2 = 0).
-  PdController vertical(Arm(ArmParams{0.6, 0.6, 1.0, 1.0, 9.81}), PdParams{Vec2(100.0, 50.0), Vec2(20.0, 10.0), false});
+  PdT<TestType> vertical(Model::make(9.81), gains);
   const Vec2 g(1.2 * 9.81 * std::cos(1.0) + 0.6 * 9.81, 0.6 * 9.81);
   CHECK_THAT(vertical.compute(in)(0), WithinRel(-1.6 + g(0), 1e-12));
   CHECK_THAT(vertical.compute(in)(1), WithinRel(0.6 + g(1), 1e-12));
-  CHECK_THROWS_AS(PdController(Arm(ArmParams{}), PdParams{Vec2(0.0, 1.0), Vec2(1.0, 1.0), true}), std::invalid_argument);
+  CHECK_THROWS_AS(PdT<TestType>(Model::make(), PdParamsT<TestType>{Model::vec(Vec2(0.0, 1.0)), Model::vec(Vec2(1.0, 1.0)), true}),
+                  std::invalid_argument);
 }
 
 TEST_CASE("slotine_li: V = sMs/2 + err Gamma^-1 err/2 does not rise along the closed loop", "[baseline][slotine_li]") {

@@ -5,40 +5,52 @@
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/control/computed_torque_config.hpp"
 #include "reference_data.hpp"
+#include "two_link_models.hpp"
 
 using namespace fdcmac;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
-TEST_CASE("computed torque: law of eq. 2.2.0.10 at a fixed state, against reference M and V", "[computed_torque]") {
-  // reference_values.json dynamics[2]: q = (1, -1), q̇ = (0.5, -0.3), m1 = m2 = 0.6.
+TEMPLATE_TEST_CASE("computed torque: law of eq. 2.2.0.10 at a fixed state, against reference M and V", "[computed_torque]",
+                   Arm, ArmDynamics) {
+  // reference_values.json dynamics[2]: q = (1, -1), q̇ = (0.5, -0.3), m1 = m2 = 0.6. On both model
+  // types: the closed form, and two_link.urdf through ArmDynamics (its M, V by Newton–Euler).
+  using Model = test::TwoLinkModel<TestType>;
   const Json entry = test::reference_values()["dynamics"][2];
   const Vec2 q = test::to_vec2(entry["q"]);
   const Vec2 dq = test::to_vec2(entry["qdot"]);
   const Mat2 M = test::to_mat2(entry["M"]);
   const Vec2 V = test::to_vec2(entry["F_qdot"]);
-  ControlInput in;
-  in.q = q;
-  in.dq = dq;
-  in.ref.q = q - Vec2(0.01, -0.02);   // e1 = (0.01, -0.02)
-  in.ref.dq = dq - Vec2(0.03, 0.04);  // e2 = (0.03, 0.04)
-  in.ref.ddq = Vec2(0.2, -0.1);
+  // e1 = (0.01, -0.02), e2 = (0.03, 0.04)
+  const ControlInputT<TestType> in =
+      test::two_link_input<TestType>(q, dq, q - Vec2(0.01, -0.02), dq - Vec2(0.03, 0.04), Vec2(0.2, -0.1));
   const double k = 2.0;
   const Vec2 e1(0.01, -0.02), e2(0.03, 0.04);
 
-  ComputedTorque ct(Arm(ArmParams{}), ComputedTorqueParams{k, true});
-  const Vec2 expected = M * (in.ref.ddq - k * e2 - k * e1) + V;
-  const Vec2 tau = ct.compute(in);
+  ComputedTorqueT<TestType> ct(Model::make(), ComputedTorqueParams{k, true});
+  const Vec2 expected = M * (Vec2(0.2, -0.1) - k * e2 - k * e1) + V;
+  const ArmVec<TestType> tau = ct.compute(in);
   CHECK_THAT(tau(0), WithinRel(expected(0), 1e-12));
   CHECK_THAT(tau(1), WithinRel(expected(1), 1e-12));
 
-  ComputedTorque no_ff(Arm(ArmParams{}), ComputedTorqueParams{k, false});
+  ComputedTorqueT<TestType> no_ff(Model::make(), ComputedTorqueParams{k, false});
   const Vec2 expected_no_ff = M * (-k * e2 - k * e1) + V;
-  const Vec2 tau_no_ff = no_ff.compute(in);
+  const ArmVec<TestType> tau_no_ff = no_ff.compute(in);
   CHECK_THAT(tau_no_ff(0), WithinRel(expected_no_ff(0), 1e-12));
   CHECK_THAT(tau_no_ff(1), WithinRel(expected_no_ff(1), 1e-12));
 
-  CHECK_THROWS_AS(ComputedTorque(Arm(ArmParams{}), ComputedTorqueParams{0.0, true}), std::invalid_argument);
+  // Per-joint gains: Kp = diag(3, 1), Kv = diag(2, 4).
+  ComputedTorqueT<TestType> diag(Model::make(),
+                                 ComputedTorqueParamsT<TestType>{Model::vec(Vec2(3.0, 1.0)), Model::vec(Vec2(2.0, 4.0)), true});
+  const Vec2 expected_diag = M * (Vec2(0.2, -0.1) - Vec2(2.0 * 0.03, 4.0 * 0.04) - Vec2(3.0 * 0.01, 1.0 * -0.02)) + V;
+  const ArmVec<TestType> tau_diag = diag.compute(in);
+  CHECK_THAT(tau_diag(0), WithinRel(expected_diag(0), 1e-12));
+  CHECK_THAT(tau_diag(1), WithinRel(expected_diag(1), 1e-12));
+
+  CHECK_THROWS_AS(ComputedTorqueT<TestType>(Model::make(), ComputedTorqueParams{0.0, true}), std::invalid_argument);
+  CHECK_THROWS_WITH(
+      ComputedTorqueT<TestType>(Model::make(), ComputedTorqueParamsT<TestType>{Model::vec(Vec2(1.0, -1.0)), Model::vec(Vec2(1.0, 1.0)), true}),
+      Catch::Matchers::Contains("kp of joint 2 must be finite and > 0"));
 }
 
 namespace {

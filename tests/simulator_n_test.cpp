@@ -1,5 +1,5 @@
 // Tests for the n-joint pipeline (sim/simulator_n, RecorderN, model/plant_n,
-// control/computed_torque_n, control/pd_n): computed torque with the exact model tracks to
+// control/computed_torque, control/pd_controller on n joints): computed torque with the exact model tracks to
 // micrometres on the three-link and the six-joint arm, PD with gravity compensation regulates
 // the UR5, the tables' columns per joint, divergence as a result, the checks.
 #include "fdcmac/sim/simulator_n.hpp"
@@ -13,8 +13,8 @@
 
 #include "robot_files.hpp"
 
-#include "fdcmac/control/computed_torque_n.hpp"
-#include "fdcmac/control/pd_n.hpp"
+#include "fdcmac/control/computed_torque.hpp"
+#include "fdcmac/control/pd_controller.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
 #include "fdcmac/task/joint_task.hpp"

@@ -10,7 +10,7 @@
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
-#include "fdcmac/control/computed_torque_n.hpp"
+#include "fdcmac/control/computed_torque.hpp"
 #include "fdcmac/experiment/experiment_config.hpp"
 #include "fdcmac/io/csv.hpp"
 #include "fdcmac/io/file_reader.hpp"

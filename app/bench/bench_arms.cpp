@@ -15,7 +15,7 @@
 #include <fmt/format.h>
 
 #include "bench_timing.hpp"
-#include "fdcmac/control/computed_torque_n.hpp"
+#include "fdcmac/control/computed_torque.hpp"
 #include "fdcmac/control/forward_cmac_n.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"

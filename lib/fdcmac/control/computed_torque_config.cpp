@@ -1,7 +1,6 @@
 #include "fdcmac/control/computed_torque_config.hpp"
 
 #include "fdcmac/control/computed_torque.hpp"
-#include "fdcmac/control/computed_torque_n.hpp"
 
 namespace fdcmac {
 namespace {
@@ -10,11 +9,9 @@ std::unique_ptr<Controller> make(const ComputedTorqueConfig& c, const Controller
   return std::make_unique<ComputedTorque>(Arm(model_arm(c.model, s)), ComputedTorqueParams{c.gain, c.feedforward});
 }
 
-// With arm.description: Kp = Kv = gain·I in n joints, the same law.
+// With arm.description: the same law, Kp = Kv = gain·I in n joints.
 std::unique_ptr<ControllerN> make_n(const ComputedTorqueConfig& c, const ControllerSettingN& s) {
-  std::unique_ptr<ArmDynamics> model = model_dynamics(c.model, s);
-  const VecX k = VecX::Constant(model->joints(), c.gain);
-  return std::make_unique<ComputedTorqueN>(std::move(model), ComputedTorqueNParams{k, k, c.feedforward});
+  return std::make_unique<ComputedTorqueN>(model_dynamics(c.model, s), ComputedTorqueParams{c.gain, c.feedforward});
 }
 
 }  // namespace

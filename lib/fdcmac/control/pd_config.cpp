@@ -2,7 +2,6 @@
 
 #include "fdcmac/control/joint_gain_key.hpp"
 #include "fdcmac/control/pd_controller.hpp"
-#include "fdcmac/control/pd_n.hpp"
 
 namespace fdcmac {
 namespace {
@@ -11,7 +10,7 @@ std::unique_ptr<Controller> make(const PdConfig& c, const ControllerSetting& s) 
   return std::make_unique<PdController>(Arm(model_arm(c.model, s)), PdParams{c.kp, c.kv, c.feedforward});
 }
 
-// With arm.description: the same law per joint (pd_n.hpp), Kp, Kv one entry per joint.
+// With arm.description: the same law, Kp, Kv one entry per joint.
 std::unique_ptr<ControllerN> make_n(const PdConfig& c, const ControllerSettingN& s) {
   return std::make_unique<PdN>(model_dynamics(c.model, s), PdNParams{c.kp_joints, c.kv_joints, c.feedforward});
 }
@@ -36,7 +35,7 @@ ControllerEntry pd_controller() {
   ControllerEntry e = controller_entry<PdConfig>(
       "pd",
       "τ = −Kp e1 − Kv e2, plus M̂(q) q̈d when `feedforward` is on, plus the model's gravity "
-      "compensation Ĝ(q) when the model has gravity. lib/fdcmac/control/pd_controller.hpp, on n joints pd_n.hpp.",
+      "compensation Ĝ(q) when the model has gravity. lib/fdcmac/control/pd_controller.hpp.",
       &pd_section, nullptr, &make);
   e.make_n = [](const ControllerConfig& c, const ControllerSettingN& s) { return make_n(static_cast<const PdConfig&>(c), s); };
   return e;

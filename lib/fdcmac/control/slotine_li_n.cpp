@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "fdcmac/control/computed_torque_n.hpp"
+#include "fdcmac/control/joint_gains.hpp"
 
 namespace fdcmac {
 

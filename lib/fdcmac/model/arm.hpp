@@ -48,6 +48,9 @@ class Arm {
   double p4() const { return p4_; }  // (m1 + m2) L1 g, N·m
   double p5() const { return p5_; }  // m2 L2 g, N·m
   bool has_gravity() const { return p4_ != 0.0; }
+  // The names the n-joint seam has (arm_dynamics.hpp), for the laws written once for both.
+  static constexpr int joints() { return 2; }
+  Vec2 gravity(const Vec2& q) const { return gravity_vector(q); }
 
   // M(q), symmetric positive definite for every q.  eq. 4.1.0.2
   Mat2 mass_matrix(const Vec2& q) const { return mass_matrix_c(sincos_memo(q(1)).cos); }

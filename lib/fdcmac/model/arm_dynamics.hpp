@@ -7,7 +7,9 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -31,6 +33,28 @@ class ArmDynamics {
   // V + G in one call (what controllers and the plant use); implementations may fuse them.
   virtual VecX bias(const VecX& q, const VecX& dq) const { return coriolis_centrifugal(q, dq) + gravity(q); }
 
+  // The model operations the generic laws (control/*, one template on the model type) call by
+  // the same names as the closed form's (arm.hpp): Arm::has_gravity, inverse_dynamics,
+  // inverse_mass_matrix. The defaults go through the virtuals above; implementations may
+  // override them with faster forms of the same values.
+  // Whether G may be non-zero. The default says yes: a law that adds Ĝ only when the model has
+  // gravity (PD's compensation) then always adds it, which is right for any arm.
+  virtual bool has_gravity() const { return true; }
+  // τ = M(q) a + V(q, q̇) + G(q) (the computed-torque law's M̂ a + bias), N·m.
+  virtual VecX inverse_dynamics(const VecX& q, const VecX& dq, const VecX& a) const {
+    return mass_matrix(q) * a + bias(q, dq);
+  }
+  // M(q)⁻¹ (Cholesky of the symmetric, positive definite M), 1/(kg·m²); `out` sized n×n by the caller.
+  virtual void inverse_mass_matrix_into(const Eigen::Ref<const VecX>& q, Eigen::Ref<MatX> out) const {
+    const Eigen::LLT<MatX> llt(mass_matrix(q));
+    out = llt.solve(MatX::Identity(llt.rows(), llt.cols()));
+  }
+  MatX inverse_mass_matrix(const VecX& q) const {
+    MatX out(joints(), joints());
+    inverse_mass_matrix_into(q, out);
+    return out;
+  }
+
   virtual Eigen::Isometry3d tool_pose(const VecX& q) const = 0;      // base → tool, m
   // Geometric Jacobian of the tool frame in the base frame: rows vx vy vz ωx ωy ωz.
   virtual MatX jacobian(const VecX& q) const = 0;
@@ -53,6 +77,35 @@ class ArmDynamics {
 
   // The same arm with a point mass `kg` at the tool frame (SPEC §1's payload rule).
   virtual std::unique_ptr<ArmDynamics> with_payload(double kg) const = 0;
+};
+
+// A control law's own model (the generic laws of control/, one template on the model type): a
+// concrete model type (the closed-form Arm) is held by value, so its inline arithmetic stays
+// inline; the seam ArmDynamics through an owning pointer (the solvers keep workspaces).
+template <class Model>
+class OwnedModel {
+ public:
+  OwnedModel(Model model) : model_(std::move(model)) {}  // NOLINT: implicit, as the laws take `Arm(...)`
+  const Model& operator*() const { return model_; }
+  const Model* operator->() const { return &model_; }
+
+ private:
+  Model model_;
+};
+
+template <>
+class OwnedModel<ArmDynamics> {
+ public:
+  // Throws std::invalid_argument for a null model.
+  template <class Derived>
+  OwnedModel(std::unique_ptr<Derived> model) : model_(std::move(model)) {  // NOLINT: implicit
+    if (!model_) throw std::invalid_argument("OwnedModel: no model");
+  }
+  const ArmDynamics& operator*() const { return *model_; }
+  const ArmDynamics* operator->() const { return model_.get(); }
+
+ private:
+  std::unique_ptr<const ArmDynamics> model_;
 };
 
 }  // namespace fdcmac

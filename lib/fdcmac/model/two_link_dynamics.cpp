@@ -48,6 +48,14 @@ void TwoLinkDynamics::bias_into(const Eigen::Ref<const VecX>& q, const Eigen::Re
   out = arm_.bias_vector(joint_vector(q, "q"), joint_vector(dq, "dq"));
 }
 
+VecX TwoLinkDynamics::inverse_dynamics(const VecX& q, const VecX& dq, const VecX& a) const {
+  return arm_.inverse_dynamics(joint_vector(q, "q"), joint_vector(dq, "dq"), joint_vector(a, "a"));
+}
+
+void TwoLinkDynamics::inverse_mass_matrix_into(const Eigen::Ref<const VecX>& q, Eigen::Ref<MatX> out) const {
+  out = arm_.inverse_mass_matrix(joint_vector(q, "q"));
+}
+
 Eigen::Isometry3d TwoLinkDynamics::tool_pose(const VecX& q) const {
   const Vec2 q2 = joint_vector(q, "q");
   const Vec2 p = forward_kinematics(arm_.params(), q2);

@@ -32,6 +32,10 @@ class TwoLinkDynamics final : public ArmDynamics {
   // The same values without allocating (the forward dynamics keeps the default Cholesky solve).
   void mass_matrix_into(const Eigen::Ref<const VecX>& q, Eigen::Ref<MatX> m) const override;
   void bias_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq, Eigen::Ref<VecX> out) const override;
+  // The closed form's: G only with gravity, M a + V + G and the adjugate M⁻¹ (arm.hpp).
+  bool has_gravity() const override { return arm_.has_gravity(); }
+  VecX inverse_dynamics(const VecX& q, const VecX& dq, const VecX& a) const override;
+  void inverse_mass_matrix_into(const Eigen::Ref<const VecX>& q, Eigen::Ref<MatX> out) const override;
 
   Eigen::Isometry3d tool_pose(const VecX& q) const override;
   MatX jacobian(const VecX& q) const override;

@@ -1,0 +1,6 @@
+// ComputedTorqueT on the two-link closed form (computed_torque.hpp).
+#include "fdcmac/control/computed_torque_impl.hpp"
+
+namespace fdcmac {
+template class ComputedTorqueT<Arm>;
+}  // namespace fdcmac
