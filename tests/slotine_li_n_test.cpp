@@ -1,8 +1,11 @@
-// Tests for SlotineLiN (control/slotine_li_n), Slotine–Li on an n-joint arm with the numerically
-// built regressor: with Γ = 0 and θ̂ = θ it is the exact-model law and tracks to micrometres;
-// on two joints its torque is the two-link law's; with adaptation and a payload the model does
-// not know, the tracking error falls lap by lap; V = ½ sᵀ M s + ½ θ̃ᵀ Γ⁻¹ θ̃ does not grow.
-#include "fdcmac/control/slotine_li_n.hpp"
+// Tests for SlotineLiT (control/slotine_li) on both model types and for SlotineLiN, its chain
+// instantiation with the numerically built regressor (model/arm_regressor_chain): at θ̂ = θ the
+// torque is M q̈r + C q̇r + G − K_D s of the closed form on both; θ̂'s columns on a chain are named
+// by the regressor and hold the description's inertial parameters; Y θ is the Newton–Euler
+// torque; with Γ = 0 and θ̂ = θ it is the exact-model law and tracks to micrometres; on two joints
+// its torque is the two-link law's; with adaptation and a payload the model does not know, the
+// tracking error falls lap by lap; V = ½ sᵀ M s + ½ θ̃ᵀ Γ⁻¹ θ̃ does not grow.
+#include "fdcmac/control/slotine_li.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,11 +14,14 @@
 
 #include <catch2/catch.hpp>
 
+#include "controller_columns.hpp"
 #include "robot_files.hpp"
+#include "two_link_models.hpp"
 
-#include "fdcmac/control/slotine_li.hpp"
 #include "fdcmac/model/arm_regressor.hpp"
+#include "fdcmac/model/arm_regressor_chain.hpp"
 #include "fdcmac/model/plant_n.hpp"
+#include "fdcmac/model/two_link_dynamics.hpp"
 #include "fdcmac/sim/simulator_n.hpp"
 #include "fdcmac/task/joint_task.hpp"
 
@@ -62,7 +68,7 @@ SlotineLiN slotine_on(const UrdfArm& model, double lambda, double kd, double gam
   UrdfArm::Regressor y = model.regressor();
   VecX theta0 = y.parameters_of_arm();
   const int p = y.parameters();
-  return SlotineLiN(std::move(y), std::move(theta0),
+  return SlotineLiN(fdcmac::ChainRegressor(std::move(y)), std::move(theta0),
                     SlotineLiNParams{lambda, VecX::Constant(model.joints(), kd), VecX::Constant(p, gamma), 1e-3});
 }
 
@@ -164,7 +170,8 @@ TEST_CASE("SlotineLiN: V = ½ sᵀ M s + ½ θ̃ᵀ Γ⁻¹ θ̃ does not grow a
     UrdfArm::Regressor y = model->regressor();
     VecX theta0 = y.parameters_of_arm();
     const int p = y.parameters();
-    SlotineLiN law(std::move(y), std::move(theta0), SlotineLiNParams{lambda, VecX::Constant(3, kd), VecX::Constant(p, gamma), dt});
+    SlotineLiN law(fdcmac::ChainRegressor(std::move(y)), std::move(theta0),
+                   SlotineLiNParams{lambda, VecX::Constant(3, kd), VecX::Constant(p, gamma), dt});
     LyapunovProbe probe(law, real, lambda, gamma);
     SimulationOptions o = slotine_options(1);
     o.dt = dt;
@@ -190,4 +197,94 @@ TEST_CASE("SlotineLiN: V = ½ sᵀ M s + ½ θ̃ᵀ Γ⁻¹ θ̃ does not grow a
   CHECK(drift < 0.05);
   CHECK(drift_fine < 0.6 * drift);
   CHECK(end < 0.9);
+}
+
+namespace {
+
+// The law's gains on either model type: λ = 5, K_D = diag(20, 10), Γ = 0 (θ̂ stays θ).
+fdcmac::SlotineLiParams frozen_slotine_params(const fdcmac::Arm& /*model*/) {
+  fdcmac::SlotineLiParams p;
+  p.kd = fdcmac::Vec2(20.0, 10.0);
+  return p;
+}
+SlotineLiNParams frozen_slotine_params(const fdcmac::ArmDynamics& model) {
+  return SlotineLiNParams{5.0, fdcmac::Vec2(20.0, 10.0), VecX::Zero(fdcmac::ChainRegressor(model).parameters()), 1e-3};
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("slotine_li: at θ̂ = θ the torque is M q̈r + F q̇r + G − K_D s of the closed form", "[slotine_li_n]",
+                   fdcmac::Arm, fdcmac::ArmDynamics) {
+  // The vertical thesis arm, as the closed form and as two_link.urdf; the expected torque from
+  // the closed form's M, F (eq. 4.1.0.2–3, Christoffel-consistent: Ṁ − 2F skew) and G, not from
+  // any regressor.
+  using Model = fdcmac::test::TwoLinkModel<TestType>;
+  const auto model = Model::make(9.81);
+  const TestType& m = Model::ref(model);
+  fdcmac::SlotineLiT<TestType> law(m, frozen_slotine_params(m));
+  const fdcmac::Vec2 q(0.4, -1.0), dq(0.3, 0.2), qd(0.5, -1.1), dqd(0.1, 0.0), ddqd(-0.7, 0.4);
+  const auto tau = law.compute(fdcmac::test::two_link_input<TestType>(q, dq, qd, dqd, ddqd));
+  const double lambda = 5.0;
+  const fdcmac::Vec2 e1 = q - qd, e2 = dq - dqd;
+  const fdcmac::Vec2 s = e2 + lambda * e1, dq_r = dqd - lambda * e1, ddq_r = ddqd - lambda * e2;
+  const fdcmac::Arm arm(fdcmac::ArmParams{0.6, 0.6, 1.0, 1.0, 9.81});
+  const fdcmac::Vec2 expected =
+      arm.mass_matrix(q) * ddq_r + arm.coriolis_matrix(q, dq) * dq_r + arm.gravity_vector(q) - fdcmac::Vec2(20.0, 10.0).cwiseProduct(s);
+  CHECK(tau(0) == Approx(expected(0)).epsilon(1e-12));
+  CHECK(tau(1) == Approx(expected(1)).epsilon(1e-12));
+  CHECK(law.sliding_variable()(0) == Approx(s(0)).epsilon(1e-15));
+  CHECK(law.sliding_variable()(1) == Approx(s(1)).epsilon(1e-15));
+  CHECK(law.fault() == std::nullopt);
+}
+
+TEST_CASE("SlotineLiN: θ̂'s columns are named by the regressor and hold the description's inertial parameters", "[slotine_li_n]") {
+  const auto arm = UrdfArm::from_file(robot("three_link_planar.urdf"), kSlotineGravity);
+  SlotineLiN law = slotine_on(*arm, 5.0, 20.0, 0.0);
+  ControlInputN in;
+  in.q = Eigen::Vector3d(0.3, -0.8, 0.5);
+  in.dq = Eigen::Vector3d(0.2, 0.1, -0.3);
+  in.ref.q = Eigen::Vector3d(0.35, -0.85, 0.4);
+  in.ref.dq = Eigen::Vector3d::Zero();
+  in.ref.ddq = Eigen::Vector3d(0.5, -0.2, 0.1);
+  law.compute(in);
+  const fdcmac::test::ColumnRow trace = fdcmac::test::column_row([&](fdcmac::ColumnSink& out) { law.trace_columns(out); });
+  const std::vector<UrdfArm::Segment> segments = arm->segments();
+  REQUIRE(trace.names.size() == 10 * segments.size() + 3);  // θ̂, s_1 … s_3; no projection column
+  double mass = 0.0;
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    const UrdfArm::Segment& seg = segments[k];
+    CAPTURE(seg.link);
+    // θ_s = [m, m·c, I about the frame's origin]: I_O = I_c + m (|c|² 1 − c cᵀ) (parallel axes).
+    const Eigen::Matrix3d i_o = seg.inertia + seg.mass * (seg.com.squaredNorm() * Eigen::Matrix3d::Identity() - seg.com * seg.com.transpose());
+    const double expected[10] = {seg.mass,      seg.mass * seg.com(0), seg.mass * seg.com(1), seg.mass * seg.com(2), i_o(0, 0),
+                                 i_o(0, 1),     i_o(0, 2),             i_o(1, 1),             i_o(1, 2),             i_o(2, 2)};
+    const char* names[10] = {"m_hat_kg", "mcx_hat_kg_m", "mcy_hat_kg_m", "mcz_hat_kg_m", "ixx_hat_kg_m2",
+                             "ixy_hat_kg_m2", "ixz_hat_kg_m2", "iyy_hat_kg_m2", "iyz_hat_kg_m2", "izz_hat_kg_m2"};
+    for (std::size_t j = 0; j < 10; ++j) {
+      CHECK(trace.names[10 * k + j] == seg.link + "_" + names[j]);
+      CHECK(trace.values[10 * k + j] == Approx(expected[j]).margin(1e-14));
+    }
+    mass += seg.mass;
+  }
+  CHECK(trace.names[10 * segments.size()] == "s_1_rad_s");
+  const fdcmac::test::ColumnRow lap = fdcmac::test::column_row([&](fdcmac::ColumnSink& out) { law.lap_columns(out); });
+  REQUIRE(lap.names.size() == 10 * segments.size() + 1);  // θ̂ and Σ m̂; no projection count
+  CHECK(lap.names.back() == "mass_hat_total_kg");
+  CHECK(lap.values.back() == Approx(mass).epsilon(1e-14));
+}
+
+TEST_CASE("ChainRegressor: Y(q, q̇, q̇, q̈) θ is the Newton–Euler torque M q̈ + V + G", "[slotine_li_n]") {
+  for (const auto& [file, g] : {std::pair<const char*, Eigen::Vector3d>{"three_link_planar.urdf", kSlotineGravity},
+                                {"ur5.urdf", Eigen::Vector3d(0.0, 0.0, -9.81)}}) {
+    CAPTURE(file);
+    const auto arm = UrdfArm::from_file(robot(file), g);
+    const fdcmac::ChainRegressor y(*arm);
+    const int n = arm->joints();
+    const VecX q = VecX::LinSpaced(n, 0.3, -0.9), dq = VecX::LinSpaced(n, -0.4, 0.6), a = VecX::LinSpaced(n, 1.0, -0.5);
+    const VecX tau = y(q, dq, dq, a) * y.parameters_of_arm();
+    const VecX expected = arm->inverse_dynamics(q, dq, a);
+    CHECK((tau - expected).cwiseAbs().maxCoeff() < 1e-10 * (1.0 + expected.cwiseAbs().maxCoeff()));
+  }
+  CHECK_THROWS_WITH(fdcmac::ChainRegressor(fdcmac::TwoLinkDynamics(fdcmac::ArmParams{})),
+                    Catch::Matchers::Contains("needs a model from a robot description"));
 }

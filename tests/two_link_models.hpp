@@ -25,6 +25,7 @@ struct TwoLinkModel<Arm> {
     return Arm(p);
   }
   static Vec2 vec(const Vec2& v) { return v; }
+  static const Arm& ref(const Arm& model) { return model; }
 };
 
 template <>
@@ -33,6 +34,7 @@ struct TwoLinkModel<ArmDynamics> {
     return UrdfArm::from_file(robot("two_link.urdf"), Eigen::Vector3d(0.0, -gravity, 0.0));
   }
   static VecX vec(const Vec2& v) { return VecX(v); }
+  static const ArmDynamics& ref(const std::unique_ptr<UrdfArm>& model) { return *model; }
 };
 
 // A control input of model type `Model` from two-link values.

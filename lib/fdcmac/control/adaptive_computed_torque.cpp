@@ -9,7 +9,7 @@ namespace fdcmac {
 AdaptiveComputedTorque::AdaptiveComputedTorque(const Arm& model, const AdaptiveComputedTorqueParams& params)
     : params_(params),
       gravity_(model.has_gravity()),
-      estimate_(model, params.adaptation, params.param_floor) {
+      estimate_(two_link_estimate(model, params.adaptation, params.param_floor)) {
   if (!std::isfinite(params.gain) || !(params.gain > 0.0)) throw std::invalid_argument("AdaptiveComputedTorque: gain must be > 0");
   if (!(params.psi > 0.0 && params.psi < params.gain)) {
     throw std::invalid_argument("AdaptiveComputedTorque: psi must be in (0, gain) for the SPR condition");

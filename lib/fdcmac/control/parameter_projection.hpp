@@ -22,6 +22,7 @@ namespace fdcmac {
 
 class ParameterProjection {
  public:
+  static constexpr bool kProjects = true;
   static constexpr double kInertiaMargin = 0.05;  // ε: det M̂ ≥ ε p1 p2
 
   // Throws std::invalid_argument unless 0 < floor < 1, every θ0_i > 0 and θ0 satisfies
@@ -37,6 +38,17 @@ class ParameterProjection {
 
  private:
   ArmParameters lo_, hi_;
+};
+
+// The projection of a model whose parameters have no box (a chain's 10 per segment: first
+// moments and products of inertia have no sign): the estimate is never moved.
+class NoProjection {
+ public:
+  static constexpr bool kProjects = false;
+  template <class Theta>
+  bool project(Theta& /*theta*/) const {
+    return false;
+  }
 };
 
 }  // namespace fdcmac

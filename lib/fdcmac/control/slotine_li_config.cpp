@@ -6,7 +6,7 @@
 
 #include "fdcmac/control/joint_gain_key.hpp"
 #include "fdcmac/control/slotine_li.hpp"
-#include "fdcmac/control/slotine_li_n.hpp"
+#include "fdcmac/model/arm_regressor_chain.hpp"
 
 namespace fdcmac {
 namespace {
@@ -16,16 +16,13 @@ std::unique_ptr<Controller> make(const SlotineLiConfig& c, const ControllerSetti
                                      SlotineLiParams{c.lambda, c.kd, c.adaptation, c.param_floor, s.control_period});
 }
 
-// With arm.description: Y from the model's chain (UrdfArm::Regressor), θ̂(0) the model's own
+// With arm.description: Y from the model's chain (ChainRegressor), θ̂(0) the model's own
 // parameters, Γ per parameter from link_adaptation.
 std::unique_ptr<ControllerN> make_n(const SlotineLiConfig& c, const ControllerSettingN& s) {
-  const std::unique_ptr<ArmDynamics> model = model_dynamics(c.model, s);
-  const auto* urdf = dynamic_cast<const UrdfArm*>(model.get());
-  if (urdf == nullptr) throw std::invalid_argument("slotine_li on n joints needs a model from a robot description (UrdfArm)");
-  UrdfArm::Regressor y = urdf->regressor();
+  ChainRegressor y(*model_dynamics(c.model, s));
   VecX gamma(y.parameters());
   for (Eigen::Index k = 0; k < gamma.size(); ++k) {
-    const Eigen::Index within = k % 10;  // m | m·c (3) | I (6)
+    const Eigen::Index within = k % ChainRegressor::kPerSegment;  // m | m·c (3) | I (6)
     gamma(k) = c.link_adaptation(within == 0 ? 0 : within <= 3 ? 1 : 2);
   }
   VecX theta0 = y.parameters_of_arm();
@@ -85,7 +82,7 @@ ControllerEntry slotine_li_controller() {
       "slotine_li",
       "Slotine & Li (1987): s = e2 + λe1, q̇r = q̇d − λe1, q̈r = q̈d − λe2, τ = Y(q, q̇, q̇r, q̈r) θ̂ − K_D s, "
       "θ̂̇ = −Γ Yᵀ s (Euler at Tc); it ignores `feedforward`. lib/fdcmac/control/slotine_li.hpp; on n joints "
-      "slotine_li_n.hpp, Y built numerically from the description (10 inertial parameters per segment).",
+      "Y built numerically from the description (10 inertial parameters per segment).",
       &slotine_li_section, &check, &make);
   e.make_n = [](const ControllerConfig& c, const ControllerSettingN& s) {
     return make_n(static_cast<const SlotineLiConfig&>(c), s);

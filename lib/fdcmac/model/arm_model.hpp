@@ -15,6 +15,10 @@ namespace fdcmac {
 
 class Arm;
 class ArmDynamics;
+class ClosedFormRegressor;  // model/arm_regressor.hpp
+class ChainRegressor;       // model/arm_regressor_chain.hpp
+class ParameterProjection;  // control/parameter_projection.hpp
+class NoProjection;         // control/parameter_projection.hpp
 
 template <class Model>
 struct ArmTraits;
@@ -26,6 +30,8 @@ struct ArmTraits<Arm> {
   using Mat = Mat2;    // joint × joint: M, M⁻¹
   using State = Vec4;  // x = [q; q̇]
   using Point = Vec2;  // tool position: the plane's x, y
+  using Regressor = ClosedFormRegressor;  // Y θ, θ = p1 … p3 (p4, p5 with gravity)
+  using Projection = ParameterProjection;  // the adaptive laws' box around θ̂(0)
 };
 
 template <>
@@ -35,6 +41,8 @@ struct ArmTraits<ArmDynamics> {
   using Mat = MatX;
   using State = VecX;
   using Point = Eigen::Vector3d;  // tool position in the base frame
+  using Regressor = ChainRegressor;  // Y θ, θ = 10 inertial parameters per segment
+  using Projection = NoProjection;   // most of them have no sign: no box
 };
 
 template <class Model>

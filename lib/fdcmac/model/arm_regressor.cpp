@@ -66,4 +66,10 @@ std::vector<std::string> arm_parameter_estimate_names(int count) {
   return std::vector<std::string>(names, names + count);
 }
 
+ClosedFormRegressor::ClosedFormRegressor(const Arm& model) : gravity_(model.has_gravity()), theta0_(arm_parameters(model)) {
+  for (const std::string& name : arm_parameter_estimate_names(arm_parameter_count(gravity_))) {
+    columns_.push_back({name, columns_.size() < 3 ? "kg·m²" : "N·m"});
+  }
+}
+
 }  // namespace fdcmac

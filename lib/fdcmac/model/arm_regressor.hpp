@@ -13,6 +13,7 @@
 // parameter estimate θ̂ (M̂, F̂, Ĝ) follow from the same columns.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,5 +45,43 @@ Vec2 gravity_vector_of(const ArmParameters& theta, const Vec2& q);
 
 // Column names of an estimate θ̂ with units: p1_hat_kg_m2 … p3_hat_kg_m2, p4_hat_N_m, p5_hat_N_m.
 std::vector<std::string> arm_parameter_estimate_names(int count);
+
+// A column of a parameter estimate θ̂ (control/parameter_estimate.hpp): its name with the unit
+// and the unit as docs/outputs.md shows it.
+struct EstimateColumn {
+  std::string name;
+  std::string unit;
+};
+
+// The closed form as the regressor of the adaptive laws written once for every arm
+// (control/slotine_li.hpp); a chain's is ChainRegressor (arm_regressor_chain.hpp), with the same
+// members.
+class ClosedFormRegressor {
+ public:
+  using Theta = ArmParameters;
+  using Matrix = ArmRegressor;
+
+  // The gravity columns p4, p5 when `model` has gravity.
+  explicit ClosedFormRegressor(const Arm& model);
+
+  static constexpr int joints() { return 2; }
+  int parameters() const { return static_cast<int>(theta0_.size()); }
+  // θ of `model`: arm_parameters(model).
+  const ArmParameters& parameters_of_arm() const { return theta0_; }
+  // θ̂'s columns: p1_hat_kg_m2 … p3_hat_kg_m2, p4_hat_N_m, p5_hat_N_m.
+  const std::vector<EstimateColumn>& estimate_columns() const { return columns_; }
+  static const char* estimate_doc() { return "[p1, p2, p3 (, p4, p5)]"; }
+  // p1 … p5 are no masses.
+  static std::optional<double> total_mass(const ArmParameters& /*theta*/) { return std::nullopt; }
+
+  ArmRegressor operator()(const Vec2& q, const Vec2& dq, const Vec2& v, const Vec2& a) const {
+    return arm_regressor(q, dq, v, a, gravity_);
+  }
+
+ private:
+  bool gravity_;
+  ArmParameters theta0_;
+  std::vector<EstimateColumn> columns_;
+};
 
 }  // namespace fdcmac

@@ -1,0 +1,72 @@
+// SlotineLiT's definitions (slotine_li.hpp), included only by the instantiation units
+// slotine_li_two_link.cpp and slotine_li_serial.cpp.
+#pragma once
+
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "fdcmac/control/joint_gains.hpp"
+#include "fdcmac/control/slotine_li.hpp"
+
+namespace fdcmac {
+
+template <class Model>
+SlotineLiT<Model>::SlotineLiT(const Model& model, const Params& params)
+    : SlotineLiT(Regressor(model), Regressor(model).parameters_of_arm(), params) {}
+
+template <class Model>
+SlotineLiT<Model>::SlotineLiT(Regressor regressor, Theta theta0, const Params& params)
+    : regressor_(std::move(regressor)),
+      params_(params),
+      estimate_(regressor_, theta0, params.gains(regressor_), params.projection(theta0)),
+      s_(zero_joints<Vec>(regressor_.joints())) {
+  if (!std::isfinite(params.lambda) || !(params.lambda > 0.0)) throw std::invalid_argument("SlotineLi: lambda must be > 0");
+  check_joint_gains(params.kd, regressor_.joints(), "SlotineLi", "kd");
+  if (!std::isfinite(params.control_period) || !(params.control_period > 0.0)) {
+    throw std::invalid_argument("SlotineLi: control_period must be > 0");
+  }
+  for (int i = 0; i < regressor_.joints(); ++i) s_names_.push_back(fmt::format("s_{}_rad_s", i + 1));
+}
+
+template <class Model>
+typename SlotineLiT<Model>::Vec SlotineLiT<Model>::compute(const ControlInputT<Model>& in) {
+  const double lambda = params_.lambda;
+  const Vec e1 = in.q - in.ref.q;
+  const Vec e2 = in.dq - in.ref.dq;
+  s_ = e2 + lambda * e1;
+  const Vec dq_r = in.ref.dq - lambda * e1;
+  const Vec ddq_r = in.ref.ddq - lambda * e2;
+  const typename Regressor::Matrix Y = regressor_(in.q, in.dq, dq_r, ddq_r);
+  const Vec tau = Y * estimate_.value() - params_.kd.cwiseProduct(s_);
+  non_finite_torque_ = non_finite_torque_ || !tau.allFinite();
+  estimate_.descend(params_.control_period, Y.transpose() * s_);  // θ̂ ← Proj(θ̂ − Tc Γ Yᵀ s)
+  return tau;
+}
+
+template <class Model>
+void SlotineLiT<Model>::trace_columns(ColumnSink& out) const {
+  estimate_.trace_columns(out);
+  for (Eigen::Index i = 0; i < s_.size(); ++i) {
+    out.put(s_names_[static_cast<std::size_t>(i)], "rad/s", "the sliding variable s = e2 + Λ e1", s_(i));
+  }
+  estimate_.projected_column(out);
+}
+
+template <class Model>
+void SlotineLiT<Model>::lap_columns(ColumnSink& out) const {
+  estimate_.lap_columns(out);
+  if (const std::optional<double> mass = Regressor::total_mass(estimate_.value())) {
+    out.put("mass_hat_total_kg", "kg", "Σ of the segments' estimated masses m̂ at lap end (the payload shows here)", *mass);
+  }
+}
+
+template <class Model>
+std::optional<std::string> SlotineLiT<Model>::fault() const {
+  if (estimate_.non_finite() || non_finite_torque_) return std::string("non-finite parameter estimate");
+  return std::nullopt;
+}
+
+}  // namespace fdcmac
