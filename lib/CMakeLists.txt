@@ -27,7 +27,10 @@ target_compile_definitions(fdcmac_core PUBLIC FDCMAC_VERSION="${PROJECT_VERSION}
 # into it, and the computed-torque step went from 164 to 182 ns (fdcmac-bench; alone: 164).
 if(FDCMAC_UNITY)
   set_target_properties(fdcmac_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 8)
-  set_source_files_properties(fdcmac/model/plant.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  # The two-link instantiations of the forward CMAC and its score (one unit per instantiation,
+  # *_two_link.cpp) are on the hot path too and compile alone for the same reason.
+  set_source_files_properties(fdcmac/model/plant.cpp fdcmac/control/forward_cmac_two_link.cpp
+    fdcmac/sim/forward_model_score_two_link.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 if(FDCMAC_PCH)
   target_precompile_headers(fdcmac_core PRIVATE

@@ -263,7 +263,7 @@ TEST_CASE("experiment config: projection and cmac_f_supervision are read, mapped
   const ForwardCmacConfig& f = on.controller.get<ForwardCmacConfig>();
   CHECK(f.projection == CmacMProjection::invertible);
   CHECK(f.cmac_f_supervision == CmacFSupervision::printed_target);
-  const ForwardCmacParams p = forward_cmac_params(f, 1e-3);
+  const ForwardCmacParams p = forward_cmac_params<Arm>(f, 1e-3);
   CHECK(p.projection == CmacMProjection::invertible);
   CHECK(p.cmac_f_supervision == CmacFSupervision::printed_target);
   const std::string yaml = to_yaml(on);

@@ -10,7 +10,7 @@ namespace fdcmac::test {
 
 inline CmacNetworkParams small_network(int layers = 4) {
   CmacNetworkParams n;
-  n.inputs = {CmacSignal::q1, CmacSignal::q2};
+  n.inputs = {{CmacSignalKind::q, 1}, {CmacSignalKind::q, 2}};
   n.cmac.inputs = {{0.0, kPi, 4}, {-kPi, 0.0, 4}};
   n.cmac.layers = layers;
   n.cmac.hashed = false;

@@ -1,7 +1,7 @@
-// The forward_cmac config on an n-joint arm (control/forward_cmac_n_config.*): the same keys as
+// The forward_cmac config on an n-joint arm (control/forward_cmac_config.*): the same keys as
 // on the two-link arm, the joint count's signals and defaults, and the n-joint errors at their
 // key with file:line:column.
-#include "fdcmac/control/forward_cmac_n_config.hpp"
+#include "fdcmac/control/forward_cmac_config.hpp"
 
 #include <memory>
 
@@ -63,7 +63,7 @@ TEST_CASE("forward cmac n config: the two-link keys give the n-joint defaults an
   REQUIRE(c.cmac_m.domain.size() == 12);
   CHECK(c.cmac_m.domain[0] == std::pair<double, double>(-M_PI, M_PI));
   CHECK(c.cmac_m.domain[11] == std::pair<double, double>(-1.0, 1.0));
-  const ForwardCmacNParams p = forward_cmac_n_params(c, 1e-3);
+  const ForwardCmacNParams p = forward_cmac_params<ArmDynamics>(c, 1e-3);
   CHECK(p.joints == 6);
   CHECK(p.G1 == MatX::Identity(6, 6));
   CHECK(p.G2 == MatX::Identity(6, 6));
@@ -74,7 +74,7 @@ TEST_CASE("forward cmac n config: the two-link keys give the n-joint defaults an
   CHECK(p.gains.gamma[20] == 1000.0);
   CHECK(p.gains.nu[26] == 0.01);
   CHECK(p.cmac_m.inputs.size() == 12);
-  CHECK(p.cmac_m.inputs[6] == CmacSignalN{CmacSignalKind::dq, 1});
+  CHECK(p.cmac_m.inputs[6] == CmacSignal{CmacSignalKind::dq, 1});
 
   const DiagonalArm arm(6);
   ControllerSettingN setting;
@@ -145,7 +145,7 @@ TEST_CASE("forward cmac n config: the resolved config writes G1, G2 and Q in the
   const ForwardCmacConfig back = read_controller(text, 3).get<ForwardCmacConfig>();
   CHECK(back.g1 == 2.0 * Mat2::Identity());
   CHECK(back.cmac_m_prior == CmacMPrior::model);
-  CHECK(forward_cmac_n_params(back, 1e-3).cmac_m_model_prior);
+  CHECK(forward_cmac_params<ArmDynamics>(back, 1e-3).cmac_m_model_prior);
   std::string two;
   read_controller("controller: {type: forward_cmac, gain: 2}\n", 2).write(two);
   CHECK_THAT(two, Contains("g1: [[2, 0], [0, 2]]\n"));

@@ -9,7 +9,7 @@
 
 #include "robot_files.hpp"
 
-#include "fdcmac/control/forward_cmac_n.hpp"
+#include "fdcmac/control/forward_cmac.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
 #include "fdcmac/sim/simulator_n.hpp"
@@ -40,9 +40,9 @@ JointTask swing(const VecX& from, const VecX& to) {
 ForwardCmacNParams method3(int n, double gain) {
   ForwardCmacNParams p;
   p.joints = n;
-  p.gains = method_preset_n(3, n);
+  p.gains = method_preset(3, n);
   p.G1 = p.G2 = gain * MatX::Identity(n, n);
-  p.cmac_m = p.cmac_f = default_cmac_network_n(n);
+  p.cmac_m = p.cmac_f = default_network_params(n);
   return p;
 }
 

@@ -1,9 +1,10 @@
-// Tests for the n-joint forward CMAC (lib/fdcmac/control/forward_cmac_n.*, cmac_signal_n.*) and
+// Tests for the forward CMAC on n joints (lib/fdcmac/control/forward_cmac*, cmac_signal.*) and
 // the 2n×2n error system (control/lyapunov): against ForwardCmac on the two-link arm, a hand
 // computation on three joints, closed-form P, the projection, and the errors.
-#include "fdcmac/control/forward_cmac_n.hpp"
+#include "fdcmac/control/forward_cmac.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -12,7 +13,6 @@
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 
-#include "fdcmac/control/forward_cmac.hpp"
 #include "fdcmac/control/lyapunov.hpp"
 #include "fdcmac/model/arm.hpp"
 #include "fdcmac/task/square_task.hpp"
@@ -76,19 +76,9 @@ std::shared_ptr<const ArmDynamics> constant_arm(int n) {
 ForwardCmacNParams default_params(int n) {
   ForwardCmacNParams p;
   p.joints = n;
-  p.gains = method_preset_n(3, n);
-  p.cmac_m = p.cmac_f = default_cmac_network_n(n);
+  p.gains = method_preset(3, n);
+  p.cmac_m = p.cmac_f = default_network_params(n);
   return p;
-}
-
-// The two-link network (signals, domains, sizes, robust options) as an n-joint one: the signal
-// named alike.
-CmacNetworkParamsN as_n(const CmacNetworkParams& net) {
-  CmacNetworkParamsN out;
-  for (CmacSignal s : net.inputs) out.inputs.push_back(*parse_joint_signal(signal_name(s)));
-  out.cmac = net.cmac;
-  out.robust = net.robust;
-  return out;
 }
 
 ForwardCmacNParams as_n(const ForwardCmacParams& p) {
@@ -98,9 +88,7 @@ ForwardCmacNParams as_n(const ForwardCmacParams& p) {
   out.G2 = p.G2;
   out.alpha = p.alpha;
   out.lyapunov_q = p.lyapunov_q;
-  out.gains.beta.assign(p.gains.beta.begin(), p.gains.beta.end());
-  out.gains.nu.assign(p.gains.nu.begin(), p.gains.nu.end());
-  out.gains.gamma.assign(p.gains.gamma.begin(), p.gains.gamma.end());
+  out.gains = p.gains;
   out.pd_floor = p.pd_floor;
   out.leakage_active_only = p.leakage_active_only;
   out.feedforward = p.feedforward;
@@ -110,8 +98,8 @@ ForwardCmacNParams as_n(const ForwardCmacParams& p) {
   out.cmac_f_supervision = p.cmac_f_supervision;
   out.learning_until = p.learning_until;
   out.control_period = p.control_period;
-  out.cmac_m = as_n(p.cmac_m);
-  out.cmac_f = as_n(p.cmac_f);
+  out.cmac_m = p.cmac_m;
+  out.cmac_f = p.cmac_f;
   return out;
 }
 
@@ -192,16 +180,14 @@ TEST_CASE("forward cmac n: joint signal names parse, print and index in the two-
     CAPTURE(bad);
     CHECK_FALSE(parse_joint_signal(bad));
   }
-  // n = 2: the same names in the same order as the two-link CmacSignal.
-  CHECK(all_joint_signal_names(2) == all_signal_names());
-  for (const std::string& name : all_signal_names()) {
-    CmacSignal s{};
-    REQUIRE(signal_from_name(name, s));
-    CHECK(joint_signal_index(*parse_joint_signal(name), 2) == static_cast<int>(s));
-    const auto d2 = default_signal_domain(s);
-    const auto dn = default_joint_signal_domain(*parse_joint_signal(name), 2);
-    CHECK(d2 == dn);
-  }
+  // n = 2: the thesis's ten signals in its order (ch. 7.1), with SPEC §5's domains.
+  const std::vector<std::string> thesis{"q1", "q2", "dq1", "dq2", "q1d", "q2d", "dq1d", "dq2d", "ddq1d", "ddq2d"};
+  CHECK(all_joint_signal_names(2) == thesis);
+  for (std::size_t i = 0; i < thesis.size(); ++i) CHECK(joint_signal_index(*parse_joint_signal(thesis[i]), 2) == static_cast<int>(i));
+  const auto domain2 = [](const char* name) { return default_joint_signal_domain(*parse_joint_signal(name), 2); };
+  for (const char* name : {"q1", "q1d"}) CHECK(domain2(name) == std::pair<double, double>(0.0, M_PI));
+  for (const char* name : {"q2", "q2d"}) CHECK(domain2(name) == std::pair<double, double>(-M_PI, 0.0));
+  for (const char* name : {"dq1", "dq2", "dq1d", "dq2d", "ddq1d", "ddq2d"}) CHECK(domain2(name) == std::pair<double, double>(-1.0, 1.0));
   CHECK(all_joint_signal_names(3).size() == 15);
   CHECK(default_joint_signal_names(3).size() == 15);  // 5n ≤ 16 inputs
   const std::vector<std::string> six = default_joint_signal_names(6);
@@ -223,21 +209,28 @@ TEST_CASE("forward cmac n: C_M columns are the upper triangle row by row", "[for
 
 TEST_CASE("forward cmac n: method presets are Table 4.1's per network", "[forward_cmac_n]") {
   for (int method = 1; method <= 3; ++method) {
-    const ForwardCmacGains five = method_preset(method);
-    const ForwardCmacGainsN two = method_preset_n(method, 2);
+    // Table 4.1's five columns (β, ν, γ per method; ν4,5 = 0.01 for method 3 [E10]).
+    const std::array<std::array<double, 5>, 3> beta{{{0.5, 0.5, 0.5, 1.0, 1.0}, {0.05, 0.05, 0.05, 0.05, 0.05}, {0.05, 0.05, 0.05, 5.0, 5.0}}};
+    const std::array<std::array<double, 5>, 3> nu{{{0.5, 0.5, 0.5, 0.5, 0.5}, {0.0, 0.0, 0.0, 0.0, 0.0}, {0.0, 0.0, 0.0, 0.01, 0.01}}};
+    const std::array<std::array<double, 5>, 3> gamma{{{0.0, 0.0, 0.0, 0.0, 0.0}, {1000.0, 1000.0, 1000.0, 1000.0, 1000.0}, {1000.0, 1000.0, 1000.0, 0.0, 0.0}}};
+    const auto m = static_cast<std::size_t>(method - 1);
+    const ForwardCmacGains five{{beta[m].begin(), beta[m].end()}, {nu[m].begin(), nu[m].end()}, {gamma[m].begin(), gamma[m].end()}};
+    const ForwardCmacGains two = method_preset(method, 2);
+    REQUIRE(two.beta.size() == 5);
+    CHECK(method_preset(method).beta == two.beta);  // two joints by default
     for (std::size_t c = 0; c < 5; ++c) {
       CHECK(two.beta[c] == five.beta[c]);
       CHECK(two.nu[c] == five.nu[c]);
       CHECK(two.gamma[c] == five.gamma[c]);
     }
-    const ForwardCmacGainsN six = method_preset_n(method, 6);
+    const ForwardCmacGains six = method_preset(method, 6);
     REQUIRE(six.beta.size() == 27);
     CHECK(six.beta[20] == five.beta[0]);
     CHECK(six.beta[21] == five.beta[3]);
     CHECK(six.nu[26] == five.nu[4]);
   }
-  CHECK_THROWS_AS(method_preset_n(4, 3), std::invalid_argument);
-  CHECK_THROWS_AS(method_preset_n(3, 8), std::invalid_argument);
+  CHECK_THROWS_AS(method_preset(4, 3), std::invalid_argument);
+  CHECK_THROWS_AS(method_preset(3, 8), std::invalid_argument);
 }
 
 TEST_CASE("forward cmac n: 2n x 2n Lyapunov P in closed form and with a rounding-level residual", "[forward_cmac_n][lyapunov]") {
@@ -328,11 +321,10 @@ TEST_CASE("forward cmac n: on the two-link arm its torques and weight steps are 
   SECTION("the default hashed networks of all ten signals, and every robust option") {
     ForwardCmacParams p;
     CmacNetworkParams net;
-    for (const std::string& name : all_signal_names()) {
-      CmacSignal s{};
-      signal_from_name(name, s);
+    for (const std::string& name : all_joint_signal_names(2)) {
+      const CmacSignal s = *parse_joint_signal(name);
       net.inputs.push_back(s);
-      const auto d = default_signal_domain(s);
+      const auto d = default_joint_signal_domain(s, 2);
       net.cmac.inputs.push_back({d.first, d.second, 8});
     }
     p.cmac_m = p.cmac_f = net;
@@ -377,7 +369,7 @@ TEST_CASE("forward cmac n: torque, epsilon and g on three joints by hand", "[for
 
 TEST_CASE("forward cmac n: a step that would make C_M indefinite is rejected and counted", "[forward_cmac_n]") {
   ForwardCmacNParams p = default_params(3);
-  p.gains = method_preset_n(1, 3);
+  p.gains = method_preset(1, 3);
   std::fill(p.gains.beta.begin(), p.gains.beta.begin() + 6, 1e4);  // a huge state-error step on C_M
   std::fill(p.gains.nu.begin(), p.gains.nu.end(), 0.0);
   ForwardCmacN c(constant_arm(3), p);
@@ -413,7 +405,7 @@ TEST_CASE("forward cmac n: inputs naming a joint beyond the arm and sizes of ano
   ForwardCmacNParams p = default_params(6);
   p.cmac_f.inputs.back() = *parse_joint_signal("q7");
   CHECK_THROWS_WITH(ForwardCmacN(constant_arm(6), p), Contains("cmac_f input 'q7' names joint 7, but the arm has 6 joints"));
-  p.cmac_f = default_cmac_network_n(6);
+  p.cmac_f = default_network_params(6);
   CHECK_NOTHROW(ForwardCmacN(constant_arm(6), p));
   CHECK_THROWS_WITH(ForwardCmacN(constant_arm(3), p), Contains("has 3 joints, the controller 6"));
   ForwardCmacNParams g = p;
@@ -506,7 +498,7 @@ TEST_CASE("forward cmac n: projection none and invertible admit the steps pd rej
   // The huge state-error step of the test above: indefinite (pd rejects it). With `none` it is
   // applied; with `invertible` it is applied iff |det| of the predicted Ĉ_M ≥ pd_floor³.
   ForwardCmacNParams p = default_params(3);
-  p.gains = method_preset_n(1, 3);
+  p.gains = method_preset(1, 3);
   std::fill(p.gains.beta.begin(), p.gains.beta.begin() + 6, 1e4);
   std::fill(p.gains.nu.begin(), p.gains.nu.end(), 0.0);
   ControlInputN in = large_error_input();

@@ -4,6 +4,7 @@
 // means of Fig 5.3's terms that claim C2 reads when no trace is stored.
 #include "fdcmac/control/forward_cmac.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
@@ -26,7 +27,7 @@ using test::kArm;
 ForwardCmacParams big_cm_step(CmacMProjection projection, double beta_m) {
   ForwardCmacParams p = small_params(1);
   p.gains.beta = {beta_m, beta_m, beta_m, 1.0, 1.0};
-  p.gains.nu.fill(0.0);
+  std::fill(p.gains.nu.begin(), p.gains.nu.end(), 0.0);
   p.projection = projection;
   return p;
 }
@@ -135,8 +136,8 @@ TEST_CASE("forward cmac readings: C_F's supervision with the corrected sign, the
     CHECK_THAT(corr.y[j], WithinRel(g * (2 * k - k * k), 1e-10));
     CHECK_THAT(sign.y[j], WithinRel(-g * (2 * k + k * k), 1e-10));
     CHECK_THAT(target.y[j], WithinRel(-g * (2 * k - k * k), 1e-10));
-    CHECK(target.target[j - 3] == -g);  // the printed target +M̂⁻¹V
-    CHECK(corr.target[j - 3] == g);
+    CHECK(target.target[j] == -g);  // the printed target +M̂⁻¹V
+    CHECK(corr.target[j] == g);
   }
   // C_M is supervised the same way under every reading.
   for (int j = 0; j < 3; ++j) {

@@ -24,9 +24,10 @@ using test::kArm;
 // and layers may share rows (the paths where a shared activation could most plausibly differ).
 CmacNetworkParams ten_inputs(int layers, std::size_t table_size) {
   CmacNetworkParams net;
-  for (int s = 0; s < kCmacSignalCount; ++s) {
-    net.inputs.push_back(static_cast<CmacSignal>(s));
-    const auto d = default_signal_domain(static_cast<CmacSignal>(s));
+  for (const std::string& name : all_joint_signal_names(2)) {
+    const CmacSignal s = *parse_joint_signal(name);
+    net.inputs.push_back(s);
+    const auto d = default_joint_signal_domain(s, 2);
     net.cmac.inputs.push_back({d.first, d.second, 6});
   }
   net.cmac.layers = layers;
@@ -157,27 +158,29 @@ TEST_CASE("forward cmac: a shared activation gives bit-identical torques, weight
 }
 
 TEST_CASE("CMAC network: its inputs are the chosen signals, read in place or gathered", "[cmac][shared_activation]") {
-  // The ten signals in CmacSignal order (read in place) and a reordered subset (gathered by
-  // index): each network's activation must be its CMAC's activation at exactly those values.
+  // The ten signals in index order (read in place) and a reordered subset (gathered by index):
+  // each network's activation must be its CMAC's activation at exactly those values.
   const ControlInput in{0.3, Vec2(1.1, -1.9), Vec2(0.2, -0.4), JointReference{Vec2(1.0, -2.0), Vec2(0.25, -0.35), Vec2(0.6, -0.7)}};
-  const double all[kCmacSignalCount] = {1.1, -1.9, 0.2, -0.4, 1.0, -2.0, 0.25, -0.35, 0.6, -0.7};
-  for (int s = 0; s < kCmacSignalCount; ++s) CHECK(signal_value(static_cast<CmacSignal>(s), in) == all[s]);
+  const double all[10] = {1.1, -1.9, 0.2, -0.4, 1.0, -2.0, 0.25, -0.35, 0.6, -0.7};
+  double signals[10];
+  joint_signal_values(in, signals);
+  for (int s = 0; s < 10; ++s) CHECK(signals[s] == all[s]);
 
   const CmacNetworkParams every = ten_inputs(16, 1u << 12);
   CmacNetworkParams subset;
-  subset.inputs = {CmacSignal::dq2, CmacSignal::q1, CmacSignal::ddq1d};
-  for (CmacSignal s : subset.inputs) {
-    const auto d = default_signal_domain(s);
+  subset.inputs = {{CmacSignalKind::dq, 2}, {CmacSignalKind::q, 1}, {CmacSignalKind::ddqd, 1}};
+  for (const CmacSignal& s : subset.inputs) {
+    const auto d = default_joint_signal_domain(s, 2);
     subset.cmac.inputs.push_back({d.first, d.second, 6});
   }
   subset.cmac.layers = 8;
   const NetworkGains gains{};
   const CmacNetworkParams* const networks[] = {&every, &subset};
   for (const CmacNetworkParams* p : networks) {
-    CmacNetwork net(*p, 2, "cmac_f", 3, gains, 1e-3, false);
-    net.activate(in);
+    CmacNetwork net(*p, 2, 2, "cmac_f", 3, gains, 1e-3, false);
+    net.activate_signals(signals);
     std::vector<double> x;
-    for (CmacSignal s : p->inputs) x.push_back(all[static_cast<int>(s)]);
+    for (const CmacSignal& s : p->inputs) x.push_back(all[joint_signal_index(s, 2)]);
     CmacParams cp = p->cmac;
     cp.outputs = 2;
     Cmac direct(cp);

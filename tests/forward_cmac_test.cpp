@@ -1,5 +1,6 @@
 #include "fdcmac/control/forward_cmac.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -124,8 +125,8 @@ TEST_CASE("forward cmac: sum of w̃ᵀη equals zᵀPB(C̃_F + C̃_M τ) (eq. 7.
 TEST_CASE("forward cmac: with beta = 0 (and gamma = 0) the weights stay fixed", "[forward_cmac]") {
   const SquareTask task(SquareTaskParams{}, kArm);
   ForwardCmacParams p = small_params(3);
-  p.gains.beta.fill(0.0);
-  p.gains.gamma.fill(0.0);
+  std::fill(p.gains.beta.begin(), p.gains.beta.end(), 0.0);
+  std::fill(p.gains.gamma.begin(), p.gains.gamma.end(), 0.0);
   ForwardCmac c(Arm(kArm), p);
   auto snapshot = [](const Cmac& net) {
     std::vector<double> w;
@@ -147,9 +148,10 @@ TEST_CASE("forward cmac: with zero tracking error only the learning term acts, a
   ForwardCmacParams p;
   p.gains = method_preset(2);  // γ = 1000 on all five columns, ν = 0
   CmacNetworkParams net;
-  for (int s = 0; s < kCmacSignalCount; ++s) {
-    net.inputs.push_back(static_cast<CmacSignal>(s));
-    const auto d = default_signal_domain(static_cast<CmacSignal>(s));
+  for (const std::string& name : all_joint_signal_names(2)) {
+    const CmacSignal s = *parse_joint_signal(name);
+    net.inputs.push_back(s);
+    const auto d = default_joint_signal_domain(s, 2);
     net.cmac.inputs.push_back({d.first, d.second, 8});
   }
   p.cmac_m = p.cmac_f = net;
@@ -179,7 +181,7 @@ TEST_CASE("forward cmac: an update that would make C_M indefinite is rejected an
   const SquareTask task(SquareTaskParams{}, kArm);
   ForwardCmacParams p = small_params(1);
   p.gains.beta = {1e4, 1e4, 1e4, 1.0, 1.0};  // a huge state-error step on C_M
-  p.gains.nu.fill(0.0);
+  std::fill(p.gains.nu.begin(), p.gains.nu.end(), 0.0);
   ForwardCmac c(Arm(kArm), p);
   const ControlInput in = input_at(task, 2.0, Vec2(0.5, -0.5), Vec2(0.2, 0.2));
   c.compute(in);
@@ -299,9 +301,9 @@ ExperimentConfig method_config(int method, int laps) {
   ForwardCmacConfig& f = c.controller.get<ForwardCmacConfig>();
   f.method = method;
   const ForwardCmacGains g = method_preset(method);
-  f.beta = g.beta;
-  f.nu = g.nu;
-  f.gamma = g.gamma;
+  f.beta = five_columns(g.beta);
+  f.nu = five_columns(g.nu);
+  f.gamma = five_columns(g.gamma);
   c.output.trace_iterations = {1};
   return c;
 }

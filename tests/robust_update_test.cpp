@@ -143,7 +143,7 @@ TEST_CASE("robust update: e-modification over many steps equals the product of i
   for (const bool active_only : {false, true}) {
     const SquareTask task(SquareTaskParams{}, kArm);
     ForwardCmacParams p = small_params(1);
-    p.gains.nu.fill(0.0);
+    std::fill(p.gains.nu.begin(), p.gains.nu.end(), 0.0);
     p.leakage_active_only = active_only;
     p.pd_floor = 1e-6;
     p.cmac_m.robust.e_modification = 2.0;
@@ -387,7 +387,7 @@ TEST_CASE("robust update: smoothing alone draws the active weights of adjacent l
   // and Σ_l (ŵ_l − ŵ_{l+1})² falls every step.
   const SquareTask task(SquareTaskParams{}, kArm);
   ForwardCmacParams p = small_params(1);
-  p.gains.nu.fill(0.0);
+  std::fill(p.gains.nu.begin(), p.gains.nu.end(), 0.0);
   p.cmac_f.robust.smoothing = 30.0;  // Tc·β·ν_s = 0.03
   ForwardCmac c(Arm(kArm), p);
   std::mt19937_64 rng(9);

@@ -16,7 +16,7 @@
 
 #include "bench_timing.hpp"
 #include "fdcmac/control/computed_torque_n.hpp"
-#include "fdcmac/control/forward_cmac_n.hpp"
+#include "fdcmac/control/forward_cmac.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
@@ -36,9 +36,9 @@ std::unique_ptr<ControllerN> make_law(bool forward_cmac, const ArmCase& c, int n
   if (!forward_cmac) return std::make_unique<ComputedTorqueN>(c.make(), ComputedTorqueNParams{VecX::Constant(n, 400.0), VecX::Constant(n, 40.0), true});
   ForwardCmacNParams p;
   p.joints = n;
-  p.gains = method_preset_n(3, n);
+  p.gains = method_preset(3, n);
   p.G1 = p.G2 = MatX::Identity(n, n);  // gain 1
-  p.cmac_m = p.cmac_f = default_cmac_network_n(n);
+  p.cmac_m = p.cmac_f = default_network_params(n);
   return std::make_unique<ForwardCmacN>(std::shared_ptr<const ArmDynamics>(c.make()), p);
 }
 

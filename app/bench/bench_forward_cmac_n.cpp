@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "bench_timing.hpp"
-#include "fdcmac/control/forward_cmac_n.hpp"
+#include "fdcmac/control/forward_cmac.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
 #include "fdcmac/sim/simulator_n.hpp"
@@ -41,8 +41,8 @@ class ConstantArm final : public ArmDynamics {
 double run_once(int joints, int method, int steps) {
   ForwardCmacNParams p;
   p.joints = joints;
-  p.gains = method_preset_n(method, joints);
-  p.cmac_m = p.cmac_f = default_cmac_network_n(joints);
+  p.gains = method_preset(method, joints);
+  p.cmac_m = p.cmac_f = default_network_params(joints);
   ForwardCmacN c(std::make_shared<ConstantArm>(joints), p);
   ControlInputN in;
   in.q = in.dq = in.ref.q = in.ref.dq = in.ref.ddq = VecX::Zero(joints);
@@ -65,9 +65,9 @@ double run_once(int joints, int method, int steps) {
 ForwardCmacNParams method_params(int joints, int method) {
   ForwardCmacNParams p;
   p.joints = joints;
-  p.gains = method_preset_n(method, joints);
+  p.gains = method_preset(method, joints);
   p.G1 = p.G2 = MatX::Identity(joints, joints);  // gain 1
-  p.cmac_m = p.cmac_f = default_cmac_network_n(joints);
+  p.cmac_m = p.cmac_f = default_network_params(joints);
   return p;
 }
 
@@ -136,7 +136,7 @@ int run_forward_cmac_n_bench(const ForwardCmacNBenchOptions& o) {
   for (int n : o.joints) {
     std::vector<double> runs;
     for (int r = 0; r < o.repeats; ++r) runs.push_back(run_once(n, o.method, o.steps));
-    fmt::print("{:>6} {:>8} {:>10} {:>14.1f}\n", n, default_cmac_network_n(n).inputs.size(), cmac_m_outputs(n), median(runs));
+    fmt::print("{:>6} {:>8} {:>10} {:>14.1f}\n", n, default_network_params(n).inputs.size(), cmac_m_outputs(n), median(runs));
   }
   if (o.robots.empty()) return 0;
   const UrdfCase cases[] = {

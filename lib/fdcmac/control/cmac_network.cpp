@@ -9,8 +9,6 @@
 namespace fdcmac {
 namespace {
 
-const char* const kSignalNames[kCmacSignalCount] = {"q1", "q2", "dq1", "dq2", "q1d", "q2d", "dq1d", "dq2d", "ddq1d", "ddq2d"};
-
 Cmac make_cmac(std::size_t signals, const CmacParams& cmac, int outputs, const char* which) {
   if (signals == 0) throw std::invalid_argument(fmt::format("ForwardCmac: {} has no inputs", which));
   if (signals != cmac.inputs.size()) {
@@ -22,12 +20,6 @@ Cmac make_cmac(std::size_t signals, const CmacParams& cmac, int outputs, const c
   return Cmac(p);
 }
 
-std::vector<int> indices(const std::vector<CmacSignal>& signals) {
-  std::vector<int> index;
-  for (CmacSignal s : signals) index.push_back(static_cast<int>(s));
-  return index;
-}
-
 bool is_identity(const std::vector<int>& index) {
   for (std::size_t i = 0; i < index.size(); ++i)
     if (index[i] != static_cast<int>(i)) return false;
@@ -36,52 +28,22 @@ bool is_identity(const std::vector<int>& index) {
 
 }  // namespace
 
-const char* signal_name(CmacSignal s) { return kSignalNames[static_cast<int>(s)]; }
-
-bool signal_from_name(const std::string& name, CmacSignal& out) {
-  for (int i = 0; i < kCmacSignalCount; ++i) {
-    if (name == kSignalNames[i]) {
-      out = static_cast<CmacSignal>(i);
-      return true;
-    }
+CmacNetworkParams default_network_params(int joints) {
+  CmacNetworkParams net;
+  for (const std::string& name : default_joint_signal_names(joints)) {
+    const CmacSignal s = *parse_joint_signal(name);
+    const auto d = default_joint_signal_domain(s, joints);
+    net.inputs.push_back(s);
+    net.cmac.inputs.push_back(CmacInputDomain{d.first, d.second, 8});  // kDefaultCells (forward_cmac_config.hpp)
   }
-  return false;
+  net.cmac.layers = 16;
+  net.cmac.table_size = std::size_t{1} << 16;
+  return net;
 }
 
-const std::vector<std::string>& all_signal_names() {
-  static const std::vector<std::string> names(std::begin(kSignalNames), std::end(kSignalNames));
-  return names;
-}
-
-std::pair<double, double> default_signal_domain(CmacSignal s) {
-  switch (s) {
-    case CmacSignal::q1:
-    case CmacSignal::q1d: return {0.0, M_PI};
-    case CmacSignal::q2:
-    case CmacSignal::q2d: return {-M_PI, 0.0};
-    default: return {-1.0, 1.0};  // rad/s and rad/s² (ch. 7.1)
-  }
-}
-
-double signal_value(CmacSignal s, const ControlInput& in) {
-  switch (s) {
-    case CmacSignal::q1: return in.q(0);
-    case CmacSignal::q2: return in.q(1);
-    case CmacSignal::dq1: return in.dq(0);
-    case CmacSignal::dq2: return in.dq(1);
-    case CmacSignal::q1d: return in.ref.q(0);
-    case CmacSignal::q2d: return in.ref.q(1);
-    case CmacSignal::dq1d: return in.ref.dq(0);
-    case CmacSignal::dq2d: return in.ref.dq(1);
-    case CmacSignal::ddq1d: return in.ref.ddq(0);
-    case CmacSignal::ddq2d: return in.ref.ddq(1);
-  }
-  return 0.0;
-}
-
-CmacNetwork::CmacNetwork(const CmacNetworkParams& params, int outputs, const char* which, int first_column,
+CmacNetwork::CmacNetwork(const CmacNetworkParams& params, int joints, int outputs, const char* which, int first_column,
                          const NetworkGains& gains, double control_period, bool leakage_active_only)
-    : CmacNetwork(indices(params.inputs), params.cmac, params.robust, outputs, which, first_column, gains, control_period,
+    : CmacNetwork(joint_signal_indices(params.inputs, joints, which), params.cmac, params.robust, outputs, which, first_column, gains, control_period,
                   leakage_active_only) {}
 
 CmacNetwork::CmacNetwork(std::vector<int> signal_index, const CmacParams& cmac, const RobustUpdateParams& robust, int outputs,

@@ -1,5 +1,5 @@
-// One of a forward CMAC controller's two networks (ForwardCmac: C_M with 3 outputs, C_F with 2;
-// ForwardCmacN: n(n+1)/2 and n; SPEC §5, §6): the CMAC over its chosen control signals, its activation at the current step, the explicit-Euler
+// One of a forward CMAC controller's two networks (ForwardCmacT: C_M with n(n+1)/2 outputs, C_F
+// with n; two joints: 3 and 2; SPEC §5, §6): the CMAC over its chosen control signals, its activation at the current step, the explicit-Euler
 // weight step of eq. 2.5.0.19 with the network's robust modifications, and its per-lap
 // statistics and columns. Per output i of the network, with z = [e1; e2]:
 //   ŵ ← (1 − Tcβν′) ŵ + φ · Tcβ(ε′ + γ(g − y))  (+ the smoothing increments, if on)
@@ -7,8 +7,7 @@
 // deadzone ‖z‖ < d0 (robust_update.hpp). The step is prepared first (increments, decay factors,
 // smoothing, all from the weights before the step), so the controller can predict the output
 // after it (the projection) before applying it. The network reads its inputs from the
-// controller's signal vector by index (two-link: CmacSignal order; n joints: cmac_signal_n.hpp,
-// which is the same order for n = 2).
+// controller's signal vector by index (cmac_signal.hpp).
 #pragma once
 
 #include <array>
@@ -19,27 +18,20 @@
 
 #include "fdcmac/cmac/cmac.hpp"
 #include "fdcmac/cmac/robust_update.hpp"
+#include "fdcmac/control/cmac_signal.hpp"
 #include "fdcmac/control/controller.hpp"
 #include "fdcmac/io/column_sink.hpp"
 
 namespace fdcmac {
 
-// The signals a CMAC can take as inputs (ch. 7.1).
-enum class CmacSignal { q1, q2, dq1, dq2, q1d, q2d, dq1d, dq2d, ddq1d, ddq2d };
-inline constexpr int kCmacSignalCount = 10;
-const char* signal_name(CmacSignal s);
-// The signal with this config name; returns false when there is none.
-bool signal_from_name(const std::string& name, CmacSignal& out);
-const std::vector<std::string>& all_signal_names();
-// SPEC §5 default domain of a signal: q1, q1d ∈ [0, π]; q2, q2d ∈ [−π, 0]; rates ∈ [−1, 1].
-std::pair<double, double> default_signal_domain(CmacSignal s);
-double signal_value(CmacSignal s, const ControlInput& in);
-
 struct CmacNetworkParams {
-  std::vector<CmacSignal> inputs;  // one per CMAC input dimension, in order
+  std::vector<CmacSignal> inputs;  // one per CMAC input dimension, in order (cmac_signal.hpp)
   CmacParams cmac;                 // domains and cells per input; outputs set by the controller
   RobustUpdateParams robust;       // e-modification, deadzone, smoothing of this network (off)
 };
+// A network of the default inputs (default_joint_signal_names), their default domains, 8 cells
+// per input, 16 layers and a hashed table of 2^16 rows on an arm of `joints` joints.
+CmacNetworkParams default_network_params(int joints);
 
 // β, ν, γ of one network's outputs (entries of Table 4.1's five columns, or their n-joint
 // generalization).
@@ -53,8 +45,9 @@ class CmacNetwork {
 
   // `which`: "cmac_m" or "cmac_f" (messages, column names); `first_column`: the index of its
   // first output among the controller's columns (0, or C_M's output count, for messages).
-  // Throws std::invalid_argument when the network has no inputs or signals and domains differ.
-  CmacNetwork(const CmacNetworkParams& params, int outputs, const char* which, int first_column,
+  // Throws std::invalid_argument when the network has no inputs, signals and domains differ, or
+  // a signal names a joint beyond the arm's `joints`.
+  CmacNetwork(const CmacNetworkParams& params, int joints, int outputs, const char* which, int first_column,
               const NetworkGains& gains, double control_period, bool leakage_active_only);
   // The same from the indices of its inputs in the controller's signal vector.
   CmacNetwork(std::vector<int> signal_index, const CmacParams& cmac, const RobustUpdateParams& robust, int outputs,
@@ -70,11 +63,10 @@ class CmacNetwork {
   const Cmac& cmac() const { return net_; }
   int outputs() const { return outputs_; }
 
-  // This step's activation at `in`. After share_activation(twin) it is twin's (activated
+  // This step's activation from the controller's signal vector `all` (cmac_signal.hpp; indexed
+  // by the network's signal indices). After share_activation(twin) it is twin's (activated
   // first, every step), which addresses exactly the cells this one would (same inputs and
   // addressing); this network then takes twin's addressing statistics and Σφ².
-  void activate(const ControlInput& in);
-  // The same from the controller's signal vector `all` (indexed by the network's signal indices).
   void activate_signals(const double* all);
   void share_activation(const CmacNetwork& twin);
   const CmacActivation& activation() const { return twin_ != nullptr ? twin_->own_ : own_; }
@@ -139,7 +131,7 @@ class CmacNetwork {
   std::uint64_t smoothing_terms_lap_ = 0;
 };
 
-// The per-step members, inline: ForwardCmac::compute calls them once per control step each.
+// The per-step members, inline: ForwardCmacT::compute calls them once per control step each.
 
 inline void CmacNetwork::activate_signals(const double* all) {
   if (twin_ != nullptr) {
@@ -155,17 +147,6 @@ inline void CmacNetwork::activate_signals(const double* all) {
   const std::size_t n = signal_index_.size();
   for (std::size_t i = 0; i < n; ++i) x[i] = all[signal_index_[i]];
   net_.activate(x, own_);
-}
-
-inline void CmacNetwork::activate(const ControlInput& in) {
-  if (twin_ != nullptr) {
-    net_.adopt_addressing_statistics(twin_->net_);
-    return;
-  }
-  // All ten values in CmacSignal order.
-  const double all[kCmacSignalCount] = {in.q(0),      in.q(1),      in.dq(0),     in.dq(1),      in.ref.q(0),
-                                        in.ref.q(1),  in.ref.dq(0), in.ref.dq(1), in.ref.ddq(0), in.ref.ddq(1)};
-  activate_signals(all);
 }
 
 template <int kBound>

@@ -7,24 +7,17 @@
 #include <Eigen/Cholesky>
 #include <fmt/format.h>
 
-#include "fdcmac/control/cmac_signal_n.hpp"
-#include "fdcmac/control/forward_cmac_n_config.hpp"
+#include "fdcmac/control/cmac_signal.hpp"
 #include "fdcmac/control/hurwitz.hpp"
 #include "fdcmac/control/lyapunov.hpp"
 
 namespace fdcmac {
 namespace {
 
-CmacSignal signal_of(const std::string& name) {
-  CmacSignal s{};
-  if (!signal_from_name(name, s)) throw std::invalid_argument("forward_cmac: unknown CMAC input '" + name + "'");
-  return s;
-}
-
-// The signal `name` on an arm of `joints` joints, if it has one (cmac_signal_n.hpp; for two
-// joints the ten signals of CmacSignal).
-std::optional<CmacSignalN> joint_signal_of(const std::string& name, int joints) {
-  const std::optional<CmacSignalN> s = parse_joint_signal(name);
+// The signal `name` on an arm of `joints` joints, if it has one (cmac_signal.hpp; for two
+// joints the ten signals of ch. 7.1).
+std::optional<CmacSignal> joint_signal_of(const std::string& name, int joints) {
+  const std::optional<CmacSignal> s = parse_joint_signal(name);
   if (!s || s->joint > joints) return std::nullopt;
   return s;
 }
@@ -125,7 +118,7 @@ ConfigSection<CmacNetworkConfig> network_section(int outputs) {
 }
 
 // The YAML text of a G1, G2 or Q: the matrix on two joints, the number s of s·I on another
-// joint count (the only form an n-joint arm reads; check_forward_cmac_n).
+// joint count (the only form an n-joint arm reads; check_joint_count).
 template <int N>
 std::string gain_matrix_text(const Eigen::Matrix<double, N, N>& m, int joints) {
   if (joints != 2) return number_text(m(0, 0));
@@ -136,6 +129,64 @@ std::string gain_matrix_text(const Eigen::Matrix<double, N, N>& m, int joints) {
     rows.push_back(fmt::format("[{}]", fmt::join(row, ", ")));
   }
   return fmt::format("[{}]", fmt::join(rows, ", "));
+}
+
+bool multiple_of_identity(const Eigen::MatrixXd& m) { return m == m(0, 0) * Eigen::MatrixXd::Identity(m.rows(), m.cols()); }
+
+// Whether C_M's (first = 0, count = 3) or C_F's (3, 2) entries of a five-list are equal.
+bool uniform(const std::array<double, 5>& v, std::size_t first, std::size_t count) {
+  for (std::size_t i = first + 1; i < first + count; ++i) {
+    if (v[i] != v[first]) return false;
+  }
+  return true;
+}
+
+// The checks of the arm's joint count (c.joints), each failing at its key (file:line:column).
+// Where a two-link key has no n-joint meaning these rules refuse it:
+//   g1, g2        a number s (s·I); a 2×2 matrix only on two joints
+//   lyapunov_q    a number s (s·I of 2n×2n); a 4×4 matrix only on two joints
+//   beta, nu, gamma  one value for all of C_M's columns (entries 1–3) and one for C_F's (4, 5);
+//                 on two joints the five columns as they are
+// The resolved config.yaml writes g1, g2 and lyapunov_q as that number s on n ≠ 2 joints. Every
+// other key means on n joints what it means on two.
+void check_joint_count(MapReader& r, const ForwardCmacConfig& c) {
+  const int n = c.joints;
+  if (n < 1 || n > kForwardCmacMaxJoints) {
+    r.fail("type", fmt::format("forward_cmac runs on arms of 1 … {} joints (C_M's n(n+1)/2 outputs in one CMAC), this arm has {}",
+                               kForwardCmacMaxJoints, n));
+  }
+  if (n == 2) return;
+  for (const char* key : {"g1", "g2"}) {
+    const Mat2& g = key == std::string("g1") ? c.g1 : c.g2;
+    if (!multiple_of_identity(g)) {
+      r.fail(key, fmt::format("expected a number s (s·I) on a {}-joint arm; a 2×2 matrix is for the two-link arm", n));
+    }
+  }
+  if (!multiple_of_identity(c.lyapunov_q)) {
+    r.fail("lyapunov_q", fmt::format("expected a number s (s·I, 2n×2n) on a {}-joint arm; a 4×4 matrix is for the two-link arm", n));
+  }
+  const std::pair<const char*, const std::array<double, 5>*> lists[] = {{"beta", &c.beta}, {"nu", &c.nu}, {"gamma", &c.gamma}};
+  for (const auto& [key, v] : lists) {
+    if (!uniform(*v, 0, 3) || !uniform(*v, 3, 2)) {
+      r.fail(key, fmt::format("expected one value for C_M's columns (entries 1–3) and one for C_F's (4, 5) on a {}-joint arm, "
+                              "got [{}]", n, fmt::join(*v, ", ")));
+    }
+  }
+  const auto dense = [&](const char* key, const CmacNetworkConfig& net, int outputs) {
+    if (net.hashed) return;
+    double lattice = static_cast<double>(net.layers);
+    for (long long cells : net.cells) lattice *= static_cast<double>(cells + 1);
+    if (lattice > static_cast<double>(cmac_max_rows(outputs))) {
+      r.fail(key, fmt::format("dense addressing (hashed: false) needs {} rows, more than the limit {} for {} outputs", lattice,
+                              cmac_max_rows(outputs), outputs));
+    }
+  };
+  dense("cmac_m", c.cmac_m, cmac_m_outputs(n));
+  dense("cmac_f", c.cmac_f, n);
+  if (static_cast<std::uint64_t>(c.cmac_m.table_size) > cmac_max_rows(cmac_m_outputs(n))) {
+    r.child("cmac_m").fail("table_size", fmt::format("expected at most {} rows for C_M's {} outputs on a {}-joint arm",
+                                                     cmac_max_rows(cmac_m_outputs(n)), cmac_m_outputs(n), n));
+  }
 }
 
 // Checks that hold for any type (a sweep may vary controller.type), and with `active` those
@@ -169,7 +220,7 @@ void check(MapReader& r, const ForwardCmacConfig& c, double tc, bool active) {
     }
   }
   if (!active) return;
-  check_forward_cmac_n(r, c);  // nothing on two joints
+  check_joint_count(r, c);  // nothing on two joints
   if (!is_hurwitz(error_dynamics_matrix(c.g1, c.g2))) {
     r.fail(r.has("g1") ? "g1" : "gain", "expected gains G1, G2 that make A = [[0, I], [-G1, -G2]] Hurwitz [E1]");
   }
@@ -190,15 +241,79 @@ void check(MapReader& r, const ForwardCmacConfig& c, double tc, bool active) {
 
 CmacNetworkParams network_params(const CmacNetworkConfig& n, int outputs) {
   CmacNetworkParams net;
-  for (const auto& name : n.inputs) net.inputs.push_back(signal_of(name));
+  for (const auto& name : n.inputs) net.inputs.push_back(*parse_joint_signal(name));  // checked when read
   net.cmac = to_cmac_params(n, outputs);
   net.robust = RobustUpdateParams{n.e_modification, n.deadzone, n.smoothing};
   return net;
 }
 
-std::unique_ptr<Controller> make(const ForwardCmacConfig& c, const ControllerSetting& s) {
-  // The model estimate g: nominal masses (ch. 6.2, [E6]) or the plant's ("real", ch. 6.1).
-  return std::make_unique<ForwardCmac>(Arm(model_arm(c.model, s)), forward_cmac_params(c, s.control_period));
+// The columns of a five-list on `joints` joints: the five on two joints, else C_M's value
+// (entry 1) on its n(n+1)/2 columns and C_F's (entry 4) on its n (check_joint_count).
+std::vector<double> columns(const std::array<double, 5>& v, int joints) {
+  if (joints == 2) return {v.begin(), v.end()};
+  std::vector<double> out(static_cast<std::size_t>(cmac_m_outputs(joints)), v[0]);
+  out.resize(out.size() + static_cast<std::size_t>(joints), v[3]);
+  return out;
+}
+
+// G1, G2 or Q as the controller takes it: the matrix on the two-link arm; on a chain the
+// matrix on two joints, else s·I (check_joint_count).
+template <int N>
+Eigen::Matrix<double, N, N> gain_param(const Eigen::Matrix<double, N, N>& m, int /*joints*/,
+                                       const Eigen::Matrix<double, N, N>* /*type*/) {
+  return m;
+}
+template <int N>
+MatX gain_param(const Eigen::Matrix<double, N, N>& m, int joints, const MatX* /*type*/) {
+  if (joints == 2) return m;
+  const int size = N / 2 * joints;
+  return m(0, 0) * MatX::Identity(size, size);
+}
+
+// The nominal model of the estimate g (ch. 6.2, [E6]) or the plant's ("real", ch. 6.1): the
+// two-link arm by value, a chain's own copy (its solvers keep workspaces).
+Arm nominal_model(const ForwardCmacConfig& c, const ControllerSetting& s) { return Arm(model_arm(c.model, s)); }
+std::shared_ptr<const ArmDynamics> nominal_model(const ForwardCmacConfig& c, const ControllerSettingN& s) {
+  return model_dynamics(c.model, s);
+}
+
+}  // namespace
+
+template <class Model>
+ForwardCmacParamsT<Model> forward_cmac_params(const ForwardCmacConfig& c, double control_period) {
+  using P = ForwardCmacParamsT<Model>;
+  const int n = c.joints;
+  P p;
+  p.joints = n;
+  p.G1 = gain_param(c.g1, n, static_cast<const typename P::Mat*>(nullptr));
+  p.G2 = gain_param(c.g2, n, static_cast<const typename P::Mat*>(nullptr));
+  p.alpha = c.alpha;
+  p.lyapunov_q = gain_param(c.lyapunov_q, n, static_cast<const typename P::StateMat*>(nullptr));
+  p.gains.beta = columns(c.beta, n);
+  p.gains.nu = columns(c.nu, n);
+  p.gains.gamma = columns(c.gamma, n);
+  p.pd_floor = c.pd_floor;
+  p.projection = c.projection;
+  p.cmac_f_supervision = c.cmac_f_supervision;
+  p.leakage_active_only = c.leakage == Leakage::active;
+  p.cmac_f_model_prior = c.cmac_f_prior == CmacFPrior::model;
+  p.cmac_m_model_prior = c.cmac_m_prior == CmacMPrior::model;
+  p.feedforward = c.feedforward;
+  p.control_period = control_period;
+  p.learning_until = c.learning_until;
+  p.trained_fraction = c.trained_fraction;
+  p.cmac_m = network_params(c.cmac_m, cmac_m_outputs(n));
+  p.cmac_f = network_params(c.cmac_f, n);
+  return p;
+}
+template ForwardCmacParamsT<Arm> forward_cmac_params<Arm>(const ForwardCmacConfig&, double);
+template ForwardCmacParamsT<ArmDynamics> forward_cmac_params<ArmDynamics>(const ForwardCmacConfig&, double);
+
+namespace {
+
+template <class Model, class Setting>
+std::unique_ptr<ControllerT<Model>> make(const ForwardCmacConfig& c, const Setting& s) {
+  return std::make_unique<ForwardCmacT<Model>>(nominal_model(c, s), forward_cmac_params<Model>(c, s.control_period));
 }
 
 }  // namespace
@@ -254,9 +369,9 @@ const ConfigSection<ForwardCmacConfig>& forward_cmac_section() {
     s.integer("method", &F::method, 1, 3, {"Table 4.1 preset of β, ν, γ: 1 state error, 2 model estimate, 3 proposed"})
         .then([](MapReader&, F& c) {
           const ForwardCmacGains preset = method_preset(static_cast<int>(c.method));
-          c.beta = preset.beta;
-          c.nu = preset.nu;
-          c.gamma = preset.gamma;
+          c.beta = five_columns(preset.beta);
+          c.nu = five_columns(preset.nu);
+          c.gamma = five_columns(preset.gamma);
         });
     s.matrix<2>("g1", &F::g1, {"G1: a number s (s·I) or `[[a, b], [c, d]]`", "1/s²"})
         .default_is("`gain`·I")
@@ -325,38 +440,14 @@ const ConfigSection<ForwardCmacConfig>& forward_cmac_section() {
   return section;
 }
 
-ForwardCmacParams forward_cmac_params(const ForwardCmacConfig& c, double control_period) {
-  ForwardCmacParams p;
-  p.G1 = c.g1;
-  p.G2 = c.g2;
-  p.alpha = c.alpha;
-  p.lyapunov_q = c.lyapunov_q;
-  p.gains.beta = c.beta;
-  p.gains.nu = c.nu;
-  p.gains.gamma = c.gamma;
-  p.pd_floor = c.pd_floor;
-  p.projection = c.projection;
-  p.cmac_f_supervision = c.cmac_f_supervision;
-  p.leakage_active_only = c.leakage == Leakage::active;
-  p.cmac_f_model_prior = c.cmac_f_prior == CmacFPrior::model;
-  p.cmac_m_model_prior = c.cmac_m_prior == CmacMPrior::model;
-  p.feedforward = c.feedforward;
-  p.control_period = control_period;
-  p.learning_until = c.learning_until;
-  p.trained_fraction = c.trained_fraction;
-  p.cmac_m = network_params(c.cmac_m, kCmacMOutputs);
-  p.cmac_f = network_params(c.cmac_f, kCmacFOutputs);
-  return p;
-}
-
 ControllerEntry forward_cmac_controller() {
   ControllerEntry e = controller_entry<ForwardCmacConfig>(
       "forward_cmac",
       "The thesis's neural-adaptive controller (SPEC §6): two CMACs learn the forward dynamics, C_M ≈ M⁻¹ and "
       "C_F ≈ −M⁻¹V, from the model estimate g (`model`) and the state error.",
-      &forward_cmac_section, &check, &make);
+      &forward_cmac_section, &check, &make<Arm, ControllerSetting>);
   e.make_n = [](const ControllerConfig& c, const ControllerSettingN& s) {
-    return make_forward_cmac_n(static_cast<const ForwardCmacConfig&>(c), s);
+    return make<ArmDynamics>(static_cast<const ForwardCmacConfig&>(c), s);
   };
   return e;
 }

@@ -38,11 +38,14 @@ struct CmacNetworkConfig {
   double smoothing = 0.0;       // ν_s
 };
 // The default inputs of an arm of `joints` joints (two: all ten signals with their SPEC §5
-// domains; cmac_signal_n.hpp) and the default sizes.
+// domains; cmac_signal.hpp) and the default sizes.
 CmacNetworkConfig default_cmac_network(int joints = 2);
 CmacParams to_cmac_params(const CmacNetworkConfig& network, int outputs);
 // The declarations of a network's keys, for a network of `outputs` outputs (its row limit).
 const ConfigSection<CmacNetworkConfig>& cmac_network_section(int outputs);
+
+// The five columns of a two-joint gain list (method_preset(m, 2)).
+inline std::array<double, 5> five_columns(const std::vector<double>& v) { return {v.at(0), v.at(1), v.at(2), v.at(3), v.at(4)}; }
 
 enum class Leakage { whole, active };  // −νŵ on every row of the table, or on the Q active rows
 enum class CmacFPrior { none, model };  // Ĉ_F = C_F's output, or g4,5 + C_F's output
@@ -56,9 +59,9 @@ struct ForwardCmacConfig final : ControllerConfigBase<ForwardCmacConfig> {
   Mat2 g1 = 0.5 * Mat2::Identity();
   Mat2 g2 = 0.5 * Mat2::Identity();
   double alpha = 0.01;
-  std::array<double, 5> beta = method_preset(3).beta;
-  std::array<double, 5> nu = method_preset(3).nu;
-  std::array<double, 5> gamma = method_preset(3).gamma;
+  std::array<double, 5> beta = five_columns(method_preset(3).beta);
+  std::array<double, 5> nu = five_columns(method_preset(3).nu);
+  std::array<double, 5> gamma = five_columns(method_preset(3).gamma);
   Mat4 lyapunov_q = Mat4::Identity();
   double pd_floor = 1e-2;  // 1/(kg·m²)
   CmacMProjection projection = CmacMProjection::positive_definite;      // [E8]
@@ -75,7 +78,13 @@ struct ForwardCmacConfig final : ControllerConfigBase<ForwardCmacConfig> {
 };
 
 const ConfigSection<ForwardCmacConfig>& forward_cmac_section();
-ForwardCmacParams forward_cmac_params(const ForwardCmacConfig& config, double control_period);
+// The controller's parameters on the config's arm (c.joints joints): on a chain a g1, g2 or Q
+// number s is s·I and a five-list's C_M and C_F values fill their n(n+1)/2 and n columns.
+// Assumes the config's checks passed.
+template <class Model>
+ForwardCmacParamsT<Model> forward_cmac_params(const ForwardCmacConfig& config, double control_period);
+extern template ForwardCmacParamsT<Arm> forward_cmac_params<Arm>(const ForwardCmacConfig&, double);
+extern template ForwardCmacParamsT<ArmDynamics> forward_cmac_params<ArmDynamics>(const ForwardCmacConfig&, double);
 ControllerEntry forward_cmac_controller();
 
 }  // namespace fdcmac

@@ -1,7 +1,10 @@
-#include "fdcmac/control/cmac_signal_n.hpp"
+#include "fdcmac/control/cmac_signal.hpp"
 
 #include <cctype>
 #include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "fdcmac/cmac/cmac.hpp"
 
@@ -28,12 +31,12 @@ const KindSpelling& spelling(CmacSignalKind kind) {
 
 }  // namespace
 
-std::string joint_signal_name(const CmacSignalN& s) {
+std::string joint_signal_name(const CmacSignal& s) {
   const KindSpelling& sp = spelling(s.kind);
   return std::string(sp.prefix) + std::to_string(s.joint) + sp.suffix;
 }
 
-std::optional<CmacSignalN> parse_joint_signal(const std::string& name) {
+std::optional<CmacSignal> parse_joint_signal(const std::string& name) {
   for (const auto& sp : kSpellings) {
     const std::string prefix = sp.prefix, suffix = sp.suffix;
     if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
@@ -43,7 +46,7 @@ std::optional<CmacSignalN> parse_joint_signal(const std::string& name) {
     bool all_digits = true;
     for (char c : digits) all_digits = all_digits && std::isdigit(static_cast<unsigned char>(c)) != 0;
     if (!all_digits) continue;
-    return CmacSignalN{sp.kind, std::stoi(digits)};
+    return CmacSignal{sp.kind, std::stoi(digits)};
   }
   return std::nullopt;
 }
@@ -62,7 +65,7 @@ std::vector<std::string> default_joint_signal_names(int joints) {
   return names;
 }
 
-std::pair<double, double> default_joint_signal_domain(const CmacSignalN& s, int joints) {
+std::pair<double, double> default_joint_signal_domain(const CmacSignal& s, int joints) {
   if (s.kind != CmacSignalKind::q && s.kind != CmacSignalKind::qd) return {-1.0, 1.0};
   if (joints == 2) return s.joint == 1 ? std::pair<double, double>{0.0, M_PI} : std::pair<double, double>{-M_PI, 0.0};
   return {-M_PI, M_PI};
@@ -75,6 +78,18 @@ void joint_signal_values(const ControlInputN& in, double* out) {
     const VecX& v = *kinds[kind];
     for (Eigen::Index k = 0; k < n; ++k) out[kind * n + k] = v(k);
   }
+}
+
+std::vector<int> joint_signal_indices(const std::vector<CmacSignal>& signals, int joints, const char* which) {
+  std::vector<int> index;
+  for (const CmacSignal& s : signals) {
+    if (s.joint < 1 || s.joint > joints) {
+      throw std::invalid_argument(fmt::format("ForwardCmac: {} input '{}' names joint {}, but the arm has {} joints (1 … {})",
+                                              which, joint_signal_name(s), s.joint, joints, joints));
+    }
+    index.push_back(joint_signal_index(s, joints));
+  }
+  return index;
 }
 
 }  // namespace fdcmac

@@ -1,0 +1,110 @@
+// The small linear algebra of a forward-dynamics learner, one name per operation and one overload
+// per arm model type (model/arm_model.hpp; docs/architecture.md, "One pipeline"): the thesis's
+// two-link arm keeps its closed forms (the 2×2 adjugate, the 2×2 eigenvalue and determinant,
+// the sincos-memo M⁻¹ of Arm), a chain of any n joints takes the factorisations (LDLᵀ, LLᵀ, LU).
+// The generic code (control/forward_cmac_impl.hpp, sim/forward_model_score_impl.hpp) reads the
+// same for both; the overload is chosen by the vector type, never by a joint-count branch.
+//
+// A symmetric n×n matrix is held by its upper triangle, row by row: (1,1), (1,2), …, (1,n),
+// (2,2), …, (n,n) — for n = 2: m11, m12, m22, C_M's outputs (SPEC §5).
+//
+// The chain forms work on fixed-capacity, dynamic-size vectors (VecJ, MatJ: at most
+// kSmallMaxJoints joints), so the per-step algebra allocates nothing.
+#pragma once
+
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+#include "fdcmac/model/arm.hpp"
+#include "fdcmac/model/arm_dynamics.hpp"
+#include "fdcmac/model/types.hpp"
+
+namespace fdcmac {
+
+// The most joints of a chain's fixed-capacity algebra: C_M's n(n+1)/2 outputs within a CMAC's
+// kCmacMaxOutputs (control/forward_cmac.hpp checks it).
+inline constexpr int kSmallMaxJoints = 7;
+using VecJ = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kSmallMaxJoints, 1>;
+using MatJ = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kSmallMaxJoints, kSmallMaxJoints>;
+
+// Entries of the upper triangle of an n×n matrix, and the index of entry (i, j), 0 ≤ i ≤ j < n.
+constexpr int upper_triangle_size(int joints) { return joints * (joints + 1) / 2; }
+constexpr int upper_triangle_index(int i, int j, int joints) { return i * joints - i * (i - 1) / 2 + (j - i); }
+
+// The symmetric matrix of an upper triangle (n×n).
+inline MatJ symmetric_from_upper(const double* upper, int n) {
+  MatJ m(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = i; j < n; ++j) m(i, j) = m(j, i) = upper[upper_triangle_index(i, j, n)];
+  }
+  return m;
+}
+
+// Smallest eigenvalue of the symmetric [[a, b], [b, c]] (closed form).
+inline double symmetric_2x2_min_eigenvalue(double a, double b, double c) {
+  const double mean = 0.5 * (a + c);
+  const double half_diff = 0.5 * (a - c);
+  return mean - std::sqrt(half_diff * half_diff + b * b);
+}
+
+// x = S⁻¹ v for the symmetric positive definite S of `upper`. Two joints: the adjugate over the
+// determinant (the thesis's arithmetic); n joints: LDLᵀ.
+inline Vec2 spd_solve(const double* upper, const Vec2& v) {
+  const double det = upper[0] * upper[2] - upper[1] * upper[1];
+  return Vec2(upper[2] * v(0) - upper[1] * v(1), -upper[1] * v(0) + upper[0] * v(1)) / det;
+}
+inline VecJ spd_solve(const double* upper, const VecJ& v) {
+  return symmetric_from_upper(upper, static_cast<int>(v.size())).ldlt().solve(v);
+}
+
+// Whether the least eigenvalue of the symmetric S of `upper` is at least `floor` (false for a
+// non-finite S). The vector type chooses the form: Vec2 the closed form (λ_min ≥ floor), VecJ a
+// Cholesky factorisation of S − floor·I (which exists iff λ_min > floor).
+template <class Vec>
+bool min_eigenvalue_at_least(const double* upper, int joints, double floor);
+template <>
+inline bool min_eigenvalue_at_least<Vec2>(const double* upper, int /*joints*/, double floor) {
+  return symmetric_2x2_min_eigenvalue(upper[0], upper[1], upper[2]) >= floor;
+}
+template <>
+inline bool min_eigenvalue_at_least<VecJ>(const double* upper, int joints, double floor) {
+  MatJ s = symmetric_from_upper(upper, joints);
+  if (!s.allFinite()) return false;
+  s.diagonal().array() -= floor;
+  return Eigen::LLT<MatJ>(s).info() == Eigen::Success;
+}
+
+// |det S| of the symmetric S of `upper`: the 2×2 closed form, or an LU factorisation.
+template <class Vec>
+double abs_det(const double* upper, int joints);
+template <>
+inline double abs_det<Vec2>(const double* upper, int /*joints*/) {
+  return std::abs(upper[0] * upper[2] - upper[1] * upper[1]);
+}
+template <>
+inline double abs_det<VecJ>(const double* upper, int joints) {
+  return std::abs(symmetric_from_upper(upper, joints).partialPivLu().determinant());
+}
+
+// The model's M⁻¹ at q. Arm: its adjugate with the sincos memo (model/arm.hpp). A chain: an LLᵀ
+// solve of its mass matrix (into a fixed-capacity matrix). The chain form stands here until
+// ArmDynamics has its own inverse_mass_matrix_into.
+inline Mat2 model_inverse_mass_matrix(const Arm& arm, const Vec2& q) { return arm.inverse_mass_matrix(q); }
+inline MatJ model_inverse_mass_matrix(const ArmDynamics& arm, const VecX& q) {
+  const auto n = q.size();
+  MatJ m(n, n);
+  arm.mass_matrix_into(q, m);
+  return Eigen::LLT<MatJ>(m).solve(MatJ::Identity(n, n));
+}
+// The model's bias V(q, q̇) + G(q).
+inline Vec2 model_bias(const Arm& arm, const Vec2& q, const Vec2& dq) { return arm.bias_vector(q, dq); }
+inline VecJ model_bias(const ArmDynamics& arm, const VecX& q, const VecX& dq) {
+  VecJ bias(q.size());
+  arm.bias_into(q, dq, bias);
+  return bias;
+}
+
+}  // namespace fdcmac

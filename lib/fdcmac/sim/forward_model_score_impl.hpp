@@ -1,0 +1,129 @@
+// ForwardModelScoreT's definitions (sim/forward_model_score.hpp), included only by its two
+// instantiation units.
+#pragma once
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "fdcmac/control/small_linalg.hpp"
+#include "fdcmac/sim/forward_model_score.hpp"
+
+namespace fdcmac {
+namespace forward_model_score_detail {
+
+// ‖X̂ − X‖_F of symmetric matrices stored as their upper triangles: an off-diagonal entry
+// counts twice. Two joints: the closed form (11, 12, 22).
+inline double symmetric_frobenius(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d d = a - b;
+  return std::sqrt(d(0) * d(0) + 2.0 * d(1) * d(1) + d(2) * d(2));
+}
+template <class Upper>
+double symmetric_frobenius(const Upper& a, const Upper& b, int n) {
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i; j < n; ++j) {
+      const int c = upper_triangle_index(i, j, n);
+      const double d = a(c) - b(c);
+      sum += i == j ? d * d : 2.0 * d * d;
+    }
+  }
+  return std::sqrt(sum);
+}
+inline double symmetric_frobenius(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int /*n*/) {
+  return symmetric_frobenius(a, b);
+}
+
+inline constexpr const char* kPerKgM2 = "1/(kg·m²)";
+inline constexpr const char* kRadS2 = "rad/s²";
+
+}  // namespace forward_model_score_detail
+
+template <class Model>
+ForwardModelScoreT<Model>::ForwardModelScoreT(const View& view)
+    : view_(view),
+      joints_(view.joints()),
+      true_minv_(View::Upper::Zero(upper_triangle_size(view.joints()))),
+      true_f_(View::Vec::Zero(view.joints())) {
+  const int n = joints_;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i; j < n; ++j) {
+      cmac_minv_names_.push_back(fmt::format("cmac_minv_{}{}_per_kg_m2", i + 1, j + 1));
+      true_minv_names_.push_back(fmt::format("true_minv_{}{}_per_kg_m2", i + 1, j + 1));
+      model_minv_names_.push_back(fmt::format("model_minv_{}{}_per_kg_m2", i + 1, j + 1));
+    }
+  }
+  for (int k = 1; k <= n; ++k) {
+    cmac_f_names_.push_back(fmt::format("cmac_f_{}_rad_s2", k));
+    true_f_names_.push_back(fmt::format("true_f_{}_rad_s2", k));
+    model_f_names_.push_back(fmt::format("model_f_{}_rad_s2", k));
+  }
+}
+
+template <class Model>
+void ForwardModelScoreT<Model>::start_lap() {
+  control_samples_ = 0;
+  sum_cm_err_sq_ = sum_cf_err_sq_ = sum_g_err_sq_ = 0.0;
+}
+
+template <class Model>
+void ForwardModelScoreT<Model>::sample(const Model& arm, const Vec& q_true, const Vec& dq_true) {
+  using forward_model_score_detail::symmetric_frobenius;
+  // Local copies, both terms before any member store: on the two-link arm the compiler then
+  // knows q2 is one value and fuses cos q2 (M⁻¹) and sin q2 (V) into one sincos (same results,
+  // one call).
+  const Vec q = q_true, dq = dq_true;
+  const auto minv = model_inverse_mass_matrix(arm, q);
+  const typename View::Vec f = -(minv * model_bias(arm, q, dq));
+  constexpr int kJoints = ArmTraits<Model>::kJoints;
+  const int n = kJoints == Eigen::Dynamic ? joints_ : kJoints;  // a constant on the two-link arm
+  for (int i = 0; i < n; ++i) {
+    for (int j = i; j < n; ++j) true_minv_(upper_triangle_index(i, j, n)) = minv(i, j);
+  }
+  true_f_ = f;
+  ++control_samples_;
+  const double cm = symmetric_frobenius(view_.cmac_minv, true_minv_, n);
+  const double g = symmetric_frobenius(view_.model_minv, true_minv_, n);
+  const double cf = (view_.cmac_f - true_f_).norm();
+  sum_cm_err_sq_ += cm * cm;
+  sum_cf_err_sq_ += cf * cf;
+  sum_g_err_sq_ += g * g;
+}
+
+template <class Model>
+void ForwardModelScoreT<Model>::lap_columns(ColumnSink& out) const {
+  using namespace forward_model_score_detail;
+  // Names fixed by issue 4 (no unit suffix); units in docs/outputs.md.
+  const double nc = control_samples_ > 0 ? static_cast<double>(control_samples_) : 1.0;
+  out.put("rms_cmac_m_err", kPerKgM2,
+          "RMS over the lap's control steps of ‖Ĉ_M − M⁻¹‖_F (the true plant's M⁻¹ at the true q)",
+          std::sqrt(sum_cm_err_sq_ / nc));
+  out.put("rms_cmac_f_err", kRadS2, "RMS of ‖Ĉ_F − (−M⁻¹(V + G))‖", std::sqrt(sum_cf_err_sq_ / nc));
+  out.put("rms_model_est_err", kPerKgM2, "RMS of ‖g − M⁻¹‖_F, the model estimate's error (Fig 6.4)",
+          std::sqrt(sum_g_err_sq_ / nc));
+}
+
+template <class Model>
+void ForwardModelScoreT<Model>::trace_columns(ColumnSink& out) const {
+  using namespace forward_model_score_detail;
+  const char* cmac_m = "Ĉ_M entry (C_M's output)";
+  const char* true_m = "the true plant's M⁻¹ entry at the true q";
+  const char* model_m = "the model estimate g1..3 of M⁻¹";
+  const auto upper = [&](const std::vector<std::string>& names, const char* doc, const typename View::Upper& v) {
+    for (std::size_t c = 0; c < names.size(); ++c) out.put(names[c], kPerKgM2, doc, v(static_cast<Eigen::Index>(c)));
+  };
+  upper(cmac_minv_names_, cmac_m, view_.cmac_minv);
+  upper(true_minv_names_, true_m, true_minv_);
+  upper(model_minv_names_, model_m, view_.model_minv);
+  const char* cmac_f = "Ĉ_F (with the model prior: g4,5 + C_F's output)";
+  const char* true_f = "the true −M⁻¹(V + G) at the true state (−M⁻¹V without gravity)";
+  const char* model_f = "the model estimate g4,5 of −M⁻¹(V + G)";
+  const auto entries = [&](const std::vector<std::string>& names, const char* doc, const typename View::Vec& v) {
+    for (std::size_t k = 0; k < names.size(); ++k) out.put(names[k], kRadS2, doc, v(static_cast<Eigen::Index>(k)));
+  };
+  entries(cmac_f_names_, cmac_f, view_.cmac_f);
+  entries(true_f_names_, true_f, true_f_);
+  entries(model_f_names_, model_f, view_.model_f);
+}
+
+}  // namespace fdcmac
