@@ -49,7 +49,7 @@ if(FDCMAC_UNITY)
       "arm_perturbation cartesian_paths description_config experiment_seeds file_path forward_cmac_n_config joint_task"
       "forward_cmac_n forward_cmac_n_sim joint_sinusoids_path min_jerk path_config provenance seed_stream urdf_arm"
       "path_schedule rigid_body_chain simulator_n sinusoid_sum sweep_summary thesis_from_urdf two_link_dynamics waypoints_spline"
-      "cartesian_joint_reference path_placement_config slotine_li_n urdf_arm_regressor slurm_command table_command")
+      "cartesian_joint_reference path_placement_config slotine_li_n urdf_arm_regressor slurm_command table_command small_linalg")
   set(group 0)
   foreach(names IN LISTS FDCMAC_TEST_UNITY_GROUPS)
     separate_arguments(names)

@@ -363,6 +363,17 @@ TEST_CASE("forward cmac n: torque, epsilon and g on three joints by hand", "[for
   for (int k = 0; k < 9; ++k) CHECK_THAT(s.g[static_cast<std::size_t>(k)], WithinAbs(g[k], 1e-15));
   const double y[9] = {1, 0, 0, 1, 0, 1, 0, 0, 0};  // Σφ = 1 to rounding
   for (int k = 0; k < 9; ++k) CHECK_THAT(s.y[static_cast<std::size_t>(k)], WithinAbs(y[k], 1e-15));
+  // The view the recorder scores: Ĉ_M's and g's upper triangles, Ĉ_F and g's C_F part.
+  const ForwardModelViewT<ArmDynamics>& view = c.forward_model();
+  REQUIRE(view.joints() == 3);
+  for (int k = 0; k < 6; ++k) {
+    CHECK_THAT(view.cmac_minv(k), WithinAbs(y[k], 1e-15));
+    CHECK_THAT(view.model_minv(k), WithinAbs(g[k], 1e-15));
+  }
+  for (int i = 0; i < 3; ++i) {
+    CHECK_THAT(view.cmac_f(i), WithinAbs(0.0, 1e-15));
+    CHECK_THAT(view.model_f(i), WithinAbs(g[6 + i], 1e-15));
+  }
   CHECK(c.shares_activation());
   CHECK_FALSE(c.fault());
 }

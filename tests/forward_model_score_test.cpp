@@ -1,17 +1,28 @@
+// The forward-model score (sim/forward_model_score.*) on both arm model types: the hand values of
+// the two-link closed form through Arm and through the same arm as a chain (TwoLinkDynamics),
+// and on three joints the column names and a score that is zero when the view holds the truth.
 #include "fdcmac/sim/forward_model_score.hpp"
 
 #include <cmath>
+#include <memory>
+#include <utility>
+#include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
 #include "fdcmac/io/column_sink.hpp"
+#include "fdcmac/model/two_link_dynamics.hpp"
 
 using namespace fdcmac;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
 
 namespace {
 
 // The lap row of `score` after its declaration pass.
-std::vector<double> lap_row(const ForwardModelScore& score) {
+template <class Score>
+std::vector<double> lap_row(const Score& score) {
   Table t;
   ColumnSink sink(t);
   sink.begin_declaration();
@@ -22,27 +33,126 @@ std::vector<double> lap_row(const ForwardModelScore& score) {
   return t.values;
 }
 
+// The trace row (names and values) of `score`.
+template <class Score>
+Table trace_row(const Score& score) {
+  Table t;
+  ColumnSink sink(t);
+  sink.begin_declaration();
+  score.trace_columns(sink);
+  sink.end_row();
+  score.trace_columns(sink);
+  sink.end_row();
+  return t;
+}
+
+// The two-link arm of Table 4.2 as each model type, and its vectors.
+template <class Model>
+struct TwoLink;
+template <>
+struct TwoLink<Arm> {
+  Arm arm{ArmParams{}};
+  const Arm& model() const { return arm; }
+  static Vec2 vec(double a, double b) { return Vec2(a, b); }
+};
+template <>
+struct TwoLink<ArmDynamics> {
+  TwoLinkDynamics arm{ArmParams{}};
+  const ArmDynamics& model() const { return arm; }
+  static VecX vec(double a, double b) { return Vec2(a, b); }
+};
+
+// A constant SPD M and a constant bias V + G: a three-joint chain whose M⁻¹ and −M⁻¹(V + G) are
+// known in closed form.
+class ConstantArm final : public ArmDynamics {
+ public:
+  ConstantArm(MatX m, VecX bias) : m_(std::move(m)), bias_(std::move(bias)) {}
+  int joints() const override { return static_cast<int>(bias_.size()); }
+  std::string source() const override { return "constant test arm"; }
+  MatX mass_matrix(const VecX&) const override { return m_; }
+  VecX coriolis_centrifugal(const VecX&, const VecX&) const override { return bias_; }
+  VecX gravity(const VecX&) const override { return VecX::Zero(bias_.size()); }
+  Eigen::Isometry3d tool_pose(const VecX&) const override { return Eigen::Isometry3d::Identity(); }
+  MatX jacobian(const VecX&) const override { return MatX::Zero(6, bias_.size()); }
+  VecX jacobian_dot_times_dq(const VecX&, const VecX&) const override { return VecX::Zero(6); }
+  std::unique_ptr<ArmDynamics> with_payload(double) const override { return std::make_unique<ConstantArm>(m_, bias_); }
+
+ private:
+  MatX m_;
+  VecX bias_;
+};
+
 }  // namespace
 
-TEST_CASE("forward-model score: RMS errors by hand, the off-diagonal counted twice", "[sim][columns]") {
-  const Arm arm(ArmParams{});
-  const Vec2 q(0.4, -1.1), dq(0.2, -0.3);
+TEMPLATE_TEST_CASE("forward-model score: RMS errors by hand, the off-diagonal counted twice", "[sim][columns]", Arm,
+                   ArmDynamics) {
+  const TwoLink<TestType> two;
+  const auto q = two.vec(0.4, -1.1), dq = two.vec(0.2, -0.3);
   // Closed form at q2 = −1.1 (Table 4.2: p1 = 1.2, p2 = p3 = 0.6).
   const double c2 = std::cos(-1.1);
   const double det = 1.2 * 0.6 - 0.36 * c2 * c2;
   const Eigen::Vector3d minv(0.6 / det, -(0.6 + 0.6 * c2) / det, (1.8 + 1.2 * c2) / det);
-  ForwardModelView view;
+  ForwardModelViewT<TestType> view(2);
   view.cmac_minv = minv + Eigen::Vector3d(0.0, 0.5, 0.0);   // ‖·‖_F = √(2·0.25)
   view.model_minv = minv + Eigen::Vector3d(0.3, 0.0, 0.4);  // ‖·‖_F = 0.5
-  ForwardModelScore score(view);
+  ForwardModelScoreT<TestType> score(view);
   score.start_lap();
-  score.sample(arm, q, dq);
-  const Vec2 f = -(arm.inverse_mass_matrix(q) * arm.bias_vector(q, dq));
+  score.sample(two.model(), q, dq);
+  const Arm closed(ArmParams{});
+  const Vec2 f = -(closed.inverse_mass_matrix(Vec2(0.4, -1.1)) * closed.bias_vector(Vec2(0.4, -1.1), Vec2(0.2, -0.3)));
   view.cmac_f = f + Vec2(3.0, 4.0);  // after the first sample: a second one with error 5
-  score.sample(arm, q, dq);
+  score.sample(two.model(), q, dq);
   const std::vector<double> row = lap_row(score);
   REQUIRE(row.size() == 3);
-  CHECK_THAT(row[0], Catch::Matchers::WithinRel(std::sqrt(0.5), 1e-12));
-  CHECK_THAT(row[1], Catch::Matchers::WithinRel(std::sqrt((std::pow(f.norm(), 2) + 25.0) / 2.0), 1e-12));
-  CHECK_THAT(row[2], Catch::Matchers::WithinRel(0.5, 1e-12));
+  CHECK_THAT(row[0], WithinRel(std::sqrt(0.5), 1e-12));
+  CHECK_THAT(row[1], WithinRel(std::sqrt((std::pow(f.norm(), 2) + 25.0) / 2.0), 1e-12));
+  CHECK_THAT(row[2], WithinRel(0.5, 1e-12));
+}
+
+TEST_CASE("forward-model score: on three joints the score is zero at the truth and by hand off it", "[sim][columns]") {
+  // M = [[2, 1, 0], [1, 2, 0], [0, 0, 4]]: M⁻¹ = [[2/3, −1/3, 0], [−1/3, 2/3, 0], [0, 0, 1/4]];
+  // V + G = (1, 2, 8): −M⁻¹(V + G) = −(0, 1, 2).
+  MatX m(3, 3);
+  m << 2, 1, 0, 1, 2, 0, 0, 0, 4;
+  VecX bias(3);
+  bias << 1, 2, 8;
+  const ConstantArm arm(std::move(m), std::move(bias));
+  ForwardModelViewT<ArmDynamics> view(3);
+  REQUIRE(view.cmac_minv.size() == 6);
+  // Upper triangle row by row: (1,1) (1,2) (1,3) (2,2) (2,3) (3,3).
+  view.cmac_minv << 2.0 / 3, -1.0 / 3, 0.0, 2.0 / 3, 0.0, 0.25;
+  view.model_minv = view.cmac_minv;
+  view.cmac_f << 0.0, -1.0, -2.0;
+  view.model_f = view.cmac_f;
+  ForwardModelScoreT<ArmDynamics> score(view);
+  const VecX q = VecX::Zero(3), dq = VecX::Zero(3);
+  score.start_lap();
+  score.sample(arm, q, dq);
+  std::vector<double> row = lap_row(score);
+  REQUIRE(row.size() == 3);
+  for (double v : row) CHECK_THAT(v, WithinAbs(0.0, 1e-15));
+
+  // Off the truth: (1,3) by 0.5 (counted twice: √(2·0.25)), C_F's third entry by 2.
+  view.cmac_minv(2) += 0.5;
+  view.cmac_f(2) += 2.0;
+  score.start_lap();
+  score.sample(arm, q, dq);
+  row = lap_row(score);
+  CHECK_THAT(row[0], WithinRel(std::sqrt(0.5), 1e-12));
+  CHECK_THAT(row[1], WithinRel(2.0, 1e-12));
+  CHECK_THAT(row[2], WithinAbs(0.0, 1e-15));
+
+  const Table trace = trace_row(score);
+  const std::vector<std::string> names{
+      "cmac_minv_11_per_kg_m2", "cmac_minv_12_per_kg_m2", "cmac_minv_13_per_kg_m2", "cmac_minv_22_per_kg_m2",
+      "cmac_minv_23_per_kg_m2", "cmac_minv_33_per_kg_m2", "true_minv_11_per_kg_m2", "true_minv_12_per_kg_m2",
+      "true_minv_13_per_kg_m2", "true_minv_22_per_kg_m2", "true_minv_23_per_kg_m2", "true_minv_33_per_kg_m2",
+      "model_minv_11_per_kg_m2", "model_minv_12_per_kg_m2", "model_minv_13_per_kg_m2", "model_minv_22_per_kg_m2",
+      "model_minv_23_per_kg_m2", "model_minv_33_per_kg_m2", "cmac_f_1_rad_s2", "cmac_f_2_rad_s2", "cmac_f_3_rad_s2",
+      "true_f_1_rad_s2", "true_f_2_rad_s2", "true_f_3_rad_s2", "model_f_1_rad_s2", "model_f_2_rad_s2", "model_f_3_rad_s2"};
+  CHECK(trace.columns == names);
+  REQUIRE(trace.values.size() == names.size());
+  CHECK_THAT(trace.values[7], WithinAbs(-1.0 / 3, 1e-15));  // true (1,2)
+  CHECK_THAT(trace.values[11], WithinAbs(0.25, 1e-15));     // true (3,3)
+  CHECK_THAT(trace.values[23], WithinAbs(-2.0, 1e-15));     // true f_3
 }

@@ -1,0 +1,113 @@
+// The per-model small linear algebra (control/small_linalg.hpp): the two-link closed forms and
+// the chain factorisations, each against values known in closed form, and the two forms against
+// each other on the same matrices.
+#include "fdcmac/control/small_linalg.hpp"
+
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+#include "fdcmac/model/two_link_dynamics.hpp"
+
+using namespace fdcmac;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+// A two-vector of the type under test.
+template <class Vec>
+Vec vec2(double a, double b) {
+  Vec v(2);
+  v << a, b;
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("small linalg: the upper triangle row by row", "[small_linalg]") {
+  CHECK(upper_triangle_size(2) == 3);
+  CHECK(upper_triangle_size(7) == 28);
+  int expected = 0;
+  for (int i = 0; i < 4; ++i) {
+    for (int j = i; j < 4; ++j) CHECK(upper_triangle_index(i, j, 4) == expected++);
+  }
+  const double upper[6] = {1, 2, 3, 4, 5, 6};
+  const MatJ s = symmetric_from_upper(upper, 3);
+  MatX expected_s(3, 3);
+  expected_s << 1, 2, 3, 2, 4, 5, 3, 5, 6;
+  CHECK(MatX(s) == expected_s);
+}
+
+TEMPLATE_TEST_CASE("small linalg: spd_solve, least eigenvalue and |det| of [[2, 1], [1, 2]]", "[small_linalg]", Vec2, VecJ) {
+  // Eigenvalues 1 and 3, det 3, inverse [[2, −1], [−1, 2]]/3.
+  const double upper[3] = {2.0, 1.0, 2.0};
+  const TestType x = spd_solve(upper, vec2<TestType>(3.0, 0.0));
+  CHECK_THAT(x(0), WithinRel(2.0, 1e-15));
+  CHECK_THAT(x(1), WithinRel(-1.0, 1e-15));
+  CHECK(min_eigenvalue_at_least<TestType>(upper, 2, 0.999));
+  CHECK_FALSE(min_eigenvalue_at_least<TestType>(upper, 2, 1.001));
+  CHECK_THAT(abs_det<TestType>(upper, 2), WithinRel(3.0, 1e-15));
+  const double indefinite[3] = {1.0, 2.0, 1.0};  // eigenvalues −1, 3; det −3
+  CHECK_FALSE(min_eigenvalue_at_least<TestType>(indefinite, 2, 1e-2));
+  CHECK_THAT(abs_det<TestType>(indefinite, 2), WithinRel(3.0, 1e-15));
+  const double nan[3] = {std::nan(""), 0.0, 1.0};
+  CHECK_FALSE(min_eigenvalue_at_least<TestType>(nan, 2, 1e-2));
+}
+
+TEST_CASE("small linalg: the closed forms equal the factorisations on random 2×2 SPD matrices", "[small_linalg]") {
+  // a, c > |b|: SPD. The two forms agree to rounding (not bit for bit: adjugate vs LDLᵀ).
+  for (int k = 0; k < 50; ++k) {
+    const double b = std::sin(1.3 * k), a = std::abs(b) + 0.1 + 0.07 * k, c = std::abs(b) + 0.2 + 0.03 * k;
+    const double upper[3] = {a, b, c};
+    const Vec2 v(std::cos(0.7 * k), std::sin(0.4 * k) + 0.5);
+    const Vec2 x2 = spd_solve(upper, v);
+    const VecJ xj = spd_solve(upper, VecJ(v));
+    CHECK_THAT(x2(0), WithinAbs(xj(0), 1e-12 * (1.0 + std::abs(xj(0)))));
+    CHECK_THAT(x2(1), WithinAbs(xj(1), 1e-12 * (1.0 + std::abs(xj(1)))));
+    CHECK_THAT(abs_det<Vec2>(upper, 2), WithinRel(abs_det<VecJ>(upper, 2), 1e-12));
+    const double lambda = symmetric_2x2_min_eigenvalue(a, b, c);
+    // The least eigenvalue is λ: at λ·(1 − 1e-9) both accept, at λ·(1 + 1e-9) both refuse.
+    for (double f : {1.0 - 1e-9, 1.0 + 1e-9}) {
+      const bool expected = f < 1.0;
+      CHECK(min_eigenvalue_at_least<Vec2>(upper, 2, lambda * f) == expected);
+      CHECK(min_eigenvalue_at_least<VecJ>(upper, 2, lambda * f) == expected);
+    }
+  }
+}
+
+TEST_CASE("small linalg: three joints by hand", "[small_linalg]") {
+  // S = [[4, 1, 0], [1, 3, 0], [0, 0, 2]]: det 22, eigenvalues (7 ± √5)/2 ≈ 2.38, 4.62 and 2;
+  // with the last diagonal entry 3 instead of 2 the least is (7 − √5)/2.
+  const double upper[6] = {4, 1, 0, 3, 0, 2};
+  VecJ b(3);
+  b << 5, 4, 2;  // S·(1, 1, 1)
+  const VecJ x = spd_solve(upper, b);
+  for (int i = 0; i < 3; ++i) CHECK_THAT(x(i), WithinAbs(1.0, 1e-14));
+  CHECK_THAT(abs_det<VecJ>(upper, 3), WithinRel(22.0, 1e-14));
+  CHECK(min_eigenvalue_at_least<VecJ>(upper, 3, 2.0 - 1e-9));
+  CHECK_FALSE(min_eigenvalue_at_least<VecJ>(upper, 3, 2.0 + 1e-9));
+  const double coupled[6] = {4, 1, 0, 3, 0, 3};
+  const double lambda = (7.0 - std::sqrt(5.0)) / 2.0;
+  CHECK(min_eigenvalue_at_least<VecJ>(coupled, 3, lambda - 1e-9));
+  CHECK_FALSE(min_eigenvalue_at_least<VecJ>(coupled, 3, lambda + 1e-9));
+}
+
+TEST_CASE("small linalg: the model's M⁻¹ and bias on both model types", "[small_linalg]") {
+  // Arm's adjugate and the chain's LLᵀ solve give the same M⁻¹ (to rounding) and the same bias,
+  // and M⁻¹ inverts M.
+  const ArmParams params{};
+  const Arm arm(params);
+  const TwoLinkDynamics chain(params);
+  const Vec2 q(0.4, -1.1), dq(0.2, -0.3);
+  const Mat2 m2 = model_inverse_mass_matrix(arm, q);
+  const MatJ mj = model_inverse_mass_matrix(chain, VecX(q));
+  CHECK((m2 * arm.mass_matrix(q) - Mat2::Identity()).norm() < 1e-14);
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) CHECK_THAT(mj(i, j), WithinAbs(m2(i, j), 1e-13));
+  }
+  const Vec2 b2 = model_bias(arm, q, dq);
+  const VecJ bj = model_bias(chain, VecX(q), VecX(dq));
+  CHECK_THAT(bj(0), WithinAbs(b2(0), 1e-13));
+  CHECK_THAT(bj(1), WithinAbs(b2(1), 1e-13));
+}
