@@ -32,7 +32,8 @@ inline ColumnRow trace_row(const Controller& c) {
   return column_row([&c](ColumnSink& s) { c.trace_columns(s); });
 }
 // The lap's row, as at the end of a lap; then the controller starts its next lap's counts.
-inline ColumnRow take_lap_row(Controller& c) {
+template <class Model>
+ColumnRow take_lap_row(ControllerT<Model>& c) {
   ColumnRow row = column_row([&c](ColumnSink& s) { c.lap_columns(s); });
   c.start_lap();
   return row;

@@ -81,38 +81,8 @@ ForwardCmacNParams default_params(int n) {
   return p;
 }
 
-ForwardCmacNParams as_n(const ForwardCmacParams& p) {
-  ForwardCmacNParams out;
-  out.joints = 2;
-  out.G1 = p.G1;
-  out.G2 = p.G2;
-  out.alpha = p.alpha;
-  out.lyapunov_q = p.lyapunov_q;
-  out.gains = p.gains;
-  out.pd_floor = p.pd_floor;
-  out.leakage_active_only = p.leakage_active_only;
-  out.feedforward = p.feedforward;
-  out.cmac_f_model_prior = p.cmac_f_model_prior;
-  out.cmac_m_model_prior = p.cmac_m_model_prior;
-  out.projection = p.projection;
-  out.cmac_f_supervision = p.cmac_f_supervision;
-  out.learning_until = p.learning_until;
-  out.control_period = p.control_period;
-  out.cmac_m = p.cmac_m;
-  out.cmac_f = p.cmac_f;
-  return out;
-}
-
-ControlInputN as_n(const ControlInput& in) {
-  ControlInputN out;
-  out.t = in.t;
-  out.q = in.q;
-  out.dq = in.dq;
-  out.ref.q = in.ref.q;
-  out.ref.dq = in.ref.dq;
-  out.ref.ddq = in.ref.ddq;
-  return out;
-}
+ForwardCmacNParams as_n(const ForwardCmacParams& p) { return test::TwoLinkAs<ArmDynamics>::params(p); }
+ControlInputN as_n(const ControlInput& in) { return test::TwoLinkAs<ArmDynamics>::input(in); }
 
 // Relative difference, against a floor for values near 0.
 double rel_diff(double a, double b) { return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-3}); }

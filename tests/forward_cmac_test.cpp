@@ -122,12 +122,13 @@ TEST_CASE("forward cmac: sum of w̃ᵀη equals zᵀPB(C̃_F + C̃_M τ) (eq. 7.
   }
 }
 
-TEST_CASE("forward cmac: with beta = 0 (and gamma = 0) the weights stay fixed", "[forward_cmac]") {
+TEMPLATE_TEST_CASE("forward cmac: with beta = 0 (and gamma = 0) the weights stay fixed", "[forward_cmac]", Arm, ArmDynamics) {
+  using As = test::TwoLinkAs<TestType>;
   const SquareTask task(SquareTaskParams{}, kArm);
   ForwardCmacParams p = small_params(3);
   std::fill(p.gains.beta.begin(), p.gains.beta.end(), 0.0);
   std::fill(p.gains.gamma.begin(), p.gains.gamma.end(), 0.0);
-  ForwardCmac c(Arm(kArm), p);
+  ForwardCmacT<TestType> c(As::model(kArm), As::params(p));
   auto snapshot = [](const Cmac& net) {
     std::vector<double> w;
     for (std::size_t r = 0; r < net.rows(); ++r) {
@@ -136,7 +137,7 @@ TEST_CASE("forward cmac: with beta = 0 (and gamma = 0) the weights stay fixed", 
     return w;
   };
   const auto m0 = snapshot(c.cmac_m()), f0 = snapshot(c.cmac_f());
-  for (int k = 0; k < 2000; ++k) c.compute(input_at(task, 0.01 * k, Vec2(0.02, -0.01), Vec2(0.01, 0.0)));
+  for (int k = 0; k < 2000; ++k) c.compute(As::input(input_at(task, 0.01 * k, Vec2(0.02, -0.01), Vec2(0.01, 0.0))));
   CHECK(snapshot(c.cmac_m()) == m0);
   CHECK(snapshot(c.cmac_f()) == f0);
 }
@@ -177,13 +178,15 @@ TEST_CASE("forward cmac: with zero tracking error only the learning term acts, a
   CHECK(err_last < 0.2 * err_first);
 }
 
-TEST_CASE("forward cmac: an update that would make C_M indefinite is rejected and counted", "[forward_cmac]") {
+TEMPLATE_TEST_CASE("forward cmac: an update that would make C_M indefinite is rejected and counted", "[forward_cmac]", Arm,
+                   ArmDynamics) {
+  using As = test::TwoLinkAs<TestType>;
   const SquareTask task(SquareTaskParams{}, kArm);
   ForwardCmacParams p = small_params(1);
   p.gains.beta = {1e4, 1e4, 1e4, 1.0, 1.0};  // a huge state-error step on C_M
   std::fill(p.gains.nu.begin(), p.gains.nu.end(), 0.0);
-  ForwardCmac c(Arm(kArm), p);
-  const ControlInput in = input_at(task, 2.0, Vec2(0.5, -0.5), Vec2(0.2, 0.2));
+  ForwardCmacT<TestType> c(As::model(kArm), As::params(p));
+  const auto in = As::input(input_at(task, 2.0, Vec2(0.5, -0.5), Vec2(0.2, 0.2)));
   c.compute(in);
   const auto first = c.last_step();
   // The predicted Ĉ_M = I + ‖φ‖²·Tc·β·ε: check independently that it is indefinite.
