@@ -16,9 +16,11 @@
 #include "fdcmac/control/lyapunov.hpp"
 #include "fdcmac/model/arm.hpp"
 #include "fdcmac/task/square_task.hpp"
+#include "constant_arm.hpp"
 #include "forward_cmac_fixture.hpp"
 
 using namespace fdcmac;
+using test::ConstantArm;
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
@@ -43,24 +45,6 @@ class TwoLinkArm final : public ArmDynamics {
   Arm arm_;
 };
 
-// A constant SPD M and a constant bias V + G: enough for the controller's algebra.
-class ConstantArm final : public ArmDynamics {
- public:
-  ConstantArm(MatX m, VecX bias) : m_(std::move(m)), bias_(std::move(bias)) {}
-  int joints() const override { return static_cast<int>(bias_.size()); }
-  std::string source() const override { return "constant test arm"; }
-  MatX mass_matrix(const VecX&) const override { return m_; }
-  VecX coriolis_centrifugal(const VecX&, const VecX&) const override { return bias_; }
-  VecX gravity(const VecX&) const override { return VecX::Zero(bias_.size()); }
-  Eigen::Isometry3d tool_pose(const VecX&) const override { return Eigen::Isometry3d::Identity(); }
-  MatX jacobian(const VecX&) const override { return MatX::Zero(6, bias_.size()); }
-  VecX jacobian_dot_times_dq(const VecX&, const VecX&) const override { return VecX::Zero(6); }
-  std::unique_ptr<ArmDynamics> with_payload(double) const override { return std::make_unique<ConstantArm>(m_, bias_); }
-
- private:
-  MatX m_;
-  VecX bias_;
-};
 
 std::shared_ptr<const ArmDynamics> constant_arm(int n) {
   MatX m = MatX::Zero(n, n);

@@ -14,7 +14,10 @@
 #include "fdcmac/io/column_sink.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
 
+#include "constant_arm.hpp"
+
 using namespace fdcmac;
+using test::ConstantArm;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
@@ -62,25 +65,6 @@ struct TwoLink<ArmDynamics> {
   static VecX vec(double a, double b) { return Vec2(a, b); }
 };
 
-// A constant SPD M and a constant bias V + G: a three-joint chain whose M⁻¹ and −M⁻¹(V + G) are
-// known in closed form.
-class ConstantArm final : public ArmDynamics {
- public:
-  ConstantArm(MatX m, VecX bias) : m_(std::move(m)), bias_(std::move(bias)) {}
-  int joints() const override { return static_cast<int>(bias_.size()); }
-  std::string source() const override { return "constant test arm"; }
-  MatX mass_matrix(const VecX&) const override { return m_; }
-  VecX coriolis_centrifugal(const VecX&, const VecX&) const override { return bias_; }
-  VecX gravity(const VecX&) const override { return VecX::Zero(bias_.size()); }
-  Eigen::Isometry3d tool_pose(const VecX&) const override { return Eigen::Isometry3d::Identity(); }
-  MatX jacobian(const VecX&) const override { return MatX::Zero(6, bias_.size()); }
-  VecX jacobian_dot_times_dq(const VecX&, const VecX&) const override { return VecX::Zero(6); }
-  std::unique_ptr<ArmDynamics> with_payload(double) const override { return std::make_unique<ConstantArm>(m_, bias_); }
-
- private:
-  MatX m_;
-  VecX bias_;
-};
 
 }  // namespace
 

@@ -13,25 +13,8 @@ using namespace fdcmac;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
-namespace {
-
-// A two-vector of the type under test.
-template <class Vec>
-Vec vec2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
-
-}  // namespace
-
-TEST_CASE("small linalg: the upper triangle row by row", "[small_linalg]") {
-  CHECK(upper_triangle_size(2) == 3);
-  CHECK(upper_triangle_size(7) == 28);
-  int expected = 0;
-  for (int i = 0; i < 4; ++i) {
-    for (int j = i; j < 4; ++j) CHECK(upper_triangle_index(i, j, 4) == expected++);
-  }
+TEST_CASE("small linalg: the symmetric matrix of an upper triangle", "[small_linalg]") {
+  CHECK(upper_triangle_size(7) == 28);  // the index itself: forward_cmac_n_test
   const double upper[6] = {1, 2, 3, 4, 5, 6};
   const MatJ s = symmetric_from_upper(upper, 3);
   MatX expected_s(3, 3);
@@ -42,7 +25,9 @@ TEST_CASE("small linalg: the upper triangle row by row", "[small_linalg]") {
 TEMPLATE_TEST_CASE("small linalg: spd_solve, least eigenvalue and |det| of [[2, 1], [1, 2]]", "[small_linalg]", Vec2, VecJ) {
   // Eigenvalues 1 and 3, det 3, inverse [[2, −1], [−1, 2]]/3.
   const double upper[3] = {2.0, 1.0, 2.0};
-  const TestType x = spd_solve(upper, vec2<TestType>(3.0, 0.0));
+  TestType b(2);
+  b << 3.0, 0.0;
+  const TestType x = spd_solve(upper, b);
   CHECK_THAT(x(0), WithinRel(2.0, 1e-15));
   CHECK_THAT(x(1), WithinRel(-1.0, 1e-15));
   CHECK(min_eigenvalue_at_least<TestType>(upper, 2, 0.999));

@@ -106,24 +106,16 @@ void ForwardModelScoreT<Model>::lap_columns(ColumnSink& out) const {
 template <class Model>
 void ForwardModelScoreT<Model>::trace_columns(ColumnSink& out) const {
   using namespace forward_model_score_detail;
-  const char* cmac_m = "Ĉ_M entry (C_M's output)";
-  const char* true_m = "the true plant's M⁻¹ entry at the true q";
-  const char* model_m = "the model estimate g1..3 of M⁻¹";
-  const auto upper = [&](const std::vector<std::string>& names, const char* doc, const typename View::Upper& v) {
-    for (std::size_t c = 0; c < names.size(); ++c) out.put(names[c], kPerKgM2, doc, v(static_cast<Eigen::Index>(c)));
+  // One column per entry of `v`, in order.
+  const auto entries = [&out](const std::vector<std::string>& names, const char* unit, const char* doc, const auto& v) {
+    for (std::size_t c = 0; c < names.size(); ++c) out.put(names[c], unit, doc, v(static_cast<Eigen::Index>(c)));
   };
-  upper(cmac_minv_names_, cmac_m, view_.cmac_minv);
-  upper(true_minv_names_, true_m, true_minv_);
-  upper(model_minv_names_, model_m, view_.model_minv);
-  const char* cmac_f = "Ĉ_F (with the model prior: g4,5 + C_F's output)";
-  const char* true_f = "the true −M⁻¹(V + G) at the true state (−M⁻¹V without gravity)";
-  const char* model_f = "the model estimate g4,5 of −M⁻¹(V + G)";
-  const auto entries = [&](const std::vector<std::string>& names, const char* doc, const typename View::Vec& v) {
-    for (std::size_t k = 0; k < names.size(); ++k) out.put(names[k], kRadS2, doc, v(static_cast<Eigen::Index>(k)));
-  };
-  entries(cmac_f_names_, cmac_f, view_.cmac_f);
-  entries(true_f_names_, true_f, true_f_);
-  entries(model_f_names_, model_f, view_.model_f);
+  entries(cmac_minv_names_, kPerKgM2, "Ĉ_M entry (C_M's output)", view_.cmac_minv);
+  entries(true_minv_names_, kPerKgM2, "the true plant's M⁻¹ entry at the true q", true_minv_);
+  entries(model_minv_names_, kPerKgM2, "the model estimate g1..3 of M⁻¹", view_.model_minv);
+  entries(cmac_f_names_, kRadS2, "Ĉ_F (with the model prior: g4,5 + C_F's output)", view_.cmac_f);
+  entries(true_f_names_, kRadS2, "the true −M⁻¹(V + G) at the true state (−M⁻¹V without gravity)", true_f_);
+  entries(model_f_names_, kRadS2, "the model estimate g4,5 of −M⁻¹(V + G)", view_.model_f);
 }
 
 }  // namespace fdcmac
