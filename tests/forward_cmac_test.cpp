@@ -1,5 +1,6 @@
 #include "fdcmac/control/forward_cmac.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -121,12 +122,13 @@ TEST_CASE("forward cmac: sum of w̃ᵀη equals zᵀPB(C̃_F + C̃_M τ) (eq. 7.
   }
 }
 
-TEST_CASE("forward cmac: with beta = 0 (and gamma = 0) the weights stay fixed", "[forward_cmac]") {
+TEMPLATE_TEST_CASE("forward cmac: with beta = 0 (and gamma = 0) the weights stay fixed", "[forward_cmac]", Arm, ArmDynamics) {
+  using As = test::TwoLinkAs<TestType>;
   const SquareTask task(SquareTaskParams{}, kArm);
   ForwardCmacParams p = small_params(3);
-  p.gains.beta.fill(0.0);
-  p.gains.gamma.fill(0.0);
-  ForwardCmac c(Arm(kArm), p);
+  std::fill(p.gains.beta.begin(), p.gains.beta.end(), 0.0);
+  std::fill(p.gains.gamma.begin(), p.gains.gamma.end(), 0.0);
+  ForwardCmacT<TestType> c(As::model(kArm), As::params(p));
   auto snapshot = [](const Cmac& net) {
     std::vector<double> w;
     for (std::size_t r = 0; r < net.rows(); ++r) {
@@ -135,7 +137,7 @@ TEST_CASE("forward cmac: with beta = 0 (and gamma = 0) the weights stay fixed", 
     return w;
   };
   const auto m0 = snapshot(c.cmac_m()), f0 = snapshot(c.cmac_f());
-  for (int k = 0; k < 2000; ++k) c.compute(input_at(task, 0.01 * k, Vec2(0.02, -0.01), Vec2(0.01, 0.0)));
+  for (int k = 0; k < 2000; ++k) c.compute(As::input(input_at(task, 0.01 * k, Vec2(0.02, -0.01), Vec2(0.01, 0.0))));
   CHECK(snapshot(c.cmac_m()) == m0);
   CHECK(snapshot(c.cmac_f()) == f0);
 }
@@ -147,9 +149,10 @@ TEST_CASE("forward cmac: with zero tracking error only the learning term acts, a
   ForwardCmacParams p;
   p.gains = method_preset(2);  // γ = 1000 on all five columns, ν = 0
   CmacNetworkParams net;
-  for (int s = 0; s < kCmacSignalCount; ++s) {
-    net.inputs.push_back(static_cast<CmacSignal>(s));
-    const auto d = default_signal_domain(static_cast<CmacSignal>(s));
+  for (const std::string& name : all_joint_signal_names(2)) {
+    const CmacSignal s = *parse_joint_signal(name);
+    net.inputs.push_back(s);
+    const auto d = default_joint_signal_domain(s, 2);
     net.cmac.inputs.push_back({d.first, d.second, 8});
   }
   p.cmac_m = p.cmac_f = net;
@@ -175,13 +178,15 @@ TEST_CASE("forward cmac: with zero tracking error only the learning term acts, a
   CHECK(err_last < 0.2 * err_first);
 }
 
-TEST_CASE("forward cmac: an update that would make C_M indefinite is rejected and counted", "[forward_cmac]") {
+TEMPLATE_TEST_CASE("forward cmac: an update that would make C_M indefinite is rejected and counted", "[forward_cmac]", Arm,
+                   ArmDynamics) {
+  using As = test::TwoLinkAs<TestType>;
   const SquareTask task(SquareTaskParams{}, kArm);
   ForwardCmacParams p = small_params(1);
   p.gains.beta = {1e4, 1e4, 1e4, 1.0, 1.0};  // a huge state-error step on C_M
-  p.gains.nu.fill(0.0);
-  ForwardCmac c(Arm(kArm), p);
-  const ControlInput in = input_at(task, 2.0, Vec2(0.5, -0.5), Vec2(0.2, 0.2));
+  std::fill(p.gains.nu.begin(), p.gains.nu.end(), 0.0);
+  ForwardCmacT<TestType> c(As::model(kArm), As::params(p));
+  const auto in = As::input(input_at(task, 2.0, Vec2(0.5, -0.5), Vec2(0.2, 0.2)));
   c.compute(in);
   const auto first = c.last_step();
   // The predicted Ĉ_M = I + ‖φ‖²·Tc·β·ε: check independently that it is indefinite.
@@ -299,9 +304,9 @@ ExperimentConfig method_config(int method, int laps) {
   ForwardCmacConfig& f = c.controller.get<ForwardCmacConfig>();
   f.method = method;
   const ForwardCmacGains g = method_preset(method);
-  f.beta = g.beta;
-  f.nu = g.nu;
-  f.gamma = g.gamma;
+  f.beta = five_columns(g.beta);
+  f.nu = five_columns(g.nu);
+  f.gamma = five_columns(g.gamma);
   c.output.trace_iterations = {1};
   return c;
 }
