@@ -10,6 +10,7 @@
 #include "fdcmac/control/adaptive_computed_torque.hpp"
 #include "fdcmac/control/computed_torque.hpp"
 #include "fdcmac/control/forward_cmac.hpp"
+#include "fdcmac/control/ilc_config.hpp"
 #include "fdcmac/control/pd_controller.hpp"
 #include "fdcmac/control/slotine_li.hpp"
 #include "fdcmac/experiment/controller_factory.hpp"
@@ -43,6 +44,9 @@ const std::map<std::string, std::string> kNonDefault{
     {"pd", "controller: {type: pd, model: nominal, feedforward: false, kp: [50, 30], kv: 7}\n"},
     {"slotine_li", "controller: {type: slotine_li, model: nominal, lambda: 2, kd: [4, 5], adaptation: [1, 2, 3, 4, 5], param_floor: 0.5}\n"},
     {"adaptive_ct", "controller: {type: adaptive_ct, gain: 5, model: nominal, feedforward: false, psi: 2, adaptation: 7, param_floor: 0.3}\n"},
+    {"ilc",
+     "controller: {type: ilc, feedback: pd, model: nominal, feedforward: false, gain: 2, kp: [50, 30], kv: 7, learning_p: [2, 3], "
+     "learning_d: 0.5, learning_shift: 0.003, q_filter: moving_average, q_half_window: 0.02}\n"},
 };
 
 }  // namespace
@@ -50,7 +54,7 @@ const std::map<std::string, std::string> kNonDefault{
 TEST_CASE("controller registry: the types, in order, each once, the first the default", "[config][registry]") {
   std::vector<std::string> names;
   for (const auto& e : controller_registry()) names.push_back(e.name);
-  CHECK(names == std::vector<std::string>{"computed_torque", "forward_cmac", "pd", "slotine_li", "adaptive_ct"});
+  CHECK(names == std::vector<std::string>{"computed_torque", "forward_cmac", "pd", "slotine_li", "adaptive_ct", "ilc"});
   CHECK(ExperimentConfig{}.controller.type_name() == "computed_torque");
   ControllerSection s;
   CHECK_THROWS_AS(s.select("pid"), std::invalid_argument);
@@ -78,6 +82,11 @@ TEST_CASE("controller registry: every type's resolved config parses back to the 
   CHECK(f.cmac_f.hashed == false);
   CHECK(parse(kNonDefault.at("slotine_li")).controller.get<SlotineLiConfig>().kd == Vec2(4.0, 5.0));
   CHECK(parse(kNonDefault.at("adaptive_ct")).controller.get<AdaptiveCtConfig>().param_floor == 0.3);
+  const IlcConfig ilc = parse(kNonDefault.at("ilc")).controller.get<IlcConfig>();
+  CHECK(ilc.feedback == IlcFeedback::pd);
+  CHECK(ilc.learning_p == Vec2(2.0, 3.0));
+  CHECK(ilc.q_filter == QFilterKind::moving_average);
+  CHECK(ilc.q_half_window == 0.02);
 }
 
 TEST_CASE("controller registry: an unknown key under a registered controller is refused with a suggestion", "[config][registry]") {
@@ -131,7 +140,7 @@ TEST_CASE("controller registry: a key declared by several types is one key with 
     }
   }
   CHECK(shared == std::set<std::string>{"controller.gain", "controller.model", "controller.feedforward", "controller.adaptation",
-                                        "controller.param_floor"});
+                                        "controller.param_floor", "controller.kp", "controller.kv"});
   for (const auto& key : kControllerKeysForEveryType) CHECK(seen.count("controller." + key) == 1);
 }
 
@@ -144,6 +153,7 @@ TEST_CASE("controller registry: each type builds its own controller from the set
       {"pd", [](Controller* c) { return dynamic_cast<PdController*>(c) != nullptr; }},
       {"slotine_li", [](Controller* c) { return dynamic_cast<SlotineLi*>(c) != nullptr; }},
       {"adaptive_ct", [](Controller* c) { return dynamic_cast<AdaptiveComputedTorque*>(c) != nullptr; }},
+      {"ilc", [](Controller* c) { return dynamic_cast<IlcController*>(c) != nullptr; }},
   };
   for (const auto& e : controller_registry()) {
     CAPTURE(e.name);

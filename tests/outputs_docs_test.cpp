@@ -16,6 +16,7 @@
 #include "fdcmac/control/computed_torque.hpp"
 #include "fdcmac/control/forward_cmac.hpp"
 #include "fdcmac/control/slotine_li.hpp"
+#include "fdcmac/control/ilc.hpp"
 #include "fdcmac/sim/recorder.hpp"
 #include "forward_cmac_fixture.hpp"
 
@@ -95,8 +96,13 @@ std::map<std::string, std::string> generated_blocks() {
   const Schemas pay = schemas_of(scheduled, computed_torque());
   const Schemas sl = schemas_of(none, std::make_unique<SlotineLi>(Arm(ArmParams{}), SlotineLiParams{}));
   const Schemas act = schemas_of(none, std::make_unique<AdaptiveComputedTorque>(Arm(ArmParams{}), AdaptiveComputedTorqueParams{}));
+  IlcParams ilc_params;
+  ilc_params.learning_p = ilc_params.learning_d = VecX::Zero(2);
+  const Schemas ilc = schemas_of(none, std::make_unique<IlcController>(std::make_unique<const Arm>(ArmParams{}), ilc_params));
   return {
       {"iterations", render(base.iterations, {})},
+      {"iterations ilc", render(ilc.iterations, base.iterations)},
+      {"trace ilc", render(ilc.trace, base.trace)},
       {"iterations forward_cmac", render(fc.iterations, base.iterations)},
       {"iterations robust", render(robust.iterations, fc.iterations)},
       {"iterations torque_limit", render(sat.iterations, base.iterations)},

@@ -15,7 +15,8 @@ namespace fdcmac {
   X(forward_cmac)             \
   X(pd)                       \
   X(slotine_li)               \
-  X(adaptive_ct)
+  X(adaptive_ct)              \
+  X(ilc)
 
 #define FDCMAC_DECLARE_CONTROLLER(name) ControllerEntry name##_controller();
 FDCMAC_CONTROLLERS(FDCMAC_DECLARE_CONTROLLER)
