@@ -39,6 +39,8 @@ COLUMN_LABELS = {
     "plant.payload_schedule.mass": "payload picked up at the tool, 1/4 to 3/4 of the lap (kg)",
     "plant.gravity": "gravity (m/s$^2$)",
     "plant.sensor_noise.dq_std": "velocity sensor noise, standard deviation (rad/s)",
+    "perturbation.fraction": "model perturbation p: m1, m2, l1, l2 of the model each × its own factor in 1 ± p (—)",
+    "rms_ilc_ff_Nm": r"RMS $\|u_k\|$, the ILC feed-forward (N·m)",
     "controller.gain": "feedback gain, $K_p = K_v$ (1/s$^2$, 1/s)",
     "iteration": "lap (iteration)",
 }
@@ -118,6 +120,7 @@ CONTROLLER_NAMES = {
     "adaptive_ct": ControllerName("adaptive CT", "adaptive computed torque", True),
     "slotine_li": ControllerName("Slotine–Li", "Slotine–Li (adaptive)", False),
     "pd": ControllerName("PD", "PD", False),
+    "ilc": ControllerName("ILC", "ILC (computed-torque feedback, nominal)", True),
 }
 # The swept keys a run's label names through its config (run_label).
 LABELLED_KEYS = {"controller.type", "controller.method", "controller.gain", "controller.model",

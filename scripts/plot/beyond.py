@@ -37,12 +37,19 @@ STUDIES = {
                        "(e) sensor noise (q: 1e-4 rad), 1 kg payload the models do not know"),
     "d2_gravity_exact_model": ("plant.gravity", ["max_pos_err_m", "rms_tau_1_Nm", "rms_tau_2_Nm"],
                                "(d2) vertical arm, exact model: methods 2 and 3 learning gravity"),
+    "h_ilc": ("plant.payload_schedule.mass", ["max_pos_err_m", "rms_tau_1_Nm", "rms_tau_2_Nm"],
+              "(h) ILC against method 3, a payload the models do not know from lap 26, sensor noise"),
+    "k_model_perturbation": ("perturbation.fraction", ["max_pos_err_m", "rms_tau_1_Nm", "rms_tau_2_Nm"],
+                             "(k) a nominal model with masses and lengths off by up to ±10 % or ±20 %"),
     "g_three_link": ("arm.payload", ["max_pos_err_m", "rms_tau_*_Nm", "max_tau_*_Nm"],
                      "(g) three-link planar arm, a payload the nominal model does not know"),
     "g_ur5": ("arm.payload", ["max_pos_err_m", "rms_tau_*_Nm", "max_tau_*_Nm"],
               "(g) UR5 with gravity, a payload the nominal model does not know"),
 }
 
+
+# Studies whose swept key means something else than its usual label says: the x axis's label.
+X_LABELS = {"h_ilc": "payload the models do not know, carried the whole lap from lap 26 (kg)"}
 
 # (g): the zipped controller keys that name a variant (the rest follow cmac_m_prior)
 OTHER_ARMS = ("g_three_link", "g_ur5")
@@ -108,11 +115,13 @@ def figures(results, out):
             if name in OTHER_ARMS:  # the zipped β, ν and C_F inputs go with cmac_m_prior: not in the labels
                 sweep.keys = [k for k in sweep.keys if k in OTHER_ARMS_KEYS]
             what = labels.column_label(key, urdf=sweep.run(0).urdf).rsplit(" (", 1)[0]
+            what = X_LABELS.get(name, what).rsplit(" (", 1)[0]
             fig = sweep_metric.plot(sweep, key, ys, title=f"Beyond the thesis {caption}:\n"
-                                                        f"last-lap metrics against the {what}")
+                                                        f"last-lap metrics against the {what}", xlabel=X_LABELS.get(name))
             written.extend(style.save(fig, os.path.join(out, f"{name}.png"), quiet=True))
             value, runs = hardest(sweep, key)
             at = labels.key_words(key, value) if key != "arm.payload" else f"a payload of {value} kg"
+            at = f"a payload of {value} kg from lap 26" if name == "h_ilc" else at
             fig = per_iteration.plot(runs, ["max_pos_err_m", "rms_tau_1_Nm"], worst=name in OTHER_ARMS,
                                      title=f"Beyond the thesis {caption}:\nlap by lap at {at}")
             written.extend(style.save(fig, os.path.join(out, f"{name}_laps.png"), quiet=True))

@@ -46,7 +46,8 @@ def _representative(sweep, row):
         return v
 
 
-def plot(sweep, x, ys, where=None, title=None, yscale="auto"):
+def plot(sweep, x, ys, where=None, title=None, yscale="auto", xlabel=None):
+    """xlabel: the x axis's label, when the swept key's usual one does not fit the study."""
     table = sweep.table
     if x not in sweep.keys:
         raise fdcmac.DataError(f"{table.path}: '{x}' is not a swept key "
@@ -101,7 +102,7 @@ def plot(sweep, x, ys, where=None, title=None, yscale="auto"):
             drawn.append(yv[rows])
             ax.plot(xs_all[rows], drawn[-1], **line)
         panels.append((ax, drawn))
-        ax.set_xlabel(labels.column_label(x, urdf=urdf))
+        ax.set_xlabel(xlabel or labels.column_label(x, urdf=urdf))
         ax.set_ylabel(labels.column_label(y, "last lap", joints=joints))
     style.set_scales(panels, yscale)
     style.hide_unused(axes, len(ys))
