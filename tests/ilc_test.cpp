@@ -13,6 +13,7 @@
 
 #include "fdcmac/control/ilc.hpp"
 #include "fdcmac/control/ilc_filter.hpp"
+#include "robot_files.hpp"
 #include "test_util.hpp"
 
 using namespace fdcmac;
@@ -255,4 +256,30 @@ TEST_CASE("ilc: on the two-link square lap 1 is computed torque to the bit, then
   // Computed torque does not learn: its lap error stays; ILC's falls below a quarter of lap 1's.
   CHECK(std::stod(ct[9].at("max_pos_err_m")) > 0.9 * std::stod(ct[0].at("max_pos_err_m")));
   CHECK(std::stod(ilc[9].at("max_pos_err_m")) < 0.25 * std::stod(ilc[0].at("max_pos_err_m")));
+}
+
+TEST_CASE("ilc: the same law on an arm from a description, lap 1 computed torque to rounding", "[ilc][cli]") {
+  // ComputedTorqueN sums the acceleration's terms in another order than the two-link law (which
+  // ilc follows to the bit): lap 1 agrees to rounding.
+  test::TempDir dir("ilc-chain");
+  const std::string config = dir.file("chain.yaml");
+  test::write_text(config, "name: chain\niterations: 2\narm: {description: \"" + test::robot("three_link_planar.urdf") +
+                               "\", payload: 1.0}\n"
+                               "joint_task: {from: [0.3, -0.8, 0.5], to: [1.2, -1.6, 1.1], dwell: 1.0}\n"
+                               "task: {section_time: 0.5}\n"
+                               "controller: {type: ilc, model: nominal, gain: 5, learning_p: [0.5, 0.3, 0.1], learning_d: 0.1}\n"
+                               "output: {trace_iterations: [1], trace_stride: 1000}\n"
+                               "sweep: {controller.type: [ilc, computed_torque]}\n");
+  const auto r = test::run_cli("run \"" + config + "\" --out \"" + dir.file("out") + "\" --quiet", dir);
+  REQUIRE(r.status == 0);
+  const auto ilc = ilc_laps(dir.file("out/chain/type=ilc/iterations.csv"));
+  const auto ct = ilc_laps(dir.file("out/chain/type=computed_torque/iterations.csv"));
+  REQUIRE(ilc.size() == 2);
+  REQUIRE(ct.size() == 2);
+  for (const char* column : {"max_pos_err_m", "rms_tau_1_Nm", "rms_tau_3_Nm"}) {
+    CAPTURE(column);
+    CHECK(std::stod(ilc[0].at(column)) == Approx(std::stod(ct[0].at(column))).epsilon(1e-12));
+    CHECK(std::stod(ilc[1].at(column)) != Approx(std::stod(ct[1].at(column))).epsilon(1e-6));  // u acts from lap 2
+  }
+  CHECK_THAT(test::read_text(dir.file("out/chain/type=ilc/trace.csv")), Contains("ilc_ff_3_Nm"));
 }
