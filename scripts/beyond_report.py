@@ -156,6 +156,16 @@ def section_head(name, title, param, param_text, unit, runs_text, laps):
             f"![{name}](../results/beyond/figures/{name}.png)", ""]
 
 
+def paired_outcome(a, b):
+    """The paired t test of a − b over the replicates (stats.paired_t) as (outcome, n, mean
+    difference, its 95 % CI half-width, p as text); outcome "lower", "same" (not significant at
+    ALPHA) or "higher"."""
+    n, diff, half, p = stats.paired_t(a, b)
+    outcome = "same" if not (p < ALPHA) else "lower" if diff < 0 else "higher"
+    p_text = "p < 1e-15" if p < 1e-15 else f"p = {p:.2g}"  # 1 − CDF underflows below
+    return outcome, n, diff, half, p_text
+
+
 def replicated_section(name, title, param_text, unit, keys, rows):
     """A study with replicates: mean ± CI tables and paired t tests over the replicates."""
     param = keys[0]
@@ -188,23 +198,17 @@ def replicated_section(name, title, param_text, unit, keys, rows):
     table("RMS torque ‖τ‖ in the last lap (both joints; commanded), N·m", tau_rms)
 
     def compare(a, b):
-        lower = same = higher = 0
+        counts = {"lower": 0, "same": 0, "higher": 0}
         worst = ""
         for x in values:
             ea, eb = ok_values(by.get((a, x), {}), error), ok_values(by.get((b, x), {}), error)
-            n, diff, half, p = stats.paired_t(ea, eb)
-            if not (p < ALPHA):
-                same += 1
-            elif diff < 0:
-                lower += 1
-            else:
-                higher += 1
+            outcome, n, diff, half, p_text = paired_outcome(ea, eb)
+            counts[outcome] += 1
             if x == values[-1]:
-                p_text = "p < 1e-15" if p < 1e-15 else f"p = {p:.2g}"  # 1 − CDF underflows below
                 worst = (f"; at {x} {unit}: {fmt(diff, 1e3)} ± {fmt(half, 1e3, 2)} mm ({p_text}, {n} pairs)"
                          if n >= 2 else f"; at {x} {unit}: {n} pairs with both ok")
-        return (f"- {a} against {b}: significantly lower error at {lower} of {len(values)} values, no significant "
-                f"difference at {same}, significantly higher at {higher}{worst}.")
+        return (f"- {a} against {b}: significantly lower error at {counts['lower']} of {len(values)} values, no significant "
+                f"difference at {counts['same']}, significantly higher at {counts['higher']}{worst}.")
 
     out.append(f"Comparisons (paired t test over the {len(reps)} replicates of the difference in max position "
                f"error, two-sided, {ALPHA:g} level, at each {param_text}; a pair with a diverged run is left out; "
@@ -520,19 +524,13 @@ def ilc_section(results):
     a, b = "ILC (computed-torque feedback)", "method 3"
     for lap in [lap for lap in shown if lap >= CHANGE_LAP - 1]:
         parts = []
-        lower = higher = same = 0
+        counts = {"lower": 0, "same": 0, "higher": 0}
         for x in masses:
-            n, diff, half, p = stats.paired_t(at(a, x, lap), at(b, x, lap))
-            if not (p < ALPHA):
-                same += 1
-            elif diff < 0:
-                lower += 1
-            else:
-                higher += 1
-            p_text = "p < 1e-15" if p < 1e-15 else f"p = {p:.2g}"
+            outcome, n, diff, half, p_text = paired_outcome(at(a, x, lap), at(b, x, lap))
+            counts[outcome] += 1
             parts.append(f"{x} kg: {fmt(diff, 1e3)} ± {fmt(half, 1e3, 2)} mm ({p_text})")
-        out.append(f"- lap {lap}: ILC significantly lower at {lower} of {len(masses)} payloads, no significant difference "
-                   f"at {same}, significantly higher at {higher}; " + "; ".join(parts) + ".")
+        out.append(f"- lap {lap}: ILC significantly lower at {counts['lower']} of {len(masses)} payloads, no significant "
+                   f"difference at {counts['same']}, significantly higher at {counts['higher']}; " + "; ".join(parts) + ".")
     out.append("")
     return out
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <utility>
 #include <memory>
 #include <sstream>
 #include <algorithm>
@@ -232,19 +233,26 @@ std::vector<std::map<std::string, std::string>> ilc_laps(const std::string& path
   return out;
 }
 
+// Runs `yaml` (a sweep of controller.type over ilc and computed_torque, named `name`) and reads
+// both runs' lap rows: {ilc, computed_torque}.
+std::pair<std::vector<std::map<std::string, std::string>>, std::vector<std::map<std::string, std::string>>> ilc_and_ct_laps(
+    const test::TempDir& dir, const std::string& name, const std::string& yaml) {
+  const std::string config = dir.file(name + ".yaml");
+  test::write_text(config, "name: " + name + "\n" + yaml + "sweep: {controller.type: [ilc, computed_torque]}\n");
+  const auto r = test::run_cli("run \"" + config + "\" --out \"" + dir.file("out") + "\" --quiet", dir);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const std::string out = dir.file("out/" + name);
+  return {ilc_laps(out + "/type=ilc/iterations.csv"), ilc_laps(out + "/type=computed_torque/iterations.csv")};
+}
+
 TEST_CASE("ilc: on the two-link square lap 1 is computed torque to the bit, then the error falls", "[ilc][cli]") {
   // A 1 kg payload the nominal model does not have; the default learning gains (docs/ilc.md).
   test::TempDir dir("ilc-run");
-  const std::string config = dir.file("ilc.yaml");
-  test::write_text(config,
-                   "name: ilc\niterations: 10\narm: {payload: 1.0}\n"
-                   "controller: {type: ilc, model: nominal, gain: 0.5}\n"
-                   "output: {trace_iterations: [1], trace_stride: 1000}\n"
-                   "sweep: {controller.type: [ilc, computed_torque]}\n");
-  const auto r = test::run_cli("run \"" + config + "\" --out \"" + dir.file("out") + "\" --quiet", dir);
-  REQUIRE(r.status == 0);
-  const auto ilc = ilc_laps(dir.file("out/ilc/type=ilc/iterations.csv"));
-  const auto ct = ilc_laps(dir.file("out/ilc/type=computed_torque/iterations.csv"));
+  const auto [ilc, ct] = ilc_and_ct_laps(dir, "ilc",
+                                         "iterations: 10\narm: {payload: 1.0}\n"
+                                         "controller: {type: ilc, model: nominal, gain: 0.5}\n"
+                                         "output: {trace_iterations: [1], trace_stride: 1000}\n");
   REQUIRE(ilc.size() == 10);
   REQUIRE(ct.size() == 10);
   CHECK(ilc[0].at("rms_ilc_ff_Nm") == "0");  // u_1 = 0
@@ -262,18 +270,13 @@ TEST_CASE("ilc: the same law on an arm from a description, lap 1 computed torque
   // ComputedTorqueN sums the acceleration's terms in another order than the two-link law (which
   // ilc follows to the bit): lap 1 agrees to rounding.
   test::TempDir dir("ilc-chain");
-  const std::string config = dir.file("chain.yaml");
-  test::write_text(config, "name: chain\niterations: 2\narm: {description: \"" + test::robot("three_link_planar.urdf") +
-                               "\", payload: 1.0}\n"
-                               "joint_task: {from: [0.3, -0.8, 0.5], to: [1.2, -1.6, 1.1], dwell: 1.0}\n"
-                               "task: {section_time: 0.5}\n"
-                               "controller: {type: ilc, model: nominal, gain: 5, learning_p: [0.5, 0.3, 0.1], learning_d: 0.1}\n"
-                               "output: {trace_iterations: [1], trace_stride: 1000}\n"
-                               "sweep: {controller.type: [ilc, computed_torque]}\n");
-  const auto r = test::run_cli("run \"" + config + "\" --out \"" + dir.file("out") + "\" --quiet", dir);
-  REQUIRE(r.status == 0);
-  const auto ilc = ilc_laps(dir.file("out/chain/type=ilc/iterations.csv"));
-  const auto ct = ilc_laps(dir.file("out/chain/type=computed_torque/iterations.csv"));
+  const auto [ilc, ct] = ilc_and_ct_laps(
+      dir, "chain",
+      "iterations: 2\narm: {description: \"" + test::robot("three_link_planar.urdf") + "\", payload: 1.0}\n"
+      "joint_task: {from: [0.3, -0.8, 0.5], to: [1.2, -1.6, 1.1], dwell: 1.0}\n"
+      "task: {section_time: 0.5}\n"
+      "controller: {type: ilc, model: nominal, gain: 5, learning_p: [0.5, 0.3, 0.1], learning_d: 0.1}\n"
+      "output: {trace_iterations: [1], trace_stride: 1000}\n");
   REQUIRE(ilc.size() == 2);
   REQUIRE(ct.size() == 2);
   for (const char* column : {"max_pos_err_m", "rms_tau_1_Nm", "rms_tau_3_Nm"}) {
