@@ -88,7 +88,7 @@ TEST_CASE("bad n-joint configs are refused with the place, the key and what was 
   refuses("arm: {description: ../robots/three_link_planar.urdf}\njoint_task: {from: [0, 0, 0], to: [1, 1, 1]}\n"
           "controller: {type: adaptive_ct}\n",
           "controller.type: expected a controller with an n-joint law for arm.description (computed_torque, forward_cmac, pd, "
-          "slotine_li), got 'adaptive_ct'");
+          "slotine_li, ilc), got 'adaptive_ct'");
   refuses("arm: {description: ../robots/three_link_planar.urdf}\njoint_task: {from: [0, 0, 0], to: [1, 1, 1], dwell: 6}\n"
           "controller: {type: computed_torque}\n",
           "joint_task.dwell: expected less than half the lap");

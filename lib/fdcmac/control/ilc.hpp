@@ -50,9 +50,6 @@ class IlcControllerT final : public ControllerT<Model> {
   void lap_columns(ColumnSink& out) const override;
   void start_lap() override;  // the learning update from the lap just ended
 
-  // The feed-forward of the current lap, one entry per control step (empty before any learning).
-  const std::vector<Vec>& feedforward() const { return ff_; }
-
  private:
   Vec feedback(const ControlInputT<Model>& in) const;
 
