@@ -39,7 +39,7 @@ COLUMN_LABELS = {
     "plant.payload_schedule.mass": "payload picked up at the tool, 1/4 to 3/4 of the lap (kg)",
     "plant.gravity": "gravity (m/s$^2$)",
     "plant.sensor_noise.dq_std": "velocity sensor noise, standard deviation (rad/s)",
-    "perturbation.fraction": "model perturbation p: m1, m2, l1, l2 of the model each × its own factor in 1 ± p (—)",
+    "perturbation.fraction": "model perturbation p, factors in 1 ± p (—)",
     "rms_ilc_ff_Nm": r"RMS $\|u_k\|$, the ILC feed-forward (N·m)",
     "controller.gain": "feedback gain, $K_p = K_v$ (1/s$^2$, 1/s)",
     "iteration": "lap (iteration)",

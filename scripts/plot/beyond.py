@@ -49,7 +49,7 @@ STUDIES = {
 
 
 # Studies whose swept key means something else than its usual label says: the x axis's label.
-X_LABELS = {"h_ilc": "payload the models do not know, carried the whole lap from lap 26 (kg)"}
+X_LABELS = {"h_ilc": "payload from lap 26, unknown to the models (kg)"}
 
 # (g): the zipped controller keys that name a variant (the rest follow cmac_m_prior)
 OTHER_ARMS = ("g_three_link", "g_ur5")
