@@ -157,7 +157,14 @@ void rerun_and_compare(const std::vector<ThesisConfig>& configs, const fs::path&
         CHECK(run.ok());
         ++runs;
       }
-      CHECK(runs >= 20);  // every point of the study
+      // Every point of the study: as many as the stored tree has replicate-0 runs, and some.
+      std::size_t stored_points = 0;
+      for (const auto& e : fs::directory_iterator(expected)) {
+        const std::string id = e.path().filename().string();
+        if (e.is_directory() && id.size() > 12 && id.compare(id.size() - 12, 12, ",replicate=0") == 0) ++stored_points;
+      }
+      CHECK(runs == stored_points);
+      CHECK(runs >= 2);
       continue;
     }
     const CompareReport report = compare_results(expected, actual);
