@@ -33,6 +33,11 @@ STUDIES = [
     ("d3_gravity_model_prior", "(d3) A vertical arm with C_F starting from the model (beyond the thesis's design)", "gravity g", "m/s²"),
     ("e_sensor_noise", "(e) Sensor noise, with a 1 kg payload the models do not know", "q̇ noise standard deviation", "rad/s"),
 ]
+# Sections after (f), (g) and (h), in the same form.
+LATE_STUDIES = [
+    ("k_model_perturbation", "(k) A perturbed nominal model: each of m1, m2, l1, l2 × its own uniform factor in 1 ± p",
+     "perturbation fraction p", "—"),
+]
 BETTER = 0.9  # "lower" means below 0.9× the other's value; within ±10 % counts as "similar"
 ALPHA = 0.05  # significance level of the paired t tests of replicated studies (two-sided)
 
@@ -151,6 +156,16 @@ def section_head(name, title, param, param_text, unit, runs_text, laps):
             f"![{name}](../results/beyond/figures/{name}.png)", ""]
 
 
+def paired_outcome(a, b):
+    """The paired t test of a − b over the replicates (stats.paired_t) as (outcome, n, mean
+    difference, its 95 % CI half-width, p as text); outcome "lower", "same" (not significant at
+    ALPHA) or "higher"."""
+    n, diff, half, p = stats.paired_t(a, b)
+    outcome = "same" if not (p < ALPHA) else "lower" if diff < 0 else "higher"
+    p_text = "p < 1e-15" if p < 1e-15 else f"p = {p:.2g}"  # 1 − CDF underflows below
+    return outcome, n, diff, half, p_text
+
+
 def replicated_section(name, title, param_text, unit, keys, rows):
     """A study with replicates: mean ± CI tables and paired t tests over the replicates."""
     param = keys[0]
@@ -183,23 +198,17 @@ def replicated_section(name, title, param_text, unit, keys, rows):
     table("RMS torque ‖τ‖ in the last lap (both joints; commanded), N·m", tau_rms)
 
     def compare(a, b):
-        lower = same = higher = 0
+        counts = {"lower": 0, "same": 0, "higher": 0}
         worst = ""
         for x in values:
             ea, eb = ok_values(by.get((a, x), {}), error), ok_values(by.get((b, x), {}), error)
-            n, diff, half, p = stats.paired_t(ea, eb)
-            if not (p < ALPHA):
-                same += 1
-            elif diff < 0:
-                lower += 1
-            else:
-                higher += 1
+            outcome, n, diff, half, p_text = paired_outcome(ea, eb)
+            counts[outcome] += 1
             if x == values[-1]:
-                p_text = "p < 1e-15" if p < 1e-15 else f"p = {p:.2g}"  # 1 − CDF underflows below
                 worst = (f"; at {x} {unit}: {fmt(diff, 1e3)} ± {fmt(half, 1e3, 2)} mm ({p_text}, {n} pairs)"
                          if n >= 2 else f"; at {x} {unit}: {n} pairs with both ok")
-        return (f"- {a} against {b}: significantly lower error at {lower} of {len(values)} values, no significant "
-                f"difference at {same}, significantly higher at {higher}{worst}.")
+        return (f"- {a} against {b}: significantly lower error at {counts['lower']} of {len(values)} values, no significant "
+                f"difference at {counts['same']}, significantly higher at {counts['higher']}{worst}.")
 
     out.append(f"Comparisons (paired t test over the {len(reps)} replicates of the difference in max position "
                f"error, two-sided, {ALPHA:g} level, at each {param_text}; a pair with a diverged run is left out; "
@@ -464,6 +473,68 @@ def other_arms_section(results):
     return out
 
 
+# (h): ILC against method 3 (configs/beyond/h_ilc.yaml): the payload is picked up at CHANGE_LAP
+ILC_STUDY = "h_ilc"
+CHANGE_LAP = 26
+
+
+def ilc_variant(row):
+    return "ILC (computed-torque feedback)" if row.get("controller.type") == "ilc" else "method 3"
+
+
+def ilc_section(results):
+    """(h): max position error at laps 1, 25, 26 and 50 per controller and payload, mean ± CI over
+    the replicates, and paired t tests of ILC against method 3 at the same replicate."""
+    path, keys, rows = read_sweep(results, ILC_STUDY)
+    masses = list(dict.fromkeys(r["plant.payload_schedule.mass"] for r in rows))
+    variants = list(dict.fromkeys(ilc_variant(r) for r in rows))
+    reps = list(dict.fromkeys(r["replicate"] for r in rows))
+    errors = {}  # (variant, mass) -> {replicate: [max_pos_err_m per lap]}
+    for r in rows:
+        laps = laps_of(results, ILC_STUDY, r["run_dir"])
+        errors.setdefault((ilc_variant(r), r["plant.payload_schedule.mass"]), {})[r["replicate"]] = [
+            num(lap["max_pos_err_m"]) for lap in laps]
+    last = int(rows[0]["iteration"])  # laps per run (50 in the stored study)
+    shown = sorted({lap for lap in (1, CHANGE_LAP - 1, CHANGE_LAP, last) if lap <= last})
+
+    def at(v, x, lap):
+        group = errors.get((v, x), {})
+        return [e[lap - 1] if len(e) >= lap else math.nan for e in (group[k] for k in reps if k in group)]
+
+    out = [f"## (h) Iterative learning control against method 3, a payload from lap {CHANGE_LAP}, sensor noise", "",
+           f"`configs/beyond/{ILC_STUDY}.yaml` — swept: `plant.payload_schedule.mass` (the payload the models do not know, "
+           f"carried from lap {CHANGE_LAP} on, kg) × controller; {len(rows)} runs ({len(masses) * len(variants)} settings × "
+           f"{len(reps)} replicates of the sensor noise, the same for both controllers) of {last} laps. Both start from the "
+           "nominal model at gain 0.5; ILC (docs/ilc.md) is computed torque with the nominal model plus the learned "
+           "feed-forward, so its lap 1 is computed torque alone. Numbers from each run's iterations.csv "
+           f"(`results/beyond/{ILC_STUDY}/`).", "",
+           f"![{ILC_STUDY}](../results/beyond/figures/{ILC_STUDY}.png)", "",
+           f"![{ILC_STUDY}_laps](../results/beyond/figures/{ILC_STUDY}_laps.png)", ""]
+    for lap in shown:
+        def text(v, x, lap=lap):
+            mean, half = stats.mean_ci(at(v, x, lap))
+            return f"{fmt(mean, 1e3)} ± {fmt(half, 1e3, 2)}"
+        when = {1: "lap 1", CHANGE_LAP - 1: f"lap {lap}, the last before the payload",
+                CHANGE_LAP: f"lap {lap}, the first with the payload"}.get(lap, f"lap {lap}, the last")
+        out.extend(variant_table(f"Max end-effector position error in {when}, mm, mean ± 95 % CI half-width over the "
+                                 "replicates (Student t)", "payload from lap 26", "kg", masses, variants, text))
+    out.append(f"Comparisons (paired t test over the {len(reps)} replicates of the difference ILC − method 3 in max "
+               f"position error, two-sided, {ALPHA:g} level; the difference with its 95 % CI):")
+    out.append("")
+    a, b = "ILC (computed-torque feedback)", "method 3"
+    for lap in [lap for lap in shown if lap >= CHANGE_LAP - 1]:
+        parts = []
+        counts = {"lower": 0, "same": 0, "higher": 0}
+        for x in masses:
+            outcome, n, diff, half, p_text = paired_outcome(at(a, x, lap), at(b, x, lap))
+            counts[outcome] += 1
+            parts.append(f"{x} kg: {fmt(diff, 1e3)} ± {fmt(half, 1e3, 2)} mm ({p_text})")
+        out.append(f"- lap {lap}: ILC significantly lower at {counts['lower']} of {len(masses)} payloads, no significant "
+                   f"difference at {counts['same']}, significantly higher at {counts['higher']}; " + "; ".join(parts) + ".")
+    out.append("")
+    return out
+
+
 def report(results):
     lines = ["# Beyond the thesis", "",
              "<!-- Generated by scripts/beyond_report.py from results/beyond/ (scripts/beyond); "
@@ -485,6 +556,11 @@ def report(results):
         lines += study_section(results, name, title, param_text, unit)
     lines += generalization_section(results)
     lines += other_arms_section(results)
+    lines += ilc_section(results)
+    for name, title, param_text, unit in LATE_STUDIES:
+        if not os.path.isfile(os.path.join(results, name, "sweep.csv")):
+            raise SystemExit(f"beyond_report: {results}/{name}/sweep.csv is missing (run scripts/beyond)")
+        lines += study_section(results, name, title, param_text, unit)
     discussion = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "docs", "beyond-discussion.md")
     if os.path.isfile(discussion):
         with open(discussion) as f:
