@@ -7,11 +7,14 @@
 #include "fdcmac/model/rigid_body_chain.hpp"
 
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 
 #include "robot_files.hpp"
@@ -35,13 +38,26 @@ namespace {
 struct RobotCase {
   const char* file;
   Vector3d gravity;
+  const char* tip;  // "": the default
 };
 
+// Every shipped description (configs/robots).
 const RobotCase kRobots[] = {
-    {"two_link.urdf", Vector3d(0.0, -9.81, 0.0)},
-    {"three_link_planar.urdf", Vector3d(0.0, -9.81, 0.0)},
-    {"ur5.urdf", Vector3d(0.0, 0.0, -9.81)},
+    {"two_link.urdf", Vector3d(0.0, -9.81, 0.0), ""},
+    {"three_link_planar.urdf", Vector3d(0.0, -9.81, 0.0), ""},
+    {"three_link_gripper.urdf", Vector3d(0.0, 0.0, -9.81), "hand"},
+    {"ur5.urdf", Vector3d(0.0, 0.0, -9.81), ""},
+    {"ur5_ros_industrial.urdf", Vector3d(0.0, 0.0, -9.81), ""},
+    {"kinova_gen3_6dof.urdf", Vector3d(0.0, 0.0, -9.81), ""},
+    {"kinova_gen3_7dof.urdf", Vector3d(0.0, 0.0, -9.81), ""},
+    {"franka_panda.urdf", Vector3d(0.0, 0.0, -9.81), "panda_link8"},
 };
+
+std::unique_ptr<UrdfArm> load(const RobotCase& c, const Vector3d& gravity) {
+  UrdfArm::Selection selection;
+  selection.tip = c.tip;
+  return UrdfArm::from_file(robot(c.file), gravity, selection);
+}
 
 double relative(const MatX& a, const MatX& b) { return (a - b).norm() / std::max(1.0, b.norm()); }
 
@@ -61,7 +77,10 @@ void check_against_kdl(const UrdfArm& arm, unsigned seed) {
     }
     const MatX m_kdl = arm.mass_matrix_kdl(q);
     const VecX b_kdl = arm.bias_kdl(q, dq);
-    CHECK(relative(arm.mass_matrix(q), m_kdl) < 1e-12);
+    const MatX m = arm.mass_matrix(q);
+    CHECK(relative(m, m_kdl) < 1e-12);
+    CHECK(m == m.transpose());
+    CHECK(Eigen::SelfAdjointEigenSolver<MatX>(m).eigenvalues().minCoeff() > 0.0);
     CHECK(relative_to(arm.bias(q, dq), b_kdl, 1.0) < 1e-12);
     // The brief's check: q̈ = M⁻¹(τ − V − G) with M, V + G from KDL.
     const VecX ddq_kdl = m_kdl.llt().solve(tau - b_kdl);
@@ -78,11 +97,11 @@ TEST_CASE("RigidBodyChain M, V + G, q̈ and tool position agree with KDL on ever
   unsigned seed = 11;
   for (const RobotCase& c : kRobots) {
     INFO(c.file);
-    const auto arm = UrdfArm::from_file(robot(c.file), c.gravity);
+    const auto arm = load(c, c.gravity);
     check_against_kdl(*arm, seed++);
     const auto loaded = arm->with_payload(1.5);
     check_against_kdl(dynamic_cast<const UrdfArm&>(*loaded), seed++);
-    const auto no_gravity = UrdfArm::from_file(robot(c.file), Vector3d::Zero());
+    const auto no_gravity = load(c, Vector3d::Zero());
     check_against_kdl(*no_gravity, seed++);
   }
 }
@@ -181,4 +200,54 @@ TEST_CASE("PlantN step_in_place equals rk4_step's arithmetic through step", "[ri
   plant.step_in_place(y, dt, tau);
   CHECK((y - expected).norm() <= 1e-15 * expected.norm());
   CHECK(plant.step(x, dt, tau) == y);
+}
+
+TEST_CASE("RigidBodyChain reuses a placement only for the same q", "[rigid_body_chain]") {
+  // Calls at q1, q2, q1 (and a NaN q between) give what a fresh arm gives at each q: the kept
+  // placement never leaks into a call at another q.
+  const auto arm = UrdfArm::from_file(robot("ur5.urdf"), Vector3d(0.0, 0.0, -9.81));
+  const auto fresh = [] { return UrdfArm::from_file(robot("ur5.urdf"), Vector3d(0.0, 0.0, -9.81)); };
+  const VecX q1 = VecX::LinSpaced(6, 0.3, -0.9), q2 = VecX::LinSpaced(6, -1.2, 0.4), dq = VecX::LinSpaced(6, -1.0, 0.5);
+  const VecX nan = VecX::Constant(6, std::numeric_limits<double>::quiet_NaN());
+  const VecX tau = VecX::LinSpaced(6, 3.0, -1.0);
+  for (const VecX* q : {&q1, &q2, &nan, &q1, &q1, &q2}) {
+    MatX m(6, 6), m_fresh(6, 6);
+    VecX b(6), b_fresh(6), a(6), a_fresh(6);
+    arm->mass_matrix_into(*q, m);
+    arm->bias_into(*q, dq, b);
+    arm->forward_dynamics_into(*q, dq, tau, a);
+    fresh()->mass_matrix_into(*q, m_fresh);
+    fresh()->bias_into(*q, dq, b_fresh);
+    fresh()->forward_dynamics_into(*q, dq, tau, a_fresh);
+    if (q == &nan) {
+      CHECK(m.hasNaN());
+      CHECK(b.hasNaN());
+      continue;
+    }
+    CHECK(m == m_fresh);
+    CHECK(b == b_fresh);
+    CHECK(a == a_fresh);
+    CHECK(arm->tool_position(*q) == fresh()->tool_position(*q));
+  }
+}
+
+TEST_CASE("RigidBodyChain q̈ of two_link.urdf is the closed form's", "[rigid_body_chain]") {
+  // M⁻¹ (τ − V − G) with the closed-form M, V, G (arm.hpp), with and without gravity and payload.
+  for (const double g : {0.0, 9.81}) {
+    for (const double payload : {0.0, 1.3}) {
+      const auto urdf = UrdfArm::from_file(robot("two_link.urdf"), Vector3d(0.0, -g, 0.0))->with_payload(payload);
+      const auto closed = fdcmac::TwoLinkDynamics(fdcmac::ArmParams{0.6, 0.6, 1.0, 1.0, g}).with_payload(payload);
+      std::mt19937 gen(5);
+      std::uniform_real_distribution<double> angle(-3.1, 3.1), rate(-3.0, 3.0);
+      for (int s = 0; s < 20; ++s) {
+        VecX q(2), dq(2), tau(2), ddq(2);
+        q << angle(gen), angle(gen);
+        dq << rate(gen), rate(gen);
+        tau << 4.0 * rate(gen), 4.0 * rate(gen);
+        urdf->forward_dynamics_into(q, dq, tau, ddq);
+        const VecX expected = closed->mass_matrix(q).llt().solve(tau - closed->bias(q, dq));
+        CHECK(relative_to(ddq, expected, 1.0) < 1e-12);
+      }
+    }
+  }
 }

@@ -3,7 +3,9 @@
 // two-link closed form (arm.hpp's M, F, G, whose F is the Christoffel form), against KDL's own
 // M, V, G on the three-link arm and the UR5, against a Christoffel C built from finite
 // differences of M, and Ṁ − 2C skew-symmetric.
+#include <algorithm>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -168,4 +170,44 @@ TEST_CASE("the regressor's parameters are the segments' inertias about their ori
   diff(20) = 0.0;
   CHECK(diff.cwiseAbs().maxCoeff() < 1e-14);
   CHECK_THROWS_AS(y(VecX::Zero(3), VecX::Zero(2), VecX::Zero(2), VecX::Zero(2)), std::invalid_argument);
+}
+
+TEST_CASE("the regressor's recursion equals KDL column by column on every shipped robot", "[urdf_regressor]") {
+  // regressor() (the Newton–Euler recursion in the inertial parameters) against
+  // regressor_kdl() (column k: KDL's RNE on the chain whose only inertia is the unit parameter
+  // e_k, C by polarisation): every entry of Y, with and without gravity and payload, at states
+  // with q̇ ≠ v (the Coriolis form's two arguments apart) and with v = q̇.
+  struct Case {
+    const char* file;
+    Eigen::Vector3d g;
+    const char* tip;  // "": the default
+  };
+  const Case arms[] = {{"two_link.urdf", {0.0, -9.81, 0.0}, ""},        {"three_link_planar.urdf", {0.0, -9.81, 0.0}, ""},
+                       {"three_link_gripper.urdf", {0.0, 0.0, -9.81}, "hand"}, {"ur5.urdf", {0.0, 0.0, -9.81}, ""},
+                       {"ur5_ros_industrial.urdf", {0.0, 0.0, -9.81}, ""},  {"kinova_gen3_6dof.urdf", {0.0, 0.0, -9.81}, ""},
+                       {"kinova_gen3_7dof.urdf", {0.0, 0.0, -9.81}, ""},    {"franka_panda.urdf", {0.0, 0.0, -9.81}, "panda_link8"}};
+  for (const auto& [file, g, tip] : arms) {
+    UrdfArm::Selection selection;
+    selection.tip = tip;
+    for (const bool gravity : {false, true}) {
+      for (const double payload : {0.0, 1.5}) {
+        CAPTURE(file, gravity, payload);
+        const auto arm = UrdfArm::from_file(robot(file), gravity ? g : Eigen::Vector3d::Zero(), selection)->with_payload(payload);
+        const auto& urdf = dynamic_cast<const UrdfArm&>(*arm);
+        const UrdfArm::Regressor fast = urdf.regressor(), kdl = urdf.regressor_kdl();
+        REQUIRE(fast.parameters() == kdl.parameters());
+        CHECK(fast.parameters_of_arm() == kdl.parameters_of_arm());
+        CHECK(fast.parameter_names() == kdl.parameter_names());
+        for (const RegressorState& x : regressor_states(urdf.joints(), 4, 41)) {
+          CAPTURE(x.q.transpose(), x.dq.transpose(), x.v.transpose(), x.a.transpose());
+          const MatX expected = kdl(x.q, x.dq, x.v, x.a);
+          // Entries of Y are up to ~1e2 (N·m per kg of a far segment at 3 rad/s²); rounding of
+          // two different orders of summation, ~1e-15 of the largest.
+          const double scale = std::max(1.0, expected.cwiseAbs().maxCoeff());
+          CHECK((fast(x.q, x.dq, x.v, x.a) - expected).cwiseAbs().maxCoeff() < 1e-13 * scale);
+          CHECK((fast(x.q, x.dq, x.dq, x.a) - kdl(x.q, x.dq, x.dq, x.a)).cwiseAbs().maxCoeff() < 1e-13 * scale);
+        }
+      }
+    }
+  }
 }

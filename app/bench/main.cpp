@@ -3,12 +3,14 @@
 //   fdcmac-bench run [CONFIG…]         whole experiments, ns per control step (bench_run.cpp)
 //   fdcmac-bench sweep [-j 1 2] …      sweep throughput through the batch runner (bench_sweep.cpp)
 //   fdcmac-bench cmac-n [--joints 3 6]  the n-joint forward CMAC's control step (bench_forward_cmac_n.cpp)
+//   fdcmac-bench n-step [CONFIG…]       n-joint experiments, ns per control step (bench_n_step.cpp)
 // A new case is one bench_<name>.{hpp,cpp} pair plus its two lines below.
 // Exit codes: 0 success, 2 bad command line (CLI11's own message is printed).
 #include <CLI/CLI.hpp>
 
 #include "bench_cmac.hpp"
 #include "bench_forward_cmac_n.hpp"
+#include "bench_n_step.hpp"
 #include "bench_run.hpp"
 #include "bench_sweep.hpp"
 
@@ -25,6 +27,8 @@ int main(int argc, char** argv) {
   add_sweep_bench(app, sweep);
   ForwardCmacNBenchOptions cmac_n;
   add_forward_cmac_n_bench(app, cmac_n);
+  NStepBenchOptions n_step;
+  add_n_step_bench(app, n_step);
 
   try {
     app.parse(argc, argv);
@@ -41,5 +45,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("run")) return run_run_bench(run);
   if (app.got_subcommand("sweep")) return run_sweep_bench(sweep);
   if (app.got_subcommand("cmac-n")) return run_forward_cmac_n_bench(cmac_n);
+  if (app.got_subcommand("n-step")) return run_n_step_bench(n_step);
   return 2;
 }

@@ -1,44 +1,151 @@
 // RigidBodyChain (lib/fdcmac/model/rigid_body_chain.hpp): RNE, composite rigid bodies, Cholesky.
+// The recursions run on plain 3-vectors and row-major 3×3 matrices of doubles (V3, M3 below):
+// GCC keeps them in registers as scalars, where Eigen's fixed-size 3-vectors were packed and
+// unpacked into SSE2 pairs (twice the instructions per UR5 q̈, callgrind).
 #include "fdcmac/model/rigid_body_chain.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
 #include <fmt/format.h>
 
 namespace fdcmac {
+namespace rigid_body_chain_detail {
+
+struct V3 {
+  double x, y, z;
+};
+inline V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline V3 operator*(double s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
+inline V3& operator+=(V3& a, const V3& b) { return a = a + b; }
+inline double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline V3 cross(const V3& a, const V3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+
+// Row-major: m[3 r + c].
+struct M3 {
+  double m[9];
+};
+inline V3 operator*(const M3& r, const V3& a) {
+  return {r.m[0] * a.x + r.m[1] * a.y + r.m[2] * a.z, r.m[3] * a.x + r.m[4] * a.y + r.m[5] * a.z,
+          r.m[6] * a.x + r.m[7] * a.y + r.m[8] * a.z};
+}
+inline M3 operator*(const M3& a, const M3& b) {
+  M3 r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r.m[3 * i + j] = a.m[3 * i] * b.m[j] + a.m[3 * i + 1] * b.m[3 + j] + a.m[3 * i + 2] * b.m[6 + j];
+  }
+  return r;
+}
+// Rᵀ a.
+inline V3 transpose_times(const M3& r, const V3& a) {
+  return {r.m[0] * a.x + r.m[3] * a.y + r.m[6] * a.z, r.m[1] * a.x + r.m[4] * a.y + r.m[7] * a.z,
+          r.m[2] * a.x + r.m[5] * a.y + r.m[8] * a.z};
+}
+
+inline V3 v3(const Eigen::Vector3d& a) { return {a(0), a(1), a(2)}; }
+inline M3 m3(const Eigen::Matrix3d& a) {
+  M3 r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r.m[3 * i + j] = a(i, j);
+  }
+  return r;
+}
+
+// A body's inertia about its frame origin: m, h = m c, and the symmetric I_o as its six entries
+// xx, xy, xz, yy, yz, zz.
+struct Inertia {
+  double m;
+  V3 h;
+  double xx, xy, xz, yy, yz, zz;
+};
+inline V3 rotational_times(const Inertia& b, const V3& a) {
+  return {b.xx * a.x + b.xy * a.y + b.xz * a.z, b.xy * a.x + b.yy * a.y + b.yz * a.z, b.xz * a.x + b.yz * a.y + b.zz * a.z};
+}
+
+// The chain's constants per body, and its workspaces.
+struct Body {
+  M3 R0, turn_s, turn_c;  // R0, R0 [a]×, R0 [a]×²
+  V3 p0, axis;
+  bool prismatic;
+  Inertia inertia;
+};
+
+}  // namespace rigid_body_chain_detail
+
 namespace {
 
-using Eigen::Matrix3d;
-using Eigen::Vector3d;
+using namespace rigid_body_chain_detail;
 
-Matrix3d skew(const Vector3d& a) {
-  Matrix3d s;
+Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
+  Eigen::Matrix3d s;
   s << 0.0, -a(2), a(1), a(2), 0.0, -a(0), -a(1), a(0), 0.0;
   return s;
 }
 
-// Rot(a, θ) = cθ I + sθ [a]× + (1 − cθ) a aᵀ (Rodrigues), a a unit vector.
-Matrix3d axis_rotation(const Vector3d& a, double theta) {
-  const double c = std::cos(theta), s = std::sin(theta);
-  Matrix3d r = ((1.0 - c) * a) * a.transpose();
-  r.diagonal().array() += c;
-  r += s * skew(a);
-  return r;
+// B (in a child frame placed in its parent by R, r) expressed in the parent frame, with y = R h:
+//   h' = y + m r,  I' = R I Rᵀ − m [r]×² − [r]×[y]× − [y]×[r]×   (c' = r + R c)
+//                     = R I Rᵀ + (m |r|² + 2 r·y) 1 − z rᵀ − r zᵀ,  z = y + m r / 2
+// ([a]×[b]× = b aᵀ − (a·b) 1).
+void add_transformed(const Inertia& b, const M3& R, const V3& r, Inertia& into) {
+  const V3 y = R * b.h;
+  const V3 z = y + (0.5 * b.m) * r;
+  into.m += b.m;
+  into.h += y + b.m * r;
+  // R I Rᵀ: the rows of R I (each I times a row of R, I symmetric), then their dots with R's rows.
+  const V3 r0{R.m[0], R.m[1], R.m[2]}, r1{R.m[3], R.m[4], R.m[5]}, r2{R.m[6], R.m[7], R.m[8]};
+  const V3 a0 = rotational_times(b, r0), a1 = rotational_times(b, r1), a2 = rotational_times(b, r2);
+  const double d = b.m * dot(r, r) + 2.0 * dot(r, y);
+  into.xx += dot(a0, r0) + d - 2.0 * z.x * r.x;
+  into.yy += dot(a1, r1) + d - 2.0 * z.y * r.y;
+  into.zz += dot(a2, r2) + d - 2.0 * z.z * r.z;
+  into.xy += dot(a0, r1) - z.x * r.y - r.x * z.y;
+  into.xz += dot(a0, r2) - z.x * r.z - r.x * z.z;
+  into.yz += dot(a1, r2) - z.y * r.z - r.y * z.z;
 }
 
-// B (in a child frame placed in its parent by R, r) expressed in the parent frame:
-//   h' = R h + m r,  I' = R I Rᵀ − m [r]×² − [r]×[R h]× − [R h]×[r]×   (c' = r + R c).
-void add_transformed(const BodyInertia& b, const Matrix3d& R, const Vector3d& r, BodyInertia& into) {
-  const Vector3d rh = R * b.h;
-  const Matrix3d sr = skew(r), srh = skew(rh);
-  into.m += b.m;
-  into.h += rh + b.m * r;
-  into.I += R * b.I * R.transpose() - b.m * (sr * sr) - sr * srh - srh * sr;
+// In place: the lower triangle of the symmetric positive definite `a` (n×n, column-major, the
+// strict upper triangle not read) becomes L with a = L Lᵀ (Cholesky–Banachiewicz); then
+// x ← L⁻ᵀ L⁻¹ x. A matrix that is not positive definite gives NaN (the square root of a
+// negative pivot), which the simulator's divergence check reports.
+void cholesky_solve_in_place(Eigen::MatrixXd& a, Eigen::Ref<Eigen::VectorXd> x) {
+  const Eigen::Index n = a.rows();
+  double* const m = a.data();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double d = m[j * n + j];
+    for (Eigen::Index k = 0; k < j; ++k) d -= m[k * n + j] * m[k * n + j];
+    const double ljj = std::sqrt(d);
+    m[j * n + j] = ljj;
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      double s = m[j * n + i];
+      for (Eigen::Index k = 0; k < j; ++k) s -= m[k * n + i] * m[k * n + j];
+      m[j * n + i] = s / ljj;
+    }
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {  // L y = x
+    double s = x(i);
+    for (Eigen::Index k = 0; k < i; ++k) s -= m[k * n + i] * x(k);
+    x(i) = s / m[i * n + i];
+  }
+  for (Eigen::Index i = n; i-- > 0;) {  // Lᵀ x = y
+    double s = x(i);
+    for (Eigen::Index k = i + 1; k < n; ++k) s -= m[i * n + k] * x(k);
+    x(i) = s / m[i * n + i];
+  }
 }
 
 }  // namespace
+
+struct RigidBodyChain::Work {
+  std::vector<Body> bodies;
+  V3 gravity;
+  // Per body: its placement R_i, p_i (place()), the RNE's force n_i, f_i, the composite inertia.
+  std::vector<M3> R;
+  std::vector<V3> p, n, f;
+  std::vector<Inertia> composite;
+};
 
 RigidBodyChain::RigidBodyChain(std::vector<ChainBody> bodies, const Eigen::Isometry3d& tool, const Eigen::Vector3d& gravity)
     : bodies_(std::move(bodies)), tool_(tool), gravity_(gravity) {
@@ -49,30 +156,62 @@ RigidBodyChain::RigidBodyChain(std::vector<ChainBody> bodies, const Eigen::Isome
     }
   }
   const std::size_t n = bodies_.size();
-  R_.resize(n);
-  p_.resize(n);
-  w_.resize(n);
-  v_.resize(n);
-  dw_.resize(n);
-  dv_.resize(n);
-  n_.resize(n);
-  f_.resize(n);
-  composite_.resize(n);
+  work_ = std::make_shared<Work>();
+  Work& w = *work_;
+  w.gravity = v3(gravity);
+  for (const ChainBody& b : bodies_) {
+    // Rot(a, θ) = 1 + sθ [a]× + (1 − cθ) [a]×² (Rodrigues, a a unit vector), so
+    // R0 Rot(a, θ) = R0 + sθ R0 [a]× + (1 − cθ) R0 [a]×².
+    const Eigen::Matrix3d s = skew(b.axis);
+    const Eigen::Matrix3d ts = b.R0 * s;
+    const BodyInertia& i = b.inertia;
+    w.bodies.push_back(Body{m3(b.R0), m3(ts), m3(ts * s), v3(b.p0), v3(b.axis), b.prismatic,
+                            Inertia{i.m, v3(i.h), i.I(0, 0), i.I(0, 1), i.I(0, 2), i.I(1, 1), i.I(1, 2), i.I(2, 2)}});
+  }
+  w.R.resize(n);
+  w.p.resize(n);
+  w.n.resize(n);
+  w.f.resize(n);
+  w.composite.resize(n);
+  placed_q_ = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(n), std::numeric_limits<double>::quiet_NaN());
   m_.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   rhs_.resize(static_cast<Eigen::Index>(n));
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(static_cast<Eigen::Index>(n));
 }
 
+RigidBodyChain::RigidBodyChain(const RigidBodyChain& other)
+    : bodies_(other.bodies_),
+      tool_(other.tool_),
+      gravity_(other.gravity_),
+      work_(std::make_shared<Work>(*other.work_)),
+      placed_q_(other.placed_q_),
+      m_(other.m_),
+      rhs_(other.rhs_) {}
+
+RigidBodyChain& RigidBodyChain::operator=(const RigidBodyChain& other) {
+  if (this != &other) *this = RigidBodyChain(other);
+  return *this;
+}
+
+RigidBodyChain::RigidBodyChain(RigidBodyChain&&) noexcept = default;
+RigidBodyChain& RigidBodyChain::operator=(RigidBodyChain&&) noexcept = default;
+RigidBodyChain::~RigidBodyChain() = default;
+
 void RigidBodyChain::place(const Eigen::Ref<const Eigen::VectorXd>& q) const {
-  for (std::size_t i = 0; i < bodies_.size(); ++i) {
-    const ChainBody& b = bodies_[i];
+  // The placement of the last q is kept: the controller's M and V + G at one q place once. NaN
+  // never compares equal, so a q with a NaN is placed (to NaN) every time.
+  if ((q.array() == placed_q_.array()).all()) return;
+  placed_q_ = q;
+  Work& w = *work_;
+  for (std::size_t i = 0; i < w.bodies.size(); ++i) {
+    const Body& b = w.bodies[i];
     const double qi = q(static_cast<Eigen::Index>(i));
     if (b.prismatic) {
-      R_[i] = b.R0;
-      p_[i] = b.p0 + b.R0 * (b.axis * qi);
+      w.R[i] = b.R0;
+      w.p[i] = b.p0 + b.R0 * (qi * b.axis);
     } else {
-      R_[i] = b.R0 * axis_rotation(b.axis, qi);
-      p_[i] = b.p0;
+      const double c = std::cos(qi), s = std::sin(qi), oc = 1.0 - c;
+      for (int k = 0; k < 9; ++k) w.R[i].m[k] = b.R0.m[k] + s * b.turn_s.m[k] + oc * b.turn_c.m[k];
+      w.p[i] = b.p0;
     }
   }
 }
@@ -84,41 +223,42 @@ void RigidBodyChain::bias(const Eigen::Ref<const Eigen::VectorXd>& q, const Eige
 }
 
 void RigidBodyChain::placed_bias(const Eigen::Ref<const Eigen::VectorXd>& dq, Eigen::Ref<Eigen::VectorXd> out) const {
-  const std::size_t n = bodies_.size();
+  Work& wk = *work_;
+  const std::size_t nb = wk.bodies.size();
   // Base: at rest, spatial acceleration [0; −g] (gravity as an upward acceleration of the base).
-  Vector3d w = Vector3d::Zero(), v = Vector3d::Zero(), dw = Vector3d::Zero(), dv = -gravity_;
-  for (std::size_t i = 0; i < n; ++i) {
-    const ChainBody& b = bodies_[i];
-    const Matrix3d Et = R_[i].transpose();  // parent → body coordinates
-    const Vector3d& r = p_[i];
-    const Vector3d u = b.axis * dq(static_cast<Eigen::Index>(i));
-    Vector3d wi = Et * w, vi = Et * (v + w.cross(r));
-    Vector3d dwi = Et * dw, dvi = Et * (dv + dw.cross(r));
+  V3 w{0.0, 0.0, 0.0}, v{0.0, 0.0, 0.0}, dw{0.0, 0.0, 0.0}, dv = -1.0 * wk.gravity;
+  for (std::size_t i = 0; i < nb; ++i) {
+    const Body& b = wk.bodies[i];
+    const M3& R = wk.R[i];  // body → parent; Rᵀ: parent → body coordinates
+    const V3& r = wk.p[i];
+    const V3 u = dq(static_cast<Eigen::Index>(i)) * b.axis;
+    V3 wi = transpose_times(R, w), vi = transpose_times(R, v + cross(w, r));
+    V3 dwi = transpose_times(R, dw), dvi = transpose_times(R, dv + cross(dw, r));
     if (b.prismatic) {
       vi += u;
-      dvi += wi.cross(u);  // V ×m [0; u] = [0; ω × u]
+      dvi += cross(wi, u);  // V ×m [0; u] = [0; ω × u]
     } else {
       wi += u;
-      dwi += wi.cross(u);  // V ×m [u; 0] = [ω × u; v × u]
-      dvi += vi.cross(u);
+      dwi += cross(wi, u);  // V ×m [u; 0] = [ω × u; v × u]
+      dvi += cross(vi, u);
     }
     // F = I A + V ×f (I V), I·[ω; v] = [I_o ω + h × v; m v − h × ω], V ×f [n; f] = [ω × n + v × f; ω × f].
-    const BodyInertia& I = b.inertia;
-    const Vector3d iw = I.I * wi + I.h.cross(vi), iv = I.m * vi - I.h.cross(wi);
-    n_[i] = I.I * dwi + I.h.cross(dvi) + wi.cross(iw) + vi.cross(iv);
-    f_[i] = I.m * dvi - I.h.cross(dwi) + wi.cross(iv);
+    const Inertia& I = b.inertia;
+    const V3 iw = rotational_times(I, wi) + cross(I.h, vi), iv = I.m * vi - cross(I.h, wi);
+    wk.n[i] = rotational_times(I, dwi) + cross(I.h, dvi) + cross(wi, iw) + cross(vi, iv);
+    wk.f[i] = I.m * dvi - cross(I.h, dwi) + cross(wi, iv);
     w = wi;
     v = vi;
     dw = dwi;
     dv = dvi;
   }
-  for (std::size_t i = n; i-- > 0;) {
-    const ChainBody& b = bodies_[i];
-    out(static_cast<Eigen::Index>(i)) = b.prismatic ? b.axis.dot(f_[i]) : b.axis.dot(n_[i]);
+  for (std::size_t i = nb; i-- > 0;) {
+    const Body& b = wk.bodies[i];
+    out(static_cast<Eigen::Index>(i)) = b.prismatic ? dot(b.axis, wk.f[i]) : dot(b.axis, wk.n[i]);
     if (i > 0) {  // F_{i−1} += X_iᵀ F_i: f' = R f, n' = R n + p × f'
-      const Vector3d fp = R_[i] * f_[i];
-      f_[i - 1] += fp;
-      n_[i - 1] += R_[i] * n_[i] + p_[i].cross(fp);
+      const V3 fp = wk.R[i] * wk.f[i];
+      wk.f[i - 1] += fp;
+      wk.n[i - 1] += wk.R[i] * wk.n[i] + cross(wk.p[i], fp);
     }
   }
 }
@@ -129,25 +269,26 @@ void RigidBodyChain::mass_matrix(const Eigen::Ref<const Eigen::VectorXd>& q, Eig
 }
 
 void RigidBodyChain::placed_mass_matrix(Eigen::Ref<Eigen::MatrixXd> m) const {
-  const std::size_t n = bodies_.size();
-  for (std::size_t i = n; i-- > 0;) {
-    composite_[i] = bodies_[i].inertia;
-    if (i + 1 < n) add_transformed(composite_[i + 1], R_[i + 1], p_[i + 1], composite_[i]);
+  Work& wk = *work_;
+  const std::size_t nb = wk.bodies.size();
+  for (std::size_t i = nb; i-- > 0;) {
+    wk.composite[i] = wk.bodies[i].inertia;
+    if (i + 1 < nb) add_transformed(wk.composite[i + 1], wk.R[i + 1], wk.p[i + 1], wk.composite[i]);
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    const ChainBody& b = bodies_[i];
-    const BodyInertia& c = composite_[i];
+  for (std::size_t i = 0; i < nb; ++i) {
+    const Body& b = wk.bodies[i];
+    const Inertia& c = wk.composite[i];
     // F = Ic S: revolute S = [a; 0] → [I a; −h × a]; prismatic S = [0; a] → [h × a; m a].
-    Vector3d fn = b.prismatic ? Vector3d(c.h.cross(b.axis)) : Vector3d(c.I * b.axis);
-    Vector3d ff = b.prismatic ? Vector3d(c.m * b.axis) : Vector3d(-c.h.cross(b.axis));
+    V3 fn = b.prismatic ? cross(c.h, b.axis) : rotational_times(c, b.axis);
+    V3 ff = b.prismatic ? c.m * b.axis : -1.0 * cross(c.h, b.axis);
     const auto col = static_cast<Eigen::Index>(i);
-    m(col, col) = b.prismatic ? b.axis.dot(ff) : b.axis.dot(fn);
+    m(col, col) = b.prismatic ? dot(b.axis, ff) : dot(b.axis, fn);
     for (std::size_t j = i; j > 0; --j) {  // carry F to body j − 1: f' = R_j f, n' = R_j n + p_j × f'
-      ff = R_[j] * ff;
-      fn = R_[j] * fn + p_[j].cross(ff);
-      const ChainBody& bj = bodies_[j - 1];
+      ff = wk.R[j] * ff;
+      fn = wk.R[j] * fn + cross(wk.p[j], ff);
+      const Body& bj = wk.bodies[j - 1];
       const auto row = static_cast<Eigen::Index>(j - 1);
-      m(row, col) = m(col, row) = bj.prismatic ? bj.axis.dot(ff) : bj.axis.dot(fn);
+      m(row, col) = m(col, row) = bj.prismatic ? dot(bj.axis, ff) : dot(bj.axis, fn);
     }
   }
 }
@@ -158,19 +299,21 @@ void RigidBodyChain::forward_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q
   placed_mass_matrix(m_);
   placed_bias(dq, rhs_);
   ddq = tau - rhs_;
-  llt_.compute(m_);
-  llt_.solveInPlace(ddq);
+  cholesky_solve_in_place(m_, ddq);
 }
 
 Eigen::Vector3d RigidBodyChain::tool_position(const Eigen::Ref<const Eigen::VectorXd>& q) const {
   place(q);
-  Matrix3d R = Matrix3d::Identity();
-  Vector3d p = Vector3d::Zero();
-  for (std::size_t i = 0; i < bodies_.size(); ++i) {
-    p += R * p_[i];
-    R = R * R_[i];
+  const Work& wk = *work_;
+  // Outwards, as KDL's forward kinematics multiplies the frames: p ← p + R p_i, R ← R R_i.
+  M3 R{{1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}};
+  V3 p{0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < wk.bodies.size(); ++i) {
+    p += R * wk.p[i];
+    R = R * wk.R[i];
   }
-  return p + R * tool_.translation();
+  p += R * v3(tool_.translation());
+  return Eigen::Vector3d(p.x, p.y, p.z);
 }
 
 }  // namespace fdcmac

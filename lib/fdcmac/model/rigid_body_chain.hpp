@@ -16,13 +16,14 @@
 //     τ_i = S_iᵀ F_i,  F_{i−1} += X_iᵀ F_i                                 → V(q, q̇) + G(q)
 //   mass matrix (composite rigid bodies): Ic_i = I_i + X_{i+1}ᵀ Ic_{i+1} X_{i+1},
 //     M_ii = S_iᵀ Ic_i S_i,  M_ji = S_jᵀ (X_{j+1}ᵀ ⋯ X_iᵀ Ic_i S_i)  for j < i
-//   forward dynamics: q̈ = M⁻¹ (τ − V − G) by a Cholesky factorisation (M ≻ 0).
+//   forward dynamics: q̈ = M⁻¹ (τ − V − G) by a Cholesky factorisation (M ≻ 0), one per call.
+// The placement (R_i, p_i) of the last q is reused when the next call has the same q.
 // Not thread-safe: the calls share workspaces (each run owns its arm).
 #pragma once
 
+#include <memory>
 #include <vector>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -50,6 +51,11 @@ class RigidBodyChain {
   // `tool`: the tool frame in the last body's frame; `gravity`: m/s², base frame. Throws
   // std::invalid_argument without bodies or for an axis that is not a unit vector.
   RigidBodyChain(std::vector<ChainBody> bodies, const Eigen::Isometry3d& tool, const Eigen::Vector3d& gravity);
+  RigidBodyChain(const RigidBodyChain& other);  // its own workspaces
+  RigidBodyChain& operator=(const RigidBodyChain& other);
+  RigidBodyChain(RigidBodyChain&&) noexcept;
+  RigidBodyChain& operator=(RigidBodyChain&&) noexcept;
+  ~RigidBodyChain();
 
   int joints() const { return static_cast<int>(bodies_.size()); }
   const std::vector<ChainBody>& bodies() const { return bodies_; }
@@ -72,13 +78,12 @@ class RigidBodyChain {
   std::vector<ChainBody> bodies_;
   Eigen::Isometry3d tool_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d gravity_ = Eigen::Vector3d::Zero();
-  // Workspaces.
-  mutable std::vector<Eigen::Matrix3d> R_;
-  mutable std::vector<Eigen::Vector3d> p_, w_, v_, dw_, dv_, n_, f_;
-  mutable std::vector<BodyInertia> composite_;
+  // The bodies in the recursions' own form and their workspaces (rigid_body_chain.cpp).
+  struct Work;
+  std::shared_ptr<Work> work_;
+  mutable Eigen::VectorXd placed_q_;  // the q of the last place() (NaN: none yet)
   mutable Eigen::MatrixXd m_;
   mutable Eigen::VectorXd rhs_;
-  mutable Eigen::LLT<Eigen::MatrixXd> llt_;
 };
 
 }  // namespace fdcmac

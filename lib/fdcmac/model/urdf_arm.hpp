@@ -151,12 +151,15 @@ class UrdfArm final : public ArmDynamics {
   // Slotine–Li on n joints): 10 per segment s of the chain, in the segment's frame,
   //   θ_s = [m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]   (kg, kg·m, kg·m²)
   // with I the rotational inertia about the segment frame's origin (not the COM), so the
-  // dynamics are linear in θ. Column k of Y is the inverse dynamics of the chain whose only
-  // inertia is the unit parameter e_k (a KDL recursive Newton–Euler pass), and with the
-  // Christoffel C (Ṁ − 2C skew) by polarisation of the symmetric Coriolis form:
+  // dynamics are linear in θ, and with the Christoffel C (Ṁ − 2C skew):
   //   Y(q, q̇, v, a) θ = M(q) a + C(q, q̇) v + G(q),
-  //   C(q, q̇) v = ¼ [V(q, q̇ + v) − V(q, q̇ − v)],  V the velocity terms (q̈ = 0, no gravity).
-  // Three RNE passes per column: 30 per segment per call. Not thread-safe (KDL workspaces).
+  // C(q, q̇) v the symmetric bilinear form of the velocity terms V (q̈ = 0, no gravity):
+  //   C(q, q̇) v = ¼ [V(q, q̇ + v) − V(q, q̇ − v)].
+  // regressor(): one Newton–Euler recursion in the inertial parameters per call (O(n) passes
+  // over the segments; model/urdf_arm_regressor.cpp). regressor_kdl(): the same Y column by
+  // column, column k the inverse dynamics of the chain whose only inertia is the unit parameter
+  // e_k by KDL's RNE, C by the polarisation above: three RNE passes per column, 30 per segment
+  // per call; the recursion's oracle in the tests. Not thread-safe (workspaces).
   class Regressor {
    public:
     Regressor(Regressor&&) noexcept;
@@ -179,11 +182,13 @@ class UrdfArm final : public ArmDynamics {
     std::unique_ptr<Impl> impl_;
   };
   Regressor regressor() const;
+  Regressor regressor_kdl() const;
 
   struct Impl;
 
  private:
   explicit UrdfArm(std::unique_ptr<Impl> impl);
+  Regressor make_regressor(bool kdl) const;
   std::unique_ptr<Impl> impl_;
 };
 

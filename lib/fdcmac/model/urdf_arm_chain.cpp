@@ -45,37 +45,49 @@ double frame_distance(const KDL::Frame& a, const KDL::Frame& b) {
 
 }  // namespace
 
+SegmentMotion segment_motion(const KDL::Segment& seg, const std::string& source) {
+  const KDL::Joint& joint = seg.getJoint();
+  SegmentMotion m;
+  const KDL::Frame at_zero = seg.pose(0.0);
+  m.R0 = to_eigen(at_zero.M);
+  m.p0 = to_eigen(at_zero.p);
+  if (joint.getType() == KDL::Joint::None) return m;
+  m.movable = true;
+  m.prismatic = joint.getType() == KDL::Joint::TransAxis || joint.getType() == KDL::Joint::TransX ||
+                joint.getType() == KDL::Joint::TransY || joint.getType() == KDL::Joint::TransZ;
+  // The axis in the segment's tip frame: pose(q) = pose(0) · Rot(a', q) (or · Trans(a' q)).
+  const KDL::Vector axis = at_zero.M.Inverse(joint.JointAxis());
+  for (const double q : {0.7, -1.9}) {
+    const KDL::Frame motion = m.prismatic ? KDL::Frame(axis * q) : KDL::Frame(KDL::Rotation::Rot2(axis, q));
+    if (frame_distance(at_zero * motion, seg.pose(q)) > 1e-12) {
+      throw std::logic_error(fmt::format("UrdfArm ({}): joint '{}' does not move its segment about its tip frame's "
+                                         "origin; the fast dynamics cannot represent it",
+                                         source, joint.getName()));
+    }
+  }
+  m.axis = to_eigen(axis).normalized();
+  return m;
+}
+
 RigidBodyChain rigid_body_chain_from_kdl(const KDL::Chain& chain, const Eigen::Vector3d& gravity, const std::string& source) {
   std::vector<ChainBody> bodies;
   std::vector<KDL::RigidBodyInertia> inertia;  // per body, in its frame
   KDL::Frame pending = KDL::Frame::Identity();  // the last body's frame (or the base) → here
   for (unsigned s = 0; s < chain.getNrOfSegments(); ++s) {
     const KDL::Segment& seg = chain.getSegment(s);
-    const KDL::Joint& joint = seg.getJoint();
     const KDL::Frame at_zero = seg.pose(0.0);
-    if (joint.getType() == KDL::Joint::None) {
+    if (seg.getJoint().getType() == KDL::Joint::None) {
       pending = pending * at_zero;
       if (!bodies.empty()) inertia.back() = inertia.back() + pending * seg.getInertia();
       continue;
     }
-    const bool prismatic = joint.getType() == KDL::Joint::TransAxis || joint.getType() == KDL::Joint::TransX ||
-                           joint.getType() == KDL::Joint::TransY || joint.getType() == KDL::Joint::TransZ;
-    // The axis in the segment's tip frame: pose(q) = pose(0) · Rot(a', q) (or · Trans(a' q)).
-    const KDL::Vector axis = at_zero.M.Inverse(joint.JointAxis());
-    for (const double q : {0.7, -1.9}) {
-      const KDL::Frame motion = prismatic ? KDL::Frame(axis * q) : KDL::Frame(KDL::Rotation::Rot2(axis, q));
-      if (frame_distance(at_zero * motion, seg.pose(q)) > 1e-12) {
-        throw std::logic_error(fmt::format("UrdfArm ({}): joint '{}' does not move its segment about its tip frame's "
-                                           "origin; the fast dynamics cannot represent it",
-                                           source, joint.getName()));
-      }
-    }
+    const SegmentMotion motion = segment_motion(seg, source);
     ChainBody b;
     const KDL::Frame placed = pending * at_zero;
     b.R0 = to_eigen(placed.M);
     b.p0 = to_eigen(placed.p);
-    b.axis = to_eigen(axis).normalized();
-    b.prismatic = prismatic;
+    b.axis = motion.axis;
+    b.prismatic = motion.prismatic;
     bodies.push_back(b);
     inertia.push_back(seg.getInertia());
     pending = KDL::Frame::Identity();

@@ -22,6 +22,19 @@
 
 namespace fdcmac {
 
+// How a KDL segment places its tip frame in the previous segment's tip frame (or the base):
+//   x_prev = R0 Rot(axis, q) x + p0 (revolute),  R0 x + p0 + R0 axis q (prismatic),  R0 x + p0 (fixed),
+// with the unit axis in the tip frame. Throws std::logic_error for a joint that does not move
+// its segment about the tip frame's origin (never the case for the chains UrdfArm builds).
+struct SegmentMotion {
+  Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  bool movable = false;
+  bool prismatic = false;
+};
+SegmentMotion segment_motion(const KDL::Segment& segment, const std::string& source);
+
 // The chain's bodies for RigidBodyChain (model/urdf_arm_chain.cpp). Throws std::logic_error for a
 // joint that does not move its segment about the segment's tip frame origin (never the case for
 // the chains UrdfArm builds from URDF).

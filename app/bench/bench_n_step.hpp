@@ -1,0 +1,30 @@
+// `fdcmac-bench n-step [CONFIG...]`: ns per control step of whole n-joint experiments (issue 24:
+// computed torque, method 3 and Slotine–Li on the UR5, configs/examples/ur5_*.yaml by default),
+// split into the plant's RK4 step and the controller's compute(); the rest is the simulator
+// loop, the reference and the recorder. Instructions per step (the figure that does not depend on
+// the machine's load): run it under callgrind counting only inside the simulation,
+//   valgrind --tool=callgrind --toggle-collect='fdcmac::simulate_n*'
+//     build/app/bench/fdcmac-bench n-step --laps 1 -r 1 --whole-only CONFIG
+// and divide the program total (callgrind_annotate's first line) by the printed control steps
+// (docs/performance.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace fdcmac::bench {
+
+struct NStepBenchOptions {
+  std::vector<std::string> configs;  // default: the three UR5 examples
+  int repeats = 3;
+  int laps = 0;             // > 0: run this many laps instead of the config's iterations
+  bool whole_only = false;  // only the whole run (no plant and controller split)
+  bool machine = false;
+};
+
+void add_n_step_bench(CLI::App& app, NStepBenchOptions& options);
+int run_n_step_bench(const NStepBenchOptions& options);
+
+}  // namespace fdcmac::bench
