@@ -1,7 +1,5 @@
-// RigidBodyChain (lib/fdcmac/model/rigid_body_chain.hpp): RNE, composite rigid bodies, Cholesky.
-// The recursions run on plain 3-vectors and row-major 3×3 matrices of doubles (V3, M3 below):
-// GCC keeps them in registers as scalars, where Eigen's fixed-size 3-vectors were packed and
-// unpacked into SSE2 pairs (twice the instructions per UR5 q̈, callgrind).
+// RigidBodyChain (lib/fdcmac/model/rigid_body_chain.hpp): RNE, composite rigid bodies, Cholesky,
+// on the plain 3-vectors and 3×3 matrices of model/rigid_body_chain_math.hpp.
 #include "fdcmac/model/rigid_body_chain.hpp"
 
 #include <cmath>
@@ -11,48 +9,12 @@
 
 #include <fmt/format.h>
 
+#include "fdcmac/model/rigid_body_chain_math.hpp"
+
 namespace fdcmac {
 namespace rigid_body_chain_detail {
 
-struct V3 {
-  double x, y, z;
-};
-inline V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline V3 operator*(double s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
-inline V3& operator+=(V3& a, const V3& b) { return a = a + b; }
-inline double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline V3 cross(const V3& a, const V3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-
-// Row-major: m[3 r + c].
-struct M3 {
-  double m[9];
-};
-inline V3 operator*(const M3& r, const V3& a) {
-  return {r.m[0] * a.x + r.m[1] * a.y + r.m[2] * a.z, r.m[3] * a.x + r.m[4] * a.y + r.m[5] * a.z,
-          r.m[6] * a.x + r.m[7] * a.y + r.m[8] * a.z};
-}
-inline M3 operator*(const M3& a, const M3& b) {
-  M3 r;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) r.m[3 * i + j] = a.m[3 * i] * b.m[j] + a.m[3 * i + 1] * b.m[3 + j] + a.m[3 * i + 2] * b.m[6 + j];
-  }
-  return r;
-}
-// Rᵀ a.
-inline V3 transpose_times(const M3& r, const V3& a) {
-  return {r.m[0] * a.x + r.m[3] * a.y + r.m[6] * a.z, r.m[1] * a.x + r.m[4] * a.y + r.m[7] * a.z,
-          r.m[2] * a.x + r.m[5] * a.y + r.m[8] * a.z};
-}
-
-inline V3 v3(const Eigen::Vector3d& a) { return {a(0), a(1), a(2)}; }
-inline M3 m3(const Eigen::Matrix3d& a) {
-  M3 r;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) r.m[3 * i + j] = a(i, j);
-  }
-  return r;
-}
+using namespace chain3;
 
 // A body's inertia about its frame origin: m, h = m c, and the symmetric I_o as its six entries
 // xx, xy, xz, yy, yz, zz.
@@ -78,6 +40,7 @@ struct Body {
 namespace {
 
 using namespace rigid_body_chain_detail;
+using namespace chain3;
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
   Eigen::Matrix3d s;

@@ -14,6 +14,7 @@
 #include "fdcmac/model/urdf_arm.hpp"
 
 #include "fdcmac/model/urdf_arm_impl.hpp"
+#include "fdcmac/model/rigid_body_chain_math.hpp"
 
 #include <array>
 #include <memory>
@@ -80,25 +81,26 @@ const std::array<const char*, kPerSegment> kSuffix{"m_kg",     "mcx_kg_m",   "mc
 // (revolute) or [0; R a] (prismatic) at joint j's own pose.
 struct FastRegressor {
   struct Seg {
-    SegmentMotion motion;
-    Eigen::Matrix3d turn_s, turn_c;  // R0 [a]×, R0 [a]×²: R0 Rot(a, θ) = R0 + sθ R0 [a]× + (1 − cθ) R0 [a]×²
+    chain3::M3 R0, turn_s, turn_c;  // R0, R0 [a]×, R0 [a]×²: R0 Rot(a, θ) = R0 + sθ R0 [a]× + (1 − cθ) R0 [a]×²
+    chain3::V3 p0, axis;
+    bool movable, prismatic;
   };
   std::vector<Seg> segs;
-  Eigen::Vector3d gravity;
+  chain3::V3 gravity;
   int n = 0;
-  // Workspaces, per segment: K in the base frame (n rows of 10 columns, f rows of the first 4;
-  // the rotational-inertia columns carry no force), and per joint its axis S in the base frame.
-  mutable std::vector<Eigen::Matrix<double, 3, 10>> kn;
-  mutable std::vector<Eigen::Matrix<double, 3, 4>> kf;
-  mutable std::vector<Eigen::Vector3d> s_n, s_f;
+  // Workspaces: per segment K in the base frame (the n rows of its 10 columns, the f rows of the
+  // first 4: the rotational-inertia columns carry no force); per joint its S in the base frame.
+  mutable std::vector<std::array<chain3::V3, kPerSegment>> kn;
+  mutable std::vector<std::array<chain3::V3, 4>> kf;
+  mutable std::vector<chain3::V3> s_n, s_f;
   mutable std::vector<int> segment_of_joint;
 
-  FastRegressor(std::vector<SegmentMotion> motions, const Eigen::Vector3d& g) : gravity(g) {
-    for (SegmentMotion& m : motions) {
+  FastRegressor(const std::vector<SegmentMotion>& motions, const Eigen::Vector3d& g) : gravity(chain3::v3(g)) {
+    for (const SegmentMotion& m : motions) {
       Eigen::Matrix3d a;
       a << 0.0, -m.axis(2), m.axis(1), m.axis(2), 0.0, -m.axis(0), -m.axis(1), m.axis(0), 0.0;
       const Eigen::Matrix3d ts = m.R0 * a;
-      segs.push_back(Seg{m, ts, ts * a});
+      segs.push_back(Seg{chain3::m3(m.R0), chain3::m3(ts), chain3::m3(ts * a), chain3::v3(m.p0), chain3::v3(m.axis), m.movable, m.prismatic});
       if (m.movable) ++n;
     }
     kn.resize(segs.size());
@@ -110,106 +112,107 @@ struct FastRegressor {
 
   // y: n × 10·segments, every entry written.
   void operator()(const VecX& q, const VecX& dq, const VecX& vr, const VecX& ar, MatX& y) const {
-    using Eigen::Matrix3d;
-    using Eigen::Vector3d;
+    using namespace chain3;
+    const V3 zero{0.0, 0.0, 0.0};
     // V = [w; v] of q̇, W = [w2; v2] of v, A = [al; ac]; the base at rest accelerating by −g.
-    Vector3d w = Vector3d::Zero(), v = Vector3d::Zero(), w2 = Vector3d::Zero(), v2 = Vector3d::Zero();
-    Vector3d al = Vector3d::Zero(), ac = -gravity;
-    Matrix3d Rw = Matrix3d::Identity();  // the segment's pose in the base frame
-    Vector3d pw = Vector3d::Zero();
+    V3 w = zero, v = zero, w2 = zero, v2 = zero, al = zero, ac = -1.0 * gravity;
+    M3 Rw{{1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}};  // the segment's pose in the base frame
+    V3 pw = zero;
     int j = 0;
     for (std::size_t s = 0; s < segs.size(); ++s) {
       const Seg& g = segs[s];
-      const SegmentMotion& m = g.motion;
-      Matrix3d R = m.R0;
-      Vector3d r = m.p0;
+      M3 R = g.R0;
+      V3 r = g.p0;
       const Eigen::Index jj = j;
-      if (m.movable && !m.prismatic) {
-        const double c = std::cos(q(jj)), sn = std::sin(q(jj));
-        R += sn * g.turn_s + (1.0 - c) * g.turn_c;
-      } else if (m.movable) {
-        r += m.R0 * (m.axis * q(jj));
+      if (g.movable && !g.prismatic) {
+        const double c = std::cos(q(jj)), sn = std::sin(q(jj)), oc = 1.0 - c;
+        for (int k = 0; k < 9; ++k) R.m[k] += sn * g.turn_s.m[k] + oc * g.turn_c.m[k];
+      } else if (g.movable) {
+        r += g.R0 * (q(jj) * g.axis);
       }
-      const Matrix3d Et = R.transpose();  // previous segment's coordinates → this segment's
-      v = Et * (v + w.cross(r));
-      w = Et * w;
-      v2 = Et * (v2 + w2.cross(r));
-      w2 = Et * w2;
-      ac = Et * (ac + al.cross(r));
-      al = Et * al;
-      if (m.movable) {
-        const Vector3d u = m.axis * dq(jj), u2 = m.axis * vr(jj), ua = m.axis * ar(jj);
-        if (m.prismatic) {  // S = [0; a]: V ×m [0; u'] = [0; ω × u']
+      // The previous segment's coordinates → this segment's (Rᵀ), moved to its origin.
+      v = transpose_times(R, v + cross(w, r));
+      w = transpose_times(R, w);
+      v2 = transpose_times(R, v2 + cross(w2, r));
+      w2 = transpose_times(R, w2);
+      ac = transpose_times(R, ac + cross(al, r));
+      al = transpose_times(R, al);
+      if (g.movable) {
+        const V3 u = dq(jj) * g.axis, u2 = vr(jj) * g.axis, ua = ar(jj) * g.axis;
+        if (g.prismatic) {  // S = [0; a]: V ×m [0; u'] = [0; ω × u']
           v += u;
           v2 += u2;
-          ac += ua + 0.5 * (w.cross(u2) + w2.cross(u));
+          ac += ua + 0.5 * (cross(w, u2) + cross(w2, u));
         } else {  // S = [a; 0]: V ×m [u'; 0] = [ω × u'; v × u']
           w += u;
           w2 += u2;
-          al += ua + 0.5 * (w.cross(u2) + w2.cross(u));
-          ac += 0.5 * (v.cross(u2) + v2.cross(u));
+          al += ua + 0.5 * (cross(w, u2) + cross(w2, u));
+          ac += 0.5 * (cross(v, u2) + cross(v2, u));
         }
       }
       pw += Rw * r;
       Rw = Rw * R;
-      // K in the segment's frame.
-      Eigen::Matrix<double, 3, 10> kn_s;
-      Eigen::Matrix<double, 3, 4> kf_s;
-      kn_s.col(0).setZero();
-      kf_s.col(0) = ac + 0.5 * (w.cross(v2) + w2.cross(v));
-      Matrix3d nh = 0.5 * (w2 * v.transpose() + w * v2.transpose() - v2 * w.transpose() - v * w2.transpose());
-      nh(0, 1) += ac(2);  // − [a]×
-      nh(0, 2) -= ac(1);
-      nh(1, 0) -= ac(2);
-      nh(1, 2) += ac(0);
-      nh(2, 0) += ac(1);
-      nh(2, 1) -= ac(0);
-      Matrix3d fh = 0.5 * (w2 * w.transpose() + w * w2.transpose());
-      fh.diagonal().array() -= w.dot(w2);
-      fh(0, 1) -= al(2);  // + [α]×
-      fh(0, 2) += al(1);
-      fh(1, 0) += al(2);
-      fh(1, 2) -= al(0);
-      fh(2, 0) -= al(1);
-      fh(2, 1) += al(0);
-      kn_s.middleCols<3>(1) = nh;
-      kf_s.rightCols<3>() = fh;
+      // K in the segment's frame, column by column (the head of this file).
+      std::array<V3, kPerSegment> n_s;
+      std::array<V3, 4> f_s;
+      n_s[0] = zero;
+      f_s[0] = ac + 0.5 * (cross(w, v2) + cross(w2, v));
+      const double ww2 = dot(w, w2);
+      const double wk[3] = {w.x, w.y, w.z}, w2k[3] = {w2.x, w2.y, w2.z}, vk[3] = {v.x, v.y, v.z}, v2k[3] = {v2.x, v2.y, v2.z};
+      for (int k = 0; k < 3; ++k) {
+        V3 e = zero;
+        (&e.x)[k] = 1.0;
+        // (−[a]× + ½ (ω' vᵀ + ω v'ᵀ − v' ωᵀ − v ω'ᵀ)) e_k,  ([α]× − (ω·ω') 1 + ½ (ω' ωᵀ + ω ω'ᵀ)) e_k
+        n_s[static_cast<std::size_t>(1 + k)] = cross(e, ac) + 0.5 * (vk[k] * w2 + v2k[k] * w - wk[k] * v2 - w2k[k] * v);
+        f_s[static_cast<std::size_t>(1 + k)] = cross(al, e) - ww2 * e + 0.5 * (wk[k] * w2 + w2k[k] * w);
+      }
       // I: the six unit symmetric tensors E (Ixx, Ixy, Ixz, Iyy, Iyz, Izz): E x = e_k x_l + e_l x_k
-      // (k ≠ l), e_k x_k (k = l).
+      // (k ≠ l), e_k x_k (k = l); n = E α + ½ (ω × E ω' + ω' × E ω).
       static constexpr int kRow[6] = {0, 0, 0, 1, 1, 2}, kCol[6] = {0, 1, 2, 1, 2, 2};
+      const double alk[3] = {al.x, al.y, al.z};
       for (int e = 0; e < 6; ++e) {
         const int k = kRow[e], l = kCol[e];
-        Vector3d ea = Vector3d::Zero(), ew = Vector3d::Zero(), ew2 = Vector3d::Zero();
-        ea(k) += al(l);
-        ew(k) += w(l);
-        ew2(k) += w2(l);
+        V3 ea = zero, ew = zero, ew2 = zero;
+        (&ea.x)[k] += alk[l];
+        (&ew.x)[k] += wk[l];
+        (&ew2.x)[k] += w2k[l];
         if (k != l) {
-          ea(l) += al(k);
-          ew(l) += w(k);
-          ew2(l) += w2(k);
+          (&ea.x)[l] += alk[k];
+          (&ew.x)[l] += wk[k];
+          (&ew2.x)[l] += w2k[k];
         }
-        kn_s.col(4 + e) = ea + 0.5 * (w.cross(ew2) + w2.cross(ew));
+        n_s[static_cast<std::size_t>(4 + e)] = ea + 0.5 * (cross(w, ew2) + cross(w2, ew));
       }
-      // To the base frame at the base origin.
-      kf[s] = Rw * kf_s;
-      kn[s] = Rw * kn_s;
-      for (int c = 0; c < 4; ++c) kn[s].col(c) += pw.cross(kf[s].col(c));
-      if (m.movable) {
+      // To the base frame at the base origin: f_b = R f, n_b = R n + p × f_b.
+      for (std::size_t c = 0; c < 4; ++c) {
+        kf[s][c] = Rw * f_s[c];
+        kn[s][c] = Rw * n_s[c] + cross(pw, kf[s][c]);
+      }
+      for (std::size_t c = 4; c < static_cast<std::size_t>(kPerSegment); ++c) kn[s][c] = Rw * n_s[c];
+      if (g.movable) {
         const auto J = static_cast<std::size_t>(j);
-        const Vector3d axis = Rw * m.axis;
-        s_n[J] = m.prismatic ? Vector3d::Zero() : axis;
-        s_f[J] = m.prismatic ? axis : Vector3d(pw.cross(axis));
+        const V3 axis = Rw * g.axis;
+        s_n[J] = g.prismatic ? zero : axis;
+        s_f[J] = g.prismatic ? axis : cross(pw, axis);
         segment_of_joint[J] = static_cast<int>(s);
         ++j;
       }
     }
-    y.setZero();
+    // Row by row; a segment before joint j moves nothing of it: 0 (y column-major, stride n).
+    double* const data = y.data();
+    const auto stride = static_cast<std::size_t>(n);
     for (int jt = 0; jt < n; ++jt) {
       const auto J = static_cast<std::size_t>(jt);
-      for (std::size_t s = static_cast<std::size_t>(segment_of_joint[J]); s < segs.size(); ++s) {
-        auto row = y.row(jt).segment<10>(static_cast<Eigen::Index>(10 * s));
-        row.noalias() = s_n[J].transpose() * kn[s];
-        row.head<4>().noalias() += s_f[J].transpose() * kf[s];
+      const auto first = static_cast<std::size_t>(segment_of_joint[J]);
+      const bool prismatic = segs[first].prismatic;
+      double* row = data + J;
+      for (std::size_t c = 0; c < static_cast<std::size_t>(kPerSegment) * first; ++c) row[c * stride] = 0.0;
+      for (std::size_t s = first; s < segs.size(); ++s) {
+        double* const block = row + static_cast<std::size_t>(kPerSegment) * s * stride;
+        for (std::size_t c = 0; c < 4; ++c) block[c * stride] = dot(s_n[J], kn[s][c]) + dot(s_f[J], kf[s][c]);
+        for (std::size_t c = 4; c < static_cast<std::size_t>(kPerSegment); ++c) {
+          block[c * stride] = prismatic ? 0.0 : dot(s_n[J], kn[s][c]);  // S = [0; a]: no torque
+        }
       }
     }
   }
@@ -317,7 +320,7 @@ UrdfArm::Regressor UrdfArm::make_regressor(bool kdl) const {
       r->columns.push_back(std::make_unique<RegressorColumn>(std::move(unit), g));
     }
   }
-  if (!kdl) r->fast = std::make_unique<FastRegressor>(std::move(motions), impl_->gravity);
+  if (!kdl) r->fast = std::make_unique<FastRegressor>(motions, impl_->gravity);
   return Regressor(std::move(r));
 }
 
