@@ -203,14 +203,15 @@ TEST_CASE("PlantN step_in_place equals rk4_step's arithmetic through step", "[ri
 }
 
 TEST_CASE("RigidBodyChain reuses a placement only for the same q", "[rigid_body_chain]") {
-  // Calls at q1, q2, q1 (and a NaN q between) give what a fresh arm gives at each q: the kept
-  // placement never leaks into a call at another q.
+  // Calls alternating between q1, q2 and q3 (and a NaN q between) give what a fresh arm gives at
+  // each q: a kept placement (of the last two q) never leaks into a call at another q.
   const auto arm = UrdfArm::from_file(robot("ur5.urdf"), Vector3d(0.0, 0.0, -9.81));
   const auto fresh = [] { return UrdfArm::from_file(robot("ur5.urdf"), Vector3d(0.0, 0.0, -9.81)); };
   const VecX q1 = VecX::LinSpaced(6, 0.3, -0.9), q2 = VecX::LinSpaced(6, -1.2, 0.4), dq = VecX::LinSpaced(6, -1.0, 0.5);
   const VecX nan = VecX::Constant(6, std::numeric_limits<double>::quiet_NaN());
   const VecX tau = VecX::LinSpaced(6, 3.0, -1.0);
-  for (const VecX* q : {&q1, &q2, &nan, &q1, &q1, &q2}) {
+  const VecX q3 = VecX::LinSpaced(6, 0.7, 0.1);
+  for (const VecX* q : {&q1, &q2, &q1, &q2, &q3, &q1, &nan, &q1, &q1, &q3, &q2, &q3}) {
     MatX m(6, 6), m_fresh(6, 6);
     VecX b(6), b_fresh(6), a(6), a_fresh(6);
     arm->mass_matrix_into(*q, m);

@@ -27,10 +27,13 @@ inline V3 rotational_times(const Inertia& b, const V3& a) {
   return {b.xx * a.x + b.xy * a.y + b.xz * a.z, b.xy * a.x + b.yy * a.y + b.yz * a.z, b.xz * a.x + b.yz * a.y + b.zz * a.z};
 }
 
-// The chain's constants per body, and its workspaces.
+// A body in the recursions' frame: the body's frame turned by Q (Q e_z = its axis a), so that
+// the joint axis is e_z there and every S, u = S q̇ and Sᵀ F is a component. Placed in its
+// parent's turned frame by R0 Rz(q) (revolute) or R0, p0 + R0 e_z q (prismatic), with
+// R0 = Q_parentᵀ R0_body Q, p0 = Q_parentᵀ p0_body (Rot(a, q) Q = Q Rz(q)); h and I turned by Qᵀ.
 struct Body {
-  M3 R0, turn_s, turn_c;  // R0, R0 [a]×, R0 [a]×²
-  V3 p0, axis;
+  M3 R0;
+  V3 p0;
   bool prismatic;
   Inertia inertia;
 };
@@ -42,10 +45,17 @@ namespace {
 using namespace rigid_body_chain_detail;
 using namespace chain3;
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
-  Eigen::Matrix3d s;
-  s << 0.0, -a(2), a(1), a(2), 0.0, -a(0), -a(1), a(0), 0.0;
-  return s;
+// A rotation Q with Q e_z = a (a unit): its columns u, a × u, a with u ⟂ a built from the basis
+// vector least along a, so for a signed basis vector a, Q is a signed permutation (exact).
+Eigen::Matrix3d turn_to_z(const Eigen::Vector3d& a) {
+  Eigen::Index k = 0;
+  a.cwiseAbs().minCoeff(&k);
+  const Eigen::Vector3d u = a.cross(Eigen::Vector3d::Unit(k)).normalized();
+  Eigen::Matrix3d q;
+  q.col(0) = u;
+  q.col(1) = a.cross(u);
+  q.col(2) = a;
+  return q;
 }
 
 // B (in a child frame placed in its parent by R, r) expressed in the parent frame, with y = R h:
@@ -104,9 +114,20 @@ void cholesky_solve_in_place(Eigen::MatrixXd& a, Eigen::Ref<Eigen::VectorXd> x) 
 struct RigidBodyChain::Work {
   std::vector<Body> bodies;
   V3 gravity;
-  // Per body: its placement R_i, p_i (place()), the RNE's force n_i, f_i, the composite inertia.
-  std::vector<M3> R;
-  std::vector<V3> p, n, f;
+  V3 tool;  // the tool frame's origin in the last body's turned frame
+  // The placements R_i, p_i of the last two q placed (place()): the plant's first RK4 stage is
+  // at the q whose tool position the recorder took, with the reference's between. NaN q: none.
+  struct Placement {
+    Eigen::VectorXd q;
+    std::vector<M3> R;
+    std::vector<V3> p;
+  };
+  Placement slots[2];
+  int current = 0;
+  const std::vector<M3>& R() const { return slots[current].R; }
+  const std::vector<V3>& P() const { return slots[current].p; }
+  // Per body: the RNE's force n_i, f_i, the composite inertia.
+  std::vector<V3> n, f;
   std::vector<Inertia> composite;
 };
 
@@ -122,21 +143,25 @@ RigidBodyChain::RigidBodyChain(std::vector<ChainBody> bodies, const Eigen::Isome
   work_ = std::make_shared<Work>();
   Work& w = *work_;
   w.gravity = v3(gravity);
+  Eigen::Matrix3d q_parent = Eigen::Matrix3d::Identity();
   for (const ChainBody& b : bodies_) {
-    // Rot(a, θ) = 1 + sθ [a]× + (1 − cθ) [a]×² (Rodrigues, a a unit vector), so
-    // R0 Rot(a, θ) = R0 + sθ R0 [a]× + (1 − cθ) R0 [a]×².
-    const Eigen::Matrix3d s = skew(b.axis);
-    const Eigen::Matrix3d ts = b.R0 * s;
+    const Eigen::Matrix3d q = turn_to_z(b.axis);
     const BodyInertia& i = b.inertia;
-    w.bodies.push_back(Body{m3(b.R0), m3(ts), m3(ts * s), v3(b.p0), v3(b.axis), b.prismatic,
-                            Inertia{i.m, v3(i.h), i.I(0, 0), i.I(0, 1), i.I(0, 2), i.I(1, 1), i.I(1, 2), i.I(2, 2)}});
+    const Eigen::Vector3d h = q.transpose() * i.h;
+    const Eigen::Matrix3d I = q.transpose() * i.I * q;
+    w.bodies.push_back(Body{m3(q_parent.transpose() * b.R0 * q), v3(q_parent.transpose() * b.p0), b.prismatic,
+                            Inertia{i.m, v3(h), I(0, 0), I(0, 1), I(0, 2), I(1, 1), I(1, 2), I(2, 2)}});
+    q_parent = q;
   }
-  w.R.resize(n);
-  w.p.resize(n);
+  w.tool = v3(q_parent.transpose() * tool_.translation());
+  for (Work::Placement& slot : w.slots) {
+    slot.q = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(n), std::numeric_limits<double>::quiet_NaN());
+    slot.R.resize(n);
+    slot.p.resize(n);
+  }
   w.n.resize(n);
   w.f.resize(n);
   w.composite.resize(n);
-  placed_q_ = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(n), std::numeric_limits<double>::quiet_NaN());
   m_.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   rhs_.resize(static_cast<Eigen::Index>(n));
 }
@@ -146,7 +171,6 @@ RigidBodyChain::RigidBodyChain(const RigidBodyChain& other)
       tool_(other.tool_),
       gravity_(other.gravity_),
       work_(std::make_shared<Work>(*other.work_)),
-      placed_q_(other.placed_q_),
       m_(other.m_),
       rhs_(other.rhs_) {}
 
@@ -160,21 +184,31 @@ RigidBodyChain& RigidBodyChain::operator=(RigidBodyChain&&) noexcept = default;
 RigidBodyChain::~RigidBodyChain() = default;
 
 void RigidBodyChain::place(const Eigen::Ref<const Eigen::VectorXd>& q) const {
-  // The placement of the last q is kept: the controller's M and V + G at one q place once. NaN
-  // never compares equal, so a q with a NaN is placed (to NaN) every time.
-  if ((q.array() == placed_q_.array()).all()) return;
-  placed_q_ = q;
+  // The placements of the last two q are kept: the controller's M and V + G at one q place once,
+  // and so do the recorder's tool position and the next RK4 stage. NaN never compares equal, so a
+  // q with a NaN is placed (to NaN) every time.
   Work& w = *work_;
+  if ((q.array() == w.slots[w.current].q.array()).all()) return;
+  w.current = 1 - w.current;
+  Work::Placement& slot = w.slots[w.current];
+  if ((q.array() == slot.q.array()).all()) return;
+  slot.q = q;
   for (std::size_t i = 0; i < w.bodies.size(); ++i) {
     const Body& b = w.bodies[i];
     const double qi = q(static_cast<Eigen::Index>(i));
     if (b.prismatic) {
-      w.R[i] = b.R0;
-      w.p[i] = b.p0 + b.R0 * (qi * b.axis);
-    } else {
-      const double c = std::cos(qi), s = std::sin(qi), oc = 1.0 - c;
-      for (int k = 0; k < 9; ++k) w.R[i].m[k] = b.R0.m[k] + s * b.turn_s.m[k] + oc * b.turn_c.m[k];
-      w.p[i] = b.p0;
+      slot.R[i] = b.R0;
+      slot.p[i] = b.p0 + qi * V3{b.R0.m[2], b.R0.m[5], b.R0.m[8]};
+    } else {  // R0 Rz(q): columns c r0 + s r1, −s r0 + c r1, r2
+      const double c = std::cos(qi), s = std::sin(qi);
+      M3& R = slot.R[i];
+      for (int r = 0; r < 3; ++r) {
+        const double a = b.R0.m[3 * r], d = b.R0.m[3 * r + 1];
+        R.m[3 * r] = c * a + s * d;
+        R.m[3 * r + 1] = c * d - s * a;
+        R.m[3 * r + 2] = b.R0.m[3 * r + 2];
+      }
+      slot.p[i] = b.p0;
     }
   }
 }
@@ -192,18 +226,18 @@ void RigidBodyChain::placed_bias(const Eigen::Ref<const Eigen::VectorXd>& dq, Ei
   V3 w{0.0, 0.0, 0.0}, v{0.0, 0.0, 0.0}, dw{0.0, 0.0, 0.0}, dv = -1.0 * wk.gravity;
   for (std::size_t i = 0; i < nb; ++i) {
     const Body& b = wk.bodies[i];
-    const M3& R = wk.R[i];  // body → parent; Rᵀ: parent → body coordinates
-    const V3& r = wk.p[i];
-    const V3 u = dq(static_cast<Eigen::Index>(i)) * b.axis;
+    const M3& R = wk.R()[i];  // body → parent; Rᵀ: parent → body coordinates
+    const V3& r = wk.P()[i];
+    const double u = dq(static_cast<Eigen::Index>(i));  // S q̇ = u e_z: x × u e_z = u (x_y, −x_x, 0)
     V3 wi = transpose_times(R, w), vi = transpose_times(R, v + cross(w, r));
     V3 dwi = transpose_times(R, dw), dvi = transpose_times(R, dv + cross(dw, r));
     if (b.prismatic) {
-      vi += u;
-      dvi += cross(wi, u);  // V ×m [0; u] = [0; ω × u]
+      vi.z += u;
+      dvi += V3{u * wi.y, -u * wi.x, 0.0};  // V ×m [0; u] = [0; ω × u]
     } else {
-      wi += u;
-      dwi += cross(wi, u);  // V ×m [u; 0] = [ω × u; v × u]
-      dvi += cross(vi, u);
+      wi.z += u;
+      dwi += V3{u * wi.y, -u * wi.x, 0.0};  // V ×m [u; 0] = [ω × u; v × u]
+      dvi += V3{u * vi.y, -u * vi.x, 0.0};
     }
     // F = I A + V ×f (I V), I·[ω; v] = [I_o ω + h × v; m v − h × ω], V ×f [n; f] = [ω × n + v × f; ω × f].
     const Inertia& I = b.inertia;
@@ -217,11 +251,11 @@ void RigidBodyChain::placed_bias(const Eigen::Ref<const Eigen::VectorXd>& dq, Ei
   }
   for (std::size_t i = nb; i-- > 0;) {
     const Body& b = wk.bodies[i];
-    out(static_cast<Eigen::Index>(i)) = b.prismatic ? dot(b.axis, wk.f[i]) : dot(b.axis, wk.n[i]);
+    out(static_cast<Eigen::Index>(i)) = b.prismatic ? wk.f[i].z : wk.n[i].z;  // Sᵀ F
     if (i > 0) {  // F_{i−1} += X_iᵀ F_i: f' = R f, n' = R n + p × f'
-      const V3 fp = wk.R[i] * wk.f[i];
+      const V3 fp = wk.R()[i] * wk.f[i];
       wk.f[i - 1] += fp;
-      wk.n[i - 1] += wk.R[i] * wk.n[i] + cross(wk.p[i], fp);
+      wk.n[i - 1] += wk.R()[i] * wk.n[i] + cross(wk.P()[i], fp);
     }
   }
 }
@@ -236,22 +270,22 @@ void RigidBodyChain::placed_mass_matrix(Eigen::Ref<Eigen::MatrixXd> m) const {
   const std::size_t nb = wk.bodies.size();
   for (std::size_t i = nb; i-- > 0;) {
     wk.composite[i] = wk.bodies[i].inertia;
-    if (i + 1 < nb) add_transformed(wk.composite[i + 1], wk.R[i + 1], wk.p[i + 1], wk.composite[i]);
+    if (i + 1 < nb) add_transformed(wk.composite[i + 1], wk.R()[i + 1], wk.P()[i + 1], wk.composite[i]);
   }
   for (std::size_t i = 0; i < nb; ++i) {
     const Body& b = wk.bodies[i];
     const Inertia& c = wk.composite[i];
-    // F = Ic S: revolute S = [a; 0] → [I a; −h × a]; prismatic S = [0; a] → [h × a; m a].
-    V3 fn = b.prismatic ? cross(c.h, b.axis) : rotational_times(c, b.axis);
-    V3 ff = b.prismatic ? c.m * b.axis : -1.0 * cross(c.h, b.axis);
+    // F = Ic S: revolute S = [e_z; 0] → [I e_z; −h × e_z]; prismatic S = [0; e_z] → [h × e_z; m e_z].
+    V3 fn = b.prismatic ? V3{c.h.y, -c.h.x, 0.0} : V3{c.xz, c.yz, c.zz};
+    V3 ff = b.prismatic ? V3{0.0, 0.0, c.m} : V3{-c.h.y, c.h.x, 0.0};
     const auto col = static_cast<Eigen::Index>(i);
-    m(col, col) = b.prismatic ? dot(b.axis, ff) : dot(b.axis, fn);
+    m(col, col) = b.prismatic ? ff.z : fn.z;
     for (std::size_t j = i; j > 0; --j) {  // carry F to body j − 1: f' = R_j f, n' = R_j n + p_j × f'
-      ff = wk.R[j] * ff;
-      fn = wk.R[j] * fn + cross(wk.p[j], ff);
+      ff = wk.R()[j] * ff;
+      fn = wk.R()[j] * fn + cross(wk.P()[j], ff);
       const Body& bj = wk.bodies[j - 1];
       const auto row = static_cast<Eigen::Index>(j - 1);
-      m(row, col) = m(col, row) = bj.prismatic ? dot(bj.axis, ff) : dot(bj.axis, fn);
+      m(row, col) = m(col, row) = bj.prismatic ? ff.z : fn.z;
     }
   }
 }
@@ -272,10 +306,10 @@ Eigen::Vector3d RigidBodyChain::tool_position(const Eigen::Ref<const Eigen::Vect
   M3 R{{1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}};
   V3 p{0.0, 0.0, 0.0};
   for (std::size_t i = 0; i < wk.bodies.size(); ++i) {
-    p += R * wk.p[i];
-    R = R * wk.R[i];
+    p += R * wk.P()[i];
+    R = R * wk.R()[i];
   }
-  p += R * v3(tool_.translation());
+  p += R * wk.tool;
   return Eigen::Vector3d(p.x, p.y, p.z);
 }
 

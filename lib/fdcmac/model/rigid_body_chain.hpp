@@ -17,7 +17,7 @@
 //   mass matrix (composite rigid bodies): Ic_i = I_i + X_{i+1}ᵀ Ic_{i+1} X_{i+1},
 //     M_ii = S_iᵀ Ic_i S_i,  M_ji = S_jᵀ (X_{j+1}ᵀ ⋯ X_iᵀ Ic_i S_i)  for j < i
 //   forward dynamics: q̈ = M⁻¹ (τ − V − G) by a Cholesky factorisation (M ≻ 0), one per call.
-// The placement (R_i, p_i) of the last q is reused when the next call has the same q.
+// The placements (R_i, p_i) of the last two q are reused when a call has one of them.
 // Not thread-safe: the calls share workspaces (each run owns its arm).
 #pragma once
 
@@ -81,7 +81,6 @@ class RigidBodyChain {
   // The bodies in the recursions' own form and their workspaces (rigid_body_chain.cpp).
   struct Work;
   std::shared_ptr<Work> work_;
-  mutable Eigen::VectorXd placed_q_;  // the q of the last place() (NaN: none yet)
   mutable Eigen::MatrixXd m_;
   mutable Eigen::VectorXd rhs_;
 };
