@@ -2,8 +2,8 @@
 // Newton–Euler recursion written in the inertial parameters (Atkeson, An and Hollerbach 1986):
 // the spatial force of segment s is linear in its θ_s, F_s = K_s θ_s (K_s 6 × 10, from the
 // segment's velocities and acceleration), and τ_j = S_jᵀ Σ_{s ≥ j} F_s with everything in the base
-// frame, so Y's block (j, s) is S_jᵀ K_s: one forward pass, O(n) in the joints (and the
-// n × 10 S entries of Y). The Christoffel C comes from the symmetric bilinear form of the
+// frame, so Y's block (j, s) is S_jᵀ K_s: one forward pass over the segments (the joint axes
+// carried along, O(n²) 3-vector transforms, and the n × 10 S entries of Y). The Christoffel C comes from the symmetric bilinear form of the
 // velocity terms, in one pass with the velocities of q̇ and of v (below).
 // The oracle (regressor_kdl, for the tests): the dynamics are linear in each segment's inertia
 // (m, h = m·c, I about the segment origin), and KDL's RigidBodyInertia is linear in the same
@@ -76,9 +76,9 @@ const std::array<const char*, kPerSegment> kSuffix{"m_kg",     "mcx_kg_m",   "mc
 //   m:  n = 0,  f = a + ½ (ω × v' + ω' × v)
 //   h:  n = (−[a]× + ½ (ω' vᵀ + ω v'ᵀ − v' ωᵀ − v ω'ᵀ)) h,  f = ([α]× − (ω·ω') 1 + ½ (ω' ωᵀ + ω ω'ᵀ)) h
 //   I:  n = I α + ½ (ω × I ω' + ω' × I ω),  f = 0          (A = [α; a]).
-// K goes to the base frame at the base origin (f_b = R f, n_b = R n + p × f_b with the
-// segment's pose R, p), and joint j's row over segment s ≥ j is S_jᵀ K_s with S_j = [R a; p × R a]
-// (revolute) or [0; R a] (prismatic) at joint j's own pose.
+// Joint j's entries over segment s ≥ j are S_jᵀ K_s with S_j, joint j's motion axis ([a; 0]
+// revolute, [0; a] prismatic, in its own segment's frame), carried to segment s's frame as a
+// velocity is; the n × 10 entries of a segment before joint j are 0.
 struct FastRegressor {
   struct Seg {
     chain3::M3 R0, turn_s, turn_c;  // R0, R0 [a]×, R0 [a]×²: R0 Rot(a, θ) = R0 + sθ R0 [a]× + (1 − cθ) R0 [a]×²
@@ -88,12 +88,8 @@ struct FastRegressor {
   std::vector<Seg> segs;
   chain3::V3 gravity;
   int n = 0;
-  // Workspaces: per segment K in the base frame (the n rows of its 10 columns, the f rows of the
-  // first 4: the rotational-inertia columns carry no force); per joint its S in the base frame.
-  mutable std::vector<std::array<chain3::V3, kPerSegment>> kn;
-  mutable std::vector<std::array<chain3::V3, 4>> kf;
+  // Workspace: per joint its S = [a; m] in the current segment's frame.
   mutable std::vector<chain3::V3> s_n, s_f;
-  mutable std::vector<int> segment_of_joint;
 
   FastRegressor(const std::vector<SegmentMotion>& motions, const Eigen::Vector3d& g) : gravity(chain3::v3(g)) {
     for (const SegmentMotion& m : motions) {
@@ -103,11 +99,8 @@ struct FastRegressor {
       segs.push_back(Seg{chain3::m3(m.R0), chain3::m3(ts), chain3::m3(ts * a), chain3::v3(m.p0), chain3::v3(m.axis), m.movable, m.prismatic});
       if (m.movable) ++n;
     }
-    kn.resize(segs.size());
-    kf.resize(segs.size());
     s_n.resize(static_cast<std::size_t>(n));
     s_f.resize(static_cast<std::size_t>(n));
-    segment_of_joint.resize(static_cast<std::size_t>(n));
   }
 
   // y: n × 10·segments, every entry written.
@@ -116,8 +109,6 @@ struct FastRegressor {
     const V3 zero{0.0, 0.0, 0.0};
     // V = [w; v] of q̇, W = [w2; v2] of v, A = [al; ac]; the base at rest accelerating by −g.
     V3 w = zero, v = zero, w2 = zero, v2 = zero, al = zero, ac = -1.0 * gravity;
-    M3 Rw{{1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}};  // the segment's pose in the base frame
-    V3 pw = zero;
     int j = 0;
     for (std::size_t s = 0; s < segs.size(); ++s) {
       const Seg& g = segs[s];
@@ -125,7 +116,8 @@ struct FastRegressor {
       V3 r = g.p0;
       const Eigen::Index jj = j;
       if (g.movable && !g.prismatic) {
-        const double c = std::cos(q(jj)), sn = std::sin(q(jj)), oc = 1.0 - c;
+        const SinCos3 sc = sincos_cached(q(jj));
+        const double c = sc.cos, sn = sc.sin, oc = 1.0 - c;
         for (int k = 0; k < 9; ++k) R.m[k] += sn * g.turn_s.m[k] + oc * g.turn_c.m[k];
       } else if (g.movable) {
         r += g.R0 * (q(jj) * g.axis);
@@ -150,8 +142,6 @@ struct FastRegressor {
           ac += 0.5 * (cross(v, u2) + cross(v2, u));
         }
       }
-      pw += Rw * r;
-      Rw = Rw * R;
       // K in the segment's frame, column by column (the head of this file).
       std::array<V3, kPerSegment> n_s;
       std::array<V3, 4> f_s;
@@ -167,52 +157,51 @@ struct FastRegressor {
         f_s[static_cast<std::size_t>(1 + k)] = cross(al, e) - ww2 * e + 0.5 * (wk[k] * w2 + w2k[k] * w);
       }
       // I: the six unit symmetric tensors E (Ixx, Ixy, Ixz, Iyy, Iyz, Izz): E x = e_k x_l + e_l x_k
-      // (k ≠ l), e_k x_k (k = l); n = E α + ½ (ω × E ω' + ω' × E ω).
+      // (k ≠ l), e_k x_k (k = l); n = E α + ½ (ω × E ω' + ω' × E ω), with c_k = ω × e_k and
+      // d_k = ω' × e_k:  n = α_k e_k + ½ (ω'_k c_k + ω_k d_k)  (k = l),
+      //                  n = α_l e_k + α_k e_l + ½ (ω'_l c_k + ω'_k c_l + ω_l d_k + ω_k d_l)  (k ≠ l).
+      const V3 c[3] = {{0.0, w.z, -w.y}, {-w.z, 0.0, w.x}, {w.y, -w.x, 0.0}};
+      const V3 d[3] = {{0.0, w2.z, -w2.y}, {-w2.z, 0.0, w2.x}, {w2.y, -w2.x, 0.0}};
       static constexpr int kRow[6] = {0, 0, 0, 1, 1, 2}, kCol[6] = {0, 1, 2, 1, 2, 2};
       const double alk[3] = {al.x, al.y, al.z};
       for (int e = 0; e < 6; ++e) {
         const int k = kRow[e], l = kCol[e];
-        V3 ea = zero, ew = zero, ew2 = zero;
-        (&ea.x)[k] += alk[l];
-        (&ew.x)[k] += wk[l];
-        (&ew2.x)[k] += w2k[l];
-        if (k != l) {
-          (&ea.x)[l] += alk[k];
-          (&ew.x)[l] += wk[k];
-          (&ew2.x)[l] += w2k[k];
+        V3 col;
+        if (k == l) {
+          col = 0.5 * (w2k[k] * c[k] + wk[k] * d[k]);
+          (&col.x)[k] += alk[k];
+        } else {
+          col = 0.5 * (w2k[l] * c[k] + w2k[k] * c[l] + wk[l] * d[k] + wk[k] * d[l]);
+          (&col.x)[k] += alk[l];
+          (&col.x)[l] += alk[k];
         }
-        n_s[static_cast<std::size_t>(4 + e)] = ea + 0.5 * (cross(w, ew2) + cross(w2, ew));
+        n_s[static_cast<std::size_t>(4 + e)] = col;
       }
-      // To the base frame at the base origin: f_b = R f, n_b = R n + p × f_b.
-      for (std::size_t c = 0; c < 4; ++c) {
-        kf[s][c] = Rw * f_s[c];
-        kn[s][c] = Rw * n_s[c] + cross(pw, kf[s][c]);
+      // The joints so far as motion axes S = [a; m] in this segment's frame (a' = Rᵀ a,
+      // m' = Rᵀ (m + a × r), as the velocities), this segment's own joint [e; 0] (revolute) or
+      // [0; e] (prismatic) added; then Y(j, 10 s + c) = a_j·n_c + m_j·f_c, 0 for the joints after.
+      for (int jt = 0; jt < j; ++jt) {
+        const auto J = static_cast<std::size_t>(jt);
+        s_f[J] = transpose_times(R, s_f[J] + cross(s_n[J], r));
+        s_n[J] = transpose_times(R, s_n[J]);
       }
-      for (std::size_t c = 4; c < static_cast<std::size_t>(kPerSegment); ++c) kn[s][c] = Rw * n_s[c];
       if (g.movable) {
         const auto J = static_cast<std::size_t>(j);
-        const V3 axis = Rw * g.axis;
-        s_n[J] = g.prismatic ? zero : axis;
-        s_f[J] = g.prismatic ? axis : cross(pw, axis);
-        segment_of_joint[J] = static_cast<int>(s);
+        s_n[J] = g.prismatic ? zero : g.axis;
+        s_f[J] = g.prismatic ? g.axis : zero;
         ++j;
       }
-    }
-    // Row by row; a segment before joint j moves nothing of it: 0 (y column-major, stride n).
-    double* const data = y.data();
-    const auto stride = static_cast<std::size_t>(n);
-    for (int jt = 0; jt < n; ++jt) {
-      const auto J = static_cast<std::size_t>(jt);
-      const auto first = static_cast<std::size_t>(segment_of_joint[J]);
-      const bool prismatic = segs[first].prismatic;
-      double* row = data + J;
-      for (std::size_t c = 0; c < static_cast<std::size_t>(kPerSegment) * first; ++c) row[c * stride] = 0.0;
-      for (std::size_t s = first; s < segs.size(); ++s) {
-        double* const block = row + static_cast<std::size_t>(kPerSegment) * s * stride;
-        for (std::size_t c = 0; c < 4; ++c) block[c * stride] = dot(s_n[J], kn[s][c]) + dot(s_f[J], kf[s][c]);
-        for (std::size_t c = 4; c < static_cast<std::size_t>(kPerSegment); ++c) {
-          block[c * stride] = prismatic ? 0.0 : dot(s_n[J], kn[s][c]);  // S = [0; a]: no torque
+      const auto stride = static_cast<std::size_t>(n);
+      double* const block = y.data() + static_cast<std::size_t>(kPerSegment) * s * stride;
+      for (int jt = 0; jt < n; ++jt) {
+        double* const row = block + jt;
+        if (jt >= j) {
+          for (std::size_t c = 0; c < static_cast<std::size_t>(kPerSegment); ++c) row[c * stride] = 0.0;
+          continue;
         }
+        const V3 sa = s_n[static_cast<std::size_t>(jt)], sm = s_f[static_cast<std::size_t>(jt)];
+        for (std::size_t c = 0; c < 4; ++c) row[c * stride] = dot(sa, n_s[c]) + dot(sm, f_s[c]);
+        for (std::size_t c = 4; c < static_cast<std::size_t>(kPerSegment); ++c) row[c * stride] = dot(sa, n_s[c]);
       }
     }
   }
