@@ -200,8 +200,7 @@ void RigidBodyChain::place(const Eigen::Ref<const Eigen::VectorXd>& q) const {
       slot.R[i] = b.R0;
       slot.p[i] = b.p0 + qi * V3{b.R0.m[2], b.R0.m[5], b.R0.m[8]};
     } else {  // R0 Rz(q): columns c r0 + s r1, −s r0 + c r1, r2
-      const SinCos3 sc = sincos_cached(qi);
-      const double c = sc.cos, s = sc.sin;
+      const double c = std::cos(qi), s = std::sin(qi);
       M3& R = slot.R[i];
       for (int r = 0; r < 3; ++r) {
         const double a = b.R0.m[3 * r], d = b.R0.m[3 * r + 1];

@@ -4,10 +4,6 @@
 // folder.
 #pragma once
 
-#include <cmath>
-#include <cstdint>
-#include <cstring>
-
 #include <Eigen/Core>
 
 namespace fdcmac {
@@ -51,32 +47,6 @@ inline M3 m3(const Eigen::Matrix3d& a) {
     for (int j = 0; j < 3; ++j) r.m[3 * i + j] = a(i, j);
   }
   return r;
-}
-
-// sin x and cos x as std::sin and std::cos give them (a pure function of x, so nothing changes
-// but the count of calls), remembered per thread in a small table by x's bits: one step of an
-// n-joint run evaluates the joint angles of the current state in the controller's model (or its
-// regressor) and in the plant, each its own chain. 64 entries, direct-mapped.
-struct SinCos3 {
-  double sin, cos;
-};
-inline SinCos3 sincos_cached(double x) {
-  struct Entry {
-    std::uint64_t bits;
-    bool valid;
-    SinCos3 value;
-  };
-  thread_local Entry table[64] = {};
-  std::uint64_t bits;
-  std::memcpy(&bits, &x, sizeof bits);
-  Entry& e = table[(bits ^ (bits >> 17) ^ (bits >> 40)) & 63u];
-  if (!e.valid || e.bits != bits) {
-    e.value.sin = std::sin(x);  // with the cos below: one sincos call
-    e.value.cos = std::cos(x);
-    e.bits = bits;
-    e.valid = true;
-  }
-  return e.value;
 }
 
 }  // namespace chain3

@@ -17,6 +17,7 @@
 #include "fdcmac/model/rigid_body_chain_math.hpp"
 
 #include <array>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <utility>
@@ -116,8 +117,7 @@ struct FastRegressor {
       V3 r = g.p0;
       const Eigen::Index jj = j;
       if (g.movable && !g.prismatic) {
-        const SinCos3 sc = sincos_cached(q(jj));
-        const double c = sc.cos, sn = sc.sin, oc = 1.0 - c;
+        const double c = std::cos(q(jj)), sn = std::sin(q(jj)), oc = 1.0 - c;
         for (int k = 0; k < 9; ++k) R.m[k] += sn * g.turn_s.m[k] + oc * g.turn_c.m[k];
       } else if (g.movable) {
         r += g.R0 * (q(jj) * g.axis);
