@@ -82,6 +82,10 @@ void check_against_kdl(const UrdfArm& arm, unsigned seed) {
     CHECK(m == m.transpose());
     CHECK(Eigen::SelfAdjointEigenSolver<MatX>(m).eigenvalues().minCoeff() > 0.0);
     CHECK(relative_to(arm.bias(q, dq), b_kdl, 1.0) < 1e-12);
+    // τ = M q̈ + V + G in one RNE pass, against KDL's M and RNE.
+    VecX tau_id(n);
+    arm.inverse_dynamics_into(q, dq, tau, tau_id);
+    CHECK(relative_to(tau_id, m_kdl * tau + b_kdl, 1.0) < 1e-12);
     // The brief's check: q̈ = M⁻¹(τ − V − G) with M, V + G from KDL.
     const VecX ddq_kdl = m_kdl.llt().solve(tau - b_kdl);
     VecX ddq(n);

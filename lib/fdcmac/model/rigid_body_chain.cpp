@@ -216,10 +216,17 @@ void RigidBodyChain::place(const Eigen::Ref<const Eigen::VectorXd>& q) const {
 void RigidBodyChain::bias(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
                           Eigen::Ref<Eigen::VectorXd> out) const {
   place(q);
-  placed_bias(dq, out);
+  placed_rne(dq, nullptr, out);
 }
 
-void RigidBodyChain::placed_bias(const Eigen::Ref<const Eigen::VectorXd>& dq, Eigen::Ref<Eigen::VectorXd> out) const {
+void RigidBodyChain::inverse_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
+                                      const Eigen::Ref<const Eigen::VectorXd>& ddq, Eigen::Ref<Eigen::VectorXd> out) const {
+  place(q);
+  placed_rne(dq, &ddq, out);
+}
+
+void RigidBodyChain::placed_rne(const Eigen::Ref<const Eigen::VectorXd>& dq, const Eigen::Ref<const Eigen::VectorXd>* ddq,
+                                Eigen::Ref<Eigen::VectorXd> out) const {
   Work& wk = *work_;
   const std::size_t nb = wk.bodies.size();
   // Base: at rest, spatial acceleration [0; −g] (gravity as an upward acceleration of the base).
@@ -231,12 +238,13 @@ void RigidBodyChain::placed_bias(const Eigen::Ref<const Eigen::VectorXd>& dq, Ei
     const double u = dq(static_cast<Eigen::Index>(i));  // S q̇ = u e_z: x × u e_z = u (x_y, −x_x, 0)
     V3 wi = transpose_times(R, w), vi = transpose_times(R, v + cross(w, r));
     V3 dwi = transpose_times(R, dw), dvi = transpose_times(R, dv + cross(dw, r));
+    const double a = ddq ? (*ddq)(static_cast<Eigen::Index>(i)) : 0.0;  // A += S q̈
     if (b.prismatic) {
       vi.z += u;
-      dvi += V3{u * wi.y, -u * wi.x, 0.0};  // V ×m [0; u] = [0; ω × u]
+      dvi += V3{u * wi.y, -u * wi.x, a};  // V ×m [0; u] = [0; ω × u]
     } else {
       wi.z += u;
-      dwi += V3{u * wi.y, -u * wi.x, 0.0};  // V ×m [u; 0] = [ω × u; v × u]
+      dwi += V3{u * wi.y, -u * wi.x, a};  // V ×m [u; 0] = [ω × u; v × u]
       dvi += V3{u * vi.y, -u * vi.x, 0.0};
     }
     // F = I A + V ×f (I V), I·[ω; v] = [I_o ω + h × v; m v − h × ω], V ×f [n; f] = [ω × n + v × f; ω × f].
@@ -294,7 +302,7 @@ void RigidBodyChain::forward_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q
                                       const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::Ref<Eigen::VectorXd> ddq) const {
   place(q);  // once for both
   placed_mass_matrix(m_);
-  placed_bias(dq, rhs_);
+  placed_rne(dq, nullptr, rhs_);
   ddq = tau - rhs_;
   cholesky_solve_in_place(m_, ddq);
 }

@@ -1,7 +1,8 @@
 // RigidBodyChain: the dynamics of a serial chain of rigid bodies, one joint (revolute or
 // prismatic) per body, allocation-free per call (issue 15 item 7: one q̈ of the UR5 through KDL's
-// JntToMass + RNE took 31.9k instructions, through this 12.4k). UrdfArm builds one from its KDL chain
-// (fixed segments merged into the body before them) and checks it against KDL in its tests.
+// JntToMass + RNE took 31.9k instructions, through this 12.4k; issue 24: 7.9k, docs/performance.md).
+// UrdfArm builds one from its KDL chain (fixed segments merged into the body before them) and
+// checks it against KDL in its tests.
 //
 // Frames: body i's frame is placed in its parent's (body i−1, or the base) by
 //   x_parent = R_i(q_i) x_i + p_i(q_i),  R_i = R0_i Rot(a_i, q_i), p_i = p0_i   (revolute)
@@ -14,10 +15,12 @@
 //   bias (RNE at q̈ = 0, base acceleration −g):  V_i = X_i V_{i−1} + S_i q̇_i,
 //     A_i = X_i A_{i−1} + V_i ×m S_i q̇_i,  F_i = I_i A_i + V_i ×f I_i V_i,  backward:
 //     τ_i = S_iᵀ F_i,  F_{i−1} += X_iᵀ F_i                                 → V(q, q̇) + G(q)
+//   inverse dynamics: the same with A_i += S_i q̈_i                       → M q̈ + V + G
 //   mass matrix (composite rigid bodies): Ic_i = I_i + X_{i+1}ᵀ Ic_{i+1} X_{i+1},
 //     M_ii = S_iᵀ Ic_i S_i,  M_ji = S_jᵀ (X_{j+1}ᵀ ⋯ X_iᵀ Ic_i S_i)  for j < i
 //   forward dynamics: q̈ = M⁻¹ (τ − V − G) by a Cholesky factorisation (M ≻ 0), one per call.
 // The placements (R_i, p_i) of the last two q are reused when a call has one of them.
+// Internally each body's frame is turned so that its joint axis is e_z (rigid_body_chain.cpp).
 // Not thread-safe: the calls share workspaces (each run owns its arm).
 #pragma once
 
@@ -64,6 +67,9 @@ class RigidBodyChain {
   void mass_matrix(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::MatrixXd> m) const;
   void bias(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
             Eigen::Ref<Eigen::VectorXd> out) const;
+  // τ = M(q) q̈ + V(q, q̇) + G(q) in one RNE pass (the computed-torque law's M̂ a + V̂ + Ĝ).
+  void inverse_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
+                        const Eigen::Ref<const Eigen::VectorXd>& ddq, Eigen::Ref<Eigen::VectorXd> out) const;
   void forward_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
                         const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::Ref<Eigen::VectorXd> ddq) const;
   // The tool frame's origin in the base frame, m.
@@ -71,9 +77,11 @@ class RigidBodyChain {
 
  private:
   void place(const Eigen::Ref<const Eigen::VectorXd>& q) const;  // R_i, p_i of every body
-  // M and V + G at the placement of the last place().
+  // M at the placement of the last place().
   void placed_mass_matrix(Eigen::Ref<Eigen::MatrixXd> m) const;
-  void placed_bias(const Eigen::Ref<const Eigen::VectorXd>& dq, Eigen::Ref<Eigen::VectorXd> out) const;
+  // The RNE at the last placement: V + G, plus M q̈ when ddq is given.
+  void placed_rne(const Eigen::Ref<const Eigen::VectorXd>& dq, const Eigen::Ref<const Eigen::VectorXd>* ddq,
+                  Eigen::Ref<Eigen::VectorXd> out) const;
 
   std::vector<ChainBody> bodies_;
   Eigen::Isometry3d tool_ = Eigen::Isometry3d::Identity();

@@ -471,6 +471,15 @@ void UrdfArm::forward_dynamics_into(const Eigen::Ref<const VecX>& q, const Eigen
   impl_->fast.forward_dynamics(q, dq, tau, ddq);
 }
 
+void UrdfArm::inverse_dynamics_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq,
+                                    const Eigen::Ref<const VecX>& ddq, Eigen::Ref<VecX> out) const {
+  impl_->check_size(q.size(), "q");
+  impl_->check_size(dq.size(), "dq");
+  impl_->check_size(ddq.size(), "ddq");
+  impl_->check_size(out.size(), "the output");
+  impl_->fast.inverse_dynamics(q, dq, ddq, out);
+}
+
 Eigen::Vector3d UrdfArm::tool_position(const Eigen::Ref<const VecX>& q) const {
   impl_->check_size(q.size(), "q");
   return impl_->fast.tool_position(q);

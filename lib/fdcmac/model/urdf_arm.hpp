@@ -136,6 +136,10 @@ class UrdfArm final : public ArmDynamics {
   void forward_dynamics_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq,
                              const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> ddq) const override;
   Eigen::Vector3d tool_position(const Eigen::Ref<const VecX>& q) const override;
+  // τ = M(q) q̈ + V(q, q̇) + G(q) in one RNE pass (RigidBodyChain::inverse_dynamics), sized by the
+  // caller: what a computed-torque law's M̂ a + V̂ + Ĝ costs without forming M.
+  void inverse_dynamics_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq, const Eigen::Ref<const VecX>& ddq,
+                             Eigen::Ref<VecX> out) const;
 
   Eigen::Isometry3d tool_pose(const VecX& q) const override;
   MatX jacobian(const VecX& q) const override;
