@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "bench_run.hpp"
 #include "bench_timing.hpp"
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/experiment/experiment_config.hpp"
@@ -100,16 +101,9 @@ int run_n_step_bench(const NStepBenchOptions& options) {
       return 2;
     }
     if (options.laps > 0) config.iterations = options.laps;
-    std::vector<double> whole;
-    std::int64_t steps = 0;
-    for (int r = 0; r < options.repeats; ++r) {
-      const auto t0 = Clock::now();
-      const ExperimentResult result = run_experiment(config);
-      const auto t1 = Clock::now();
-      steps = result.simulation.control_steps;
-      whole.push_back(elapsed_ns(t0, t1) / static_cast<double>(steps));
-    }
-    const double w = median(whole);
+    const RunWall run = median_run_wall(config, options.repeats);
+    const std::int64_t steps = run.control_steps;
+    const double w = run.seconds * 1e9 / static_cast<double>(steps);
     const Split split = options.whole_only ? Split{} : split_ns(config, options.repeats);
     if (options.machine) {
       fmt::print("case=n_run config={} steps={} ns={:.1f}\n", config.name, steps, w);

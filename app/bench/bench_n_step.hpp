@@ -4,7 +4,7 @@
 // loop, the reference and the recorder. Instructions per step (the figure that does not depend on
 // the machine's load): run it under callgrind counting only inside the simulation,
 //   valgrind --tool=callgrind --toggle-collect='fdcmac::simulate_n*'
-//     build/app/bench/fdcmac-bench n-step --laps 1 -r 1 --whole-only CONFIG
+//     build/app/fdcmac-bench n-step --laps 1 -r 1 --whole-only CONFIG
 // and divide the program total (callgrind_annotate's first line) by the printed control steps
 // (docs/performance.md).
 #pragma once

@@ -89,6 +89,20 @@ double n2_closed_form_ns(const ExperimentConfig& config, int repeats) {
 
 }  // namespace
 
+RunWall median_run_wall(const ExperimentConfig& config, int repeats) {
+  std::vector<double> walls;
+  RunWall out;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = Clock::now();
+    const ExperimentResult result = run_experiment(config);
+    const auto t1 = Clock::now();
+    out.control_steps = result.simulation.control_steps;
+    walls.push_back(elapsed_ns(t0, t1) * 1e-9);
+  }
+  out.seconds = median(walls);
+  return out;
+}
+
 void add_run_bench(CLI::App& app, RunBenchOptions& options) {
   CLI::App* cmd = app.add_subcommand("run", "Whole experiments: wall time and ns per control step, with a breakdown");
   cmd->add_option("configs", options.configs, "Experiment configs (default: configs/thesis/method3.yaml, ct_real_k0.5.yaml)")
@@ -116,17 +130,9 @@ int run_run_bench(const RunBenchOptions& options) {
       fmt::print(stderr, "fdcmac-bench: error: {}\n", e.what());
       return 2;
     }
-    std::vector<double> walls;
-    std::int64_t control_steps = 0;
-    for (int r = 0; r < options.repeats; ++r) {
-      const auto t0 = Clock::now();
-      const ExperimentResult result = run_experiment(config);
-      const auto t1 = Clock::now();
-      control_steps = result.simulation.control_steps;
-      walls.push_back(elapsed_ns(t0, t1) * 1e-9);
-    }
-    const double wall = median(walls);
-    const double per_step = wall * 1e9 / static_cast<double>(control_steps);
+    const RunWall run = median_run_wall(config, options.repeats);
+    const double wall = run.seconds;
+    const double per_step = wall * 1e9 / static_cast<double>(run.control_steps);
     const double plant = plant_ns(config, options.repeats) * config.control_every();
     const double ctrl = controller_ns(config, options.repeats);
     const double n2 = n2_closed_form_ns(config, options.repeats);

@@ -2,10 +2,13 @@
 // a breakdown of one control step into plant (RK4), controller and recording.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+
+#include "fdcmac/experiment/experiment_config.hpp"
 
 namespace fdcmac::bench {
 
@@ -16,6 +19,14 @@ struct RunBenchOptions {
   bool arms = false;                   // also the n-joint cases (bench_arms.hpp)
   std::string robots = "configs/robots";
 };
+
+// Median wall time, s, of `repeats` whole runs of `config` (run_experiment, no file output), and
+// the control steps of a run.
+struct RunWall {
+  double seconds = 0.0;
+  std::int64_t control_steps = 0;
+};
+RunWall median_run_wall(const ExperimentConfig& config, int repeats);
 
 void add_run_bench(CLI::App& app, RunBenchOptions& options);
 int run_run_bench(const RunBenchOptions& options);
