@@ -136,6 +136,10 @@ class UrdfArm final : public ArmDynamics {
   void forward_dynamics_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq,
                              const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> ddq) const override;
   Eigen::Vector3d tool_position(const Eigen::Ref<const VecX>& q) const override;
+  // τ = M(q) q̈ + V(q, q̇) + G(q) in one RNE pass (RigidBodyChain::inverse_dynamics), sized by the
+  // caller: what a computed-torque law's M̂ a + V̂ + Ĝ costs without forming M.
+  void inverse_dynamics_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq, const Eigen::Ref<const VecX>& ddq,
+                             Eigen::Ref<VecX> out) const;
 
   Eigen::Isometry3d tool_pose(const VecX& q) const override;
   MatX jacobian(const VecX& q) const override;
@@ -151,12 +155,15 @@ class UrdfArm final : public ArmDynamics {
   // Slotine–Li on n joints): 10 per segment s of the chain, in the segment's frame,
   //   θ_s = [m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]   (kg, kg·m, kg·m²)
   // with I the rotational inertia about the segment frame's origin (not the COM), so the
-  // dynamics are linear in θ. Column k of Y is the inverse dynamics of the chain whose only
-  // inertia is the unit parameter e_k (a KDL recursive Newton–Euler pass), and with the
-  // Christoffel C (Ṁ − 2C skew) by polarisation of the symmetric Coriolis form:
+  // dynamics are linear in θ, and with the Christoffel C (Ṁ − 2C skew):
   //   Y(q, q̇, v, a) θ = M(q) a + C(q, q̇) v + G(q),
-  //   C(q, q̇) v = ¼ [V(q, q̇ + v) − V(q, q̇ − v)],  V the velocity terms (q̈ = 0, no gravity).
-  // Three RNE passes per column: 30 per segment per call. Not thread-safe (KDL workspaces).
+  // C(q, q̇) v the symmetric bilinear form of the velocity terms V (q̈ = 0, no gravity):
+  //   C(q, q̇) v = ¼ [V(q, q̇ + v) − V(q, q̇ − v)].
+  // regressor(): one Newton–Euler recursion in the inertial parameters per call (O(n) passes
+  // over the segments; model/urdf_arm_regressor.cpp). regressor_kdl(): the same Y column by
+  // column, column k the inverse dynamics of the chain whose only inertia is the unit parameter
+  // e_k by KDL's RNE, C by the polarisation above: three RNE passes per column, 30 per segment
+  // per call; the recursion's oracle in the tests. Not thread-safe (workspaces).
   class Regressor {
    public:
     Regressor(Regressor&&) noexcept;
@@ -179,11 +186,13 @@ class UrdfArm final : public ArmDynamics {
     std::unique_ptr<Impl> impl_;
   };
   Regressor regressor() const;
+  Regressor regressor_kdl() const;
 
   struct Impl;
 
  private:
   explicit UrdfArm(std::unique_ptr<Impl> impl);
+  Regressor make_regressor(bool kdl) const;
   std::unique_ptr<Impl> impl_;
 };
 

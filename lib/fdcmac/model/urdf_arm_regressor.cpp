@@ -1,14 +1,23 @@
-// UrdfArm::Regressor: Y(q, q̇, v, a) of any serial chain, built numerically from KDL's recursive
-// Newton–Euler inverse dynamics (see urdf_arm.hpp for the law). The dynamics are linear in each
-// segment's inertia (m, h = m·c, I about the segment origin), and KDL's RigidBodyInertia is
-// linear in the same three (its + and scalar * act on m, h, I), so the chain whose only inertia
-// is the unit parameter e_k has inverse dynamics Y e_k, column k of Y. That chain needs only the
-// segments up to the parameter's own: the later ones carry no mass and transmit no wrench.
+// UrdfArm::Regressor: Y(q, q̇, v, a) of any serial chain (see urdf_arm.hpp for the law), by a
+// Newton–Euler recursion written in the inertial parameters (Atkeson, An and Hollerbach 1986):
+// the spatial force of segment s is linear in its θ_s, F_s = K_s θ_s (K_s 6 × 10, from the
+// segment's velocities and acceleration), and τ_j = S_jᵀ Σ_{s ≥ j} F_s with everything in the base
+// frame, so Y's block (j, s) is S_jᵀ K_s: one forward pass over the segments (the joint axes
+// carried along, O(n²) 3-vector transforms, and the n × 10 S entries of Y). The Christoffel C comes from the symmetric bilinear form of the
+// velocity terms, in one pass with the velocities of q̇ and of v (below).
+// The oracle (regressor_kdl, for the tests): the dynamics are linear in each segment's inertia
+// (m, h = m·c, I about the segment origin), and KDL's RigidBodyInertia is linear in the same
+// three (its + and scalar * act on m, h, I), so the chain whose only inertia is the unit
+// parameter e_k has inverse dynamics Y e_k, column k of Y. That chain needs only the segments up
+// to the parameter's own: the later ones carry no mass and transmit no wrench. Three KDL RNE
+// passes per column.
 #include "fdcmac/model/urdf_arm.hpp"
 
 #include "fdcmac/model/urdf_arm_impl.hpp"
+#include "fdcmac/model/rigid_body_chain_math.hpp"
 
 #include <array>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <utility>
@@ -56,6 +65,148 @@ const std::array<const char*, kPerSegment> kSuffix{"m_kg",     "mcx_kg_m",   "mc
 
 }  // namespace
 
+// The recursion. Segment s is placed in segment s − 1 (the base for s = 0) by R_s, r_s
+// (SegmentMotion); spatial vectors as in rigid_body_chain.hpp: motion [ω; v], force [n; f], in
+// the segment's frame. Velocities from q̇ (V = [ω; v]) and from v (W = [ω'; v']), and
+//   A_s = X_s A_{s−1} + S_s a_s + ½ (V_s ×m S_s v_s + W_s ×m S_s q̇_s),  A_base = [0; −g],
+// the acceleration whose inverse dynamics is M a + G + the symmetric bilinear form of the
+// velocity terms, which is C(q, q̇) v with C the Christoffel matrix (C_ijk symmetric in j, k). With
+// a unit inertia of parameters θ = (m, h, I),  I·[x; y] = [I x + h × y; m y − h × x]:
+//   F = I·A + ½ (V ×f I·W + W ×f I·V),  [ω; v] ×f [n; f] = [ω × n + v × f; ω × f],
+// which expands (x × (h × y) = h (x·y) − y (x·h)) to the columns of K = [n; f]:
+//   m:  n = 0,  f = a + ½ (ω × v' + ω' × v)
+//   h:  n = (−[a]× + ½ (ω' vᵀ + ω v'ᵀ − v' ωᵀ − v ω'ᵀ)) h,  f = ([α]× − (ω·ω') 1 + ½ (ω' ωᵀ + ω ω'ᵀ)) h
+//   I:  n = I α + ½ (ω × I ω' + ω' × I ω),  f = 0          (A = [α; a]).
+// Joint j's entries over segment s ≥ j are S_jᵀ K_s with S_j, joint j's motion axis ([a; 0]
+// revolute, [0; a] prismatic, in its own segment's frame), carried to segment s's frame as a
+// velocity is; the n × 10 entries of a segment before joint j are 0.
+struct FastRegressor {
+  struct Seg {
+    chain3::M3 R0, turn_s, turn_c;  // R0, R0 [a]×, R0 [a]×²: R0 Rot(a, θ) = R0 + sθ R0 [a]× + (1 − cθ) R0 [a]×²
+    chain3::V3 p0, axis;
+    bool movable, prismatic;
+  };
+  std::vector<Seg> segs;
+  chain3::V3 gravity;
+  int n = 0;
+  // Workspace: per joint its S = [a; m] in the current segment's frame.
+  mutable std::vector<chain3::V3> s_n, s_f;
+
+  FastRegressor(const std::vector<SegmentMotion>& motions, const Eigen::Vector3d& g) : gravity(chain3::v3(g)) {
+    for (const SegmentMotion& m : motions) {
+      Eigen::Matrix3d a;
+      a << 0.0, -m.axis(2), m.axis(1), m.axis(2), 0.0, -m.axis(0), -m.axis(1), m.axis(0), 0.0;
+      const Eigen::Matrix3d ts = m.R0 * a;
+      segs.push_back(Seg{chain3::m3(m.R0), chain3::m3(ts), chain3::m3(ts * a), chain3::v3(m.p0), chain3::v3(m.axis), m.movable, m.prismatic});
+      if (m.movable) ++n;
+    }
+    s_n.resize(static_cast<std::size_t>(n));
+    s_f.resize(static_cast<std::size_t>(n));
+  }
+
+  // y: n × 10·segments, every entry written.
+  void operator()(const VecX& q, const VecX& dq, const VecX& vr, const VecX& ar, MatX& y) const {
+    using namespace chain3;
+    const V3 zero{0.0, 0.0, 0.0};
+    // V = [w; v] of q̇, W = [w2; v2] of v, A = [al; ac]; the base at rest accelerating by −g.
+    V3 w = zero, v = zero, w2 = zero, v2 = zero, al = zero, ac = -1.0 * gravity;
+    int j = 0;
+    for (std::size_t s = 0; s < segs.size(); ++s) {
+      const Seg& g = segs[s];
+      M3 R = g.R0;
+      V3 r = g.p0;
+      const Eigen::Index jj = j;
+      if (g.movable && !g.prismatic) {
+        const double c = std::cos(q(jj)), sn = std::sin(q(jj)), oc = 1.0 - c;
+        for (int k = 0; k < 9; ++k) R.m[k] += sn * g.turn_s.m[k] + oc * g.turn_c.m[k];
+      } else if (g.movable) {
+        r += g.R0 * (q(jj) * g.axis);
+      }
+      // The previous segment's coordinates → this segment's (Rᵀ), moved to its origin.
+      v = transpose_times(R, v + cross(w, r));
+      w = transpose_times(R, w);
+      v2 = transpose_times(R, v2 + cross(w2, r));
+      w2 = transpose_times(R, w2);
+      ac = transpose_times(R, ac + cross(al, r));
+      al = transpose_times(R, al);
+      if (g.movable) {
+        const V3 u = dq(jj) * g.axis, u2 = vr(jj) * g.axis, ua = ar(jj) * g.axis;
+        if (g.prismatic) {  // S = [0; a]: V ×m [0; u'] = [0; ω × u']
+          v += u;
+          v2 += u2;
+          ac += ua + 0.5 * (cross(w, u2) + cross(w2, u));
+        } else {  // S = [a; 0]: V ×m [u'; 0] = [ω × u'; v × u']
+          w += u;
+          w2 += u2;
+          al += ua + 0.5 * (cross(w, u2) + cross(w2, u));
+          ac += 0.5 * (cross(v, u2) + cross(v2, u));
+        }
+      }
+      // K in the segment's frame, column by column (the head of this file).
+      std::array<V3, kPerSegment> n_s;
+      std::array<V3, 4> f_s;
+      n_s[0] = zero;
+      f_s[0] = ac + 0.5 * (cross(w, v2) + cross(w2, v));
+      const double ww2 = dot(w, w2);
+      const double wk[3] = {w.x, w.y, w.z}, w2k[3] = {w2.x, w2.y, w2.z}, vk[3] = {v.x, v.y, v.z}, v2k[3] = {v2.x, v2.y, v2.z};
+      for (int k = 0; k < 3; ++k) {
+        V3 e = zero;
+        (&e.x)[k] = 1.0;
+        // (−[a]× + ½ (ω' vᵀ + ω v'ᵀ − v' ωᵀ − v ω'ᵀ)) e_k,  ([α]× − (ω·ω') 1 + ½ (ω' ωᵀ + ω ω'ᵀ)) e_k
+        n_s[static_cast<std::size_t>(1 + k)] = cross(e, ac) + 0.5 * (vk[k] * w2 + v2k[k] * w - wk[k] * v2 - w2k[k] * v);
+        f_s[static_cast<std::size_t>(1 + k)] = cross(al, e) - ww2 * e + 0.5 * (wk[k] * w2 + w2k[k] * w);
+      }
+      // I: the six unit symmetric tensors E (Ixx, Ixy, Ixz, Iyy, Iyz, Izz): E x = e_k x_l + e_l x_k
+      // (k ≠ l), e_k x_k (k = l); n = E α + ½ (ω × E ω' + ω' × E ω), with c_k = ω × e_k and
+      // d_k = ω' × e_k:  n = α_k e_k + ½ (ω'_k c_k + ω_k d_k)  (k = l),
+      //                  n = α_l e_k + α_k e_l + ½ (ω'_l c_k + ω'_k c_l + ω_l d_k + ω_k d_l)  (k ≠ l).
+      const V3 c[3] = {{0.0, w.z, -w.y}, {-w.z, 0.0, w.x}, {w.y, -w.x, 0.0}};
+      const V3 d[3] = {{0.0, w2.z, -w2.y}, {-w2.z, 0.0, w2.x}, {w2.y, -w2.x, 0.0}};
+      static constexpr int kRow[6] = {0, 0, 0, 1, 1, 2}, kCol[6] = {0, 1, 2, 1, 2, 2};
+      const double alk[3] = {al.x, al.y, al.z};
+      for (int e = 0; e < 6; ++e) {
+        const int k = kRow[e], l = kCol[e];
+        V3 col;
+        if (k == l) {
+          col = 0.5 * (w2k[k] * c[k] + wk[k] * d[k]);
+          (&col.x)[k] += alk[k];
+        } else {
+          col = 0.5 * (w2k[l] * c[k] + w2k[k] * c[l] + wk[l] * d[k] + wk[k] * d[l]);
+          (&col.x)[k] += alk[l];
+          (&col.x)[l] += alk[k];
+        }
+        n_s[static_cast<std::size_t>(4 + e)] = col;
+      }
+      // The joints so far as motion axes S = [a; m] in this segment's frame (a' = Rᵀ a,
+      // m' = Rᵀ (m + a × r), as the velocities), this segment's own joint [e; 0] (revolute) or
+      // [0; e] (prismatic) added; then Y(j, 10 s + c) = a_j·n_c + m_j·f_c, 0 for the joints after.
+      for (int jt = 0; jt < j; ++jt) {
+        const auto J = static_cast<std::size_t>(jt);
+        s_f[J] = transpose_times(R, s_f[J] + cross(s_n[J], r));
+        s_n[J] = transpose_times(R, s_n[J]);
+      }
+      if (g.movable) {
+        const auto J = static_cast<std::size_t>(j);
+        s_n[J] = g.prismatic ? zero : g.axis;
+        s_f[J] = g.prismatic ? g.axis : zero;
+        ++j;
+      }
+      const auto stride = static_cast<std::size_t>(n);
+      double* const block = y.data() + static_cast<std::size_t>(kPerSegment) * s * stride;
+      for (int jt = 0; jt < n; ++jt) {
+        double* const row = block + jt;
+        if (jt >= j) {
+          for (std::size_t c = 0; c < static_cast<std::size_t>(kPerSegment); ++c) row[c * stride] = 0.0;
+          continue;
+        }
+        const V3 sa = s_n[static_cast<std::size_t>(jt)], sm = s_f[static_cast<std::size_t>(jt)];
+        for (std::size_t c = 0; c < 4; ++c) row[c * stride] = dot(sa, n_s[c]) + dot(sm, f_s[c]);
+        for (std::size_t c = 4; c < static_cast<std::size_t>(kPerSegment); ++c) row[c * stride] = dot(sa, n_s[c]);
+      }
+    }
+  }
+};
+
 // One column: the chain up to the parameter's segment, with that unit inertia only, and its solvers.
 struct RegressorColumn {
   RegressorColumn(KDL::Chain c, const KDL::Vector& g)
@@ -83,7 +234,9 @@ struct RegressorColumn {
 
 struct UrdfArm::Regressor::Impl {
   int n = 0;
-  std::vector<std::unique_ptr<RegressorColumn>> columns;
+  int parameters = 0;
+  std::unique_ptr<FastRegressor> fast;                      // regressor()
+  std::vector<std::unique_ptr<RegressorColumn>> columns;  // regressor_kdl()
   VecX theta;
   std::vector<std::string> names;
 };
@@ -94,7 +247,7 @@ UrdfArm::Regressor& UrdfArm::Regressor::operator=(Regressor&&) noexcept = defaul
 UrdfArm::Regressor::~Regressor() = default;
 
 int UrdfArm::Regressor::joints() const { return impl_->n; }
-int UrdfArm::Regressor::parameters() const { return static_cast<int>(impl_->columns.size()); }
+int UrdfArm::Regressor::parameters() const { return impl_->parameters; }
 const VecX& UrdfArm::Regressor::parameters_of_arm() const { return impl_->theta; }
 const std::vector<std::string>& UrdfArm::Regressor::parameter_names() const { return impl_->names; }
 
@@ -104,6 +257,11 @@ MatX UrdfArm::Regressor::operator()(const VecX& q, const VecX& dq, const VecX& v
     if (x->size() != n) {
       throw std::invalid_argument(fmt::format("UrdfArm::Regressor: an argument has {} entries, the arm has {} joints", x->size(), n));
     }
+  }
+  if (impl_->fast) {
+    MatX y(n, parameters());
+    (*impl_->fast)(q, dq, v, a, y);
+    return y;
   }
   MatX y = MatX::Zero(n, parameters());
   for (std::size_t k = 0; k < impl_->columns.size(); ++k) {
@@ -125,18 +283,23 @@ MatX UrdfArm::Regressor::operator()(const VecX& q, const VecX& dq, const VecX& v
   return y;
 }
 
-UrdfArm::Regressor UrdfArm::regressor() const {
+// θ, the names and (with `kdl`) the oracle's columns; the recursion otherwise.
+UrdfArm::Regressor UrdfArm::make_regressor(bool kdl) const {
   auto r = std::make_unique<Regressor::Impl>();
   const KDL::Chain& chain = impl_->chain;
   const KDL::Vector g(impl_->gravity(0), impl_->gravity(1), impl_->gravity(2));
   r->n = impl_->n();
   const unsigned segments = chain.getNrOfSegments();
-  r->theta.resize(static_cast<Eigen::Index>(segments) * kPerSegment);
+  r->parameters = static_cast<int>(segments) * kPerSegment;
+  r->theta.resize(r->parameters);
+  std::vector<SegmentMotion> motions;
   for (unsigned s = 0; s < segments; ++s) {
     const std::array<double, kPerSegment> theta = parameters_of(chain.getSegment(s).getInertia());
+    motions.push_back(segment_motion(chain.getSegment(s), impl_->source));
     for (int k = 0; k < kPerSegment; ++k) {
       r->theta(static_cast<Eigen::Index>(s) * kPerSegment + k) = theta[static_cast<std::size_t>(k)];
       r->names.push_back(fmt::format("{}_{}", chain.getSegment(s).getName(), kSuffix[static_cast<std::size_t>(k)]));
+      if (!kdl) continue;
       KDL::Chain unit;
       for (unsigned t = 0; t <= s; ++t) {
         const KDL::Segment& seg = chain.getSegment(t);
@@ -146,7 +309,11 @@ UrdfArm::Regressor UrdfArm::regressor() const {
       r->columns.push_back(std::make_unique<RegressorColumn>(std::move(unit), g));
     }
   }
+  if (!kdl) r->fast = std::make_unique<FastRegressor>(motions, impl_->gravity);
   return Regressor(std::move(r));
 }
+
+UrdfArm::Regressor UrdfArm::regressor() const { return make_regressor(false); }
+UrdfArm::Regressor UrdfArm::regressor_kdl() const { return make_regressor(true); }
 
 }  // namespace fdcmac
