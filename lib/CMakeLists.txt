@@ -23,11 +23,14 @@ target_compile_definitions(fdcmac_core PUBLIC FDCMAC_VERSION="${PROJECT_VERSION}
 # of Release compile in 91 translation units, 204 s in 12 batches. Names at file scope
 # (anonymous namespaces included) must differ within a batch, or the build fails naming the clash.
 # model/urdf_arm*.cpp, with their own include directories (above), compile alone. So does
-# model/plant.cpp, the RK4 step: in a batch GCC stopped inlining the inline Arm::state_derivative
-# into it, and the computed-torque step went from 164 to 182 ns (fdcmac-bench; alone: 164).
+# model/plant_two_link.cpp, the RK4 step: in a batch GCC stopped inlining the inline
+# Arm::state_derivative into it, and the computed-torque step went from 164 to 182 ns
+# (fdcmac-bench; alone: 164). The other hot two-link instantiations of the one pipeline
+# (docs/architecture.md) compile alone too: sim/simulator_two_link.cpp, the closed loop.
 if(FDCMAC_UNITY)
   set_target_properties(fdcmac_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 8)
-  set_source_files_properties(fdcmac/model/plant.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  set_source_files_properties(fdcmac/model/plant_two_link.cpp fdcmac/sim/simulator_two_link.cpp
+                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 if(FDCMAC_PCH)
   target_precompile_headers(fdcmac_core PRIVATE

@@ -1,6 +1,6 @@
 // Tests of the Cartesian references for n-joint arms (task/arm_ik, task/path_placement,
 // task/cartesian_joint_reference): the analytic planar IK against an independent closed-form FK,
-// the two-link URDF arm on the thesis square against the closed-form SquareJointReference (≤ 1e-9),
+// the two-link URDF arm on the thesis square against the closed-form square, SquareTask::joint (≤ 1e-9),
 // the three-link and UR5 references by finite differences of q(t) against q̇d, q̈d and by the FK
 // of q(t) against the placed path, and the load-time rejections (first bad time and point).
 #include "fdcmac/task/cartesian_joint_reference.hpp"
@@ -15,7 +15,7 @@
 #include "fdcmac/model/urdf_arm.hpp"
 #include "fdcmac/task/circle_path.hpp"
 #include "fdcmac/task/path_placement_config.hpp"
-#include "fdcmac/task/square_joint_reference.hpp"
+#include "fdcmac/task/square_task.hpp"
 #include "robot_files.hpp"
 
 using Catch::Matchers::Contains;
@@ -155,23 +155,23 @@ TEST_CASE("PlanarArm reads the shipped planar arms and inverts their FK", "[cart
   CHECK_THROWS_WITH(three->solve({2.0, 0.0}, 0.0, false), Contains("out of reach"));
 }
 
-TEST_CASE("The two-link URDF arm on the thesis square agrees with SquareJointReference to 1e-9", "[cartesian_joint_reference]") {
+TEST_CASE("The two-link URDF arm on the thesis square agrees with the closed-form square to 1e-9", "[cartesian_joint_reference]") {
   const auto arm = cjr_arm("two_link.urdf");
   for (bool ccw : {true, false}) {
     CAPTURE(ccw);
     fdcmac::SquareTaskParams params;
     params.counter_clockwise = ccw;
     const fdcmac::SquareTask square(params, fdcmac::ArmParams{});
-    const fdcmac::SquareJointReference closed(square);
     const CartesianJointReference ref(*arm, cjr_square(params), PathPlacement{}, fdcmac::PathLimits{}, 1e-3);
     CHECK(ref.ik() == CartesianJointReference::Ik::analytic_planar);
     CHECK(ref.samples() == 12000);
-    CHECK(ref.lap_time() == closed.lap_time());
+    CHECK(ref.lap_time() == square.lap_time());
     double worst = 0.0;
     // Every tabulated sample, the samples of a later lap, and times between samples (solved).
     for (int k = 0; k < 12000; k += 7) {
       for (double t : {k * 1e-3, 12.0 * 3 + k * 1e-3, k * 1e-3 + 3.3e-4}) {
-        const fdcmac::JointReferenceN a = ref.at(t), b = closed.at(t);
+        const fdcmac::JointReferenceN a = ref.at(t);
+        const fdcmac::JointReference b = square.joint(t);
         worst = std::max({worst, (a.q - b.q).cwiseAbs().maxCoeff(), (a.dq - b.dq).cwiseAbs().maxCoeff(),
                           (a.ddq - b.ddq).cwiseAbs().maxCoeff()});
       }

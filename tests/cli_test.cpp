@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <sys/wait.h>
 
+#include "robot_files.hpp"
 #include "test_util.hpp"
 
 using namespace fdcmac;
@@ -104,6 +105,19 @@ TEST_CASE("cli: bad input exits 2 with the location and writes nothing", "[cli]"
     CHECK_THAT(r.output, Contains(c.message));
     CHECK_FALSE(fs::exists(out));
   }
+}
+
+TEST_CASE("cli: a plant option of the wrong length on a described arm exits 2 naming its joint count, nothing written", "[cli]") {
+  test::TempDir dir("cli-joints");
+  const std::string config = dir.file("bad.yaml");
+  test::write_text(config, "arm: {description: \"" + test::robot("three_link_planar.urdf") +
+                               "\"}\njoint_task: {from: [0, 0, 0], to: [1, 1, 1]}\nplant:\n  friction: {viscous: [0.1, 0.2]}\n");
+  const std::string out = dir.file("out");
+  const auto r = test::run_cli("run \"" + config + "\" --out \"" + out + "\"", dir);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Contains("bad.yaml:4:23: plant.friction.viscous: expected a number >= 0 (each of the arm's 3 joints) or a "
+                                "list of 3 such numbers"));
+  CHECK_FALSE(fs::exists(out));
 }
 
 TEST_CASE("cli: --help and --version", "[cli]") {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include "test_util.hpp"
 
@@ -285,4 +286,82 @@ TEST_CASE("model.tip and model.lump_past_tip choose the model's chain, written b
   // differs by their moment about joint 1, 0.1 kg · 9.81 · 1.27 m.
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(3);
   CHECK(model->gravity(q)(0) - arm->gravity(q)(0) == Approx(0.1 * 9.81 * 1.27).epsilon(1e-12));
+}
+
+// --- The plant options on a described arm (issue 22 item 2) ---
+
+TEST_CASE("plant options on a described arm: per joint, a wrong length names the arm's joint count", "[description_config]") {
+  const ExperimentConfig c = parse(kThreeLink +
+                                   "plant:\n  friction: {viscous: 0.1, coulomb: [0.2, 0.3, 0.4]}\n  torque_limit: [10, 20, 30]\n"
+                                   "  sensor_noise: {q_std: 1e-4}\n  disturbance: {type: constant, torque: [1, 2, 3]}\n"
+                                   "  payload_schedule: {mass: 0.5}\n");
+  const fdcmac::PlantOptionsN& o = c.plant_config.options;
+  CHECK(o.friction.viscous == fdcmac::VecX::Constant(3, 0.1));
+  CHECK(o.friction.coulomb == (fdcmac::VecX(3) << 0.2, 0.3, 0.4).finished());
+  CHECK(o.torque_limit == (fdcmac::VecX(3) << 10, 20, 30).finished());
+  CHECK(o.sensor_noise.dq_std == fdcmac::VecX::Zero(3));
+  CHECK(o.disturbance.torque == (fdcmac::VecX(3) << 1, 2, 3).finished());
+  // Written back as lists of three, and read back to the same text.
+  const std::string yaml = fdcmac::to_yaml(c);
+  CHECK_THAT(yaml, Contains("  torque_limit: [10, 20, 30]\n"));
+  CHECK_THAT(yaml, Contains("viscous: [0.1, 0.1, 0.1]"));
+  CHECK(fdcmac::to_yaml(fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(yaml, kSource), "inline")) == yaml);
+
+  try {
+    parse(kThreeLink + "plant:\n  torque_limit: [10, 20]\n");
+    FAIL("a list of two limits on three joints was accepted");
+  } catch (const ConfigError& e) {
+    CHECK_THAT(e.what(), Contains(kSource + ":5:17: plant.torque_limit: expected a number > 0 (each of the arm's 3 joints) or a "
+                                            "list of 3 such numbers"));
+  }
+  try {
+    parse(kThreeLink + "plant:\n  sensor_noise: {dq_std: [1, 2, 3, 4]}\n");
+    FAIL("a list of four deviations on three joints was accepted");
+  } catch (const ConfigError& e) {
+    CHECK_THAT(e.what(), Contains(kSource + ":5:26: plant.sensor_noise.dq_std: expected a number >= 0 (each of the arm's 3 "
+                                            "joints) or a list of 3 such numbers"));
+  }
+}
+
+TEST_CASE("plant options on a described arm run, with their columns per joint", "[description_config][sim]") {
+  ExperimentConfig c = parse(kThreeLink +
+                             "iterations: 2\nsim: {dt: 0.001}\noutput: {trace_iterations: [2], trace_stride: 100}\n"
+                             "plant:\n  torque_limit: [1e-3, 100, 100]\n  disturbance: {type: constant, torque: [0, 0, 0.01]}\n"
+                             "  payload_schedule: {mass: 0.2, pick_at: 0.5, drop_at: 0.75}\n");
+  const fdcmac::ExperimentResult r = fdcmac::run_experiment(c);
+  REQUIRE(r.simulation.iterations.rows() == 2);
+  const fdcmac::Table& it = r.simulation.iterations;
+  const auto column = [](const fdcmac::Table& t, const std::string& name) {
+    const auto at = std::find(t.columns.begin(), t.columns.end(), name);
+    REQUIRE(at != t.columns.end());
+    return static_cast<std::size_t>(at - t.columns.begin());
+  };
+  // Joint 1's limit of 1 mN·m is far below the swing's commanded |τ_1|: the applied torque stays within it.
+  CHECK(it.at(1, column(it, "saturated_time_1_s")) > 1.0);
+  CHECK(it.at(1, column(it, "rms_tau_1_Nm")) > 1e-2);
+  CHECK(it.at(1, column(it, "rms_tau_applied_1_Nm")) <= 1e-3);
+  column(it, "saturated_time_3_s");
+  const fdcmac::Table& tr = r.simulation.trace;
+  REQUIRE(tr.rows() == 120);
+  const std::size_t dist = column(tr, "tau_dist_3_Nm");
+  const std::size_t carried = column(tr, "carried_payload_kg");
+  column(tr, "tau_applied_3_Nm");
+  CHECK(tr.at(0, dist) == 0.01);
+  CHECK(tr.at(10, carried) == 0.0);   // 1 s into the lap
+  CHECK(tr.at(70, carried) == 0.2);   // 7 s: between 6 s and 9 s
+}
+
+TEST_CASE("replicates of a described arm with sensor noise draw their own streams", "[description_config][sim]") {
+  const std::string text = kThreeLink + "iterations: 1\nsim: {dt: 0.002}\nplant: {sensor_noise: {q_std: 1e-3}}\n";
+  auto rms = [&](int replicate) {
+    ExperimentConfig c = parse(text + fmt::format("replicate: {}\n", replicate));
+    const fdcmac::ExperimentResult r = fdcmac::run_experiment(c);
+    const auto& cols = r.simulation.iterations.columns;
+    const auto at = std::find(cols.begin(), cols.end(), "rms_q_err_1_rad");
+    return r.simulation.iterations.at(0, static_cast<std::size_t>(at - cols.begin()));
+  };
+  const double a = rms(0), b = rms(1), again = rms(0);
+  CHECK(a == again);
+  CHECK(a != b);
+  CHECK(a > 0.0);
 }

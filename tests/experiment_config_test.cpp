@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include "test_util.hpp"
 
@@ -418,6 +419,21 @@ TEST_CASE("config blame: an untrackable square is blamed on the key that makes i
   CHECK_THAT(load_error("task:\n  side: 3.0\n", {}), Contains("base.yaml:2:9: task.side: SquareTask: "));
   // Nothing single-handedly to blame: the centre, as before.
   CHECK_THAT(load_error("task: {center: [0.0, 3.0]}\narm: {l1: 5}\n", {}), Contains("base.yaml:1:16: task.center: SquareTask"));
+}
+
+TEST_CASE("config blame: a plant perturbation that makes the square unreachable is blamed on the perturbation", "[config][limits]") {
+  // Lengths scaled by up to ±90 %: some seeds shrink the arm below the default square's reach.
+  int blamed = 0;
+  for (int seed = 1; seed <= 40 && blamed == 0; ++seed) {
+    CAPTURE(seed);
+    const std::string text = fmt::format("perturbation: {{fraction: 0.9, target: plant, seed: {}}}\n", seed);
+    const std::string message = load_error(text, {});
+    if (message.find("SquareTask") == std::string::npos) continue;
+    CHECK_THAT(message, Contains("base.yaml:1:26: perturbation.fraction: SquareTask: ") &&
+                            Contains(fmt::format("from perturbation.seed = {}) make it so: the unperturbed arm tracks the square", seed)));
+    ++blamed;
+  }
+  CHECK(blamed == 1);
 }
 
 TEST_CASE("config blame: a section_time too small for sim.dt is blamed on task.section_time", "[config][limits]") {

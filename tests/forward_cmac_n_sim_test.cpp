@@ -12,7 +12,7 @@
 #include "fdcmac/control/forward_cmac_n.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
-#include "fdcmac/sim/simulator_n.hpp"
+#include "fdcmac/sim/simulator.hpp"
 #include "fdcmac/task/joint_task.hpp"
 
 using namespace fdcmac;
@@ -47,7 +47,7 @@ ForwardCmacNParams method3(int n, double gain) {
 }
 
 SimulationResult run(const std::string& file, const Eigen::Vector3d& g, const VecX& from, const VecX& to, int laps) {
-  const PlantN plant(UrdfArm::from_file(robot(file), g));
+  PlantN plant(UrdfArm::from_file(robot(file), g));
   ForwardCmacN c(UrdfArm::from_file(robot(file), g), method3(plant.joints(), 1.0));
   SimulationOptions o;
   o.iterations = laps;
@@ -78,7 +78,7 @@ TEST_CASE("forward cmac n: method 3 on the UR5 with gravity ends in a recorded s
   VecX a(6), b(6);
   a << 0.0, -1.2, 1.0, -1.4, -1.57, 0.0;
   b << 0.8, -1.6, 1.6, -0.9, -1.0, 0.6;
-  const PlantN plant(UrdfArm::from_file(robot("ur5.urdf"), {0.0, 0.0, -9.81}));
+  PlantN plant(UrdfArm::from_file(robot("ur5.urdf"), {0.0, 0.0, -9.81}));
   ForwardCmacN c(UrdfArm::from_file(robot("ur5.urdf"), {0.0, 0.0, -9.81}), method3(6, 1.0));
   SimulationOptions o;
   o.iterations = 2;

@@ -44,7 +44,7 @@ TEST_CASE("plant config: all keys are read, copied to both arms, and parse back 
       "  torque_limit: [3, 1.5]\n"
       "  payload_schedule: {mass: 2, pick_at: 0.5, drop_at: 0.0, from_iteration: 4}\n";
   const ExperimentConfig a = parse_plant_yaml(text);
-  const PlantOptions& o = a.plant_config.options;
+  const PlantOptions o = fdcmac::plant_options_as<Vec2>(a.plant_config.options);
   CHECK(a.arm.gravity == 9.81);
   CHECK(a.model.gravity == 9.81);
   CHECK(a.plant().gravity == 9.81);

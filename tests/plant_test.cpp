@@ -7,13 +7,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <memory>
 #include <vector>
 
 #include <catch2/catch.hpp>
+#include <Eigen/Cholesky>
+
+#include "robot_files.hpp"
 
 #include "fdcmac/control/computed_torque.hpp"
 #include "fdcmac/model/friction.hpp"
 #include "fdcmac/model/rk4.hpp"
+#include "fdcmac/model/urdf_arm.hpp"
 #include "fdcmac/sim/simulator.hpp"
 #include "fdcmac/task/square_task.hpp"
 
@@ -341,4 +347,164 @@ TEST_CASE("plant: bad options are rejected with the field named", "[plant]") {
   ArmParams bad;
   bad.gravity = -9.81;
   CHECK_THROWS_WITH(Arm(bad), Catch::Contains("gravity"));
+}
+
+// --- The same plant on a chain (issue 22 item 2): every option per joint ---
+
+namespace {
+
+std::unique_ptr<ArmDynamics> plant_test_ur5() {
+  return UrdfArm::from_file(fdcmac::test::robot("ur5.urdf"), Eigen::Vector3d(0.0, 0.0, -9.81));
+}
+
+VecX plant_test_vec(std::initializer_list<double> v) {
+  VecX out(static_cast<Eigen::Index>(v.size()));
+  Eigen::Index i = 0;
+  for (double x : v) out(i++) = x;
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("plant on a chain: friction and a constant disturbance enter as M q̈ = τ − τ_f + d − V − G", "[plant]") {
+  PlantOptionsN o = PlantOptionsN().resized_to(6);
+  o.friction.viscous = plant_test_vec({0.1, 0.2, 0.3, 0.4, 0.5, 0.6});
+  o.friction.coulomb = plant_test_vec({0.5, 0.4, 0.3, 0.2, 0.1, 0.05});
+  o.disturbance.type = DisturbanceType::constant;
+  o.disturbance.torque = plant_test_vec({1.0, -2.0, 0.5, 0.0, 0.25, -0.125});
+  const PlantN plant(plant_test_ur5(), o);
+  const auto reference = plant_test_ur5();
+  const VecX q = plant_test_vec({0.1, -1.2, 1.0, -0.4, 0.8, 0.3});
+  const VecX dq = plant_test_vec({0.5, -0.3, 0.0, 0.7, -1.1, 0.2});
+  const VecX tau = plant_test_vec({3.0, -20.0, 5.0, 1.0, -0.5, 0.1});
+  VecX x(12);
+  x << q, dq;
+  // τ_f in closed form (the exact sign; q̇_3 = 0 has none).
+  const VecX tau_f = plant_test_vec({0.1 * 0.5 + 0.5, 0.2 * -0.3 - 0.4, 0.0, 0.4 * 0.7 + 0.2, 0.5 * -1.1 - 0.1, 0.6 * 0.2 + 0.05});
+  const VecX expected = reference->mass_matrix(q).ldlt().solve(tau - tau_f + o.disturbance.torque - reference->bias(q, dq));
+  const VecX dx = plant.state_derivative(0.3, x, tau);
+  CHECK(dx.head(6) == dq);
+  CAPTURE(dx.tail(6).transpose(), expected.transpose());
+  CHECK((dx.tail(6) - expected).cwiseAbs().maxCoeff() <= 1e-9 * (1.0 + expected.cwiseAbs().maxCoeff()));
+  // A step in place is the step.
+  VecX y = x;
+  plant.step_in_place(0.3, y, 1e-3, tau);
+  CHECK(y == plant.step(0.3, x, 1e-3, tau));
+}
+
+TEST_CASE("plant on a chain: the torque limit clamps each joint to its own limit", "[plant]") {
+  PlantOptionsN o = PlantOptionsN().resized_to(6);
+  o.torque_limit = plant_test_vec({1.0, 2.0, 3.0, 150.0, 0.5, std::numeric_limits<double>::infinity()});
+  const PlantN plant(plant_test_ur5(), o);
+  CHECK(plant.options().saturates());
+  const VecX clipped = plant.saturate(plant_test_vec({5.0, -5.0, 0.5, -200.0, 0.5, 1e6}));
+  CHECK(clipped == plant_test_vec({1.0, -2.0, 0.5, -150.0, 0.5, 1e6}));
+}
+
+TEST_CASE("plant on a chain: sensor noise is seeded Gaussian with each joint's deviation", "[plant]") {
+  PlantOptionsN o = PlantOptionsN().resized_to(6);
+  o.sensor_noise.q_std = plant_test_vec({1e-3, 2e-3, 0.0, 4e-3, 5e-3, 6e-3});
+  o.sensor_noise.dq_std = plant_test_vec({0.01, 0.0, 0.03, 0.04, 0.05, 0.06});
+  o.sensor_noise.seed = 17;
+  PlantN plant(plant_test_ur5(), o);
+  PlantN again(plant_test_ur5(), o);
+  const VecX zero = VecX::Zero(6);
+  VecX qm(6), dqm(6), qa(6), dqa(6);
+  constexpr int kDraws = 20000;
+  VecX sum = VecX::Zero(12), sum_sq = VecX::Zero(12);
+  for (int i = 0; i < kDraws; ++i) {
+    plant.measure(zero, zero, qm, dqm);
+    again.measure(zero, zero, qa, dqa);
+    REQUIRE(qm == qa);  // the same seed, the same sequence
+    REQUIRE(dqm == dqa);
+    VecX both(12);
+    both << qm, dqm;
+    sum += both;
+    sum_sq += both.cwiseAbs2();
+  }
+  VecX stds(12);
+  stds << o.sensor_noise.q_std, o.sensor_noise.dq_std;
+  for (Eigen::Index j = 0; j < 12; ++j) {
+    CAPTURE(j);
+    const double mean = sum(j) / kDraws;
+    const double sd = std::sqrt(sum_sq(j) / kDraws - mean * mean);
+    if (stds(j) == 0.0) {
+      CHECK(sd == 0.0);
+      continue;
+    }
+    // The sample deviation's standard error is σ/√(2N) ≈ 0.5 % of σ; the mean's σ/√N.
+    CHECK(sd == Approx(stds(j)).epsilon(0.03));
+    CHECK(std::abs(mean) <= 4.0 * stds(j) / std::sqrt(double(kDraws)));
+  }
+}
+
+TEST_CASE("plant on a chain: the scheduled payload's mass is in M while carried (ΔM = m J_vᵀ J_v)", "[plant]") {
+  PlantOptionsN o = PlantOptionsN().resized_to(6);
+  o.payload_schedule.mass = 2.5;
+  o.payload_schedule.pick_at = 0.25;
+  o.payload_schedule.drop_at = 0.75;
+  o.payload_schedule.from_iteration = 2;
+  PlantN plant(plant_test_ur5(), o);
+  const auto reference = plant_test_ur5();
+  const VecX q = plant_test_vec({0.3, -1.0, 1.4, -0.2, 0.6, -0.9});
+  plant.set_lap_phase(1, 50, 100);  // before from_iteration
+  CHECK_FALSE(plant.carrying());
+  plant.set_lap_phase(2, 10, 100);
+  CHECK_FALSE(plant.carrying());
+  plant.set_lap_phase(2, 50, 100);
+  REQUIRE(plant.carrying());
+  CHECK(plant.carried_mass() == 2.5);
+  // A point mass m at the tool frame's origin adds m J_vᵀ J_v, J_v the Jacobian's linear rows.
+  const MatX jv = reference->jacobian(q).topRows(3);
+  const MatX expected = 2.5 * jv.transpose() * jv;
+  const MatX added = plant.arm().mass_matrix(q) - reference->mass_matrix(q);
+  CAPTURE(added, expected);
+  CHECK((added - expected).cwiseAbs().maxCoeff() <= 1e-9);
+  plant.set_lap_phase(2, 80, 100);
+  CHECK_FALSE(plant.carrying());
+  CHECK((plant.arm().mass_matrix(q) - reference->mass_matrix(q)).cwiseAbs().maxCoeff() == 0.0);
+}
+
+TEST_CASE("plant on a chain: the random disturbance has each joint's deviation; joints 1 and 2 are the two-link draws", "[plant]") {
+  DisturbanceParamsT<VecX> p;
+  p.type = DisturbanceType::random;
+  p.std_dev = plant_test_vec({0.5, 1.0, 2.0});
+  p.torque = p.amplitude = p.phase = VecX::Zero(3);
+  p.bandwidth = 4.0;
+  p.components = 16;
+  p.seed = 5;
+  const DisturbanceN chain(p);
+  DisturbanceParams two;
+  two.type = DisturbanceType::random;
+  two.std_dev = Vec2(0.5, 1.0);
+  two.bandwidth = 4.0;
+  two.components = 16;
+  two.seed = 5;
+  const Disturbance closed(two);
+  for (int j = 0; j < 2; ++j) {
+    CHECK(chain.frequencies(j) == closed.frequencies(j));
+    CHECK(chain.phases(j) == closed.phases(j));
+  }
+  // Time-averaged variance σ_j² (each of the N terms contributes ½·2/N) over 2000 s.
+  VecX sum_sq = VecX::Zero(3);
+  constexpr int kSamples = 200000;
+  for (int i = 0; i < kSamples; ++i) {
+    const double t = 0.01 * i;
+    const VecX d = chain(t);
+    sum_sq += d.cwiseAbs2();
+    if (i % 997 == 0) CHECK((d.head(2) - closed(t)).cwiseAbs().maxCoeff() <= 1e-11);  // the same sum, rounding apart
+  }
+  for (int j = 0; j < 3; ++j) {
+    CAPTURE(j);
+    CHECK(std::sqrt(sum_sq(j) / kSamples) == Approx(p.std_dev(j)).epsilon(0.05));
+  }
+}
+
+TEST_CASE("plant on a chain: options of the wrong joint count are refused, naming both counts", "[plant]") {
+  PlantOptionsN o;  // two joints
+  o.torque_limit = plant_test_vec({1.0, 2.0});
+  CHECK_THROWS_WITH(PlantN(plant_test_ur5(), o), Catch::Matchers::Contains("the options have 2 joints, the arm has 6"));
+  PlantOptionsN short_noise = PlantOptionsN().resized_to(6);
+  short_noise.sensor_noise.q_std = plant_test_vec({1.0, 2.0});
+  CHECK_THROWS_WITH(PlantN(plant_test_ur5(), short_noise), Catch::Matchers::Contains("sensor_noise.q_std has 2 entries, the arm 6 joints"));
 }

@@ -2,7 +2,7 @@
 // control/computed_torque_n, control/pd_n): computed torque with the exact model tracks to
 // micrometres on the three-link and the six-joint arm, PD with gravity compensation regulates
 // the UR5, the tables' columns per joint, divergence as a result, the checks.
-#include "fdcmac/sim/simulator_n.hpp"
+#include "fdcmac/sim/simulator.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -60,7 +60,7 @@ JointTask swing(const VecX& from, const VecX& to, double lap_time) {
 // The zero-order hold is the only error source: τ is held over dt while q̈d moves on, a
 // disturbance of about jerk·dt/2 in ë + kv ė + kp e = 0, so e ≈ jerk·dt / (2 kp).
 SimulationResult run_ct(const std::string& file, const Eigen::Vector3d& g, const JointTask& task, int laps, double dt) {
-  const PlantN plant(UrdfArm::from_file(file, g));
+  PlantN plant(UrdfArm::from_file(file, g));
   const int n = plant.joints();
   ComputedTorqueN ct(UrdfArm::from_file(file, g), ComputedTorqueNParams{VecX::Constant(n, 400.0), VecX::Constant(n, 40.0), true});
   SimulationOptions o;
@@ -135,7 +135,7 @@ TEST_CASE("ComputedTorqueN reduces to the two-link law on the closed form", "[si
 
 TEST_CASE("PdN with gravity compensation holds the UR5 at a pose", "[simulator_n]") {
   const Eigen::Vector3d g(0.0, 0.0, -9.81);
-  const PlantN plant(UrdfArm::from_file(robot("ur5.urdf"), g));
+  PlantN plant(UrdfArm::from_file(robot("ur5.urdf"), g));
   VecX q0(6), q1(6);
   q0 << 0.0, -1.2, 1.0, -1.4, -1.57, 0.0;
   q1 << 0.2, -1.0, 0.8, -1.2, -1.4, 0.2;
@@ -165,7 +165,7 @@ TEST_CASE("simulate_n records a divergence and checks the joint count", "[simula
       return in.t < 0.5 ? VecX::Zero(in.q.size()) : VecX::Constant(in.q.size(), std::numeric_limits<double>::quiet_NaN());
     }
   };
-  const PlantN plant(UrdfArm::from_file(robot("three_link_planar.urdf"), Eigen::Vector3d::Zero()));
+  PlantN plant(UrdfArm::from_file(robot("three_link_planar.urdf"), Eigen::Vector3d::Zero()));
   Nan nan;
   SimulationOptions o;
   o.iterations = 3;

@@ -232,18 +232,18 @@ TEST_CASE("simulator: memory is reserved for the traced rows only, not per plant
 
 TEST_CASE("lap reference: tabulated up to its limit, evaluated beyond it, the same values either way", "[sim][memory]") {
   const SquareTask task(kTask, kArm);
-  LapReference table(task, 1e-3, 12000);
+  LapReference table = lap_reference(task, 1e-3, 12000);
   const double dt_fine = 12.0 / static_cast<double>(LapReference::kMaxTabulatedSteps + 1);
-  LapReference evaluated(task, dt_fine, LapReference::kMaxTabulatedSteps + 1);
+  LapReference evaluated = lap_reference(task, dt_fine, LapReference::kMaxTabulatedSteps + 1);
   CHECK(table.tabulated());
   CHECK_FALSE(evaluated.tabulated());
   for (std::int64_t k : {std::int64_t{0}, std::int64_t{1}, std::int64_t{4321}, std::int64_t{11999}}) {
     const JointReference j = task.joint(static_cast<double>(k) * 1e-3);
     CHECK(table.joint(k).q == j.q);
     CHECK(table.joint(k).ddq == j.ddq);
-    CHECK(table.cartesian(k).p == task.cartesian(static_cast<double>(k) * 1e-3).p);
+    CHECK(table.tool(k) == task.cartesian(static_cast<double>(k) * 1e-3).p);
     const double t = static_cast<double>(k) * dt_fine;
     CHECK(evaluated.joint(k).dq == task.joint(t).dq);
-    CHECK(evaluated.cartesian(k).dp == task.cartesian(t).dp);
+    CHECK(evaluated.tool(k) == task.cartesian(t).p);
   }
 }

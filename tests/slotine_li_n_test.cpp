@@ -15,8 +15,8 @@
 
 #include "fdcmac/control/slotine_li.hpp"
 #include "fdcmac/model/arm_regressor.hpp"
-#include "fdcmac/model/plant_n.hpp"
-#include "fdcmac/sim/simulator_n.hpp"
+#include "fdcmac/model/plant.hpp"
+#include "fdcmac/sim/simulator.hpp"
 #include "fdcmac/task/joint_task.hpp"
 
 using fdcmac::ControlInputN;
@@ -91,7 +91,7 @@ class LyapunovProbe final : public ControllerN {
 
 TEST_CASE("SlotineLiN with the exact parameters and no adaptation tracks the three-link arm to micrometres", "[slotine_li_n][sim]") {
   const auto arm = UrdfArm::from_file(robot("three_link_planar.urdf"), kSlotineGravity);
-  const PlantN plant(arm->with_payload(0.5));
+  PlantN plant(arm->with_payload(0.5));
   const auto& real = dynamic_cast<const UrdfArm&>(plant.arm());
   SlotineLiN law = slotine_on(real, 20.0, 20.0, 0.0);
   const SimulationResult r = simulate_n(plant, slotine_swing(4.0), law, slotine_options(2));
@@ -134,7 +134,7 @@ TEST_CASE("SlotineLiN on two joints gives the two-link law's torque", "[slotine_
 
 TEST_CASE("SlotineLiN adapts to a payload the model does not know: the error falls lap by lap", "[slotine_li_n][sim][slow]") {
   const auto model = UrdfArm::from_file(robot("three_link_planar.urdf"), kSlotineGravity);
-  const PlantN plant(model->with_payload(1.0));
+  PlantN plant(model->with_payload(1.0));
   const auto measure = [&](double gamma) {
     SlotineLiN law = slotine_on(*model, 5.0, 20.0, gamma);
     const SimulationResult r = simulate_n(plant, slotine_swing(4.0), law, slotine_options(8));
@@ -156,7 +156,7 @@ TEST_CASE("SlotineLiN adapts to a payload the model does not know: the error fal
 
 TEST_CASE("SlotineLiN: V = ½ sᵀ M s + ½ θ̃ᵀ Γ⁻¹ θ̃ does not grow along a run", "[slotine_li_n][sim]") {
   const auto model = UrdfArm::from_file(robot("three_link_planar.urdf"), kSlotineGravity);
-  const PlantN plant(model->with_payload(1.0));
+  PlantN plant(model->with_payload(1.0));
   const auto& real = dynamic_cast<const UrdfArm&>(plant.arm());
   const double lambda = 5.0, gamma = 10.0, kd = 20.0;
   // The worst one-step rise of V and the drift of V(t) + ∫ sᵀ K_D s dt from V(0), at step dt.

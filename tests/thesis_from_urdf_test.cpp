@@ -15,8 +15,8 @@
 #include "fdcmac/io/csv.hpp"
 #include "fdcmac/io/file_reader.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
-#include "fdcmac/sim/simulator_n.hpp"
-#include "fdcmac/task/square_joint_reference.hpp"
+#include "fdcmac/sim/simulator.hpp"
+#include "fdcmac/task/square_task.hpp"
 
 using fdcmac::VecX;
 
@@ -31,8 +31,7 @@ TEST_CASE("Thesis computed-torque runs from two_link.urdf agree with results/the
     const std::string stored_config = fdcmac::read_file(root + "/results/thesis/" + name + "/config.yaml");
     REQUIRE(stored_config.find(fmt::format("gain: {}", gain)) != std::string::npos);
     const fdcmac::SquareTask square(cfg.task, cfg.plant());
-    const fdcmac::SquareJointReference reference(square);
-    const fdcmac::PlantN plant(fdcmac::UrdfArm::from_file(urdf, Eigen::Vector3d::Zero()));
+    fdcmac::PlantN plant(fdcmac::UrdfArm::from_file(urdf, Eigen::Vector3d::Zero()));
     fdcmac::ComputedTorqueN ct(fdcmac::UrdfArm::from_file(urdf, Eigen::Vector3d::Zero()),
                                fdcmac::ComputedTorqueNParams{VecX::Constant(2, gain), VecX::Constant(2, gain), true});
     fdcmac::SimulationOptions o;
@@ -40,7 +39,7 @@ TEST_CASE("Thesis computed-torque runs from two_link.urdf agree with results/the
     o.control_every = cfg.control_every();
     o.iterations = kLaps;
     o.recorder.trace_iterations = {};
-    const fdcmac::SimulationResult run = simulate_n(plant, reference, ct, o);
+    const fdcmac::SimulationResult run = simulate(plant, square, ct, o);
     REQUIRE_FALSE(run.status.diverged);
     REQUIRE(run.iterations.rows() == static_cast<std::size_t>(kLaps));
 

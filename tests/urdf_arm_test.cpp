@@ -19,7 +19,7 @@
 #include "robot_files.hpp"
 
 #include "fdcmac/io/config_error.hpp"
-#include "fdcmac/model/plant_n.hpp"
+#include "fdcmac/model/plant.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
 #include "reference_data.hpp"
 
@@ -205,7 +205,7 @@ double energy(const UrdfArm& arm, const VecX& x) {
 // Largest change of T + U over `seconds` of the unforced plant (PlantN's RK4, step dt),
 // relative to the initial kinetic energy (E0 itself may be near zero with gravity).
 double energy_drift(const std::string& file, const Vector3d& g, double seconds, double dt) {
-  const fdcmac::PlantN plant(UrdfArm::from_file(file, g));
+  fdcmac::PlantN plant(UrdfArm::from_file(file, g));
   const auto& arm = dynamic_cast<const UrdfArm&>(plant.arm());
   const int n = arm.joints();
   const auto [q0, dq0] = states(n, 1, 53).front();

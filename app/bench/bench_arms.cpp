@@ -20,7 +20,7 @@
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
-#include "fdcmac/sim/simulator_n.hpp"
+#include "fdcmac/sim/simulator.hpp"
 #include "fdcmac/task/joint_task.hpp"
 
 namespace fdcmac::bench {
@@ -64,7 +64,7 @@ int run_arms_bench(const std::string& robots, int repeats, bool machine) {
   }
   for (const ArmCase& c : cases) {
     try {
-      const PlantN plant(c.make());
+      PlantN plant(c.make());
       const int n = plant.joints();
       const JointTask task = swing(n);
       SimulationOptions o;

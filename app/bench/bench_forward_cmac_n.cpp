@@ -9,7 +9,7 @@
 #include "fdcmac/control/forward_cmac_n.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
-#include "fdcmac/sim/simulator_n.hpp"
+#include "fdcmac/sim/simulator.hpp"
 #include "fdcmac/task/joint_task.hpp"
 
 namespace fdcmac::bench {
@@ -88,7 +88,7 @@ struct UrdfCase {
 // ns per control step of simulate_n (two laps) and of compute() alone; medians of `repeats`.
 void run_urdf_case(const std::string& robots, const UrdfCase& c, int method, int repeats) {
   const std::string path = robots + "/" + c.file;
-  const PlantN plant(UrdfArm::from_file(path, c.gravity));
+  PlantN plant(UrdfArm::from_file(path, c.gravity));
   const int n = plant.joints();
   const JointTask task = swing(Eigen::Map<const VecX>(c.from.data(), n), Eigen::Map<const VecX>(c.to.data(), n));
   SimulationOptions o;

@@ -11,8 +11,8 @@
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/model/rk4.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
-#include "fdcmac/sim/simulator_n.hpp"
-#include "fdcmac/task/square_joint_reference.hpp"
+#include "fdcmac/sim/simulator.hpp"
+#include "fdcmac/task/square_task.hpp"
 #include "fdcmac/task/square_task.hpp"
 
 namespace fdcmac::bench {
@@ -66,13 +66,12 @@ double plant_ns(const ExperimentConfig& config, int repeats) {
 
 // Median ns per control step of the same experiment through the n-joint pipeline: the closed-form
 // two-link dynamics as an ArmDynamics (TwoLinkDynamics) with the config's n-joint law on the
-// thesis square (SquareJointReference), recorded without a trace. The like-for-like figure of
+// thesis square (its joint reference on the chain), recorded without a trace. The like-for-like figure of
 // the two instantiations of one pipeline (docs/architecture.md).
 double n2_closed_form_ns(const ExperimentConfig& config, int repeats) {
-  const PlantN plant(std::make_unique<TwoLinkDynamics>(config.plant()));
+  PlantN plant(std::make_unique<TwoLinkDynamics>(config.plant()));
   const TwoLinkDynamics nominal(config.nominal_model());
   const SquareTask square(config.task, config.plant());
-  const SquareJointReference reference(square);
   SimulationOptions options = simulation_options(config);
   options.recorder.trace_iterations = {};
   std::vector<double> samples;
@@ -80,7 +79,7 @@ double n2_closed_form_ns(const ExperimentConfig& config, int repeats) {
     const std::unique_ptr<ControllerN> controller =
         config.controller.make_n(ControllerSettingN{&plant.arm(), &nominal, config.sim.control_period});
     const auto t0 = Clock::now();
-    const SimulationResult result = simulate_n(plant, reference, *controller, options);
+    const SimulationResult result = simulate(plant, square, *controller, options);
     const auto t1 = Clock::now();
     samples.push_back(elapsed_ns(t0, t1) / static_cast<double>(result.control_steps));
   }

@@ -48,7 +48,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config) {
   if (config.description.given()) return run_experiment_n(config);
   const auto start = std::chrono::steady_clock::now();
   const std::string started_utc = utc_now_text();
-  Plant plant(config.plant(), config.plant_config.options);
+  Plant plant(config.plant(), plant_options_as<Vec2>(config.plant_config.options));
   const ConfiguredPaths paths = make_paths(config);
   std::unique_ptr<Controller> controller = make_controller(config);
   ExperimentResult result;

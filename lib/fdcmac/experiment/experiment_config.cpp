@@ -1,6 +1,7 @@
 #include "fdcmac/experiment/experiment_config.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -173,7 +174,7 @@ namespace {
 // SquareTask refuses a path the arm cannot track. Blame the one given key (arm lengths, task
 // keys) whose default would make it trackable, so `--set arm.l1=1e308` is blamed on arm.l1;
 // otherwise the centre, as before.
-void check_trackable(const ExperimentConfig& cfg, MapReader& arm, MapReader& task) {
+void check_trackable(const ExperimentConfig& cfg, MapReader& arm, MapReader& perturbation, MapReader& task) {
   auto failure = [](const SquareTaskParams& t, const ArmParams& a) -> std::string {
     try {
       SquareTask check(t, a);
@@ -184,6 +185,18 @@ void check_trackable(const ExperimentConfig& cfg, MapReader& arm, MapReader& tas
   };
   const std::string why = failure(cfg.task, cfg.plant());
   if (why.empty()) return;
+  // The real arm's perturbed lengths place the square: blamed on the perturbation when the
+  // unperturbed arm tracks it.
+  if (cfg.perturbation.enabled() && cfg.perturbation.target == ArmPerturbation::Target::plant) {
+    ArmParams unperturbed = cfg.arm;
+    unperturbed.m2 += cfg.payload;
+    if (failure(cfg.task, unperturbed).empty()) {
+      const std::array<double, 4> f = perturbation_factors(cfg.perturbation);
+      perturbation.fail("fraction", fmt::format("{}; the plant's perturbed lengths (factors l1 × {:.6g}, l2 × {:.6g} from "
+                                                "perturbation.seed = {}) make it so: the unperturbed arm tracks the square",
+                                                why, f[2], f[3], cfg.perturbation.seed));
+    }
+  }
   const SquareTaskParams default_task;
   const ArmParams default_arm;
   struct Suspect {
@@ -366,7 +379,7 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   });
   bool uses_square = cfg.path.kind == PathKind::square;
   for (const PathScheduleEntry& e : cfg.path_schedule) uses_square = uses_square || e.path.kind == PathKind::square;
-  if (uses_square && !described) check_trackable(cfg, arm, task);
+  if (uses_square && !described) check_trackable(cfg, arm, perturbation, task);
   read_cartesian_task(cfg, task);
   task.finish();
   if (cfg.description.given() && cfg.perturbation.enabled()) {
@@ -375,12 +388,10 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
 
   MapReader plant = top.child("plant");
   cfg.plant_config.described = cfg.description.given();  // which forms plant.gravity takes
+  // The per-joint options have one entry per joint of the arm (the seeds set above are kept).
+  if (cfg.description.given()) cfg.plant_config.options = cfg.plant_config.options.resized_to(cfg.description.joints);
   read_plant_section(plant, cfg.plant_config);
   cfg.arm.gravity = cfg.model.gravity = cfg.plant_config.gravity;  // one world for plant and model
-  if (cfg.description.given() && cfg.plant_config.options.any()) {
-    top.fail("plant", "expected no plant options (friction, disturbance, sensor noise, torque limit, payload schedule) "
-                      "with arm.description: the n-joint plant does not model them yet");
-  }
 
   MapReader joint_task = top.child("joint_task");
   if (cfg.cartesian.given && top.has("joint_task")) {

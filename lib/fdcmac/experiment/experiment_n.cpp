@@ -5,9 +5,9 @@
 
 #include "fdcmac/experiment/provenance.hpp"
 #include "fdcmac/model/arm_reach.hpp"
-#include "fdcmac/model/plant_n.hpp"
+#include "fdcmac/model/plant.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
-#include "fdcmac/sim/simulator_n.hpp"
+#include "fdcmac/sim/simulator.hpp"
 #include "fdcmac/task/path_placement_config.hpp"
 
 namespace fdcmac {
@@ -24,7 +24,7 @@ ExperimentResult run_experiment_n(const ExperimentConfig& config) {
   const Eigen::Vector3d g = config.plant_config.gravity_in_base();
   const std::unique_ptr<UrdfArm> arm = d.load_arm(g);  // the bytes read with the config (read once)
   const std::unique_ptr<UrdfArm> nominal = d.load_model(g);
-  const PlantN plant(arm->with_payload(config.payload));
+  PlantN plant(arm->with_payload(config.payload), config.plant_config.options);
   // The reference: joint_task, or task.path placed in the workspace (the arm's kinematics,
   // which the payload does not change).
   std::unique_ptr<JointReferenceSource> task;
@@ -36,7 +36,7 @@ ExperimentResult run_experiment_n(const ExperimentConfig& config) {
   std::unique_ptr<ControllerN> controller =
       config.controller.make_n(ControllerSettingN{&plant.arm(), nominal.get(), config.sim.control_period});
   ExperimentResult result;
-  result.simulation = simulate_n(plant, *task, *controller, simulation_options(config));
+  result.simulation = simulate(plant, *task, *controller, simulation_options(config));
   result.failure = tracking_failure(result.simulation, fail_error_bound(config.sim.fail_error, arm_reach(*arm)));
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.started_utc = started_utc;

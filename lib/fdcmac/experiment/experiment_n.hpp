@@ -1,10 +1,10 @@
 // One experiment on an n-joint arm from a robot description (issue 15): the config's
 // arm.description (payload at the tool, gravity plant.gravity: a base-frame vector, or a number g
 // along the base's −z) becomes a
-// PlantN, joint_task the reference (lap 12·task.section_time) — or, with task.path, that path
+// PlantN with the plant options (plant.*, per joint), joint_task the reference (lap 12·task.section_time) — or, with task.path, that path
 // placed by task.placement (task/cartesian_joint_reference.hpp) —, controller.type's n-joint law
 // the controller (its model: the plant's description with the payload, `real`, or
-// model.description / arm.description without it, `nominal`); simulate_n runs it. Same result
+// model.description / arm.description without it, `nominal`); simulate runs it. Same result
 // type and files as the two-link experiment (experiment.hpp).
 #pragma once
 

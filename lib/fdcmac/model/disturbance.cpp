@@ -8,24 +8,28 @@
 
 namespace fdcmac {
 
-const char* to_string(DisturbanceParams::Type type) {
+const char* to_string(DisturbanceType type) {
   switch (type) {
-    case DisturbanceParams::Type::none: return "none";
-    case DisturbanceParams::Type::constant: return "constant";
-    case DisturbanceParams::Type::sinusoid: return "sinusoid";
-    case DisturbanceParams::Type::random: return "random";
+    case DisturbanceType::none: return "none";
+    case DisturbanceType::constant: return "constant";
+    case DisturbanceType::sinusoid: return "sinusoid";
+    case DisturbanceType::random: return "random";
   }
   return "?";
 }
 
-Disturbance::Disturbance(const DisturbanceParams& params) : params_(params) {
-  if (params.type != DisturbanceParams::Type::random) return;
+template <class Vec>
+DisturbanceT<Vec>::DisturbanceT(const DisturbanceParamsT<Vec>& params) : params_(params) {
+  memo_d_[0] = memo_d_[1] = params.torque;  // sized per joint
+  if (params.type != DisturbanceType::random) return;
   if (!(params.bandwidth > 0.0) || !std::isfinite(params.bandwidth)) {
     throw std::invalid_argument("Disturbance: bandwidth must be finite and > 0");
   }
   if (params.components < 1) throw std::invalid_argument("Disturbance: components must be >= 1");
   GaussianNoise draw(params.seed);
-  for (int j = 0; j < 2; ++j) {
+  const std::size_t n = static_cast<std::size_t>(params.std_dev.size());
+  for (PerJoint* v : {&freq_, &phase_, &omega_, &sin_, &cos_, &step_cos_, &step_sin_}) v->resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
     for (int k = 0; k < params.components; ++k) {
       freq_[j].push_back(params.bandwidth * (1.0 - draw.uniform()));  // (0, bandwidth]
       phase_[j].push_back(2.0 * kPi * draw.uniform());
@@ -36,29 +40,31 @@ Disturbance::Disturbance(const DisturbanceParams& params) : params_(params) {
   }
 }
 
-Vec2 Disturbance::operator()(double t) const {
+template <class Vec>
+Vec DisturbanceT<Vec>::operator()(double t) const {
   switch (params_.type) {
-    case DisturbanceParams::Type::none:
-      return Vec2::Zero();
-    case DisturbanceParams::Type::constant:
+    case DisturbanceType::none:
+      return Vec::Zero(params_.torque.size());
+    case DisturbanceType::constant:
       return params_.torque;
-    case DisturbanceParams::Type::sinusoid: {
+    case DisturbanceType::sinusoid: {
       const double w = 2.0 * kPi * params_.frequency * t;
-      return Vec2(params_.amplitude(0) * std::sin(w + params_.phase(0)),
-                  params_.amplitude(1) * std::sin(w + params_.phase(1)));
+      Vec d(params_.amplitude.size());
+      for (Eigen::Index j = 0; j < d.size(); ++j) d(j) = params_.amplitude(j) * std::sin(w + params_.phase(j));
+      return d;
     }
-    case DisturbanceParams::Type::random: {
+    case DisturbanceType::random: {
       for (int i = 0; i < 2; ++i) {
         if (memo_t_[i] == t) return memo_d_[i];
       }
-      const Vec2 d = sum_of_sinusoids(t);
+      const Vec d = sum_of_sinusoids(t);
       memo_t_[memo_next_] = t;
       memo_d_[memo_next_] = d;
       memo_next_ = 1 - memo_next_;
       return d;
     }
   }
-  return Vec2::Zero();
+  return Vec::Zero(params_.torque.size());
 }
 
 namespace {
@@ -68,8 +74,9 @@ constexpr double kTinyAngle = 1e-8;
 
 }  // namespace
 
-void Disturbance::set_phasors(double t) const {
-  for (int j = 0; j < 2; ++j) {
+template <class Vec>
+void DisturbanceT<Vec>::set_phasors(double t) const {
+  for (std::size_t j = 0; j < freq_.size(); ++j) {
     for (std::size_t k = 0; k < freq_[j].size(); ++k) {
       const double theta = omega_[j][k] * t + phase_[j][k];  // = 2π f t + φ as the definition reads
       sin_[j][k] = std::sin(theta);
@@ -79,8 +86,9 @@ void Disturbance::set_phasors(double t) const {
   rotations_ = 0;
 }
 
-void Disturbance::set_step_rotation(double h) const {
-  for (int j = 0; j < 2; ++j) {
+template <class Vec>
+void DisturbanceT<Vec>::set_step_rotation(double h) const {
+  for (std::size_t j = 0; j < freq_.size(); ++j) {
     for (std::size_t k = 0; k < freq_[j].size(); ++k) {
       step_cos_[j][k] = std::cos(omega_[j][k] * h);
       step_sin_[j][k] = std::sin(omega_[j][k] * h);
@@ -92,9 +100,10 @@ void Disturbance::set_step_rotation(double h) const {
 // Advances every phasor by (steps·h + eps), steps 0 or 1, |ω eps| < kTinyAngle, and returns the
 // sum of the sines per joint. The rotation by ω h + x is (C − x S, S + x C) with (C, S) that of
 // ω h, exact to rounding as x² vanishes.
-Vec2 Disturbance::rotate_phasors(int steps, double eps) const {
-  Vec2 sum;
-  for (int j = 0; j < 2; ++j) {
+template <class Vec>
+Vec DisturbanceT<Vec>::rotate_phasors(int steps, double eps) const {
+  Vec sum(joints());
+  for (int j = 0; j < joints(); ++j) {
     const std::size_t n = freq_[j].size();
     const double* __restrict omega = omega_[j].data();
     const double* __restrict step_c = step_cos_[j].data();
@@ -117,10 +126,11 @@ Vec2 Disturbance::rotate_phasors(int steps, double eps) const {
   return sum;
 }
 
-Vec2 Disturbance::sum_of_sinusoids(double t) const {
+template <class Vec>
+Vec DisturbanceT<Vec>::sum_of_sinusoids(double t) const {
   const double delta = t - phasor_t_;  // NaN before the first evaluation
   const double tiny = kTinyAngle / omega_max_;
-  Vec2 sum;
+  Vec sum(joints());
   if (rotations_ < kReanchorEvery && std::abs(delta - step_h_) < tiny) {
     sum = rotate_phasors(1, delta - step_h_);
   } else if (rotations_ < kReanchorEvery && std::abs(delta) < tiny) {
@@ -128,14 +138,18 @@ Vec2 Disturbance::sum_of_sinusoids(double t) const {
   } else {
     if (delta > 0.0 && !(std::abs(delta - step_h_) < tiny)) set_step_rotation(delta);
     set_phasors(t);
-    for (int j = 0; j < 2; ++j) {
+    for (int j = 0; j < joints(); ++j) {
       sum(j) = 0.0;
       for (double s : sin_[j]) sum(j) += s;
     }
   }
   phasor_t_ = t;
   const double scale = std::sqrt(2.0 / params_.components);
-  return Vec2(params_.std_dev(0) * scale * sum(0), params_.std_dev(1) * scale * sum(1));
+  for (int j = 0; j < joints(); ++j) sum(j) = params_.std_dev(j) * scale * sum(j);
+  return sum;
 }
+
+template class DisturbanceT<Vec2>;
+template class DisturbanceT<VecX>;
 
 }  // namespace fdcmac

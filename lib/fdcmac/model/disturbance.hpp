@@ -16,6 +16,11 @@
 // t' − t is neither ≈ h nor ≈ 0, the phasors are recomputed from the definition, which bounds
 // the rotations' rounding drift to ~kReanchorEvery ulp of the sum; at a re-anchoring time d(t)
 // is the direct sum bit for bit.
+//
+// One class for every arm model's vector type (DisturbanceT<Vec2> on the two-link arm,
+// DisturbanceT<VecX> with one entry per joint on a chain; model/disturbance.cpp instantiates
+// both). The random torque draws joint by joint from one seed, so the first two joints of a chain
+// get the two-link arm's frequencies and phases.
 #pragma once
 
 #include <limits>
@@ -25,14 +30,15 @@
 
 namespace fdcmac {
 
-class Disturbance {
+template <class Vec>
+class DisturbanceT {
  public:
-  explicit Disturbance(const DisturbanceParams& params);  // throws std::invalid_argument
+  explicit DisturbanceT(const DisturbanceParamsT<Vec>& params);  // throws std::invalid_argument
 
   // d(t). The random torque remembers its last two evaluations: an RK4 step asks for t + dt/2
   // twice and the recorder asks for the step's t again, so each costs one evaluation.
   // Any order of times is allowed; a far or backward jump costs one direct evaluation.
-  Vec2 operator()(double t) const;
+  Vec operator()(double t) const;
   bool enabled() const { return params_.enabled(); }
 
   // The random torque's components (frequency Hz, phase rad) of joint j, for tests.
@@ -43,23 +49,30 @@ class Disturbance {
   static constexpr int kReanchorEvery = 256;
 
  private:
-  Vec2 sum_of_sinusoids(double t) const;
+  Vec sum_of_sinusoids(double t) const;
   void set_phasors(double t) const;           // direct: sin, cos of every θ_k(t)
   void set_step_rotation(double h) const;     // cos, sin of 2π f_k h
-  Vec2 rotate_phasors(int steps, double eps) const;  // returns Σ_k sin θ_k per joint
+  Vec rotate_phasors(int steps, double eps) const;  // returns Σ_k sin θ_k per joint
+  int joints() const { return static_cast<int>(freq_.size()); }
 
-  DisturbanceParams params_;
-  std::vector<double> freq_[2], phase_[2];
-  std::vector<double> omega_[2];                     // 2π f_k, rad/s
+  using PerJoint = std::vector<std::vector<double>>;  // [joint][component]
+  DisturbanceParamsT<Vec> params_;
+  PerJoint freq_, phase_;
+  PerJoint omega_;                                   // 2π f_k, rad/s
   double omega_max_ = 0.0;                           // max_k 2π f_k, rad/s
   // Phasor state at time phasor_t_ (NaN: none yet), and the rotation by step_h_.
-  mutable std::vector<double> sin_[2], cos_[2], step_cos_[2], step_sin_[2];
+  mutable PerJoint sin_, cos_, step_cos_, step_sin_;
   mutable double phasor_t_ = std::numeric_limits<double>::quiet_NaN();
   mutable double step_h_ = std::numeric_limits<double>::quiet_NaN();
   mutable int rotations_ = 0;
   mutable double memo_t_[2] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
-  mutable Vec2 memo_d_[2];
+  mutable Vec memo_d_[2];
   mutable int memo_next_ = 0;
 };
+
+using Disturbance = DisturbanceT<Vec2>;
+using DisturbanceN = DisturbanceT<VecX>;
+extern template class DisturbanceT<Vec2>;
+extern template class DisturbanceT<VecX>;
 
 }  // namespace fdcmac

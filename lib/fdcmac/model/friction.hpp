@@ -13,9 +13,18 @@ inline double friction_sign(double v, double smoothing) {
   return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0);
 }
 
-inline Vec2 friction_torque(const FrictionParams& f, const Vec2& dq) {
-  return Vec2(f.viscous(0) * dq(0) + f.coulomb(0) * friction_sign(dq(0), f.smoothing),
-              f.viscous(1) * dq(1) + f.coulomb(1) * friction_sign(dq(1), f.smoothing));
+// τ_f,j = B_j q̇_j + F_c,j sgn(q̇_j), one joint.
+template <class Vec>
+double friction_torque(const FrictionParamsT<Vec>& f, double dq, Eigen::Index joint) {
+  return f.viscous(joint) * dq + f.coulomb(joint) * friction_sign(dq, f.smoothing);
+}
+
+// τ_f for every joint; `dq` any vector expression of the joint count.
+template <class Vec, class Rates>
+Vec friction_torque(const FrictionParamsT<Vec>& f, const Rates& dq) {
+  Vec out = f.viscous;  // sized like the options
+  for (Eigen::Index j = 0; j < out.size(); ++j) out(j) = friction_torque(f, dq(j), j);
+  return out;
 }
 
 }  // namespace fdcmac

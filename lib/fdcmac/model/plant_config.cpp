@@ -1,6 +1,9 @@
 #include "fdcmac/model/plant_config.hpp"
 
 #include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -8,54 +11,81 @@ namespace fdcmac {
 
 namespace {
 
-using Type = DisturbanceParams::Type;
+using Type = DisturbanceType;
+using FrictionParamsN = FrictionParamsT<VecX>;
+using DisturbanceParamsN = DisturbanceParamsT<VecX>;
+using SensorNoiseParamsN = SensorNoiseParamsT<VecX>;
 
-ConfigSection<FrictionParams> friction_section() {
+// "[a, b, …]": one entry per joint (the two-link arm's text is the `pair` text, "[a, b]").
+std::string joint_list_text(const VecX& v, double infinite_as = std::numeric_limits<double>::infinity()) {
+  std::vector<std::string> items;
+  for (Eigen::Index i = 0; i < v.size(); ++i) items.push_back(number_text(std::isfinite(v(i)) ? v(i) : infinite_as));
+  return fmt::format("[{}]", fmt::join(items, ", "));
+}
+
+// A per-joint key: one number for every joint, or a list of one per joint of the arm the config
+// is read for (the member's length, set before reading: 2 on the two-link arm, the described
+// arm's joint count otherwise). A list of another length fails at the key, naming the count.
+template <class T>
+ConfigSection<T>& per_joint(ConfigSection<T>& s, const char* name, VecX T::*m, const NumberRange& range, KeyInfo info) {
+  return s.custom(
+      name, std::move(info), range_text(range),
+      [=](MapReader& r, T& t) {
+        VecX& v = t.*m;
+        const std::size_t n = static_cast<std::size_t>(v.size());
+        const std::string one_means = n == 2 ? "both joints" : fmt::format("each of the arm's {} joints", n);
+        const std::vector<double> values = r.numbers_or_one(name, std::vector<double>(v.data(), v.data() + n), n, range, one_means);
+        v = Eigen::Map<const VecX>(values.data(), static_cast<Eigen::Index>(n));
+      },
+      [=](const T& t) { return joint_list_text(t.*m); });
+}
+
+ConfigSection<FrictionParamsN> friction_section() {
   const NumberRange non_negative = NumberRange::non_negative();
-  ConfigSection<FrictionParams> s;
-  s.pair("viscous", &FrictionParams::viscous, non_negative, {"B in τ_f = B q̇ + F_c sgn(q̇), per joint", "N·m·s/rad"});
-  s.pair("coulomb", &FrictionParams::coulomb, non_negative, {"F_c, per joint", "N·m"});
-  s.number("smoothing", &FrictionParams::smoothing, non_negative,
+  ConfigSection<FrictionParamsN> s;
+  per_joint(s, "viscous", &FrictionParamsN::viscous, non_negative, {"B in τ_f = B q̇ + F_c sgn(q̇), per joint", "N·m·s/rad"});
+  per_joint(s, "coulomb", &FrictionParamsN::coulomb, non_negative, {"F_c, per joint", "N·m"});
+  s.number("smoothing", &FrictionParamsN::smoothing, non_negative,
            {"sgn(q̇) is replaced by tanh(q̇ / smoothing) when > 0, so RK4 keeps its order; 0 = the exact sign "
             "(discontinuous at q̇ = 0)", "rad/s"});
   return s;
 }
 
-ConfigSection<DisturbanceParams> disturbance_section() {
+ConfigSection<DisturbanceParamsN> disturbance_section() {
   const NumberRange non_negative = NumberRange::non_negative();
   const NumberRange positive = NumberRange::positive();
-  auto of = [](Type t) { return [t](const DisturbanceParams& d) { return d.type == t; }; };
-  ConfigSection<DisturbanceParams> s;
-  s.choice("type", &DisturbanceParams::type,
+  auto of = [](Type t) { return [t](const DisturbanceParamsN& d) { return d.type == t; }; };
+  ConfigSection<DisturbanceParamsN> s;
+  s.choice("type", &DisturbanceParamsN::type,
            {{"none", Type::none}, {"constant", Type::constant}, {"sinusoid", Type::sinusoid}, {"random", Type::random}},
            {"external torque d(t) added to the applied torque"});
-  s.pair("torque", &DisturbanceParams::torque, NumberRange::any(), {"constant: d = torque", "N·m"}).when(of(Type::constant));
-  s.pair("amplitude", &DisturbanceParams::amplitude, non_negative, {"sinusoid: A_j of d_j = A_j sin(2π f t + φ_j)", "N·m"})
+  per_joint(s, "torque", &DisturbanceParamsN::torque, NumberRange::any(), {"constant: d = torque", "N·m"}).when(of(Type::constant));
+  per_joint(s, "amplitude", &DisturbanceParamsN::amplitude, non_negative, {"sinusoid: A_j of d_j = A_j sin(2π f t + φ_j)", "N·m"})
       .when(of(Type::sinusoid));
-  s.number("frequency", &DisturbanceParams::frequency, positive, {"sinusoid: f", "Hz"}).when(of(Type::sinusoid));
-  s.pair("phase", &DisturbanceParams::phase, NumberRange::any(), {"sinusoid: φ_j", "rad"}).when(of(Type::sinusoid));
-  s.pair("std", &DisturbanceParams::std_dev, non_negative,
+  s.number("frequency", &DisturbanceParamsN::frequency, positive, {"sinusoid: f", "Hz"}).when(of(Type::sinusoid));
+  per_joint(s, "phase", &DisturbanceParamsN::phase, NumberRange::any(), {"sinusoid: φ_j", "rad"}).when(of(Type::sinusoid));
+  per_joint(s, "std", &DisturbanceParamsN::std_dev, non_negative,
          {"random: σ_j of d_j = σ_j √(2/N) Σ_k sin(2π f_jk t + φ_jk), N = `components` sinusoids of frequencies uniform "
           "in (0, bandwidth] and phases uniform in [0, 2π) drawn from the seed: band-limited, smooth, time-averaged "
           "standard deviation σ_j, the same on every platform", "N·m"})
       .when(of(Type::random));
-  s.number("bandwidth", &DisturbanceParams::bandwidth, positive, {"random: highest frequency", "Hz"}).when(of(Type::random));
-  s.integer("components", &DisturbanceParams::components, 1, 4096, {"random: sinusoids summed per joint, N"}).when(of(Type::random));
-  s.integer("seed", &DisturbanceParams::seed, 0, 1LL << 62,
+  s.number("bandwidth", &DisturbanceParamsN::bandwidth, positive, {"random: highest frequency", "Hz"}).when(of(Type::random));
+  s.integer("components", &DisturbanceParamsN::components, 1, 4096, {"random: sinusoids summed per joint, N"}).when(of(Type::random));
+  s.integer("seed", &DisturbanceParamsN::seed, 0, 1LL << 62,
             {"random: seed of the frequencies and phases; given, it pins them for every `replicate`"})
       .when(of(Type::random))
       .default_is("seed_stream(`seed`, `replicate`, \"plant.disturbance\")");
   return s;
 }
 
-ConfigSection<SensorNoiseParams> sensor_noise_section() {
+ConfigSection<SensorNoiseParamsN> sensor_noise_section() {
   const NumberRange non_negative = NumberRange::non_negative();
-  ConfigSection<SensorNoiseParams> s;
-  s.pair("q_std", &SensorNoiseParams::q_std, non_negative,
+  ConfigSection<SensorNoiseParamsN> s;
+  per_joint(s, "q_std", &SensorNoiseParamsN::q_std, non_negative,
          {"standard deviation of the Gaussian noise on the q the controller measures at each control step (the "
           "recorded errors are those of the true state)", "rad"});
-  s.pair("dq_std", &SensorNoiseParams::dq_std, non_negative, {"likewise on q̇", "rad/s"});
-  s.integer("seed", &SensorNoiseParams::seed, 0, 1LL << 62,
+  per_joint(s, "dq_std", &SensorNoiseParamsN::dq_std, non_negative, {"likewise on q̇", "rad/s"});
+  s.integer("seed", &SensorNoiseParamsN::seed, 0, 1LL << 62,
             {"seed of the noise (mt19937-64 with Box–Muller: the same sequence everywhere); given, it pins the noise "
              "for every `replicate`"})
       .default_is("seed_stream(`seed`, `replicate`, \"plant.sensor_noise\")");
@@ -66,8 +96,9 @@ ConfigSection<PayloadSchedule> payload_schedule_section() {
   const NumberRange lap_fraction{0.0, 1.0, false, true};
   ConfigSection<PayloadSchedule> s;
   s.number("mass", &PayloadSchedule::mass, NumberRange::closed(0.0, 1000.0),
-           {"mass picked up and dropped at the end effector every lap (added to m2 on top of `arm.payload`); the "
-            "state is continuous at the switch", "kg"})
+           {"mass picked up and dropped at the end effector every lap (added to m2 on top of `arm.payload`; with "
+            "`arm.description` a point mass at the tool frame, like `arm.payload`); the state is continuous at the switch",
+            "kg"})
       .default_is("`0` (off)");
   s.number("pick_at", &PayloadSchedule::pick_at, lap_fraction,
            {"lap fraction of the pick-up (0, 0.25, 0.5, 0.75 are the square's corners for the default task)"});
@@ -81,25 +112,21 @@ ConfigSection<PayloadSchedule> payload_schedule_section() {
   return s;
 }
 
-ConfigSection<PlantOptions> options_section() {
-  ConfigSection<PlantOptions> s;
-  s.section("friction", &PlantOptions::friction, friction_section(), {}).when([](const PlantOptions& o) { return o.friction.enabled(); });
-  s.section("disturbance", &PlantOptions::disturbance, disturbance_section(), {})
-      .when([](const PlantOptions& o) { return o.disturbance.enabled(); });
-  s.section("sensor_noise", &PlantOptions::sensor_noise, sensor_noise_section(), {})
-      .when([](const PlantOptions& o) { return o.sensor_noise.enabled(); });
-  s.pair("torque_limit", &PlantOptions::torque_limit, NumberRange::positive(),
+ConfigSection<PlantOptionsN> options_section() {
+  using O = PlantOptionsN;
+  ConfigSection<O> s;
+  s.section("friction", &O::friction, friction_section(), {}).when([](const O& o) { return o.friction.enabled(); });
+  s.section("disturbance", &O::disturbance, disturbance_section(), {}).when([](const O& o) { return o.disturbance.enabled(); });
+  s.section("sensor_noise", &O::sensor_noise, sensor_noise_section(), {}).when([](const O& o) { return o.sensor_noise.enabled(); });
+  per_joint(s, "torque_limit", &O::torque_limit, NumberRange::positive(),
          {"actuator limit per joint: the plant gets τ clipped to ±limit, the controller keeps its commanded τ (what it "
           "computes with). Adds the saturated time per lap and the applied torque to the outputs", "N·m"})
-      .when([](const PlantOptions& o) { return o.saturates(); })
+      .when([](const O& o) { return o.saturates(); })
       .default_is("none")
       // An infinite limit on one joint is written as a large finite one (YAML has .inf, our reader does not).
-      .writes_as([](const PlantOptions& o) {
-        auto finite = [](double v) { return std::isfinite(v) ? v : 1e300; };
-        return fmt::format("[{}, {}]", finite(o.torque_limit(0)), finite(o.torque_limit(1)));
-      });
-  s.section("payload_schedule", &PlantOptions::payload_schedule, payload_schedule_section(), {})
-      .when([](const PlantOptions& o) { return o.payload_schedule.enabled(); });
+      .writes_as([](const O& o) { return joint_list_text(o.torque_limit, 1e300); });
+  s.section("payload_schedule", &O::payload_schedule, payload_schedule_section(), {})
+      .when([](const O& o) { return o.payload_schedule.enabled(); });
   return s;
 }
 

@@ -22,7 +22,9 @@ struct PlantConfig {
   double gravity = 0.0;                           // m/s², the number form
   std::optional<Eigen::Vector3d> gravity_vector;  // m/s², base frame: the vector form (arm.description)
   bool described = false;  // set before reading: arm.description is given (the vector form is allowed)
-  PlantOptions options;
+  // One entry per joint of the arm the config is read for (PlantOptionsN::resized_to before
+  // reading; two by default); the two-link plant takes plant_options_as<Vec2>.
+  PlantOptionsN options;
   bool any() const { return gravity != 0.0 || gravity_vector.has_value() || options.any(); }
   // The gravity vector of a described arm, base frame: the vector, or (0, 0, −g) for a number.
   Eigen::Vector3d gravity_in_base() const {

@@ -2,15 +2,26 @@
 
 namespace fdcmac {
 
-LapReference::LapReference(const Path& task, double dt, std::int64_t lap_steps) : task_(task), dt_(dt) {
-  if (lap_steps > kMaxTabulatedSteps) return;
-  joint_.resize(static_cast<std::size_t>(lap_steps));
-  cart_.resize(static_cast<std::size_t>(lap_steps));
-  for (std::int64_t k = 0; k < lap_steps; ++k) {
-    const double t = static_cast<double>(k) * dt;
-    joint_[static_cast<std::size_t>(k)] = task.joint(t);
-    cart_[static_cast<std::size_t>(k)] = task.cartesian(t);
-  }
+LapReference lap_reference(const Path& path, double dt, std::int64_t lap_steps) {
+  return LapReference([&path](double t, JointReference& joint, Vec2& tool) {
+    joint = path.joint(t);
+    tool = path.cartesian(t).p;
+  }, dt, lap_steps);
+}
+
+LapReferenceN lap_reference(const JointReferenceSource& task, const ArmDynamics& arm, double dt, std::int64_t lap_steps) {
+  return LapReferenceN([&task, &arm](double t, JointReferenceN& joint, Eigen::Vector3d& tool) {
+    joint = task.at(t);
+    tool = arm.tool_position(joint.q);
+  }, dt, lap_steps);
+}
+
+LapReferenceN lap_reference(const Path& path, const ArmDynamics& arm, double dt, std::int64_t lap_steps) {
+  return LapReferenceN([&path, &arm](double t, JointReferenceN& joint, Eigen::Vector3d& tool) {
+    const JointReference r = path.joint(t);
+    joint = JointReferenceN{r.q, r.dq, r.ddq};
+    tool = arm.tool_position(joint.q);
+  }, dt, lap_steps);
 }
 
 }  // namespace fdcmac

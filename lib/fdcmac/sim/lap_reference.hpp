@@ -1,44 +1,84 @@
-// One lap of the exact reference at the plant steps t = k·dt, k = 0 … lap_steps − 1. Every lap
-// sees the same values: the reference is periodic and each value is the same pure function of
-// k·dt. Up to kMaxTabulatedSteps steps it is tabulated once (a look-up per step); a longer lap
-// (a small dt) evaluates it at each step instead, so memory does not grow with the step count
-// (at dt = 1 µs a table would take 1.1 GB). Both ways give the same values bit for bit.
+// One lap of the exact reference at the plant steps t = k·dt, k = 0 … lap_steps − 1: the joint
+// reference (qd, q̇d, q̈d) and the tool's reference position. Every lap sees the same values: the
+// reference is periodic and each value is the same pure function of k·dt. Up to
+// kMaxTabulatedSteps steps it is tabulated once (a look-up per step); a longer lap (a small dt)
+// evaluates it at each step instead, so memory does not grow with the step count (at dt = 1 µs
+// a table would take 1.1 GB). Both ways give the same values bit for bit.
+//
+// One class for every arm model type (model/arm_model.hpp): on the two-link arm from a Path
+// (its joint reference and its exact Cartesian point), on a chain from a JointReferenceSource
+// (the tool reference is the forward kinematics of qd).
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
+#include "fdcmac/model/arm_dynamics.hpp"
+#include "fdcmac/model/arm_model.hpp"
+#include "fdcmac/task/joint_reference.hpp"
 #include "fdcmac/task/path.hpp"
 
 namespace fdcmac {
 
-class LapReference {
+template <class Model>
+class LapReferenceT {
  public:
-  static constexpr std::int64_t kMaxTabulatedSteps = std::int64_t{1} << 17;  // 12.6 MB of table
+  using Vec = ArmVec<Model>;
+  using Point = ArmPoint<Model>;
+  using Joint = JointReferenceT<Vec>;
+  // The reference at time t of the lap: writes the joint reference and the tool's point.
+  using Source = std::function<void(double t, Joint& joint, Point& tool)>;
 
-  LapReference(const Path& task, double dt, std::int64_t lap_steps);
+  static constexpr std::int64_t kMaxTabulatedSteps = std::int64_t{1} << 17;  // 12.6 MB of table (two-link)
+
+  LapReferenceT(Source source, double dt, std::int64_t lap_steps) : source_(std::move(source)), dt_(dt) {
+    if (lap_steps > kMaxTabulatedSteps) return;
+    joint_.resize(static_cast<std::size_t>(lap_steps));
+    tool_.resize(static_cast<std::size_t>(lap_steps));
+    for (std::int64_t k = 0; k < lap_steps; ++k) {
+      source_(static_cast<double>(k) * dt, joint_[static_cast<std::size_t>(k)], tool_[static_cast<std::size_t>(k)]);
+    }
+  }
 
   bool tabulated() const { return !joint_.empty(); }
 
-  // The reference at step k of the lap; valid until the next call (when not tabulated).
-  const JointReference& joint(std::int64_t k) {
+  // The references at step k of the lap; valid until the next step is asked for (when not tabulated).
+  const Joint& joint(std::int64_t k) {
     if (tabulated()) return joint_[static_cast<std::size_t>(k)];
-    joint_now_ = task_.joint(static_cast<double>(k) * dt_);
+    evaluate(k);
     return joint_now_;
   }
-  const CartesianReference& cartesian(std::int64_t k) {
-    if (tabulated()) return cart_[static_cast<std::size_t>(k)];
-    cart_now_ = task_.cartesian(static_cast<double>(k) * dt_);
-    return cart_now_;
+  const Point& tool(std::int64_t k) {
+    if (tabulated()) return tool_[static_cast<std::size_t>(k)];
+    evaluate(k);
+    return tool_now_;
   }
 
  private:
-  const Path& task_;
+  void evaluate(std::int64_t k) {
+    if (k == now_) return;
+    source_(static_cast<double>(k) * dt_, joint_now_, tool_now_);
+    now_ = k;
+  }
+
+  Source source_;
   double dt_;
-  std::vector<JointReference> joint_;
-  std::vector<CartesianReference> cart_;
-  JointReference joint_now_{};
-  CartesianReference cart_now_{};
+  std::vector<Joint> joint_;
+  std::vector<Point> tool_;
+  Joint joint_now_{};
+  Point tool_now_{};
+  std::int64_t now_ = -1;
 };
+
+using LapReference = LapReferenceT<Arm>;
+using LapReferenceN = LapReferenceT<ArmDynamics>;
+
+// The two-link lap of `path`: its joint reference and its Cartesian point.
+LapReference lap_reference(const Path& path, double dt, std::int64_t lap_steps);
+// A chain's lap of `task` (which must outlive it), the tool point FK(qd) on `arm`'s kinematics.
+LapReferenceN lap_reference(const JointReferenceSource& task, const ArmDynamics& arm, double dt, std::int64_t lap_steps);
+// A two-link path's lap on a two-joint chain: its joint reference, the tool point FK(qd) on `arm`.
+LapReferenceN lap_reference(const Path& path, const ArmDynamics& arm, double dt, std::int64_t lap_steps);
 
 }  // namespace fdcmac

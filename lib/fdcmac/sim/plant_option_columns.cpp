@@ -2,43 +2,61 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 namespace fdcmac {
 
-PlantOptionColumns::PlantOptionColumns(const Plant& plant)
+template <class Model>
+PlantOptionColumnsT<Model>::PlantOptionColumnsT(const PlantT<Model>& plant)
     : plant_(plant),
       saturates_(plant.options().saturates()),
       disturbed_(plant.options().disturbance.enabled()),
-      scheduled_(plant.options().payload_schedule.enabled()) {}
+      scheduled_(plant.options().payload_schedule.enabled()),
+      sum_tau_applied_sq_(zero_joints<Vec>(plant.joints())),
+      saturated_steps_(zero_joints<Vec>(plant.joints())) {
+  for (int j = 1; j <= plant.joints(); ++j) {
+    rms_tau_applied_.push_back(fmt::format("rms_tau_applied_{}_Nm", j));
+    saturated_time_.push_back(fmt::format("saturated_time_{}_s", j));
+    tau_applied_.push_back(fmt::format("tau_applied_{}_Nm", j));
+    tau_dist_.push_back(fmt::format("tau_dist_{}_Nm", j));
+  }
+}
 
-void PlantOptionColumns::start_lap() {
+template <class Model>
+void PlantOptionColumnsT<Model>::start_lap() {
   sum_tau_applied_sq_.setZero();
   saturated_steps_.setZero();
 }
 
-void PlantOptionColumns::lap_columns(ColumnSink& out, double samples, double dt) const {
+template <class Model>
+void PlantOptionColumnsT<Model>::lap_columns(ColumnSink& out, double samples, double dt) const {
   if (!saturates_) return;
   const char* rms = "RMS of the torque the plant received, sat(τ); `rms_tau_*` stays that of the commanded τ";
   const char* time = "time in the lap during which the commanded |τ_j| exceeded the limit";
-  out.put("rms_tau_applied_1_Nm", "N·m", rms, std::sqrt(sum_tau_applied_sq_(0) / samples));
-  out.put("rms_tau_applied_2_Nm", "N·m", rms, std::sqrt(sum_tau_applied_sq_(1) / samples));
-  out.put("saturated_time_1_s", "s", time, saturated_steps_(0) * dt);
-  out.put("saturated_time_2_s", "s", time, saturated_steps_(1) * dt);
+  const std::size_t n = rms_tau_applied_.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    out.put(rms_tau_applied_[j], "N·m", rms, std::sqrt(sum_tau_applied_sq_(static_cast<Eigen::Index>(j)) / samples));
+  }
+  for (std::size_t j = 0; j < n; ++j) out.put(saturated_time_[j], "s", time, saturated_steps_(static_cast<Eigen::Index>(j)) * dt);
 }
 
-void PlantOptionColumns::trace_columns(ColumnSink& out, const Vec2& tau_applied, const Vec2& disturbance) const {
+template <class Model>
+void PlantOptionColumnsT<Model>::trace_columns(ColumnSink& out, const Vec& tau_applied, const Vec& disturbance) const {
+  const std::size_t n = tau_applied_.size();
   if (saturates_) {
     const char* doc = "the torque the plant received, sat(τ) (with `plant.torque_limit`)";
-    out.put("tau_applied_1_Nm", "N·m", doc, tau_applied(0));
-    out.put("tau_applied_2_Nm", "N·m", doc, tau_applied(1));
+    for (std::size_t j = 0; j < n; ++j) out.put(tau_applied_[j], "N·m", doc, tau_applied(static_cast<Eigen::Index>(j)));
   }
   if (disturbed_) {
     const char* doc = "the disturbance torque d(t) at the step (with `plant.disturbance`)";
-    out.put("tau_dist_1_Nm", "N·m", doc, disturbance(0));
-    out.put("tau_dist_2_Nm", "N·m", doc, disturbance(1));
+    for (std::size_t j = 0; j < n; ++j) out.put(tau_dist_[j], "N·m", doc, disturbance(static_cast<Eigen::Index>(j)));
   }
   if (scheduled_) {
     out.put("carried_payload_kg", "kg", "the payload carried at the step (with `plant.payload_schedule`)", plant_.carried_mass());
   }
 }
+
+template class PlantOptionColumnsT<Arm>;
+template class PlantOptionColumnsT<ArmDynamics>;
 
 }  // namespace fdcmac

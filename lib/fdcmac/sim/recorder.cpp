@@ -16,43 +16,15 @@ std::int64_t traced_rows(const RecorderOptions& options) {
   return static_cast<std::int64_t>(laps.size()) * per_lap;
 }
 
-PlantRecording<Arm>::PlantRecording(const Plant& plant, const Controller& controller) : plant_(plant), plant_columns_(plant) {
-  if (const auto* learner = dynamic_cast<const ForwardModelSource*>(&controller)) {
-    score_ = std::make_unique<ForwardModelScore>(learner->forward_model());
-  }
-}
-
-void PlantRecording<Arm>::start_lap() {
-  if (score_) score_->start_lap();
-  plant_columns_.start_lap();
-}
-
-void PlantRecording<Arm>::trace_columns(ColumnSink& out, const StepSample& s) const {
-  if (score_) score_->trace_columns(out);
-  plant_columns_.trace_columns(out, s.tau_applied, s.disturbance);
-}
-
-void PlantRecording<Arm>::lap_columns(ColumnSink& out, double samples, double dt) const {
-  if (score_) score_->lap_columns(out);
-  plant_columns_.lap_columns(out, samples, dt);
-}
-
-namespace {
-
-int joints_of(const Plant& /*plant*/) { return ArmTraits<Arm>::kJoints; }
-int joints_of(const PlantN& plant) { return plant.joints(); }
-
-}  // namespace
-
 template <class Model>
 RecorderT<Model>::RecorderT(const PlantType& plant, ControllerT<Model>& controller, const RecorderOptions& options)
     : options_(options),
       controller_(controller),
       plant_parts_(plant, controller),
-      names_(joints_of(plant)),
-      metrics_(joints_of(plant), first_second_steps(options)) {
+      names_(plant.joints()),
+      metrics_(plant.joints(), first_second_steps(options)) {
   // Declaration pass: the same writers as every row, on a zero sample; values dropped.
-  const int n = joints_of(plant);
+  const int n = plant.joints();
   const Vec zero = zero_joints<Vec>(n);
   const JointReferenceT<Vec> ref{zero, zero, zero};
   const typename StepSampleT<Model>::Point origin = StepSampleT<Model>::Point::Zero();

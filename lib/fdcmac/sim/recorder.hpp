@@ -24,7 +24,6 @@
 #include "fdcmac/io/table.hpp"
 #include "fdcmac/model/arm_model.hpp"
 #include "fdcmac/model/plant.hpp"
-#include "fdcmac/model/plant_n.hpp"
 #include "fdcmac/sim/forward_model_score.hpp"
 #include "fdcmac/sim/joint_metrics.hpp"
 #include "fdcmac/sim/plant_option_columns.hpp"
@@ -66,50 +65,65 @@ inline std::int64_t first_second_steps(const RecorderOptions& options) {
   return options.dt > 0.0 ? std::llround(1.0 / options.dt) : 0;
 }
 
-// The plant a recorder is built on, per model type (one PlantT once the plant is one template).
+// The plant a recorder is built on, per model type.
 template <class Model>
-struct PlantOf;
-template <>
-struct PlantOf<Arm> {
-  using type = Plant;
-};
-template <>
-struct PlantOf<ArmDynamics> {
-  using type = PlantN;
+struct PlantOf {
+  using type = PlantT<Model>;
 };
 
-// The recorder's parts that need the true plant: the forward-model score and the plant-option
-// columns. The two-link plant has them; a chain's plant has neither options nor a scored
-// learner yet, so its parts write nothing.
+// The forward-model score a model type's recorder keeps when the controller is a learner of
+// the forward model: ForwardModelScore on the two-link arm; none yet on a chain (a scored
+// n-joint learner comes with the score as a template on the model).
+struct NoForwardModelScore {
+  void start_lap() {}
+  template <class... Args>
+  void sample(const Args&... /*args*/) {}
+  void lap_columns(ColumnSink& /*out*/) const {}
+  void trace_columns(ColumnSink& /*out*/) const {}
+};
 template <class Model>
-class PlantRecording;
-
+struct ForwardModelScoreOf {
+  using type = NoForwardModelScore;
+  static std::unique_ptr<type> make(const ControllerT<Model>& /*controller*/) { return nullptr; }
+};
 template <>
-class PlantRecording<Arm> {
+struct ForwardModelScoreOf<Arm> {
+  using type = ForwardModelScore;
+  static std::unique_ptr<type> make(const Controller& controller) {
+    const auto* learner = dynamic_cast<const ForwardModelSource*>(&controller);
+    return learner ? std::make_unique<ForwardModelScore>(learner->forward_model()) : nullptr;
+  }
+};
+
+// The recorder's parts that need the true plant: the forward-model score (when the controller
+// learns the forward model) and the plant-option columns.
+template <class Model>
+class PlantRecording {
  public:
-  PlantRecording(const Plant& plant, const Controller& controller);
-  void start_lap();
-  void sample(const StepSample& s, bool control_step) {
+  using Score = typename ForwardModelScoreOf<Model>::type;
+  PlantRecording(const PlantT<Model>& plant, const ControllerT<Model>& controller)
+      : plant_(plant), score_(ForwardModelScoreOf<Model>::make(controller)), plant_columns_(plant) {}
+  void start_lap() {
+    if (score_) score_->start_lap();
+    plant_columns_.start_lap();
+  }
+  void sample(const StepSampleT<Model>& s, bool control_step) {
     plant_columns_.sample(s.tau, s.tau_applied);
     if (score_ && control_step) score_->sample(plant_.arm(), s.q, s.dq);
   }
-  void trace_columns(ColumnSink& out, const StepSample& s) const;
-  void lap_columns(ColumnSink& out, double samples, double dt) const;
+  void trace_columns(ColumnSink& out, const StepSampleT<Model>& s) const {
+    if (score_) score_->trace_columns(out);
+    plant_columns_.trace_columns(out, s.tau_applied, s.disturbance);
+  }
+  void lap_columns(ColumnSink& out, double samples, double dt) const {
+    if (score_) score_->lap_columns(out);
+    plant_columns_.lap_columns(out, samples, dt);
+  }
 
  private:
-  const Plant& plant_;
-  std::unique_ptr<ForwardModelScore> score_;  // null unless the controller is a ForwardModelSource
-  PlantOptionColumns plant_columns_;
-};
-
-template <>
-class PlantRecording<ArmDynamics> {
- public:
-  PlantRecording(const PlantN& /*plant*/, const ControllerN& /*controller*/) {}
-  void start_lap() {}
-  void sample(const StepSampleN& /*s*/, bool /*control_step*/) {}
-  void trace_columns(ColumnSink& /*out*/, const StepSampleN& /*s*/) const {}
-  void lap_columns(ColumnSink& /*out*/, double /*samples*/, double /*dt*/) const {}
+  const PlantT<Model>& plant_;
+  std::unique_ptr<Score> score_;  // null unless the controller is a learner of the forward model
+  PlantOptionColumnsT<Model> plant_columns_;
 };
 
 template <class Model>

@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "fdcmac/model/arm_kinematics.hpp"
 #include "fdcmac/sim/lap_reference.hpp"
 
 namespace fdcmac {
@@ -67,70 +66,31 @@ SimulationResult simulate(Plant& plant, const std::vector<ScheduledPath>& paths,
       throw std::invalid_argument(fmt::format("simulate: the path from lap {} has a lap of {} s, not {} steps like the first",
                                               paths[i].from_iteration, paths[i].path->lap_time(), lap_steps));
     }
-    references.emplace_back(*paths[i].path, dt, lap_steps);
+    references.push_back(lap_reference(*paths[i].path, dt, lap_steps));
   }
-  std::size_t active = 0;
-  LapReference* current = &references[0];
+  std::vector<ScheduledLap<Arm>> laps;
+  for (std::size_t i = 0; i < paths.size(); ++i) laps.push_back({paths[i].from_iteration, &references[i]});
+  return simulate_laps(plant, laps, controller, options, lap_steps);
+}
 
-  Recorder recorder(plant, controller, recorder_options(options, lap_steps));
-  SimulationResult result;
-  RunStatus& status = result.status;
-
-  Vec4 x;
-  x << current->joint(0).q, Vec2::Zero();  // at rest at qd(0) (SPEC §2)
-  Vec2 tau = Vec2::Zero();          // commanded, held over the control period
-  Vec2 tau_applied = Vec2::Zero();  // what the actuators deliver: sat(τ)
-  const ArmParams& geometry = plant.arm().params();
-  const bool disturbed = plant.options().disturbance.enabled();
-
-  std::int64_t step = 0;
-  int since_control = 0;  // step mod control_every, counted (a 64-bit division per step costs ~10 ns)
-  for (int lap = 1; lap <= options.iterations && !status.diverged; ++lap) {
-    while (active + 1 < paths.size() && paths[active + 1].from_iteration <= lap) current = &references[++active];
-    recorder.begin_lap(lap);
-    for (std::int64_t k = 0; k < lap_steps; ++k, ++step) {
-      const double t = static_cast<double>(step) * dt;
-      const JointReference& r = current->joint(k);
-      const Vec2 q = x.head<2>();
-      const Vec2 dq = x.tail<2>();
-      const bool control_step = since_control == 0;
-      if (++since_control == options.control_every) since_control = 0;
-      plant.set_lap_phase(lap, k, lap_steps);
-      if (control_step) {
-        ControlInput in{t, q, dq, r};
-        plant.measure(q, dq, in.q, in.dq);
-        tau = controller.compute(in);
-        tau_applied = plant.saturate(tau);
-        ++result.control_steps;
-        if (std::string why = control_divergence(tau, controller, options); !why.empty()) {
-          status.stop(lap, t, std::move(why));
-          break;
-        }
-      }
-      StepSample s;
-      s.t = t;
-      s.q = q;
-      s.dq = dq;
-      s.ref = &r;
-      s.p_des = &current->cartesian(k).p;
-      s.tau = tau;
-      s.tau_applied = tau_applied;
-      if (disturbed) s.disturbance = plant.disturbance(t);
-      s.p = forward_kinematics(geometry, q);
-      recorder.sample(s, k, control_step);
-
-      x = plant.step(t, x, dt, tau_applied);
-      ++result.plant_steps;
-      if (std::string why = state_divergence(x, x.tail<2>(), options); !why.empty()) {
-        status.stop(lap, t + dt, std::move(why));
-        break;
-      }
-    }
-    recorder.end_lap();  // a diverged lap keeps its partial row; `samples` says how much it holds
+SimulationResult simulate(PlantN& plant, const JointReferenceSource& task, ControllerN& controller,
+                          const SimulationOptions& options) {
+  if (task.joints() != plant.joints()) {
+    throw std::invalid_argument(fmt::format("simulate: the task has {} joint references, the arm ({}) has {} joints",
+                                            task.joints(), plant.arm().source(), plant.joints()));
   }
-  result.iterations = std::move(recorder.iterations());
-  result.trace = std::move(recorder.trace());
-  return result;
+  const std::int64_t lap_steps = checked_lap_steps(options, task.lap_time());
+  LapReferenceN reference = lap_reference(task, plant.arm(), options.dt, lap_steps);
+  return simulate_laps(plant, std::vector<ScheduledLap<ArmDynamics>>{{1, &reference}}, controller, options, lap_steps);
+}
+
+SimulationResult simulate(PlantN& plant, const Path& task, ControllerN& controller, const SimulationOptions& options) {
+  if (plant.joints() != 2) {
+    throw std::invalid_argument(fmt::format("simulate: a two-link path on an arm ({}) of {} joints", plant.arm().source(), plant.joints()));
+  }
+  const std::int64_t lap_steps = checked_lap_steps(options, task.lap_time());
+  LapReferenceN reference = lap_reference(task, plant.arm(), options.dt, lap_steps);
+  return simulate_laps(plant, std::vector<ScheduledLap<ArmDynamics>>{{1, &reference}}, controller, options, lap_steps);
 }
 
 }  // namespace fdcmac

@@ -11,6 +11,12 @@
 // every lap sees bit-identical references.
 // The Plant adds what the thesis leaves out (issue 7): the controller sees the measured state
 // (sensor noise) and its own commanded τ; the arm gets sat(τ) plus friction and disturbance.
+//
+// One loop for every arm model type (simulate_laps, model/arm_model.hpp; its body in
+// sim/simulator_impl.hpp, instantiated by simulator_two_link.cpp, outside unity batches, and
+// simulator_serial.cpp): the two-link arm follows a Path or a schedule of them, a chain a
+// JointReferenceSource (issue 15: joint_task or a placed Cartesian path) with the tool reference
+// FK(qd); both with every plant option.
 #pragma once
 
 #include <cstdint>
@@ -23,7 +29,9 @@
 #include "fdcmac/model/arm.hpp"
 #include "fdcmac/model/plant.hpp"
 #include "fdcmac/control/controller.hpp"
+#include "fdcmac/sim/lap_reference.hpp"
 #include "fdcmac/sim/recorder.hpp"
+#include "fdcmac/task/joint_reference.hpp"
 #include "fdcmac/task/path.hpp"
 #include "fdcmac/io/table.hpp"
 
@@ -79,6 +87,33 @@ SimulationResult simulate(Plant& plant, const std::vector<ScheduledPath>& paths,
 // The thesis's plant: `arm` with every Plant option off.
 SimulationResult simulate(const Arm& arm, const Path& task, Controller& controller,
                           const SimulationOptions& options);
+// A chain on a joint-space task; throws std::invalid_argument as above, and when the task's and
+// the plant's joint counts differ.
+SimulationResult simulate(PlantN& plant, const JointReferenceSource& task, ControllerN& controller,
+                          const SimulationOptions& options);
+// A two-link Path on a two-joint chain (e.g. configs/robots/two_link.urdf), compared with the
+// closed form: its joint reference, the tool reference FK(qd) on the chain.
+SimulationResult simulate(PlantN& plant, const Path& task, ControllerN& controller, const SimulationOptions& options);
+inline SimulationResult simulate_n(PlantN& plant, const JointReferenceSource& task, ControllerN& controller,
+                                   const SimulationOptions& options) {
+  return simulate(plant, task, controller, options);
+}
+
+// A lap reference and the first (1-based) lap it runs in.
+template <class Model>
+struct ScheduledLap {
+  int from_iteration = 1;
+  LapReferenceT<Model>* reference = nullptr;
+};
+// The loop every simulate() runs: `laps` non-empty, from lap 1 in increasing laps, each of
+// `lap_steps` steps (checked by the callers).
+template <class Model>
+SimulationResult simulate_laps(PlantT<Model>& plant, const std::vector<ScheduledLap<Model>>& laps, ControllerT<Model>& controller,
+                               const SimulationOptions& options, std::int64_t lap_steps);
+extern template SimulationResult simulate_laps<Arm>(Plant&, const std::vector<ScheduledLap<Arm>>&, Controller&,
+                                                    const SimulationOptions&, std::int64_t);
+extern template SimulationResult simulate_laps<ArmDynamics>(PlantN&, const std::vector<ScheduledLap<ArmDynamics>>&, ControllerN&,
+                                                            const SimulationOptions&, std::int64_t);
 
 // Plant steps in one lap: lap_time/dt, which must be a whole number (to 1e-9 relative).
 std::int64_t steps_per_lap(const Path& task, double dt);

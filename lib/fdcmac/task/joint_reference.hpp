@@ -1,8 +1,9 @@
 // JointReferenceT: a joint-space reference at one instant (qd, q̇d, q̈d), one entry per joint of
 // the arm model's vector type (model/arm_model.hpp): JointReference for the two-link arm (what a
-// Path gives, task/path.hpp), JointReferenceN for a chain. JointReferenceSource is what the
-// n-joint simulator follows: a periodic joint-space reference with exact q̇d and q̈d
-// (task/joint_task.hpp; the two-link square through task/square_joint_reference.hpp). Defined in
+// Path gives, task/path.hpp), JointReferenceN for a chain. JointReferenceSource is what a chain
+// follows in the simulator: a periodic joint-space reference with exact q̇d and q̈d
+// (task/joint_task.hpp, task/cartesian_joint_reference.hpp; a two-link Path runs on a two-joint
+// chain directly, sim/simulator.hpp). Defined in
 // task/ because references are made here; control/controller.hpp takes it as the controller's input.
 #pragma once
 
