@@ -389,8 +389,17 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   MapReader plant = top.child("plant");
   cfg.plant_config.described = cfg.description.given();  // which forms plant.gravity takes
   // The per-joint options have one entry per joint of the arm (the seeds set above are kept).
-  if (cfg.description.given()) cfg.plant_config.options = cfg.plant_config.options.resized_to(cfg.description.joints);
+  if (cfg.description.given()) {
+    cfg.plant_config.options = cfg.plant_config.options.resized_to(cfg.description.joints);
+    cfg.plant_config.effort_limits = [&cfg] {
+      const std::unique_ptr<UrdfArm> arm = cfg.description.load_arm(Eigen::Vector3d::Zero());
+      std::vector<PlantConfig::EffortLimit> out;
+      for (std::size_t j = 0; j < arm->joint_limits().size(); ++j) out.push_back({arm->joint_names()[j], arm->joint_limits()[j].effort});
+      return out;
+    };
+  }
   read_plant_section(plant, cfg.plant_config);
+  cfg.plant_config.effort_limits = nullptr;  // it refers to cfg, which is returned by value
   cfg.arm.gravity = cfg.model.gravity = cfg.plant_config.gravity;  // one world for plant and model
 
   MapReader joint_task = top.child("joint_task");

@@ -26,17 +26,17 @@ std::string joint_list_text(const VecX& v, double infinite_as = std::numeric_lim
 // A per-joint key: one number for every joint, or a list of one per joint of the arm the config
 // is read for (the member's length, set before reading: 2 on the two-link arm, the described
 // arm's joint count otherwise). A list of another length fails at the key, naming the count.
+void read_per_joint(MapReader& r, const char* name, VecX& v, const NumberRange& range) {
+  const std::size_t n = static_cast<std::size_t>(v.size());
+  const std::string one_means = n == 2 ? "both joints" : fmt::format("each of the arm's {} joints", n);
+  const std::vector<double> values = r.numbers_or_one(name, std::vector<double>(v.data(), v.data() + n), n, range, one_means);
+  v = Eigen::Map<const VecX>(values.data(), static_cast<Eigen::Index>(n));
+}
+
 template <class T>
 ConfigSection<T>& per_joint(ConfigSection<T>& s, const char* name, VecX T::*m, const NumberRange& range, KeyInfo info) {
   return s.custom(
-      name, std::move(info), range_text(range),
-      [=](MapReader& r, T& t) {
-        VecX& v = t.*m;
-        const std::size_t n = static_cast<std::size_t>(v.size());
-        const std::string one_means = n == 2 ? "both joints" : fmt::format("each of the arm's {} joints", n);
-        const std::vector<double> values = r.numbers_or_one(name, std::vector<double>(v.data(), v.data() + n), n, range, one_means);
-        v = Eigen::Map<const VecX>(values.data(), static_cast<Eigen::Index>(n));
-      },
+      name, std::move(info), range_text(range), [=](MapReader& r, T& t) { read_per_joint(r, name, t.*m, range); },
       [=](const T& t) { return joint_list_text(t.*m); });
 }
 
@@ -112,22 +112,47 @@ ConfigSection<PayloadSchedule> payload_schedule_section() {
   return s;
 }
 
-ConfigSection<PlantOptionsN> options_section() {
+// The option keys before `torque_limit` (friction, disturbance, sensor noise), or after it (the
+// payload schedule); plant_section declares torque_limit between them (it may take the
+// description's effort limits).
+ConfigSection<PlantOptionsN> options_section(bool after_limit) {
   using O = PlantOptionsN;
   ConfigSection<O> s;
+  if (after_limit) {
+    s.section("payload_schedule", &O::payload_schedule, payload_schedule_section(), {})
+        .when([](const O& o) { return o.payload_schedule.enabled(); });
+    return s;
+  }
   s.section("friction", &O::friction, friction_section(), {}).when([](const O& o) { return o.friction.enabled(); });
   s.section("disturbance", &O::disturbance, disturbance_section(), {}).when([](const O& o) { return o.disturbance.enabled(); });
   s.section("sensor_noise", &O::sensor_noise, sensor_noise_section(), {}).when([](const O& o) { return o.sensor_noise.enabled(); });
-  per_joint(s, "torque_limit", &O::torque_limit, NumberRange::positive(),
-         {"actuator limit per joint: the plant gets τ clipped to ±limit, the controller keeps its commanded τ (what it "
-          "computes with). Adds the saturated time per lap and the applied torque to the outputs", "N·m"})
-      .when([](const O& o) { return o.saturates(); })
-      .default_is("none")
-      // An infinite limit on one joint is written as a large finite one (YAML has .inf, our reader does not).
-      .writes_as([](const O& o) { return joint_list_text(o.torque_limit, 1e300); });
-  s.section("payload_schedule", &O::payload_schedule, payload_schedule_section(), {})
-      .when([](const O& o) { return o.payload_schedule.enabled(); });
   return s;
+}
+
+// `plant.torque_limit`: per joint, or `description` (issue 28): the effort limits of
+// arm.description, every joint's given (> 0).
+void read_torque_limit(MapReader& r, PlantConfig& p) {
+  const NumberRange positive = NumberRange::positive();
+  if (!r.has("torque_limit")) return;
+  const YAML::Node v = r.raw("torque_limit");
+  if (!(v.IsScalar() && v.Scalar() == "description")) {
+    read_per_joint(r, "torque_limit", p.options.torque_limit, positive);
+    return;
+  }
+  if (!p.described || !p.effort_limits) {
+    r.fail("torque_limit", "expected a number > 0 (both joints) or a list of 2 such numbers on the two-link arm; `description` "
+                           "takes the effort limits of arm.description");
+  }
+  const std::vector<PlantConfig::EffortLimit> limits = p.effort_limits();
+  VecX out(static_cast<Eigen::Index>(limits.size()));
+  for (std::size_t j = 0; j < limits.size(); ++j) {
+    if (!(limits[j].effort > 0.0) || !std::isfinite(limits[j].effort)) {
+      r.fail("torque_limit", fmt::format("expected an effort limit > 0 on every joint of the description for `description`, "
+                                         "joint {} ({}) has none (its <limit effort=...>)", j + 1, limits[j].joint));
+    }
+    out(static_cast<Eigen::Index>(j)) = limits[j].effort;
+  }
+  p.options.torque_limit = out;
 }
 
 }  // namespace
@@ -168,7 +193,18 @@ const ConfigSection<PlantConfig>& plant_section() {
                return fmt::format("[{}, {}, {}]", number_text(g(0)), number_text(g(1)), number_text(g(2)));
              })
         .default_is("`0`");
-    s.embed(&PlantConfig::options, options_section());
+    s.embed(&PlantConfig::options, options_section(false));
+    s.custom("torque_limit",
+             {"actuator limit per joint: the plant gets τ clipped to ±limit, the controller keeps its commanded τ (what it "
+              "computes with). Adds the saturated time per lap and the applied torque to the outputs. With `arm.description` "
+              "also `description`: the effort limits of its joints' `<limit effort>` (every joint must give one); the "
+              "resolved config writes the numbers", "N·m"},
+             range_text(NumberRange::positive()) + "; `description`", read_torque_limit,
+             // An infinite limit on one joint is written as a large finite one (YAML has .inf, our reader does not).
+             [](const PlantConfig& p) { return joint_list_text(p.options.torque_limit, 1e300); })
+        .when([](const PlantConfig& p) { return p.options.saturates(); })
+        .default_is("none");
+    s.embed(&PlantConfig::options, options_section(true));
     return s;
   }();
   return section;

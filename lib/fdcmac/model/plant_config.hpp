@@ -3,8 +3,10 @@
 // back only when something in it is on, so the resolved config of a thesis run is unchanged.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -22,6 +24,13 @@ struct PlantConfig {
   double gravity = 0.0;                           // m/s², the number form
   std::optional<Eigen::Vector3d> gravity_vector;  // m/s², base frame: the vector form (arm.description)
   bool described = false;  // set before reading: arm.description is given (the vector form is allowed)
+  // Set before reading on a described arm: its joints' effort limits (0: none given), for
+  // `torque_limit: description`; called only when that is asked for.
+  struct EffortLimit {
+    std::string joint;
+    double effort = 0.0;
+  };
+  std::function<std::vector<EffortLimit>()> effort_limits;
   // One entry per joint of the arm the config is read for (PlantOptionsN::resized_to before
   // reading; two by default); the two-link plant takes plant_options_as<Vec2>.
   PlantOptionsN options;

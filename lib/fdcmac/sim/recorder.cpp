@@ -29,7 +29,7 @@ RecorderT<Model>::RecorderT(const PlantType& plant, ControllerT<Model>& controll
   const JointReferenceT<Vec> ref{zero, zero, zero};
   const typename StepSampleT<Model>::Point origin = StepSampleT<Model>::Point::Zero();
   StepSampleT<Model> s;
-  s.q = s.dq = s.tau = s.tau_applied = zero;
+  s.q = s.dq = s.tau = s.tau_applied = s.disturbance = zero;
   s.ref = &ref;
   s.p = origin;
   s.p_des = &origin;

@@ -14,21 +14,14 @@
 namespace fdcmac {
 namespace simulator_detail {
 
-// x's first and last n entries: q and q̇ (fixed-size blocks on a fixed-size state).
-template <class State>
-auto positions(State& x, Eigen::Index n) {
-  if constexpr (State::SizeAtCompileTime == Eigen::Dynamic) {
-    return x.head(n);
+// x's first (q, Rates = false) or last (q̇, Rates = true) n entries: fixed-size blocks on a fixed-size state.
+template <bool Rates, class State>
+auto joint_half(State& x, Eigen::Index n) {
+  constexpr int kHalf = State::SizeAtCompileTime == Eigen::Dynamic ? Eigen::Dynamic : State::SizeAtCompileTime / 2;
+  if constexpr (kHalf == Eigen::Dynamic) {
+    return Eigen::VectorBlock<State>(x, Rates ? n : 0, n);
   } else {
-    return x.template head<State::SizeAtCompileTime / 2>();
-  }
-}
-template <class State>
-auto rates(State& x, Eigen::Index n) {
-  if constexpr (State::SizeAtCompileTime == Eigen::Dynamic) {
-    return x.tail(n);
-  } else {
-    return x.template tail<State::SizeAtCompileTime / 2>();
+    return Eigen::VectorBlock<State, kHalf>(x, Rates ? kHalf : 0);
   }
 }
 
@@ -39,8 +32,8 @@ SimulationResult simulate_laps(PlantT<Model>& plant, const std::vector<Scheduled
                                const SimulationOptions& options, std::int64_t lap_steps) {
   using Vec = ArmVec<Model>;
   using State = ArmState<Model>;
-  using simulator_detail::positions;
-  using simulator_detail::rates;
+  auto positions = [](State& s, Eigen::Index n) { return simulator_detail::joint_half<false>(s, n); };
+  auto rates = [](State& s, Eigen::Index n) { return simulator_detail::joint_half<true>(s, n); };
   const double dt = options.dt;
   const int n = plant.joints();
   std::size_t active = 0;
