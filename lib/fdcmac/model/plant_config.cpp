@@ -1,6 +1,9 @@
 #include "fdcmac/model/plant_config.hpp"
 
 #include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -8,54 +11,81 @@ namespace fdcmac {
 
 namespace {
 
-using Type = DisturbanceParams::Type;
+using Type = DisturbanceType;
+using FrictionParamsN = FrictionParamsT<VecX>;
+using DisturbanceParamsN = DisturbanceParamsT<VecX>;
+using SensorNoiseParamsN = SensorNoiseParamsT<VecX>;
 
-ConfigSection<FrictionParams> friction_section() {
+// "[a, b, …]": one entry per joint (the two-link arm's text is the `pair` text, "[a, b]").
+std::string joint_list_text(const VecX& v, double infinite_as = std::numeric_limits<double>::infinity()) {
+  std::vector<std::string> items;
+  for (Eigen::Index i = 0; i < v.size(); ++i) items.push_back(number_text(std::isfinite(v(i)) ? v(i) : infinite_as));
+  return fmt::format("[{}]", fmt::join(items, ", "));
+}
+
+// A per-joint key: one number for every joint, or a list of one per joint of the arm the config
+// is read for (the member's length, set before reading: 2 on the two-link arm, the described
+// arm's joint count otherwise). A list of another length fails at the key, naming the count.
+void read_per_joint(MapReader& r, const char* name, VecX& v, const NumberRange& range) {
+  const std::size_t n = static_cast<std::size_t>(v.size());
+  const std::string one_means = n == 2 ? "both joints" : fmt::format("each of the arm's {} joints", n);
+  const std::vector<double> values = r.numbers_or_one(name, std::vector<double>(v.data(), v.data() + n), n, range, one_means);
+  v = Eigen::Map<const VecX>(values.data(), static_cast<Eigen::Index>(n));
+}
+
+template <class T>
+ConfigSection<T>& per_joint(ConfigSection<T>& s, const char* name, VecX T::*m, const NumberRange& range, KeyInfo info) {
+  return s.custom(
+      name, std::move(info), range_text(range), [=](MapReader& r, T& t) { read_per_joint(r, name, t.*m, range); },
+      [=](const T& t) { return joint_list_text(t.*m); });
+}
+
+ConfigSection<FrictionParamsN> friction_section() {
   const NumberRange non_negative = NumberRange::non_negative();
-  ConfigSection<FrictionParams> s;
-  s.pair("viscous", &FrictionParams::viscous, non_negative, {"B in τ_f = B q̇ + F_c sgn(q̇), per joint", "N·m·s/rad"});
-  s.pair("coulomb", &FrictionParams::coulomb, non_negative, {"F_c, per joint", "N·m"});
-  s.number("smoothing", &FrictionParams::smoothing, non_negative,
+  ConfigSection<FrictionParamsN> s;
+  per_joint(s, "viscous", &FrictionParamsN::viscous, non_negative, {"B in τ_f = B q̇ + F_c sgn(q̇), per joint", "N·m·s/rad"});
+  per_joint(s, "coulomb", &FrictionParamsN::coulomb, non_negative, {"F_c, per joint", "N·m"});
+  s.number("smoothing", &FrictionParamsN::smoothing, non_negative,
            {"sgn(q̇) is replaced by tanh(q̇ / smoothing) when > 0, so RK4 keeps its order; 0 = the exact sign "
             "(discontinuous at q̇ = 0)", "rad/s"});
   return s;
 }
 
-ConfigSection<DisturbanceParams> disturbance_section() {
+ConfigSection<DisturbanceParamsN> disturbance_section() {
   const NumberRange non_negative = NumberRange::non_negative();
   const NumberRange positive = NumberRange::positive();
-  auto of = [](Type t) { return [t](const DisturbanceParams& d) { return d.type == t; }; };
-  ConfigSection<DisturbanceParams> s;
-  s.choice("type", &DisturbanceParams::type,
+  auto of = [](Type t) { return [t](const DisturbanceParamsN& d) { return d.type == t; }; };
+  ConfigSection<DisturbanceParamsN> s;
+  s.choice("type", &DisturbanceParamsN::type,
            {{"none", Type::none}, {"constant", Type::constant}, {"sinusoid", Type::sinusoid}, {"random", Type::random}},
            {"external torque d(t) added to the applied torque"});
-  s.pair("torque", &DisturbanceParams::torque, NumberRange::any(), {"constant: d = torque", "N·m"}).when(of(Type::constant));
-  s.pair("amplitude", &DisturbanceParams::amplitude, non_negative, {"sinusoid: A_j of d_j = A_j sin(2π f t + φ_j)", "N·m"})
+  per_joint(s, "torque", &DisturbanceParamsN::torque, NumberRange::any(), {"constant: d = torque", "N·m"}).when(of(Type::constant));
+  per_joint(s, "amplitude", &DisturbanceParamsN::amplitude, non_negative, {"sinusoid: A_j of d_j = A_j sin(2π f t + φ_j)", "N·m"})
       .when(of(Type::sinusoid));
-  s.number("frequency", &DisturbanceParams::frequency, positive, {"sinusoid: f", "Hz"}).when(of(Type::sinusoid));
-  s.pair("phase", &DisturbanceParams::phase, NumberRange::any(), {"sinusoid: φ_j", "rad"}).when(of(Type::sinusoid));
-  s.pair("std", &DisturbanceParams::std_dev, non_negative,
+  s.number("frequency", &DisturbanceParamsN::frequency, positive, {"sinusoid: f", "Hz"}).when(of(Type::sinusoid));
+  per_joint(s, "phase", &DisturbanceParamsN::phase, NumberRange::any(), {"sinusoid: φ_j", "rad"}).when(of(Type::sinusoid));
+  per_joint(s, "std", &DisturbanceParamsN::std_dev, non_negative,
          {"random: σ_j of d_j = σ_j √(2/N) Σ_k sin(2π f_jk t + φ_jk), N = `components` sinusoids of frequencies uniform "
           "in (0, bandwidth] and phases uniform in [0, 2π) drawn from the seed: band-limited, smooth, time-averaged "
           "standard deviation σ_j, the same on every platform", "N·m"})
       .when(of(Type::random));
-  s.number("bandwidth", &DisturbanceParams::bandwidth, positive, {"random: highest frequency", "Hz"}).when(of(Type::random));
-  s.integer("components", &DisturbanceParams::components, 1, 4096, {"random: sinusoids summed per joint, N"}).when(of(Type::random));
-  s.integer("seed", &DisturbanceParams::seed, 0, 1LL << 62,
+  s.number("bandwidth", &DisturbanceParamsN::bandwidth, positive, {"random: highest frequency", "Hz"}).when(of(Type::random));
+  s.integer("components", &DisturbanceParamsN::components, 1, 4096, {"random: sinusoids summed per joint, N"}).when(of(Type::random));
+  s.integer("seed", &DisturbanceParamsN::seed, 0, 1LL << 62,
             {"random: seed of the frequencies and phases; given, it pins them for every `replicate`"})
       .when(of(Type::random))
       .default_is("seed_stream(`seed`, `replicate`, \"plant.disturbance\")");
   return s;
 }
 
-ConfigSection<SensorNoiseParams> sensor_noise_section() {
+ConfigSection<SensorNoiseParamsN> sensor_noise_section() {
   const NumberRange non_negative = NumberRange::non_negative();
-  ConfigSection<SensorNoiseParams> s;
-  s.pair("q_std", &SensorNoiseParams::q_std, non_negative,
+  ConfigSection<SensorNoiseParamsN> s;
+  per_joint(s, "q_std", &SensorNoiseParamsN::q_std, non_negative,
          {"standard deviation of the Gaussian noise on the q the controller measures at each control step (the "
           "recorded errors are those of the true state)", "rad"});
-  s.pair("dq_std", &SensorNoiseParams::dq_std, non_negative, {"likewise on q̇", "rad/s"});
-  s.integer("seed", &SensorNoiseParams::seed, 0, 1LL << 62,
+  per_joint(s, "dq_std", &SensorNoiseParamsN::dq_std, non_negative, {"likewise on q̇", "rad/s"});
+  s.integer("seed", &SensorNoiseParamsN::seed, 0, 1LL << 62,
             {"seed of the noise (mt19937-64 with Box–Muller: the same sequence everywhere); given, it pins the noise "
              "for every `replicate`"})
       .default_is("seed_stream(`seed`, `replicate`, \"plant.sensor_noise\")");
@@ -66,8 +96,9 @@ ConfigSection<PayloadSchedule> payload_schedule_section() {
   const NumberRange lap_fraction{0.0, 1.0, false, true};
   ConfigSection<PayloadSchedule> s;
   s.number("mass", &PayloadSchedule::mass, NumberRange::closed(0.0, 1000.0),
-           {"mass picked up and dropped at the end effector every lap (added to m2 on top of `arm.payload`); the "
-            "state is continuous at the switch", "kg"})
+           {"mass picked up and dropped at the end effector every lap (added to m2 on top of `arm.payload`; with "
+            "`arm.description` a point mass at the tool frame, like `arm.payload`); the state is continuous at the switch",
+            "kg"})
       .default_is("`0` (off)");
   s.number("pick_at", &PayloadSchedule::pick_at, lap_fraction,
            {"lap fraction of the pick-up (0, 0.25, 0.5, 0.75 are the square's corners for the default task)"});
@@ -81,26 +112,47 @@ ConfigSection<PayloadSchedule> payload_schedule_section() {
   return s;
 }
 
-ConfigSection<PlantOptions> options_section() {
-  ConfigSection<PlantOptions> s;
-  s.section("friction", &PlantOptions::friction, friction_section(), {}).when([](const PlantOptions& o) { return o.friction.enabled(); });
-  s.section("disturbance", &PlantOptions::disturbance, disturbance_section(), {})
-      .when([](const PlantOptions& o) { return o.disturbance.enabled(); });
-  s.section("sensor_noise", &PlantOptions::sensor_noise, sensor_noise_section(), {})
-      .when([](const PlantOptions& o) { return o.sensor_noise.enabled(); });
-  s.pair("torque_limit", &PlantOptions::torque_limit, NumberRange::positive(),
-         {"actuator limit per joint: the plant gets τ clipped to ±limit, the controller keeps its commanded τ (what it "
-          "computes with). Adds the saturated time per lap and the applied torque to the outputs", "N·m"})
-      .when([](const PlantOptions& o) { return o.saturates(); })
-      .default_is("none")
-      // An infinite limit on one joint is written as a large finite one (YAML has .inf, our reader does not).
-      .writes_as([](const PlantOptions& o) {
-        auto finite = [](double v) { return std::isfinite(v) ? v : 1e300; };
-        return fmt::format("[{}, {}]", finite(o.torque_limit(0)), finite(o.torque_limit(1)));
-      });
-  s.section("payload_schedule", &PlantOptions::payload_schedule, payload_schedule_section(), {})
-      .when([](const PlantOptions& o) { return o.payload_schedule.enabled(); });
+// The option keys before `torque_limit` (friction, disturbance, sensor noise), or after it (the
+// payload schedule); plant_section declares torque_limit between them (it may take the
+// description's effort limits).
+ConfigSection<PlantOptionsN> options_section(bool after_limit) {
+  using O = PlantOptionsN;
+  ConfigSection<O> s;
+  if (after_limit) {
+    s.section("payload_schedule", &O::payload_schedule, payload_schedule_section(), {})
+        .when([](const O& o) { return o.payload_schedule.enabled(); });
+    return s;
+  }
+  s.section("friction", &O::friction, friction_section(), {}).when([](const O& o) { return o.friction.enabled(); });
+  s.section("disturbance", &O::disturbance, disturbance_section(), {}).when([](const O& o) { return o.disturbance.enabled(); });
+  s.section("sensor_noise", &O::sensor_noise, sensor_noise_section(), {}).when([](const O& o) { return o.sensor_noise.enabled(); });
   return s;
+}
+
+// `plant.torque_limit`: per joint, or `description` (issue 28): the effort limits of
+// arm.description, every joint's given (> 0).
+void read_torque_limit(MapReader& r, PlantConfig& p) {
+  const NumberRange positive = NumberRange::positive();
+  if (!r.has("torque_limit")) return;
+  const YAML::Node v = r.raw("torque_limit");
+  if (!(v.IsScalar() && v.Scalar() == "description")) {
+    read_per_joint(r, "torque_limit", p.options.torque_limit, positive);
+    return;
+  }
+  if (!p.described || !p.effort_limits) {
+    r.fail("torque_limit", "expected a number > 0 (both joints) or a list of 2 such numbers on the two-link arm; `description` "
+                           "takes the effort limits of arm.description");
+  }
+  const std::vector<PlantConfig::EffortLimit> limits = p.effort_limits();
+  VecX out(static_cast<Eigen::Index>(limits.size()));
+  for (std::size_t j = 0; j < limits.size(); ++j) {
+    if (!(limits[j].effort > 0.0) || !std::isfinite(limits[j].effort)) {
+      r.fail("torque_limit", fmt::format("expected an effort limit > 0 on every joint of the description for `description`, "
+                                         "joint {} ({}) has none (its <limit effort=...>)", j + 1, limits[j].joint));
+    }
+    out(static_cast<Eigen::Index>(j)) = limits[j].effort;
+  }
+  p.options.torque_limit = out;
 }
 
 }  // namespace
@@ -141,7 +193,18 @@ const ConfigSection<PlantConfig>& plant_section() {
                return fmt::format("[{}, {}, {}]", number_text(g(0)), number_text(g(1)), number_text(g(2)));
              })
         .default_is("`0`");
-    s.embed(&PlantConfig::options, options_section());
+    s.embed(&PlantConfig::options, options_section(false));
+    s.custom("torque_limit",
+             {"actuator limit per joint: the plant gets τ clipped to ±limit, the controller keeps its commanded τ (what it "
+              "computes with). Adds the saturated time per lap and the applied torque to the outputs. With `arm.description` "
+              "also `description`: the effort limits of its joints' `<limit effort>` (every joint must give one); the "
+              "resolved config writes the numbers", "N·m"},
+             range_text(NumberRange::positive()) + "; `description`", read_torque_limit,
+             // An infinite limit on one joint is written as a large finite one (YAML has .inf, our reader does not).
+             [](const PlantConfig& p) { return joint_list_text(p.options.torque_limit, 1e300); })
+        .when([](const PlantConfig& p) { return p.options.saturates(); })
+        .default_is("none");
+    s.embed(&PlantConfig::options, options_section(true));
     return s;
   }();
   return section;
