@@ -16,7 +16,7 @@
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/experiment/experiment_config.hpp"
 #include "fdcmac/io/config_error.hpp"
-#include "fdcmac/model/plant_n.hpp"
+#include "fdcmac/model/plant.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
 #include "fdcmac/task/joint_task.hpp"
 

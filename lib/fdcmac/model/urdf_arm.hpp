@@ -140,6 +140,13 @@ class UrdfArm final : public ArmDynamics {
   // caller: what a computed-torque law's M̂ a + V̂ + Ĝ costs without forming M.
   void inverse_dynamics_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq, const Eigen::Ref<const VecX>& ddq,
                              Eigen::Ref<VecX> out) const;
+  // The model operation the computed-torque law calls (ArmDynamics::inverse_dynamics): the RNE
+  // pass above instead of forming M and multiplying.
+  VecX inverse_dynamics(const VecX& q, const VecX& dq, const VecX& a) const override {
+    VecX out(q.size());
+    inverse_dynamics_into(q, dq, a, out);
+    return out;
+  }
 
   Eigen::Isometry3d tool_pose(const VecX& q) const override;
   MatX jacobian(const VecX& q) const override;
