@@ -88,3 +88,39 @@ TEST_CASE("forward cmac n: method 3 on the UR5 with gravity ends in a recorded s
   if (r.status.diverged) CHECK_FALSE(r.status.reason.empty());
   for (double e : column(r.iterations, "max_pos_err_m")) CHECK(std::isfinite(e));
 }
+
+TEST_CASE("forward cmac n: the recorder scores the learnt forward model on a chain against the true arm's M⁻¹",
+          "[forward_cmac_n][simulator_n]") {
+  // The score's true M⁻¹ entries in the trace are the inverse of the plant's own mass matrix at
+  // the recorded state (an independent inverse: Eigen's LU here, the plant's LLᵀ there); the
+  // nominal model is the plant's own description, so its estimate error is zero; and the
+  // network starts at Ĉ_M = I, not the arm's M⁻¹, so the learnt model's error is not.
+  const Eigen::Vector3d g(0.0, -9.81, 0.0);
+  const auto arm = UrdfArm::from_file(robot("three_link_planar.urdf"), g);
+  VecX a(3), b(3);
+  a << 0.3, -0.8, 0.5;
+  b << 1.2, -1.6, 1.1;
+  PlantN plant(UrdfArm::from_file(robot("three_link_planar.urdf"), g));
+  ForwardCmacN c(UrdfArm::from_file(robot("three_link_planar.urdf"), g), method3(3, 1.0));
+  SimulationOptions o;
+  o.iterations = 1;
+  o.recorder.trace_iterations = {1};
+  const SimulationResult r = simulate_n(plant, swing(a, b), c, o);
+  REQUIRE_FALSE(r.status.diverged);
+  for (double e : column(r.iterations, "rms_model_est_err")) CHECK(e == 0.0);
+  for (double e : column(r.iterations, "rms_cmac_m_err")) CHECK(e > 0.0);
+  const std::size_t rows = r.trace.rows();
+  REQUIRE(rows > 100);
+  for (std::size_t row : {std::size_t{0}, rows / 2, rows - 1}) {
+    VecX q(3);
+    for (int i = 0; i < 3; ++i) q(i) = column(r.trace, "q_" + std::to_string(i + 1) + "_rad")[row];
+    const MatX minv = arm->mass_matrix(q).partialPivLu().inverse();
+    for (int i = 0; i < 3; ++i) {
+      for (int j = i; j < 3; ++j) {
+        const std::string name = "true_minv_" + std::to_string(i + 1) + std::to_string(j + 1) + "_per_kg_m2";
+        CAPTURE(row, name);
+        CHECK(column(r.trace, name)[row] == Approx(minv(i, j)).epsilon(1e-9).margin(1e-12));
+      }
+    }
+  }
+}

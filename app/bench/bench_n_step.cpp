@@ -89,13 +89,9 @@ int run_n_step_bench(const NStepBenchOptions& options) {
     fmt::print("{:<22} {:>10} {:>14} {:>12} {:>14} {:>10}\n", "config", "steps", "ns/ctrl step", "plant ns", "controller ns", "rest ns");
   }
   for (const std::string& path : paths) {
-    ExperimentConfig config;
-    try {
-      config = load_experiment(path);
-    } catch (const ConfigError& e) {
-      fmt::print(stderr, "fdcmac-bench: error: {}\n", e.what());
-      return 2;
-    }
+    std::optional<ExperimentConfig> loaded = load_bench_config(path);
+    if (!loaded) return 2;
+    ExperimentConfig& config = *loaded;
     if (!config.description.given() || config.cartesian.given) {
       fmt::print(stderr, "fdcmac-bench: error: {}: n-step needs an n-joint config (arm.description) with a joint_task\n", path);
       return 2;

@@ -88,6 +88,15 @@ double n2_closed_form_ns(const ExperimentConfig& config, int repeats) {
 
 }  // namespace
 
+std::optional<ExperimentConfig> load_bench_config(const std::string& path) {
+  try {
+    return load_experiment(path);
+  } catch (const ConfigError& e) {
+    fmt::print(stderr, "fdcmac-bench: error: {}\n", e.what());
+    return std::nullopt;
+  }
+}
+
 RunWall median_run_wall(const ExperimentConfig& config, int repeats) {
   std::vector<double> walls;
   RunWall out;
@@ -122,13 +131,9 @@ int run_run_bench(const RunBenchOptions& options) {
                "rest ns (rec.)", "n2 ns/step");
   }
   for (const auto& path : paths) {
-    ExperimentConfig config;
-    try {
-      config = load_experiment(path);
-    } catch (const ConfigError& e) {
-      fmt::print(stderr, "fdcmac-bench: error: {}\n", e.what());
-      return 2;
-    }
+    std::optional<ExperimentConfig> loaded = load_bench_config(path);
+    if (!loaded) return 2;
+    ExperimentConfig& config = *loaded;
     const RunWall run = median_run_wall(config, options.repeats);
     const double wall = run.seconds;
     const double per_step = wall * 1e9 / static_cast<double>(run.control_steps);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct RunWall {
   std::int64_t control_steps = 0;
 };
 RunWall median_run_wall(const ExperimentConfig& config, int repeats);
+// The config at `path`, or nothing after printing the error (the caller exits 2).
+std::optional<ExperimentConfig> load_bench_config(const std::string& path);
 
 void add_run_bench(CLI::App& app, RunBenchOptions& options);
 int run_run_bench(const RunBenchOptions& options);

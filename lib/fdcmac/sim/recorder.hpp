@@ -71,27 +71,13 @@ struct PlantOf {
   using type = PlantT<Model>;
 };
 
-// The forward-model score a model type's recorder keeps when the controller is a learner of
-// the forward model: ForwardModelScore on the two-link arm; none yet on a chain (a scored
-// n-joint learner comes with the score as a template on the model).
-struct NoForwardModelScore {
-  void start_lap() {}
-  template <class... Args>
-  void sample(const Args&... /*args*/) {}
-  void lap_columns(ColumnSink& /*out*/) const {}
-  void trace_columns(ColumnSink& /*out*/) const {}
-};
+// The forward-model score (sim/forward_model_score), when the controller learns the forward model.
 template <class Model>
 struct ForwardModelScoreOf {
-  using type = NoForwardModelScore;
-  static std::unique_ptr<type> make(const ControllerT<Model>& /*controller*/) { return nullptr; }
-};
-template <>
-struct ForwardModelScoreOf<Arm> {
-  using type = ForwardModelScore;
-  static std::unique_ptr<type> make(const Controller& controller) {
-    const auto* learner = dynamic_cast<const ForwardModelSource*>(&controller);
-    return learner ? std::make_unique<ForwardModelScore>(learner->forward_model()) : nullptr;
+  using type = ForwardModelScoreT<Model>;
+  static std::unique_ptr<type> make(const ControllerT<Model>& controller) {
+    const auto* learner = dynamic_cast<const ForwardModelSourceT<Model>*>(&controller);
+    return learner ? std::make_unique<type>(learner->forward_model()) : nullptr;
   }
 };
 
