@@ -4,7 +4,9 @@
   in every figure; variants of one controller not in the table share its family and take a
   colour of their own from EXTRA_COLOURS (the same one in every figure);
 - shade: the setting within one variant (the feedback gain, a payload): dark to light in the
-  order of the setting, hollow markers after the first;
+  order of the setting, hollow markers after the first; a variant drawn alone whose runs differ
+  by a word (a path, a robot) gives each run a colour of its own instead, as shades of one
+  colour hide an unordered difference;
 - line style: what a line is, and nothing else: solid what the arm did or the controller learned,
   dashed the desired or true value it is compared with, dotted the model estimate g;
 - layout: constrained layout, the legend in its own row below the panels (never over data),
@@ -16,6 +18,7 @@ FDCMAC_FIGURE_CHECK=1 makes save() refuse a figure that figcheck.problems() find
 
 import colorsys
 import os
+import re
 import textwrap
 import warnings
 import zlib
@@ -88,6 +91,25 @@ def shade(colour, k, n):
     return mcolors.to_hex(colorsys.hls_to_rgb(h, l, s))
 
 
+def _ordered_difference(configs):
+    """True when the configs differ only in numbers (a gain, a payload, a seed: an order a
+    shade can show) or not at all; False when some key differs by a word (a path, a robot)."""
+    keys = set().union(*(c.keys() for c in configs)) - {"name"} if configs else set()
+    for key in keys:
+        values = {str(c.get(key)) for c in configs}
+        if len(values) > 1 and not all(_NUMBERS.match(v) for v in values):
+            return False
+    return True
+
+
+def _distance(a, b):
+    """Euclidean distance of two colours in RGB (0 to √3)."""
+    return float(np.linalg.norm(np.subtract(mcolors.to_rgb(a), mcolors.to_rgb(b))))
+
+
+_NUMBERS = re.compile(r"^(None|null|[-+0-9.eE,\[\]\s]*)$")  # a number, a list of numbers, or unset
+
+
 class Styles:
     """The style of each run (or group of runs) drawn in one figure: colour and marker by variant,
     shade by the setting within the variant, labels that tell the runs apart."""
@@ -103,18 +125,28 @@ class Styles:
         for v in dict.fromkeys(self.variants):
             colour, marker = variant_style(v)
             if colour in used.values() and v not in VARIANTS:  # two extras drawn together: the next free
-                free = [c for c in EXTRA_COLOURS if c not in used.values()]
+                free = [c for c in EXTRA_COLOURS if c not in used.values()
+                and all(_distance(c, u) > 0.25 for u in used.values())]  # none near the variant's own
                 colour = free[extra % len(free)] if free else colour
                 extra += 1
             used[v] = colour
         self._base = {v: (used[v], variant_style(v)[1]) for v in used}
         counts = {v: self.variants.count(v) for v in used}
+        # one variant alone whose runs differ by an unordered setting (path, robot): shades of
+        # one colour would hide the difference, so each run takes a colour of its own
+        own = len(used) == 1 and not _ordered_difference(configs)
+        free = [c for c in EXTRA_COLOURS if c not in used.values()
+                and all(_distance(c, u) > 0.25 for u in used.values())]  # none near the variant's own
         seen = {}
         for v in self.variants:
             k = seen.get(v, 0)
             seen[v] = k + 1
             colour, marker = self._base[v]
-            self.styles.append(dict(color=shade(colour, k, counts[v]), marker=marker,
+            if own:
+                colour = colour if k == 0 else free[(k - 1) % len(free)]
+            else:
+                colour = shade(colour, k, counts[v])
+            self.styles.append(dict(color=colour, marker=marker,
                                     markerfacecolor=None if k == 0 else "none"))
 
     def __getitem__(self, i):

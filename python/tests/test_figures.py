@@ -80,6 +80,16 @@ def test_one_colour_and_marker_per_variant_in_every_figure():
     # two settings of one variant: two shades of its colour, the second with hollow markers
     c = style.Styles([ct, dict(ct, **{"controller.gain": "5"})], ["g0.5", "g5"])
     assert c[0]["color"] != c[1]["color"] and c[1]["markerfacecolor"] == "none"
+    # one variant alone on three paths: three colours, the first the variant's own (a shade
+    # would hide a difference that has no order); with a second variant drawn, shades again
+    paths = [dict(m3, **{"task.path": p}) for p in ("circle", "figure_eight", "random")]
+    d = style.Styles(paths, ["c", "f", "r"])
+    assert d[0]["color"] == style.VARIANTS["FD-CMAC method 3"][0]
+    assert len({d[i]["color"] for i in range(3)}) == 3
+    assert not any(d[i]["color"] in [v[0] for v in style.VARIANTS.values()] for i in (1, 2))
+    assert all(style._distance(d[i]["color"], d[0]["color"]) > 0.25 for i in (1, 2))
+    e = style.Styles(paths + [ct], ["c", "f", "r", "ct"])
+    assert [e[i]["color"] for i in range(3)] == [style.shade(d[0]["color"], k, 3) for k in range(3)]
     colours = [v[0] for k, v in style.VARIANTS.items() if not k.startswith("PD")]
     assert len(set(colours)) == len(colours)
 

@@ -11,7 +11,8 @@ import os
 import fdcmac
 from fdcmac import labels, style
 
-GROUPS = [("cm", r"$C_M$"), ("cf", r"$C_F$")]
+# (trace group, network, the terms' unit: ŵ̇/β, the network output's unit per second)
+GROUPS = [("cm", r"$C_M$", r"1/(kg·m$^2$·s)"), ("cf", r"$C_F$", r"rad/s$^3$")]
 
 
 def plot(run, laps=(1, -1), title=None, yscale="auto"):
@@ -20,7 +21,7 @@ def plot(run, laps=(1, -1), title=None, yscale="auto"):
     title = title or f"{labels.run_label(run)}: state-error term and learning term of the weight update"
     fig, axes = style.lap_figure(len(GROUPS), [lap for lap, _ in laps], title, (4.6, 2.6))
     panels = []
-    for row, (group, name) in enumerate(GROUPS):
+    for row, (group, name, unit) in enumerate(GROUPS):
         for col, (lap, rows) in enumerate(laps):
             ax, t = axes[row][col], rows["lap_time_s"]
             eta, learning = rows["eta_norm_" + group], rows["learning_norm_" + group]
@@ -28,7 +29,7 @@ def plot(run, laps=(1, -1), title=None, yscale="auto"):
                     label=r"learning term $\|\gamma\phi(g-\phi^T\hat w)\|$")
             ax.plot(t, eta, style.MEASURED, color="#1f77b4", alpha=0.85, label=r"state-error term $\|\eta\|$")
             panels.append((ax, [eta, learning]))
-        axes[row][0].set_ylabel(f"{name} update terms\n(weight-rate units, before β)")
+        axes[row][0].set_ylabel(f"{name} update terms, " + r"$\dot{\hat w}/\beta$" + f"\n({unit})")
     style.set_scales(panels, yscale)
     return style.finish(fig)
 

@@ -6,6 +6,16 @@
 
 namespace fdcmac {
 
+namespace {
+
+// The terms in ŵ̇ = β(η − νŵ + γφ(g − φᵀŵ)) (SPEC §6), as ŵ̇/β with β a pure number: φ is a pure
+// number, so a weight has its network output's unit and the terms that unit per second
+// (C_M: M⁻¹'s entries, 1/(kg·m²) between revolute joints; C_F: joint accelerations, rad/s²).
+constexpr const char* kCmTermUnit = "1/(kg·m²·s), as ŵ̇/β";
+constexpr const char* kCfTermUnit = "rad/s³, as ŵ̇/β";
+
+}  // namespace
+
 ForwardCmacTermNorms forward_cmac_term_norms(const ForwardCmacTraceTerms& t) {
   const int m = t.cm_columns, n = t.columns;
   return {eta_term_norm(t.phi_m_sq, t.epsilon, 0, m), learning_term_norm(t.phi_m_sq, t.gamma, t.g, t.y, 0, m),
@@ -14,11 +24,10 @@ ForwardCmacTermNorms forward_cmac_term_norms(const ForwardCmacTraceTerms& t) {
 
 void forward_cmac_trace_columns(ColumnSink& out, const ForwardCmacTraceTerms& t) {
   const ForwardCmacTermNorms n = forward_cmac_term_norms(t);
-  const char* unit = "weight-rate units, before β";
-  out.put("eta_norm_cm", unit, "‖η‖ = ‖φ‖·‖ε‖ of C_M's state-error term (its columns: M⁻¹'s upper triangle)", n.eta_m);
-  out.put("learning_norm_cm", unit, "‖γφ(g − φᵀŵ)‖ of C_M's learning term", n.learning_m);
-  out.put("eta_norm_cf", unit, "‖η‖ of C_F's state-error term (its columns: −M⁻¹(V + G))", n.eta_f);
-  out.put("learning_norm_cf", unit, "‖γφ(g − φᵀŵ)‖ of C_F's learning term (g: its supervision target)", n.learning_f);
+  out.put("eta_norm_cm", kCmTermUnit, "‖η‖ = ‖φ‖·‖ε‖ of C_M's state-error term (its columns: M⁻¹'s upper triangle)", n.eta_m);
+  out.put("learning_norm_cm", kCmTermUnit, "‖γφ(g − φᵀŵ)‖ of C_M's learning term", n.learning_m);
+  out.put("eta_norm_cf", kCfTermUnit, "‖η‖ of C_F's state-error term (its columns: −M⁻¹(V + G))", n.eta_f);
+  out.put("learning_norm_cf", kCfTermUnit, "‖γφ(g − φᵀŵ)‖ of C_F's learning term (g: its supervision target)", n.learning_f);
   out.put("projection_rejected", "—", "1 if this step's C_M update was rejected", t.rejected ? 1.0 : 0.0);
 }
 
@@ -57,10 +66,9 @@ void forward_cmac_lap_columns(ColumnSink& out, const CmacNetwork& cm, const Cmac
 void forward_cmac_term_mean_columns(ColumnSink& out, const ForwardCmacCounts& counts, double eta_norm_cm_sum,
                                     double learning_norm_cm_sum, const TrainedCells* trained_m) {
   const double steps = static_cast<double>(counts.control_steps_lap);
-  const char* unit = "weight-rate units, before β";
-  out.put("mean_eta_norm_cm", unit, "mean over the lap's control steps of trace.csv's eta_norm_cm (Fig 5.3)",
+  out.put("mean_eta_norm_cm", kCmTermUnit, "mean over the lap's control steps of trace.csv's eta_norm_cm (Fig 5.3)",
           steps > 0.0 ? eta_norm_cm_sum / steps : 0.0);
-  out.put("mean_learning_norm_cm", unit, "mean over the lap's control steps of trace.csv's learning_norm_cm (Fig 5.3)",
+  out.put("mean_learning_norm_cm", kCmTermUnit, "mean over the lap's control steps of trace.csv's learning_norm_cm (Fig 5.3)",
           steps > 0.0 ? learning_norm_cm_sum / steps : 0.0);
   if (trained_m != nullptr) {
     out.put("cmac_m_trained_fraction", "—",

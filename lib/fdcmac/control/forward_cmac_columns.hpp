@@ -23,7 +23,7 @@ struct ForwardCmacTraceTerms {
 };
 
 // Fig 5.3: ‖η‖ = ‖φ‖·‖ε‖ (state-error term) and ‖γφ(g − φᵀŵ)‖ (learning term) of each
-// network's step, in weight-rate units before β.
+// network's step, as ŵ̇/β (the output's unit per second).
 struct ForwardCmacTermNorms {
   double eta_m, learning_m, eta_f, learning_f;
 };
