@@ -234,6 +234,24 @@ TEST_CASE("a run directory's config.yaml re-runs to the same results, also after
   }
 }
 
+TEST_CASE("an n-joint slotine_li run's config.yaml reads back: no two-link Γ or projection floor in it", "[description_config]") {
+  // A sweep re-reads every run's config.yaml; the n-joint law refuses `adaptation` and
+  // `param_floor` (test above), so its resolved config must not write them.
+  const fdcmac::test::TempDir tmp("slotine-li-n-rerun");
+  const ExperimentConfig c = parse("arm: {description: ../robots/three_link_planar.urdf}\n"
+                                   "joint_task: {from: [0.3, -0.8, 0.5], to: [1.2, -1.6, 1.1], dwell: 1.0}\n"
+                                   "iterations: 1\nsim: {dt: 0.002}\noutput: {trace_iterations: [1], trace_stride: 100}\n"
+                                   "controller: {type: slotine_li, model: real}\n");
+  const std::string dir = tmp.file("run");
+  fdcmac::write_run(dir, c, fdcmac::run_experiment(c));
+  const std::string written = fdcmac::read_file(dir + "/config.yaml");
+  CHECK_THAT(written, Contains("  type: slotine_li\n") && Contains("  link_adaptation: [10, 10, 10]\n"));
+  CHECK(written.find("  adaptation:") == std::string::npos);
+  CHECK(written.find("param_floor") == std::string::npos);
+  const ExperimentConfig again = fdcmac::load_experiment(dir + "/config.yaml");
+  CHECK(fdcmac::to_yaml(again) == fdcmac::to_yaml(c));
+}
+
 TEST_CASE("arm.base and arm.tip take a chain out of a tree, written back to config.yaml", "[description_config]") {
   const ExperimentConfig c = parse("arm: {description: ../robots/franka_panda.urdf, tip: panda_link8}\n"
                                    "joint_task: {from: [0, -0.4, 0, -2, 0, 1.6, 0.8], to: [0.6, 0.2, 0.4, -1.5, 0.4, 2, 1.2]}\n"
