@@ -33,7 +33,7 @@ STUDIES = [
     ("d3_gravity_model_prior", "(d3) A vertical arm with C_F starting from the model (beyond the thesis's design)", "gravity g", "m/s²"),
     ("e_sensor_noise", "(e) Sensor noise, with a 1 kg payload the models do not know", "q̇ noise standard deviation", "rad/s"),
 ]
-# Sections after (f), (g) and (h), in the same form.
+# Sections after (f), (g), (h), (i) and (j), in the same form.
 LATE_STUDIES = [
     ("k_model_perturbation", "(k) A perturbed nominal model: each of m1, m2, l1, l2 × its own uniform factor in 1 ± p",
      "perturbation fraction p", "—"),
@@ -535,6 +535,113 @@ def ilc_section(results):
     return out
 
 
+# (i) and (j): one arm from a description, four controllers, a payload sweep and replicates:
+# (directory, section title, what the model error is)
+DESCRIBED_ARM_STUDIES = (
+    ("i_ur5_descriptions", "(i) Model error between published descriptions: the UR5 of ROS-Industrial, "
+     "modelled by the UR5 of Universal Robots' DH table",
+     "The plant is `configs/robots/ur5_ros_industrial.urdf`, every controller's nominal model "
+     "`configs/robots/ur5.urdf` (`model.description`): the same masses and kinematics, M̂'s wrist entries "
+     "14–90× too small and Ĝ up to 7 % off; on top a payload at the tool the models do not know, joint "
+     "friction (viscous and Coulomb) and sensor noise (q: 1e-4 rad, q̇: 1e-3 rad/s). The lap is a joint-space "
+     "swing (6 s)."),
+    ("j_panda_cartesian", "(j) A 7-joint arm on a Cartesian path in a vertical plane: the Panda with a payload",
+     "The Franka Emika Panda (`configs/robots/franka_panda.urdf`, to the flange) draws the thesis's 0.2 m square "
+     "in 6 s a lap in the vertical x–z plane of its base under gravity, the flange's orientation held "
+     "(redundant IK); the nominal model is the same description without the payload at the flange; sensor "
+     "noise as (i)."),
+)
+
+
+def described_variant(row):
+    kind = row.get("controller.type", "")
+    gain = row.get("controller.gain", "")
+    if kind == "forward_cmac":
+        return f"method 3 from the model, gain {gain}"
+    if kind == "ilc":
+        return f"ILC (computed-torque feedback), gain {gain}"
+    return variant_name(row)
+
+
+def tau_norm_all(row):
+    """RMS of ‖τ‖ over every joint of the arm (rms_tau_<k>_Nm, k = 1, 2, …)."""
+    k, total = 1, 0.0
+    while f"rms_tau_{k}_Nm" in row:
+        total += num(row[f"rms_tau_{k}_Nm"]) ** 2
+        k += 1
+    return math.sqrt(total)
+
+
+def described_arm_section(results, name, title, what):
+    """(i) or (j): max tool position error in lap 1 and the last lap and the last lap's RMS torque,
+    mean ± CI over the replicates per controller and payload; paired t tests of method 3 against
+    each other controller at the same replicate (last lap), and of ILC against computed torque."""
+    path, keys, rows = read_sweep(results, name)
+    payloads = list(dict.fromkeys(r["arm.payload"] for r in rows))
+    variants = list(dict.fromkeys(described_variant(r) for r in rows))
+    reps = list(dict.fromkeys(r["replicate"] for r in rows))
+    by = {}  # (variant, payload) -> {replicate: (row, its laps)}
+    for r in rows:
+        by.setdefault((described_variant(r), r["arm.payload"]), {})[r["replicate"]] = (r, laps_of(results, name, r["run_dir"]))
+    last = max(int(r["iteration"]) for r in rows if r["status"] == "ok")
+
+    def values(v, x, metric):
+        group = by.get((v, x), {})
+        return [metric(*group[k]) for k in reps if k in group]
+
+    def lap_error(lap):
+        def metric(r, laps):
+            if r["status"] != "ok" or len(laps) < lap:
+                return math.nan
+            return num(laps[lap - 1]["max_pos_err_m"])
+        return metric
+
+    def last_torque(r, laps):
+        return tau_norm_all(r) if r["status"] == "ok" else math.nan
+
+    out = [f"## {title}", "",
+           f"`configs/beyond/{name}.yaml` — swept: `arm.payload` (kg, at the tool, unknown to the models) × controller; "
+           f"{len(rows)} runs ({len(payloads) * len(variants)} settings × {len(reps)} replicates of the sensor noise, the "
+           f"same for every controller) of {last} laps. {what} Numbers from each run's iterations.csv "
+           f"(`results/beyond/{name}/`).", "",
+           f"![{name}](../results/beyond/figures/{name}.png)", "",
+           f"![{name}_laps](../results/beyond/figures/{name}_laps.png)", ""]
+
+    def table(caption, metric, scale):
+        def text(v, x):
+            vals = values(v, x, metric)
+            bad = sum(1 for e in vals if math.isnan(e))
+            if vals and bad == len(vals):
+                return "diverged or failed"
+            mean, half = stats.mean_ci(vals)
+            return f"{fmt(mean, scale)} ± {fmt(half, scale, 2)}" + (f" ({bad} diverged or failed)" if bad else "")
+        out.extend(variant_table(f"{caption}, mean ± 95 % CI half-width over the replicates (Student t)",
+                                 "payload", "kg", payloads, variants, text))
+
+    table("Max tool position error in lap 1, mm", lap_error(1), 1e3)
+    table(f"Max tool position error in the last lap (lap {last}), mm", lap_error(last), 1e3)
+    table("RMS torque ‖τ‖ in the last lap (all joints; commanded), N·m", last_torque, 1.0)
+    out.append(f"Comparisons (paired t test over the {len(reps)} replicates of the difference a − b in the last lap's "
+               f"max tool position error, two-sided, {ALPHA:g} level, at each payload; a pair with a diverged or failed run "
+               "is left out; the difference with its 95 % CI):")
+    out.append("")
+    cmac = [v for v in variants if v.startswith("method 3")]
+    pairs = [(a, b) for a in cmac for b in variants if b not in cmac]
+    pairs += [(a, b) for a in variants if a.startswith("ILC") for b in variants if b.startswith("computed torque")]
+    for a, b in pairs:
+        counts = {"lower": 0, "same": 0, "higher": 0}
+        parts = []
+        for x in payloads:
+            outcome, n, diff, half, p_text = paired_outcome(values(a, x, lap_error(last)), values(b, x, lap_error(last)))
+            counts[outcome] += 1
+            parts.append(f"{x} kg: {fmt(diff, 1e3)} ± {fmt(half, 1e3, 2)} mm ({p_text}, {n} pairs)")
+        out.append(f"- {a} against {b}: significantly lower error at {counts['lower']} of {len(payloads)} payloads, no "
+                   f"significant difference at {counts['same']}, significantly higher at {counts['higher']}; "
+                   + "; ".join(parts) + ".")
+    out.append("")
+    return out
+
+
 def report(results):
     lines = ["# Beyond the thesis", "",
              "<!-- Generated by scripts/beyond_report.py from results/beyond/ (scripts/beyond); "
@@ -557,6 +664,10 @@ def report(results):
     lines += generalization_section(results)
     lines += other_arms_section(results)
     lines += ilc_section(results)
+    for name, title, what in DESCRIBED_ARM_STUDIES:
+        if not os.path.isfile(os.path.join(results, name, "sweep.csv")):
+            raise SystemExit(f"beyond_report: {results}/{name}/sweep.csv is missing (run scripts/beyond)")
+        lines += described_arm_section(results, name, title, what)
     for name, title, param_text, unit in LATE_STUDIES:
         if not os.path.isfile(os.path.join(results, name, "sweep.csv")):
             raise SystemExit(f"beyond_report: {results}/{name}/sweep.csv is missing (run scripts/beyond)")

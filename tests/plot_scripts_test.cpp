@@ -134,7 +134,8 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
                               scratch);
   INFO("beyond.py output:\n" << made.output);
   CHECK(made.status == 0);
-  for (const char* study : {"a1_friction", "a2_disturbance", "b_torque_limit", "c_pick_place", "d_gravity", "d2_gravity_exact_model", "d3_gravity_model_prior", "e_sensor_noise", "f_generalization", "h_ilc", "k_model_perturbation"}) {
+  for (const char* study : {"a1_friction", "a2_disturbance", "b_torque_limit", "c_pick_place", "d_gravity", "d2_gravity_exact_model", "d3_gravity_model_prior", "e_sensor_noise", "f_generalization", "h_ilc", "k_model_perturbation",
+                            "i_ur5_descriptions", "j_panda_cartesian"}) {
     for (const char* suffix : {"", "_laps"}) {
       const fs::path file = fs::path(figures) / (std::string(study) + suffix + ".png");
       INFO(file.string());
@@ -149,7 +150,8 @@ TEST_CASE("beyond-the-thesis figures and report are made from a small result tre
   INFO(written.output);
   CHECK(written.status == 0);
   const std::string text = read_text(report);
-  for (const char* section : {"## (a1)", "## (a2)", "## (b)", "## (c)", "## (d)", "## (d2)", "## (d3)", "## (e)", "## (f)", "## (h)", "## (k)", "Slotine–Li"}) {
+  for (const char* section : {"## (a1)", "## (a2)", "## (b)", "## (c)", "## (d)", "## (d2)", "## (d3)", "## (e)", "## (f)", "## (h)", "## (k)", "## (i)", "## (j)",
+                              "Slotine–Li"}) {
     CHECK(text.find(section) != std::string::npos);
   }
   if (!replicated.empty()) {  // the studies with replicates: mean ± CI and paired tests

@@ -45,6 +45,10 @@ STUDIES = {
                      "(g) three-link planar arm, a payload the nominal model does not know"),
     "g_ur5": ("arm.payload", ["max_pos_err_m", "rms_tau_*_Nm", "max_tau_*_Nm"],
               "(g) UR5 with gravity, a payload the nominal model does not know"),
+    "i_ur5_descriptions": ("arm.payload", ["max_pos_err_m", "rms_tau_*_Nm"],
+                           "(i) UR5 of ROS-Industrial modelled by UR's DH table, friction, sensor noise"),
+    "j_panda_cartesian": ("arm.payload", ["max_pos_err_m", "rms_tau_*_Nm"],
+                          "(j) Panda, a square in a vertical plane, a payload the model does not know"),
 }
 
 
