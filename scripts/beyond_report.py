@@ -542,7 +542,7 @@ DESCRIBED_ARM_STUDIES = (
      "modelled by the UR5 of Universal Robots' DH table",
      "The plant is `configs/robots/ur5_ros_industrial.urdf`, every controller's nominal model "
      "`configs/robots/ur5.urdf` (`model.description`): the same masses and kinematics, M̂'s wrist entries "
-     "14–90× too small and Ĝ up to 7 % off; on top a payload at the tool the models do not know, joint "
+     "14–90× too small and Ĝ 3–7 % off on joints 2 and 3 and 1.3 N·m on joint 4; on top a payload at the tool the models do not know, joint "
      "friction (viscous and Coulomb) and sensor noise (q: 1e-4 rad, q̇: 1e-3 rad/s). The lap is a joint-space "
      "swing (6 s)."),
     ("j_panda_cartesian", "(j) A 7-joint arm on a Cartesian path in a vertical plane: the Panda with a payload",

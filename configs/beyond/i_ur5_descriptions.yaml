@@ -3,13 +3,14 @@
 # ur5_ros_industrial.urdf); every controller's nominal model is the UR5 of Universal Robots' DH
 # table (configs/robots/ur5.urdf: the same masses and kinematics, other centres of mass, solid-
 # cylinder inertias): M̂'s wrist entries are 14–90× too small (M_44 0.018 against 0.24 kg·m²,
-# M_66 0.00019 against 0.017 at the lap's start) and Ĝ differs by up to 7 % on joint 2. On top:
-# a payload at the tool the models do not know (0–2 kg, swept), joint friction (viscous and
-# Coulomb, smoothed), and seeded sensor noise on q and q̇ (as study (h)); 20 replicates, each its
-# own noise sequence, the same for every controller. The lap is g_ur5's joint-space swing (6 s).
-# Controllers, all at gain 20 (Kp = Kv = 20 in M̂'s units; in a trial computed torque was 0.36 m off at gain 5):
-# computed torque with the nominal model; method 3 started from the model (the priors recipe of
-# study (g): cmac_m_prior and cmac_f_prior model, C_F over the joint angles, β_F = 5000, ν = 0);
+# M_66 0.00019 against 0.017 at the lap's start) and Ĝ there off by 3 %, 7 % and 1.3 N·m on
+# joints 2, 3 and 4. On top: a payload at the tool the models do not know (0–2 kg, swept), joint
+# friction (viscous and Coulomb, smoothed), and seeded sensor noise on q and q̇ (as study (h));
+# 20 replicates, each its own noise sequence, the same for every controller. The lap is g_ur5's
+# joint-space swing (6 s). Controllers, all at gain 20 (Kp = Kv = 20 in M̂'s units; in a trial
+# computed torque was 0.36 m off at gain 5): computed torque with the nominal model; method 3
+# started from the model (the priors recipe of study (g): cmac_m_prior and cmac_f_prior model,
+# C_F over the joint angles, β_F = 5000, ν = 0);
 # ILC (docs/ilc.md) on computed torque at the same gain, its learning gains Γ = γ·M̂_jj (the
 # nominal model's diagonal at the lap's start: 1.547, 2.845, 0.698, 0.01755, 0.003397,
 # 0.0001903 kg·m²) with γp = 2 /s², γd = 0.5 /s, δ = 0.2 s, Q Butterworth 1 Hz, which meet the

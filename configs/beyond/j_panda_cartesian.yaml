@@ -5,8 +5,8 @@
 # holding its orientation there; the redundant IK (docs/config.md, task.placement) pulls the
 # self-motion toward `start`. The flange carries a payload the nominal model (the description
 # without it) does not know, 0, 1.5 or 3 kg; the controllers measure q and q̇ with seeded noise
-# (as study (h)), 3 replicates (the CPU budget), the same noise for every controller. Controllers, all at gain 20
-# as study (i): computed torque with the nominal model; method 3 started from the model (study
+# (as study (h)), 3 replicates (the CPU budget), the same noise for every controller.
+# Controllers, all at gain 20 as study (i): computed torque with the nominal model; method 3 started from the model (study
 # (g)'s priors recipe), the CMAC input domains given here (angles [−π, π] rad, rates [−1, 1]
 # rad/s: the defaults when this study was made); ILC on computed torque, Γ = γ·M̂_jj (M̂'s
 # diagonal at `start`: 0.671, 1.896, 1.119, 0.791, 0.0275, 0.0326, 0.00491 kg·m²) with
