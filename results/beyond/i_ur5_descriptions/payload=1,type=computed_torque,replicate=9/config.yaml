@@ -1,0 +1,51 @@
+# fdcmac resolved experiment config: every key with the value used (docs/config.md)
+name: "i_ur5_descriptions_payload-1_type-computed_torque_replicate-9"
+iterations: 6
+seed: 1
+replicate: 9
+arm:
+  m1: 0.6
+  m2: 0.6
+  l1: 1
+  l2: 1
+  payload: 1
+  description: "arm_description.urdf"
+model:
+  m1: 0.6
+  m2: 0.6
+  l1: 1
+  l2: 1
+  description: "model_description.urdf"
+task:
+  center: [0, 1.2]
+  side: 0.05
+  accel: 0.1
+  section_time: 0.5
+  direction: ccw
+joint_task:
+  from: [0, -1.2, 1, -1.4, -1.57, 0]
+  to: [0.8, -1.6, 1.6, -0.9, -1, 0.6]
+  dwell: 1
+plant:
+  gravity: [0, 0, -9.81]
+  friction:
+    viscous: [0.5, 0.5, 0.3, 0.05, 0.05, 0.02]
+    coulomb: [1, 1, 0.5, 0.1, 0.1, 0.05]
+    smoothing: 0.01
+  sensor_noise:
+    q_std: [0.0001, 0.0001, 0.0001, 0.0001, 0.0001, 0.0001]
+    dq_std: [0.001, 0.001, 0.001, 0.001, 0.001, 0.001]
+    seed: 3716847842527884549
+sim:
+  dt: 0.001
+  control_period: 0.001
+  max_joint_speed: 50
+  max_torque: 10000
+controller:
+  type: computed_torque
+  gain: 20
+  model: nominal
+  feedforward: true
+output:
+  trace_iterations: [1, -1]
+  trace_stride: 50
