@@ -295,8 +295,11 @@ def save(fig, out, quiet=False):
         base = out
     os.makedirs(os.path.dirname(base) or ".", exist_ok=True)
     paths = [base + ".png", base + ".pdf"]
+    engine = fig.get_layout_engine()
+    if engine is not None:  # lay out once, then keep it: savefig would draw once more to lay out
+        engine.execute(fig)  # before it draws, and again for the PDF
+        fig.set_layout_engine("none")
     fig.savefig(paths[0], dpi=DPI)
-    fig.set_layout_engine("none")  # keep the layout just computed: the PDF needs no second pass
     fig.savefig(paths[1], metadata={"CreationDate": None})  # no date: the same figure, the same bytes
     # checked as written (the check draws again, so it comes last: the files do not depend on it)
     found = figcheck.problems(fig) if CHECK else []

@@ -4,10 +4,11 @@
 position error and torque against the swept parameter (one line per controller), and the
 lap-by-lap position error at the study's hardest setting. Prints each path written.
 
-  scripts/python scripts/plot/beyond.py RESULTS_DIR [--out FIG_DIR]   (default RESULTS_DIR/figures)
+  scripts/python scripts/plot/beyond.py RESULTS_DIR [--out FIG_DIR] [-j JOBS]   (default RESULTS_DIR/figures)
 """
 
 import argparse
+import concurrent.futures
 import os
 import sys
 
@@ -102,40 +103,53 @@ def sheet():
     return lines
 
 
-def figures(results, out):
-    written, failed = [], []
-    try:
-        written.extend(generalization_figures(results, out))
-    except fdcmac.DataError as e:
-        failed.append(f"{GENERALIZATION[0]}: {e}")
-    for name, (key, ys, caption) in STUDIES.items():
-        path = os.path.join(results, name)
+def study_figures(results, out, name):
+    """The two figures of one study (or of (f), name None): (paths written, errors)."""
+    if name is None:
         try:
-            sweep = fdcmac.Sweep(path)
-            if name in OTHER_ARMS:  # the zipped β, ν and C_F inputs go with cmac_m_prior: not in the labels
-                sweep.keys = [k for k in sweep.keys if k in OTHER_ARMS_KEYS]
-            what = labels.column_label(key, urdf=sweep.run(0).urdf).rsplit(" (", 1)[0]
-            what = X_LABELS.get(name, what).rsplit(" (", 1)[0]
-            fig = sweep_metric.plot(sweep, key, ys, title=f"Beyond the thesis {caption}:\n"
-                                                        f"last-lap metrics against the {what}", xlabel=X_LABELS.get(name))
-            written.extend(style.save(fig, os.path.join(out, f"{name}.png"), quiet=True))
-            value, runs = hardest(sweep, key)
-            at = labels.key_words(key, value) if key != "arm.payload" else f"a payload of {value} kg"
-            at = f"a payload of {value} kg from lap 26" if name == "h_ilc" else at
-            fig = per_iteration.plot(runs, ["max_pos_err_m", "rms_tau_1_Nm"], worst=name in OTHER_ARMS,
-                                     title=f"Beyond the thesis {caption}:\nlap by lap at {at}")
-            written.extend(style.save(fig, os.path.join(out, f"{name}_laps.png"), quiet=True))
+            return generalization_figures(results, out), []
         except fdcmac.DataError as e:
-            failed.append(f"{name}: {e}")
-    return written, failed
+            return [], [f"{GENERALIZATION[0]}: {e}"]
+    key, ys, caption = STUDIES[name]
+    written = []
+    try:
+        sweep = fdcmac.Sweep(os.path.join(results, name))
+        if name in OTHER_ARMS:  # the zipped β, ν and C_F inputs go with cmac_m_prior: not in the labels
+            sweep.keys = [k for k in sweep.keys if k in OTHER_ARMS_KEYS]
+        what = labels.column_label(key, urdf=sweep.run(0).urdf).rsplit(" (", 1)[0]
+        what = X_LABELS.get(name, what).rsplit(" (", 1)[0]
+        fig = sweep_metric.plot(sweep, key, ys, title=f"Beyond the thesis {caption}:\n"
+                                                    f"last-lap metrics against the {what}", xlabel=X_LABELS.get(name))
+        written.extend(style.save(fig, os.path.join(out, f"{name}.png"), quiet=True))
+        value, runs = hardest(sweep, key)
+        at = labels.key_words(key, value) if key != "arm.payload" else f"a payload of {value} kg"
+        at = f"a payload of {value} kg from lap 26" if name == "h_ilc" else at
+        fig = per_iteration.plot(runs, ["max_pos_err_m", "rms_tau_1_Nm"], worst=name in OTHER_ARMS,
+                                 title=f"Beyond the thesis {caption}:\nlap by lap at {at}")
+        written.extend(style.save(fig, os.path.join(out, f"{name}_laps.png"), quiet=True))
+        return written, []
+    except fdcmac.DataError as e:
+        return written, [f"{name}: {e}"]
+
+
+def figures(results, out, jobs=1):
+    """Every study's figures, jobs at a time (worker processes forked after the imports, so
+    each figure costs what it costs drawn alone; the files do not depend on jobs)."""
+    names = [None] + list(STUDIES)
+    with concurrent.futures.ProcessPoolExecutor(max(1, jobs)) as pool:
+        done = list((pool.map if jobs > 1 else map)(study_figures, [results] * len(names),
+                                                     [out] * len(names), names))
+    return [p for w, _ in done for p in w], [f for _, fs in done for f in fs]
 
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("results", help="the directory holding the configs/beyond sweeps")
     p.add_argument("--out", help="figure directory (default RESULTS_DIR/figures)")
+    p.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1,
+                   help="studies drawn in parallel (default: the number of cores)")
     a = p.parse_args(argv)
-    written, failed = figures(a.results, a.out or os.path.join(a.results, "figures"))
+    written, failed = figures(a.results, a.out or os.path.join(a.results, "figures"), a.jobs)
     for w in written:
         print(w)
     for f in failed:
