@@ -8,6 +8,7 @@
 
 #include "fdcmac/control/computed_torque.hpp"
 #include "fdcmac/sim/lap_reference.hpp"
+#include "fdcmac/task/square_task.hpp"
 #include "arm_table_4_2.hpp"
 
 using namespace fdcmac;
