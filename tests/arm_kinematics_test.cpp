@@ -3,6 +3,7 @@
 #include "fdcmac/model/arm_kinematics.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <catch2/catch.hpp>
@@ -48,6 +49,9 @@ TEST_CASE("Kinematics match the fk entries of reference_values.json", "[kinemati
     const Vec2 dq = qdot_for(q);
     CAPTURE(i, fmt::format("q = ({}, {}), qdot = ({}, {})", q(0), q(1), dq(0), dq(1)));
     check_close(fdcmac::forward_kinematics(arm, q), to_vec2(entries[i]["x"]), kRefRel, kRefAbs);
+    // The angle-sum form (from sin q2, cos q2) against the same reference values.
+    const fdcmac::SinCos t2{std::sin(q(1)), std::cos(q(1))};
+    check_close(fdcmac::forward_kinematics(arm, q, t2), to_vec2(entries[i]["x"]), kRefRel, kRefAbs);
     check_close(fdcmac::jacobian(arm, q), to_mat2(entries[i]["J"]), kRefRel, kRefAbs);
     check_close(fdcmac::jacobian_dot(arm, q, dq), to_mat2(entries[i]["Jdot"]), kRefRel, kRefAbs);
   }
@@ -133,4 +137,33 @@ TEST_CASE("Inverse kinematics rejects unreachable and off-branch points", "[kine
   // The centre of the default square is on the branch (control: the throws above are not
   // thrown for every point).
   CHECK_NOTHROW(fdcmac::inverse_kinematics(arm, Vec2(0.0, 1.2)));
+}
+
+TEST_CASE("Forward kinematics by the angle-sum identities equals the direct form within 4 ulp", "[kinematics]") {
+  // p from c12 = c1 c2 − s1 s2 and s12 = s1 c2 + c1 s2 against L1 c1 + L2 cos(q1 + q2) with the
+  // sum's own cos and sin, over a grid of both joints' full turn and unequal lengths; and exact
+  // points: stretched along x, folded back, at a right angle (p = (L1, L2)).
+  ArmParams arm;
+  arm.l1 = 0.7;
+  arm.l2 = 1.3;
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (int i = -20; i <= 20; ++i) {
+    for (int j = -20; j <= 20; ++j) {
+      const Vec2 q(0.157 * i, 0.161 * j);
+      const fdcmac::SinCos t2{std::sin(q(1)), std::cos(q(1))};
+      const Vec2 direct = fdcmac::forward_kinematics(arm, q);
+      const Vec2 sum = fdcmac::forward_kinematics(arm, q, t2);
+      CAPTURE(q(0), q(1));
+      CHECK(std::abs(sum(0) - direct(0)) <= 4.0 * eps * (arm.l1 + arm.l2));
+      CHECK(std::abs(sum(1) - direct(1)) <= 4.0 * eps * (arm.l1 + arm.l2));
+    }
+  }
+  const auto at = [&arm](double q1, double q2) {
+    return fdcmac::forward_kinematics(arm, Vec2(q1, q2), fdcmac::SinCos{std::sin(q2), std::cos(q2)});
+  };
+  CHECK_THAT(at(0.0, 0.0).x(), Catch::Matchers::WithinAbs(2.0, 1e-15));
+  CHECK(at(0.0, 0.0).y() == 0.0);
+  CHECK_THAT(at(0.0, kPi).x(), Catch::Matchers::WithinAbs(-0.6, 1e-15));
+  CHECK_THAT(at(kPi / 2, -kPi / 2).x(), Catch::Matchers::WithinAbs(1.3, 1e-15));
+  CHECK_THAT(at(kPi / 2, -kPi / 2).y(), Catch::Matchers::WithinAbs(0.7, 1e-15));
 }

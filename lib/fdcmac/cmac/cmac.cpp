@@ -252,6 +252,108 @@ FDCMAC_INLINE void update_rows(double* table, const CmacActivation& a, int m, co
   }
 }
 
+// The same two loops for two tables of widths WA and WB over one activation: per layer, network
+// a's row then network b's, each with its own accumulators (evaluate) and increments (update)
+// exactly as above.
+template <int WA, int WB>
+FDCMAC_INLINE void evaluate_rows_pair(const double* ta, int ma, const double* sa, double* ya, const double* tb, int mb,
+                                      const double* sb, double* yb, const CmacActivation& a) {
+  using VA = RowVec<WA>;
+  using VB = RowVec<WB>;
+  constexpr int LA = sizeof(VA) / sizeof(double), NA = WA / LA;
+  constexpr int LB = sizeof(VB) / sizeof(double), NB = WB / LB;
+  VA even_a[NA], odd_a[NA];
+  VB even_b[NB], odd_b[NB];
+  for (int v = 0; v < NA; ++v) even_a[v] = odd_a[v] = VA{};
+  for (int v = 0; v < NB; ++v) even_b[v] = odd_b[v] = VB{};
+  const int count = a.count;
+  const auto add_row = [&](int l, VA* acc_a, VB* acc_b) {
+    const auto row = static_cast<std::size_t>(a.row[static_cast<std::size_t>(l)]);
+    const double p = a.phi[static_cast<std::size_t>(l)];
+    const double* wa = ta + row * WA;
+    const double* wb = tb + row * WB;
+    for (int v = 0; v < NA; ++v) {
+      VA r;
+      load(r, wa + LA * v);
+      acc_a[v] += p * r;
+    }
+    for (int v = 0; v < NB; ++v) {
+      VB r;
+      load(r, wb + LB * v);
+      acc_b[v] += p * r;
+    }
+  };
+  int l = 0;
+  for (; l + 1 < count; l += 2) {
+    add_row(l, even_a, even_b);
+    add_row(l + 1, odd_a, odd_b);
+  }
+  if (l < count) add_row(l, even_a, even_b);
+  for (int v = 0; v < NA; ++v) even_a[v] += odd_a[v];
+  for (int v = 0; v < NB; ++v) even_b[v] += odd_b[v];
+  for (int j = 0; j < WA; ++j)
+    if (j < ma) ya[j] = lane<WA>(even_a[j / LA], j % LA) * sa[j];
+  for (int j = 0; j < WB; ++j)
+    if (j < mb) yb[j] = lane<WB>(even_b[j / LB], j % LB) * sb[j];
+}
+
+template <int W>
+FDCMAC_INLINE void padded_increments(RowVec<W>* dv, int m, const double* d) {
+  using Vec = RowVec<W>;
+  constexpr int L = sizeof(Vec) / sizeof(double), V = W / L;
+  for (int v = 0; v < V; ++v) {
+    const auto dj = [&](int j) { return j < m ? d[j] : 0.0; };
+    if constexpr (L == 4)
+      dv[v] = Vec{dj(4 * v), dj(4 * v + 1), dj(4 * v + 2), dj(4 * v + 3)};
+    else if constexpr (L == 2)
+      dv[v] = Vec{dj(2 * v), dj(2 * v + 1)};
+    else
+      dv[v] = dj(v);
+  }
+}
+
+template <int WA, int WB>
+FDCMAC_INLINE void update_rows_pair(double* ta, int ma, const double* da, double* tb, int mb, const double* db,
+                                    const CmacActivation& a) {
+  using VA = RowVec<WA>;
+  using VB = RowVec<WB>;
+  constexpr int LA = sizeof(VA) / sizeof(double), NA = WA / LA;
+  constexpr int LB = sizeof(VB) / sizeof(double), NB = WB / LB;
+  VA dva[NA];
+  VB dvb[NB];
+  padded_increments<WA>(dva, ma, da);
+  padded_increments<WB>(dvb, mb, db);
+  const int count = a.count;
+  for (int l = 0; l < count; ++l) {
+    const auto row = static_cast<std::size_t>(a.row[static_cast<std::size_t>(l)]);
+    const double p = a.phi[static_cast<std::size_t>(l)];
+    double* wa = ta + row * WA;
+    double* wb = tb + row * WB;
+    for (int v = 0; v < NA; ++v) {
+      VA r;
+      load(r, wa + LA * v);
+      r += p * dva[v];
+      store(wa + LA * v, r);
+    }
+    for (int v = 0; v < NB; ++v) {
+      VB r;
+      load(r, wb + LB * v);
+      r += p * dvb[v];
+      store(wb + LB * v, r);
+    }
+  }
+}
+
+// The forward controller's pair on two joints: C_M's rows of 4 (3 outputs), C_F's of 2.
+FDCMAC_CMAC_CLONES void evaluate_4_2(const double* ta, int ma, const double* sa, double* ya, const double* tb, int mb,
+                                     const double* sb, double* yb, const CmacActivation& a) {
+  evaluate_rows_pair<4, 2>(ta, ma, sa, ya, tb, mb, sb, yb, a);
+}
+FDCMAC_CMAC_CLONES void update_4_2(double* ta, int ma, const double* da, double* tb, int mb, const double* db,
+                                   const CmacActivation& a) {
+  update_rows_pair<4, 2>(ta, ma, da, tb, mb, db, a);
+}
+
 #define FDCMAC_ROW_KERNELS(W)                                                                \
   FDCMAC_CMAC_CLONES void evaluate##W(const double* t, const CmacActivation& a, int m,      \
                                       const double* s, double* y) {                         \
@@ -580,6 +682,27 @@ void Cmac::update(const CmacActivation& a, const double* delta) {
     case 4: update16(t, a, m_, d); break;
     default: update32(t, a, m_, d); break;
   }
+}
+
+void Cmac::evaluate_pair(const Cmac& a, double* ya, const Cmac& b, double* yb, const CmacActivation& act) {
+  if (a.row_shift_ == 2 && b.row_shift_ == 1) {
+    evaluate_4_2(a.table_.get(), a.m_, a.scale_.data(), ya, b.table_.get(), b.m_, b.scale_.data(), yb, act);
+    return;
+  }
+  a.evaluate(act, ya);
+  b.evaluate(act, yb);
+}
+
+void Cmac::update_pair(Cmac& a, const double* delta_a, Cmac& b, const double* delta_b, const CmacActivation& act) {
+  if (a.row_shift_ == 2 && b.row_shift_ == 1) {
+    double da[kCmacMaxOutputs], db[kCmacMaxOutputs];  // as in update: δ/s_j
+    for (int j = 0; j < a.m_; ++j) da[j] = delta_a[j] * a.inv_scale_[static_cast<std::size_t>(j)];
+    for (int j = 0; j < b.m_; ++j) db[j] = delta_b[j] * b.inv_scale_[static_cast<std::size_t>(j)];
+    update_4_2(a.table_.get(), a.m_, da, b.table_.get(), b.m_, db, act);
+    return;
+  }
+  a.update(act, delta_a);
+  b.update(act, delta_b);
 }
 
 void Cmac::check_column(const char* function, int j) const {

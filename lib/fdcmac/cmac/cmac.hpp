@@ -112,6 +112,13 @@ class Cmac {
   // (SPEC §6); the ch. 3.4 supervised rule is delta = rate·(target − y).
   void update(const CmacActivation& a, const double* delta);
 
+  // evaluate and update of two networks over one activation (a forward CMAC controller's C_M and
+  // C_F when they share it): one pass over the active rows for both tables. Each network's
+  // arithmetic is that of its own evaluate / update, in the same order, so the outputs and
+  // weights are the same bit for bit; `a` and `b` must be different networks.
+  static void evaluate_pair(const Cmac& a, double* ya, const Cmac& b, double* yb, const CmacActivation& act);
+  static void update_pair(Cmac& a, const double* delta_a, Cmac& b, const double* delta_b, const CmacActivation& act);
+
   // w_j ← (1 − c)·w_j for every row, O(1) amortised (lazy scale). Requires 0 ≤ c < 1, else throws
   // std::invalid_argument. Inline: the weight step calls it per leaking column every step.
   void decay_column(int j, double c) {

@@ -71,6 +71,16 @@ class CmacNetwork {
   void share_activation(const CmacNetwork& twin);
   const CmacActivation& activation() const { return twin_ != nullptr ? twin_->own_ : own_; }
   void evaluate(double* y) const { net_.evaluate(activation(), y); }
+  // a.evaluate(ya) and b.evaluate(yb), the same values, in one pass over the rows when b uses a's
+  // activation (share_activation(a)).
+  static void evaluate_pair(const CmacNetwork& a, double* ya, const CmacNetwork& b, double* yb) {
+    if (b.twin_ == &a) {
+      Cmac::evaluate_pair(a.net_, ya, b.net_, yb, a.own_);
+      return;
+    }
+    a.evaluate(ya);
+    b.evaluate(yb);
+  }
 
   // Prepares the weight step from ε, g and y of the network's outputs at ‖z‖; counts the lap's
   // deadzone steps and e-modification. When a decay factor 1 − Tcβν′ would be ≤ 0 the step is
@@ -84,6 +94,9 @@ class CmacNetwork {
   }
   bool step_valid() const { return valid_; }
   void apply();
+  // a.apply() then b.apply(), the same weights, with one pass over the rows for both updates when
+  // b uses a's activation and both steps are valid.
+  static void apply_pair(CmacNetwork& a, CmacNetwork& b);
 
   bool in_deadzone() const { return in_deadzone_; }
   double emod_nu() const { return emod_nu_; }
@@ -95,6 +108,8 @@ class CmacNetwork {
   void start_lap();
 
  private:
+  void decay();   // apply()'s leakage of every output
+  void smooth();  // apply()'s smoothing increments, if on
   void set_decay_fault(double z_norm);  // out of line: the message is formatted once, if ever
   // prepare_step's increments and decay factors of outputs j < min(kBound, outputs); returns
   // whether every decay factor is < 1. Locals, stored at the end (see prepare_step).
@@ -207,18 +222,41 @@ inline void CmacNetwork::prepare_step(double z_norm, const double* epsilon, cons
   }
 }
 
-inline void CmacNetwork::apply() {
-  if (!valid_) return;
+inline void CmacNetwork::decay() {
   const CmacActivation& act = activation();
   for (int j = 0; j < outputs_; ++j) {
     if (decay_[j] == 0.0) continue;
     if (leakage_active_only_) net_.decay_active(act, j, decay_[j]);
     else net_.decay_column(j, decay_[j]);
   }
-  net_.update(act, delta_);
-  if (robust_.smoothing != 0.0) {
-    for (int j = 0; j < outputs_; ++j) net_.add_per_layer(act, j, smooth_[j]);
+}
+
+inline void CmacNetwork::smooth() {
+  if (robust_.smoothing == 0.0) return;
+  const CmacActivation& act = activation();
+  for (int j = 0; j < outputs_; ++j) net_.add_per_layer(act, j, smooth_[j]);
+}
+
+inline void CmacNetwork::apply() {
+  if (!valid_) return;
+  decay();
+  net_.update(activation(), delta_);
+  smooth();
+}
+
+// Each network's decay, update and smoothing in its own order; the two tables are apart, so
+// interleaving the networks changes nothing.
+inline void CmacNetwork::apply_pair(CmacNetwork& a, CmacNetwork& b) {
+  if (b.twin_ != &a || !a.valid_ || !b.valid_) {
+    a.apply();
+    b.apply();
+    return;
   }
+  a.decay();
+  b.decay();
+  Cmac::update_pair(a.net_, a.delta_, b.net_, b.delta_, a.own_);
+  a.smooth();
+  b.smooth();
 }
 
 }  // namespace fdcmac

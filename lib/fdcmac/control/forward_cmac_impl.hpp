@@ -165,8 +165,7 @@ ArmVec<Model> ForwardCmacT<Model>::compute(const ControlInputT<Model>& in) {
   cf_.activate_signals(signals);  // C_M's activation when shared
   double ym[kJoints == Eigen::Dynamic ? kCmacMaxOutputs : upper_triangle_size(kJoints)];
   double yf[kJoints == Eigen::Dynamic ? kCmacMaxOutputs : kJoints];
-  cm_.evaluate(ym);
-  cf_.evaluate(yf);
+  CmacNetwork::evaluate_pair(cm_, ym, cf_, yf);  // one pass over the rows when shared
   const Vec tau = control_law(in, ym, yf);
 
   // The weight step of both networks (eq. 2.5.0.19), then the projection of C_M's; none once
@@ -185,8 +184,11 @@ ArmVec<Model> ForwardCmacT<Model>::compute(const ControlInputT<Model>& in) {
     eta_norm_cm_sum_lap_ += eta_term_norm(t.phi_m_sq, t.epsilon.data(), 0, nm);
     learning_norm_cm_sum_lap_ += learning_term_norm(t.phi_m_sq, params_.gains.gamma.data(), t.g.data(), t.y.data(), 0, nm);
     t.rejected = cm_.step_valid() && projection_rejects();
-    if (!t.rejected) cm_.apply();  // nothing when a decay factor was invalid
-    cf_.apply();
+    if (t.rejected) {
+      cf_.apply();
+    } else {
+      CmacNetwork::apply_pair(cm_, cf_);  // each nothing when its decay factor was invalid
+    }
   } else {
     t.rejected = false;
     t.phi_m_sq = t.phi_f_sq = 0.0;  // no weight step acts: the trace's term norms are zero

@@ -14,26 +14,41 @@ Vec2 forward_kinematics(const ArmParams& arm, const Vec2& q) {
               arm.l1 * std::sin(q(0)) + arm.l2 * std::sin(q12));
 }
 
-Mat2 jacobian(const ArmParams& arm, const Vec2& q) {
+Vec2 forward_kinematics(const ArmParams& arm, const Vec2& q, const SinCos& t2) {
+  const double s1 = std::sin(q(0));  // with the cos below: one sincos call
+  const double c1 = std::cos(q(0));
+  const double c12 = c1 * t2.cos - s1 * t2.sin;
+  const double s12 = s1 * t2.cos + c1 * t2.sin;
+  return Vec2(arm.l1 * c1 + arm.l2 * c12, arm.l1 * s1 + arm.l2 * s12);
+}
+
+ArmAngles arm_angles(const Vec2& q) {
   const double q12 = q(0) + q(1);
-  const double a = arm.l2 * std::sin(q12);
-  const double b = arm.l2 * std::cos(q12);
+  return ArmAngles{std::sin(q(0)), std::cos(q(0)), std::sin(q12), std::cos(q12)};
+}
+
+Mat2 jacobian(const ArmParams& arm, const ArmAngles& t) {
+  const double a = arm.l2 * t.s12;
+  const double b = arm.l2 * t.c12;
   Mat2 j;
-  j << -arm.l1 * std::sin(q(0)) - a, -a,
-      arm.l1 * std::cos(q(0)) + b, b;
+  j << -arm.l1 * t.s1 - a, -a,
+      arm.l1 * t.c1 + b, b;
   return j;
 }
 
-Mat2 jacobian_dot(const ArmParams& arm, const Vec2& q, const Vec2& dq) {
-  const double q12 = q(0) + q(1);
+Mat2 jacobian(const ArmParams& arm, const Vec2& q) { return jacobian(arm, arm_angles(q)); }
+
+Mat2 jacobian_dot(const ArmParams& arm, const ArmAngles& t, const Vec2& dq) {
   const double w12 = dq(0) + dq(1);  // angular rate of link 2 in the base frame
-  const double a = arm.l2 * std::cos(q12) * w12;
-  const double b = arm.l2 * std::sin(q12) * w12;
+  const double a = arm.l2 * t.c12 * w12;
+  const double b = arm.l2 * t.s12 * w12;
   Mat2 jd;
-  jd << -arm.l1 * std::cos(q(0)) * dq(0) - a, -a,
-      -arm.l1 * std::sin(q(0)) * dq(0) - b, -b;
+  jd << -arm.l1 * t.c1 * dq(0) - a, -a,
+      -arm.l1 * t.s1 * dq(0) - b, -b;
   return jd;
 }
+
+Mat2 jacobian_dot(const ArmParams& arm, const Vec2& q, const Vec2& dq) { return jacobian_dot(arm, arm_angles(q), dq); }
 
 Vec2 inverse_kinematics(const ArmParams& arm, const Vec2& p) {
   const double x = p(0);

@@ -14,12 +14,27 @@ namespace fdcmac {
 
 // End-effector position p(q).
 Vec2 forward_kinematics(const ArmParams& arm, const Vec2& q);
+// The same from sin q2 and cos q2 (t2) by the angle-sum identities c12 = c1 c2 − s1 s2,
+// s12 = s1 c2 + c1 s2: one sincos (of q1) instead of two. The plant's tool position, where the
+// step's cos q2 and sin q2 are already remembered (trig_memo.hpp); equal to the form above
+// within a few units in the last place.
+Vec2 forward_kinematics(const ArmParams& arm, const Vec2& q, const SinCos& t2);
 
 // J(q) = ∂p/∂q.  det J = L1 L2 sin q2: singular when the arm is stretched or folded.
 Mat2 jacobian(const ArmParams& arm, const Vec2& q);
 
 // J̇(q, q̇) = d/dt J(q(t)).
 Mat2 jacobian_dot(const ArmParams& arm, const Vec2& q, const Vec2& dq);
+
+// sin and cos of q1 and of q1 + q2 (std::sin, std::cos), and J, J̇ from them: the forms above
+// are these, so J and J̇ at one q (the IK step of a path, task/path_ik.cpp) can share one
+// evaluation of the four (the same values, bit for bit).
+struct ArmAngles {
+  double s1, c1, s12, c12;
+};
+ArmAngles arm_angles(const Vec2& q);
+Mat2 jacobian(const ArmParams& arm, const ArmAngles& t);
+Mat2 jacobian_dot(const ArmParams& arm, const ArmAngles& t, const Vec2& dq);
 
 // Joint angles reaching p on the branch of SPEC §2 (q1 ∈ [0, π], q2 ∈ [−π, 0]):
 //   D  = (x² + y² − L1² − L2²) / (2 L1 L2),   q2 = −acos D

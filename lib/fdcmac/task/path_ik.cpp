@@ -11,9 +11,10 @@ JointReference joint_reference(const ArmParams& arm, const CartesianReference& c
   JointReference r;
   r.q = inverse_kinematics(arm, c.p);
   // Eigen's fixed 2×2 inverse is the closed-form adjugate / det.
-  const Mat2 j_inv = jacobian(arm, r.q).inverse();
-  r.dq = j_inv * c.dp;                                               // SPEC §2
-  r.ddq = j_inv * (c.ddp - jacobian_dot(arm, r.q, r.dq) * r.dq);   // SPEC §2
+  const ArmAngles t = arm_angles(r.q);  // J's and J̇'s sines and cosines, evaluated once
+  const Mat2 j_inv = jacobian(arm, t).inverse();
+  r.dq = j_inv * c.dp;                                          // SPEC §2
+  r.ddq = j_inv * (c.ddp - jacobian_dot(arm, t, r.dq) * r.dq);  // SPEC §2
   return r;
 }
 
