@@ -92,9 +92,10 @@ class Arm {
   double potential_energy(const Vec2& q) const;
 
   // Plant state derivative for x = [q1 q2 q̇1 q̇2]: ẋ = [q̇; M⁻¹(τ − V − G)].
-  Vec4 state_derivative(const Vec4& x, const Vec2& tau) const {
+  Vec4 state_derivative(const Vec4& x, const Vec2& tau) const { return state_derivative(x, tau, sincos_memo(x(1))); }
+  // The same with sin q2 and cos q2 given (t2; the plant's RK4 stages: trig_memo.hpp's sincos_near).
+  Vec4 state_derivative(const Vec4& x, const Vec2& tau, const SinCos& t2) const {
     const Vec2 dq = x.tail<2>();
-    const SinCos t2 = sincos_memo(x(1));
     Vec4 dx;
     dx.head<2>() = dq;
     dx.tail<2>() = inverse_mass_matrix_c(t2.cos) * (tau - bias_s(x.head<2>(), t2.sin, dq));

@@ -136,8 +136,12 @@ typename PlantT<Model>::State PlantT<Model>::step(double t, const State& x, doub
   } else {
     const Model& a = arm();
     if (!time_varying_) {
-      // The thesis's plant: autonomous over the step.
-      return rk4_step(x, dt, [&a, &tau_applied](const State& s) { return a.state_derivative(s, tau_applied); });
+      // The thesis's plant: autonomous over the step. One sincos of the step's elbow angle serves
+      // the four stages (sincos_near: the angle-sum identities over the stage's offset).
+      const SinCos t2 = sincos_memo(x(1));
+      return rk4_step(x, dt, [&a, &tau_applied, &x, &t2](const State& s) {
+        return a.state_derivative(s, tau_applied, sincos_near(s(1), x(1), t2));
+      });
     }
     return rk4_step(t, x, dt, [this, &tau_applied](double ts, const State& s) { return state_derivative(ts, s, tau_applied); });
   }

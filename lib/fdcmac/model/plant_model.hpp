@@ -31,7 +31,8 @@ struct PlantModel<Arm> {
     p.m2 += kg;
     return Arm(p);
   }
-  static Vec2 tool_position(const Arm& a, const Vec2& q) { return forward_kinematics(a.params(), q); }
+  // cos q2 and sin q2 are those the controller and the first RK4 stage use at this state.
+  static Vec2 tool_position(const Arm& a, const Vec2& q) { return forward_kinematics(a.params(), q, sincos_memo(q(1))); }
   static double kinetic_energy(const Arm& a, const Vec4& x) { return a.kinetic_energy(x.head<2>(), x.tail<2>()); }
 };
 
