@@ -195,6 +195,48 @@ FDCMAC_INLINE double lane(const RowVec<W>& v, int i) {
     return v[i];
 }
 
+// One active row into evaluate's accumulators: acc += φ·w (W doubles as RowVec<W>s).
+template <int W>
+FDCMAC_INLINE void accumulate_row(const double* w, double p, RowVec<W>* acc) {
+  using Vec = RowVec<W>;
+  constexpr int L = sizeof(Vec) / sizeof(double), V = W / L;
+  for (int v = 0; v < V; ++v) {
+    Vec r;
+    load(r, w + L * v);
+    acc[v] += p * r;
+  }
+}
+
+// One active row's update: w += φ·δ.
+template <int W>
+FDCMAC_INLINE void add_to_row(double* w, double p, const RowVec<W>* dv) {
+  using Vec = RowVec<W>;
+  constexpr int L = sizeof(Vec) / sizeof(double), V = W / L;
+  for (int v = 0; v < V; ++v) {
+    Vec r;
+    load(r, w + L * v);
+    r += p * dv[v];
+    store(w + L * v, r);
+  }
+}
+
+// δ padded with zeros (padding lanes stay exactly 0), assembled in registers: a vector load of
+// freshly stored scalars would stall on store-to-load forwarding.
+template <int W>
+FDCMAC_INLINE void padded_increments(RowVec<W>* dv, int m, const double* d) {
+  using Vec = RowVec<W>;
+  constexpr int L = sizeof(Vec) / sizeof(double), V = W / L;
+  for (int v = 0; v < V; ++v) {
+    const auto dj = [&](int j) { return j < m ? d[j] : 0.0; };
+    if constexpr (L == 4)
+      dv[v] = Vec{dj(4 * v), dj(4 * v + 1), dj(4 * v + 2), dj(4 * v + 3)};
+    else if constexpr (L == 2)
+      dv[v] = Vec{dj(2 * v), dj(2 * v + 1)};
+    else
+      dv[v] = dj(v);
+  }
+}
+
 template <int W>
 FDCMAC_INLINE void evaluate_rows(const double* table, const CmacActivation& a, int m,
                                  const double* scale, double* y) {
@@ -205,12 +247,7 @@ FDCMAC_INLINE void evaluate_rows(const double* table, const CmacActivation& a, i
   const int count = a.count;
   const auto add_row = [&](int l, Vec* acc) {
     const double* w = table + static_cast<std::size_t>(a.row[static_cast<std::size_t>(l)]) * W;
-    const double p = a.phi[static_cast<std::size_t>(l)];
-    for (int v = 0; v < V; ++v) {
-      Vec r;
-      load(r, w + L * v);
-      acc[v] += p * r;
-    }
+    accumulate_row<W>(w, a.phi[static_cast<std::size_t>(l)], acc);
   };
   int l = 0;
   for (; l + 1 < count; l += 2) {
@@ -227,28 +264,12 @@ template <int W>
 FDCMAC_INLINE void update_rows(double* table, const CmacActivation& a, int m, const double* d) {
   using Vec = RowVec<W>;
   constexpr int L = sizeof(Vec) / sizeof(double), V = W / L;
-  // δ padded with zeros (padding lanes stay exactly 0), assembled in registers: a vector load
-  // of freshly stored scalars would stall on store-to-load forwarding.
   Vec dv[V];
-  for (int v = 0; v < V; ++v) {
-    const auto dj = [&](int j) { return j < m ? d[j] : 0.0; };
-    if constexpr (L == 4)
-      dv[v] = Vec{dj(4 * v), dj(4 * v + 1), dj(4 * v + 2), dj(4 * v + 3)};
-    else if constexpr (L == 2)
-      dv[v] = Vec{dj(2 * v), dj(2 * v + 1)};
-    else
-      dv[v] = dj(v);
-  }
+  padded_increments<W>(dv, m, d);
   const int count = a.count;
   for (int l = 0; l < count; ++l) {
     double* w = table + static_cast<std::size_t>(a.row[static_cast<std::size_t>(l)]) * W;
-    const double p = a.phi[static_cast<std::size_t>(l)];
-    for (int v = 0; v < V; ++v) {
-      Vec r;
-      load(r, w + L * v);
-      r += p * dv[v];
-      store(w + L * v, r);
-    }
+    add_to_row<W>(w, a.phi[static_cast<std::size_t>(l)], dv);
   }
 }
 
@@ -270,18 +291,8 @@ FDCMAC_INLINE void evaluate_rows_pair(const double* ta, int ma, const double* sa
   const auto add_row = [&](int l, VA* acc_a, VB* acc_b) {
     const auto row = static_cast<std::size_t>(a.row[static_cast<std::size_t>(l)]);
     const double p = a.phi[static_cast<std::size_t>(l)];
-    const double* wa = ta + row * WA;
-    const double* wb = tb + row * WB;
-    for (int v = 0; v < NA; ++v) {
-      VA r;
-      load(r, wa + LA * v);
-      acc_a[v] += p * r;
-    }
-    for (int v = 0; v < NB; ++v) {
-      VB r;
-      load(r, wb + LB * v);
-      acc_b[v] += p * r;
-    }
+    accumulate_row<WA>(ta + row * WA, p, acc_a);
+    accumulate_row<WB>(tb + row * WB, p, acc_b);
   };
   int l = 0;
   for (; l + 1 < count; l += 2) {
@@ -295,21 +306,6 @@ FDCMAC_INLINE void evaluate_rows_pair(const double* ta, int ma, const double* sa
     if (j < ma) ya[j] = lane<WA>(even_a[j / LA], j % LA) * sa[j];
   for (int j = 0; j < WB; ++j)
     if (j < mb) yb[j] = lane<WB>(even_b[j / LB], j % LB) * sb[j];
-}
-
-template <int W>
-FDCMAC_INLINE void padded_increments(RowVec<W>* dv, int m, const double* d) {
-  using Vec = RowVec<W>;
-  constexpr int L = sizeof(Vec) / sizeof(double), V = W / L;
-  for (int v = 0; v < V; ++v) {
-    const auto dj = [&](int j) { return j < m ? d[j] : 0.0; };
-    if constexpr (L == 4)
-      dv[v] = Vec{dj(4 * v), dj(4 * v + 1), dj(4 * v + 2), dj(4 * v + 3)};
-    else if constexpr (L == 2)
-      dv[v] = Vec{dj(2 * v), dj(2 * v + 1)};
-    else
-      dv[v] = dj(v);
-  }
 }
 
 template <int WA, int WB>
@@ -327,20 +323,8 @@ FDCMAC_INLINE void update_rows_pair(double* ta, int ma, const double* da, double
   for (int l = 0; l < count; ++l) {
     const auto row = static_cast<std::size_t>(a.row[static_cast<std::size_t>(l)]);
     const double p = a.phi[static_cast<std::size_t>(l)];
-    double* wa = ta + row * WA;
-    double* wb = tb + row * WB;
-    for (int v = 0; v < NA; ++v) {
-      VA r;
-      load(r, wa + LA * v);
-      r += p * dva[v];
-      store(wa + LA * v, r);
-    }
-    for (int v = 0; v < NB; ++v) {
-      VB r;
-      load(r, wb + LB * v);
-      r += p * dvb[v];
-      store(wb + LB * v, r);
-    }
+    add_to_row<WA>(ta + row * WA, p, dva);
+    add_to_row<WB>(tb + row * WB, p, dvb);
   }
 }
 
