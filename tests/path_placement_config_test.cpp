@@ -5,6 +5,7 @@
 // sample, and computed torque with the real model tracks the example squares to micrometres.
 #include "fdcmac/task/path_placement_config.hpp"
 
+#include <filesystem>
 #include <string>
 
 #include <catch2/catch.hpp>
@@ -207,4 +208,55 @@ TEST_CASE("redundant arms: a 7-joint Cartesian path loads, and the messages say 
                                 "(analytic IK) and on arms of 6 joints or more") &&
                        Contains("give this arm a joint_task instead"));
   CHECK_THAT(four, !Contains("CartesianJointReference"));
+}
+
+TEST_CASE("reliability: a placed path refused for a --set or sweep value names that value, not a line of the file",
+          "[path_placement_config][reliability][cli]") {
+  // The three-link square of the example (analytic IK: each load is milliseconds) tracks as
+  // written; each value below breaks it. Its error is located on the --set (or the sweep value)
+  // that changed the task, exit 2, and nothing is written.
+  namespace fs = std::filesystem;
+  const fdcmac::test::TempDir dir("placement-set-blame");
+  const std::string config = dir.file("square.yaml"), out = dir.file("out");
+  fdcmac::test::write_text(config, "iterations: 1\narm: {description: " + fdcmac::test::source_path() +
+                                       "/configs/robots/three_link_planar.urdf}\n"
+                                       "task: {path: square, center: [0.55, 0.45], placement: {tool_orientation: [0, 0, 0.6]}}\n"
+                                       "controller: {type: computed_torque, gain: 5}\n");
+  const auto refused = [&](const std::string& args, const std::string& where) {
+    CAPTURE(args);
+    const fdcmac::test::CommandResult r = fdcmac::test::run_cli("run \"" + config + "\" " + args + " --out \"" + out + "\"", dir);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Contains("fdcmac: error: " + where));
+    CHECK(r.output.find("square.yaml:3:") == std::string::npos);  // not the file's task line
+    CHECK_FALSE(fs::exists(out));
+  };
+  // Unreachable after the placement moves (domain error of the IK): blamed on the --set.
+  refused("--set 'task.placement.origin=[2, 0, 0]'",
+          "--set task.placement.origin=[2, 0, 0]: task.placement.origin: the square path is not trackable by ");
+  refused("--set 'task.placement={origin: [2, 0, 0]}'", "--set task.placement={origin: [2, 0, 0]}: task.placement: the square");
+  refused("--set task.placement.min_singular_value=1",
+          "--set task.placement.min_singular_value=1: task.placement.min_singular_value: the square path is not trackable");
+  // A placement the IK cannot take (invalid argument), and a moved centre.
+  refused("--set 'task.placement.tool_orientation=[0.2, 0, 0]'",
+          "--set task.placement.tool_orientation=[0.2, 0, 0]: task.placement.tool_orientation: a planar arm holds its tool "
+          "turned about z only");
+  refused("--set 'task.center=[3, 0]'", "--set task.center=[3, 0]: task.center: the square path is not trackable");
+  // Several: the latest value that changed the task; a value outside the task is not blamed.
+  refused("--set task.placement.min_singular_value=1 --set 'task.placement.origin=[2, 0, 0]' --set controller.gain=6",
+          "--set task.placement.origin=[2, 0, 0]: task.placement.origin: ");
+  // A sweep value: its place in the sweep file.
+  const std::string sweep = dir.file("sweep.yaml");
+  fdcmac::test::write_text(sweep, fdcmac::test::read_text(config) + "sweep:\n  task.placement.origin: [[0, 0, 0], [2, 0, 0]]\n");
+  const fdcmac::test::CommandResult s = fdcmac::test::run_cli("run \"" + sweep + "\" --out \"" + out + "\"", dir);
+  CHECK(s.status == 2);
+  CHECK_THAT(s.output, Contains("sweep " + sweep + ":6:") && Contains("task.placement.origin: the square path is not trackable"));
+  CHECK_FALSE(fs::exists(out));
+  // A file whose own task is untrackable stays blamed on task.path at its line, whatever is given
+  // outside the task on the command line.
+  const std::string far = dir.file("far.yaml");
+  fdcmac::test::write_text(far, fdcmac::test::read_text(config).replace(fdcmac::test::read_text(config).find("[0.55, 0.45]"), 12, "[3, 0]"));
+  const fdcmac::test::CommandResult f = fdcmac::test::run_cli("run \"" + far + "\" --set controller.gain=6 --out \"" + out + "\"", dir);
+  CHECK(f.status == 2);
+  CHECK_THAT(f.output, Contains(far + ":3:14: task.path: the square path is not trackable"));
+  CHECK_FALSE(fs::exists(out));
 }

@@ -290,16 +290,20 @@ void read_cartesian_task(ExperimentConfig& cfg, MapReader& task) {
 }
 
 // The Cartesian reference built once at load on the arm's kinematics, as the run will: its first
-// unreachable, unconverged or near-singular sample is blamed on task.path, a placement the arm's
-// IK cannot take on task.placement.
+// unreachable, unconverged or near-singular sample, or one beyond a joint's position limits, is
+// blamed on task.path, a placement the arm's IK cannot take on task.placement — or, when a
+// --set or sweep value changed a task key (the path or its placement), on the latest such value:
+// the file's lines held before it.
 void check_cartesian_task(const ExperimentConfig& cfg, MapReader& task) {
   const std::unique_ptr<UrdfArm> arm = cfg.description.load_arm(Eigen::Vector3d::Zero());
+  const std::string given = task.latest_override();
+  auto blamed = [&](const char* file_key) { return given.empty() ? std::string(file_key) : given; };
   try {
-    check_position_limits(*arm, *make_cartesian_reference(cfg, *arm), cfg.sim.dt, task, "path");
+    check_position_limits(*arm, *make_cartesian_reference(cfg, *arm), cfg.sim.dt, task, blamed("path"));
   } catch (const std::invalid_argument& e) {
-    task.fail("placement", e.what());
+    task.fail(blamed("placement"), e.what());
   } catch (const std::domain_error& e) {
-    task.fail("path", fmt::format("the {} path is not trackable by {}: {}", path_kind_name(cfg.path.kind), arm->source(), e.what()));
+    task.fail(blamed("path"), fmt::format("the {} path is not trackable by {}: {}", path_kind_name(cfg.path.kind), arm->source(), e.what()));
   }
 }
 

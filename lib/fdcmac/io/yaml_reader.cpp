@@ -199,6 +199,17 @@ std::string YamlDocument::where(const std::string& path, const YAML::Node& node)
   return mark_text(source_, node.IsDefined() ? node.Mark() : YAML::Mark::null_mark());
 }
 
+std::string YamlDocument::latest_override(const std::string& path) const {
+  auto at_or_inside = [](const std::string& outer, const std::string& inner) {
+    return inner.compare(0, outer.size(), outer) == 0 &&
+           (inner.size() == outer.size() || inner[outer.size()] == '.' || inner[outer.size()] == '[');
+  };
+  for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it) {
+    if (path.empty() || at_or_inside(path, it->first) || at_or_inside(it->first, path)) return it->first;
+  }
+  return "";
+}
+
 bool NumberRange::contains(double v) const {
   if (!std::isfinite(v)) return false;
   if (lo_open ? !(v > lo) : !(v >= lo)) return false;
@@ -244,6 +255,12 @@ std::string MapReader::where(const std::string& key) const {
     if (e.first == key) return doc_->where(key_path(key), e.second.second);
   }
   return doc_->where(key_path(key), node_);
+}
+
+std::string MapReader::latest_override() const {
+  const std::string p = doc_->latest_override(path_);
+  if (p.size() <= path_.size()) return "";
+  return path_.empty() ? p : p.substr(path_.size() + (p[path_.size()] == '.' ? 1 : 0));
 }
 
 void MapReader::fail(const std::string& key, const std::string& message) const {

@@ -57,6 +57,10 @@ class YamlDocument {
   // Where the node at key path `path` came from: "--set a.b=v" or "file:line:col".
   std::string where(const std::string& path, const YAML::Node& node) const;
 
+  // The key path of the latest override (--set or sweep value) at, inside or above `path`
+  // ("" when the file gave everything there): the value that last changed that part.
+  std::string latest_override(const std::string& path) const;
+
  private:
   YamlDocument(YAML::Node root, std::string source) : root_(std::move(root)), source_(std::move(source)) {}
   YAML::Node root_;
@@ -118,6 +122,11 @@ class MapReader {
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
   std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   std::string where(const std::string& key) const;
+  // The key, relative to this map (e.g. "placement.start"), of the latest --set or sweep value
+  // given inside it; "" when none was, or when one gave the whole map (fail() on any key of it
+  // then names that value already). For an error about several keys together: fail() on it
+  // names the command-line value that last changed them, not a line of the file.
+  std::string latest_override() const;
 
  private:
   const YAML::Node* find(const std::string& key);  // marks as known; null if absent
