@@ -9,6 +9,7 @@
 #include <string>
 
 #include <catch2/catch.hpp>
+#include <sys/stat.h>
 #include <fmt/format.h>
 
 #include "test_util.hpp"
@@ -21,6 +22,7 @@
 #include "fdcmac/io/file_reader.hpp"
 #include "fdcmac/io/yaml_reader.hpp"
 #include "fdcmac/model/types.hpp"
+#include "fdcmac/task/path_config.hpp"
 #include "test_paths.hpp"
 
 using Catch::Matchers::Contains;
@@ -388,4 +390,92 @@ TEST_CASE("plant.torque_limit: description takes the description's effort limits
   CHECK_THAT(error_of("plant: {torque_limit: description}\n"),
              Contains(kSource + ":1:23: plant.torque_limit: expected a number > 0 (both joints) or a list of 2 such numbers on the "
                                 "two-link arm; `description` takes the effort limits of arm.description"));
+}
+
+TEST_CASE("reliability: every angle of a config is refused beyond 1e6 rad at its key, and an angle plus 2 pi is the same reference",
+          "[description_config][reliability][config][paths]") {
+  // One rule (NumberRange::angle(), io/yaml_reader.hpp) for every angle a config gives: a phase
+  // of 1e300 absorbs ω t (q_d constant, q̇_d moving), so beyond 1e6 rad it is refused at the key.
+  const std::string arm = "arm: {description: ../robots/three_link_planar.urdf}\ncontroller: {type: computed_torque}\n";
+  const std::string ok = "{amplitudes: [0.1], cycles: [1]}";
+  const auto refused = [&](const std::string& text, const std::string& where) {
+    CAPTURE(text);
+    CHECK_THAT(fdcmac::test::config_error_of([&] { parse(text); }),
+               Contains(kSource + ":" + where) && Contains("expected a number in [-1000000, 1000000]"));
+  };
+  refused(arm + "joint_task:\n  sinusoids: [" + ok + ", " + ok + ", {amplitudes: [0.1], cycles: [1], phases: [1e300]}]\n",
+          "4:125: joint_task.sinusoids[2].phases[0]");
+  refused(arm + "joint_task:\n  sinusoids: [" + ok + ", " + ok + ", {offset: -2e6, amplitudes: [0.1], cycles: [1]}]\n",
+          "4:92: joint_task.sinusoids[2].offset");
+  refused(arm + "joint_task: {from: [0, 0, 1.5e6], to: [0, 0, 0]}\n", "3:27: joint_task.from[2]");
+  refused(arm + "task: {path: square, center: [0.55, 0.45], placement: {rotation: [0, 0, 1e7]}}\n", "3:73: task.placement.rotation[2]");
+  refused(arm + "task: {path: square, center: [0.55, 0.45], placement: {tool_orientation: [0, 0, -1e300]}}\n",
+          "3:81: task.placement.tool_orientation[2]");
+  refused("plant: {disturbance: {type: sinusoid, amplitude: 1, frequency: 1, phase: [0, 1e300]}}\n", "1:78: plant.disturbance.phase[1]");
+  refused("task: {path: circle, start_angle: 1e300}\n", "1:35: task.start_angle");
+  refused("task: {path: joint_sinusoids, joints: [{offset: 1e300, terms: []}, {terms: []}]}\n", "1:49: task.joints[0].offset");
+  CHECK_NOTHROW(parse("task: {path: circle, start_angle: -1e6}\n"));
+
+  // Within the bound, an angle and the angle plus 2π (or plus 2π·k up to 1e6 rad) give the same
+  // reference to rounding: sin is 2π-periodic, and the sum φ + ω t is kept to ulp(1e6) ≈ 1.2e-10.
+  const auto sines = [&](double phase) {
+    return parse(arm + fmt::format("joint_task:\n  sinusoids: [{}, {}, {{amplitudes: [0.3], cycles: [2], phases: [{:.17g}]}}]\n",
+                                   ok, ok, phase))
+        .description.task(12.0);
+  };
+  const double two_pi = 2.0 * fdcmac::kPi;
+  const double near_limit = 0.7 + two_pi * std::floor((1e6 - 1.0) / two_pi);  // ≈ 999 999.6 rad
+  REQUIRE(std::abs(near_limit) <= 1e6);
+  const fdcmac::JointTask base = sines(0.7), turned = sines(0.7 + two_pi), far = sines(near_limit);
+  for (double t : {0.0, 1.3, 5.0, 11.9}) {
+    CAPTURE(t);
+    // The hand value: 0.3 sin(2π·2t/12 + 0.7) and its derivatives.
+    const double w = two_pi * 2.0 / 12.0;
+    CHECK(base.joint(2, t).s == Approx(0.3 * std::sin(w * t + 0.7)).margin(1e-15));
+    for (const fdcmac::JointTask* other : {&turned, &far}) {
+      const double tol = other == &turned ? 1e-14 : 0.3 * 4e-10;  // amplitude × (rounding of 2π·k + ulp(1e6))
+      CHECK(other->joint(2, t).s == Approx(base.joint(2, t).s).margin(tol));
+      CHECK(other->joint(2, t).ds == Approx(base.joint(2, t).ds).margin(tol * w));
+      CHECK(other->joint(2, t).dds == Approx(base.joint(2, t).dds).margin(tol * w * w));
+    }
+  }
+  // The circle's start angle: the same points.
+  const auto circle = [&](double a) {
+    const ExperimentConfig c = parse(fmt::format("task: {{path: circle, start_angle: {:.17g}}}\n", a));
+    return fdcmac::make_path(c.path, c.task, c.arm);
+  };
+  const auto c0 = circle(0.4), c1 = circle(0.4 + two_pi);
+  for (double t : {0.0, 3.1, 7.7}) {
+    CHECK((c1->cartesian(t).p - c0->cartesian(t).p).norm() < 1e-14);
+    CHECK((c1->cartesian(t).dp - c0->cartesian(t).dp).norm() < 1e-14);
+  }
+}
+
+TEST_CASE("reliability: a FIFO as a sweep's arm.description is read once per command, not once per run",
+          "[description_config][reliability][cli]") {
+  // Three runs name the same description; the FIFO has one writer, once: a second read would
+  // block for ever, so the command runs under `timeout` and a regression fails instead of hanging.
+  namespace fs = std::filesystem;
+  const fdcmac::test::TempDir dir("description-fifo");
+  const std::string fifo = dir.file("arm.fifo");
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  fdcmac::test::write_text(dir.file("s.yaml"), "iterations: 1\narm: {description: arm.fifo}\n"
+                                               "joint_task: {from: [0.3, -0.8, 0.5], to: [1.2, -1.6, 1.1], dwell: 1.0}\n"
+                                               "sim: {dt: 0.005, control_period: 0.005}\noutput: {trace_stride: 100}\n"
+                                               "controller: {type: computed_torque, gain: 5}\nsweep:\n  controller.gain: [1, 2, 3]\n");
+  const std::string urdf = fdcmac::test::source_path() + "/configs/robots/three_link_planar.urdf";
+  const std::string cmd = "(cat '" + urdf + "' > '" + fifo + "' &) ; timeout 60 '" + fdcmac::test::cli_path() + "' run '" +
+                          dir.file("s.yaml") + "' --out '" + dir.file("out") + "' --quiet";
+  const fdcmac::test::CommandResult r = fdcmac::test::run_shell(cmd, dir);
+  INFO(r.output);
+  REQUIRE(r.status == 0);  // 124: timed out on a second read
+  // Every run got the same bytes: its copy is the description, byte for byte.
+  const std::string bytes = fdcmac::test::read_text(urdf);
+  std::size_t copies = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir.file("out/s"))) {
+    if (e.path().filename() != fdcmac::kArmDescriptionCopy) continue;
+    CHECK(fdcmac::test::read_text(e.path().string()) == bytes);
+    ++copies;
+  }
+  CHECK(copies == 3);
 }

@@ -422,7 +422,8 @@ TEST_CASE("config blame: an untrackable square is blamed on the key that makes i
   CHECK_THAT(load_error("task: {center: [0.0, 3.0]}\narm: {l1: 5}\n", {}), Contains("base.yaml:1:16: task.center: SquareTask"));
 }
 
-TEST_CASE("config blame: a plant perturbation that makes the square unreachable is blamed on the perturbation", "[config][limits]") {
+TEST_CASE("config blame: a plant perturbation that makes the square unreachable is blamed on the perturbation",
+          "[config][limits][reliability]") {
   // Lengths scaled by up to ±90 %: some seeds shrink the arm below the default square's reach.
   int blamed = 0;
   for (int seed = 1; seed <= 40 && blamed == 0; ++seed) {

@@ -95,3 +95,23 @@ TEST_CASE("reliability: read_file_chunks stops when asked and counts the bytes r
   CHECK(read == seen);
   CHECK(seen < 200000);
 }
+
+TEST_CASE("reliability: within a command (ReadOnceScope) a regular file is read once and its bytes reused", "[reliability][io]") {
+  test::TempDir dir("read-once-scope");
+  const std::string path = dir.file("arm.urdf");
+  test::write_text(path, "first");
+  CHECK(read_file_once(path) == "first");
+  test::write_text(path, "second");
+  CHECK(read_file_once(path) == "second");  // no scope: each call reads the file
+  {
+    const ReadOnceScope command;
+    CHECK(read_file_once(path) == "second");
+    test::write_text(path, "third");
+    {
+      const ReadOnceScope nested;  // a config's load inside the command's planning
+      CHECK(read_file_once(path) == "second");
+    }
+    CHECK(read_file_once(path) == "second");  // every later read of the command: the same bytes
+  }
+  CHECK(read_file_once(path) == "third");  // the next command reads the file again
+}

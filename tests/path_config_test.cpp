@@ -15,6 +15,7 @@
 #include "fdcmac/control/forward_cmac_config.hpp"
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/experiment/experiment_config.hpp"
+#include "fdcmac/sim/lap_reference.hpp"
 #include "test_util.hpp"
 #include "test_paths.hpp"
 
@@ -237,6 +238,12 @@ TEST_CASE("reliability: path inputs are bounded: points, schedule entries, angle
   points.back() = ']';
   CHECK_THAT(error_of("task:\n  path: waypoints\n  points: " + points + "\n"),
              Contains("paths.yaml:3:11: task.points: expected at most 10000 points, got 10001"));
+  // The spline profile's 1000 points (a dense solve) are blamed on task.points, not task.times.
+  std::string spline = "[";
+  for (int i = 0; i <= 1000; ++i) spline += fmt::format("{}[{}, 1.2],", i ? " " : "", 0.1 * std::sin(i));
+  spline.back() = ']';
+  const std::string many = error_of("task:\n  path: waypoints\n  profile: spline\n  points: " + spline + "\n");
+  CHECK_THAT(many, Contains("paths.yaml:4:11: task.points: ") && Contains("at most 1000 points for the spline profile (its solve is dense), got 1001"));
   std::string schedule = "iterations: 2\ntask:\n  path_schedule:\n";
   for (int i = 0; i < 1001; ++i) schedule += fmt::format("    - {{from_iteration: {}, path: square}}\n", i + 2);
   CHECK_THAT(error_of(schedule), Contains("paths.yaml:4:5: task.path_schedule: expected at most 1000 entries, got 1001"));
@@ -267,6 +274,14 @@ TEST_CASE("reliability: the path check samples every waypoint segment, however s
   // acceleration limit is crossed, and raising it accepts the path.
   CHECK_NOTHROW(parse_text("task:\n  path: waypoints\n  profile: stop\n  period: 12\n  max_accel: 100\n"
                            "  points: [[0.1, 1.2], [0.0, 1.25], [0.001, 1.25], [-0.05, 1.15]]\n  times: [0, 6, 6.01, 9]\n"));
+  // Its acceleration peaks at 10/√3 · 1 mm / (10 ms)² = 57.735 m/s² at s = 1/2 − √3/6
+  // (t = 6.0021132 s), between the segment's 16 samples (at most 57.129 m/s², s = 3/16): a limit
+  // of 57.5 m/s² is crossed only at the peak itself, which the check samples; 57.8 accepts.
+  const std::string peak = error_of("task:\n  path: waypoints\n  profile: stop\n  period: 12\n  max_accel: 57.5\n"
+                                    "  points: [[0.1, 1.2], [0.0, 1.25], [0.001, 1.25], [-0.05, 1.15]]\n  times: [0, 6, 6.01, 9]\n");
+  CHECK_THAT(peak, Contains("at t = 6.00211324") && Contains("acceleration 57.735026") && Contains("> max_accel = 57.5 m/s^2"));
+  CHECK_NOTHROW(parse_text("task:\n  path: waypoints\n  profile: stop\n  period: 12\n  max_accel: 57.8\n"
+                           "  points: [[0.1, 1.2], [0.0, 1.25], [0.001, 1.25], [-0.05, 1.15]]\n  times: [0, 6, 6.01, 9]\n"));
 }
 
 TEST_CASE("reliability: a path's lap too long for sim.dt is blamed on task.period at its line:column", "[reliability][config][paths]") {
@@ -275,4 +290,39 @@ TEST_CASE("reliability: a path's lap too long for sim.dt is blamed on task.perio
   CHECK_THAT(e, Contains("plant steps per lap, more than the limit"));
   // With sim.dt given too, the step is blamed, as for the square.
   CHECK_THAT(error_of("sim: {dt: 0.001}\ntask:\n  path: circle\n  period: 1e300\n"), Contains("sim.dt"));
+}
+
+TEST_CASE("reliability: a path schedule's memory has a fixed bound: tables within 2^20 steps, path files within one file's limits",
+          "[reliability][config][paths]") {
+  // A lap reference beyond its table budget is evaluated per step instead: the same values bit
+  // for bit (simulate() gives a schedule's entries LapReference::kMaxTabulatedRunSteps in all).
+  const ExperimentConfig c = parse_text("task: {path: circle}\n");
+  const std::unique_ptr<Path> circle = make_path(c.path, c.task, c.plant());
+  LapReference table = lap_reference(*circle, 0.01, 1200), evaluated = lap_reference(*circle, 0.01, 1200, 1199);
+  CHECK(table.tabulated());
+  CHECK_FALSE(evaluated.tabulated());
+  for (std::int64_t k : {0, 1, 599, 1199}) {
+    CHECK(evaluated.joint(k).q == table.joint(k).q);
+    CHECK(evaluated.joint(k).dq == table.joint(k).dq);
+    CHECK(evaluated.joint(k).ddq == table.joint(k).ddq);
+    CHECK(evaluated.tool(k) == table.tool(k));
+  }
+  CHECK(LapReference::kMaxTabulatedRunSteps == 8 * LapReference::kMaxTabulatedSteps);  // 101 MB of tables per run
+  // The path files of a schedule hold at most one file's rows (100 000) in all: two files of
+  // 50 001 rows are refused at the second entry's file.
+  test::TempDir dir("schedule-files");
+  std::string rows = "t,x,y\n";
+  const int n = 50001;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * kPi * i / n;
+    rows += fmt::format("{:.17g},{:.17g},{:.17g}\n", 12.0 * i / n, 0.1 * std::cos(a), 1.2 + 0.1 * std::sin(a));
+  }
+  test::write_text(dir.file("half.csv"), rows);
+  const std::string config = dir.file("s.yaml");
+  test::write_text(config, "iterations: 3\ntask:\n  path_schedule:\n    - {from_iteration: 2, path: file, file: half.csv}\n"
+                           "    - {from_iteration: 3, path: file, file: half.csv}\n");
+  CHECK_THAT(test::config_error_of([&] { parse_experiment(YamlDocument::from_file(config), "s"); }),
+             Contains(config + ":5:45: task.path_schedule[1].file: expected the path files of task.path_schedule to hold at most "
+                      "16777216 bytes and 100000 rows in all (one file's limits), got ") &&
+                 Contains(" bytes and 100002 rows up to this entry"));
 }

@@ -25,7 +25,7 @@ std::string resolve(const std::string& given, const std::string& base) {
   return fs::absolute(p).lexically_normal().string();
 }
 
-// Reads `description` (the file once, bounded), loads it with the chain's keys to check it;
+// Reads `description` (bounded; once per command: read_file_once), loads it with the chain's keys to check it;
 // returns its joint count (0 when absent). Every exception the loader can throw becomes an
 // error at the key: at `base` or `tip` for a chain that cannot be taken, else at `description`.
 int read_description(MapReader& r, const std::string& base, std::string& path, std::string& text,
@@ -35,7 +35,7 @@ int read_description(MapReader& r, const std::string& base, std::string& path, s
   if (given.empty()) r.fail("description", "expected the path of a URDF robot description file, got an empty string");
   try {
     path = resolve(given, base);
-    text = read_file(path, "robot description", kMaxDescriptionBytes);
+    text = read_file_once(path, "robot description", kMaxDescriptionBytes);
     return UrdfArm::from_string(text, path, Eigen::Vector3d::Zero(), chain)->joints();
   } catch (const UrdfChainError& e) {
     r.fail(r.has(e.key()) ? e.key() : "description", e.what());
@@ -100,14 +100,14 @@ void read_sinusoids(MapReader& r, DescriptionConfig& d) {
   d.sinusoids.clear();
   for (MapReader& j : joints) {
     JointSinusoidConfig c;
-    c.offset = j.number("offset", 0.0);
+    c.offset = j.number("offset", 0.0, NumberRange::angle());
     for (const char* key : {"amplitudes", "cycles"}) {
       if (!j.has(key)) j.fail(key, "expected a list: every term has an amplitude (rad) and whole cycles per lap");
     }
     c.cycles = j.integers("cycles", {}, 1, 1000000);
     const std::size_t k = c.cycles.size();
-    c.amplitudes = j.numbers("amplitudes", {}, k);
-    c.phases = j.numbers("phases", std::vector<double>(k, 0.0), k);
+    c.amplitudes = j.numbers("amplitudes", {}, k, NumberRange::angle());
+    c.phases = j.numbers("phases", std::vector<double>(k, 0.0), k, NumberRange::angle());
     j.finish();
     d.sinusoids.push_back(std::move(c));
   }
@@ -279,17 +279,19 @@ const ConfigSection<DescriptionConfig>& joint_task_section() {
     auto angles = [](const char* key, std::vector<double> D::*m) {
       return [key, m](MapReader& r, D& d) {
         const std::size_t n = static_cast<std::size_t>(d.joints);
-        d.*m = r.numbers(key, d.*m, n);
+        d.*m = r.numbers(key, d.*m, n, NumberRange::angle());
       };
     };
     auto list = [](std::vector<double> D::*m) {
       return [m](const D& d) { return fmt::format("[{}]", fmt::join(d.*m, ", ")); };
     };
-    s.custom("from", {"joint angles at the start of the lap, one per joint", "rad"}, "one number per joint of `arm.description`",
+    s.custom("from", {"joint angles at the start of the lap, one per joint", "rad"},
+             fmt::format("one number per joint of `arm.description`, each in {}", range_text(NumberRange::angle())),
              angles("from", &D::from), list(&D::from))
         .when([](const D& d) { return d.sinusoids.empty(); })
         .default_is("required with `arm.description` (unless `sinusoids`)");
-    s.custom("to", {"joint angles the lap swings to (min-jerk) before swinging back", "rad"}, "one number per joint",
+    s.custom("to", {"joint angles the lap swings to (min-jerk) before swinging back", "rad"},
+             fmt::format("one number per joint, each in {}", range_text(NumberRange::angle())),
              angles("to", &D::to), list(&D::to))
         .when([](const D& d) { return d.sinusoids.empty(); })
         .default_is("required with `arm.description` (unless `sinusoids`)");
@@ -300,7 +302,8 @@ const ConfigSection<DescriptionConfig>& joint_task_section() {
              {"instead of from/to/dwell, per joint `{offset, amplitudes: [A…], cycles: [c…], phases: [φ…]}`: "
               "q_j = offset + Σ A sin(2π c t / T_lap + φ), exact q̇d, q̈d (a persistently exciting reference)",
               "rad, cycles per lap, rad"},
-             "one entry per joint; cycles whole, ≥ 1; amplitudes, phases as many as cycles (phases default 0)",
+             fmt::format("one entry per joint; cycles whole, ≥ 1; amplitudes, phases as many as cycles (phases default 0); "
+                         "offset, amplitudes, phases each in {}", range_text(NumberRange::angle())),
              [](MapReader& r, D& d) { read_sinusoids(r, d); }, [](const D& d) { return sinusoids_text(d); })
         .when([](const D& d) { return !d.sinusoids.empty(); })
         .default_is("none: the min-jerk swing");

@@ -35,6 +35,7 @@ bool write_if_changed(const fs::path& path, const std::string& content) {
 
 LoadedConfig load_config(const std::string& path, const std::vector<std::string>& overrides,
                          const PlanProgress& progress) {
+  const ReadOnceScope read_once;  // every run reads the config's descriptions and path files once
   const std::string text = read_config_text(path);
   const std::string default_name = default_config_name(path);
   LoadedConfig loaded;
@@ -51,6 +52,7 @@ LoadedConfig load_config(const std::string& path, const std::vector<std::string>
 
 JobPlan plan_jobs(const std::vector<std::string>& paths, const std::vector<std::string>& overrides,
                   const std::string& out, const std::optional<Shard>& shard, const PlanProgress& progress) {
+  const ReadOnceScope read_once;  // a file several configs of the command name is read once
   JobPlan plan;
   std::set<std::string> names;
   std::size_t global = 0;  // run index over the whole command, for the shard

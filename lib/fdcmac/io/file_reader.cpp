@@ -62,12 +62,42 @@ std::string read_file(const std::string& path, const std::string& what, std::siz
   return text;
 }
 
+namespace {
+
+// The bytes read_file_once keeps: one-shot sources for the process, regular files while a
+// ReadOnceScope lives.
+struct ReadOnceCache {
+  std::mutex mutex;
+  std::map<std::string, std::string> one_shot, regular;  // by path
+  int scopes = 0;
+};
+
+ReadOnceCache& read_once_cache() {
+  static ReadOnceCache cache;
+  return cache;
+}
+
+}  // namespace
+
+ReadOnceScope::ReadOnceScope() {
+  ReadOnceCache& c = read_once_cache();
+  std::lock_guard<std::mutex> lock(c.mutex);
+  ++c.scopes;
+}
+
+ReadOnceScope::~ReadOnceScope() {
+  ReadOnceCache& c = read_once_cache();
+  std::lock_guard<std::mutex> lock(c.mutex);
+  if (--c.scopes == 0) c.regular.clear();
+}
+
 std::string read_file_once(const std::string& path, const std::string& what, std::size_t max_bytes) {
+  ReadOnceCache& c = read_once_cache();
   struct stat st {};
-  if (path != "-" && ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode)) return read_file(path, what, max_bytes);
-  static std::mutex mutex;
-  static std::map<std::string, std::string> kept;  // one-shot sources read so far, by path
-  std::lock_guard<std::mutex> lock(mutex);
+  const bool regular = path != "-" && ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+  std::lock_guard<std::mutex> lock(c.mutex);
+  if (regular && c.scopes == 0) return read_file(path, what, max_bytes);
+  std::map<std::string, std::string>& kept = regular ? c.regular : c.one_shot;
   const auto it = kept.find(path);
   if (it != kept.end()) return it->second;
   std::string text = read_file(path, what, max_bytes);

@@ -31,13 +31,25 @@ inline constexpr std::size_t kMaxInputFileBytes = std::size_t{1} << 30;
 std::string read_file(const std::string& path, const std::string& what = "file",
                       std::size_t max_bytes = kMaxInputFileBytes);
 
-// read_file for an input a command may need more than once (a path file named by every run of a
-// sweep): a source that cannot be read twice — a FIFO, a pipe (/dev/fd/N), a character device,
-// standard input — is read once per process and its bytes returned again to every later call
-// with the same path (so a FIFO does not hang the second read). A regular file is read each
-// time (its bytes are not kept: a sweep's run directories hold thousands of copies).
+// read_file for an input a command may need more than once (a description or path file named by
+// every run of a sweep): a source that cannot be read twice — a FIFO, a pipe (/dev/fd/N), a
+// character device, standard input — is read once per process and its bytes returned again to
+// every later call with the same path (so a FIFO does not hang the second read). A regular file
+// is read once per ReadOnceScope (a command's planning), else at each call.
 std::string read_file_once(const std::string& path, const std::string& what = "file",
                            std::size_t max_bytes = kMaxInputFileBytes);
+
+// While one lives (plan_jobs, load_config: the validation of every config and run of a command),
+// read_file_once reads each regular file once too, and every run of a sweep gets the same bytes
+// for its validation, its run, its copy in the run directory and its config hash, even if the
+// file changes meanwhile. The bytes are dropped when the outermost scope ends. Scopes nest.
+class ReadOnceScope {
+ public:
+  ReadOnceScope();
+  ~ReadOnceScope();
+  ReadOnceScope(const ReadOnceScope&) = delete;
+  ReadOnceScope& operator=(const ReadOnceScope&) = delete;
+};
 
 // The file in pieces, for inputs that need not be held (a trace's line count): `chunk` gets
 // each piece as read and returns false to stop reading. The same checks and messages as

@@ -68,6 +68,12 @@ class YamlDocument {
   std::vector<std::pair<std::string, std::string>> overrides_;  // (key path, origin text)
 };
 
+// Every angle a config gives (rad: phases, start angles, orientations, joint positions and
+// amplitudes) has |value| <= this (docs/reliability.md "Limits"): with ω t added, a phase of that
+// size keeps the sum to ulp(1e6) = 1.2e-10 rad; at 1e300 the sum is the phase alone, and q_d is
+// constant while q̇_d is not. Refused at the key (NumberRange::angle()).
+inline constexpr double kMaxAngleMagnitude = 1e6;
+
 // Closed/open interval check for numbers; the text goes into error messages.
 struct NumberRange {
   double lo = -1e308;
@@ -78,6 +84,8 @@ struct NumberRange {
   static NumberRange positive() { return {0.0, 1e308, true, false}; }
   static NumberRange non_negative() { return {0.0, 1e308, false, false}; }
   static NumberRange closed(double lo, double hi) { return {lo, hi, false, false}; }
+  // [−kMaxAngleMagnitude, kMaxAngleMagnitude]: the one range of every angle of a config.
+  static NumberRange angle() { return closed(-kMaxAngleMagnitude, kMaxAngleMagnitude); }
   bool contains(double v) const;
   std::string describe() const;
 };

@@ -63,7 +63,7 @@ ConfigSection<DisturbanceParamsN> disturbance_section() {
   per_joint(s, "amplitude", &DisturbanceParamsN::amplitude, non_negative, {"sinusoid: A_j of d_j = A_j sin(2π f t + φ_j)", "N·m"})
       .when(of(Type::sinusoid));
   s.number("frequency", &DisturbanceParamsN::frequency, positive, {"sinusoid: f", "Hz"}).when(of(Type::sinusoid));
-  per_joint(s, "phase", &DisturbanceParamsN::phase, NumberRange::any(), {"sinusoid: φ_j", "rad"}).when(of(Type::sinusoid));
+  per_joint(s, "phase", &DisturbanceParamsN::phase, NumberRange::angle(), {"sinusoid: φ_j", "rad"}).when(of(Type::sinusoid));
   per_joint(s, "std", &DisturbanceParamsN::std_dev, non_negative,
          {"random: σ_j of d_j = σ_j √(2/N) Σ_k sin(2π f_jk t + φ_jk), N = `components` sinusoids of frequencies uniform "
           "in (0, bandwidth] and phases uniform in [0, 2π) drawn from the seed: band-limited, smooth, time-averaged "

@@ -2,11 +2,11 @@
 
 namespace fdcmac {
 
-LapReference lap_reference(const Path& path, double dt, std::int64_t lap_steps) {
+LapReference lap_reference(const Path& path, double dt, std::int64_t lap_steps, std::int64_t max_tabulated) {
   return LapReference([&path](double t, JointReference& joint, Vec2& tool) {
     joint = path.joint(t);
     tool = path.cartesian(t).p;
-  }, dt, lap_steps);
+  }, dt, lap_steps, max_tabulated);
 }
 
 LapReferenceN lap_reference(const JointReferenceSource& task, const ArmDynamics& arm, double dt, std::int64_t lap_steps) {

@@ -10,6 +10,7 @@
 // (the tool reference is the forward kinematics of qd).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -31,9 +32,14 @@ class LapReferenceT {
   using Source = std::function<void(double t, Joint& joint, Point& tool)>;
 
   static constexpr std::int64_t kMaxTabulatedSteps = std::int64_t{1} << 17;  // 12.6 MB of table (two-link)
+  // The steps a run's laps tabulate in all (a path schedule's entries together): 2^20, 101 MB on
+  // the two-link arm; the entries beyond are evaluated per step (docs/reliability.md "Limits").
+  static constexpr std::int64_t kMaxTabulatedRunSteps = std::int64_t{1} << 20;
 
-  LapReferenceT(Source source, double dt, std::int64_t lap_steps) : source_(std::move(source)), dt_(dt) {
-    if (lap_steps > kMaxTabulatedSteps) return;
+  // Tabulated when lap_steps ≤ max_tabulated (≤ kMaxTabulatedSteps), else evaluated per step.
+  LapReferenceT(Source source, double dt, std::int64_t lap_steps, std::int64_t max_tabulated = kMaxTabulatedSteps)
+      : source_(std::move(source)), dt_(dt) {
+    if (lap_steps > std::min(max_tabulated, kMaxTabulatedSteps)) return;
     joint_.resize(static_cast<std::size_t>(lap_steps));
     tool_.resize(static_cast<std::size_t>(lap_steps));
     for (std::int64_t k = 0; k < lap_steps; ++k) {
@@ -74,8 +80,10 @@ class LapReferenceT {
 using LapReference = LapReferenceT<Arm>;
 using LapReferenceN = LapReferenceT<ArmDynamics>;
 
-// The two-link lap of `path`: its joint reference and its Cartesian point.
-LapReference lap_reference(const Path& path, double dt, std::int64_t lap_steps);
+// The two-link lap of `path`: its joint reference and its Cartesian point (tabulated up to
+// max_tabulated steps).
+LapReference lap_reference(const Path& path, double dt, std::int64_t lap_steps,
+                           std::int64_t max_tabulated = LapReference::kMaxTabulatedSteps);
 // A chain's lap of `task` (which must outlive it), the tool point FK(qd) on `arm`'s kinematics.
 LapReferenceN lap_reference(const JointReferenceSource& task, const ArmDynamics& arm, double dt, std::int64_t lap_steps);
 // A two-link path's lap on a two-joint chain: its joint reference, the tool point FK(qd) on `arm`.

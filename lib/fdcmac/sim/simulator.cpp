@@ -55,9 +55,12 @@ SimulationResult simulate(Plant& plant, const std::vector<ScheduledPath>& paths,
   const std::int64_t lap_steps = checked_lap_steps(options, paths.front().path->lap_time());
   const double dt = options.dt;
 
-  // One lap of each path, the same every lap it runs.
+  // One lap of each path, the same every lap it runs: tabulated while the run's tables stay within
+  // kMaxTabulatedRunSteps, evaluated per step beyond (the same values), so a schedule of many
+  // entries does not need memory per entry.
   std::vector<LapReference> references;
   references.reserve(paths.size());
+  std::int64_t table_budget = LapReference::kMaxTabulatedRunSteps;
   for (std::size_t i = 0; i < paths.size(); ++i) {
     if (i > 0 && paths[i].from_iteration <= paths[i - 1].from_iteration) {
       throw std::invalid_argument("simulate: scheduled paths must start at increasing laps");
@@ -66,7 +69,8 @@ SimulationResult simulate(Plant& plant, const std::vector<ScheduledPath>& paths,
       throw std::invalid_argument(fmt::format("simulate: the path from lap {} has a lap of {} s, not {} steps like the first",
                                               paths[i].from_iteration, paths[i].path->lap_time(), lap_steps));
     }
-    references.push_back(lap_reference(*paths[i].path, dt, lap_steps));
+    references.push_back(lap_reference(*paths[i].path, dt, lap_steps, table_budget));
+    if (references.back().tabulated()) table_budget -= lap_steps;
   }
   std::vector<ScheduledLap<Arm>> laps;
   for (std::size_t i = 0; i < paths.size(); ++i) laps.push_back({paths[i].from_iteration, &references[i]});

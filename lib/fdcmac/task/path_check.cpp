@@ -44,6 +44,12 @@ void check_path(const Path& path, const PathLimits& limits, int samples) {
       const double t = from + (to - from) * static_cast<double>(i) / static_cast<double>(kSegmentSamples);
       if (t < lap) check_sample(path, limits, t);
     }
+    // The rest-to-rest quintic's acceleration peaks (its speed peaks at the midpoint, sampled
+    // above), so the check is exact on every `stop` segment whatever its length.
+    for (double s : {kRestToRestAccelPeak, 1.0 - kRestToRestAccelPeak}) {
+      const double t = from + (to - from) * s;
+      if (t < lap) check_sample(path, limits, t);
+    }
   }
 }
 

@@ -54,7 +54,7 @@ void period_key(ConfigSection<P>& s, const char* meaning = "duration of one lap 
 
 template <class P>
 void angle_curve_keys(ConfigSection<P>& s) {
-  s.number("start_angle", &P::start_angle, NumberRange::closed(-kMaxAngleMagnitude, kMaxAngleMagnitude),
+  s.number("start_angle", &P::start_angle, NumberRange::angle(),
            {"angle θ at the start of each lap", "rad"});
   s.choice("direction", &P::counter_clockwise, kDirections, {"`ccw` (θ increasing) or `cw`"});
   s.choice("timing", &P::timing, kTimings, {kTimingDoc});
@@ -173,7 +173,8 @@ const ConfigSection<JointSinusoidsParams>& joint_sinusoids_section() {
     ConfigSection<JointSinusoidsParams> s;
     s.custom("joints", {"per joint `{offset, terms: [{amplitude, frequency, phase}, …]}`: q_j = offset + Σ A sin(2π f t + φ) "
                         "(rad, Hz, rad)"},
-             "two entries; every f·period a whole number",
+             fmt::format("two entries; every f·period a whole number; offset, amplitude, phase each in {}",
+                         range_text(NumberRange::angle())),
              [](MapReader& r, JointSinusoidsParams& p) {
                if (!r.has("joints")) r.fail("joints", "expected the two joints' sinusoids (this path has no default)");
                std::vector<MapReader> joints = r.maps("joints");
@@ -181,13 +182,13 @@ const ConfigSection<JointSinusoidsParams>& joint_sinusoids_section() {
                for (std::size_t j = 0; j < 2; ++j) {
                  MapReader& joint = joints[j];
                  SinusoidSum& sum = p.joints[j];
-                 sum.offset = joint.number("offset", 0.0);
+                 sum.offset = joint.number("offset", 0.0, NumberRange::angle());
                  sum.terms.clear();
                  for (MapReader& term : joint.maps("terms")) {
                    SinusoidTerm t;
-                   t.amplitude = term.number("amplitude", 0.0);
+                   t.amplitude = term.number("amplitude", 0.0, NumberRange::angle());
                    t.frequency = term.number("frequency", 0.0, NumberRange::non_negative());
-                   t.phase = term.number("phase", 0.0, NumberRange::closed(-kMaxAngleMagnitude, kMaxAngleMagnitude));
+                   t.phase = term.number("phase", 0.0, NumberRange::angle());
                    term.finish();
                    sum.terms.push_back(t);
                  }
@@ -365,6 +366,9 @@ std::vector<PathScheduleEntry> read_path_schedule(MapReader& r, const SquareTask
   if (entries.size() > kMaxPathScheduleEntries) {
     r.fail("path_schedule", fmt::format("expected at most {} entries, got {}", kMaxPathScheduleEntries, entries.size()));
   }
+  // The entries' path files together within one file's limits, so a schedule's memory has a
+  // fixed bound whatever its entries (docs/reliability.md "Limits").
+  std::size_t file_bytes = 0, file_rows = 0;
   for (MapReader& e : entries) {
     PathScheduleEntry entry;
     entry.path.random.seed = random_seed(schedule.size());  // unless the entry gives `seed`
@@ -378,7 +382,16 @@ std::vector<PathScheduleEntry> read_path_schedule(MapReader& r, const SquareTask
     last = entry.from_iteration;
     if (!e.has("path")) e.fail("path", "expected the path this entry switches to");
     read_kind(e, entry.path, nullptr, arm);
-    if (entry.path.kind == PathKind::file) entry.path.file.copy = path_file_copy_name(schedule.size());
+    if (entry.path.kind == PathKind::file) {
+      entry.path.file.copy = path_file_copy_name(schedule.size());
+      file_bytes += entry.path.file.text.size();
+      file_rows += entry.path.file.samples.t.size();
+      if (file_bytes > kMaxPathFileBytes || file_rows > kMaxPathFileRows) {
+        e.fail("file", fmt::format("expected the path files of task.path_schedule to hold at most {} bytes and {} rows in all "
+                                   "(one file's limits), got {} bytes and {} rows up to this entry",
+                                   kMaxPathFileBytes, kMaxPathFileRows, file_bytes, file_rows));
+      }
+    }
     const double entry_lap = path_lap_time(entry.path, square);
     if (std::abs(entry_lap - lap_time) > 1e-12 * lap_time) {
       e.fail("path", fmt::format("expected a lap of {} s like the first path (a lap is the unit of every per-lap column), "

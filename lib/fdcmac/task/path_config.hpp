@@ -46,10 +46,8 @@ struct PathConfig {
 // Input bounds (docs/reliability.md "Limits"): validation and memory stay proportional to them.
 inline constexpr std::size_t kMaxPathPoints = 10000;          // waypoints or polygon corners
 inline constexpr std::size_t kMaxPathScheduleEntries = 1000;  // task.path_schedule entries
-// Angles and phases (start_angle, a sinusoid's phase), rad: beyond this |value| sin and cos lose
-// more than 1e-10 of their argument's precision, and at 1e300 they are constant while the rate
-// is not. Refused at the key.
-inline constexpr double kMaxAngleMagnitude = 1e6;
+// Angles and phases (start_angle, a sinusoid's offset, amplitude and phase) are in
+// NumberRange::angle() (kMaxAngleMagnitude, io/yaml_reader.hpp), refused at the key.
 
 // The names of the path files' copies in a run directory: `path_samples.csv` for task.file and
 // `path_schedule_K_samples.csv` for entry K of the schedule.

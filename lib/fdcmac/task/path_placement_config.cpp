@@ -18,12 +18,12 @@ std::string vector_text(const double* v, std::size_t n) {
   return fmt::format("[{}]", fmt::join(items, ", "));
 }
 
-// A 3-vector key of the placement.
+// A 3-vector key of the placement: a position (any) or roll, pitch, yaw (NumberRange::angle()).
 template <class F>
-auto triple_reader(const char* key, F member) {
-  return [key, member](MapReader& r, C& c) {
+auto triple_reader(const char* key, F member, const NumberRange& range = NumberRange::any()) {
+  return [key, member, range](MapReader& r, C& c) {
     Eigen::Vector3d& v = member(c.placement);
-    const std::vector<double> read = r.numbers(key, {v(0), v(1), v(2)}, 3);
+    const std::vector<double> read = r.numbers(key, {v(0), v(1), v(2)}, 3, range);
     v = Eigen::Vector3d(read[0], read[1], read[2]);
   };
 }
@@ -43,17 +43,18 @@ const ConfigSection<CartesianTaskConfig>& placement_section() {
              triple_reader("origin", [](PathPlacement& p) -> Eigen::Vector3d& { return p.origin; }),
              [](const C& c) { return vector_text(c.placement.origin.data(), 3); });
     s.custom("rotation", {"orientation of the path's plane in the base frame `[roll, pitch, yaw]`, R = Rz(yaw) Ry(pitch) "
-                          "Rx(roll): a path point [x, y] is at origin + R [x, y, 0]", "rad"}, "any",
-             triple_reader("rotation", [](PathPlacement& p) -> Eigen::Vector3d& { return p.rotation; }),
+                          "Rx(roll): a path point [x, y] is at origin + R [x, y, 0]", "rad"}, range_text(NumberRange::angle()),
+             triple_reader("rotation", [](PathPlacement& p) -> Eigen::Vector3d& { return p.rotation; }, NumberRange::angle()),
              [](const C& c) { return vector_text(c.placement.rotation.data(), 3); });
     s.custom("tool_orientation", {"the fixed orientation of the tool frame in the base frame along the whole path "
                                   "`[roll, pitch, yaw]` (as `rotation`); a planar three-joint arm holds `[0, 0, yaw]` only", "rad"},
-             "3 or 6 joints (a two-joint arm cannot hold one)",
+             fmt::format("{}; 3 or 6 joints (a two-joint arm cannot hold one)", range_text(NumberRange::angle())),
              [](MapReader& r, C& c) {
                if (c.joints == 2 && r.has("tool_orientation")) {
                  r.fail("tool_orientation", "expected no tool_orientation on a two-joint arm: the point alone fixes its pose");
                }
-               triple_reader("tool_orientation", [](PathPlacement& p) -> Eigen::Vector3d& { return p.tool_orientation; })(r, c);
+               triple_reader("tool_orientation", [](PathPlacement& p) -> Eigen::Vector3d& { return p.tool_orientation; },
+                             NumberRange::angle())(r, c);
              },
              [](const C& c) { return vector_text(c.placement.tool_orientation.data(), 3); })
         .when([](const C& c) { return c.joints != 2; });
@@ -72,7 +73,7 @@ const ConfigSection<CartesianTaskConfig>& placement_section() {
     s.custom("start", {"arms of 6 joints or more (numerical IK): the joint angles the damped-least-squares IK starts from at "
                        "the first point; the lap is solved from there along the path, so this picks the branch (the lap's "
                        "first sample must lie within π/4 of it per joint)", "rad"},
-             "one number per joint; 6 joints or more",
+             fmt::format("one number per joint, each in {}; 6 joints or more", range_text(NumberRange::angle())),
              [](MapReader& r, C& c) {
                if (c.joints < 6) {
                  if (r.has("start")) r.fail("start", fmt::format("expected no start on a {}-joint arm: {}", c.joints, kSupported));
@@ -81,14 +82,14 @@ const ConfigSection<CartesianTaskConfig>& placement_section() {
                if (!r.has("start")) {
                  r.fail("start", fmt::format("expected the IK's start guess: {} joint angles (it picks the branch)", c.joints));
                }
-               c.placement.start = r.numbers("start", {}, static_cast<std::size_t>(c.joints));
+               c.placement.start = r.numbers("start", {}, static_cast<std::size_t>(c.joints), NumberRange::angle());
              },
              [](const C& c) { return vector_text(c.placement.start.data(), c.placement.start.size()); })
         .when([](const C& c) { return c.joints >= 6; })
         .default_is("required with 6 joints or more");
     s.custom("posture", {"arms of 7 joints or more: the joint angles the self-motion is pulled toward (the null-space term of "
                          "the redundant IK, task/cartesian_joint_reference.hpp); a lap that repeats is found from `start`", "rad"},
-             "one number per joint; 7 joints or more",
+             fmt::format("one number per joint, each in {}; 7 joints or more", range_text(NumberRange::angle())),
              [](MapReader& r, C& c) {
                if (c.joints < 7) {
                  if (r.has("posture")) {
@@ -96,7 +97,7 @@ const ConfigSection<CartesianTaskConfig>& placement_section() {
                  }
                  return;
                }
-               c.placement.posture = r.numbers("posture", c.placement.start, static_cast<std::size_t>(c.joints));
+               c.placement.posture = r.numbers("posture", c.placement.start, static_cast<std::size_t>(c.joints), NumberRange::angle());
              },
              [](const C& c) { return vector_text(c.placement.posture.data(), c.placement.posture.size()); })
         .when([](const C& c) { return c.joints >= 7; })
