@@ -57,12 +57,22 @@ class YamlDocument {
   // Where the node at key path `path` came from: "--set a.b=v" or "file:line:col".
   std::string where(const std::string& path, const YAML::Node& node) const;
 
+  // The key path of the latest override (--set or sweep value) at, inside or above `path`
+  // ("" when the file gave everything there): the value that last changed that part.
+  std::string latest_override(const std::string& path) const;
+
  private:
   YamlDocument(YAML::Node root, std::string source) : root_(std::move(root)), source_(std::move(source)) {}
   YAML::Node root_;
   std::string source_;
   std::vector<std::pair<std::string, std::string>> overrides_;  // (key path, origin text)
 };
+
+// Every angle a config gives (rad: phases, start angles, orientations, joint positions and
+// amplitudes) has |value| <= this (docs/reliability.md "Limits"): with ω t added, a phase of that
+// size keeps the sum to ulp(1e6) = 1.2e-10 rad; at 1e300 the sum is the phase alone, and q_d is
+// constant while q̇_d is not. Refused at the key (NumberRange::angle()).
+inline constexpr double kMaxAngleMagnitude = 1e6;
 
 // Closed/open interval check for numbers; the text goes into error messages.
 struct NumberRange {
@@ -74,6 +84,8 @@ struct NumberRange {
   static NumberRange positive() { return {0.0, 1e308, true, false}; }
   static NumberRange non_negative() { return {0.0, 1e308, false, false}; }
   static NumberRange closed(double lo, double hi) { return {lo, hi, false, false}; }
+  // [−kMaxAngleMagnitude, kMaxAngleMagnitude]: the one range of every angle of a config.
+  static NumberRange angle() { return closed(-kMaxAngleMagnitude, kMaxAngleMagnitude); }
   bool contains(double v) const;
   std::string describe() const;
 };
@@ -118,6 +130,11 @@ class MapReader {
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
   std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   std::string where(const std::string& key) const;
+  // The key, relative to this map (e.g. "placement.start"), of the latest --set or sweep value
+  // given inside it; "" when none was, or when one gave the whole map (fail() on any key of it
+  // then names that value already). For an error about several keys together: fail() on it
+  // names the command-line value that last changed them, not a line of the file.
+  std::string latest_override() const;
 
  private:
   const YAML::Node* find(const std::string& key);  // marks as known; null if absent
