@@ -14,6 +14,7 @@
 #include "fdcmac/model/types.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
 #include "fdcmac/task/circle_path.hpp"
+#include "fdcmac/task/figure_eight_path.hpp"
 #include "fdcmac/task/path_placement_config.hpp"
 #include "fdcmac/task/square_task.hpp"
 #include "robot_files.hpp"
@@ -345,4 +346,37 @@ TEST_CASE("Branch checks: a start far from the lap's, and the message of an arm 
   p.start[0] = 1.2;
   CHECK_THROWS_WITH(CartesianJointReference(*ur5, cjr_square(square), p, fdcmac::PathLimits{}, 1e-3),
                     Contains("at t = 0 s: the lap starts far from task.placement.start: joint 1 at") && Contains("start 1.2 rad"));
+}
+
+TEST_CASE("Branch checks: a path through the shoulder of the thesis's arm really jumps, and is refused with the angles",
+          "[cartesian_joint_reference]") {
+  // The thesis's arm (L1 = L2 = 1 m) at the origin is folded (q2 = π) and its shoulder angle is
+  // undefined: q1 = atan2(y, x) − q2/2 (L1 = L2), and atan2(y, x) turns by π as a path passes
+  // through the origin, so the IK's q1 jumps by about π in one sample while q̇1 = J⁻¹ṗ stays
+  // finite on both sides (radial motion). A figure-eight centred on the origin crosses it twice,
+  // so the lap still closes (the two jumps cancel) and only the branch check can see it; with
+  // min_singular_value = 0 nothing else refuses it.
+  const auto two = cjr_arm("two_link.urdf");
+  fdcmac::FigureEightParams eight;
+  eight.center = {0, 0};
+  eight.half_width = 0.5;
+  eight.period = 8.0;
+  eight.start_angle = fdcmac::kPi / 2;  // the lap starts at (0.5, 0), away from the crossing
+  PathPlacement through;
+  through.min_singular_value = 0.0;
+  const std::string why = [&] {
+    try {
+      CartesianJointReference(*two, std::make_unique<fdcmac::FigureEightPath>(eight, fdcmac::ArmParams{}), through,
+                              fdcmac::PathLimits{}, 1e-3);
+    } catch (const std::domain_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  }();
+  CAPTURE(why);
+  CHECK_THAT(why, Contains("joint 1 jumps from") && Contains("the IK changed branch (q = [") && Contains("] then ["));
+  // The same path shifted 0.3 m off the origin never passes the singular point: no jump.
+  eight.center = {0, 0.8};
+  CHECK_NOTHROW(CartesianJointReference(*two, std::make_unique<fdcmac::FigureEightPath>(eight, fdcmac::ArmParams{}), through,
+                                        fdcmac::PathLimits{}, 1e-3));
 }
