@@ -19,6 +19,7 @@
 #include "standard_output.hpp"
 #include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/experiment/batch.hpp"
+#include "fdcmac/experiment/cmac_domain_defaults.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/experiment/job_plan.hpp"
@@ -146,6 +147,8 @@ void print_run_line(const ExperimentConfig& config, const std::string& dir, cons
   }
   print_out("{}: {}, {} laps, last lap rms q err {}, max pos err {:.4g} m, {:.3f} s -> {}\n", config.name, status,
              it.rows(), joints, it.at(last, it.column("max_pos_err_m")), o.wall_time_s, dir);
+  // A forward CMAC whose inputs left their domains (experiment/cmac_domain_defaults.hpp).
+  if (const std::optional<std::string> warning = cmac_clamp_warning(config.name, it)) print_err("{}\n", *warning);
 }
 
 // "planning <path>: k/N runs validated" on stderr while a large sweep is expanded, at most a

@@ -85,10 +85,11 @@ TEST_CASE("run: a reference outside a description's position limits exits 2 and 
 namespace {
 
 // One lap of configs/examples/NAME.yaml: its status ok, the one-line result's max pos err (m).
-double example_tool_error(const std::string& name, const test::TempDir& dir) {
-  CAPTURE(name);
+// `set`: more --set options (a shorter lap, another controller).
+double example_tool_error(const std::string& name, const test::TempDir& dir, const std::string& set = "") {
+  CAPTURE(name, set);
   const auto r = test::run_cli("run \"" + fdcmac::test::source_path() + "/configs/examples/" + name +
-                                   ".yaml\" --set iterations=1 --out \"" + dir.file("out") + "\"",
+                                   ".yaml\" --set iterations=1 " + set + " --out \"" + dir.file("out") + "\"",
                                dir);
   INFO(r.output);
   REQUIRE(r.status == 0);
@@ -114,4 +115,27 @@ TEST_CASE("run: computed torque and method 3 on every published arm", "[cli][rob
   for (const std::string robot : {"kinova_gen3_6dof", "ur5_ros_industrial"}) {
     CHECK(example_tool_error(robot + "_vertical_square", dir) < 2e-5);
   }
+}
+
+// Issue 28 item 8 on the arms the test above leaves out, each in one short lap: the UR5 from
+// UR's DH table (computed torque, method 3, its vertical square), a circle in a vertical plane
+// under gravity on the two 7-joint arms by the redundant IK (3 s lap), and the gripper arm's
+// vertical square (configs/examples/three_link_gripper_vertical_square.yaml: the chain from the
+// turned base frame, gravity given in it, the fingers ignored) under computed torque and method 3
+// with the model priors. Measured max |p − pd|: UR5 CT 1.3e-4 m (3 s swing), square 0.4 µm; Panda
+// circle 9.1 µm, Gen3 7-joint 14 µm; gripper 0.4 µm (CT) and 3.4 µm (method 3). ~4 CPU s.
+TEST_CASE("run: the UR5, a vertical circle on the 7-joint arms and the gripper's vertical square", "[cli][robots]") {
+  test::TempDir dir("robots_vertical");
+  const std::string swing = "--set task.section_time=0.25 --set joint_task.dwell=0.25";
+  CHECK(example_tool_error("ur5_computed_torque", dir, swing) < 2e-3);
+  CHECK(example_tool_error("ur5_forward_cmac", dir, swing) < 0.1);
+  const std::string square = "--set task.section_time=0.25";
+  CHECK(example_tool_error("ur5_vertical_square", dir, square) < 1e-4);
+  for (const std::string robot : {"franka_panda", "kinova_gen3_7dof"}) {
+    CHECK(example_tool_error(robot + "_vertical_circle", dir, "--set task.period=3") < 1e-4);
+  }
+  CHECK(example_tool_error("three_link_gripper_vertical_square", dir, square) < 1e-4);
+  const std::string method3 = " --set controller.type=forward_cmac --set controller.gain=1 --set controller.cmac_m_prior=model "
+                              "--set controller.cmac_f_prior=model";
+  CHECK(example_tool_error("three_link_gripper_vertical_square", dir, square + method3) < 1e-3);
 }

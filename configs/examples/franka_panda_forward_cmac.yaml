@@ -1,7 +1,7 @@
 # Franka Emika Panda (configs/robots/franka_panda.urdf, chain to the flange panda_link8) with
 # gravity: the forward CMAC (method 3) with the nominal model (the description without the
-# 0.5 kg payload) as the networks' priors, the UR5's settings (ur5_forward_cmac.yaml). The
-# Cartesian path on this 7-joint arm needs the redundant IK (issue 28 item 5), not here.
+# 0.5 kg payload) as the networks' priors, the UR5's settings (ur5_forward_cmac.yaml). A
+# Cartesian path on this 7-joint arm: franka_panda_vertical_circle.yaml.
 name: franka_panda_forward_cmac
 iterations: 3
 arm: {description: ../robots/franka_panda.urdf, tip: panda_link8, payload: 0.5}

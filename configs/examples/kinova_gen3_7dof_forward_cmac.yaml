@@ -3,8 +3,8 @@
 # networks' priors, the settings that make method 3 work on the UR5 (ur5_forward_cmac.yaml,
 # docs/BEYOND.md (g)): both networks start from the model, C_F without leakage, C_F's inputs the
 # joint angles (its residual is the payload's gravity). C_M learns the 28 entries of M⁻¹'s upper
-# triangle, C_F the 7 of −M⁻¹(V + G). The Cartesian path on this 7-joint arm needs the
-# redundant IK (issue 28 item 5), not here.
+# triangle, C_F the 7 of −M⁻¹(V + G). A Cartesian path on this 7-joint arm:
+# kinova_gen3_7dof_vertical_circle.yaml.
 name: kinova_gen3_7dof_forward_cmac
 iterations: 3
 arm: {description: ../robots/kinova_gen3_7dof.urdf, payload: 0.5}

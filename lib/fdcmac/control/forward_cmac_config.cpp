@@ -44,7 +44,9 @@ void read_inputs(MapReader& r, CmacNetworkConfig& n) {
 void read_domain(MapReader& r, CmacNetworkConfig& n) {
   MapReader domain = r.child("domain");
   n.domain.clear();
+  n.domain_given.clear();
   for (const auto& name : n.inputs) {
+    n.domain_given.push_back(domain.has(name));
     const auto d = default_joint_signal_domain(*joint_signal_of(name, n.joints), n.joints);
     const std::vector<double> v = domain.numbers(name, {d.first, d.second}, 2);
     if (!(v[0] < v[1])) domain.fail(name, fmt::format("expected [lo, hi] with lo < hi, got [{}, {}]", v[0], v[1]));
@@ -86,7 +88,9 @@ ConfigSection<CmacNetworkConfig> network_section(int outputs) {
            [](const N& n) {
              return per_input(n, [&n](std::size_t i) { return fmt::format("[{}, {}]", number_text(n.domain[i].first), number_text(n.domain[i].second)); });
            })
-      .default_is("q1, q1d: [0, π]; q2, q2d: [−π, 0]; rates: [−1, 1]; n ≠ 2 joints: angles [−π, π]");
+      .default_is("q1, q1d: [0, π]; q2, q2d: [−π, 0]; rates: [−1, 1]; n ≠ 2 joints: angles [−π, π]; an arm from a "
+                  "description: also the reference's range over a lap, widened by 25 % and 0.1 (rad, rad/s, rad/s²), angles "
+                  "cut to the joint's position limits ([below](#cmac-input-domains-on-an-arm-from-a-description))");
   s.custom("cells", {"cells per layer: one number for every input, or `{signal: cells}`"}, fmt::format("1 … {}", kCmacMaxCells),
            &read_cells, [](const N& n) { return per_input(n, [&n](std::size_t i) { return fmt::format("{}", n.cells[i]); }); })
       .default_is(fmt::format("`{}` ([cmac-sizing.md](cmac-sizing.md))", kDefaultCells));
@@ -324,6 +328,7 @@ CmacNetworkConfig default_cmac_network(int joints) {
   n.inputs = default_joint_signal_names(joints);  // ch. 7.1: all ten signals for two joints
   for (const auto& name : n.inputs) {
     n.domain.push_back(default_joint_signal_domain(*joint_signal_of(name, joints), joints));
+    n.domain_given.push_back(false);
     n.cells.push_back(kDefaultCells);
   }
   return n;

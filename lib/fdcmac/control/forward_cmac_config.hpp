@@ -28,6 +28,9 @@ struct CmacNetworkConfig {
   int joints = 2;  // the arm's joint count: context for reading (which signals exist), not a key
   std::vector<std::string> inputs;                // signal names (docs/config.md)
   std::vector<std::pair<double, double>> domain;  // per input, in the signal's unit
+  // Per input: its domain was given (`domain.<signal>`), not a default; an arm from a description
+  // replaces the defaults by its own (experiment/cmac_domain_defaults.hpp) and keeps these.
+  std::vector<bool> domain_given;
   std::vector<long long> cells;                   // per input
   long long layers = kDefaultLayers;
   long long table_size = kDefaultTableSize;

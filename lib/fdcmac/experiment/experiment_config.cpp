@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "fdcmac/experiment/cmac_domain_defaults.hpp"
 #include "fdcmac/experiment/experiment_n.hpp"
 #include "fdcmac/io/seed_stream.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
@@ -292,14 +293,16 @@ void read_cartesian_task(ExperimentConfig& cfg, MapReader& task) {
 // The Cartesian reference built once at load on the arm's kinematics, as the run will: its first
 // unreachable, unconverged or near-singular sample is blamed on task.path, a placement the arm's
 // IK cannot take on task.placement.
-void check_cartesian_task(const ExperimentConfig& cfg, MapReader& task) {
-  const std::unique_ptr<UrdfArm> arm = cfg.description.load_arm(Eigen::Vector3d::Zero());
+// The reference is kept in the config for the run (ExperimentConfig::cartesian_reference).
+void check_cartesian_task(ExperimentConfig& cfg, MapReader& task) {
   try {
-    check_position_limits(*arm, *make_cartesian_reference(cfg, *arm), cfg.sim.dt, task, "path");
+    cfg.cartesian_reference = tabulate_cartesian_reference(cfg);
+    check_position_limits(*cfg.cartesian_reference->arm, *cfg.cartesian_reference->reference, cfg.sim.dt, task, "path");
   } catch (const std::invalid_argument& e) {
     task.fail("placement", e.what());
   } catch (const std::domain_error& e) {
-    task.fail("path", fmt::format("the {} path is not trackable by {}: {}", path_kind_name(cfg.path.kind), arm->source(), e.what()));
+    task.fail("path", fmt::format("the {} path is not trackable by {}: {}", path_kind_name(cfg.path.kind),
+                                  cfg.description.load_arm(Eigen::Vector3d::Zero())->source(), e.what()));
   }
 }
 
@@ -432,6 +435,7 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
                                  ControllerSection::n_joint_types(), cfg.controller.type_name()));
   }
   ctl.finish();
+  default_cmac_domains(cfg);  // an arm from a description: the CMAC domains not given, from its reference
 
   MapReader out = top.child("output");
   output_section().read(out, cfg);

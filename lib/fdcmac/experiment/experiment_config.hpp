@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,6 +26,8 @@
 #include "fdcmac/io/config_schema.hpp"
 
 namespace fdcmac {
+
+struct TabulatedCartesianReference;  // experiment/experiment_n.hpp
 
 struct SimConfig {
   double dt = 1e-3;               // s
@@ -59,6 +62,11 @@ struct ExperimentConfig {
   OutputConfig output;
   DescriptionConfig description;  // arm.description, model.description, joint_task (n-joint arms)
   CartesianTaskConfig cartesian;  // with arm.description: task.path given and task.placement
+  // That Cartesian reference as tabulated when the config was read (its load-time check), with
+  // the arm whose kinematics it holds; the run follows this one, so a lap is tabulated once per
+  // run (the redundant IK integrates up to 30 laps to build it). Set by parse_experiment only:
+  // a config changed after parsing must be parsed again.
+  std::shared_ptr<const TabulatedCartesianReference> cartesian_reference;
 
   ArmParams plant() const;                  // arm (perturbed, if so configured) with payload added to m2
   ArmParams nominal_model() const;          // model (perturbed, if so configured): what the controller knows

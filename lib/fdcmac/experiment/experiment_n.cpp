@@ -1,7 +1,10 @@
 // run_experiment_n (lib/fdcmac/experiment/experiment_n.hpp).
 #include "fdcmac/experiment/experiment_n.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 
 #include "fdcmac/experiment/provenance.hpp"
 #include "fdcmac/model/arm_reach.hpp"
@@ -17,6 +20,13 @@ std::unique_ptr<CartesianJointReference> make_cartesian_reference(const Experime
                                                    config.path.limits, config.sim.dt);
 }
 
+std::shared_ptr<const TabulatedCartesianReference> tabulate_cartesian_reference(const ExperimentConfig& config) {
+  auto t = std::make_shared<TabulatedCartesianReference>();
+  t->arm = config.description.load_arm(Eigen::Vector3d::Zero());
+  t->reference = make_cartesian_reference(config, *t->arm);
+  return t;
+}
+
 ExperimentResult run_experiment_n(const ExperimentConfig& config) {
   const auto start = std::chrono::steady_clock::now();
   const std::string started_utc = utc_now_text();
@@ -27,17 +37,24 @@ ExperimentResult run_experiment_n(const ExperimentConfig& config) {
   PlantN plant(arm->with_payload(config.payload), config.plant_config.options);
   // The reference: joint_task, or task.path placed in the workspace (the arm's kinematics,
   // which the payload does not change).
-  std::unique_ptr<JointReferenceSource> task;
-  if (config.cartesian.given) {
-    task = make_cartesian_reference(config, *arm);
-  } else {
-    task = std::make_unique<JointTask>(d.task(12.0 * config.task.section_time));
-  }
+  // The Cartesian reference is the one tabulated when the config was read (its kinematics are
+  // the same without gravity); a config built otherwise tabulates it here.
+  std::shared_ptr<const TabulatedCartesianReference> cartesian = config.cartesian_reference;
+  if (config.cartesian.given && !cartesian) cartesian = tabulate_cartesian_reference(config);
+  std::unique_ptr<JointTask> joint_task;
+  if (!config.cartesian.given) joint_task = std::make_unique<JointTask>(d.task(12.0 * config.task.section_time));
+  const JointReferenceSource& task = config.cartesian.given ? static_cast<const JointReferenceSource&>(*cartesian->reference)
+                                                            : *joint_task;
   std::unique_ptr<ControllerN> controller =
       config.controller.make_n(ControllerSettingN{&plant.arm(), nominal.get(), config.sim.control_period});
   ExperimentResult result;
-  result.simulation = simulate(plant, *task, *controller, simulation_options(config));
-  result.failure = tracking_failure(result.simulation, fail_error_bound(config.sim.fail_error, arm_reach(*arm)));
+  result.simulation = simulate(plant, task, *controller, simulation_options(config));
+  // A prismatic joint's travel counts toward the reach: the larger of |lower| and |upper|.
+  std::vector<double> travel;
+  for (const UrdfArm::JointLimit& l : arm->joint_limits()) {
+    travel.push_back(l.position ? std::max(std::abs(l.lower), std::abs(l.upper)) : std::numeric_limits<double>::infinity());
+  }
+  result.failure = tracking_failure(result.simulation, fail_error_bound(config.sim.fail_error, arm_reach(*arm, travel)));
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.started_utc = started_utc;
   return result;

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "fdcmac/experiment/experiment.hpp"
+#include "fdcmac/model/urdf_arm.hpp"
 #include "fdcmac/task/cartesian_joint_reference.hpp"
 
 namespace fdcmac {
@@ -19,6 +20,15 @@ namespace fdcmac {
 // kinematics; it must outlive the reference), tabulated at sim.dt. Throws as
 // CartesianJointReference's constructor (std::invalid_argument, std::domain_error).
 std::unique_ptr<CartesianJointReference> make_cartesian_reference(const ExperimentConfig& config, const ArmDynamics& arm);
+
+// A tabulated Cartesian reference and the arm it keeps a reference to (ExperimentConfig::
+// cartesian_reference). Kinematics only: the arm is loaded without gravity.
+struct TabulatedCartesianReference {
+  std::unique_ptr<UrdfArm> arm;
+  std::unique_ptr<CartesianJointReference> reference;
+};
+// The config's Cartesian reference on its arm (make_cartesian_reference). Throws as it.
+std::shared_ptr<const TabulatedCartesianReference> tabulate_cartesian_reference(const ExperimentConfig& config);
 
 ExperimentResult run_experiment_n(const ExperimentConfig& config);
 

@@ -8,7 +8,9 @@
 // the thesis's worst tracking runs (method 2, computed torque at k = 0.5: up to 0.2 m, SPEC §9)
 // stay at a tenth of R. The last lap is judged because it is the run's result: a first lap far
 // off that learns its way back is a success. A diverged run stays `diverged` (the simulator
-// stopped it). An arm with a prismatic joint has no kinematic reach: give sim.fail_error there.
+// stopped it). A prismatic joint's travel (the larger of |lower| and |upper| of its limits)
+// counts toward the reach; the reach of a prismatic joint without position limits is unbounded,
+// and so is the default: give sim.fail_error there.
 #pragma once
 
 #include <optional>

@@ -77,6 +77,9 @@ class ArmDynamics {
 
   // The same arm with a point mass `kg` at the tool frame (SPEC §1's payload rule).
   virtual std::unique_ptr<ArmDynamics> with_payload(double kg) const = 0;
+  // Each joint's velocity limit as its description gives it (rad/s or m/s; 0: none given), or
+  // empty for an arm without a description (sim/velocity_limit_columns.hpp reports against it).
+  virtual VecX velocity_limits() const { return VecX(); }
 };
 
 // A control law's own model (the generic laws of control/, one template on the model type): a

@@ -407,6 +407,12 @@ int UrdfArm::joints() const { return impl_->n(); }
 std::string UrdfArm::source() const { return impl_->source; }
 const std::vector<std::string>& UrdfArm::joint_names() const { return impl_->joint_names; }
 const std::vector<UrdfArm::JointLimit>& UrdfArm::joint_limits() const { return impl_->info.limits; }
+
+VecX UrdfArm::velocity_limits() const {
+  VecX v(static_cast<Eigen::Index>(impl_->info.limits.size()));
+  for (std::size_t j = 0; j < impl_->info.limits.size(); ++j) v(static_cast<Eigen::Index>(j)) = impl_->info.limits[j].velocity;
+  return v;
+}
 const std::string& UrdfArm::base_link() const { return impl_->info.base; }
 const std::string& UrdfArm::tip_link() const { return impl_->info.tip; }
 const std::vector<std::pair<std::string, double>>& UrdfArm::ignored_links() const { return impl_->info.ignored; }

@@ -157,6 +157,8 @@ class UrdfArm final : public ArmDynamics {
   double potential_energy(const VecX& q) const;
 
   std::unique_ptr<ArmDynamics> with_payload(double kg) const override;
+  // joint_limits()' velocities.
+  VecX velocity_limits() const override;
 
   // The dynamics written linear in the inertial parameters (model/urdf_arm_regressor.cpp, for
   // Slotine–Li on n joints): 10 per segment s of the chain, in the segment's frame,

@@ -6,7 +6,8 @@
 // axes), then the parts that need the true plant (PlantRecording: a forward-model learner's
 // score against the plant, sim/forward_model_score.hpp, when the controller is a
 // ForwardModelSource, and the columns of the plant options that are on,
-// sim/plant_option_columns.hpp), then the controller's. A declaration pass at construction fixes
+// sim/plant_option_columns.hpp, and the joints' speed against the description's velocity
+// limits, sim/velocity_limit_columns.hpp), then the controller's. A declaration pass at construction fixes
 // both schemas, so even a run with no traced lap writes the trace's header.
 #pragma once
 
@@ -27,6 +28,7 @@
 #include "fdcmac/sim/forward_model_score.hpp"
 #include "fdcmac/sim/joint_metrics.hpp"
 #include "fdcmac/sim/plant_option_columns.hpp"
+#include "fdcmac/sim/velocity_limit_columns.hpp"
 #include "fdcmac/task/joint_reference.hpp"
 
 namespace fdcmac {
@@ -88,13 +90,15 @@ class PlantRecording {
  public:
   using Score = typename ForwardModelScoreOf<Model>::type;
   PlantRecording(const PlantT<Model>& plant, const ControllerT<Model>& controller)
-      : plant_(plant), score_(ForwardModelScoreOf<Model>::make(controller)), plant_columns_(plant) {}
+      : plant_(plant), score_(ForwardModelScoreOf<Model>::make(controller)), plant_columns_(plant), velocity_limits_(plant) {}
   void start_lap() {
     if (score_) score_->start_lap();
     plant_columns_.start_lap();
+    velocity_limits_.start_lap();
   }
   void sample(const StepSampleT<Model>& s, bool control_step) {
     plant_columns_.sample(s.tau, s.tau_applied);
+    velocity_limits_.sample(s.dq);
     if (score_ && control_step) score_->sample(plant_.arm(), s.q, s.dq);
   }
   void trace_columns(ColumnSink& out, const StepSampleT<Model>& s) const {
@@ -104,12 +108,14 @@ class PlantRecording {
   void lap_columns(ColumnSink& out, double samples, double dt) const {
     if (score_) score_->lap_columns(out);
     plant_columns_.lap_columns(out, samples, dt);
+    velocity_limits_.lap_columns(out, dt);
   }
 
  private:
   const PlantT<Model>& plant_;
   std::unique_ptr<Score> score_;  // null unless the controller is a learner of the forward model
   PlantOptionColumnsT<Model> plant_columns_;
+  VelocityLimitColumnsT<Model> velocity_limits_;
 };
 
 template <class Model>
