@@ -92,6 +92,13 @@ void check_against_kdl(const UrdfArm& arm, unsigned seed) {
     arm.forward_dynamics_into(q, dq, tau, ddq);
     CHECK(relative_to(ddq, ddq_kdl, 1.0) < 1e-12);
     CHECK((arm.tool_position(q) - arm.tool_pose(q).translation()).norm() < 1e-12);
+    // M⁻¹ from the chain's own Cholesky factor, against Eigen's LLT inverse of KDL's M.
+    MatX minv(n, n);
+    arm.inverse_mass_matrix_into(q, minv);
+    const MatX minv_kdl = m_kdl.llt().solve(MatX::Identity(n, n));
+    CHECK(relative(minv, minv_kdl) < 1e-12);
+    CHECK(minv == minv.transpose());
+    CHECK(relative(m_kdl * minv, MatX::Identity(n, n)) < 1e-12);
   }
 }
 
@@ -184,7 +191,13 @@ TEST_CASE("ArmDynamics allocation-free forms equal the by-value forms", "[rigid_
     CHECK(m == arm->mass_matrix(q));
     CHECK(b == arm->bias(q, dq));
     CHECK(relative_to(ddq, arm->mass_matrix(q).llt().solve(tau - arm->bias(q, dq)), 1.0) < 1e-15);
-    CHECK(arm->tool_position(q) == arm->tool_pose(q).translation());
+    if (arm == &two) {
+      CHECK(arm->tool_position(q) == arm->tool_pose(q).translation());  // the seam's default
+    } else {
+      // The chain carries the tool point inwards (p ← p_i + R_i p); KDL's pose multiplies the
+      // frames outwards: the same point to rounding.
+      CHECK((arm->tool_position(q) - arm->tool_pose(q).translation()).norm() <= 4e-16 * arm->tool_pose(q).translation().norm());
+    }
   }
 }
 
@@ -208,30 +221,39 @@ TEST_CASE("PlantN step_in_place equals rk4_step's arithmetic through step", "[ri
 
 TEST_CASE("RigidBodyChain reuses a placement only for the same q", "[rigid_body_chain]") {
   // Calls alternating between q1, q2 and q3 (and a NaN q between) give what a fresh arm gives at
-  // each q: a kept placement (of the last two q) never leaks into a call at another q.
+  // each q: a kept placement (of the last two q), its factor of M and its V + G (kept for the
+  // last q̇) never leak into a call at another q or q̇.
   const auto arm = UrdfArm::from_file(robot("ur5.urdf"), Vector3d(0.0, 0.0, -9.81));
   const auto fresh = [] { return UrdfArm::from_file(robot("ur5.urdf"), Vector3d(0.0, 0.0, -9.81)); };
   const VecX q1 = VecX::LinSpaced(6, 0.3, -0.9), q2 = VecX::LinSpaced(6, -1.2, 0.4), dq = VecX::LinSpaced(6, -1.0, 0.5);
   const VecX nan = VecX::Constant(6, std::numeric_limits<double>::quiet_NaN());
   const VecX tau = VecX::LinSpaced(6, 3.0, -1.0);
   const VecX q3 = VecX::LinSpaced(6, 0.7, 0.1);
+  const VecX dq2 = VecX::LinSpaced(6, 0.4, -0.2);
   for (const VecX* q : {&q1, &q2, &q1, &q2, &q3, &q1, &nan, &q1, &q1, &q3, &q2, &q3}) {
-    MatX m(6, 6), m_fresh(6, 6);
-    VecX b(6), b_fresh(6), a(6), a_fresh(6);
+    MatX m(6, 6), m_fresh(6, 6), minv(6, 6), minv_fresh(6, 6);
+    VecX b(6), b_fresh(6), a(6), a_fresh(6), a2(6), a2_fresh(6);
     arm->mass_matrix_into(*q, m);
+    arm->inverse_mass_matrix_into(*q, minv);
     arm->bias_into(*q, dq, b);
     arm->forward_dynamics_into(*q, dq, tau, a);
+    arm->forward_dynamics_into(*q, dq2, tau, a2);
     fresh()->mass_matrix_into(*q, m_fresh);
+    fresh()->inverse_mass_matrix_into(*q, minv_fresh);
     fresh()->bias_into(*q, dq, b_fresh);
     fresh()->forward_dynamics_into(*q, dq, tau, a_fresh);
+    fresh()->forward_dynamics_into(*q, dq2, tau, a2_fresh);
     if (q == &nan) {
       CHECK(m.hasNaN());
       CHECK(b.hasNaN());
       continue;
     }
     CHECK(m == m_fresh);
+    CHECK(minv == minv_fresh);
     CHECK(b == b_fresh);
     CHECK(a == a_fresh);
+    CHECK(a2 == a2_fresh);
+    CHECK(a2 != a);
     CHECK(arm->tool_position(*q) == fresh()->tool_position(*q));
   }
 }

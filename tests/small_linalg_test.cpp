@@ -4,7 +4,9 @@
 #include "fdcmac/control/small_linalg.hpp"
 
 #include <cmath>
+#include <random>
 
+#include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 
 #include "fdcmac/model/two_link_dynamics.hpp"
@@ -95,4 +97,36 @@ TEST_CASE("small linalg: the model's M⁻¹ and bias on both model types", "[sma
   const VecJ bj = model_bias(chain, VecX(q), VecX(dq));
   CHECK_THAT(bj(0), WithinAbs(b2(0), 1e-13));
   CHECK_THAT(bj(1), WithinAbs(b2(1), 1e-13));
+}
+
+TEST_CASE("small linalg: six joints against Eigen's eigenvalues and solves", "[small_linalg]") {
+  // Random symmetric S = A Aᵀ + μ I (SPD) and S − 2 I (indefinite for small μ): spd_solve's x
+  // satisfies S x = b to rounding; the least eigenvalue from SelfAdjointEigenSolver decides
+  // min_eigenvalue_at_least just below and just above it.
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int n = 6;
+  for (int k = 0; k < 40; ++k) {
+    MatX a(n, n);
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) a(i, j) = u(gen);
+    }
+    const double mu = 0.05 + 0.02 * k;
+    for (const double shift : {0.0, -2.0}) {
+      const MatX s = a * a.transpose() + (mu + shift) * MatX::Identity(n, n);
+      double upper[upper_triangle_size(6)];
+      for (int i = 0; i < n; ++i) {
+        for (int j = i; j < n; ++j) upper[upper_triangle_index(i, j, n)] = s(i, j);
+      }
+      VecJ b(n);
+      for (int i = 0; i < n; ++i) b(i) = u(gen);
+      const VecJ x = spd_solve(upper, b);
+      const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<MatX>(s).eigenvalues();
+      const double cond = ev.cwiseAbs().maxCoeff() / ev.cwiseAbs().minCoeff();
+      CHECK((s * VecX(x) - VecX(b)).norm() <= 1e-13 * cond * (1.0 + b.norm()));
+      const double lambda = ev.minCoeff();
+      CHECK(min_eigenvalue_at_least<VecJ>(upper, n, lambda - 1e-9 * (1.0 + std::abs(lambda))));
+      CHECK_FALSE(min_eigenvalue_at_least<VecJ>(upper, n, lambda + 1e-9 * (1.0 + std::abs(lambda))));
+    }
+  }
 }

@@ -22,7 +22,8 @@ SlotineLiT<Model>::SlotineLiT(Regressor regressor, Theta theta0, const Params& p
     : regressor_(std::move(regressor)),
       params_(params),
       estimate_(regressor_, theta0, params.gains(regressor_), params.projection(theta0)),
-      s_(zero_joints<Vec>(regressor_.joints())) {
+      s_(zero_joints<Vec>(regressor_.joints())),
+      gradient_(Theta::Zero(regressor_.parameters())) {
   if (!std::isfinite(params.lambda) || !(params.lambda > 0.0)) throw std::invalid_argument("SlotineLi: lambda must be > 0");
   check_joint_gains(params.kd, regressor_.joints(), "SlotineLi", "kd");
   if (!std::isfinite(params.control_period) || !(params.control_period > 0.0)) {
@@ -39,10 +40,11 @@ typename SlotineLiT<Model>::Vec SlotineLiT<Model>::compute(const ControlInputT<M
   s_ = e2 + lambda * e1;
   const Vec dq_r = in.ref.dq - lambda * e1;
   const Vec ddq_r = in.ref.ddq - lambda * e2;
-  const typename Regressor::Matrix Y = regressor_(in.q, in.dq, dq_r, ddq_r);
+  const auto& Y = regressor_(in.q, in.dq, dq_r, ddq_r);  // a chain's Y is its regressor's workspace
   const Vec tau = Y * estimate_.value() - params_.kd.cwiseProduct(s_);
   non_finite_torque_ = non_finite_torque_ || !tau.allFinite();
-  estimate_.descend(params_.control_period, Y.transpose() * s_);  // θ̂ ← Proj(θ̂ − Tc Γ Yᵀ s)
+  gradient_.noalias() = Y.transpose() * s_;
+  estimate_.descend(params_.control_period, gradient_);  // θ̂ ← Proj(θ̂ − Tc Γ Yᵀ s)
   return tau;
 }
 

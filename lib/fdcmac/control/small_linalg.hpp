@@ -51,18 +51,43 @@ inline double symmetric_2x2_min_eigenvalue(double a, double b, double c) {
 }
 
 // x = S⁻¹ v for the symmetric positive definite S of `upper`. Two joints: the adjugate over the
-// determinant (the thesis's arithmetic); n joints: LDLᵀ.
+// determinant (the thesis's arithmetic); n joints: LDLᵀ (unpivoted).
 inline Vec2 spd_solve(const double* upper, const Vec2& v) {
   const double det = upper[0] * upper[2] - upper[1] * upper[1];
   return Vec2(upper[2] * v(0) - upper[1] * v(1), -upper[1] * v(0) + upper[0] * v(1)) / det;
 }
 inline VecJ spd_solve(const double* upper, const VecJ& v) {
-  return symmetric_from_upper(upper, static_cast<int>(v.size())).ldlt().solve(v);
+  // LDLᵀ without pivoting, by hand (Eigen's pivoted LDLT took ~2.5k instructions at n = 6): S is
+  // symmetric positive definite here (the projection keeps it so), and with projection `none` an
+  // indefinite S with non-zero leading minors still factors. L is unit lower triangular, held in
+  // l(i, k), k < i; D in d.
+  const int n = static_cast<int>(v.size());
+  MatJ l(n, n);
+  double d[kSmallMaxJoints];
+  for (int j = 0; j < n; ++j) {
+    double dj = upper[upper_triangle_index(j, j, n)];
+    for (int k = 0; k < j; ++k) dj -= l(j, k) * l(j, k) * d[k];
+    d[j] = dj;
+    for (int i = j + 1; i < n; ++i) {
+      double s = upper[upper_triangle_index(j, i, n)];
+      for (int k = 0; k < j; ++k) s -= l(i, k) * l(j, k) * d[k];
+      l(i, j) = s / dj;
+    }
+  }
+  VecJ x = v;
+  for (int i = 0; i < n; ++i) {  // L y = v
+    for (int k = 0; k < i; ++k) x(i) -= l(i, k) * x(k);
+  }
+  for (int i = 0; i < n; ++i) x(i) /= d[i];  // D z = y
+  for (int i = n; i-- > 0;) {                // Lᵀ x = z
+    for (int k = i + 1; k < n; ++k) x(i) -= l(k, i) * x(k);
+  }
+  return x;
 }
 
 // Whether the least eigenvalue of the symmetric S of `upper` is at least `floor` (false for a
 // non-finite S). The vector type chooses the form: Vec2 the closed form (λ_min ≥ floor), VecJ a
-// Cholesky factorisation of S − floor·I (which exists iff λ_min > floor).
+// Cholesky factorisation of S − floor·I (which exists iff λ_min > floor; every pivot > 0).
 template <class Vec>
 bool min_eigenvalue_at_least(const double* upper, int joints, double floor);
 template <>
@@ -71,10 +96,27 @@ inline bool min_eigenvalue_at_least<Vec2>(const double* upper, int /*joints*/, d
 }
 template <>
 inline bool min_eigenvalue_at_least<VecJ>(const double* upper, int joints, double floor) {
-  MatJ s = symmetric_from_upper(upper, joints);
-  if (!s.allFinite()) return false;
-  s.diagonal().array() -= floor;
-  return Eigen::LLT<MatJ>(s).info() == Eigen::Success;
+  // Cholesky of S − floor·I by hand (its lower triangle in l), refusing at the first pivot ≤ 0.
+  const int n = joints;
+  MatJ l(n, n);
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) {
+      if (!std::isfinite(upper[upper_triangle_index(j, i, n)])) return false;
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    double d = upper[upper_triangle_index(j, j, n)] - floor;
+    for (int k = 0; k < j; ++k) d -= l(j, k) * l(j, k);
+    if (!(d > 0.0)) return false;
+    const double ljj = std::sqrt(d);
+    l(j, j) = ljj;
+    for (int i = j + 1; i < n; ++i) {
+      double s = upper[upper_triangle_index(j, i, n)];
+      for (int k = 0; k < j; ++k) s -= l(i, k) * l(j, k);
+      l(i, j) = s / ljj;
+    }
+  }
+  return true;
 }
 
 // |det S| of the symmetric S of `upper`: the 2×2 closed form, or an LU factorisation.
@@ -89,15 +131,15 @@ inline double abs_det<VecJ>(const double* upper, int joints) {
   return std::abs(symmetric_from_upper(upper, joints).partialPivLu().determinant());
 }
 
-// The model's M⁻¹ at q. Arm: its adjugate with the sincos memo (model/arm.hpp). A chain: an LLᵀ
-// solve of its mass matrix (into a fixed-capacity matrix). The chain form stands here until
-// ArmDynamics has its own inverse_mass_matrix_into.
+// The model's M⁻¹ at q. Arm: its adjugate with the sincos memo (model/arm.hpp). A chain: the
+// model's own ArmDynamics::inverse_mass_matrix_into (a robot description's: from the Cholesky
+// factor its forward dynamics use), into a fixed-capacity matrix.
 inline Mat2 model_inverse_mass_matrix(const Arm& arm, const Vec2& q) { return arm.inverse_mass_matrix(q); }
 inline MatJ model_inverse_mass_matrix(const ArmDynamics& arm, const VecX& q) {
   const auto n = q.size();
   MatJ m(n, n);
-  arm.mass_matrix_into(q, m);
-  return Eigen::LLT<MatJ>(m).solve(MatJ::Identity(n, n));
+  arm.inverse_mass_matrix_into(q, m);
+  return m;
 }
 // The model's bias V(q, q̇) + G(q).
 inline Vec2 model_bias(const Arm& arm, const Vec2& q, const Vec2& dq) { return arm.bias_vector(q, dq); }

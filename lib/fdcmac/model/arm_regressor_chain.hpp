@@ -36,10 +36,16 @@ class ChainRegressor {
   // Σ of the segments' masses in θ (every 10th entry from the first).
   static std::optional<double> total_mass(const VecX& theta);
 
-  MatX operator()(const VecX& q, const VecX& dq, const VecX& v, const VecX& a) const { return regressor_(q, dq, v, a); }
+  // Y(q, q̇, v, a) into this regressor's workspace (valid until the next call): nothing allocated
+  // per step.
+  const MatX& operator()(const VecX& q, const VecX& dq, const VecX& v, const VecX& a) const {
+    regressor_(q, dq, v, a, y_);
+    return y_;
+  }
 
  private:
   UrdfArm::Regressor regressor_;
+  mutable MatX y_;
   std::vector<EstimateColumn> columns_;
 };
 

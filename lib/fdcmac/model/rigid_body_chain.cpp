@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "fdcmac/model/fast_sincos.hpp"
 #include "fdcmac/model/rigid_body_chain_math.hpp"
 
 namespace fdcmac {
@@ -80,10 +81,10 @@ void add_transformed(const Inertia& b, const M3& R, const V3& r, Inertia& into) 
 }
 
 // In place: the lower triangle of the symmetric positive definite `a` (n×n, column-major, the
-// strict upper triangle not read) becomes L with a = L Lᵀ (Cholesky–Banachiewicz); then
-// x ← L⁻ᵀ L⁻¹ x. A matrix that is not positive definite gives NaN (the square root of a
-// negative pivot), which the simulator's divergence check reports.
-void cholesky_solve_in_place(Eigen::MatrixXd& a, Eigen::Ref<Eigen::VectorXd> x) {
+// strict upper triangle not read) becomes L with a = L Lᵀ (Cholesky–Banachiewicz). A matrix that
+// is not positive definite gives NaN (the square root of a negative pivot), which the
+// simulator's divergence check reports.
+void cholesky_factor_in_place(Eigen::MatrixXd& a) {
   const Eigen::Index n = a.rows();
   double* const m = a.data();
   for (Eigen::Index j = 0; j < n; ++j) {
@@ -97,6 +98,12 @@ void cholesky_solve_in_place(Eigen::MatrixXd& a, Eigen::Ref<Eigen::VectorXd> x) 
       m[j * n + i] = s / ljj;
     }
   }
+}
+
+// x ← L⁻ᵀ L⁻¹ x for the factor L of cholesky_factor_in_place.
+void cholesky_solve(const Eigen::MatrixXd& l, Eigen::Ref<Eigen::VectorXd> x) {
+  const Eigen::Index n = l.rows();
+  const double* const m = l.data();
   for (Eigen::Index i = 0; i < n; ++i) {  // L y = x
     double s = x(i);
     for (Eigen::Index k = 0; k < i; ++k) s -= m[k * n + i] * x(k);
@@ -109,6 +116,30 @@ void cholesky_solve_in_place(Eigen::MatrixXd& a, Eigen::Ref<Eigen::VectorXd> x) 
   }
 }
 
+// (L Lᵀ)⁻¹ = L⁻ᵀ L⁻¹ for the factor L of cholesky_factor_in_place: X = L⁻¹ (lower triangular) by
+// forward substitution into the lower triangle of `x`, then out(i, k) = Σ_{l ≥ max(i, k)} X(l, i) X(l, k),
+// one sum per pair written to both triangles (exactly symmetric).
+void cholesky_inverse(const Eigen::MatrixXd& l, Eigen::MatrixXd& x, Eigen::Ref<Eigen::MatrixXd> out) {
+  const Eigen::Index n = l.rows();
+  const double* const m = l.data();
+  double* const xm = x.data();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    xm[j * n + j] = 1.0 / m[j * n + j];
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      double s = 0.0;
+      for (Eigen::Index k = j; k < i; ++k) s -= m[k * n + i] * xm[j * n + k];
+      xm[j * n + i] = s / m[i * n + i];
+    }
+  }
+  for (Eigen::Index k = 0; k < n; ++k) {
+    for (Eigen::Index i = 0; i <= k; ++i) {
+      double s = 0.0;
+      for (Eigen::Index r = k; r < n; ++r) s += xm[i * n + r] * xm[k * n + r];
+      out(i, k) = out(k, i) = s;
+    }
+  }
+}
+
 }  // namespace
 
 struct RigidBodyChain::Work {
@@ -117,10 +148,16 @@ struct RigidBodyChain::Work {
   V3 tool;  // the tool frame's origin in the last body's turned frame
   // The placements R_i, p_i of the last two q placed (place()): the plant's first RK4 stage is
   // at the q whose tool position the recorder took, with the reference's between. NaN q: none.
+  // With each, once asked for: the Cholesky factor of M(q), and V + G at the last q̇ (the
+  // forward-model score's M⁻¹ and V + G at the true state are then the plant's first RK4 stage).
   struct Placement {
     Eigen::VectorXd q;
     std::vector<M3> R;
     std::vector<V3> p;
+    bool factored = false;
+    Eigen::MatrixXd factor;
+    bool has_bias = false;
+    Eigen::VectorXd bias_dq, bias;
   };
   Placement slots[2];
   int current = 0;
@@ -129,6 +166,7 @@ struct RigidBodyChain::Work {
   // Per body: the RNE's force n_i, f_i, the composite inertia.
   std::vector<V3> n, f;
   std::vector<Inertia> composite;
+  Eigen::MatrixXd inverse_factor;  // L⁻¹ (cholesky_inverse)
 };
 
 RigidBodyChain::RigidBodyChain(std::vector<ChainBody> bodies, const Eigen::Isometry3d& tool, const Eigen::Vector3d& gravity)
@@ -158,21 +196,21 @@ RigidBodyChain::RigidBodyChain(std::vector<ChainBody> bodies, const Eigen::Isome
     slot.q = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(n), std::numeric_limits<double>::quiet_NaN());
     slot.R.resize(n);
     slot.p.resize(n);
+    slot.factor.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+    slot.bias_dq.resize(static_cast<Eigen::Index>(n));
+    slot.bias.resize(static_cast<Eigen::Index>(n));
   }
   w.n.resize(n);
   w.f.resize(n);
   w.composite.resize(n);
-  m_.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-  rhs_.resize(static_cast<Eigen::Index>(n));
+  w.inverse_factor.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
 }
 
 RigidBodyChain::RigidBodyChain(const RigidBodyChain& other)
     : bodies_(other.bodies_),
       tool_(other.tool_),
       gravity_(other.gravity_),
-      work_(std::make_shared<Work>(*other.work_)),
-      m_(other.m_),
-      rhs_(other.rhs_) {}
+      work_(std::make_shared<Work>(*other.work_)) {}
 
 RigidBodyChain& RigidBodyChain::operator=(const RigidBodyChain& other) {
   if (this != &other) *this = RigidBodyChain(other);
@@ -193,6 +231,7 @@ void RigidBodyChain::place(const Eigen::Ref<const Eigen::VectorXd>& q) const {
   Work::Placement& slot = w.slots[w.current];
   if ((q.array() == slot.q.array()).all()) return;
   slot.q = q;
+  slot.factored = slot.has_bias = false;
   for (std::size_t i = 0; i < w.bodies.size(); ++i) {
     const Body& b = w.bodies[i];
     const double qi = q(static_cast<Eigen::Index>(i));
@@ -200,7 +239,8 @@ void RigidBodyChain::place(const Eigen::Ref<const Eigen::VectorXd>& q) const {
       slot.R[i] = b.R0;
       slot.p[i] = b.p0 + qi * V3{b.R0.m[2], b.R0.m[5], b.R0.m[8]};
     } else {  // R0 Rz(q): columns c r0 + s r1, −s r0 + c r1, r2
-      const double c = std::cos(qi), s = std::sin(qi);
+      const SinCos t = fast_sincos(qi);
+      const double c = t.cos, s = t.sin;
       M3& R = slot.R[i];
       for (int r = 0; r < 3; ++r) {
         const double a = b.R0.m[3 * r], d = b.R0.m[3 * r + 1];
@@ -216,7 +256,27 @@ void RigidBodyChain::place(const Eigen::Ref<const Eigen::VectorXd>& q) const {
 void RigidBodyChain::bias(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
                           Eigen::Ref<Eigen::VectorXd> out) const {
   place(q);
-  placed_rne(dq, nullptr, out);
+  out = placed_bias(dq);
+}
+
+const Eigen::VectorXd& RigidBodyChain::placed_bias(const Eigen::Ref<const Eigen::VectorXd>& dq) const {
+  Work::Placement& slot = work_->slots[work_->current];
+  if (!slot.has_bias || !(dq.array() == slot.bias_dq.array()).all()) {
+    placed_rne(dq, nullptr, slot.bias);
+    slot.bias_dq = dq;
+    slot.has_bias = true;
+  }
+  return slot.bias;
+}
+
+const Eigen::MatrixXd& RigidBodyChain::placed_factor() const {
+  Work::Placement& slot = work_->slots[work_->current];
+  if (!slot.factored) {
+    placed_mass_matrix(slot.factor);
+    cholesky_factor_in_place(slot.factor);
+    slot.factored = true;
+  }
+  return slot.factor;
 }
 
 void RigidBodyChain::inverse_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
@@ -236,8 +296,16 @@ void RigidBodyChain::placed_rne(const Eigen::Ref<const Eigen::VectorXd>& dq, con
     const M3& R = wk.R()[i];  // body → parent; Rᵀ: parent → body coordinates
     const V3& r = wk.P()[i];
     const double u = dq(static_cast<Eigen::Index>(i));  // S q̇ = u e_z: x × u e_z = u (x_y, −x_x, 0)
-    V3 wi = transpose_times(R, w), vi = transpose_times(R, v + cross(w, r));
-    V3 dwi = transpose_times(R, dw), dvi = transpose_times(R, dv + cross(dw, r));
+    V3 wi, vi, dwi, dvi;
+    if (i == 0) {  // the base at rest: of its motion only the acceleration −g reaches body 0
+      wi = vi = dwi = V3{0.0, 0.0, 0.0};
+      dvi = transpose_times(R, dv);
+    } else {
+      wi = transpose_times(R, w);
+      vi = transpose_times(R, v + cross(w, r));
+      dwi = transpose_times(R, dw);
+      dvi = transpose_times(R, dv + cross(dw, r));
+    }
     const double a = ddq ? (*ddq)(static_cast<Eigen::Index>(i)) : 0.0;  // A += S q̈
     if (b.prismatic) {
       vi.z += u;
@@ -288,12 +356,24 @@ void RigidBodyChain::placed_mass_matrix(Eigen::Ref<Eigen::MatrixXd> m) const {
     V3 ff = b.prismatic ? V3{0.0, 0.0, c.m} : V3{-c.h.y, c.h.x, 0.0};
     const auto col = static_cast<Eigen::Index>(i);
     m(col, col) = b.prismatic ? ff.z : fn.z;
-    for (std::size_t j = i; j > 0; --j) {  // carry F to body j − 1: f' = R_j f, n' = R_j n + p_j × f'
+    for (std::size_t j = i; j > 1; --j) {  // carry F to body j − 1: f' = R_j f, n' = R_j n + p_j × f'
       ff = wk.R()[j] * ff;
       fn = wk.R()[j] * fn + cross(wk.P()[j], ff);
       const Body& bj = wk.bodies[j - 1];
       const auto row = static_cast<Eigen::Index>(j - 1);
       m(row, col) = m(col, row) = bj.prismatic ? ff.z : fn.z;
+    }
+    if (i > 0) {  // the last carry, to body 0: only the component M(0, i) reads, the same sums
+      const M3& R = wk.R()[1];
+      const V3& p = wk.P()[1];
+      double entry;
+      if (wk.bodies[0].prismatic) {
+        entry = R.m[6] * ff.x + R.m[7] * ff.y + R.m[8] * ff.z;
+      } else {
+        const double fx = R.m[0] * ff.x + R.m[1] * ff.y + R.m[2] * ff.z, fy = R.m[3] * ff.x + R.m[4] * ff.y + R.m[5] * ff.z;
+        entry = (R.m[6] * fn.x + R.m[7] * fn.y + R.m[8] * fn.z) + (p.x * fy - p.y * fx);
+      }
+      m(0, col) = m(col, 0) = entry;
     }
   }
 }
@@ -301,23 +381,23 @@ void RigidBodyChain::placed_mass_matrix(Eigen::Ref<Eigen::MatrixXd> m) const {
 void RigidBodyChain::forward_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
                                       const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::Ref<Eigen::VectorXd> ddq) const {
   place(q);  // once for both
-  placed_mass_matrix(m_);
-  placed_rne(dq, nullptr, rhs_);
-  ddq = tau - rhs_;
-  cholesky_solve_in_place(m_, ddq);
+  const Eigen::MatrixXd& l = placed_factor();
+  ddq = tau - placed_bias(dq);
+  cholesky_solve(l, ddq);
+}
+
+void RigidBodyChain::inverse_mass_matrix(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::MatrixXd> out) const {
+  place(q);
+  cholesky_inverse(placed_factor(), work_->inverse_factor, out);
 }
 
 Eigen::Vector3d RigidBodyChain::tool_position(const Eigen::Ref<const Eigen::VectorXd>& q) const {
   place(q);
   const Work& wk = *work_;
-  // Outwards, as KDL's forward kinematics multiplies the frames: p ← p + R p_i, R ← R R_i.
-  M3 R{{1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}};
-  V3 p{0.0, 0.0, 0.0};
-  for (std::size_t i = 0; i < wk.bodies.size(); ++i) {
-    p += R * wk.P()[i];
-    R = R * wk.R()[i];
-  }
-  p += R * wk.tool;
+  // Inwards, the point carried from the last body's frame to the base: p ← p_i + R_i p (one
+  // matrix–vector product per body, no matrix–matrix product).
+  V3 p = wk.tool;
+  for (std::size_t i = wk.bodies.size(); i-- > 0;) p = wk.P()[i] + wk.R()[i] * p;
   return Eigen::Vector3d(p.x, p.y, p.z);
 }
 

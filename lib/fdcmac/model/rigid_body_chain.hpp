@@ -18,8 +18,10 @@
 //   inverse dynamics: the same with A_i += S_i q̈_i                       → M q̈ + V + G
 //   mass matrix (composite rigid bodies): Ic_i = I_i + X_{i+1}ᵀ Ic_{i+1} X_{i+1},
 //     M_ii = S_iᵀ Ic_i S_i,  M_ji = S_jᵀ (X_{j+1}ᵀ ⋯ X_iᵀ Ic_i S_i)  for j < i
-//   forward dynamics: q̈ = M⁻¹ (τ − V − G) by a Cholesky factorisation (M ≻ 0), one per call.
-// The placements (R_i, p_i) of the last two q are reused when a call has one of them.
+//   forward dynamics: q̈ = M⁻¹ (τ − V − G) by a Cholesky factorisation (M ≻ 0).
+// The placements (R_i, p_i) of the last two q are reused when a call has one of them, and with
+// each the factor of M and V + G at its last q̇: a call at a state already seen recomputes
+// neither (the same values, bit for bit, as recomputing them).
 // Internally each body's frame is turned so that its joint axis is e_z (rigid_body_chain.cpp).
 // Not thread-safe: the calls share workspaces (each run owns its arm).
 #pragma once
@@ -72,6 +74,9 @@ class RigidBodyChain {
                         const Eigen::Ref<const Eigen::VectorXd>& ddq, Eigen::Ref<Eigen::VectorXd> out) const;
   void forward_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
                         const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::Ref<Eigen::VectorXd> ddq) const;
+  // M(q)⁻¹ = L⁻ᵀ L⁻¹ from the Cholesky factor L of M(q) (the one forward_dynamics solves with),
+  // exactly symmetric.
+  void inverse_mass_matrix(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::MatrixXd> out) const;
   // The tool frame's origin in the base frame, m.
   Eigen::Vector3d tool_position(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
@@ -82,6 +87,10 @@ class RigidBodyChain {
   // The RNE at the last placement: V + G, plus M q̈ when ddq is given.
   void placed_rne(const Eigen::Ref<const Eigen::VectorXd>& dq, const Eigen::Ref<const Eigen::VectorXd>* ddq,
                   Eigen::Ref<Eigen::VectorXd> out) const;
+  // At the last placement, each computed once per placement (V + G once per q̇): V + G, and the
+  // Cholesky factor of M (lower triangle).
+  const Eigen::VectorXd& placed_bias(const Eigen::Ref<const Eigen::VectorXd>& dq) const;
+  const Eigen::MatrixXd& placed_factor() const;
 
   std::vector<ChainBody> bodies_;
   Eigen::Isometry3d tool_ = Eigen::Isometry3d::Identity();
@@ -89,8 +98,6 @@ class RigidBodyChain {
   // The bodies in the recursions' own form and their workspaces (rigid_body_chain.cpp).
   struct Work;
   std::shared_ptr<Work> work_;
-  mutable Eigen::MatrixXd m_;
-  mutable Eigen::VectorXd rhs_;
 };
 
 }  // namespace fdcmac

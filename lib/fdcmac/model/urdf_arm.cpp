@@ -480,6 +480,13 @@ void UrdfArm::inverse_dynamics_into(const Eigen::Ref<const VecX>& q, const Eigen
   impl_->fast.inverse_dynamics(q, dq, ddq, out);
 }
 
+void UrdfArm::inverse_mass_matrix_into(const Eigen::Ref<const VecX>& q, Eigen::Ref<MatX> out) const {
+  impl_->check_size(q.size(), "q");
+  impl_->check_size(out.rows(), "the output's rows");
+  impl_->check_size(out.cols(), "the output's columns");
+  impl_->fast.inverse_mass_matrix(q, out);
+}
+
 Eigen::Vector3d UrdfArm::tool_position(const Eigen::Ref<const VecX>& q) const {
   impl_->check_size(q.size(), "q");
   return impl_->fast.tool_position(q);

@@ -136,6 +136,10 @@ class UrdfArm final : public ArmDynamics {
   void forward_dynamics_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq,
                              const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> ddq) const override;
   Eigen::Vector3d tool_position(const Eigen::Ref<const VecX>& q) const override;
+  // M(q)⁻¹ from the Cholesky factor of M(q) the forward dynamics at q use (RigidBodyChain), into
+  // the caller's n×n: nothing allocated, and at a q the plant or a previous call has placed, no
+  // second factorisation.
+  void inverse_mass_matrix_into(const Eigen::Ref<const VecX>& q, Eigen::Ref<MatX> out) const override;
   // τ = M(q) q̈ + V(q, q̇) + G(q) in one RNE pass (RigidBodyChain::inverse_dynamics), sized by the
   // caller: what a computed-torque law's M̂ a + V̂ + Ĝ costs without forming M.
   void inverse_dynamics_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq, const Eigen::Ref<const VecX>& ddq,
@@ -184,6 +188,8 @@ class UrdfArm final : public ArmDynamics {
     const std::vector<std::string>& parameter_names() const;
     // Y(q, q̇, v, a): joints × parameters, N·m per unit of each parameter.
     MatX operator()(const VecX& q, const VecX& dq, const VecX& v, const VecX& a) const;
+    // The same into `y` (resized to joints × parameters when it has another size).
+    void operator()(const VecX& q, const VecX& dq, const VecX& v, const VecX& a, MatX& y) const;
 
     struct Impl;
 

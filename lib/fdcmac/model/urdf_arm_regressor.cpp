@@ -15,6 +15,7 @@
 
 #include "fdcmac/model/urdf_arm_impl.hpp"
 #include "fdcmac/model/rigid_body_chain_math.hpp"
+#include "fdcmac/model/fast_sincos.hpp"
 
 #include <array>
 #include <cmath>
@@ -117,7 +118,8 @@ struct FastRegressor {
       V3 r = g.p0;
       const Eigen::Index jj = j;
       if (g.movable && !g.prismatic) {
-        const double c = std::cos(q(jj)), sn = std::sin(q(jj)), oc = 1.0 - c;
+        const SinCos t = fast_sincos(q(jj));
+        const double c = t.cos, sn = t.sin, oc = 1.0 - c;
         for (int k = 0; k < 9; ++k) R.m[k] += sn * g.turn_s.m[k] + oc * g.turn_c.m[k];
       } else if (g.movable) {
         r += g.R0 * (q(jj) * g.axis);
@@ -252,18 +254,24 @@ const VecX& UrdfArm::Regressor::parameters_of_arm() const { return impl_->theta;
 const std::vector<std::string>& UrdfArm::Regressor::parameter_names() const { return impl_->names; }
 
 MatX UrdfArm::Regressor::operator()(const VecX& q, const VecX& dq, const VecX& v, const VecX& a) const {
+  MatX y(impl_->n, parameters());
+  (*this)(q, dq, v, a, y);
+  return y;
+}
+
+void UrdfArm::Regressor::operator()(const VecX& q, const VecX& dq, const VecX& v, const VecX& a, MatX& y) const {
   const int n = impl_->n;
   for (const VecX* x : {&q, &dq, &v, &a}) {
     if (x->size() != n) {
       throw std::invalid_argument(fmt::format("UrdfArm::Regressor: an argument has {} entries, the arm has {} joints", x->size(), n));
     }
   }
+  y.resize(n, parameters());  // nothing allocated when it has the size
   if (impl_->fast) {
-    MatX y(n, parameters());
     (*impl_->fast)(q, dq, v, a, y);
-    return y;
+    return;
   }
-  MatX y = MatX::Zero(n, parameters());
+  y.setZero();
   for (std::size_t k = 0; k < impl_->columns.size(); ++k) {
     RegressorColumn& c = *impl_->columns[k];
     const int m = static_cast<int>(c.joints);
@@ -280,7 +288,6 @@ MatX UrdfArm::Regressor::operator()(const VecX& q, const VecX& dq, const VecX& v
     }
     y.col(static_cast<Eigen::Index>(k)).head(m) = c.out_a.data + 0.25 * (c.out_plus.data - c.out_minus.data);
   }
-  return y;
 }
 
 // θ, the names and (with `kdl`) the oracle's columns; the recursion otherwise.
