@@ -92,6 +92,7 @@ class SlotineLiT final : public ControllerT<Model> {
   ParameterEstimateT<Model> estimate_;
   std::vector<std::string> s_names_;  // s_1_rad_s …
   Vec s_;
+  Vec e1_, e2_, dq_r_, ddq_r_;  // compute()'s workspaces
   Theta gradient_;  // Yᵀ s, sized once
   bool non_finite_torque_ = false;
 };

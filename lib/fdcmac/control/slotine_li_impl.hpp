@@ -23,6 +23,10 @@ SlotineLiT<Model>::SlotineLiT(Regressor regressor, Theta theta0, const Params& p
       params_(params),
       estimate_(regressor_, theta0, params.gains(regressor_), params.projection(theta0)),
       s_(zero_joints<Vec>(regressor_.joints())),
+      e1_(s_),
+      e2_(s_),
+      dq_r_(s_),
+      ddq_r_(s_),
       gradient_(Theta::Zero(regressor_.parameters())) {
   if (!std::isfinite(params.lambda) || !(params.lambda > 0.0)) throw std::invalid_argument("SlotineLi: lambda must be > 0");
   check_joint_gains(params.kd, regressor_.joints(), "SlotineLi", "kd");
@@ -35,12 +39,15 @@ SlotineLiT<Model>::SlotineLiT(Regressor regressor, Theta theta0, const Params& p
 template <class Model>
 typename SlotineLiT<Model>::Vec SlotineLiT<Model>::compute(const ControlInputT<Model>& in) {
   const double lambda = params_.lambda;
-  const Vec e1 = in.q - in.ref.q;
-  const Vec e2 = in.dq - in.ref.dq;
+  // Into members sized once (a chain's vectors then allocate nothing).
+  Vec& e1 = e1_;
+  Vec& e2 = e2_;
+  e1 = in.q - in.ref.q;
+  e2 = in.dq - in.ref.dq;
   s_ = e2 + lambda * e1;
-  const Vec dq_r = in.ref.dq - lambda * e1;
-  const Vec ddq_r = in.ref.ddq - lambda * e2;
-  const auto& Y = regressor_(in.q, in.dq, dq_r, ddq_r);  // a chain's Y is its regressor's workspace
+  dq_r_ = in.ref.dq - lambda * e1;
+  ddq_r_ = in.ref.ddq - lambda * e2;
+  const auto& Y = regressor_(in.q, in.dq, dq_r_, ddq_r_);  // a chain's Y is its regressor's workspace
   const Vec tau = Y * estimate_.value() - params_.kd.cwiseProduct(s_);
   non_finite_torque_ = non_finite_torque_ || !tau.allFinite();
   gradient_.noalias() = Y.transpose() * s_;
