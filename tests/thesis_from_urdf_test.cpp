@@ -63,7 +63,9 @@ TEST_CASE("Thesis computed-torque runs from two_link.urdf agree with results/the
         ++compared;
       }
     }
-    CHECK(compared == 12 * kLaps);  // every per-lap metric of the two-link table
+    // every per-lap metric of the two-link table (15 columns: the errors, torques and the three
+    // ‖τ‖ norms the stored results gained in issue 24's regeneration)
+    CHECK(compared == 15 * kLaps);
     CAPTURE(worst);
     CHECK(worst <= 1e-9);
   }
