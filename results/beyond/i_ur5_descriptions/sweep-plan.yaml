@@ -26,26 +26,26 @@ runs:
   - {id: "payload=0,type=computed_torque,replicate=17", config_hash: "8776b52ad9a7183d", values: ["0", "computed_torque", "17"]}
   - {id: "payload=0,type=computed_torque,replicate=18", config_hash: "daa6098ad9a4e604", values: ["0", "computed_torque", "18"]}
   - {id: "payload=0,type=computed_torque,replicate=19", config_hash: "8185518e46ba672a", values: ["0", "computed_torque", "19"]}
-  - {id: "payload=0,type=forward_cmac,replicate=0", config_hash: "b503f662a31934be", values: ["0", "forward_cmac", "0"]}
-  - {id: "payload=0,type=forward_cmac,replicate=1", config_hash: "83cd22e0e09d6c9d", values: ["0", "forward_cmac", "1"]}
-  - {id: "payload=0,type=forward_cmac,replicate=2", config_hash: "d889b22b3ec1fe58", values: ["0", "forward_cmac", "2"]}
-  - {id: "payload=0,type=forward_cmac,replicate=3", config_hash: "d10cd90bd08847ae", values: ["0", "forward_cmac", "3"]}
-  - {id: "payload=0,type=forward_cmac,replicate=4", config_hash: "1d57b70af6e0d91a", values: ["0", "forward_cmac", "4"]}
-  - {id: "payload=0,type=forward_cmac,replicate=5", config_hash: "424ab6b1df03a953", values: ["0", "forward_cmac", "5"]}
-  - {id: "payload=0,type=forward_cmac,replicate=6", config_hash: "2d717f0b25c9e37f", values: ["0", "forward_cmac", "6"]}
-  - {id: "payload=0,type=forward_cmac,replicate=7", config_hash: "146d268f434f9b15", values: ["0", "forward_cmac", "7"]}
-  - {id: "payload=0,type=forward_cmac,replicate=8", config_hash: "dd8897e685965bb6", values: ["0", "forward_cmac", "8"]}
-  - {id: "payload=0,type=forward_cmac,replicate=9", config_hash: "10fb6df12238cfba", values: ["0", "forward_cmac", "9"]}
-  - {id: "payload=0,type=forward_cmac,replicate=10", config_hash: "2b7effe708768de7", values: ["0", "forward_cmac", "10"]}
-  - {id: "payload=0,type=forward_cmac,replicate=11", config_hash: "64ae519954b17914", values: ["0", "forward_cmac", "11"]}
-  - {id: "payload=0,type=forward_cmac,replicate=12", config_hash: "7f299feaa1d5fb72", values: ["0", "forward_cmac", "12"]}
-  - {id: "payload=0,type=forward_cmac,replicate=13", config_hash: "8ac769f4787e7f70", values: ["0", "forward_cmac", "13"]}
-  - {id: "payload=0,type=forward_cmac,replicate=14", config_hash: "0920641397a70d7c", values: ["0", "forward_cmac", "14"]}
-  - {id: "payload=0,type=forward_cmac,replicate=15", config_hash: "a23baee1350392f7", values: ["0", "forward_cmac", "15"]}
-  - {id: "payload=0,type=forward_cmac,replicate=16", config_hash: "caa0a1e3ad107868", values: ["0", "forward_cmac", "16"]}
-  - {id: "payload=0,type=forward_cmac,replicate=17", config_hash: "e0c1c2ed5598f868", values: ["0", "forward_cmac", "17"]}
-  - {id: "payload=0,type=forward_cmac,replicate=18", config_hash: "67fa322c05513825", values: ["0", "forward_cmac", "18"]}
-  - {id: "payload=0,type=forward_cmac,replicate=19", config_hash: "3a745c01185f625b", values: ["0", "forward_cmac", "19"]}
+  - {id: "payload=0,type=forward_cmac,replicate=0", config_hash: "9b555bc1c0803cf8", values: ["0", "forward_cmac", "0"]}
+  - {id: "payload=0,type=forward_cmac,replicate=1", config_hash: "3dfdb2ee99667ecb", values: ["0", "forward_cmac", "1"]}
+  - {id: "payload=0,type=forward_cmac,replicate=2", config_hash: "666f4674033bceaa", values: ["0", "forward_cmac", "2"]}
+  - {id: "payload=0,type=forward_cmac,replicate=3", config_hash: "41bdd0ec27248ca8", values: ["0", "forward_cmac", "3"]}
+  - {id: "payload=0,type=forward_cmac,replicate=4", config_hash: "9c23d8ee3c6e0714", values: ["0", "forward_cmac", "4"]}
+  - {id: "payload=0,type=forward_cmac,replicate=5", config_hash: "8ecd99f435485851", values: ["0", "forward_cmac", "5"]}
+  - {id: "payload=0,type=forward_cmac,replicate=6", config_hash: "0a0a9c1cee79e06d", values: ["0", "forward_cmac", "6"]}
+  - {id: "payload=0,type=forward_cmac,replicate=7", config_hash: "9eda0aabb411c7c3", values: ["0", "forward_cmac", "7"]}
+  - {id: "payload=0,type=forward_cmac,replicate=8", config_hash: "4b517712f49044f0", values: ["0", "forward_cmac", "8"]}
+  - {id: "payload=0,type=forward_cmac,replicate=9", config_hash: "9de3373d1f38aa34", values: ["0", "forward_cmac", "9"]}
+  - {id: "payload=0,type=forward_cmac,replicate=10", config_hash: "61e32d006b6e5bf5", values: ["0", "forward_cmac", "10"]}
+  - {id: "payload=0,type=forward_cmac,replicate=11", config_hash: "542e474c854c08d6", values: ["0", "forward_cmac", "11"]}
+  - {id: "payload=0,type=forward_cmac,replicate=12", config_hash: "d67fcbb240cbdbcc", values: ["0", "forward_cmac", "12"]}
+  - {id: "payload=0,type=forward_cmac,replicate=13", config_hash: "3b5af132649ad4e2", values: ["0", "forward_cmac", "13"]}
+  - {id: "payload=0,type=forward_cmac,replicate=14", config_hash: "4f7b9f157728dcfe", values: ["0", "forward_cmac", "14"]}
+  - {id: "payload=0,type=forward_cmac,replicate=15", config_hash: "6b7956e761166485", values: ["0", "forward_cmac", "15"]}
+  - {id: "payload=0,type=forward_cmac,replicate=16", config_hash: "ab635eb04dceb5fa", values: ["0", "forward_cmac", "16"]}
+  - {id: "payload=0,type=forward_cmac,replicate=17", config_hash: "b79516fb7dbb35fa", values: ["0", "forward_cmac", "17"]}
+  - {id: "payload=0,type=forward_cmac,replicate=18", config_hash: "f80d00cd72ea2613", values: ["0", "forward_cmac", "18"]}
+  - {id: "payload=0,type=forward_cmac,replicate=19", config_hash: "ee46c3ce5f402b59", values: ["0", "forward_cmac", "19"]}
   - {id: "payload=0,type=ilc,replicate=0", config_hash: "bc5b8c11d9797d30", values: ["0", "ilc", "0"]}
   - {id: "payload=0,type=ilc,replicate=1", config_hash: "3c60b76b6c2e1fa3", values: ["0", "ilc", "1"]}
   - {id: "payload=0,type=ilc,replicate=2", config_hash: "dc11c1935fb9d85a", values: ["0", "ilc", "2"]}
@@ -106,26 +106,26 @@ runs:
   - {id: "payload=1,type=computed_torque,replicate=17", config_hash: "46485b01e56c6e5b", values: ["1", "computed_torque", "17"]}
   - {id: "payload=1,type=computed_torque,replicate=18", config_hash: "2f5b54cb2f9cc7fa", values: ["1", "computed_torque", "18"]}
   - {id: "payload=1,type=computed_torque,replicate=19", config_hash: "2c3d2175936bec28", values: ["1", "computed_torque", "19"]}
-  - {id: "payload=1,type=forward_cmac,replicate=0", config_hash: "230affbfd3d788e2", values: ["1", "forward_cmac", "0"]}
-  - {id: "payload=1,type=forward_cmac,replicate=1", config_hash: "30ddb5f1c03e8cd9", values: ["1", "forward_cmac", "1"]}
-  - {id: "payload=1,type=forward_cmac,replicate=2", config_hash: "08a6fd8ceb50cda4", values: ["1", "forward_cmac", "2"]}
-  - {id: "payload=1,type=forward_cmac,replicate=3", config_hash: "8329985134042bda", values: ["1", "forward_cmac", "3"]}
-  - {id: "payload=1,type=forward_cmac,replicate=4", config_hash: "293e56daa172d0b6", values: ["1", "forward_cmac", "4"]}
-  - {id: "payload=1,type=forward_cmac,replicate=5", config_hash: "0c938f9fa27f2e77", values: ["1", "forward_cmac", "5"]}
-  - {id: "payload=1,type=forward_cmac,replicate=6", config_hash: "4e3e9846e531bdf3", values: ["1", "forward_cmac", "6"]}
-  - {id: "payload=1,type=forward_cmac,replicate=7", config_hash: "54f5ace31a1927e1", values: ["1", "forward_cmac", "7"]}
-  - {id: "payload=1,type=forward_cmac,replicate=8", config_hash: "0d2b4769c33dac12", values: ["1", "forward_cmac", "8"]}
-  - {id: "payload=1,type=forward_cmac,replicate=9", config_hash: "9b87371767d26926", values: ["1", "forward_cmac", "9"]}
-  - {id: "payload=1,type=forward_cmac,replicate=10", config_hash: "218980bd8fcc2eff", values: ["1", "forward_cmac", "10"]}
-  - {id: "payload=1,type=forward_cmac,replicate=11", config_hash: "4d0d3544e4bff0d8", values: ["1", "forward_cmac", "11"]}
-  - {id: "payload=1,type=forward_cmac,replicate=12", config_hash: "bc685489b98b12e6", values: ["1", "forward_cmac", "12"]}
-  - {id: "payload=1,type=forward_cmac,replicate=13", config_hash: "d49808b470ff18d8", values: ["1", "forward_cmac", "13"]}
-  - {id: "payload=1,type=forward_cmac,replicate=14", config_hash: "3f518511c211b774", values: ["1", "forward_cmac", "14"]}
-  - {id: "payload=1,type=forward_cmac,replicate=15", config_hash: "ba28dd83e14101cb", values: ["1", "forward_cmac", "15"]}
-  - {id: "payload=1,type=forward_cmac,replicate=16", config_hash: "5986b13492586c24", values: ["1", "forward_cmac", "16"]}
-  - {id: "payload=1,type=forward_cmac,replicate=17", config_hash: "ed1c26f5122ad8a0", values: ["1", "forward_cmac", "17"]}
-  - {id: "payload=1,type=forward_cmac,replicate=18", config_hash: "848281099602e73d", values: ["1", "forward_cmac", "18"]}
-  - {id: "payload=1,type=forward_cmac,replicate=19", config_hash: "7e88b4597227003f", values: ["1", "forward_cmac", "19"]}
+  - {id: "payload=1,type=forward_cmac,replicate=0", config_hash: "af0ce190ed4d3cfc", values: ["1", "forward_cmac", "0"]}
+  - {id: "payload=1,type=forward_cmac,replicate=1", config_hash: "f9344dd052693627", values: ["1", "forward_cmac", "1"]}
+  - {id: "payload=1,type=forward_cmac,replicate=2", config_hash: "d4a60b030d1eac66", values: ["1", "forward_cmac", "2"]}
+  - {id: "payload=1,type=forward_cmac,replicate=3", config_hash: "3ebf04051bae67d4", values: ["1", "forward_cmac", "3"]}
+  - {id: "payload=1,type=forward_cmac,replicate=4", config_hash: "c3b63a25bdf7a1f0", values: ["1", "forward_cmac", "4"]}
+  - {id: "payload=1,type=forward_cmac,replicate=5", config_hash: "88e881721bfcbc05", values: ["1", "forward_cmac", "5"]}
+  - {id: "payload=1,type=forward_cmac,replicate=6", config_hash: "823e7e782c5f76f1", values: ["1", "forward_cmac", "6"]}
+  - {id: "payload=1,type=forward_cmac,replicate=7", config_hash: "3edc13bd3c488ccf", values: ["1", "forward_cmac", "7"]}
+  - {id: "payload=1,type=forward_cmac,replicate=8", config_hash: "81daa9f8ea1ea9ec", values: ["1", "forward_cmac", "8"]}
+  - {id: "payload=1,type=forward_cmac,replicate=9", config_hash: "6810859a78aea260", values: ["1", "forward_cmac", "9"]}
+  - {id: "payload=1,type=forward_cmac,replicate=10", config_hash: "dc5f79eb8f2867ed", values: ["1", "forward_cmac", "10"]}
+  - {id: "payload=1,type=forward_cmac,replicate=11", config_hash: "2a0a3ac35adaf52a", values: ["1", "forward_cmac", "11"]}
+  - {id: "payload=1,type=forward_cmac,replicate=12", config_hash: "ba599bf02e7b4020", values: ["1", "forward_cmac", "12"]}
+  - {id: "payload=1,type=forward_cmac,replicate=13", config_hash: "f93af3673c2d5d2a", values: ["1", "forward_cmac", "13"]}
+  - {id: "payload=1,type=forward_cmac,replicate=14", config_hash: "49e08af9f82120b6", values: ["1", "forward_cmac", "14"]}
+  - {id: "payload=1,type=forward_cmac,replicate=15", config_hash: "5aab110e8a3ebdc9", values: ["1", "forward_cmac", "15"]}
+  - {id: "payload=1,type=forward_cmac,replicate=16", config_hash: "a22efdfdb957dee6", values: ["1", "forward_cmac", "16"]}
+  - {id: "payload=1,type=forward_cmac,replicate=17", config_hash: "38a665ef7b131312", values: ["1", "forward_cmac", "17"]}
+  - {id: "payload=1,type=forward_cmac,replicate=18", config_hash: "fad3ee1cafff5aeb", values: ["1", "forward_cmac", "18"]}
+  - {id: "payload=1,type=forward_cmac,replicate=19", config_hash: "528b47195d2ba12d", values: ["1", "forward_cmac", "19"]}
   - {id: "payload=1,type=ilc,replicate=0", config_hash: "af7c7e1861da8f3e", values: ["1", "ilc", "0"]}
   - {id: "payload=1,type=ilc,replicate=1", config_hash: "031164bf75768f21", values: ["1", "ilc", "1"]}
   - {id: "payload=1,type=ilc,replicate=2", config_hash: "d6100cfeb086fe7c", values: ["1", "ilc", "2"]}
@@ -186,26 +186,26 @@ runs:
   - {id: "payload=2,type=computed_torque,replicate=17", config_hash: "79df43c9d27b5abd", values: ["2", "computed_torque", "17"]}
   - {id: "payload=2,type=computed_torque,replicate=18", config_hash: "b14fd9e6083d88f0", values: ["2", "computed_torque", "18"]}
   - {id: "payload=2,type=computed_torque,replicate=19", config_hash: "5635572bcfd21ada", values: ["2", "computed_torque", "19"]}
-  - {id: "payload=2,type=forward_cmac,replicate=0", config_hash: "3c18d59217b2881e", values: ["2", "forward_cmac", "0"]}
-  - {id: "payload=2,type=forward_cmac,replicate=1", config_hash: "980e86d91e2b348d", values: ["2", "forward_cmac", "1"]}
-  - {id: "payload=2,type=forward_cmac,replicate=2", config_hash: "8aa1521d34539168", values: ["2", "forward_cmac", "2"]}
-  - {id: "payload=2,type=forward_cmac,replicate=3", config_hash: "161074e9f10fce0e", values: ["2", "forward_cmac", "3"]}
-  - {id: "payload=2,type=forward_cmac,replicate=4", config_hash: "93f072bdc94fd39a", values: ["2", "forward_cmac", "4"]}
-  - {id: "payload=2,type=forward_cmac,replicate=5", config_hash: "8047073c048c5cf3", values: ["2", "forward_cmac", "5"]}
-  - {id: "payload=2,type=forward_cmac,replicate=6", config_hash: "004b11cb946ae3ef", values: ["2", "forward_cmac", "6"]}
-  - {id: "payload=2,type=forward_cmac,replicate=7", config_hash: "a549b75071c4fd45", values: ["2", "forward_cmac", "7"]}
-  - {id: "payload=2,type=forward_cmac,replicate=8", config_hash: "ab867ea6addbac46", values: ["2", "forward_cmac", "8"]}
-  - {id: "payload=2,type=forward_cmac,replicate=9", config_hash: "913e68373e05b8fa", values: ["2", "forward_cmac", "9"]}
-  - {id: "payload=2,type=forward_cmac,replicate=10", config_hash: "5d6ed3f0e2fcfd57", values: ["2", "forward_cmac", "10"]}
-  - {id: "payload=2,type=forward_cmac,replicate=11", config_hash: "f8accdca31632a90", values: ["2", "forward_cmac", "11"]}
-  - {id: "payload=2,type=forward_cmac,replicate=12", config_hash: "2feeabd017c6c5a2", values: ["2", "forward_cmac", "12"]}
-  - {id: "payload=2,type=forward_cmac,replicate=13", config_hash: "8135f88e30061394", values: ["2", "forward_cmac", "13"]}
-  - {id: "payload=2,type=forward_cmac,replicate=14", config_hash: "adc28244e8f7f47c", values: ["2", "forward_cmac", "14"]}
-  - {id: "payload=2,type=forward_cmac,replicate=15", config_hash: "026a7cc0750f9563", values: ["2", "forward_cmac", "15"]}
-  - {id: "payload=2,type=forward_cmac,replicate=16", config_hash: "ccfc270b4a63cf88", values: ["2", "forward_cmac", "16"]}
-  - {id: "payload=2,type=forward_cmac,replicate=17", config_hash: "73b1a9a0412b683c", values: ["2", "forward_cmac", "17"]}
-  - {id: "payload=2,type=forward_cmac,replicate=18", config_hash: "ee49bb8c2df5f1b5", values: ["2", "forward_cmac", "18"]}
-  - {id: "payload=2,type=forward_cmac,replicate=19", config_hash: "37e927272511abb7", values: ["2", "forward_cmac", "19"]}
+  - {id: "payload=2,type=forward_cmac,replicate=0", config_hash: "9b97f231d41c0fd8", values: ["2", "forward_cmac", "0"]}
+  - {id: "payload=2,type=forward_cmac,replicate=1", config_hash: "44c34a0e9060bdfb", values: ["2", "forward_cmac", "1"]}
+  - {id: "payload=2,type=forward_cmac,replicate=2", config_hash: "5e3128d19942d6fa", values: ["2", "forward_cmac", "2"]}
+  - {id: "payload=2,type=forward_cmac,replicate=3", config_hash: "334780506f216608", values: ["2", "forward_cmac", "3"]}
+  - {id: "payload=2,type=forward_cmac,replicate=4", config_hash: "1a471b3cc3587594", values: ["2", "forward_cmac", "4"]}
+  - {id: "payload=2,type=forward_cmac,replicate=5", config_hash: "8896b936d654cdf1", values: ["2", "forward_cmac", "5"]}
+  - {id: "payload=2,type=forward_cmac,replicate=6", config_hash: "07ce17cb2199109d", values: ["2", "forward_cmac", "6"]}
+  - {id: "payload=2,type=forward_cmac,replicate=7", config_hash: "3f8095c9de4efc33", values: ["2", "forward_cmac", "7"]}
+  - {id: "payload=2,type=forward_cmac,replicate=8", config_hash: "7a6fd5ddeaddd280", values: ["2", "forward_cmac", "8"]}
+  - {id: "payload=2,type=forward_cmac,replicate=9", config_hash: "73e2929e3927a374", values: ["2", "forward_cmac", "9"]}
+  - {id: "payload=2,type=forward_cmac,replicate=10", config_hash: "b12ef54fadd02ae5", values: ["2", "forward_cmac", "10"]}
+  - {id: "payload=2,type=forward_cmac,replicate=11", config_hash: "15af2d92b1ebf382", values: ["2", "forward_cmac", "11"]}
+  - {id: "payload=2,type=forward_cmac,replicate=12", config_hash: "448790363d5828bc", values: ["2", "forward_cmac", "12"]}
+  - {id: "payload=2,type=forward_cmac,replicate=13", config_hash: "02328d4014f11756", values: ["2", "forward_cmac", "13"]}
+  - {id: "payload=2,type=forward_cmac,replicate=14", config_hash: "ba784c6f95e8bbfe", values: ["2", "forward_cmac", "14"]}
+  - {id: "payload=2,type=forward_cmac,replicate=15", config_hash: "1d22346a95a6ed21", values: ["2", "forward_cmac", "15"]}
+  - {id: "payload=2,type=forward_cmac,replicate=16", config_hash: "92fa30a2ba36249a", values: ["2", "forward_cmac", "16"]}
+  - {id: "payload=2,type=forward_cmac,replicate=17", config_hash: "6b62c33efe2580be", values: ["2", "forward_cmac", "17"]}
+  - {id: "payload=2,type=forward_cmac,replicate=18", config_hash: "a4f21f43d761ade3", values: ["2", "forward_cmac", "18"]}
+  - {id: "payload=2,type=forward_cmac,replicate=19", config_hash: "4453f3399e0fb445", values: ["2", "forward_cmac", "19"]}
   - {id: "payload=2,type=ilc,replicate=0", config_hash: "51a6f4e7d99928dc", values: ["2", "ilc", "0"]}
   - {id: "payload=2,type=ilc,replicate=1", config_hash: "5d9851ccb192335f", values: ["2", "ilc", "1"]}
   - {id: "payload=2,type=ilc,replicate=2", config_hash: "4e4c127065c3f52e", values: ["2", "ilc", "2"]}
