@@ -6,7 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "fdcmac/experiment/experiment.hpp"
-#include "fdcmac/experiment/experiment_n.hpp"
+#include "fdcmac/experiment/cartesian_reference.hpp"
 #include "test_paths.hpp"
 
 TEST_CASE("the Cartesian reference is tabulated when the config is read, and the run uses that table", "[cartesian_reference_reuse][sim]") {

@@ -164,6 +164,6 @@ TEST_CASE("controller registry: each type builds its own controller from the set
   const ControllerSetting s = cfg.controller_setting();
   CHECK(s.plant.m2 == 1.6);
   CHECK(s.nominal.m2 == 0.6);
-  CHECK(&model_arm(ModelChoice::real, s) == &s.plant);
-  CHECK(&model_arm(ModelChoice::nominal, s) == &s.nominal);
+  CHECK(controller_model(ModelChoice::real, s).params().m2 == 1.6);
+  CHECK(controller_model(ModelChoice::nominal, s).params().m2 == 0.6);
 }

@@ -1,4 +1,4 @@
-// Tests for the n-joint experiment config (experiment/description_config, experiment_n):
+// Tests for the n-joint experiment config (experiment/description_config, experiment/cartesian_reference):
 // arm.description, model.description and joint_task are read strictly (file:line:column, key,
 // what was expected), written into the resolved config only when given (round trip), and an
 // experiment with a description runs the n-joint pipeline end to end on the shipped robots.

@@ -79,7 +79,7 @@ TEST_CASE("forward cmac n config: the two-link keys give the n-joint defaults an
   const DiagonalArm arm(6);
   ControllerSettingN setting;
   setting.plant = setting.nominal = &arm;
-  const std::unique_ptr<ControllerN> controller = s.make_n(setting);
+  const std::unique_ptr<ControllerN> controller = s.make(setting);
   REQUIRE(controller != nullptr);
   CHECK(dynamic_cast<ForwardCmacN&>(*controller).joints() == 6);
 
@@ -131,7 +131,7 @@ TEST_CASE("forward cmac n config: a type without an n-joint form says so", "[for
   const DiagonalArm arm(3);
   ControllerSettingN setting;
   setting.plant = setting.nominal = &arm;
-  CHECK_THROWS_WITH(s.make_n(setting), Contains("adaptive_ct has no n-joint law"));
+  CHECK_THROWS_WITH(s.make(setting), Contains("adaptive_ct has no n-joint law"));
 }
 
 TEST_CASE("forward cmac n config: the resolved config writes G1, G2 and Q in the n-joint form", "[forward_cmac_n][config]") {

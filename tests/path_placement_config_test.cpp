@@ -1,5 +1,5 @@
 // Tests of `task.placement` and the choice of reference for an arm from a description
-// (task/path_placement_config, experiment/experiment_config, experiment/experiment_n): task.path
+// (task/path_placement_config, experiment/experiment_config, experiment/cartesian_reference): task.path
 // selects the Cartesian reference, its keys are read strictly and written back (round trip), bad
 // placements and untrackable paths are refused at load with the place, the key and the first bad
 // sample, and computed torque with the real model tracks the example squares to micrometres.

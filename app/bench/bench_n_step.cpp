@@ -27,7 +27,7 @@ struct Split {
   double plant_ns = 0.0, controller_ns = 0.0;
 };
 
-// The plant, reference and controller as run_experiment_n builds them (joint_task only).
+// The plant, reference and controller as run_experiment<ArmDynamics> builds them (joint_task only).
 Split split_ns(const ExperimentConfig& config, int repeats) {
   const DescriptionConfig& d = config.description;
   const Eigen::Vector3d g = config.plant_config.gravity_in_base();
@@ -55,7 +55,7 @@ Split split_ns(const ExperimentConfig& config, int repeats) {
     }
     auto t1 = Clock::now();
     plant_samples.push_back(elapsed_ns(t0, t1) / steps * config.control_every());
-    const std::unique_ptr<ControllerN> law = config.controller.make_n(ControllerSettingN{&plant.arm(), nominal.get(), tc});
+    const std::unique_ptr<ControllerN> law = config.controller.make(ControllerSettingN{&plant.arm(), nominal.get(), tc});
     VecX sum = VecX::Zero(n);
     t0 = Clock::now();
     for (const ControlInputN& in : inputs) sum += law->compute(in);

@@ -77,7 +77,7 @@ double n2_closed_form_ns(const ExperimentConfig& config, int repeats) {
   std::vector<double> samples;
   for (int r = 0; r < repeats; ++r) {
     const std::unique_ptr<ControllerN> controller =
-        config.controller.make_n(ControllerSettingN{&plant.arm(), &nominal, config.sim.control_period});
+        config.controller.make(ControllerSettingN{&plant.arm(), &nominal, config.sim.control_period});
     const auto t0 = Clock::now();
     const SimulationResult result = simulate(plant, square, *controller, options);
     const auto t1 = Clock::now();

@@ -9,7 +9,7 @@ namespace {
 
 std::unique_ptr<Controller> make(const AdaptiveCtConfig& c, const ControllerSetting& s) {
   return std::make_unique<AdaptiveComputedTorque>(
-      Arm(model_arm(c.model, s)),
+      controller_model(c.model, s),
       AdaptiveComputedTorqueParams{c.gain, c.psi, c.feedforward, c.adaptation, c.param_floor, s.control_period});
 }
 

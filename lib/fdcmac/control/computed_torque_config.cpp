@@ -5,13 +5,10 @@
 namespace fdcmac {
 namespace {
 
-std::unique_ptr<Controller> make(const ComputedTorqueConfig& c, const ControllerSetting& s) {
-  return std::make_unique<ComputedTorque>(Arm(model_arm(c.model, s)), ComputedTorqueParams{c.gain, c.feedforward});
-}
-
-// With arm.description: the same law, Kp = Kv = gain·I in n joints.
-std::unique_ptr<ControllerN> make_n(const ComputedTorqueConfig& c, const ControllerSettingN& s) {
-  return std::make_unique<ComputedTorqueN>(model_dynamics(c.model, s), ComputedTorqueParams{c.gain, c.feedforward});
+// On every arm: Kp = Kv = gain·I.
+template <class Model>
+std::unique_ptr<ControllerT<Model>> make(const ComputedTorqueConfig& c, const ControllerSettingT<Model>& s) {
+  return std::make_unique<ComputedTorqueT<Model>>(controller_model(c.model, s), ComputedTorqueParams{c.gain, c.feedforward});
 }
 
 }  // namespace
@@ -29,13 +26,9 @@ const ConfigSection<ComputedTorqueConfig>& computed_torque_section() {
 }
 
 ControllerEntry computed_torque_controller() {
-  ControllerEntry e = controller_entry<ComputedTorqueConfig>(
+  return controller_entry<ComputedTorqueConfig>(
       "computed_torque", "τ = M̂(q)(q̈d − Kv e2 − Kp e1) + F̂(q, q̇) (SPEC §7), with the model `model` names.",
-      &computed_torque_section, nullptr, &make);
-  e.make_n = [](const ControllerConfig& c, const ControllerSettingN& s) {
-    return make_n(static_cast<const ComputedTorqueConfig&>(c), s);
-  };
-  return e;
+      &computed_torque_section, nullptr, &make<Arm>, &make<ArmDynamics>);
 }
 
 }  // namespace fdcmac

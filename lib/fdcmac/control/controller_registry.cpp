@@ -29,11 +29,11 @@ const std::vector<ControllerEntry>& controller_registry() {
   return registry;
 }
 
-const ArmParams& model_arm(ModelChoice choice, const ControllerSetting& setting) {
-  return choice == ModelChoice::real ? setting.plant : setting.nominal;
+Arm controller_model(ModelChoice choice, const ControllerSettingT<Arm>& setting) {
+  return Arm(choice == ModelChoice::real ? setting.plant : setting.nominal);
 }
 
-std::unique_ptr<ArmDynamics> model_dynamics(ModelChoice choice, const ControllerSettingN& setting) {
+std::unique_ptr<ArmDynamics> controller_model(ModelChoice choice, const ControllerSettingT<ArmDynamics>& setting) {
   return (choice == ModelChoice::real ? setting.plant : setting.nominal)->with_payload(0.0);
 }
 
@@ -87,23 +87,6 @@ void ControllerSection::write(std::string& out) const {
     registry[from].write(*configs_[from], out, [&key](const std::string& k) { return k == key; });
   }
   type().write(*configs_[active_], out, [&](const std::string& k) { return !for_every_type(k); });
-}
-
-std::unique_ptr<Controller> ControllerSection::make(const ControllerSetting& setting) const {
-  return type().make(*configs_[active_], setting);
-}
-
-std::unique_ptr<ControllerN> ControllerSection::make_n(const ControllerSettingN& setting) const {
-  if (!type().make_n) throw std::logic_error("ControllerSection::make_n: " + type_name() + " has no n-joint law");
-  return type().make_n(*configs_[active_], setting);
-}
-
-std::string ControllerSection::n_joint_types() {
-  std::string names;
-  for (const auto& e : controller_registry()) {
-    if (e.make_n) names += (names.empty() ? "" : ", ") + e.name;
-  }
-  return names;
 }
 
 }  // namespace fdcmac

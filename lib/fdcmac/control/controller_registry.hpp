@@ -8,7 +8,9 @@
 
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "fdcmac/control/controller.hpp"
@@ -18,27 +20,29 @@
 
 namespace fdcmac {
 
-// What a factory needs from the experiment, so control/ does not depend on experiment/.
-struct ControllerSetting {
-  ArmParams plant;               // the real plant's arm, payload included
-  ArmParams nominal;             // the controller's nominal model (the `model:` section)
+// What a factory needs from the experiment, so control/ does not depend on experiment/, one
+// template on the arm model type (model/arm_model.hpp): the real plant's arm (payload included),
+// the controller's nominal model (the `model:` section) and Tc. The two-link arm's are its
+// parameters by value; a chain's are its dynamics, from which the factory takes its own copy.
+template <class Model>
+struct ControllerSettingT {
+  using Handle = std::conditional_t<std::is_same_v<Model, Arm>, ArmParams, const ArmDynamics*>;
+  Handle plant{};
+  Handle nominal{};
   double control_period = 1e-3;  // s: Tc
 };
-
-// What an n-joint factory needs (issue 15): the real plant's dynamics (payload included) and the
-// nominal model's; the factory takes its own copy (model_dynamics).
-struct ControllerSettingN {
-  const ArmDynamics* plant = nullptr;
-  const ArmDynamics* nominal = nullptr;
-  double control_period = 1e-3;  // s: Tc
-};
+using ControllerSetting = ControllerSettingT<Arm>;
+using ControllerSettingN = ControllerSettingT<ArmDynamics>;
 
 // `controller.model`: the masses of the controller's model.
 enum class ModelChoice { real, nominal };
-// "real" (ch. 6.1): the plant's true masses, payload included; "nominal" (ch. 6.2): the model's.
-const ArmParams& model_arm(ModelChoice choice, const ControllerSetting& setting);
-// The n-joint controller's own copy of the chosen model (the solvers keep workspaces).
-std::unique_ptr<ArmDynamics> model_dynamics(ModelChoice choice, const ControllerSettingN& setting);
+// The controller's own copy of the model `choice` names: "real" (ch. 6.1), the plant's true
+// masses, payload included; "nominal" (ch. 6.2), the model's. The two-link arm by value, a
+// chain's copy without payload (its solvers keep workspaces).
+template <class Model>
+using ModelCopy = std::conditional_t<std::is_same_v<Model, Arm>, Arm, std::unique_ptr<ArmDynamics>>;
+Arm controller_model(ModelChoice choice, const ControllerSettingT<Arm>& setting);
+std::unique_ptr<ArmDynamics> controller_model(ModelChoice choice, const ControllerSettingT<ArmDynamics>& setting);
 // Declares `model` in a controller's section; `uses` says what that controller takes from it.
 template <class C>
 void declare_model_key(ConfigSection<C>& s, ModelChoice C::*member, const std::string& uses) {
@@ -60,6 +64,10 @@ struct ControllerConfigBase : ControllerConfig {
   std::unique_ptr<ControllerConfig> clone() const override { return std::make_unique<C>(static_cast<const C&>(*this)); }
 };
 
+// A controller's factory on arm model type Model: its config (the registered struct) and the setting.
+template <class Model>
+using ControllerFactory = std::function<std::unique_ptr<ControllerT<Model>>(const ControllerConfig&, const ControllerSettingT<Model>&)>;
+
 // A registered controller, type-erased (built by controller_entry below).
 struct ControllerEntry {
   std::string name;  // its controller.type
@@ -71,16 +79,29 @@ struct ControllerEntry {
   std::function<void(const ControllerConfig&, std::string& out, const std::function<bool(const std::string&)>& include)> write;
   std::function<std::vector<KeyDoc>()> docs;  // its keys' rows, "controller." + key
   std::function<bool(const std::string&)> declares;
-  std::function<std::unique_ptr<Controller>(const ControllerConfig&, const ControllerSetting&)> make;
-  // The n-joint law (arm.description), or empty: the controller supports the two-link arm only.
-  std::function<std::unique_ptr<ControllerN>(const ControllerConfig&, const ControllerSettingN&)> make_n;
+  // The law on each arm model type (factory<Model>() names them): `make` on the closed-form
+  // two-link arm, `make_n` on a chain (arm.description), or empty: the law has no form there.
+  ControllerFactory<Arm> make;
+  ControllerFactory<ArmDynamics> make_n;
+  template <class Model>
+  const ControllerFactory<Model>& factory() const {
+    if constexpr (std::is_same_v<Model, Arm>) {
+      return make;
+    } else {
+      return make_n;
+    }
+  }
 };
 
-// Binds a config struct C, its declarations, its cross-key checks and its factory.
+// Binds a config struct C, its declarations, its cross-key checks and its factory: one function
+// template on the model type, passed as its instantiations (`&make<Arm>, &make<ArmDynamics>`),
+// the second null for a law with no form on a chain.
 template <class C>
 ControllerEntry controller_entry(std::string name, std::string doc, const ConfigSection<C>& (*section)(),
                                  void (*check)(MapReader&, const C&, double control_period, bool active),
-                                 std::unique_ptr<Controller> (*make)(const C&, const ControllerSetting&)) {
+                                 std::unique_ptr<ControllerT<Arm>> (*make)(const C&, const ControllerSettingT<Arm>&),
+                                 std::unique_ptr<ControllerT<ArmDynamics>> (*make_chain)(const C&, const ControllerSettingT<ArmDynamics>&) =
+                                     nullptr) {
   ControllerEntry e;
   e.name = std::move(name);
   e.doc = std::move(doc);
@@ -95,7 +116,12 @@ ControllerEntry controller_entry(std::string name, std::string doc, const Config
   };
   e.docs = [section] { return section().docs("controller.", C{}); };
   e.declares = [section](const std::string& key) { return section().declares(key); };
-  e.make = [make](const ControllerConfig& c, const ControllerSetting& s) { return make(static_cast<const C&>(c), s); };
+  e.make = [make](const ControllerConfig& c, const ControllerSettingT<Arm>& s) { return make(static_cast<const C&>(c), s); };
+  if (make_chain != nullptr) {
+    e.make_n = [make_chain](const ControllerConfig& c, const ControllerSettingT<ArmDynamics>& s) {
+      return make_chain(static_cast<const C&>(c), s);
+    };
+  }
   return e;
 }
 
@@ -139,11 +165,23 @@ class ControllerSection {
   void read(MapReader& ctl, double control_period, int joints = 2);
   // "controller:\n  type: …" and the selected type's keys, as the resolved config has them.
   void write(std::string& out) const;
-  std::unique_ptr<Controller> make(const ControllerSetting& setting) const;
-  // The selected type's n-joint law; std::logic_error if it has none (the config reader refuses that).
-  std::unique_ptr<ControllerN> make_n(const ControllerSettingN& setting) const;
-  // The types with an n-joint law, for messages.
-  static std::string n_joint_types();
+  // The selected type's law on arm model type Model; std::logic_error if it has none there (the
+  // config reader refuses that).
+  template <class Model>
+  std::unique_ptr<ControllerT<Model>> make(const ControllerSettingT<Model>& setting) const {
+    const ControllerFactory<Model>& factory = type().factory<Model>();
+    if (!factory) throw std::logic_error("ControllerSection::make: " + type_name() + " has no n-joint law");
+    return factory(*configs_[active_], setting);
+  }
+  // The types with a law on arm model type Model, for messages.
+  template <class Model>
+  static std::string types_for() {
+    std::string names;
+    for (const auto& e : controller_registry()) {
+      if (e.factory<Model>()) names += (names.empty() ? "" : ", ") + e.name;
+    }
+    return names;
+  }
 
  private:
   std::size_t active_ = 0;

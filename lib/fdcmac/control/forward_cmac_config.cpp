@@ -274,13 +274,6 @@ MatX gain_param(const Eigen::Matrix<double, N, N>& m, int joints, const MatX* /*
   return m(0, 0) * MatX::Identity(size, size);
 }
 
-// The nominal model of the estimate g (ch. 6.2, [E6]) or the plant's ("real", ch. 6.1): the
-// two-link arm by value, a chain's own copy (its solvers keep workspaces).
-Arm nominal_model(const ForwardCmacConfig& c, const ControllerSetting& s) { return Arm(model_arm(c.model, s)); }
-std::shared_ptr<const ArmDynamics> nominal_model(const ForwardCmacConfig& c, const ControllerSettingN& s) {
-  return model_dynamics(c.model, s);
-}
-
 }  // namespace
 
 template <class Model>
@@ -315,9 +308,10 @@ template ForwardCmacParamsT<ArmDynamics> forward_cmac_params<ArmDynamics>(const 
 
 namespace {
 
-template <class Model, class Setting>
-std::unique_ptr<ControllerT<Model>> make(const ForwardCmacConfig& c, const Setting& s) {
-  return std::make_unique<ForwardCmacT<Model>>(nominal_model(c, s), forward_cmac_params<Model>(c, s.control_period));
+// The nominal model of the estimate g (ch. 6.2, [E6]) or the plant's ("real", ch. 6.1).
+template <class Model>
+std::unique_ptr<ControllerT<Model>> make(const ForwardCmacConfig& c, const ControllerSettingT<Model>& s) {
+  return std::make_unique<ForwardCmacT<Model>>(controller_model(c.model, s), forward_cmac_params<Model>(c, s.control_period));
 }
 
 }  // namespace
@@ -446,15 +440,11 @@ const ConfigSection<ForwardCmacConfig>& forward_cmac_section() {
 }
 
 ControllerEntry forward_cmac_controller() {
-  ControllerEntry e = controller_entry<ForwardCmacConfig>(
+  return controller_entry<ForwardCmacConfig>(
       "forward_cmac",
       "The thesis's neural-adaptive controller (SPEC §6): two CMACs learn the forward dynamics, C_M ≈ M⁻¹ and "
       "C_F ≈ −M⁻¹V, from the model estimate g (`model`) and the state error.",
-      &forward_cmac_section, &check, &make<Arm, ControllerSetting>);
-  e.make_n = [](const ControllerConfig& c, const ControllerSettingN& s) {
-    return make<ArmDynamics>(static_cast<const ForwardCmacConfig&>(c), s);
-  };
-  return e;
+      &forward_cmac_section, &check, &make<Arm>, &make<ArmDynamics>);
 }
 
 }  // namespace fdcmac

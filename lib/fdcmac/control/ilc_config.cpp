@@ -16,14 +16,16 @@ long long whole_periods(double seconds, double control_period) {
   return std::abs(n - r) <= 1e-9 * std::max(1.0, r) ? static_cast<long long>(r) : -1;
 }
 
-std::unique_ptr<Controller> make(const IlcConfig& c, const ControllerSetting& s) {
-  const IlcParams p = ilc_params(c, VecX(c.kp), VecX(c.kv), VecX(c.learning_p), VecX(c.learning_d), s.control_period);
-  return std::make_unique<IlcController>(std::make_unique<const Arm>(model_arm(c.model, s)), p);
-}
+// The law owns its model through a pointer on every arm.
+std::unique_ptr<const Arm> owned_model(Arm arm) { return std::make_unique<const Arm>(std::move(arm)); }
+std::unique_ptr<const ArmDynamics> owned_model(std::unique_ptr<ArmDynamics> arm) { return arm; }
 
-std::unique_ptr<ControllerN> make_n(const IlcConfig& c, const ControllerSettingN& s) {
-  const IlcParams p = ilc_params(c, c.kp_joints, c.kv_joints, c.learning_p_joints, c.learning_d_joints, s.control_period);
-  return std::make_unique<IlcControllerN>(model_dynamics(c.model, s), p);
+template <class Model>
+std::unique_ptr<ControllerT<Model>> make(const IlcConfig& c, const ControllerSettingT<Model>& s) {
+  const IlcParams p = ilc_params(c, VecX(joint_gain<Model>(c.kp, c.kp_joints)), VecX(joint_gain<Model>(c.kv, c.kv_joints)),
+                                 VecX(joint_gain<Model>(c.learning_p, c.learning_p_joints)),
+                                 VecX(joint_gain<Model>(c.learning_d, c.learning_d_joints)), s.control_period);
+  return std::make_unique<IlcControllerT<Model>>(owned_model(controller_model(c.model, s)), p);
 }
 
 // Cross-key rules of the selected type: the shift and window in whole control periods, the
@@ -111,14 +113,12 @@ const ConfigSection<IlcConfig>& ilc_section() {
 }
 
 ControllerEntry ilc_controller() {
-  ControllerEntry e = controller_entry<IlcConfig>(
+  return controller_entry<IlcConfig>(
       "ilc",
       "Iterative learning control: the feedback law `feedback` names plus a per-lap feed-forward "
       "u_{k+1}(t) = Q[u_k(t) + Γp ε_k(t + δ) + Γd ε̇_k(t + δ)], ε = qd − q, with a zero-phase Q-filter over the stored lap. "
       "lib/fdcmac/control/ilc.hpp, docs/ilc.md (the keys, and the convergence condition the gains must meet).",
-      &ilc_section, &check, &make);
-  e.make_n = [](const ControllerConfig& c, const ControllerSettingN& s) { return make_n(static_cast<const IlcConfig&>(c), s); };
-  return e;
+      &ilc_section, &check, &make<Arm>, &make<ArmDynamics>);
 }
 
 }  // namespace fdcmac

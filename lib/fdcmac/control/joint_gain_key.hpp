@@ -5,12 +5,14 @@
 // value on any arm. A list whose length is not the joint count fails at the key.
 #pragma once
 
+#include <type_traits>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "fdcmac/io/config_schema.hpp"
 #include "fdcmac/model/arm_dynamics.hpp"
+#include "fdcmac/model/arm_model.hpp"
 #include "fdcmac/model/types.hpp"
 
 namespace fdcmac {
@@ -35,6 +37,17 @@ ConfigSection<C>& declare_joint_gain(ConfigSection<C>& s, const char* name, Vec2
         for (Eigen::Index i = 0; i < v.size(); ++i) items.push_back(number_text(v(i)));
         return fmt::format("[{}]", fmt::join(items, ", "));
       });
+}
+
+// The gain the law on arm model type Model takes: the two-link arm's Vec2 member, a chain's
+// per-joint one.
+template <class Model>
+const ArmVec<Model>& joint_gain(const Vec2& two, const VecX& per_joint) {
+  if constexpr (std::is_same_v<ArmVec<Model>, Vec2>) {
+    return two;
+  } else {
+    return per_joint;
+  }
 }
 
 }  // namespace fdcmac

@@ -6,13 +6,12 @@
 namespace fdcmac {
 namespace {
 
-std::unique_ptr<Controller> make(const PdConfig& c, const ControllerSetting& s) {
-  return std::make_unique<PdController>(Arm(model_arm(c.model, s)), PdParams{c.kp, c.kv, c.feedforward});
-}
-
-// With arm.description: the same law, Kp, Kv one entry per joint.
-std::unique_ptr<ControllerN> make_n(const PdConfig& c, const ControllerSettingN& s) {
-  return std::make_unique<PdN>(model_dynamics(c.model, s), PdNParams{c.kp_joints, c.kv_joints, c.feedforward});
+// On every arm: Kp, Kv one entry per joint.
+template <class Model>
+std::unique_ptr<ControllerT<Model>> make(const PdConfig& c, const ControllerSettingT<Model>& s) {
+  return std::make_unique<PdT<Model>>(controller_model(c.model, s),
+                                      PdParamsT<Model>{joint_gain<Model>(c.kp, c.kp_joints), joint_gain<Model>(c.kv, c.kv_joints),
+                                                       c.feedforward});
 }
 
 }  // namespace
@@ -32,13 +31,11 @@ const ConfigSection<PdConfig>& pd_section() {
 }
 
 ControllerEntry pd_controller() {
-  ControllerEntry e = controller_entry<PdConfig>(
+  return controller_entry<PdConfig>(
       "pd",
       "τ = −Kp e1 − Kv e2, plus M̂(q) q̈d when `feedforward` is on, plus the model's gravity "
       "compensation Ĝ(q) when the model has gravity. lib/fdcmac/control/pd_controller.hpp.",
-      &pd_section, nullptr, &make);
-  e.make_n = [](const ControllerConfig& c, const ControllerSettingN& s) { return make_n(static_cast<const PdConfig&>(c), s); };
-  return e;
+      &pd_section, nullptr, &make<Arm>, &make<ArmDynamics>);
 }
 
 }  // namespace fdcmac

@@ -6,28 +6,35 @@
 
 #include "fdcmac/control/joint_gain_key.hpp"
 #include "fdcmac/control/slotine_li.hpp"
+#include "fdcmac/model/arm_regressor.hpp"
 #include "fdcmac/model/arm_regressor_chain.hpp"
 
 namespace fdcmac {
 namespace {
 
-std::unique_ptr<Controller> make(const SlotineLiConfig& c, const ControllerSetting& s) {
-  return std::make_unique<SlotineLi>(Arm(model_arm(c.model, s)),
-                                     SlotineLiParams{c.lambda, c.kd, c.adaptation, c.param_floor, s.control_period});
+// The law's gains on each arm: the two-link arm's Γ (p1 … p5) and box; a chain's Γ per
+// parameter of its regressor from link_adaptation.
+SlotineLiParamsT<Arm> slotine_li_params(const SlotineLiConfig& c, const ClosedFormRegressor& /*y*/, double control_period) {
+  return SlotineLiParams{c.lambda, c.kd, c.adaptation, c.param_floor, control_period};
 }
 
-// With arm.description: Y from the model's chain (ChainRegressor), θ̂(0) the model's own
-// parameters, Γ per parameter from link_adaptation.
-std::unique_ptr<ControllerN> make_n(const SlotineLiConfig& c, const ControllerSettingN& s) {
-  ChainRegressor y(*model_dynamics(c.model, s));
+SlotineLiParamsT<ArmDynamics> slotine_li_params(const SlotineLiConfig& c, const ChainRegressor& y, double control_period) {
   VecX gamma(y.parameters());
   for (Eigen::Index k = 0; k < gamma.size(); ++k) {
     const Eigen::Index within = k % ChainRegressor::kPerSegment;  // m | m·c (3) | I (6)
     gamma(k) = c.link_adaptation(within == 0 ? 0 : within <= 3 ? 1 : 2);
   }
-  VecX theta0 = y.parameters_of_arm();
-  return std::make_unique<SlotineLiN>(std::move(y), std::move(theta0),
-                                      SlotineLiNParams{c.lambda, c.kd_joints, gamma, s.control_period});
+  return SlotineLiNParams{c.lambda, c.kd_joints, gamma, control_period};
+}
+
+// Y from the model (a chain's built numerically from its description), θ̂(0) the model's own parameters.
+template <class Model>
+std::unique_ptr<ControllerT<Model>> make(const SlotineLiConfig& c, const ControllerSettingT<Model>& s) {
+  const OwnedModel<Model> model = controller_model(c.model, s);
+  typename SlotineLiT<Model>::Regressor y(*model);
+  auto theta0 = y.parameters_of_arm();
+  const SlotineLiParamsT<Model> params = slotine_li_params(c, y, s.control_period);
+  return std::make_unique<SlotineLiT<Model>>(std::move(y), std::move(theta0), params);
 }
 
 // When it runs on an arm of other than two joints the two-link Γ and box do not exist: refuse them at their key.
@@ -78,16 +85,12 @@ const ConfigSection<SlotineLiConfig>& slotine_li_section() {
 }
 
 ControllerEntry slotine_li_controller() {
-  ControllerEntry e = controller_entry<SlotineLiConfig>(
+  return controller_entry<SlotineLiConfig>(
       "slotine_li",
       "Slotine & Li (1987): s = e2 + λe1, q̇r = q̇d − λe1, q̈r = q̈d − λe2, τ = Y(q, q̇, q̇r, q̈r) θ̂ − K_D s, "
       "θ̂̇ = −Γ Yᵀ s (Euler at Tc); it ignores `feedforward`. lib/fdcmac/control/slotine_li.hpp; on n joints "
       "Y built numerically from the description (10 inertial parameters per segment).",
-      &slotine_li_section, &check, &make);
-  e.make_n = [](const ControllerConfig& c, const ControllerSettingN& s) {
-    return make_n(static_cast<const SlotineLiConfig&>(c), s);
-  };
-  return e;
+      &slotine_li_section, &check, &make<Arm>, &make<ArmDynamics>);
 }
 
 }  // namespace fdcmac

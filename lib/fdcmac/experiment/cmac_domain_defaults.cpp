@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "fdcmac/experiment/experiment_n.hpp"
+#include "fdcmac/experiment/cartesian_reference.hpp"
 
 namespace fdcmac {
 

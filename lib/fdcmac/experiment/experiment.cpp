@@ -1,20 +1,24 @@
 #include "fdcmac/experiment/experiment.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "fdcmac/io/atomic_file.hpp"
-#include "fdcmac/experiment/controller_factory.hpp"
-#include "fdcmac/experiment/experiment_n.hpp"
+#include "fdcmac/experiment/cartesian_reference.hpp"
 #include "fdcmac/experiment/run_directory.hpp"
 #include "fdcmac/io/csv.hpp"
 #include "fdcmac/io/json.hpp"
 #include "fdcmac/model/arm_reach.hpp"
+#include "fdcmac/model/plant.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
+#include "fdcmac/model/urdf_arm.hpp"
+#include "fdcmac/task/joint_task.hpp"
 
 namespace fdcmac {
 
@@ -44,19 +48,85 @@ SimulationOptions simulation_options(const ExperimentConfig& config) {
   return options;
 }
 
+namespace {
+
+// What a run builds on arm model type Model before its controller, in the order it builds it:
+// the arm, the plant with its options and the reference; and what the controller factory and
+// the failure bound take from them.
+template <class Model>
+struct RunArm;
+
+// The thesis's arm: config.plant() (perturbed, if so configured; payload on m2), task.path and
+// its schedule.
+template <>
+struct RunArm<Arm> {
+  explicit RunArm(const ExperimentConfig& config)
+      : plant(config.plant(), plant_options_as<Vec2>(config.plant_config.options)), paths(make_paths(config)) {}
+  const std::vector<ScheduledPath>& reference() const { return paths.schedule; }
+  ControllerSettingT<Arm> setting(const ExperimentConfig& config) const { return config.controller_setting(); }
+  double reach(const ExperimentConfig& config) const { return arm_reach(TwoLinkDynamics(config.plant())); }
+
+  PlantT<Arm> plant;
+  ConfiguredPaths paths;
+};
+
+// An arm from arm.description (payload at the tool, gravity plant.gravity), the bytes read
+// with the config (read once); its model model.description or the same description. The
+// reference: joint_task (lap 12·task.section_time), or task.path placed in the workspace, the
+// one tabulated when the config was read (a config built otherwise tabulates it here; the
+// payload does not change the kinematics).
+template <>
+struct RunArm<ArmDynamics> {
+  explicit RunArm(const ExperimentConfig& config)
+      : arm(config.description.load_arm(config.plant_config.gravity_in_base())),
+        nominal(config.description.load_model(config.plant_config.gravity_in_base())),
+        plant(arm->with_payload(config.payload), config.plant_config.options),
+        cartesian(config.cartesian.given && !config.cartesian_reference ? tabulate_cartesian_reference(config)
+                                                                        : config.cartesian_reference) {
+    if (!config.cartesian.given) joint_task = std::make_unique<JointTask>(config.description.task(12.0 * config.task.section_time));
+  }
+  const JointReferenceSource& reference() const {
+    return joint_task ? static_cast<const JointReferenceSource&>(*joint_task) : *cartesian->reference;
+  }
+  ControllerSettingT<ArmDynamics> setting(const ExperimentConfig& config) const {
+    return {&plant.arm(), nominal.get(), config.sim.control_period};
+  }
+  // A prismatic joint's travel counts toward the reach: the larger of |lower| and |upper|.
+  double reach(const ExperimentConfig& /*config*/) const {
+    std::vector<double> travel;
+    for (const UrdfArm::JointLimit& l : arm->joint_limits()) {
+      travel.push_back(l.position ? std::max(std::abs(l.lower), std::abs(l.upper)) : std::numeric_limits<double>::infinity());
+    }
+    return arm_reach(*arm, travel);
+  }
+
+  std::unique_ptr<UrdfArm> arm;
+  std::unique_ptr<UrdfArm> nominal;
+  PlantT<ArmDynamics> plant;
+  std::shared_ptr<const TabulatedCartesianReference> cartesian;
+  std::unique_ptr<JointTask> joint_task;
+};
+
+}  // namespace
+
+template <class Model>
 ExperimentResult run_experiment(const ExperimentConfig& config) {
-  if (config.description.given()) return run_experiment_n(config);
   const auto start = std::chrono::steady_clock::now();
   const std::string started_utc = utc_now_text();
-  Plant plant(config.plant(), plant_options_as<Vec2>(config.plant_config.options));
-  const ConfiguredPaths paths = make_paths(config);
-  std::unique_ptr<Controller> controller = make_controller(config);
+  RunArm<Model> arm(config);
+  const std::unique_ptr<ControllerT<Model>> controller = config.controller.make(arm.setting(config));
   ExperimentResult result;
-  result.simulation = simulate(plant, paths.schedule, *controller, simulation_options(config));
-  result.failure = tracking_failure(result.simulation, fail_error_bound(config.sim.fail_error, arm_reach(TwoLinkDynamics(config.plant()))));
+  result.simulation = simulate(arm.plant, arm.reference(), *controller, simulation_options(config));
+  result.failure = tracking_failure(result.simulation, fail_error_bound(config.sim.fail_error, arm.reach(config)));
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.started_utc = started_utc;
   return result;
+}
+template ExperimentResult run_experiment<Arm>(const ExperimentConfig& config);
+template ExperimentResult run_experiment<ArmDynamics>(const ExperimentConfig& config);
+
+ExperimentResult run_experiment(const ExperimentConfig& config) {
+  return config.description.given() ? run_experiment<ArmDynamics>(config) : run_experiment<Arm>(config);
 }
 
 std::vector<ReferencedFile> referenced_files(const ExperimentConfig& config) {

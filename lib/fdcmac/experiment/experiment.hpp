@@ -26,6 +26,14 @@ struct ExperimentResult {
   std::string started_utc;  // for provenance.json
 };
 
+// The run on the arm the config names: the closed-form two-link arm (Arm), or the arm from
+// arm.description (ArmDynamics).
+ExperimentResult run_experiment(const ExperimentConfig& config);
+// The run on arm model type Model, one body for both (experiment.cpp): the plant with its
+// options, the reference (the two-link arm: task.path and task.path_schedule; a described arm:
+// joint_task, or task.path placed by task.placement), controller.type's law on that model,
+// simulate, and the tracking-failure bound from the arm's reach.
+template <class Model>
 ExperimentResult run_experiment(const ExperimentConfig& config);
 // The simulator's options from the config's sim: and output: sections (both pipelines).
 SimulationOptions simulation_options(const ExperimentConfig& config);

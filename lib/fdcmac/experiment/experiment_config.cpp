@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "fdcmac/experiment/cmac_domain_defaults.hpp"
-#include "fdcmac/experiment/experiment_n.hpp"
+#include "fdcmac/experiment/cartesian_reference.hpp"
 #include "fdcmac/io/seed_stream.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
 
@@ -435,9 +435,9 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   MapReader ctl = top.child("controller");
   // The joint count decides which CMAC input signals exist and their defaults (forward_cmac).
   cfg.controller.read(ctl, cfg.sim.control_period, cfg.description.given() ? cfg.description.joints : 2);
-  if (cfg.description.given() && !cfg.controller.type().make_n) {
+  if (cfg.description.given() && !cfg.controller.type().factory<ArmDynamics>()) {
     ctl.fail("type", fmt::format("expected a controller with an n-joint law for arm.description ({}), got '{}'",
-                                 ControllerSection::n_joint_types(), cfg.controller.type_name()));
+                                 ControllerSection::types_for<ArmDynamics>(), cfg.controller.type_name()));
   }
   ctl.finish();
   default_cmac_domains(cfg);  // an arm from a description: the CMAC domains not given, from its reference

@@ -27,7 +27,7 @@
 
 namespace fdcmac {
 
-struct TabulatedCartesianReference;  // experiment/experiment_n.hpp
+struct TabulatedCartesianReference;  // experiment/cartesian_reference.hpp
 
 struct SimConfig {
   double dt = 1e-3;               // s
