@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 #include <sys/stat.h>
@@ -196,7 +197,7 @@ TEST_CASE("pd and slotine_li on an n-joint arm: per-joint gains, their errors an
   refuses("controller: {type: pd, kp: [1, 2]}\n", "controller.kp: expected a number > 0 (every joint) or a list of 3 such numbers");
   refuses("controller: {type: pd, kv: [1, 2, 3, 4]}\n", "controller.kv: expected a number > 0 (every joint) or a list of 3");
   refuses("controller: {type: slotine_li, kd: [1, 2]}\n", "controller.kd: expected");
-  refuses("controller: {type: slotine_li, adaptation: 5}\n", "controller.adaptation: expected no `adaptation` on a 3-joint arm");
+  refuses("controller: {type: slotine_li, adaptation: 5}\n", "controller.adaptation: expected no `adaptation` with arm.description");
   refuses("controller: {type: slotine_li, param_floor: 0.5}\n", "controller.param_floor: expected no `param_floor`");
   refuses("controller: {type: slotine_li, link_adaptation: [1, 2]}\n", "controller.link_adaptation: expected");
   refuses("controller: {type: slotine_li, link_adaptation: -1}\n", "controller.link_adaptation: expected");
@@ -496,4 +497,76 @@ TEST_CASE("reliability: a FIFO as a sweep's arm.description is read once per com
     ++copies;
   }
   CHECK(copies == 3);
+}
+
+// Keys that do not apply to the arm kind are refused at their place, never read and ignored
+// (issue 22 item 3): the closed form's masses and lengths with a description, the square's shape
+// with joint_task, the closed-form law's Γ and box on any described arm (two_link.urdf too), a
+// chain's per-segment Γ on the closed form. Through the CLI: exit 2, file:line:column, nothing
+// written. ~0.5 s (eight refusals at load, no run).
+TEST_CASE("run: keys of the other arm kind are refused at their place, exit 2, nothing written", "[description_config][cli]") {
+  const fdcmac::test::TempDir dir("arm-kind-keys");
+  const std::string three = "arm:\n  description: \"" + fdcmac::test::source_path() + "/configs/robots/three_link_planar.urdf\"\n";
+  const std::string two = "arm:\n  description: \"" + fdcmac::test::source_path() + "/configs/robots/two_link.urdf\"\n";
+  const std::string jt = "joint_task:\n  from: [0.3, -0.8, 0.5]\n  to: [1.2, -1.6, 1.1]\n";
+  const std::string jt2 = "joint_task:\n  from: [0.3, -0.8]\n  to: [1.2, -1.6]\n";
+  struct Case {
+    std::string text, where, what;
+  };
+  const std::vector<Case> cases{
+      {three + "  m1: 2\n" + jt, ":3:7:", "arm.m1: expected no `m1` with arm.description: the description gives the arm's masses"},
+      {three + jt + "model:\n  l2: 0.5\n", ":7:7:", "model.l2: expected no `l2` with arm.description: the model is model.description"},
+      {three + jt + "task:\n  side: 0.1\n", ":7:9:", "task.side: expected no `side` with joint_task"},
+      {three + jt + "task:\n  section_time: 0.5\n  center: [0, 1]\n", ":8:11:", "task.center: expected no `center` with joint_task"},
+      {three + jt + "task:\n  direction: cw\n", ":7:14:", "task.direction: expected no `direction` with joint_task"},
+      {two + jt2 + "controller:\n  type: slotine_li\n  adaptation: 5\n", ":9:15:",
+       "controller.adaptation: expected no `adaptation` with arm.description: it is the closed-form two-link law's"},
+      {two + jt2 + "controller:\n  type: slotine_li\n  param_floor: 0.5\n", ":9:16:",
+       "controller.param_floor: expected no `param_floor` with arm.description"},
+      {"controller:\n  type: slotine_li\n  link_adaptation: 1\n", ":3:20:",
+       "controller.link_adaptation: expected no `link_adaptation` on the closed-form two-link arm"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const Case& c = cases[i];
+    CAPTURE(c.text);
+    const std::string config = dir.file(fmt::format("bad{}.yaml", i));
+    fdcmac::test::write_text(config, c.text);
+    const std::string out = dir.file(fmt::format("out{}", i));
+    const auto r = fdcmac::test::run_cli("run \"" + config + "\" --out \"" + out + "\"", dir);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Contains(fmt::format("bad{}.yaml{}", i, c.where)) && Contains(c.what));
+    CHECK_FALSE(std::filesystem::exists(out));
+  }
+}
+
+// The resolved config of a described arm holds only keys that apply to it, and parses back to
+// the same config; the closed form keeps every key it had.
+TEST_CASE("the resolved config of a described arm holds only its keys", "[description_config]") {
+  const std::string yaml = fdcmac::to_yaml(parse(kThreeLink + "task: {section_time: 0.5}\n"));
+  CHECK_THAT(yaml, Contains("arm:\n  payload: 0\n  description: \"arm_description.urdf\"\ntask:\n  section_time: 0.5\njoint_task:\n"));
+  for (const char* key : {"m1:", "m2:", "l1:", "l2:", "model:", "center:", "side:", "accel:", "direction:", "adaptation:"}) {
+    CAPTURE(key);
+    CHECK(yaml.find(key) == std::string::npos);
+  }
+  const fdcmac::test::TempDir tmp("described-roundtrip");
+  const ExperimentConfig c = parse(kThreeLink);
+  fdcmac::copy_descriptions(c.description, tmp.path().string());
+  const std::string text = fdcmac::to_yaml(c);
+  const ExperimentConfig again =
+      fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(text, tmp.path().string() + "/config.yaml"), "x");
+  CHECK(fdcmac::to_yaml(again) == text);
+  CHECK(again.task.section_time == c.task.section_time);
+  CHECK(again.task.side == c.task.side);
+  CHECK(again.task.accel == c.task.accel);
+  // slotine_li on a described arm: Γ per segment, no closed-form Γ or box.
+  const std::string sl = fdcmac::to_yaml(parse(
+      "arm: {description: ../robots/two_link.urdf}\njoint_task: {from: [0.3, -0.8], to: [1.2, -1.6]}\ncontroller: {type: slotine_li}\n"));
+  CHECK_THAT(sl, Contains("  link_adaptation: [10, 10, 10]\n"));
+  CHECK(sl.find("adaptation: [") == sl.find("link_adaptation: [") + 5);
+  CHECK(sl.find("param_floor") == std::string::npos);
+  // The closed form: masses, lengths, the model and the square, as always; no link_adaptation.
+  const std::string plain = fdcmac::to_yaml(parse("controller: {type: slotine_li}\n"));
+  CHECK_THAT(plain, Contains("arm:\n  m1: 0.6\n  m2: 0.6\n  l1: 1\n  l2: 1\n  payload: 0\nmodel:\n  m1: 0.6\n"));
+  CHECK_THAT(plain, Contains("  center: [0, 1.2]\n") && Contains("  param_floor: 0.2\n"));
+  CHECK(plain.find("link_adaptation") == std::string::npos);
 }

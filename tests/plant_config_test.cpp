@@ -153,7 +153,7 @@ TEST_CASE("plant.gravity as a vector: a planar arm about x under gravity along -
 TEST_CASE("plant.gravity: a number on a described arm is the vector (0, 0, -g), bit for bit", "[plant][config][sim]") {
   const std::string common = "arm: {description: ../robots/ur5.urdf}\n"
                              "joint_task: {from: [0, -1.2, 1.0, -1.4, -1.5, 0], to: [0.4, -0.9, 1.3, -1.6, -1.2, 0.3], dwell: 0.2}\n"
-                             "task: {section_time: 0.25, side: 0.0125, accel: 0.1}\n"
+                             "task: {section_time: 0.25}\n"
                              "iterations: 1\ncontroller: {type: computed_torque, gain: 5}\n";
   const std::string examples = fdcmac::test::source_path() + "/configs/examples";
   const ExperimentConfig number = parse_in(examples, common + "plant: {gravity: 9.81}\n");

@@ -61,12 +61,13 @@ void ControllerSection::select(const std::string& name) {
   throw std::invalid_argument("ControllerSection::select: unknown controller.type '" + name + "'");
 }
 
-void ControllerSection::read(MapReader& ctl, double control_period, int joints) {
+void ControllerSection::read(MapReader& ctl, double control_period, int joints, bool described) {
   const auto& registry = controller_registry();
   std::vector<std::string> names;
   for (const auto& e : registry) names.push_back(e.name);
   select(ctl.choice("type", type_name(), names));
   for (std::size_t i = 0; i < registry.size(); ++i) {
+    configs_[i]->described = described;
     configs_[i]->set_joints(joints);
     registry[i].read(ctl, *configs_[i], control_period, i == active_);
   }

@@ -58,6 +58,10 @@ struct ControllerConfig {
   // whose defaults or checks depend on it (forward_cmac's network inputs) overrides this.
   virtual void set_joints(int n) { joints = n; }
   int joints = 2;
+  // The arm kind, likewise context: true for an arm from arm.description (any joint count,
+  // two_link.urdf too), false for the closed-form two-link arm. Keys of one kind's law only are
+  // refused on the other and not written.
+  bool described = false;
 };
 template <class C>
 struct ControllerConfigBase : ControllerConfig {
@@ -161,8 +165,8 @@ class ControllerSection {
   }
 
   // Reads `type` and every registered controller's keys from `ctl` (no finish()), for an arm of
-  // `joints` joints (each config's set_joints first).
-  void read(MapReader& ctl, double control_period, int joints = 2);
+  // `joints` joints (each config's set_joints first), from a description or not (`described`).
+  void read(MapReader& ctl, double control_period, int joints = 2, bool described = false);
   // "controller:\n  type: …" and the selected type's keys, as the resolved config has them.
   void write(std::string& out) const;
   // The selected type's law on arm model type Model; std::logic_error if it has none there (the

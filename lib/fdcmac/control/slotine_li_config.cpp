@@ -37,14 +37,20 @@ std::unique_ptr<ControllerT<Model>> make(const SlotineLiConfig& c, const Control
   return std::make_unique<SlotineLiT<Model>>(std::move(y), std::move(theta0), params);
 }
 
-// When it runs on an arm of other than two joints the two-link Γ and box do not exist: refuse them at their key.
+// When it runs, the keys of the other arm kind's law are refused at their key: the closed form's
+// Γ (p1 … p5) and box on an arm from a description, a chain's per-segment Γ on the closed form.
 void check(MapReader& r, const SlotineLiConfig& c, double /*control_period*/, bool active) {
-  if (c.joints == 2 || !active) return;
-  for (const char* key : {"adaptation", "param_floor"}) {
-    if (r.has(key)) {
-      r.fail(key, fmt::format("expected no `{}` on a {}-joint arm: it is the two-link law's (p1 … p5); the n-joint law's Γ is "
-                              "`link_adaptation` and it has no projection box", key, c.joints));
+  if (!active) return;
+  if (c.described) {
+    for (const char* key : {"adaptation", "param_floor"}) {
+      if (r.has(key)) {
+        r.fail(key, fmt::format("expected no `{}` with arm.description: it is the closed-form two-link law's (p1 … p5); on an "
+                                "arm from a description Γ is `link_adaptation` and there is no projection box", key));
+      }
     }
+  } else if (r.has("link_adaptation")) {
+    r.fail("link_adaptation", "expected no `link_adaptation` on the closed-form two-link arm: it is the Γ of the law on an arm "
+                              "from arm.description (per segment); the two-link law's Γ is `adaptation`");
   }
 }
 
@@ -61,7 +67,8 @@ const ConfigSection<SlotineLiConfig>& slotine_li_section() {
     declare_adaptation_keys(s, &C::adaptation, &C::param_floor, "θ_i per unit of Yᵀs, per s");
     s.custom("link_adaptation",
              {"Γ of the n-joint law (`arm.description`) for every segment's [mass, first moments m·c, inertias about its "
-              "origin]: a number (all three) or a list of three; not used on the two-link closed form",
+              "origin]: a number (all three) or a list of three. An arm from `arm.description` only: refused on the closed-form "
+              "two-link arm",
               "kg, kg·m, kg·m² per unit of Yᵀs, per s"},
              "≥ 0",
              [](MapReader& r, C& c) {
@@ -74,10 +81,7 @@ const ConfigSection<SlotineLiConfig>& slotine_li_section() {
                return fmt::format("[{}, {}, {}]", number_text(c.link_adaptation(0)), number_text(c.link_adaptation(1)),
                                   number_text(c.link_adaptation(2)));
              })
-        .when([](const C& c) {
-          return c.joints != 2 || c.link_adaptation != Eigen::Vector3d(kDefaultLinkAdaptation[0], kDefaultLinkAdaptation[1],
-                                                                       kDefaultLinkAdaptation[2]);
-        })
+        .when([](const C& c) { return c.described; })
         .note("0 freezes those parameters");
     return s;
   }();

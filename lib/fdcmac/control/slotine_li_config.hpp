@@ -35,14 +35,17 @@ struct SlotineLiConfig final : ControllerConfigBase<SlotineLiConfig> {
 template <class C>
 void declare_adaptation_keys(ConfigSection<C>& s, std::array<double, 5> C::*adaptation, double C::*param_floor,
                              const char* gamma_unit) {
-  // The two-link law's Γ and box: an arm of other joint counts refuses them, so its resolved config omits them.
-  const auto two_link_only = [](const C& c) { return c.joints == 2; };
+  // The closed-form two-link law's Γ and box: an arm from a description refuses them (two_link.urdf
+  // too), so its resolved config omits them.
+  const auto two_link_only = [](const C& c) { return !c.described; };
   s.five("adaptation", adaptation, NumberRange::non_negative(), "Γ of all five parameters p1..p5",
-         {"Γ = diag(γ1 … γ5) for p1 … p5, a number (all five) or a list of five; γ4, γ5 are used only with gravity",
+         {"Γ = diag(γ1 … γ5) for p1 … p5, a number (all five) or a list of five; γ4, γ5 are used only with gravity. "
+          "The closed-form two-link arm only: refused with `arm.description`",
           gamma_unit})
       .note("0 freezes that parameter")
       .when(two_link_only);
-  s.number("param_floor", param_floor, NumberRange{0.0, 1.0, true, true}, {"f of the projection box [f θ̂(0), θ̂(0)/f]"})
+  s.number("param_floor", param_floor, NumberRange{0.0, 1.0, true, true},
+           {"f of the projection box [f θ̂(0), θ̂(0)/f]. The closed-form two-link arm only: refused with `arm.description`"})
       .when(two_link_only);
 }
 

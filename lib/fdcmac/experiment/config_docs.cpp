@@ -1,6 +1,7 @@
 #include "fdcmac/experiment/config_docs.hpp"
 
 #include <stdexcept>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -26,7 +27,12 @@ std::string controller_blocks() {
 // The square's keys and the path keys, then one table per other kind of path.
 std::string task_blocks() {
   std::vector<KeyDoc> rows = path_schedule_docs("task.");
-  for (auto& row : task_section().docs("task.", SquareTaskParams{})) rows.insert(rows.end() - 1, row);
+  for (auto& row : task_section().docs("task.", SquareTaskParams{})) {
+    for (const char* key : kSquareShapeKeys) {
+      if (row.key == std::string("task.") + key) row.meaning += "; not with `joint_task` (refused there: its lap is 12·`section_time`)";
+    }
+    rows.insert(rows.end() - 1, row);
+  }
   std::string s = key_table(rows);
   for (PathKind kind : {PathKind::circle, PathKind::figure_eight, PathKind::polygon, PathKind::waypoints, PathKind::file,
                         PathKind::joint_sinusoids, PathKind::random}) {

@@ -221,8 +221,9 @@ const ConfigSection<DescriptionConfig>& arm_description_section() {
     ConfigSection<D> s;
     chain_keys(s, &D::arm_chain, "arm's");
     s.custom("description", {"a URDF robot description of the real arm (a serial chain out of the description's tree: "
-                             "`arm.base` to `arm.tip`; KDL dynamics); the n-joint pipeline "
-                             "runs instead of the two-link closed form, `arm.m1` … `l2` are not used, the task is `joint_task`"},
+                             "`arm.base` to `arm.tip`; KDL dynamics) instead of the closed-form two-link arm: `arm.m1` … `l2` "
+                             "and `model.m1` … `l2` are refused, the reference is `joint_task` (or `task.path` placed by "
+                             "`task.placement`)"},
              "a file path, relative to the config file",
              [](MapReader& r, D& d) {
                d.joints = read_description(r, d.base, d.arm, d.arm_text, d.arm_chain);

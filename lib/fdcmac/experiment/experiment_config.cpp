@@ -45,10 +45,19 @@ bool seed_written(const ExperimentConfig& c) {
 
 const NumberRange kPositive = NumberRange::positive();
 
+// Refuses, at its key, each of `keys` that `r` has: `why` says which arm kind it belongs to.
+template <std::size_t N>
+void refuse_keys(MapReader& r, const std::array<const char*, N>& keys, const std::string& why) {
+  for (const char* key : keys) {
+    if (r.has(key)) r.fail(key, fmt::format("expected no `{}` {}", key, why));
+  }
+}
+
 ConfigSection<ArmParams> make_arm_section(bool nominal) {
   ConfigSection<ArmParams> s;
   auto length_or_mass = [&](const char* key, double ArmParams::*m, const std::string& meaning, const char* unit) {
-    s.number(key, m, kPositive, {(nominal ? "nominal " : "") + meaning, unit});
+    s.number(key, m, kPositive,
+             {(nominal ? "nominal " : "") + meaning + "; the closed-form two-link arm only (refused with `arm.description`)", unit});
     if (nominal) s.default_is("the `arm` value (without payload)");
   };
   length_or_mass("m1", &ArmParams::m1, "point mass at the end of link 1", "kg");
@@ -358,7 +367,12 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
     seed = seed_stream(cfg.seed, static_cast<std::uint64_t>(cfg.replicate), name);
   });
 
+  // The arm kind: the closed-form two-link arm, or an arm from arm.description, whose own
+  // description gives masses and lengths, so the closed form's keys are refused, not ignored.
   MapReader arm = top.child("arm");
+  const std::string from_description =
+      "with arm.description: the description gives the arm's masses and lengths (the key is the closed-form two-link arm's)";
+  if (arm.has("description")) refuse_keys(arm, kClosedFormArmKeys, from_description);
   arm_section(false).read(arm, cfg.arm);
   payload_section().read(arm, cfg);
   cfg.description.base = std::filesystem::path(doc.source_name()).parent_path().string();
@@ -366,6 +380,11 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   arm.finish();
 
   MapReader model = top.child("model");
+  if (cfg.description.given()) {
+    refuse_keys(model, kClosedFormArmKeys,
+                "with arm.description: the model is model.description, or the arm's own description (the key is the "
+                "closed-form two-link arm's)");
+  }
   cfg.model = cfg.arm;  // the nominal model defaults to the real arm (without payload)
   arm_section(true).read(model, cfg.model);
   model_description_section().read(model, cfg.description);
@@ -378,6 +397,12 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   MapReader task = top.child("task");
   // An arm from a description checks its path on its own kinematics (check_cartesian_task).
   const bool described = cfg.description.given();
+  // Without task.path it follows joint_task, whose lap is 12·task.section_time: the square's shape is not used.
+  if (described && !task.has("path")) {
+    refuse_keys(task, kSquareShapeKeys,
+                "with joint_task (arm.description without task.path): the arm follows joint_task, whose lap is "
+                "12·task.section_time; the key shapes the square");
+  }
   if (described && task.has("path_schedule")) {
     task.fail("path_schedule", "expected no path_schedule with arm.description: an n-joint arm follows one path");
   }
@@ -434,7 +459,7 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
 
   MapReader ctl = top.child("controller");
   // The joint count decides which CMAC input signals exist and their defaults (forward_cmac).
-  cfg.controller.read(ctl, cfg.sim.control_period, cfg.description.given() ? cfg.description.joints : 2);
+  cfg.controller.read(ctl, cfg.sim.control_period, cfg.description.given() ? cfg.description.joints : 2, cfg.description.given());
   if (cfg.description.given() && !cfg.controller.type().factory<ArmDynamics>()) {
     ctl.fail("type", fmt::format("expected a controller with an n-joint law for arm.description ({}), got '{}'",
                                  ControllerSection::types_for<ArmDynamics>(), cfg.controller.type_name()));
@@ -455,20 +480,28 @@ std::string to_yaml(const ExperimentConfig& c) {
   auto line = [&s](const std::string& text) { s += text; s += '\n'; };
   line("# fdcmac resolved experiment config: every key with the value used (docs/config.md)");
   top_section().write(c, "", s);
+  // An arm from a description: only the keys that apply to it (no m1 … l2; no `model:` without
+  // model.description; of the square only its lap with joint_task).
+  const bool described = c.description.given();
   line("arm:");
-  arm_section(false).write(c.arm, "  ", s);
+  if (!described) arm_section(false).write(c.arm, "  ", s);
   payload_section().write(c, "  ", s);
   arm_description_section().write(c.description, "  ", s);
-  line("model:");
-  arm_section(true).write(c.model, "  ", s);
-  model_description_section().write(c.description, "  ", s);
+  std::string model;
+  if (!described) arm_section(true).write(c.model, "  ", model);
+  model_description_section().write(c.description, "  ", model);
+  if (!model.empty()) s += "model:\n" + model;
   if (c.perturbation.enabled()) {
     line("perturbation:");
     perturbation_section().write(c.perturbation, "  ", s);
   }
   line("task:");
   if (c.cartesian.given && c.path.kind == PathKind::square) line("  path: square");  // it selects the reference
-  s += path_yaml(c.path, c.task, c.path_schedule, "  ");
+  if (described && !c.cartesian.given) {
+    task_section().write(c.task, "  ", s, [](const std::string& key) { return key == "section_time"; });
+  } else {
+    s += path_yaml(c.path, c.task, c.path_schedule, "  ");
+  }
   if (c.cartesian.given) {
     line("  placement:");
     placement_section().write(c.cartesian, "    ", s);

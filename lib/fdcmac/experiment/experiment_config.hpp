@@ -85,6 +85,12 @@ const ConfigSection<ArmParams>& arm_section(bool nominal);
 const ConfigSection<ExperimentConfig>& payload_section();
 const ConfigSection<SimConfig>& sim_section();
 
+// Keys of one arm kind, refused on the other (never read and ignored): the closed-form arm's
+// masses and lengths in `arm:` and `model:`, refused with arm.description; the square's shape in
+// `task:` (its lap, section_time, stays), refused with joint_task.
+inline constexpr std::array<const char*, 4> kClosedFormArmKeys{"m1", "m2", "l1", "l2"};
+inline constexpr std::array<const char*, 4> kSquareShapeKeys{"center", "side", "accel", "direction"};
+
 // Replicates of one config at most (a sweep's `seed: {count: N}`; as kMaxSweepRuns).
 inline constexpr long long kMaxReplicates = 1000000;
 
