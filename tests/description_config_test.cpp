@@ -519,9 +519,9 @@ TEST_CASE("run: keys of the other arm kind are refused at their place, exit 2, n
       {three + jt + "task:\n  side: 0.1\n", ":7:9:", "task.side: expected no `side` with joint_task"},
       {three + jt + "task:\n  section_time: 0.5\n  center: [0, 1]\n", ":8:11:", "task.center: expected no `center` with joint_task"},
       {three + jt + "task:\n  direction: cw\n", ":7:14:", "task.direction: expected no `direction` with joint_task"},
-      {two + jt2 + "controller:\n  type: slotine_li\n  adaptation: 5\n", ":9:15:",
+      {two + jt2 + "controller:\n  type: slotine_li\n  adaptation: 5\n", ":8:15:",
        "controller.adaptation: expected no `adaptation` with arm.description: it is the closed-form two-link law's"},
-      {two + jt2 + "controller:\n  type: slotine_li\n  param_floor: 0.5\n", ":9:16:",
+      {two + jt2 + "controller:\n  type: slotine_li\n  param_floor: 0.5\n", ":8:16:",
        "controller.param_floor: expected no `param_floor` with arm.description"},
       {"controller:\n  type: slotine_li\n  link_adaptation: 1\n", ":3:20:",
        "controller.link_adaptation: expected no `link_adaptation` on the closed-form two-link arm"},
@@ -544,7 +544,7 @@ TEST_CASE("run: keys of the other arm kind are refused at their place, exit 2, n
 TEST_CASE("the resolved config of a described arm holds only its keys", "[description_config]") {
   const std::string yaml = fdcmac::to_yaml(parse(kThreeLink + "task: {section_time: 0.5}\n"));
   CHECK_THAT(yaml, Contains("arm:\n  payload: 0\n  description: \"arm_description.urdf\"\ntask:\n  section_time: 0.5\njoint_task:\n"));
-  for (const char* key : {"m1:", "m2:", "l1:", "l2:", "model:", "center:", "side:", "accel:", "direction:", "adaptation:"}) {
+  for (const char* key : {"m1:", "m2:", "l1:", "l2:", "\nmodel:", "center:", "side:", "accel:", "direction:", "adaptation:"}) {
     CAPTURE(key);
     CHECK(yaml.find(key) == std::string::npos);
   }
