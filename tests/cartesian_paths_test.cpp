@@ -3,6 +3,7 @@
 // (path_check): closed forms, finite differences, periodicity and the errors.
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include <catch2/catch.hpp>
@@ -10,6 +11,7 @@
 #include "fdcmac/task/circle_path.hpp"
 #include "fdcmac/task/figure_eight_path.hpp"
 #include "fdcmac/task/path_check.hpp"
+#include "fdcmac/task/path_ik.hpp"
 #include "fdcmac/task/polygon_path.hpp"
 #include "fdcmac/task/random_path.hpp"
 #include "fdcmac/task/square_task.hpp"
@@ -27,7 +29,7 @@ TEST_CASE("CirclePath at constant speed stays on the circle at speed 2 pi r / T"
   CircleParams p;
   p.timing = LapTiming::constant_speed;
   p.radius = 0.15;
-  const CirclePath path(p, ArmParams{});
+  const CirclePath path(p);
   const double speed = 2.0 * kPi * 0.15 / 12.0;
   for (double t : spread_times(12.0, 40)) {
     CAPTURE(t);
@@ -49,7 +51,7 @@ TEST_CASE("CirclePath rest to rest starts and ends each lap at rest", "[task][pa
   CircleParams p;
   p.start_angle = -0.75 * kPi;
   p.counter_clockwise = false;
-  const CirclePath path(p, ArmParams{});
+  const CirclePath path(p);
   const CartesianReference start = path.cartesian(0.0);
   CHECK_THAT(start.p(0), WithinAbs(0.1 * std::cos(-0.75 * kPi), 1e-15));
   CHECK(start.dp == Vec2::Zero());
@@ -67,7 +69,7 @@ TEST_CASE("FigureEightPath lies on the lemniscate of Gerono", "[task][paths]") {
   p.half_width = 0.12;
   for (LapTiming timing : {LapTiming::constant_speed, LapTiming::rest_to_rest}) {
     p.timing = timing;
-    const FigureEightPath path(p, ArmParams{});
+    const FigureEightPath path(p);
     for (double t : spread_times(12.0, 40)) {
       CAPTURE(t);
       // x⁴ = a² (x² − y²) about the centre.
@@ -88,7 +90,7 @@ TEST_CASE("PolygonPath through the square's corners is the square", "[task][path
   const SquareTask square(SquareTaskParams{}, ArmParams{});
   PolygonParams p;
   for (int k = 0; k < 4; ++k) p.corners.push_back(square.corner(k));
-  const PolygonPath polygon(p, ArmParams{});
+  const PolygonPath polygon(p);
   CHECK(polygon.lap_time() == 12.0);
   for (int i = 0; i <= 1200; ++i) {
     const double t = 0.01 * i;
@@ -105,7 +107,7 @@ TEST_CASE("PolygonPath stops at every corner of a triangle", "[task][paths]") {
   PolygonParams p;
   p.corners = {Vec2(-0.1, 1.1), Vec2(0.15, 1.15), Vec2(0.0, 1.35)};
   p.section_time = 1.5;
-  const PolygonPath path(p, ArmParams{});
+  const PolygonPath path(p);
   CHECK(path.lap_time() == 13.5);
   for (int k = 0; k < 3; ++k) {
     const CartesianReference c = path.cartesian(4.5 * k);
@@ -121,8 +123,8 @@ TEST_CASE("PolygonPath stops at every corner of a triangle", "[task][paths]") {
   std::vector<double> times;
   for (int n = 0; n < 9; ++n) times.push_back(1.5 * n + 0.75);
   check_path_properties(path, ArmParams{}, times);
-  CHECK_THROWS_WITH(PolygonPath(PolygonParams{{Vec2(0, 1.2), Vec2(0.1, 1.2)}, 1.0}, ArmParams{}), Contains("at least 3 corners"));
-  CHECK_THROWS_WITH(PolygonPath(PolygonParams{{Vec2(0, 1.2), Vec2(0, 1.2), Vec2(0.1, 1.2)}, 1.0}, ArmParams{}),
+  CHECK_THROWS_WITH(PolygonPath(PolygonParams{{Vec2(0, 1.2), Vec2(0.1, 1.2)}, 1.0}), Contains("at least 3 corners"));
+  CHECK_THROWS_WITH(PolygonPath(PolygonParams{{Vec2(0, 1.2), Vec2(0, 1.2), Vec2(0.1, 1.2)}, 1.0}),
                     Contains("corners 1 and 2 are the same point"));
 }
 
@@ -132,7 +134,7 @@ TEST_CASE("WaypointsPath with profile stop stops at each point at its time with 
   p.times = {0.0, 2.0, 5.0, 7.5};
   p.period = 10.0;
   p.profile = WaypointsProfile::stop;  // the spline profile (the default) is tested in waypoints_spline_test.cpp
-  const WaypointsPath path(p, ArmParams{});
+  const WaypointsPath path(p);
   for (std::size_t i = 0; i < 4; ++i) {
     CAPTURE(i);
     const CartesianReference c = path.cartesian(p.times[i]);
@@ -152,14 +154,14 @@ TEST_CASE("WaypointsPath refuses fewer than 3 points and bad times", "[task][pat
   WaypointsParams p;
   p.points = {Vec2(0, 1.1), Vec2(0.1, 1.2)};
   p.times = {0.0, 3.0};
-  CHECK_THROWS_WITH(WaypointsPath(p, ArmParams{}), Contains("at least 3 points, got 2"));
+  CHECK_THROWS_WITH(WaypointsPath(p), Contains("at least 3 points, got 2"));
   p.points.push_back(Vec2(0, 1.3));
   p.times = {0.0, 3.0, 3.0};
-  CHECK_THROWS_WITH(WaypointsPath(p, ArmParams{}), Contains("times must increase") && Contains("point 2 at 3 s, then 3 s"));
+  CHECK_THROWS_WITH(WaypointsPath(p), Contains("times must increase") && Contains("point 2 at 3 s, then 3 s"));
   p.times = {0.0, 3.0, 12.0};
-  CHECK_THROWS_WITH(WaypointsPath(p, ArmParams{}), Contains("point 3 at 12 s, then 12 s"));
+  CHECK_THROWS_WITH(WaypointsPath(p), Contains("point 3 at 12 s, then 12 s"));
   p.times = {1.0, 3.0, 6.0};
-  CHECK_THROWS_WITH(WaypointsPath(p, ArmParams{}), Contains("first point's time must be 0"));
+  CHECK_THROWS_WITH(WaypointsPath(p), Contains("first point's time must be 0"));
 }
 
 TEST_CASE("random_waypoints is seeded, inside its disk, ordered by angle and at equal times", "[task][paths]") {
@@ -204,23 +206,23 @@ TEST_CASE("check_path names the first bad time and point", "[task][paths]") {
   CircleParams p;
   p.timing = LapTiming::constant_speed;
   const PathLimits limits;
-  CHECK_NOTHROW(check_path(CirclePath(p, ArmParams{}), limits));
+  CHECK_NOTHROW(check_path(TwoLinkIkPath(std::make_unique<CirclePath>(p), ArmParams{}), limits));
   // Out of reach: the arm reaches L1 + L2 = 2 m; the start point (0.1, 2.5) is beyond it.
   p.center = Vec2(0.0, 2.5);
-  CHECK_THROWS_WITH(check_path(CirclePath(p, ArmParams{}), limits),
+  CHECK_THROWS_WITH(check_path(TwoLinkIkPath(std::make_unique<CirclePath>(p), ArmParams{}), limits),
                     Contains("at t = 0 s, p = (0.1, 2.5) m: not reachable"));
   // Near the stretched arm: the top of this circle is at |p| = 1.9999 m, where
   // cos q2 = (|p|² − 2)/2 = 0.9998, |sin q2| = 0.02 < 0.05; it starts at |p| = 1.903 m.
   p.center = Vec2(0.0, 1.9);
   p.radius = 0.0999;
-  CHECK_THROWS_WITH(check_path(CirclePath(p, ArmParams{}), limits), Contains("too near the singularity"));
+  CHECK_THROWS_WITH(check_path(TwoLinkIkPath(std::make_unique<CirclePath>(p), ArmParams{}), limits), Contains("too near the singularity"));
   // Too fast: a 0.1 m circle in 0.5 s runs at 1.26 m/s.
   p = CircleParams{};
   p.timing = LapTiming::constant_speed;
   p.period = 0.5;
-  CHECK_THROWS_WITH(check_path(CirclePath(p, ArmParams{}), limits), Contains("at t = 0 s, p = (0.1, 1.2) m: speed"));
+  CHECK_THROWS_WITH(check_path(TwoLinkIkPath(std::make_unique<CirclePath>(p), ArmParams{}), limits), Contains("at t = 0 s, p = (0.1, 1.2) m: speed"));
   // The acceleration limit: 1.26²/0.1 = 15.8 m/s² > 10 at a raised speed limit.
   PathLimits fast;
   fast.max_speed = 2.0;
-  CHECK_THROWS_WITH(check_path(CirclePath(p, ArmParams{}), fast), Contains("acceleration") && Contains("max_accel = 10"));
+  CHECK_THROWS_WITH(check_path(TwoLinkIkPath(std::make_unique<CirclePath>(p), ArmParams{}), fast), Contains("acceleration") && Contains("max_accel = 10"));
 }

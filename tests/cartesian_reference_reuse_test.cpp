@@ -7,6 +7,7 @@
 
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/experiment/experiment_n.hpp"
+#include "fdcmac/task/cartesian_joint_reference.hpp"
 #include "test_paths.hpp"
 
 TEST_CASE("the Cartesian reference is tabulated when the config is read, and the run uses that table", "[cartesian_reference_reuse][sim]") {
@@ -16,7 +17,7 @@ TEST_CASE("the Cartesian reference is tabulated when the config is read, and the
   const fdcmac::ExperimentConfig c =
       fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(text, fdcmac::test::source_path() + "/configs/examples/inline.yaml"), "inline");
   REQUIRE(c.cartesian_reference);
-  CHECK(c.cartesian_reference->reference->samples() == 3000);  // the 3 s lap at sim.dt
+  CHECK(dynamic_cast<const fdcmac::CartesianJointReference&>(*c.cartesian_reference->reference).samples() == 3000);  // the 3 s lap at sim.dt
   // A copy of the config shares the table (a sweep's runs each hold their own config).
   const fdcmac::ExperimentConfig copy = c;
   CHECK(copy.cartesian_reference == c.cartesian_reference);

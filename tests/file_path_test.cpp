@@ -36,7 +36,7 @@ std::string circle_csv(int n, bool derivatives) {
 FilePath circle_path(int n, bool derivatives) {
   FilePathParams p;
   p.samples = parse_path_samples(circle_csv(n, derivatives), "circle.csv");
-  return FilePath(p, ArmParams{});
+  return FilePath(p);
 }
 
 }  // namespace
@@ -105,5 +105,5 @@ TEST_CASE("parse_path_samples names the row, line and column of bad input", "[ta
   CHECK_THROWS_WITH(parse_path_samples("t,x,y\n-1,0,1.1\n1,0,1.2\n2,0,1\n", "p.csv"), Contains("expected t >= 0"));
   FilePathParams p;
   p.samples = parse_path_samples("t,x,y\n0,0,1.1\n6,0.1,1.2\n12,0,1.3\n", "p.csv");
-  CHECK_THROWS_WITH(FilePath(p, ArmParams{}), Contains("last sample at t = 12 s is not before the lap end"));
+  CHECK_THROWS_WITH(FilePath(p), Contains("last sample at t = 12 s is not before the lap end"));
 }

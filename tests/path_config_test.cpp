@@ -108,7 +108,7 @@ TEST_CASE("path config: bad path keys name file, line, column and key", "[config
              Contains("paths.yaml:2:9: task.path: the circle path is not trackable at t = 0 s, p = (0.1, 2.5) m: not reachable"));
   CHECK_THAT(error_of("task:\n  path: circle\n  period: 0.5\n  timing: constant_speed\n"),
              Contains("task.path: the circle path is not trackable at t = 0 s") && Contains("max_speed = 1 m/s"));
-  CHECK_THAT(error_of("task:\n  path: joint_sinusoids\n"), Contains("task.joints: expected the two joints' sinusoids"));
+  CHECK_THAT(error_of("task:\n  path: joint_sinusoids\n"), Contains("task.joints: expected the 2 joints' sinusoids"));
   CHECK_THAT(error_of("task:\n  path: joint_sinusoids\n  joints: [{offset: 1, terms: [{amplitude: 1, frequency: 0.375}]}, {offset: -1}]\n"),
              Contains("task.joints: JointSinusoidsPath: joint 1 term 1: frequency 0.375 Hz makes 4.5 cycles"));
 }

@@ -1,4 +1,4 @@
-// Test helper: the properties every Path must have, checked against independent values —
+// Test helper: the properties every Path (and plane trajectory on the two-link arm) must have, checked against independent values —
 // ṗ and p̈ against central differences of p and ṗ, q̇d and q̈d against central differences of
 // qd, FK(qd) = pd, and periodicity (t and t + k·lap give the same references).
 #pragma once
@@ -10,6 +10,8 @@
 
 #include "fdcmac/model/arm_kinematics.hpp"
 #include "fdcmac/task/path.hpp"
+#include "fdcmac/task/path_ik.hpp"
+#include "fdcmac/task/plane_trajectory.hpp"
 
 namespace fdcmac::test {
 
@@ -26,8 +28,11 @@ struct PathTolerances {
 // h²|p'''|/6 ≲ 1e-12, so ṗ is checked to 1e-8 (50× the rounding estimate) and p̈ (a
 // difference of ṗ, whose own rounding is larger) to 1e-7; bounds from this error model, not
 // calibrated per path.
-inline void check_path_properties(const Path& path, const ArmParams& arm, const std::vector<double>& times,
-                                  const PathTolerances& tol = {}) {
+// `joint(t)` is the joint reference the arm follows (a Path's joint(), or the two-link IK of a
+// plane trajectory).
+template <class JointAt>
+void check_reference_properties(const PlaneTrajectory& path, JointAt joint_at, const ArmParams& arm,
+                                const std::vector<double>& times, const PathTolerances& tol) {
   constexpr double h = 1e-6;
   for (double t : times) {
     CAPTURE(t);
@@ -36,9 +41,9 @@ inline void check_path_properties(const Path& path, const ArmParams& arm, const 
     const CartesianReference cm = path.cartesian(t - h);
     CHECK(((cp.p - cm.p) / (2 * h) - c.dp).cwiseAbs().maxCoeff() < tol.dp);
     CHECK(((cp.dp - cm.dp) / (2 * h) - c.ddp).cwiseAbs().maxCoeff() < tol.ddp);
-    const JointReference j = path.joint(t);
-    const JointReference jp = path.joint(t + h);
-    const JointReference jm = path.joint(t - h);
+    const JointReference j = joint_at(t);
+    const JointReference jp = joint_at(t + h);
+    const JointReference jm = joint_at(t - h);
     CHECK(((jp.q - jm.q) / (2 * h) - j.dq).cwiseAbs().maxCoeff() < tol.dq);
     CHECK(((jp.dq - jm.dq) / (2 * h) - j.ddq).cwiseAbs().maxCoeff() < tol.ddq);
     CHECK((forward_kinematics(arm, j.q) - c.p).cwiseAbs().maxCoeff() < 1e-14);
@@ -52,9 +57,19 @@ inline void check_path_properties(const Path& path, const ArmParams& arm, const 
   }
 }
 
+inline void check_path_properties(const Path& path, const ArmParams& arm, const std::vector<double>& times,
+                                  const PathTolerances& tol = {}) {
+  check_reference_properties(path, [&path](double t) { return path.joint(t); }, arm, times, tol);
+}
+// A plane trajectory on the two-link arm: its joint reference by the two-link IK (path_ik.hpp).
+inline void check_path_properties(const PlaneTrajectory& trajectory, const ArmParams& arm, const std::vector<double>& times,
+                                  const PathTolerances& tol = {}) {
+  check_reference_properties(trajectory, [&](double t) { return joint_reference(arm, trajectory.cartesian(t)); }, arm, times, tol);
+}
+
 // Value, first and second derivatives continuous across the lap boundary (C² periodic):
 // the references just before the lap end and just after the start differ by O(δ).
-inline void check_c2_across_lap(const Path& path, double bound = 1e-8) {
+inline void check_c2_across_lap(const PlaneTrajectory& path, double bound = 1e-8) {
   const double delta = 1e-9;
   const CartesianReference before = path.cartesian(path.lap_time() - delta);
   const CartesianReference after = path.cartesian(path.lap_time() + delta);

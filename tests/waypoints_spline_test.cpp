@@ -62,7 +62,7 @@ TEST_CASE("WaypointsPath spline is the default and passes through each point at 
           "[task][paths][spline]") {
   const WaypointsParams p = uneven_quad();
   CHECK(p.profile == WaypointsProfile::spline);
-  const WaypointsPath path(p, ArmParams{});
+  const WaypointsPath path(p);
   for (std::size_t i = 0; i < 4; ++i) {
     CAPTURE(i);
     CHECK((path.cartesian(p.times[i]).p - p.points[i]).norm() < 1e-15);
@@ -76,7 +76,7 @@ TEST_CASE("WaypointsPath spline is the default and passes through each point at 
 TEST_CASE("WaypointsPath spline is C4 at every knot and across the lap, its derivatives match differences",
           "[task][paths][spline]") {
   const WaypointsParams p = uneven_quad();
-  const WaypointsPath path(p, ArmParams{});
+  const WaypointsPath path(p);
   const std::size_t n = p.points.size();
   double largest_fifth_jump = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -111,7 +111,7 @@ TEST_CASE("WaypointsPath spline through points on a circle at equal times stays 
   const double radius = 0.1, period = 12.0, omega = 2.0 * kPi / period;
   for (std::size_t n : {8u, 16u}) {
     CAPTURE(n);
-    const WaypointsPath path(circle_points(n, radius, period), ArmParams{});
+    const WaypointsPath path(circle_points(n, radius, period));
     double worst = 0.0, worst_speed = 0.0;
     for (int k = 0; k < 2000; ++k) {
       const double t = period * (k + 0.5) / 2000.0;
@@ -130,7 +130,7 @@ TEST_CASE("WaypointsPath spline through points on a circle at equal times stays 
 TEST_CASE("WaypointsPath spline has less jerk than the stop profile and is stationary under C4 perturbations",
           "[task][paths][spline]") {
   WaypointsParams p = uneven_quad();
-  const WaypointsPath spline(p, ArmParams{});
+  const WaypointsPath spline(p);
   auto jerk = [&](std::size_t i, double tau) { return spline.segment_derivative(i, tau, 3); };
   const double j_spline = integrate_segments(p, [&](std::size_t i, double tau) { return jerk(i, tau).squaredNorm(); });
   // The stop profile: p⃛ = D m‴(τ/Δ)/Δ³ with ∫₀¹ m‴² = ∫(60 − 360s + 360s²)² ds = 720, so Σ 720‖D_i‖²/Δ_i⁵.
@@ -162,8 +162,8 @@ TEST_CASE("WaypointsPath spline has less jerk than the stop profile and is stati
 
 TEST_CASE("WaypointsPath spline refuses more than 1000 points", "[task][paths][spline]") {
   const WaypointsParams p = circle_points(1001, 0.1, 12.0);
-  CHECK_THROWS_WITH(WaypointsPath(p, ArmParams{}), Contains("the spline profile takes at most 1000 points, got 1001"));
+  CHECK_THROWS_WITH(WaypointsPath(p), Contains("the spline profile takes at most 1000 points, got 1001"));
   WaypointsParams stop = p;
   stop.profile = WaypointsProfile::stop;
-  CHECK_NOTHROW(WaypointsPath(stop, ArmParams{}));
+  CHECK_NOTHROW(WaypointsPath(stop));
 }

@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fdcmac::FilePathParams params;
     params.samples = fdcmac::parse_path_samples(text, "fuzz.csv");
     params.period = params.samples.t.back() + 1.0;
-    const fdcmac::FilePath path(params, fdcmac::ArmParams{});
+    const fdcmac::FilePath path(params);
     double sum = 0.0;
     for (double f : {0.0, 0.25, 0.5, 0.999}) sum += path.cartesian(f * params.period).p.sum();
     if (sum == 1.2345e300) std::abort();  // keeps the evaluations

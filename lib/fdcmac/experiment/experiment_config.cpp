@@ -281,9 +281,12 @@ void read_cartesian_task(ExperimentConfig& cfg, MapReader& task) {
     if (task.has("placement")) task.fail("placement", "expected task.path too: task.placement places that path (without it the arm follows joint_task)");
     return;
   }
-  if (cfg.path.kind == PathKind::joint_sinusoids) {
-    task.fail("path", "expected a Cartesian path with arm.description: joint_sinusoids is the two-link arm's joint-space path "
-                      "(an arm from a description takes joint_task)");
+  // task.placement places the Cartesian paths; joint sinusoids alone have nothing to place.
+  cfg.cartesian.placed = needs_placement(cfg.path.kind);
+  for (const PathScheduleEntry& e : cfg.path_schedule) cfg.cartesian.placed = cfg.cartesian.placed || needs_placement(e.path.kind);
+  if (!cfg.cartesian.placed) {
+    if (task.has("placement")) task.fail("placement", "expected no task.placement: joint_sinusoids is a joint-space path, nothing is placed");
+    return;
   }
   MapReader placement = task.child("placement");
   placement_section().read(placement, cfg.cartesian);
@@ -299,16 +302,31 @@ void read_cartesian_task(ExperimentConfig& cfg, MapReader& task) {
 void check_cartesian_task(ExperimentConfig& cfg, MapReader& task) {
   const std::string given = task.latest_override();
   auto blamed = [&](const char* file_key) { return given.empty() ? std::string(file_key) : given; };
-  try {
-    cfg.cartesian_reference = tabulate_cartesian_reference(cfg);
-    check_position_limits(*cfg.cartesian_reference->arm, *cfg.cartesian_reference->reference, cfg.sim.dt, task,
-                          blamed("path"));
-  } catch (const std::invalid_argument& e) {
-    task.fail(blamed("placement"), e.what());
-  } catch (const std::domain_error& e) {
-    task.fail(blamed("path"), fmt::format("the {} path is not trackable by {}: {}", path_kind_name(cfg.path.kind),
-                                          cfg.description.load_arm(Eigen::Vector3d::Zero())->source(), e.what()));
+  auto tabulated = std::make_shared<TabulatedCartesianReference>();
+  tabulated->arm = cfg.description.load_arm(Eigen::Vector3d::Zero());
+  std::vector<MapReader> entries = cfg.path_schedule.empty() ? std::vector<MapReader>{} : task.maps("path_schedule");
+  // task.path, then each schedule entry, blamed on its own lines.
+  for (std::size_t i = 0; i <= cfg.path_schedule.size(); ++i) {
+    MapReader& r = i == 0 ? task : entries[i - 1];
+    const PathConfig& path = i == 0 ? cfg.path : cfg.path_schedule[i - 1].path;
+    const char* path_key = path.kind == PathKind::joint_sinusoids ? "joints" : "path";
+    try {
+      std::unique_ptr<JointReferenceSource> reference = make_reference(cfg, *tabulated->arm, path);
+      check_position_limits(*tabulated->arm, *reference, cfg.sim.dt, r, blamed(path_key));
+      if (i == 0) {
+        tabulated->reference = std::move(reference);
+      } else if (cfg.path_schedule[i - 1].from_iteration <= cfg.iterations) {  // an entry never reached is not kept
+        tabulated->schedule.push_back({cfg.path_schedule[i - 1].from_iteration, std::move(reference)});
+      }
+    } catch (const std::invalid_argument& e) {
+      if (needs_placement(path.kind)) task.fail(blamed("placement"), e.what());
+      r.fail(blamed(path_key), e.what());
+    } catch (const std::domain_error& e) {
+      r.fail(blamed("path"), fmt::format("the {} path is not trackable by {}: {}", path_kind_name(path.kind),
+                                         tabulated->arm->source(), e.what()));
+    }
   }
+  cfg.cartesian_reference = std::move(tabulated);
 }
 
 }  // namespace
@@ -378,11 +396,13 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   MapReader task = top.child("task");
   // An arm from a description checks its path on its own kinematics (check_cartesian_task).
   const bool described = cfg.description.given();
-  if (described && task.has("path_schedule")) {
-    task.fail("path_schedule", "expected no path_schedule with arm.description: an n-joint arm follows one path");
+  if (described && task.has("path_schedule") && !task.has("path")) {
+    task.fail("path_schedule", "expected task.path too: a schedule on an arm from a description switches from task.path "
+                               "(joint_task is a reference of its own)");
   }
-  read_path(task, cfg.path, cfg.task, cfg.plant(), !described);
-  cfg.path_schedule = read_path_schedule(task, cfg.task, cfg.lap_time(), cfg.plant(), [&](std::size_t i) {
+  const PathArm on_arm{cfg.plant(), described ? cfg.description.joints : 2, described};
+  read_path(task, cfg.path, cfg.task, on_arm);
+  cfg.path_schedule = read_path_schedule(task, cfg.task, cfg.lap_time(), on_arm, [&](std::size_t i) {
     return seed_stream(cfg.seed, static_cast<std::uint64_t>(cfg.replicate), path_schedule_source(i));
   });
   bool uses_square = cfg.path.kind == PathKind::square;
@@ -469,7 +489,7 @@ std::string to_yaml(const ExperimentConfig& c) {
   line("task:");
   if (c.cartesian.given && c.path.kind == PathKind::square) line("  path: square");  // it selects the reference
   s += path_yaml(c.path, c.task, c.path_schedule, "  ");
-  if (c.cartesian.given) {
+  if (c.cartesian.given && c.cartesian.placed) {
     line("  placement:");
     placement_section().write(c.cartesian, "    ", s);
   }

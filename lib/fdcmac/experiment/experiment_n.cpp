@@ -11,20 +11,32 @@
 #include "fdcmac/model/plant.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
 #include "fdcmac/sim/simulator.hpp"
+#include "fdcmac/task/joint_task.hpp"
 #include "fdcmac/task/path_placement_config.hpp"
 
 namespace fdcmac {
 
-std::unique_ptr<CartesianJointReference> make_cartesian_reference(const ExperimentConfig& config, const ArmDynamics& arm) {
-  return std::make_unique<CartesianJointReference>(arm, make_plane_path(config.path, config.task), config.cartesian.placement,
-                                                   config.path.limits, config.sim.dt);
+std::unique_ptr<JointReferenceSource> make_reference(const ExperimentConfig& config, const ArmDynamics& arm, const PathConfig& path) {
+  return make_joint_reference(arm, path, config.task, config.cartesian.placement, config.sim.dt);
 }
 
 std::shared_ptr<const TabulatedCartesianReference> tabulate_cartesian_reference(const ExperimentConfig& config) {
   auto t = std::make_shared<TabulatedCartesianReference>();
   t->arm = config.description.load_arm(Eigen::Vector3d::Zero());
-  t->reference = make_cartesian_reference(config, *t->arm);
+  t->reference = make_reference(config, *t->arm, config.path);
+  for (const PathScheduleEntry& e : config.path_schedule) {
+    if (e.from_iteration > config.iterations) break;  // never reached: neither built nor tabulated
+    t->schedule.push_back({e.from_iteration, make_reference(config, *t->arm, e.path)});
+  }
   return t;
+}
+
+std::vector<ScheduledReference> reference_schedule(const TabulatedCartesianReference& tabulated) {
+  std::vector<ScheduledReference> out{{1, tabulated.reference.get()}};
+  for (const TabulatedCartesianReference::Entry& e : tabulated.schedule) {
+    out.push_back({static_cast<int>(e.from_iteration), e.reference.get()});
+  }
+  return out;
 }
 
 ExperimentResult run_experiment_n(const ExperimentConfig& config) {
@@ -35,20 +47,19 @@ ExperimentResult run_experiment_n(const ExperimentConfig& config) {
   const std::unique_ptr<UrdfArm> arm = d.load_arm(g);  // the bytes read with the config (read once)
   const std::unique_ptr<UrdfArm> nominal = d.load_model(g);
   PlantN plant(arm->with_payload(config.payload), config.plant_config.options);
-  // The reference: joint_task, or task.path placed in the workspace (the arm's kinematics,
-  // which the payload does not change).
-  // The Cartesian reference is the one tabulated when the config was read (its kinematics are
-  // the same without gravity); a config built otherwise tabulates it here.
+  // The reference: joint_task, or task.path (placed in the workspace, or joint sinusoids) and the
+  // schedule's entries, on the arm's kinematics (which the payload does not change): the ones
+  // built when the config was read (the same without gravity); a config built otherwise builds them here.
   std::shared_ptr<const TabulatedCartesianReference> cartesian = config.cartesian_reference;
   if (config.cartesian.given && !cartesian) cartesian = tabulate_cartesian_reference(config);
   std::unique_ptr<JointTask> joint_task;
   if (!config.cartesian.given) joint_task = std::make_unique<JointTask>(d.task(12.0 * config.task.section_time));
-  const JointReferenceSource& task = config.cartesian.given ? static_cast<const JointReferenceSource&>(*cartesian->reference)
-                                                            : *joint_task;
+  const std::vector<ScheduledReference> schedule =
+      config.cartesian.given ? reference_schedule(*cartesian) : std::vector<ScheduledReference>{{1, joint_task.get()}};
   std::unique_ptr<ControllerN> controller =
       config.controller.make_n(ControllerSettingN{&plant.arm(), nominal.get(), config.sim.control_period});
   ExperimentResult result;
-  result.simulation = simulate(plant, task, *controller, simulation_options(config));
+  result.simulation = simulate(plant, schedule, *controller, simulation_options(config));
   // A prismatic joint's travel counts toward the reach: the larger of |lower| and |upper|.
   std::vector<double> travel;
   for (const UrdfArm::JointLimit& l : arm->joint_limits()) {

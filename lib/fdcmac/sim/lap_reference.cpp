@@ -9,11 +9,12 @@ LapReference lap_reference(const Path& path, double dt, std::int64_t lap_steps, 
   }, dt, lap_steps, max_tabulated);
 }
 
-LapReferenceN lap_reference(const JointReferenceSource& task, const ArmDynamics& arm, double dt, std::int64_t lap_steps) {
+LapReferenceN lap_reference(const JointReferenceSource& task, const ArmDynamics& arm, double dt, std::int64_t lap_steps,
+                            std::int64_t max_tabulated) {
   return LapReferenceN([&task, &arm](double t, JointReferenceN& joint, Eigen::Vector3d& tool) {
     joint = task.at(t);
     tool = arm.tool_position(joint.q);
-  }, dt, lap_steps);
+  }, dt, lap_steps, max_tabulated);
 }
 
 LapReferenceN lap_reference(const Path& path, const ArmDynamics& arm, double dt, std::int64_t lap_steps) {

@@ -85,7 +85,8 @@ using LapReferenceN = LapReferenceT<ArmDynamics>;
 LapReference lap_reference(const Path& path, double dt, std::int64_t lap_steps,
                            std::int64_t max_tabulated = LapReference::kMaxTabulatedSteps);
 // A chain's lap of `task` (which must outlive it), the tool point FK(qd) on `arm`'s kinematics.
-LapReferenceN lap_reference(const JointReferenceSource& task, const ArmDynamics& arm, double dt, std::int64_t lap_steps);
+LapReferenceN lap_reference(const JointReferenceSource& task, const ArmDynamics& arm, double dt, std::int64_t lap_steps,
+                            std::int64_t max_tabulated = LapReferenceN::kMaxTabulatedSteps);
 // A two-link path's lap on a two-joint chain: its joint reference, the tool point FK(qd) on `arm`.
 LapReferenceN lap_reference(const Path& path, const ArmDynamics& arm, double dt, std::int64_t lap_steps);
 

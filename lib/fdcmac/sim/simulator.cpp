@@ -79,13 +79,38 @@ SimulationResult simulate(Plant& plant, const std::vector<ScheduledPath>& paths,
 
 SimulationResult simulate(PlantN& plant, const JointReferenceSource& task, ControllerN& controller,
                           const SimulationOptions& options) {
-  if (task.joints() != plant.joints()) {
-    throw std::invalid_argument(fmt::format("simulate: the task has {} joint references, the arm ({}) has {} joints",
-                                            task.joints(), plant.arm().source(), plant.joints()));
+  return simulate(plant, std::vector<ScheduledReference>{{1, &task}}, controller, options);
+}
+
+SimulationResult simulate(PlantN& plant, const std::vector<ScheduledReference>& references, ControllerN& controller,
+                          const SimulationOptions& options) {
+  if (references.empty() || references.front().from_iteration != 1) {
+    throw std::invalid_argument("simulate: the first reference must start at lap 1");
   }
-  const std::int64_t lap_steps = checked_lap_steps(options, task.lap_time());
-  LapReferenceN reference = lap_reference(task, plant.arm(), options.dt, lap_steps);
-  return simulate_laps(plant, std::vector<ScheduledLap<ArmDynamics>>{{1, &reference}}, controller, options, lap_steps);
+  const std::int64_t lap_steps = checked_lap_steps(options, references.front().reference->lap_time());
+  // As the two-link schedule: tabulated within kMaxTabulatedRunSteps, evaluated per step beyond.
+  std::vector<LapReferenceN> laps_of;
+  laps_of.reserve(references.size());
+  std::int64_t table_budget = LapReferenceN::kMaxTabulatedRunSteps;
+  for (std::size_t i = 0; i < references.size(); ++i) {
+    const JointReferenceSource& task = *references[i].reference;
+    if (task.joints() != plant.joints()) {
+      throw std::invalid_argument(fmt::format("simulate: the task has {} joint references, the arm ({}) has {} joints",
+                                              task.joints(), plant.arm().source(), plant.joints()));
+    }
+    if (i > 0 && references[i].from_iteration <= references[i - 1].from_iteration) {
+      throw std::invalid_argument("simulate: scheduled references must start at increasing laps");
+    }
+    if (steps_per_lap(task.lap_time(), options.dt) != lap_steps) {
+      throw std::invalid_argument(fmt::format("simulate: the reference from lap {} has a lap of {} s, not {} steps like the first",
+                                              references[i].from_iteration, task.lap_time(), lap_steps));
+    }
+    laps_of.push_back(lap_reference(task, plant.arm(), options.dt, lap_steps, table_budget));
+    if (laps_of.back().tabulated()) table_budget -= lap_steps;
+  }
+  std::vector<ScheduledLap<ArmDynamics>> laps;
+  for (std::size_t i = 0; i < references.size(); ++i) laps.push_back({references[i].from_iteration, &laps_of[i]});
+  return simulate_laps(plant, laps, controller, options, lap_steps);
 }
 
 SimulationResult simulate(PlantN& plant, const Path& task, ControllerN& controller, const SimulationOptions& options) {

@@ -74,6 +74,12 @@ struct ScheduledPath {
   const Path* path = nullptr;
 };
 
+// One entry of a chain's reference schedule: `reference` from lap `from_iteration` (1-based) on.
+struct ScheduledReference {
+  int from_iteration = 1;
+  const JointReferenceSource* reference = nullptr;
+};
+
 // Throws std::invalid_argument when dt, control_every or iterations are invalid or the lap
 // time is not a whole number of plant steps.
 SimulationResult simulate(Plant& plant, const Path& task, Controller& controller,
@@ -90,6 +96,10 @@ SimulationResult simulate(const Arm& arm, const Path& task, Controller& controll
 // A chain on a joint-space task; throws std::invalid_argument as above, and when the task's and
 // the plant's joint counts differ.
 SimulationResult simulate(PlantN& plant, const JointReferenceSource& task, ControllerN& controller,
+                          const SimulationOptions& options);
+// The same with the reference switched at given laps, as the two-link schedule above (the same
+// rules; every reference of the plant's joint count).
+SimulationResult simulate(PlantN& plant, const std::vector<ScheduledReference>& references, ControllerN& controller,
                           const SimulationOptions& options);
 // A two-link Path on a two-joint chain (e.g. configs/robots/two_link.urdf), compared with the
 // closed form: its joint reference, the tool reference FK(qd) on the chain.

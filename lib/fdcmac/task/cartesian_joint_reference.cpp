@@ -44,7 +44,7 @@ double nearest_turn(double x, double near) { return x - 2.0 * kPi * std::round((
 
 }  // namespace
 
-CartesianJointReference::CartesianJointReference(const ArmDynamics& arm, std::unique_ptr<Path> path,
+CartesianJointReference::CartesianJointReference(const ArmDynamics& arm, std::unique_ptr<const PlaneTrajectory> path,
                                                  const PathPlacement& placement, const PathLimits& limits,
                                                  double sample_period)
     : arm_(arm), path_(std::move(path)), placement_(placement), limits_(limits) {

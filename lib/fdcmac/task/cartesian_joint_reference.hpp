@@ -43,7 +43,7 @@
 #include "fdcmac/model/arm_dynamics.hpp"
 #include "fdcmac/task/arm_ik.hpp"
 #include "fdcmac/task/joint_reference.hpp"
-#include "fdcmac/task/path.hpp"
+#include "fdcmac/task/plane_trajectory.hpp"
 #include "fdcmac/task/path_check.hpp"
 #include "fdcmac/task/path_placement.hpp"
 
@@ -57,7 +57,7 @@ class CartesianJointReference final : public JointReferenceSource {
   // arm without an IK here (neither planar with 2 or 3 joints nor 6 joints or more), a tool orientation
   // a planar three-joint arm cannot hold (not a rotation about z), a `start` of the wrong length
   // or a bad sample_period / tolerance; std::domain_error for the first bad sample (above).
-  CartesianJointReference(const ArmDynamics& arm, std::unique_ptr<Path> path, const PathPlacement& placement,
+  CartesianJointReference(const ArmDynamics& arm, std::unique_ptr<const PlaneTrajectory> path, const PathPlacement& placement,
                           const PathLimits& limits, double sample_period);
 
   int joints() const override { return arm_.joints(); }
@@ -94,7 +94,7 @@ class CartesianJointReference final : public JointReferenceSource {
   void check_branch() const;
 
   const ArmDynamics& arm_;
-  std::unique_ptr<Path> path_;
+  std::unique_ptr<const PlaneTrajectory> path_;
   PathPlacement placement_;
   PathLimits limits_;
   Ik ik_ = Ik::numerical;

@@ -1,30 +1,27 @@
-// CartesianPath: the base of every end-effector path but the square. It reduces t ≥ 0 to the
-// time in the lap, tl = fmod(t, lap_time) (exact), asks the path for (p, ṗ, p̈) at tl, and gets
-// the joint reference from the shared IK step (path_ik.hpp). Each path is checked once at load
-// by check_path (path_check.hpp), so joint() does not throw on a loaded path.
+// CartesianPath: the base of every end-effector trajectory but the square (a PlaneTrajectory,
+// plane_trajectory.hpp; no arm). It reduces t ≥ 0 to the time in the lap,
+// tl = fmod(t, lap_time) (exact), and asks the trajectory for (p, ṗ, p̈) at tl. The two-link arm
+// follows it through TwoLinkIkPath (path_ik.hpp), an arm from a description through
+// CartesianJointReference (cartesian_joint_reference.hpp).
 #pragma once
 
-#include "fdcmac/model/arm.hpp"
-#include "fdcmac/task/path.hpp"
+#include "fdcmac/task/plane_trajectory.hpp"
 
 namespace fdcmac {
 
-class CartesianPath : public Path {
+class CartesianPath : public PlaneTrajectory {
  public:
   // Throws std::invalid_argument if lap_time is not finite and > 0 (`who` names the path).
-  CartesianPath(const ArmParams& arm, double lap_time, const char* who);
+  CartesianPath(double lap_time, const char* who);
 
   double lap_time() const override { return lap_time_; }
   CartesianReference cartesian(double t) const override;
-  JointReference joint(double t) const override;
 
  protected:
   // (p, ṗ, p̈) at tl ∈ [0, lap_time).
   virtual CartesianReference at_lap_time(double tl) const = 0;
-  const ArmParams& arm() const { return arm_; }
 
  private:
-  ArmParams arm_;
   double lap_time_;
   const char* who_;
 };

@@ -14,8 +14,8 @@ ScalarReference lap_angle(double tl, double period, LapTiming timing, double sta
   return ScalarReference{start_angle + turn * sigma.s, turn * sigma.ds, turn * sigma.dds};
 }
 
-CirclePath::CirclePath(const CircleParams& params, const ArmParams& arm)
-    : CartesianPath(arm, params.period, "CirclePath"), params_(params) {
+CirclePath::CirclePath(const CircleParams& params)
+    : CartesianPath(params.period, "CirclePath"), params_(params) {
   if (!std::isfinite(params.radius) || !(params.radius > 0.0)) {
     throw std::invalid_argument(fmt::format("CirclePath: the radius must be finite and > 0, got {}", params.radius));
   }

@@ -22,7 +22,7 @@ struct CircleParams {
 class CirclePath : public CartesianPath {
  public:
   // Throws std::invalid_argument if the radius is not finite and > 0 or the period invalid.
-  CirclePath(const CircleParams& params, const ArmParams& arm);
+  CirclePath(const CircleParams& params);
   const CircleParams& params() const { return params_; }
 
  protected:

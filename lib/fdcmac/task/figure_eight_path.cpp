@@ -10,8 +10,8 @@
 
 namespace fdcmac {
 
-FigureEightPath::FigureEightPath(const FigureEightParams& params, const ArmParams& arm)
-    : CartesianPath(arm, params.period, "FigureEightPath"), params_(params) {
+FigureEightPath::FigureEightPath(const FigureEightParams& params)
+    : CartesianPath(params.period, "FigureEightPath"), params_(params) {
   if (!std::isfinite(params.half_width) || !(params.half_width > 0.0)) {
     throw std::invalid_argument(
         fmt::format("FigureEightPath: half_width must be finite and > 0, got {}", params.half_width));

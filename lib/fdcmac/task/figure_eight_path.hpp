@@ -25,7 +25,7 @@ struct FigureEightParams {
 class FigureEightPath : public CartesianPath {
  public:
   // Throws std::invalid_argument if half_width is not finite and > 0 or the period invalid.
-  FigureEightPath(const FigureEightParams& params, const ArmParams& arm);
+  FigureEightPath(const FigureEightParams& params);
 
  protected:
   CartesianReference at_lap_time(double tl) const override;

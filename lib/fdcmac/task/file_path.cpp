@@ -67,8 +67,8 @@ PathSamples parse_path_samples(const std::string& text, const std::string& sourc
   return s;
 }
 
-FilePath::FilePath(const FilePathParams& params, const ArmParams& arm)
-    : CartesianPath(arm, params.period, "FilePath"),
+FilePath::FilePath(const FilePathParams& params)
+    : CartesianPath(params.period, "FilePath"),
       x_(spline(checked(params), params.samples.x, params.samples.dx, params.samples.ddx, params.period)),
       y_(spline(params.samples, params.samples.y, params.samples.dy, params.samples.ddy, params.period)),
       t_(params.samples.t) {}

@@ -46,7 +46,7 @@ class FilePath : public CartesianPath {
  public:
   // Throws std::invalid_argument if the last sample is not before the period (or as
   // PeriodicSpline does).
-  FilePath(const FilePathParams& params, const ArmParams& arm);
+  FilePath(const FilePathParams& params);
 
  std::vector<double> segment_starts() const override { return t_; }
 

@@ -1,4 +1,4 @@
-// JointSinusoidsPath (lib/fdcmac/task/joint_sinusoids_path.hpp).
+// Joint sinusoids on every arm (lib/fdcmac/task/joint_sinusoids_path.hpp).
 #include "fdcmac/task/joint_sinusoids_path.hpp"
 
 #include <algorithm>
@@ -12,15 +12,14 @@
 
 namespace fdcmac {
 
-JointSinusoidsPath::JointSinusoidsPath(const JointSinusoidsParams& params, const ArmParams& arm)
-    : arm_(arm), params_(params) {
-  Arm{arm};
+void check_joint_sinusoids(const JointSinusoidsParams& params) {
   const double period = params.period;
   if (!std::isfinite(period) || !(period > 0.0)) {
     throw std::invalid_argument(fmt::format("JointSinusoidsPath: the period must be finite and > 0, got {}", period));
   }
-  for (int j = 0; j < 2; ++j) {
-    const SinusoidSum& sum = params.joints[static_cast<std::size_t>(j)];
+  if (params.joints.empty()) throw std::invalid_argument("JointSinusoidsPath: no joint");
+  for (std::size_t j = 0; j < params.joints.size(); ++j) {
+    const SinusoidSum& sum = params.joints[j];
     if (!std::isfinite(sum.offset)) throw std::invalid_argument(fmt::format("JointSinusoidsPath: joint {} offset is not finite", j + 1));
     for (std::size_t k = 0; k < sum.terms.size(); ++k) {
       const SinusoidTerm& term = sum.terms[k];
@@ -37,6 +36,16 @@ JointSinusoidsPath::JointSinusoidsPath(const JointSinusoidsParams& params, const
   }
 }
 
+JointSinusoidsPath::JointSinusoidsPath(const JointSinusoidsParams& params, const ArmParams& arm)
+    : arm_(arm), params_(params) {
+  Arm{arm};
+  check_joint_sinusoids(params);
+  if (params.joints.size() != 2) {
+    throw std::invalid_argument(fmt::format("JointSinusoidsPath: the two-link arm takes 2 joints' sinusoids, got {}",
+                                            params.joints.size()));
+  }
+}
+
 JointReference JointSinusoidsPath::joint(double t) const {
   const double tl = time_in_lap(t, params_.period, "JointSinusoidsPath");
   const ScalarReference a = params_.joints[0].at(tl);
@@ -48,6 +57,11 @@ CartesianReference JointSinusoidsPath::cartesian(double t) const {
   const JointReference r = joint(t);
   const Mat2 j = jacobian(arm_, r.q);
   return CartesianReference{forward_kinematics(arm_, r.q), j * r.dq, j * r.ddq + jacobian_dot(arm_, r.q, r.dq) * r.dq};
+}
+
+JointTask joint_sinusoids_task(const JointSinusoidsParams& params) {
+  check_joint_sinusoids(params);
+  return JointTask(params.period, std::vector<JointSignal>(params.joints.begin(), params.joints.end()));
 }
 
 }  // namespace fdcmac

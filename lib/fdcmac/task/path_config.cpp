@@ -173,13 +173,19 @@ const ConfigSection<JointSinusoidsParams>& joint_sinusoids_section() {
     ConfigSection<JointSinusoidsParams> s;
     s.custom("joints", {"per joint `{offset, terms: [{amplitude, frequency, phase}, …]}`: q_j = offset + Σ A sin(2π f t + φ) "
                         "(rad, Hz, rad)"},
-             fmt::format("two entries; every f·period a whole number; offset, amplitude, phase each in {}",
+             fmt::format("one entry per joint of the arm (two on the two-link arm; on an arm from a description its joint "
+                         "count, each joint within its position limits); every f·period a whole number; offset, "
+                         "amplitude, phase each in {}",
                          range_text(NumberRange::angle())),
              [](MapReader& r, JointSinusoidsParams& p) {
-               if (!r.has("joints")) r.fail("joints", "expected the two joints' sinusoids (this path has no default)");
+               // As many entries as the arm has joints: the caller sizes the defaults (PathArm::joints).
+               const std::size_t n = p.joints.size();
+               if (!r.has("joints")) r.fail("joints", fmt::format("expected the {} joints' sinusoids (this path has no default)", n));
                std::vector<MapReader> joints = r.maps("joints");
-               if (joints.size() != 2) r.fail("joints", fmt::format("expected 2 entries (one per joint), got {}", joints.size()));
-               for (std::size_t j = 0; j < 2; ++j) {
+               if (joints.size() != n) {
+                 r.fail("joints", fmt::format("expected {} entries (one per joint of the {}-joint arm), got {}", n, n, joints.size()));
+               }
+               for (std::size_t j = 0; j < n; ++j) {
                  MapReader& joint = joints[j];
                  SinusoidSum& sum = p.joints[j];
                  sum.offset = joint.number("offset", 0.0, NumberRange::angle());
@@ -196,7 +202,9 @@ const ConfigSection<JointSinusoidsParams>& joint_sinusoids_section() {
                }
              },
              [](const JointSinusoidsParams& p) {
-               return fmt::format("[{}, {}]", sinusoid_sum_text(p.joints[0]), sinusoid_sum_text(p.joints[1]));
+               std::vector<std::string> joints;
+               for (const SinusoidSum& sum : p.joints) joints.push_back(sinusoid_sum_text(sum));
+               return fmt::format("[{}]", fmt::join(joints, ", "));
              })
         .default_is("— (required)");
     period_key(s, "duration of one lap: every term's frequency × period must be whole");
@@ -276,7 +284,7 @@ void with_kind(C& path, F&& f) {
 // Reads `path` and the chosen kind's keys (the square's into *square when given), then builds
 // the path on `arm` and checks it: a constructor's complaint is blamed on the kind's main key,
 // check_path's (reach, singularity, limits) on `path`.
-void read_kind(MapReader& r, PathConfig& path, SquareTaskParams* square, const ArmParams& arm, bool check_on_arm = true) {
+void read_kind(MapReader& r, PathConfig& path, SquareTaskParams* square, const PathArm& arm) {
   std::vector<std::string> allowed;
   for (const auto& n : kind_names()) allowed.push_back(n.first);
   const std::string name = r.choice("path", path_kind_name(path.kind), allowed);
@@ -287,6 +295,7 @@ void read_kind(MapReader& r, PathConfig& path, SquareTaskParams* square, const A
     if (square != nullptr) task_section().read(r, *square);
     return;  // the square checks itself (experiment_config: check_trackable)
   }
+  path.joint_sinusoids.joints.resize(static_cast<std::size_t>(arm.joints));
   with_kind(path, [&](const auto& section, auto& params) { section.read(r, params); });
   limits_section().read(r, path.limits);
   if (path.kind == PathKind::waypoints && path.waypoints.profile == WaypointsProfile::spline &&
@@ -295,10 +304,12 @@ void read_kind(MapReader& r, PathConfig& path, SquareTaskParams* square, const A
                                  "`profile: stop` for more", WaypointsPath::kMaxSplinePoints, path.waypoints.points.size()));
   }
   try {
-    if (check_on_arm) {
-      make_path(path, SquareTaskParams{}, arm);
+    if (!arm.described) {
+      make_path(path, SquareTaskParams{}, arm.two_link);
+    } else if (path.kind == PathKind::joint_sinusoids) {
+      check_joint_sinusoids(path.joint_sinusoids);
     } else {
-      make_unchecked_path(path, arm);
+      make_trajectory(path);
     }
   } catch (const std::invalid_argument& e) {
     r.fail(blamed_key(path.kind), e.what());
@@ -347,8 +358,8 @@ std::string path_kind_name(PathKind kind) {
   return "?";
 }
 
-void read_path(MapReader& r, PathConfig& path, SquareTaskParams& square, const ArmParams& arm, bool check_on_arm) {
-  read_kind(r, path, &square, arm, check_on_arm);
+void read_path(MapReader& r, PathConfig& path, SquareTaskParams& square, const PathArm& arm) {
+  read_kind(r, path, &square, arm);
 }
 
 std::string path_file_copy_name(std::size_t schedule_entry) {
@@ -358,7 +369,7 @@ std::string path_file_copy_name(std::size_t schedule_entry) {
 std::string path_schedule_source(std::size_t index) { return fmt::format("task.path_schedule.{}", index); }
 
 std::vector<PathScheduleEntry> read_path_schedule(MapReader& r, const SquareTaskParams& square, double lap_time,
-                                                  const ArmParams& arm,
+                                                  const PathArm& arm,
                                                   const std::function<std::uint64_t(std::size_t)>& random_seed) {
   std::vector<PathScheduleEntry> schedule;
   long long last = 1;
@@ -445,7 +456,9 @@ std::vector<KeyDoc> path_schedule_docs(const std::string& prefix) {
   return {{prefix + "path", "the reference path: the keys of the chosen kind sit beside it (sections below)", "—", "`square`",
            fmt::format("{}", fmt::join(names, ", "))},
           {prefix + "path_schedule", "switch the path at given laps without resetting anything: a list of "
-                                     "`{from_iteration, path, <that path's keys>}`; a `square` entry returns to the square of `task:`",
+                                     "`{from_iteration, path, <that path's keys>}`; a `square` entry returns to the square of `task:`; "
+                                     "on an arm from a description (with `task.path`) each entry is placed by `task.placement` and "
+                                     "checked on the arm at load, as `task.path`",
            "—", "none", "from_iteration increasing, in 2 … 100000 (beyond `iterations`: never reached); every path with the "
            "same lap time"}};
 }
@@ -464,21 +477,26 @@ double path_lap_time(const PathConfig& path, const SquareTaskParams& square) {
   return 0.0;
 }
 
-std::unique_ptr<Path> make_unchecked_path(const PathConfig& path, const ArmParams& arm) {
+std::unique_ptr<PlaneTrajectory> make_trajectory(const PathConfig& path) {
   switch (path.kind) {
-    case PathKind::circle: return std::make_unique<CirclePath>(path.circle, arm);
-    case PathKind::figure_eight: return std::make_unique<FigureEightPath>(path.figure_eight, arm);
-    case PathKind::polygon: return std::make_unique<PolygonPath>(path.polygon, arm);
-    case PathKind::waypoints: return std::make_unique<WaypointsPath>(path.waypoints, arm);
-    case PathKind::file: return std::make_unique<FilePath>(path.file, arm);
-    case PathKind::joint_sinusoids: return std::make_unique<JointSinusoidsPath>(path.joint_sinusoids, arm);
+    case PathKind::circle: return std::make_unique<CirclePath>(path.circle);
+    case PathKind::figure_eight: return std::make_unique<FigureEightPath>(path.figure_eight);
+    case PathKind::polygon: return std::make_unique<PolygonPath>(path.polygon);
+    case PathKind::waypoints: return std::make_unique<WaypointsPath>(path.waypoints);
+    case PathKind::file: return std::make_unique<FilePath>(path.file);
     case PathKind::random: {
       RandomPathParams r = path.random;
-      return std::make_unique<WaypointsPath>(random_waypoints(r), arm);
+      return std::make_unique<WaypointsPath>(random_waypoints(r));
     }
+    case PathKind::joint_sinusoids: throw std::invalid_argument("make_trajectory: joint_sinusoids is a joint-space path");
     case PathKind::square: break;
   }
-  throw std::invalid_argument("make_unchecked_path: the square checks itself (SquareTask)");
+  throw std::invalid_argument("make_trajectory: the square checks itself (SquareTask)");
+}
+
+std::unique_ptr<Path> make_unchecked_path(const PathConfig& path, const ArmParams& arm) {
+  if (path.kind == PathKind::joint_sinusoids) return std::make_unique<JointSinusoidsPath>(path.joint_sinusoids, arm);
+  return std::make_unique<TwoLinkIkPath>(make_trajectory(path), arm);
 }
 
 std::unique_ptr<Path> make_path(const PathConfig& path, const SquareTaskParams& square, const ArmParams& arm) {

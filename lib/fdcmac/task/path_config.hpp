@@ -20,6 +20,8 @@
 #include "fdcmac/task/file_path.hpp"
 #include "fdcmac/task/joint_sinusoids_path.hpp"
 #include "fdcmac/task/path_check.hpp"
+#include "fdcmac/task/path_ik.hpp"
+#include "fdcmac/task/plane_trajectory.hpp"
 #include "fdcmac/task/polygon_path.hpp"
 #include "fdcmac/task/random_path.hpp"
 #include "fdcmac/task/square_task.hpp"
@@ -65,17 +67,24 @@ const ConfigSection<SquareTaskParams>& task_section();
 // The name of a kind as in YAML ("figure_eight").
 std::string path_kind_name(PathKind kind);
 
+// The arm the paths of `task:` are read for.
+struct PathArm {
+  ArmParams two_link;      // the two-link arm, which every path is checked on (check_path) unless `described`
+  int joints = 2;          // the arm's joint count: joint_sinusoids takes one entry per joint
+  bool described = false;  // an arm from a description: only each kind's own checks here (its reference checks
+                           // the path on that arm: make_joint_reference, path_placement_config.hpp)
+};
+
 // Reads `path` and the chosen kind's keys from the `task:` mapping: the square's into `square`,
 // another's into `path` (a file path's CSV is read here, relative to the config file; its errors
 // name the file, data row, line and column) and checks that one on `arm` (check_path). The
-// caller checks the square and finishes `r`. With check_on_arm false (an n-joint arm, whose
-// reference checks the path on its own arm) only the kind's parameters are checked.
-void read_path(MapReader& r, PathConfig& path, SquareTaskParams& square, const ArmParams& arm, bool check_on_arm = true);
+// caller checks the square and finishes `r`.
+void read_path(MapReader& r, PathConfig& path, SquareTaskParams& square, const PathArm& arm);
 // Reads `path_schedule`: entries in increasing from_iteration (≥ 2), each path checked on `arm`
 // and with the lap time `lap_time` of the first path. A random entry without its own `seed`
 // draws with random_seed(K), K its index from 0.
 std::vector<PathScheduleEntry> read_path_schedule(MapReader& r, const SquareTaskParams& square, double lap_time,
-                                                  const ArmParams& arm,
+                                                  const PathArm& arm,
                                                   const std::function<std::uint64_t(std::size_t)>& random_seed);
 // The random source name of schedule entry K (io/seed_stream.hpp): "task.path_schedule.K".
 std::string path_schedule_source(std::size_t index);
@@ -92,7 +101,11 @@ double path_lap_time(const PathConfig& path, const SquareTaskParams& square);
 // Builds the path; for a kind other than the square also checks it (check_path). Throws
 // std::invalid_argument or std::domain_error (the check's message) when it is not trackable.
 std::unique_ptr<Path> make_path(const PathConfig& path, const SquareTaskParams& square, const ArmParams& arm);
-// The same for a kind other than the square, without check_path (its constructor's checks only).
+// The same for a kind other than the square, without check_path (its constructor's checks only):
+// a Cartesian kind's trajectory through the two-link IK (TwoLinkIkPath), joint_sinusoids as such.
 std::unique_ptr<Path> make_unchecked_path(const PathConfig& path, const ArmParams& arm);
+// The trajectory of a Cartesian kind (not the square, not joint_sinusoids), without an arm; throws
+// std::invalid_argument as its constructor, or for the square or joint_sinusoids.
+std::unique_ptr<PlaneTrajectory> make_trajectory(const PathConfig& path);
 
 }  // namespace fdcmac

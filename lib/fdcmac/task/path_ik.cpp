@@ -1,5 +1,8 @@
-// The IK step of every Cartesian path (lib/fdcmac/task/path_ik.hpp).
+// The IK step of every Cartesian path on the two-link arm (lib/fdcmac/task/path_ik.hpp).
 #include "fdcmac/task/path_ik.hpp"
+
+#include <stdexcept>
+#include <utility>
 
 #include <Eigen/LU>
 
@@ -16,6 +19,12 @@ JointReference joint_reference(const ArmParams& arm, const CartesianReference& c
   r.dq = j_inv * c.dp;                                          // SPEC §2
   r.ddq = j_inv * (c.ddp - jacobian_dot(arm, t, r.dq) * r.dq);  // SPEC §2
   return r;
+}
+
+TwoLinkIkPath::TwoLinkIkPath(std::unique_ptr<const PlaneTrajectory> trajectory, const ArmParams& arm)
+    : trajectory_(std::move(trajectory)), arm_(arm) {
+  Arm{arm};  // validates the link lengths
+  if (!trajectory_) throw std::invalid_argument("TwoLinkIkPath: no trajectory");
 }
 
 }  // namespace fdcmac

@@ -12,7 +12,7 @@
 
 #include <Eigen/Core>
 
-#include "fdcmac/task/path.hpp"
+#include "fdcmac/task/plane_trajectory.hpp"
 
 namespace fdcmac {
 

@@ -1,10 +1,13 @@
-// `task.placement:` and the plane path of an n-joint Cartesian reference (path_placement_config.hpp).
+// `task.placement:` and the reference of a configured path on an arm from a description
+// (path_placement_config.hpp).
 #include "fdcmac/task/path_placement_config.hpp"
 
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "fdcmac/task/cartesian_joint_reference.hpp"
+#include "fdcmac/task/joint_sinusoids_path.hpp"
 #include "fdcmac/task/polygon_path.hpp"
 
 namespace fdcmac {
@@ -122,13 +125,11 @@ const ConfigSection<CartesianTaskConfig>& placement_section() {
   return section;
 }
 
-std::unique_ptr<Path> make_plane_path(const PathConfig& path, const SquareTaskParams& square) {
-  const ArmParams any_arm;  // a CartesianPath holds a two-link arm for its joint(); only cartesian() is used here
+std::unique_ptr<PlaneTrajectory> make_plane_path(const PathConfig& path, const SquareTaskParams& square) {
   if (path.kind == PathKind::joint_sinusoids) {
-    throw std::invalid_argument("joint_sinusoids is a joint-space path of the two-link arm: an arm from a description "
-                                "takes joint_task for a joint-space lap");
+    throw std::invalid_argument("make_plane_path: joint_sinusoids is a joint-space path (joint_sinusoids_task)");
   }
-  if (path.kind != PathKind::square) return make_unchecked_path(path, any_arm);
+  if (path.kind != PathKind::square) return make_trajectory(path);
   // The square (square_task.cpp): from centre − (side/2, side/2), sides +x +y −x −y (ccw) or
   // +y +x −y −x (cw); as a polygon, each side has a = side / (2T²) = accel.
   const double h = 0.5 * square.side;
@@ -138,7 +139,22 @@ std::unique_ptr<Path> make_plane_path(const PathConfig& path, const SquareTaskPa
   polygon.corners = square.counter_clockwise
                         ? std::vector<Vec2>{c + Vec2(-h, -h), c + Vec2(h, -h), c + Vec2(h, h), c + Vec2(-h, h)}
                         : std::vector<Vec2>{c + Vec2(-h, -h), c + Vec2(-h, h), c + Vec2(h, h), c + Vec2(h, -h)};
-  return std::make_unique<PolygonPath>(polygon, any_arm);
+  return std::make_unique<PolygonPath>(polygon);
 }
+
+std::unique_ptr<JointReferenceSource> make_joint_reference(const ArmDynamics& arm, const PathConfig& path,
+                                                           const SquareTaskParams& square, const PathPlacement& placement,
+                                                           double sample_period) {
+  if (path.kind == PathKind::joint_sinusoids) {
+    if (path.joint_sinusoids.joints.size() != static_cast<std::size_t>(arm.joints())) {
+      throw std::invalid_argument(fmt::format("joint_sinusoids: {} joints' sinusoids for the {}-joint arm {}",
+                                              path.joint_sinusoids.joints.size(), arm.joints(), arm.source()));
+    }
+    return std::make_unique<JointTask>(joint_sinusoids_task(path.joint_sinusoids));
+  }
+  return std::make_unique<CartesianJointReference>(arm, make_plane_path(path, square), placement, path.limits, sample_period);
+}
+
+bool needs_placement(PathKind kind) { return kind != PathKind::joint_sinusoids; }
 
 }  // namespace fdcmac

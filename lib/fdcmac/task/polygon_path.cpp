@@ -14,8 +14,8 @@ namespace {
 double polygon_lap(const PolygonParams& p) { return 3.0 * p.section_time * static_cast<double>(p.corners.size()); }
 }  // namespace
 
-PolygonPath::PolygonPath(const PolygonParams& params, const ArmParams& arm)
-    : CartesianPath(arm, polygon_lap(params), "PolygonPath"), params_(params) {
+PolygonPath::PolygonPath(const PolygonParams& params)
+    : CartesianPath(polygon_lap(params), "PolygonPath"), params_(params) {
   const std::size_t n = params.corners.size();
   if (n < 3) throw std::invalid_argument(fmt::format("PolygonPath: expected at least 3 corners, got {}", n));
   for (std::size_t k = 0; k < n; ++k) {

@@ -20,7 +20,7 @@ class PolygonPath : public CartesianPath {
  public:
   // Throws std::invalid_argument for fewer than 3 corners, a non-finite corner, two consecutive
   // equal corners (a side of length 0) or an invalid section_time.
-  PolygonPath(const PolygonParams& params, const ArmParams& arm);
+  PolygonPath(const PolygonParams& params);
 
  protected:
   CartesianReference at_lap_time(double tl) const override;

@@ -80,8 +80,8 @@ std::vector<double> equal_times(std::size_t n, double period) {
   return t;
 }
 
-WaypointsPath::WaypointsPath(const WaypointsParams& params, const ArmParams& arm)
-    : CartesianPath(arm, params.period, "WaypointsPath"), params_(params) {
+WaypointsPath::WaypointsPath(const WaypointsParams& params)
+    : CartesianPath(params.period, "WaypointsPath"), params_(params) {
   const std::size_t n = params.points.size();
   if (n < 3) throw std::invalid_argument(fmt::format("WaypointsPath: expected at least 3 points, got {}", n));
   if (params.profile == WaypointsProfile::spline && n > kMaxSplinePoints) {

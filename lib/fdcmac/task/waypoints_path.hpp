@@ -54,7 +54,7 @@ class WaypointsPath : public CartesianPath {
   // Throws std::invalid_argument for fewer than 3 points, as many times as points not given,
   // times[0] ≠ 0, times not strictly increasing or not below the period, a non-finite point,
   // more than kMaxSplinePoints points for the `spline` profile.
-  WaypointsPath(const WaypointsParams& params, const ArmParams& arm);
+  WaypointsPath(const WaypointsParams& params);
 
   // The `spline` profile's derivative of order k ∈ [0, 5] of segment i's quintic at
   // τ = t − t_i ∈ [0, Δ_i] (m/s^k): both sides of a knot, for tests and the jerk.
