@@ -134,7 +134,7 @@ TEST_CASE("bad placements and untrackable paths are refused at load with the key
           "2:39: task.joints: expected 3 entries (one per joint of the 3-joint arm), got 2");
   refuses("arm: {description: ../robots/three_link_planar.urdf}\njoint_task: {from: [0, 0, 0], to: [1, 1, 1]}\n"
           "task: {path_schedule: [{from_iteration: 2, path: square}]}\n",
-          "3:8: task.path_schedule: expected task.path too");
+          "3:23: task.path_schedule: expected task.path too");
 }
 
 TEST_CASE("Computed torque with the real model tracks the example squares to micrometres", "[path_placement_config][sim][slow]") {

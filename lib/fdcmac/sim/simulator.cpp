@@ -49,32 +49,48 @@ SimulationResult simulate(Plant& plant, const Path& task, Controller& controller
   return simulate(plant, std::vector<ScheduledPath>{{1, &task}}, controller, options);
 }
 
-SimulationResult simulate(Plant& plant, const std::vector<ScheduledPath>& paths, Controller& controller,
-                          const SimulationOptions& options) {
-  if (paths.empty() || paths.front().from_iteration != 1) throw std::invalid_argument("simulate: the first path must start at lap 1");
-  const std::int64_t lap_steps = checked_lap_steps(options, paths.front().path->lap_time());
-  const double dt = options.dt;
+namespace {
 
-  // One lap of each path, the same every lap it runs: tabulated while the run's tables stay within
-  // kMaxTabulatedRunSteps, evaluated per step beyond (the same values), so a schedule of many
-  // entries does not need memory per entry.
-  std::vector<LapReference> references;
-  references.reserve(paths.size());
-  std::int64_t table_budget = LapReference::kMaxTabulatedRunSteps;
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    if (i > 0 && paths[i].from_iteration <= paths[i - 1].from_iteration) {
+// A schedule of either arm (two-link paths, chain references): from lap 1 in increasing laps,
+// every lap the same number of steps; one lap of each, the same every lap it runs, tabulated
+// while the run's tables stay within kMaxTabulatedRunSteps and evaluated per step beyond (the
+// same values), so a schedule of many entries does not need memory per entry.
+// source(entry) is the entry's path or reference, lap_of(source, lap_steps, max_tabulated) its lap.
+template <class Model, class Entry, class Source, class LapOf>
+SimulationResult simulate_schedule(PlantT<Model>& plant, const std::vector<Entry>& entries, Source source, LapOf lap_of,
+                                   ControllerT<Model>& controller, const SimulationOptions& options) {
+  if (entries.empty() || entries.front().from_iteration != 1) throw std::invalid_argument("simulate: the first path must start at lap 1");
+  const std::int64_t lap_steps = checked_lap_steps(options, source(entries.front()).lap_time());
+  std::vector<LapReferenceT<Model>> references;
+  references.reserve(entries.size());
+  std::int64_t table_budget = LapReferenceT<Model>::kMaxTabulatedRunSteps;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    if (i > 0 && entries[i].from_iteration <= entries[i - 1].from_iteration) {
       throw std::invalid_argument("simulate: scheduled paths must start at increasing laps");
     }
-    if (steps_per_lap(*paths[i].path, dt) != lap_steps) {
+    const double lap_time = source(entries[i]).lap_time();
+    if (steps_per_lap(lap_time, options.dt) != lap_steps) {
       throw std::invalid_argument(fmt::format("simulate: the path from lap {} has a lap of {} s, not {} steps like the first",
-                                              paths[i].from_iteration, paths[i].path->lap_time(), lap_steps));
+                                              entries[i].from_iteration, lap_time, lap_steps));
     }
-    references.push_back(lap_reference(*paths[i].path, dt, lap_steps, table_budget));
+    references.push_back(lap_of(source(entries[i]), lap_steps, table_budget));
     if (references.back().tabulated()) table_budget -= lap_steps;
   }
-  std::vector<ScheduledLap<Arm>> laps;
-  for (std::size_t i = 0; i < paths.size(); ++i) laps.push_back({paths[i].from_iteration, &references[i]});
+  std::vector<ScheduledLap<Model>> laps;
+  for (std::size_t i = 0; i < entries.size(); ++i) laps.push_back({entries[i].from_iteration, &references[i]});
   return simulate_laps(plant, laps, controller, options, lap_steps);
+}
+
+}  // namespace
+
+SimulationResult simulate(Plant& plant, const std::vector<ScheduledPath>& paths, Controller& controller,
+                          const SimulationOptions& options) {
+  return simulate_schedule(
+      plant, paths, [](const ScheduledPath& e) -> const Path& { return *e.path; },
+      [&options](const Path& path, std::int64_t lap_steps, std::int64_t max_tabulated) {
+        return lap_reference(path, options.dt, lap_steps, max_tabulated);
+      },
+      controller, options);
 }
 
 SimulationResult simulate(PlantN& plant, const JointReferenceSource& task, ControllerN& controller,
@@ -84,33 +100,16 @@ SimulationResult simulate(PlantN& plant, const JointReferenceSource& task, Contr
 
 SimulationResult simulate(PlantN& plant, const std::vector<ScheduledReference>& references, ControllerN& controller,
                           const SimulationOptions& options) {
-  if (references.empty() || references.front().from_iteration != 1) {
-    throw std::invalid_argument("simulate: the first reference must start at lap 1");
-  }
-  const std::int64_t lap_steps = checked_lap_steps(options, references.front().reference->lap_time());
-  // As the two-link schedule: tabulated within kMaxTabulatedRunSteps, evaluated per step beyond.
-  std::vector<LapReferenceN> laps_of;
-  laps_of.reserve(references.size());
-  std::int64_t table_budget = LapReferenceN::kMaxTabulatedRunSteps;
-  for (std::size_t i = 0; i < references.size(); ++i) {
-    const JointReferenceSource& task = *references[i].reference;
-    if (task.joints() != plant.joints()) {
-      throw std::invalid_argument(fmt::format("simulate: the task has {} joint references, the arm ({}) has {} joints",
-                                              task.joints(), plant.arm().source(), plant.joints()));
-    }
-    if (i > 0 && references[i].from_iteration <= references[i - 1].from_iteration) {
-      throw std::invalid_argument("simulate: scheduled references must start at increasing laps");
-    }
-    if (steps_per_lap(task.lap_time(), options.dt) != lap_steps) {
-      throw std::invalid_argument(fmt::format("simulate: the reference from lap {} has a lap of {} s, not {} steps like the first",
-                                              references[i].from_iteration, task.lap_time(), lap_steps));
-    }
-    laps_of.push_back(lap_reference(task, plant.arm(), options.dt, lap_steps, table_budget));
-    if (laps_of.back().tabulated()) table_budget -= lap_steps;
-  }
-  std::vector<ScheduledLap<ArmDynamics>> laps;
-  for (std::size_t i = 0; i < references.size(); ++i) laps.push_back({references[i].from_iteration, &laps_of[i]});
-  return simulate_laps(plant, laps, controller, options, lap_steps);
+  return simulate_schedule(
+      plant, references, [](const ScheduledReference& e) -> const JointReferenceSource& { return *e.reference; },
+      [&plant, &options](const JointReferenceSource& task, std::int64_t lap_steps, std::int64_t max_tabulated) {
+        if (task.joints() != plant.joints()) {
+          throw std::invalid_argument(fmt::format("simulate: the task has {} joint references, the arm ({}) has {} joints",
+                                                  task.joints(), plant.arm().source(), plant.joints()));
+        }
+        return lap_reference(task, plant.arm(), options.dt, lap_steps, max_tabulated);
+      },
+      controller, options);
 }
 
 SimulationResult simulate(PlantN& plant, const Path& task, ControllerN& controller, const SimulationOptions& options) {
