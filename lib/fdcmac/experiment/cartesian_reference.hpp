@@ -1,31 +1,44 @@
-// The Cartesian reference of an experiment on an arm from a robot description (arm.description
-// with task.path): the config's path placed in the arm's workspace by task.placement and
-// tabulated at sim.dt (task/cartesian_joint_reference.hpp). Built once when the config is read
-// (its load-time check, ExperimentConfig::cartesian_reference) and followed by the run.
+// The references of an experiment on an arm from a robot description with task.path: the
+// config's path (placed in the arm's workspace by task.placement and tabulated at sim.dt, or joint
+// sinusoids) and each task.path_schedule entry the run reaches (task/cartesian_joint_reference.hpp).
+// Built once when the config is read (its load-time check, ExperimentConfig::cartesian_reference)
+// and followed by the run.
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "fdcmac/model/arm_dynamics.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
+#include "fdcmac/sim/simulator.hpp"
 #include "fdcmac/task/cartesian_joint_reference.hpp"
+#include "fdcmac/task/path_config.hpp"
 
 namespace fdcmac {
 
 struct ExperimentConfig;  // experiment/experiment_config.hpp
 
-// The Cartesian reference of a config with arm.description and task.path, on `arm` (the arm's
-// kinematics; it must outlive the reference), tabulated at sim.dt. Throws as
-// CartesianJointReference's constructor (std::invalid_argument, std::domain_error).
-std::unique_ptr<CartesianJointReference> make_cartesian_reference(const ExperimentConfig& config, const ArmDynamics& arm);
+// The reference of `path` (task.path or a schedule entry of a config with arm.description) on
+// `arm` (the arm's kinematics; it must outlive the reference): placed by task.placement and
+// tabulated at sim.dt, or joint sinusoids (make_joint_reference). Throws as it
+// (std::invalid_argument, std::domain_error).
+std::unique_ptr<JointReferenceSource> make_reference(const ExperimentConfig& config, const ArmDynamics& arm, const PathConfig& path);
 
-// A tabulated Cartesian reference and the arm it keeps a reference to (ExperimentConfig::
-// cartesian_reference). Kinematics only: the arm is loaded without gravity.
+// The references built at load (ExperimentConfig::cartesian_reference) and the arm they keep a
+// reference to. Kinematics only: the arm is loaded without gravity.
 struct TabulatedCartesianReference {
+  struct Entry {
+    long long from_iteration = 2;
+    std::unique_ptr<JointReferenceSource> reference;
+  };
   std::unique_ptr<UrdfArm> arm;
-  std::unique_ptr<CartesianJointReference> reference;
+  std::unique_ptr<JointReferenceSource> reference;  // task.path
+  std::vector<Entry> schedule;                      // the task.path_schedule entries a run reaches (≤ iterations)
 };
-// The config's Cartesian reference on its arm (make_cartesian_reference). Throws as it.
+// The config's references on its arm (make_reference), the schedule's entries up to its last lap.
+// Throws as make_reference.
 std::shared_ptr<const TabulatedCartesianReference> tabulate_cartesian_reference(const ExperimentConfig& config);
+// The schedule simulate() takes (pointing into `tabulated`).
+std::vector<ScheduledReference> reference_schedule(const TabulatedCartesianReference& tabulated);
 
 }  // namespace fdcmac

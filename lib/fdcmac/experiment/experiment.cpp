@@ -72,9 +72,9 @@ struct RunArm<Arm> {
 
 // An arm from arm.description (payload at the tool, gravity plant.gravity), the bytes read
 // with the config (read once); its model model.description or the same description. The
-// reference: joint_task (lap 12·task.section_time), or task.path placed in the workspace, the
-// one tabulated when the config was read (a config built otherwise tabulates it here; the
-// payload does not change the kinematics).
+// reference: joint_task (lap 12·task.section_time), or task.path (placed in the workspace, or joint
+// sinusoids) and its task.path_schedule entries, the ones built when the config was read (a config
+// built otherwise builds them here; the payload does not change the kinematics).
 template <>
 struct RunArm<ArmDynamics> {
   explicit RunArm(const ExperimentConfig& config)
@@ -84,10 +84,9 @@ struct RunArm<ArmDynamics> {
         cartesian(config.cartesian.given && !config.cartesian_reference ? tabulate_cartesian_reference(config)
                                                                         : config.cartesian_reference) {
     if (!config.cartesian.given) joint_task = std::make_unique<JointTask>(config.description.task(12.0 * config.task.section_time));
+    schedule = joint_task ? std::vector<ScheduledReference>{{1, joint_task.get()}} : reference_schedule(*cartesian);
   }
-  const JointReferenceSource& reference() const {
-    return joint_task ? static_cast<const JointReferenceSource&>(*joint_task) : *cartesian->reference;
-  }
+  const std::vector<ScheduledReference>& reference() const { return schedule; }
   ControllerSettingT<ArmDynamics> setting(const ExperimentConfig& config) const {
     return {&plant.arm(), nominal.get(), config.sim.control_period};
   }
@@ -105,6 +104,7 @@ struct RunArm<ArmDynamics> {
   PlantT<ArmDynamics> plant;
   std::shared_ptr<const TabulatedCartesianReference> cartesian;
   std::unique_ptr<JointTask> joint_task;
+  std::vector<ScheduledReference> schedule;  // task.path and its schedule, or joint_task
 };
 
 }  // namespace
