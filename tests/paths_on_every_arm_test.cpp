@@ -13,7 +13,7 @@
 
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/experiment/experiment_config.hpp"
-#include "fdcmac/experiment/experiment_n.hpp"
+#include "fdcmac/experiment/cartesian_reference.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/io/yaml_reader.hpp"
 #include "fdcmac/task/circle_path.hpp"
