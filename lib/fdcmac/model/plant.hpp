@@ -61,8 +61,13 @@ class PlantT {
     carrying_ = options_.payload_schedule.carried(iteration, step_in_lap, lap_steps);
   }
 
-  // What the controller measures: the true q, q̇ plus the configured sensor noise.
-  void measure(const Vec& q, const Vec& dq, Vec& q_measured, Vec& dq_measured);
+  // What the controller measures: the true q, q̇ plus the configured sensor noise. Inline: once
+  // per control step; the noise, when on, out of line.
+  void measure(const Vec& q, const Vec& dq, Vec& q_measured, Vec& dq_measured) {
+    q_measured = q;
+    dq_measured = dq;
+    if (noisy_) add_sensor_noise(q_measured, dq_measured);
+  }
 
   // The torque the actuators deliver: τ clipped to ±torque_limit per joint.
   Vec saturate(const Vec& tau) const {
@@ -98,6 +103,8 @@ class PlantT {
   }
 
  private:
+  // measure()'s sensor noise, added to the measured q and q̇.
+  void add_sensor_noise(Vec& q_measured, Vec& dq_measured);
   // ẋ into dx for a dynamic-size state, from the workspaces.
   void derivative_into(double t, const State& x, const Vec& tau_applied, State& dx) const;
 
@@ -109,6 +116,7 @@ class PlantT {
   GaussianNoise noise_;
   bool carrying_ = false;
   bool time_varying_ = false;  // friction or disturbance: the right-hand side depends on more than (x, τ)
+  bool noisy_ = false;         // sensor noise on
   mutable PlantWorkspace<State> ws_;
 };
 

@@ -72,7 +72,8 @@ PlantT<Model>::PlantT(typename Ops::Argument arm, const Options& options)
       carrying_arm_(Ops::with_payload(arm_, options_.payload_schedule.mass)),
       disturbance_(options_.disturbance),
       noise_(options_.sensor_noise.seed),
-      time_varying_(options_.friction.enabled() || options_.disturbance.enabled()) {
+      time_varying_(options_.friction.enabled() || options_.disturbance.enabled()),
+      noisy_(options_.sensor_noise.enabled()) {
   if constexpr (plant_detail::kDynamic<State>) {
     for (State* w : {&ws_.k1, &ws_.k2, &ws_.k3, &ws_.k4, &ws_.stage}) w->resize(2 * joints_);
     ws_.tau.resize(joints_);
@@ -80,10 +81,7 @@ PlantT<Model>::PlantT(typename Ops::Argument arm, const Options& options)
 }
 
 template <class Model>
-void PlantT<Model>::measure(const Vec& q, const Vec& dq, Vec& q_measured, Vec& dq_measured) {
-  q_measured = q;
-  dq_measured = dq;
-  if (!options_.sensor_noise.enabled()) return;
+void PlantT<Model>::add_sensor_noise(Vec& q_measured, Vec& dq_measured) {
   // Always 2n draws in a fixed order (q then q̇, joint by joint), so the sequence does not
   // depend on which stds are zero.
   for (int j = 0; j < joints_; ++j) q_measured(j) += options_.sensor_noise.q_std(j) * noise_.normal();

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 #include <utility>
@@ -127,31 +128,29 @@ std::int64_t checked_lap_steps(const SimulationOptions& options, double lap_time
 RecorderOptions recorder_options(const SimulationOptions& options, std::int64_t lap_steps);
 
 // The divergence rules of every simulator (two-link and n-joint): why a commanded torque or a
-// new plant state ends the run, or "" if it does not.
+// new plant state ends the run, or nothing if it does not. They run every step, so the common
+// answer (nothing) builds no string.
 template <class Vec>
-std::string torque_divergence(const Vec& tau, const SimulationOptions& options) {
-  if (!tau.allFinite()) return "non-finite torque";
+std::optional<std::string> torque_divergence(const Vec& tau, const SimulationOptions& options) {
+  if (!tau.allFinite()) return std::string("non-finite torque");
   if (tau.cwiseAbs().maxCoeff() > options.max_torque) {
     return fmt::format("|tau| = {:.6g} N·m exceeds sim.max_torque = {} N·m", tau.cwiseAbs().maxCoeff(), options.max_torque);
   }
-  return {};
+  return std::nullopt;
 }
-// After a control step: the torque's divergence, else the controller's fault, else "".
+// After a control step: the torque's divergence, else the controller's fault, else nothing.
 template <class Vec, class Law>
-std::string control_divergence(const Vec& tau, const Law& controller, const SimulationOptions& options) {
-  std::string why = torque_divergence(tau, options);
-  if (why.empty()) {
-    if (auto fault = controller.fault()) why = *fault;
-  }
-  return why;
+std::optional<std::string> control_divergence(const Vec& tau, const Law& controller, const SimulationOptions& options) {
+  if (auto why = torque_divergence(tau, options)) return why;
+  return controller.fault();
 }
 template <class State, class Rates>
-std::string state_divergence(const State& x, const Rates& dq, const SimulationOptions& options) {
-  if (!x.allFinite()) return "non-finite plant state";
+std::optional<std::string> state_divergence(const State& x, const Rates& dq, const SimulationOptions& options) {
+  if (!x.allFinite()) return std::string("non-finite plant state");
   if (dq.cwiseAbs().maxCoeff() > options.max_joint_speed) {
     return fmt::format("|dq| = {:.6g} rad/s exceeds sim.max_joint_speed = {} rad/s", dq.cwiseAbs().maxCoeff(), options.max_joint_speed);
   }
-  return {};
+  return std::nullopt;
 }
 
 }  // namespace fdcmac

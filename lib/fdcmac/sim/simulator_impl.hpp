@@ -75,8 +75,8 @@ SimulationResult simulate_laps(PlantT<Model>& plant, const std::vector<Scheduled
         tau = controller.compute(in);
         tau_applied = plant.saturate(tau);
         ++result.control_steps;
-        if (std::string why = control_divergence(tau, controller, options); !why.empty()) {
-          status.stop(lap, t, std::move(why));
+        if (auto why = control_divergence(tau, controller, options)) {
+          status.stop(lap, t, std::move(*why));
           break;
         }
       }
@@ -91,8 +91,8 @@ SimulationResult simulate_laps(PlantT<Model>& plant, const std::vector<Scheduled
 
       plant.step_in_place(t, x, dt, tau_applied);
       ++result.plant_steps;
-      if (std::string why = state_divergence(x, rates(x, n), options); !why.empty()) {
-        status.stop(lap, t + dt, std::move(why));
+      if (auto why = state_divergence(x, rates(x, n), options)) {
+        status.stop(lap, t + dt, std::move(*why));
         break;
       }
     }
