@@ -135,11 +135,9 @@ typename PlantT<Model>::State PlantT<Model>::step(double t, const State& x, doub
     const Model& a = arm();
     if (!time_varying_) {
       // The thesis's plant: autonomous over the step. One sincos of the step's elbow angle serves
-      // the four stages (sincos_near: the angle-sum identities over the stage's offset).
-      const SinCos t2 = sincos_memo(x(1));
-      return rk4_step(x, dt, [&a, &tau_applied, &x, &t2](const State& s) {
-        return a.state_derivative(s, tau_applied, sincos_near(s(1), x(1), t2));
-      });
+      // the four stages (sincos_near: the angle-sum identities over the stage's offset), RK4
+      // written out on the two-link model's scalars (PlantModel<Arm>::autonomous_step).
+      return Ops::autonomous_step(a, x, dt, tau_applied);
     }
     return rk4_step(t, x, dt, [this, &tau_applied](double ts, const State& s) { return state_derivative(ts, s, tau_applied); });
   }

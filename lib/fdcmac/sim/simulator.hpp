@@ -138,10 +138,20 @@ std::optional<std::string> torque_divergence(const Vec& tau, const SimulationOpt
   }
   return std::nullopt;
 }
+// Whether torque_divergence or state_divergence has something to say: the per-step test, inline
+// (the messages are built only then).
+template <class Vec>
+bool torque_diverges(const Vec& tau, const SimulationOptions& options) {
+  return !tau.allFinite() || tau.cwiseAbs().maxCoeff() > options.max_torque;
+}
+template <class State, class Rates>
+bool state_diverges(const State& x, const Rates& dq, const SimulationOptions& options) {
+  return !x.allFinite() || dq.cwiseAbs().maxCoeff() > options.max_joint_speed;
+}
 // After a control step: the torque's divergence, else the controller's fault, else nothing.
 template <class Vec, class Law>
 std::optional<std::string> control_divergence(const Vec& tau, const Law& controller, const SimulationOptions& options) {
-  if (auto why = torque_divergence(tau, options)) return why;
+  if (torque_diverges(tau, options)) return torque_divergence(tau, options);
   return controller.fault();
 }
 template <class State, class Rates>

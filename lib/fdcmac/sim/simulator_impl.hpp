@@ -91,8 +91,8 @@ SimulationResult simulate_laps(PlantT<Model>& plant, const std::vector<Scheduled
 
       plant.step_in_place(t, x, dt, tau_applied);
       ++result.plant_steps;
-      if (auto why = state_divergence(x, rates(x, n), options)) {
-        status.stop(lap, t + dt, std::move(*why));
+      if (state_diverges(x, rates(x, n), options)) {
+        status.stop(lap, t + dt, std::move(*state_divergence(x, rates(x, n), options)));
         break;
       }
     }
