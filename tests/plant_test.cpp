@@ -69,6 +69,27 @@ TEST_CASE("plant: with every option off a step is the thesis arm's RK4 step, bit
   CHECK_FALSE(plant.options().any());
 }
 
+TEST_CASE("plant: the vertical arm's step is its RK4 step with gravity, bit for bit", "[plant]") {
+  // The written-out step (PlantModel<Arm>::autonomous_step) adds G(q) of each stage as
+  // Arm::state_derivative does: the same bits as rk4_step of it, over steps that swing the arm
+  // under gravity (q̇ reaches about 4 rad/s, so the stages' elbow angles move).
+  ArmParams p;
+  p.gravity = 9.81;
+  const Arm arm(p);
+  const Plant plant(p);
+  Vec4 x = state(1.2, -0.4, 0.0, 0.0);
+  Vec4 y = x;
+  const Vec2 tau(0.5, -0.2);
+  for (int k = 0; k < 2000; ++k) {
+    const SinCos t2 = sincos_memo(x(1));
+    const Vec4 x0 = x;
+    x = rk4_step(x, 1e-3, [&](const Vec4& s) { return arm.state_derivative(s, tau, sincos_near(s(1), x0(1), t2)); });
+    y = plant.step(k * 1e-3, y, 1e-3, tau);
+  }
+  CHECK(x.tail<2>().cwiseAbs().maxCoeff() > 1.0);  // the arm did swing
+  CHECK((x.array() == y.array()).all());
+}
+
 TEST_CASE("plant: rk4 with time is exact for a cubic in t (Simpson's rule)", "[plant]") {
   // ẋ = 4t³ ⇒ x(1) − x(0) = 1; RK4 reduces to Simpson's rule, exact for cubics.
   const double x1 = rk4_step(0.0, 0.0, 1.0, [](double t, double) { return 4.0 * t * t * t; });

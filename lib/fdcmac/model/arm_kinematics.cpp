@@ -14,14 +14,6 @@ Vec2 forward_kinematics(const ArmParams& arm, const Vec2& q) {
               arm.l1 * std::sin(q(0)) + arm.l2 * std::sin(q12));
 }
 
-Vec2 forward_kinematics(const ArmParams& arm, const Vec2& q, const SinCos& t2) {
-  const double s1 = std::sin(q(0));  // with the cos below: one sincos call
-  const double c1 = std::cos(q(0));
-  const double c12 = c1 * t2.cos - s1 * t2.sin;
-  const double s12 = s1 * t2.cos + c1 * t2.sin;
-  return Vec2(arm.l1 * c1 + arm.l2 * c12, arm.l1 * s1 + arm.l2 * s12);
-}
-
 ArmAngles arm_angles(const Vec2& q) {
   const double q12 = q(0) + q(1);
   return ArmAngles{std::sin(q(0)), std::cos(q(0)), std::sin(q12), std::cos(q12)};
