@@ -72,7 +72,8 @@ PlantT<Model>::PlantT(typename Ops::Argument arm, const Options& options)
       carrying_arm_(Ops::with_payload(arm_, options_.payload_schedule.mass)),
       disturbance_(options_.disturbance),
       noise_(options_.sensor_noise.seed),
-      time_varying_(options_.friction.enabled() || options_.disturbance.enabled()) {
+      time_varying_(options_.friction.enabled() || options_.disturbance.enabled()),
+      noisy_(options_.sensor_noise.enabled()) {
   if constexpr (plant_detail::kDynamic<State>) {
     for (State* w : {&ws_.k1, &ws_.k2, &ws_.k3, &ws_.k4, &ws_.stage}) w->resize(2 * joints_);
     ws_.tau.resize(joints_);
@@ -80,10 +81,7 @@ PlantT<Model>::PlantT(typename Ops::Argument arm, const Options& options)
 }
 
 template <class Model>
-void PlantT<Model>::measure(const Vec& q, const Vec& dq, Vec& q_measured, Vec& dq_measured) {
-  q_measured = q;
-  dq_measured = dq;
-  if (!options_.sensor_noise.enabled()) return;
+void PlantT<Model>::add_sensor_noise(Vec& q_measured, Vec& dq_measured) {
   // Always 2n draws in a fixed order (q then q̇, joint by joint), so the sequence does not
   // depend on which stds are zero.
   for (int j = 0; j < joints_; ++j) q_measured(j) += options_.sensor_noise.q_std(j) * noise_.normal();
@@ -137,11 +135,9 @@ typename PlantT<Model>::State PlantT<Model>::step(double t, const State& x, doub
     const Model& a = arm();
     if (!time_varying_) {
       // The thesis's plant: autonomous over the step. One sincos of the step's elbow angle serves
-      // the four stages (sincos_near: the angle-sum identities over the stage's offset).
-      const SinCos t2 = sincos_memo(x(1));
-      return rk4_step(x, dt, [&a, &tau_applied, &x, &t2](const State& s) {
-        return a.state_derivative(s, tau_applied, sincos_near(s(1), x(1), t2));
-      });
+      // the four stages (sincos_near: the angle-sum identities over the stage's offset), RK4
+      // written out on the two-link model's scalars (PlantModel<Arm>::autonomous_step).
+      return Ops::autonomous_step(a, x, dt, tau_applied);
     }
     return rk4_step(t, x, dt, [this, &tau_applied](double ts, const State& s) { return state_derivative(ts, s, tau_applied); });
   }
