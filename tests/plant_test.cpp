@@ -512,6 +512,37 @@ TEST_CASE("plant on a chain: the random disturbance has each joint's deviation; 
   }
 }
 
+TEST_CASE("plant on a chain: the disturbance added in place is d(t), bit for bit, for every type", "[plant]") {
+  // add_to (the RK4 stages' form, no allocation) against operator() (the definition's tests
+  // above), over RK4's times t, t + h/2 twice, t + h and the recorder's t again, for 50 steps:
+  // the random torque's memo and phasor rotations take the same path either way.
+  for (const DisturbanceType type : {DisturbanceType::none, DisturbanceType::constant, DisturbanceType::sinusoid, DisturbanceType::random}) {
+    CAPTURE(static_cast<int>(type));
+    DisturbanceParamsT<VecX> p;
+    p.type = type;
+    p.std_dev = plant_test_vec({0.5, 1.0, 2.0});
+    p.torque = plant_test_vec({0.3, -0.2, 0.1});
+    p.amplitude = plant_test_vec({1.0, 0.5, 0.25});
+    p.phase = plant_test_vec({0.0, 1.0, 2.0});
+    p.frequency = 1.5;
+    p.bandwidth = 4.0;
+    p.components = 16;
+    p.seed = 7;
+    const DisturbanceN by_value(p), in_place(p);
+    const VecX tau0 = plant_test_vec({1.0, -2.0, 3.0});
+    const double h = 0.001;
+    for (int i = 0; i < 50; ++i) {
+      const double t = i * h;
+      for (const double ts : {t, t + 0.5 * h, t + 0.5 * h, t + h, t}) {
+        VecX tau = tau0;
+        in_place.add_to(ts, tau);
+        const VecX expected = tau0 + by_value(ts);
+        CHECK((tau.array() == expected.array()).all());
+      }
+    }
+  }
+}
+
 TEST_CASE("plant on a chain: options of the wrong joint count are refused, naming both counts", "[plant]") {
   PlantOptionsN o;  // two joints
   o.torque_limit = plant_test_vec({1.0, 2.0});

@@ -3,10 +3,11 @@
 // payload) against KDL's own solvers (JntToMass, ChainIdSolver_RNE, ChainFkSolverPos) and
 // q̈ against M⁻¹(τ − V − G) from KDL's values, to ~1e-12; on hand-built chains against closed
 // forms (a prismatic joint under gravity, a pendulum); and the allocation-free forms of
-// ArmDynamics against the by-value forms.
+// ArmDynamics against the by-value forms; the quarter-turn placements against the full rotation.
 #include "fdcmac/model/rigid_body_chain.hpp"
 
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <random>
@@ -277,4 +278,67 @@ TEST_CASE("RigidBodyChain q̈ of two_link.urdf is the closed form's", "[rigid_bo
       }
     }
   }
+}
+
+TEST_CASE("RigidBodyChain: quarter-turn placements agree with the full rotation a hair away", "[rigid_body_chain]") {
+  // A body whose R0 (in the chain's turned frames) is a quarter turn about x, y or z (or none) is
+  // placed by Rz(q) and a signed permutation; the same chain with every R0 turned by a further
+  // 1e-13 rad goes through the full 3×3 rotation. Over every pair of quarter turns on bodies 2
+  // and 3, with revolute axes along ±x, ±y, ±z, M, V + G, q̈ and the tool point agree to
+  // 1e-11 of their size (the turn itself moves them by ~1e-13).
+  using Eigen::AngleAxisd;
+  using Eigen::Matrix3d;
+  const Matrix3d turns[] = {Matrix3d::Identity(),
+                            AngleAxisd(M_PI / 2, Vector3d::UnitX()).toRotationMatrix(),
+                            AngleAxisd(-M_PI / 2, Vector3d::UnitX()).toRotationMatrix(),
+                            AngleAxisd(M_PI / 2, Vector3d::UnitY()).toRotationMatrix(),
+                            AngleAxisd(-M_PI / 2, Vector3d::UnitY()).toRotationMatrix(),
+                            AngleAxisd(M_PI / 2, Vector3d::UnitZ()).toRotationMatrix(),
+                            AngleAxisd(-M_PI / 2, Vector3d::UnitZ()).toRotationMatrix()};
+  const Vector3d axes[] = {Vector3d::UnitZ(), Vector3d::UnitX(), -Vector3d::UnitY(), Vector3d::UnitY(), -Vector3d::UnitZ()};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto body = [&](const Matrix3d& r0, const Vector3d& axis) {
+    ChainBody b;
+    b.R0 = r0;
+    b.p0 = 0.3 * Vector3d(u(rng), u(rng), u(rng));
+    b.axis = axis;
+    b.inertia.m = 1.5 + u(rng);
+    const Vector3d c = 0.2 * Vector3d(u(rng), u(rng), u(rng));
+    b.inertia.h = b.inertia.m * c;
+    const Matrix3d ic = Vector3d(0.02, 0.03, 0.04).asDiagonal();  // about the COM, then moved to the origin
+    b.inertia.I = ic + b.inertia.m * (c.squaredNorm() * Matrix3d::Identity() - c * c.transpose());
+    return b;
+  };
+  const Matrix3d hair = AngleAxisd(1e-13, Vector3d(1.0, 2.0, 3.0).normalized()).toRotationMatrix();
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+  tool.translation() = Vector3d(0.05, 0.1, 0.2);
+  int chains = 0;
+  for (std::size_t t1 = 0; t1 < std::size(turns); ++t1) {
+    for (std::size_t t2 = 0; t2 < std::size(turns); ++t2) {
+      std::vector<ChainBody> exact = {body(turns[(t1 + t2) % std::size(turns)], axes[t1 % std::size(axes)]),
+                                      body(turns[t1], axes[(t1 + t2) % std::size(axes)]), body(turns[t2], axes[t2 % std::size(axes)])};
+      std::vector<ChainBody> turned = exact;
+      for (ChainBody& b : turned) b.R0 = b.R0 * hair;
+      const RigidBodyChain a(exact, tool, Vector3d(0.0, 0.0, -9.81)), b(turned, tool, Vector3d(0.0, 0.0, -9.81));
+      VecX q(3), dq(3), tau(3);
+      q << u(rng), u(rng), u(rng);
+      dq << u(rng), u(rng), u(rng);
+      tau << u(rng), u(rng), u(rng);
+      MatX ma(3, 3), mb(3, 3);
+      a.mass_matrix(q, ma);
+      b.mass_matrix(q, mb);
+      CHECK(relative(ma, mb) < 1e-11);
+      VecX va(3), vb(3), da(3), db(3);
+      a.bias(q, dq, va);
+      b.bias(q, dq, vb);
+      CHECK(relative_to(va, vb, 1.0) < 1e-11);
+      a.forward_dynamics(q, dq, tau, da);
+      b.forward_dynamics(q, dq, tau, db);
+      CHECK(relative_to(da, db, 1.0) < 1e-11);
+      CHECK((a.tool_position(q) - b.tool_position(q)).norm() < 1e-12);
+      ++chains;
+    }
+  }
+  CHECK(chains == 49);
 }

@@ -130,3 +130,25 @@ TEST_CASE("small linalg: six joints against Eigen's eigenvalues and solves", "[s
     }
   }
 }
+
+TEST_CASE("small linalg: times, A x on a chain's fixed-capacity types, exactly in integers", "[small_linalg]") {
+  // Integer entries: every product and sum is exact, so y is the hand-computed one exactly (a
+  // 2×3 matrix, as the law's (PB)ᵀ z is n × 2n, and a square one).
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kSmallMaxJoints, 2 * kSmallMaxJoints> a(2, 3);
+  a << 1, 2, 3, -4, 5, -6;
+  Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 2 * kSmallMaxJoints, 1> x(3);
+  x << 7, -8, 9;
+  const auto y = times(a, x);
+  REQUIRE(y.size() == 2);
+  CHECK(y(0) == 1 * 7 - 2 * 8 + 3 * 9);
+  CHECK(y(1) == -4 * 7 - 5 * 8 - 6 * 9);
+  MatJ g(3, 3);
+  g << 2, 0, 1, 0, 3, 0, -1, 0, 4;
+  VecJ e(3);
+  e << 1, 2, 3;
+  const VecJ ge = times(g, e);
+  REQUIRE(ge.size() == 3);
+  CHECK(ge(0) == 5.0);
+  CHECK(ge(1) == 6.0);
+  CHECK(ge(2) == 11.0);
+}

@@ -40,6 +40,7 @@ class ComputedTorqueT final : public ControllerT<Model> {
  private:
   OwnedModel<Model> model_;
   ComputedTorqueParamsT<Model> params_;
+  Vec a_;  // the commanded acceleration's workspace (a chain's compute)
 };
 
 extern template class ComputedTorqueT<Arm>;

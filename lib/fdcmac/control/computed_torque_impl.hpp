@@ -8,6 +8,7 @@
 
 #include "fdcmac/control/computed_torque.hpp"
 #include "fdcmac/control/joint_gains.hpp"
+#include "fdcmac/model/arm_model.hpp"
 
 namespace fdcmac {
 
@@ -32,6 +33,17 @@ ComputedTorqueT<Model>::ComputedTorqueT(OwnedModel<Model> model, const ComputedT
 
 template <class Model>
 typename ComputedTorqueT<Model>::Vec ComputedTorqueT<Model>::compute(const ControlInputT<Model>& in) {
+  if constexpr (ArmTraits<Model>::kJoints == Eigen::Dynamic) {
+    // The same a, entry by entry in the same order ((q̈d − kv e2) − kp e1), into the member
+    // workspace: on a chain nothing is allocated but the returned τ.
+    const Eigen::Index n = in.q.size();
+    a_.resize(n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double ff = params_.feedforward ? in.ref.ddq(j) : 0.0;
+      a_(j) = (ff - params_.kv(j) * (in.dq(j) - in.ref.dq(j))) - params_.kp(j) * (in.q(j) - in.ref.q(j));
+    }
+    return model_->inverse_dynamics(in.q, in.dq, a_);  // M̂ a + V̂ + Ĝ
+  }
   const Vec e1 = in.q - in.ref.q;
   const Vec e2 = in.dq - in.ref.dq;
   const Vec ddq_ff = params_.feedforward ? Vec(in.ref.ddq) : zero_joints<Vec>(static_cast<int>(in.q.size()));

@@ -216,7 +216,7 @@ typename ForwardCmacT<Model>::Vec ForwardCmacT<Model>::control_law(const Control
   // Model estimate g [E3]: the nominal model's M⁻¹ and −M⁻¹V (−M⁻¹(V + G) with gravity) at
   // the measured state.
   const auto minv = model_inverse_mass_matrix(model(), in.q);
-  const Vec f = -(minv * model_bias(model(), in.q, in.dq));
+  const Vec f = -times(minv, model_bias(model(), in.q, in.dq));
   // C_F's supervision target: g_F, or the printed +M̂⁻¹V [E3].
   const bool printed_target = params_.cmac_f_supervision == CmacFSupervision::printed_target;
   for (int i = 0; i < n; ++i) {
@@ -242,8 +242,8 @@ typename ForwardCmacT<Model>::Vec ForwardCmacT<Model>::control_law(const Control
     cmo[c] = params_.cmac_m_model_prior ? t.g[static_cast<std::size_t>(c)] + ym[c] : ym[c];
   }
   const Vec ddq_ff = params_.feedforward ? Vec(in.ref.ddq) : Vec(Vec::Zero(n));
-  t.u_w = -cf_out + ddq_ff - G1_ * t.e1 - G2_ * t.e2;
-  t.zPB = PBt_ * z;                                          // ε_F = BᵀPz [E9]
+  t.u_w = -cf_out + ddq_ff - times(G1_, t.e1) - times(G2_, t.e2);
+  t.zPB = times(PBt_, z);                                    // ε_F = BᵀPz [E9]
   t.u_nd = -params_.alpha * t.u_w.squaredNorm() * t.zPB;    // −α‖u_w‖² BᵀPᵀz
   const Vec v = t.u_w + t.u_nd;
   t.tau = spd_solve(cmo, v);  // Ĉ_M ≻ 0 is kept by the projection (unless `none`)

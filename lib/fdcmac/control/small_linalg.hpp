@@ -43,6 +43,28 @@ inline MatJ symmetric_from_upper(const double* upper, int n) {
   return m;
 }
 
+// y = A x. Fixed sizes (the two-link law's 2×2 and 2×4): Eigen's product. The chain's
+// fixed-capacity, dynamic-size matrices: y_i = Σ_j A(i, j) x_j in the order of j, written out
+// (Eigen's dynamic-size product goes through its blocked kernel, which costs more at n ≤ 7 than
+// the arithmetic).
+template <int Rows, int Cols>
+Eigen::Matrix<double, Rows, 1> times(const Eigen::Matrix<double, Rows, Cols>& a, const Eigen::Matrix<double, Cols, 1>& x) {
+  return a * x;
+}
+template <int MaxRows, int MaxCols>
+Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> times(
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, MaxRows, MaxCols>& a,
+    const Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxCols, 1>& x) {
+  const Eigen::Index rows = a.rows(), cols = a.cols();
+  Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> y(rows);
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    double s = 0.0;
+    for (Eigen::Index j = 0; j < cols; ++j) s += a(i, j) * x(j);
+    y(i) = s;
+  }
+  return y;
+}
+
 // Smallest eigenvalue of the symmetric [[a, b], [b, c]] (closed form).
 inline double symmetric_2x2_min_eigenvalue(double a, double b, double c) {
   const double mean = 0.5 * (a + c);

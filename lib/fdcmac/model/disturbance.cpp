@@ -57,7 +57,8 @@ Vec DisturbanceT<Vec>::operator()(double t) const {
       for (int i = 0; i < 2; ++i) {
         if (memo_t_[i] == t) return memo_d_[i];
       }
-      const Vec d = sum_of_sinusoids(t);
+      Vec d;
+      sum_of_sinusoids(t, d);
       memo_t_[memo_next_] = t;
       memo_d_[memo_next_] = d;
       memo_next_ = 1 - memo_next_;
@@ -65,6 +66,36 @@ Vec DisturbanceT<Vec>::operator()(double t) const {
     }
   }
   return Vec::Zero(params_.torque.size());
+}
+
+template <class Vec>
+void DisturbanceT<Vec>::add_to(double t, Vec& tau) const {
+  switch (params_.type) {
+    case DisturbanceType::none:
+      return;
+    case DisturbanceType::constant:
+      tau += params_.torque;
+      return;
+    case DisturbanceType::sinusoid: {
+      const double w = 2.0 * kPi * params_.frequency * t;
+      for (Eigen::Index j = 0; j < tau.size(); ++j) tau(j) += params_.amplitude(j) * std::sin(w + params_.phase(j));
+      return;
+    }
+    case DisturbanceType::random: {
+      for (int i = 0; i < 2; ++i) {
+        if (memo_t_[i] == t) {
+          tau += memo_d_[i];
+          return;
+        }
+      }
+      Vec& d = memo_d_[memo_next_];
+      sum_of_sinusoids(t, d);
+      memo_t_[memo_next_] = t;
+      memo_next_ = 1 - memo_next_;
+      tau += d;
+      return;
+    }
+  }
 }
 
 namespace {
@@ -101,8 +132,7 @@ void DisturbanceT<Vec>::set_step_rotation(double h) const {
 // sum of the sines per joint. The rotation by ω h + x is (C − x S, S + x C) with (C, S) that of
 // ω h, exact to rounding as x² vanishes.
 template <class Vec>
-Vec DisturbanceT<Vec>::rotate_phasors(int steps, double eps) const {
-  Vec sum(joints());
+void DisturbanceT<Vec>::rotate_phasors(int steps, double eps, Vec& sum) const {
   for (int j = 0; j < joints(); ++j) {
     const std::size_t n = freq_[j].size();
     const double* __restrict omega = omega_[j].data();
@@ -123,18 +153,17 @@ Vec DisturbanceT<Vec>::rotate_phasors(int steps, double eps) const {
     sum(j) = total;
   }
   ++rotations_;
-  return sum;
 }
 
 template <class Vec>
-Vec DisturbanceT<Vec>::sum_of_sinusoids(double t) const {
+void DisturbanceT<Vec>::sum_of_sinusoids(double t, Vec& sum) const {
   const double delta = t - phasor_t_;  // NaN before the first evaluation
   const double tiny = kTinyAngle / omega_max_;
-  Vec sum(joints());
+  sum.resize(joints());
   if (rotations_ < kReanchorEvery && std::abs(delta - step_h_) < tiny) {
-    sum = rotate_phasors(1, delta - step_h_);
+    rotate_phasors(1, delta - step_h_, sum);
   } else if (rotations_ < kReanchorEvery && std::abs(delta) < tiny) {
-    sum = rotate_phasors(0, delta);
+    rotate_phasors(0, delta, sum);
   } else {
     if (delta > 0.0 && !(std::abs(delta - step_h_) < tiny)) set_step_rotation(delta);
     set_phasors(t);
@@ -146,7 +175,6 @@ Vec DisturbanceT<Vec>::sum_of_sinusoids(double t) const {
   phasor_t_ = t;
   const double scale = std::sqrt(2.0 / params_.components);
   for (int j = 0; j < joints(); ++j) sum(j) = params_.std_dev(j) * scale * sum(j);
-  return sum;
 }
 
 template class DisturbanceT<Vec2>;

@@ -39,6 +39,9 @@ class DisturbanceT {
   // twice and the recorder asks for the step's t again, so each costs one evaluation.
   // Any order of times is allowed; a far or backward jump costs one direct evaluation.
   Vec operator()(double t) const;
+  // tau += d(t), the same sums, allocating nothing once the memo is sized (the plant's RK4 stages
+  // on a chain).
+  void add_to(double t, Vec& tau) const;
   bool enabled() const { return params_.enabled(); }
 
   // The random torque's components (frequency Hz, phase rad) of joint j, for tests.
@@ -49,10 +52,10 @@ class DisturbanceT {
   static constexpr int kReanchorEvery = 256;
 
  private:
-  Vec sum_of_sinusoids(double t) const;
+  void sum_of_sinusoids(double t, Vec& sum) const;  // the random torque at t, into `sum`
   void set_phasors(double t) const;           // direct: sin, cos of every θ_k(t)
   void set_step_rotation(double h) const;     // cos, sin of 2π f_k h
-  Vec rotate_phasors(int steps, double eps) const;  // returns Σ_k sin θ_k per joint
+  void rotate_phasors(int steps, double eps, Vec& sum) const;  // sum ← Σ_k sin θ_k per joint
   int joints() const { return static_cast<int>(freq_.size()); }
 
   using PerJoint = std::vector<std::vector<double>>;  // [joint][component]

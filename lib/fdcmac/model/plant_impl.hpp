@@ -104,7 +104,7 @@ void PlantT<Model>::derivative_into(double t, const State& x, const Vec& tau_app
     if (options_.friction.enabled()) {
       for (Eigen::Index j = 0; j < n; ++j) tau(j) -= friction_torque(options_.friction, x(n + j), j);
     }
-    if (options_.disturbance.enabled()) tau += disturbance_(t);
+    if (options_.disturbance.enabled()) disturbance_.add_to(t, tau);  // no allocation per stage
     arm().forward_dynamics_into(x.head(n), x.tail(n), tau, dx.tail(n));
   } else {
     dx = state_derivative(t, x, tau_applied);

@@ -1,6 +1,7 @@
 // RigidBodyChain: the dynamics of a serial chain of rigid bodies, one joint (revolute or
 // prismatic) per body, allocation-free per call (issue 15 item 7: one q̈ of the UR5 through KDL's
-// JntToMass + RNE took 31.9k instructions, through this 12.4k; issue 24: 7.9k, docs/performance.md).
+// JntToMass + RNE took 31.9k instructions, through this 12.4k; issue 24: 7.9k, then ≈ 5.5k,
+// docs/performance.md).
 // UrdfArm builds one from its KDL chain (fixed segments merged into the body before them) and
 // checks it against KDL in its tests.
 //
@@ -8,6 +9,9 @@
 //   x_parent = R_i(q_i) x_i + p_i(q_i),  R_i = R0_i Rot(a_i, q_i), p_i = p0_i   (revolute)
 //                                        R_i = R0_i,            p_i = p0_i + R0_i a_i q_i (prismatic)
 // with a_i the unit joint axis in body i's frame (Rodrigues: Rot(a, θ) = cθ I + sθ [a]× + (1 − cθ) a aᵀ).
+// A body whose R0 (in the turned frames below) is a quarter turn about x, y or z, to 1e-15 in
+// each entry, takes it exactly and applies R as Rz(q) and a signed permutation (4
+// multiplications instead of 9; a URDF's rpy of ±π/2 is such a turn).
 // Spatial vectors in body coordinates (Featherstone, Rigid Body Dynamics Algorithms, 2008, ch. 2):
 // motion [ω; v] (v the velocity of the body point at the frame origin), force [n; f] (n about the
 // origin). A body's inertia is (m, h = m c, I_o) with c its centre of mass and I_o its rotational
@@ -15,6 +19,8 @@
 //   bias (RNE at q̈ = 0, base acceleration −g):  V_i = X_i V_{i−1} + S_i q̇_i,
 //     A_i = X_i A_{i−1} + V_i ×m S_i q̇_i,  F_i = I_i A_i + V_i ×f I_i V_i,  backward:
 //     τ_i = S_iᵀ F_i,  F_{i−1} += X_iᵀ F_i                                 → V(q, q̇) + G(q)
+//     (computed outwards in the classical form: ω, ω̇ and the origin's linear acceleration a,
+//     F_i = [I_o ω̇ + ω × I_o ω + h × a; m a + ω̇ × h + ω × (ω × h)], the same force)
 //   inverse dynamics: the same with A_i += S_i q̈_i                       → M q̈ + V + G
 //   mass matrix (composite rigid bodies): Ic_i = I_i + X_{i+1}ᵀ Ic_{i+1} X_{i+1},
 //     M_ii = S_iᵀ Ic_i S_i,  M_ji = S_jᵀ (X_{j+1}ᵀ ⋯ X_iᵀ Ic_i S_i)  for j < i
