@@ -33,12 +33,11 @@ inline V3 rotational_times(const Inertia& b, const V3& a) {
 // the joint axis is e_z there and every S, u = S q̇ and Sᵀ F is a component. Placed in its
 // parent's turned frame by R0 Rz(q) (revolute) or R0, p0 + R0 e_z q (prismatic), with
 // R0 = Q_parentᵀ R0_body Q, p0 = Q_parentᵀ p0_body (Rot(a, q) Q = Q Rz(q)); h and I turned by Qᵀ.
-// R0 of a body, when it is (to 1e-15 in each entry, then taken exactly) one of the quarter turns
-// of the shipped descriptions (a URDF rpy of ±π/2 is a matrix with entries cos(π/2) ≈ 6e-17):
-// then R = R0 Rz(q) is applied as Rz(q) and a signed permutation of the components, 4
-// multiplications instead of 9 (SignedPermutation below). `general`: the full R.
+// `turn`: R0 when it is (to 1e-15 in each entry, then taken exactly) the identity or a quarter
+// turn about x, y or z (a URDF rpy of ±π/2 is a matrix with entries cos(π/2) ≈ 6e-17): then
+// R = R0 Rz(q) is applied as Rz(q) and a signed permutation of the components, 4
+// multiplications instead of 9 (SignedPermutation below); `general`: the full R.
 enum class Turn : unsigned char { identity, x_plus, x_minus, y_plus, y_minus, z_plus, z_minus, general };
-
 struct Body {
   M3 R0;
   V3 p0;
