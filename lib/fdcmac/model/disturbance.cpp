@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "fdcmac/model/gaussian_noise.hpp"
+#include "fdcmac/model/target_clones.hpp"
 
 namespace fdcmac {
 
@@ -97,30 +98,46 @@ void DisturbanceT<Vec>::set_step_rotation(double h) const {
   step_h_ = h;
 }
 
-// Advances every phasor by (steps·h + eps), steps 0 or 1, |ω eps| < kTinyAngle, and returns the
-// sum of the sines per joint. The rotation by ω h + x is (C − x S, S + x C) with (C, S) that of
-// ω h, exact to rounding as x² vanishes.
+namespace {
+
+// Advances every phasor (sn, cs) of one joint by ω h + ω eps (step) or by ω eps (no step),
+// |ω eps| < kTinyAngle, and returns the sum of the sines. The rotation by ω h + x is
+// (C − x S, S + x C) with (C, S) that of ω h, exact to rounding as x² vanishes. The rotation runs
+// apart from the sum, so it vectorises; the sum adds the sines in component order, as the direct
+// sum does.
+FDCMAC_TARGET_CLONES double rotate_joint(std::size_t n, const double* __restrict omega, const double* __restrict step_c,
+                                         const double* __restrict step_s, double* __restrict sn, double* __restrict cs,
+                                         bool step, double eps) {
+  if (step) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const double x = omega[k] * eps;
+      const double rc = step_c[k] - x * step_s[k];
+      const double rs = step_s[k] + x * step_c[k];
+      const double s = sn[k] * rc + cs[k] * rs;
+      cs[k] = cs[k] * rc - sn[k] * rs;
+      sn[k] = s;
+    }
+  } else {
+    for (std::size_t k = 0; k < n; ++k) {
+      const double x = omega[k] * eps;  // the rotation (1, x): s·1 + c·x, c·1 − s·x
+      const double s = sn[k] + cs[k] * x;
+      cs[k] = cs[k] - sn[k] * x;
+      sn[k] = s;
+    }
+  }
+  double total = 0.0;
+  for (std::size_t k = 0; k < n; ++k) total += sn[k];
+  return total;
+}
+
+}  // namespace
+
 template <class Vec>
 Vec DisturbanceT<Vec>::rotate_phasors(int steps, double eps) const {
   Vec sum(joints());
   for (int j = 0; j < joints(); ++j) {
-    const std::size_t n = freq_[j].size();
-    const double* __restrict omega = omega_[j].data();
-    const double* __restrict step_c = step_cos_[j].data();
-    const double* __restrict step_s = step_sin_[j].data();
-    double* __restrict sn = sin_[j].data();
-    double* __restrict cs = cos_[j].data();
-    double total = 0.0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const double x = omega[k] * eps;
-      const double rc = steps ? step_c[k] - x * step_s[k] : 1.0;
-      const double rs = steps ? step_s[k] + x * step_c[k] : x;
-      const double s = sn[k] * rc + cs[k] * rs;
-      cs[k] = cs[k] * rc - sn[k] * rs;
-      sn[k] = s;
-      total += s;
-    }
-    sum(j) = total;
+    sum(j) = rotate_joint(freq_[j].size(), omega_[j].data(), step_cos_[j].data(), step_sin_[j].data(), sin_[j].data(),
+                          cos_[j].data(), steps != 0, eps);
   }
   ++rotations_;
   return sum;
