@@ -1,8 +1,13 @@
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
-# One executable; each lib/fdcmac/<name> has its tests/<name>_test.cpp.
-file(GLOB FDCMAC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# One executable. The test files mirror the library: lib/fdcmac/<folder>/<name>.* has its
+# tests/unit/<folder>/<name>_test.cpp; tests/e2e/ holds the end-to-end tests (the program run as
+# a process, the regression against results/, the shipped configs, the generated docs and reports,
+# the plot scripts). Helpers the files share (tests/*.hpp) stay at tests/.
+file(GLOB_RECURSE FDCMAC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*_test.cpp)
+list(SORT FDCMAC_TEST_SOURCES)
 # The source tree's and the program's paths live in one generated file (tests/test_paths.hpp says
 # why): the configure step fills in the source root, the generate step the program's path.
 set(FDCMAC_TEST_SOURCE_DIR "${PROJECT_SOURCE_DIR}")
@@ -36,31 +41,36 @@ if(FDCMAC_PCH)
     <catch2/catch.hpp> <Eigen/Core> <fmt/format.h> <yaml-cpp/yaml.h>)
   set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
-# Unity build (FDCMAC_UNITY): the test files listed below compile about 8 to a translation unit,
-# which parses the headers once per group and instantiates Catch2's and Eigen's templates once per
-# group instead of once per file (30 % less CPU for these files). Files in one group must not define
-# the same name at file scope (anonymous namespaces included): share a helper in a tests/*.hpp or
-# give it a name that says whose it is. A test file in no group (a new one, main.cpp) compiles on
-# its own; add it to a group once it builds there.
+# Unity build (FDCMAC_UNITY): the test files compile in batches of at most 8, one folder's files
+# per batch (tests/unit/<folder>/, tests/e2e/), which parses the headers once per batch and
+# instantiates Catch2's and Eigen's templates once per batch instead of once per file (30 % less
+# CPU for these files). The batches are computed, not listed: a folder of n files is cut into
+# ceil(n / 8) batches of near-equal size in name order, so a new test file joins its folder's
+# batch without an edit here. Files of one folder must not define the same name at file scope
+# (anonymous namespaces included): share a helper in a tests/*.hpp or give it a name that says
+# whose it is.
 if(FDCMAC_UNITY)
   set_target_properties(fdcmac_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-  set(FDCMAC_TEST_UNITY_GROUPS
-      "architecture arm_kinematics arm_model arm_regressor arm atomic_file baseline_controllers batch cli"
-      "cmac column_sink computed_torque config_docs config_schema controller_registry crash_consistency csv"
-      "experiment_config file_reader forward_cmac_readings forward_cmac_shared_activation forward_cmac forward_model_score job_plan json"
-      "hurwitz lyapunov outputs_docs plant_config plant plot_scripts regression reproduction_report result_compare"
-      "rk4 robust_update run_directory shipped_configs simulator square_task sweep trig_memo yaml_reader"
-      "arm_perturbation cartesian_paths description_config experiment_seeds file_path forward_cmac_n_config joint_task"
-      "forward_cmac_n forward_cmac_n_sim joint_sinusoids_path min_jerk path_config provenance seed_stream urdf_arm"
-      "path_schedule rigid_body_chain simulator_n sinusoid_sum sweep_summary thesis_from_urdf two_link_dynamics waypoints_spline"
-      "cartesian_joint_reference path_placement_config slotine_li_n urdf_arm_regressor slurm_command table_command small_linalg")
-  set(group 0)
-  foreach(names IN LISTS FDCMAC_TEST_UNITY_GROUPS)
-    separate_arguments(names)
-    foreach(name IN LISTS names)
-      set_source_files_properties(${name}_test.cpp PROPERTIES UNITY_GROUP tests_${group})
+  set(FDCMAC_TEST_UNITY_BATCH 8)
+  set(folders "")
+  foreach(file IN LISTS FDCMAC_TEST_SOURCES)
+    get_filename_component(dir ${file} DIRECTORY)
+    file(RELATIVE_PATH folder ${CMAKE_CURRENT_SOURCE_DIR} ${dir})
+    list(APPEND folders ${folder})
+    list(APPEND "files_${folder}" ${file})
+  endforeach()
+  list(REMOVE_DUPLICATES folders)
+  foreach(folder IN LISTS folders)
+    set(files ${files_${folder}})  # in name order (FDCMAC_TEST_SOURCES is sorted)
+    list(LENGTH files n)
+    math(EXPR batches "(${n} + ${FDCMAC_TEST_UNITY_BATCH} - 1) / ${FDCMAC_TEST_UNITY_BATCH}")
+    string(REPLACE "/" "_" prefix "tests_${folder}")
+    set(i 0)
+    foreach(file IN LISTS files)
+      math(EXPR batch "${i} * ${batches} / ${n}")  # contiguous, sizes differ by at most one
+      set_source_files_properties(${file} PROPERTIES UNITY_GROUP ${prefix}_${batch})
+      math(EXPR i "${i} + 1")
     endforeach()
-    math(EXPR group "${group} + 1")
   endforeach()
 endif()
 

@@ -3,7 +3,7 @@
 # 0.6 rad: task.path selects the Cartesian reference (analytic IK: the wrist point
 # p − l3·(cos φ, sin φ), then the two-link IK on the elbow-negative branch), task.placement puts
 # the path's plane on the arm's (the identity) and fixes the tool. Computed torque with the real
-# model tracks it to micrometres (tests/path_placement_config_test.cpp): max |p − pd| 0.44 µm per lap.
+# model tracks it to micrometres (tests/unit/task/path_placement_config_test.cpp): max |p − pd| 0.44 µm per lap.
 name: three_link_square
 iterations: 3
 arm: {description: ../robots/three_link_planar.urdf}

@@ -4,7 +4,7 @@
 # orientation there: roll π, yaw π/2). The joint reference comes from damped-least-squares IK on
 # the 6-D pose error, warm-started along the path from `start` (home: it picks the elbow-up,
 # wrist-down branch); q̇d = J⁻¹ẋd, q̈d = J⁻¹(ẍd − J̇q̇d). Computed torque with the real model
-# tracks it to micrometres (tests/path_placement_config_test.cpp): max |p − pd| 5.1 µm per lap at
+# tracks it to micrometres (tests/unit/task/path_placement_config_test.cpp): max |p − pd| 5.1 µm per lap at
 # gain 200. The floor is the zero-order hold of the torque under gravity (G(q) changes within a
 # step) and falls as 1/gain: 53 µm at gain 20, 0.4 µm at gain 20 without gravity.
 name: ur5_square

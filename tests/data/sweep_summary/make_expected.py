@@ -1,5 +1,5 @@
 # Writes expected.json: the statistics of sweep.csv's groups, by numpy and scipy (not by fdcmac),
-# for tests/sweep_summary_test.cpp. Run with a python3 that has numpy and scipy:
+# for tests/unit/experiment/sweep_summary_test.cpp. Run with a python3 that has numpy and scipy:
 #   /usr/bin/python3 tests/data/sweep_summary/make_expected.py
 import csv, json, os
 import numpy as np

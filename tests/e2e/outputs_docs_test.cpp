@@ -1,6 +1,8 @@
 // docs/outputs.md's column tables are generated from the column declarations (ColumnSink::put in
-// the recorder, the forward-model score, the plant options and each controller): this test
-// builds a recorder for each case, renders the columns that case adds, and checks the blocks
+// the recorder, the forward-model score, the plant options and each controller), on both arm
+// kinds (the two-link closed form and an arm from a robot description, whose tables differ: z_m,
+// s_k_rad_s, a column per joint past 2, the velocity-limit columns): this test builds a recorder
+// for each case, renders the columns that case adds, and checks the blocks
 // between `<!-- columns: NAME -->` and `<!-- end columns -->` in the file. FDCMAC_WRITE_DOCS=1
 // rewrites the blocks instead (the prose around them is kept).
 #include <cstdlib>
@@ -17,8 +19,11 @@
 #include "fdcmac/control/forward_cmac.hpp"
 #include "fdcmac/control/slotine_li.hpp"
 #include "fdcmac/control/ilc.hpp"
+#include "fdcmac/model/arm_regressor_chain.hpp"
+#include "fdcmac/model/urdf_arm.hpp"
 #include "fdcmac/sim/recorder.hpp"
 #include "forward_cmac_fixture.hpp"
+#include "robot_files.hpp"
 #include "test_paths.hpp"
 
 using namespace fdcmac;
@@ -33,6 +38,36 @@ Schemas schemas_of(const PlantOptions& options, std::unique_ptr<Controller> cont
   const Plant plant(ArmParams{}, options);
   Recorder recorder(plant, *controller, RecorderOptions{});
   return {recorder.iteration_columns(), recorder.trace_columns()};
+}
+
+// The same on an arm from a robot description (the file at `path`) in a vertical plane.
+std::unique_ptr<UrdfArm> chain_arm(const std::string& path) {
+  return UrdfArm::from_file(path, Eigen::Vector3d(0.0, -9.81, 0.0));
+}
+
+Schemas chain_schemas_of(const std::string& path, const PlantOptionsN& options, std::unique_ptr<ControllerN> controller) {
+  const PlantN plant(chain_arm(path), options);
+  RecorderN recorder(plant, *controller, RecorderOptions{});
+  return {recorder.iteration_columns(), recorder.trace_columns()};
+}
+
+// The chain's controllers on the arm at `path` (n joints), with fixed gains (the columns do not depend on them).
+std::unique_ptr<ControllerN> chain_computed_torque(const std::string& path, int n) {
+  return std::make_unique<ComputedTorqueN>(chain_arm(path), ComputedTorqueNParams{VecX::Constant(n, 400.0), VecX::Constant(n, 40.0), true});
+}
+std::unique_ptr<ControllerN> chain_forward_cmac(const std::string& path, int n) {
+  ForwardCmacNParams p;
+  p.joints = n;
+  p.gains = method_preset(3, n);
+  p.cmac_m = p.cmac_f = default_network_params(n);
+  return std::make_unique<ForwardCmacN>(chain_arm(path), p);
+}
+std::unique_ptr<ControllerN> chain_slotine_li(const std::string& path, int n) {
+  UrdfArm::Regressor y = chain_arm(path)->regressor();
+  VecX theta0 = y.parameters_of_arm();
+  const int p = y.parameters();
+  return std::make_unique<SlotineLiN>(ChainRegressor(std::move(y)), std::move(theta0),
+                                      SlotineLiNParams{5.0, VecX::Constant(n, 20.0), VecX::Constant(p, 1.0), 1e-3});
 }
 
 std::unique_ptr<Controller> computed_torque() { return std::make_unique<ComputedTorque>(Arm(ArmParams{}), ComputedTorqueParams{}); }
@@ -100,7 +135,37 @@ std::map<std::string, std::string> generated_blocks() {
   IlcParams ilc_params;
   ilc_params.learning_p = ilc_params.learning_d = VecX::Zero(2);
   const Schemas ilc = schemas_of(none, std::make_unique<IlcController>(std::make_unique<const Arm>(ArmParams{}), ilc_params));
+  // An arm from a description: the three-link planar arm (a joint past 2, no velocity limits),
+  // and the three-link arm of the shipped gripper without its fingers (tests/data), whose
+  // description limits each joint's velocity.
+  const std::string planar = test::robot("three_link_planar.urdf");
+  const std::string limited_arm = test::data_path("three_link_gripper_pruned.urdf");
+  const int n = 3;
+  PlantOptionsN chain_limited = PlantOptionsN().resized_to(n);
+  chain_limited.torque_limit = VecX::Constant(n, 5.0);
+  PlantOptionsN chain_disturbed = PlantOptionsN().resized_to(n);
+  chain_disturbed.disturbance.type = DisturbanceType::constant;
+  PlantOptionsN chain_scheduled = PlantOptionsN().resized_to(n);
+  chain_scheduled.payload_schedule.mass = 0.5;
+  const PlantOptionsN chain_none = PlantOptionsN().resized_to(n);
+  const Schemas chain = chain_schemas_of(planar, chain_none, chain_computed_torque(planar, n));
+  const Schemas chain_vel = chain_schemas_of(limited_arm, chain_none, chain_computed_torque(limited_arm, n));
+  const Schemas chain_fc = chain_schemas_of(planar, chain_none, chain_forward_cmac(planar, n));
+  const Schemas chain_sl = chain_schemas_of(planar, chain_none, chain_slotine_li(planar, n));
+  const Schemas chain_sat = chain_schemas_of(planar, chain_limited, chain_computed_torque(planar, n));
+  const Schemas chain_dist = chain_schemas_of(planar, chain_disturbed, chain_computed_torque(planar, n));
+  const Schemas chain_pay = chain_schemas_of(planar, chain_scheduled, chain_computed_torque(planar, n));
   return {
+      {"chain iterations", render(chain.iterations, {})},
+      {"chain iterations velocity_limit", render(chain_vel.iterations, chain.iterations)},
+      {"chain iterations forward_cmac", render(chain_fc.iterations, chain.iterations)},
+      {"chain iterations slotine_li", render(chain_sl.iterations, chain.iterations)},
+      {"chain iterations torque_limit", render(chain_sat.iterations, chain.iterations)},
+      {"chain trace", render(chain.trace, {})},
+      {"chain trace forward_cmac", render(chain_fc.trace, chain.trace)},
+      {"chain trace slotine_li", render(chain_sl.trace, chain.trace)},
+      {"chain trace plant options", render(chain_sat.trace, chain.trace) + render(chain_dist.trace, chain.trace, false) +
+                                        render(chain_pay.trace, chain.trace, false)},
       {"iterations", render(base.iterations, {})},
       {"iterations ilc", render(ilc.iterations, base.iterations)},
       {"trace ilc", render(ilc.trace, base.trace)},
