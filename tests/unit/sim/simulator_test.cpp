@@ -427,7 +427,7 @@ struct DivergenceLoop<fdcmac::ArmDynamics> {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("simulator: a non-finite torque is a recorded divergence; the partial lap keeps its row",
+TEMPLATE_TEST_CASE("simulator: a non-finite torque is a recorded divergence, and the partial lap keeps its row",
                    "[sim][simulator_n]", fdcmac::Arm, fdcmac::ArmDynamics) {
   NanAfterHalfSecond<TestType> nan;
   SimulationOptions o;
