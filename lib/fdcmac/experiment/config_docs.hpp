@@ -4,7 +4,7 @@
 // sits between the lines
 //   <!-- generated: NAME (from the key declarations; FDCMAC_WRITE_DOCS=1 to rewrite) -->
 //   <!-- end generated: NAME -->
-// and tests/config_docs_test.cpp fails when one differs from what the declarations give.
+// and tests/unit/experiment/config_docs_test.cpp fails when one differs from what the declarations give.
 #pragma once
 
 #include <string>

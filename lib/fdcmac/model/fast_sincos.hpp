@@ -5,7 +5,7 @@
 // __kernel_sin and __kernel_cos (coefficients from fdlibm, Copyright (C) 1993 by Sun
 // Microsystems, Inc.: "Permission to use, copy, modify, and distribute this software is freely
 // granted, provided that this notice is preserved"), the quadrant by n mod 4. Within 2 ulp of
-// the correctly rounded values for |x| < 1e5 (tests/fast_sincos_test.cpp checks it against
+// the correctly rounded values for |x| < 1e5 (tests/unit/model/fast_sincos_test.cpp checks it against
 // libm); |x| ≥ 1e5, infinities and NaN go to std::sin and std::cos. Plain IEEE double
 // arithmetic in a fixed order, so the same bits on every machine (no libm version in them).
 #pragma once

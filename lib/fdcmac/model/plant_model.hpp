@@ -40,7 +40,7 @@ struct PlantModel<Arm> {
   // of Arm::state_derivative with each stage's sin q2 and cos q2 by sincos_near from the step's
   // own, written out on scalars — every operation of the Eigen form in its order (each entry of
   // a fixed-size expression is its own scalar expression), so the same bits without the
-  // temporaries (tests/plant_test.cpp compares the two with ==).
+  // temporaries (tests/unit/model/plant_test.cpp compares the two with ==).
   static Vec4 autonomous_step(const Arm& a, const Vec4& x, double dt, const Vec2& tau) {
     const double p1 = a.p1(), p2 = a.p2(), p3 = a.p3();
     const bool gravity = a.has_gravity();

@@ -37,7 +37,7 @@ inline SinCos sincos_memo(double x) {
 //   sin x = s0 + (s0 (cos d − 1) + c0 sin d),   cos x = c0 + (c0 (cos d − 1) − s0 sin d),   d = x − x0,
 // with sin d and cos d − 1 from their Taylor series to d⁹ and d⁸ (the first omitted terms, d¹¹/11!
 // and d¹⁰/10!, are below 2⁻⁸⁰ of d and of d²), so the result is within a few units in the last
-// place of std::sin and std::cos (tests/trig_memo_test.cpp). d = 0 returns the values at x0 as
+// place of std::sin and std::cos (tests/unit/model/trig_memo_test.cpp). d = 0 returns the values at x0 as
 // they are; a farther or non-finite x calls sincos_memo. For the RK4 stages of one plant step,
 // whose elbow angles differ from the step's start by dt/2 · q̇ or dt · q̇: one sincos then serves
 // the four stages.
