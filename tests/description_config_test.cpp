@@ -14,6 +14,7 @@
 
 #include "test_util.hpp"
 
+#include "fdcmac/control/adaptive_ct_config.hpp"
 #include "fdcmac/control/pd_config.hpp"
 #include "fdcmac/control/slotine_li_config.hpp"
 #include "fdcmac/experiment/experiment.hpp"
@@ -89,10 +90,6 @@ TEST_CASE("bad n-joint configs are refused with the place, the key and what was 
   refuses(kThreeLink + "sim: {dt: 0.001}\n" + "model: {description: ../robots/ur5.urdf}\n",
           "model.description: expected a model of the arm's 3 joints");
   refuses("joint_task: {from: [0.3], to: [1.2]}\n", "joint_task: expected arm.description too");
-  refuses("arm: {description: ../robots/three_link_planar.urdf}\njoint_task: {from: [0, 0, 0], to: [1, 1, 1]}\n"
-          "controller: {type: adaptive_ct}\n",
-          "controller.type: expected a controller with an n-joint law for arm.description (computed_torque, forward_cmac, pd, "
-          "slotine_li, ilc), got 'adaptive_ct'");
   refuses("arm: {description: ../robots/three_link_planar.urdf}\njoint_task: {from: [0, 0, 0], to: [1, 1, 1], dwell: 6}\n"
           "controller: {type: computed_torque}\n",
           "joint_task.dwell: expected less than half the lap");
@@ -200,6 +197,15 @@ TEST_CASE("pd and slotine_li on an n-joint arm: per-joint gains, their errors an
   refuses("controller: {type: slotine_li, param_floor: 0.5}\n", "controller.param_floor: expected no `param_floor`");
   refuses("controller: {type: slotine_li, link_adaptation: [1, 2]}\n", "controller.link_adaptation: expected");
   refuses("controller: {type: slotine_li, link_adaptation: -1}\n", "controller.link_adaptation: expected");
+  // adaptive_ct shares the n-joint law's keys and refusals with slotine_li.
+  const ExperimentConfig act = parse(arm + "controller: {type: adaptive_ct, gain: 4, psi: 1, link_adaptation: [1, 0.5, 0.01]}\n");
+  CHECK(act.controller.get<fdcmac::AdaptiveCtConfig>().link_adaptation == Eigen::Vector3d(1, 0.5, 0.01));
+  CHECK_THAT(fdcmac::to_yaml(act), Contains("  link_adaptation: [1, 0.5, 0.01]\n"));
+  CHECK(fdcmac::to_yaml(act).find("param_floor") == std::string::npos);
+  refuses("controller: {type: adaptive_ct, gain: 4, psi: 1, adaptation: 5}\n",
+          "inline.yaml:3:62: controller.adaptation: expected no `adaptation` on a 3-joint arm");
+  refuses("controller: {type: adaptive_ct, param_floor: 0.5}\n", "inline.yaml:3:46: controller.param_floor: expected no `param_floor`");
+  refuses("controller: {type: adaptive_ct, link_adaptation: [1, 2]}\n", "controller.link_adaptation: expected");
 }
 
 TEST_CASE("the two-link resolved config of pd and slotine_li is unchanged", "[description_config]") {

@@ -25,52 +25,108 @@
 // The first step, which has no previous q̇, does not adapt. θ̂ advances by explicit Euler at Tc
 // after the step's torque is computed. With θ̂(0) = θ (controller.model: real) the first torque
 // is exactly the computed torque law (computed_torque.hpp).
+//
+// Every arm model type (model/arm_model.hpp), with the model's regressor (ArmTraits::Regressor)
+// and projection (ArmTraits::Projection), as Slotine–Li (slotine_li.hpp):
+//   two-link closed form: θ = p1 … p3 (p4, p5 with gravity); M̂, F̂, Ĝ from arm_regressor.hpp's
+//     closed forms of θ̂, M̂⁻¹ by the 2×2 inverse; the box of parameter_projection.hpp keeps M̂
+//     positive definite.
+//   chain from a robot description: θ = 10 inertial parameters per segment (arm_regressor_chain.hpp,
+//     Y θ = M a + C v + G with the Christoffel C, so C(q, q̇) q̇ = V(q, q̇)): τ = Y(q, q̇, q̇, u) θ̂,
+//     M̂ column by column from the same regressor, M̂ e_i = Y(q, 0, 0, e_i) θ̂ − Y(q, 0, 0, 0) θ̂,
+//     and M̂⁻¹ E1 by Cholesky. The same q̈ difference (the law needs W(q, q̇, q̈); a filtered
+//     form would change the two-link law's results). A chain has no projection (most of its
+//     parameters have no sign), so nothing keeps M̂ positive definite: a step at which it is not
+//     stops the run (fault()), as a non-finite estimate does.
 #pragma once
 
 #include <array>
-#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
 
-#include "fdcmac/model/arm.hpp"
-#include "fdcmac/model/arm_regressor.hpp"
 #include "fdcmac/control/controller.hpp"
 #include "fdcmac/control/parameter_estimate.hpp"
+#include "fdcmac/model/arm.hpp"
+#include "fdcmac/model/arm_dynamics.hpp"
+#include "fdcmac/model/arm_regressor.hpp"
+#include "fdcmac/model/arm_regressor_chain.hpp"
 
 namespace fdcmac {
 
-struct AdaptiveComputedTorqueParams {
+// The law's gains; Γ and the projection are the model type's (as SlotineLiParamsT).
+template <class Model>
+struct AdaptiveComputedTorqueParamsT;
+
+template <>
+struct AdaptiveComputedTorqueParamsT<Arm> {
   double gain = 0.5;                   // k: Kp = k I (1/s²), Kv = k I (1/s)
   double psi = 0.25;                   // 1/s, 0 < ψ < k
   bool feedforward = true;             // include q̈d in u
   std::array<double, 5> adaptation{};  // Γ diagonal (p1..p5; p4, p5 only with gravity)
   double param_floor = 0.2;            // projection box [f θ0, θ0/f]
   double control_period = 1e-3;        // s: Tc, the Euler step and the q̈ difference
+
+  ArmParameters gains(const ClosedFormRegressor& y) const { return two_link_gains(adaptation, y.parameters() == 5); }
+  ParameterProjection projection(const ArmParameters& theta0) const { return ParameterProjection(theta0, param_floor); }
 };
 
-class AdaptiveComputedTorque final : public Controller {
- public:
-  // Throws std::invalid_argument for gain ≤ 0, ψ outside (0, gain), Tc ≤ 0, negative Γ or a
-  // bad floor.
-  AdaptiveComputedTorque(const Arm& model, const AdaptiveComputedTorqueParams& params);
+template <>
+struct AdaptiveComputedTorqueParamsT<ArmDynamics> {
+  double gain = 0.5;             // k: Kp = k I (1/s²), Kv = k I (1/s)
+  double psi = 0.25;             // 1/s, 0 < ψ < k
+  bool feedforward = true;       // include q̈d in u
+  VecX adaptation;               // Γ diagonal, one per regressor parameter (≥ 0; 0 freezes it)
+  double control_period = 1e-3;  // s: Tc, the Euler step and the q̈ difference
 
-  Vec2 compute(const ControlInput& in) override;
+  const VecX& gains(const ChainRegressor& /*y*/) const { return adaptation; }
+  NoProjection projection(const VecX& /*theta0*/) const { return {}; }
+};
+
+template <class Model>
+class AdaptiveComputedTorqueT final : public ControllerT<Model> {
+ public:
+  using Vec = ArmVec<Model>;
+  using Mat = ArmMat<Model>;
+  using Regressor = typename ArmTraits<Model>::Regressor;
+  using Theta = typename Regressor::Theta;
+  using Params = AdaptiveComputedTorqueParamsT<Model>;
+
+  // θ̂(0) = θ of `model` (its regressor's parameters_of_arm()).
+  AdaptiveComputedTorqueT(const Model& model, const Params& params);
+  // θ̂(0) = theta0, one entry per parameter of `regressor`. Both throw std::invalid_argument for
+  // gain ≤ 0, ψ outside (0, gain), Tc ≤ 0, a negative Γ, wrong sizes or a bad floor.
+  AdaptiveComputedTorqueT(Regressor regressor, Theta theta0, const Params& params);
+
+  Vec compute(const ControlInputT<Model>& in) override;
 
   void trace_columns(ColumnSink& out) const override;  // θ̂ after the step's update
   void lap_columns(ColumnSink& out) const override;  // θ̂ at lap end, projections
   void start_lap() override { estimate_.start_lap(); }
   std::optional<std::string> fault() const override;
 
-  const ArmParameters& estimate() const { return estimate_.value(); }
-  const ParameterProjection& projection() const { return estimate_.projection(); }
+  const Theta& estimate() const { return estimate_.value(); }
+  const typename ArmTraits<Model>::Projection& projection() const { return estimate_.projection(); }
+  const Regressor& regressor() const { return regressor_; }
 
  private:
-  AdaptiveComputedTorqueParams params_;
-  bool gravity_;
-  ParameterEstimate estimate_;
-  Vec2 dq_prev_ = Vec2::Zero();
+  Regressor regressor_;
+  Params params_;
+  ParameterEstimateT<Model> estimate_;
+  std::vector<std::string> e1_names_, ddq_names_;  // E1_1_rad_s …, ddq_est_1_rad_s2 …
+  Vec dq_prev_;
   bool has_prev_ = false;
-  Vec2 ddq_est_ = Vec2::Zero();
-  Vec2 E1_ = Vec2::Zero();
+  Vec ddq_est_;
+  Vec E1_;
+  Mat M_hat_;  // M̂(q) of the last step
   bool non_finite_torque_ = false;
+  bool indefinite_model_ = false;  // M̂ was not positive definite at some step (a chain only)
 };
+
+extern template class AdaptiveComputedTorqueT<Arm>;
+extern template class AdaptiveComputedTorqueT<ArmDynamics>;
+
+using AdaptiveComputedTorque = AdaptiveComputedTorqueT<Arm>;
+using AdaptiveComputedTorqueParams = AdaptiveComputedTorqueParamsT<Arm>;
 
 }  // namespace fdcmac

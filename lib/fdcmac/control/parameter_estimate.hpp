@@ -74,8 +74,9 @@ using ParameterEstimate = ParameterEstimateT<Arm>;
 
 // Γ of the two-link baselines: the first 3 (5 with gravity) entries of `adaptation`, for p1 … p5.
 ArmParameters two_link_gains(const std::array<double, 5>& adaptation, bool gravity);
-// The two-link baselines' estimate: θ̂(0) = θ of `model` (p1 … p3, p4, p5 with gravity), Γ from
-// `adaptation`, the box of floor f (parameter_projection.hpp).
-ParameterEstimate two_link_estimate(const Arm& model, const std::array<double, 5>& adaptation, double param_floor);
+
+// Γ of the chain baselines (slotine_li, adaptive_ct on a description), one per parameter of `y`:
+// link_adaptation(0) for every segment's mass, (1) for its first moments m·c, (2) for its inertias.
+VecX chain_gains(const ChainRegressor& y, const Eigen::Vector3d& link_adaptation);
 
 }  // namespace fdcmac

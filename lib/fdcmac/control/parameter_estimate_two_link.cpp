@@ -1,5 +1,5 @@
 // ParameterEstimateT on the two-link closed form (parameter_estimate.hpp), and the two-link
-// baselines' Γ and estimate.
+// baselines' Γ.
 #include "fdcmac/control/parameter_estimate_impl.hpp"
 
 namespace fdcmac {
@@ -11,13 +11,6 @@ ArmParameters two_link_gains(const std::array<double, 5>& adaptation, bool gravi
   ArmParameters g(count);
   for (int i = 0; i < count; ++i) g(i) = adaptation[static_cast<std::size_t>(i)];
   return g;
-}
-
-ParameterEstimate two_link_estimate(const Arm& model, const std::array<double, 5>& adaptation, double param_floor) {
-  const ClosedFormRegressor y(model);
-  ArmParameters gamma = two_link_gains(adaptation, model.has_gravity());
-  ParameterProjection box(y.parameters_of_arm(), param_floor);
-  return ParameterEstimate(y, y.parameters_of_arm(), std::move(gamma), std::move(box));
 }
 
 }  // namespace fdcmac

@@ -20,28 +20,27 @@ std::unique_ptr<Controller> make(const SlotineLiConfig& c, const ControllerSetti
 // parameters, Γ per parameter from link_adaptation.
 std::unique_ptr<ControllerN> make_n(const SlotineLiConfig& c, const ControllerSettingN& s) {
   ChainRegressor y(*model_dynamics(c.model, s));
-  VecX gamma(y.parameters());
-  for (Eigen::Index k = 0; k < gamma.size(); ++k) {
-    const Eigen::Index within = k % ChainRegressor::kPerSegment;  // m | m·c (3) | I (6)
-    gamma(k) = c.link_adaptation(within == 0 ? 0 : within <= 3 ? 1 : 2);
-  }
+  VecX gamma = chain_gains(y, c.link_adaptation);
   VecX theta0 = y.parameters_of_arm();
   return std::make_unique<SlotineLiN>(std::move(y), std::move(theta0),
                                       SlotineLiNParams{c.lambda, c.kd_joints, gamma, s.control_period});
 }
 
-// When it runs on an arm of other than two joints the two-link Γ and box do not exist: refuse them at their key.
 void check(MapReader& r, const SlotineLiConfig& c, double /*control_period*/, bool active) {
-  if (c.joints == 2 || !active) return;
-  for (const char* key : {"adaptation", "param_floor"}) {
-    if (r.has(key)) {
-      r.fail(key, fmt::format("expected no `{}` on a {}-joint arm: it is the two-link law's (p1 … p5); the n-joint law's Γ is "
-                              "`link_adaptation` and it has no projection box", key, c.joints));
-    }
-  }
+  refuse_two_link_adaptation_keys(r, c.joints, active);
 }
 
 }  // namespace
+
+void refuse_two_link_adaptation_keys(MapReader& r, int joints, bool active) {
+  if (joints == 2 || !active) return;
+  for (const char* key : {"adaptation", "param_floor"}) {
+    if (r.has(key)) {
+      r.fail(key, fmt::format("expected no `{}` on a {}-joint arm: it is the two-link law's (p1 … p5); the n-joint law's Γ is "
+                              "`link_adaptation` and it has no projection box", key, joints));
+    }
+  }
+}
 
 const ConfigSection<SlotineLiConfig>& slotine_li_section() {
   static const ConfigSection<SlotineLiConfig> section = [] {
@@ -52,26 +51,7 @@ const ConfigSection<SlotineLiConfig>& slotine_li_section() {
     declare_joint_gain(s, "kd", &C::kd, &C::kd_joints, NumberRange::positive(),
                        {"K_D, a number or a list of one per joint: `[k1, k2]` on the two-link arm", "N·m·s/rad"});
     declare_adaptation_keys(s, &C::adaptation, &C::param_floor, "θ_i per unit of Yᵀs, per s");
-    s.custom("link_adaptation",
-             {"Γ of the n-joint law (`arm.description`) for every segment's [mass, first moments m·c, inertias about its "
-              "origin]: a number (all three) or a list of three; not used on the two-link closed form",
-              "kg, kg·m, kg·m² per unit of Yᵀs, per s"},
-             "≥ 0",
-             [](MapReader& r, C& c) {
-               const std::vector<double> v = r.numbers_or_one(
-                   "link_adaptation", {c.link_adaptation(0), c.link_adaptation(1), c.link_adaptation(2)}, 3,
-                   NumberRange::non_negative(), "mass, first moments and inertias");
-               c.link_adaptation = Eigen::Vector3d(v[0], v[1], v[2]);
-             },
-             [](const C& c) {
-               return fmt::format("[{}, {}, {}]", number_text(c.link_adaptation(0)), number_text(c.link_adaptation(1)),
-                                  number_text(c.link_adaptation(2)));
-             })
-        .when([](const C& c) {
-          return c.joints != 2 || c.link_adaptation != Eigen::Vector3d(kDefaultLinkAdaptation[0], kDefaultLinkAdaptation[1],
-                                                                       kDefaultLinkAdaptation[2]);
-        })
-        .note("0 freezes those parameters");
+    declare_link_adaptation_key(s, &C::link_adaptation, "Yᵀs, per s");
     return s;
   }();
   return section;

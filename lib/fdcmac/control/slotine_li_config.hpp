@@ -5,6 +5,10 @@
 #pragma once
 
 #include <array>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include "fdcmac/control/controller_registry.hpp"
 #include "fdcmac/model/arm_dynamics.hpp"
@@ -45,6 +49,37 @@ void declare_adaptation_keys(ConfigSection<C>& s, std::array<double, 5> C::*adap
   s.number("param_floor", param_floor, NumberRange{0.0, 1.0, true, true}, {"f of the projection box [f θ̂(0), θ̂(0)/f]"})
       .when(two_link_only);
 }
+
+// `link_adaptation`, Γ of the n-joint law (both adaptive baselines) for every segment's [mass,
+// first moments, inertias]; shown in the resolved config on an arm of other than two joints or
+// when given. `gamma_unit` as for declare_adaptation_keys.
+template <class C>
+void declare_link_adaptation_key(ConfigSection<C>& s, Eigen::Vector3d C::*link_adaptation, const std::string& gamma_unit) {
+  s.custom("link_adaptation",
+           {"Γ of the n-joint law (`arm.description`) for every segment's [mass, first moments m·c, inertias about its "
+            "origin]: a number (all three) or a list of three; not used on the two-link closed form",
+            "kg, kg·m, kg·m² per unit of " + gamma_unit},
+           "≥ 0",
+           [link_adaptation](MapReader& r, C& c) {
+             const Eigen::Vector3d& g = c.*link_adaptation;
+             const std::vector<double> v = r.numbers_or_one("link_adaptation", {g(0), g(1), g(2)}, 3, NumberRange::non_negative(),
+                                                            "mass, first moments and inertias");
+             c.*link_adaptation = Eigen::Vector3d(v[0], v[1], v[2]);
+           },
+           [link_adaptation](const C& c) {
+             const Eigen::Vector3d& g = c.*link_adaptation;
+             return fmt::format("[{}, {}, {}]", number_text(g(0)), number_text(g(1)), number_text(g(2)));
+           })
+      .when([link_adaptation](const C& c) {
+        return c.joints != 2 ||
+               c.*link_adaptation != Eigen::Vector3d(kDefaultLinkAdaptation[0], kDefaultLinkAdaptation[1], kDefaultLinkAdaptation[2]);
+      })
+      .note("0 freezes those parameters");
+}
+
+// On an arm of other than two joints (when the controller runs) the two-link law's Γ and box do
+// not exist: refuses `adaptation` and `param_floor` at their key.
+void refuse_two_link_adaptation_keys(MapReader& r, int joints, bool active);
 
 const ConfigSection<SlotineLiConfig>& slotine_li_section();
 ControllerEntry slotine_li_controller();

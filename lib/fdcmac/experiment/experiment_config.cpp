@@ -390,9 +390,6 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   if (uses_square && !described) check_trackable(cfg, arm, perturbation, task);
   read_cartesian_task(cfg, task);
   task.finish();
-  if (cfg.description.given() && cfg.perturbation.enabled()) {
-    top.fail("perturbation", "expected no perturbation with arm.description: it scales the two-link arm's masses and lengths");
-  }
 
   MapReader plant = top.child("plant");
   cfg.plant_config.described = cfg.description.given();  // which forms plant.gravity takes

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "fdcmac/experiment/provenance.hpp"
+#include "fdcmac/model/arm_perturbation.hpp"
 #include "fdcmac/model/arm_reach.hpp"
 #include "fdcmac/model/plant.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
@@ -32,8 +33,11 @@ ExperimentResult run_experiment_n(const ExperimentConfig& config) {
   const std::string started_utc = utc_now_text();
   const DescriptionConfig& d = config.description;
   const Eigen::Vector3d g = config.plant_config.gravity_in_base();
-  const std::unique_ptr<UrdfArm> arm = d.load_arm(g);  // the bytes read with the config (read once)
-  const std::unique_ptr<UrdfArm> nominal = d.load_model(g);
+  std::unique_ptr<UrdfArm> arm = d.load_arm(g);  // the bytes read with the config (read once)
+  std::unique_ptr<UrdfArm> nominal = d.load_model(g);
+  // perturbation: each segment's inertia of the controller's model or of the arm (before the payload).
+  std::unique_ptr<UrdfArm>& target = config.perturbation.target == ArmPerturbation::Target::plant ? arm : nominal;
+  target = perturbed(std::move(target), config.perturbation);
   PlantN plant(arm->with_payload(config.payload), config.plant_config.options);
   // The reference: joint_task, or task.path placed in the workspace (the arm's kinematics,
   // which the payload does not change).

@@ -161,6 +161,12 @@ class UrdfArm final : public ArmDynamics {
   double potential_energy(const VecX& q) const;
 
   std::unique_ptr<ArmDynamics> with_payload(double kg) const override;
+  // The same chain with each segment's mass, centre of mass and inertia about it replaced by
+  // those of `segments` (one per entry of segments(), in its order; names and `movable` are not
+  // read): a model perturbation's hook (arm_perturbation.hpp; model/urdf_arm_segments.cpp).
+  // Throws std::invalid_argument for another count, a non-finite or negative mass or a
+  // non-finite inertia.
+  std::unique_ptr<UrdfArm> with_segments(const std::vector<Segment>& segments) const;
   // joint_limits()' velocities.
   VecX velocity_limits() const override;
 
