@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +18,7 @@
 
 #include "controller_columns.hpp"
 #include "robot_files.hpp"
+#include "test_util.hpp"
 #include "two_link_models.hpp"
 
 #include "fdcmac/model/arm_regressor.hpp"
@@ -226,4 +228,17 @@ TEST_CASE("adaptive_ct on a chain: an estimate whose M̂ is not positive definit
   law.compute(in);
   REQUIRE(law.fault().has_value());
   CHECK_THAT(*law.fault(), Catch::Matchers::Contains("M̂(q) is not positive definite"));
+}
+
+TEST_CASE("cli: adaptive_ct's two-link Γ on a described arm exits 2 at its place, nothing written", "[adaptive_ct][adaptive_ct_arms][cli]") {
+  const fdcmac::test::TempDir dir("cli-adaptive-ct");
+  const std::string config = dir.file("bad.yaml");
+  fdcmac::test::write_text(config, "arm: {description: \"" + robot("three_link_planar.urdf") +
+                                       "\"}\njoint_task: {from: [0, 0, 0], to: [1, 1, 1]}\n"
+                                       "controller: {type: adaptive_ct, adaptation: [1, 2, 3, 4, 5]}\n");
+  const std::string out = dir.file("out");
+  const auto r = fdcmac::test::run_cli("run \"" + config + "\" --out \"" + out + "\"", dir);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Catch::Matchers::Contains("bad.yaml:3:45: controller.adaptation: expected no `adaptation` on a 3-joint arm"));
+  CHECK_FALSE(std::filesystem::exists(out));
 }

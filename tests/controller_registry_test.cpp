@@ -140,7 +140,7 @@ TEST_CASE("controller registry: a key declared by several types is one key with 
     }
   }
   CHECK(shared == std::set<std::string>{"controller.gain", "controller.model", "controller.feedforward", "controller.adaptation",
-                                        "controller.param_floor", "controller.kp", "controller.kv"});
+                                        "controller.param_floor", "controller.link_adaptation", "controller.kp", "controller.kv"});
   for (const auto& key : kControllerKeysForEveryType) CHECK(seen.count("controller." + key) == 1);
 }
 

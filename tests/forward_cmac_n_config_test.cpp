@@ -126,12 +126,14 @@ TEST_CASE("forward cmac n config: n-joint errors name the key, file, line and co
   CHECK(error_of("controller:\n  type: forward_cmac\n  g1: [[1, 0], [0, 2]]\n", 2) == "<no error>");
 }
 
-TEST_CASE("forward cmac n config: a type without an n-joint form says so", "[forward_cmac_n][config]") {
+TEST_CASE("forward cmac n config: adaptive_ct's n-joint law needs a model from a description", "[forward_cmac_n][config]") {
+  // Every controller type has an n-joint law now; adaptive_ct's (as slotine_li's) needs the
+  // inertial parameters one by one, which only a description gives.
   const ControllerSection s = read_controller("controller: {type: adaptive_ct}\n", 3);
   const DiagonalArm arm(3);
   ControllerSettingN setting;
   setting.plant = setting.nominal = &arm;
-  CHECK_THROWS_WITH(s.make_n(setting), Contains("adaptive_ct has no n-joint law"));
+  CHECK_THROWS_WITH(s.make_n(setting), Contains("needs a model from a robot description"));
 }
 
 TEST_CASE("forward cmac n config: the resolved config writes G1, G2 and Q in the n-joint form", "[forward_cmac_n][config]") {

@@ -101,9 +101,6 @@ void AdaptiveComputedTorqueT<Model>::trace_columns(ColumnSink& out) const {
 template <class Model>
 void AdaptiveComputedTorqueT<Model>::lap_columns(ColumnSink& out) const {
   estimate_.lap_columns(out);
-  if (const std::optional<double> mass = Regressor::total_mass(estimate_.value())) {
-    out.put("mass_hat_total_kg", "kg", "Σ of the segments' estimated masses m̂ at lap end (the payload shows here)", *mass);
-  }
 }
 
 template <class Model>

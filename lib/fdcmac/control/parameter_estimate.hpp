@@ -52,7 +52,7 @@ class ParameterEstimateT {
   // own trace columns); nothing where the model has no projection.
   void projected_column(ColumnSink& out) const;
   // iterations.csv: θ̂ at the lap's end and, with a projection, `param_projections`, the lap's
-  // projected steps.
+  // projected steps; where the parameters hold masses (a chain's), `mass_hat_total_kg`, their sum.
   void lap_columns(ColumnSink& out) const;
   void start_lap() { projections_lap_ = 0; }
 

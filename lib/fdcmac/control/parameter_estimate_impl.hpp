@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -55,6 +56,9 @@ void ParameterEstimateT<Model>::lap_columns(ColumnSink& out) const {
   if constexpr (Projection::kProjects) {
     out.put("param_projections", "count", "control steps of the lap whose update the projection changed",
             static_cast<double>(projections_lap_));
+  }
+  if (const std::optional<double> mass = Regressor::total_mass(theta_)) {
+    out.put("mass_hat_total_kg", "kg", "Σ of the segments' estimated masses m̂ at lap end (the payload shows here)", *mass);
   }
 }
 

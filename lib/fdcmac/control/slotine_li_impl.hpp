@@ -67,9 +67,6 @@ void SlotineLiT<Model>::trace_columns(ColumnSink& out) const {
 template <class Model>
 void SlotineLiT<Model>::lap_columns(ColumnSink& out) const {
   estimate_.lap_columns(out);
-  if (const std::optional<double> mass = Regressor::total_mass(estimate_.value())) {
-    out.put("mass_hat_total_kg", "kg", "Σ of the segments' estimated masses m̂ at lap end (the payload shows here)", *mass);
-  }
 }
 
 template <class Model>
