@@ -181,15 +181,15 @@ TEST_CASE("adaptive_ct on a chain adapts to a payload the model does not know", 
   std::vector<fdcmac::JointSignal> joints;
   for (std::size_t i = 0; i < from.size(); ++i) joints.emplace_back(fdcmac::MinJerkCycle{{from[i], to[i]}, 0.1 * lap});
   const fdcmac::JointTask task(lap, std::move(joints));
-  const int laps = 6;
-  // Only the masses adapt (Γ 0 for m·c and I): the payload is a point mass at the tool frame's
+  const int laps = 4;
+  // Only the masses adapt (Γ 0 for m·c and I; a larger Γ_m, 1, makes M̂ indefinite within a lap): the payload is a point mass at the tool frame's
   // origin, so only the tool segment's mass is wrong, and a chain has no projection to keep M̂
   // positive definite while the small inertias move.
   const auto measure = [&](double gamma) {
     fdcmac::ChainRegressor y(*model);
     VecX theta0 = y.parameters_of_arm();
     VecX gains = fdcmac::chain_gains(y, Eigen::Vector3d(gamma, 0.0, 0.0));
-    ChainAct law(std::move(y), std::move(theta0), ChainActParams{5.0, 2.0, true, std::move(gains), 1e-3});
+    ChainAct law(std::move(y), std::move(theta0), ChainActParams{10.0, 4.0, true, std::move(gains), 1e-3});
     fdcmac::SimulationOptions o;
     o.dt = 1e-3;
     o.iterations = laps;
@@ -201,13 +201,14 @@ TEST_CASE("adaptive_ct on a chain adapts to a payload the model does not know", 
     return std::make_pair(rms, act_column(r.iterations, "mass_hat_total_kg", static_cast<std::size_t>(laps - 1)));
   };
   const auto [fixed, fixed_mass] = measure(0.0);
-  const auto [adapted, adapted_mass] = measure(10.0);
+  const auto [adapted, adapted_mass] = measure(0.1);
   CAPTURE(fixed, adapted, fixed_mass, adapted_mass);
-  // Without adaptation the error repeats every lap; with it, it falls and ends far below.
-  CHECK(fixed.back() == Approx(fixed[1]).epsilon(0.01));
-  for (std::size_t l = 2; l < adapted.size(); ++l) CHECK(adapted[l] < adapted[l - 1]);
-  CHECK(adapted.back() < 0.3 * fixed.back());
-  CHECK(adapted_mass > fixed_mass + 0.2);  // toward model + 1 kg
+  // Measured: without adaptation 0.108 → 0.152 rad (Kp = Kv = k leaves a pole near −1 rad/s);
+  // with Γ_m = 0.1: 0.040 → 3.9e-3 → 4.1e-4 rad, and Σ m̂ 4.5 → 5.4996 kg (truth 5.5).
+  CHECK(fixed.back() > 0.1);
+  CHECK(adapted[1] < 0.2 * adapted[0]);
+  CHECK(adapted.back() < 0.01 * fixed.back());
+  CHECK(adapted_mass == Approx(fixed_mass + 1.0).margin(0.05));  // model + the 1 kg payload
 }
 
 TEST_CASE("adaptive_ct on a chain: an estimate whose M̂ is not positive definite stops the run", "[adaptive_ct][adaptive_ct_arms]") {
