@@ -19,12 +19,7 @@ SlotineLiParamsT<Arm> slotine_li_params(const SlotineLiConfig& c, const ClosedFo
 }
 
 SlotineLiParamsT<ArmDynamics> slotine_li_params(const SlotineLiConfig& c, const ChainRegressor& y, double control_period) {
-  VecX gamma(y.parameters());
-  for (Eigen::Index k = 0; k < gamma.size(); ++k) {
-    const Eigen::Index within = k % ChainRegressor::kPerSegment;  // m | m·c (3) | I (6)
-    gamma(k) = c.link_adaptation(within == 0 ? 0 : within <= 3 ? 1 : 2);
-  }
-  return SlotineLiNParams{c.lambda, c.kd_joints, gamma, control_period};
+  return SlotineLiNParams{c.lambda, c.kd_joints, chain_gains(y, c.link_adaptation), control_period};
 }
 
 // Y from the model (a chain's built numerically from its description), θ̂(0) the model's own parameters.
@@ -37,11 +32,15 @@ std::unique_ptr<ControllerT<Model>> make(const SlotineLiConfig& c, const Control
   return std::make_unique<SlotineLiT<Model>>(std::move(y), std::move(theta0), params);
 }
 
-// When it runs, the keys of the other arm kind's law are refused at their key: the closed form's
-// Γ (p1 … p5) and box on an arm from a description, a chain's per-segment Γ on the closed form.
 void check(MapReader& r, const SlotineLiConfig& c, double /*control_period*/, bool active) {
+  refuse_other_arm_kind_adaptation_keys(r, c.described, active);
+}
+
+}  // namespace
+
+void refuse_other_arm_kind_adaptation_keys(MapReader& r, bool described, bool active) {
   if (!active) return;
-  if (c.described) {
+  if (described) {
     for (const char* key : {"adaptation", "param_floor"}) {
       if (r.has(key)) {
         r.fail(key, fmt::format("expected no `{}` with arm.description: it is the closed-form two-link law's (p1 … p5); on an "
@@ -54,8 +53,6 @@ void check(MapReader& r, const SlotineLiConfig& c, double /*control_period*/, bo
   }
 }
 
-}  // namespace
-
 const ConfigSection<SlotineLiConfig>& slotine_li_section() {
   static const ConfigSection<SlotineLiConfig> section = [] {
     using C = SlotineLiConfig;
@@ -65,24 +62,7 @@ const ConfigSection<SlotineLiConfig>& slotine_li_section() {
     declare_joint_gain(s, "kd", &C::kd, &C::kd_joints, NumberRange::positive(),
                        {"K_D, a number or a list of one per joint: `[k1, k2]` on the two-link arm", "N·m·s/rad"});
     declare_adaptation_keys(s, &C::adaptation, &C::param_floor, "θ_i per unit of Yᵀs, per s");
-    s.custom("link_adaptation",
-             {"Γ of the n-joint law (`arm.description`) for every segment's [mass, first moments m·c, inertias about its "
-              "origin]: a number (all three) or a list of three. An arm from `arm.description` only: refused on the closed-form "
-              "two-link arm",
-              "kg, kg·m, kg·m² per unit of Yᵀs, per s"},
-             "≥ 0",
-             [](MapReader& r, C& c) {
-               const std::vector<double> v = r.numbers_or_one(
-                   "link_adaptation", {c.link_adaptation(0), c.link_adaptation(1), c.link_adaptation(2)}, 3,
-                   NumberRange::non_negative(), "mass, first moments and inertias");
-               c.link_adaptation = Eigen::Vector3d(v[0], v[1], v[2]);
-             },
-             [](const C& c) {
-               return fmt::format("[{}, {}, {}]", number_text(c.link_adaptation(0)), number_text(c.link_adaptation(1)),
-                                  number_text(c.link_adaptation(2)));
-             })
-        .when([](const C& c) { return c.described; })
-        .note("0 freezes those parameters");
+    declare_link_adaptation_key(s, &C::link_adaptation, "Yᵀs, per s");
     return s;
   }();
   return section;

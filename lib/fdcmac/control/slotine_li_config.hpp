@@ -5,6 +5,10 @@
 #pragma once
 
 #include <array>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include "fdcmac/control/controller_registry.hpp"
 #include "fdcmac/model/arm_dynamics.hpp"
@@ -48,6 +52,36 @@ void declare_adaptation_keys(ConfigSection<C>& s, std::array<double, 5> C::*adap
            {"f of the projection box [f θ̂(0), θ̂(0)/f]. The closed-form two-link arm only: refused with `arm.description`"})
       .when(two_link_only);
 }
+
+// `link_adaptation`, Γ of the n-joint law (both adaptive baselines) for every segment's [mass,
+// first moments, inertias]; an arm from a description only (the resolved config of the closed
+// form omits it). `gamma_unit` as for declare_adaptation_keys.
+template <class C>
+void declare_link_adaptation_key(ConfigSection<C>& s, Eigen::Vector3d C::*link_adaptation, const std::string& gamma_unit) {
+  s.custom("link_adaptation",
+           {"Γ of the n-joint law (`arm.description`) for every segment's [mass, first moments m·c, inertias about its "
+            "origin]: a number (all three) or a list of three. An arm from `arm.description` only: refused on the closed-form "
+            "two-link arm",
+            "kg, kg·m, kg·m² per unit of " + gamma_unit},
+           "≥ 0",
+           [link_adaptation](MapReader& r, C& c) {
+             const Eigen::Vector3d& g = c.*link_adaptation;
+             const std::vector<double> v = r.numbers_or_one("link_adaptation", {g(0), g(1), g(2)}, 3, NumberRange::non_negative(),
+                                                            "mass, first moments and inertias");
+             c.*link_adaptation = Eigen::Vector3d(v[0], v[1], v[2]);
+           },
+           [link_adaptation](const C& c) {
+             const Eigen::Vector3d& g = c.*link_adaptation;
+             return fmt::format("[{}, {}, {}]", number_text(g(0)), number_text(g(1)), number_text(g(2)));
+           })
+      .when([](const C& c) { return c.described; })
+      .note("0 freezes those parameters");
+}
+
+// When the controller runs, the keys of the other arm kind's law are refused at their key: the
+// closed form's Γ (p1 … p5) and box on an arm from a description (two_link.urdf too), a chain's
+// per-segment Γ (`link_adaptation`) on the closed form.
+void refuse_other_arm_kind_adaptation_keys(MapReader& r, bool described, bool active);
 
 const ConfigSection<SlotineLiConfig>& slotine_li_section();
 ControllerEntry slotine_li_controller();

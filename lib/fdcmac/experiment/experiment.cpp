@@ -14,6 +14,7 @@
 #include "fdcmac/experiment/run_directory.hpp"
 #include "fdcmac/io/csv.hpp"
 #include "fdcmac/io/json.hpp"
+#include "fdcmac/model/arm_perturbation.hpp"
 #include "fdcmac/model/arm_reach.hpp"
 #include "fdcmac/model/plant.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
@@ -78,8 +79,8 @@ struct RunArm<Arm> {
 template <>
 struct RunArm<ArmDynamics> {
   explicit RunArm(const ExperimentConfig& config)
-      : arm(config.description.load_arm(config.plant_config.gravity_in_base())),
-        nominal(config.description.load_model(config.plant_config.gravity_in_base())),
+      : arm(perturbed_if(config, ArmPerturbation::Target::plant, config.description.load_arm(config.plant_config.gravity_in_base()))),
+        nominal(perturbed_if(config, ArmPerturbation::Target::model, config.description.load_model(config.plant_config.gravity_in_base()))),
         plant(arm->with_payload(config.payload), config.plant_config.options),
         cartesian(config.cartesian.given && !config.cartesian_reference ? tabulate_cartesian_reference(config)
                                                                         : config.cartesian_reference) {
@@ -97,6 +98,12 @@ struct RunArm<ArmDynamics> {
       travel.push_back(l.position ? std::max(std::abs(l.lower), std::abs(l.upper)) : std::numeric_limits<double>::infinity());
     }
     return arm_reach(*arm, travel);
+  }
+
+  // perturbation: each segment's inertia of the arm (before the payload) or of the controller's model.
+  static std::unique_ptr<UrdfArm> perturbed_if(const ExperimentConfig& config, ArmPerturbation::Target target,
+                                               std::unique_ptr<UrdfArm> a) {
+    return config.perturbation.target == target ? perturbed(std::move(a), config.perturbation) : std::move(a);
   }
 
   std::unique_ptr<UrdfArm> arm;
