@@ -67,3 +67,36 @@ TEST_CASE("architecture: the layer order in docs/architecture.md is the one this
   // The stack is written top to bottom on one line in the doc.
   CHECK(text.str().find(order) != std::string::npos);
 }
+
+TEST_CASE("architecture: test files live under tests/unit/<library folder>/ or tests/e2e/, and no test name holds a ';'",
+          "[architecture]") {
+  // tests/CMakeLists.txt compiles tests/unit/*/ and tests/e2e/ only: a test file elsewhere would
+  // never build. ctest registers each Catch2 test by name and splits a name at ';' into entries that
+  // match nothing, so such a test would silently never run in CI.
+  const fs::path tests = fs::path(fdcmac::test::source_path()) / "tests";
+  const std::regex name_re(R"re(TEST_CASE\s*\(\s*"([^"]*)")re");
+  std::size_t files = 0, names = 0;
+  for (const auto& e : fs::recursive_directory_iterator(tests)) {
+    const std::string file = e.path().filename().string();
+    if (!e.is_regular_file() || file.size() < 9 || file.compare(file.size() - 9, 9, "_test.cpp") != 0) continue;
+    const fs::path rel = fs::relative(e.path(), tests);
+    CAPTURE(rel.string());
+    const std::string top = rel.begin()->string();
+    if (top == "fuzz" || top == "slurm") continue;  // their own targets and scripts
+    const bool in_unit = top == "unit" && std::distance(rel.begin(), rel.end()) == 3 && layer_of(std::next(rel.begin())->string()) >= 0;
+    const bool in_e2e = top == "e2e" && std::distance(rel.begin(), rel.end()) == 2;
+    CHECK((in_unit || in_e2e));
+    ++files;
+    std::ifstream in(e.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string body = text.str();
+    for (std::sregex_iterator it(body.begin(), body.end(), name_re), end; it != end; ++it) {
+      CAPTURE((*it)[1].str());
+      CHECK((*it)[1].str().find(';') == std::string::npos);
+      ++names;
+    }
+  }
+  CHECK(files > 80);
+  CHECK(names > 400);
+}

@@ -107,7 +107,7 @@ TEST_CASE("slurm: submits the array, then the merge after it (afterany), and pri
                                  "/merge.sbatch\n"));
 }
 
-TEST_CASE("slurm: the array script's tasks and the merge script give one process's sweep.csv; a lone task is shard K of N",
+TEST_CASE("slurm: the array script's tasks and the merge script give one process's sweep.csv, and a lone task is shard K of N",
           "[slurm]") {
   SlurmFixture f;
   REQUIRE(f.slurm("--shards 3").status == 0);

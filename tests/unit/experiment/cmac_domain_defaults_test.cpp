@@ -107,7 +107,7 @@ TEST_CASE("CMAC domains on the Panda: the reference's range widened, cut to the 
   CHECK(fdcmac::to_yaml(again) == yaml);  // the same text, config hash included
 }
 
-TEST_CASE("CMAC domains: a given domain is kept, the others default; the two-link arm keeps SPEC §5's", "[cmac_domain_defaults]") {
+TEST_CASE("CMAC domains: a given domain is kept, the others default, and the two-link arm keeps SPEC §5's", "[cmac_domain_defaults]") {
   const ExperimentConfig c = cdd_parse(cdd_panda("  cmac_m: {domain: {q2: [-0.5, 0.25], dq7: [-3, 3]}}\n"));
   const ForwardCmacConfig& f = c.controller.get<ForwardCmacConfig>();
   CHECK(f.cmac_m.domain[1] == std::make_pair(-0.5, 0.25));

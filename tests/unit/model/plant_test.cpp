@@ -498,7 +498,7 @@ TEST_CASE("plant on a chain: the scheduled payload's mass is in M while carried 
   CHECK((plant.arm().mass_matrix(q) - reference->mass_matrix(q)).cwiseAbs().maxCoeff() == 0.0);
 }
 
-TEST_CASE("plant on a chain: the random disturbance has each joint's deviation; joints 1 and 2 are the two-link draws", "[plant]") {
+TEST_CASE("plant on a chain: the random disturbance has each joint's deviation, and joints 1 and 2 are the two-link draws", "[plant]") {
   DisturbanceParamsT<VecX> p;
   p.type = DisturbanceType::random;
   p.std_dev = plant_test_vec({0.5, 1.0, 2.0});

@@ -494,7 +494,7 @@ TEST_CASE("the default tip is the one leaf after every movable joint, else the c
   }
 }
 
-TEST_CASE("a chain from a named base drops the links above it; lump_past_tip adds the fingers to the hand", "[urdf_arm]") {
+TEST_CASE("a chain from a named base drops the links above it, and lump_past_tip adds the fingers to the hand", "[urdf_arm]") {
   UrdfArm::Selection sel;
   sel.base = "base";
   sel.tip = "hand";
