@@ -68,12 +68,12 @@ std::string six_sinusoids(double scale = 1.0) {
   return "[" + joints + "]";
 }
 
-const std::string kUr5 = "arm: {description: ../robots/ur5.urdf}\ncontroller: {type: computed_torque, gain: 20, model: real}\n";
+const std::string kUr5Sinusoids = "arm: {description: ../robots/ur5.urdf}\ncontroller: {type: computed_torque, gain: 20, model: real}\n";
 
 }  // namespace
 
 TEST_CASE("joint sinusoids on six joints are their closed form q_j(t), its derivatives, and repeat every lap", "[paths_n]") {
-  const ExperimentConfig c = every_arm_parse(kUr5 + "task: {path: joint_sinusoids, period: 12, joints: " + six_sinusoids() + "}\n");
+  const ExperimentConfig c = every_arm_parse(kUr5Sinusoids + "task: {path: joint_sinusoids, period: 12, joints: " + six_sinusoids() + "}\n");
   REQUIRE(c.cartesian.given);
   CHECK_FALSE(c.cartesian.placed);
   REQUIRE(c.cartesian_reference);
@@ -111,18 +111,18 @@ TEST_CASE("joint sinusoids on six joints are their closed form q_j(t), its deriv
 TEST_CASE("joint sinusoids on an arm from a description: a wrong length, joint limits and placement are refused at their key",
           "[paths_n][reliability]") {
   // Two entries on six joints: the arm's joint count is named.
-  CHECK_THAT(every_arm_error(kUr5 + "task: {path: joint_sinusoids, joints: [{offset: 0}, {offset: 0}]}\n"),
+  CHECK_THAT(every_arm_error(kUr5Sinusoids + "task: {path: joint_sinusoids, joints: [{offset: 0}, {offset: 0}]}\n"),
              Contains(kSource + ":3:39: task.joints: expected 6 entries (one per joint of the 6-joint arm), got 2"));
   // The UR5's joints are limited to ±2π: an offset of 6.2 plus 0.4 leaves it (joint 1 peaks at 6.6 rad at t = 3 s).
-  CHECK_THAT(every_arm_error(kUr5 + "task: {path: joint_sinusoids, period: 12, joints: [{offset: 6.2, terms: [{amplitude: 0.4, "
+  CHECK_THAT(every_arm_error(kUr5Sinusoids + "task: {path: joint_sinusoids, period: 12, joints: [{offset: 6.2, terms: [{amplitude: 0.4, "
                                     "frequency: 0.08333333333333333}]}, {}, {}, {}, {}, {}]}\n"),
              Contains(kSource + ":3:51: task.joints: the reference leaves joint 1 ('joint1')'s position limits "
                                 "[-6.283185307179586, 6.283185307179586]"));
   // Joint sinusoids have nothing to place.
-  CHECK_THAT(every_arm_error(kUr5 + "task: {path: joint_sinusoids, joints: " + six_sinusoids() + ", placement: {origin: [0, 0, 0]}}\n"),
+  CHECK_THAT(every_arm_error(kUr5Sinusoids + "task: {path: joint_sinusoids, joints: " + six_sinusoids() + ", placement: {origin: [0, 0, 0]}}\n"),
              Contains(kSource + ":3:") && Contains("task.placement: expected no task.placement: joint_sinusoids is a joint-space path"));
   // A frequency that does not repeat with the lap, on joint 3.
-  CHECK_THAT(every_arm_error(kUr5 + "task: {path: joint_sinusoids, joints: [{}, {}, {terms: [{amplitude: 0.1, frequency: 0.1}]}, "
+  CHECK_THAT(every_arm_error(kUr5Sinusoids + "task: {path: joint_sinusoids, joints: [{}, {}, {terms: [{amplitude: 0.1, frequency: 0.1}]}, "
                                     "{}, {}, {}]}\n"),
              Contains("task.joints: JointSinusoidsPath: joint 3 term 1: frequency 0.1 Hz makes 1.2"));
 }
@@ -206,7 +206,7 @@ TEST_CASE("a path schedule on an arm from a description: each entry is checked a
   CHECK_THAT(every_arm_error(kUr5Placed + kCircleEntry + "    - {from_iteration: 3, path: joint_sinusoids, joints: [{}, {}]}\n"),
              Contains(kSource + ":11:") && Contains("task.path_schedule[1].joints: expected 6 entries (one per joint of the 6-joint arm), got 2"));
   // A schedule without task.path: joint_task is a reference of its own.
-  CHECK_THAT(every_arm_error(kUr5 + "joint_task: {from: [0, 0, 0, 0, 0, 0], to: [0.1, 0.1, 0.1, 0.1, 0.1, 0.1]}\n"
+  CHECK_THAT(every_arm_error(kUr5Sinusoids + "joint_task: {from: [0, 0, 0, 0, 0, 0], to: [0.1, 0.1, 0.1, 0.1, 0.1, 0.1]}\n"
                                     "task: {path_schedule: [{from_iteration: 2, path: square}]}\n"),
              Contains(kSource + ":4:") && Contains("task.path_schedule: expected task.path too"));
 }
