@@ -2,23 +2,10 @@
 name: "g_three_link_payload-0_type-computed_torque_gain-5_cmac_m_prior-none_cmac_f_prior-none_beta-0.05_0.05_0.05_5_5_nu-0_0_0_0.01_0.01_inputs-q1_q2_q3_dq1_dq2_dq3_q1d_q2d_q3d_dq1d_dq2d_dq3d_ddq1d_ddq2d_ddq3d"
 iterations: 10
 arm:
-  m1: 0.6
-  m2: 0.6
-  l1: 1
-  l2: 1
   payload: 0
   description: "arm_description.urdf"
-model:
-  m1: 0.6
-  m2: 0.6
-  l1: 1
-  l2: 1
 task:
-  center: [0, 1.2]
-  side: 0.05
-  accel: 0.1
   section_time: 0.5
-  direction: ccw
 joint_task:
   from: [0.3, -0.8, 0.5]
   to: [1.2, -1.6, 1.1]

@@ -2,23 +2,10 @@
 name: "g_ur5_payload-1.5_type-forward_cmac_gain-5_cmac_m_prior-model_cmac_f_prior-model_beta-0.05_0.05_0.05_5000_5000_nu-0_inputs-q1_q2_q3_q4_q5_q6"
 iterations: 10
 arm:
-  m1: 0.6
-  m2: 0.6
-  l1: 1
-  l2: 1
   payload: 1.5
   description: "arm_description.urdf"
-model:
-  m1: 0.6
-  m2: 0.6
-  l1: 1
-  l2: 1
 task:
-  center: [0, 1.2]
-  side: 0.05
-  accel: 0.1
   section_time: 0.5
-  direction: ccw
 joint_task:
   from: [0, -1.2, 1, -1.4, -1.57, 0]
   to: [0.8, -1.6, 1.6, -0.9, -1, 0.6]

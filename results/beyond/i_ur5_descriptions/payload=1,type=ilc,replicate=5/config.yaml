@@ -4,24 +4,12 @@ iterations: 6
 seed: 1
 replicate: 5
 arm:
-  m1: 0.6
-  m2: 0.6
-  l1: 1
-  l2: 1
   payload: 1
   description: "arm_description.urdf"
 model:
-  m1: 0.6
-  m2: 0.6
-  l1: 1
-  l2: 1
   description: "model_description.urdf"
 task:
-  center: [0, 1.2]
-  side: 0.05
-  accel: 0.1
   section_time: 0.5
-  direction: ccw
 joint_task:
   from: [0, -1.2, 1, -1.4, -1.57, 0]
   to: [0.8, -1.6, 1.6, -0.9, -1, 0.6]

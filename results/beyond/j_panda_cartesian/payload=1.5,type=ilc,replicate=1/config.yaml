@@ -4,18 +4,9 @@ iterations: 8
 seed: 1
 replicate: 1
 arm:
-  m1: 0.6
-  m2: 0.6
-  l1: 1
-  l2: 1
   payload: 1.5
   tip: "panda_link8"
   description: "arm_description.urdf"
-model:
-  m1: 0.6
-  m2: 0.6
-  l1: 1
-  l2: 1
 task:
   path: square
   center: [0, 0]
