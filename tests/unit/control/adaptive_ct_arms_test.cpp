@@ -240,6 +240,6 @@ TEST_CASE("cli: adaptive_ct's two-link Γ on a described arm exits 2 at its plac
   const std::string out = dir.file("out");
   const auto r = fdcmac::test::run_cli("run \"" + config + "\" --out \"" + out + "\"", dir);
   CHECK(r.status == 2);
-  CHECK_THAT(r.output, Catch::Matchers::Contains("bad.yaml:3:45: controller.adaptation: expected no `adaptation` on a 3-joint arm"));
+  CHECK_THAT(r.output, Catch::Matchers::Contains("bad.yaml:3:45: controller.adaptation: expected no `adaptation` with arm.description"));
   CHECK_FALSE(std::filesystem::exists(out));
 }

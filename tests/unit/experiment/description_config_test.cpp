@@ -204,7 +204,7 @@ TEST_CASE("pd and slotine_li on an n-joint arm: per-joint gains, their errors an
   CHECK_THAT(fdcmac::to_yaml(act), Contains("  link_adaptation: [1, 0.5, 0.01]\n"));
   CHECK(fdcmac::to_yaml(act).find("param_floor") == std::string::npos);
   refuses("controller: {type: adaptive_ct, gain: 4, psi: 1, adaptation: 5}\n",
-          "inline.yaml:3:62: controller.adaptation: expected no `adaptation` on a 3-joint arm");
+          "inline.yaml:3:62: controller.adaptation: expected no `adaptation` with arm.description");
   refuses("controller: {type: adaptive_ct, param_floor: 0.5}\n", "inline.yaml:3:46: controller.param_floor: expected no `param_floor`");
   refuses("controller: {type: adaptive_ct, link_adaptation: [1, 2]}\n", "controller.link_adaptation: expected");
 }
