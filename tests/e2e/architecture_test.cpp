@@ -68,7 +68,7 @@ TEST_CASE("architecture: the layer order in docs/architecture.md is the one this
   CHECK(text.str().find(order) != std::string::npos);
 }
 
-TEST_CASE("architecture: test files live under tests/unit/<library folder>/ or tests/e2e/, and no test name holds a ';'",
+TEST_CASE("architecture: test files live under tests/unit/<library folder>/ or tests/e2e/, and no test name holds a semicolon",
           "[architecture]") {
   // tests/CMakeLists.txt compiles tests/unit/*/ and tests/e2e/ only: a test file elsewhere would
   // never build. ctest registers each Catch2 test by name and splits a name at ';' into entries that
