@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include "fdcmac/cmac/cmac_hash.hpp"
+#include "fdcmac/io/target_clones.hpp"
 
 namespace fdcmac {
 namespace {
@@ -34,15 +35,8 @@ inline double tent(double d, double q) { return std::min(d, q - d); }
 // arithmetic is explicitly SIMD; on x86-64 Linux each is compiled twice, for AVX2 and for the
 // SSE2 baseline, and the loader picks one for the CPU (ifunc). Both clones execute the same IEEE
 // operations in the same order (elementwise, no FMA, no reassociation), so results are
-// bit-identical whichever runs. Vectors never cross a call by value (that would change the ABI).
-#if defined(__x86_64__) && defined(__linux__) && !defined(__AVX2__) && defined(__has_attribute)
-#if __has_attribute(target_clones)
-#define FDCMAC_CMAC_CLONES __attribute__((target_clones("avx2", "default")))
-#endif
-#endif
-#ifndef FDCMAC_CMAC_CLONES
-#define FDCMAC_CMAC_CLONES
-#endif
+// bit-identical whichever runs (io/target_clones.hpp). Vectors never cross a call by value (that
+// would change the ABI).
 #define FDCMAC_INLINE __attribute__((always_inline)) inline
 
 using v4d = double __attribute__((vector_size(32)));
@@ -170,7 +164,7 @@ struct BasisOut {
 };
 
 #define FDCMAC_BASIS_KERNEL(name, products_call)                                           \
-  FDCMAC_CMAC_CLONES double name(const double* x, int n, int Q, const double* consts,      \
+  FDCMAC_TARGET_CLONES double name(const double* x, int n, int Q, const double* consts,      \
                                  const double* offset, BasisOut& o) {                      \
     o.clamped = input_pass(x, n, Q, consts, o.g, o.k, o.b);                                \
     return products_call;                                                                  \
@@ -329,21 +323,21 @@ FDCMAC_INLINE void update_rows_pair(double* ta, int ma, const double* da, double
 }
 
 // The forward controller's pair on two joints: C_M's rows of 4 (3 outputs), C_F's of 2.
-FDCMAC_CMAC_CLONES void evaluate_4_2(const double* ta, int ma, const double* sa, double* ya, const double* tb, int mb,
+FDCMAC_TARGET_CLONES void evaluate_4_2(const double* ta, int ma, const double* sa, double* ya, const double* tb, int mb,
                                      const double* sb, double* yb, const CmacActivation& a) {
   evaluate_rows_pair<4, 2>(ta, ma, sa, ya, tb, mb, sb, yb, a);
 }
-FDCMAC_CMAC_CLONES void update_4_2(double* ta, int ma, const double* da, double* tb, int mb, const double* db,
+FDCMAC_TARGET_CLONES void update_4_2(double* ta, int ma, const double* da, double* tb, int mb, const double* db,
                                    const CmacActivation& a) {
   update_rows_pair<4, 2>(ta, ma, da, tb, mb, db, a);
 }
 
 #define FDCMAC_ROW_KERNELS(W)                                                                \
-  FDCMAC_CMAC_CLONES void evaluate##W(const double* t, const CmacActivation& a, int m,      \
+  FDCMAC_TARGET_CLONES void evaluate##W(const double* t, const CmacActivation& a, int m,      \
                                       const double* s, double* y) {                         \
     evaluate_rows<W>(t, a, m, s, y);                                                         \
   }                                                                                          \
-  FDCMAC_CMAC_CLONES void update##W(double* t, const CmacActivation& a, int m,              \
+  FDCMAC_TARGET_CLONES void update##W(double* t, const CmacActivation& a, int m,              \
                                     const double* d) {                                      \
     update_rows<W>(t, a, m, d);                                                              \
   }
@@ -357,7 +351,7 @@ FDCMAC_ROW_KERNELS(32)
 
 // Whether some layer in the bit set `foreign` shares its row with another layer. Each test is
 // a count of equal rows, a loop the compiler vectorises (8 rows per AVX2 compare).
-FDCMAC_CMAC_CLONES bool any_shared(const std::uint32_t* rows, int Q, std::uint64_t foreign) {
+FDCMAC_TARGET_CLONES bool any_shared(const std::uint32_t* rows, int Q, std::uint64_t foreign) {
   for (; foreign != 0; foreign &= foreign - 1) {
     const std::uint32_t r = rows[__builtin_ctzll(foreign)];
     int equal = 0;

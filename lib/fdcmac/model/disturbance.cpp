@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "fdcmac/model/gaussian_noise.hpp"
-#include "fdcmac/model/target_clones.hpp"
+#include "fdcmac/io/target_clones.hpp"
 
 namespace fdcmac {
 
