@@ -136,6 +136,7 @@ ForwardCmacT<Model>::ForwardCmacT(ModelHandle model, const Params& params)
   P_ = solve_continuous_lyapunov(error_dynamics(p.G1, p.G2), p.lyapunov_q);  // [E1]
   PBt_ = (P_ * error_input(p.G1)).transpose();
   if (share_) cf_.share_activation(cm_);
+  view_.model = &this->model();
   // Ĉ_M = I and Ĉ_F = 0 at the start (ch. 4.1); with C_M's model prior C_M starts at 0
   // (Ĉ_M = M̂⁻¹).
   const double diagonal = p.cmac_m_model_prior ? 0.0 : 1.0;
@@ -267,6 +268,8 @@ typename ForwardCmacT<Model>::Vec ForwardCmacT<Model>::control_law(const Control
   }
   view_.cmac_f = cf_out;
   view_.model_f = f;
+  view_.q = in.q;
+  view_.dq = in.dq;
   return t.tau;
 }
 

@@ -43,6 +43,11 @@ struct ForwardModelViewT {
   Vec cmac_f;        // Ĉ_F ≈ −M⁻¹(V + G)
   Upper model_minv;  // g's M⁻¹ part: the model estimate of M⁻¹
   Vec model_f;       // g's C_F part: the model estimate of −M⁻¹(V + G)
+  // Where g was evaluated: the controller's nominal model and the measured q, q̇. The two-link
+  // score takes g as the truth when the plant's arm has the same coefficients and the true state
+  // is the measured one bit for bit (the same function of the same inputs).
+  const Model* model = nullptr;
+  Vec q, dq;
   int joints() const { return static_cast<int>(cmac_f.size()); }
 };
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 
 #include <fmt/format.h>
 
@@ -32,6 +33,21 @@ double symmetric_frobenius(const Upper& a, const Upper& b, int n) {
 }
 inline double symmetric_frobenius(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int /*n*/) {
   return symmetric_frobenius(a, b);
+}
+
+// Whether the view's model estimate g is the truth's value bit for bit: the two-link closed
+// form of the same coefficients at the same state (the controller's g and the score's truth are
+// then one expression of the same inputs). On a chain the controller's product −M⁻¹(V + G) sums
+// in another order than the score's, so the score always evaluates its own.
+inline bool same_bits(const Vec2& a, const Vec2& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 2) == 0; }
+inline bool view_is_truth(const ForwardModelViewT<Arm>& v, const Arm& arm, const Vec2& q, const Vec2& dq) {
+  const Arm* m = v.model;
+  return m != nullptr && m->p1() == arm.p1() && m->p2() == arm.p2() && m->p3() == arm.p3() && m->p4() == arm.p4() &&
+         m->p5() == arm.p5() && same_bits(v.q, q) && same_bits(v.dq, dq);
+}
+inline bool view_is_truth(const ForwardModelViewT<ArmDynamics>& /*v*/, const ArmDynamics& /*arm*/, const VecX& /*q*/,
+                          const VecX& /*dq*/) {
+  return false;
 }
 
 inline constexpr const char* kPerKgM2 = "1/(kg·m²)";
@@ -72,15 +88,20 @@ void ForwardModelScoreT<Model>::sample(const Model& arm, const Vec& q_true, cons
   // Local copies, both terms before any member store: on the two-link arm the compiler then
   // knows q2 is one value and fuses cos q2 (M⁻¹) and sin q2 (V) into one sincos (same results,
   // one call).
-  const Vec q = q_true, dq = dq_true;
-  const auto minv = model_inverse_mass_matrix(arm, q);
-  const typename View::Vec f = -(minv * model_bias(arm, q, dq));
   constexpr int kJoints = ArmTraits<Model>::kJoints;
   const int n = kJoints == Eigen::Dynamic ? joints_ : kJoints;  // a constant on the two-link arm
-  for (int i = 0; i < n; ++i) {
-    for (int j = i; j < n; ++j) true_minv_(upper_triangle_index(i, j, n)) = minv(i, j);
+  if (forward_model_score_detail::view_is_truth(view_, arm, q_true, dq_true)) {
+    true_minv_ = view_.model_minv;
+    true_f_ = view_.model_f;
+  } else {
+    const Vec q = q_true, dq = dq_true;
+    const auto minv = model_inverse_mass_matrix(arm, q);
+    const typename View::Vec f = -(minv * model_bias(arm, q, dq));
+    for (int i = 0; i < n; ++i) {
+      for (int j = i; j < n; ++j) true_minv_(upper_triangle_index(i, j, n)) = minv(i, j);
+    }
+    true_f_ = f;
   }
-  true_f_ = f;
   ++control_samples_;
   const double cm = symmetric_frobenius(view_.cmac_minv, true_minv_, n);
   const double g = symmetric_frobenius(view_.model_minv, true_minv_, n);

@@ -1,6 +1,7 @@
 // The forward-model score (sim/forward_model_score.*) on both arm model types: the hand values of
 // the two-link closed form through Arm and through the same arm as a chain (TwoLinkDynamics),
-// and on three joints the column names and a score that is zero when the view holds the truth.
+// and on three joints the column names and a score that is zero when the view holds the truth;
+// on two joints the controller's model estimate taken as the truth only where it is the truth.
 #include "fdcmac/sim/forward_model_score.hpp"
 
 #include <cmath>
@@ -11,6 +12,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "fdcmac/control/forward_cmac.hpp"
 #include "fdcmac/io/column_sink.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
 
@@ -139,4 +141,50 @@ TEST_CASE("forward-model score: on three joints the score is zero at the truth a
   CHECK_THAT(trace.values[7], WithinAbs(-1.0 / 3, 1e-15));  // true (1,2)
   CHECK_THAT(trace.values[11], WithinAbs(0.25, 1e-15));     // true (3,3)
   CHECK_THAT(trace.values[23], WithinAbs(-2.0, 1e-15));     // true f_3
+}
+
+TEST_CASE("forward-model score: the controller's g serves as the truth only for the same arm at the same state",
+          "[sim][columns]") {
+  // The score takes the view's model estimate when the plant's arm has the controller's model's
+  // coefficients and the true state is the measured one; the truth must then be the closed
+  // form's, bit for bit, and any other arm or state must be evaluated on its own.
+  const Arm arm(ArmParams{});
+  ForwardCmacParams p;
+  p.cmac_m = p.cmac_f = default_network_params(2);
+  ForwardCmac c(arm, p);
+  ControlInput in;
+  in.q = Vec2(0.7, -1.3);
+  in.dq = Vec2(0.25, -0.4);
+  in.ref.q = Vec2(0.69, -1.28);
+  in.ref.dq = Vec2(0.2, -0.35);
+  in.ref.ddq = Vec2(0.1, 0.05);
+  c.compute(in);
+  const ForwardModelView& view = c.forward_model();
+  REQUIRE(view.model != nullptr);
+  ForwardModelScore score(view);
+
+  // The truth of `truth_arm` at q, dq by the closed form, as the test computes it.
+  const auto expect_truth = [&](const Arm& truth_arm, const Vec2& q, const Vec2& dq) {
+    score.start_lap();
+    score.sample(truth_arm, q, dq);
+    const Table t = trace_row(score);
+    const Mat2 minv = truth_arm.inverse_mass_matrix(q);
+    const Vec2 f = -(minv * truth_arm.bias_vector(q, dq));
+    // Columns: cmac_minv 0–2, true_minv 3–5, model_minv 6–8, cmac_f 9–10, true_f 11–12.
+    CHECK(t.values[3] == minv(0, 0));
+    CHECK(t.values[4] == minv(0, 1));
+    CHECK(t.values[5] == minv(1, 1));
+    CHECK(t.values[11] == f(0));
+    CHECK(t.values[12] == f(1));
+    return lap_row(score);
+  };
+  // Same arm, same state: g is the truth, so the model estimate's error is exactly 0.
+  const std::vector<double> same = expect_truth(arm, in.q, in.dq);
+  CHECK(same[2] == 0.0);
+  // Another arm (a heavier link 2), another q, another q̇: the score's own truth, g's error > 0.
+  ArmParams heavy;
+  heavy.m2 = 0.7;
+  CHECK(expect_truth(Arm(heavy), in.q, in.dq)[2] > 0.0);
+  CHECK(expect_truth(arm, Vec2(0.7, -1.3 + 1e-9), in.dq)[2] > 0.0);
+  CHECK(expect_truth(arm, in.q, Vec2(0.25, -0.4 + 1e-9))[2] == 0.0);  // M⁻¹ depends on q only
 }
