@@ -2,9 +2,12 @@
 #include "fdcmac/experiment/cmac_domain_defaults.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -12,51 +15,76 @@
 
 namespace fdcmac {
 
-std::pair<double, double> described_cmac_domain(const CmacSignal& signal, const JointReferenceSource& reference,
-                                                const std::vector<UrdfArm::JointLimit>& limits, double dt) {
-  const Eigen::Index j = signal.joint - 1;
-  const bool angle = signal.kind == CmacSignalKind::q || signal.kind == CmacSignalKind::qd;
-  const bool rate = signal.kind == CmacSignalKind::dq || signal.kind == CmacSignalKind::dqd;
-  const double lap = reference.lap_time();
-  const auto samples = static_cast<std::int64_t>(std::ceil(lap / dt - 1e-9));
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+namespace {
+
+// The range the reference spans over one lap, sampled every dt s, per joint: of q, q̇ and q̈
+// (lo, hi), in one pass over the lap for every input.
+struct LapRange {
+  std::array<VecX, 3> lo, hi;  // q, dq, ddq
+};
+
+LapRange lap_range(const JointReferenceSource& reference, double dt) {
+  const auto samples = static_cast<std::int64_t>(std::ceil(reference.lap_time() / dt - 1e-9));
+  const Eigen::Index n = reference.joints();
+  LapRange range;
+  for (std::size_t c = 0; c < 3; ++c) {
+    range.lo[c] = VecX::Constant(n, std::numeric_limits<double>::infinity());
+    range.hi[c] = VecX::Constant(n, -std::numeric_limits<double>::infinity());
+  }
   for (std::int64_t k = 0; k < std::max<std::int64_t>(samples, 1); ++k) {
     const JointReferenceN r = reference.at(static_cast<double>(k) * dt);
-    const double v = angle ? r.q(j) : rate ? r.dq(j) : r.ddq(j);
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
+    const std::array<const VecX*, 3> v{&r.q, &r.dq, &r.ddq};
+    for (std::size_t c = 0; c < 3; ++c) {
+      for (Eigen::Index j = 0; j < n; ++j) {
+        range.lo[c](j) = std::min(range.lo[c](j), (*v[c])(j));
+        range.hi[c](j) = std::max(range.hi[c](j), (*v[c])(j));
+      }
+    }
   }
-  const double margin = angle ? kDomainMarginAngle : rate ? kDomainMarginRate : kDomainMarginAcceleration;
-  const double centre = 0.5 * (lo + hi), half = kDomainWiden * 0.5 * (hi - lo) + margin;
-  // Never narrower than the default of cmac_signal.hpp (the cells keep at least its width).
-  const std::pair<double, double> usual = default_joint_signal_domain(signal, reference.joints());
-  std::pair<double, double> d{std::min(centre - half, usual.first), std::max(centre + half, usual.second)};
-  const auto joint = static_cast<std::size_t>(j);
-  if (angle && joint < limits.size() && limits[joint].position) {
-    d.first = std::max(d.first, limits[joint].lower);
-    d.second = std::min(d.second, limits[joint].upper);
-  }
-  return d;
+  return range;
 }
+
+}  // namespace
 
 void default_cmac_domains(CmacNetworkConfig& network, const JointReferenceSource& reference,
                           const std::vector<UrdfArm::JointLimit>& limits, double dt) {
+  std::optional<LapRange> range;  // sampled once, when an input needs it
   for (std::size_t i = 0; i < network.inputs.size(); ++i) {
     if (i < network.domain_given.size() && network.domain_given[i]) continue;
-    network.domain[i] = described_cmac_domain(*parse_joint_signal(network.inputs[i]), reference, limits, dt);
+    if (!range) range = lap_range(reference, dt);
+    const CmacSignal signal = *parse_joint_signal(network.inputs[i]);
+    const Eigen::Index j = signal.joint - 1;
+    const bool angle = signal.kind == CmacSignalKind::q || signal.kind == CmacSignalKind::qd;
+    const bool rate = signal.kind == CmacSignalKind::dq || signal.kind == CmacSignalKind::dqd;
+    const std::size_t c = angle ? 0 : rate ? 1 : 2;
+    const double lo = range->lo[c](j), hi = range->hi[c](j);
+    const double margin = angle ? kDomainMarginAngle : rate ? kDomainMarginRate : kDomainMarginAcceleration;
+    const double centre = 0.5 * (lo + hi), half = kDomainWiden * 0.5 * (hi - lo) + margin;
+    // Never narrower than the default of cmac_signal.hpp (the cells keep at least its width).
+    const std::pair<double, double> usual = default_joint_signal_domain(signal, reference.joints());
+    std::pair<double, double> d{std::min(centre - half, usual.first), std::max(centre + half, usual.second)};
+    const auto joint = static_cast<std::size_t>(j);
+    if (angle && joint < limits.size() && limits[joint].position) {
+      d.first = std::max(d.first, limits[joint].lower);
+      d.second = std::min(d.second, limits[joint].upper);
+    }
+    network.domain[i] = d;
   }
 }
 
 void default_cmac_domains(ExperimentConfig& config) {
   if (!config.description.given() || config.controller.type_name() != "forward_cmac") return;
-  const std::unique_ptr<UrdfArm> arm = config.description.load_arm(Eigen::Vector3d::Zero());
+  // The Cartesian reference's arm (kinematics, the same description and chain) has the limits.
+  std::unique_ptr<UrdfArm> loaded;
+  if (!config.cartesian.given) loaded = config.description.load_arm(Eigen::Vector3d::Zero());
+  const UrdfArm& arm = config.cartesian.given ? *config.cartesian_reference->arm : *loaded;
   std::unique_ptr<JointTask> joint_task;
   if (!config.cartesian.given) joint_task = std::make_unique<JointTask>(config.description.task(12.0 * config.task.section_time));  // as the run
   const JointReferenceSource& reference =
       config.cartesian.given ? static_cast<const JointReferenceSource&>(*config.cartesian_reference->reference) : *joint_task;
   ForwardCmacConfig& c = config.controller.get<ForwardCmacConfig>();
-  default_cmac_domains(c.cmac_m, reference, arm->joint_limits(), config.sim.dt);
-  default_cmac_domains(c.cmac_f, reference, arm->joint_limits(), config.sim.dt);
+  default_cmac_domains(c.cmac_m, reference, arm.joint_limits(), config.sim.dt);
+  default_cmac_domains(c.cmac_f, reference, arm.joint_limits(), config.sim.dt);
 }
 
 std::optional<std::string> cmac_clamp_warning(const std::string& run, const Table& iterations) {

@@ -40,12 +40,9 @@ inline constexpr double kDomainMarginRate = 0.1;          // rad/s
 inline constexpr double kDomainMarginAcceleration = 0.1;  // rad/s²
 inline constexpr double kDomainWiden = 1.25;
 
-// The domain of `signal` from the reference's range over a lap (sampled every `dt` s) and, for
-// an angle, the joint's limits.
-std::pair<double, double> described_cmac_domain(const CmacSignal& signal, const JointReferenceSource& reference,
-                                                const std::vector<UrdfArm::JointLimit>& limits, double dt);
-
-// Replaces the domain of every input of `network` that was not given (domain_given).
+// Replaces the domain of every input of `network` that was not given (domain_given): from the
+// reference's range over a lap (sampled every `dt` s, once for all inputs) and, for an angle,
+// the joint's limits.
 void default_cmac_domains(CmacNetworkConfig& network, const JointReferenceSource& reference,
                           const std::vector<UrdfArm::JointLimit>& limits, double dt);
 

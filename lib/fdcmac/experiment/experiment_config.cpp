@@ -307,8 +307,10 @@ void read_cartesian_task(ExperimentConfig& cfg, MapReader& task) {
 // blamed on task.path, a placement the arm's IK cannot take on task.placement — or, when a
 // --set or sweep value changed a task key (the path or its placement), on the latest such value:
 // the file's lines held before it. The reference is kept in the config for the run
-// (ExperimentConfig::cartesian_reference).
+// (ExperimentConfig::cartesian_reference), and in the process's cache (cartesian_reference.hpp):
+// a config with the same inputs takes that table, which passed these checks.
 void check_cartesian_task(ExperimentConfig& cfg, MapReader& task) {
+  if ((cfg.cartesian_reference = find_tabulated_reference(cfg))) return;
   const std::string given = task.latest_override();
   auto blamed = [&](const char* file_key) { return given.empty() ? std::string(file_key) : given; };
   auto tabulated = std::make_shared<TabulatedCartesianReference>();
@@ -335,7 +337,7 @@ void check_cartesian_task(ExperimentConfig& cfg, MapReader& task) {
                                          tabulated->arm->source(), e.what()));
     }
   }
-  cfg.cartesian_reference = std::move(tabulated);
+  cfg.cartesian_reference = keep_tabulated_reference(cfg, std::move(tabulated));
 }
 
 }  // namespace
