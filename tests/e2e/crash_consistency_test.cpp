@@ -37,7 +37,7 @@ std::vector<std::string> temporaries(const fs::path& root) {
 }  // namespace
 
 TEST_CASE("reliability: a sweep killed at 20 or more random moments, 10 of them mid-run, and resumed ends byte-identical, without temporaries",
-          "[reliability][crash]") {
+          "[reliability][crash][slow]") {
   fdcmac::test::TempDir dir("crash");
   const std::string config = dir.file("crash.yaml");
   fdcmac::test::write_text(config, kSweep);

@@ -104,7 +104,7 @@ double example_tool_error(const std::string& name, const test::TempDir& dir, con
 // Each published arm under computed torque (real model) and method 3 (the model as both
 // networks' prior), one lap of the shipped example (12 s, 1 ms): CT tracks to well under a
 // millimetre, method 3 stays within centimetres and does not diverge. ~4 s in all.
-TEST_CASE("run: computed torque and method 3 on every published arm", "[cli][robots]") {
+TEST_CASE("run: computed torque and method 3 on every published arm", "[cli][robots][slow]") {
   test::TempDir dir("robots");
   for (const std::string robot : {"kinova_gen3_7dof", "franka_panda", "kinova_gen3_6dof", "ur5_ros_industrial"}) {
     CHECK(example_tool_error(robot + "_computed_torque", dir) < 2e-4);
