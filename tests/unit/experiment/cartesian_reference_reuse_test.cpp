@@ -103,8 +103,10 @@ TEST_CASE("a config read again takes the kept Cartesian table: the same numbers 
 }
 
 TEST_CASE("the kept Cartesian tables are bounded, and threads reading configs share them", "[cartesian_reference_reuse]") {
+  // Short tables (a 1.2 s lap at 10 ms: 120 samples), so the test costs little under ASan.
   auto centred = [](int i) {
-    return cache_config(fmt::format("task: {{path: square, center: [0.55, {}], section_time: 0.1}}\n", 0.40 + 0.01 * i));
+    return cache_config(fmt::format("task: {{path: square, center: [0.55, {}], section_time: 0.1}}\n", 0.40 + 0.01 * i),
+                        "sim: {dt: 0.01, control_period: 0.01}\n");
   };
   const fdcmac::ExperimentConfig oldest = centred(0);
   for (int i = 1; i <= static_cast<int>(fdcmac::kCachedReferences); ++i) centred(i);
