@@ -29,7 +29,7 @@ struct Split {
 
 // The plant, reference and controller as run_experiment<ArmDynamics> builds them (joint_task only).
 Split split_ns(const ExperimentConfig& config, int repeats) {
-  const DescriptionConfig& d = config.description;
+  const DescriptionConfig& d = config.described_arm().description;
   const Eigen::Vector3d g = config.plant_config.gravity_in_base();
   const std::unique_ptr<UrdfArm> arm = d.load_arm(g);
   const std::unique_ptr<UrdfArm> nominal = d.load_model(g);
@@ -92,7 +92,7 @@ int run_n_step_bench(const NStepBenchOptions& options) {
     std::optional<ExperimentConfig> loaded = load_bench_config(path);
     if (!loaded) return 2;
     ExperimentConfig& config = *loaded;
-    if (!config.description.given() || config.cartesian.given) {
+    if (!config.described() || config.described_arm().cartesian.given) {
       fmt::print(stderr, "fdcmac-bench: error: {}: n-step needs an n-joint config (arm.description) with a joint_task\n", path);
       return 2;
     }

@@ -6,12 +6,12 @@
 namespace fdcmac {
 
 std::unique_ptr<JointReferenceSource> make_reference(const ExperimentConfig& config, const ArmDynamics& arm, const PathConfig& path) {
-  return make_joint_reference(arm, path, config.task, config.cartesian.placement, config.sim.dt);
+  return make_joint_reference(arm, path, config.task, config.described_arm().cartesian.placement, config.sim.dt);
 }
 
 std::shared_ptr<const TabulatedCartesianReference> tabulate_cartesian_reference(const ExperimentConfig& config) {
   auto t = std::make_shared<TabulatedCartesianReference>();
-  t->arm = config.description.load_arm(Eigen::Vector3d::Zero());
+  t->arm = config.described_arm().description.load_arm(Eigen::Vector3d::Zero());
   t->reference = make_reference(config, *t->arm, config.path);
   for (const PathScheduleEntry& e : config.path_schedule) {
     if (e.from_iteration > config.iterations) break;  // never reached: neither built nor tabulated

@@ -1,7 +1,7 @@
 // The references of an experiment on an arm from a robot description with task.path: the
 // config's path (placed in the arm's workspace by task.placement and tabulated at sim.dt, or joint
 // sinusoids) and each task.path_schedule entry the run reaches (task/cartesian_joint_reference.hpp).
-// Built once when the config is read (its load-time check, ExperimentConfig::cartesian_reference)
+// Built once when the config is read (its load-time check, DescribedArmSetup::cartesian_reference)
 // and followed by the run.
 #pragma once
 
@@ -24,7 +24,7 @@ struct ExperimentConfig;  // experiment/experiment_config.hpp
 // (std::invalid_argument, std::domain_error).
 std::unique_ptr<JointReferenceSource> make_reference(const ExperimentConfig& config, const ArmDynamics& arm, const PathConfig& path);
 
-// The references built at load (ExperimentConfig::cartesian_reference) and the arm they keep a
+// The references built at load (DescribedArmSetup::cartesian_reference) and the arm they keep a
 // reference to. Kinematics only: the arm is loaded without gravity.
 struct TabulatedCartesianReference {
   struct Entry {

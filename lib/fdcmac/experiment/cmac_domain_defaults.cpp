@@ -48,12 +48,13 @@ void default_cmac_domains(CmacNetworkConfig& network, const JointReferenceSource
 }
 
 void default_cmac_domains(ExperimentConfig& config) {
-  if (!config.description.given() || config.controller.type_name() != "forward_cmac") return;
-  const std::unique_ptr<UrdfArm> arm = config.description.load_arm(Eigen::Vector3d::Zero());
+  const auto* described = std::get_if<DescribedArmSetup>(&config.arm_setup);
+  if (!described || config.controller.type_name() != "forward_cmac") return;
+  const std::unique_ptr<UrdfArm> arm = described->description.load_arm(Eigen::Vector3d::Zero());
   std::unique_ptr<JointTask> joint_task;
-  if (!config.cartesian.given) joint_task = std::make_unique<JointTask>(config.description.task(12.0 * config.task.section_time));  // as the run
+  if (!described->cartesian.given) joint_task = std::make_unique<JointTask>(described->description.task(12.0 * config.task.section_time));  // as the run
   const JointReferenceSource& reference =
-      config.cartesian.given ? static_cast<const JointReferenceSource&>(*config.cartesian_reference->reference) : *joint_task;
+      described->cartesian.given ? static_cast<const JointReferenceSource&>(*described->cartesian_reference->reference) : *joint_task;
   ForwardCmacConfig& c = config.controller.get<ForwardCmacConfig>();
   default_cmac_domains(c.cmac_m, reference, arm->joint_limits(), config.sim.dt);
   default_cmac_domains(c.cmac_f, reference, arm->joint_limits(), config.sim.dt);

@@ -8,7 +8,6 @@
 
 #include <fmt/format.h>
 
-#include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/io/file_reader.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
@@ -122,11 +121,6 @@ std::string sinusoids_text(const DescriptionConfig& d) {
   return fmt::format("[{}]", fmt::join(joints, ", "));
 }
 
-// Writes a description's bytes, as read with the config, into the run directory.
-void copy_into(const std::string& text, const std::string& run_dir, const char* name) {
-  write_file_atomically((std::filesystem::path(run_dir) / name).string(), text);
-}
-
 }  // namespace
 
 std::unique_ptr<UrdfArm> DescriptionConfig::load_arm(const Eigen::Vector3d& gravity) const {
@@ -207,12 +201,6 @@ void check_joint_task_limits(const UrdfArm& arm, const DescriptionConfig& d, dou
     }
   }
   check_position_limits(arm, d.task(lap_time), dt, joint_task, d.sinusoids.empty() ? "to" : "sinusoids");
-}
-
-void copy_descriptions(const DescriptionConfig& d, const std::string& run_dir) {
-  if (!d.given()) return;
-  copy_into(d.arm_text, run_dir, kArmDescriptionCopy);
-  if (!d.model.empty()) copy_into(d.model_text, run_dir, kModelDescriptionCopy);
 }
 
 const ConfigSection<DescriptionConfig>& arm_description_section() {

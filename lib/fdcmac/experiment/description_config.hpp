@@ -1,6 +1,6 @@
 // An experiment on an n-joint arm from a robot description (issue 15): `arm.description` (a
 // URDF file, path relative to the config file; the resolved config names the run directory's
-// copy, see copy_descriptions), optionally `model.description` (the
+// copy, see write_referenced_files), optionally `model.description` (the
 // controller's model, for deliberate model error; default: the arm's file without the payload)
 // and `joint_task:` (the joint-space reference, read only with a description). Each key is
 // declared once here (reading, resolved YAML, docs/config.md); nothing is written for a config
@@ -32,7 +32,9 @@ struct JointSinusoidConfig {
   std::vector<double> phases;       // rad, default 0
 };
 
-// The names of the descriptions' copies in a run directory (copy_descriptions).
+// The names of the descriptions' copies in a run directory (experiment.hpp, write_referenced_files): the
+// resolved config.yaml names the copy, relative to itself, so it reruns where it lies and moves
+// with its run directory; the copy also keeps the exact robot a stored result was computed with.
 inline constexpr const char* kArmDescriptionCopy = "arm_description.urdf";
 inline constexpr const char* kModelDescriptionCopy = "model_description.urdf";
 
@@ -80,11 +82,5 @@ void check_position_limits(const UrdfArm& arm, const JointReferenceSource& refer
 // The same for joint_task: a min-jerk swing's `from` or `to` outside a limit fails at that key
 // (the swing's extremes are its end points), sinusoids by sampling at `sinusoids`.
 void check_joint_task_limits(const UrdfArm& arm, const DescriptionConfig& d, double lap_time, double dt, MapReader& joint_task);
-
-// The resolved config.yaml of a run is re-runnable where it lies and movable with its run
-// directory: write_run copies each description into the run directory (kArmDescriptionCopy,
-// kModelDescriptionCopy), and the resolved config names the copy, relative to itself. The copy
-// also keeps the exact robot a stored result was computed with, should configs/robots change.
-void copy_descriptions(const DescriptionConfig& d, const std::string& run_dir);
 
 }  // namespace fdcmac

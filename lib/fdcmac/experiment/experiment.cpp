@@ -78,13 +78,14 @@ struct RunArm<Arm> {
 // built otherwise builds them here; the payload does not change the kinematics).
 template <>
 struct RunArm<ArmDynamics> {
-  explicit RunArm(const ExperimentConfig& config)
-      : arm(perturbed_if(config, ArmPerturbation::Target::plant, config.description.load_arm(config.plant_config.gravity_in_base()))),
-        nominal(perturbed_if(config, ArmPerturbation::Target::model, config.description.load_model(config.plant_config.gravity_in_base()))),
+  explicit RunArm(const ExperimentConfig& config) : RunArm(config, config.described_arm()) {}
+  RunArm(const ExperimentConfig& config, const DescribedArmSetup& described)
+      : arm(perturbed_if(config, ArmPerturbation::Target::plant, described.description.load_arm(config.plant_config.gravity_in_base()))),
+        nominal(perturbed_if(config, ArmPerturbation::Target::model, described.description.load_model(config.plant_config.gravity_in_base()))),
         plant(arm->with_payload(config.payload), config.plant_config.options),
-        cartesian(config.cartesian.given && !config.cartesian_reference ? tabulate_cartesian_reference(config)
-                                                                        : config.cartesian_reference) {
-    if (!config.cartesian.given) joint_task = std::make_unique<JointTask>(config.description.task(12.0 * config.task.section_time));
+        cartesian(described.cartesian.given && !described.cartesian_reference ? tabulate_cartesian_reference(config)
+                                                                              : described.cartesian_reference) {
+    if (!described.cartesian.given) joint_task = std::make_unique<JointTask>(described.description.task(12.0 * config.task.section_time));
     schedule = joint_task ? std::vector<ScheduledReference>{{1, joint_task.get()}} : reference_schedule(*cartesian);
   }
   const std::vector<ScheduledReference>& reference() const { return schedule; }
@@ -133,20 +134,28 @@ template ExperimentResult run_experiment<Arm>(const ExperimentConfig& config);
 template ExperimentResult run_experiment<ArmDynamics>(const ExperimentConfig& config);
 
 ExperimentResult run_experiment(const ExperimentConfig& config) {
-  return config.description.given() ? run_experiment<ArmDynamics>(config) : run_experiment<Arm>(config);
+  return config.described() ? run_experiment<ArmDynamics>(config) : run_experiment<Arm>(config);
 }
 
 std::vector<ReferencedFile> referenced_files(const ExperimentConfig& config) {
   std::vector<ReferencedFile> files;
-  const DescriptionConfig& d = config.description;
   // The descriptions' bytes as read with the config (read once: a FIFO or pipe is not read again).
-  if (d.given()) files.push_back({kArmDescriptionCopy, d.arm_text});
-  if (d.given() && !d.model.empty()) files.push_back({kModelDescriptionCopy, d.model_text});
+  if (const auto* described = std::get_if<DescribedArmSetup>(&config.arm_setup)) {
+    const DescriptionConfig& d = described->description;
+    files.push_back({kArmDescriptionCopy, d.arm_text});
+    if (!d.model.empty()) files.push_back({kModelDescriptionCopy, d.model_text});
+  }
   if (config.path.kind == PathKind::file) files.push_back({config.path.file.copy, config.path.file.text});
   for (const PathScheduleEntry& e : config.path_schedule) {
     if (e.path.kind == PathKind::file) files.push_back({e.path.file.copy, e.path.file.text});
   }
   return files;
+}
+
+void write_referenced_files(const ExperimentConfig& config, const std::string& run_dir) {
+  for (const ReferencedFile& f : referenced_files(config)) {
+    write_file_atomically((std::filesystem::path(run_dir) / f.copy).string(), f.bytes);
+  }
 }
 
 std::string config_hash(const ExperimentConfig& config) {
@@ -192,10 +201,7 @@ void write_run(const std::string& run_dir, const ExperimentConfig& config, const
   const fs::path dir(run_dir);
   // A stale summary from an earlier run must not vouch for files being replaced.
   fs::remove(dir / kSummaryFile, ec);
-  copy_descriptions(config.description, run_dir);  // the files config.yaml names (description_config.hpp)
-  for (const ReferencedFile& f : referenced_files(config)) {  // and the path files, from the bytes read at load
-    if (f.copy != kArmDescriptionCopy && f.copy != kModelDescriptionCopy) write_file_atomically((dir / f.copy).string(), f.bytes);
-  }
+  write_referenced_files(config, run_dir);  // the files config.yaml names
   write_file_atomically((dir / kConfigFile).string(), to_yaml(config));
   write_file_atomically((dir / kIterationsFile).string(), to_csv(result.simulation.iterations));
   write_file_atomically((dir / kTraceFile).string(), to_csv(result.simulation.trace));

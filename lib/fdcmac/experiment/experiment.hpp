@@ -54,6 +54,8 @@ struct ReferencedFile {
   std::string bytes;
 };
 std::vector<ReferencedFile> referenced_files(const ExperimentConfig& config);
+// Writes those copies into `run_dir` (which must exist), from the bytes read with the config.
+void write_referenced_files(const ExperimentConfig& config, const std::string& run_dir);
 
 // The config hash: FNV-1a 64 of the resolved config text and of the bytes of every file it
 // references (config_content_hash), as 16 hex digits; an edited description or path file is a

@@ -198,7 +198,7 @@ void check_trackable(const ExperimentConfig& cfg, MapReader& arm, MapReader& per
   // The real arm's perturbed lengths place the square: blamed on the perturbation when the
   // unperturbed arm tracks it.
   if (cfg.perturbation.enabled() && cfg.perturbation.target == ArmPerturbation::Target::plant) {
-    ArmParams unperturbed = cfg.arm;
+    ArmParams unperturbed = cfg.closed_form().arm;
     unperturbed.m2 += cfg.payload;
     if (failure(cfg.task, unperturbed).empty()) {
       const std::array<double, 4> f = perturbation_factors(cfg.perturbation);
@@ -280,25 +280,26 @@ void check_run_size(const ExperimentConfig& cfg, MapReader& top, MapReader& task
 // With arm.description, `task.path` selects the Cartesian reference (task.placement's keys);
 // without it the n-joint arm follows joint_task and task.placement is refused.
 void read_cartesian_task(ExperimentConfig& cfg, MapReader& task) {
-  if (!cfg.description.given()) {
+  if (!cfg.described()) {
     if (task.has("placement")) task.fail("placement", "expected arm.description too: task.placement places a path for an arm from a description");
     return;
   }
-  cfg.cartesian.given = task.has("path");
-  cfg.cartesian.joints = cfg.description.joints;
-  if (!cfg.cartesian.given) {
+  CartesianTaskConfig& cartesian = cfg.described_arm().cartesian;
+  cartesian.given = task.has("path");
+  cartesian.joints = cfg.described_arm().description.joints;
+  if (!cartesian.given) {
     if (task.has("placement")) task.fail("placement", "expected task.path too: task.placement places that path (without it the arm follows joint_task)");
     return;
   }
   // task.placement places the Cartesian paths; joint sinusoids alone have nothing to place.
-  cfg.cartesian.placed = needs_placement(cfg.path.kind);
-  for (const PathScheduleEntry& e : cfg.path_schedule) cfg.cartesian.placed = cfg.cartesian.placed || needs_placement(e.path.kind);
-  if (!cfg.cartesian.placed) {
+  cartesian.placed = needs_placement(cfg.path.kind);
+  for (const PathScheduleEntry& e : cfg.path_schedule) cartesian.placed = cartesian.placed || needs_placement(e.path.kind);
+  if (!cartesian.placed) {
     if (task.has("placement")) task.fail("placement", "expected no task.placement: joint_sinusoids is a joint-space path, nothing is placed");
     return;
   }
   MapReader placement = task.child("placement");
-  placement_section().read(placement, cfg.cartesian);
+  placement_section().read(placement, cartesian);
   placement.finish();
 }
 
@@ -307,12 +308,12 @@ void read_cartesian_task(ExperimentConfig& cfg, MapReader& task) {
 // blamed on task.path, a placement the arm's IK cannot take on task.placement — or, when a
 // --set or sweep value changed a task key (the path or its placement), on the latest such value:
 // the file's lines held before it. The reference is kept in the config for the run
-// (ExperimentConfig::cartesian_reference).
-void check_cartesian_task(ExperimentConfig& cfg, MapReader& task) {
+// (DescribedArmSetup::cartesian_reference).
+void check_cartesian_task(ExperimentConfig& cfg, DescribedArmSetup& described, MapReader& task) {
   const std::string given = task.latest_override();
   auto blamed = [&](const char* file_key) { return given.empty() ? std::string(file_key) : given; };
   auto tabulated = std::make_shared<TabulatedCartesianReference>();
-  tabulated->arm = cfg.description.load_arm(Eigen::Vector3d::Zero());
+  tabulated->arm = described.description.load_arm(Eigen::Vector3d::Zero());
   std::vector<MapReader> entries = cfg.path_schedule.empty() ? std::vector<MapReader>{} : task.maps("path_schedule");
   // task.path, then each schedule entry, blamed on its own lines.
   for (std::size_t i = 0; i <= cfg.path_schedule.size(); ++i) {
@@ -335,20 +336,24 @@ void check_cartesian_task(ExperimentConfig& cfg, MapReader& task) {
                                          tabulated->arm->source(), e.what()));
     }
   }
-  cfg.cartesian_reference = std::move(tabulated);
+  described.cartesian_reference = std::move(tabulated);
 }
 
 }  // namespace
 
 ArmParams ExperimentConfig::plant() const {
+  const ArmParams& arm = closed_form().arm;
   ArmParams p = perturbation.target == ArmPerturbation::Target::plant ? perturbed(arm, perturbation) : arm;
   p.m2 += payload;
   return p;
 }
 
 ArmParams ExperimentConfig::nominal_model() const {
+  const ArmParams& model = closed_form().model;
   return perturbation.target == ArmPerturbation::Target::model ? perturbed(model, perturbation) : model;
 }
+
+int ExperimentConfig::joints() const { return described() ? described_arm().description.joints : 2; }
 
 double ExperimentConfig::lap_time() const { return path_lap_time(path, task); }
 
@@ -388,25 +393,37 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   // The arm kind: the closed-form two-link arm, or an arm from arm.description, whose own
   // description gives masses and lengths, so the closed form's keys are refused, not ignored.
   MapReader arm = top.child("arm");
-  const std::string from_description =
-      "with arm.description: the description gives the arm's masses and lengths (the key is the closed-form two-link arm's)";
-  if (arm.has("description")) refuse_keys(arm, kClosedFormArmKeys, from_description);
-  arm_section(false).read(arm, cfg.arm);
+  const bool described = arm.has("description");
+  ClosedFormArmSetup closed_form;
+  DescriptionConfig description;
+  if (described) {
+    refuse_keys(arm, kClosedFormArmKeys,
+                "with arm.description: the description gives the arm's masses and lengths (the key is the closed-form "
+                "two-link arm's)");
+  } else {
+    arm_section(false).read(arm, closed_form.arm);
+  }
   payload_section().read(arm, cfg);
-  cfg.description.base = std::filesystem::path(doc.source_name()).parent_path().string();
-  arm_description_section().read(arm, cfg.description);
+  description.base = std::filesystem::path(doc.source_name()).parent_path().string();
+  arm_description_section().read(arm, description);  // without arm.description: only its refusals
   arm.finish();
 
   MapReader model = top.child("model");
-  if (cfg.description.given()) {
+  if (described) {
     refuse_keys(model, kClosedFormArmKeys,
                 "with arm.description: the model is model.description, or the arm's own description (the key is the "
                 "closed-form two-link arm's)");
+  } else {
+    closed_form.model = closed_form.arm;  // the nominal model defaults to the real arm (without payload)
+    arm_section(true).read(model, closed_form.model);
   }
-  cfg.model = cfg.arm;  // the nominal model defaults to the real arm (without payload)
-  arm_section(true).read(model, cfg.model);
-  model_description_section().read(model, cfg.description);
+  model_description_section().read(model, description);
   model.finish();
+  if (described) {
+    cfg.arm_setup = DescribedArmSetup{std::move(description), {}, nullptr};
+  } else {
+    cfg.arm_setup = closed_form;
+  }
 
   MapReader perturbation = top.child("perturbation");
   perturbation_section().read(perturbation, cfg.perturbation);
@@ -414,7 +431,6 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
 
   MapReader task = top.child("task");
   // An arm from a description checks its path on its own kinematics (check_cartesian_task).
-  const bool described = cfg.description.given();
   // Without task.path it follows joint_task, whose lap is 12·task.section_time: the square's shape is not used.
   if (described && !task.has("path")) {
     refuse_keys(task, kSquareShapeKeys,
@@ -425,7 +441,7 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
     task.fail("path_schedule", "expected task.path too: a schedule on an arm from a description switches from task.path "
                                "(joint_task is a reference of its own)");
   }
-  const PathArm on_arm{cfg.plant(), described ? cfg.description.joints : 2, described};
+  const PathArm on_arm{described ? ArmParams{} : cfg.plant(), cfg.joints(), described};
   read_path(task, cfg.path, cfg.task, on_arm);
   cfg.path_schedule = read_path_schedule(task, cfg.task, cfg.lap_time(), on_arm, [&](std::size_t i) {
     return seed_stream(cfg.seed, static_cast<std::uint64_t>(cfg.replicate), path_schedule_source(i));
@@ -437,12 +453,12 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   task.finish();
 
   MapReader plant = top.child("plant");
-  cfg.plant_config.described = cfg.description.given();  // which forms plant.gravity takes
+  cfg.plant_config.described = described;  // which forms plant.gravity takes
   // The per-joint options have one entry per joint of the arm (the seeds set above are kept).
-  if (cfg.description.given()) {
-    cfg.plant_config.options = cfg.plant_config.options.resized_to(cfg.description.joints);
+  if (described) {
+    cfg.plant_config.options = cfg.plant_config.options.resized_to(cfg.joints());
     cfg.plant_config.effort_limits = [&cfg] {
-      const std::unique_ptr<UrdfArm> arm = cfg.description.load_arm(Eigen::Vector3d::Zero());
+      const std::unique_ptr<UrdfArm> arm = cfg.described_arm().description.load_arm(Eigen::Vector3d::Zero());
       std::vector<PlantConfig::EffortLimit> out;
       for (std::size_t j = 0; j < arm->joint_limits().size(); ++j) out.push_back({arm->joint_names()[j], arm->joint_limits()[j].effort});
       return out;
@@ -450,15 +466,17 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   }
   read_plant_section(plant, cfg.plant_config);
   cfg.plant_config.effort_limits = nullptr;  // it refers to cfg, which is returned by value
-  cfg.arm.gravity = cfg.model.gravity = cfg.plant_config.gravity;  // one world for plant and model
+  if (!described) cfg.closed_form().arm.gravity = cfg.closed_form().model.gravity = cfg.plant_config.gravity;  // one world for plant and model
 
+  DescribedArmSetup* on_description = std::get_if<DescribedArmSetup>(&cfg.arm_setup);
+  const bool follows_joint_task = on_description && !on_description->cartesian.given;
   MapReader joint_task = top.child("joint_task");
-  if (cfg.cartesian.given && top.has("joint_task")) {
+  if (on_description && on_description->cartesian.given && top.has("joint_task")) {
     top.fail("joint_task", "expected no joint_task with task.path: the reference is that path, placed by task.placement");
   }
-  if (cfg.description.given() && !cfg.cartesian.given) {
-    joint_task_section().read(joint_task, cfg.description);
-    check_joint_task(top, joint_task, cfg.description, 12.0 * cfg.task.section_time);
+  if (follows_joint_task) {
+    joint_task_section().read(joint_task, on_description->description);
+    check_joint_task(top, joint_task, on_description->description, 12.0 * cfg.task.section_time);
   } else if (top.has("joint_task")) {
     top.fail("joint_task", "expected arm.description too: joint_task is the reference of an arm from a robot description");
   }
@@ -468,19 +486,15 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   sim_section().read(sim, cfg.sim);
   check_run_size(cfg, top, task, sim);
   sim.finish();
-  if (cfg.cartesian.given) check_cartesian_task(cfg, task);
-  if (cfg.description.given() && !cfg.cartesian.given) {
-    check_joint_task_limits(*cfg.description.load_arm(Eigen::Vector3d::Zero()), cfg.description, 12.0 * cfg.task.section_time,
-                            cfg.sim.dt, joint_task);
+  if (on_description && on_description->cartesian.given) check_cartesian_task(cfg, *on_description, task);
+  if (follows_joint_task) {
+    const DescriptionConfig& d = on_description->description;
+    check_joint_task_limits(*d.load_arm(Eigen::Vector3d::Zero()), d, 12.0 * cfg.task.section_time, cfg.sim.dt, joint_task);
   }
 
   MapReader ctl = top.child("controller");
   // The joint count decides which CMAC input signals exist and their defaults (forward_cmac).
-  cfg.controller.read(ctl, cfg.sim.control_period, cfg.description.given() ? cfg.description.joints : 2, cfg.description.given());
-  if (cfg.description.given() && !cfg.controller.type().factory<ArmDynamics>()) {
-    ctl.fail("type", fmt::format("expected a controller with an n-joint law for arm.description ({}), got '{}'",
-                                 ControllerSection::types_for<ArmDynamics>(), cfg.controller.type_name()));
-  }
+  cfg.controller.read(ctl, cfg.sim.control_period, cfg.joints(), described);
   ctl.finish();
   default_cmac_domains(cfg);  // an arm from a description: the CMAC domains not given, from its reference
 
@@ -499,33 +513,35 @@ std::string to_yaml(const ExperimentConfig& c) {
   top_section().write(c, "", s);
   // An arm from a description: only the keys that apply to it (no m1 … l2; no `model:` without
   // model.description; of the square only its lap with joint_task).
-  const bool described = c.description.given();
+  const DescribedArmSetup* described = std::get_if<DescribedArmSetup>(&c.arm_setup);
+  const ClosedFormArmSetup* closed_form = std::get_if<ClosedFormArmSetup>(&c.arm_setup);
   line("arm:");
-  if (!described) arm_section(false).write(c.arm, "  ", s);
+  if (closed_form) arm_section(false).write(closed_form->arm, "  ", s);
   payload_section().write(c, "  ", s);
-  arm_description_section().write(c.description, "  ", s);
+  if (described) arm_description_section().write(described->description, "  ", s);
   std::string model;
-  if (!described) arm_section(true).write(c.model, "  ", model);
-  model_description_section().write(c.description, "  ", model);
+  if (closed_form) arm_section(true).write(closed_form->model, "  ", model);
+  if (described) model_description_section().write(described->description, "  ", model);
   if (!model.empty()) s += "model:\n" + model;
   if (c.perturbation.enabled()) {
     line("perturbation:");
     perturbation_section().write(c.perturbation, "  ", s);
   }
   line("task:");
-  if (c.cartesian.given && c.path.kind == PathKind::square) line("  path: square");  // it selects the reference
-  if (described && !c.cartesian.given) {
+  const bool cartesian = described && described->cartesian.given;
+  if (cartesian && c.path.kind == PathKind::square) line("  path: square");  // it selects the reference
+  if (described && !cartesian) {
     task_section().write(c.task, "  ", s, [](const std::string& key) { return key == "section_time"; });
   } else {
     s += path_yaml(c.path, c.task, c.path_schedule, "  ");
   }
-  if (c.cartesian.given && c.cartesian.placed) {
+  if (cartesian && described->cartesian.placed) {
     line("  placement:");
-    placement_section().write(c.cartesian, "    ", s);
+    placement_section().write(described->cartesian, "    ", s);
   }
-  if (c.description.given() && !c.cartesian.given) {  // nothing for the two-link configs: their resolved YAML is unchanged
+  if (described && !cartesian) {  // nothing for the two-link configs: their resolved YAML is unchanged
     line("joint_task:");
-    joint_task_section().write(c.description, "  ", s);
+    joint_task_section().write(described->description, "  ", s);
   }
   s += plant_section_yaml(c.plant_config);
   line("sim:");

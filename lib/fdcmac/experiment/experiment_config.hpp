@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "fdcmac/model/arm.hpp"
@@ -42,6 +43,29 @@ struct OutputConfig {
   long long trace_stride = 10;                     // plant steps between trace rows
 };
 
+// The arm kinds. Each holds the keys of its own kind only, so a key of the other kind has no
+// member to be read into (parse_experiment refuses it at its file:line:column) and none to be
+// read by mistake: consumers take the kind with std::visit or closed_form() / described().
+// The closed-form two-link arm of the thesis (SPEC §1): its point masses and lengths.
+struct ClosedFormArmSetup {
+  ArmParams arm;    // the real plant without payload
+  ArmParams model;  // the controller's nominal model; defaults to `arm`
+};
+
+// An arm from a robot description: arm.description, model.description and joint_task; or,
+// with task.path, that path placed by task.placement and its reference tabulated at load.
+struct DescribedArmSetup {
+  DescriptionConfig description;
+  CartesianTaskConfig cartesian;
+  // That Cartesian reference as tabulated when the config was read (its load-time check), with
+  // the arm whose kinematics it holds; the run follows this one, so a lap is tabulated once per
+  // run (the redundant IK integrates up to 30 laps to build it). Set by parse_experiment only:
+  // a config changed after parsing must be parsed again.
+  std::shared_ptr<const TabulatedCartesianReference> cartesian_reference;
+};
+
+using ArmSetup = std::variant<ClosedFormArmSetup, DescribedArmSetup>;
+
 struct ExperimentConfig {
   std::string name = "experiment";
   long long iterations = 50;
@@ -49,30 +73,32 @@ struct ExperimentConfig {
   // unless the source's own `seed` key pins it.
   std::uint64_t seed = 1;
   long long replicate = 0;  // 0-based; a sweep's `seed: {count: N}` sets it
-  ArmParams arm;            // the real plant without payload
-  double payload = 0.0;     // kg added to the real plant's m2 only [E6]
-  ArmParams model;          // the controller's nominal model; defaults to `arm`
-  ArmPerturbation perturbation;  // random factors on `model` or on `arm` (off by default)
-  PlantConfig plant_config;  // gravity (copied into arm.gravity and model.gravity) and plant options
-  SquareTaskParams task;     // the square's keys of `task:` (SPEC §2)
+  ArmSetup arm_setup;       // the arm kind and its own keys
+  double payload = 0.0;     // kg at the tool: added to the closed-form plant's m2 [E6], or to a described arm's tip
+  ArmPerturbation perturbation;  // random factors on the controller's model or on the plant (off by default)
+  PlantConfig plant_config;  // gravity and plant options
+  SquareTaskParams task;     // the square's keys of `task:` (SPEC §2); with joint_task only section_time
   PathConfig path;           // task.path and, when not the square, that path's keys
   std::vector<PathScheduleEntry> path_schedule;  // task.path_schedule
   SimConfig sim;
   ControllerSection controller;  // controller.type and every registered controller's config
   OutputConfig output;
-  DescriptionConfig description;  // arm.description, model.description, joint_task (n-joint arms)
-  CartesianTaskConfig cartesian;  // with arm.description: task.path given and task.placement
-  // That Cartesian reference as tabulated when the config was read (its load-time check), with
-  // the arm whose kinematics it holds; the run follows this one, so a lap is tabulated once per
-  // run (the redundant IK integrates up to 30 laps to build it). Set by parse_experiment only:
-  // a config changed after parsing must be parsed again.
-  std::shared_ptr<const TabulatedCartesianReference> cartesian_reference;
 
+  bool described() const { return std::holds_alternative<DescribedArmSetup>(arm_setup); }
+  // The arm kind's own part: throws std::bad_variant_access on the other kind.
+  const ClosedFormArmSetup& closed_form() const { return std::get<ClosedFormArmSetup>(arm_setup); }
+  ClosedFormArmSetup& closed_form() { return std::get<ClosedFormArmSetup>(arm_setup); }
+  const DescribedArmSetup& described_arm() const { return std::get<DescribedArmSetup>(arm_setup); }
+  DescribedArmSetup& described_arm() { return std::get<DescribedArmSetup>(arm_setup); }
+
+  // The closed-form arm's (bad_variant_access on a described arm):
   ArmParams plant() const;                  // arm (perturbed, if so configured) with payload added to m2
   ArmParams nominal_model() const;          // model (perturbed, if so configured): what the controller knows
-  double lap_time() const;                  // s: of task.path (every scheduled path has the same)
-  int control_every() const;                // control_period / dt
   ControllerSetting controller_setting() const;  // what the controller factory needs
+
+  int joints() const;                       // the arm's joint count: 2, or the description's
+  double lap_time() const;                  // s: of task.path (every scheduled path has the same), or joint_task's
+  int control_every() const;                // control_period / dt
   std::vector<int> traced_iterations() const;  // resolved, 1-based, sorted, unique
 };
 

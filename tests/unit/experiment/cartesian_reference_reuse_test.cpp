@@ -16,14 +16,14 @@ TEST_CASE("the Cartesian reference is tabulated when the config is read, and the
                            "controller: {type: computed_torque, gain: 20}\noutput: {trace_iterations: [2], trace_stride: 50}\n";
   const fdcmac::ExperimentConfig c =
       fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(text, fdcmac::test::source_path() + "/configs/examples/inline.yaml"), "inline");
-  REQUIRE(c.cartesian_reference);
-  CHECK(dynamic_cast<const fdcmac::CartesianJointReference&>(*c.cartesian_reference->reference).samples() == 3000);  // the 3 s lap at sim.dt
+  REQUIRE(c.described_arm().cartesian_reference);
+  CHECK(dynamic_cast<const fdcmac::CartesianJointReference&>(*c.described_arm().cartesian_reference->reference).samples() == 3000);  // the 3 s lap at sim.dt
   // A copy of the config shares the table (a sweep's runs each hold their own config).
   const fdcmac::ExperimentConfig copy = c;
-  CHECK(copy.cartesian_reference == c.cartesian_reference);
+  CHECK(copy.described_arm().cartesian_reference == c.described_arm().cartesian_reference);
   // Without the kept table the run tabulates its own: the same results, bit for bit.
   fdcmac::ExperimentConfig fresh = c;
-  fresh.cartesian_reference.reset();
+  fresh.described_arm().cartesian_reference.reset();
   const fdcmac::ExperimentResult kept = fdcmac::run_experiment(c), built = fdcmac::run_experiment(fresh);
   CHECK(kept.simulation.iterations.columns == built.simulation.iterations.columns);
   CHECK(kept.simulation.iterations.values == built.simulation.iterations.values);

@@ -49,21 +49,21 @@ const std::string kThreeLink =
 
 TEST_CASE("arm.description and joint_task are read, resolved and written back", "[description_config]") {
   const ExperimentConfig c = parse(kThreeLink);
-  REQUIRE(c.description.given());
-  CHECK(c.description.joints == 3);
-  CHECK(c.description.arm == fdcmac::test::source_path() + "/configs/robots/three_link_planar.urdf");
-  CHECK(c.description.from == std::vector<double>{0.3, -0.8, 0.5});
-  CHECK(c.description.dwell == 1.0);
+  REQUIRE(c.described_arm().description.given());
+  CHECK(c.described_arm().description.joints == 3);
+  CHECK(c.described_arm().description.arm == fdcmac::test::source_path() + "/configs/robots/three_link_planar.urdf");
+  CHECK(c.described_arm().description.from == std::vector<double>{0.3, -0.8, 0.5});
+  CHECK(c.described_arm().description.dwell == 1.0);
   const std::string yaml = fdcmac::to_yaml(c);
-  // The resolved config names the run directory's copy of the description (copy_descriptions).
+  // The resolved config names the run directory's copy of the description (write_referenced_files).
   CHECK_THAT(yaml, Contains("  description: \"arm_description.urdf\"\n"));
   CHECK_THAT(yaml, Contains("joint_task:\n  from: [0.3, -0.8, 0.5]\n  to: [1.2, -1.6, 1.1]\n  dwell: 1\n"));
   // It parses back to the same resolved config beside that copy.
   const fdcmac::test::TempDir tmp("description-roundtrip");
   const std::string dir = tmp.path().string();
-  fdcmac::copy_descriptions(c.description, dir);
+  fdcmac::write_referenced_files(c, dir);
   const ExperimentConfig again = fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(yaml, dir + "/config.yaml"), "x");
-  CHECK(again.description.arm == dir + "/arm_description.urdf");
+  CHECK(again.described_arm().description.arm == dir + "/arm_description.urdf");
   CHECK(fdcmac::to_yaml(again) == yaml);
   // Without a description nothing of it is written.
   const std::string plain = fdcmac::to_yaml(parse("controller: {type: computed_torque}\n"));
@@ -118,11 +118,11 @@ TEST_CASE("joint_task.sinusoids is read, checked and written back", "[descriptio
                                    "    - {offset: 0.3, amplitudes: [0.4, 0.1], cycles: [1, 3], phases: [0, 0.5]}\n"
                                    "    - {offset: -0.8, amplitudes: [0.2], cycles: [2]}\n"
                                    "    - {amplitudes: [0.3], cycles: [1], phases: [1.5]}\n");
-  REQUIRE(c.description.sinusoids.size() == 3);
-  CHECK(c.description.sinusoids[1].phases == std::vector<double>{0.0});
-  CHECK(c.description.sinusoids[2].offset == 0.0);
+  REQUIRE(c.described_arm().description.sinusoids.size() == 3);
+  CHECK(c.described_arm().description.sinusoids[1].phases == std::vector<double>{0.0});
+  CHECK(c.described_arm().description.sinusoids[2].offset == 0.0);
   // The lap is 12·0.5 = 6 s; joint 1 at t: 0.3 + 0.4 sin(2π t/6) + 0.1 sin(2π 3t/6 + 0.5), by hand.
-  const fdcmac::JointTask task = c.description.task(6.0);
+  const fdcmac::JointTask task = c.described_arm().description.task(6.0);
   const double t = 1.3, w = 2.0 * fdcmac::kPi / 6.0;
   const fdcmac::ScalarReference j1 = task.joint(0, t);
   CHECK(j1.s == Approx(0.3 + 0.4 * std::sin(w * t) + 0.1 * std::sin(3 * w * t + 0.5)).epsilon(1e-14));
@@ -265,14 +265,14 @@ TEST_CASE("arm.base and arm.tip take a chain out of a tree, written back to conf
   const ExperimentConfig c = parse("arm: {description: ../robots/franka_panda.urdf, tip: panda_link8}\n"
                                    "joint_task: {from: [0, -0.4, 0, -2, 0, 1.6, 0.8], to: [0.6, 0.2, 0.4, -1.5, 0.4, 2, 1.2]}\n"
                                    "controller: {type: computed_torque}\n");
-  CHECK(c.description.joints == 7);
-  CHECK(c.description.arm_chain.tip == "panda_link8");
+  CHECK(c.described_arm().description.joints == 7);
+  CHECK(c.described_arm().description.arm_chain.tip == "panda_link8");
   const std::string yaml = fdcmac::to_yaml(c);
   CHECK_THAT(yaml, Contains("tip: \"panda_link8\""));
   CHECK(yaml.find("lump_past_tip") == std::string::npos);
-  CHECK(c.description.load_arm(Eigen::Vector3d::Zero())->tip_link() == "panda_link8");
+  CHECK(c.described_arm().description.load_arm(Eigen::Vector3d::Zero())->tip_link() == "panda_link8");
   // The model defaults to the arm's description and chain.
-  CHECK(c.description.load_model(Eigen::Vector3d::Zero())->tip_link() == "panda_link8");
+  CHECK(c.described_arm().description.load_model(Eigen::Vector3d::Zero())->tip_link() == "panda_link8");
 }
 
 TEST_CASE("robot description refusals are placed at their key", "[description_config][reliability]") {
@@ -308,8 +308,8 @@ TEST_CASE("model.tip and model.lump_past_tip choose the model's chain, written b
                                    "joint_task: {from: [0, 0, 0], to: [0.5, 0.5, 0.5]}\ncontroller: {type: computed_torque}\n");
   const std::string yaml = fdcmac::to_yaml(c);
   CHECK_THAT(yaml, Contains("model:\n") && Contains("lump_past_tip: true"));
-  const auto arm = c.description.load_arm(Eigen::Vector3d(0, 0, -9.81));
-  const auto model = c.description.load_model(Eigen::Vector3d(0, 0, -9.81));
+  const auto arm = c.described_arm().description.load_arm(Eigen::Vector3d(0, 0, -9.81));
+  const auto model = c.described_arm().description.load_model(Eigen::Vector3d(0, 0, -9.81));
   // The model carries the two 0.05 kg fingers in its hand, the arm ignores them: G1 at q = 0
   // differs by their moment about joint 1, 0.1 kg · 9.81 · 1.27 m.
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(3);
@@ -446,7 +446,7 @@ TEST_CASE("reliability: every angle of a config is refused beyond 1e6 rad at its
   const auto sines = [&](double phase) {
     return parse(arm + fmt::format("joint_task:\n  sinusoids: [{}, {}, {{amplitudes: [0.3], cycles: [2], phases: [{:.17g}]}}]\n",
                                    ok, ok, phase))
-        .description.task(12.0);
+        .described_arm().description.task(12.0);
   };
   const double two_pi = 2.0 * fdcmac::kPi;
   const double near_limit = 0.7 + two_pi * std::floor((1e6 - 1.0) / two_pi);  // ≈ 999 999.6 rad
@@ -467,7 +467,7 @@ TEST_CASE("reliability: every angle of a config is refused beyond 1e6 rad at its
   // The circle's start angle: the same points.
   const auto circle = [&](double a) {
     const ExperimentConfig c = parse(fmt::format("task: {{path: circle, start_angle: {:.17g}}}\n", a));
-    return fdcmac::make_path(c.path, c.task, c.arm);
+    return fdcmac::make_path(c.path, c.task, c.closed_form().arm);
   };
   const auto c0 = circle(0.4), c1 = circle(0.4 + two_pi);
   for (double t : {0.0, 3.1, 7.7}) {
@@ -556,7 +556,7 @@ TEST_CASE("the resolved config of a described arm holds only its keys", "[descri
   }
   const fdcmac::test::TempDir tmp("described-roundtrip");
   const ExperimentConfig c = parse(kThreeLink);
-  fdcmac::copy_descriptions(c.description, tmp.path().string());
+  fdcmac::write_referenced_files(c, tmp.path().string());
   const std::string text = fdcmac::to_yaml(c);
   const ExperimentConfig again =
       fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(text, tmp.path().string() + "/config.yaml"), "x");

@@ -49,12 +49,12 @@ TEST_CASE("experiment config: an empty file gives the SPEC defaults", "[config]"
   const ExperimentConfig c = parse_text("");
   CHECK(c.name == "bad");
   CHECK(c.iterations == 50);
-  CHECK(c.arm.m1 == 0.6);
-  CHECK(c.arm.m2 == 0.6);
-  CHECK(c.arm.l1 == 1.0);
-  CHECK(c.arm.l2 == 1.0);
+  CHECK(c.closed_form().arm.m1 == 0.6);
+  CHECK(c.closed_form().arm.m2 == 0.6);
+  CHECK(c.closed_form().arm.l1 == 1.0);
+  CHECK(c.closed_form().arm.l2 == 1.0);
   CHECK(c.payload == 0.0);
-  CHECK(c.model.m2 == 0.6);
+  CHECK(c.closed_form().model.m2 == 0.6);
   CHECK(c.task.center == Vec2(0.0, 1.2));
   CHECK(c.task.side == 0.2);
   CHECK(c.task.accel == 0.1);
@@ -70,9 +70,9 @@ TEST_CASE("experiment config: an empty file gives the SPEC defaults", "[config]"
 TEST_CASE("experiment config: payload adds to the plant's m2 only, and model follows arm", "[config]") {
   const ExperimentConfig c = parse_text("arm: {m2: 2.0, payload: 1.5}\n");
   CHECK(c.plant().m2 == 3.5);
-  CHECK(c.model.m2 == 2.0);  // [E6]: the nominal m2 excludes the payload
+  CHECK(c.closed_form().model.m2 == 2.0);  // [E6]: the nominal m2 excludes the payload
   const ExperimentConfig d = parse_text("arm: {payload: 1.0}\nmodel: {m2: 0.9}\n");
-  CHECK(d.model.m2 == 0.9);
+  CHECK(d.closed_form().model.m2 == 0.9);
   CHECK(d.plant().m2 == 1.6);
 }
 
@@ -94,7 +94,7 @@ TEST_CASE("experiment config: the resolved config parses back to itself", "[conf
   const ExperimentConfig b = parse_experiment(YamlDocument::from_string(yaml, "resolved.yaml"), "other");
   CHECK(to_yaml(b) == yaml);
   CHECK(b.name == "rt");
-  CHECK(b.arm.l2 == 1.1);
+  CHECK(b.closed_form().arm.l2 == 1.1);
   CHECK(b.payload == 0.25);
   CHECK(b.task.accel == a.task.accel);
   CHECK_FALSE(b.task.counter_clockwise);

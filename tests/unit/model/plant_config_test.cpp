@@ -31,7 +31,7 @@ std::string plant_error_of(const std::string& text) {
 TEST_CASE("plant config: every option is off by default and the resolved config has no plant section", "[plant][config]") {
   const ExperimentConfig c = parse_plant_yaml("iterations: 2\n");
   CHECK_FALSE(c.plant_config.any());
-  CHECK(c.arm.gravity == 0.0);
+  CHECK(c.closed_form().arm.gravity == 0.0);
   CHECK(to_yaml(c).find("plant:") == std::string::npos);
 }
 
@@ -46,8 +46,8 @@ TEST_CASE("plant config: all keys are read, copied to both arms, and parse back 
       "  payload_schedule: {mass: 2, pick_at: 0.5, drop_at: 0.0, from_iteration: 4}\n";
   const ExperimentConfig a = parse_plant_yaml(text);
   const PlantOptions o = fdcmac::plant_options_as<Vec2>(a.plant_config.options);
-  CHECK(a.arm.gravity == 9.81);
-  CHECK(a.model.gravity == 9.81);
+  CHECK(a.closed_form().arm.gravity == 9.81);
+  CHECK(a.closed_form().model.gravity == 9.81);
   CHECK(a.plant().gravity == 9.81);
   CHECK(o.friction.viscous == Vec2(0.1, 0.2));
   CHECK(o.friction.coulomb == Vec2(0.05, 0.05));
@@ -130,7 +130,7 @@ TEST_CASE("plant.gravity as a vector: a planar arm about x under gravity along -
                                       "joint_task: {from: [0.3, -0.8], to: [1.2, -1.6]}\n"
                                       "plant: {gravity: [0, -9.81, 0]}\n");
   REQUIRE(c.plant_config.gravity_in_base() == Eigen::Vector3d(0.0, -9.81, 0.0));
-  const auto arm = UrdfArm::from_file(c.description.arm, c.plant_config.gravity_in_base());
+  const auto arm = UrdfArm::from_file(c.described_arm().description.arm, c.plant_config.gravity_in_base());
   // In the plane (u, w) = (y, z) the joint angles turn u toward w, so the masses sit at
   // u1 = L1 cos q1, u2 = u1 + L2 cos(q1 + q2), and U = g (m1 u1 + m2 u2): by hand,
   //   G1 = −g [(m1 + m2) L1 sin q1 + m2 L2 sin(q1 + q2)],  G2 = −g m2 L2 sin(q1 + q2).

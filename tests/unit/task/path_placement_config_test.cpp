@@ -49,10 +49,10 @@ double placement_column(const fdcmac::Table& t, std::size_t row, const std::stri
 
 TEST_CASE("task.path with arm.description selects the placed Cartesian reference", "[path_placement_config]") {
   const ExperimentConfig c = placement_parse(kThreeLinkSquare);
-  CHECK(c.cartesian.given);
-  CHECK(c.cartesian.joints == 3);
-  CHECK(c.cartesian.placement.tool_orientation == Eigen::Vector3d(0, 0, 0.6));
-  CHECK_FALSE(c.cartesian.placement.elbow_positive);
+  CHECK(c.described_arm().cartesian.given);
+  CHECK(c.described_arm().cartesian.joints == 3);
+  CHECK(c.described_arm().cartesian.placement.tool_orientation == Eigen::Vector3d(0, 0, 0.6));
+  CHECK_FALSE(c.described_arm().cartesian.placement.elbow_positive);
   const std::string yaml = fdcmac::to_yaml(c);
   CHECK_THAT(yaml, Contains("task:\n  path: square\n  center: [0.55, 0.45]\n"));
   CHECK_THAT(yaml, Contains("  placement:\n    origin: [0, 0, 0]\n    rotation: [0, 0, 0]\n    tool_orientation: [0, 0, 0.6]\n"
@@ -60,10 +60,10 @@ TEST_CASE("task.path with arm.description selects the placed Cartesian reference
   CHECK(yaml.find("joint_task") == std::string::npos);
   CHECK(yaml.find("start:") == std::string::npos);
   // The resolved config parses back to itself in a run directory (beside its copy of the
-  // description, which the resolved config names: copy_descriptions).
+  // description, which the resolved config names: write_referenced_files).
   const fdcmac::test::TempDir run("placement-roundtrip");
   const std::string dir = run.path().string();
-  fdcmac::copy_descriptions(c.description, dir);
+  fdcmac::write_referenced_files(c, dir);
   const ExperimentConfig again = fdcmac::parse_experiment(fdcmac::YamlDocument::from_string(yaml, dir + "/config.yaml"), "x");
   CHECK(fdcmac::to_yaml(again) == yaml);
 
@@ -71,19 +71,19 @@ TEST_CASE("task.path with arm.description selects the placed Cartesian reference
   const ExperimentConfig u = placement_parse(
       kUr5 + "task: {path: circle, center: [0, 0], radius: 0.08, period: 12, placement: {origin: [-0.49, -0.11, 0.35], "
              "tool_orientation: [3.141592653589793, 0, 1.5707963267948966], start: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]}}\n");
-  CHECK(u.cartesian.placement.start.size() == 6);
+  CHECK(u.described_arm().cartesian.placement.start.size() == 6);
   const std::string uy = fdcmac::to_yaml(u);
   CHECK_THAT(uy, Contains("    start: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]\n"));
   CHECK(uy.find("elbow") == std::string::npos);
   const fdcmac::test::TempDir run6("placement-roundtrip-ur5");
-  fdcmac::copy_descriptions(u.description, run6.path().string());
+  fdcmac::write_referenced_files(u, run6.path().string());
   CHECK(fdcmac::to_yaml(fdcmac::parse_experiment(
             fdcmac::YamlDocument::from_string(uy, run6.path().string() + "/config.yaml"), "x")) == uy);
 
   // Without task.path the n-joint arm keeps joint_task; a two-link config writes nothing new.
   const ExperimentConfig j = placement_parse("arm: {description: ../robots/three_link_planar.urdf}\n"
                                              "joint_task: {from: [0.3, -0.8, 0.5], to: [1.2, -1.6, 1.1]}\n");
-  CHECK_FALSE(j.cartesian.given);
+  CHECK_FALSE(j.described_arm().cartesian.given);
   CHECK(fdcmac::to_yaml(j).find("placement") == std::string::npos);
   const std::string plain = fdcmac::to_yaml(placement_parse("controller: {type: computed_torque}\n"));
   CHECK(plain.find("placement") == std::string::npos);
@@ -142,7 +142,7 @@ TEST_CASE("Computed torque with the real model tracks the example squares to mic
     CAPTURE(name);
     const ExperimentConfig c =
         fdcmac::load_experiment(fdcmac::test::source_path() + "/configs/examples/" + name + ".yaml", {"iterations=2"});
-    REQUIRE(c.cartesian.given);
+    REQUIRE(c.described_arm().cartesian.given);
     const fdcmac::ExperimentResult r = fdcmac::run_experiment(c);
     REQUIRE_FALSE(r.simulation.status.diverged);
     REQUIRE(r.simulation.iterations.rows() == 2);
@@ -182,8 +182,8 @@ const std::string kSevenCircle =
 
 TEST_CASE("redundant arms: a 7-joint Cartesian path loads, and the messages say what each IK takes", "[path_placement_config]") {
   const ExperimentConfig c = placement_parse(kSeven + kSevenCircle);
-  REQUIRE(c.cartesian.given);
-  CHECK(c.cartesian.placement.posture == c.cartesian.placement.start);  // posture defaults to start
+  REQUIRE(c.described_arm().cartesian.given);
+  CHECK(c.described_arm().cartesian.placement.posture == c.described_arm().cartesian.placement.start);  // posture defaults to start
   const std::string yaml = fdcmac::to_yaml(c);
   CHECK_THAT(yaml, Contains("    posture: [0, -0.7853981633974483, 0, -2.356194490192345, 0, 1.5707963267948966, 0.7853981633974483]\n"));
   const auto error_of = [](const std::string& text) { return fdcmac::test::config_error_of([&] { placement_parse(text); }); };

@@ -74,10 +74,10 @@ const std::string kUr5Sinusoids = "arm: {description: ../robots/ur5.urdf}\ncontr
 
 TEST_CASE("joint sinusoids on six joints are their closed form q_j(t), its derivatives, and repeat every lap", "[paths_n]") {
   const ExperimentConfig c = every_arm_parse(kUr5Sinusoids + "task: {path: joint_sinusoids, period: 12, joints: " + six_sinusoids() + "}\n");
-  REQUIRE(c.cartesian.given);
-  CHECK_FALSE(c.cartesian.placed);
-  REQUIRE(c.cartesian_reference);
-  const fdcmac::JointReferenceSource& ref = *c.cartesian_reference->reference;
+  REQUIRE(c.described_arm().cartesian.given);
+  CHECK_FALSE(c.described_arm().cartesian.placed);
+  REQUIRE(c.described_arm().cartesian_reference);
+  const fdcmac::JointReferenceSource& ref = *c.described_arm().cartesian_reference->reference;
   REQUIRE(ref.joints() == 6);
   CHECK(ref.lap_time() == 12.0);
   const double two_pi = 2.0 * std::acos(-1.0);
@@ -149,8 +149,8 @@ const std::string kCircleEntry =
 
 TEST_CASE("a path schedule on the UR5 switches the placed reference at the lap boundary", "[paths_n][sim]") {
   const ExperimentConfig c = every_arm_parse(kUr5Placed + kCircleEntry);
-  REQUIRE(c.cartesian_reference);
-  REQUIRE(c.cartesian_reference->schedule.size() == 1);
+  REQUIRE(c.described_arm().cartesian_reference);
+  REQUIRE(c.described_arm().cartesian_reference->schedule.size() == 1);
   const fdcmac::ExperimentResult r = fdcmac::run_experiment(c);
   REQUIRE_FALSE(r.simulation.status.diverged);
   const fdcmac::Table& tr = r.simulation.trace;
@@ -165,7 +165,7 @@ TEST_CASE("a path schedule on the UR5 switches the placed reference at the lap b
   circle.radius = 0.14142135623730951;
   circle.start_angle = -2.356194490192345;
   const fdcmac::CirclePath circle_path(circle);
-  const fdcmac::PathPlacement& placement = c.cartesian.placement;
+  const fdcmac::PathPlacement& placement = c.described_arm().cartesian.placement;
   int rows_of[3] = {0, 0, 0};
   double worst = 0.0;
   for (std::size_t row = 0; row < tr.rows(); ++row) {
