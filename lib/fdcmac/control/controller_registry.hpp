@@ -84,7 +84,7 @@ struct ControllerEntry {
   std::function<std::vector<KeyDoc>()> docs;  // its keys' rows, "controller." + key
   std::function<bool(const std::string&)> declares;
   // The law on each arm model type (factory<Model>() names them): `make` on the closed-form
-  // two-link arm, `make_n` on a chain (arm.description), or empty: the law has no form there.
+  // two-link arm, `make_n` on a chain (arm.description); every controller has both.
   ControllerFactory<Arm> make;
   ControllerFactory<ArmDynamics> make_n;
   template <class Model>
@@ -98,14 +98,12 @@ struct ControllerEntry {
 };
 
 // Binds a config struct C, its declarations, its cross-key checks and its factory: one function
-// template on the model type, passed as its instantiations (`&make<Arm>, &make<ArmDynamics>`),
-// the second null for a law with no form on a chain.
+// template on the model type, passed as its instantiations (`&make<Arm>, &make<ArmDynamics>`).
 template <class C>
 ControllerEntry controller_entry(std::string name, std::string doc, const ConfigSection<C>& (*section)(),
                                  void (*check)(MapReader&, const C&, double control_period, bool active),
                                  std::unique_ptr<ControllerT<Arm>> (*make)(const C&, const ControllerSettingT<Arm>&),
-                                 std::unique_ptr<ControllerT<ArmDynamics>> (*make_chain)(const C&, const ControllerSettingT<ArmDynamics>&) =
-                                     nullptr) {
+                                 std::unique_ptr<ControllerT<ArmDynamics>> (*make_chain)(const C&, const ControllerSettingT<ArmDynamics>&)) {
   ControllerEntry e;
   e.name = std::move(name);
   e.doc = std::move(doc);
@@ -121,11 +119,9 @@ ControllerEntry controller_entry(std::string name, std::string doc, const Config
   e.docs = [section] { return section().docs("controller.", C{}); };
   e.declares = [section](const std::string& key) { return section().declares(key); };
   e.make = [make](const ControllerConfig& c, const ControllerSettingT<Arm>& s) { return make(static_cast<const C&>(c), s); };
-  if (make_chain != nullptr) {
-    e.make_n = [make_chain](const ControllerConfig& c, const ControllerSettingT<ArmDynamics>& s) {
-      return make_chain(static_cast<const C&>(c), s);
-    };
-  }
+  e.make_n = [make_chain](const ControllerConfig& c, const ControllerSettingT<ArmDynamics>& s) {
+    return make_chain(static_cast<const C&>(c), s);
+  };
   return e;
 }
 
@@ -169,22 +165,10 @@ class ControllerSection {
   void read(MapReader& ctl, double control_period, int joints = 2, bool described = false);
   // "controller:\n  type: …" and the selected type's keys, as the resolved config has them.
   void write(std::string& out) const;
-  // The selected type's law on arm model type Model; std::logic_error if it has none there (the
-  // config reader refuses that).
+  // The selected type's law on arm model type Model.
   template <class Model>
   std::unique_ptr<ControllerT<Model>> make(const ControllerSettingT<Model>& setting) const {
-    const ControllerFactory<Model>& factory = type().factory<Model>();
-    if (!factory) throw std::logic_error("ControllerSection::make: " + type_name() + " has no n-joint law");
-    return factory(*configs_[active_], setting);
-  }
-  // The types with a law on arm model type Model, for messages.
-  template <class Model>
-  static std::string types_for() {
-    std::string names;
-    for (const auto& e : controller_registry()) {
-      if (e.factory<Model>()) names += (names.empty() ? "" : ", ") + e.name;
-    }
-    return names;
+    return type().factory<Model>()(*configs_[active_], setting);
   }
 
  private:
