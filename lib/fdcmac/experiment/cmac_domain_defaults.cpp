@@ -5,31 +5,35 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <variant>
 
 #include <fmt/format.h>
 
 #include "fdcmac/experiment/cartesian_reference.hpp"
+#include "fdcmac/sim/simulator.hpp"
+#include "fdcmac/task/joint_task.hpp"
 
 namespace fdcmac {
 
-std::pair<double, double> described_cmac_domain(const CmacSignal& signal, const JointReferenceSource& reference,
+std::pair<double, double> described_cmac_domain(const CmacSignal& signal, const std::vector<const JointReferenceSource*>& references,
                                                 const std::vector<UrdfArm::JointLimit>& limits, double dt) {
   const Eigen::Index j = signal.joint - 1;
   const bool angle = signal.kind == CmacSignalKind::q || signal.kind == CmacSignalKind::qd;
   const bool rate = signal.kind == CmacSignalKind::dq || signal.kind == CmacSignalKind::dqd;
-  const double lap = reference.lap_time();
-  const auto samples = static_cast<std::int64_t>(std::ceil(lap / dt - 1e-9));
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (std::int64_t k = 0; k < std::max<std::int64_t>(samples, 1); ++k) {
-    const JointReferenceN r = reference.at(static_cast<double>(k) * dt);
-    const double v = angle ? r.q(j) : rate ? r.dq(j) : r.ddq(j);
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
+  for (const JointReferenceSource* reference : references) {
+    const auto samples = static_cast<std::int64_t>(std::ceil(reference->lap_time() / dt - 1e-9));
+    for (std::int64_t k = 0; k < std::max<std::int64_t>(samples, 1); ++k) {
+      const JointReferenceN r = reference->at(static_cast<double>(k) * dt);
+      const double v = angle ? r.q(j) : rate ? r.dq(j) : r.ddq(j);
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
   }
   const double margin = angle ? kDomainMarginAngle : rate ? kDomainMarginRate : kDomainMarginAcceleration;
   const double centre = 0.5 * (lo + hi), half = kDomainWiden * 0.5 * (hi - lo) + margin;
   // Never narrower than the default of cmac_signal.hpp (the cells keep at least its width).
-  const std::pair<double, double> usual = default_joint_signal_domain(signal, reference.joints());
+  const std::pair<double, double> usual = default_joint_signal_domain(signal, references.front()->joints());
   std::pair<double, double> d{std::min(centre - half, usual.first), std::max(centre + half, usual.second)};
   const auto joint = static_cast<std::size_t>(j);
   if (angle && joint < limits.size() && limits[joint].position) {
@@ -39,11 +43,11 @@ std::pair<double, double> described_cmac_domain(const CmacSignal& signal, const 
   return d;
 }
 
-void default_cmac_domains(CmacNetworkConfig& network, const JointReferenceSource& reference,
+void default_cmac_domains(CmacNetworkConfig& network, const std::vector<const JointReferenceSource*>& references,
                           const std::vector<UrdfArm::JointLimit>& limits, double dt) {
   for (std::size_t i = 0; i < network.inputs.size(); ++i) {
     if (i < network.domain_given.size() && network.domain_given[i]) continue;
-    network.domain[i] = described_cmac_domain(*parse_joint_signal(network.inputs[i]), reference, limits, dt);
+    network.domain[i] = described_cmac_domain(*parse_joint_signal(network.inputs[i]), references, limits, dt);
   }
 }
 
@@ -51,13 +55,19 @@ void default_cmac_domains(ExperimentConfig& config) {
   const auto* described = std::get_if<DescribedArmSetup>(&config.arm_setup);
   if (!described || config.controller.type_name() != "forward_cmac") return;
   const std::unique_ptr<UrdfArm> arm = described->description.load_arm(Eigen::Vector3d::Zero());
+  // The references the run follows: joint_task (as the run builds it), or task.path and every
+  // task.path_schedule entry the run reaches, as tabulated at load.
   std::unique_ptr<JointTask> joint_task;
-  if (!described->cartesian.given) joint_task = std::make_unique<JointTask>(described->description.task(12.0 * config.task.section_time));  // as the run
-  const JointReferenceSource& reference =
-      described->cartesian.given ? static_cast<const JointReferenceSource&>(*described->cartesian_reference->reference) : *joint_task;
+  std::vector<const JointReferenceSource*> references;
+  if (!described->cartesian.given) {
+    joint_task = std::make_unique<JointTask>(described->description.task(12.0 * config.task.section_time));
+    references.push_back(joint_task.get());
+  } else {
+    for (const ScheduledReference& r : reference_schedule(*described->cartesian_reference)) references.push_back(r.reference);
+  }
   ForwardCmacConfig& c = config.controller.get<ForwardCmacConfig>();
-  default_cmac_domains(c.cmac_m, reference, arm->joint_limits(), config.sim.dt);
-  default_cmac_domains(c.cmac_f, reference, arm->joint_limits(), config.sim.dt);
+  default_cmac_domains(c.cmac_m, references, arm->joint_limits(), config.sim.dt);
+  default_cmac_domains(c.cmac_f, references, arm->joint_limits(), config.sim.dt);
 }
 
 std::optional<std::string> cmac_clamp_warning(const std::string& run, const Table& iterations) {

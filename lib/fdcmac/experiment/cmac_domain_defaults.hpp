@@ -5,7 +5,8 @@
 // from a description every input whose `domain.<signal>` is not given takes instead
 //   [lo, hi] = [min(c − w, d_lo), max(c + w, d_hi)],  c = (min + max)/2,  w = 1.25·(max − min)/2 + m0,
 //   m0 = 0.1 rad, 0.1 rad/s, 0.1 rad/s²,  [d_lo, d_hi] the default of cmac_signal.hpp,
-// with min and max the range the reference spans over one lap (sampled at sim.dt): for q_k and
+// with min and max the range the references span over one lap each (sampled at sim.dt; with
+// task.path_schedule, task.path's and every scheduled path's the run reaches): for q_k and
 // q_kd the reference's q_kd, for dq_k and dq_kd its q̇_kd, for ddq_kd its q̈_kd (the measured
 // state follows the reference: the 25 % and m0 take its tracking error). So the domain covers the
 // reference and is never narrower than the default: with the same cells, a narrower domain has
@@ -40,13 +41,13 @@ inline constexpr double kDomainMarginRate = 0.1;          // rad/s
 inline constexpr double kDomainMarginAcceleration = 0.1;  // rad/s²
 inline constexpr double kDomainWiden = 1.25;
 
-// The domain of `signal` from the reference's range over a lap (sampled every `dt` s) and, for
-// an angle, the joint's limits.
-std::pair<double, double> described_cmac_domain(const CmacSignal& signal, const JointReferenceSource& reference,
+// The domain of `signal` from the range of the `references` (at least one, each over its lap,
+// sampled every `dt` s) and, for an angle, the joint's limits.
+std::pair<double, double> described_cmac_domain(const CmacSignal& signal, const std::vector<const JointReferenceSource*>& references,
                                                 const std::vector<UrdfArm::JointLimit>& limits, double dt);
 
 // Replaces the domain of every input of `network` that was not given (domain_given).
-void default_cmac_domains(CmacNetworkConfig& network, const JointReferenceSource& reference,
+void default_cmac_domains(CmacNetworkConfig& network, const std::vector<const JointReferenceSource*>& references,
                           const std::vector<UrdfArm::JointLimit>& limits, double dt);
 
 // The above on a config with arm.description and controller.type forward_cmac (after its

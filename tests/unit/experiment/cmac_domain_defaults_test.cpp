@@ -165,3 +165,33 @@ TEST_CASE("CMAC domains: the warning counts the laps that clamped", "[cmac_domai
   it.columns = {"iteration", "other"};
   CHECK_FALSE(fdcmac::cmac_clamp_warning("r", it));
 }
+
+TEST_CASE("CMAC domains cover every scheduled path the run reaches, not task.path alone", "[cmac_domain_defaults]") {
+  // Joint 1 follows 0.2 sin(2π t / 12) in lap 1, then 3 + sin(2π t / 12) from lap 2: over both
+  // it spans [−0.2, 4]; widened about the centre 1.9 by 1.25 · 2.1 + 0.1 = 2.725 and joined with
+  // the n-joint default [−π, π] (three_link_planar.urdf has no position limits): [−π, 4.625].
+  // task.path alone would give [−0.35, 0.35], inside the default: [−π, π].
+  const std::string f12 = "frequency: 0.08333333333333333";
+  const ExperimentConfig c = cdd_parse(
+      "iterations: 2\narm: {description: ../robots/three_link_planar.urdf}\n"
+      "task:\n  path: joint_sinusoids\n  period: 12\n  joints: [{offset: 0, terms: [{amplitude: 0.2, " + f12 + "}]}, {}, {}]\n"
+      "  path_schedule:\n    - {from_iteration: 2, path: joint_sinusoids, period: 12, joints: [{offset: 3, terms: [{amplitude: 1, " +
+      f12 + "}]}, {}, {}]}\n"
+      "controller: {type: forward_cmac}\n");
+  const ForwardCmacConfig& f = c.controller.get<ForwardCmacConfig>();
+  REQUIRE(f.cmac_m.inputs.size() >= 2);
+  REQUIRE(f.cmac_m.inputs[0] == "q1");
+  REQUIRE(f.cmac_m.inputs[1] == "q2");
+  CHECK(f.cmac_m.domain[0].first == -fdcmac::kPi);
+  CHECK_THAT(f.cmac_m.domain[0].second, WithinAbs(4.625, 1e-9));
+  CHECK(f.cmac_m.domain[1] == std::make_pair(-fdcmac::kPi, fdcmac::kPi));  // joint 2 rests at 0 in both
+  CHECK(f.cmac_f.domain == f.cmac_m.domain);
+  // An entry the run never reaches (from lap 3 of 2) is not followed, so it does not widen a domain.
+  const ExperimentConfig unreached = cdd_parse(
+      "iterations: 2\narm: {description: ../robots/three_link_planar.urdf}\n"
+      "task:\n  path: joint_sinusoids\n  period: 12\n  joints: [{offset: 0, terms: [{amplitude: 0.2, " + f12 + "}]}, {}, {}]\n"
+      "  path_schedule:\n    - {from_iteration: 3, path: joint_sinusoids, period: 12, joints: [{offset: 3, terms: [{amplitude: 1, " +
+      f12 + "}]}, {}, {}]}\n"
+      "controller: {type: forward_cmac}\n");
+  CHECK(unreached.controller.get<ForwardCmacConfig>().cmac_m.domain[0] == std::make_pair(-fdcmac::kPi, fdcmac::kPi));
+}
