@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -575,4 +576,21 @@ TEST_CASE("the resolved config of a described arm holds only its keys", "[descri
   CHECK_THAT(plain, Contains("arm:\n  m1: 0.6\n  m2: 0.6\n  l1: 1\n  l2: 1\n  payload: 0\nmodel:\n  m1: 0.6\n"));
   CHECK_THAT(plain, Contains("  center: [0, 1.2]\n") && Contains("  param_floor: 0.2\n"));
   CHECK(plain.find("link_adaptation") == std::string::npos);
+}
+
+TEST_CASE("a parsed config holds the members of its arm kind only", "[description_config]") {
+  // A described arm has no closed-form arm or model to read by mistake, and the two-link arm no
+  // description: the other kind's accessor throws.
+  const ExperimentConfig described = parse(kThreeLink);
+  CHECK(described.described());
+  CHECK(described.joints() == 3);
+  CHECK_THROWS_AS(described.closed_form(), std::bad_variant_access);
+  CHECK_THROWS_AS(described.plant(), std::bad_variant_access);
+  CHECK_THROWS_AS(described.controller_setting(), std::bad_variant_access);
+  const ExperimentConfig two_link = parse("controller: {type: computed_torque}\n");
+  CHECK_FALSE(two_link.described());
+  CHECK(two_link.joints() == 2);
+  CHECK(two_link.closed_form().arm.l1 == 1.0);  // SPEC §1
+  CHECK_THROWS_AS(two_link.described_arm(), std::bad_variant_access);
+  CHECK(fdcmac::referenced_files(two_link).empty());
 }
