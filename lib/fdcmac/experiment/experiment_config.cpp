@@ -533,7 +533,7 @@ std::string to_yaml(const ExperimentConfig& c) {
   if (described && !cartesian) {
     task_section().write(c.task, "  ", s, [](const std::string& key) { return key == "section_time"; });
   } else {
-    s += path_yaml(c.path, c.task, c.path_schedule, "  ");
+    s += path_yaml(c.path, c.task, c.path_schedule, described != nullptr, "  ");
   }
   if (cartesian && described->cartesian.placed) {
     line("  placement:");

@@ -245,7 +245,8 @@ const ConfigSection<PathLimits>& limits_section() {
     s.number("max_speed", &PathLimits::max_speed, kPositive, {"largest end-effector speed allowed on the path", "m/s"});
     s.number("max_accel", &PathLimits::max_accel, kPositive, {"largest end-effector acceleration allowed on the path", "m/s²"});
     s.number("min_abs_sin_q2", &PathLimits::min_abs_sin_q2, NumberRange::closed(0.0, 1.0),
-             {"singularity margin: smallest |sin q2| allowed on the path (0.05: q2 at least 2.9° from stretched or folded)"});
+             {"singularity margin: smallest |sin q2| allowed on the path (0.05: q2 at least 2.9° from stretched or folded); "
+              "the closed-form two-link arm only (refused with `arm.description`: `task.placement.min_singular_value`)"});
     return s;
   }();
   return section;
@@ -297,6 +298,11 @@ void read_kind(MapReader& r, PathConfig& path, SquareTaskParams* square, const P
   }
   path.joint_sinusoids.joints.resize(static_cast<std::size_t>(arm.joints));
   with_kind(path, [&](const auto& section, auto& params) { section.read(r, params); });
+  if (arm.described && r.has("min_abs_sin_q2")) {
+    r.fail("min_abs_sin_q2", "expected no min_abs_sin_q2 with arm.description: it is the closed-form two-link arm's singularity "
+                             "margin (|sin q2|); an arm from a description keeps the path away from its singularities by "
+                             "task.placement.min_singular_value");
+  }
   limits_section().read(r, path.limits);
   if (path.kind == PathKind::waypoints && path.waypoints.profile == WaypointsProfile::spline &&
       path.waypoints.points.size() > WaypointsPath::kMaxSplinePoints) {  // blamed on the points, not on their times
@@ -415,27 +421,27 @@ std::vector<PathScheduleEntry> read_path_schedule(MapReader& r, const SquareTask
 }
 
 namespace {
-void write_kind(const PathConfig& path, const std::string& indent, std::string& out) {
+void write_kind(const PathConfig& path, bool described, const std::string& indent, std::string& out) {
   out += fmt::format("{}path: {}\n", indent, path_kind_name(path.kind));
   if (path.kind == PathKind::square) return;
   with_kind(path, [&](const auto& section, const auto& params) { section.write(params, indent, out); });
-  limits_section().write(path.limits, indent, out);
+  limits_section().write(path.limits, indent, out, [described](const std::string& key) { return !described || key != "min_abs_sin_q2"; });
 }
 }  // namespace
 
 std::string path_yaml(const PathConfig& path, const SquareTaskParams& square, const std::vector<PathScheduleEntry>& schedule,
-                      const std::string& indent) {
+                      bool described, const std::string& indent) {
   std::string out;
   if (path.kind == PathKind::square) {
     task_section().write(square, indent, out);  // as before paths existed: no `path` line
   } else {
-    write_kind(path, indent, out);
+    write_kind(path, described, indent, out);
   }
   if (!schedule.empty()) {
     out += indent + "path_schedule:\n";
     for (const PathScheduleEntry& e : schedule) {
       out += fmt::format("{}  - from_iteration: {}\n", indent, e.from_iteration);
-      write_kind(e.path, indent + "    ", out);
+      write_kind(e.path, described, indent + "    ", out);
     }
   }
   return out;

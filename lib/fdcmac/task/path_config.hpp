@@ -88,9 +88,10 @@ std::vector<PathScheduleEntry> read_path_schedule(MapReader& r, const SquareTask
                                                   const std::function<std::uint64_t(std::size_t)>& random_seed);
 // The random source name of schedule entry K (io/seed_stream.hpp): "task.path_schedule.K".
 std::string path_schedule_source(std::size_t index);
-// The YAML lines of `task:` (indent included) for the path, the square and the schedule.
+// The YAML lines of `task:` (indent included) for the path, the square and the schedule;
+// `described`: of an arm from a description (without the two-link singularity margin).
 std::string path_yaml(const PathConfig& path, const SquareTaskParams& square, const std::vector<PathScheduleEntry>& schedule,
-                      const std::string& indent);
+                      bool described, const std::string& indent);
 // docs/config.md rows: the keys of each kind other than the square, and of a schedule entry.
 std::vector<KeyDoc> path_docs(PathKind kind, const std::string& prefix);
 std::vector<KeyDoc> path_schedule_docs(const std::string& prefix);

@@ -223,3 +223,32 @@ TEST_CASE("fdcmac run refuses an untrackable schedule entry with exit 2, its pla
   CHECK_THAT(r.output, Contains(dir.file("far.yaml") + ":10:") && Contains("task.path_schedule[0].path: the circle path is not trackable"));
   CHECK_FALSE(std::filesystem::exists(out));
 }
+
+TEST_CASE("task.min_abs_sin_q2 is refused on an arm from a description: exit 2, its place, nothing written",
+          "[paths_n][reliability][cli]") {
+  // The two-link singularity margin (|sin q2|) has no meaning on a chain: refused, not ignored.
+  CHECK_THAT(every_arm_error(kUr5Sinusoids + "task: {path: joint_sinusoids, period: 12, joints: " + six_sinusoids() +
+                             ", min_abs_sin_q2: 0.1}\n"),
+             Contains(kSource + ":3:") && Contains("task.min_abs_sin_q2: expected no min_abs_sin_q2 with arm.description"));
+  // ... in a schedule entry too, at the entry's key.
+  CHECK_THAT(every_arm_error(kUr5Sinusoids + "task:\n  path: joint_sinusoids\n  period: 12\n  joints: " + six_sinusoids() +
+                             "\n  path_schedule:\n    - {from_iteration: 2, path: joint_sinusoids, period: 12, min_abs_sin_q2: 0.1, joints: " +
+                             six_sinusoids() + "}\n"),
+             Contains(kSource + ":8:") && Contains("task.path_schedule[0].min_abs_sin_q2: expected no min_abs_sin_q2"));
+  // Not written in a described arm's resolved config (so it parses back); the two-link arm keeps it.
+  const std::string described = fdcmac::to_yaml(every_arm_parse(kUr5Sinusoids + "task: {path: joint_sinusoids, period: 12, joints: " +
+                                                                six_sinusoids() + "}\n"));
+  CHECK(described.find("min_abs_sin_q2") == std::string::npos);
+  CHECK(described.find("max_speed: 1\n") != std::string::npos);
+  CHECK_THAT(fdcmac::to_yaml(every_arm_parse("task: {path: circle, radius: 0.1}\n")), Contains("  min_abs_sin_q2: 0.05\n"));
+
+  fdcmac::test::TempDir dir("fdcmac-sin-q2");
+  std::string text = kUr5Sinusoids + "task: {path: joint_sinusoids, period: 12, min_abs_sin_q2: 0.1, joints: " + six_sinusoids() + "}\n";
+  text.replace(text.find("../robots/ur5.urdf"), std::string("../robots/ur5.urdf").size(), fdcmac::test::source_path() + "/configs/robots/ur5.urdf");
+  fdcmac::test::write_text(dir.file("q2.yaml"), text);
+  const std::string out = dir.file("out");
+  const auto r = fdcmac::test::run_cli("run \"" + dir.file("q2.yaml") + "\" --out \"" + out + "\"", dir);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Contains(dir.file("q2.yaml") + ":3:") && Contains("task.min_abs_sin_q2: expected no min_abs_sin_q2 with arm.description"));
+  CHECK_FALSE(std::filesystem::exists(out));
+}
