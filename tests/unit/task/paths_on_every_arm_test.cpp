@@ -211,17 +211,27 @@ TEST_CASE("a path schedule on an arm from a description: each entry is checked a
              Contains(kSource + ":4:") && Contains("task.path_schedule: expected task.path too"));
 }
 
-TEST_CASE("fdcmac run refuses an untrackable schedule entry with exit 2, its place, and writes nothing", "[paths_n][reliability][cli]") {
+namespace {
+
+// `fdcmac run` on `text` (the UR5's description path made absolute): exit 2, `message` at `line`
+// of the file in its output, nothing written.
+void paths_n_refused_by_run(std::string text, int line, const std::string& message) {
   fdcmac::test::TempDir dir("fdcmac-paths-n");
-  const std::string urdf = fdcmac::test::source_path() + "/configs/robots/ur5.urdf";
-  std::string text = kUr5Placed + "    - {from_iteration: 2, path: circle, center: [0, 0], radius: 2, period: 12}\n";
-  text.replace(text.find("../robots/ur5.urdf"), std::string("../robots/ur5.urdf").size(), urdf);
-  fdcmac::test::write_text(dir.file("far.yaml"), text);
+  const std::string relative = "../robots/ur5.urdf";
+  text.replace(text.find(relative), relative.size(), fdcmac::test::source_path() + "/configs/robots/ur5.urdf");
+  fdcmac::test::write_text(dir.file("c.yaml"), text);
   const std::string out = dir.file("out");
-  const auto r = fdcmac::test::run_cli("run \"" + dir.file("far.yaml") + "\" --out \"" + out + "\"", dir);
+  const auto r = fdcmac::test::run_cli("run \"" + dir.file("c.yaml") + "\" --out \"" + out + "\"", dir);
   CHECK(r.status == 2);
-  CHECK_THAT(r.output, Contains(dir.file("far.yaml") + ":10:") && Contains("task.path_schedule[0].path: the circle path is not trackable"));
+  CHECK_THAT(r.output, Contains(dir.file("c.yaml") + ":" + std::to_string(line) + ":") && Contains(message));
   CHECK_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+
+TEST_CASE("fdcmac run refuses an untrackable schedule entry with exit 2, its place, and writes nothing", "[paths_n][reliability][cli]") {
+  paths_n_refused_by_run(kUr5Placed + "    - {from_iteration: 2, path: circle, center: [0, 0], radius: 2, period: 12}\n", 10,
+                         "task.path_schedule[0].path: the circle path is not trackable");
 }
 
 TEST_CASE("task.min_abs_sin_q2 is refused on an arm from a description: exit 2, its place, nothing written",
@@ -242,13 +252,6 @@ TEST_CASE("task.min_abs_sin_q2 is refused on an arm from a description: exit 2, 
   CHECK(described.find("max_speed: 1\n") != std::string::npos);
   CHECK_THAT(fdcmac::to_yaml(every_arm_parse("task: {path: circle, radius: 0.1}\n")), Contains("  min_abs_sin_q2: 0.05\n"));
 
-  fdcmac::test::TempDir dir("fdcmac-sin-q2");
-  std::string text = kUr5Sinusoids + "task: {path: joint_sinusoids, period: 12, min_abs_sin_q2: 0.1, joints: " + six_sinusoids() + "}\n";
-  text.replace(text.find("../robots/ur5.urdf"), std::string("../robots/ur5.urdf").size(), fdcmac::test::source_path() + "/configs/robots/ur5.urdf");
-  fdcmac::test::write_text(dir.file("q2.yaml"), text);
-  const std::string out = dir.file("out");
-  const auto r = fdcmac::test::run_cli("run \"" + dir.file("q2.yaml") + "\" --out \"" + out + "\"", dir);
-  CHECK(r.status == 2);
-  CHECK_THAT(r.output, Contains(dir.file("q2.yaml") + ":3:") && Contains("task.min_abs_sin_q2: expected no min_abs_sin_q2 with arm.description"));
-  CHECK_FALSE(std::filesystem::exists(out));
+  paths_n_refused_by_run(kUr5Sinusoids + "task: {path: joint_sinusoids, period: 12, min_abs_sin_q2: 0.1, joints: " + six_sinusoids() + "}\n",
+                         3, "task.min_abs_sin_q2: expected no min_abs_sin_q2 with arm.description");
 }
