@@ -9,9 +9,11 @@
 name: three_link_slotine_li
 iterations: 10
 arm: {description: ../robots/three_link_planar.urdf, payload: 1.0}
-joint_task:
-  sinusoids:
-    - {offset: 0.7, amplitudes: [0.5, 0.1], cycles: [1, 3]}
-    - {offset: -1.2, amplitudes: [0.4, 0.1], cycles: [1, 4], phases: [1.0, 0.0]}
-    - {offset: 0.8, amplitudes: [0.3, 0.1], cycles: [2, 5], phases: [0.5, 2.0]}
+task:
+  path: joint_sinusoids
+  period: 12
+  joints:
+    - {offset: 0.7, terms: [{amplitude: 0.5, frequency: 0.08333333333333333}, {amplitude: 0.1, frequency: 0.25}]}
+    - {offset: -1.2, terms: [{amplitude: 0.4, frequency: 0.08333333333333333, phase: 1.0}, {amplitude: 0.1, frequency: 0.3333333333333333}]}
+    - {offset: 0.8, terms: [{amplitude: 0.3, frequency: 0.16666666666666666, phase: 0.5}, {amplitude: 0.1, frequency: 0.4166666666666667, phase: 2.0}]}
 controller: {type: slotine_li, model: nominal, lambda: 5, kd: 20, link_adaptation: 10}

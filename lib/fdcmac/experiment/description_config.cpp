@@ -83,44 +83,6 @@ void chain_keys(ConfigSection<DescriptionConfig>& s, UrdfChainSelection Descript
 
 std::string quoted(const std::string& s) { return fmt::format("\"{}\"", s); }
 
-std::string numbers_text(const std::vector<double>& v) {
-  std::vector<std::string> items;
-  for (double x : v) items.push_back(number_text(x));
-  return fmt::format("[{}]", fmt::join(items, ", "));
-}
-
-// joint_task.sinusoids: one map per joint {offset, amplitudes, cycles, phases}.
-void read_sinusoids(MapReader& r, DescriptionConfig& d) {
-  if (!r.has("sinusoids")) return;
-  std::vector<MapReader> joints = r.maps("sinusoids");
-  if (joints.size() != static_cast<std::size_t>(d.joints)) {
-    r.fail("sinusoids", fmt::format("expected {} entries (one per joint of the arm), got {}", d.joints, joints.size()));
-  }
-  d.sinusoids.clear();
-  for (MapReader& j : joints) {
-    JointSinusoidConfig c;
-    c.offset = j.number("offset", 0.0, NumberRange::angle());
-    for (const char* key : {"amplitudes", "cycles"}) {
-      if (!j.has(key)) j.fail(key, "expected a list: every term has an amplitude (rad) and whole cycles per lap");
-    }
-    c.cycles = j.integers("cycles", {}, 1, 1000000);
-    const std::size_t k = c.cycles.size();
-    c.amplitudes = j.numbers("amplitudes", {}, k, NumberRange::angle());
-    c.phases = j.numbers("phases", std::vector<double>(k, 0.0), k, NumberRange::angle());
-    j.finish();
-    d.sinusoids.push_back(std::move(c));
-  }
-}
-
-std::string sinusoids_text(const DescriptionConfig& d) {
-  std::vector<std::string> joints;
-  for (const JointSinusoidConfig& c : d.sinusoids) {
-    joints.push_back(fmt::format("{{offset: {}, amplitudes: {}, cycles: [{}], phases: {}}}", number_text(c.offset),
-                                 numbers_text(c.amplitudes), fmt::join(c.cycles, ", "), numbers_text(c.phases)));
-  }
-  return fmt::format("[{}]", fmt::join(joints, ", "));
-}
-
 }  // namespace
 
 std::unique_ptr<UrdfArm> DescriptionConfig::load_arm(const Eigen::Vector3d& gravity) const {
@@ -134,31 +96,18 @@ std::unique_ptr<UrdfArm> DescriptionConfig::load_model(const Eigen::Vector3d& gr
 
 JointTask DescriptionConfig::task(double lap_time) const {
   std::vector<JointSignal> joints_of;
-  for (std::size_t i = 0; i < from.size() && sinusoids.empty(); ++i) joints_of.emplace_back(MinJerkCycle{{from[i], to[i]}, dwell});
-  for (const JointSinusoidConfig& c : sinusoids) {
-    SinusoidSum sum;
-    sum.offset = c.offset;
-    for (std::size_t k = 0; k < c.cycles.size(); ++k) {
-      // c cycles per lap: f = c / T_lap, so every term repeats with the lap.
-      sum.terms.push_back(SinusoidTerm{c.amplitudes[k], static_cast<double>(c.cycles[k]) / lap_time, c.phases[k]});
-    }
-    joints_of.emplace_back(std::move(sum));
-  }
+  for (std::size_t i = 0; i < from.size(); ++i) joints_of.emplace_back(MinJerkCycle{{from[i], to[i]}, dwell});
   return JointTask(lap_time, std::move(joints_of));
 }
 
 void check_joint_task(MapReader& top, MapReader& joint_task, const DescriptionConfig& d, double lap_time) {
-  if (!d.sinusoids.empty()) {
-    for (const char* key : {"from", "to", "dwell"}) {
-      if (joint_task.has(key)) {
-        joint_task.fail(key, fmt::format("expected either sinusoids or from/to/dwell, not both: `{}` is the min-jerk swing's", key));
-      }
-    }
-    return;
+  if (joint_task.has("sinusoids")) {
+    joint_task.fail("sinusoids", "expected task.path: joint_sinusoids for joint sinusoids (task.joints: per joint {offset, terms: "
+                                 "[{amplitude, frequency, phase}]}); joint_task is the min-jerk swing: from, to, dwell");
   }
   for (const char* key : {"from", "to"}) {
     if (!joint_task.has(key)) {
-      top.fail("joint_task", fmt::format("expected joint_task.{}: {} joint angles, or joint_task.sinusoids, with arm.description",
+      top.fail("joint_task", fmt::format("expected joint_task.{}: {} joint angles, with arm.description (or task.path, e.g. joint_sinusoids)",
                                          key, d.joints));
     }
   }
@@ -187,7 +136,7 @@ void check_position_limits(const UrdfArm& arm, const JointReferenceSource& refer
   }
 }
 
-void check_joint_task_limits(const UrdfArm& arm, const DescriptionConfig& d, double lap_time, double dt, MapReader& joint_task) {
+void check_joint_task_limits(const UrdfArm& arm, const DescriptionConfig& d, MapReader& joint_task) {
   const auto& limits = arm.joint_limits();
   for (const auto& [key, angles] : {std::pair<const char*, const std::vector<double>*>{"from", &d.from}, {"to", &d.to}}) {
     for (std::size_t j = 0; j < angles->size() && j < limits.size(); ++j) {
@@ -200,7 +149,6 @@ void check_joint_task_limits(const UrdfArm& arm, const DescriptionConfig& d, dou
       }
     }
   }
-  check_position_limits(arm, d.task(lap_time), dt, joint_task, d.sinusoids.empty() ? "to" : "sinusoids");
 }
 
 const ConfigSection<DescriptionConfig>& arm_description_section() {
@@ -277,25 +225,13 @@ const ConfigSection<DescriptionConfig>& joint_task_section() {
     s.custom("from", {"joint angles at the start of the lap, one per joint", "rad"},
              fmt::format("one number per joint of `arm.description`, each in {}", range_text(NumberRange::angle())),
              angles("from", &D::from), list(&D::from))
-        .when([](const D& d) { return d.sinusoids.empty(); })
-        .default_is("required with `arm.description` (unless `sinusoids`)");
+        .default_is("required with `arm.description` (without `task.path`)");
     s.custom("to", {"joint angles the lap swings to (min-jerk) before swinging back", "rad"},
              fmt::format("one number per joint, each in {}", range_text(NumberRange::angle())),
              angles("to", &D::to), list(&D::to))
-        .when([](const D& d) { return d.sinusoids.empty(); })
-        .default_is("required with `arm.description` (unless `sinusoids`)");
+        .default_is("required with `arm.description` (without `task.path`)");
     s.number("dwell", &D::dwell, NumberRange::non_negative(), {"rest at each end of the swing", "s"})
-        .when([](const D& d) { return d.sinusoids.empty(); })
         .note("less than half the lap time (12·`task.section_time`)");
-    s.custom("sinusoids",
-             {"instead of from/to/dwell, per joint `{offset, amplitudes: [A…], cycles: [c…], phases: [φ…]}`: "
-              "q_j = offset + Σ A sin(2π c t / T_lap + φ), exact q̇d, q̈d (a persistently exciting reference)",
-              "rad, cycles per lap, rad"},
-             fmt::format("one entry per joint; cycles whole, ≥ 1; amplitudes, phases as many as cycles (phases default 0); "
-                         "offset, amplitudes, phases each in {}", range_text(NumberRange::angle())),
-             [](MapReader& r, D& d) { read_sinusoids(r, d); }, [](const D& d) { return sinusoids_text(d); })
-        .when([](const D& d) { return !d.sinusoids.empty(); })
-        .default_is("none: the min-jerk swing");
     return s;
   }();
   return section;

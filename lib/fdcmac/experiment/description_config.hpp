@@ -23,15 +23,6 @@
 
 namespace fdcmac {
 
-// joint_task.sinusoids: one joint's q_j = offset + Σ_k A_k sin(2π c_k t / T_lap + φ_k), c_k
-// whole cycles per lap, so the reference repeats every lap exactly.
-struct JointSinusoidConfig {
-  double offset = 0.0;              // rad
-  std::vector<double> amplitudes;   // rad
-  std::vector<long long> cycles;    // per lap, ≥ 1
-  std::vector<double> phases;       // rad, default 0
-};
-
 // The names of the descriptions' copies in a run directory (experiment.hpp, write_referenced_files): the
 // resolved config.yaml names the copy, relative to itself, so it reruns where it lies and moves
 // with its run directory; the copy also keeps the exact robot a stored result was computed with.
@@ -52,8 +43,6 @@ struct DescriptionConfig {
   // `dwell` s at each end.
   std::vector<double> from, to;  // rad, one per joint
   double dwell = 0.5;            // s
-  // joint_task, sinusoids: one entry per joint (instead of from/to/dwell).
-  std::vector<JointSinusoidConfig> sinusoids;
 
   bool given() const { return !arm.empty(); }
   // The arm's and the controller model's UrdfArm from the bytes read (the model defaults to the
@@ -70,8 +59,8 @@ const ConfigSection<DescriptionConfig>& arm_description_section();
 const ConfigSection<DescriptionConfig>& model_description_section();
 // The keys of `joint_task:`.
 const ConfigSection<DescriptionConfig>& joint_task_section();
-// After joint_task_section().read with a description: one of the two forms (from and to, or
-// sinusoids), the dwell below half the lap. Fails at the key (or at `top`'s joint_task).
+// After joint_task_section().read with a description: from and to given, the dwell below half
+// the lap. Fails at the key (or at `top`'s joint_task).
 void check_joint_task(MapReader& top, MapReader& joint_task, const DescriptionConfig& d, double lap_time);
 
 // The reference against the description's position limits (issue 28 item 3), sampled every
@@ -80,7 +69,7 @@ void check_joint_task(MapReader& top, MapReader& joint_task, const DescriptionCo
 // joints and joints without <limit> are not checked.
 void check_position_limits(const UrdfArm& arm, const JointReferenceSource& reference, double dt, MapReader& r, const std::string& key);
 // The same for joint_task: a min-jerk swing's `from` or `to` outside a limit fails at that key
-// (the swing's extremes are its end points), sinusoids by sampling at `sinusoids`.
-void check_joint_task_limits(const UrdfArm& arm, const DescriptionConfig& d, double lap_time, double dt, MapReader& joint_task);
+// (the swing stays between its end points, so they are its extremes).
+void check_joint_task_limits(const UrdfArm& arm, const DescriptionConfig& d, MapReader& joint_task);
 
 }  // namespace fdcmac

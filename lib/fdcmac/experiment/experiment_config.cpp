@@ -489,7 +489,7 @@ ExperimentConfig parse_experiment(const YamlDocument& doc, const std::string& de
   if (on_description && on_description->cartesian.given) check_cartesian_task(cfg, *on_description, task);
   if (follows_joint_task) {
     const DescriptionConfig& d = on_description->description;
-    check_joint_task_limits(*d.load_arm(Eigen::Vector3d::Zero()), d, 12.0 * cfg.task.section_time, cfg.sim.dt, joint_task);
+    check_joint_task_limits(*d.load_arm(Eigen::Vector3d::Zero()), d, joint_task);
   }
 
   MapReader ctl = top.child("controller");

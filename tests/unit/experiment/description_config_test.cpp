@@ -19,6 +19,7 @@
 #include "fdcmac/control/adaptive_ct_config.hpp"
 #include "fdcmac/control/pd_config.hpp"
 #include "fdcmac/control/slotine_li_config.hpp"
+#include "fdcmac/experiment/cartesian_reference.hpp"
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/experiment/experiment_config.hpp"
 #include "fdcmac/io/config_error.hpp"
@@ -111,58 +112,24 @@ TEST_CASE("an experiment with arm.description runs the n-joint pipeline", "[desc
   CHECK(r.simulation.iterations.at(1, c3) < 1e-4);
 }
 
-TEST_CASE("joint_task.sinusoids is read, checked and written back", "[description_config]") {
-  const std::string arm = "arm: {description: ../robots/three_link_planar.urdf}\ncontroller: {type: computed_torque}\n";
-  const ExperimentConfig c = parse(arm +
-                                   "task: {section_time: 0.5}\n"
-                                   "joint_task:\n  sinusoids:\n"
-                                   "    - {offset: 0.3, amplitudes: [0.4, 0.1], cycles: [1, 3], phases: [0, 0.5]}\n"
-                                   "    - {offset: -0.8, amplitudes: [0.2], cycles: [2]}\n"
-                                   "    - {amplitudes: [0.3], cycles: [1], phases: [1.5]}\n");
-  REQUIRE(c.described_arm().description.sinusoids.size() == 3);
-  CHECK(c.described_arm().description.sinusoids[1].phases == std::vector<double>{0.0});
-  CHECK(c.described_arm().description.sinusoids[2].offset == 0.0);
-  // The lap is 12·0.5 = 6 s; joint 1 at t: 0.3 + 0.4 sin(2π t/6) + 0.1 sin(2π 3t/6 + 0.5), by hand.
-  const fdcmac::JointTask task = c.described_arm().description.task(6.0);
-  const double t = 1.3, w = 2.0 * fdcmac::kPi / 6.0;
-  const fdcmac::ScalarReference j1 = task.joint(0, t);
-  CHECK(j1.s == Approx(0.3 + 0.4 * std::sin(w * t) + 0.1 * std::sin(3 * w * t + 0.5)).epsilon(1e-14));
-  CHECK(j1.ds == Approx(0.4 * w * std::cos(w * t) + 0.3 * w * std::cos(3 * w * t + 0.5)).epsilon(1e-14));
-  CHECK(j1.dds == Approx(-0.4 * w * w * std::sin(w * t) - 0.9 * w * w * std::sin(3 * w * t + 0.5)).epsilon(1e-14));
-  // Periodic with the lap, and q̇d the derivative of qd (central difference).
-  CHECK(task.joint(2, t + 6.0).s == Approx(task.joint(2, t).s).epsilon(1e-12));
-  const double h = 1e-6;
-  CHECK(task.joint(1, t).ds == Approx((task.joint(1, t + h).s - task.joint(1, t - h).s) / (2 * h)).epsilon(1e-7));
-  const std::string yaml = fdcmac::to_yaml(c);
-  CHECK_THAT(yaml, Contains("joint_task:\n  sinusoids: [{offset: 0.3, amplitudes: [0.4, 0.1], cycles: [1, 3], phases: [0, 0.5]}, "
-                            "{offset: -0.8, amplitudes: [0.2], cycles: [2], phases: [0]}, "
-                            "{offset: 0, amplitudes: [0.3], cycles: [1], phases: [1.5]}]\n"));
-  CHECK(yaml.find("  from:") == std::string::npos);
-  CHECK(yaml.find("  dwell:") == std::string::npos);
-}
-
-TEST_CASE("bad joint_task.sinusoids are refused at the key", "[description_config]") {
-  const std::string arm = "arm: {description: ../robots/three_link_planar.urdf}\ncontroller: {type: computed_torque}\n";
-  const auto refuses = [&](const std::string& task, const std::string& what) {
-    CAPTURE(task);
-    try {
-      parse(arm + task);
-      FAIL("accepted");
-    } catch (const ConfigError& e) {
-      CHECK_THAT(std::string(e.what()), Contains(kSource + ":") && Contains(what));
-    }
-  };
-  const std::string ok = "{amplitudes: [0.1], cycles: [1]}";
-  refuses("joint_task: {sinusoids: [" + ok + ", " + ok + "]}\n", "joint_task.sinusoids: expected 3 entries (one per joint of the arm), got 2");
-  refuses("joint_task: {sinusoids: [" + ok + ", " + ok + ", {amplitudes: [0.1, 0.2], cycles: [1]}]}\n",
-          "joint_task.sinusoids[2].amplitudes: expected a list of 1 numbers");
-  refuses("joint_task: {sinusoids: [" + ok + ", " + ok + ", {amplitudes: [0.1], cycles: [1], phases: [0, 1]}]}\n",
-          "joint_task.sinusoids[2].phases: expected a list of 1 numbers");
-  refuses("joint_task: {sinusoids: [" + ok + ", " + ok + ", {amplitudes: [0.1], cycles: [0.5]}]}\n", "joint_task.sinusoids[2].cycles");
-  refuses("joint_task: {sinusoids: [" + ok + ", " + ok + ", {amplitudes: [0.1]}]}\n", "joint_task.sinusoids[2].cycles: expected a list");
-  refuses("joint_task: {sinusoids: [" + ok + ", " + ok + ", {amplitudes: [0.1], cycles: [1], freq: 2}]}\n", "freq");
-  refuses("joint_task: {from: [0, 0, 0], sinusoids: [" + ok + ", " + ok + ", " + ok + "]}\n",
-          "joint_task.from: expected either sinusoids or from/to/dwell, not both");
+TEST_CASE("joint_task.sinusoids is refused at its key: the joint sinusoids are task.path: joint_sinusoids", "[description_config]") {
+  // One sinusoid reader (task/path_config.cpp): joint_task is the min-jerk swing only.
+  CHECK_THAT(fdcmac::test::config_error_of([] {
+               parse("arm: {description: ../robots/three_link_planar.urdf}\ncontroller: {type: computed_torque}\n"
+                     "joint_task:\n  sinusoids: [{amplitudes: [0.1], cycles: [1]}, {amplitudes: [0.1], cycles: [1]}, "
+                     "{amplitudes: [0.1], cycles: [1]}]\n");
+             }),
+             Contains(kSource + ":4:14:") && Contains("joint_task.sinusoids: expected task.path: joint_sinusoids"));
+  // fdcmac run: exit 2, the place, nothing written.
+  fdcmac::test::TempDir dir("fdcmac-joint-task-sines");
+  fdcmac::test::write_text(dir.file("s.yaml"), "arm: {description: " + fdcmac::test::source_path() +
+                                                   "/configs/robots/three_link_planar.urdf}\njoint_task:\n  from: [0, 0, 0]\n"
+                                                   "  sinusoids: []\n");
+  const std::string out = dir.file("out");
+  const auto r = fdcmac::test::run_cli("run \"" + dir.file("s.yaml") + "\" --out \"" + out + "\"", dir);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Contains(dir.file("s.yaml") + ":4:14: joint_task.sinusoids: expected task.path: joint_sinusoids"));
+  CHECK_FALSE(std::filesystem::exists(out));
 }
 
 TEST_CASE("pd and slotine_li on an n-joint arm: per-joint gains, their errors and the n-joint keys", "[description_config]") {
@@ -296,11 +263,6 @@ TEST_CASE("robot description refusals are placed at their key", "[description_co
   refuses("arm: {description: ../robots/franka_panda.urdf, tip: panda_link8}\n"
           "joint_task: {from: [0, -0.4, 0, 0.5, 0, 1.6, 0.8], to: [0.6, 0.2, 0.4, -1.5, 0.4, 2, 1.2]}\n",
           "joint_task.from: entry 4 = 0.5 rad is outside joint 4 ('panda_joint4')'s position limits [-3.0718, -0.0698]");
-  // A sinusoid that leaves joint 2's [-2.41, 2.41] rad of the Kinova Gen3 at its peak, t = T/4.
-  std::string sines = "arm: {description: ../robots/kinova_gen3_7dof.urdf}\njoint_task:\n  sinusoids:\n";
-  for (int j = 0; j < 7; ++j) sines += std::string("    - {offset: 0, amplitudes: [") + (j == 1 ? "2.5" : "0.1") + "], cycles: [1]}\n";
-  refuses(sines + "task: {section_time: 1}\nsim: {dt: 0.001}\n",
-          "joint_task.sinusoids: the reference leaves joint 2 ('Actuator2')'s position limits [-2.41, 2.41] of");
 }
 
 TEST_CASE("model.tip and model.lump_past_tip choose the model's chain, written back", "[description_config]") {
@@ -423,16 +385,11 @@ TEST_CASE("reliability: every angle of a config is refused beyond 1e6 rad at its
   // One rule (NumberRange::angle(), io/yaml_reader.hpp) for every angle a config gives: a phase
   // of 1e300 absorbs ω t (q_d constant, q̇_d moving), so beyond 1e6 rad it is refused at the key.
   const std::string arm = "arm: {description: ../robots/three_link_planar.urdf}\ncontroller: {type: computed_torque}\n";
-  const std::string ok = "{amplitudes: [0.1], cycles: [1]}";
   const auto refused = [&](const std::string& text, const std::string& where) {
     CAPTURE(text);
     CHECK_THAT(fdcmac::test::config_error_of([&] { parse(text); }),
                Contains(kSource + ":" + where) && Contains("expected a number in [-1000000, 1000000]"));
   };
-  refused(arm + "joint_task:\n  sinusoids: [" + ok + ", " + ok + ", {amplitudes: [0.1], cycles: [1], phases: [1e300]}]\n",
-          "4:125: joint_task.sinusoids[2].phases[0]");
-  refused(arm + "joint_task:\n  sinusoids: [" + ok + ", " + ok + ", {offset: -2e6, amplitudes: [0.1], cycles: [1]}]\n",
-          "4:92: joint_task.sinusoids[2].offset");
   refused(arm + "joint_task: {from: [0, 0, 1.5e6], to: [0, 0, 0]}\n", "3:27: joint_task.from[2]");
   refused(arm + "task: {path: square, center: [0.55, 0.45], placement: {rotation: [0, 0, 1e7]}}\n", "3:73: task.placement.rotation[2]");
   refused(arm + "task: {path: square, center: [0.55, 0.45], placement: {tool_orientation: [0, 0, -1e300]}}\n",
@@ -444,25 +401,28 @@ TEST_CASE("reliability: every angle of a config is refused beyond 1e6 rad at its
 
   // Within the bound, an angle and the angle plus 2π (or plus 2π·k up to 1e6 rad) give the same
   // reference to rounding: sin is 2π-periodic, and the sum φ + ω t is kept to ulp(1e6) ≈ 1.2e-10.
+  // Joint 3 of task.path: joint_sinusoids, 2 cycles per 12 s lap.
   const auto sines = [&](double phase) {
-    return parse(arm + fmt::format("joint_task:\n  sinusoids: [{}, {}, {{amplitudes: [0.3], cycles: [2], phases: [{:.17g}]}}]\n",
-                                   ok, ok, phase))
-        .described_arm().description.task(12.0);
+    return parse(arm + fmt::format("task: {{path: joint_sinusoids, period: 12, joints: [{{}}, {{}}, {{terms: [{{amplitude: 0.3, "
+                                   "frequency: 0.16666666666666666, phase: {:.17g}}}]}}]}}\n", phase))
+        .described_arm().cartesian_reference;
   };
   const double two_pi = 2.0 * fdcmac::kPi;
   const double near_limit = 0.7 + two_pi * std::floor((1e6 - 1.0) / two_pi);  // ≈ 999 999.6 rad
   REQUIRE(std::abs(near_limit) <= 1e6);
-  const fdcmac::JointTask base = sines(0.7), turned = sines(0.7 + two_pi), far = sines(near_limit);
+  const auto base = sines(0.7), turned = sines(0.7 + two_pi), far = sines(near_limit);
   for (double t : {0.0, 1.3, 5.0, 11.9}) {
     CAPTURE(t);
     // The hand value: 0.3 sin(2π·2t/12 + 0.7) and its derivatives.
     const double w = two_pi * 2.0 / 12.0;
-    CHECK(base.joint(2, t).s == Approx(0.3 * std::sin(w * t + 0.7)).margin(1e-15));
-    for (const fdcmac::JointTask* other : {&turned, &far}) {
+    const auto r = base->reference->at(t);
+    CHECK(r.q(2) == Approx(0.3 * std::sin(w * t + 0.7)).margin(1e-15));
+    for (const auto* other : {&turned, &far}) {
       const double tol = other == &turned ? 1e-14 : 0.3 * 4e-10;  // amplitude × (rounding of 2π·k + ulp(1e6))
-      CHECK(other->joint(2, t).s == Approx(base.joint(2, t).s).margin(tol));
-      CHECK(other->joint(2, t).ds == Approx(base.joint(2, t).ds).margin(tol * w));
-      CHECK(other->joint(2, t).dds == Approx(base.joint(2, t).dds).margin(tol * w * w));
+      const auto o = (*other)->reference->at(t);
+      CHECK(o.q(2) == Approx(r.q(2)).margin(tol));
+      CHECK(o.dq(2) == Approx(r.dq(2)).margin(tol * w));
+      CHECK(o.ddq(2) == Approx(r.ddq(2)).margin(tol * w * w));
     }
   }
   // The circle's start angle: the same points.
