@@ -16,12 +16,12 @@
 namespace fdcmac {
 
 std::unique_ptr<JointReferenceSource> make_reference(const ExperimentConfig& config, const ArmDynamics& arm, const PathConfig& path) {
-  return make_joint_reference(arm, path, config.task, config.cartesian.placement, config.sim.dt);
+  return make_joint_reference(arm, path, config.task, config.described_arm().cartesian.placement, config.sim.dt);
 }
 
 std::shared_ptr<const TabulatedCartesianReference> tabulate_cartesian_reference(const ExperimentConfig& config) {
   auto t = std::make_shared<TabulatedCartesianReference>();
-  t->arm = config.description.load_arm(Eigen::Vector3d::Zero());
+  t->arm = config.described_arm().description.load_arm(Eigen::Vector3d::Zero());
   t->reference = make_reference(config, *t->arm, config.path);
   for (const PathScheduleEntry& e : config.path_schedule) {
     if (e.from_iteration > config.iterations) break;  // never reached: neither built nor tabulated
@@ -75,7 +75,8 @@ Cache& cache() {
 }  // namespace
 
 std::string tabulation_key(const ExperimentConfig& config) {
-  const DescriptionConfig& d = config.description;
+  const DescribedArmSetup& described = config.described_arm();
+  const DescriptionConfig& d = described.description;
   std::string key;
   add_bytes(key, d.arm_text);
   add_bytes(key, d.arm_chain.base);
@@ -84,7 +85,7 @@ std::string tabulation_key(const ExperimentConfig& config) {
   // Every kind's keys as the resolved config writes them (the square's always: a schedule's
   // square entries take the task's), then what that text leaves out: limits and file bytes.
   task_section().write(config.task, "", key);
-  key += path_yaml(config.path, config.task, config.path_schedule, "");
+  key += path_yaml(config.path, config.task, config.path_schedule, true, "");
   add_path(key, config.path);
   std::size_t reached = 0;
   for (const PathScheduleEntry& e : config.path_schedule) {
@@ -92,7 +93,7 @@ std::string tabulation_key(const ExperimentConfig& config) {
     if (e.from_iteration <= config.iterations) ++reached;
   }
   key += fmt::format("schedule {} of {}\n", reached, config.path_schedule.size());
-  const PathPlacement& p = config.cartesian.placement;
+  const PathPlacement& p = described.cartesian.placement;
   key += fmt::format("placement {} {} {} {} {} {} {} {} {} elbow {} start [{}] posture [{}] ik {} sigma {}\n", p.origin(0), p.origin(1),
                      p.origin(2), p.rotation(0), p.rotation(1), p.rotation(2), p.tool_orientation(0), p.tool_orientation(1),
                      p.tool_orientation(2), p.elbow_positive, fmt::join(p.start, " "), fmt::join(p.posture, " "), p.ik_tolerance,

@@ -8,36 +8,41 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <variant>
 
 #include <fmt/format.h>
 
 #include "fdcmac/experiment/cartesian_reference.hpp"
+#include "fdcmac/sim/simulator.hpp"
+#include "fdcmac/task/joint_task.hpp"
 
 namespace fdcmac {
 
 namespace {
 
-// The range the reference spans over one lap, sampled every dt s, per joint: of q, q̇ and q̈
-// (lo, hi), in one pass over the lap for every input.
+// The range the references span, each over its lap sampled every dt s, per joint: of q, q̇ and
+// q̈ (lo, hi), in one pass over each lap for every input.
 struct LapRange {
   std::array<VecX, 3> lo, hi;  // q, dq, ddq
 };
 
-LapRange lap_range(const JointReferenceSource& reference, double dt) {
-  const auto samples = static_cast<std::int64_t>(std::ceil(reference.lap_time() / dt - 1e-9));
-  const Eigen::Index n = reference.joints();
+LapRange lap_range(const std::vector<const JointReferenceSource*>& references, double dt) {
+  const Eigen::Index n = references.front()->joints();
   LapRange range;
   for (std::size_t c = 0; c < 3; ++c) {
     range.lo[c] = VecX::Constant(n, std::numeric_limits<double>::infinity());
     range.hi[c] = VecX::Constant(n, -std::numeric_limits<double>::infinity());
   }
-  for (std::int64_t k = 0; k < std::max<std::int64_t>(samples, 1); ++k) {
-    const JointReferenceN r = reference.at(static_cast<double>(k) * dt);
-    const std::array<const VecX*, 3> v{&r.q, &r.dq, &r.ddq};
-    for (std::size_t c = 0; c < 3; ++c) {
-      for (Eigen::Index j = 0; j < n; ++j) {
-        range.lo[c](j) = std::min(range.lo[c](j), (*v[c])(j));
-        range.hi[c](j) = std::max(range.hi[c](j), (*v[c])(j));
+  for (const JointReferenceSource* reference : references) {
+    const auto samples = static_cast<std::int64_t>(std::ceil(reference->lap_time() / dt - 1e-9));
+    for (std::int64_t k = 0; k < std::max<std::int64_t>(samples, 1); ++k) {
+      const JointReferenceN r = reference->at(static_cast<double>(k) * dt);
+      const std::array<const VecX*, 3> v{&r.q, &r.dq, &r.ddq};
+      for (std::size_t c = 0; c < 3; ++c) {
+        for (Eigen::Index j = 0; j < n; ++j) {
+          range.lo[c](j) = std::min(range.lo[c](j), (*v[c])(j));
+          range.hi[c](j) = std::max(range.hi[c](j), (*v[c])(j));
+        }
       }
     }
   }
@@ -46,12 +51,12 @@ LapRange lap_range(const JointReferenceSource& reference, double dt) {
 
 }  // namespace
 
-void default_cmac_domains(CmacNetworkConfig& network, const JointReferenceSource& reference,
+void default_cmac_domains(CmacNetworkConfig& network, const std::vector<const JointReferenceSource*>& references,
                           const std::vector<UrdfArm::JointLimit>& limits, double dt) {
   std::optional<LapRange> range;  // sampled once, when an input needs it
   for (std::size_t i = 0; i < network.inputs.size(); ++i) {
     if (i < network.domain_given.size() && network.domain_given[i]) continue;
-    if (!range) range = lap_range(reference, dt);
+    if (!range) range = lap_range(references, dt);
     const CmacSignal signal = *parse_joint_signal(network.inputs[i]);
     const Eigen::Index j = signal.joint - 1;
     const bool angle = signal.kind == CmacSignalKind::q || signal.kind == CmacSignalKind::qd;
@@ -61,7 +66,7 @@ void default_cmac_domains(CmacNetworkConfig& network, const JointReferenceSource
     const double margin = angle ? kDomainMarginAngle : rate ? kDomainMarginRate : kDomainMarginAcceleration;
     const double centre = 0.5 * (lo + hi), half = kDomainWiden * 0.5 * (hi - lo) + margin;
     // Never narrower than the default of cmac_signal.hpp (the cells keep at least its width).
-    const std::pair<double, double> usual = default_joint_signal_domain(signal, reference.joints());
+    const std::pair<double, double> usual = default_joint_signal_domain(signal, references.front()->joints());
     std::pair<double, double> d{std::min(centre - half, usual.first), std::max(centre + half, usual.second)};
     const auto joint = static_cast<std::size_t>(j);
     if (angle && joint < limits.size() && limits[joint].position) {
@@ -73,18 +78,25 @@ void default_cmac_domains(CmacNetworkConfig& network, const JointReferenceSource
 }
 
 void default_cmac_domains(ExperimentConfig& config) {
-  if (!config.description.given() || config.controller.type_name() != "forward_cmac") return;
+  const auto* described = std::get_if<DescribedArmSetup>(&config.arm_setup);
+  if (!described || config.controller.type_name() != "forward_cmac") return;
   // The Cartesian reference's arm (kinematics, the same description and chain) has the limits.
   std::unique_ptr<UrdfArm> loaded;
-  if (!config.cartesian.given) loaded = config.description.load_arm(Eigen::Vector3d::Zero());
-  const UrdfArm& arm = config.cartesian.given ? *config.cartesian_reference->arm : *loaded;
+  if (!described->cartesian.given) loaded = described->description.load_arm(Eigen::Vector3d::Zero());
+  const UrdfArm& arm = described->cartesian.given ? *described->cartesian_reference->arm : *loaded;
+  // The references the run follows: joint_task (as the run builds it), or task.path and every
+  // task.path_schedule entry the run reaches, as tabulated at load.
   std::unique_ptr<JointTask> joint_task;
-  if (!config.cartesian.given) joint_task = std::make_unique<JointTask>(config.description.task(12.0 * config.task.section_time));  // as the run
-  const JointReferenceSource& reference =
-      config.cartesian.given ? static_cast<const JointReferenceSource&>(*config.cartesian_reference->reference) : *joint_task;
+  std::vector<const JointReferenceSource*> references;
+  if (!described->cartesian.given) {
+    joint_task = std::make_unique<JointTask>(described->description.task(12.0 * config.task.section_time));
+    references.push_back(joint_task.get());
+  } else {
+    for (const ScheduledReference& r : reference_schedule(*described->cartesian_reference)) references.push_back(r.reference);
+  }
   ForwardCmacConfig& c = config.controller.get<ForwardCmacConfig>();
-  default_cmac_domains(c.cmac_m, reference, arm.joint_limits(), config.sim.dt);
-  default_cmac_domains(c.cmac_f, reference, arm.joint_limits(), config.sim.dt);
+  default_cmac_domains(c.cmac_m, references, arm.joint_limits(), config.sim.dt);
+  default_cmac_domains(c.cmac_f, references, arm.joint_limits(), config.sim.dt);
 }
 
 std::optional<std::string> cmac_clamp_warning(const std::string& run, const Table& iterations) {

@@ -74,10 +74,10 @@ const std::string kUr5Sinusoids = "arm: {description: ../robots/ur5.urdf}\ncontr
 
 TEST_CASE("joint sinusoids on six joints are their closed form q_j(t), its derivatives, and repeat every lap", "[paths_n]") {
   const ExperimentConfig c = every_arm_parse(kUr5Sinusoids + "task: {path: joint_sinusoids, period: 12, joints: " + six_sinusoids() + "}\n");
-  REQUIRE(c.cartesian.given);
-  CHECK_FALSE(c.cartesian.placed);
-  REQUIRE(c.cartesian_reference);
-  const fdcmac::JointReferenceSource& ref = *c.cartesian_reference->reference;
+  REQUIRE(c.described_arm().cartesian.given);
+  CHECK_FALSE(c.described_arm().cartesian.placed);
+  REQUIRE(c.described_arm().cartesian_reference);
+  const fdcmac::JointReferenceSource& ref = *c.described_arm().cartesian_reference->reference;
   REQUIRE(ref.joints() == 6);
   CHECK(ref.lap_time() == 12.0);
   const double two_pi = 2.0 * std::acos(-1.0);
@@ -149,8 +149,8 @@ const std::string kCircleEntry =
 
 TEST_CASE("a path schedule on the UR5 switches the placed reference at the lap boundary", "[paths_n][sim]") {
   const ExperimentConfig c = every_arm_parse(kUr5Placed + kCircleEntry);
-  REQUIRE(c.cartesian_reference);
-  REQUIRE(c.cartesian_reference->schedule.size() == 1);
+  REQUIRE(c.described_arm().cartesian_reference);
+  REQUIRE(c.described_arm().cartesian_reference->schedule.size() == 1);
   const fdcmac::ExperimentResult r = fdcmac::run_experiment(c);
   REQUIRE_FALSE(r.simulation.status.diverged);
   const fdcmac::Table& tr = r.simulation.trace;
@@ -165,7 +165,7 @@ TEST_CASE("a path schedule on the UR5 switches the placed reference at the lap b
   circle.radius = 0.14142135623730951;
   circle.start_angle = -2.356194490192345;
   const fdcmac::CirclePath circle_path(circle);
-  const fdcmac::PathPlacement& placement = c.cartesian.placement;
+  const fdcmac::PathPlacement& placement = c.described_arm().cartesian.placement;
   int rows_of[3] = {0, 0, 0};
   double worst = 0.0;
   for (std::size_t row = 0; row < tr.rows(); ++row) {
@@ -211,15 +211,47 @@ TEST_CASE("a path schedule on an arm from a description: each entry is checked a
              Contains(kSource + ":4:") && Contains("task.path_schedule: expected task.path too"));
 }
 
-TEST_CASE("fdcmac run refuses an untrackable schedule entry with exit 2, its place, and writes nothing", "[paths_n][reliability][cli]") {
+namespace {
+
+// `fdcmac run` on `text` (the UR5's description path made absolute): exit 2, `message` at `line`
+// of the file in its output, nothing written.
+void paths_n_refused_by_run(std::string text, int line, const std::string& message) {
   fdcmac::test::TempDir dir("fdcmac-paths-n");
-  const std::string urdf = fdcmac::test::source_path() + "/configs/robots/ur5.urdf";
-  std::string text = kUr5Placed + "    - {from_iteration: 2, path: circle, center: [0, 0], radius: 2, period: 12}\n";
-  text.replace(text.find("../robots/ur5.urdf"), std::string("../robots/ur5.urdf").size(), urdf);
-  fdcmac::test::write_text(dir.file("far.yaml"), text);
+  const std::string relative = "../robots/ur5.urdf";
+  text.replace(text.find(relative), relative.size(), fdcmac::test::source_path() + "/configs/robots/ur5.urdf");
+  fdcmac::test::write_text(dir.file("c.yaml"), text);
   const std::string out = dir.file("out");
-  const auto r = fdcmac::test::run_cli("run \"" + dir.file("far.yaml") + "\" --out \"" + out + "\"", dir);
+  const auto r = fdcmac::test::run_cli("run \"" + dir.file("c.yaml") + "\" --out \"" + out + "\"", dir);
   CHECK(r.status == 2);
-  CHECK_THAT(r.output, Contains(dir.file("far.yaml") + ":10:") && Contains("task.path_schedule[0].path: the circle path is not trackable"));
+  CHECK_THAT(r.output, Contains(dir.file("c.yaml") + ":" + std::to_string(line) + ":") && Contains(message));
   CHECK_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+
+TEST_CASE("fdcmac run refuses an untrackable schedule entry with exit 2, its place, and writes nothing", "[paths_n][reliability][cli]") {
+  paths_n_refused_by_run(kUr5Placed + "    - {from_iteration: 2, path: circle, center: [0, 0], radius: 2, period: 12}\n", 10,
+                         "task.path_schedule[0].path: the circle path is not trackable");
+}
+
+TEST_CASE("task.min_abs_sin_q2 is refused on an arm from a description: exit 2, its place, nothing written",
+          "[paths_n][reliability][cli]") {
+  // The two-link singularity margin (|sin q2|) has no meaning on a chain: refused, not ignored.
+  CHECK_THAT(every_arm_error(kUr5Sinusoids + "task: {path: joint_sinusoids, period: 12, joints: " + six_sinusoids() +
+                             ", min_abs_sin_q2: 0.1}\n"),
+             Contains(kSource + ":3:") && Contains("task.min_abs_sin_q2: expected no min_abs_sin_q2 with arm.description"));
+  // ... in a schedule entry too, at the entry's key.
+  CHECK_THAT(every_arm_error(kUr5Sinusoids + "task:\n  path: joint_sinusoids\n  period: 12\n  joints: " + six_sinusoids() +
+                             "\n  path_schedule:\n    - {from_iteration: 2, path: joint_sinusoids, period: 12, min_abs_sin_q2: 0.1, joints: " +
+                             six_sinusoids() + "}\n"),
+             Contains(kSource + ":8:") && Contains("task.path_schedule[0].min_abs_sin_q2: expected no min_abs_sin_q2"));
+  // Not written in a described arm's resolved config (so it parses back); the two-link arm keeps it.
+  const std::string described = fdcmac::to_yaml(every_arm_parse(kUr5Sinusoids + "task: {path: joint_sinusoids, period: 12, joints: " +
+                                                                six_sinusoids() + "}\n"));
+  CHECK(described.find("min_abs_sin_q2") == std::string::npos);
+  CHECK(described.find("max_speed: 1\n") != std::string::npos);
+  CHECK_THAT(fdcmac::to_yaml(every_arm_parse("task: {path: circle, radius: 0.1}\n")), Contains("  min_abs_sin_q2: 0.05\n"));
+
+  paths_n_refused_by_run(kUr5Sinusoids + "task: {path: joint_sinusoids, period: 12, min_abs_sin_q2: 0.1, joints: " + six_sinusoids() + "}\n",
+                         3, "task.min_abs_sin_q2: expected no min_abs_sin_q2 with arm.description");
 }
