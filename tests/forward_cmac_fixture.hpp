@@ -52,8 +52,8 @@ struct TwoLinkAs<Arm> {
 template <>
 struct TwoLinkAs<ArmDynamics> {
   static std::shared_ptr<const ArmDynamics> model(const ArmParams& p) { return std::make_shared<TwoLinkDynamics>(p); }
-  static ForwardCmacNParams params(const ForwardCmacParams& p) {
-    ForwardCmacNParams out;
+  static ForwardCmacParamsT<ArmDynamics> params(const ForwardCmacParams& p) {
+    ForwardCmacParamsT<ArmDynamics> out;
     out.joints = 2;
     out.G1 = p.G1;
     out.G2 = p.G2;
@@ -75,8 +75,8 @@ struct TwoLinkAs<ArmDynamics> {
     out.share_activation = p.share_activation;
     return out;
   }
-  static ControlInputN input(const ControlInput& in) {
-    ControlInputN out;
+  static ControlInputT<ArmDynamics> input(const ControlInput& in) {
+    ControlInputT<ArmDynamics> out;
     out.t = in.t;
     out.q = in.q;
     out.dq = in.dq;

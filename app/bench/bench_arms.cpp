@@ -1,6 +1,6 @@
 // `fdcmac-bench run --arms` (bench_arms.hpp). Method: one 4 s lap of a min-jerk swing of every
 // joint at dt = Tc = 1 ms with two laws on the exact model: computed torque (kp = 400, kv = 40)
-// and the forward CMAC, method 3 at gain 1 (default networks). The whole simulate_n (plant,
+// and the forward CMAC, method 3 at gain 1 (default networks). The whole simulate (plant,
 // controller, recorder, no trace) per control step; the plant's RK4 step and the controller's
 // compute() each timed alone on the reference states; rest = whole − plant − controller (the
 // simulator loop, the reference and the recorder). Medians of `repeats`. A run that diverges
@@ -32,14 +32,14 @@ struct ArmCase {
 };
 
 // The two laws of the bench, each on its own copy of the exact model.
-std::unique_ptr<ControllerN> make_law(bool forward_cmac, const ArmCase& c, int n) {
-  if (!forward_cmac) return std::make_unique<ComputedTorqueN>(c.make(), ComputedTorqueNParams{VecX::Constant(n, 400.0), VecX::Constant(n, 40.0), true});
-  ForwardCmacNParams p;
+std::unique_ptr<ControllerT<ArmDynamics>> make_law(bool forward_cmac, const ArmCase& c, int n) {
+  if (!forward_cmac) return std::make_unique<ComputedTorqueT<ArmDynamics>>(c.make(), ComputedTorqueParamsT<ArmDynamics>{VecX::Constant(n, 400.0), VecX::Constant(n, 40.0), true});
+  ForwardCmacParamsT<ArmDynamics> p;
   p.joints = n;
   p.gains = method_preset(3, n);
   p.G1 = p.G2 = MatX::Identity(n, n);  // gain 1
   p.cmac_m = p.cmac_f = default_network_params(n);
-  return std::make_unique<ForwardCmacN>(std::shared_ptr<const ArmDynamics>(c.make()), p);
+  return std::make_unique<ForwardCmacT<ArmDynamics>>(std::shared_ptr<const ArmDynamics>(c.make()), p);
 }
 
 JointTask swing(int n) {
@@ -64,25 +64,25 @@ int run_arms_bench(const std::string& robots, int repeats, bool machine) {
   }
   for (const ArmCase& c : cases) {
     try {
-      PlantN plant(c.make());
+      PlantT<ArmDynamics> plant(c.make());
       const int n = plant.joints();
       const JointTask task = swing(n);
       SimulationOptions o;
       o.iterations = 1;
       o.recorder.trace_iterations = {};
-      std::vector<ControlInputN> inputs;
+      std::vector<ControlInputT<ArmDynamics>> inputs;
       for (int k = 0; k < 4000; ++k) {
-        const JointReferenceN r = task.at(1e-3 * k);
-        inputs.push_back(ControlInputN{1e-3 * k, r.q + VecX::Constant(n, 1e-3), r.dq, r});
+        const JointReferenceT<VecX> r = task.at(1e-3 * k);
+        inputs.push_back(ControlInputT<ArmDynamics>{1e-3 * k, r.q + VecX::Constant(n, 1e-3), r.dq, r});
       }
       for (const bool forward_cmac : {false, true}) {
         const char* law = forward_cmac ? "m3" : "ct";
         std::vector<double> whole, plant_only, ctrl_only;
         std::int64_t steps = 0;
         for (int rep = 0; rep < repeats; ++rep) {
-          const std::unique_ptr<ControllerN> run_law = make_law(forward_cmac, c, n);
+          const std::unique_ptr<ControllerT<ArmDynamics>> run_law = make_law(forward_cmac, c, n);
           auto t0 = Clock::now();
-          const SimulationResult result = simulate_n(plant, task, *run_law, o);
+          const SimulationResult result = simulate(plant, task, *run_law, o);
           auto t1 = Clock::now();
           steps = result.control_steps;
           whole.push_back(elapsed_ns(t0, t1) / static_cast<double>(result.control_steps));
@@ -94,10 +94,10 @@ int run_arms_bench(const std::string& robots, int repeats, bool machine) {
           t1 = Clock::now();
           keep(x);
           plant_only.push_back(elapsed_ns(t0, t1) / static_cast<double>(inputs.size()));
-          const std::unique_ptr<ControllerN> alone = make_law(forward_cmac, c, n);
+          const std::unique_ptr<ControllerT<ArmDynamics>> alone = make_law(forward_cmac, c, n);
           VecX sum = VecX::Zero(n);
           t0 = Clock::now();
-          for (const ControlInputN& in : inputs) sum += alone->compute(in);
+          for (const ControlInputT<ArmDynamics>& in : inputs) sum += alone->compute(in);
           t1 = Clock::now();
           keep(sum);
           ctrl_only.push_back(elapsed_ns(t0, t1) / static_cast<double>(inputs.size()));
@@ -117,8 +117,8 @@ int run_arms_bench(const std::string& robots, int repeats, bool machine) {
     }
   }
   if (!machine) {
-    fmt::print("arms: simulate_n on a 4 s min-jerk lap at dt = Tc = 1 ms, median of {}; law ct: ComputedTorqueN (exact model,\n"
-               "kp = 400, kv = 40), m3: ForwardCmacN method 3, gain 1, default networks (exact model); plant: one RK4 step\n"
+    fmt::print("arms: simulate on a 4 s min-jerk lap at dt = Tc = 1 ms, median of {}; law ct: ComputedTorqueT<ArmDynamics> (exact model,\n"
+               "kp = 400, kv = 40), m3: ForwardCmacT<ArmDynamics> method 3, gain 1, default networks (exact model); plant: one RK4 step\n"
                "(4 evaluations of M, V + G, a Cholesky solve); controller: one compute(); rest: simulator loop, reference,\n"
                "recorder; steps: control steps run (fewer than 4000: the run diverged).\n",
                repeats);

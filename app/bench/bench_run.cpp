@@ -7,12 +7,11 @@
 #include "bench_arms.hpp"
 #include "bench_timing.hpp"
 #include "fdcmac/io/config_error.hpp"
-#include "fdcmac/experiment/controller_factory.hpp"
 #include "fdcmac/experiment/experiment.hpp"
+#include "fdcmac/experiment/experiment_config.hpp"
 #include "fdcmac/model/rk4.hpp"
 #include "fdcmac/model/two_link_dynamics.hpp"
 #include "fdcmac/sim/simulator.hpp"
-#include "fdcmac/task/square_task.hpp"
 #include "fdcmac/task/square_task.hpp"
 
 namespace fdcmac::bench {
@@ -33,7 +32,7 @@ double controller_ns(const ExperimentConfig& config, int repeats) {
   }
   std::vector<double> samples;
   for (int r = 0; r < repeats; ++r) {
-    auto controller = make_controller(config);
+    auto controller = config.controller.make(config.controller_setting());
     Vec2 sum = Vec2::Zero();
     const auto t0 = Clock::now();
     for (const ControlInput& in : inputs) sum += controller->compute(in);
@@ -69,15 +68,15 @@ double plant_ns(const ExperimentConfig& config, int repeats) {
 // thesis square (its joint reference on the chain), recorded without a trace. The like-for-like figure of
 // the two instantiations of one pipeline (docs/architecture.md).
 double n2_closed_form_ns(const ExperimentConfig& config, int repeats) {
-  PlantN plant(std::make_unique<TwoLinkDynamics>(config.plant()));
+  PlantT<ArmDynamics> plant(std::make_unique<TwoLinkDynamics>(config.plant()));
   const TwoLinkDynamics nominal(config.nominal_model());
   const SquareTask square(config.task, config.plant());
   SimulationOptions options = simulation_options(config);
   options.recorder.trace_iterations = {};
   std::vector<double> samples;
   for (int r = 0; r < repeats; ++r) {
-    const std::unique_ptr<ControllerN> controller =
-        config.controller.make(ControllerSettingN{&plant.arm(), &nominal, config.sim.control_period});
+    const std::unique_ptr<ControllerT<ArmDynamics>> controller =
+        config.controller.make(ControllerSettingT<ArmDynamics>{&plant.arm(), &nominal, config.sim.control_period});
     const auto t0 = Clock::now();
     const SimulationResult result = simulate(plant, square, *controller, options);
     const auto t1 = Clock::now();
@@ -118,7 +117,7 @@ void add_run_bench(CLI::App& app, RunBenchOptions& options) {
   cmd->add_option("-r,--repeats", options.repeats, "Repetitions; the median is printed")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_flag("--machine", options.machine, "One line per figure: case=<run|plant|controller> config=<name> ns=<median>");
   cmd->add_flag("--arms", options.arms,
-                "Also the n-joint arms (n = 2 closed form and URDF, 3, 6): ns per control step of simulate_n with computed torque and method 3");
+                "Also the n-joint arms (n = 2 closed form and URDF, 3, 6): ns per control step of simulate with computed torque and method 3");
   cmd->add_option("--robots", options.robots, "Directory of the shipped robot descriptions (with --arms)")
       ->check(CLI::ExistingDirectory)->capture_default_str();
 }

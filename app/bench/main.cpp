@@ -2,15 +2,15 @@
 //   fdcmac-bench cmac [--machine] …   the two thesis CMAC networks (bench_cmac.cpp)
 //   fdcmac-bench run [CONFIG…]         whole experiments, ns per control step (bench_run.cpp)
 //   fdcmac-bench sweep [-j 1 2] …      sweep throughput through the batch runner (bench_sweep.cpp)
-//   fdcmac-bench cmac-n [--joints 3 6]  the n-joint forward CMAC's control step (bench_forward_cmac_n.cpp)
-//   fdcmac-bench n-step [CONFIG…]       n-joint experiments, ns per control step (bench_n_step.cpp)
+//   fdcmac-bench forward-cmac [--joints 3 6]  the forward CMAC's control step on n joints (bench_forward_cmac.cpp)
+//   fdcmac-bench chain-run [CONFIG…]   experiments on an arm from a description, ns per control step (bench_chain_run.cpp)
 // A new case is one bench_<name>.{hpp,cpp} pair plus its two lines below.
 // Exit codes: 0 success, 2 bad command line (CLI11's own message is printed).
 #include <CLI/CLI.hpp>
 
+#include "bench_chain_run.hpp"
 #include "bench_cmac.hpp"
-#include "bench_forward_cmac_n.hpp"
-#include "bench_n_step.hpp"
+#include "bench_forward_cmac.hpp"
 #include "bench_run.hpp"
 #include "bench_sweep.hpp"
 
@@ -25,10 +25,10 @@ int main(int argc, char** argv) {
   add_run_bench(app, run);
   SweepBenchOptions sweep;
   add_sweep_bench(app, sweep);
-  ForwardCmacNBenchOptions cmac_n;
-  add_forward_cmac_n_bench(app, cmac_n);
-  NStepBenchOptions n_step;
-  add_n_step_bench(app, n_step);
+  ForwardCmacBenchOptions forward_cmac;
+  add_forward_cmac_bench(app, forward_cmac);
+  ChainRunBenchOptions chain_run;
+  add_chain_run_bench(app, chain_run);
 
   try {
     app.parse(argc, argv);
@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("cmac")) return run_cmac_bench(cmac);
   if (app.got_subcommand("run")) return run_run_bench(run);
   if (app.got_subcommand("sweep")) return run_sweep_bench(sweep);
-  if (app.got_subcommand("cmac-n")) return run_forward_cmac_n_bench(cmac_n);
-  if (app.got_subcommand("n-step")) return run_n_step_bench(n_step);
+  if (app.got_subcommand("forward-cmac")) return run_forward_cmac_bench(forward_cmac);
+  if (app.got_subcommand("chain-run")) return run_chain_run_bench(chain_run);
   return 2;
 }

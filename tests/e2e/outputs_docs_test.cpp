@@ -45,29 +45,29 @@ std::unique_ptr<UrdfArm> chain_arm(const std::string& path) {
   return UrdfArm::from_file(path, Eigen::Vector3d(0.0, -9.81, 0.0));
 }
 
-Schemas chain_schemas_of(const std::string& path, const PlantOptionsN& options, std::unique_ptr<ControllerN> controller) {
-  const PlantN plant(chain_arm(path), options);
-  RecorderN recorder(plant, *controller, RecorderOptions{});
+Schemas chain_schemas_of(const std::string& path, const PlantOptionsT<VecX>& options, std::unique_ptr<ControllerT<ArmDynamics>> controller) {
+  const PlantT<ArmDynamics> plant(chain_arm(path), options);
+  RecorderT<ArmDynamics> recorder(plant, *controller, RecorderOptions{});
   return {recorder.iteration_columns(), recorder.trace_columns()};
 }
 
 // The chain's controllers on the arm at `path` (n joints), with fixed gains (the columns do not depend on them).
-std::unique_ptr<ControllerN> chain_computed_torque(const std::string& path, int n) {
-  return std::make_unique<ComputedTorqueN>(chain_arm(path), ComputedTorqueNParams{VecX::Constant(n, 400.0), VecX::Constant(n, 40.0), true});
+std::unique_ptr<ControllerT<ArmDynamics>> chain_computed_torque(const std::string& path, int n) {
+  return std::make_unique<ComputedTorqueT<ArmDynamics>>(chain_arm(path), ComputedTorqueParamsT<ArmDynamics>{VecX::Constant(n, 400.0), VecX::Constant(n, 40.0), true});
 }
-std::unique_ptr<ControllerN> chain_forward_cmac(const std::string& path, int n) {
-  ForwardCmacNParams p;
+std::unique_ptr<ControllerT<ArmDynamics>> chain_forward_cmac(const std::string& path, int n) {
+  ForwardCmacParamsT<ArmDynamics> p;
   p.joints = n;
   p.gains = method_preset(3, n);
   p.cmac_m = p.cmac_f = default_network_params(n);
-  return std::make_unique<ForwardCmacN>(chain_arm(path), p);
+  return std::make_unique<ForwardCmacT<ArmDynamics>>(chain_arm(path), p);
 }
-std::unique_ptr<ControllerN> chain_slotine_li(const std::string& path, int n) {
+std::unique_ptr<ControllerT<ArmDynamics>> chain_slotine_li(const std::string& path, int n) {
   UrdfArm::Regressor y = chain_arm(path)->regressor();
   VecX theta0 = y.parameters_of_arm();
   const int p = y.parameters();
-  return std::make_unique<SlotineLiN>(ChainRegressor(std::move(y)), std::move(theta0),
-                                      SlotineLiNParams{5.0, VecX::Constant(n, 20.0), VecX::Constant(p, 1.0), 1e-3});
+  return std::make_unique<SlotineLiT<ArmDynamics>>(ChainRegressor(std::move(y)), std::move(theta0),
+                                      SlotineLiParamsT<ArmDynamics>{5.0, VecX::Constant(n, 20.0), VecX::Constant(p, 1.0), 1e-3});
 }
 
 std::unique_ptr<Controller> computed_torque() { return std::make_unique<ComputedTorque>(Arm(ArmParams{}), ComputedTorqueParams{}); }
@@ -141,13 +141,13 @@ std::map<std::string, std::string> generated_blocks() {
   const std::string planar = test::robot("three_link_planar.urdf");
   const std::string limited_arm = test::data_path("three_link_gripper_pruned.urdf");
   const int n = 3;
-  PlantOptionsN chain_limited = PlantOptionsN().resized_to(n);
+  PlantOptionsT<VecX> chain_limited = PlantOptionsT<VecX>().resized_to(n);
   chain_limited.torque_limit = VecX::Constant(n, 5.0);
-  PlantOptionsN chain_disturbed = PlantOptionsN().resized_to(n);
+  PlantOptionsT<VecX> chain_disturbed = PlantOptionsT<VecX>().resized_to(n);
   chain_disturbed.disturbance.type = DisturbanceType::constant;
-  PlantOptionsN chain_scheduled = PlantOptionsN().resized_to(n);
+  PlantOptionsT<VecX> chain_scheduled = PlantOptionsT<VecX>().resized_to(n);
   chain_scheduled.payload_schedule.mass = 0.5;
-  const PlantOptionsN chain_none = PlantOptionsN().resized_to(n);
+  const PlantOptionsT<VecX> chain_none = PlantOptionsT<VecX>().resized_to(n);
   const Schemas chain = chain_schemas_of(planar, chain_none, chain_computed_torque(planar, n));
   const Schemas chain_vel = chain_schemas_of(limited_arm, chain_none, chain_computed_torque(limited_arm, n));
   const Schemas chain_fc = chain_schemas_of(planar, chain_none, chain_forward_cmac(planar, n));

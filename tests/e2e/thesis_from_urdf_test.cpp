@@ -1,6 +1,6 @@
 // The thesis's computed-torque runs (configs/thesis/ct_real_k0.5.yaml, ct_real_k5.yaml) through
 // the n-joint pipeline — plant and model from configs/robots/two_link.urdf (KDL), the square as
-// a joint reference, ComputedTorqueN — agree with the stored two-link closed-form results
+// a joint reference, ComputedTorqueT<ArmDynamics> — agree with the stored two-link closed-form results
 // (results/thesis) to 1e-9 relative on every per-lap metric both tables have. The first 10 of
 // the 50 laps (a deterministic subset, ~1 s per config instead of ~5 s).
 #include <algorithm>
@@ -32,9 +32,9 @@ TEST_CASE("Thesis computed-torque runs from two_link.urdf agree with results/the
     const std::string stored_config = fdcmac::read_file(root + "/results/thesis/" + name + "/config.yaml");
     REQUIRE(stored_config.find(fmt::format("gain: {}", gain)) != std::string::npos);
     const fdcmac::SquareTask square(cfg.task, cfg.plant());
-    fdcmac::PlantN plant(fdcmac::UrdfArm::from_file(urdf, Eigen::Vector3d::Zero()));
-    fdcmac::ComputedTorqueN ct(fdcmac::UrdfArm::from_file(urdf, Eigen::Vector3d::Zero()),
-                               fdcmac::ComputedTorqueNParams{VecX::Constant(2, gain), VecX::Constant(2, gain), true});
+    fdcmac::PlantT<ArmDynamics> plant(fdcmac::UrdfArm::from_file(urdf, Eigen::Vector3d::Zero()));
+    fdcmac::ComputedTorqueT<ArmDynamics> ct(fdcmac::UrdfArm::from_file(urdf, Eigen::Vector3d::Zero()),
+                               fdcmac::ComputedTorqueParamsT<ArmDynamics>{VecX::Constant(2, gain), VecX::Constant(2, gain), true});
     fdcmac::SimulationOptions o;
     o.dt = cfg.sim.dt;
     o.control_every = cfg.control_every();

@@ -38,7 +38,7 @@
 namespace fdcmac {
 
 inline constexpr int kCmacMaxInputs = 16;
-// 32: C_M of a 7-joint arm has 7·8/2 = 28 outputs (ForwardCmacN).
+// 32: C_M of a 7-joint arm has 7·8/2 = 28 outputs (ForwardCmacT<ArmDynamics>).
 inline constexpr int kCmacMaxOutputs = 32;
 inline constexpr int kCmacMaxLayers = 64;
 inline constexpr int kCmacMaxCells = 1 << 20;  // per layer and input

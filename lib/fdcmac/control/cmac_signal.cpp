@@ -71,7 +71,7 @@ std::pair<double, double> default_joint_signal_domain(const CmacSignal& s, int j
   return {-M_PI, M_PI};
 }
 
-void joint_signal_values(const ControlInputN& in, double* out) {
+void joint_signal_values(const ControlInputT<ArmDynamics>& in, double* out) {
   const auto n = in.q.size();
   const VecX* kinds[kCmacSignalKinds] = {&in.q, &in.dq, &in.ref.q, &in.ref.dq, &in.ref.ddq};
   for (int kind = 0; kind < kCmacSignalKinds; ++kind) {

@@ -49,7 +49,7 @@ inline void joint_signal_values(const ControlInput& in, double* out) {
                           in.ref.q(1),  in.ref.dq(0), in.ref.dq(1), in.ref.ddq(0), in.ref.ddq(1)};
   for (int i = 0; i < 10; ++i) out[i] = all[i];
 }
-void joint_signal_values(const ControlInputN& in, double* out);
+void joint_signal_values(const ControlInputT<ArmDynamics>& in, double* out);
 
 // The indices in the signal vector of `signals` on an arm of `joints` joints. Throws
 // std::invalid_argument naming the first signal whose joint is beyond the arm's (`which`: the

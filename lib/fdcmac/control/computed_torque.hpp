@@ -47,7 +47,5 @@ extern template class ComputedTorqueT<Arm>;
 extern template class ComputedTorqueT<ArmDynamics>;
 
 using ComputedTorque = ComputedTorqueT<Arm>;
-using ComputedTorqueN = ComputedTorqueT<ArmDynamics>;
-using ComputedTorqueNParams = ComputedTorqueParamsT<ArmDynamics>;
 
 }  // namespace fdcmac

@@ -1,5 +1,5 @@
 // The seam between the simulator and every control law, one for every arm model type
-// (model/arm_model.hpp): Controller on the two-link arm (fixed-size vectors), ControllerN on a
+// (model/arm_model.hpp): Controller on the two-link arm (fixed-size vectors), ControllerT<ArmDynamics> on a
 // chain (dynamic-size vectors).
 //
 // Once per control period the simulator hands a controller the measured state and the
@@ -51,7 +51,5 @@ class ControllerT {
 
 using ControlInput = ControlInputT<Arm>;
 using Controller = ControllerT<Arm>;
-using ControlInputN = ControlInputT<ArmDynamics>;
-using ControllerN = ControllerT<ArmDynamics>;
 
 }  // namespace fdcmac

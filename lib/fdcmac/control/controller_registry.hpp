@@ -32,7 +32,6 @@ struct ControllerSettingT {
   double control_period = 1e-3;  // s: Tc
 };
 using ControllerSetting = ControllerSettingT<Arm>;
-using ControllerSettingN = ControllerSettingT<ArmDynamics>;
 
 // `controller.model`: the masses of the controller's model.
 enum class ModelChoice { real, nominal };
@@ -83,16 +82,17 @@ struct ControllerEntry {
   std::function<void(const ControllerConfig&, std::string& out, const std::function<bool(const std::string&)>& include)> write;
   std::function<std::vector<KeyDoc>()> docs;  // its keys' rows, "controller." + key
   std::function<bool(const std::string&)> declares;
-  // The law on each arm model type (factory<Model>() names them): `make` on the closed-form
-  // two-link arm, `make_n` on a chain (arm.description), or empty: the law has no form there.
-  ControllerFactory<Arm> make;
-  ControllerFactory<ArmDynamics> make_n;
+  // The law on each arm model type (factory<Model>() names them): `make_two_link` on the
+  // closed-form two-link arm, `make_chain` on a chain (arm.description), or empty: the law has no
+  // form there.
+  ControllerFactory<Arm> make_two_link;
+  ControllerFactory<ArmDynamics> make_chain;
   template <class Model>
   const ControllerFactory<Model>& factory() const {
     if constexpr (std::is_same_v<Model, Arm>) {
-      return make;
+      return make_two_link;
     } else {
-      return make_n;
+      return make_chain;
     }
   }
 };
@@ -120,9 +120,9 @@ ControllerEntry controller_entry(std::string name, std::string doc, const Config
   };
   e.docs = [section] { return section().docs("controller.", C{}); };
   e.declares = [section](const std::string& key) { return section().declares(key); };
-  e.make = [make](const ControllerConfig& c, const ControllerSettingT<Arm>& s) { return make(static_cast<const C&>(c), s); };
+  e.make_two_link = [make](const ControllerConfig& c, const ControllerSettingT<Arm>& s) { return make(static_cast<const C&>(c), s); };
   if (make_chain != nullptr) {
-    e.make_n = [make_chain](const ControllerConfig& c, const ControllerSettingT<ArmDynamics>& s) {
+    e.make_chain = [make_chain](const ControllerConfig& c, const ControllerSettingT<ArmDynamics>& s) {
       return make_chain(static_cast<const C&>(c), s);
     };
   }

@@ -1,7 +1,7 @@
 // The forward-dynamics CMAC controller: the thesis's contribution (eq. 7.2.0.15 with nonlinear
 // damping, weight update eq. 2.5.0.19 / 4.3.1.2; SPEC §6 with §4, §5 and errata E2–E5, E8–E10),
 // written once for every arm model type (model/arm_model.hpp): ForwardCmac on the two-link arm,
-// ForwardCmacN on a chain of n joints (issue 15 item 5).
+// ForwardCmacT<ArmDynamics> on a chain of n joints (issue 15 item 5).
 //
 // Two CMACs learn the forward dynamics online [E4]: C_M (n(n+1)/2 outputs: the upper triangle of
 // the symmetric M⁻¹ row by row, (1,1), (1,2), …, (n,n); two joints: m11, m12, m22) and C_F (n
@@ -254,9 +254,7 @@ class ForwardCmacT final : public ControllerT<Model>, public ForwardModelSourceT
 };
 
 using ForwardCmacParams = ForwardCmacParamsT<Arm>;
-using ForwardCmacNParams = ForwardCmacParamsT<ArmDynamics>;
 using ForwardCmac = ForwardCmacT<Arm>;
-using ForwardCmacN = ForwardCmacT<ArmDynamics>;
 
 extern template class ForwardCmacT<Arm>;
 extern template class ForwardCmacT<ArmDynamics>;

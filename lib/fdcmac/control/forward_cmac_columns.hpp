@@ -1,4 +1,4 @@
-// The diagnostic columns of a forward CMAC controller, for any joint count (ForwardCmacN; the
+// The diagnostic columns of a forward CMAC controller, for any joint count (ForwardCmacT<ArmDynamics>; the
 // two-link ForwardCmac writes the same names): the trace's Fig 5.3 norms and the lap's
 // projection and addressing counts, then each network's robust-option columns.
 #pragma once

@@ -27,8 +27,6 @@ inline int joints_of(const ArmDynamics& model) { return model.joints(); }
 
 // A = [[0, I], [−G1, −G2]] and B = [0; I] of the error system [E1]: the two-link 4×4 and 4×2,
 // or 2n×2n and 2n×n.
-inline Mat4 error_dynamics(const Mat2& G1, const Mat2& G2) { return error_dynamics_matrix(G1, G2); }
-inline MatX error_dynamics(const MatX& G1, const MatX& G2) { return error_dynamics_matrix_n(G1, G2); }
 inline Eigen::Matrix<double, 4, 2> error_input(const Mat2& /*G1*/) { return error_input_matrix(); }
 inline MatX error_input(const MatX& G1) { return error_input_matrix(static_cast<int>(G1.rows())); }
 
@@ -133,7 +131,7 @@ ForwardCmacT<Model>::ForwardCmacT(ModelHandle model, const Params& params)
   share_ = p.share_activation && p.cmac_m.inputs == p.cmac_f.inputs && same_addressing(p.cmac_m.cmac, p.cmac_f.cmac);
   G1_ = p.G1;
   G2_ = p.G2;
-  P_ = solve_continuous_lyapunov(error_dynamics(p.G1, p.G2), p.lyapunov_q);  // [E1]
+  P_ = solve_continuous_lyapunov(error_dynamics_matrix(p.G1, p.G2), p.lyapunov_q);  // [E1]
   PBt_ = (P_ * error_input(p.G1)).transpose();
   if (share_) cf_.share_activation(cm_);
   // Ĉ_M = I and Ĉ_F = 0 at the start (ch. 4.1); with C_M's model prior C_M starts at 0

@@ -67,7 +67,6 @@ class IlcControllerT final : public ControllerT<Model> {
 };
 
 using IlcController = IlcControllerT<Arm>;
-using IlcControllerN = IlcControllerT<ArmDynamics>;
 extern template class IlcControllerT<Arm>;
 extern template class IlcControllerT<ArmDynamics>;
 

@@ -78,10 +78,10 @@ Eigen::MatrixXd solve_continuous_lyapunov(const Eigen::MatrixXd& A, const Eigen:
   return P;
 }
 
-Eigen::MatrixXd error_dynamics_matrix_n(const Eigen::MatrixXd& G1, const Eigen::MatrixXd& G2) {
+Eigen::MatrixXd error_dynamics_matrix(const Eigen::MatrixXd& G1, const Eigen::MatrixXd& G2) {
   const Eigen::Index n = G1.rows();
   if (n == 0 || G1.cols() != n || G2.rows() != n || G2.cols() != n) {
-    throw std::invalid_argument(fmt::format("error_dynamics_matrix_n: G1 and G2 must be n×n of one n, got {}x{} and {}x{}",
+    throw std::invalid_argument(fmt::format("error_dynamics_matrix: G1 and G2 must be n×n of one n, got {}x{} and {}x{}",
                                             G1.rows(), G1.cols(), G2.rows(), G2.cols()));
   }
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
@@ -90,9 +90,6 @@ Eigen::MatrixXd error_dynamics_matrix_n(const Eigen::MatrixXd& G1, const Eigen::
   a.bottomRightCorner(n, n) = -G2;
   return a;
 }
-
-// Entries are copies and negations only, so the fixed-size result is exactly the n = 2 one.
-Mat4 error_dynamics_matrix(const Mat2& G1, const Mat2& G2) { return error_dynamics_matrix_n(G1, G2); }
 
 Eigen::MatrixXd error_input_matrix(int joints) {
   if (joints < 1) throw std::invalid_argument(fmt::format("error_input_matrix: joints must be >= 1, got {}", joints));

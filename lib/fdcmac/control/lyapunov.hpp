@@ -35,10 +35,9 @@ namespace fdcmac {
 Eigen::MatrixXd solve_continuous_lyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q);
 
 // A = [[0, I], [−G1, −G2]], the error dynamics under the nominal control law.  [E1]
-// The n-joint form (2n×2n, G1 and G2 n×n) throws std::invalid_argument when G1, G2 are not
-// square of one size; the two-link form is the same assembly at n = 2.
-Eigen::MatrixXd error_dynamics_matrix_n(const Eigen::MatrixXd& G1, const Eigen::MatrixXd& G2);
-Mat4 error_dynamics_matrix(const Mat2& G1, const Mat2& G2);
+// 2n×2n for G1 and G2 n×n (two joints: the 4×4 of the thesis); throws std::invalid_argument
+// when G1, G2 are not square of one size.
+Eigen::MatrixXd error_dynamics_matrix(const Eigen::MatrixXd& G1, const Eigen::MatrixXd& G2);
 
 // B = [[0], [I]] (2n×n): the control/learning terms enter the ė2 rows.
 Eigen::MatrixXd error_input_matrix(int joints);

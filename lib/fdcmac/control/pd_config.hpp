@@ -1,5 +1,5 @@
 // `controller.type: pd` (a baseline beyond the thesis): its config, key declarations and factory,
-// for the two-link arm (PdController) and an n-joint arm from a description (PdN): one law, PdT.
+// for the two-link arm (PdController) and an n-joint arm from a description (PdT<ArmDynamics>): one law, PdT.
 #pragma once
 
 #include "fdcmac/control/controller_registry.hpp"

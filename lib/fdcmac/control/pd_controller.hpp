@@ -49,7 +49,5 @@ extern template class PdT<ArmDynamics>;
 
 using PdController = PdT<Arm>;
 using PdParams = PdParamsT<Arm>;
-using PdN = PdT<ArmDynamics>;
-using PdNParams = PdParamsT<ArmDynamics>;
 
 }  // namespace fdcmac

@@ -102,7 +102,5 @@ extern template class SlotineLiT<ArmDynamics>;
 
 using SlotineLi = SlotineLiT<Arm>;
 using SlotineLiParams = SlotineLiParamsT<Arm>;
-using SlotineLiN = SlotineLiT<ArmDynamics>;
-using SlotineLiNParams = SlotineLiParamsT<ArmDynamics>;
 
 }  // namespace fdcmac

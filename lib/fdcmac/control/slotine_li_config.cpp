@@ -19,7 +19,7 @@ SlotineLiParamsT<Arm> slotine_li_params(const SlotineLiConfig& c, const ClosedFo
 }
 
 SlotineLiParamsT<ArmDynamics> slotine_li_params(const SlotineLiConfig& c, const ChainRegressor& y, double control_period) {
-  return SlotineLiNParams{c.lambda, c.kd_joints, chain_gains(y, c.link_adaptation), control_period};
+  return SlotineLiParamsT<ArmDynamics>{c.lambda, c.kd_joints, chain_gains(y, c.link_adaptation), control_period};
 }
 
 // Y from the model (a chain's built numerically from its description), θ̂(0) the model's own parameters.

@@ -1,6 +1,6 @@
 // `controller.type: slotine_li` (a baseline beyond the thesis): its config, key declarations
 // and factory, for the two-link arm (SlotineLi, θ = p1 … p5) and an n-joint arm from a
-// description (SlotineLiN, θ = 10 inertial parameters per segment): `adaptation` and
+// description (SlotineLiT<ArmDynamics>, θ = 10 inertial parameters per segment): `adaptation` and
 // `param_floor` are the two-link law's, `link_adaptation` the n-joint law's Γ.
 #pragma once
 

@@ -21,7 +21,7 @@ std::pair<double, double> described_cmac_domain(const CmacSignal& signal, const 
   const auto samples = static_cast<std::int64_t>(std::ceil(lap / dt - 1e-9));
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (std::int64_t k = 0; k < std::max<std::int64_t>(samples, 1); ++k) {
-    const JointReferenceN r = reference.at(static_cast<double>(k) * dt);
+    const JointReferenceT<VecX> r = reference.at(static_cast<double>(k) * dt);
     const double v = angle ? r.q(j) : rate ? r.dq(j) : r.ddq(j);
     lo = std::min(lo, v);
     hi = std::max(hi, v);

@@ -74,7 +74,6 @@ class DisturbanceT {
 };
 
 using Disturbance = DisturbanceT<Vec2>;
-using DisturbanceN = DisturbanceT<VecX>;
 extern template class DisturbanceT<Vec2>;
 extern template class DisturbanceT<VecX>;
 

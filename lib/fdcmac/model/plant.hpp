@@ -5,11 +5,11 @@
 //   M(q) q̈ + V(q, q̇) + G(q) + τ_f(q̇) = sat(τ) + d(t)
 //
 // Written once for every arm model type (model/arm_model.hpp): Plant on the two-link closed form,
-// PlantN on any ArmDynamics (a chain from a robot description), each option per joint. With
+// PlantT<ArmDynamics> on any ArmDynamics (a chain from a robot description), each option per joint. With
 // every option off, step() is the thesis's plant step (the very same arithmetic), so stored
 // thesis results are reproduced bit for bit; a chain's step is RK4 on
 // ẋ = [q̇; M⁻¹(τ − V − G)] through the arm's allocation-free ArmDynamics::forward_dynamics_into,
-// its stages in workspaces (a PlantN is not thread-safe: each run owns its own). Sensor noise is
+// its stages in workspaces (a PlantT<ArmDynamics> is not thread-safe: each run owns its own). Sensor noise is
 // the only state beside the options: measure() draws from a seeded generator, so a run is
 // deterministic. The definitions are in model/plant_impl.hpp, instantiated once per model
 // (plant_two_link.cpp, outside unity batches: the hot RK4 step; plant_serial.cpp).
@@ -121,7 +121,6 @@ class PlantT {
 };
 
 using Plant = PlantT<Arm>;
-using PlantN = PlantT<ArmDynamics>;
 extern template class PlantT<Arm>;
 extern template class PlantT<ArmDynamics>;
 

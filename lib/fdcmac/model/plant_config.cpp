@@ -12,9 +12,6 @@ namespace fdcmac {
 namespace {
 
 using Type = DisturbanceType;
-using FrictionParamsN = FrictionParamsT<VecX>;
-using DisturbanceParamsN = DisturbanceParamsT<VecX>;
-using SensorNoiseParamsN = SensorNoiseParamsT<VecX>;
 
 // "[a, b, …]": one entry per joint (the two-link arm's text is the `pair` text, "[a, b]").
 std::string joint_list_text(const VecX& v, double infinite_as = std::numeric_limits<double>::infinity()) {
@@ -40,52 +37,52 @@ ConfigSection<T>& per_joint(ConfigSection<T>& s, const char* name, VecX T::*m, c
       [=](const T& t) { return joint_list_text(t.*m); });
 }
 
-ConfigSection<FrictionParamsN> friction_section() {
+ConfigSection<FrictionParamsT<VecX>> friction_section() {
   const NumberRange non_negative = NumberRange::non_negative();
-  ConfigSection<FrictionParamsN> s;
-  per_joint(s, "viscous", &FrictionParamsN::viscous, non_negative, {"B in τ_f = B q̇ + F_c sgn(q̇), per joint", "N·m·s/rad"});
-  per_joint(s, "coulomb", &FrictionParamsN::coulomb, non_negative, {"F_c, per joint", "N·m"});
-  s.number("smoothing", &FrictionParamsN::smoothing, non_negative,
+  ConfigSection<FrictionParamsT<VecX>> s;
+  per_joint(s, "viscous", &FrictionParamsT<VecX>::viscous, non_negative, {"B in τ_f = B q̇ + F_c sgn(q̇), per joint", "N·m·s/rad"});
+  per_joint(s, "coulomb", &FrictionParamsT<VecX>::coulomb, non_negative, {"F_c, per joint", "N·m"});
+  s.number("smoothing", &FrictionParamsT<VecX>::smoothing, non_negative,
            {"sgn(q̇) is replaced by tanh(q̇ / smoothing) when > 0, so RK4 keeps its order; 0 = the exact sign "
             "(discontinuous at q̇ = 0)", "rad/s"});
   return s;
 }
 
-ConfigSection<DisturbanceParamsN> disturbance_section() {
+ConfigSection<DisturbanceParamsT<VecX>> disturbance_section() {
   const NumberRange non_negative = NumberRange::non_negative();
   const NumberRange positive = NumberRange::positive();
-  auto of = [](Type t) { return [t](const DisturbanceParamsN& d) { return d.type == t; }; };
-  ConfigSection<DisturbanceParamsN> s;
-  s.choice("type", &DisturbanceParamsN::type,
+  auto of = [](Type t) { return [t](const DisturbanceParamsT<VecX>& d) { return d.type == t; }; };
+  ConfigSection<DisturbanceParamsT<VecX>> s;
+  s.choice("type", &DisturbanceParamsT<VecX>::type,
            {{"none", Type::none}, {"constant", Type::constant}, {"sinusoid", Type::sinusoid}, {"random", Type::random}},
            {"external torque d(t) added to the applied torque"});
-  per_joint(s, "torque", &DisturbanceParamsN::torque, NumberRange::any(), {"constant: d = torque", "N·m"}).when(of(Type::constant));
-  per_joint(s, "amplitude", &DisturbanceParamsN::amplitude, non_negative, {"sinusoid: A_j of d_j = A_j sin(2π f t + φ_j)", "N·m"})
+  per_joint(s, "torque", &DisturbanceParamsT<VecX>::torque, NumberRange::any(), {"constant: d = torque", "N·m"}).when(of(Type::constant));
+  per_joint(s, "amplitude", &DisturbanceParamsT<VecX>::amplitude, non_negative, {"sinusoid: A_j of d_j = A_j sin(2π f t + φ_j)", "N·m"})
       .when(of(Type::sinusoid));
-  s.number("frequency", &DisturbanceParamsN::frequency, positive, {"sinusoid: f", "Hz"}).when(of(Type::sinusoid));
-  per_joint(s, "phase", &DisturbanceParamsN::phase, NumberRange::angle(), {"sinusoid: φ_j", "rad"}).when(of(Type::sinusoid));
-  per_joint(s, "std", &DisturbanceParamsN::std_dev, non_negative,
+  s.number("frequency", &DisturbanceParamsT<VecX>::frequency, positive, {"sinusoid: f", "Hz"}).when(of(Type::sinusoid));
+  per_joint(s, "phase", &DisturbanceParamsT<VecX>::phase, NumberRange::angle(), {"sinusoid: φ_j", "rad"}).when(of(Type::sinusoid));
+  per_joint(s, "std", &DisturbanceParamsT<VecX>::std_dev, non_negative,
          {"random: σ_j of d_j = σ_j √(2/N) Σ_k sin(2π f_jk t + φ_jk), N = `components` sinusoids of frequencies uniform "
           "in (0, bandwidth] and phases uniform in [0, 2π) drawn from the seed: band-limited, smooth, time-averaged "
           "standard deviation σ_j, the same on every platform", "N·m"})
       .when(of(Type::random));
-  s.number("bandwidth", &DisturbanceParamsN::bandwidth, positive, {"random: highest frequency", "Hz"}).when(of(Type::random));
-  s.integer("components", &DisturbanceParamsN::components, 1, 4096, {"random: sinusoids summed per joint, N"}).when(of(Type::random));
-  s.integer("seed", &DisturbanceParamsN::seed, 0, 1LL << 62,
+  s.number("bandwidth", &DisturbanceParamsT<VecX>::bandwidth, positive, {"random: highest frequency", "Hz"}).when(of(Type::random));
+  s.integer("components", &DisturbanceParamsT<VecX>::components, 1, 4096, {"random: sinusoids summed per joint, N"}).when(of(Type::random));
+  s.integer("seed", &DisturbanceParamsT<VecX>::seed, 0, 1LL << 62,
             {"random: seed of the frequencies and phases; given, it pins them for every `replicate`"})
       .when(of(Type::random))
       .default_is("seed_stream(`seed`, `replicate`, \"plant.disturbance\")");
   return s;
 }
 
-ConfigSection<SensorNoiseParamsN> sensor_noise_section() {
+ConfigSection<SensorNoiseParamsT<VecX>> sensor_noise_section() {
   const NumberRange non_negative = NumberRange::non_negative();
-  ConfigSection<SensorNoiseParamsN> s;
-  per_joint(s, "q_std", &SensorNoiseParamsN::q_std, non_negative,
+  ConfigSection<SensorNoiseParamsT<VecX>> s;
+  per_joint(s, "q_std", &SensorNoiseParamsT<VecX>::q_std, non_negative,
          {"standard deviation of the Gaussian noise on the q the controller measures at each control step (the "
           "recorded errors are those of the true state)", "rad"});
-  per_joint(s, "dq_std", &SensorNoiseParamsN::dq_std, non_negative, {"likewise on q̇", "rad/s"});
-  s.integer("seed", &SensorNoiseParamsN::seed, 0, 1LL << 62,
+  per_joint(s, "dq_std", &SensorNoiseParamsT<VecX>::dq_std, non_negative, {"likewise on q̇", "rad/s"});
+  s.integer("seed", &SensorNoiseParamsT<VecX>::seed, 0, 1LL << 62,
             {"seed of the noise (mt19937-64 with Box–Muller: the same sequence everywhere); given, it pins the noise "
              "for every `replicate`"})
       .default_is("seed_stream(`seed`, `replicate`, \"plant.sensor_noise\")");
@@ -115,8 +112,8 @@ ConfigSection<PayloadSchedule> payload_schedule_section() {
 // The option keys before `torque_limit` (friction, disturbance, sensor noise), or after it (the
 // payload schedule); plant_section declares torque_limit between them (it may take the
 // description's effort limits).
-ConfigSection<PlantOptionsN> options_section(bool after_limit) {
-  using O = PlantOptionsN;
+ConfigSection<PlantOptionsT<VecX>> options_section(bool after_limit) {
+  using O = PlantOptionsT<VecX>;
   ConfigSection<O> s;
   if (after_limit) {
     s.section("payload_schedule", &O::payload_schedule, payload_schedule_section(), {})

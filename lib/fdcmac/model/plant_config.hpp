@@ -31,9 +31,9 @@ struct PlantConfig {
     double effort = 0.0;
   };
   std::function<std::vector<EffortLimit>()> effort_limits;
-  // One entry per joint of the arm the config is read for (PlantOptionsN::resized_to before
+  // One entry per joint of the arm the config is read for (PlantOptionsT<VecX>::resized_to before
   // reading; two by default); the two-link plant takes plant_options_as<Vec2>.
-  PlantOptionsN options;
+  PlantOptionsT<VecX> options;
   bool any() const { return gravity != 0.0 || gravity_vector.has_value() || options.any(); }
   // The gravity vector of a described arm, base frame: the vector, or (0, 0, −g) for a number.
   Eigen::Vector3d gravity_in_base() const {

@@ -4,8 +4,8 @@
 // of them off the plant is exactly the thesis's horizontal arm.
 //
 // Every per-joint value has the arm model's vector type (model/arm_model.hpp): PlantOptions
-// (Vec2) on the two-link arm, PlantOptionsN (VecX, one entry per joint) on a chain; the config
-// holds PlantOptionsN sized to the arm's joint count (resized_to) and converts with
+// (Vec2) on the two-link arm, PlantOptionsT<VecX> (VecX, one entry per joint) on a chain; the config
+// holds PlantOptionsT<VecX> sized to the arm's joint count (resized_to) and converts with
 // plant_options_as. The defaults are the two-link arm's (two entries).
 #pragma once
 
@@ -113,7 +113,6 @@ using FrictionParams = FrictionParamsT<Vec2>;
 using DisturbanceParams = DisturbanceParamsT<Vec2>;
 using SensorNoiseParams = SensorNoiseParamsT<Vec2>;
 using PlantOptions = PlantOptionsT<Vec2>;
-using PlantOptionsN = PlantOptionsT<VecX>;
 
 // The same options in another per-joint vector type (e.g. the config's VecX to the two-link
 // arm's Vec2): the values copied entry by entry. The joint counts must agree.

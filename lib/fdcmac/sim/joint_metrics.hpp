@@ -1,7 +1,7 @@
 // JointMetrics: the recorder's joint-space columns for any joint count — one lap's statistics
 // (RMS of e1 = q − qd, e2 = q̇ − q̇d and τ per joint, max |τ| per joint, RMS and max of the tool
 // position error) and one trace row's state, reference and torque. Shared by the two-link
-// Recorder (Vec = Vec2, names and arithmetic exactly as before) and the n-joint RecorderN
+// Recorder (Vec = Vec2, names and arithmetic exactly as before) and the n-joint RecorderT<ArmDynamics>
 // (Vec = VecX), so both write the same columns (docs/outputs.md) the same way. Column names
 // number joints from 1 (`q_3_rad`, `rms_tau_6_Nm`); they are built once, not per row.
 #pragma once

@@ -9,18 +9,18 @@ LapReference lap_reference(const Path& path, double dt, std::int64_t lap_steps, 
   }, dt, lap_steps, max_tabulated);
 }
 
-LapReferenceN lap_reference(const JointReferenceSource& task, const ArmDynamics& arm, double dt, std::int64_t lap_steps,
+LapReferenceT<ArmDynamics> lap_reference(const JointReferenceSource& task, const ArmDynamics& arm, double dt, std::int64_t lap_steps,
                             std::int64_t max_tabulated) {
-  return LapReferenceN([&task, &arm](double t, JointReferenceN& joint, Eigen::Vector3d& tool) {
+  return LapReferenceT<ArmDynamics>([&task, &arm](double t, JointReferenceT<VecX>& joint, Eigen::Vector3d& tool) {
     joint = task.at(t);
     tool = arm.tool_position(joint.q);
   }, dt, lap_steps, max_tabulated);
 }
 
-LapReferenceN lap_reference(const Path& path, const ArmDynamics& arm, double dt, std::int64_t lap_steps) {
-  return LapReferenceN([&path, &arm](double t, JointReferenceN& joint, Eigen::Vector3d& tool) {
+LapReferenceT<ArmDynamics> lap_reference(const Path& path, const ArmDynamics& arm, double dt, std::int64_t lap_steps) {
+  return LapReferenceT<ArmDynamics>([&path, &arm](double t, JointReferenceT<VecX>& joint, Eigen::Vector3d& tool) {
     const JointReference r = path.joint(t);
-    joint = JointReferenceN{r.q, r.dq, r.ddq};
+    joint = JointReferenceT<VecX>{r.q, r.dq, r.ddq};
     tool = arm.tool_position(joint.q);
   }, dt, lap_steps);
 }

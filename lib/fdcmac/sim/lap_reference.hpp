@@ -78,16 +78,15 @@ class LapReferenceT {
 };
 
 using LapReference = LapReferenceT<Arm>;
-using LapReferenceN = LapReferenceT<ArmDynamics>;
 
 // The two-link lap of `path`: its joint reference and its Cartesian point (tabulated up to
 // max_tabulated steps).
 LapReference lap_reference(const Path& path, double dt, std::int64_t lap_steps,
                            std::int64_t max_tabulated = LapReference::kMaxTabulatedSteps);
 // A chain's lap of `task` (which must outlive it), the tool point FK(qd) on `arm`'s kinematics.
-LapReferenceN lap_reference(const JointReferenceSource& task, const ArmDynamics& arm, double dt, std::int64_t lap_steps,
-                            std::int64_t max_tabulated = LapReferenceN::kMaxTabulatedSteps);
+LapReferenceT<ArmDynamics> lap_reference(const JointReferenceSource& task, const ArmDynamics& arm, double dt, std::int64_t lap_steps,
+                            std::int64_t max_tabulated = LapReferenceT<ArmDynamics>::kMaxTabulatedSteps);
 // A two-link path's lap on a two-joint chain: its joint reference, the tool point FK(qd) on `arm`.
-LapReferenceN lap_reference(const Path& path, const ArmDynamics& arm, double dt, std::int64_t lap_steps);
+LapReferenceT<ArmDynamics> lap_reference(const Path& path, const ArmDynamics& arm, double dt, std::int64_t lap_steps);
 
 }  // namespace fdcmac

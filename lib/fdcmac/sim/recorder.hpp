@@ -1,6 +1,6 @@
 // What a run records (SPEC §8): one row per lap in `iterations`, and for selected laps a
 // decimated time trace in `trace`. Fed by the simulator; one recorder for every arm model type
-// (model/arm_model.hpp): Recorder on the two-link arm, RecorderN on a chain. Every column is
+// (model/arm_model.hpp): Recorder on the two-link arm, RecorderT<ArmDynamics> on a chain. Every column is
 // declared once, where its value is written (io/column_sink.hpp): the joint-space columns
 // (sim/joint_metrics.hpp: per joint, numbered from 1, and the tool position in two or three
 // axes), then the parts that need the true plant (PlantRecording: a forward-model learner's
@@ -57,7 +57,6 @@ struct StepSampleT {
   const Point* p_des = nullptr;            // its reference
 };
 using StepSample = StepSampleT<Arm>;
-using StepSampleN = StepSampleT<ArmDynamics>;
 
 // Rows of the trace: every `stride`-th of `lap_steps` steps in each distinct traced lap of
 // 1..iterations — what the recorder reserves, and nothing per untraced step.
@@ -157,7 +156,6 @@ class RecorderT {
 };
 
 using Recorder = RecorderT<Arm>;
-using RecorderN = RecorderT<ArmDynamics>;
 extern template class RecorderT<Arm>;
 extern template class RecorderT<ArmDynamics>;
 

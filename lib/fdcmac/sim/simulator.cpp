@@ -93,12 +93,12 @@ SimulationResult simulate(Plant& plant, const std::vector<ScheduledPath>& paths,
       controller, options);
 }
 
-SimulationResult simulate(PlantN& plant, const JointReferenceSource& task, ControllerN& controller,
+SimulationResult simulate(PlantT<ArmDynamics>& plant, const JointReferenceSource& task, ControllerT<ArmDynamics>& controller,
                           const SimulationOptions& options) {
   return simulate(plant, std::vector<ScheduledReference>{{1, &task}}, controller, options);
 }
 
-SimulationResult simulate(PlantN& plant, const std::vector<ScheduledReference>& references, ControllerN& controller,
+SimulationResult simulate(PlantT<ArmDynamics>& plant, const std::vector<ScheduledReference>& references, ControllerT<ArmDynamics>& controller,
                           const SimulationOptions& options) {
   return simulate_schedule(
       plant, references, [](const ScheduledReference& e) -> const JointReferenceSource& { return *e.reference; },
@@ -112,12 +112,12 @@ SimulationResult simulate(PlantN& plant, const std::vector<ScheduledReference>& 
       controller, options);
 }
 
-SimulationResult simulate(PlantN& plant, const Path& task, ControllerN& controller, const SimulationOptions& options) {
+SimulationResult simulate(PlantT<ArmDynamics>& plant, const Path& task, ControllerT<ArmDynamics>& controller, const SimulationOptions& options) {
   if (plant.joints() != 2) {
     throw std::invalid_argument(fmt::format("simulate: a two-link path on an arm ({}) of {} joints", plant.arm().source(), plant.joints()));
   }
   const std::int64_t lap_steps = checked_lap_steps(options, task.lap_time());
-  LapReferenceN reference = lap_reference(task, plant.arm(), options.dt, lap_steps);
+  LapReferenceT<ArmDynamics> reference = lap_reference(task, plant.arm(), options.dt, lap_steps);
   return simulate_laps(plant, std::vector<ScheduledLap<ArmDynamics>>{{1, &reference}}, controller, options, lap_steps);
 }
 

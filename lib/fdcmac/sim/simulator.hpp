@@ -96,19 +96,15 @@ SimulationResult simulate(const Arm& arm, const Path& task, Controller& controll
                           const SimulationOptions& options);
 // A chain on a joint-space task; throws std::invalid_argument as above, and when the task's and
 // the plant's joint counts differ.
-SimulationResult simulate(PlantN& plant, const JointReferenceSource& task, ControllerN& controller,
+SimulationResult simulate(PlantT<ArmDynamics>& plant, const JointReferenceSource& task, ControllerT<ArmDynamics>& controller,
                           const SimulationOptions& options);
 // The same with the reference switched at given laps, as the two-link schedule above (the same
 // rules; every reference of the plant's joint count).
-SimulationResult simulate(PlantN& plant, const std::vector<ScheduledReference>& references, ControllerN& controller,
+SimulationResult simulate(PlantT<ArmDynamics>& plant, const std::vector<ScheduledReference>& references, ControllerT<ArmDynamics>& controller,
                           const SimulationOptions& options);
 // A two-link Path on a two-joint chain (e.g. configs/robots/two_link.urdf), compared with the
 // closed form: its joint reference, the tool reference FK(qd) on the chain.
-SimulationResult simulate(PlantN& plant, const Path& task, ControllerN& controller, const SimulationOptions& options);
-inline SimulationResult simulate_n(PlantN& plant, const JointReferenceSource& task, ControllerN& controller,
-                                   const SimulationOptions& options) {
-  return simulate(plant, task, controller, options);
-}
+SimulationResult simulate(PlantT<ArmDynamics>& plant, const Path& task, ControllerT<ArmDynamics>& controller, const SimulationOptions& options);
 
 // A lap reference and the first (1-based) lap it runs in.
 template <class Model>
@@ -123,7 +119,7 @@ SimulationResult simulate_laps(PlantT<Model>& plant, const std::vector<Scheduled
                                const SimulationOptions& options, std::int64_t lap_steps);
 extern template SimulationResult simulate_laps<Arm>(Plant&, const std::vector<ScheduledLap<Arm>>&, Controller&,
                                                     const SimulationOptions&, std::int64_t);
-extern template SimulationResult simulate_laps<ArmDynamics>(PlantN&, const std::vector<ScheduledLap<ArmDynamics>>&, ControllerN&,
+extern template SimulationResult simulate_laps<ArmDynamics>(PlantT<ArmDynamics>&, const std::vector<ScheduledLap<ArmDynamics>>&, ControllerT<ArmDynamics>&,
                                                             const SimulationOptions&, std::int64_t);
 
 // Plant steps in one lap: lap_time/dt, which must be a whole number (to 1e-9 relative).

@@ -3,7 +3,7 @@
 
 namespace fdcmac {
 
-template SimulationResult simulate_laps<ArmDynamics>(PlantN&, const std::vector<ScheduledLap<ArmDynamics>>&, ControllerN&,
+template SimulationResult simulate_laps<ArmDynamics>(PlantT<ArmDynamics>&, const std::vector<ScheduledLap<ArmDynamics>>&, ControllerT<ArmDynamics>&,
                                                      const SimulationOptions&, std::int64_t);
 
 }  // namespace fdcmac

@@ -111,7 +111,7 @@ CartesianJointReference::CartesianJointReference(const ArmDynamics& arm, std::un
     const double tl = i == samples ? 0.0 : t;  // the lap's end is its start point again
     try {
       double sigma = 0.0;
-      JointReferenceN r = solve(tl, table_.empty() ? nullptr : &table_.back().q, &sigma);
+      JointReferenceT<VecX> r = solve(tl, table_.empty() ? nullptr : &table_.back().q, &sigma);
       if (i == samples) {
         const VecX gap = (r.q - table_.front().q).cwiseAbs();
         Eigen::Index worst = 0;
@@ -143,8 +143,8 @@ void CartesianJointReference::check_branch() const {
     }
   }
   for (std::size_t k = 0; k + 1 < table_.size(); ++k) {
-    const JointReferenceN& a = table_[k];
-    const JointReferenceN& b = table_[k + 1];
+    const JointReferenceT<VecX>& a = table_[k];
+    const JointReferenceT<VecX>& b = table_[k + 1];
     const VecX off = (b.q - a.q - 0.5 * step_ * (a.dq + b.dq)).cwiseAbs();
     Eigen::Index j = 0;
     if (off.maxCoeff(&j) > kBranchJump) {
@@ -201,7 +201,7 @@ VecX CartesianJointReference::redundant_acceleration(double t, const VecX& q, co
   return J.transpose() * llt.solve(a) + w - J.transpose() * llt.solve(J * w);
 }
 
-JointReferenceN CartesianJointReference::redundant_step(const JointReferenceN& from, double t, double h) const {
+JointReferenceT<VecX> CartesianJointReference::redundant_step(const JointReferenceT<VecX>& from, double t, double h) const {
   // Classical RK4 on (q, q̇); from.ddq is the first stage's acceleration.
   const VecX& q = from.q;
   const VecX& v1 = from.dq;
@@ -212,7 +212,7 @@ JointReferenceN CartesianJointReference::redundant_step(const JointReferenceN& f
   const VecX a3 = redundant_acceleration(t + 0.5 * h, q + 0.5 * h * v2, v3);
   const VecX v4 = v1 + h * a3;
   const VecX a4 = redundant_acceleration(t + h, q + h * v3, v4);
-  JointReferenceN r;
+  JointReferenceT<VecX> r;
   r.q = q + (h / 6.0) * (v1 + 2.0 * v2 + 2.0 * v3 + v4);
   r.dq = v1 + (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
   r.ddq = redundant_acceleration(t + h, r.q, r.dq);
@@ -238,18 +238,18 @@ void CartesianJointReference::tabulate_redundant() {
                                           "task.placement.start", s.iterations, s.position_error, s.orientation_error,
                                           placement_.ik_tolerance));
     }
-    JointReferenceN r;
+    JointReferenceT<VecX> r;
     r.q = s.q;
     const MatX J = arm_.jacobian(r.q);
     Eigen::Matrix<double, 6, 1> xd;
     xd << x0.dp, Eigen::Vector3d::Zero();
     r.dq = J.transpose() * (J * J.transpose()).llt().solve(xd);
     r.ddq = redundant_acceleration(0.0, r.q, r.dq);
-    std::vector<JointReferenceN> lap;
+    std::vector<JointReferenceT<VecX>> lap;
     lap.reserve(samples);
     for (int laps = 1;; ++laps) {
       lap.clear();
-      const JointReferenceN first = r;
+      const JointReferenceT<VecX> first = r;
       for (std::size_t k = 0; k < samples; ++k) {
         t_bad = static_cast<double>(k) * step_;
         lap.push_back(r);
@@ -295,11 +295,11 @@ MatX CartesianJointReference::task_jacobian(const VecX& q) const {
 
 PlacedPoint CartesianJointReference::cartesian(double t) const { return place(placement_, path_->cartesian(t)); }
 
-JointReferenceN CartesianJointReference::solve(double tl, const VecX* near, double* sigma_out) const {
+JointReferenceT<VecX> CartesianJointReference::solve(double tl, const VecX* near, double* sigma_out) const {
   const PlacedPoint x = checked_point(tl);
   const int n = arm_.joints();
   const double tol = placement_.ik_tolerance;
-  JointReferenceN r;
+  JointReferenceT<VecX> r;
   if (ik_ == Ik::analytic_planar) {
     const double off = x.p(2) - planar_->plane_z();
     if (!(std::abs(off) <= tol)) {
@@ -346,7 +346,7 @@ JointReferenceN CartesianJointReference::solve(double tl, const VecX* near, doub
   return r;
 }
 
-JointReferenceN CartesianJointReference::at(double t) const {
+JointReferenceT<VecX> CartesianJointReference::at(double t) const {
   const double tl = time_in_lap(t, lap_, kWho);
   const double x = tl / step_;
   const double k = std::round(x);

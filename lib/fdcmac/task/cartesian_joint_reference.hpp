@@ -62,7 +62,7 @@ class CartesianJointReference final : public JointReferenceSource {
 
   int joints() const override { return arm_.joints(); }
   double lap_time() const override { return lap_; }
-  JointReferenceN at(double t) const override;
+  JointReferenceT<VecX> at(double t) const override;
 
   Ik ik() const { return ik_; }
   std::size_t samples() const { return table_.size(); }
@@ -79,7 +79,7 @@ class CartesianJointReference final : public JointReferenceSource {
   // The exact reference at lap time tl, its angles continued from `near` (none: the first
   // sample, started from `start` or taken in (−π, π]); σ_min(J_r) into *sigma. Throws
   // std::domain_error "why".
-  JointReferenceN solve(double tl, const VecX* near, double* sigma = nullptr) const;
+  JointReferenceT<VecX> solve(double tl, const VecX* near, double* sigma = nullptr) const;
   // The placed point at lap time tl, finite and within max_speed and max_accel (else throws
   // std::domain_error "why").
   PlacedPoint checked_point(double tl) const;
@@ -88,7 +88,7 @@ class CartesianJointReference final : public JointReferenceSource {
   // Redundant arms: q̈d of the closed-loop IK above at time t (any, wrapped into the lap), and
   // one RK4 step of h from `from` at time t; the table, lap after lap until one repeats.
   VecX redundant_acceleration(double t, const VecX& q, const VecX& dq) const;
-  JointReferenceN redundant_step(const JointReferenceN& from, double t, double h) const;
+  JointReferenceT<VecX> redundant_step(const JointReferenceT<VecX>& from, double t, double h) const;
   void tabulate_redundant();
   // The branch check above (all IKs); throws std::domain_error "at t = … s: why".
   void check_branch() const;
@@ -104,7 +104,7 @@ class CartesianJointReference final : public JointReferenceSource {
   std::vector<int> rows_;
   double lap_ = 0.0;
   double step_ = 0.0;  // s between samples
-  std::vector<JointReferenceN> table_;
+  std::vector<JointReferenceT<VecX>> table_;
   double min_sigma_ = 0.0;
   VecX posture_;                          // redundant arms: q_p
   double task_kp_ = 0.0, task_kd_ = 0.0;  // 1/s², 1/s

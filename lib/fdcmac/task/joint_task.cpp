@@ -55,8 +55,8 @@ ScalarReference JointTask::joint(int i, double t) const {
   return std::get<SinusoidSum>(s).at(t);
 }
 
-JointReferenceN JointTask::at(double t) const {
-  JointReferenceN r;
+JointReferenceT<VecX> JointTask::at(double t) const {
+  JointReferenceT<VecX> r;
   const int n = joints();
   r.q.resize(n);
   r.dq.resize(n);

@@ -35,7 +35,7 @@ class JointTask final : public JointReferenceSource {
   double lap_time() const override { return lap_time_; }
 
   // The reference at t ≥ 0 (s since the start of the run).
-  JointReferenceN at(double t) const override;
+  JointReferenceT<VecX> at(double t) const override;
   // One joint's value and time derivatives at t.
   ScalarReference joint(int i, double t) const;
 

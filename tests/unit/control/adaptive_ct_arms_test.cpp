@@ -29,7 +29,7 @@
 
 using fdcmac::AdaptiveComputedTorqueT;
 using fdcmac::ArmDynamics;
-using fdcmac::ControlInputN;
+using fdcmac::ControlInputT;
 using fdcmac::UrdfArm;
 using fdcmac::VecX;
 using fdcmac::test::robot;
@@ -110,7 +110,7 @@ TEST_CASE("adaptive_ct on a chain: the update by hand on the second step", "[ada
   const double k = 2.0, psi = 0.5, tc = 1e-3, gamma = 3.0;
   ChainAct law = act_on(*arm, k, psi, gamma, tc);
   const VecX theta0 = law.estimate();
-  ControlInputN a;
+  ControlInputT<ArmDynamics> a;
   a.q = Eigen::Vector3d(0.3, -0.8, 0.5);
   a.dq = Eigen::Vector3d(0.2, 0.1, -0.3);
   a.ref.q = a.q;
@@ -118,7 +118,7 @@ TEST_CASE("adaptive_ct on a chain: the update by hand on the second step", "[ada
   a.ref.ddq = Eigen::Vector3d::Zero();
   law.compute(a);
   CHECK(law.estimate() == theta0);  // no q̈ estimate on the first step
-  ControlInputN b = a;
+  ControlInputT<ArmDynamics> b = a;
   b.dq = a.dq + Eigen::Vector3d(0.001, -0.0015, 0.0005);
   b.ref.q = b.q - Eigen::Vector3d(0.02, -0.01, 0.015);
   b.ref.dq = b.dq - Eigen::Vector3d(-0.05, 0.04, 0.01);
@@ -140,7 +140,7 @@ TEST_CASE("adaptive_ct on the UR5 with the exact θ̂ is computed torque, and E1
   const double k = 4.0;
   ChainAct law = act_on(*arm, k, 1.0, 10.0);
   const VecX theta0 = law.estimate();
-  ControlInputN in;
+  ControlInputT<ArmDynamics> in;
   in.q = VecX::LinSpaced(n, 0.3, -0.9);
   in.dq = VecX::LinSpaced(n, -0.4, 0.6);
   in.ref.q = in.q + VecX::LinSpaced(n, 0.01, -0.02);
@@ -151,7 +151,7 @@ TEST_CASE("adaptive_ct on the UR5 with the exact θ̂ is computed torque, and E1
   const VecX expected = arm->inverse_dynamics(in.q, in.dq, u);  // one RNE pass: M u + V + G
   CHECK((tau - expected).cwiseAbs().maxCoeff() < 1e-10 * (1.0 + expected.cwiseAbs().maxCoeff()));
   // Zero tracking error on the second step: E1 = 0, so θ̂ stays exactly θ while q̈ is estimated.
-  ControlInputN exact = in;
+  ControlInputT<ArmDynamics> exact = in;
   exact.dq = in.dq + VecX::Constant(n, 1e-3);
   exact.ref.q = exact.q;
   exact.ref.dq = exact.dq;
@@ -175,7 +175,7 @@ TEST_CASE("adaptive_ct on the UR5 with the exact θ̂ is computed torque, and E1
 TEST_CASE("adaptive_ct on a chain adapts to a payload the model does not know", "[adaptive_ct][adaptive_ct_arms][sim]") {
   const Eigen::Vector3d g(0.0, -9.81, 0.0);
   const auto model = UrdfArm::from_file(robot("three_link_planar.urdf"), g);
-  fdcmac::PlantN plant(model->with_payload(1.0));
+  fdcmac::PlantT<ArmDynamics> plant(model->with_payload(1.0));
   const double lap = 4.0;
   const std::vector<double> from{0.3, -0.8, 0.5}, to{1.2, -1.6, 1.1};
   std::vector<fdcmac::JointSignal> joints;
@@ -194,7 +194,7 @@ TEST_CASE("adaptive_ct on a chain adapts to a payload the model does not know", 
     o.dt = 1e-3;
     o.iterations = laps;
     o.recorder.trace_iterations = {};
-    const fdcmac::SimulationResult r = fdcmac::simulate_n(plant, task, law, o);
+    const fdcmac::SimulationResult r = fdcmac::simulate(plant, task, law, o);
     REQUIRE_FALSE(r.status.diverged);
     std::vector<double> rms;
     for (std::size_t l = 0; l < static_cast<std::size_t>(laps); ++l) rms.push_back(act_column(r.iterations, "rms_q_err_2_rad", l));
@@ -218,7 +218,7 @@ TEST_CASE("adaptive_ct on a chain: an estimate whose M̂ is not positive definit
   VecX theta0 = -y.parameters_of_arm();
   const int p = y.parameters();
   ChainAct law(std::move(y), std::move(theta0), ChainActParams{2.0, 1.0, true, VecX::Constant(p, 1.0), 1e-3});
-  ControlInputN in;
+  ControlInputT<ArmDynamics> in;
   in.q = Eigen::Vector3d(0.3, -0.8, 0.5);
   in.dq = Eigen::Vector3d(0.2, 0.1, -0.3);
   in.ref.q = in.q + Eigen::Vector3d(0.01, 0.0, 0.0);

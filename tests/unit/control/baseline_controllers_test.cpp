@@ -1,6 +1,6 @@
 // Tests for the baseline controllers of issue 7: pd (pd_controller.hpp), slotine_li
 // (slotine_li.hpp), adaptive_ct (adaptive_computed_torque.hpp), their parameter projection
-// (parameter_projection.hpp) and their construction from a config (controller_factory.cpp).
+// (parameter_projection.hpp) and their construction from a config (the controller registry).
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -12,7 +12,6 @@
 
 #include "fdcmac/control/adaptive_computed_torque.hpp"
 #include "fdcmac/control/computed_torque.hpp"
-#include "fdcmac/experiment/controller_factory.hpp"
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/control/parameter_projection.hpp"
 #include "fdcmac/control/pd_controller.hpp"
@@ -392,19 +391,19 @@ TEST_CASE("adaptive_ct: projection keeps the estimate in its box under a violent
   CHECK(c.projection().lower() == 0.5 * arm_parameters(model));
 }
 
-TEST_CASE("make_controller builds each baseline from its controller.type", "[baseline]") {
+TEST_CASE("the controller section builds each baseline from its controller.type", "[baseline]") {
   ExperimentConfig cfg;
   cfg.controller.select("pd");
-  CHECK(dynamic_cast<PdController*>(make_controller(cfg).get()) != nullptr);
+  CHECK(dynamic_cast<PdController*>(cfg.controller.make(cfg.controller_setting()).get()) != nullptr);
   cfg.controller.select("slotine_li");
-  const auto sl = make_controller(cfg);
+  const auto sl = cfg.controller.make(cfg.controller_setting());
   REQUIRE(dynamic_cast<SlotineLi*>(sl.get()) != nullptr);
   CHECK(test::trace_row(*sl).names.front() == "p1_hat_kg_m2");
   CHECK(test::lap_column_names(*sl) == std::vector<std::string>{"p1_hat_kg_m2", "p2_hat_kg_m2", "p3_hat_kg_m2", "param_projections"});
   cfg.controller.select("adaptive_ct");
   cfg.controller.get<AdaptiveCtConfig>().model = ModelChoice::nominal;
   cfg.payload = 1.0;
-  const auto act = make_controller(cfg);
+  const auto act = cfg.controller.make(cfg.controller_setting());
   REQUIRE(dynamic_cast<AdaptiveComputedTorque*>(act.get()) != nullptr);
   CHECK(dynamic_cast<AdaptiveComputedTorque*>(act.get())->estimate()(1) == 0.6);  // nominal m2 L2², no payload
 }

@@ -13,7 +13,6 @@
 #include "fdcmac/control/ilc_config.hpp"
 #include "fdcmac/control/pd_controller.hpp"
 #include "fdcmac/control/slotine_li.hpp"
-#include "fdcmac/experiment/controller_factory.hpp"
 #include "fdcmac/experiment/experiment_config.hpp"
 #include "test_util.hpp"
 #include "fdcmac/control/adaptive_ct_config.hpp"
@@ -114,7 +113,7 @@ TEST_CASE("controller registry: keys of an inactive type are checked but inert",
   CHECK(yaml.find("kp:") == std::string::npos);
   CHECK(yaml.find("lambda:") == std::string::npos);
   CHECK(yaml.find("method:") == std::string::npos);
-  CHECK(dynamic_cast<ComputedTorque*>(make_controller(c).get()) != nullptr);
+  CHECK(dynamic_cast<ComputedTorque*>(c.controller.make(c.controller_setting()).get()) != nullptr);
 }
 
 TEST_CASE("controller registry: type, gain, model and feedforward are recorded for every type", "[config][registry]") {
@@ -158,7 +157,7 @@ TEST_CASE("controller registry: each type builds its own controller from the set
   for (const auto& e : controller_registry()) {
     CAPTURE(e.name);
     cfg.controller.select(e.name);
-    CHECK(is.at(e.name)(make_controller(cfg).get()));
+    CHECK(is.at(e.name)(cfg.controller.make(cfg.controller_setting()).get()));
   }
   // The setting: the plant's arm carries the payload, the nominal model does not.
   const ControllerSetting s = cfg.controller_setting();

@@ -55,7 +55,7 @@ class DiagonalArm final : public ArmDynamics {
 
 }  // namespace
 
-TEST_CASE("forward cmac n config: the two-link keys give the n-joint defaults and parameters", "[forward_cmac_n][config]") {
+TEST_CASE("forward cmac config: the two-link keys give the n-joint defaults and parameters", "[forward_cmac][config]") {
   const ControllerSection s = read_controller("controller: {type: forward_cmac, method: 3, gain: 1}\n", 6);
   const ForwardCmacConfig& c = s.get<ForwardCmacConfig>();
   CHECK(c.joints == 6);
@@ -63,7 +63,7 @@ TEST_CASE("forward cmac n config: the two-link keys give the n-joint defaults an
   REQUIRE(c.cmac_m.domain.size() == 12);
   CHECK(c.cmac_m.domain[0] == std::pair<double, double>(-M_PI, M_PI));
   CHECK(c.cmac_m.domain[11] == std::pair<double, double>(-1.0, 1.0));
-  const ForwardCmacNParams p = forward_cmac_params<ArmDynamics>(c, 1e-3);
+  const ForwardCmacParamsT<ArmDynamics> p = forward_cmac_params<ArmDynamics>(c, 1e-3);
   CHECK(p.joints == 6);
   CHECK(p.G1 == MatX::Identity(6, 6));
   CHECK(p.G2 == MatX::Identity(6, 6));
@@ -77,11 +77,11 @@ TEST_CASE("forward cmac n config: the two-link keys give the n-joint defaults an
   CHECK(p.cmac_m.inputs[6] == CmacSignal{CmacSignalKind::dq, 1});
 
   const DiagonalArm arm(6);
-  ControllerSettingN setting;
+  ControllerSettingT<ArmDynamics> setting;
   setting.plant = setting.nominal = &arm;
-  const std::unique_ptr<ControllerN> controller = s.make(setting);
+  const std::unique_ptr<ControllerT<ArmDynamics>> controller = s.make(setting);
   REQUIRE(controller != nullptr);
-  CHECK(dynamic_cast<ForwardCmacN&>(*controller).joints() == 6);
+  CHECK(dynamic_cast<ForwardCmacT<ArmDynamics>&>(*controller).joints() == 6);
 
   // Three joints: all fifteen signals; listed ones by name, with their domains.
   const ControllerSection three = read_controller(
@@ -93,7 +93,7 @@ TEST_CASE("forward cmac n config: the two-link keys give the n-joint defaults an
   CHECK(c3.cmac_f.domain[2] == std::pair<double, double>(-1.0, 1.0));
 }
 
-TEST_CASE("forward cmac n config: two joints read exactly as the two-link arm", "[forward_cmac_n][config]") {
+TEST_CASE("forward cmac config: two joints read exactly as the two-link arm", "[forward_cmac][config]") {
   const ForwardCmacConfig two = read_controller("controller: {gain: 1}\n", 2).get<ForwardCmacConfig>();
   const ForwardCmacConfig defaults;
   CHECK(two.cmac_m.inputs == defaults.cmac_m.inputs);
@@ -109,7 +109,7 @@ TEST_CASE("forward cmac n config: two joints read exactly as the two-link arm", 
   CHECK(a == b);
 }
 
-TEST_CASE("forward cmac n config: n-joint errors name the key, file, line and column", "[forward_cmac_n][config]") {
+TEST_CASE("forward cmac config: n-joint errors name the key, file, line and column", "[forward_cmac][config]") {
   CHECK_THAT(error_of("controller:\n  cmac_m: {inputs: [q1, q7]}\n", 6),
              Contains("c.yaml:2:") && Contains("controller.cmac_m.inputs") && Contains("got 'q7'") && Contains("dq6d"));
   CHECK_THAT(error_of("controller:\n  cmac_m: {inputs: [q1, q3]}\n", 2),
@@ -126,17 +126,17 @@ TEST_CASE("forward cmac n config: n-joint errors name the key, file, line and co
   CHECK(error_of("controller:\n  type: forward_cmac\n  g1: [[1, 0], [0, 2]]\n", 2) == "<no error>");
 }
 
-TEST_CASE("forward cmac n config: adaptive_ct's n-joint law needs a model from a description", "[forward_cmac_n][config]") {
+TEST_CASE("forward cmac config: adaptive_ct's n-joint law needs a model from a description", "[forward_cmac][config]") {
   // Every controller type has an n-joint law now; adaptive_ct's (as slotine_li's) needs the
   // inertial parameters one by one, which only a description gives.
   const ControllerSection s = read_controller("controller: {type: adaptive_ct}\n", 3);
   const DiagonalArm arm(3);
-  ControllerSettingN setting;
+  ControllerSettingT<ArmDynamics> setting;
   setting.plant = setting.nominal = &arm;
   CHECK_THROWS_WITH(s.make(setting), Contains("needs a model from a robot description"));
 }
 
-TEST_CASE("forward cmac n config: the resolved config writes G1, G2 and Q in the n-joint form", "[forward_cmac_n][config]") {
+TEST_CASE("forward cmac config: the resolved config writes G1, G2 and Q in the n-joint form", "[forward_cmac][config]") {
   // A number s (s·I): the only form an n-joint arm reads; the written config reads back.
   std::string text;
   read_controller("controller: {type: forward_cmac, gain: 2, lyapunov_q: 3, cmac_m_prior: model}\n", 3).write(text);

@@ -6,6 +6,7 @@
 #include <memory>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
@@ -35,42 +36,6 @@ using test::small_params;
 using test::kArm;
 
 }  // namespace
-
-TEST_CASE("forward cmac: torque law and epsilon at a fixed state, by hand", "[forward_cmac]") {
-  // Fresh networks: Ĉ_M = I and Ĉ_F = 0 (ch. 4.1), so τ = u_w + u_ND. P for G1 = G2 = 0.5·I,
-  // Q = I is the reference value; P B = [[1, 0], [0, 1], [3, 0], [0, 3]].
-  const Arm model(kArm);
-  ForwardCmac c(model, small_params(3));
-  const Mat4 P_ref = test::to_matrix(test::reference_values()["lyapunov"][0]["P"]);
-  test::check_close(c.lyapunov_p(), P_ref, 1e-12, 1e-14);
-
-  ControlInput in;
-  in.ref.q = Vec2(2.5, -1.85);
-  in.ref.dq = Vec2(0.05, -0.02);
-  in.ref.ddq = Vec2(0.01, 0.03);
-  in.q = in.ref.q + Vec2(0.02, -0.01);   // e1
-  in.dq = in.ref.dq + Vec2(-0.03, 0.04); // e2
-  const Vec2 tau = c.compute(in);
-
-  const double e1a = 0.02, e1b = -0.01, e2a = -0.03, e2b = 0.04;
-  const double uw1 = 0.01 - 0.5 * e1a - 0.5 * e2a, uw2 = 0.03 - 0.5 * e1b - 0.5 * e2b;
-  const double eps4 = e1a + 3.0 * e2a, eps5 = e1b + 3.0 * e2b;  // zᵀ P B
-  const double k = 0.01 * (uw1 * uw1 + uw2 * uw2);              // α ‖u_w‖²
-  const double tau1 = uw1 - k * eps4, tau2 = uw2 - k * eps5;
-  CHECK_THAT(tau(0), WithinRel(tau1, 1e-12));
-  CHECK_THAT(tau(1), WithinRel(tau2, 1e-12));
-  const auto& t = c.last_step();
-  CHECK_THAT(t.epsilon[0], WithinRel(tau1 * eps4, 1e-12));
-  CHECK_THAT(t.epsilon[1], WithinRel(tau2 * eps4 + tau1 * eps5, 1e-12));
-  CHECK_THAT(t.epsilon[2], WithinRel(tau2 * eps5, 1e-12));
-  CHECK_THAT(t.epsilon[3], WithinRel(eps4, 1e-12));
-  CHECK_THAT(t.epsilon[4], WithinRel(eps5, 1e-12));
-  // g: the model's M⁻¹ and −M⁻¹V at the measured state (reference entry 1 is at q = (2.5, −1.85)).
-  const Mat2 minv = model.inverse_mass_matrix(in.q);
-  CHECK_THAT(t.g[0], WithinRel(minv(0, 0), 1e-14));
-  CHECK_THAT(t.g[1], WithinRel(minv(0, 1), 1e-14));
-  CHECK_THAT(t.g[2], WithinRel(minv(1, 1), 1e-14));
-}
 
 TEST_CASE("forward cmac: with the model prior a fresh C_F stands for the model's -M^-1(V + G)", "[forward_cmac]") {
   // Beyond the thesis (controller.cmac_f_prior: model): Ĉ_F = g4,5 + C_F's output. Fresh
@@ -419,16 +384,16 @@ std::shared_ptr<const ArmDynamics> constant_arm(int n) {
 }
 
 // Method 3 with the default networks of n joints.
-ForwardCmacNParams default_params(int n) {
-  ForwardCmacNParams p;
+ForwardCmacParamsT<ArmDynamics> default_params(int n) {
+  ForwardCmacParamsT<ArmDynamics> p;
   p.joints = n;
   p.gains = method_preset(3, n);
   p.cmac_m = p.cmac_f = default_network_params(n);
   return p;
 }
 
-ForwardCmacNParams as_n(const ForwardCmacParams& p) { return test::TwoLinkAs<ArmDynamics>::params(p); }
-ControlInputN as_n(const ControlInput& in) { return test::TwoLinkAs<ArmDynamics>::input(in); }
+ForwardCmacParamsT<ArmDynamics> as_n(const ForwardCmacParams& p) { return test::TwoLinkAs<ArmDynamics>::params(p); }
+ControlInputT<ArmDynamics> as_n(const ControlInput& in) { return test::TwoLinkAs<ArmDynamics>::input(in); }
 
 // Relative difference, against a floor for values near 0.
 double rel_diff(double a, double b) { return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-3}); }
@@ -437,7 +402,7 @@ double rel_diff(double a, double b) { return std::abs(a - b) / std::max({std::ab
 // turning offset) and returns the largest relative difference of τ, ε, g and y over the run.
 double largest_difference(const ForwardCmacParams& p, const ArmParams& arm, int steps) {
   ForwardCmac two(Arm(arm), p);
-  ForwardCmacN n(std::make_shared<TwoLinkArm>(arm), as_n(p));
+  ForwardCmacT<ArmDynamics> n(std::make_shared<TwoLinkArm>(arm), as_n(p));
   const SquareTask task(SquareTaskParams{}, arm);
   double worst = 0.0;
   for (int k = 0; k < steps; ++k) {
@@ -460,8 +425,8 @@ double largest_difference(const ForwardCmacParams& p, const ArmParams& arm, int 
 
 // Three joints off a reference by small errors e1 = kHandE1, e2 = kHandE2: the by-hand cases.
 const Eigen::Vector3d kHandE1(0.02, -0.01, 0.015), kHandE2(-0.03, 0.04, 0.01);
-ControlInputN hand_input() {
-  ControlInputN in;
+ControlInputT<ArmDynamics> hand_input() {
+  ControlInputT<ArmDynamics> in;
   in.ref.q = Eigen::Vector3d(0.3, -0.4, 1.1);
   in.ref.dq = Eigen::Vector3d(0.05, -0.02, 0.1);
   in.ref.ddq = Eigen::Vector3d(0.01, 0.03, -0.02);
@@ -471,8 +436,8 @@ ControlInputN hand_input() {
 }
 
 // Three joints far off a fast reference: a step the projection has to act on.
-ControlInputN large_error_input() {
-  ControlInputN in;
+ControlInputT<ArmDynamics> large_error_input() {
+  ControlInputT<ArmDynamics> in;
   in.ref.q = Eigen::Vector3d(0.3, -0.4, 1.1);
   in.ref.dq = Eigen::Vector3d(0.5, -0.2, 0.1);
   in.ref.ddq = Eigen::Vector3d(0.1, 0.3, -0.2);
@@ -483,7 +448,7 @@ ControlInputN large_error_input() {
 
 }  // namespace
 
-TEST_CASE("forward cmac n: joint signal names parse, print and index in the two-link order", "[forward_cmac_n]") {
+TEST_CASE("forward cmac: joint signal names parse, print and index in the two-link order", "[forward_cmac]") {
   for (const char* name : {"q3", "dq6d", "ddq2d", "q3d", "dq1", "q12"}) {
     const auto s = parse_joint_signal(name);
     REQUIRE(s);
@@ -512,7 +477,7 @@ TEST_CASE("forward cmac n: joint signal names parse, print and index in the two-
   CHECK(default_joint_signal_domain({CmacSignalKind::ddqd, 4}, 6) == std::pair<double, double>(-1.0, 1.0));
 }
 
-TEST_CASE("forward cmac n: C_M columns are the upper triangle row by row", "[forward_cmac_n]") {
+TEST_CASE("forward cmac: C_M columns are the upper triangle row by row", "[forward_cmac]") {
   CHECK(cmac_m_outputs(2) == 3);
   CHECK(cmac_m_outputs(6) == 21);
   // n = 3: (1,1) (1,2) (1,3) (2,2) (2,3) (3,3).
@@ -523,7 +488,7 @@ TEST_CASE("forward cmac n: C_M columns are the upper triangle row by row", "[for
   CHECK(upper_triangle_index(5, 5, 6) == 20);
 }
 
-TEST_CASE("forward cmac n: method presets are Table 4.1's per network", "[forward_cmac_n]") {
+TEST_CASE("forward cmac: method presets are Table 4.1's per network", "[forward_cmac]") {
   for (int method = 1; method <= 3; ++method) {
     // Table 4.1's five columns (β, ν, γ per method; ν4,5 = 0.01 for method 3 [E10]).
     const std::array<std::array<double, 5>, 3> beta{{{0.5, 0.5, 0.5, 1.0, 1.0}, {0.05, 0.05, 0.05, 0.05, 0.05}, {0.05, 0.05, 0.05, 5.0, 5.0}}};
@@ -549,14 +514,14 @@ TEST_CASE("forward cmac n: method presets are Table 4.1's per network", "[forwar
   CHECK_THROWS_AS(method_preset(3, 8), std::invalid_argument);
 }
 
-TEST_CASE("forward cmac n: 2n x 2n Lyapunov P in closed form and with a rounding-level residual", "[forward_cmac_n][lyapunov]") {
+TEST_CASE("forward cmac: 2n x 2n Lyapunov P in closed form and with a rounding-level residual", "[forward_cmac][lyapunov]") {
   // G1 = a·I, G2 = b·I, Q = I decouple into n copies of A1 = [[0, 1], [−a, −b]], whose P solves
   //   −2a p12 = −1,  p11 − a p22 − b p12 = 0,  2 p12 − 2 b p22 = −1.
   const double a = 0.7, b = 1.3;
   const double p12 = 1.0 / (2.0 * a), p22 = (2.0 * p12 + 1.0) / (2.0 * b), p11 = a * p22 + b * p12;
   for (int n : {1, 3, 6, 7}) {
     CAPTURE(n);
-    const MatX A = error_dynamics_matrix_n(a * MatX::Identity(n, n), b * MatX::Identity(n, n));
+    const MatX A = error_dynamics_matrix(a * MatX::Identity(n, n), b * MatX::Identity(n, n));
     const MatX P = solve_continuous_lyapunov(A, MatX::Identity(2 * n, 2 * n));
     MatX expected = MatX::Zero(2 * n, 2 * n);
     for (int i = 0; i < n; ++i) {
@@ -580,7 +545,7 @@ TEST_CASE("forward cmac n: 2n x 2n Lyapunov P in closed form and with a rounding
     for (Eigen::Index i = 0; i < rq.size(); ++i) rq(i) = u(rng);
     const MatX G1 = r1 * r1.transpose() + 0.5 * MatX::Identity(n, n), G2 = r2 * r2.transpose() + 0.5 * MatX::Identity(n, n);
     const MatX Q = rq * rq.transpose() + MatX::Identity(2 * n, 2 * n);
-    const MatX A = error_dynamics_matrix_n(G1, G2);
+    const MatX A = error_dynamics_matrix(G1, G2);
     CHECK(A.topLeftCorner(n, n).isZero(0.0));
     CHECK(A.topRightCorner(n, n) == MatX::Identity(n, n));
     CHECK(A.bottomLeftCorner(n, n) == -G1);
@@ -591,16 +556,12 @@ TEST_CASE("forward cmac n: 2n x 2n Lyapunov P in closed form and with a rounding
     CHECK((P - P.transpose()).norm() == 0.0);
     CHECK(Eigen::SelfAdjointEigenSolver<MatX>(P).eigenvalues().minCoeff() > 0.0);
   }
-  // The two-link forms are the n = 2 assembly, exactly.
-  Mat2 g1, g2;
-  g1 << 0.5, 0.1, 0.2, 0.7;
-  g2 << 0.9, -0.3, 0.0, 1.1;
-  CHECK(MatX(error_dynamics_matrix(g1, g2)) == error_dynamics_matrix_n(g1, g2));
+  // The two-link form of B is the n = 2 assembly, exactly.
   CHECK(MatX(error_input_matrix()) == error_input_matrix(2));
-  CHECK_THROWS_AS(error_dynamics_matrix_n(MatX::Identity(3, 3), MatX::Identity(2, 2)), std::invalid_argument);
+  CHECK_THROWS_AS(error_dynamics_matrix(MatX::Identity(3, 3), MatX::Identity(2, 2)), std::invalid_argument);
 }
 
-TEST_CASE("forward cmac n: on the two-link arm its torques and weight steps are ForwardCmac's to 1e-12", "[forward_cmac_n]") {
+TEST_CASE("forward cmac: on the two-link arm its torques and weight steps are ForwardCmac's to 1e-12", "[forward_cmac]") {
   // Same inputs, same parameters: τ, ε, g and the network outputs y of every step agree to
   // rounding (M⁻¹ and τ come from LLᵀ/LDLᵀ here, from the 2×2 adjugate there), so the weights
   // the two have learnt agree too (y is read from them each step).
@@ -650,57 +611,111 @@ TEST_CASE("forward cmac n: on the two-link arm its torques and weight steps are 
   }
 }
 
-TEST_CASE("forward cmac n: torque, epsilon and g on three joints by hand", "[forward_cmac_n]") {
-  // Fresh networks: Ĉ_M = I, Ĉ_F = 0, so τ = u_w + u_ND. G1 = G2 = 0.5·I and Q = I give per joint
-  // p11 = 2, p12 = 1, p22 = 3 (the closed form above), so ε_F,i = (BᵀPz)_i = e1_i + 3 e2_i.
-  const ForwardCmacNParams p = default_params(3);
-  ForwardCmacN c(constant_arm(3), p);
-  const Eigen::Vector3d e1 = kHandE1, e2 = kHandE2;
-  ControlInputN in = hand_input();
-  const VecX tau = c.compute(in);
+namespace {
 
-  double uw[3], eps[3], sq = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    uw[i] = in.ref.ddq(i) - 0.5 * e1(i) - 0.5 * e2(i);
-    eps[i] = e1(i) + 3.0 * e2(i);
-    sq += uw[i] * uw[i];
+// The by-hand case on each arm kind: the thesis arm (its reference P, its M⁻¹ at the measured
+// state), and three joints on a constant model (M = diag(2, 3, 4), V + G = (1, 2, 3)).
+template <class Model>
+struct HandCase;
+
+template <>
+struct HandCase<Arm> {
+  static ForwardCmac controller() { return ForwardCmac(Arm(kArm), small_params(3)); }
+  static Vec2 e1() { return Vec2(0.02, -0.01); }
+  static Vec2 e2() { return Vec2(-0.03, 0.04); }
+  static ControlInput input() {
+    ControlInput in;
+    in.ref.q = Vec2(2.5, -1.85);
+    in.ref.dq = Vec2(0.05, -0.02);
+    in.ref.ddq = Vec2(0.01, 0.03);
+    in.q = in.ref.q + e1();
+    in.dq = in.ref.dq + e2();
+    return in;
   }
-  double t[3];
-  for (int i = 0; i < 3; ++i) t[i] = uw[i] - 0.01 * sq * eps[i];
-  for (int i = 0; i < 3; ++i) CHECK_THAT(tau(i), WithinRel(t[i], 1e-12));
+  // P for G1 = G2 = 0.5·I, Q = I is the reference value; g: the model's M⁻¹ at the measured
+  // state (reference entry 1 is at q = (2.5, −1.85)).
+  static void check_model(const ForwardCmac& c, const ControlInput& in) {
+    const Mat4 P_ref = test::to_matrix(test::reference_values()["lyapunov"][0]["P"]);
+    test::check_close(c.lyapunov_p(), P_ref, 1e-12, 1e-14);
+    const auto& t = c.last_step();
+    const Mat2 minv = Arm(kArm).inverse_mass_matrix(in.q);
+    CHECK_THAT(t.g[0], WithinRel(minv(0, 0), 1e-14));
+    CHECK_THAT(t.g[1], WithinRel(minv(0, 1), 1e-14));
+    CHECK_THAT(t.g[2], WithinRel(minv(1, 1), 1e-14));
+  }
+};
+
+template <>
+struct HandCase<ArmDynamics> {
+  static ForwardCmacT<ArmDynamics> controller() { return ForwardCmacT<ArmDynamics>(constant_arm(3), default_params(3)); }
+  static Eigen::Vector3d e1() { return kHandE1; }
+  static Eigen::Vector3d e2() { return kHandE2; }
+  static ControlInputT<ArmDynamics> input() { return hand_input(); }
+  static void check_model(const ForwardCmacT<ArmDynamics>& c, const ControlInputT<ArmDynamics>& /*in*/) {
+    const auto& s = c.last_step();
+    // g: M⁻¹ = diag(1/2, 1/3, 1/4), −M⁻¹(V + G) = −(1/2, 2/3, 3/4).
+    const double g[9] = {0.5, 0.0, 0.0, 1.0 / 3.0, 0.0, 0.25, -0.5, -2.0 / 3.0, -0.75};
+    for (int k = 0; k < 9; ++k) CHECK_THAT(s.g[static_cast<std::size_t>(k)], WithinAbs(g[k], 1e-15));
+    const double y[9] = {1, 0, 0, 1, 0, 1, 0, 0, 0};  // Σφ = 1 to rounding
+    for (int k = 0; k < 9; ++k) CHECK_THAT(s.y[static_cast<std::size_t>(k)], WithinAbs(y[k], 1e-15));
+    // The view the recorder scores: Ĉ_M's and g's upper triangles, Ĉ_F and g's C_F part.
+    const ForwardModelViewT<ArmDynamics>& view = c.forward_model();
+    REQUIRE(view.joints() == 3);
+    for (int k = 0; k < 6; ++k) {
+      CHECK_THAT(view.cmac_minv(k), WithinAbs(y[k], 1e-15));
+      CHECK_THAT(view.model_minv(k), WithinAbs(g[k], 1e-15));
+    }
+    for (int i = 0; i < 3; ++i) {
+      CHECK_THAT(view.cmac_f(i), WithinAbs(0.0, 1e-15));
+      CHECK_THAT(view.model_f(i), WithinAbs(g[6 + i], 1e-15));
+    }
+    CHECK(c.shares_activation());
+    CHECK_FALSE(c.fault());
+  }
+};
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("forward cmac: torque law, epsilon and g at a fixed state, by hand", "[forward_cmac]", Arm, ArmDynamics) {
+  // Fresh networks: Ĉ_M = I and Ĉ_F = 0 (ch. 4.1), so τ = u_w + u_ND. G1 = G2 = 0.5·I and Q = I
+  // give per joint p11 = 2, p12 = 1, p22 = 3 (the closed form above), so
+  // ε_F,i = (BᵀPz)_i = e1_i + 3 e2_i, and α = 0.01.
+  using Case = HandCase<TestType>;
+  auto c = Case::controller();
+  const auto in = Case::input();
+  const auto e1 = Case::e1(), e2 = Case::e2();
+  const auto tau = c.compute(in);
+  const int n = static_cast<int>(e1.size());
+  std::vector<double> uw(static_cast<std::size_t>(n)), eps(uw), t(uw);
+  double sq = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const std::size_t u = static_cast<std::size_t>(i);
+    uw[u] = in.ref.ddq(i) - 0.5 * e1(i) - 0.5 * e2(i);
+    eps[u] = e1(i) + 3.0 * e2(i);  // zᵀ P B
+    sq += uw[u] * uw[u];
+  }
+  for (std::size_t i = 0; i < t.size(); ++i) t[i] = uw[i] - 0.01 * sq * eps[i];  // α ‖u_w‖²
+  for (int i = 0; i < n; ++i) CHECK_THAT(tau(i), WithinRel(t[static_cast<std::size_t>(i)], 1e-12));
   const auto& s = c.last_step();
-  // C_M columns (1,1) (1,2) (1,3) (2,2) (2,3) (3,3).
-  const double em[6] = {t[0] * eps[0], t[1] * eps[0] + t[0] * eps[1], t[2] * eps[0] + t[0] * eps[2],
-                        t[1] * eps[1], t[2] * eps[1] + t[1] * eps[2], t[2] * eps[2]};
-  for (int k = 0; k < 6; ++k) CHECK_THAT(s.epsilon[static_cast<std::size_t>(k)], WithinRel(em[k], 1e-12));
-  for (int i = 0; i < 3; ++i) CHECK_THAT(s.epsilon[static_cast<std::size_t>(6 + i)], WithinRel(eps[i], 1e-12));
-  // g: M = diag(2, 3, 4), V + G = (1, 2, 3): M⁻¹ = diag(1/2, 1/3, 1/4), −M⁻¹(V + G) = −(1/2, 2/3, 3/4).
-  const double g[9] = {0.5, 0.0, 0.0, 1.0 / 3.0, 0.0, 0.25, -0.5, -2.0 / 3.0, -0.75};
-  for (int k = 0; k < 9; ++k) CHECK_THAT(s.g[static_cast<std::size_t>(k)], WithinAbs(g[k], 1e-15));
-  const double y[9] = {1, 0, 0, 1, 0, 1, 0, 0, 0};  // Σφ = 1 to rounding
-  for (int k = 0; k < 9; ++k) CHECK_THAT(s.y[static_cast<std::size_t>(k)], WithinAbs(y[k], 1e-15));
-  // The view the recorder scores: Ĉ_M's and g's upper triangles, Ĉ_F and g's C_F part.
-  const ForwardModelViewT<ArmDynamics>& view = c.forward_model();
-  REQUIRE(view.joints() == 3);
-  for (int k = 0; k < 6; ++k) {
-    CHECK_THAT(view.cmac_minv(k), WithinAbs(y[k], 1e-15));
-    CHECK_THAT(view.model_minv(k), WithinAbs(g[k], 1e-15));
+  // C_M's columns, the upper triangle row by row: (1,1) (1,2) … (n,n); then C_F's n.
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    for (std::size_t j = i; j < t.size(); ++j, ++k) {
+      const double em = i == j ? t[i] * eps[i] : t[j] * eps[i] + t[i] * eps[j];
+      CHECK_THAT(s.epsilon[k], WithinRel(em, 1e-12));
+    }
   }
-  for (int i = 0; i < 3; ++i) {
-    CHECK_THAT(view.cmac_f(i), WithinAbs(0.0, 1e-15));
-    CHECK_THAT(view.model_f(i), WithinAbs(g[6 + i], 1e-15));
-  }
-  CHECK(c.shares_activation());
-  CHECK_FALSE(c.fault());
+  for (std::size_t i = 0; i < eps.size(); ++i) CHECK_THAT(s.epsilon[k + i], WithinRel(eps[i], 1e-12));
+  Case::check_model(c, in);
 }
 
-TEST_CASE("forward cmac n: a step that would make C_M indefinite is rejected and counted", "[forward_cmac_n]") {
-  ForwardCmacNParams p = default_params(3);
+TEST_CASE("forward cmac: a step that would make C_M indefinite is rejected and counted", "[forward_cmac]") {
+  ForwardCmacParamsT<ArmDynamics> p = default_params(3);
   p.gains = method_preset(1, 3);
   std::fill(p.gains.beta.begin(), p.gains.beta.begin() + 6, 1e4);  // a huge state-error step on C_M
   std::fill(p.gains.nu.begin(), p.gains.nu.end(), 0.0);
-  ForwardCmacN c(constant_arm(3), p);
-  ControlInputN in = large_error_input();
+  ForwardCmacT<ArmDynamics> c(constant_arm(3), p);
+  ControlInputT<ArmDynamics> in = large_error_input();
   c.compute(in);
   const auto first = c.last_step();
   // The predicted Ĉ_M = I + Σφ²·Tc·β·ε (no leakage): check independently that it is indefinite.
@@ -723,46 +738,46 @@ TEST_CASE("forward cmac n: a step that would make C_M indefinite is rejected and
   CHECK(second.y[6] != 0.0);  // C_F learnt: it is never projected
   // A small step is accepted.
   std::fill(p.gains.beta.begin(), p.gains.beta.begin() + 6, 0.5);
-  ForwardCmacN small(constant_arm(3), p);
+  ForwardCmacT<ArmDynamics> small(constant_arm(3), p);
   small.compute(in);
   CHECK_FALSE(small.last_step().rejected);
 }
 
-TEST_CASE("forward cmac n: inputs naming a joint beyond the arm and sizes of another n are rejected", "[forward_cmac_n]") {
-  ForwardCmacNParams p = default_params(6);
+TEST_CASE("forward cmac: inputs naming a joint beyond the arm and sizes of another n are rejected", "[forward_cmac]") {
+  ForwardCmacParamsT<ArmDynamics> p = default_params(6);
   p.cmac_f.inputs.back() = *parse_joint_signal("q7");
-  CHECK_THROWS_WITH(ForwardCmacN(constant_arm(6), p), Contains("cmac_f input 'q7' names joint 7, but the arm has 6 joints"));
+  CHECK_THROWS_WITH(ForwardCmacT<ArmDynamics>(constant_arm(6), p), Contains("cmac_f input 'q7' names joint 7, but the arm has 6 joints"));
   p.cmac_f = default_network_params(6);
-  CHECK_NOTHROW(ForwardCmacN(constant_arm(6), p));
-  CHECK_THROWS_WITH(ForwardCmacN(constant_arm(3), p), Contains("has 3 joints, the controller 6"));
-  ForwardCmacNParams g = p;
+  CHECK_NOTHROW(ForwardCmacT<ArmDynamics>(constant_arm(6), p));
+  CHECK_THROWS_WITH(ForwardCmacT<ArmDynamics>(constant_arm(3), p), Contains("has 3 joints, the controller 6"));
+  ForwardCmacParamsT<ArmDynamics> g = p;
   g.G1 = MatX::Identity(2, 2);
-  CHECK_THROWS_WITH(ForwardCmacN(constant_arm(6), g), Contains("G1 must be 6x6 for a 6-joint arm, got 2x2"));
+  CHECK_THROWS_WITH(ForwardCmacT<ArmDynamics>(constant_arm(6), g), Contains("G1 must be 6x6 for a 6-joint arm, got 2x2"));
   g = p;
   g.lyapunov_q = MatX::Identity(6, 6);
-  CHECK_THROWS_WITH(ForwardCmacN(constant_arm(6), g), Contains("lyapunov_q must be 12x12"));
+  CHECK_THROWS_WITH(ForwardCmacT<ArmDynamics>(constant_arm(6), g), Contains("lyapunov_q must be 12x12"));
   g = p;
   g.gains.beta.pop_back();
-  CHECK_THROWS_WITH(ForwardCmacN(constant_arm(6), g), Contains("27 columns"));
+  CHECK_THROWS_WITH(ForwardCmacT<ArmDynamics>(constant_arm(6), g), Contains("27 columns"));
   g = p;
   g.G1 = -MatX::Identity(6, 6);
-  CHECK_THROWS_AS(ForwardCmacN(constant_arm(6), g), std::domain_error);
+  CHECK_THROWS_AS(ForwardCmacT<ArmDynamics>(constant_arm(6), g), std::domain_error);
   g = p;
   g.joints = 8;
-  CHECK_THROWS_WITH(ForwardCmacN(constant_arm(6), g), Contains("joints must be 1 … 7, got 8"));
-  ForwardCmacN c(constant_arm(6), p);
-  ControlInputN in;
+  CHECK_THROWS_WITH(ForwardCmacT<ArmDynamics>(constant_arm(6), g), Contains("joints must be 1 … 7, got 8"));
+  ForwardCmacT<ArmDynamics> c(constant_arm(6), p);
+  ControlInputT<ArmDynamics> in;
   in.q = in.dq = in.ref.q = in.ref.dq = in.ref.ddq = VecX::Zero(5);
   CHECK_THROWS_AS(c.compute(in), std::invalid_argument);
 }
 
-TEST_CASE("forward cmac n: method 3 on six joints keeps C_M positive definite and stays finite", "[forward_cmac_n]") {
+TEST_CASE("forward cmac: method 3 on six joints keeps C_M positive definite and stays finite", "[forward_cmac]") {
   // Open loop on a smooth reference with a decaying offset: nothing goes non-finite, and Ĉ_M at
   // each step's input keeps λ_min ≥ pd_floor. (The projection guarantees that only at the input
   // it checked; here the inputs move slowly and C_M learns toward the model's M⁻¹ ≻ 0.14·I.)
-  const ForwardCmacNParams p = default_params(6);
-  ForwardCmacN c(constant_arm(6), p);
-  ControlInputN in;
+  const ForwardCmacParamsT<ArmDynamics> p = default_params(6);
+  ForwardCmacT<ArmDynamics> c(constant_arm(6), p);
+  ControlInputT<ArmDynamics> in;
   in.q.resize(6);
   in.dq.resize(6);
   in.ref.q.resize(6);
@@ -790,18 +805,18 @@ TEST_CASE("forward cmac n: method 3 on six joints keeps C_M positive definite an
   CHECK_FALSE(c.fault());
 }
 
-TEST_CASE("forward cmac n: with C_M's model prior fresh networks give Ĉ_M = M̂⁻¹ exactly and computed torque's τ", "[forward_cmac_n]") {
+TEST_CASE("forward cmac: with C_M's model prior fresh networks give Ĉ_M = M̂⁻¹ exactly and computed torque's τ", "[forward_cmac]") {
   // M full and SPD, bias b = V + G. Both priors, fresh networks (weights 0): Ĉ_M = M⁻¹,
   // Ĉ_F = −M⁻¹b, so τ = M(u_w + u_ND) with u_w = M⁻¹b + q̈d − G1 e1 − G2 e2, i.e. computed
   // torque b + M(q̈d − 0.5 e1 − 0.5 e2) plus M·u_ND.
   Eigen::Matrix3d m;
   m << 2.0, 0.3, 0.1, 0.3, 3.0, 0.2, 0.1, 0.2, 4.0;
   const Eigen::Vector3d b(1.0, 2.0, 3.0);
-  ForwardCmacNParams p = default_params(3);
+  ForwardCmacParamsT<ArmDynamics> p = default_params(3);
   p.cmac_m_model_prior = p.cmac_f_model_prior = true;
-  ForwardCmacN c(std::make_shared<ConstantArm>(m, b), p);
+  ForwardCmacT<ArmDynamics> c(std::make_shared<ConstantArm>(m, b), p);
   const Eigen::Vector3d e1 = kHandE1, e2 = kHandE2;
-  ControlInputN in = hand_input();
+  ControlInputT<ArmDynamics> in = hand_input();
   const VecX tau = c.compute(in);
   const Eigen::Matrix3d minv = m.inverse();  // the adjugate, not the controller's LLᵀ
   const auto& s = c.last_step();
@@ -821,17 +836,17 @@ TEST_CASE("forward cmac n: with C_M's model prior fresh networks give Ĉ_M = M̂
   CHECK((m * uw - ct).norm() < 1e-12);
 }
 
-TEST_CASE("forward cmac n: projection none and invertible admit the steps pd rejects", "[forward_cmac_n]") {
+TEST_CASE("forward cmac: projection none and invertible admit the steps pd rejects", "[forward_cmac]") {
   // The huge state-error step of the test above: indefinite (pd rejects it). With `none` it is
   // applied; with `invertible` it is applied iff |det| of the predicted Ĉ_M ≥ pd_floor³.
-  ForwardCmacNParams p = default_params(3);
+  ForwardCmacParamsT<ArmDynamics> p = default_params(3);
   p.gains = method_preset(1, 3);
   std::fill(p.gains.beta.begin(), p.gains.beta.begin() + 6, 1e4);
   std::fill(p.gains.nu.begin(), p.gains.nu.end(), 0.0);
-  ControlInputN in = large_error_input();
+  ControlInputT<ArmDynamics> in = large_error_input();
   for (CmacMProjection mode : {CmacMProjection::positive_definite, CmacMProjection::invertible, CmacMProjection::none}) {
     p.projection = mode;
-    ForwardCmacN c(constant_arm(3), p);
+    ForwardCmacT<ArmDynamics> c(constant_arm(3), p);
     c.compute(in);
     const auto first = c.last_step();
     const double s = first.phi_m_sq * 1e-3 * 1e4;
@@ -852,12 +867,12 @@ TEST_CASE("forward cmac n: projection none and invertible admit the steps pd rej
   }
 }
 
-TEST_CASE("forward cmac n: printed_target supervises C_F with +M̂⁻¹(V + G), learning_until freezes the weights", "[forward_cmac_n]") {
-  ForwardCmacNParams p = default_params(3);
+TEST_CASE("forward cmac: printed_target supervises C_F with +M̂⁻¹(V + G), learning_until freezes the weights", "[forward_cmac]") {
+  ForwardCmacParamsT<ArmDynamics> p = default_params(3);
   p.cmac_f_supervision = CmacFSupervision::printed_target;
   p.learning_until = 1;
-  ForwardCmacN c(constant_arm(3), p);
-  ControlInputN in;
+  ForwardCmacT<ArmDynamics> c(constant_arm(3), p);
+  ControlInputT<ArmDynamics> in;
   in.ref.q = Eigen::Vector3d(0.3, -0.4, 1.1);
   in.ref.dq = in.ref.ddq = Eigen::Vector3d(0.1, 0.1, 0.1);
   in.q = in.ref.q + Eigen::Vector3d(0.02, -0.01, 0.015);

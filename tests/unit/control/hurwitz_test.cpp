@@ -161,8 +161,8 @@ TEST_CASE("SPD gains make the [E1] error dynamics Hurwitz", "[hurwitz]") {
     }
     const Eigen::MatrixXd g1 = y1 * y1.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
     const Eigen::MatrixXd g2 = y2 * y2.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
-    CHECK(is_hurwitz(fdcmac::error_dynamics_matrix_n(g1, g2)));
-    CHECK_FALSE(is_hurwitz(fdcmac::error_dynamics_matrix_n(-g1, g2)));
+    CHECK(is_hurwitz(fdcmac::error_dynamics_matrix(g1, g2)));
+    CHECK_FALSE(is_hurwitz(fdcmac::error_dynamics_matrix(-g1, g2)));
   }
 }
 

@@ -63,18 +63,18 @@ struct Lap {
 
 // `laps` ILC trials on the double integrator, each from the reference's initial state (the reset
 // of the ILC setting), ZOH at Tc integrated exactly: x_{j+1} = [1 T; 0 1] x_j + [T²/2m; T/m] τ_j.
-std::vector<Lap> ilc_trials(IlcControllerN& c, double m, double tc, int steps, int laps) {
+std::vector<Lap> ilc_trials(IlcControllerT<ArmDynamics>& c, double m, double tc, int steps, int laps) {
   std::vector<Lap> out;
   auto ref = [tc](int j) {
     const double t = j * tc, w = 2.0;
-    return JointReferenceN{VecX::Constant(1, std::sin(w * t)), VecX::Constant(1, w * std::cos(w * t)),
+    return JointReferenceT<VecX>{VecX::Constant(1, std::sin(w * t)), VecX::Constant(1, w * std::cos(w * t)),
                            VecX::Constant(1, -w * w * std::sin(w * t))};
   };
   for (int k = 0; k < laps; ++k) {
     double q = ref(0).q(0), v = ref(0).dq(0);
     Lap lap{VecX(steps), VecX(steps)};
     for (int j = 0; j < steps; ++j) {
-      ControlInputN in;
+      ControlInputT<ArmDynamics> in;
       in.t = j * tc;
       in.q = VecX::Constant(1, q);
       in.dq = VecX::Constant(1, v);
@@ -143,7 +143,7 @@ TEST_CASE("ilc: P-type learning contracts the first error sample by 1 − γ·T�
   // With δ = 1 step the lifted map is lower triangular; its first row's only term is the first
   // Markov parameter CB = T²/(2m) of q, so ε_{k+1}(1) = (1 − γ T²/(2m)) ε_k(1) whatever the feedback.
   const double m = 2.0, tc = 0.01, gamma = 20000.0;
-  IlcControllerN c(std::make_unique<DoubleIntegrator>(m), pd_ilc(30.0, 8.0, gamma, 0.0, 1));
+  IlcControllerT<ArmDynamics> c(std::make_unique<DoubleIntegrator>(m), pd_ilc(30.0, 8.0, gamma, 0.0, 1));
   const std::vector<Lap> laps = ilc_trials(c, m, tc, 100, 6);
   const double factor = 1.0 - gamma * tc * tc / (2.0 * m);  // 0.5
   for (std::size_t k = 1; k < laps.size(); ++k) {
@@ -158,7 +158,7 @@ TEST_CASE("ilc: PD-type learning follows the lifted closed loop ε_{k+1} = (I �
   // closed loop's Markov parameters: x_{j+1} = A x_j + B u_j, A = Ad − Bd K.
   const double m = 1.5, tc = 0.01, kp = 40.0, kv = 9.0, gp = 300.0, gd = 20.0;
   const int n = 80, shift = 2;
-  IlcControllerN c(std::make_unique<DoubleIntegrator>(m), pd_ilc(kp, kv, gp, gd, shift));
+  IlcControllerT<ArmDynamics> c(std::make_unique<DoubleIntegrator>(m), pd_ilc(kp, kv, gp, gd, shift));
   const std::vector<Lap> laps = ilc_trials(c, m, tc, n, 5);
   Eigen::Matrix2d ad;
   ad << 1.0, tc, 0.0, 1.0;
@@ -267,7 +267,7 @@ TEST_CASE("ilc: on the two-link square lap 1 is computed torque to the bit, then
 }
 
 TEST_CASE("ilc: the same law on an arm from a description, lap 1 computed torque to rounding", "[ilc][cli]") {
-  // ComputedTorqueN sums the acceleration's terms in another order than the two-link law (which
+  // ComputedTorqueT<ArmDynamics> sums the acceleration's terms in another order than the two-link law (which
   // ilc follows to the bit): lap 1 agrees to rounding.
   test::TempDir dir("ilc-chain");
   const auto [ilc, ct] = ilc_and_ct_laps(

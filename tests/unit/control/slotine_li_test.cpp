@@ -1,4 +1,4 @@
-// Tests for SlotineLiT (control/slotine_li) on both model types and for SlotineLiN, its chain
+// Tests for SlotineLiT (control/slotine_li) on both model types and for SlotineLiT<ArmDynamics>, its chain
 // instantiation with the numerically built regressor (model/arm_regressor_chain): at θ̂ = θ the
 // torque is M q̈r + C q̇r + G − K_D s of the closed form on both; θ̂'s columns on a chain are named
 // by the regressor and hold the description's inertial parameters; Y θ is the Newton–Euler
@@ -25,14 +25,15 @@
 #include "fdcmac/sim/simulator.hpp"
 #include "fdcmac/task/joint_task.hpp"
 
-using fdcmac::ControlInputN;
-using fdcmac::ControllerN;
+using fdcmac::ArmDynamics;
+using fdcmac::ControlInputT;
+using fdcmac::ControllerT;
 using fdcmac::JointTask;
-using fdcmac::PlantN;
+using fdcmac::PlantT;
 using fdcmac::SimulationOptions;
 using fdcmac::SimulationResult;
-using fdcmac::SlotineLiN;
-using fdcmac::SlotineLiNParams;
+using fdcmac::SlotineLiT;
+using fdcmac::SlotineLiParamsT;
 using fdcmac::UrdfArm;
 using fdcmac::VecX;
 using fdcmac::test::robot;
@@ -63,21 +64,21 @@ SimulationOptions slotine_options(int laps) {
   return o;
 }
 
-// SlotineLiN with the arm's own regressor; θ̂(0) = θ of `model`.
-SlotineLiN slotine_on(const UrdfArm& model, double lambda, double kd, double gamma) {
+// SlotineLiT<ArmDynamics> with the arm's own regressor; θ̂(0) = θ of `model`.
+SlotineLiT<ArmDynamics> slotine_on(const UrdfArm& model, double lambda, double kd, double gamma) {
   UrdfArm::Regressor y = model.regressor();
   VecX theta0 = y.parameters_of_arm();
   const int p = y.parameters();
-  return SlotineLiN(fdcmac::ChainRegressor(std::move(y)), std::move(theta0),
-                    SlotineLiNParams{lambda, VecX::Constant(model.joints(), kd), VecX::Constant(p, gamma), 1e-3});
+  return SlotineLiT<ArmDynamics>(fdcmac::ChainRegressor(std::move(y)), std::move(theta0),
+                    SlotineLiParamsT<ArmDynamics>{lambda, VecX::Constant(model.joints(), kd), VecX::Constant(p, gamma), 1e-3});
 }
 
 // Records V = ½ sᵀ M(q) s + ½ θ̃ᵀ Γ⁻¹ θ̃ at every control step, before the law's own step.
-class LyapunovProbe final : public ControllerN {
+class LyapunovProbe final : public ControllerT<ArmDynamics> {
  public:
-  LyapunovProbe(SlotineLiN& law, const UrdfArm& plant, double lambda, double gamma)
+  LyapunovProbe(SlotineLiT<ArmDynamics>& law, const UrdfArm& plant, double lambda, double gamma)
       : law_(law), plant_(plant), theta_(plant.regressor().parameters_of_arm()), lambda_(lambda), gamma_(gamma) {}
-  VecX compute(const ControlInputN& in) override {
+  VecX compute(const ControlInputT<ArmDynamics>& in) override {
     const VecX s = (in.dq - in.ref.dq) + lambda_ * (in.q - in.ref.q);
     const VecX err = law_.estimate() - theta_;
     values.push_back(0.5 * s.dot(plant_.mass_matrix(in.q) * s) + 0.5 * err.squaredNorm() / gamma_);
@@ -87,7 +88,7 @@ class LyapunovProbe final : public ControllerN {
   std::vector<double> values, s_squared;  // V and sᵀs at each control step
 
  private:
-  SlotineLiN& law_;
+  SlotineLiT<ArmDynamics>& law_;
   const UrdfArm& plant_;
   VecX theta_;
   double lambda_, gamma_;
@@ -95,12 +96,12 @@ class LyapunovProbe final : public ControllerN {
 
 }  // namespace
 
-TEST_CASE("SlotineLiN with the exact parameters and no adaptation tracks the three-link arm to micrometres", "[slotine_li_n][sim]") {
+TEST_CASE("slotine_li with the exact parameters and no adaptation tracks the three-link arm to micrometres", "[slotine_li][sim]") {
   const auto arm = UrdfArm::from_file(robot("three_link_planar.urdf"), kSlotineGravity);
-  PlantN plant(arm->with_payload(0.5));
+  PlantT<ArmDynamics> plant(arm->with_payload(0.5));
   const auto& real = dynamic_cast<const UrdfArm&>(plant.arm());
-  SlotineLiN law = slotine_on(real, 20.0, 20.0, 0.0);
-  const SimulationResult r = simulate_n(plant, slotine_swing(4.0), law, slotine_options(2));
+  SlotineLiT<ArmDynamics> law = slotine_on(real, 20.0, 20.0, 0.0);
+  const SimulationResult r = simulate(plant, slotine_swing(4.0), law, slotine_options(2));
   REQUIRE_FALSE(r.status.diverged);
   for (int j = 1; j <= 3; ++j) {
     const double rms = slotine_column(r.iterations, fmt::format("rms_q_err_{}_rad", j), 1);
@@ -111,15 +112,15 @@ TEST_CASE("SlotineLiN with the exact parameters and no adaptation tracks the thr
   CHECK(law.estimate() == real.regressor().parameters_of_arm());  // Γ = 0 froze θ̂
 }
 
-TEST_CASE("SlotineLiN on two joints gives the two-link law's torque", "[slotine_li_n]") {
+TEST_CASE("slotine_li on a two-joint chain gives the two-link law's torque", "[slotine_li]") {
   // two_link.urdf is the thesis arm; the two-link law with θ̂(0) = θ of the same arm.
   const auto arm = UrdfArm::from_file(robot("two_link.urdf"), kSlotineGravity);
-  SlotineLiN n_law = slotine_on(*arm, 5.0, 20.0, 0.0);
+  SlotineLiT<ArmDynamics> n_law = slotine_on(*arm, 5.0, 20.0, 0.0);
   fdcmac::SlotineLiParams p;
   p.lambda = 5.0;
   p.kd = fdcmac::Vec2(20.0, 20.0);
   fdcmac::SlotineLi two_law(fdcmac::Arm(fdcmac::ArmParams{0.6, 0.6, 1.0, 1.0, 9.81}), p);
-  ControlInputN in;
+  ControlInputT<ArmDynamics> in;
   in.q = fdcmac::Vec2(0.4, -1.0);
   in.dq = fdcmac::Vec2(0.3, 0.2);
   in.ref.q = fdcmac::Vec2(0.5, -1.1);
@@ -138,12 +139,12 @@ TEST_CASE("SlotineLiN on two joints gives the two-link law's torque", "[slotine_
   CHECK(n_law.sliding_variable()(0) == Approx(two_law.sliding_variable()(0)).epsilon(1e-15));
 }
 
-TEST_CASE("SlotineLiN adapts to a payload the model does not know: the error falls lap by lap", "[slotine_li_n][sim][slow]") {
+TEST_CASE("slotine_li on a chain adapts to a payload the model does not know: the error falls lap by lap", "[slotine_li][sim][slow]") {
   const auto model = UrdfArm::from_file(robot("three_link_planar.urdf"), kSlotineGravity);
-  PlantN plant(model->with_payload(1.0));
+  PlantT<ArmDynamics> plant(model->with_payload(1.0));
   const auto measure = [&](double gamma) {
-    SlotineLiN law = slotine_on(*model, 5.0, 20.0, gamma);
-    const SimulationResult r = simulate_n(plant, slotine_swing(4.0), law, slotine_options(8));
+    SlotineLiT<ArmDynamics> law = slotine_on(*model, 5.0, 20.0, gamma);
+    const SimulationResult r = simulate(plant, slotine_swing(4.0), law, slotine_options(8));
     REQUIRE_FALSE(r.status.diverged);
     std::vector<double> rms;
     for (std::size_t lap = 0; lap < 8; ++lap) rms.push_back(slotine_column(r.iterations, "rms_q_err_2_rad", lap));
@@ -160,9 +161,9 @@ TEST_CASE("SlotineLiN adapts to a payload the model does not know: the error fal
   CHECK(adapted_mass > fixed_mass + 0.3);
 }
 
-TEST_CASE("SlotineLiN: V = ½ sᵀ M s + ½ θ̃ᵀ Γ⁻¹ θ̃ does not grow along a run", "[slotine_li_n][sim]") {
+TEST_CASE("slotine_li on a chain: V = ½ sᵀ M s + ½ θ̃ᵀ Γ⁻¹ θ̃ does not grow along a run", "[slotine_li][sim]") {
   const auto model = UrdfArm::from_file(robot("three_link_planar.urdf"), kSlotineGravity);
-  PlantN plant(model->with_payload(1.0));
+  PlantT<ArmDynamics> plant(model->with_payload(1.0));
   const auto& real = dynamic_cast<const UrdfArm&>(plant.arm());
   const double lambda = 5.0, gamma = 10.0, kd = 20.0;
   // The worst one-step rise of V and the drift of V(t) + ∫ sᵀ K_D s dt from V(0), at step dt.
@@ -170,12 +171,12 @@ TEST_CASE("SlotineLiN: V = ½ sᵀ M s + ½ θ̃ᵀ Γ⁻¹ θ̃ does not grow a
     UrdfArm::Regressor y = model->regressor();
     VecX theta0 = y.parameters_of_arm();
     const int p = y.parameters();
-    SlotineLiN law(fdcmac::ChainRegressor(std::move(y)), std::move(theta0),
-                   SlotineLiNParams{lambda, VecX::Constant(3, kd), VecX::Constant(p, gamma), dt});
+    SlotineLiT<ArmDynamics> law(fdcmac::ChainRegressor(std::move(y)), std::move(theta0),
+                   SlotineLiParamsT<ArmDynamics>{lambda, VecX::Constant(3, kd), VecX::Constant(p, gamma), dt});
     LyapunovProbe probe(law, real, lambda, gamma);
     SimulationOptions o = slotine_options(1);
     o.dt = dt;
-    const SimulationResult r = simulate_n(plant, slotine_swing(4.0), probe, o);
+    const SimulationResult r = simulate(plant, slotine_swing(4.0), probe, o);
     REQUIRE_FALSE(r.status.diverged);
     const std::vector<double>& v = probe.values;
     double worst_rise = 0.0, dissipated = 0.0, worst_drift = 0.0;
@@ -207,13 +208,13 @@ fdcmac::SlotineLiParams frozen_slotine_params(const fdcmac::Arm& /*model*/) {
   p.kd = fdcmac::Vec2(20.0, 10.0);
   return p;
 }
-SlotineLiNParams frozen_slotine_params(const fdcmac::ArmDynamics& model) {
-  return SlotineLiNParams{5.0, fdcmac::Vec2(20.0, 10.0), VecX::Zero(fdcmac::ChainRegressor(model).parameters()), 1e-3};
+SlotineLiParamsT<ArmDynamics> frozen_slotine_params(const fdcmac::ArmDynamics& model) {
+  return SlotineLiParamsT<ArmDynamics>{5.0, fdcmac::Vec2(20.0, 10.0), VecX::Zero(fdcmac::ChainRegressor(model).parameters()), 1e-3};
 }
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("slotine_li: at θ̂ = θ the torque is M q̈r + F q̇r + G − K_D s of the closed form", "[slotine_li_n]",
+TEMPLATE_TEST_CASE("slotine_li: at θ̂ = θ the torque is M q̈r + F q̇r + G − K_D s of the closed form", "[slotine_li]",
                    fdcmac::Arm, fdcmac::ArmDynamics) {
   // The vertical thesis arm, as the closed form and as two_link.urdf; the expected torque from
   // the closed form's M, F (eq. 4.1.0.2–3, Christoffel-consistent: Ṁ − 2F skew) and G, not from
@@ -237,10 +238,10 @@ TEMPLATE_TEST_CASE("slotine_li: at θ̂ = θ the torque is M q̈r + F q̇r + G �
   CHECK(law.fault() == std::nullopt);
 }
 
-TEST_CASE("SlotineLiN: θ̂'s columns are named by the regressor and hold the description's inertial parameters", "[slotine_li_n]") {
+TEST_CASE("slotine_li on a chain: θ̂'s columns are named by the regressor and hold the description's inertial parameters", "[slotine_li]") {
   const auto arm = UrdfArm::from_file(robot("three_link_planar.urdf"), kSlotineGravity);
-  SlotineLiN law = slotine_on(*arm, 5.0, 20.0, 0.0);
-  ControlInputN in;
+  SlotineLiT<ArmDynamics> law = slotine_on(*arm, 5.0, 20.0, 0.0);
+  ControlInputT<ArmDynamics> in;
   in.q = Eigen::Vector3d(0.3, -0.8, 0.5);
   in.dq = Eigen::Vector3d(0.2, 0.1, -0.3);
   in.ref.q = Eigen::Vector3d(0.35, -0.85, 0.4);
@@ -273,7 +274,7 @@ TEST_CASE("SlotineLiN: θ̂'s columns are named by the regressor and hold the de
   CHECK(lap.values.back() == Approx(mass).epsilon(1e-14));
 }
 
-TEST_CASE("ChainRegressor: Y(q, q̇, q̇, q̈) θ is the Newton–Euler torque M q̈ + V + G", "[slotine_li_n]") {
+TEST_CASE("ChainRegressor: Y(q, q̇, q̇, q̈) θ is the Newton–Euler torque M q̈ + V + G", "[slotine_li]") {
   for (const auto& [file, g] : {std::pair<const char*, Eigen::Vector3d>{"three_link_planar.urdf", kSlotineGravity},
                                 {"ur5.urdf", Eigen::Vector3d(0.0, 0.0, -9.81)}}) {
     CAPTURE(file);

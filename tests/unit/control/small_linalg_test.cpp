@@ -16,7 +16,7 @@ using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 TEST_CASE("small linalg: the symmetric matrix of an upper triangle", "[small_linalg]") {
-  CHECK(upper_triangle_size(7) == 28);  // the index itself: forward_cmac_n_test
+  CHECK(upper_triangle_size(7) == 28);  // the index itself: forward_cmac_test
   const double upper[6] = {1, 2, 3, 4, 5, 6};
   const MatJ s = symmetric_from_upper(upper, 3);
   MatX expected_s(3, 3);

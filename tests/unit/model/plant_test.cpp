@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "robot_files.hpp"
 
 #include "fdcmac/control/computed_torque.hpp"
+#include "fdcmac/model/arm_kinematics.hpp"
 #include "fdcmac/model/friction.hpp"
 #include "fdcmac/model/rk4.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
@@ -272,37 +274,7 @@ TEST_CASE("plant: the random disturbance's recurrence stays on the direct sum ov
   }
 }
 
-TEST_CASE("plant: sensor noise is seeded Gaussian with the configured deviations", "[plant]") {
-  PlantOptions o;
-  o.sensor_noise.q_std = Vec2(1e-3, 2e-3);
-  o.sensor_noise.dq_std = Vec2(0.0, 5e-2);
-  o.sensor_noise.seed = 5;
-  Plant a(ArmParams{}, o), b(ArmParams{}, o);
-  const Vec2 q(1.0, -1.0), dq(0.2, 0.3);
-  const int n = 100000;
-  Eigen::Vector4d sum = Eigen::Vector4d::Zero(), sum_sq = Eigen::Vector4d::Zero();
-  for (int k = 0; k < n; ++k) {
-    Vec2 qa, dqa, qb, dqb;
-    a.measure(q, dq, qa, dqa);
-    b.measure(q, dq, qb, dqb);
-    if (!(qa == qb && dqa == dqb)) FAIL("same seed, different noise");
-    Eigen::Vector4d e;
-    e << qa - q, dqa - dq;
-    sum += e;
-    sum_sq += e.cwiseAbs2();
-  }
-  const Eigen::Vector4d sd_expected(1e-3, 2e-3, 0.0, 5e-2);
-  for (int i = 0; i < 4; ++i) {
-    const double mean = sum(i) / n;
-    const double sd = std::sqrt(sum_sq(i) / n);
-    CAPTURE(i, mean, sd);
-    // Standard error of the mean σ/√n ≈ 0.0032σ: 5 of them; of the deviation σ/√(2n): 2 %.
-    CHECK(std::abs(mean) <= 5.0 * sd_expected(i) / std::sqrt(n));
-    CHECK(sd == Approx(sd_expected(i)).epsilon(0.01).margin(0.0));
-  }
-}
-
-TEST_CASE("plant: the payload schedule carries the mass between pick-up and drop-off", "[plant]") {
+TEST_CASE("plant: the payload schedule carries the mass between pick-up and drop-off, wrapping through the lap start", "[plant]") {
   PayloadSchedule s;
   s.mass = 1.5;
   s.pick_at = 0.25;
@@ -331,7 +303,7 @@ TEST_CASE("plant: the payload schedule carries the mass between pick-up and drop
   CHECK(plant.carried_mass() == 0.0);
 }
 
-TEST_CASE("plant: saturation never lets the applied torque exceed its limit, and the time is recorded", "[plant]") {
+TEST_CASE("plant: in a run saturation never lets the applied torque exceed its limit, and the time is recorded", "[plant]") {
   PlantOptions o;
   o.torque_limit = Vec2(0.05, 0.03);  // below what the square needs (~0.07 N·m RMS on joint 1)
   Plant plant(ArmParams{}, o);
@@ -397,15 +369,53 @@ VecX plant_test_vec(std::initializer_list<double> v) {
   return out;
 }
 
+// The plant on each arm kind for the tests written once for both: the thesis arm (horizontal)
+// and the UR5 from its description (gravity), with per-joint values of each kind's size.
+template <class Model>
+struct PlantCase;
+
+template <>
+struct PlantCase<Arm> {
+  static constexpr int kJoints = 2;
+  static PlantOptions options() { return PlantOptions{}; }
+  static Plant plant(const PlantOptions& o) { return Plant(ArmParams{}, o); }
+  static Arm reference() { return Arm(ArmParams{}); }
+  static Mat2 tool_jv(const Arm& /*arm*/, const Vec2& q) { return jacobian(ArmParams{}, q); }  // the plane's x, y rows
+  static Vec2 noise_q_std() { return Vec2(1e-3, 2e-3); }
+  static Vec2 noise_dq_std() { return Vec2(0.0, 5e-2); }
+  static Vec2 torque_limit() { return Vec2(0.05, std::numeric_limits<double>::infinity()); }
+  static Vec2 torque_in() { return Vec2(-0.07, 1e6); }
+  static Vec2 torque_out() { return Vec2(-0.05, 1e6); }
+  static Vec2 pose() { return Vec2(0.3, -1.0); }
+};
+
+template <>
+struct PlantCase<ArmDynamics> {
+  static constexpr int kJoints = 6;
+  static PlantOptionsT<VecX> options() { return PlantOptionsT<VecX>().resized_to(6); }
+  static PlantT<ArmDynamics> plant(const PlantOptionsT<VecX>& o) { return PlantT<ArmDynamics>(plant_test_ur5(), o); }
+  static std::unique_ptr<ArmDynamics> reference() { return plant_test_ur5(); }
+  static MatX tool_jv(const ArmDynamics& arm, const VecX& q) { return arm.jacobian(q).topRows(3); }  // the linear rows
+  static VecX noise_q_std() { return plant_test_vec({1e-3, 2e-3, 0.0, 4e-3, 5e-3, 6e-3}); }
+  static VecX noise_dq_std() { return plant_test_vec({0.01, 0.0, 0.03, 0.04, 0.05, 0.06}); }
+  static VecX torque_limit() { return plant_test_vec({1.0, 2.0, 3.0, 150.0, 0.5, std::numeric_limits<double>::infinity()}); }
+  static VecX torque_in() { return plant_test_vec({5.0, -5.0, 0.5, -200.0, 0.5, 1e6}); }
+  static VecX torque_out() { return plant_test_vec({1.0, -2.0, 0.5, -150.0, 0.5, 1e6}); }
+  static VecX pose() { return plant_test_vec({0.3, -1.0, 1.4, -0.2, 0.6, -0.9}); }
+};
+
+const Arm& model_of(const Arm& arm) { return arm; }
+const ArmDynamics& model_of(const std::unique_ptr<ArmDynamics>& arm) { return *arm; }
+
 }  // namespace
 
 TEST_CASE("plant on a chain: friction and a constant disturbance enter as M q̈ = τ − τ_f + d − V − G", "[plant]") {
-  PlantOptionsN o = PlantOptionsN().resized_to(6);
+  PlantOptionsT<VecX> o = PlantOptionsT<VecX>().resized_to(6);
   o.friction.viscous = plant_test_vec({0.1, 0.2, 0.3, 0.4, 0.5, 0.6});
   o.friction.coulomb = plant_test_vec({0.5, 0.4, 0.3, 0.2, 0.1, 0.05});
   o.disturbance.type = DisturbanceType::constant;
   o.disturbance.torque = plant_test_vec({1.0, -2.0, 0.5, 0.0, 0.25, -0.125});
-  const PlantN plant(plant_test_ur5(), o);
+  const PlantT<ArmDynamics> plant(plant_test_ur5(), o);
   const auto reference = plant_test_ur5();
   const VecX q = plant_test_vec({0.1, -1.2, 1.0, -0.4, 0.8, 0.3});
   const VecX dq = plant_test_vec({0.5, -0.3, 0.0, 0.7, -1.1, 0.2});
@@ -425,61 +435,68 @@ TEST_CASE("plant on a chain: friction and a constant disturbance enter as M q̈ 
   CHECK(y == plant.step(0.3, x, 1e-3, tau));
 }
 
-TEST_CASE("plant on a chain: the torque limit clamps each joint to its own limit", "[plant]") {
-  PlantOptionsN o = PlantOptionsN().resized_to(6);
-  o.torque_limit = plant_test_vec({1.0, 2.0, 3.0, 150.0, 0.5, std::numeric_limits<double>::infinity()});
-  const PlantN plant(plant_test_ur5(), o);
+TEMPLATE_TEST_CASE("plant: the torque limit clamps each joint to its own limit", "[plant]", Arm, ArmDynamics) {
+  using Case = PlantCase<TestType>;
+  auto o = Case::options();
+  o.torque_limit = Case::torque_limit();
+  const auto plant = Case::plant(o);
   CHECK(plant.options().saturates());
-  const VecX clipped = plant.saturate(plant_test_vec({5.0, -5.0, 0.5, -200.0, 0.5, 1e6}));
-  CHECK(clipped == plant_test_vec({1.0, -2.0, 0.5, -150.0, 0.5, 1e6}));
+  const ArmVec<TestType> clipped = plant.saturate(Case::torque_in());
+  CHECK(clipped == Case::torque_out());
 }
 
-TEST_CASE("plant on a chain: sensor noise is seeded Gaussian with each joint's deviation", "[plant]") {
-  PlantOptionsN o = PlantOptionsN().resized_to(6);
-  o.sensor_noise.q_std = plant_test_vec({1e-3, 2e-3, 0.0, 4e-3, 5e-3, 6e-3});
-  o.sensor_noise.dq_std = plant_test_vec({0.01, 0.0, 0.03, 0.04, 0.05, 0.06});
-  o.sensor_noise.seed = 17;
-  PlantN plant(plant_test_ur5(), o);
-  PlantN again(plant_test_ur5(), o);
-  const VecX zero = VecX::Zero(6);
-  VecX qm(6), dqm(6), qa(6), dqa(6);
-  constexpr int kDraws = 20000;
-  VecX sum = VecX::Zero(12), sum_sq = VecX::Zero(12);
+TEMPLATE_TEST_CASE("plant: sensor noise is seeded Gaussian with each joint's deviation", "[plant]", Arm, ArmDynamics) {
+  using Case = PlantCase<TestType>;
+  using Vec = ArmVec<TestType>;
+  constexpr int n = Case::kJoints;
+  auto o = Case::options();
+  o.sensor_noise.q_std = Case::noise_q_std();
+  o.sensor_noise.dq_std = Case::noise_dq_std();
+  o.sensor_noise.seed = 5;
+  auto plant = Case::plant(o);
+  auto again = Case::plant(o);
+  const Vec q = Vec::LinSpaced(n, 1.0, -1.0), dq = Vec::LinSpaced(n, 0.2, 0.3);  // two joints: (1, −1), (0.2, 0.3)
+  Vec qm = q, dqm = dq, qa = q, dqa = dq;
+  constexpr int kDraws = 100000;
+  VecX sum = VecX::Zero(2 * n), sum_sq = VecX::Zero(2 * n);
   for (int i = 0; i < kDraws; ++i) {
-    plant.measure(zero, zero, qm, dqm);
-    again.measure(zero, zero, qa, dqa);
+    plant.measure(q, dq, qm, dqm);
+    again.measure(q, dq, qa, dqa);
     REQUIRE(qm == qa);  // the same seed, the same sequence
     REQUIRE(dqm == dqa);
-    VecX both(12);
-    both << qm, dqm;
-    sum += both;
-    sum_sq += both.cwiseAbs2();
+    VecX e(2 * n);
+    e << qm - q, dqm - dq;
+    sum += e;
+    sum_sq += e.cwiseAbs2();
   }
-  VecX stds(12);
+  VecX stds(2 * n);
   stds << o.sensor_noise.q_std, o.sensor_noise.dq_std;
-  for (Eigen::Index j = 0; j < 12; ++j) {
+  for (Eigen::Index j = 0; j < 2 * n; ++j) {
     CAPTURE(j);
     const double mean = sum(j) / kDraws;
     const double sd = std::sqrt(sum_sq(j) / kDraws - mean * mean);
     if (stds(j) == 0.0) {
       CHECK(sd == 0.0);
+      CHECK(mean == 0.0);
       continue;
     }
-    // The sample deviation's standard error is σ/√(2N) ≈ 0.5 % of σ; the mean's σ/√N.
-    CHECK(sd == Approx(stds(j)).epsilon(0.03));
+    // Standard error of the mean σ/√N ≈ 0.0032σ: 4 of them; of the deviation σ/√(2N) ≈ 0.22 %: 1 %.
     CHECK(std::abs(mean) <= 4.0 * stds(j) / std::sqrt(double(kDraws)));
+    CHECK(sd == Approx(stds(j)).epsilon(0.01).margin(0.0));
   }
 }
 
-TEST_CASE("plant on a chain: the scheduled payload's mass is in M while carried (ΔM = m J_vᵀ J_v)", "[plant]") {
-  PlantOptionsN o = PlantOptionsN().resized_to(6);
+TEMPLATE_TEST_CASE("plant: the scheduled payload's mass is in M while carried (ΔM = m J_vᵀ J_v)", "[plant]", Arm, ArmDynamics) {
+  using Case = PlantCase<TestType>;
+  auto o = Case::options();
   o.payload_schedule.mass = 2.5;
   o.payload_schedule.pick_at = 0.25;
   o.payload_schedule.drop_at = 0.75;
   o.payload_schedule.from_iteration = 2;
-  PlantN plant(plant_test_ur5(), o);
-  const auto reference = plant_test_ur5();
-  const VecX q = plant_test_vec({0.3, -1.0, 1.4, -0.2, 0.6, -0.9});
+  auto plant = Case::plant(o);
+  const auto held = Case::reference();
+  const TestType& reference = model_of(held);
+  const ArmVec<TestType> q = Case::pose();
   plant.set_lap_phase(1, 50, 100);  // before from_iteration
   CHECK_FALSE(plant.carrying());
   plant.set_lap_phase(2, 10, 100);
@@ -487,15 +504,16 @@ TEST_CASE("plant on a chain: the scheduled payload's mass is in M while carried 
   plant.set_lap_phase(2, 50, 100);
   REQUIRE(plant.carrying());
   CHECK(plant.carried_mass() == 2.5);
-  // A point mass m at the tool frame's origin adds m J_vᵀ J_v, J_v the Jacobian's linear rows.
-  const MatX jv = reference->jacobian(q).topRows(3);
+  // A point mass m at the tool frame's origin adds m J_vᵀ J_v, J_v the Jacobian's linear rows
+  // (the two-link arm's m2 is a point mass at the tool: m2 += m is the same mass).
+  const MatX jv = Case::tool_jv(reference, q);
   const MatX expected = 2.5 * jv.transpose() * jv;
-  const MatX added = plant.arm().mass_matrix(q) - reference->mass_matrix(q);
+  const MatX added = plant.arm().mass_matrix(q) - reference.mass_matrix(q);
   CAPTURE(added, expected);
   CHECK((added - expected).cwiseAbs().maxCoeff() <= 1e-9);
   plant.set_lap_phase(2, 80, 100);
   CHECK_FALSE(plant.carrying());
-  CHECK((plant.arm().mass_matrix(q) - reference->mass_matrix(q)).cwiseAbs().maxCoeff() == 0.0);
+  CHECK((plant.arm().mass_matrix(q) - reference.mass_matrix(q)).cwiseAbs().maxCoeff() == 0.0);
 }
 
 TEST_CASE("plant on a chain: the random disturbance has each joint's deviation, and joints 1 and 2 are the two-link draws", "[plant]") {
@@ -506,7 +524,7 @@ TEST_CASE("plant on a chain: the random disturbance has each joint's deviation, 
   p.bandwidth = 4.0;
   p.components = 16;
   p.seed = 5;
-  const DisturbanceN chain(p);
+  const DisturbanceT<VecX> chain(p);
   DisturbanceParams two;
   two.type = DisturbanceType::random;
   two.std_dev = Vec2(0.5, 1.0);
@@ -549,7 +567,7 @@ TEST_CASE("plant on a chain: the disturbance added in place is d(t), bit for bit
     p.bandwidth = 4.0;
     p.components = 16;
     p.seed = 7;
-    const DisturbanceN by_value(p), in_place(p);
+    const DisturbanceT<VecX> by_value(p), in_place(p);
     const VecX tau0 = plant_test_vec({1.0, -2.0, 3.0});
     const double h = 0.001;
     for (int i = 0; i < 50; ++i) {
@@ -565,10 +583,10 @@ TEST_CASE("plant on a chain: the disturbance added in place is d(t), bit for bit
 }
 
 TEST_CASE("plant on a chain: options of the wrong joint count are refused, naming both counts", "[plant]") {
-  PlantOptionsN o;  // two joints
+  PlantOptionsT<VecX> o;  // two joints
   o.torque_limit = plant_test_vec({1.0, 2.0});
-  CHECK_THROWS_WITH(PlantN(plant_test_ur5(), o), Catch::Matchers::Contains("the options have 2 joints, the arm has 6"));
-  PlantOptionsN short_noise = PlantOptionsN().resized_to(6);
+  CHECK_THROWS_WITH(PlantT<ArmDynamics>(plant_test_ur5(), o), Catch::Matchers::Contains("the options have 2 joints, the arm has 6"));
+  PlantOptionsT<VecX> short_noise = PlantOptionsT<VecX>().resized_to(6);
   short_noise.sensor_noise.q_std = plant_test_vec({1.0, 2.0});
-  CHECK_THROWS_WITH(PlantN(plant_test_ur5(), short_noise), Catch::Matchers::Contains("sensor_noise.q_std has 2 entries, the arm 6 joints"));
+  CHECK_THROWS_WITH(PlantT<ArmDynamics>(plant_test_ur5(), short_noise), Catch::Matchers::Contains("sensor_noise.q_std has 2 entries, the arm 6 joints"));
 }

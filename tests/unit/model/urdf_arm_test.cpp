@@ -203,10 +203,10 @@ double energy(const UrdfArm& arm, const VecX& x) {
   return 0.5 * dq.dot(arm.mass_matrix(q) * dq) + arm.potential_energy(q);
 }
 
-// Largest change of T + U over `seconds` of the unforced plant (PlantN's RK4, step dt),
+// Largest change of T + U over `seconds` of the unforced plant (PlantT<ArmDynamics>'s RK4, step dt),
 // relative to the initial kinetic energy (E0 itself may be near zero with gravity).
 double energy_drift(const std::string& file, const Vector3d& g, double seconds, double dt) {
-  fdcmac::PlantN plant(UrdfArm::from_file(file, g));
+  fdcmac::PlantT<ArmDynamics> plant(UrdfArm::from_file(file, g));
   const auto& arm = dynamic_cast<const UrdfArm&>(plant.arm());
   const int n = arm.joints();
   const auto [q0, dq0] = states(n, 1, 53).front();

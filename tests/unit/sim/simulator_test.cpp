@@ -252,20 +252,20 @@ TEST_CASE("lap reference: tabulated up to its limit, evaluated beyond it, the sa
   }
 }
 
-// The n-joint pipeline (sim/simulator_n, RecorderN, model/plant_n,
-// control/computed_torque, control/pd_controller on n joints): computed torque with the exact model tracks to
+// The pipeline on a chain (sim/simulator, sim/recorder, model/plant, control/computed_torque,
+// control/pd_controller instantiated on ArmDynamics): computed torque with the exact model tracks to
 // micrometres on the three-link and the six-joint arm, PD with gravity compensation regulates
 // the UR5, the tables' columns per joint, divergence as a result, the checks.
 using Catch::Matchers::Contains;
-using fdcmac::ComputedTorqueN;
-using fdcmac::ComputedTorqueNParams;
-using fdcmac::ControlInputN;
-using fdcmac::ControllerN;
+using fdcmac::ComputedTorqueT;
+using fdcmac::ComputedTorqueParamsT;
+using fdcmac::ControlInputT;
+using fdcmac::ControllerT;
 using fdcmac::JointTask;
 using fdcmac::MinJerkCycle;
-using fdcmac::PdN;
-using fdcmac::PdNParams;
-using fdcmac::PlantN;
+using fdcmac::PdT;
+using fdcmac::PdParamsT;
+using fdcmac::PlantT;
 using fdcmac::SimulationOptions;
 using fdcmac::SimulationResult;
 using fdcmac::Table;
@@ -297,19 +297,19 @@ JointTask swing(const VecX& from, const VecX& to, double lap_time) {
 // The zero-order hold is the only error source: τ is held over dt while q̈d moves on, a
 // disturbance of about jerk·dt/2 in ë + kv ė + kp e = 0, so e ≈ jerk·dt / (2 kp).
 SimulationResult run_ct(const std::string& file, const Eigen::Vector3d& g, const JointTask& task, int laps, double dt) {
-  PlantN plant(UrdfArm::from_file(file, g));
+  PlantT<ArmDynamics> plant(UrdfArm::from_file(file, g));
   const int n = plant.joints();
-  ComputedTorqueN ct(UrdfArm::from_file(file, g), ComputedTorqueNParams{VecX::Constant(n, 400.0), VecX::Constant(n, 40.0), true});
+  ComputedTorqueT<ArmDynamics> ct(UrdfArm::from_file(file, g), ComputedTorqueParamsT<ArmDynamics>{VecX::Constant(n, 400.0), VecX::Constant(n, 40.0), true});
   SimulationOptions o;
   o.dt = dt;
   o.iterations = laps;
   o.recorder.trace_iterations = {laps};
-  return simulate_n(plant, task, ct, o);
+  return simulate(plant, task, ct, o);
 }
 
 }  // namespace
 
-TEST_CASE("ComputedTorqueN with the exact model tracks the three-link arm to micrometres", "[simulator_n]") {
+TEST_CASE("computed torque with the exact model tracks the three-link arm to micrometres", "[simulator]") {
   VecX a(3), b(3);
   a << 0.3, -0.8, 0.5;
   b << 1.2, -1.6, 1.1;
@@ -336,7 +336,7 @@ TEST_CASE("ComputedTorqueN with the exact model tracks the three-link arm to mic
   }
 }
 
-TEST_CASE("ComputedTorqueN with the exact model tracks the UR5 to micrometres", "[simulator_n]") {
+TEST_CASE("computed torque with the exact model tracks the UR5 to micrometres", "[simulator]") {
   VecX a(6), b(6);
   a << 0.0, -1.2, 1.0, -1.4, -1.57, 0.0;
   b << 0.8, -1.6, 1.6, -0.9, -1.0, 0.6;
@@ -351,12 +351,12 @@ TEST_CASE("ComputedTorqueN with the exact model tracks the UR5 to micrometres", 
   CHECK(column_max(r.iterations, "rms_q_err_6_rad") < 5e-5);
 }
 
-TEST_CASE("ComputedTorqueN reduces to the two-link law on the closed form", "[simulator_n]") {
+TEST_CASE("computed torque on a two-joint chain reduces to the two-link law on the closed form", "[simulator]") {
   // Against the law written out for two joints with the closed-form arm (model/arm.hpp).
   const fdcmac::ArmParams p{0.6, 0.9, 1.0, 0.8, 9.81};
   const fdcmac::Arm arm(p);
-  ComputedTorqueN ct(std::make_unique<fdcmac::TwoLinkDynamics>(p), ComputedTorqueNParams{VecX::Constant(2, 3.0), VecX::Constant(2, 5.0), true});
-  ControlInputN in;
+  ComputedTorqueT<ArmDynamics> ct(std::make_unique<fdcmac::TwoLinkDynamics>(p), ComputedTorqueParamsT<ArmDynamics>{VecX::Constant(2, 3.0), VecX::Constant(2, 5.0), true});
+  ControlInputT<ArmDynamics> in;
   in.q = fdcmac::Vec2(0.4, -1.0);
   in.dq = fdcmac::Vec2(0.3, 0.2);
   in.ref.q = fdcmac::Vec2(0.5, -1.1);
@@ -370,9 +370,9 @@ TEST_CASE("ComputedTorqueN reduces to the two-link law on the closed form", "[si
   CHECK(std::abs(tau(1) - expected(1)) <= 1e-12 * std::abs(expected(1)));
 }
 
-TEST_CASE("PdN with gravity compensation holds the UR5 at a pose", "[simulator_n]") {
+TEST_CASE("pd with gravity compensation holds the UR5 at a pose", "[simulator]") {
   const Eigen::Vector3d g(0.0, 0.0, -9.81);
-  PlantN plant(UrdfArm::from_file(robot("ur5.urdf"), g));
+  PlantT<ArmDynamics> plant(UrdfArm::from_file(robot("ur5.urdf"), g));
   VecX q0(6), q1(6);
   q0 << 0.0, -1.2, 1.0, -1.4, -1.57, 0.0;
   q1 << 0.2, -1.0, 0.8, -1.2, -1.4, 0.2;
@@ -382,11 +382,11 @@ TEST_CASE("PdN with gravity compensation holds the UR5 at a pose", "[simulator_n
   // Gains per joint from the arm's own inertia at q0, ωn = 10 rad/s: uniform gains would make
   // the light wrist joints (M_ii ≈ 0.002 kg·m²) too stiff for RK4 at 1 ms.
   const VecX m = plant.arm().mass_matrix(q0).diagonal();
-  PdN pd(UrdfArm::from_file(robot("ur5.urdf"), g), PdNParams{100.0 * m, 20.0 * m, true});
+  PdT<ArmDynamics> pd(UrdfArm::from_file(robot("ur5.urdf"), g), PdParamsT<ArmDynamics>{100.0 * m, 20.0 * m, true});
   SimulationOptions o;
   o.iterations = 1;
   o.recorder.trace_iterations = {1};
-  const SimulationResult r = simulate_n(plant, task, pd, o);
+  const SimulationResult r = simulate(plant, task, pd, o);
   REQUIRE_FALSE(r.status.diverged);
   // PD does not cancel V: an error while moving, much less than the move, none left at rest.
   const double moving = column_max(r.iterations, "max_pos_err_m");
@@ -419,16 +419,16 @@ struct DivergenceLoop<fdcmac::Arm> {
 };
 template <>
 struct DivergenceLoop<fdcmac::ArmDynamics> {
-  static SimulationResult run(ControllerN& c, const SimulationOptions& o) {
-    PlantN plant(UrdfArm::from_file(robot("three_link_planar.urdf"), Eigen::Vector3d::Zero()));
-    return simulate_n(plant, swing(VecX::Zero(3), VecX::Constant(3, 0.5), 1.0), c, o);
+  static SimulationResult run(ControllerT<ArmDynamics>& c, const SimulationOptions& o) {
+    PlantT<ArmDynamics> plant(UrdfArm::from_file(robot("three_link_planar.urdf"), Eigen::Vector3d::Zero()));
+    return simulate(plant, swing(VecX::Zero(3), VecX::Constant(3, 0.5), 1.0), c, o);
   }
 };
 
 }  // namespace
 
 TEMPLATE_TEST_CASE("simulator: a non-finite torque is a recorded divergence, and the partial lap keeps its row",
-                   "[sim][simulator_n]", fdcmac::Arm, fdcmac::ArmDynamics) {
+                   "[sim][simulator]", fdcmac::Arm, fdcmac::ArmDynamics) {
   NanAfterHalfSecond<TestType> nan;
   SimulationOptions o;
   o.iterations = 3;
@@ -440,22 +440,22 @@ TEMPLATE_TEST_CASE("simulator: a non-finite torque is a recorded divergence, and
   CHECK(r.iterations.rows() == 1);  // the partial lap keeps its row
 }
 
-TEST_CASE("simulate_n checks the task's and the gains' joint counts against the arm's", "[simulator_n]") {
+TEST_CASE("simulate checks the task's and the gains' joint counts against the arm's", "[simulator]") {
   NanAfterHalfSecond<fdcmac::ArmDynamics> nan;
-  PlantN plant(UrdfArm::from_file(robot("three_link_planar.urdf"), Eigen::Vector3d::Zero()));
+  PlantT<ArmDynamics> plant(UrdfArm::from_file(robot("three_link_planar.urdf"), Eigen::Vector3d::Zero()));
   SimulationOptions o;
   o.iterations = 3;
-  CHECK_THROWS_WITH(simulate_n(plant, swing(VecX::Zero(2), VecX::Ones(2), 1.0), nan, o),
+  CHECK_THROWS_WITH(simulate(plant, swing(VecX::Zero(2), VecX::Ones(2), 1.0), nan, o),
                     Contains("the task has 2 joint references") && Contains("has 3 joints"));
-  CHECK_THROWS_WITH(ComputedTorqueN(UrdfArm::from_file(robot("three_link_planar.urdf"), Eigen::Vector3d::Zero()),
-                                    ComputedTorqueNParams{VecX::Ones(2), VecX::Ones(3), true}),
+  CHECK_THROWS_WITH(ComputedTorqueT<ArmDynamics>(UrdfArm::from_file(robot("three_link_planar.urdf"), Eigen::Vector3d::Zero()),
+                                    ComputedTorqueParamsT<ArmDynamics>{VecX::Ones(2), VecX::Ones(3), true}),
                     Contains("kp has 2 entries, the arm has 3 joints"));
-  CHECK_THROWS_WITH(PdN(UrdfArm::from_file(robot("three_link_planar.urdf"), Eigen::Vector3d::Zero()),
-                        PdNParams{VecX::Ones(3), VecX::Constant(3, -1.0), true}),
+  CHECK_THROWS_WITH(PdT<ArmDynamics>(UrdfArm::from_file(robot("three_link_planar.urdf"), Eigen::Vector3d::Zero()),
+                        PdParamsT<ArmDynamics>{VecX::Ones(3), VecX::Constant(3, -1.0), true}),
                     Contains("kv of joint 1 must be finite and > 0"));
 }
 
-// The forward CMAC in the n-joint closed loop (sim/simulator_n, model/urdf_arm): the forward CMAC,
+// The forward CMAC in a chain's closed loop (sim/simulator, model/urdf_arm): the forward CMAC,
 // method 3, runs end to end on the shipped three-link arm and the UR5 with gravity, and on the
 // two-link URDF it tracks as the two-link closed form does.
 using namespace fdcmac;
@@ -480,8 +480,8 @@ JointTask swing(const VecX& from, const VecX& to) {
   return JointTask(4.0, std::move(joints));
 }
 
-ForwardCmacNParams method3(int n, double gain) {
-  ForwardCmacNParams p;
+ForwardCmacParamsT<ArmDynamics> method3(int n, double gain) {
+  ForwardCmacParamsT<ArmDynamics> p;
   p.joints = n;
   p.gains = method_preset(3, n);
   p.G1 = p.G2 = gain * MatX::Identity(n, n);
@@ -490,19 +490,19 @@ ForwardCmacNParams method3(int n, double gain) {
 }
 
 SimulationResult run(const std::string& file, const Eigen::Vector3d& g, const VecX& from, const VecX& to, int laps) {
-  PlantN plant(UrdfArm::from_file(robot(file), g));
-  ForwardCmacN c(UrdfArm::from_file(robot(file), g), method3(plant.joints(), 1.0));
+  PlantT<ArmDynamics> plant(UrdfArm::from_file(robot(file), g));
+  ForwardCmacT<ArmDynamics> c(UrdfArm::from_file(robot(file), g), method3(plant.joints(), 1.0));
   SimulationOptions o;
   o.iterations = laps;
   o.recorder.trace_iterations = {};
-  SimulationResult r = simulate_n(plant, swing(from, to), c, o);
+  SimulationResult r = simulate(plant, swing(from, to), c, o);
   CHECK(c.fault() == std::nullopt);
   return r;
 }
 
 }  // namespace
 
-TEST_CASE("forward cmac n: method 3 runs the three-link arm with gravity end to end", "[forward_cmac_n][simulator_n]") {
+TEST_CASE("forward cmac: method 3 runs the three-link arm with gravity end to end", "[forward_cmac][simulator]") {
   VecX a(3), b(3);
   a << 0.3, -0.8, 0.5;
   b << 1.2, -1.6, 1.1;
@@ -514,26 +514,26 @@ TEST_CASE("forward cmac n: method 3 runs the three-link arm with gravity end to 
   for (double e : err) CHECK(std::isfinite(e));
 }
 
-TEST_CASE("forward cmac n: method 3 on the UR5 with gravity ends in a recorded status", "[forward_cmac_n][simulator_n]") {
+TEST_CASE("forward cmac: method 3 on the UR5 with gravity ends in a recorded status", "[forward_cmac][simulator]") {
   // With the thesis's start (Ĉ_M = I, Ĉ_F = 0) and gain 1 the UR5 falls under gravity and the
   // run diverges within the first lap (measured: |q̇| > 50 rad/s at t = 0.285 s); either way
   // the run ends in a status, with finite rows.
   VecX a(6), b(6);
   a << 0.0, -1.2, 1.0, -1.4, -1.57, 0.0;
   b << 0.8, -1.6, 1.6, -0.9, -1.0, 0.6;
-  PlantN plant(UrdfArm::from_file(robot("ur5.urdf"), {0.0, 0.0, -9.81}));
-  ForwardCmacN c(UrdfArm::from_file(robot("ur5.urdf"), {0.0, 0.0, -9.81}), method3(6, 1.0));
+  PlantT<ArmDynamics> plant(UrdfArm::from_file(robot("ur5.urdf"), {0.0, 0.0, -9.81}));
+  ForwardCmacT<ArmDynamics> c(UrdfArm::from_file(robot("ur5.urdf"), {0.0, 0.0, -9.81}), method3(6, 1.0));
   SimulationOptions o;
   o.iterations = 2;
   o.recorder.trace_iterations = {};
-  const SimulationResult r = simulate_n(plant, swing(a, b), c, o);
+  const SimulationResult r = simulate(plant, swing(a, b), c, o);
   REQUIRE(r.iterations.rows() >= 1);
   if (r.status.diverged) CHECK_FALSE(r.status.reason.empty());
   for (double e : column(r.iterations, "max_pos_err_m")) CHECK(std::isfinite(e));
 }
 
-TEST_CASE("forward cmac n: the recorder scores the learnt forward model on a chain against the true arm's M⁻¹",
-          "[forward_cmac_n][simulator_n]") {
+TEST_CASE("forward cmac: the recorder scores the learnt forward model on a chain against the true arm's M⁻¹",
+          "[forward_cmac][simulator]") {
   // The score's true M⁻¹ entries in the trace are the inverse of the plant's own mass matrix at
   // the recorded state (an independent inverse: Eigen's LU here, the plant's LLᵀ there); the
   // nominal model is the plant's own description, so its estimate error is zero; and the
@@ -543,12 +543,12 @@ TEST_CASE("forward cmac n: the recorder scores the learnt forward model on a cha
   VecX a(3), b(3);
   a << 0.3, -0.8, 0.5;
   b << 1.2, -1.6, 1.1;
-  PlantN plant(UrdfArm::from_file(robot("three_link_planar.urdf"), g));
-  ForwardCmacN c(UrdfArm::from_file(robot("three_link_planar.urdf"), g), method3(3, 1.0));
+  PlantT<ArmDynamics> plant(UrdfArm::from_file(robot("three_link_planar.urdf"), g));
+  ForwardCmacT<ArmDynamics> c(UrdfArm::from_file(robot("three_link_planar.urdf"), g), method3(3, 1.0));
   SimulationOptions o;
   o.iterations = 1;
   o.recorder.trace_iterations = {1};
-  const SimulationResult r = simulate_n(plant, swing(a, b), c, o);
+  const SimulationResult r = simulate(plant, swing(a, b), c, o);
   REQUIRE_FALSE(r.status.diverged);
   for (double e : column(r.iterations, "rms_model_est_err")) CHECK(e == 0.0);
   for (double e : column(r.iterations, "rms_cmac_m_err")) CHECK(e > 0.0);

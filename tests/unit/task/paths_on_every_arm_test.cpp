@@ -72,7 +72,7 @@ const std::string kUr5Sinusoids = "arm: {description: ../robots/ur5.urdf}\ncontr
 
 }  // namespace
 
-TEST_CASE("joint sinusoids on six joints are their closed form q_j(t), its derivatives, and repeat every lap", "[paths_n]") {
+TEST_CASE("joint sinusoids on six joints are their closed form q_j(t), its derivatives, and repeat every lap", "[paths]") {
   const ExperimentConfig c = every_arm_parse(kUr5Sinusoids + "task: {path: joint_sinusoids, period: 12, joints: " + six_sinusoids() + "}\n");
   REQUIRE(c.cartesian.given);
   CHECK_FALSE(c.cartesian.placed);
@@ -83,8 +83,8 @@ TEST_CASE("joint sinusoids on six joints are their closed form q_j(t), its deriv
   const double two_pi = 2.0 * std::acos(-1.0);
   for (double t : {0.0, 0.37, 3.1, 7.77, 11.999}) {
     CAPTURE(t);
-    const fdcmac::JointReferenceN r = ref.at(t);
-    const fdcmac::JointReferenceN next_lap = ref.at(t + 24.0);
+    const fdcmac::JointReferenceT<VecX> r = ref.at(t);
+    const fdcmac::JointReferenceT<VecX> next_lap = ref.at(t + 24.0);
     for (int j = 0; j < 6; ++j) {
       CAPTURE(j);
       double q = kOffsets[static_cast<std::size_t>(j)], dq = 0.0, ddq = 0.0;
@@ -109,7 +109,7 @@ TEST_CASE("joint sinusoids on six joints are their closed form q_j(t), its deriv
 }
 
 TEST_CASE("joint sinusoids on an arm from a description: a wrong length, joint limits and placement are refused at their key",
-          "[paths_n][reliability]") {
+          "[paths][reliability]") {
   // Two entries on six joints: the arm's joint count is named.
   CHECK_THAT(every_arm_error(kUr5Sinusoids + "task: {path: joint_sinusoids, joints: [{offset: 0}, {offset: 0}]}\n"),
              Contains(kSource + ":3:39: task.joints: expected 6 entries (one per joint of the 6-joint arm), got 2"));
@@ -147,7 +147,7 @@ const std::string kCircleEntry =
 
 }  // namespace
 
-TEST_CASE("a path schedule on the UR5 switches the placed reference at the lap boundary", "[paths_n][sim]") {
+TEST_CASE("a path schedule on the UR5 switches the placed reference at the lap boundary", "[paths][sim]") {
   const ExperimentConfig c = every_arm_parse(kUr5Placed + kCircleEntry);
   REQUIRE(c.cartesian_reference);
   REQUIRE(c.cartesian_reference->schedule.size() == 1);
@@ -197,7 +197,7 @@ TEST_CASE("a path schedule on the UR5 switches the placed reference at the lap b
   for (std::size_t lap = 0; lap < 2; ++lap) CHECK(laps.at(lap, laps.column("max_pos_err_m")) < 1e-4);
 }
 
-TEST_CASE("a path schedule on an arm from a description: each entry is checked at load at its own lines", "[paths_n][reliability]") {
+TEST_CASE("a path schedule on an arm from a description: each entry is checked at load at its own lines", "[paths][reliability]") {
   // An entry beyond the UR5's reach (a circle of 2 m): blamed on that entry's path key.
   const std::string far = "    - {from_iteration: 2, path: circle, center: [0, 0], radius: 2, period: 12}\n";
   CHECK_THAT(every_arm_error(kUr5Placed + far),
@@ -211,7 +211,7 @@ TEST_CASE("a path schedule on an arm from a description: each entry is checked a
              Contains(kSource + ":4:") && Contains("task.path_schedule: expected task.path too"));
 }
 
-TEST_CASE("fdcmac run refuses an untrackable schedule entry with exit 2, its place, and writes nothing", "[paths_n][reliability][cli]") {
+TEST_CASE("fdcmac run refuses an untrackable schedule entry with exit 2, its place, and writes nothing", "[paths][reliability][cli]") {
   fdcmac::test::TempDir dir("fdcmac-paths-n");
   const std::string urdf = fdcmac::test::source_path() + "/configs/robots/ur5.urdf";
   std::string text = kUr5Placed + "    - {from_iteration: 2, path: circle, center: [0, 0], radius: 2, period: 12}\n";

@@ -1,4 +1,4 @@
-#include "bench_forward_cmac_n.hpp"
+#include "bench_forward_cmac.hpp"
 
 #include <cmath>
 #include <memory>
@@ -39,12 +39,12 @@ class ConstantArm final : public ArmDynamics {
 
 // Mean ns per compute over `steps` steps of a smooth reference with a small offset.
 double run_once(int joints, int method, int steps) {
-  ForwardCmacNParams p;
+  ForwardCmacParamsT<ArmDynamics> p;
   p.joints = joints;
   p.gains = method_preset(method, joints);
   p.cmac_m = p.cmac_f = default_network_params(joints);
-  ForwardCmacN c(std::make_shared<ConstantArm>(joints), p);
-  ControlInputN in;
+  ForwardCmacT<ArmDynamics> c(std::make_shared<ConstantArm>(joints), p);
+  ControlInputT<ArmDynamics> in;
   in.q = in.dq = in.ref.q = in.ref.dq = in.ref.ddq = VecX::Zero(joints);
   const auto start = Clock::now();
   for (int k = 0; k < steps; ++k) {
@@ -62,8 +62,8 @@ double run_once(int joints, int method, int steps) {
   return elapsed_ns(start, Clock::now()) / steps;
 }
 
-ForwardCmacNParams method_params(int joints, int method) {
-  ForwardCmacNParams p;
+ForwardCmacParamsT<ArmDynamics> method_params(int joints, int method) {
+  ForwardCmacParamsT<ArmDynamics> p;
   p.joints = joints;
   p.gains = method_preset(method, joints);
   p.G1 = p.G2 = MatX::Identity(joints, joints);  // gain 1
@@ -85,10 +85,10 @@ struct UrdfCase {
   std::vector<double> from, to;
 };
 
-// ns per control step of simulate_n (two laps) and of compute() alone; medians of `repeats`.
+// ns per control step of simulate (two laps) and of compute() alone; medians of `repeats`.
 void run_urdf_case(const std::string& robots, const UrdfCase& c, int method, int repeats) {
   const std::string path = robots + "/" + c.file;
-  PlantN plant(UrdfArm::from_file(path, c.gravity));
+  PlantT<ArmDynamics> plant(UrdfArm::from_file(path, c.gravity));
   const int n = plant.joints();
   const JointTask task = swing(Eigen::Map<const VecX>(c.from.data(), n), Eigen::Map<const VecX>(c.to.data(), n));
   SimulationOptions o;
@@ -96,12 +96,12 @@ void run_urdf_case(const std::string& robots, const UrdfCase& c, int method, int
   o.recorder.trace_iterations = {};
   std::vector<double> whole, ctrl;
   for (int r = 0; r < repeats; ++r) {
-    ForwardCmacN fc(UrdfArm::from_file(path, c.gravity), method_params(n, method));
+    ForwardCmacT<ArmDynamics> fc(UrdfArm::from_file(path, c.gravity), method_params(n, method));
     const auto t0 = Clock::now();
-    const SimulationResult result = simulate_n(plant, task, fc, o);
+    const SimulationResult result = simulate(plant, task, fc, o);
     whole.push_back(elapsed_ns(t0, Clock::now()) / static_cast<double>(result.control_steps));
-    ForwardCmacN alone(UrdfArm::from_file(path, c.gravity), method_params(n, method));
-    ControlInputN in;
+    ForwardCmacT<ArmDynamics> alone(UrdfArm::from_file(path, c.gravity), method_params(n, method));
+    ControlInputT<ArmDynamics> in;
     const int steps = 4000;
     double sum = 0.0;
     const auto t1 = Clock::now();
@@ -120,8 +120,8 @@ void run_urdf_case(const std::string& robots, const UrdfCase& c, int method, int
 
 }  // namespace
 
-void add_forward_cmac_n_bench(CLI::App& app, ForwardCmacNBenchOptions& o) {
-  CLI::App* cmd = app.add_subcommand("cmac-n", "ns per n-joint forward CMAC control step (controller only, constant arm model)");
+void add_forward_cmac_bench(CLI::App& app, ForwardCmacBenchOptions& o) {
+  CLI::App* cmd = app.add_subcommand("forward-cmac", "ns per n-joint forward CMAC control step (controller only, constant arm model)");
   cmd->add_option("--joints", o.joints, "joint counts to measure")->check(CLI::Range(1, kForwardCmacMaxJoints));
   cmd->add_option("--steps", o.steps, "control steps per run")->check(CLI::Range(100, 10000000));
   cmd->add_option("--repeats", o.repeats, "runs per case (median reported)")->check(CLI::Range(1, 1000));
@@ -129,8 +129,8 @@ void add_forward_cmac_n_bench(CLI::App& app, ForwardCmacNBenchOptions& o) {
   cmd->add_option("--robots", o.robots, "directory of the shipped robot descriptions (\"\": skip the URDF arms)");
 }
 
-int run_forward_cmac_n_bench(const ForwardCmacNBenchOptions& o) {
-  fmt::print("fdcmac-bench cmac-n: ForwardCmacN::compute, method {}, default networks (16 layers, 2^16 rows), {} steps, median of {}\n",
+int run_forward_cmac_bench(const ForwardCmacBenchOptions& o) {
+  fmt::print("fdcmac-bench forward-cmac: ForwardCmacT<ArmDynamics>::compute, method {}, default networks (16 layers, 2^16 rows), {} steps, median of {}\n",
              o.method, o.steps, o.repeats);
   fmt::print("{:>6} {:>8} {:>10} {:>14}\n", "joints", "inputs", "C_M outs", "ns/step");
   for (int n : o.joints) {
@@ -152,7 +152,7 @@ int run_forward_cmac_n_bench(const ForwardCmacNBenchOptions& o) {
     fmt::print(stderr, "fdcmac-bench: error: {}\n", e.what());
     return 2;
   }
-  fmt::print("ns/ctrl step: the whole simulate_n step (plant RK4 through RigidBodyChain, controller, recorder);\n"
+  fmt::print("ns/ctrl step: the whole simulate step (plant RK4 through RigidBodyChain, controller, recorder);\n"
              "controller ns: compute() alone with its own UrdfArm model (M, V + G, a Cholesky inverse) on the reference.\n");
   return 0;
 }

@@ -1,9 +1,9 @@
-// `fdcmac-bench n-step` (bench_n_step.hpp). Method: the whole experiment (run_experiment: the
+// `fdcmac-bench chain-run` (bench_chain_run.hpp). Method: the whole experiment (run_experiment: the
 // description loaded, the simulation, the recorder; no file output), ns per control step, median
-// of `repeats`; plant: one RK4 step (PlantN::step_in_place) of the config's plant from the
+// of `repeats`; plant: one RK4 step (PlantT<ArmDynamics>::step_in_place) of the config's plant from the
 // reference states, timed alone; controller: the config's law on one lap of reference states
 // with a small tracking error (as in a converged run), its own model, timed alone.
-#include "bench_n_step.hpp"
+#include "bench_chain_run.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -33,21 +33,21 @@ Split split_ns(const ExperimentConfig& config, int repeats) {
   const Eigen::Vector3d g = config.plant_config.gravity_in_base();
   const std::unique_ptr<UrdfArm> arm = d.load_arm(g);
   const std::unique_ptr<UrdfArm> nominal = d.load_model(g);
-  const PlantN plant(arm->with_payload(config.payload));
+  const PlantT<ArmDynamics> plant(arm->with_payload(config.payload));
   const JointTask task = d.task(12.0 * config.task.section_time);
   const int n = plant.joints();
   const double tc = config.sim.control_period;
   const int steps = static_cast<int>(task.lap_time() / tc + 0.5);
-  std::vector<ControlInputN> inputs;
+  std::vector<ControlInputT<ArmDynamics>> inputs;
   for (int k = 0; k < steps; ++k) {
-    const JointReferenceN r = task.at(k * tc);
-    inputs.push_back(ControlInputN{k * tc, r.q + VecX::Constant(n, 1e-3), r.dq - VecX::Constant(n, 1e-3), r});
+    const JointReferenceT<VecX> r = task.at(k * tc);
+    inputs.push_back(ControlInputT<ArmDynamics>{k * tc, r.q + VecX::Constant(n, 1e-3), r.dq - VecX::Constant(n, 1e-3), r});
   }
   std::vector<double> plant_samples, controller_samples;
   for (int rep = 0; rep < repeats; ++rep) {
     const VecX tau = VecX::Constant(n, 0.01);
     auto t0 = Clock::now();
-    for (const ControlInputN& in : inputs) {
+    for (const ControlInputT<ArmDynamics>& in : inputs) {
       VecX x(2 * n);
       x << in.ref.q, in.ref.dq;
       plant.step_in_place(x, config.sim.dt, tau);
@@ -55,10 +55,10 @@ Split split_ns(const ExperimentConfig& config, int repeats) {
     }
     auto t1 = Clock::now();
     plant_samples.push_back(elapsed_ns(t0, t1) / steps * config.control_every());
-    const std::unique_ptr<ControllerN> law = config.controller.make(ControllerSettingN{&plant.arm(), nominal.get(), tc});
+    const std::unique_ptr<ControllerT<ArmDynamics>> law = config.controller.make(ControllerSettingT<ArmDynamics>{&plant.arm(), nominal.get(), tc});
     VecX sum = VecX::Zero(n);
     t0 = Clock::now();
-    for (const ControlInputN& in : inputs) sum += law->compute(in);
+    for (const ControlInputT<ArmDynamics>& in : inputs) sum += law->compute(in);
     t1 = Clock::now();
     keep(sum);
     controller_samples.push_back(elapsed_ns(t0, t1) / steps);
@@ -68,8 +68,8 @@ Split split_ns(const ExperimentConfig& config, int repeats) {
 
 }  // namespace
 
-void add_n_step_bench(CLI::App& app, NStepBenchOptions& options) {
-  CLI::App* cmd = app.add_subcommand("n-step", "n-joint experiments: ns per control step, split into plant and controller");
+void add_chain_run_bench(CLI::App& app, ChainRunBenchOptions& options) {
+  CLI::App* cmd = app.add_subcommand("chain-run", "n-joint experiments: ns per control step, split into plant and controller");
   cmd->add_option("configs", options.configs,
                   "Experiment configs with arm.description and joint_task (default: configs/examples/ur5_computed_torque.yaml, "
                   "ur5_forward_cmac.yaml, ur5_slotine_li.yaml)")
@@ -77,10 +77,10 @@ void add_n_step_bench(CLI::App& app, NStepBenchOptions& options) {
   cmd->add_option("-r,--repeats", options.repeats, "Repetitions; the median is printed")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--laps", options.laps, "Run this many laps instead of the config's iterations")->check(CLI::Range(1, 100000));
   cmd->add_flag("--whole-only", options.whole_only, "Only the whole run (for callgrind: no plant and controller split)");
-  cmd->add_flag("--machine", options.machine, "One line per figure: case=<n_run|n_plant|n_controller> config=<name> ns=<median>");
+  cmd->add_flag("--machine", options.machine, "One line per figure: case=<chain_run|chain_plant|chain_controller> config=<name> ns=<median>");
 }
 
-int run_n_step_bench(const NStepBenchOptions& options) {
+int run_chain_run_bench(const ChainRunBenchOptions& options) {
   std::vector<std::string> paths = options.configs;
   if (paths.empty()) {
     paths = {"configs/examples/ur5_computed_torque.yaml", "configs/examples/ur5_forward_cmac.yaml", "configs/examples/ur5_slotine_li.yaml"};
@@ -93,7 +93,7 @@ int run_n_step_bench(const NStepBenchOptions& options) {
     if (!loaded) return 2;
     ExperimentConfig& config = *loaded;
     if (!config.description.given() || config.cartesian.given) {
-      fmt::print(stderr, "fdcmac-bench: error: {}: n-step needs an n-joint config (arm.description) with a joint_task\n", path);
+      fmt::print(stderr, "fdcmac-bench: error: {}: chain-run needs a config (arm.description) with a joint_task\n", path);
       return 2;
     }
     if (options.laps > 0) config.iterations = options.laps;
@@ -102,9 +102,9 @@ int run_n_step_bench(const NStepBenchOptions& options) {
     const double w = run.seconds * 1e9 / static_cast<double>(steps);
     const Split split = options.whole_only ? Split{} : split_ns(config, options.repeats);
     if (options.machine) {
-      fmt::print("case=n_run config={} steps={} ns={:.1f}\n", config.name, steps, w);
+      fmt::print("case=chain_run config={} steps={} ns={:.1f}\n", config.name, steps, w);
       if (!options.whole_only) {
-        fmt::print("case=n_plant config={} ns={:.1f}\ncase=n_controller config={} ns={:.1f}\n", config.name, split.plant_ns, config.name,
+        fmt::print("case=chain_plant config={} ns={:.1f}\ncase=chain_controller config={} ns={:.1f}\n", config.name, split.plant_ns, config.name,
                    split.controller_ns);
       }
     } else if (options.whole_only) {
@@ -115,9 +115,9 @@ int run_n_step_bench(const NStepBenchOptions& options) {
     }
   }
   if (!options.machine) {
-    fmt::print("n-step: the whole experiment (description, simulation, recorder; no file output), median of {}; plant: the\n"
+    fmt::print("chain-run: the whole experiment (description, simulation, recorder; no file output), median of {}; plant: the\n"
                "RK4 steps of one control period; controller: one compute() on the reference; rest: simulator loop, reference,\n"
-               "recorder (the tool position twice a step). Instructions per step: see the head of app/bench/bench_n_step.hpp.\n",
+               "recorder (the tool position twice a step). Instructions per step: see the head of app/bench/bench_chain_run.hpp.\n",
                options.repeats);
   }
   return 0;
