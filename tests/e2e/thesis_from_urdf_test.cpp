@@ -32,9 +32,9 @@ TEST_CASE("Thesis computed-torque runs from two_link.urdf agree with results/the
     const std::string stored_config = fdcmac::read_file(root + "/results/thesis/" + name + "/config.yaml");
     REQUIRE(stored_config.find(fmt::format("gain: {}", gain)) != std::string::npos);
     const fdcmac::SquareTask square(cfg.task, cfg.plant());
-    fdcmac::PlantT<ArmDynamics> plant(fdcmac::UrdfArm::from_file(urdf, Eigen::Vector3d::Zero()));
-    fdcmac::ComputedTorqueT<ArmDynamics> ct(fdcmac::UrdfArm::from_file(urdf, Eigen::Vector3d::Zero()),
-                               fdcmac::ComputedTorqueParamsT<ArmDynamics>{VecX::Constant(2, gain), VecX::Constant(2, gain), true});
+    fdcmac::PlantT<fdcmac::ArmDynamics> plant(fdcmac::UrdfArm::from_file(urdf, Eigen::Vector3d::Zero()));
+    fdcmac::ComputedTorqueT<fdcmac::ArmDynamics> ct(fdcmac::UrdfArm::from_file(urdf, Eigen::Vector3d::Zero()),
+                               fdcmac::ComputedTorqueParamsT<fdcmac::ArmDynamics>{VecX::Constant(2, gain), VecX::Constant(2, gain), true});
     fdcmac::SimulationOptions o;
     o.dt = cfg.sim.dt;
     o.control_every = cfg.control_every();

@@ -323,7 +323,7 @@ TEST_CASE("plant options on a described arm: per joint, a wrong length names the
                                    "plant:\n  friction: {viscous: 0.1, coulomb: [0.2, 0.3, 0.4]}\n  torque_limit: [10, 20, 30]\n"
                                    "  sensor_noise: {q_std: 1e-4}\n  disturbance: {type: constant, torque: [1, 2, 3]}\n"
                                    "  payload_schedule: {mass: 0.5}\n");
-  const fdcmac::PlantOptionsT<VecX>& o = c.plant_config.options;
+  const fdcmac::PlantOptionsT<fdcmac::VecX>& o = c.plant_config.options;
   CHECK(o.friction.viscous == fdcmac::VecX::Constant(3, 0.1));
   CHECK(o.friction.coulomb == (fdcmac::VecX(3) << 0.2, 0.3, 0.4).finished());
   CHECK(o.torque_limit == (fdcmac::VecX(3) << 10, 20, 30).finished());

@@ -19,6 +19,7 @@
 
 #include "fdcmac/control/computed_torque.hpp"
 #include "fdcmac/model/arm_kinematics.hpp"
+#include "fdcmac/model/arm_model.hpp"
 #include "fdcmac/model/friction.hpp"
 #include "fdcmac/model/rk4.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
@@ -387,6 +388,7 @@ struct PlantCase<Arm> {
   static Vec2 torque_in() { return Vec2(-0.07, 1e6); }
   static Vec2 torque_out() { return Vec2(-0.05, 1e6); }
   static Vec2 pose() { return Vec2(0.3, -1.0); }
+  static Vec2 bias(const Arm& arm, const Vec2& q, const Vec2& dq) { return arm.bias_vector(q, dq); }  // V + G
 };
 
 template <>
@@ -402,6 +404,7 @@ struct PlantCase<ArmDynamics> {
   static VecX torque_in() { return plant_test_vec({5.0, -5.0, 0.5, -200.0, 0.5, 1e6}); }
   static VecX torque_out() { return plant_test_vec({1.0, -2.0, 0.5, -150.0, 0.5, 1e6}); }
   static VecX pose() { return plant_test_vec({0.3, -1.0, 1.4, -0.2, 0.6, -0.9}); }
+  static VecX bias(const ArmDynamics& arm, const VecX& q, const VecX& dq) { return arm.bias(q, dq); }
 };
 
 const Arm& model_of(const Arm& arm) { return arm; }
@@ -409,28 +412,34 @@ const ArmDynamics& model_of(const std::unique_ptr<ArmDynamics>& arm) { return *a
 
 }  // namespace
 
-TEST_CASE("plant on a chain: friction and a constant disturbance enter as M q̈ = τ − τ_f + d − V − G", "[plant]") {
-  PlantOptionsT<VecX> o = PlantOptionsT<VecX>().resized_to(6);
-  o.friction.viscous = plant_test_vec({0.1, 0.2, 0.3, 0.4, 0.5, 0.6});
-  o.friction.coulomb = plant_test_vec({0.5, 0.4, 0.3, 0.2, 0.1, 0.05});
+TEMPLATE_TEST_CASE("plant: friction and a constant disturbance enter as M q̈ = τ − τ_f + d − V − G", "[plant]", Arm, ArmDynamics) {
+  using Case = PlantCase<TestType>;
+  using Vec = ArmVec<TestType>;
+  constexpr int n = Case::kJoints;
+  // Six joints' values; the two-link arm takes the first two.
+  const auto first = [](std::initializer_list<double> v) { return Vec(plant_test_vec(v).head(n)); };
+  auto o = Case::options();
+  o.friction.viscous = first({0.1, 0.2, 0.3, 0.4, 0.5, 0.6});
+  o.friction.coulomb = first({0.5, 0.4, 0.3, 0.2, 0.1, 0.05});
   o.disturbance.type = DisturbanceType::constant;
-  o.disturbance.torque = plant_test_vec({1.0, -2.0, 0.5, 0.0, 0.25, -0.125});
-  const PlantT<ArmDynamics> plant(plant_test_ur5(), o);
-  const auto reference = plant_test_ur5();
-  const VecX q = plant_test_vec({0.1, -1.2, 1.0, -0.4, 0.8, 0.3});
-  const VecX dq = plant_test_vec({0.5, -0.3, 0.0, 0.7, -1.1, 0.2});
-  const VecX tau = plant_test_vec({3.0, -20.0, 5.0, 1.0, -0.5, 0.1});
-  VecX x(12);
+  o.disturbance.torque = first({1.0, -2.0, 0.5, 0.0, 0.25, -0.125});
+  const auto plant = Case::plant(o);
+  const auto held = Case::reference();
+  const TestType& reference = model_of(held);
+  const Vec q = first({0.1, -1.2, 1.0, -0.4, 0.8, 0.3});
+  const Vec dq = first({0.5, -0.3, 0.0, 0.7, -1.1, 0.2});
+  const Vec tau = first({3.0, -20.0, 5.0, 1.0, -0.5, 0.1});
+  ArmState<TestType> x = zero_joints<ArmState<TestType>>(2 * n);
   x << q, dq;
   // τ_f in closed form (the exact sign; q̇_3 = 0 has none).
-  const VecX tau_f = plant_test_vec({0.1 * 0.5 + 0.5, 0.2 * -0.3 - 0.4, 0.0, 0.4 * 0.7 + 0.2, 0.5 * -1.1 - 0.1, 0.6 * 0.2 + 0.05});
-  const VecX expected = reference->mass_matrix(q).ldlt().solve(tau - tau_f + o.disturbance.torque - reference->bias(q, dq));
-  const VecX dx = plant.state_derivative(0.3, x, tau);
-  CHECK(dx.head(6) == dq);
-  CAPTURE(dx.tail(6).transpose(), expected.transpose());
-  CHECK((dx.tail(6) - expected).cwiseAbs().maxCoeff() <= 1e-9 * (1.0 + expected.cwiseAbs().maxCoeff()));
+  const Vec tau_f = first({0.1 * 0.5 + 0.5, 0.2 * -0.3 - 0.4, 0.0, 0.4 * 0.7 + 0.2, 0.5 * -1.1 - 0.1, 0.6 * 0.2 + 0.05});
+  const VecX expected = MatX(reference.mass_matrix(q)).ldlt().solve(VecX(tau - tau_f + o.disturbance.torque - Case::bias(reference, q, dq)));
+  const ArmState<TestType> dx = plant.state_derivative(0.3, x, tau);
+  CHECK(dx.head(n) == dq);
+  CAPTURE(dx.tail(n).transpose(), expected.transpose());
+  CHECK((VecX(dx.tail(n)) - expected).cwiseAbs().maxCoeff() <= 1e-9 * (1.0 + expected.cwiseAbs().maxCoeff()));
   // A step in place is the step.
-  VecX y = x;
+  ArmState<TestType> y = x;
   plant.step_in_place(0.3, y, 1e-3, tau);
   CHECK(y == plant.step(0.3, x, 1e-3, tau));
 }

@@ -203,7 +203,7 @@ TEST_CASE("ArmDynamics allocation-free forms equal the by-value forms", "[rigid_
 }
 
 TEST_CASE("plant on a chain: step_in_place equals rk4_step's arithmetic through step", "[rigid_body_chain]") {
-  fdcmac::PlantT<ArmDynamics> plant(UrdfArm::from_file(robot("ur5.urdf"), Vector3d(0.0, 0.0, -9.81)));
+  fdcmac::PlantT<fdcmac::ArmDynamics> plant(UrdfArm::from_file(robot("ur5.urdf"), Vector3d(0.0, 0.0, -9.81)));
   VecX x(12);
   x << 0.1, -1.2, 1.0, -1.4, -1.57, 0.0, 0.2, -0.1, 0.3, 0.0, 0.5, -0.4;
   const VecX tau = VecX::LinSpaced(6, 5.0, -1.0);

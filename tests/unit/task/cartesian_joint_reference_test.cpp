@@ -73,7 +73,7 @@ void cjr_check_consistency(const CartesianJointReference& ref, const fdcmac::Arm
   const double dq_bound = ref.ik() == CartesianJointReference::Ik::numerical ? 1e-5 : 1e-6;
   CAPTURE(t);
   const double h = 1e-4;
-  const fdcmac::JointReferenceT<VecX> r = ref.at(t), a = ref.at(t + h), b = ref.at(t - h);
+  const fdcmac::JointReferenceT<fdcmac::VecX> r = ref.at(t), a = ref.at(t + h), b = ref.at(t - h);
   const VecX dq_fd = (a.q - b.q) / (2.0 * h);
   const VecX ddq_fd = (a.dq - b.dq) / (2.0 * h);
   CAPTURE(r.q.transpose(), r.dq.transpose(), dq_fd.transpose(), r.ddq.transpose(), ddq_fd.transpose());
@@ -172,7 +172,7 @@ TEST_CASE("The two-link URDF arm on the thesis square agrees with the closed-for
     // Every tabulated sample, the samples of a later lap, and times between samples (solved).
     for (int k = 0; k < 12000; k += 7) {
       for (double t : {k * 1e-3, 12.0 * 3 + k * 1e-3, k * 1e-3 + 3.3e-4}) {
-        const fdcmac::JointReferenceT<VecX> a = ref.at(t);
+        const fdcmac::JointReferenceT<fdcmac::VecX> a = ref.at(t);
         const fdcmac::JointReference b = square.joint(t);
         worst = std::max({worst, (a.q - b.q).cwiseAbs().maxCoeff(), (a.dq - b.dq).cwiseAbs().maxCoeff(),
                           (a.ddq - b.ddq).cwiseAbs().maxCoeff()});
@@ -299,7 +299,7 @@ TEST_CASE("Seven joints: a circle in a vertical plane by the redundant IK, on th
   VecX previous = ref.at(0.0).q;
   for (std::int64_t k = 1; k <= 50 * 6000; ++k) {
     const double t = static_cast<double>(k) * dt;
-    const fdcmac::JointReferenceT<VecX> r = ref.at(t);
+    const fdcmac::JointReferenceT<fdcmac::VecX> r = ref.at(t);
     worst_step = std::max(worst_step, (r.q - previous).cwiseAbs().maxCoeff());
     previous = r.q;
     worst_posture = std::max(worst_posture, (r.q - posture).cwiseAbs().maxCoeff());

@@ -83,8 +83,8 @@ TEST_CASE("joint sinusoids on six joints are their closed form q_j(t), its deriv
   const double two_pi = 2.0 * std::acos(-1.0);
   for (double t : {0.0, 0.37, 3.1, 7.77, 11.999}) {
     CAPTURE(t);
-    const fdcmac::JointReferenceT<VecX> r = ref.at(t);
-    const fdcmac::JointReferenceT<VecX> next_lap = ref.at(t + 24.0);
+    const fdcmac::JointReferenceT<fdcmac::VecX> r = ref.at(t);
+    const fdcmac::JointReferenceT<fdcmac::VecX> next_lap = ref.at(t + 24.0);
     for (int j = 0; j < 6; ++j) {
       CAPTURE(j);
       double q = kOffsets[static_cast<std::size_t>(j)], dq = 0.0, ddq = 0.0;
