@@ -36,7 +36,7 @@ LapRange lap_range(const std::vector<const JointReferenceSource*>& references, d
   for (const JointReferenceSource* reference : references) {
     const auto samples = static_cast<std::int64_t>(std::ceil(reference->lap_time() / dt - 1e-9));
     for (std::int64_t k = 0; k < std::max<std::int64_t>(samples, 1); ++k) {
-      const JointReferenceN r = reference->at(static_cast<double>(k) * dt);
+      const JointReferenceT<VecX> r = reference->at(static_cast<double>(k) * dt);
       const std::array<const VecX*, 3> v{&r.q, &r.dq, &r.ddq};
       for (std::size_t c = 0; c < 3; ++c) {
         for (Eigen::Index j = 0; j < n; ++j) {

@@ -54,7 +54,7 @@ void check_same_table(const fdcmac::JointReferenceSource& a, const fdcmac::Joint
   std::size_t differ = 0;
   for (std::size_t k = 0; k < ta.samples(); ++k) {
     for (const double t : {static_cast<double>(k) * dt, (static_cast<double>(k) + 0.37) * dt}) {
-      const fdcmac::JointReferenceN ra = a.at(t), rb = b.at(t);
+      const fdcmac::JointReferenceT<fdcmac::VecX> ra = a.at(t), rb = b.at(t);
       differ += !(ra.q == rb.q && ra.dq == rb.dq && ra.ddq == rb.ddq);
     }
   }
