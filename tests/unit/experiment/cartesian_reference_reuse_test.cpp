@@ -113,7 +113,7 @@ TEST_CASE("the kept Cartesian tables are bounded, and threads reading configs sh
   // kCachedReferences newer tables: the oldest one was dropped and is built again.
   CHECK(centred(0).described_arm().cartesian_reference != oldest.described_arm().cartesian_reference);
   const fdcmac::ExperimentConfig newest = centred(static_cast<int>(fdcmac::kCachedReferences));
-  CHECK(centred(static_cast<int>(fdcmac::kCachedReferences)).cartesian_reference == newest.described_arm().cartesian_reference);
+  CHECK(centred(static_cast<int>(fdcmac::kCachedReferences)).described_arm().cartesian_reference == newest.described_arm().cartesian_reference);
 
   // Four threads read the same three configs: every table equals a fresh tabulation.
   std::vector<std::vector<fdcmac::ExperimentConfig>> read(4);
