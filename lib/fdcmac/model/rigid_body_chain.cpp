@@ -217,6 +217,10 @@ Turn quarter_turn(Eigen::Matrix3d& r0) {
   return Turn::general;
 }
 
+// The kernels below at a size N known at compile time: every loop unrolled (at most 8 trips), the
+// same operations in the same order as the loop (N = 0 keeps the loops).
+#define FDCMAC_UNROLL _Pragma("GCC unroll 8")
+
 // In place: the lower triangle of the symmetric positive definite `a` (n×n, column-major, the
 // strict upper triangle not read) becomes L with a = L Lᵀ (Cholesky–Banachiewicz). A matrix that
 // is not positive definite gives NaN (the square root of a negative pivot), which the
@@ -227,13 +231,17 @@ template <int N>
 void cholesky_factor_in_place(Eigen::MatrixXd& a) {
   const Eigen::Index n = N > 0 ? N : a.rows();
   double* const m = a.data();
+  FDCMAC_UNROLL
   for (Eigen::Index j = 0; j < n; ++j) {
     double d = m[j * n + j];
+    FDCMAC_UNROLL
     for (Eigen::Index k = 0; k < j; ++k) d -= m[k * n + j] * m[k * n + j];
     const double ljj = std::sqrt(d);
     m[j * n + j] = ljj;
+    FDCMAC_UNROLL
     for (Eigen::Index i = j + 1; i < n; ++i) {
       double s = m[j * n + i];
+      FDCMAC_UNROLL
       for (Eigen::Index k = 0; k < j; ++k) s -= m[k * n + i] * m[k * n + j];
       m[j * n + i] = s / ljj;
     }
@@ -247,13 +255,17 @@ void cholesky_solve(const Eigen::MatrixXd& l, const Eigen::Ref<const Eigen::Vect
   const Eigen::Index n = N > 0 ? N : l.rows();
   const double* const m = l.data();
   double* const x = out.data();
+  FDCMAC_UNROLL
   for (Eigen::Index i = 0; i < n; ++i) {  // L y = x
     double s = tau(i) - bias(i);
+    FDCMAC_UNROLL
     for (Eigen::Index k = 0; k < i; ++k) s -= m[k * n + i] * x[k];
     x[i] = s / m[i * n + i];
   }
+  FDCMAC_UNROLL
   for (Eigen::Index i = n; i-- > 0;) {  // Lᵀ x = y
     double s = x[i];
+    FDCMAC_UNROLL
     for (Eigen::Index k = i + 1; k < n; ++k) s -= m[i * n + k] * x[k];
     x[i] = s / m[i * n + i];
   }
@@ -283,22 +295,30 @@ void cholesky_inverse(const Eigen::MatrixXd& l, Eigen::MatrixXd& x, Eigen::Ref<E
   const Eigen::Index n = N > 0 ? N : l.rows();
   const double* const m = l.data();
   double* const xm = x.data();
+  FDCMAC_UNROLL
   for (Eigen::Index j = 0; j < n; ++j) {
     xm[j * n + j] = 1.0 / m[j * n + j];
+    FDCMAC_UNROLL
     for (Eigen::Index i = j + 1; i < n; ++i) {
       double s = 0.0;
+      FDCMAC_UNROLL
       for (Eigen::Index k = j; k < i; ++k) s -= m[k * n + i] * xm[j * n + k];
       xm[j * n + i] = s / m[i * n + i];
     }
   }
+  FDCMAC_UNROLL
   for (Eigen::Index k = 0; k < n; ++k) {
+    FDCMAC_UNROLL
     for (Eigen::Index i = 0; i <= k; ++i) {
       double s = 0.0;
+      FDCMAC_UNROLL
       for (Eigen::Index r = k; r < n; ++r) s += xm[i * n + r] * xm[k * n + r];
       out(i, k) = out(k, i) = s;
     }
   }
 }
+
+#undef FDCMAC_UNROLL
 
 }  // namespace
 
