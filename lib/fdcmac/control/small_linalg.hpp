@@ -12,6 +12,7 @@
 // kSmallMaxJoints joints), so the per-step algebra allocates nothing.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Cholesky>
@@ -20,6 +21,7 @@
 
 #include "fdcmac/model/arm.hpp"
 #include "fdcmac/model/arm_dynamics.hpp"
+#include "fdcmac/model/static_size.hpp"
 #include "fdcmac/model/types.hpp"
 
 namespace fdcmac {
@@ -78,33 +80,86 @@ inline Vec2 spd_solve(const double* upper, const Vec2& v) {
   const double det = upper[0] * upper[2] - upper[1] * upper[1];
   return Vec2(upper[2] * v(0) - upper[1] * v(1), -upper[1] * v(0) + upper[0] * v(1)) / det;
 }
-inline VecJ spd_solve(const double* upper, const VecJ& v) {
+namespace small_linalg_detail {
+// spd_solve's LDLᵀ at a size N known at compile time (model/static_size.hpp; N = 0: n = v.size()).
+template <int N>
+VecJ ldlt_solve(const double* upper, const VecJ& v) {
   // LDLᵀ without pivoting, by hand (Eigen's pivoted LDLT took ~2.5k instructions at n = 6): S is
   // symmetric positive definite here (the projection keeps it so), and with projection `none` an
   // indefinite S with non-zero leading minors still factors. L is unit lower triangular, held in
-  // l(i, k), k < i; D in d.
-  const int n = static_cast<int>(v.size());
-  MatJ l(n, n);
-  double d[kSmallMaxJoints];
+  // l[i][k], k < i; D in d.
+  constexpr int kCap = N > 0 ? N : kSmallMaxJoints;
+  const int n = N > 0 ? N : std::min(static_cast<int>(v.size()), kCap);  // a VecJ holds at most kCap
+  double l[kCap][kCap] = {};  // zeros: no read before its write, but the compiler cannot see that at N = 0
+  double d[kCap] = {};
+  FDCMAC_UNROLL
   for (int j = 0; j < n; ++j) {
     double dj = upper[upper_triangle_index(j, j, n)];
-    for (int k = 0; k < j; ++k) dj -= l(j, k) * l(j, k) * d[k];
+    FDCMAC_UNROLL
+    for (int k = 0; k < j; ++k) dj -= l[j][k] * l[j][k] * d[k];
     d[j] = dj;
+    FDCMAC_UNROLL
     for (int i = j + 1; i < n; ++i) {
       double s = upper[upper_triangle_index(j, i, n)];
-      for (int k = 0; k < j; ++k) s -= l(i, k) * l(j, k) * d[k];
-      l(i, j) = s / dj;
+      FDCMAC_UNROLL
+      for (int k = 0; k < j; ++k) s -= l[i][k] * l[j][k] * d[k];
+      l[i][j] = s / dj;
     }
   }
-  VecJ x = v;
+  double x[kCap];
+  FDCMAC_UNROLL
   for (int i = 0; i < n; ++i) {  // L y = v
-    for (int k = 0; k < i; ++k) x(i) -= l(i, k) * x(k);
+    x[i] = v(i);
+    FDCMAC_UNROLL
+    for (int k = 0; k < i; ++k) x[i] -= l[i][k] * x[k];
   }
-  for (int i = 0; i < n; ++i) x(i) /= d[i];  // D z = y
-  for (int i = n; i-- > 0;) {                // Lᵀ x = z
-    for (int k = i + 1; k < n; ++k) x(i) -= l(k, i) * x(k);
+  FDCMAC_UNROLL
+  for (int i = 0; i < n; ++i) x[i] /= d[i];  // D z = y
+  FDCMAC_UNROLL
+  for (int back = 0; back < n; ++back) {     // Lᵀ x = z, i = n − 1 … 0
+    const int i = n - 1 - back;
+    FDCMAC_UNROLL
+    for (int k = i + 1; k < n; ++k) x[i] -= l[k][i] * x[k];
   }
-  return x;
+  return Eigen::Map<const VecJ>(x, n);
+}
+
+// min_eigenvalue_at_least's Cholesky of S − floor·I at a size N known at compile time.
+template <int N>
+bool cholesky_exists(const double* upper, int joints, double floor) {
+  // Cholesky of S − floor·I by hand (its lower triangle in l), refusing at the first pivot ≤ 0.
+  constexpr int kCap = N > 0 ? N : kSmallMaxJoints;
+  const int n = N > 0 ? N : std::min(joints, kCap);  // a chain's algebra has at most kCap joints
+  double l[kCap][kCap] = {};  // zeros: no read before its write, but the compiler cannot see that at N = 0
+  FDCMAC_UNROLL
+  for (int j = 0; j < n; ++j) {
+    FDCMAC_UNROLL
+    for (int i = j; i < n; ++i) {
+      if (!std::isfinite(upper[upper_triangle_index(j, i, n)])) return false;
+    }
+  }
+  FDCMAC_UNROLL
+  for (int j = 0; j < n; ++j) {
+    double d = upper[upper_triangle_index(j, j, n)] - floor;
+    FDCMAC_UNROLL
+    for (int k = 0; k < j; ++k) d -= l[j][k] * l[j][k];
+    if (!(d > 0.0)) return false;
+    const double ljj = std::sqrt(d);
+    l[j][j] = ljj;
+    FDCMAC_UNROLL
+    for (int i = j + 1; i < n; ++i) {
+      double s = upper[upper_triangle_index(j, i, n)];
+      FDCMAC_UNROLL
+      for (int k = 0; k < j; ++k) s -= l[i][k] * l[j][k];
+      l[i][j] = s / ljj;
+    }
+  }
+  return true;
+}
+}  // namespace small_linalg_detail
+
+inline VecJ spd_solve(const double* upper, const VecJ& v) {
+  return with_static_size(v.size(), [&](auto size) { return small_linalg_detail::ldlt_solve<decltype(size)::value>(upper, v); });
 }
 
 // Whether the least eigenvalue of the symmetric S of `upper` is at least `floor` (false for a
@@ -118,27 +173,9 @@ inline bool min_eigenvalue_at_least<Vec2>(const double* upper, int /*joints*/, d
 }
 template <>
 inline bool min_eigenvalue_at_least<VecJ>(const double* upper, int joints, double floor) {
-  // Cholesky of S − floor·I by hand (its lower triangle in l), refusing at the first pivot ≤ 0.
-  const int n = joints;
-  MatJ l(n, n);
-  for (int j = 0; j < n; ++j) {
-    for (int i = j; i < n; ++i) {
-      if (!std::isfinite(upper[upper_triangle_index(j, i, n)])) return false;
-    }
-  }
-  for (int j = 0; j < n; ++j) {
-    double d = upper[upper_triangle_index(j, j, n)] - floor;
-    for (int k = 0; k < j; ++k) d -= l(j, k) * l(j, k);
-    if (!(d > 0.0)) return false;
-    const double ljj = std::sqrt(d);
-    l(j, j) = ljj;
-    for (int i = j + 1; i < n; ++i) {
-      double s = upper[upper_triangle_index(j, i, n)];
-      for (int k = 0; k < j; ++k) s -= l(i, k) * l(j, k);
-      l(i, j) = s / ljj;
-    }
-  }
-  return true;
+  return with_static_size(joints, [&](auto size) {
+    return small_linalg_detail::cholesky_exists<decltype(size)::value>(upper, joints, floor);
+  });
 }
 
 // |det S| of the symmetric S of `upper`: the 2×2 closed form, or an LU factorisation.

@@ -12,6 +12,7 @@
 
 #include "fdcmac/model/fast_sincos.hpp"
 #include "fdcmac/model/rigid_body_chain_math.hpp"
+#include "fdcmac/model/static_size.hpp"
 
 namespace fdcmac {
 namespace rigid_body_chain_detail {
@@ -217,16 +218,12 @@ Turn quarter_turn(Eigen::Matrix3d& r0) {
   return Turn::general;
 }
 
-// The kernels below at a size N known at compile time: every loop unrolled (at most 8 trips), the
-// same operations in the same order as the loop (N = 0 keeps the loops).
-#define FDCMAC_UNROLL _Pragma("GCC unroll 8")
-
 // In place: the lower triangle of the symmetric positive definite `a` (n×n, column-major, the
 // strict upper triangle not read) becomes L with a = L Lᵀ (Cholesky–Banachiewicz). A matrix that
 // is not positive definite gives NaN (the square root of a negative pivot), which the
 // simulator's divergence check reports.
-// N > 0: the size known at compile time (the loops unrolled; the same operations in the same
-// order as N = 0, which reads it from `a`).
+// N > 0: the size known at compile time (with_static_size; the loops unrolled, the same
+// operations in the same order as N = 0, which reads it from `a`).
 template <int N>
 void cholesky_factor_in_place(Eigen::MatrixXd& a) {
   const Eigen::Index n = N > 0 ? N : a.rows();
@@ -263,27 +260,12 @@ void cholesky_solve(const Eigen::MatrixXd& l, const Eigen::Ref<const Eigen::Vect
     x[i] = s / m[i * n + i];
   }
   FDCMAC_UNROLL
-  for (Eigen::Index i = n; i-- > 0;) {  // Lᵀ x = y
+  for (Eigen::Index back = 0; back < n; ++back) {  // Lᵀ x = y, i = n − 1 … 0
+    const Eigen::Index i = n - 1 - back;
     double s = x[i];
     FDCMAC_UNROLL
     for (Eigen::Index k = i + 1; k < n; ++k) s -= m[i * n + k] * x[k];
     x[i] = s / m[i * n + i];
-  }
-}
-
-// f(std::integral_constant<int, N>) with N = n for the chains of up to 8 joints, else N = 0.
-template <class F>
-void with_size(Eigen::Index n, F&& f) {
-  switch (n) {
-    case 1: return f(std::integral_constant<int, 1>{});
-    case 2: return f(std::integral_constant<int, 2>{});
-    case 3: return f(std::integral_constant<int, 3>{});
-    case 4: return f(std::integral_constant<int, 4>{});
-    case 5: return f(std::integral_constant<int, 5>{});
-    case 6: return f(std::integral_constant<int, 6>{});
-    case 7: return f(std::integral_constant<int, 7>{});
-    case 8: return f(std::integral_constant<int, 8>{});
-    default: return f(std::integral_constant<int, 0>{});
   }
 }
 
@@ -317,8 +299,6 @@ void cholesky_inverse(const Eigen::MatrixXd& l, Eigen::MatrixXd& x, Eigen::Ref<E
     }
   }
 }
-
-#undef FDCMAC_UNROLL
 
 }  // namespace
 
@@ -467,7 +447,7 @@ const Eigen::MatrixXd& RigidBodyChain::placed_factor() const {
   Work::Placement& slot = work_->slots[work_->current];
   if (!slot.factored) {
     placed_mass_matrix(slot.factor);
-    with_size(slot.factor.rows(), [&slot](auto size) { cholesky_factor_in_place<decltype(size)::value>(slot.factor); });
+    with_static_size(slot.factor.rows(), [&slot](auto size) { cholesky_factor_in_place<decltype(size)::value>(slot.factor); });
     slot.factored = true;
   }
   return slot.factor;
@@ -579,13 +559,13 @@ void RigidBodyChain::forward_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q
   const Eigen::MatrixXd& l = placed_factor();
   const Eigen::VectorXd& bias = placed_bias(dq);
   // ddq may be tau: entry i of tau is read before entry i of ddq is written.
-  with_size(l.rows(), [&](auto size) { cholesky_solve<decltype(size)::value>(l, tau, bias, ddq); });
+  with_static_size(l.rows(), [&](auto size) { cholesky_solve<decltype(size)::value>(l, tau, bias, ddq); });
 }
 
 void RigidBodyChain::inverse_mass_matrix(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::MatrixXd> out) const {
   place(q);
   const Eigen::MatrixXd& l = placed_factor();
-  with_size(l.rows(), [&](auto size) { cholesky_inverse<decltype(size)::value>(l, work_->inverse_factor, out); });
+  with_static_size(l.rows(), [&](auto size) { cholesky_inverse<decltype(size)::value>(l, work_->inverse_factor, out); });
 }
 
 Eigen::Vector3d RigidBodyChain::tool_position(const Eigen::Ref<const Eigen::VectorXd>& q) const {

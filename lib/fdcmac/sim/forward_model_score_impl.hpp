@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -69,13 +70,14 @@ void ForwardModelScoreT<Model>::start_lap() {
 template <class Model>
 void ForwardModelScoreT<Model>::sample(const Model& arm, const Vec& q_true, const Vec& dq_true) {
   using forward_model_score_detail::symmetric_frobenius;
-  // Local copies, both terms before any member store: on the two-link arm the compiler then
-  // knows q2 is one value and fuses cos q2 (M⁻¹) and sin q2 (V) into one sincos (same results,
-  // one call).
-  const Vec q = q_true, dq = dq_true;
-  const auto minv = model_inverse_mass_matrix(arm, q);
-  const typename View::Vec f = -(minv * model_bias(arm, q, dq));
   constexpr int kJoints = ArmTraits<Model>::kJoints;
+  // Local copies on the two-link arm, both terms before any member store: the compiler then
+  // knows q2 is one value and fuses cos q2 (M⁻¹) and sin q2 (V) into one sincos (same results,
+  // one call). A chain reads the state in place (a copy of a VecX allocates).
+  using State = std::conditional_t<kJoints == Eigen::Dynamic, const Vec&, const Vec>;
+  State q = q_true, dq = dq_true;
+  const auto minv = model_inverse_mass_matrix(arm, q);
+  const typename View::Vec f = -times(minv, model_bias(arm, q, dq));
   const int n = kJoints == Eigen::Dynamic ? joints_ : kJoints;  // a constant on the two-link arm
   for (int i = 0; i < n; ++i) {
     for (int j = i; j < n; ++j) true_minv_(upper_triangle_index(i, j, n)) = minv(i, j);

@@ -152,3 +152,35 @@ TEST_CASE("small linalg: times, A x on a chain's fixed-capacity types, exactly i
   CHECK(ge(1) == 6.0);
   CHECK(ge(2) == 11.0);
 }
+
+TEST_CASE("small linalg: the LDLt solve and the Cholesky test at every compile-time size give the loops' bits", "[small_linalg]") {
+  // spd_solve and min_eigenvalue_at_least run the kernel at N = n (unrolled, model/static_size.hpp);
+  // N = 0 is the same kernel reading n at run time. Same operations in the same order: == , and
+  // the solve still satisfies S x = b (S = A Aᵀ + I, random).
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int n = 1; n <= kSmallMaxJoints; ++n) {
+    for (int k = 0; k < 5; ++k) {
+      MatX a(n, n);
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) a(i, j) = u(gen);
+      }
+      const MatX s = a * a.transpose() + MatX::Identity(n, n);
+      double upper[upper_triangle_size(kSmallMaxJoints)];
+      for (int i = 0; i < n; ++i) {
+        for (int j = i; j < n; ++j) upper[upper_triangle_index(i, j, n)] = s(i, j);
+      }
+      VecJ b(n);
+      for (int i = 0; i < n; ++i) b(i) = u(gen);
+      const VecJ x = spd_solve(upper, b);
+      const VecJ x_loop = small_linalg_detail::ldlt_solve<0>(upper, b);
+      for (int i = 0; i < n; ++i) CHECK(x(i) == x_loop(i));
+      CHECK((s * VecX(x) - VecX(b)).norm() <= 1e-12 * (1.0 + b.norm()));
+      const double lambda = Eigen::SelfAdjointEigenSolver<MatX>(s).eigenvalues().minCoeff();
+      for (const double floor : {lambda - 1e-9, lambda + 1e-9}) {
+        CHECK(min_eigenvalue_at_least<VecJ>(upper, n, floor) == small_linalg_detail::cholesky_exists<0>(upper, n, floor));
+        CHECK(min_eigenvalue_at_least<VecJ>(upper, n, floor) == (floor < lambda));
+      }
+    }
+  }
+}
