@@ -53,17 +53,38 @@ template <int Rows, int Cols>
 Eigen::Matrix<double, Rows, 1> times(const Eigen::Matrix<double, Rows, Cols>& a, const Eigen::Matrix<double, Cols, 1>& x) {
   return a * x;
 }
+namespace small_linalg_detail {
+// y = A x at R rows and C columns known at compile time (0: read from `a`), column-major `a`.
+template <int R, int C, class Y>
+void times_at(const double* a, const double* x, Eigen::Index rows, Eigen::Index cols, Y& y) {
+  const Eigen::Index r = R > 0 ? R : rows, c = C > 0 ? C : cols;
+  FDCMAC_UNROLL
+  for (Eigen::Index i = 0; i < r; ++i) {
+    double s = 0.0;
+    FDCMAC_UNROLL
+    for (Eigen::Index j = 0; j < c; ++j) s += a[j * r + i] * x[j];
+    y(i) = s;
+  }
+}
+}  // namespace small_linalg_detail
+// The chain's n × n and n × 2n (G1, G2, M̂⁻¹, (PB)ᵀ) at their sizes (with_static_size), others
+// by the loops.
 template <int MaxRows, int MaxCols>
 Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> times(
     const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, MaxRows, MaxCols>& a,
     const Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxCols, 1>& x) {
   const Eigen::Index rows = a.rows(), cols = a.cols();
   Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> y(rows);
-  for (Eigen::Index i = 0; i < rows; ++i) {
-    double s = 0.0;
-    for (Eigen::Index j = 0; j < cols; ++j) s += a(i, j) * x(j);
-    y(i) = s;
-  }
+  with_static_size(rows, [&](auto size) {
+    constexpr int kR = decltype(size)::value;
+    if constexpr (kR > 0 && kR <= MaxRows && kR <= MaxCols) {
+      if (cols == kR) return small_linalg_detail::times_at<kR, kR>(a.data(), x.data(), rows, cols, y);
+    }
+    if constexpr (kR > 0 && kR <= MaxRows && 2 * kR <= MaxCols) {
+      if (cols == 2 * kR) return small_linalg_detail::times_at<kR, 2 * kR>(a.data(), x.data(), rows, cols, y);
+    }
+    small_linalg_detail::times_at<0, 0>(a.data(), x.data(), rows, cols, y);
+  });
   return y;
 }
 

@@ -1,16 +1,16 @@
 // A chain's joint count as a compile-time constant for its small dense kernels (the Cholesky
-// factor, solve and inverse of model/rigid_body_chain.cpp, the LDLᵀ solve and the Cholesky test of
-// control/small_linalg.hpp): with_static_size(n, f) calls f(std::integral_constant<int, N>) with
-// N = n for 1 ≤ n ≤ 8, else N = 0 (the kernel then reads n at run time). FDCMAC_UNROLL before a
-// loop of such a kernel asks the compiler to unroll it fully at a constant N: the same operations
-// in the same order, so the same bits, without the loop's bookkeeping (UR5, 6 joints: the
-// inverse of M 1 231 -> 415 instructions a call).
+// factor, solve and inverse of model/rigid_body_chain.cpp, the LDLᵀ solve, the Cholesky test and
+// the products A x of control/small_linalg.hpp): with_static_size(n, f) calls
+// f(std::integral_constant<int, N>) with N = n for 1 ≤ n ≤ 8, else N = 0 (the kernel then reads n
+// at run time). FDCMAC_UNROLL before a loop of such a kernel (at most 16 trips) asks the compiler
+// to unroll it fully at a constant N: the same operations in the same order, so the same bits,
+// without the loop's bookkeeping (UR5, 6 joints: the inverse of M 1 231 -> 415 instructions a call).
 #pragma once
 
 #include <type_traits>
 #include <utility>
 
-#define FDCMAC_UNROLL _Pragma("GCC unroll 8")
+#define FDCMAC_UNROLL _Pragma("GCC unroll 16")
 
 namespace fdcmac {
 

@@ -184,3 +184,27 @@ TEST_CASE("small linalg: the LDLt solve and the Cholesky test at every compile-t
     }
   }
 }
+
+TEST_CASE("small linalg: times at every compile-time size, n × n and n × 2n, exactly in integers", "[small_linalg]") {
+  // times runs at R = n rows and C = n or 2n columns unrolled (model/static_size.hpp): integer
+  // entries make every product and sum exact, so y equals the integer sum exactly.
+  std::mt19937 gen(5);
+  std::uniform_int_distribution<int> u(-9, 9);
+  for (int n = 1; n <= kSmallMaxJoints; ++n) {
+    for (const int cols : {n, 2 * n}) {
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kSmallMaxJoints, 2 * kSmallMaxJoints> a(n, cols);
+      Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 2 * kSmallMaxJoints, 1> x(cols);
+      for (int j = 0; j < cols; ++j) {
+        x(j) = u(gen);
+        for (int i = 0; i < n; ++i) a(i, j) = u(gen);
+      }
+      const auto y = times(a, x);
+      REQUIRE(y.size() == n);
+      for (int i = 0; i < n; ++i) {
+        long long sum = 0;
+        for (int j = 0; j < cols; ++j) sum += static_cast<long long>(a(i, j)) * static_cast<long long>(x(j));
+        CHECK(y(i) == static_cast<double>(sum));
+      }
+    }
+  }
+}
