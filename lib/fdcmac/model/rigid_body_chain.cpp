@@ -12,6 +12,7 @@
 
 #include "fdcmac/model/fast_sincos.hpp"
 #include "fdcmac/model/rigid_body_chain_math.hpp"
+#include "fdcmac/model/static_size.hpp"
 
 namespace fdcmac {
 namespace rigid_body_chain_detail {
@@ -221,19 +222,23 @@ Turn quarter_turn(Eigen::Matrix3d& r0) {
 // strict upper triangle not read) becomes L with a = L Lᵀ (Cholesky–Banachiewicz). A matrix that
 // is not positive definite gives NaN (the square root of a negative pivot), which the
 // simulator's divergence check reports.
-// N > 0: the size known at compile time (the loops unrolled; the same operations in the same
-// order as N = 0, which reads it from `a`).
+// N > 0: the size known at compile time (with_static_size; the loops unrolled, the same
+// operations in the same order as N = 0, which reads it from `a`).
 template <int N>
 void cholesky_factor_in_place(Eigen::MatrixXd& a) {
   const Eigen::Index n = N > 0 ? N : a.rows();
   double* const m = a.data();
+  FDCMAC_UNROLL
   for (Eigen::Index j = 0; j < n; ++j) {
     double d = m[j * n + j];
+    FDCMAC_UNROLL
     for (Eigen::Index k = 0; k < j; ++k) d -= m[k * n + j] * m[k * n + j];
     const double ljj = std::sqrt(d);
     m[j * n + j] = ljj;
+    FDCMAC_UNROLL
     for (Eigen::Index i = j + 1; i < n; ++i) {
       double s = m[j * n + i];
+      FDCMAC_UNROLL
       for (Eigen::Index k = 0; k < j; ++k) s -= m[k * n + i] * m[k * n + j];
       m[j * n + i] = s / ljj;
     }
@@ -247,31 +252,20 @@ void cholesky_solve(const Eigen::MatrixXd& l, const Eigen::Ref<const Eigen::Vect
   const Eigen::Index n = N > 0 ? N : l.rows();
   const double* const m = l.data();
   double* const x = out.data();
+  FDCMAC_UNROLL
   for (Eigen::Index i = 0; i < n; ++i) {  // L y = x
     double s = tau(i) - bias(i);
+    FDCMAC_UNROLL
     for (Eigen::Index k = 0; k < i; ++k) s -= m[k * n + i] * x[k];
     x[i] = s / m[i * n + i];
   }
-  for (Eigen::Index i = n; i-- > 0;) {  // Lᵀ x = y
+  FDCMAC_UNROLL
+  for (Eigen::Index back = 0; back < n; ++back) {  // Lᵀ x = y, i = n − 1 … 0
+    const Eigen::Index i = n - 1 - back;
     double s = x[i];
+    FDCMAC_UNROLL
     for (Eigen::Index k = i + 1; k < n; ++k) s -= m[i * n + k] * x[k];
     x[i] = s / m[i * n + i];
-  }
-}
-
-// f(std::integral_constant<int, N>) with N = n for the chains of up to 8 joints, else N = 0.
-template <class F>
-void with_size(Eigen::Index n, F&& f) {
-  switch (n) {
-    case 1: return f(std::integral_constant<int, 1>{});
-    case 2: return f(std::integral_constant<int, 2>{});
-    case 3: return f(std::integral_constant<int, 3>{});
-    case 4: return f(std::integral_constant<int, 4>{});
-    case 5: return f(std::integral_constant<int, 5>{});
-    case 6: return f(std::integral_constant<int, 6>{});
-    case 7: return f(std::integral_constant<int, 7>{});
-    case 8: return f(std::integral_constant<int, 8>{});
-    default: return f(std::integral_constant<int, 0>{});
   }
 }
 
@@ -283,17 +277,23 @@ void cholesky_inverse(const Eigen::MatrixXd& l, Eigen::MatrixXd& x, Eigen::Ref<E
   const Eigen::Index n = N > 0 ? N : l.rows();
   const double* const m = l.data();
   double* const xm = x.data();
+  FDCMAC_UNROLL
   for (Eigen::Index j = 0; j < n; ++j) {
     xm[j * n + j] = 1.0 / m[j * n + j];
+    FDCMAC_UNROLL
     for (Eigen::Index i = j + 1; i < n; ++i) {
       double s = 0.0;
+      FDCMAC_UNROLL
       for (Eigen::Index k = j; k < i; ++k) s -= m[k * n + i] * xm[j * n + k];
       xm[j * n + i] = s / m[i * n + i];
     }
   }
+  FDCMAC_UNROLL
   for (Eigen::Index k = 0; k < n; ++k) {
+    FDCMAC_UNROLL
     for (Eigen::Index i = 0; i <= k; ++i) {
       double s = 0.0;
+      FDCMAC_UNROLL
       for (Eigen::Index r = k; r < n; ++r) s += xm[i * n + r] * xm[k * n + r];
       out(i, k) = out(k, i) = s;
     }
@@ -447,7 +447,7 @@ const Eigen::MatrixXd& RigidBodyChain::placed_factor() const {
   Work::Placement& slot = work_->slots[work_->current];
   if (!slot.factored) {
     placed_mass_matrix(slot.factor);
-    with_size(slot.factor.rows(), [&slot](auto size) { cholesky_factor_in_place<decltype(size)::value>(slot.factor); });
+    with_static_size(slot.factor.rows(), [&slot](auto size) { cholesky_factor_in_place<decltype(size)::value>(slot.factor); });
     slot.factored = true;
   }
   return slot.factor;
@@ -559,13 +559,13 @@ void RigidBodyChain::forward_dynamics(const Eigen::Ref<const Eigen::VectorXd>& q
   const Eigen::MatrixXd& l = placed_factor();
   const Eigen::VectorXd& bias = placed_bias(dq);
   // ddq may be tau: entry i of tau is read before entry i of ddq is written.
-  with_size(l.rows(), [&](auto size) { cholesky_solve<decltype(size)::value>(l, tau, bias, ddq); });
+  with_static_size(l.rows(), [&](auto size) { cholesky_solve<decltype(size)::value>(l, tau, bias, ddq); });
 }
 
 void RigidBodyChain::inverse_mass_matrix(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::MatrixXd> out) const {
   place(q);
   const Eigen::MatrixXd& l = placed_factor();
-  with_size(l.rows(), [&](auto size) { cholesky_inverse<decltype(size)::value>(l, work_->inverse_factor, out); });
+  with_static_size(l.rows(), [&](auto size) { cholesky_inverse<decltype(size)::value>(l, work_->inverse_factor, out); });
 }
 
 Eigen::Vector3d RigidBodyChain::tool_position(const Eigen::Ref<const Eigen::VectorXd>& q) const {
