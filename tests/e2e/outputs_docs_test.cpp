@@ -65,9 +65,10 @@ std::unique_ptr<ControllerT<ArmDynamics>> chain_forward_cmac(const std::string& 
 std::unique_ptr<ControllerT<ArmDynamics>> chain_slotine_li(const std::string& path, int n) {
   UrdfArm::Regressor y = chain_arm(path)->regressor();
   VecX theta0 = y.parameters_of_arm();
-  const int p = y.parameters();
-  return std::make_unique<SlotineLiT<ArmDynamics>>(ChainRegressor(std::move(y)), std::move(theta0),
-                                      SlotineLiParamsT<ArmDynamics>{5.0, VecX::Constant(n, 20.0), VecX::Constant(p, 1.0), 1e-3});
+  SlotineLiParamsT<ArmDynamics> params;  // λ = 5, Tc = 1 ms
+  params.adaptation = VecX::Constant(y.parameters(), 1.0);
+  params.kd = VecX::Constant(n, 20.0);
+  return std::make_unique<SlotineLiT<ArmDynamics>>(ChainRegressor(std::move(y)), std::move(theta0), params);
 }
 
 std::unique_ptr<Controller> computed_torque() { return std::make_unique<ComputedTorque>(Arm(ArmParams{}), ComputedTorqueParams{}); }

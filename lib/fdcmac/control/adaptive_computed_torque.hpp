@@ -40,7 +40,6 @@
 //     stops the run (fault()), as a non-finite estimate does.
 #pragma once
 
-#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,72 +53,46 @@
 
 namespace fdcmac {
 
-// The law's gains; Γ and the projection are the model type's (as SlotineLiParamsT).
+// The law's gains over the model type's Γ, projection and Tc (ParameterAdaptationT; Tc is also
+// the q̈ difference's step).
 template <class Model>
-struct AdaptiveComputedTorqueParamsT;
-
-template <>
-struct AdaptiveComputedTorqueParamsT<Arm> {
-  double gain = 0.5;                   // k: Kp = k I (1/s²), Kv = k I (1/s)
-  double psi = 0.25;                   // 1/s, 0 < ψ < k
-  bool feedforward = true;             // include q̈d in u
-  std::array<double, 5> adaptation{};  // Γ diagonal (p1..p5; p4, p5 only with gravity)
-  double param_floor = 0.2;            // projection box [f θ0, θ0/f]
-  double control_period = 1e-3;        // s: Tc, the Euler step and the q̈ difference
-
-  ArmParameters gains(const ClosedFormRegressor& y) const { return two_link_gains(adaptation, y.parameters() == 5); }
-  ParameterProjection projection(const ArmParameters& theta0) const { return ParameterProjection(theta0, param_floor); }
-};
-
-template <>
-struct AdaptiveComputedTorqueParamsT<ArmDynamics> {
-  double gain = 0.5;             // k: Kp = k I (1/s²), Kv = k I (1/s)
-  double psi = 0.25;             // 1/s, 0 < ψ < k
-  bool feedforward = true;       // include q̈d in u
-  VecX adaptation;               // Γ diagonal, one per regressor parameter (≥ 0; 0 freezes it)
-  double control_period = 1e-3;  // s: Tc, the Euler step and the q̈ difference
-
-  const VecX& gains(const ChainRegressor& /*y*/) const { return adaptation; }
-  NoProjection projection(const VecX& /*theta0*/) const { return {}; }
+struct AdaptiveComputedTorqueParamsT : ParameterAdaptationT<Model> {
+  double gain = 0.5;        // k: Kp = k I (1/s²), Kv = k I (1/s)
+  double psi = 0.25;        // 1/s, 0 < ψ < k
+  bool feedforward = true;  // include q̈d in u
 };
 
 template <class Model>
-class AdaptiveComputedTorqueT final : public ControllerT<Model> {
+class AdaptiveComputedTorqueT final : public AdaptiveLawT<Model, AdaptiveComputedTorqueParamsT<Model>> {
+  using Base = AdaptiveLawT<Model, AdaptiveComputedTorqueParamsT<Model>>;
+
  public:
   using Vec = ArmVec<Model>;
   using Mat = ArmMat<Model>;
-  using Regressor = typename ArmTraits<Model>::Regressor;
-  using Theta = typename Regressor::Theta;
+  using typename Base::Regressor;
+  using typename Base::Theta;
   using Params = AdaptiveComputedTorqueParamsT<Model>;
 
   // θ̂(0) = θ of `model` (its regressor's parameters_of_arm()).
   AdaptiveComputedTorqueT(const Model& model, const Params& params);
   // θ̂(0) = theta0, one entry per parameter of `regressor`. Both throw std::invalid_argument for
-  // gain ≤ 0, ψ outside (0, gain), Tc ≤ 0, a negative Γ, wrong sizes or a bad floor.
+  // gain ≤ 0, ψ outside (0, gain) and for what ParameterEstimateT refuses.
   AdaptiveComputedTorqueT(Regressor regressor, Theta theta0, const Params& params);
 
   Vec compute(const ControlInputT<Model>& in) override;
 
   void trace_columns(ColumnSink& out) const override;  // θ̂ after the step's update
-  void lap_columns(ColumnSink& out) const override;  // θ̂ at lap end, projections
-  void start_lap() override { estimate_.start_lap(); }
   std::optional<std::string> fault() const override;
 
-  const Theta& estimate() const { return estimate_.value(); }
-  const typename ArmTraits<Model>::Projection& projection() const { return estimate_.projection(); }
-  const Regressor& regressor() const { return regressor_; }
 
  private:
-  Regressor regressor_;
-  Params params_;
-  ParameterEstimateT<Model> estimate_;
+  using Base::estimate_, Base::non_finite_torque_, Base::params_, Base::regressor_;
   std::vector<std::string> e1_names_, ddq_names_;  // E1_1_rad_s …, ddq_est_1_rad_s2 …
   Vec dq_prev_;
   bool has_prev_ = false;
   Vec ddq_est_;
   Vec E1_;
   Mat M_hat_;  // M̂(q) of the last step
-  bool non_finite_torque_ = false;
   bool indefinite_model_ = false;  // M̂ was not positive definite at some step (a chain only)
 };
 

@@ -37,9 +37,7 @@ AdaptiveComputedTorqueT<Model>::AdaptiveComputedTorqueT(const Model& model, cons
 
 template <class Model>
 AdaptiveComputedTorqueT<Model>::AdaptiveComputedTorqueT(Regressor regressor, Theta theta0, const Params& params)
-    : regressor_(std::move(regressor)),
-      params_(params),
-      estimate_(regressor_, theta0, params.gains(regressor_), params.projection(theta0)),
+    : Base(std::move(regressor), std::move(theta0), params),
       dq_prev_(zero_joints<Vec>(regressor_.joints())),
       ddq_est_(dq_prev_),
       E1_(dq_prev_),
@@ -47,9 +45,6 @@ AdaptiveComputedTorqueT<Model>::AdaptiveComputedTorqueT(Regressor regressor, The
   if (!std::isfinite(params.gain) || !(params.gain > 0.0)) throw std::invalid_argument("AdaptiveComputedTorque: gain must be > 0");
   if (!(params.psi > 0.0 && params.psi < params.gain)) {
     throw std::invalid_argument("AdaptiveComputedTorque: psi must be in (0, gain) for the SPR condition");
-  }
-  if (!std::isfinite(params.control_period) || !(params.control_period > 0.0)) {
-    throw std::invalid_argument("AdaptiveComputedTorque: control_period must be > 0");
   }
   for (int i = 0; i < regressor_.joints(); ++i) {
     e1_names_.push_back(fmt::format("E1_{}_rad_s", i + 1));
@@ -74,7 +69,7 @@ typename AdaptiveComputedTorqueT<Model>::Vec AdaptiveComputedTorqueT<Model>::com
     // θ̂ ← Proj(θ̂ − Tc Γ Wᵀ M̂⁻¹ E1).
     Vec minv_E1;
     if (adaptive_ct_mass_solve(M_hat_, E1_, minv_E1)) {
-      estimate_.descend(params_.control_period, W.transpose() * minv_E1);
+      estimate_.descend(W.transpose() * minv_E1);
     } else {
       indefinite_model_ = true;
     }
@@ -96,11 +91,6 @@ void AdaptiveComputedTorqueT<Model>::trace_columns(ColumnSink& out) const {
             ddq_est_(i));
   }
   estimate_.projected_column(out);
-}
-
-template <class Model>
-void AdaptiveComputedTorqueT<Model>::lap_columns(ColumnSink& out) const {
-  estimate_.lap_columns(out);
 }
 
 template <class Model>

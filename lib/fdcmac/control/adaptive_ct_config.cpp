@@ -1,33 +1,15 @@
 #include "fdcmac/control/adaptive_ct_config.hpp"
 
-#include <memory>
-#include <utility>
-
 #include <fmt/format.h>
 
 #include "fdcmac/control/adaptive_computed_torque.hpp"
-#include "fdcmac/control/parameter_estimate.hpp"
-#include "fdcmac/model/arm_regressor_chain.hpp"
 
 namespace fdcmac {
 namespace {
 
-// The law on each arm: the closed form's θ̂(0) from its model's masses; on a chain W from the
-// model's chain (ChainRegressor), θ̂(0) the model's own parameters, Γ per parameter from
-// link_adaptation.
-std::unique_ptr<ControllerT<Arm>> make(const AdaptiveCtConfig& c, const ControllerSettingT<Arm>& s) {
-  return std::make_unique<AdaptiveComputedTorque>(
-      controller_model(c.model, s),
-      AdaptiveComputedTorqueParams{c.gain, c.psi, c.feedforward, c.adaptation, c.param_floor, s.control_period});
-}
-
-std::unique_ptr<ControllerT<ArmDynamics>> make(const AdaptiveCtConfig& c, const ControllerSettingT<ArmDynamics>& s) {
-  ChainRegressor y(*controller_model(c.model, s));
-  VecX gamma = chain_gains(y, c.link_adaptation);
-  VecX theta0 = y.parameters_of_arm();
-  return std::make_unique<AdaptiveComputedTorqueT<ArmDynamics>>(
-      std::move(y), std::move(theta0),
-      AdaptiveComputedTorqueParamsT<ArmDynamics>{c.gain, c.psi, c.feedforward, std::move(gamma), s.control_period});
+template <class Model>
+std::unique_ptr<ControllerT<Model>> make(const AdaptiveCtConfig& c, const ControllerSettingT<Model>& s) {
+  return make_adaptive_law<AdaptiveComputedTorqueT>(c.model, c, s, AdaptiveComputedTorqueParamsT<Model>{{}, c.gain, c.psi, c.feedforward});
 }
 
 void check(MapReader& r, const AdaptiveCtConfig& c, double /*control_period*/, bool active) {
@@ -49,8 +31,7 @@ const ConfigSection<AdaptiveCtConfig>& adaptive_ct_section() {
     s.boolean("feedforward", &AdaptiveCtConfig::feedforward, {"include q̈d in u"});
     s.number("psi", &AdaptiveCtConfig::psi, NumberRange::positive(), {"ψ of E1 = e2 + ψ e1", "1/s"})
         .note("< `gain` (strict positive realness of (s + ψ)/(s² + k s + k))");
-    declare_adaptation_keys(s, &AdaptiveCtConfig::adaptation, &AdaptiveCtConfig::param_floor, "θ_i per unit of WᵀM̂⁻¹E1, per s");
-    declare_link_adaptation_key(s, &AdaptiveCtConfig::link_adaptation, "WᵀM̂⁻¹E1, per s");
+    declare_adaptation_keys(s, "WᵀM̂⁻¹E1");
     return s;
   }();
   return section;
@@ -63,7 +44,7 @@ ControllerEntry adaptive_ct_controller() {
       "Kp = Kv = `gain`, θ̂̇ = −Γ Wᵀ M̂⁻¹ E1 with E1 = e2 + ψ e1, W at the backward-difference q̈. "
       "lib/fdcmac/control/adaptive_computed_torque.hpp; on n joints W and M̂ from the regressor built numerically from "
       "the description (10 inertial parameters per segment), no projection.",
-      &adaptive_ct_section, &check, &make, &make);
+      &adaptive_ct_section, &check, &make<Arm>, &make<ArmDynamics>);
 }
 
 }  // namespace fdcmac

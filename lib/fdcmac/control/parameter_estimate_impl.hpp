@@ -14,13 +14,15 @@
 namespace fdcmac {
 
 template <class Model>
-ParameterEstimateT<Model>::ParameterEstimateT(const Regressor& regressor, Theta theta0, Theta gamma, Projection projection)
+ParameterEstimateT<Model>::ParameterEstimateT(const Regressor& regressor, Theta theta0, const ParameterAdaptationT<Model>& adaptation)
     : columns_(regressor.estimate_columns()),
       trace_doc_(fmt::format("the estimate θ̂ = {} after the step's update", regressor.estimate_doc())),
       lap_doc_("the estimate θ̂ at the lap's end"),
       theta_(std::move(theta0)),
-      gamma_(std::move(gamma)),
-      projection_(std::move(projection)) {
+      gamma_(adaptation.gains(regressor)),
+      projection_(adaptation.projection(theta_)),
+      tc_(adaptation.control_period) {
+  if (!std::isfinite(tc_) || !(tc_ > 0.0)) throw std::invalid_argument("parameter estimate: control_period must be > 0");
   const Eigen::Index p = regressor.parameters();
   if (theta_.size() != p || !theta_.allFinite()) {
     throw std::invalid_argument(fmt::format("parameter estimate: θ̂(0) needs {} finite entries, got {}", p, theta_.size()));
@@ -32,8 +34,8 @@ ParameterEstimateT<Model>::ParameterEstimateT(const Regressor& regressor, Theta 
 }
 
 template <class Model>
-void ParameterEstimateT<Model>::descend(double tc, const Theta& gradient) {
-  theta_ -= tc * gamma_.cwiseProduct(gradient);
+void ParameterEstimateT<Model>::descend(const Theta& gradient) {
+  theta_ -= tc_ * gamma_.cwiseProduct(gradient);
   non_finite_ = non_finite_ || !theta_.allFinite();
   projected_ = projection_.project(theta_);
   if (projected_) ++projections_lap_;

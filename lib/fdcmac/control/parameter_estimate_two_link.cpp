@@ -6,8 +6,9 @@ namespace fdcmac {
 
 template class ParameterEstimateT<Arm>;
 
-ArmParameters two_link_gains(const std::array<double, 5>& adaptation, bool gravity) {
-  const int count = arm_parameter_count(gravity);
+// The first 3 (5 with gravity) entries of `adaptation`, for p1 … p5.
+ArmParameters ParameterAdaptationT<Arm>::gains(const ClosedFormRegressor& y) const {
+  const int count = y.parameters();
   ArmParameters g(count);
   for (int i = 0; i < count; ++i) g(i) = adaptation[static_cast<std::size_t>(i)];
   return g;

@@ -22,7 +22,6 @@
 // parameters, first moments and products of inertia, have no sign, so a box has no meaning).
 #pragma once
 
-#include <array>
 #include <string>
 #include <vector>
 
@@ -33,68 +32,43 @@
 
 namespace fdcmac {
 
-// The law's gains; Γ and the projection are the model type's (the two-link arm's p1 … p5 and
-// box, a chain's one gain per parameter).
+// The law's gains over the model type's Γ, projection and Tc (ParameterAdaptationT).
 template <class Model>
-struct SlotineLiParamsT;
-
-template <>
-struct SlotineLiParamsT<Arm> {
-  double lambda = 5.0;                 // 1/s: Λ = λ I
-  Vec2 kd = Vec2(20.0, 20.0);          // N·m·s/rad: diagonal of K_D
-  std::array<double, 5> adaptation{};  // Γ diagonal (p1..p5; p4, p5 only with gravity)
-  double param_floor = 0.2;            // projection box [f θ0, θ0/f]
-  double control_period = 1e-3;        // s: Tc, the Euler step of θ̂
-
-  ArmParameters gains(const ClosedFormRegressor& y) const { return two_link_gains(adaptation, y.parameters() == 5); }
-  ParameterProjection projection(const ArmParameters& theta0) const { return ParameterProjection(theta0, param_floor); }
-};
-
-template <>
-struct SlotineLiParamsT<ArmDynamics> {
-  double lambda = 5.0;           // 1/s: Λ = λ I
-  VecX kd;                       // N·m·s/rad: diagonal of K_D, one per joint
-  VecX adaptation;               // Γ diagonal, one per regressor parameter (≥ 0; 0 freezes it)
-  double control_period = 1e-3;  // s: Tc, the Euler step of θ̂
-
-  const VecX& gains(const ChainRegressor& /*y*/) const { return adaptation; }
-  NoProjection projection(const VecX& /*theta0*/) const { return {}; }
+struct SlotineLiParamsT : ParameterAdaptationT<Model> {
+  double lambda = 5.0;  // 1/s: Λ = λ I
+  // N·m·s/rad: diagonal of K_D, one per joint (20, 20 on the two-link arm; a chain's sized by its config)
+  ArmVec<Model> kd = ArmVec<Model>::Constant(ArmTraits<Model>::kJoints == Eigen::Dynamic ? 0 : ArmTraits<Model>::kJoints, 20.0);
 };
 
 template <class Model>
-class SlotineLiT final : public ControllerT<Model> {
+class SlotineLiT final : public AdaptiveLawT<Model, SlotineLiParamsT<Model>> {
+  using Base = AdaptiveLawT<Model, SlotineLiParamsT<Model>>;
+
  public:
   using Vec = ArmVec<Model>;
-  using Regressor = typename ArmTraits<Model>::Regressor;
-  using Theta = typename Regressor::Theta;
+  using typename Base::Regressor;
+  using typename Base::Theta;
   using Params = SlotineLiParamsT<Model>;
 
   // θ̂(0) = θ of `model` (its regressor's parameters_of_arm()).
   SlotineLiT(const Model& model, const Params& params);
   // θ̂(0) = theta0, one entry per parameter of `regressor`. Both throw std::invalid_argument for
-  // non-positive λ, K_D or Tc, a negative or non-finite Γ, wrong sizes, or a bad projection floor.
+  // non-positive λ or K_D and for what ParameterEstimateT refuses.
   SlotineLiT(Regressor regressor, Theta theta0, const Params& params);
 
   Vec compute(const ControlInputT<Model>& in) override;
 
   void trace_columns(ColumnSink& out) const override;  // θ̂ after the step's update, s
-  void lap_columns(ColumnSink& out) const override;    // θ̂ at lap end, projections
-  void start_lap() override { estimate_.start_lap(); }
   std::optional<std::string> fault() const override;
 
-  const Theta& estimate() const { return estimate_.value(); }
   const Vec& sliding_variable() const { return s_; }  // s of the last compute()
-  const Regressor& regressor() const { return regressor_; }
 
  private:
-  Regressor regressor_;
-  Params params_;
-  ParameterEstimateT<Model> estimate_;
+  using Base::estimate_, Base::non_finite_torque_, Base::params_, Base::regressor_;
   std::vector<std::string> s_names_;  // s_1_rad_s …
   Vec s_;
   Vec e1_, e2_, dq_r_, ddq_r_;  // compute()'s workspaces
   Theta gradient_;  // Yᵀ s, sized once
-  bool non_finite_torque_ = false;
 };
 
 extern template class SlotineLiT<Arm>;

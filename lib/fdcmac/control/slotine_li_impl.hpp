@@ -19,9 +19,7 @@ SlotineLiT<Model>::SlotineLiT(const Model& model, const Params& params)
 
 template <class Model>
 SlotineLiT<Model>::SlotineLiT(Regressor regressor, Theta theta0, const Params& params)
-    : regressor_(std::move(regressor)),
-      params_(params),
-      estimate_(regressor_, theta0, params.gains(regressor_), params.projection(theta0)),
+    : Base(std::move(regressor), std::move(theta0), params),
       s_(zero_joints<Vec>(regressor_.joints())),
       e1_(s_),
       e2_(s_),
@@ -30,9 +28,6 @@ SlotineLiT<Model>::SlotineLiT(Regressor regressor, Theta theta0, const Params& p
       gradient_(Theta::Zero(regressor_.parameters())) {
   if (!std::isfinite(params.lambda) || !(params.lambda > 0.0)) throw std::invalid_argument("SlotineLi: lambda must be > 0");
   check_joint_gains(params.kd, regressor_.joints(), "SlotineLi", "kd");
-  if (!std::isfinite(params.control_period) || !(params.control_period > 0.0)) {
-    throw std::invalid_argument("SlotineLi: control_period must be > 0");
-  }
   for (int i = 0; i < regressor_.joints(); ++i) s_names_.push_back(fmt::format("s_{}_rad_s", i + 1));
 }
 
@@ -51,7 +46,7 @@ typename SlotineLiT<Model>::Vec SlotineLiT<Model>::compute(const ControlInputT<M
   const Vec tau = Y * estimate_.value() - params_.kd.cwiseProduct(s_);
   non_finite_torque_ = non_finite_torque_ || !tau.allFinite();
   gradient_.noalias() = Y.transpose() * s_;
-  estimate_.descend(params_.control_period, gradient_);  // θ̂ ← Proj(θ̂ − Tc Γ Yᵀ s)
+  estimate_.descend(gradient_);  // θ̂ ← Proj(θ̂ − Tc Γ Yᵀ s)
   return tau;
 }
 
@@ -62,11 +57,6 @@ void SlotineLiT<Model>::trace_columns(ColumnSink& out) const {
     out.put(s_names_[static_cast<std::size_t>(i)], "rad/s", "the sliding variable s = e2 + Λ e1", s_(i));
   }
   estimate_.projected_column(out);
-}
-
-template <class Model>
-void SlotineLiT<Model>::lap_columns(ColumnSink& out) const {
-  estimate_.lap_columns(out);
 }
 
 template <class Model>

@@ -41,10 +41,10 @@ using ChainActParams = fdcmac::AdaptiveComputedTorqueParamsT<ArmDynamics>;
 
 // k = 2, ψ = 1, Γ = 0 (θ̂ stays θ), on either model type.
 fdcmac::AdaptiveComputedTorqueParams frozen_act_params(const fdcmac::Arm& /*model*/) {
-  return fdcmac::AdaptiveComputedTorqueParams{2.0, 1.0, true, {0, 0, 0, 0, 0}, 0.2, 1e-3};
+  return fdcmac::AdaptiveComputedTorqueParams{{{0, 0, 0, 0, 0}, 0.2, 1e-3}, 2.0, 1.0, true};
 }
 ChainActParams frozen_act_params(const ArmDynamics& model) {
-  return ChainActParams{2.0, 1.0, true, VecX::Zero(fdcmac::ChainRegressor(model).parameters()), 1e-3};
+  return ChainActParams{{VecX::Zero(fdcmac::ChainRegressor(model).parameters()), 1e-3}, 2.0, 1.0, true};
 }
 
 // The chain law on `model`'s own regressor, θ̂(0) = θ of `model`, Γ = gamma for every parameter.
@@ -52,7 +52,7 @@ ChainAct act_on(const UrdfArm& model, double gain, double psi, double gamma, dou
   fdcmac::ChainRegressor y(model);
   VecX theta0 = y.parameters_of_arm();
   const int p = y.parameters();
-  return ChainAct(std::move(y), std::move(theta0), ChainActParams{gain, psi, true, VecX::Constant(p, gamma), tc});
+  return ChainAct(std::move(y), std::move(theta0), ChainActParams{{VecX::Constant(p, gamma), tc}, gain, psi, true});
 }
 
 double act_column(const fdcmac::Table& t, const std::string& name, std::size_t row) {
@@ -189,7 +189,7 @@ TEST_CASE("adaptive_ct on a chain adapts to a payload the model does not know", 
     fdcmac::ChainRegressor y(*model);
     VecX theta0 = y.parameters_of_arm();
     VecX gains = fdcmac::chain_gains(y, Eigen::Vector3d(gamma, 0.0, 0.0));
-    ChainAct law(std::move(y), std::move(theta0), ChainActParams{10.0, 4.0, true, std::move(gains), 1e-3});
+    ChainAct law(std::move(y), std::move(theta0), ChainActParams{{std::move(gains), 1e-3}, 10.0, 4.0, true});
     fdcmac::SimulationOptions o;
     o.dt = 1e-3;
     o.iterations = laps;
@@ -217,7 +217,7 @@ TEST_CASE("adaptive_ct on a chain: an estimate whose M̂ is not positive definit
   fdcmac::ChainRegressor y(*arm);
   VecX theta0 = -y.parameters_of_arm();
   const int p = y.parameters();
-  ChainAct law(std::move(y), std::move(theta0), ChainActParams{2.0, 1.0, true, VecX::Constant(p, 1.0), 1e-3});
+  ChainAct law(std::move(y), std::move(theta0), ChainActParams{{VecX::Constant(p, 1.0), 1e-3}, 2.0, 1.0, true});
   ControlInputT<ArmDynamics> in;
   in.q = Eigen::Vector3d(0.3, -0.8, 0.5);
   in.dq = Eigen::Vector3d(0.2, 0.1, -0.3);

@@ -144,7 +144,7 @@ TEST_CASE("slotine_li: one step of the law and of the update by hand", "[baselin
   in.ref.dq = in.dq - Vec2(-0.05, 0.04);
   in.ref.ddq = Vec2(0.4, -0.3);
   const double lambda = 3.0, Tc = 2e-3;
-  SlotineLi c(model, SlotineLiParams{lambda, Vec2(7.0, 5.0), {10, 20, 30, 0, 0}, 0.2, Tc});
+  SlotineLi c(model, SlotineLiParams{{{10, 20, 30, 0, 0}, 0.2, Tc}, lambda, Vec2(7.0, 5.0)});
   const Vec2 e1(0.02, -0.01), e2(-0.05, 0.04);
   const Vec2 s = e2 + lambda * e1;
   const Vec2 dq_r = in.ref.dq - lambda * e1, ddq_r = in.ref.ddq - lambda * e2;
@@ -238,7 +238,7 @@ TEST_CASE("adaptive_ct: from the exact parameters it is the computed torque law"
     for (const bool ff : {true, false}) {
       ComputedTorque ct(model, ComputedTorqueParams{2.0, ff});
       // Γ = 0: θ̂ stays θ, so every step must agree, not only the first.
-      AdaptiveComputedTorque act(model, AdaptiveComputedTorqueParams{2.0, 1.0, ff, {0, 0, 0, 0, 0}, 0.2, 1e-3});
+      AdaptiveComputedTorque act(model, AdaptiveComputedTorqueParams{{{0, 0, 0, 0, 0}, 0.2, 1e-3}, 2.0, 1.0, ff});
       for (int n = 0; n < 50; ++n) {
         ControlInput in;
         in.t = n * 1e-3;
@@ -250,7 +250,7 @@ TEST_CASE("adaptive_ct: from the exact parameters it is the computed torque law"
         CAPTURE(g, ff, n);
         test::check_close(act.compute(in), ct.compute(in), 1e-12, 1e-13);
         // With adaptation on, the first step (no q̈ estimate yet) gives the same torque too.
-        AdaptiveComputedTorque fresh(model, AdaptiveComputedTorqueParams{2.0, 1.0, ff, {1e3, 1e3, 1e3, 10, 10}, 0.2, 1e-3});
+        AdaptiveComputedTorque fresh(model, AdaptiveComputedTorqueParams{{{1e3, 1e3, 1e3, 10, 10}, 0.2, 1e-3}, 2.0, 1.0, ff});
         test::check_close(fresh.compute(in), ct.compute(in), 1e-12, 1e-13);
       }
     }
@@ -260,7 +260,7 @@ TEST_CASE("adaptive_ct: from the exact parameters it is the computed torque law"
 TEST_CASE("adaptive_ct: the update by hand on the second step", "[baseline][adaptive_ct]") {
   const Arm model(ArmParams{0.5, 0.9, 1.0, 1.0});
   const double k = 2.0, psi = 0.5, Tc = 1e-3;
-  AdaptiveComputedTorque c(model, AdaptiveComputedTorqueParams{k, psi, true, {10, 20, 30, 0, 0}, 0.2, Tc});
+  AdaptiveComputedTorque c(model, AdaptiveComputedTorqueParams{{{10, 20, 30, 0, 0}, 0.2, Tc}, k, psi, true});
   ControlInput a;
   a.q = Vec2(1.0, -1.2);
   a.dq = Vec2(0.3, -0.2);
@@ -280,7 +280,7 @@ TEST_CASE("adaptive_ct: the update by hand on the second step", "[baseline][adap
   CHECK_THAT(c.estimate()(0), WithinRel(model.p1() - step(0), 1e-10));
   CHECK_THAT(c.estimate()(1), WithinRel(model.p2() - step(1), 1e-10));
   CHECK_THAT(c.estimate()(2), WithinRel(model.p3() - step(2), 1e-10));
-  CHECK_THROWS_AS(AdaptiveComputedTorque(model, AdaptiveComputedTorqueParams{k, k, true, {}, 0.2, Tc}), std::invalid_argument);
+  CHECK_THROWS_AS(AdaptiveComputedTorque(model, AdaptiveComputedTorqueParams{{{}, 0.2, Tc}, k, k, true}), std::invalid_argument);
 }
 
 TEST_CASE("adaptive_ct: on the square with a 1 kg payload the tracking error falls", "[baseline][adaptive_ct][sim]") {
@@ -332,8 +332,8 @@ TEST_CASE("slotine_li and adaptive_ct: default gains on a vertical arm with a 1 
   const Arm model(ArmParams{0.6, 0.6, 1.0, 1.0, 9.81});
   const ArmParameters theta = arm_parameters(plant);
   const std::array<double, 5> gamma = kDefaultAdaptation;
-  SlotineLi sl(model, SlotineLiParams{5.0, Vec2(20.0, 20.0), gamma, 0.2, 1e-3});
-  AdaptiveComputedTorque act(model, AdaptiveComputedTorqueParams{0.5, 0.25, true, gamma, 0.2, 1e-3});
+  SlotineLi sl(model, SlotineLiParams{{gamma, 0.2, 1e-3}, 5.0, Vec2(20.0, 20.0)});
+  AdaptiveComputedTorque act(model, AdaptiveComputedTorqueParams{{gamma, 0.2, 1e-3}, 0.5, 0.25, true});
   for (Controller* c : {static_cast<Controller*>(&sl), static_cast<Controller*>(&act)}) {
     const SimulationResult r = run_square(*c, plant, 10);
     REQUIRE_FALSE(r.status.diverged);
@@ -374,7 +374,7 @@ TEST_CASE("adaptive_ct: projection keeps the estimate in its box under a violent
   // positive definite, and the projection must actually have acted.
   const Arm plant(ArmParams{0.6, 1.6, 1.0, 1.0});
   const Arm model(ArmParams{});
-  AdaptiveComputedTorque c(model, AdaptiveComputedTorqueParams{5.0, 2.0, true, {1e6, 1e6, 1e6, 0, 0}, 0.5, 1e-3});
+  AdaptiveComputedTorque c(model, AdaptiveComputedTorqueParams{{{1e6, 1e6, 1e6, 0, 0}, 0.5, 1e-3}, 5.0, 2.0, true});
   const SquareTask task(SquareTaskParams{}, plant.params());
   long projected = 0, outside = 0;
   double least_det_margin = 1e300;

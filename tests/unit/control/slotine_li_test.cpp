@@ -70,7 +70,7 @@ SlotineLiT<ArmDynamics> slotine_on(const UrdfArm& model, double lambda, double k
   VecX theta0 = y.parameters_of_arm();
   const int p = y.parameters();
   return SlotineLiT<ArmDynamics>(fdcmac::ChainRegressor(std::move(y)), std::move(theta0),
-                    SlotineLiParamsT<ArmDynamics>{lambda, VecX::Constant(model.joints(), kd), VecX::Constant(p, gamma), 1e-3});
+                    SlotineLiParamsT<ArmDynamics>{{VecX::Constant(p, gamma), 1e-3}, lambda, VecX::Constant(model.joints(), kd)});
 }
 
 // Records V = ½ sᵀ M(q) s + ½ θ̃ᵀ Γ⁻¹ θ̃ at every control step, before the law's own step.
@@ -172,7 +172,7 @@ TEST_CASE("slotine_li on a chain: V = ½ sᵀ M s + ½ θ̃ᵀ Γ⁻¹ θ̃ does
     VecX theta0 = y.parameters_of_arm();
     const int p = y.parameters();
     SlotineLiT<ArmDynamics> law(fdcmac::ChainRegressor(std::move(y)), std::move(theta0),
-                   SlotineLiParamsT<ArmDynamics>{lambda, VecX::Constant(3, kd), VecX::Constant(p, gamma), dt});
+                   SlotineLiParamsT<ArmDynamics>{{VecX::Constant(p, gamma), dt}, lambda, VecX::Constant(3, kd)});
     LyapunovProbe probe(law, real, lambda, gamma);
     SimulationOptions o = slotine_options(1);
     o.dt = dt;
@@ -209,7 +209,7 @@ fdcmac::SlotineLiParams frozen_slotine_params(const fdcmac::Arm& /*model*/) {
   return p;
 }
 SlotineLiParamsT<ArmDynamics> frozen_slotine_params(const fdcmac::ArmDynamics& model) {
-  return SlotineLiParamsT<ArmDynamics>{5.0, fdcmac::Vec2(20.0, 10.0), VecX::Zero(fdcmac::ChainRegressor(model).parameters()), 1e-3};
+  return SlotineLiParamsT<ArmDynamics>{{VecX::Zero(fdcmac::ChainRegressor(model).parameters()), 1e-3}, 5.0, fdcmac::Vec2(20.0, 10.0)};
 }
 
 }  // namespace
