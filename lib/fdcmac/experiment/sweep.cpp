@@ -36,17 +36,6 @@ bool valid_key_component(const std::string& part) {
   });
 }
 
-std::vector<std::string> split_path(const std::string& path) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (true) {
-    const auto dot = path.find('.', start);
-    parts.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
-    if (dot == std::string::npos) return parts;
-    start = dot + 1;
-  }
-}
-
 // True when `a` equals `b` or is a whole-component prefix of it (controller ⊂ controller.gain).
 bool path_covers(const std::string& a, const std::string& b) {
   return a == b || (b.size() > a.size() && b.compare(0, a.size(), a) == 0 && b[a.size()] == '.');
@@ -118,7 +107,7 @@ class BlockParser {
   // In a zip group a list may repeat a value (the tuples must differ, checked by the group).
   void entry(const std::string& key, const YAML::Node& key_node, const YAML::Node& value,
              const std::string& yaml_path, std::vector<Entry>& out, bool in_zip = false) {
-    for (const auto& part : split_path(key)) {
+    for (const auto& part : split_key_path(key)) {
       if (!valid_key_component(part)) {
         fail_at(doc_, yaml_path, key_node, fmt::format("expected a config key path such as controller.gain, got '{}'", key));
       }

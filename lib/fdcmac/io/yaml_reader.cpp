@@ -144,14 +144,9 @@ void YamlDocument::apply_override(const std::string& assignment, const std::stri
     throw ConfigError(fmt::format("{}: expected key.path=value", shown));
   }
   const std::string path = assignment.substr(0, eq);
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (true) {
-    const auto dot = path.find('.', start);
-    parts.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
-    if (parts.back().empty()) throw ConfigError(fmt::format("{}: empty component in key path '{}'", shown, path));
-    if (dot == std::string::npos) break;
-    start = dot + 1;
+  const std::vector<std::string> parts = split_key_path(path);
+  for (const std::string& part : parts) {
+    if (part.empty()) throw ConfigError(fmt::format("{}: empty component in key path '{}'", shown, path));
   }
   YAML::Node value = parse(assignment.substr(eq + 1), shown);
   check_duplicate_keys(value, shown, path);
@@ -416,6 +411,17 @@ void MapReader::finish() const {
     throw ConfigError(fmt::format("{}: {}: unknown key{}{}", doc_->where(key_path(e.first), e.second.first),
                                   key_path(e.first), did_you_mean(e.first, known_),
                                   known_.empty() ? "" : fmt::format(" (known keys here: {})", fmt::join(known_, ", "))));
+  }
+}
+
+std::vector<std::string> split_key_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) return parts;
+    start = dot + 1;
   }
 }
 

@@ -147,6 +147,9 @@ class MapReader {
   std::vector<std::string> known_;
 };
 
+// The components of a key path, "a.b.c" → {a, b, c}; an empty one (a leading, trailing or double dot) is kept.
+std::vector<std::string> split_key_path(const std::string& path);
+
 // Levenshtein distance, for did-you-mean suggestions.
 std::size_t edit_distance(const std::string& a, const std::string& b);
 // "; did you mean 'x'?" or "" when nothing is close.

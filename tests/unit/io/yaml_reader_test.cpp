@@ -70,6 +70,15 @@ TEST_CASE("yaml reader: overrides replace, create and are named in errors", "[co
              Contains("--set arm.m1=heavy: arm.m1: expected a number > 0, got 'heavy'"));
   CHECK_THAT(test::config_error_of([&] { bad.apply_override("nokey"); }), Contains("expected key.path=value"));
   CHECK_THAT(test::config_error_of([&] { bad.apply_override("arm.m1.x=1"); }), Contains("arm.m1 is not a mapping"));
+  CHECK_THAT(test::config_error_of([&] { bad.apply_override("arm..m1=1"); }), Contains("empty component in key path 'arm..m1'"));
+}
+
+TEST_CASE("yaml reader: a key path splits at every dot and keeps empty components", "[config]") {
+  using V = std::vector<std::string>;
+  CHECK(split_key_path("controller.gain") == V{"controller", "gain"});
+  CHECK(split_key_path("iterations") == V{"iterations"});
+  CHECK(split_key_path("a..b.") == V{"a", "", "b", ""});
+  CHECK(split_key_path("") == V{""});
 }
 
 TEST_CASE("yaml reader: edit distance and suggestions", "[config]") {
