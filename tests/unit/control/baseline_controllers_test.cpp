@@ -19,6 +19,7 @@
 #include "fdcmac/sim/simulator.hpp"
 #include "fdcmac/control/slotine_li.hpp"
 #include "fdcmac/control/adaptive_ct_config.hpp"
+#include "fdcmac/control/parameter_estimate_config.hpp"
 #include "reference_data.hpp"
 #include "two_link_models.hpp"
 
