@@ -5,11 +5,14 @@
 #include <filesystem>
 #include <mutex>
 #include <thread>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
+#include "fdcmac/experiment/experiment_config.hpp"
 #include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/io/config_error.hpp"
+#include "fdcmac/model/plant_options.hpp"
 
 namespace fdcmac {
 namespace {
@@ -23,6 +26,34 @@ extern "C" void on_interrupt(int signo) {
 }
 
 struct sigaction g_previous_int, g_previous_term;
+
+// What a job's simulation depends on: its resolved config and the bytes of the files it references,
+// but not its name, and its seed and replicate only through the seeds of its random sources, which
+// the resolved config holds; a random disturbance of zero deviation adds nothing (DisturbanceT), so
+// its seed does not count either. Equal keys, equal simulations (a run depends on its config alone).
+std::string simulation_key(const ExperimentConfig& config) {
+  ExperimentConfig k = config;
+  k.name.clear();
+  k.seed = ExperimentConfig{}.seed;
+  k.replicate = 0;
+  auto& d = k.plant_config.options.disturbance;
+  if (d.type == DisturbanceType::random && d.std_dev.isZero(0.0)) d.seed = 0;
+  std::string key = to_yaml(k);
+  for (const ReferencedFile& f : referenced_files(k)) key += '\0' + f.copy + '\0' + f.bytes;
+  return key;
+}
+
+// For each job, the jobs that share its simulation (itself first) if it is the first of them in
+// job order, else nothing: the first runs it and writes it for each.
+std::vector<std::vector<std::size_t>> simulation_groups(const std::vector<BatchJob>& jobs) {
+  std::vector<std::vector<std::size_t>> groups(jobs.size());
+  std::unordered_map<std::string, std::size_t> first;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const std::size_t lead = first.emplace(simulation_key(jobs[i].config), i).first->second;
+    groups[lead].push_back(i);
+  }
+  return groups;
+}
 
 }  // namespace
 
@@ -75,42 +106,59 @@ BatchReport run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
     if (slot.state == JobState::failed) ++report.failed;
     if (options.on_finished) options.on_finished(i, slot);
   };
+  auto fail = [&](std::size_t i, const std::string& error) {
+    JobOutcome outcome;
+    outcome.state = JobState::failed;
+    outcome.error = error;
+    failed.store(true);
+    finish(i, std::move(outcome));
+  };
 
+  const std::vector<std::vector<std::size_t>> groups = simulation_groups(jobs);
   auto worker = [&] {
     while (!stop_requested()) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= jobs.size()) return;
-      const BatchJob& job = jobs[i];
-      JobOutcome outcome;
+      const std::size_t lead = next.fetch_add(1);
+      if (lead >= jobs.size()) return;
+      const std::vector<std::size_t>& group = groups[lead];  // empty: another job runs it
+      std::vector<std::size_t> to_run;
+      std::size_t current = lead;  // the job a failure is recorded for (not finished yet)
       try {
-        remove_stale_temp_files(job.dir);  // a kill -9 before a rename left them
-        if (options.resume && run_state(job.dir, config_hash(job.config)) == RunState::complete) {
-          outcome.state = JobState::skipped;
-        } else {
-          ExperimentResult result = run_experiment(job.config);
+        for (const std::size_t i : group) {
+          current = i;
+          remove_stale_temp_files(jobs[i].dir);  // a kill -9 before a rename left them
+          if (options.resume && run_state(jobs[i].dir, config_hash(jobs[i].config)) == RunState::complete) {
+            JobOutcome skipped;
+            skipped.state = JobState::skipped;
+            finish(i, std::move(skipped));
+          } else {
+            to_run.push_back(i);
+          }
+        }
+        if (to_run.empty()) continue;
+        current = to_run.front();
+        ExperimentResult result = run_experiment(jobs[to_run.front()].config);
+        for (std::size_t m = 0; m < to_run.size(); ++m) {
+          const std::size_t i = current = to_run[m];
           if (options.before_write) {
             std::lock_guard<std::mutex> lock(mutex);
             options.before_write(i);
           }
-          write_run(job.dir, job.config, result, options.invocation);
+          write_run(jobs[i].dir, jobs[i].config, result, options.invocation);
+          JobOutcome outcome;
           outcome.state = JobState::done;
           outcome.status = result.simulation.status;
           outcome.failure = result.failure;
-          outcome.iterations = std::move(result.simulation.iterations);
+          outcome.iterations = m + 1 < to_run.size() ? result.simulation.iterations : std::move(result.simulation.iterations);
           outcome.plant_steps = result.simulation.plant_steps;
           outcome.control_steps = result.simulation.control_steps;
           outcome.wall_time_s = result.wall_time_s;
+          finish(i, std::move(outcome));
         }
       } catch (const std::exception& e) {
-        outcome.state = JobState::failed;
-        outcome.error = e.what();
-        failed.store(true);
+        fail(current, e.what());
       } catch (...) {
-        outcome.state = JobState::failed;
-        outcome.error = "unknown internal error";
-        failed.store(true);
+        fail(current, "unknown internal error");
       }
-      finish(i, std::move(outcome));
     }
   };
 

@@ -11,6 +11,11 @@
 //   run again.
 // - Leftovers: before a job is taken, the temporaries in its directory of processes no longer
 //   alive (a kill -9 between create and rename) are removed (remove_stale_temp_files).
+// - Same simulation, run once: jobs whose resolved configs differ only in name, seed and
+//   replicate, with every random source's seed the same (a random disturbance of zero deviation
+//   adds nothing, so its seed does not count), run the same simulation; the first of them in job
+//   order runs it and writes it into each one's directory with each one's config (the replicates
+//   of a sweep point without a random element). The files are those each would have written.
 // - Shards: job i (0-based, in command-line order) belongs to shard K of N (1-based) when
 //   i mod N = K − 1 — round-robin, so every shard gets a mix of the sweep's axes and the shard
 //   sizes differ by at most one.

@@ -27,6 +27,7 @@ DisturbanceT<Vec>::DisturbanceT(const DisturbanceParamsT<Vec>& params) : params_
     throw std::invalid_argument("Disturbance: bandwidth must be finite and > 0");
   }
   if (params.components < 1) throw std::invalid_argument("Disturbance: components must be >= 1");
+  silent_ = params.std_dev.isZero(0.0);
   GaussianNoise draw(params.seed);
   const std::size_t n = static_cast<std::size_t>(params.std_dev.size());
   for (PerJoint* v : {&freq_, &phase_, &omega_, &sin_, &cos_, &step_cos_, &step_sin_}) v->resize(n);
@@ -55,6 +56,7 @@ Vec DisturbanceT<Vec>::operator()(double t) const {
       return d;
     }
     case DisturbanceType::random: {
+      if (silent_) return Vec::Zero(params_.std_dev.size());
       for (int i = 0; i < 2; ++i) {
         if (memo_t_[i] == t) return memo_d_[i];
       }
@@ -83,6 +85,7 @@ void DisturbanceT<Vec>::add_to(double t, Vec& tau) const {
       return;
     }
     case DisturbanceType::random: {
+      if (silent_) return;
       for (int i = 0; i < 2; ++i) {
         if (memo_t_[i] == t) {
           tau += memo_d_[i];

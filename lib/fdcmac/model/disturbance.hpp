@@ -20,7 +20,9 @@
 // One class for every arm model's vector type (DisturbanceT<Vec2> on the two-link arm,
 // DisturbanceT<VecX> with one entry per joint on a chain; model/disturbance.cpp instantiates
 // both). The random torque draws joint by joint from one seed, so the first two joints of a chain
-// get the two-link arm's frequencies and phases.
+// get the two-link arm's frequencies and phases. A random torque of zero deviation on every joint
+// is exactly zero (σ_j √(2/N) Σ would be ±0, its sign the seed's): it adds nothing, so a run with
+// it does not depend on the disturbance's seed (experiment/batch.hpp runs such replicates once).
 #pragma once
 
 #include <limits>
@@ -71,6 +73,7 @@ class DisturbanceT {
   mutable double memo_t_[2] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
   mutable Vec memo_d_[2];
   mutable int memo_next_ = 0;
+  bool silent_ = false;  // random with σ_j = 0 for every j: d(t) = 0, nothing summed
 };
 
 using Disturbance = DisturbanceT<Vec2>;

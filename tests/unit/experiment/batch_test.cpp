@@ -214,6 +214,44 @@ TEST_CASE("batch: the learning controller is deterministic across threads too", 
   CHECK(csv_fields(lines[2])[cmac_col].empty());        // payload=0,type=computed_torque
 }
 
+TEST_CASE("batch: replicates without a random element run once, and each run writes what it would alone", "[batch]") {
+  // A random disturbance of std 0 adds nothing: its three replicates are one simulation, written
+  // three times (their summaries share one wall_time_s); at std 0.01 the three realisations are
+  // three runs. Every run's files are those of its resolved config run alone.
+  Fixture f(
+      "name: sw\niterations: 1\ncontroller: {type: computed_torque, model: nominal}\noutput: {trace_stride: 400}\n"
+      "plant: {friction: {viscous: 0.05}, disturbance: {type: random, std: 0}}\n"
+      "sweep:\n  plant.disturbance.std: [0, 0.01]\n  seed: {count: 3}\n");
+  const auto batch = f.run("out", "-q -j 2");
+  INFO(batch.output);
+  REQUIRE(batch.status == 0);
+  auto file = [&](const std::string& id, const char* name) { return test::read_text((f.sweep_dir("out") / id / name).string()); };
+  auto wall_time = [&](const std::string& id) {
+    const std::string path = (f.sweep_dir("out") / id / "summary.json").string();
+    return parse_json(test::read_text(path), path)["wall_time_s"].get<double>();
+  };
+  for (const char* std_dev : {"0", "0.01"}) {
+    const std::string id0 = fmt::format("std={},replicate=0", std_dev);
+    for (int r = 0; r < 3; ++r) {
+      const std::string id = fmt::format("std={},replicate={}", std_dev, r);
+      CAPTURE(id);
+      const auto alone = test::run_cli("run " + shell_quoted(f.sweep_dir("out") / id / "config.yaml") + " -q --out " +
+                                           shell_quoted(f.dir.path() / "alone"), f.dir);
+      REQUIRE(alone.status == 0);
+      const fs::path alone_dir = f.dir.path() / "alone" / fmt::format("sw_std-{}_replicate-{}", std_dev, r);
+      for (const char* name : {"config.yaml", "iterations.csv", "trace.csv"}) {
+        CAPTURE(name);
+        CHECK(test::read_text((alone_dir / name).string()) == file(id, name));
+      }
+      if (r == 0) continue;
+      CHECK(file(id, "config.yaml") != file(id0, "config.yaml"));  // its replicate and disturbance seed
+      const bool same = std::string(std_dev) == "0";
+      CHECK((file(id, "iterations.csv") == file(id0, "iterations.csv")) == same);
+      CHECK((wall_time(id) == wall_time(id0)) == same);
+    }
+  }
+}
+
 TEST_CASE("batch: sweep.csv has one row per run in sweep order with values, status, metrics, run dir", "[batch]") {
   Fixture f;
   const auto r = f.run("out", "-j 2");

@@ -444,6 +444,46 @@ TEMPLATE_TEST_CASE("plant: friction and a constant disturbance enter as M q̈ = 
   CHECK(y == plant.step(0.3, x, 1e-3, tau));
 }
 
+TEMPLATE_TEST_CASE("plant: a random disturbance of zero deviation is +0 and adds nothing, whatever its seed", "[plant]", Arm, ArmDynamics) {
+  // σ_j √(2/N) Σ_k sin θ_k with σ_j = 0 is ±0, the sign that of the seed's sum: the torque is +0
+  // instead, so the run is the same for every seed (batch.hpp runs such replicates once), and the
+  // same as a constant disturbance of 0 (both add 0 to the torque of each RK4 stage).
+  using Case = PlantCase<TestType>;
+  using Vec = ArmVec<TestType>;
+  constexpr int n = Case::kJoints;
+  const auto first = [](std::initializer_list<double> v) { return Vec(plant_test_vec(v).head(n)); };
+  auto o = Case::options();
+  o.friction.viscous = first({0.01, 0.01, 0.01, 0.005, 0.005, 0.005});  // small enough for the wrist's
+  o.friction.coulomb = first({0.002, 0.002, 0.002, 0.001, 0.001, 0.001});  // inertia at dt = 1 ms
+  o.friction.smoothing = 0.1;
+  auto zero_constant = o;
+  zero_constant.disturbance.type = DisturbanceType::constant;
+  o.disturbance.type = DisturbanceType::random;
+  o.disturbance.seed = 3;
+  auto other_seed = o;
+  other_seed.disturbance.seed = 4;
+  const auto a = Case::plant(o), b = Case::plant(other_seed), c = Case::plant(zero_constant);
+  ArmState<TestType> x = zero_joints<ArmState<TestType>>(2 * n);
+  x << first({0.1, -1.2, 1.0, -0.4, 0.8, 0.3}), first({0.5, -0.3, 0.0, 0.7, -1.1, 0.2});
+  ArmState<TestType> y = x, z = x;
+  const Vec tau = first({0.3, -0.2, 0.1, 0.05, -0.05, 0.01});
+  const double dt = 0.001;
+  for (int k = 0; k < 200; ++k) {
+    const double t = k * dt;
+    for (const double ts : {t, t + 0.5 * dt}) {
+      const Vec d = a.disturbance(ts);
+      for (Eigen::Index j = 0; j < n; ++j) CHECK((d(j) == 0.0 && !std::signbit(d(j))));
+    }
+    x = a.step(t, x, dt, tau);
+    y = b.step(t, y, dt, tau);
+    z = c.step(t, z, dt, tau);
+  }
+  CAPTURE(x.transpose(), y.transpose());
+  REQUIRE(x.allFinite());
+  CHECK((x.array() == y.array()).all());
+  CHECK((x.array() == z.array()).all());
+}
+
 TEMPLATE_TEST_CASE("plant: the torque limit clamps each joint to its own limit", "[plant]", Arm, ArmDynamics) {
   using Case = PlantCase<TestType>;
   auto o = Case::options();
