@@ -33,12 +33,4 @@ double friction_torque(const FrictionParamsT<Vec>& f, double dq, Eigen::Index jo
   return f.viscous(joint) * dq + f.coulomb(joint) * friction_sign(dq, f.smoothing);
 }
 
-// τ_f for every joint; `dq` any vector expression of the joint count.
-template <class Vec, class Rates>
-Vec friction_torque(const FrictionParamsT<Vec>& f, const Rates& dq) {
-  Vec out = f.viscous;  // sized like the options
-  for (Eigen::Index j = 0; j < out.size(); ++j) out(j) = friction_torque(f, dq(j), j);
-  return out;
-}
-
 }  // namespace fdcmac

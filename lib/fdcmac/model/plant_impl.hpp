@@ -119,7 +119,9 @@ typename PlantT<Model>::State PlantT<Model>::state_derivative(double t, const St
     constexpr int n = ArmTraits<Model>::kJoints;
     if (!time_varying_) return arm().state_derivative(x, tau_applied);
     Vec tau = tau_applied;
-    if (options_.friction.enabled()) tau -= friction_torque(options_.friction, x.template tail<n>());
+    if (options_.friction.enabled()) {
+      for (int j = 0; j < n; ++j) tau(j) -= friction_torque(options_.friction, x(n + j), j);
+    }
     if (options_.disturbance.enabled()) tau += disturbance_(t);
     return arm().state_derivative(x, tau);
   }

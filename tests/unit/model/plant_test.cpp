@@ -164,11 +164,13 @@ TEST_CASE("plant: friction torque is B q̇ + F_c sgn(q̇) and opposes motion", "
   FrictionParams f;
   f.viscous = Vec2(0.5, 0.25);
   f.coulomb = Vec2(0.1, 0.2);
-  CHECK(friction_torque(f, Vec2(2.0, -1.0)).isApprox(Vec2(1.0 + 0.1, -0.25 - 0.2)));
-  CHECK(friction_torque(f, Vec2(0.0, 0.0)).isZero(0.0));
+  CHECK(friction_torque(f, 2.0, 0) == Approx(1.0 + 0.1));
+  CHECK(friction_torque(f, -1.0, 1) == Approx(-0.25 - 0.2));
+  CHECK(friction_torque(f, 0.0, 0) == 0.0);
+  CHECK(friction_torque(f, 0.0, 1) == 0.0);
   f.smoothing = 0.1;
-  CHECK(friction_torque(f, Vec2(0.1, 0.0))(0) == Approx(0.05 + 0.1 * std::tanh(1.0)));
-  for (double v : {-3.0, -0.01, 0.0, 1e-5, 2.0}) CHECK(v * friction_torque(f, Vec2(v, v))(0) >= 0.0);
+  CHECK(friction_torque(f, 0.1, 0) == Approx(0.05 + 0.1 * std::tanh(1.0)));
+  for (double v : {-3.0, -0.01, 0.0, 1e-5, 2.0}) CHECK(v * friction_torque(f, v, 0) >= 0.0);
 }
 
 TEST_CASE("plant: constant and sinusoidal disturbances are the stated functions of time", "[plant]") {
