@@ -302,7 +302,8 @@ FDCMAC_INLINE void evaluate_rows_pair(const double* ta, int ma, const double* sa
     if (j < mb) yb[j] = lane<WB>(even_b[j / LB], j % LB) * sb[j];
 }
 
-template <int WA, int WB>
+// kCount > 0: the layer count known at compile time (a.count == kCount), the loop unrolled.
+template <int WA, int WB, int kCount = 0>
 FDCMAC_INLINE void update_rows_pair(double* ta, int ma, const double* da, double* tb, int mb, const double* db,
                                     const CmacActivation& a) {
   using VA = RowVec<WA>;
@@ -313,7 +314,8 @@ FDCMAC_INLINE void update_rows_pair(double* ta, int ma, const double* da, double
   VB dvb[NB];
   padded_increments<WA>(dva, ma, da);
   padded_increments<WB>(dvb, mb, db);
-  const int count = a.count;
+  const int count = kCount > 0 ? kCount : a.count;
+#pragma GCC unroll 16
   for (int l = 0; l < count; ++l) {
     const auto row = static_cast<std::size_t>(a.row[static_cast<std::size_t>(l)]);
     const double p = a.phi[static_cast<std::size_t>(l)];
@@ -329,7 +331,10 @@ FDCMAC_TARGET_CLONES void evaluate_4_2(const double* ta, int ma, const double* s
 }
 FDCMAC_TARGET_CLONES void update_4_2(double* ta, int ma, const double* da, double* tb, int mb, const double* db,
                                    const CmacActivation& a) {
-  update_rows_pair<4, 2>(ta, ma, da, tb, mb, db, a);
+  if (a.count == 16)  // the default Q
+    update_rows_pair<4, 2, 16>(ta, ma, da, tb, mb, db, a);
+  else
+    update_rows_pair<4, 2>(ta, ma, da, tb, mb, db, a);
 }
 
 #define FDCMAC_ROW_KERNELS(W)                                                                \
