@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 namespace fdcmac {
@@ -20,10 +21,12 @@ std::string to_csv(const Table& table) {
       const double v = table.values[r * n + c];
       if (c) out.push_back(',');
       // Whole numbers (iteration, counters) print without a fraction; NaN as "nan".
+      // Into the buffer directly (fmt::appender) with the format compiled: the same text as
+      // fmt::format("{}", v), without parsing "{}" or copying char by char for every cell.
       if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e15) {
-        fmt::format_to(std::back_inserter(out), "{}", static_cast<long long>(v));
+        fmt::format_to(fmt::appender(out), FMT_COMPILE("{}"), static_cast<long long>(v));
       } else {
-        fmt::format_to(std::back_inserter(out), "{}", v);
+        fmt::format_to(fmt::appender(out), FMT_COMPILE("{}"), v);
       }
     }
     out.push_back('\n');
