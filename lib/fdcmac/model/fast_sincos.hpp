@@ -18,6 +18,10 @@ namespace fdcmac {
 
 inline SinCos fast_sincos(double x) {
   if (!(std::abs(x) < 1e5)) return {std::sin(x), std::cos(x)};
+  // |x| < 2⁻²⁷: sin x rounds to x and cos x to 1 (fdlibm's __kernel_sin and __kernel_cos return
+  // them there too), the polynomials below give the same values; only x = −0 needs this, whose
+  // sine is −0, where r + z·r·(…) gives +0.
+  if (std::abs(x) < 0x1p-27) return {x, 1.0};
   constexpr double kInvPio2 = 6.36619772367581382433e-01;
   constexpr double kPio2_1 = 1.57079632673412561417e+00;   // the first 33 bits of π/2
   constexpr double kPio2_2 = 6.07710050630396597660e-11;   // the next 33

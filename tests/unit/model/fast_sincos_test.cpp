@@ -75,3 +75,16 @@ TEST_CASE("fast_sincos hands large, infinite and NaN arguments to libm", "[fast_
     CHECK(std::isnan(fast_sincos(x).cos));
   }
 }
+
+TEST_CASE("fast_sincos keeps the sign of a zero and is x and 1 below 2^-27, as libm", "[fast_sincos]") {
+  // sin(−0) = −0 and sin(+0) = +0 (IEEE 754 and C's Annex F); below 2⁻²⁷ sin x rounds to x and
+  // cos x to 1, the correctly rounded values.
+  CHECK(std::signbit(fast_sincos(-0.0).sin));
+  CHECK(!std::signbit(fast_sincos(0.0).sin));
+  CHECK(fast_sincos(-0.0).cos == 1.0);
+  for (const double x : {1e-300, -1e-300, 4.9e-324, 1e-20, -1e-10, 7.4e-9, -7.4e-9}) {
+    CHECK(fast_sincos(x).sin == x);
+    CHECK(fast_sincos(x).sin == std::sin(x));
+    CHECK(fast_sincos(x).cos == 1.0);
+  }
+}
