@@ -67,6 +67,11 @@ target_compile_options(fdcmac_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(FDCMAC_SANITIZE OR FDCMAC_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # Linked as a position-dependent executable: a sanitized test process (one per test case, and
+  # the program each end-to-end case starts) spent a fifth of its start-up (0.16 CPU s) applying
+  # 660 000 relative relocations of the PIE test executable. Only the link changes (the objects
+  # stay as compiled, so their compiler-cache entries do too); the sanitizers work the same.
+  add_link_options(-no-pie)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     add_compile_options(-fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/sanitizer_ignorelist.txt)
   endif()

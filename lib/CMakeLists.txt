@@ -57,3 +57,6 @@ execute_process(COMMAND ${FDCMAC_BUILD_INFO_COMMAND})
 add_custom_target(fdcmac_build_info COMMAND ${FDCMAC_BUILD_INFO_COMMAND} BYPRODUCTS ${FDCMAC_BUILD_INFO_CPP} VERBATIM)
 add_dependencies(fdcmac_core fdcmac_build_info)
 target_sources(fdcmac_core PRIVATE ${FDCMAC_BUILD_INFO_CPP})
+# It compiles alone: its text changes with every commit, and in a unity batch it made the batch's
+# other file (task/waypoints_path.cpp) miss the compiler cache on every new revision, in both trees.
+set_source_files_properties(${FDCMAC_BUILD_INFO_CPP} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON SKIP_PRECOMPILE_HEADERS ON)
