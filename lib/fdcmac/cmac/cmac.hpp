@@ -170,7 +170,6 @@ class Cmac {
   int outputs() const { return m_; }
   int layers() const { return q_; }
   std::size_t rows() const { return rows_; }                   // table rows (dense: lattice size)
-  std::uint64_t lattice_cells() const { return lattice_; }    // Q·Π(r_i + 1)
 
   // Decayed value of row r, column j (tests, snapshots). Not for the hot path.
   double weight(std::size_t row, int j) const;
