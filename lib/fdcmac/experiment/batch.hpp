@@ -16,6 +16,8 @@
 //   adds nothing, so its seed does not count), run the same simulation; the first of them in job
 //   order runs it and writes it into each one's directory with each one's config (the replicates
 //   of a sweep point without a random element). The files are those each would have written.
+//   This holds only while every random source's seed is in the resolved config: a new source
+//   must join for_each_random_source (experiment_config.cpp), or its replicates would be merged.
 // - Shards: job i (0-based, in command-line order) belongs to shard K of N (1-based) when
 //   i mod N = K − 1 — round-robin, so every shard gets a mix of the sweep's axes and the shard
 //   sizes differ by at most one.
