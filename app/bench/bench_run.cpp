@@ -133,8 +133,11 @@ int run_run_bench(const RunBenchOptions& options) {
     std::optional<ExperimentConfig> loaded = load_bench_config(path);
     if (!loaded) return 2;
     ExperimentConfig& config = *loaded;
-    if (config.described()) {  // the split below is the closed form's (n-step times a described arm)
-      fmt::print(stderr, "fdcmac-bench: error: {}: run needs a config of the closed-form two-link arm (no arm.description)\n", path);
+    if (config.described()) {  // the split below is the closed form's (chain-run times a described arm)
+      fmt::print(stderr,
+                 "fdcmac-bench: error: {}: run needs a config of the closed-form two-link arm (no arm.description); "
+                 "`fdcmac-bench chain-run` times an arm from a description\n",
+                 path);
       return 2;
     }
     const RunWall run = median_run_wall(config, options.repeats);
