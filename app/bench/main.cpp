@@ -1,14 +1,12 @@
 // fdcmac-bench: performance figures for fdcmac, one subcommand per benchmark case.
 //   fdcmac-bench cmac [--machine] …   the two thesis CMAC networks (bench_cmac.cpp)
-//   fdcmac-bench run [CONFIG…]         whole experiments, ns per control step (bench_run.cpp)
+//   fdcmac-bench run [CONFIG…]         whole experiments on either arm kind, ns per control step (bench_run.cpp)
 //   fdcmac-bench sweep [-j 1 2] …      sweep throughput through the batch runner (bench_sweep.cpp)
 //   fdcmac-bench forward-cmac [--joints 3 6]  the forward CMAC's control step on n joints (bench_forward_cmac.cpp)
-//   fdcmac-bench chain-run [CONFIG…]   experiments on an arm from a description, ns per control step (bench_chain_run.cpp)
 // A new case is one bench_<name>.{hpp,cpp} pair plus its two lines below.
 // Exit codes: 0 success, 2 bad command line (CLI11's own message is printed).
 #include <CLI/CLI.hpp>
 
-#include "bench_chain_run.hpp"
 #include "bench_cmac.hpp"
 #include "bench_forward_cmac.hpp"
 #include "bench_run.hpp"
@@ -27,8 +25,6 @@ int main(int argc, char** argv) {
   add_sweep_bench(app, sweep);
   ForwardCmacBenchOptions forward_cmac;
   add_forward_cmac_bench(app, forward_cmac);
-  ChainRunBenchOptions chain_run;
-  add_chain_run_bench(app, chain_run);
 
   try {
     app.parse(argc, argv);
@@ -45,6 +41,5 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("run")) return run_run_bench(run);
   if (app.got_subcommand("sweep")) return run_sweep_bench(sweep);
   if (app.got_subcommand("forward-cmac")) return run_forward_cmac_bench(forward_cmac);
-  if (app.got_subcommand("chain-run")) return run_chain_run_bench(chain_run);
   return 2;
 }
