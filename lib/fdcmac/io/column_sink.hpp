@@ -79,4 +79,17 @@ class ColumnSink {
   bool declaring_ = false;
 };
 
+// The names `<prefix><j><suffix>` of a per-joint column, j = 1 … joints.
+inline std::vector<std::string> joint_column_names(const std::string& prefix, int joints, const std::string& suffix) {
+  std::vector<std::string> names;
+  for (int j = 1; j <= joints; ++j) names.push_back(prefix + std::to_string(j) + suffix);
+  return names;
+}
+
+// One column per joint: names[j] = v(j), each in `unit` with `doc`.
+template <class Vec>
+void put_joints(ColumnSink& out, const std::vector<std::string>& names, const Vec& v, std::string_view unit, std::string_view doc) {
+  for (std::size_t j = 0; j < names.size(); ++j) out.put(names[j], unit, doc, v(static_cast<std::ptrdiff_t>(j)));
+}
+
 }  // namespace fdcmac

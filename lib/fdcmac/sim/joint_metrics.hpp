@@ -13,7 +13,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <fmt/format.h>
 
 #include "fdcmac/io/column_sink.hpp"
 
@@ -21,8 +20,17 @@ namespace fdcmac {
 
 // Per-joint column names, made once for a joint count.
 struct JointColumnNames {
-  explicit JointColumnNames(int joints);
-  int joints;
+  explicit JointColumnNames(int n)
+      : q(joint_column_names("q_", n, "_rad")),
+        dq(joint_column_names("dq_", n, "_rad_s")),
+        q_des(joint_column_names("q_des_", n, "_rad")),
+        dq_des(joint_column_names("dq_des_", n, "_rad_s")),
+        ddq_des(joint_column_names("ddq_des_", n, "_rad_s2")),
+        tau(joint_column_names("tau_", n, "_Nm")),
+        rms_q_err(joint_column_names("rms_q_err_", n, "_rad")),
+        rms_dq_err(joint_column_names("rms_dq_err_", n, "_rad_s")),
+        rms_tau(joint_column_names("rms_tau_", n, "_Nm")),
+        max_tau(joint_column_names("max_tau_", n, "_Nm")) {}
   std::vector<std::string> q, dq, q_des, dq_des, ddq_des, tau;                 // trace
   std::vector<std::string> rms_q_err, rms_dq_err, rms_tau, max_tau;            // per lap
 };
@@ -91,7 +99,7 @@ class JointLapMetrics {
     for (int i = 0; i < joints_; ++i) out.put(names.rms_q_err[i], "rad", e1, std::sqrt(sum_e1_sq_(i) / n));
     for (int i = 0; i < joints_; ++i) out.put(names.rms_dq_err[i], "rad/s", e2, std::sqrt(sum_e2_sq_(i) / n));
     for (int i = 0; i < joints_; ++i) out.put(names.rms_tau[i], "N·m", tau, std::sqrt(sum_tau_sq_(i) / n));
-    for (int i = 0; i < joints_; ++i) out.put(names.max_tau[i], "N·m", max_tau, max_tau_(i));
+    put_joints(out, names.max_tau, max_tau_, "N·m", max_tau);
     const auto rms = [](double sum_sq, std::int64_t count) { return count > 0 ? std::sqrt(sum_sq / static_cast<double>(count)) : 0.0; };
     out.put("rms_tau_norm_first_second_Nm", "N·m",
             "RMS of ‖τ‖ (commanded, all joints) over the lap's first second (its first round(1 s / dt) plant steps): "
@@ -122,18 +130,17 @@ template <class Vec, class Pos>
 void put_joint_trace(ColumnSink& out, const JointColumnNames& names, int iteration, double t, const Vec& q,
                      const Vec& dq, const Vec& q_des, const Vec& dq_des, const Vec& ddq_des, const Vec& tau,
                      const Pos& p, const Pos& p_des, double pos_err) {
-  const int n = names.joints;
   out.put("iteration", "—", "lap, from 1", iteration);
   out.put("t_s", "s", "time since the start of the run", t);
   const char* q_doc = "the true joint angle (with `plant.sensor_noise` the controller sees it plus noise)";
-  for (int i = 0; i < n; ++i) out.put(names.q[i], "rad", q_doc, q(i));
-  for (int i = 0; i < n; ++i) out.put(names.dq[i], "rad/s", "the true joint rate", dq(i));
-  for (int i = 0; i < n; ++i) out.put(names.q_des[i], "rad", "reference qd", q_des(i));
-  for (int i = 0; i < n; ++i) out.put(names.dq_des[i], "rad/s", "reference q̇d", dq_des(i));
-  for (int i = 0; i < n; ++i) out.put(names.ddq_des[i], "rad/s²", "reference q̈d", ddq_des(i));
+  put_joints(out, names.q, q, "rad", q_doc);
+  put_joints(out, names.dq, dq, "rad/s", "the true joint rate");
+  put_joints(out, names.q_des, q_des, "rad", "reference qd");
+  put_joints(out, names.dq_des, dq_des, "rad/s", "reference q̇d");
+  put_joints(out, names.ddq_des, ddq_des, "rad/s²", "reference q̈d");
   const char* tau_doc = "torque commanded by the controller (held since the last control step); the plant receives it "
                         "unchanged unless `plant.torque_limit` clips it";
-  for (int i = 0; i < n; ++i) out.put(names.tau[i], "N·m", tau_doc, tau(i));
+  put_joints(out, names.tau, tau, "N·m", tau_doc);
   for (int a = 0; a < p.size(); ++a) out.put(kAxisNames[a], "m", "end-effector position p (forward kinematics of the true q)", p(a));
   for (int a = 0; a < p.size(); ++a) out.put(kAxisDesNames[a], "m", "end-effector reference pd", p_des(a));
   out.put("pos_err_m", "m", "end-effector position error ‖p − pd‖", pos_err);

@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include <fmt/format.h>
-
 namespace fdcmac {
 
 template <class Model>
@@ -13,14 +11,11 @@ PlantOptionColumnsT<Model>::PlantOptionColumnsT(const PlantT<Model>& plant)
       disturbed_(plant.options().disturbance.enabled()),
       scheduled_(plant.options().payload_schedule.enabled()),
       sum_tau_applied_sq_(zero_joints<Vec>(plant.joints())),
-      saturated_steps_(zero_joints<Vec>(plant.joints())) {
-  for (int j = 1; j <= plant.joints(); ++j) {
-    rms_tau_applied_.push_back(fmt::format("rms_tau_applied_{}_Nm", j));
-    saturated_time_.push_back(fmt::format("saturated_time_{}_s", j));
-    tau_applied_.push_back(fmt::format("tau_applied_{}_Nm", j));
-    tau_dist_.push_back(fmt::format("tau_dist_{}_Nm", j));
-  }
-}
+      saturated_steps_(zero_joints<Vec>(plant.joints())),
+      rms_tau_applied_(joint_column_names("rms_tau_applied_", plant.joints(), "_Nm")),
+      saturated_time_(joint_column_names("saturated_time_", plant.joints(), "_s")),
+      tau_applied_(joint_column_names("tau_applied_", plant.joints(), "_Nm")),
+      tau_dist_(joint_column_names("tau_dist_", plant.joints(), "_Nm")) {}
 
 template <class Model>
 void PlantOptionColumnsT<Model>::start_lap() {
@@ -42,15 +37,8 @@ void PlantOptionColumnsT<Model>::lap_columns(ColumnSink& out, double samples, do
 
 template <class Model>
 void PlantOptionColumnsT<Model>::trace_columns(ColumnSink& out, const Vec& tau_applied, const Vec& disturbance) const {
-  const std::size_t n = tau_applied_.size();
-  if (saturates_) {
-    const char* doc = "the torque the plant received, sat(τ) (with `plant.torque_limit`)";
-    for (std::size_t j = 0; j < n; ++j) out.put(tau_applied_[j], "N·m", doc, tau_applied(static_cast<Eigen::Index>(j)));
-  }
-  if (disturbed_) {
-    const char* doc = "the disturbance torque d(t) at the step (with `plant.disturbance`)";
-    for (std::size_t j = 0; j < n; ++j) out.put(tau_dist_[j], "N·m", doc, disturbance(static_cast<Eigen::Index>(j)));
-  }
+  if (saturates_) put_joints(out, tau_applied_, tau_applied, "N·m", "the torque the plant received, sat(τ) (with `plant.torque_limit`)");
+  if (disturbed_) put_joints(out, tau_dist_, disturbance, "N·m", "the disturbance torque d(t) at the step (with `plant.disturbance`)");
   if (scheduled_) {
     out.put("carried_payload_kg", "kg", "the payload carried at the step (with `plant.payload_schedule`)", plant_.carried_mass());
   }
