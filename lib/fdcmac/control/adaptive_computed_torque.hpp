@@ -40,7 +40,9 @@
 //     stops the run (fault()), as a non-finite estimate does.
 #pragma once
 
+#include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -60,39 +62,39 @@ struct AdaptiveComputedTorqueParamsT : ParameterAdaptationT<Model> {
   double gain = 0.5;        // k: Kp = k I (1/s²), Kv = k I (1/s)
   double psi = 0.25;        // 1/s, 0 < ψ < k
   bool feedforward = true;  // include q̈d in u
+
+  // Throws std::invalid_argument for gain ≤ 0 and ψ outside (0, gain).
+  void check(int /*joints*/) const {
+    if (!std::isfinite(gain) || !(gain > 0.0)) throw std::invalid_argument("AdaptiveComputedTorque: gain must be > 0");
+    if (!(psi > 0.0 && psi < gain)) throw std::invalid_argument("AdaptiveComputedTorque: psi must be in (0, gain) for the SPR condition");
+  }
 };
 
+// θ̂(0) from the model or given (AdaptiveLawT's constructors).
 template <class Model>
 class AdaptiveComputedTorqueT final : public AdaptiveLawT<Model, AdaptiveComputedTorqueParamsT<Model>> {
   using Base = AdaptiveLawT<Model, AdaptiveComputedTorqueParamsT<Model>>;
 
  public:
-  using Vec = ArmVec<Model>;
+  using Base::Base;
+  using typename Base::Vec, typename Base::Theta;
   using Mat = ArmMat<Model>;
-  using typename Base::Regressor;
-  using typename Base::Theta;
   using Params = AdaptiveComputedTorqueParamsT<Model>;
-
-  // θ̂(0) = θ of `model` (its regressor's parameters_of_arm()).
-  AdaptiveComputedTorqueT(const Model& model, const Params& params);
-  // θ̂(0) = theta0, one entry per parameter of `regressor`. Both throw std::invalid_argument for
-  // gain ≤ 0, ψ outside (0, gain) and for what ParameterEstimateT refuses.
-  AdaptiveComputedTorqueT(Regressor regressor, Theta theta0, const Params& params);
 
   Vec compute(const ControlInputT<Model>& in) override;
 
   void trace_columns(ColumnSink& out) const override;  // θ̂ after the step's update
   std::optional<std::string> fault() const override;
 
-
  private:
   using Base::estimate_, Base::non_finite_torque_, Base::params_, Base::regressor_;
-  std::vector<std::string> e1_names_, ddq_names_;  // E1_1_rad_s …, ddq_est_1_rad_s2 …
-  Vec dq_prev_;
+  std::vector<std::string> e1_names_ = joint_column_names("E1_", regressor_.joints(), "_rad_s");
+  std::vector<std::string> ddq_names_ = joint_column_names("ddq_est_", regressor_.joints(), "_rad_s2");
+  Vec dq_prev_ = zero_joints<Vec>(regressor_.joints());
   bool has_prev_ = false;
-  Vec ddq_est_;
-  Vec E1_;
-  Mat M_hat_;  // M̂(q) of the last step
+  Vec ddq_est_ = dq_prev_;
+  Vec E1_ = dq_prev_;
+  Mat M_hat_ = Mat::Zero(regressor_.joints(), regressor_.joints());  // M̂(q) of the last step
   bool indefinite_model_ = false;  // M̂ was not positive definite at some step (a chain only)
 };
 

@@ -2,12 +2,7 @@
 // instantiation units adaptive_computed_torque_two_link.cpp and adaptive_computed_torque_serial.cpp.
 #pragma once
 
-#include <cmath>
-#include <stdexcept>
-#include <utility>
-
 #include <Eigen/LU>
-#include <fmt/format.h>
 
 #include "fdcmac/control/adaptive_computed_torque.hpp"
 
@@ -30,27 +25,6 @@ inline bool adaptive_ct_mass_solve(const Mat2& m_hat, const Vec2& e1, Vec2& out)
 }
 VecX adaptive_ct_torque(const ChainRegressor& y, const VecX& theta, const VecX& q, const VecX& dq, const VecX& u, MatX& m_hat);
 bool adaptive_ct_mass_solve(const MatX& m_hat, const VecX& e1, VecX& out);
-
-template <class Model>
-AdaptiveComputedTorqueT<Model>::AdaptiveComputedTorqueT(const Model& model, const Params& params)
-    : AdaptiveComputedTorqueT(Regressor(model), Regressor(model).parameters_of_arm(), params) {}
-
-template <class Model>
-AdaptiveComputedTorqueT<Model>::AdaptiveComputedTorqueT(Regressor regressor, Theta theta0, const Params& params)
-    : Base(std::move(regressor), std::move(theta0), params),
-      dq_prev_(zero_joints<Vec>(regressor_.joints())),
-      ddq_est_(dq_prev_),
-      E1_(dq_prev_),
-      M_hat_(Mat::Zero(regressor_.joints(), regressor_.joints())) {
-  if (!std::isfinite(params.gain) || !(params.gain > 0.0)) throw std::invalid_argument("AdaptiveComputedTorque: gain must be > 0");
-  if (!(params.psi > 0.0 && params.psi < params.gain)) {
-    throw std::invalid_argument("AdaptiveComputedTorque: psi must be in (0, gain) for the SPR condition");
-  }
-  for (int i = 0; i < regressor_.joints(); ++i) {
-    e1_names_.push_back(fmt::format("E1_{}_rad_s", i + 1));
-    ddq_names_.push_back(fmt::format("ddq_est_{}_rad_s2", i + 1));
-  }
-}
 
 template <class Model>
 typename AdaptiveComputedTorqueT<Model>::Vec AdaptiveComputedTorqueT<Model>::compute(const ControlInputT<Model>& in) {
@@ -83,13 +57,8 @@ typename AdaptiveComputedTorqueT<Model>::Vec AdaptiveComputedTorqueT<Model>::com
 template <class Model>
 void AdaptiveComputedTorqueT<Model>::trace_columns(ColumnSink& out) const {
   estimate_.trace_columns(out);
-  for (Eigen::Index i = 0; i < E1_.size(); ++i) {
-    out.put(e1_names_[static_cast<std::size_t>(i)], "rad/s", "the filtered error E1 = e2 + ψ e1 that drives the update", E1_(i));
-  }
-  for (Eigen::Index i = 0; i < ddq_est_.size(); ++i) {
-    out.put(ddq_names_[static_cast<std::size_t>(i)], "rad/s²", "the backward-difference estimate of q̈ (q̇_k − q̇_{k−1}) / Tc",
-            ddq_est_(i));
-  }
+  put_joints(out, e1_names_, E1_, "rad/s", "the filtered error E1 = e2 + ψ e1 that drives the update");
+  put_joints(out, ddq_names_, ddq_est_, "rad/s²", "the backward-difference estimate of q̈ (q̇_k − q̇_{k−1}) / Tc");
   estimate_.projected_column(out);
 }
 

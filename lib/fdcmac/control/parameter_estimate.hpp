@@ -103,13 +103,25 @@ extern template class ParameterEstimateT<ArmDynamics>;
 using ParameterEstimate = ParameterEstimateT<Arm>;
 
 // What both adaptive baselines are made of: the regressor Y, the law's gains (over
-// ParameterAdaptationT) and the estimate θ̂ with its lap columns; a law adds its torque, its trace
-// columns and its fault.
+// ParameterAdaptationT) and the estimate θ̂ with its lap columns; a law (which inherits these
+// constructors, its own members initialised where they are declared) adds its torque, its trace
+// columns and its fault; its Params' check(joints) throws for the gains the law refuses.
 template <class Model, class Params>
 class AdaptiveLawT : public ControllerT<Model> {
  public:
+  using Vec = ArmVec<Model>;
   using Regressor = typename ArmTraits<Model>::Regressor;
   using Theta = typename Regressor::Theta;
+
+  // θ̂(0) = θ of `model` (its regressor's parameters_of_arm()).
+  AdaptiveLawT(const Model& model, const Params& params)
+      : AdaptiveLawT(Regressor(model), Regressor(model).parameters_of_arm(), params) {}
+  // θ̂(0) = theta0, one entry per parameter of `regressor`. Both throw std::invalid_argument for
+  // what ParameterEstimateT and params.check refuse.
+  AdaptiveLawT(Regressor regressor, Theta theta0, const Params& params)
+      : regressor_(std::move(regressor)), params_(params), estimate_(regressor_, std::move(theta0), params) {
+    params.check(regressor_.joints());
+  }
 
   void lap_columns(ColumnSink& out) const override { estimate_.lap_columns(out); }  // θ̂ at lap end, projections
   void start_lap() override { estimate_.start_lap(); }
@@ -119,8 +131,6 @@ class AdaptiveLawT : public ControllerT<Model> {
   const Regressor& regressor() const { return regressor_; }
 
  protected:
-  AdaptiveLawT(Regressor regressor, Theta theta0, const Params& params)
-      : regressor_(std::move(regressor)), params_(params), estimate_(regressor_, std::move(theta0), params) {}
 
   Regressor regressor_;
   Params params_;

@@ -22,10 +22,14 @@
 // parameters, first moments and products of inertia, have no sign, so a box has no meaning).
 #pragma once
 
+#include <cmath>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "fdcmac/control/controller.hpp"
+#include "fdcmac/control/joint_gains.hpp"
 #include "fdcmac/control/parameter_estimate.hpp"
 #include "fdcmac/model/arm.hpp"
 #include "fdcmac/model/arm_dynamics.hpp"
@@ -38,23 +42,23 @@ struct SlotineLiParamsT : ParameterAdaptationT<Model> {
   double lambda = 5.0;  // 1/s: Λ = λ I
   // N·m·s/rad: diagonal of K_D, one per joint (20, 20 on the two-link arm; a chain's sized by its config)
   ArmVec<Model> kd = ArmVec<Model>::Constant(ArmTraits<Model>::kJoints == Eigen::Dynamic ? 0 : ArmTraits<Model>::kJoints, 20.0);
+
+  // Throws std::invalid_argument for non-positive λ or K_D, or a K_D not of one entry per joint.
+  void check(int joints) const {
+    if (!std::isfinite(lambda) || !(lambda > 0.0)) throw std::invalid_argument("SlotineLi: lambda must be > 0");
+    check_joint_gains(kd, joints, "SlotineLi", "kd");
+  }
 };
 
+// θ̂(0) from the model or given (AdaptiveLawT's constructors).
 template <class Model>
 class SlotineLiT final : public AdaptiveLawT<Model, SlotineLiParamsT<Model>> {
   using Base = AdaptiveLawT<Model, SlotineLiParamsT<Model>>;
 
  public:
-  using Vec = ArmVec<Model>;
-  using typename Base::Regressor;
-  using typename Base::Theta;
+  using Base::Base;
+  using typename Base::Vec, typename Base::Theta;
   using Params = SlotineLiParamsT<Model>;
-
-  // θ̂(0) = θ of `model` (its regressor's parameters_of_arm()).
-  SlotineLiT(const Model& model, const Params& params);
-  // θ̂(0) = theta0, one entry per parameter of `regressor`. Both throw std::invalid_argument for
-  // non-positive λ or K_D and for what ParameterEstimateT refuses.
-  SlotineLiT(Regressor regressor, Theta theta0, const Params& params);
 
   Vec compute(const ControlInputT<Model>& in) override;
 
@@ -65,10 +69,10 @@ class SlotineLiT final : public AdaptiveLawT<Model, SlotineLiParamsT<Model>> {
 
  private:
   using Base::estimate_, Base::non_finite_torque_, Base::params_, Base::regressor_;
-  std::vector<std::string> s_names_;  // s_1_rad_s …
-  Vec s_;
-  Vec e1_, e2_, dq_r_, ddq_r_;  // compute()'s workspaces
-  Theta gradient_;  // Yᵀ s, sized once
+  std::vector<std::string> s_names_ = joint_column_names("s_", regressor_.joints(), "_rad_s");
+  Vec s_ = zero_joints<Vec>(regressor_.joints());
+  Vec e1_ = s_, e2_ = s_, dq_r_ = s_, ddq_r_ = s_;  // compute()'s workspaces
+  Theta gradient_ = Theta::Zero(regressor_.parameters());  // Yᵀ s, sized once
 };
 
 extern template class SlotineLiT<Arm>;

@@ -2,34 +2,9 @@
 // slotine_li_two_link.cpp and slotine_li_serial.cpp.
 #pragma once
 
-#include <cmath>
-#include <stdexcept>
-#include <utility>
-
-#include <fmt/format.h>
-
-#include "fdcmac/control/joint_gains.hpp"
 #include "fdcmac/control/slotine_li.hpp"
 
 namespace fdcmac {
-
-template <class Model>
-SlotineLiT<Model>::SlotineLiT(const Model& model, const Params& params)
-    : SlotineLiT(Regressor(model), Regressor(model).parameters_of_arm(), params) {}
-
-template <class Model>
-SlotineLiT<Model>::SlotineLiT(Regressor regressor, Theta theta0, const Params& params)
-    : Base(std::move(regressor), std::move(theta0), params),
-      s_(zero_joints<Vec>(regressor_.joints())),
-      e1_(s_),
-      e2_(s_),
-      dq_r_(s_),
-      ddq_r_(s_),
-      gradient_(Theta::Zero(regressor_.parameters())) {
-  if (!std::isfinite(params.lambda) || !(params.lambda > 0.0)) throw std::invalid_argument("SlotineLi: lambda must be > 0");
-  check_joint_gains(params.kd, regressor_.joints(), "SlotineLi", "kd");
-  for (int i = 0; i < regressor_.joints(); ++i) s_names_.push_back(fmt::format("s_{}_rad_s", i + 1));
-}
 
 template <class Model>
 typename SlotineLiT<Model>::Vec SlotineLiT<Model>::compute(const ControlInputT<Model>& in) {
@@ -53,9 +28,7 @@ typename SlotineLiT<Model>::Vec SlotineLiT<Model>::compute(const ControlInputT<M
 template <class Model>
 void SlotineLiT<Model>::trace_columns(ColumnSink& out) const {
   estimate_.trace_columns(out);
-  for (Eigen::Index i = 0; i < s_.size(); ++i) {
-    out.put(s_names_[static_cast<std::size_t>(i)], "rad/s", "the sliding variable s = e2 + Λ e1", s_(i));
-  }
+  put_joints(out, s_names_, s_, "rad/s", "the sliding variable s = e2 + Λ e1");
   estimate_.projected_column(out);
 }
 
