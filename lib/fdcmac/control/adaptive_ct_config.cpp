@@ -24,16 +24,14 @@ void check(MapReader& r, const AdaptiveCtConfig& c, double /*control_period*/, b
 }  // namespace
 
 const ConfigSection<AdaptiveCtConfig>& adaptive_ct_section() {
-  static const ConfigSection<AdaptiveCtConfig> section = [] {
-    ConfigSection<AdaptiveCtConfig> s;
+  static const ConfigSection<AdaptiveCtConfig> section([](ConfigSection<AdaptiveCtConfig>& s) {
     s.number("gain", &AdaptiveCtConfig::gain, NumberRange::positive(), {"Kp = Kv = gain·I", "1/s², 1/s"});
     declare_model_key(s, &AdaptiveCtConfig::model, "Used for the initial estimate θ̂(0).");
     s.boolean("feedforward", &AdaptiveCtConfig::feedforward, {"include q̈d in u"});
     s.number("psi", &AdaptiveCtConfig::psi, NumberRange::positive(), {"ψ of E1 = e2 + ψ e1", "1/s"})
         .note("< `gain` (strict positive realness of (s + ψ)/(s² + k s + k))");
     declare_adaptation_keys(s, "WᵀM̂⁻¹E1");
-    return s;
-  }();
+  });
   return section;
 }
 

@@ -14,14 +14,12 @@ std::unique_ptr<ControllerT<Model>> make(const ComputedTorqueConfig& c, const Co
 }  // namespace
 
 const ConfigSection<ComputedTorqueConfig>& computed_torque_section() {
-  static const ConfigSection<ComputedTorqueConfig> section = [] {
-    ConfigSection<ComputedTorqueConfig> s;
+  static const ConfigSection<ComputedTorqueConfig> section([](ConfigSection<ComputedTorqueConfig>& s) {
     s.number("gain", &ComputedTorqueConfig::gain, NumberRange::positive(), {"Kp = Kv = gain·I", "1/s², 1/s"});
     declare_model_key(s, &ComputedTorqueConfig::model, "Used for M̂, F̂.");
     s.boolean("feedforward", &ComputedTorqueConfig::feedforward,
               {"include q̈d in the law (SPEC §7; off is a candidate explanation of C4)"});
-    return s;
-  }();
+  });
   return section;
 }
 

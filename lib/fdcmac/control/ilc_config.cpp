@@ -74,9 +74,8 @@ IlcParams ilc_params(const IlcConfig& c, const VecX& kp, const VecX& kv, const V
 }
 
 const ConfigSection<IlcConfig>& ilc_section() {
-  static const ConfigSection<IlcConfig> section = [] {
+  static const ConfigSection<IlcConfig> section([](ConfigSection<IlcConfig>& s) {
     using C = IlcConfig;
-    ConfigSection<C> s;
     s.choice("feedback", &C::feedback, {{"computed_torque", IlcFeedback::computed_torque}, {"pd", IlcFeedback::pd}},
              {"ilc's feedback law: `computed_torque` (τ = M̂(q̈d − Kv e2 − Kp e1) + V̂ + Ĝ, Kp = Kv = `gain`·I) or `pd` "
               "(τ = −Kp e1 − Kv e2 + M̂ q̈d + Ĝ, `kp`, `kv`)"});
@@ -107,8 +106,7 @@ const ConfigSection<IlcConfig>& ilc_section() {
              {"half-width of the moving-average Q-filter (q_filter: moving_average): it averages over t ± q_half_window", "s"})
         .note("a whole number of control periods")
         .when([](const C& c) { return c.q_filter == QFilterKind::moving_average; });
-    return s;
-  }();
+  });
   return section;
 }
 

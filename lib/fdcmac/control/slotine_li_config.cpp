@@ -23,16 +23,14 @@ void check(MapReader& r, const SlotineLiConfig& c, double /*control_period*/, bo
 }  // namespace
 
 const ConfigSection<SlotineLiConfig>& slotine_li_section() {
-  static const ConfigSection<SlotineLiConfig> section = [] {
+  static const ConfigSection<SlotineLiConfig> section([](ConfigSection<SlotineLiConfig>& s) {
     using C = SlotineLiConfig;
-    ConfigSection<C> s;
     declare_model_key(s, &C::model, "Used for the initial estimate θ̂(0).");
     s.number("lambda", &C::lambda, NumberRange::positive(), {"Λ = lambda·I", "1/s"});
     declare_joint_gain(s, "kd", &C::kd, &C::kd_joints, NumberRange::positive(),
                        {"K_D, a number or a list of one per joint: `[k1, k2]` on the two-link arm", "N·m·s/rad"});
     declare_adaptation_keys(s, "Yᵀs");
-    return s;
-  }();
+  });
   return section;
 }
 

@@ -71,8 +71,7 @@ ConfigSection<ArmParams> make_arm_section(bool nominal) {
 
 const ConfigSection<ExperimentConfig>& top_section() {
   using E = ExperimentConfig;
-  static const ConfigSection<E> section = [] {
-    ConfigSection<E> s;
+  static const ConfigSection<E> section([](ConfigSection<E>& s) {
     s.custom("name", {"run name: the output directory `<out>/<name>/`"},
              fmt::format("letters, digits, `.`, `_`, `-`; at most {} characters", kMaxNameLength),
              [](MapReader& r, E& c) {
@@ -97,15 +96,13 @@ const ConfigSection<ExperimentConfig>& top_section() {
               {"replicate index, 0-based: a sweep's `seed: {count: N}` runs replicates 0 … N−1 of every point, each "
                "with its own streams and the same ones for every controller (common random numbers)"})
         .when(seed_written);
-    return s;
-  }();
+  });
   return section;
 }
 
 const ConfigSection<ExperimentConfig>& output_section() {
   using E = ExperimentConfig;
-  static const ConfigSection<E> section = [] {
-    ConfigSection<E> s;
+  static const ConfigSection<E> section([](ConfigSection<E>& s) {
     s.custom("trace_iterations", {"laps written to `trace.csv`; negative counts from the end (−1 = last)"},
              "non-zero, within ±`iterations`",
              [](MapReader& r, E& c) {
@@ -130,8 +127,7 @@ const ConfigSection<ExperimentConfig>& output_section() {
                                                laps, lap_steps, c.output.trace_stride, rows, kMaxTraceRows));
           }
         });
-    return s;
-  }();
+  });
   return section;
 }
 
@@ -142,17 +138,14 @@ const ConfigSection<ArmParams>& arm_section(bool nominal) {
 }
 
 const ConfigSection<ExperimentConfig>& payload_section() {
-  static const ConfigSection<ExperimentConfig> section = [] {
-    ConfigSection<ExperimentConfig> s;
+  static const ConfigSection<ExperimentConfig> section([](ConfigSection<ExperimentConfig>& s) {
     s.number("payload", &ExperimentConfig::payload, NumberRange::non_negative(), {"mass added to the real plant's m2 only [E6]", "kg"});
-    return s;
-  }();
+  });
   return section;
 }
 
 const ConfigSection<SimConfig>& sim_section() {
-  static const ConfigSection<SimConfig> section = [] {
-    ConfigSection<SimConfig> s;
+  static const ConfigSection<SimConfig> section([](ConfigSection<SimConfig>& s) {
     s.number("dt", &SimConfig::dt, NumberRange{0.0, 1.0, true, false}, {"RK4 step of the plant", "s"})
         .note("the lap time must be a whole number of steps, within the [limits](#limits)")
         .then([](MapReader&, SimConfig& c) { c.control_period = c.dt; });  // the default period is one step
@@ -174,8 +167,7 @@ const ConfigSection<SimConfig>& sim_section() {
               "`rms_pos_err_m` exceeds it ends with status `failed` ([Status](outputs.md#status))", "m"})
         .when([](const SimConfig& c) { return c.fail_error > 0.0; })
         .default_is("half the arm's reach (1 m on the thesis's arm)");
-    return s;
-  }();
+  });
   return section;
 }
 

@@ -12,6 +12,7 @@
 #include <array>
 #include <functional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -63,6 +64,13 @@ class ConfigSection {
     std::function<std::vector<KeyDoc>(const std::string& prefix, const T& defaults)> nested_docs;
     std::function<bool(const T&)> written;  // null: always written
   };
+
+  ConfigSection() = default;
+  // The section `build` declares: static const ConfigSection<T> s([](ConfigSection<T>& s) { … });
+  template <class Build, class = std::enable_if_t<std::is_invocable_v<Build&, ConfigSection&>>>
+  explicit ConfigSection(Build build) {
+    build(*this);
+  }
 
   ConfigSection& number(const char* name, double T::*m, const NumberRange& range, KeyInfo info) {
     return add(name, std::move(info), range_text(range),

@@ -81,8 +81,7 @@ ArmParams perturbed(const ArmParams& arm, const ArmPerturbation& p) {
 
 const ConfigSection<ArmPerturbation>& perturbation_section() {
   using P = ArmPerturbation;
-  static const ConfigSection<P> section = [] {
-    ConfigSection<P> s;
+  static const ConfigSection<P> section([](ConfigSection<P>& s) {
     s.number("fraction", &P::fraction, NumberRange{0.0, 1.0, false, true},
              {"p: each of m1, m2, l1, l2 of the target (the two-link arm), or each segment's mass, centre of mass and "
               "second moments (`arm.description`, docs/seeds.md), is scaled by its own random factor within 1 ± p; 0 = none"})
@@ -94,8 +93,7 @@ const ConfigSection<ArmPerturbation>& perturbation_section() {
              {"`uniform`: f = 1 + p·u, u uniform in [−1, 1); `normal`: u = n/2, n standard normal, redrawn while \\|u\\| > 1"});
     s.integer("seed", &P::seed, 0, 1LL << 62, {"seed of the factors (drawn m1, m2, l1, l2, or segment by segment); given, it pins them for every `replicate`"})
         .default_is("seed_stream(`seed`, `replicate`, \"perturbation\")");
-    return s;
-  }();
+  });
   return section;
 }
 

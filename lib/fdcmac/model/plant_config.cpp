@@ -155,8 +155,7 @@ void read_torque_limit(MapReader& r, PlantConfig& p) {
 }  // namespace
 
 const ConfigSection<PlantConfig>& plant_section() {
-  static const ConfigSection<PlantConfig> section = [] {
-    ConfigSection<PlantConfig> s;
+  static const ConfigSection<PlantConfig> section([](ConfigSection<PlantConfig>& s) {
     s.custom("gravity",
              {"g, a number: along −y of the arm's plane on the two-link closed form (vertical arm): G(q) = [p4 c1 + p5 c12, "
               "p5 c12], p4 = (m1 + m2) L1 g, p5 = m2 L2 g; along the base's −z with `arm.description` (the URDF convention, "
@@ -202,8 +201,7 @@ const ConfigSection<PlantConfig>& plant_section() {
         .when([](const PlantConfig& p) { return p.options.saturates(); })
         .default_is("none");
     s.embed(&PlantConfig::options, options_section(true));
-    return s;
-  }();
+  });
   return section;
 }
 

@@ -61,47 +61,40 @@ void angle_curve_keys(ConfigSection<P>& s) {
 }
 
 const ConfigSection<CircleParams>& circle_section() {
-  static const ConfigSection<CircleParams> section = [] {
-    ConfigSection<CircleParams> s;
+  static const ConfigSection<CircleParams> section([](ConfigSection<CircleParams>& s) {
     s.point("center", &CircleParams::center, {"centre of the circle `[x, y]`", "m"});
     s.number("radius", &CircleParams::radius, kPositive, {"radius", "m"});
     period_key(s);
     angle_curve_keys(s);
-    return s;
-  }();
+  });
   return section;
 }
 
 const ConfigSection<FigureEightParams>& figure_eight_section() {
-  static const ConfigSection<FigureEightParams> section = [] {
-    ConfigSection<FigureEightParams> s;
+  static const ConfigSection<FigureEightParams> section([](ConfigSection<FigureEightParams>& s) {
     s.point("center", &FigureEightParams::center, {"crossing point of the lemniscate of Gerono `[x, y]`", "m"});
     s.number("half_width", &FigureEightParams::half_width, kPositive,
              {"a: the curve c + a [sin θ, sin θ cos θ] spans ±a in x, ±a/2 in y", "m"});
     period_key(s);
     angle_curve_keys(s);
-    return s;
-  }();
+  });
   return section;
 }
 
 const ConfigSection<PolygonParams>& polygon_section() {
-  static const ConfigSection<PolygonParams> section = [] {
-    ConfigSection<PolygonParams> s;
+  static const ConfigSection<PolygonParams> section([](ConfigSection<PolygonParams>& s) {
     s.custom("corners", {"corner points `[[x, y], …]` in the order visited, back to the first", "m"}, "at least 3 points",
              [](MapReader& r, PolygonParams& p) { p.corners = read_points(r, "corners", p.corners); },
              [](const PolygonParams& p) { return points_text(p.corners); })
         .default_is("— (required)");
     s.number("section_time", &PolygonParams::section_time, kPositive,
              {"each side: accelerate, cruise, decelerate for this long each (the square's profile); lap = 3 × corners × this", "s"});
-    return s;
-  }();
+  });
   return section;
 }
 
 const ConfigSection<WaypointsParams>& waypoints_section() {
-  static const ConfigSection<WaypointsParams> section = [] {
-    ConfigSection<WaypointsParams> s;
+  static const ConfigSection<WaypointsParams> section([](ConfigSection<WaypointsParams>& s) {
     s.custom("points", {"waypoints `[[x, y], …]`, visited in order and back to the first (see `profile`)", "m"},
              "at least 3 points",
              [](MapReader& r, WaypointsParams& p) {
@@ -124,14 +117,12 @@ const ConfigSection<WaypointsParams>& waypoints_section() {
              {"`spline`: the periodic minimum-jerk interpolant (min ∫‖p⃛‖² dt through the points at their times: a "
               "C⁴ piecewise quintic, not stopping); `stop`: a rest-to-rest minimum-jerk quintic per segment (C², at rest at "
               "every point)"});
-    return s;
-  }();
+  });
   return section;
 }
 
 const ConfigSection<FilePathParams>& file_section() {
-  static const ConfigSection<FilePathParams> section = [] {
-    ConfigSection<FilePathParams> s;
+  static const ConfigSection<FilePathParams> section([](ConfigSection<FilePathParams>& s) {
     s.custom("file", {"CSV of samples `t,x,y` or `t,x,y,dx,dy,ddx,ddy` (s, m, m/s, m/s²), relative to the config file; "
                       "interpolated by a periodic C² spline whose derivatives are the reference's"},
              "0 ≤ t strictly increasing, below `period`; at least 3 rows",
@@ -154,8 +145,7 @@ const ConfigSection<FilePathParams>& file_section() {
               "(`path_schedule_K_samples.csv` for entry K of a schedule)")
         .default_is("— (required)");
     period_key(s, "duration of one lap; the samples' times lie in [0, period)");
-    return s;
-  }();
+  });
   return section;
 }
 
@@ -169,8 +159,7 @@ std::string sinusoid_sum_text(const SinusoidSum& sum) {
 }
 
 const ConfigSection<JointSinusoidsParams>& joint_sinusoids_section() {
-  static const ConfigSection<JointSinusoidsParams> section = [] {
-    ConfigSection<JointSinusoidsParams> s;
+  static const ConfigSection<JointSinusoidsParams> section([](ConfigSection<JointSinusoidsParams>& s) {
     s.custom("joints", {"per joint `{offset, terms: [{amplitude, frequency, phase}, …]}`: q_j = offset + Σ A sin(2π f t + φ) "
                         "(rad, Hz, rad)"},
              fmt::format("one entry per joint of the arm (two on the two-link arm; on an arm from a description its joint "
@@ -208,14 +197,12 @@ const ConfigSection<JointSinusoidsParams>& joint_sinusoids_section() {
              })
         .default_is("— (required)");
     period_key(s, "duration of one lap: every term's frequency × period must be whole");
-    return s;
-  }();
+  });
   return section;
 }
 
 const ConfigSection<RandomPathParams>& random_section() {
-  static const ConfigSection<RandomPathParams> section = [] {
-    ConfigSection<RandomPathParams> s;
+  static const ConfigSection<RandomPathParams> section([](ConfigSection<RandomPathParams>& s) {
     s.point("center", &RandomPathParams::center, {"centre of the disk the points are drawn in `[x, y]`", "m"});
     s.number("radius", &RandomPathParams::radius, kPositive, {"radius of that disk", "m"});
     s.integer("count", &RandomPathParams::count, 3, 1000,
@@ -234,21 +221,18 @@ const ConfigSection<RandomPathParams>& random_section() {
              [](const RandomPathParams& p) { return fmt::format("[{}, {}]", number_text(p.start(0)), number_text(p.start(1))); })
         .when([](const RandomPathParams& p) { return p.has_start; })
         .default_is("none");
-    return s;
-  }();
+  });
   return section;
 }
 
 const ConfigSection<PathLimits>& limits_section() {
-  static const ConfigSection<PathLimits> section = [] {
-    ConfigSection<PathLimits> s;
+  static const ConfigSection<PathLimits> section([](ConfigSection<PathLimits>& s) {
     s.number("max_speed", &PathLimits::max_speed, kPositive, {"largest end-effector speed allowed on the path", "m/s"});
     s.number("max_accel", &PathLimits::max_accel, kPositive, {"largest end-effector acceleration allowed on the path", "m/s²"});
     s.number("min_abs_sin_q2", &PathLimits::min_abs_sin_q2, NumberRange::closed(0.0, 1.0),
              {"singularity margin: smallest |sin q2| allowed on the path (0.05: q2 at least 2.9° from stretched or folded); "
               "the closed-form two-link arm only (refused with `arm.description`: `task.placement.min_singular_value`)"});
-    return s;
-  }();
+  });
   return section;
 }
 
@@ -329,8 +313,7 @@ void read_kind(MapReader& r, PathConfig& path, SquareTaskParams* square, const P
 // side = 2·accel·T² (accelerate T, cruise T, decelerate T): any one follows from the others.
 const ConfigSection<SquareTaskParams>& task_section() {
   using P = SquareTaskParams;
-  static const ConfigSection<P> section = [] {
-    ConfigSection<P> s;
+  static const ConfigSection<P> section([](ConfigSection<P>& s) {
     s.point("center", &P::center, {"centre of the square `[x, y]`", "m"})
         .default_is("`[0, 1.2]` [E11]")
         .range_is("the whole path must be reachable on the branch q1 ∈ [0, π], q2 ∈ [−π, 0], away from the singularity");
@@ -352,8 +335,7 @@ const ConfigSection<SquareTaskParams>& task_section() {
         });
     s.choice("direction", &P::counter_clockwise, kDirections,
              {"`ccw` (first side +x) or `cw` (first side +y), from the corner centre − (side/2, side/2)"});
-    return s;
-  }();
+  });
   return section;
 }
 

@@ -40,8 +40,7 @@ constexpr const char* kSupported = "the analytic IK of planar arms of 2 or 3 joi
 }  // namespace
 
 const ConfigSection<CartesianTaskConfig>& placement_section() {
-  static const ConfigSection<C> section = [] {
-    ConfigSection<C> s;
+  static const ConfigSection<C> section([](ConfigSection<C>& s) {
     s.custom("origin", {"where the path's plane origin (its point [0, 0]) lies in the arm's base frame `[x, y, z]`", "m"}, "any",
              triple_reader("origin", [](PathPlacement& p) -> Eigen::Vector3d& { return p.origin; }),
              [](const C& c) { return vector_text(c.placement.origin.data(), 3); });
@@ -120,8 +119,7 @@ const ConfigSection<CartesianTaskConfig>& placement_section() {
                    r.number("min_singular_value", c.placement.min_singular_value, NumberRange::non_negative());
              },
              [](const C& c) { return number_text(c.placement.min_singular_value); });
-    return s;
-  }();
+  });
   return section;
 }
 
