@@ -455,46 +455,34 @@ MatX UrdfArm::mass_matrix_kdl(const VecX& q) const {
 }
 
 void UrdfArm::mass_matrix_into(const Eigen::Ref<const VecX>& q, Eigen::Ref<MatX> m) const {
-  impl_->check_size(q.size(), "q");
-  impl_->check_size(m.rows(), "m's rows");
-  impl_->check_size(m.cols(), "m's columns");
+  impl_->check_sizes({{q.size(), "q"}, {m.rows(), "m's rows"}, {m.cols(), "m's columns"}});
   impl_->fast.mass_matrix(q, m);
 }
 
 void UrdfArm::bias_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq, Eigen::Ref<VecX> out) const {
-  impl_->check_size(q.size(), "q");
-  impl_->check_size(dq.size(), "dq");
-  impl_->check_size(out.size(), "the output");
+  impl_->check_sizes({{q.size(), "q"}, {dq.size(), "dq"}, {out.size(), "the output"}});
   impl_->fast.bias(q, dq, out);
 }
 
 void UrdfArm::forward_dynamics_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq,
                                     const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> ddq) const {
-  impl_->check_size(q.size(), "q");
-  impl_->check_size(dq.size(), "dq");
-  impl_->check_size(tau.size(), "tau");
-  impl_->check_size(ddq.size(), "the output");
+  impl_->check_sizes({{q.size(), "q"}, {dq.size(), "dq"}, {tau.size(), "tau"}, {ddq.size(), "the output"}});
   impl_->fast.forward_dynamics(q, dq, tau, ddq);
 }
 
 void UrdfArm::inverse_dynamics_into(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& dq,
                                     const Eigen::Ref<const VecX>& ddq, Eigen::Ref<VecX> out) const {
-  impl_->check_size(q.size(), "q");
-  impl_->check_size(dq.size(), "dq");
-  impl_->check_size(ddq.size(), "ddq");
-  impl_->check_size(out.size(), "the output");
+  impl_->check_sizes({{q.size(), "q"}, {dq.size(), "dq"}, {ddq.size(), "ddq"}, {out.size(), "the output"}});
   impl_->fast.inverse_dynamics(q, dq, ddq, out);
 }
 
 void UrdfArm::inverse_mass_matrix_into(const Eigen::Ref<const VecX>& q, Eigen::Ref<MatX> out) const {
-  impl_->check_size(q.size(), "q");
-  impl_->check_size(out.rows(), "the output's rows");
-  impl_->check_size(out.cols(), "the output's columns");
+  impl_->check_sizes({{q.size(), "q"}, {out.rows(), "the output's rows"}, {out.cols(), "the output's columns"}});
   impl_->fast.inverse_mass_matrix(q, out);
 }
 
 Eigen::Vector3d UrdfArm::tool_position(const Eigen::Ref<const VecX>& q) const {
-  impl_->check_size(q.size(), "q");
+  impl_->check_sizes({{q.size(), "q"}});
   return impl_->fast.tool_position(q);
 }
 

@@ -3,8 +3,10 @@
 // stays out of every other translation unit.
 #pragma once
 
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -92,17 +94,16 @@ struct UrdfArm::Impl {
   int n() const { return static_cast<int>(chain.getNrOfJoints()); }
 
   void load(const VecX& v, KDL::JntArray& into, const char* what) const {
-    if (v.size() != n()) {
-      throw std::invalid_argument(fmt::format("UrdfArm ({}): {} has {} entries, the arm has {} joints",
-                                              source, what, v.size(), n()));
-    }
+    check_sizes({{v.size(), what}});
     into.data = v;
   }
 
-  void check_size(Eigen::Index size, const char* what) const {
-    if (size != n()) {
-      throw std::invalid_argument(fmt::format("UrdfArm ({}): {} has {} entries, the arm has {} joints",
-                                              source, what, size, n()));
+  // Each (size, what) of an argument must be the joint count.
+  void check_sizes(std::initializer_list<std::pair<Eigen::Index, const char*>> sizes) const {
+    for (const auto& [size, what] : sizes) {
+      if (size != n()) {
+        throw std::invalid_argument(fmt::format("UrdfArm ({}): {} has {} entries, the arm has {} joints", source, what, size, n()));
+      }
     }
   }
 
