@@ -83,6 +83,14 @@ void chain_keys(ConfigSection<DescriptionConfig>& s, UrdfChainSelection Descript
 
 std::string quoted(const std::string& s) { return fmt::format("\"{}\"", s); }
 
+// base, tip and lump_past_tip choose a description's chain: without a description, refused with `reason`.
+void refuse_chain_keys(MapReader& r, const char* reason) {
+  if (r.has("description")) return;
+  for (const char* key : {"base", "tip", "lump_past_tip"}) {
+    if (r.has(key)) r.fail(key, reason);
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<UrdfArm> DescriptionConfig::load_arm(const Eigen::Vector3d& gravity) const {
@@ -153,8 +161,7 @@ void check_joint_task_limits(const UrdfArm& arm, const DescriptionConfig& d, Map
 
 const ConfigSection<DescriptionConfig>& arm_description_section() {
   using D = DescriptionConfig;
-  static const ConfigSection<D> section = [] {
-    ConfigSection<D> s;
+  static const ConfigSection<D> section([](ConfigSection<D>& s) {
     chain_keys(s, &D::arm_chain, "arm's");
     s.custom("description", {"a URDF robot description of the real arm (a serial chain out of the description's tree: "
                              "`arm.base` to `arm.tip`; KDL dynamics) instead of the closed-form two-link arm: `arm.m1` … `l2` "
@@ -163,37 +170,25 @@ const ConfigSection<DescriptionConfig>& arm_description_section() {
              "a file path, relative to the config file",
              [](MapReader& r, D& d) {
                d.joints = read_description(r, d.base, d.arm, d.arm_text, d.arm_chain);
-               if (!r.has("description")) {
-                 for (const char* key : {"base", "tip", "lump_past_tip"}) {
-                   if (r.has(key)) r.fail(key, "expected arm.description too: it chooses the chain of a robot description");
-                 }
-               }
+               refuse_chain_keys(r, "expected arm.description too: it chooses the chain of a robot description");
              },
              [](const D&) { return quoted(kArmDescriptionCopy); })
         .note("the resolved config.yaml names the run directory's copy, `arm_description.urdf`")
         .when([](const D& d) { return d.given(); })
         .default_is("none: the two-link closed form");
-    return s;
-  }();
+  });
   return section;
 }
 
 const ConfigSection<DescriptionConfig>& model_description_section() {
   using D = DescriptionConfig;
-  static const ConfigSection<D> section = [] {
-    ConfigSection<D> s;
+  static const ConfigSection<D> section([](ConfigSection<D>& s) {
     chain_keys(s, &D::model_chain, "model's");
     s.custom("description", {"a URDF description of the controller's nominal model (`controller.model: nominal`)"},
              "a file path, relative to the config file; the same joint count as `arm.description`",
              [](MapReader& r, D& d) {
-               if (!r.has("description")) {
-                 for (const char* key : {"base", "tip", "lump_past_tip"}) {
-                   if (r.has(key)) {
-                     r.fail(key, "expected model.description too: without it the model is the arm's description and chain");
-                   }
-                 }
-                 return;
-               }
+               refuse_chain_keys(r, "expected model.description too: without it the model is the arm's description and chain");
+               if (!r.has("description")) return;
                if (!d.given()) r.fail("description", "expected arm.description too: a model description needs an arm description");
                const int n = read_description(r, d.base, d.model, d.model_text, d.model_chain);
                if (n != d.joints) {
@@ -204,15 +199,13 @@ const ConfigSection<DescriptionConfig>& model_description_section() {
         .note("the resolved config.yaml names the run directory's copy, `model_description.urdf`")
         .when([](const D& d) { return !d.model.empty(); })
         .default_is("`arm.description`");
-    return s;
-  }();
+  });
   return section;
 }
 
 const ConfigSection<DescriptionConfig>& joint_task_section() {
   using D = DescriptionConfig;
-  static const ConfigSection<D> section = [] {
-    ConfigSection<D> s;
+  static const ConfigSection<D> section([](ConfigSection<D>& s) {
     auto angles = [](const char* key, std::vector<double> D::*m) {
       return [key, m](MapReader& r, D& d) {
         const std::size_t n = static_cast<std::size_t>(d.joints);
@@ -232,8 +225,7 @@ const ConfigSection<DescriptionConfig>& joint_task_section() {
         .default_is("required with `arm.description` (without `task.path`)");
     s.number("dwell", &D::dwell, NumberRange::non_negative(), {"rest at each end of the swing", "s"})
         .note("less than half the lap time (12·`task.section_time`)");
-    return s;
-  }();
+  });
   return section;
 }
 
