@@ -25,11 +25,9 @@ namespace fdcmac {
 template <class Model>
 class LapReferenceT {
  public:
-  using Vec = ArmVec<Model>;
-  using Point = ArmPoint<Model>;
-  using Joint = JointReferenceT<Vec>;
+  using Joint = JointReferenceT<ArmVec<Model>>;
   // The reference at time t of the lap: writes the joint reference and the tool's point.
-  using Source = std::function<void(double t, Joint& joint, Point& tool)>;
+  using Source = std::function<void(double t, Joint& joint, ArmPoint<Model>& tool)>;
 
   static constexpr std::int64_t kMaxTabulatedSteps = std::int64_t{1} << 17;  // 12.6 MB of table (two-link)
   // The steps a run's laps tabulate in all (a path schedule's entries together): 2^20, 101 MB on
@@ -55,7 +53,7 @@ class LapReferenceT {
     evaluate(k);
     return joint_now_;
   }
-  const Point& tool(std::int64_t k) {
+  const ArmPoint<Model>& tool(std::int64_t k) {
     if (tabulated()) return tool_[static_cast<std::size_t>(k)];
     evaluate(k);
     return tool_now_;
@@ -71,9 +69,9 @@ class LapReferenceT {
   Source source_;
   double dt_;
   std::vector<Joint> joint_;
-  std::vector<Point> tool_;
+  std::vector<ArmPoint<Model>> tool_;
   Joint joint_now_{};
-  Point tool_now_{};
+  ArmPoint<Model> tool_now_{};
   std::int64_t now_ = -1;
 };
 

@@ -21,7 +21,6 @@ namespace fdcmac {
 template <class Model>
 class VelocityLimitColumnsT {
  public:
-  using Vec = ArmVec<Model>;
   explicit VelocityLimitColumnsT(const PlantT<Model>& plant);
 
   void start_lap() {
@@ -29,7 +28,7 @@ class VelocityLimitColumnsT {
     over_steps_ = 0;
   }
   // One plant step at joint velocities dq.
-  void sample(const Vec& dq) {
+  void sample(const ArmVec<Model>& dq) {
     if constexpr (std::is_same_v<Model, Arm>) return;  // no description: nothing on the hot path
     if (!on_) return;
     double ratio = 0.0;
