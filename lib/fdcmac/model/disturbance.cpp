@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <limits>
 #include <stdexcept>
 
 #include "fdcmac/model/gaussian_noise.hpp"
@@ -42,6 +44,31 @@ DisturbanceT<Vec>::DisturbanceT(const DisturbanceParamsT<Vec>& params) : params_
   }
 }
 
+namespace {
+
+// Below this angle x, sin x = x and cos x = 1 to the last bit (x²/2 < 2⁻⁵⁴, half an ulp of 1).
+constexpr double kTinyAngle = 1e-8;
+
+// One time to the rounding of its computation: RK4's t + dt and the next step's (k + 1)·dt
+// differ by up to 2 ulp of t. |a − b| ≤ 4 ε |b| (NaN, a memo not yet set: false).
+bool same_time(double a, double b) { return std::abs(a - b) <= 4.0 * std::numeric_limits<double>::epsilon() * std::abs(b); }
+
+// Σ x_k in four interleaved partial sums, ((Σ x_4i + Σ x_4i+1) + (Σ x_4i+2 + Σ x_4i+3)): one
+// vector addition per four components, where the sum in component order is a chain of n
+// dependent additions. The direct evaluation and the rotation sum alike (inlined into
+// rotate_joint's clones, so the AVX2 one adds four at once).
+[[gnu::always_inline]] inline double sum_of(std::size_t n, const double* x) {
+  double a[4] = {0.0, 0.0, 0.0, 0.0};
+  std::size_t k = 0;
+  for (; k + 4 <= n; k += 4) {
+    for (int l = 0; l < 4; ++l) a[l] += x[k + l];
+  }
+  for (int l = 0; k < n; ++k, ++l) a[l] += x[k];
+  return (a[0] + a[1]) + (a[2] + a[3]);
+}
+
+}  // namespace
+
 template <class Vec>
 Vec DisturbanceT<Vec>::operator()(double t) const {
   switch (params_.type) {
@@ -58,7 +85,7 @@ Vec DisturbanceT<Vec>::operator()(double t) const {
     case DisturbanceType::random: {
       if (silent_) return Vec::Zero(params_.std_dev.size());
       for (int i = 0; i < 2; ++i) {
-        if (memo_t_[i] == t) return memo_d_[i];
+        if (same_time(memo_t_[i], t)) return memo_d_[i];
       }
       Vec d;
       sum_of_sinusoids(t, d);
@@ -87,7 +114,7 @@ void DisturbanceT<Vec>::add_to(double t, Vec& tau) const {
     case DisturbanceType::random: {
       if (silent_) return;
       for (int i = 0; i < 2; ++i) {
-        if (memo_t_[i] == t) {
+        if (same_time(memo_t_[i], t)) {
           tau += memo_d_[i];
           return;
         }
@@ -102,12 +129,6 @@ void DisturbanceT<Vec>::add_to(double t, Vec& tau) const {
   }
 }
 
-namespace {
-
-// Below this angle x, sin x = x and cos x = 1 to the last bit (x²/2 < 2⁻⁵⁴, half an ulp of 1).
-constexpr double kTinyAngle = 1e-8;
-
-}  // namespace
 
 template <class Vec>
 void DisturbanceT<Vec>::set_phasors(double t) const {
@@ -134,15 +155,20 @@ void DisturbanceT<Vec>::set_step_rotation(double h) const {
 
 namespace {
 
-// Advances every phasor (sn, cs) of one joint by ω h + ω eps (step) or by ω eps (no step),
-// |ω eps| < kTinyAngle, and returns the sum of the sines. The rotation by ω h + x is
+// Advances every phasor (sn, cs) of one joint by ω h + ω eps (step; eps = 0: the stored rotation
+// alone) or by ω eps (no step), |ω eps| < kTinyAngle, and returns the sum of the sines. The rotation by ω h + x is
 // (C − x S, S + x C) with (C, S) that of ω h, exact to rounding as x² vanishes. The rotation runs
-// apart from the sum, so it vectorises; the sum adds the sines in component order, as the direct
-// sum does.
+// apart from the sum, so it vectorises; the sum is the direct evaluation's (sum_of).
 FDCMAC_TARGET_CLONES double rotate_joint(std::size_t n, const double* __restrict omega, const double* __restrict step_c,
                                          const double* __restrict step_s, double* __restrict sn, double* __restrict cs,
                                          bool step, double eps) {
-  if (step) {
+  if (step && eps == 0.0) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const double s = sn[k] * step_c[k] + cs[k] * step_s[k];
+      cs[k] = cs[k] * step_c[k] - sn[k] * step_s[k];
+      sn[k] = s;
+    }
+  } else if (step) {
     for (std::size_t k = 0; k < n; ++k) {
       const double x = omega[k] * eps;
       const double rc = step_c[k] - x * step_s[k];
@@ -159,9 +185,7 @@ FDCMAC_TARGET_CLONES double rotate_joint(std::size_t n, const double* __restrict
       sn[k] = s;
     }
   }
-  double total = 0.0;
-  for (std::size_t k = 0; k < n; ++k) total += sn[k];
-  return total;
+  return sum_of(n, sn);
 }
 
 }  // namespace
@@ -181,16 +205,14 @@ void DisturbanceT<Vec>::sum_of_sinusoids(double t, Vec& sum) const {
   const double tiny = kTinyAngle / omega_max_;
   sum.resize(joints());
   if (rotations_ < kReanchorEvery && std::abs(delta - step_h_) < tiny) {
-    rotate_phasors(1, delta - step_h_, sum);
+    // t one step on but for the rounding of the times (same_time): the rotation by the step.
+    rotate_phasors(1, same_time(phasor_t_ + step_h_, t) ? 0.0 : delta - step_h_, sum);
   } else if (rotations_ < kReanchorEvery && std::abs(delta) < tiny) {
     rotate_phasors(0, delta, sum);
   } else {
     if (delta > 0.0 && !(std::abs(delta - step_h_) < tiny)) set_step_rotation(delta);
     set_phasors(t);
-    for (int j = 0; j < joints(); ++j) {
-      sum(j) = 0.0;
-      for (double s : sin_[j]) sum(j) += s;
-    }
+    for (int j = 0; j < joints(); ++j) sum(j) = sum_of(sin_[j].size(), sin_[j].data());
   }
   phasor_t_ = t;
   const double scale = std::sqrt(2.0 / params_.components);

@@ -38,7 +38,10 @@ class DisturbanceT {
   explicit DisturbanceT(const DisturbanceParamsT<Vec>& params);  // throws std::invalid_argument
 
   // d(t). The random torque remembers its last two evaluations: an RK4 step asks for t + dt/2
-  // twice and the recorder asks for the step's t again, so each costs one evaluation.
+  // twice and the recorder asks for the step's t again, so each costs one evaluation. A time
+  // within 4 ε |t| of a remembered one is that time (RK4's t + dt is the next step's (k + 1)·dt
+  // but for its last bits; the phase moves by at most ω 4 ε |t|, 7e-12 rad at 2 Hz and 600 s, the
+  // size of the rounding of θ itself there): two evaluations a step.
   // Any order of times is allowed; a far or backward jump costs one direct evaluation.
   Vec operator()(double t) const;
   // tau += d(t), the same sums, allocating nothing once the memo is sized (the plant's RK4 stages
