@@ -62,6 +62,17 @@ PlantOptionsT<Vec> checked(const PlantOptionsT<Vec>& given, int joints) {
 template <class State>
 constexpr bool kDynamic = State::SizeAtCompileTime == Eigen::Dynamic;
 
+// τ − τ_f(q̇) + d(t): the held torque with the options' terms at time t and joint rates dq
+// (the state derivative's and each RK4 stage's torque on the two-link arm).
+template <class Vec, class Options, class Disturbance>
+Vec with_option_terms(const Options& o, const Disturbance& disturbance, double t, const double* dq, Vec tau) {
+  if (o.friction.enabled()) {
+    for (Eigen::Index j = 0; j < tau.size(); ++j) tau(j) -= friction_torque(o.friction, dq[j], j);
+  }
+  if (o.disturbance.enabled()) tau += disturbance(t);
+  return tau;
+}
+
 }  // namespace plant_detail
 
 template <class Model>
@@ -118,12 +129,7 @@ typename PlantT<Model>::State PlantT<Model>::state_derivative(double t, const St
   } else {
     constexpr int n = ArmTraits<Model>::kJoints;
     if (!time_varying_) return arm().state_derivative(x, tau_applied);
-    Vec tau = tau_applied;
-    if (options_.friction.enabled()) {
-      for (int j = 0; j < n; ++j) tau(j) -= friction_torque(options_.friction, x(n + j), j);
-    }
-    if (options_.disturbance.enabled()) tau += disturbance_(t);
-    return arm().state_derivative(x, tau);
+    return arm().state_derivative(x, plant_detail::with_option_terms(options_, disturbance_, t, x.data() + n, tau_applied));
   }
 }
 
@@ -134,14 +140,16 @@ typename PlantT<Model>::State PlantT<Model>::step(double t, const State& x, doub
     step_in_place(t, next, dt, tau_applied);
     return next;
   } else {
+    // One sincos of the step's elbow angle serves the four stages (sincos_near: the angle-sum
+    // identities over the stage's offset), RK4 written out on the two-link model's scalars
+    // (PlantModel<Arm>::rk4_step). The thesis's plant is autonomous over the step: the held τ.
     const Model& a = arm();
-    if (!time_varying_) {
-      // The thesis's plant: autonomous over the step. One sincos of the step's elbow angle serves
-      // the four stages (sincos_near: the angle-sum identities over the stage's offset), RK4
-      // written out on the two-link model's scalars (PlantModel<Arm>::autonomous_step).
-      return Ops::autonomous_step(a, x, dt, tau_applied);
-    }
-    return rk4_step(t, x, dt, [this, &tau_applied](double ts, const State& s) { return state_derivative(ts, s, tau_applied); });
+    if (!time_varying_) return Ops::rk4_step(a, x, dt, [&tau_applied](int, const double*) { return tau_applied; });
+    // τ − τ_f(q̇ of the stage) + d(time of the stage), as state_derivative adds them.
+    const double stage_time[4] = {t, t + 0.5 * dt, t + 0.5 * dt, t + dt};
+    return Ops::rk4_step(a, x, dt, [&](int stage, const double* s) {
+      return plant_detail::with_option_terms(options_, disturbance_, stage_time[stage], s + ArmTraits<Model>::kJoints, tau_applied);
+    });
   }
 }
 

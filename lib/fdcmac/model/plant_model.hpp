@@ -36,17 +36,21 @@ struct PlantModel<Arm> {
   static Vec2 tool_position(const Arm& a, const Vec2& q) { return forward_kinematics(a.params(), q, sincos_memo(q(1))); }
   static double kinetic_energy(const Arm& a, const Vec4& x) { return a.kinetic_energy(x.head<2>(), x.tail<2>()); }
 
-  // One RK4 step of the autonomous plant (no friction, no disturbance): rk4_step (model/rk4.hpp)
-  // of Arm::state_derivative with each stage's sin q2 and cos q2 by sincos_near from the step's
-  // own, written out on scalars — every operation of the Eigen form in its order (each entry of
-  // a fixed-size expression is its own scalar expression), so the same bits without the
-  // temporaries (tests/unit/model/plant_test.cpp compares the two with ==).
-  static Vec4 autonomous_step(const Arm& a, const Vec4& x, double dt, const Vec2& tau) {
+  // One RK4 step of the plant: rk4_step (model/rk4.hpp) of Arm::state_derivative with each
+  // stage's sin q2 and cos q2 by sincos_near from the step's own, written out on scalars — every
+  // operation of the Eigen form in its order (each entry of a fixed-size expression is its own
+  // scalar expression), so the same bits without the temporaries (tests/unit/model/plant_test.cpp
+  // compares the two with ==). The torque of stage i (0: t, 1 and 2: t + dt/2, 3: t + dt) at the
+  // stage state s[0..3] is stage_torque(i, s): the held τ alone for the autonomous plant, with
+  // friction and the disturbance of that time for the time-varying one (model/plant_impl.hpp).
+  template <class StageTorque>
+  static Vec4 rk4_step(const Arm& a, const Vec4& x, double dt, StageTorque&& stage_torque) {
     const double p1 = a.p1(), p2 = a.p2(), p3 = a.p3();
     const bool gravity = a.has_gravity();
     const SinCos t0 = sincos_memo(x(1));
     // ẋ at the stage state s: [q̇; M⁻¹(τ − V − G)] as Arm::state_derivative computes it.
-    const auto derivative = [&](const double* s, double* k) {
+    const auto derivative = [&](int stage, const double* s, double* k) {
+      const Vec2 tau = stage_torque(stage, s);
       const SinCos t2 = sincos_near(s[1], x(1), t0);
       const double dq0 = s[2], dq1 = s[3];
       const double h = -p3 * t2.sin;
@@ -70,13 +74,13 @@ struct PlantModel<Arm> {
     const double half = 0.5 * dt;
     const double x0[4] = {x(0), x(1), x(2), x(3)};
     double k1[4], k2[4], k3[4], k4[4], s[4];
-    derivative(x0, k1);
+    derivative(0, x0, k1);
     for (int i = 0; i < 4; ++i) s[i] = x0[i] + half * k1[i];
-    derivative(s, k2);
+    derivative(1, s, k2);
     for (int i = 0; i < 4; ++i) s[i] = x0[i] + half * k2[i];
-    derivative(s, k3);
+    derivative(2, s, k3);
     for (int i = 0; i < 4; ++i) s[i] = x0[i] + dt * k3[i];
-    derivative(s, k4);
+    derivative(3, s, k4);
     const double sixth = dt / 6.0;
     Vec4 next;
     for (int i = 0; i < 4; ++i) next(i) = x0[i] + sixth * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);

@@ -73,7 +73,7 @@ TEST_CASE("plant: with every option off a step is the thesis arm's RK4 step, bit
 }
 
 TEST_CASE("plant: the vertical arm's step is its RK4 step with gravity, bit for bit", "[plant]") {
-  // The written-out step (PlantModel<Arm>::autonomous_step) adds G(q) of each stage as
+  // The written-out step (PlantModel<Arm>::rk4_step) adds G(q) of each stage as
   // Arm::state_derivative does: the same bits as rk4_step of it, over steps that swing the arm
   // under gravity (q̇ reaches about 4 rad/s, so the stages' elbow angles move).
   ArmParams p;
@@ -91,6 +91,46 @@ TEST_CASE("plant: the vertical arm's step is its RK4 step with gravity, bit for 
   }
   CHECK(x.tail<2>().cwiseAbs().maxCoeff() > 1.0);  // the arm did swing
   CHECK((x.array() == y.array()).all());
+}
+
+TEST_CASE("plant: the two-link step with friction and a random disturbance is RK4 of M q̈ = τ − τ_f + d − V − G at the stage times", "[plant]") {
+  // The written-out step takes each stage's torque at its own state and time: τ − τ_f(q̇ of the
+  // stage) + d(t, t + dt/2, t + dt/2, t + dt). Bit for bit the Eigen rk4_step of Arm's state
+  // derivative with the stage's sincos_near, and within 1e-13 (relative) of RK4 over the plant's
+  // own state derivative (libm's sin and cos of every stage), over steps that move the elbow.
+  PlantOptions o;
+  o.friction.viscous = Vec2(0.05, 0.08);
+  o.friction.coulomb = Vec2(0.02, 0.03);
+  o.friction.smoothing = 0.01;
+  o.disturbance.type = DisturbanceType::random;
+  o.disturbance.std_dev = Vec2(0.3, 0.2);
+  o.disturbance.bandwidth = 2.0;
+  o.disturbance.seed = 5;
+  const Plant plant(ArmParams{}, o);
+  const Plant other(ArmParams{}, o);  // its own disturbance: z's times do not reach y's
+  const Disturbance d(o.disturbance);
+  const Arm arm{ArmParams{}};
+  const Vec2 tau(0.4, -0.25);
+  const double dt = 1e-3;
+  Vec4 x = state(0.3, 1.1, 0.0, 0.0);
+  Vec4 y = x;
+  Vec4 z = x;
+  for (int k = 0; k < 2000; ++k) {
+    const double t = k * dt;
+    const SinCos t2 = sincos_memo(x(1));
+    const Vec4 x0 = x;
+    x = rk4_step(t, x, dt, [&](double ts, const Vec4& s) {
+      Vec2 stage_tau = tau;
+      for (int j = 0; j < 2; ++j) stage_tau(j) -= friction_torque(o.friction, s(2 + j), j);
+      stage_tau += d(ts);
+      return arm.state_derivative(s, stage_tau, sincos_near(s(1), x0(1), t2));
+    });
+    y = plant.step(t, y, dt, tau);
+    z = rk4_step(t, z, dt, [&](double ts, const Vec4& s) { return other.state_derivative(ts, s, tau); });
+  }
+  CHECK(x.tail<2>().cwiseAbs().maxCoeff() > 0.5);  // the elbow moved
+  CHECK((x.array() == y.array()).all());
+  CHECK((y - z).cwiseAbs().maxCoeff() <= 1e-13 * z.cwiseAbs().maxCoeff());
 }
 
 TEST_CASE("plant: rk4 with time is exact for a cubic in t (Simpson's rule)", "[plant]") {
