@@ -1,5 +1,6 @@
 #include "fdcmac/experiment/batch.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "fdcmac/experiment/experiment_config.hpp"
 #include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/io/config_error.hpp"
+#include "fdcmac/model/disturbance_tape.hpp"
 #include "fdcmac/model/plant_options.hpp"
 
 namespace fdcmac {
@@ -53,6 +55,26 @@ std::vector<std::vector<std::size_t>> simulation_groups(const std::vector<BatchJ
     groups[lead].push_back(i);
   }
   return groups;
+}
+
+// The order the jobs are taken in: job order, but the jobs of one random disturbance's
+// realisation one after another, from where the first of them is (its tape, shared while kept:
+// model/disturbance_tape.hpp).
+std::vector<std::size_t> execution_order(const std::vector<BatchJob>& jobs) {
+  std::vector<std::size_t> rank(jobs.size());
+  std::unordered_map<std::string, std::size_t> first;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const auto& d = jobs[i].config.plant_config.options.disturbance;
+    rank[i] = i;
+    if (d.type == DisturbanceType::random && !d.std_dev.isZero(0.0)) {
+      const int joints = static_cast<int>(d.std_dev.size());
+      rank[i] = first.emplace(disturbance_tape_key(d.seed, d.bandwidth, d.components, joints), i).first->second;
+    }
+  }
+  std::vector<std::size_t> order(jobs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&rank](std::size_t a, std::size_t b) { return rank[a] < rank[b]; });
+  return order;
 }
 
 }  // namespace
@@ -115,10 +137,12 @@ BatchReport run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
   };
 
   const std::vector<std::vector<std::size_t>> groups = simulation_groups(jobs);
+  const std::vector<std::size_t> order = execution_order(jobs);
   auto worker = [&] {
     while (!stop_requested()) {
-      const std::size_t lead = next.fetch_add(1);
-      if (lead >= jobs.size()) return;
+      const std::size_t taken = next.fetch_add(1);
+      if (taken >= jobs.size()) return;
+      const std::size_t lead = order[taken];
       const std::vector<std::size_t>& group = groups[lead];  // empty: another job runs it
       std::vector<std::size_t> to_run;
       std::size_t current = lead;  // the job a failure is recorded for (not finished yet)

@@ -42,6 +42,11 @@ DisturbanceT<Vec>::DisturbanceT(const DisturbanceParamsT<Vec>& params) : params_
     }
     for (auto* v : {&sin_[j], &cos_[j], &step_cos_[j], &step_sin_[j]}) v->assign(freq_[j].size(), 0.0);
   }
+  if (silent_) return;
+  recorder_.key = disturbance_tape_key(params.seed, params.bandwidth, params.components, static_cast<int>(n));
+  DisturbanceTapeUse use = use_disturbance_tape(recorder_.key);
+  replay_ = std::move(use.replay);
+  recorder_.tape = std::move(use.record);
 }
 
 namespace {
@@ -201,9 +206,39 @@ void DisturbanceT<Vec>::rotate_phasors(int steps, double eps, Vec& sum) const {
 
 template <class Vec>
 void DisturbanceT<Vec>::sum_of_sinusoids(double t, Vec& sum) const {
+  sum.resize(joints());
+  const int n = joints();
+  if (replay_ && cursor_ < replay_->t.size() && replay_->t[cursor_] == t) {
+    const double* recorded = replay_->sums.data() + cursor_ * static_cast<std::size_t>(n);
+    for (int j = 0; j < n; ++j) sum(j) = recorded[j];
+    ++cursor_;
+  } else {
+    if (replay_) catch_up();
+    unscaled_sum(t, sum);
+    if (recorder_.tape) {
+      recorder_.tape->t.push_back(t);
+      for (int j = 0; j < n; ++j) recorder_.tape->sums.push_back(sum(j));
+    }
+  }
+  const double scale = std::sqrt(2.0 / params_.components);
+  for (int j = 0; j < n; ++j) sum(j) = params_.std_dev(j) * scale * sum(j);
+}
+
+template <class Vec>
+void DisturbanceT<Vec>::catch_up() const {
+  const std::shared_ptr<const DisturbanceTape> tape = std::move(replay_);
+  replay_.reset();
+  phasor_t_ = step_h_ = std::numeric_limits<double>::quiet_NaN();
+  rotations_ = 0;
+  Vec scratch;
+  scratch.resize(joints());
+  for (std::size_t i = 0; i < cursor_; ++i) unscaled_sum(tape->t[i], scratch);
+}
+
+template <class Vec>
+void DisturbanceT<Vec>::unscaled_sum(double t, Vec& sum) const {
   const double delta = t - phasor_t_;  // NaN before the first evaluation
   const double tiny = kTinyAngle / omega_max_;
-  sum.resize(joints());
   if (rotations_ < kReanchorEvery && std::abs(delta - step_h_) < tiny) {
     // t one step on but for the rounding of the times (same_time): the rotation by the step.
     rotate_phasors(1, same_time(phasor_t_ + step_h_, t) ? 0.0 : delta - step_h_, sum);
@@ -215,8 +250,6 @@ void DisturbanceT<Vec>::sum_of_sinusoids(double t, Vec& sum) const {
     for (int j = 0; j < joints(); ++j) sum(j) = sum_of(sin_[j].size(), sin_[j].data());
   }
   phasor_t_ = t;
-  const double scale = std::sqrt(2.0 / params_.components);
-  for (int j = 0; j < joints(); ++j) sum(j) = params_.std_dev(j) * scale * sum(j);
 }
 
 template class DisturbanceT<Vec2>;

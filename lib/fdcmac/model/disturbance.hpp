@@ -23,11 +23,17 @@
 // get the two-link arm's frequencies and phases. A random torque of zero deviation on every joint
 // is exactly zero (σ_j √(2/N) Σ would be ±0, its sign the seed's): it adds nothing, so a run with
 // it does not depend on the disturbance's seed (experiment/batch.hpp runs such replicates once).
+// The random torques of one realisation in a process share their evaluations
+// (model/disturbance_tape.hpp): a run that asks the times another asked replays its sums.
 #pragma once
 
+#include <cstddef>
 #include <limits>
+#include <memory>
+#include <string>
 #include <vector>
 
+#include "fdcmac/model/disturbance_tape.hpp"
 #include "fdcmac/model/plant_options.hpp"
 
 namespace fdcmac {
@@ -58,6 +64,8 @@ class DisturbanceT {
 
  private:
   void sum_of_sinusoids(double t, Vec& sum) const;  // the random torque at t, into `sum`
+  void unscaled_sum(double t, Vec& sum) const;      // Σ_k sin θ_jk(t) per joint, from the phasors
+  void catch_up() const;  // leaves the tape: computes its times so far from fresh phasors
   void set_phasors(double t) const;           // direct: sin, cos of every θ_k(t)
   void set_step_rotation(double h) const;     // cos, sin of 2π f_k h
   void rotate_phasors(int steps, double eps, Vec& sum) const;  // sum ← Σ_k sin θ_k per joint
@@ -77,6 +85,24 @@ class DisturbanceT {
   mutable Vec memo_d_[2];
   mutable int memo_next_ = 0;
   bool silent_ = false;  // random with σ_j = 0 for every j: d(t) = 0, nothing summed
+  // The shared evaluations: the tape replayed up to cursor_, or the one recorded (published when
+  // the recording torque is destroyed or assigned; a copy records nothing).
+  struct TapeRecorder {
+    std::string key;
+    std::shared_ptr<DisturbanceTape> tape;
+    TapeRecorder() = default;
+    TapeRecorder(const TapeRecorder& /*other*/) {}
+    TapeRecorder& operator=(const TapeRecorder& /*other*/) {
+      if (tape) publish_disturbance_tape(key, std::move(tape));
+      return *this;
+    }
+    ~TapeRecorder() {
+      if (tape) publish_disturbance_tape(key, std::move(tape));
+    }
+  };
+  mutable TapeRecorder recorder_;
+  mutable std::shared_ptr<const DisturbanceTape> replay_;
+  mutable std::size_t cursor_ = 0;
 };
 
 using Disturbance = DisturbanceT<Vec2>;
