@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "fdcmac/model/arm.hpp"
+#include "fdcmac/model/fast_sincos.hpp"
 #include "fdcmac/model/types.hpp"
 
 namespace fdcmac {
@@ -17,12 +18,12 @@ namespace fdcmac {
 // End-effector position p(q).
 Vec2 forward_kinematics(const ArmParams& arm, const Vec2& q);
 // The same from sin q2 and cos q2 (t2) by the angle-sum identities c12 = c1 c2 − s1 s2,
-// s12 = s1 c2 + c1 s2: one sincos (of q1) instead of two. The plant's tool position, where the
+// s12 = s1 c2 + c1 s2: one sincos (of q1, by fast_sincos) instead of two. The plant's tool position, where the
 // step's cos q2 and sin q2 are already remembered (trig_memo.hpp); equal to the form above
 // within a few units in the last place. Inline: the recorder's tool position every plant step.
 inline Vec2 forward_kinematics(const ArmParams& arm, const Vec2& q, const SinCos& t2) {
-  const double s1 = std::sin(q(0));  // with the cos below: one sincos call
-  const double c1 = std::cos(q(0));
+  const SinCos t1 = fast_sincos(q(0));
+  const double s1 = t1.sin, c1 = t1.cos;
   const double c12 = c1 * t2.cos - s1 * t2.sin;
   const double s12 = s1 * t2.cos + c1 * t2.sin;
   return Vec2(arm.l1 * c1 + arm.l2 * c12, arm.l1 * s1 + arm.l2 * s12);

@@ -1,5 +1,6 @@
 // sin x and cos x together in about 40 instructions (glibc's sincos: ~110 and a call), for the
-// per-step placements of the n-joint chain (model/rigid_body_chain.cpp, urdf_arm_regressor.cpp):
+// per-step placements of the n-joint chain (model/rigid_body_chain.cpp, urdf_arm_regressor.cpp)
+// and the two-link arm's sincos memo of q2 and tool position's q1 (trig_memo.hpp, arm_kinematics.hpp):
 // x = n π/2 + r with |r| ≤ π/4 (Cody–Waite: π/2 in four parts, the first three of 33 bits, so
 // each n·part is exact for |n| < 2²⁰), then sin r and cos r by the minimax polynomials of fdlibm's
 // __kernel_sin and __kernel_cos (coefficients from fdlibm, Copyright (C) 1993 by Sun
@@ -12,9 +13,11 @@
 
 #include <cmath>
 
-#include "fdcmac/model/trig_memo.hpp"  // SinCos
-
 namespace fdcmac {
+
+struct SinCos {
+  double sin = 0.0, cos = 1.0;
+};
 
 inline SinCos fast_sincos(double x) {
   if (!(std::abs(x) < 1e5)) return {std::sin(x), std::cos(x)};
