@@ -43,6 +43,9 @@ using v4d = double __attribute__((vector_size(32)));
 using v2d = double __attribute__((vector_size(16)));
 using v4i = std::int32_t __attribute__((vector_size(16)));
 using v4l = std::int64_t __attribute__((vector_size(32)));
+// The same, at any address and aliasing any double (update_4_2's rows, read and written in place).
+using v4du = double __attribute__((vector_size(32), aligned(8), may_alias));
+using v2du = double __attribute__((vector_size(16), aligned(8), may_alias));
 
 template <class T>
 FDCMAC_INLINE void load(T& dst, const double* src) {
@@ -267,74 +270,80 @@ FDCMAC_INLINE void update_rows(double* table, const CmacActivation& a, int m, co
   }
 }
 
-// The same two loops for two tables of widths WA and WB over one activation: per layer, network
-// a's row then network b's, each with its own accumulators (evaluate) and increments (update)
-// exactly as above.
-template <int WA, int WB>
-FDCMAC_INLINE void evaluate_rows_pair(const double* ta, int ma, const double* sa, double* ya, const double* tb, int mb,
-                                      const double* sb, double* yb, const CmacActivation& a) {
-  using VA = RowVec<WA>;
-  using VB = RowVec<WB>;
-  constexpr int LA = sizeof(VA) / sizeof(double), NA = WA / LA;
-  constexpr int LB = sizeof(VB) / sizeof(double), NB = WB / LB;
-  VA even_a[NA], odd_a[NA];
-  VB even_b[NB], odd_b[NB];
-  for (int v = 0; v < NA; ++v) even_a[v] = odd_a[v] = VA{};
-  for (int v = 0; v < NB; ++v) even_b[v] = odd_b[v] = VB{};
-  const int count = a.count;
-  const auto add_row = [&](int l, VA* acc_a, VB* acc_b) {
-    const auto row = static_cast<std::size_t>(a.row[static_cast<std::size_t>(l)]);
+// The same two loops for the forward controller's pair on two joints over one activation: per
+// layer, C_M's row of 4 (3 outputs) then C_F's of 2, each with its own accumulators (evaluate)
+// and increments (update), the same operations in the same order as evaluate_rows and
+// update_rows, written for fewer instructions a layer: one shift gives the index of both rows
+// (C_M's row r at byte 8·(4r), C_F's at 4·(4r): x86 scaled addressing), and one broadcast of
+// φ_l serves both widths (C_F's two lanes are the broadcast's low half).
+FDCMAC_INLINE std::size_t row_times_4(const CmacActivation& a, int l) {
+  std::size_t r4 = static_cast<std::size_t>(a.row[static_cast<std::size_t>(l)]) << 2;
+  asm("" : "+r"(r4));  // opaque: the compiler would otherwise fold the shift into two (shl, add)s
+  return r4;
+}
+FDCMAC_INLINE const double* half_row(const double* tb, std::size_t r4) {  // tb + 2r
+  return reinterpret_cast<const double*>(reinterpret_cast<const char*>(tb) + 4 * r4);
+}
+FDCMAC_INLINE double* half_row(double* tb, std::size_t r4) {
+  return reinterpret_cast<double*>(reinterpret_cast<char*>(tb) + 4 * r4);
+}
+FDCMAC_INLINE v2d low_half(const v4d& v) { return __builtin_shufflevector(v, v, 0, 1); }
+
+FDCMAC_TARGET_CLONES void evaluate_4_2(const double* ta, int ma, const double* sa, double* ya, const double* tb, int mb,
+                                     const double* sb, double* yb, const CmacActivation& a) {
+  v4d even_a = {0.0, 0.0, 0.0, 0.0}, odd_a = even_a;
+  v2d even_b = {0.0, 0.0}, odd_b = even_b;
+  const auto add_row = [&](int l, v4d& acc_a, v2d& acc_b) {
+    const std::size_t r4 = row_times_4(a, l);
     const double p = a.phi[static_cast<std::size_t>(l)];
-    accumulate_row<WA>(ta + row * WA, p, acc_a);
-    accumulate_row<WB>(tb + row * WB, p, acc_b);
+    const v4d p4 = {p, p, p, p};
+    v4d wa;
+    v2d wb;
+    load(wa, ta + r4);
+    load(wb, half_row(tb, r4));
+    acc_a += p4 * wa;
+    acc_b += low_half(p4) * wb;
   };
+  const int count = a.count;
   int l = 0;
   for (; l + 1 < count; l += 2) {
     add_row(l, even_a, even_b);
     add_row(l + 1, odd_a, odd_b);
   }
   if (l < count) add_row(l, even_a, even_b);
-  for (int v = 0; v < NA; ++v) even_a[v] += odd_a[v];
-  for (int v = 0; v < NB; ++v) even_b[v] += odd_b[v];
-  for (int j = 0; j < WA; ++j)
-    if (j < ma) ya[j] = lane<WA>(even_a[j / LA], j % LA) * sa[j];
-  for (int j = 0; j < WB; ++j)
-    if (j < mb) yb[j] = lane<WB>(even_b[j / LB], j % LB) * sb[j];
+  even_a += odd_a;
+  even_b += odd_b;
+  for (int j = 0; j < 4; ++j)
+    if (j < ma) ya[j] = even_a[j] * sa[j];
+  for (int j = 0; j < 2; ++j)
+    if (j < mb) yb[j] = even_b[j] * sb[j];
 }
 
-// kCount > 0: the layer count known at compile time (a.count == kCount), the loop unrolled.
-template <int WA, int WB, int kCount = 0>
-FDCMAC_INLINE void update_rows_pair(double* ta, int ma, const double* da, double* tb, int mb, const double* db,
-                                    const CmacActivation& a) {
-  using VA = RowVec<WA>;
-  using VB = RowVec<WB>;
-  constexpr int LA = sizeof(VA) / sizeof(double), NA = WA / LA;
-  constexpr int LB = sizeof(VB) / sizeof(double), NB = WB / LB;
-  VA dva[NA];
-  VB dvb[NB];
-  padded_increments<WA>(dva, ma, da);
-  padded_increments<WB>(dvb, mb, db);
+template <int kCount>
+FDCMAC_INLINE void update_4_2_rows(double* ta, int ma, const double* da, double* tb, int mb, const double* db,
+                                   const CmacActivation& a) {
+  v4d dva[1];
+  v2d dvb[1];
+  padded_increments<4>(dva, ma, da);
+  padded_increments<2>(dvb, mb, db);
   const int count = kCount > 0 ? kCount : a.count;
 #pragma GCC unroll 16
   for (int l = 0; l < count; ++l) {
-    const auto row = static_cast<std::size_t>(a.row[static_cast<std::size_t>(l)]);
+    const std::size_t r4 = row_times_4(a, l);
     const double p = a.phi[static_cast<std::size_t>(l)];
-    add_to_row<WA>(ta + row * WA, p, dva);
-    add_to_row<WB>(tb + row * WB, p, dvb);
+    const v4d p4 = {p, p, p, p};
+    // In place through an unaligned, aliasing vector type: the compiler then addresses the load
+    // and the store of each row by the scaled index instead of computing the address.
+    *reinterpret_cast<v4du*>(ta + r4) += p4 * dva[0];
+    *reinterpret_cast<v2du*>(half_row(tb, r4)) += low_half(p4) * dvb[0];
   }
-}
-
-// The forward controller's pair on two joints: C_M's rows of 4 (3 outputs), C_F's of 2.
-FDCMAC_TARGET_CLONES void evaluate_4_2(const double* ta, int ma, const double* sa, double* ya, const double* tb, int mb,
-                                     const double* sb, double* yb, const CmacActivation& a) {
-  evaluate_rows_pair<4, 2>(ta, ma, sa, ya, tb, mb, sb, yb, a);
 }
 FDCMAC_TARGET_CLONES void update_4_2(double* ta, int ma, const double* da, double* tb, int mb, const double* db,
                                    const CmacActivation& a) {
   if (a.count == 16)  // the default Q
-    update_rows_pair<4, 2, 16>(ta, ma, da, tb, mb, db, a);
+    update_4_2_rows<16>(ta, ma, da, tb, mb, db, a);
   else
-    update_rows_pair<4, 2>(ta, ma, da, tb, mb, db, a);
+    update_4_2_rows<0>(ta, ma, da, tb, mb, db, a);
 }
 
 #define FDCMAC_ROW_KERNELS(W)                                                                \
