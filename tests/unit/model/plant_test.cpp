@@ -47,8 +47,9 @@ Vec4 state(double q1, double q2, double dq1, double dq2) {
 
 TEST_CASE("plant: with every option off a step is the thesis arm's RK4 step, bit for bit", "[plant]") {
   // The plant's step is RK4 of the arm's ẋ with each stage's sin q2 and cos q2 taken from the
-  // step's start by the angle-sum identities (sincos_near, trig_memo.hpp): bit for bit that,
-  // and within 1e-14 of RK4 with libm's sin and cos at every stage over 1000 steps.
+  // step's start (sincos_memo: fast_sincos) by the angle-sum identities (sincos_near,
+  // trig_memo.hpp): bit for bit that, and within 1e-14 of RK4 with libm's sin and cos at every
+  // stage over 1000 steps.
   const ArmParams p;
   const Arm arm(p);
   const Plant plant(p);
@@ -57,7 +58,7 @@ TEST_CASE("plant: with every option off a step is the thesis arm's RK4 step, bit
   Vec4 z = x;
   const Vec2 tau(0.07, -0.03);
   for (int k = 0; k < 1000; ++k) {
-    const SinCos t2{std::sin(x(1)), std::cos(x(1))};
+    const SinCos t2 = sincos_memo(x(1));
     const Vec4 x0 = x;
     x = rk4_step(x, 1e-3, [&](const Vec4& s) { return arm.state_derivative(s, tau, sincos_near(s(1), x0(1), t2)); });
     y = plant.step(k * 1e-3, y, 1e-3, tau);
