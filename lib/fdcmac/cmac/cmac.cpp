@@ -105,29 +105,35 @@ FDCMAC_INLINE int input_pass(const double* x, int n, int Q, const double* consts
 
 // The per-layer products a_l = Π_i min(D_{l,i}, Q − D_{l,i}), D_{l,i} = g_i + offset[b_i·Q + l]
 // (see compute_basis), then φ = a/Σa written to phi when Σa ≥ kMinActivationSum; returns Σa.
-// The sum uses four fixed interleaved partial sums (lane j adds layers j, j + 4, …).
+// For an even Q each hat is one line in g_i on its whole band [b_i, b_i + 1): with n = b_i +
+// offset, D ≤ Q/2 there when n + 1 ≤ Q/2 and D ≥ Q/2 when n ≥ Q/2, so min(D, Q − D) is
+// g_i + offset or (Q − offset) − g_i, slope·g_i + intercept with the pair from `line`
+// (line[b·2Q + l] = slope ±1, line[b·2Q + Q + l] = intercept): a multiply and an add a layer,
+// where the min form takes an add, a subtract and a min. The sum uses four fixed interleaved
+// partial sums (lane j adds layers j, j + 4, …).
+// Layers 4v … 4v + 3 of one input's hats: slope·g + intercept (the band's line, then Q further
+// its intercepts).
+template <int Q>
+FDCMAC_INLINE void hat_line(const double* band, double g, int v, v4d& hat) {
+  const v4d gv = {g, g, g, g};
+  v4d s, c;
+  load(s, band + 4 * v);
+  load(c, band + Q + 4 * v);
+  hat = gv * s + c;
+}
+
 template <int Q>
 FDCMAC_INLINE double layer_products(const double* g, const std::int32_t* b, int n,
-                                    const double* offset, double* phi) {
+                                    const double* line, double* phi) {
   static_assert(Q % 4 == 0, "vector kernel needs Q divisible by 4");
   constexpr int V = Q / 4;
-  constexpr double q = Q;
   v4d p[V];
-  for (int v = 0; v < V; ++v) {
-    v4d d;
-    load(d, offset + b[0] * Q + 4 * v);
-    d += g[0];
-    const v4d r = q - d;
-    p[v] = d < r ? d : r;
-  }
+  for (int v = 0; v < V; ++v) hat_line<Q>(line + b[0] * 2 * Q, g[0], v, p[v]);
   for (int i = 1; i < n; ++i) {
-    const double* o = offset + b[i] * Q;
     for (int v = 0; v < V; ++v) {
-      v4d d;
-      load(d, o + 4 * v);
-      d += g[i];
-      const v4d r = q - d;
-      p[v] *= d < r ? d : r;
+      v4d h;
+      hat_line<Q>(line + b[i] * 2 * Q, g[i], v, h);
+      p[v] *= h;
     }
   }
   v4d acc = {0.0, 0.0, 0.0, 0.0};
@@ -168,13 +174,15 @@ struct BasisOut {
 
 #define FDCMAC_BASIS_KERNEL(name, products_call)                                           \
   FDCMAC_TARGET_CLONES double name(const double* x, int n, int Q, const double* consts,      \
-                                 const double* offset, BasisOut& o) {                      \
+                                 const double* offset, const double* line, BasisOut& o) {  \
     o.clamped = input_pass(x, n, Q, consts, o.g, o.k, o.b);                                \
+    (void)offset;                                                                          \
+    (void)line;                                                                            \
     return products_call;                                                                  \
   }
-FDCMAC_BASIS_KERNEL(basis8, layer_products<8>(o.g, o.b, n, offset, o.phi))
-FDCMAC_BASIS_KERNEL(basis16, layer_products<16>(o.g, o.b, n, offset, o.phi))
-FDCMAC_BASIS_KERNEL(basis32, layer_products<32>(o.g, o.b, n, offset, o.phi))
+FDCMAC_BASIS_KERNEL(basis8, layer_products<8>(o.g, o.b, n, line, o.phi))
+FDCMAC_BASIS_KERNEL(basis16, layer_products<16>(o.g, o.b, n, line, o.phi))
+FDCMAC_BASIS_KERNEL(basis32, layer_products<32>(o.g, o.b, n, line, o.phi))
 FDCMAC_BASIS_KERNEL(basis_any, layer_products_any(o.g, o.b, n, Q, offset, o.phi))
 #undef FDCMAC_BASIS_KERNEL
 
@@ -451,6 +459,16 @@ Cmac::Cmac(const CmacParams& params) : params_(params) {
   for (int b = 0; b < q_; ++b)
     for (int l = 0; l < q_; ++l)
       layer_offset_[static_cast<std::size_t>(b * q_ + l)] = l - (l >= q_ - b ? q_ : 0);
+  if (q_ % 2 == 0) {  // layer_products' lines: slope, intercept of min(D, Q − D) on band b
+    hat_line_.resize(2 * layer_offset_.size());
+    for (int b = 0; b < q_; ++b)
+      for (int l = 0; l < q_; ++l) {
+        const double o = layer_offset_[static_cast<std::size_t>(b * q_ + l)];
+        const bool rising = 2 * (b + o) < q_;  // then b + o + 1 ≤ Q/2: D ≤ Q/2 on the band
+        hat_line_[static_cast<std::size_t>(2 * b * q_ + l)] = rising ? 1.0 : -1.0;
+        hat_line_[static_cast<std::size_t>(2 * b * q_ + q_ + l)] = rising ? o : q_ - o;
+      }
+  }
 
   const std::size_t words = rows_ << row_shift_;
   table_.reset(static_cast<double*>(
@@ -492,13 +510,13 @@ void Cmac::compute_basis(const double* x, CmacActivation& a) {
   const double* offset = layer_offset_.data();
   double sum;
   if constexpr (kLayers == 8)
-    sum = basis8(x, n_, Q, consts, offset, out);
+    sum = basis8(x, n_, Q, consts, nullptr, hat_line_.data(), out);
   else if constexpr (kLayers == 16)
-    sum = basis16(x, n_, Q, consts, offset, out);
+    sum = basis16(x, n_, Q, consts, nullptr, hat_line_.data(), out);
   else if constexpr (kLayers == 32)
-    sum = basis32(x, n_, Q, consts, offset, out);
+    sum = basis32(x, n_, Q, consts, nullptr, hat_line_.data(), out);
   else
-    sum = basis_any(x, n_, Q, consts, offset, out);
+    sum = basis_any(x, n_, Q, consts, offset, nullptr, out);
   a.count = Q;
   a.clamped = out.clamped;
   stats_.clamped_inputs += static_cast<std::uint64_t>(out.clamped);

@@ -211,6 +211,9 @@ class Cmac {
   std::array<std::uint64_t, kCmacMaxInputs> stride_{};  // Π_{j<i}(r_j + 1)
   // layer_offset_[b·Q + l] = l − Q·[l ≥ Q − b]: position of layer l relative to layer 0, wrapped.
   std::vector<double> layer_offset_;
+  // Even Q: hat_line_[b·2Q + l] and [b·2Q + Q + l], the slope and intercept of layer l's hat as a
+  // function of g on band b (layer_products in cmac.cpp).
+  std::vector<double> hat_line_;
   std::unique_ptr<double[], AlignedFree> table_;  // rows_ × 2^row_shift_ weights
   std::vector<std::uint64_t> owner_;              // per row: key of its first cell, or empty
   std::array<double, kCmacMaxOutputs> scale_{};
