@@ -41,8 +41,8 @@ struct PlantModel<Arm> {
   // own, written out on scalars — every operation of the Eigen form in its order (each entry of
   // a fixed-size expression is its own scalar expression), so the same bits without the
   // temporaries (tests/unit/model/plant_test.cpp compares the two with ==).
-  // Defined in plant_two_link.cpp, compiled for AVX2 and for the SSE2 baseline (the loader picks
-  // one; io/target_clones.hpp): the same IEEE operations either way, so the same bits.
+  // Defined in plant_two_link.cpp. (Compiled for AVX2 as well, with target_clones, it took 57
+  // fewer instructions a step but ~35 ns more a step on an AMD EPYC: not kept.)
   static Vec4 autonomous_step(const Arm& a, const Vec4& x, double dt, const Vec2& tau);
 };
 

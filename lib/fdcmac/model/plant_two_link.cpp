@@ -1,11 +1,10 @@
 // PlantT<Arm>: the two-link plant's one instantiation (model/plant_impl.hpp). Compiled alone,
 // outside unity batches (lib/CMakeLists.txt): the RK4 step inlines Arm::state_derivative.
-#include "fdcmac/io/target_clones.hpp"
 #include "fdcmac/model/plant_impl.hpp"
 
 namespace fdcmac {
 
-FDCMAC_TARGET_CLONES Vec4 PlantModel<Arm>::autonomous_step(const Arm& a, const Vec4& x, double dt, const Vec2& tau) {
+Vec4 PlantModel<Arm>::autonomous_step(const Arm& a, const Vec4& x, double dt, const Vec2& tau) {
   const double p1 = a.p1(), p2 = a.p2(), p3 = a.p3();
   const bool gravity = a.has_gravity();
   const SinCos t0 = sincos_memo(x(1));
