@@ -453,14 +453,19 @@ struct PlantCase<ArmDynamics> {
 const Arm& model_of(const Arm& arm) { return arm; }
 const ArmDynamics& model_of(const std::unique_ptr<ArmDynamics>& arm) { return *arm; }
 
+// Six joints' values, of which the arm takes its first n (the two-link arm the first two).
+template <class Model>
+ArmVec<Model> first_joints(std::initializer_list<double> v) {
+  return ArmVec<Model>(plant_test_vec(v).head(PlantCase<Model>::kJoints));
+}
+
 }  // namespace
 
 TEMPLATE_TEST_CASE("plant: friction and a constant disturbance enter as M q̈ = τ − τ_f + d − V − G", "[plant]", Arm, ArmDynamics) {
   using Case = PlantCase<TestType>;
   using Vec = ArmVec<TestType>;
   constexpr int n = Case::kJoints;
-  // Six joints' values; the two-link arm takes the first two.
-  const auto first = [](std::initializer_list<double> v) { return Vec(plant_test_vec(v).head(n)); };
+  const auto first = &first_joints<TestType>;
   auto o = Case::options();
   o.friction.viscous = first({0.1, 0.2, 0.3, 0.4, 0.5, 0.6});
   o.friction.coulomb = first({0.5, 0.4, 0.3, 0.2, 0.1, 0.05});
@@ -494,7 +499,7 @@ TEMPLATE_TEST_CASE("plant: a random disturbance of zero deviation is +0 and adds
   using Case = PlantCase<TestType>;
   using Vec = ArmVec<TestType>;
   constexpr int n = Case::kJoints;
-  const auto first = [](std::initializer_list<double> v) { return Vec(plant_test_vec(v).head(n)); };
+  const auto first = &first_joints<TestType>;
   auto o = Case::options();
   o.friction.viscous = first({0.01, 0.01, 0.01, 0.005, 0.005, 0.005});  // small enough for the wrist's
   o.friction.coulomb = first({0.002, 0.002, 0.002, 0.001, 0.001, 0.001});  // inertia at dt = 1 ms
