@@ -21,12 +21,9 @@ if(FDCMAC_BUILD_BENCH)
     add_executable(fdcmac-bench ${FDCMAC_BENCH_SOURCES})
     target_link_libraries(fdcmac-bench PRIVATE fdcmac::core CLI11::CLI11 fdcmac_warnings)
     # One translation unit, like the program: its six files each compiled CLI11 and the
-    # simulation headers again (75 CPU s, Release). bench_run.cpp compiles alone: it times the
-    # plant's inline Arm::state_derivative in its own code, and in the batch GCC stopped inlining
-    # it there (plant 76 -> 82 ns with the library unchanged).
+    # simulation headers again (75 CPU s, Release).
     if(FDCMAC_UNITY)
       set_target_properties(fdcmac-bench PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 0)
-      set_source_files_properties(bench/bench_run.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
     endif()
   endif()
 endif()

@@ -11,22 +11,19 @@ std::unique_ptr<ControllerT<Model>> make(const ComputedTorqueConfig& c, const Co
   return std::make_unique<ComputedTorqueT<Model>>(controller_model(c.model, s), ComputedTorqueParams{c.gain, c.feedforward});
 }
 
-}  // namespace
-
-const ConfigSection<ComputedTorqueConfig>& computed_torque_section() {
-  static const ConfigSection<ComputedTorqueConfig> section([](ConfigSection<ComputedTorqueConfig>& s) {
-    s.number("gain", &ComputedTorqueConfig::gain, NumberRange::positive(), {"Kp = Kv = gain·I", "1/s², 1/s"});
-    declare_model_key(s, &ComputedTorqueConfig::model, "Used for M̂, F̂.");
-    s.boolean("feedforward", &ComputedTorqueConfig::feedforward,
-              {"include q̈d in the law (SPEC §7; off is a candidate explanation of C4)"});
-  });
-  return section;
+void declare(ConfigSection<ComputedTorqueConfig>& s) {
+  s.number("gain", &ComputedTorqueConfig::gain, NumberRange::positive(), {"Kp = Kv = gain·I", "1/s², 1/s"});
+  declare_model_key(s, &ComputedTorqueConfig::model, "Used for M̂, F̂.");
+  s.boolean("feedforward", &ComputedTorqueConfig::feedforward,
+            {"include q̈d in the law (SPEC §7; off is a candidate explanation of C4)"});
 }
+
+}  // namespace
 
 ControllerEntry computed_torque_controller() {
   return controller_entry<ComputedTorqueConfig>(
-      "computed_torque", "τ = M̂(q)(q̈d − Kv e2 − Kp e1) + F̂(q, q̇) (SPEC §7), with the model `model` names.",
-      &computed_torque_section, nullptr, &make<Arm>, &make<ArmDynamics>);
+      "τ = M̂(q)(q̈d − Kv e2 − Kp e1) + F̂(q, q̇) (SPEC §7), with the model `model` names.",
+      &declare, nullptr, &make<Arm>, &make<ArmDynamics>);
 }
 
 }  // namespace fdcmac

@@ -11,7 +11,6 @@ struct ComputedTorqueConfig final : ControllerConfigBase<ComputedTorqueConfig> {
   bool feedforward = true;                // include q̈d
 };
 
-const ConfigSection<ComputedTorqueConfig>& computed_torque_section();
 ControllerEntry computed_torque_controller();
 
 }  // namespace fdcmac

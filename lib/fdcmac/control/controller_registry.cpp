@@ -22,8 +22,14 @@ namespace fdcmac {
 FDCMAC_CONTROLLERS(FDCMAC_DECLARE_CONTROLLER)
 #undef FDCMAC_DECLARE_CONTROLLER
 
+// The entry of controller.type `name`.
+ControllerEntry named(ControllerEntry e, const char* name) {
+  e.name = name;
+  return e;
+}
+
 const std::vector<ControllerEntry>& controller_registry() {
-#define FDCMAC_REGISTER_CONTROLLER(name) name##_controller(),
+#define FDCMAC_REGISTER_CONTROLLER(name) named(name##_controller(), #name),
   static const std::vector<ControllerEntry> registry{FDCMAC_CONTROLLERS(FDCMAC_REGISTER_CONTROLLER)};
 #undef FDCMAC_REGISTER_CONTROLLER
   return registry;

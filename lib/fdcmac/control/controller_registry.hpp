@@ -73,7 +73,7 @@ using ControllerFactory = std::function<std::unique_ptr<ControllerT<Model>>(cons
 
 // A registered controller, type-erased (built by controller_entry below).
 struct ControllerEntry {
-  std::string name;  // its controller.type
+  std::string name;  // its controller.type (the registry's name of it)
   std::string doc;   // a paragraph for docs/config.md
   std::function<std::unique_ptr<ControllerConfig>()> make_default;
   // Reads its keys of `controller:` and checks the rules that hold for any type; with `active`
@@ -96,27 +96,28 @@ struct ControllerEntry {
   }
 };
 
-// Binds a config struct C, its declarations, its cross-key checks and its factory: one function
-// template on the model type, passed as its instantiations (`&make<Arm>, &make<ArmDynamics>`).
+// Binds a config struct C, the declarations of its keys (`declare` builds its section once), its
+// cross-key checks and its factory: one function template on the model type, passed as its
+// instantiations (`&make<Arm>, &make<ArmDynamics>`).
 template <class C>
-ControllerEntry controller_entry(std::string name, std::string doc, const ConfigSection<C>& (*section)(),
+ControllerEntry controller_entry(std::string doc, void (*declare)(ConfigSection<C>&),
                                  void (*check)(MapReader&, const C&, double control_period, bool active),
                                  std::unique_ptr<ControllerT<Arm>> (*make)(const C&, const ControllerSettingT<Arm>&),
                                  std::unique_ptr<ControllerT<ArmDynamics>> (*make_chain)(const C&, const ControllerSettingT<ArmDynamics>&)) {
+  const auto section = std::make_shared<const ConfigSection<C>>(declare);
   ControllerEntry e;
-  e.name = std::move(name);
   e.doc = std::move(doc);
   e.make_default = [] { return std::make_unique<C>(); };
   e.read = [section, check](MapReader& r, ControllerConfig& c, double tc, bool active) {
     C& config = static_cast<C&>(c);
-    section().read(r, config);
+    section->read(r, config);
     if (check != nullptr) check(r, config, tc, active);
   };
   e.write = [section](const ControllerConfig& c, std::string& out, const std::function<bool(const std::string&)>& include) {
-    section().write(static_cast<const C&>(c), "  ", out, include);
+    section->write(static_cast<const C&>(c), "  ", out, include);
   };
-  e.docs = [section] { return section().docs("controller.", C{}); };
-  e.declares = [section](const std::string& key) { return section().declares(key); };
+  e.docs = [section] { return section->docs("controller.", C{}); };
+  e.declares = [section](const std::string& key) { return section->declares(key); };
   e.make_two_link = [make](const ControllerConfig& c, const ControllerSettingT<Arm>& s) { return make(static_cast<const C&>(c), s); };
   e.make_chain = [make_chain](const ControllerConfig& c, const ControllerSettingT<ArmDynamics>& s) {
     return make_chain(static_cast<const C&>(c), s);

@@ -314,6 +314,84 @@ std::unique_ptr<ControllerT<Model>> make(const ForwardCmacConfig& c, const Contr
   return std::make_unique<ForwardCmacT<Model>>(controller_model(c.model, s), forward_cmac_params<Model>(c, s.control_period));
 }
 
+void declare(ConfigSection<ForwardCmacConfig>& s) {
+  using F = ForwardCmacConfig;
+  const NumberRange non_negative = NumberRange::non_negative();
+  s.number("gain", &F::gain, NumberRange::positive(), {"G1 = G2 = gain·I (unless `g1`, `g2` are given)", "1/s², 1/s"})
+      .then([](MapReader&, F& c) { c.g1 = c.g2 = c.gain * Mat2::Identity(); });
+  declare_model_key(s, &F::model, "Used for the model estimate g.");
+  s.boolean("feedforward", &F::feedforward, {"include q̈d in u_w (SPEC §7)"});
+  s.integer("method", &F::method, 1, 3, {"Table 4.1 preset of β, ν, γ: 1 state error, 2 model estimate, 3 proposed"})
+      .then([](MapReader&, F& c) {
+        const ForwardCmacGains preset = method_preset(static_cast<int>(c.method));
+        c.beta = five_columns(preset.beta);
+        c.nu = five_columns(preset.nu);
+        c.gamma = five_columns(preset.gamma);
+      });
+  s.matrix<2>("g1", &F::g1, {"G1: a number s (s·I) or `[[a, b], [c, d]]`", "1/s²"})
+      .default_is("`gain`·I")
+      .note("A = [[0, I], [−G1, −G2]] Hurwitz [E1]")
+      .writes_as([](const F& c) { return gain_matrix_text(c.g1, c.joints); });
+  s.matrix<2>("g2", &F::g2, {"G2, likewise", "1/s"})
+      .default_is("`gain`·I")
+      .note("A Hurwitz [E1]")
+      .writes_as([](const F& c) { return gain_matrix_text(c.g2, c.joints); });
+  s.number("alpha", &F::alpha, non_negative, {"α of the nonlinear damping u_ND = −α‖u_w‖² BᵀPz"});
+  s.five("beta", &F::beta, non_negative, "for all five columns", {"β1…β5: a number (all five) or a list of five"})
+      .default_is("from `method`");
+  s.five("nu", &F::nu, non_negative, "for all five columns", {"ν1…ν5 leakage"}).default_is("from `method`").note("Tc·β·ν < 1");
+  s.five("gamma", &F::gamma, non_negative, "for all five columns", {"γ1…γ5 learning-term weight"}).default_is("from `method`");
+  s.matrix<4>("lyapunov_q", &F::lyapunov_q, {"Q of AᵀP + PA = −Q: a number (s·I) or a 4×4 list"})
+      .default_is("I")
+      .range_is("symmetric positive definite")
+      .writes_as([](const F& c) { return gain_matrix_text(c.lyapunov_q, c.joints); })
+      .then([](MapReader& r, F& c) {
+        if (!c.lyapunov_q.isApprox(c.lyapunov_q.transpose(), 1e-12) || c.lyapunov_q.llt().info() != Eigen::Success) {
+          r.fail("lyapunov_q", "expected a symmetric positive definite 4×4 matrix");
+        }
+      });
+  s.number("pd_floor", &F::pd_floor, NumberRange::positive(), {"projection [E8]: least eigenvalue Ĉ_M may take", "1/(kg·m²)"});
+  s.choice("projection", &F::projection,
+           {{"pd", CmacMProjection::positive_definite}, {"invertible", CmacMProjection::invertible}, {"none", CmacMProjection::none}},
+           {"which C_M steps are applied: `pd` those that keep Ĉ_M at the input symmetric positive definite with λ_min ≥ "
+            "`pd_floor` ([E8], this project's strengthening); `invertible` those that keep det Ĉ_M ≥ `pd_floor`² in absolute value "
+            "(ch. 4.1 as printed: \"only updated if the result is not a singular matrix\"); `none` every step (ch. 4.3, 5 "
+            "state no projection). Recorded only when not `pd`"})
+      .when([](const F& c) { return c.projection != CmacMProjection::positive_definite; });
+  s.choice("cmac_f_supervision", &F::cmac_f_supervision,
+           {{"corrected", CmacFSupervision::corrected}, {"printed_sign", CmacFSupervision::printed_sign},
+            {"printed_target", CmacFSupervision::printed_target}},
+           {"C_F's learning term (γ4,5) [E3]: `corrected` +γφ(g − φᵀŵ) with g = −M̂⁻¹V, the form of every column; "
+            "`printed_sign` −γφ(g − φᵀŵ), the sign eq. 5.2.0.4–5 print, with the same g; `printed_target` "
+            "+γφ(M̂⁻¹V − φᵀŵ), the g eq. 5.2.0.4–5 name, so C_F learns +M̂⁻¹V and −Ĉ_F adds V instead of cancelling it "
+            "(§5.2: C_F \"could act as a large disturbance\"). Recorded only when not `corrected`"})
+      .when([](const F& c) { return c.cmac_f_supervision != CmacFSupervision::corrected; });
+  s.choice("leakage", &F::leakage, {{"whole", Leakage::whole}, {"active", Leakage::active}},
+           {"`whole`: −νŵ decays every row of the table (SPEC §6); `active`: only the Q active rows"});
+  s.choice("cmac_f_prior", &F::cmac_f_prior, {{"none", CmacFPrior::none}, {"model", CmacFPrior::model}},
+           {"beyond the thesis: `model` makes Ĉ_F = g4,5 + C_F's output, so C_F starts from the model estimate "
+            "−M̂⁻¹(V̂ + Ĝ) and learns only its residual (the update law is unchanged: ∂Ĉ_F/∂ŵ is the same); `none` is "
+            "the thesis's Ĉ_F = C_F's output. Recorded only when `model`"})
+      .when([](const F& c) { return c.cmac_f_prior != CmacFPrior::none; });
+  s.choice("cmac_m_prior", &F::cmac_m_prior, {{"none", CmacMPrior::none}, {"model", CmacMPrior::model}},
+           {"beyond the thesis: `model` makes Ĉ_M = M̂⁻¹ (g1–3, the model estimate's upper triangle) + C_M's output, which "
+            "starts at 0, so Ĉ_M starts from the model instead of I and C_M learns only its residual; the update law is "
+            "unchanged and the projection and the learning term γ(g − Ĉ_M) act on the sum; `none` is the thesis's "
+            "Ĉ_M = C_M's output. Recorded only when `model`"})
+      .when([](const F& c) { return c.cmac_m_prior != CmacMPrior::none; });
+  s.integer("learning_until", &F::learning_until, 0, 100000,
+            {"beyond the thesis: learn in laps 1 … N only, then freeze both networks (no weight step, leakage or "
+             "projection), e.g. to test a learned model on a new path (`task.path_schedule`); 0 learns throughout. "
+             "Recorded only when not 0"})
+      .when([](const F& c) { return c.learning_until != 0; });
+  s.boolean("trained_fraction", &F::trained_fraction,
+            {"beyond the thesis: add the per-lap column `cmac_m_trained_fraction` (of the lap's active C_M rows, the "
+             "fraction trained in an earlier lap: how much of a new path the old one trained). Recorded only when true"})
+      .when([](const F& c) { return c.trained_fraction; });
+  s.section("cmac_m", &F::cmac_m, cmac_network_section(kCmacMOutputs), {"the network C_M, 3 outputs (M⁻¹) [E4]"}, false);
+  s.section("cmac_f", &F::cmac_f, cmac_network_section(kCmacFOutputs), {"the network C_F, 2 outputs (−M⁻¹V) [E4]"}, false);
+}
+
 }  // namespace
 
 CmacNetworkConfig default_cmac_network(int joints) {
@@ -356,95 +434,11 @@ const ConfigSection<CmacNetworkConfig>& cmac_network_section(int outputs) {
                                           kCmacMOutputs, kCmacFOutputs, outputs));
 }
 
-const ConfigSection<ForwardCmacConfig>& forward_cmac_section() {
-  using F = ForwardCmacConfig;
-  static const ConfigSection<F> section = [] {
-    const NumberRange non_negative = NumberRange::non_negative();
-    ConfigSection<F> s;
-    s.number("gain", &F::gain, NumberRange::positive(), {"G1 = G2 = gain·I (unless `g1`, `g2` are given)", "1/s², 1/s"})
-        .then([](MapReader&, F& c) { c.g1 = c.g2 = c.gain * Mat2::Identity(); });
-    declare_model_key(s, &F::model, "Used for the model estimate g.");
-    s.boolean("feedforward", &F::feedforward, {"include q̈d in u_w (SPEC §7)"});
-    s.integer("method", &F::method, 1, 3, {"Table 4.1 preset of β, ν, γ: 1 state error, 2 model estimate, 3 proposed"})
-        .then([](MapReader&, F& c) {
-          const ForwardCmacGains preset = method_preset(static_cast<int>(c.method));
-          c.beta = five_columns(preset.beta);
-          c.nu = five_columns(preset.nu);
-          c.gamma = five_columns(preset.gamma);
-        });
-    s.matrix<2>("g1", &F::g1, {"G1: a number s (s·I) or `[[a, b], [c, d]]`", "1/s²"})
-        .default_is("`gain`·I")
-        .note("A = [[0, I], [−G1, −G2]] Hurwitz [E1]")
-        .writes_as([](const F& c) { return gain_matrix_text(c.g1, c.joints); });
-    s.matrix<2>("g2", &F::g2, {"G2, likewise", "1/s"})
-        .default_is("`gain`·I")
-        .note("A Hurwitz [E1]")
-        .writes_as([](const F& c) { return gain_matrix_text(c.g2, c.joints); });
-    s.number("alpha", &F::alpha, non_negative, {"α of the nonlinear damping u_ND = −α‖u_w‖² BᵀPz"});
-    s.five("beta", &F::beta, non_negative, "for all five columns", {"β1…β5: a number (all five) or a list of five"})
-        .default_is("from `method`");
-    s.five("nu", &F::nu, non_negative, "for all five columns", {"ν1…ν5 leakage"}).default_is("from `method`").note("Tc·β·ν < 1");
-    s.five("gamma", &F::gamma, non_negative, "for all five columns", {"γ1…γ5 learning-term weight"}).default_is("from `method`");
-    s.matrix<4>("lyapunov_q", &F::lyapunov_q, {"Q of AᵀP + PA = −Q: a number (s·I) or a 4×4 list"})
-        .default_is("I")
-        .range_is("symmetric positive definite")
-        .writes_as([](const F& c) { return gain_matrix_text(c.lyapunov_q, c.joints); })
-        .then([](MapReader& r, F& c) {
-          if (!c.lyapunov_q.isApprox(c.lyapunov_q.transpose(), 1e-12) || c.lyapunov_q.llt().info() != Eigen::Success) {
-            r.fail("lyapunov_q", "expected a symmetric positive definite 4×4 matrix");
-          }
-        });
-    s.number("pd_floor", &F::pd_floor, NumberRange::positive(), {"projection [E8]: least eigenvalue Ĉ_M may take", "1/(kg·m²)"});
-    s.choice("projection", &F::projection,
-             {{"pd", CmacMProjection::positive_definite}, {"invertible", CmacMProjection::invertible}, {"none", CmacMProjection::none}},
-             {"which C_M steps are applied: `pd` those that keep Ĉ_M at the input symmetric positive definite with λ_min ≥ "
-              "`pd_floor` ([E8], this project's strengthening); `invertible` those that keep det Ĉ_M ≥ `pd_floor`² in absolute value "
-              "(ch. 4.1 as printed: \"only updated if the result is not a singular matrix\"); `none` every step (ch. 4.3, 5 "
-              "state no projection). Recorded only when not `pd`"})
-        .when([](const F& c) { return c.projection != CmacMProjection::positive_definite; });
-    s.choice("cmac_f_supervision", &F::cmac_f_supervision,
-             {{"corrected", CmacFSupervision::corrected}, {"printed_sign", CmacFSupervision::printed_sign},
-              {"printed_target", CmacFSupervision::printed_target}},
-             {"C_F's learning term (γ4,5) [E3]: `corrected` +γφ(g − φᵀŵ) with g = −M̂⁻¹V, the form of every column; "
-              "`printed_sign` −γφ(g − φᵀŵ), the sign eq. 5.2.0.4–5 print, with the same g; `printed_target` "
-              "+γφ(M̂⁻¹V − φᵀŵ), the g eq. 5.2.0.4–5 name, so C_F learns +M̂⁻¹V and −Ĉ_F adds V instead of cancelling it "
-              "(§5.2: C_F \"could act as a large disturbance\"). Recorded only when not `corrected`"})
-        .when([](const F& c) { return c.cmac_f_supervision != CmacFSupervision::corrected; });
-    s.choice("leakage", &F::leakage, {{"whole", Leakage::whole}, {"active", Leakage::active}},
-             {"`whole`: −νŵ decays every row of the table (SPEC §6); `active`: only the Q active rows"});
-    s.choice("cmac_f_prior", &F::cmac_f_prior, {{"none", CmacFPrior::none}, {"model", CmacFPrior::model}},
-             {"beyond the thesis: `model` makes Ĉ_F = g4,5 + C_F's output, so C_F starts from the model estimate "
-              "−M̂⁻¹(V̂ + Ĝ) and learns only its residual (the update law is unchanged: ∂Ĉ_F/∂ŵ is the same); `none` is "
-              "the thesis's Ĉ_F = C_F's output. Recorded only when `model`"})
-        .when([](const F& c) { return c.cmac_f_prior != CmacFPrior::none; });
-    s.choice("cmac_m_prior", &F::cmac_m_prior, {{"none", CmacMPrior::none}, {"model", CmacMPrior::model}},
-             {"beyond the thesis: `model` makes Ĉ_M = M̂⁻¹ (g1–3, the model estimate's upper triangle) + C_M's output, which "
-              "starts at 0, so Ĉ_M starts from the model instead of I and C_M learns only its residual; the update law is "
-              "unchanged and the projection and the learning term γ(g − Ĉ_M) act on the sum; `none` is the thesis's "
-              "Ĉ_M = C_M's output. Recorded only when `model`"})
-        .when([](const F& c) { return c.cmac_m_prior != CmacMPrior::none; });
-    s.integer("learning_until", &F::learning_until, 0, 100000,
-              {"beyond the thesis: learn in laps 1 … N only, then freeze both networks (no weight step, leakage or "
-               "projection), e.g. to test a learned model on a new path (`task.path_schedule`); 0 learns throughout. "
-               "Recorded only when not 0"})
-        .when([](const F& c) { return c.learning_until != 0; });
-    s.boolean("trained_fraction", &F::trained_fraction,
-              {"beyond the thesis: add the per-lap column `cmac_m_trained_fraction` (of the lap's active C_M rows, the "
-               "fraction trained in an earlier lap: how much of a new path the old one trained). Recorded only when true"})
-        .when([](const F& c) { return c.trained_fraction; });
-    s.section("cmac_m", &F::cmac_m, cmac_network_section(kCmacMOutputs), {"the network C_M, 3 outputs (M⁻¹) [E4]"}, false);
-    s.section("cmac_f", &F::cmac_f, cmac_network_section(kCmacFOutputs), {"the network C_F, 2 outputs (−M⁻¹V) [E4]"}, false);
-    return s;
-  }();
-  return section;
-}
-
 ControllerEntry forward_cmac_controller() {
   return controller_entry<ForwardCmacConfig>(
-      "forward_cmac",
       "The thesis's neural-adaptive controller (SPEC §6): two CMACs learn the forward dynamics, C_M ≈ M⁻¹ and "
       "C_F ≈ −M⁻¹V, from the model estimate g (`model`) and the state error.",
-      &forward_cmac_section, &check, &make<Arm>, &make<ArmDynamics>);
+      &declare, &check, &make<Arm>, &make<ArmDynamics>);
 }
 
 }  // namespace fdcmac

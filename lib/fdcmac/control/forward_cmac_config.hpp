@@ -80,7 +80,6 @@ struct ForwardCmacConfig final : ControllerConfigBase<ForwardCmacConfig> {
   void set_joints(int n) override;
 };
 
-const ConfigSection<ForwardCmacConfig>& forward_cmac_section();
 // The controller's parameters on the config's arm (c.joints joints): on a chain a g1, g2 or Q
 // number s is s·I and a five-list's C_M and C_F values fill their n(n+1)/2 and n columns.
 // Assumes the config's checks passed.

@@ -54,6 +54,40 @@ void check(MapReader& r, const IlcConfig& c, double control_period, bool active)
   }
 }
 
+void declare(ConfigSection<IlcConfig>& s) {
+  using C = IlcConfig;
+  s.choice("feedback", &C::feedback, {{"computed_torque", IlcFeedback::computed_torque}, {"pd", IlcFeedback::pd}},
+           {"ilc's feedback law: `computed_torque` (τ = M̂(q̈d − Kv e2 − Kp e1) + V̂ + Ĝ, Kp = Kv = `gain`·I) or `pd` "
+            "(τ = −Kp e1 − Kv e2 + M̂ q̈d + Ĝ, `kp`, `kv`)"});
+  declare_model_key(s, &C::model, "Used for the feedback law's M̂, V̂, Ĝ.");
+  s.boolean("feedforward", &C::feedforward, {"include q̈d in the feedback law"});
+  s.number("gain", &C::gain, NumberRange::positive(), {"Kp = Kv = gain·I", "1/s², 1/s"});
+  declare_joint_gain(s, "kp", &C::kp, &C::kp_joints, NumberRange::positive(),
+                     {"Kp, a number (every joint) or a list of one per joint (diagonal): `[k1, k2]` on the two-link arm",
+                      "N·m/rad"})
+      .when([](const C& c) { return c.feedback == IlcFeedback::pd; });
+  declare_joint_gain(s, "kv", &C::kv, &C::kv_joints, NumberRange::positive(), {"Kv, likewise", "N·m·s/rad"})
+      .when([](const C& c) { return c.feedback == IlcFeedback::pd; });
+  declare_joint_gain(s, "learning_p", &C::learning_p, &C::learning_p_joints, NumberRange::non_negative(),
+                     {"ilc's P-type learning gain Γp on ε = qd − q, a number or a list of one per joint; 0 = none", "N·m/rad"});
+  declare_joint_gain(s, "learning_d", &C::learning_d, &C::learning_d_joints, NumberRange::non_negative(),
+                     {"ilc's D-type learning gain Γd on ε̇ = q̇d − q̇, likewise", "N·m·s/rad"});
+  s.number("learning_shift", &C::learning_shift, NumberRange::non_negative(),
+           {"ilc's time shift δ: u_{k+1}(t) learns from ε_k(t + δ)", "s"})
+      .note("a whole number of control periods");
+  s.choice("q_filter", &C::q_filter,
+           {{"butterworth", QFilterKind::butterworth}, {"moving_average", QFilterKind::moving_average}, {"none", QFilterKind::none}},
+           {"ilc's zero-phase Q-filter over the stored lap (periodic): a 2nd-order Butterworth run forward and backward, a "
+            "centred moving average, or none"});
+  s.number("q_cutoff", &C::q_cutoff, NumberRange::positive(), {"cutoff of the Butterworth Q-filter (q_filter: butterworth)", "Hz"})
+      .note("below 1/(2 Tc)")
+      .when([](const C& c) { return c.q_filter == QFilterKind::butterworth; });
+  s.number("q_half_window", &C::q_half_window, NumberRange::non_negative(),
+           {"half-width of the moving-average Q-filter (q_filter: moving_average): it averages over t ± q_half_window", "s"})
+      .note("a whole number of control periods")
+      .when([](const C& c) { return c.q_filter == QFilterKind::moving_average; });
+}
+
 }  // namespace
 
 IlcParams ilc_params(const IlcConfig& c, const VecX& kp, const VecX& kv, const VecX& learning_p, const VecX& learning_d,
@@ -73,50 +107,12 @@ IlcParams ilc_params(const IlcConfig& c, const VecX& kp, const VecX& kv, const V
   return p;
 }
 
-const ConfigSection<IlcConfig>& ilc_section() {
-  static const ConfigSection<IlcConfig> section([](ConfigSection<IlcConfig>& s) {
-    using C = IlcConfig;
-    s.choice("feedback", &C::feedback, {{"computed_torque", IlcFeedback::computed_torque}, {"pd", IlcFeedback::pd}},
-             {"ilc's feedback law: `computed_torque` (τ = M̂(q̈d − Kv e2 − Kp e1) + V̂ + Ĝ, Kp = Kv = `gain`·I) or `pd` "
-              "(τ = −Kp e1 − Kv e2 + M̂ q̈d + Ĝ, `kp`, `kv`)"});
-    declare_model_key(s, &C::model, "Used for the feedback law's M̂, V̂, Ĝ.");
-    s.boolean("feedforward", &C::feedforward, {"include q̈d in the feedback law"});
-    s.number("gain", &C::gain, NumberRange::positive(), {"Kp = Kv = gain·I", "1/s², 1/s"});
-    declare_joint_gain(s, "kp", &C::kp, &C::kp_joints, NumberRange::positive(),
-                       {"Kp, a number (every joint) or a list of one per joint (diagonal): `[k1, k2]` on the two-link arm",
-                        "N·m/rad"})
-        .when([](const C& c) { return c.feedback == IlcFeedback::pd; });
-    declare_joint_gain(s, "kv", &C::kv, &C::kv_joints, NumberRange::positive(), {"Kv, likewise", "N·m·s/rad"})
-        .when([](const C& c) { return c.feedback == IlcFeedback::pd; });
-    declare_joint_gain(s, "learning_p", &C::learning_p, &C::learning_p_joints, NumberRange::non_negative(),
-                       {"ilc's P-type learning gain Γp on ε = qd − q, a number or a list of one per joint; 0 = none", "N·m/rad"});
-    declare_joint_gain(s, "learning_d", &C::learning_d, &C::learning_d_joints, NumberRange::non_negative(),
-                       {"ilc's D-type learning gain Γd on ε̇ = q̇d − q̇, likewise", "N·m·s/rad"});
-    s.number("learning_shift", &C::learning_shift, NumberRange::non_negative(),
-             {"ilc's time shift δ: u_{k+1}(t) learns from ε_k(t + δ)", "s"})
-        .note("a whole number of control periods");
-    s.choice("q_filter", &C::q_filter,
-             {{"butterworth", QFilterKind::butterworth}, {"moving_average", QFilterKind::moving_average}, {"none", QFilterKind::none}},
-             {"ilc's zero-phase Q-filter over the stored lap (periodic): a 2nd-order Butterworth run forward and backward, a "
-              "centred moving average, or none"});
-    s.number("q_cutoff", &C::q_cutoff, NumberRange::positive(), {"cutoff of the Butterworth Q-filter (q_filter: butterworth)", "Hz"})
-        .note("below 1/(2 Tc)")
-        .when([](const C& c) { return c.q_filter == QFilterKind::butterworth; });
-    s.number("q_half_window", &C::q_half_window, NumberRange::non_negative(),
-             {"half-width of the moving-average Q-filter (q_filter: moving_average): it averages over t ± q_half_window", "s"})
-        .note("a whole number of control periods")
-        .when([](const C& c) { return c.q_filter == QFilterKind::moving_average; });
-  });
-  return section;
-}
-
 ControllerEntry ilc_controller() {
   return controller_entry<IlcConfig>(
-      "ilc",
       "Iterative learning control: the feedback law `feedback` names plus a per-lap feed-forward "
       "u_{k+1}(t) = Q[u_k(t) + Γp ε_k(t + δ) + Γd ε̇_k(t + δ)], ε = qd − q, with a zero-phase Q-filter over the stored lap. "
       "lib/fdcmac/control/ilc.hpp, docs/ilc.md (the keys, and the convergence condition the gains must meet).",
-      &ilc_section, &check, &make<Arm>, &make<ArmDynamics>);
+      &declare, &check, &make<Arm>, &make<ArmDynamics>);
 }
 
 }  // namespace fdcmac

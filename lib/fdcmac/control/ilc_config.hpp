@@ -24,7 +24,6 @@ struct IlcConfig final : ControllerConfigBase<IlcConfig> {
   double q_cutoff = 1.0;                     // butterworth: Hz, below the Nyquist frequency 1/(2 Tc)
 };
 
-const ConfigSection<IlcConfig>& ilc_section();
 ControllerEntry ilc_controller();
 
 // The controller's parameters from its config, at control period Tc (s).

@@ -14,26 +14,22 @@ std::unique_ptr<ControllerT<Model>> make(const PdConfig& c, const ControllerSett
                                                        c.feedforward});
 }
 
-}  // namespace
-
-const ConfigSection<PdConfig>& pd_section() {
-  static const ConfigSection<PdConfig> section([](ConfigSection<PdConfig>& s) {
-    declare_model_key(s, &PdConfig::model, "Used for M̂, Ĝ.");
-    s.boolean("feedforward", &PdConfig::feedforward, {"add the term M̂(q) q̈d"});
-    declare_joint_gain(s, "kp", &PdConfig::kp, &PdConfig::kp_joints, NumberRange::positive(),
-                       {"Kp, a number (every joint) or a list of one per joint (diagonal): `[k1, k2]` on the two-link arm",
-                        "N·m/rad"});
-    declare_joint_gain(s, "kv", &PdConfig::kv, &PdConfig::kv_joints, NumberRange::positive(), {"Kv, likewise", "N·m·s/rad"});
-  });
-  return section;
+void declare(ConfigSection<PdConfig>& s) {
+  declare_model_key(s, &PdConfig::model, "Used for M̂, Ĝ.");
+  s.boolean("feedforward", &PdConfig::feedforward, {"add the term M̂(q) q̈d"});
+  declare_joint_gain(s, "kp", &PdConfig::kp, &PdConfig::kp_joints, NumberRange::positive(),
+                     {"Kp, a number (every joint) or a list of one per joint (diagonal): `[k1, k2]` on the two-link arm",
+                      "N·m/rad"});
+  declare_joint_gain(s, "kv", &PdConfig::kv, &PdConfig::kv_joints, NumberRange::positive(), {"Kv, likewise", "N·m·s/rad"});
 }
+
+}  // namespace
 
 ControllerEntry pd_controller() {
   return controller_entry<PdConfig>(
-      "pd",
       "τ = −Kp e1 − Kv e2, plus M̂(q) q̈d when `feedforward` is on, plus the model's gravity "
       "compensation Ĝ(q) when the model has gravity. lib/fdcmac/control/pd_controller.hpp.",
-      &pd_section, nullptr, &make<Arm>, &make<ArmDynamics>);
+      &declare, nullptr, &make<Arm>, &make<ArmDynamics>);
 }
 
 }  // namespace fdcmac

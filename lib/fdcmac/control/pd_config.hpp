@@ -16,7 +16,6 @@ struct PdConfig final : ControllerConfigBase<PdConfig> {
   VecX kp_joints, kv_joints;              // the same keys, one per joint of the arm read for
 };
 
-const ConfigSection<PdConfig>& pd_section();
 ControllerEntry pd_controller();
 
 }  // namespace fdcmac

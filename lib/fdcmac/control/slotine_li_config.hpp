@@ -18,7 +18,6 @@ struct SlotineLiConfig final : ControllerConfigBase<SlotineLiConfig>, ParameterE
   VecX kd_joints;                         // kd, one per joint of the arm read for
 };
 
-const ConfigSection<SlotineLiConfig>& slotine_li_section();
 ControllerEntry slotine_li_controller();
 
 }  // namespace fdcmac

@@ -34,6 +34,7 @@
 
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/experiment/run_directory.hpp"
+#include "fdcmac/io/file_reader.hpp"
 
 namespace fdcmac {
 
@@ -90,12 +91,10 @@ Shard parse_shard(const std::string& text);
 
 // SIGINT/SIGTERM handling for the life of the guard: the first signal stores its number in
 // interrupt_flag() and restores the default action, so a second Ctrl-C ends the process at once.
-class InterruptGuard {
+class InterruptGuard : NonCopyable {
  public:
   InterruptGuard();
   ~InterruptGuard();
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
 };
 // 0, or the number of the signal that asked the batch to stop.
 std::atomic<int>& interrupt_flag();

@@ -61,8 +61,7 @@ std::string begin_marker(const std::string& name) {
 }
 std::string end_marker(const std::string& name) { return fmt::format("<!-- end generated: {} -->\n", name); }
 
-}  // namespace
-
+// (NAME, Markdown) of every generated block, in file order.
 std::vector<std::pair<std::string, std::string>> config_docs_blocks() {
   std::vector<KeyDoc> arm = arm_section(false).docs("arm.", ArmParams{});
   for (auto& row : payload_section().docs("arm.", ExperimentConfig{})) arm.push_back(row);
@@ -85,6 +84,8 @@ std::vector<std::pair<std::string, std::string>> config_docs_blocks() {
       {"limits", limits_table()},
   };
 }
+
+}  // namespace
 
 std::string render_config_docs(const std::string& text) {
   std::string out = text;

@@ -13,9 +13,6 @@
 
 namespace fdcmac {
 
-// (NAME, Markdown) of every generated block, in file order.
-std::vector<std::pair<std::string, std::string>> config_docs_blocks();
-
 // `text` (docs/config.md) with every generated block replaced by its current rendering.
 // Throws std::invalid_argument when a block's markers are missing or out of order.
 std::string render_config_docs(const std::string& text);

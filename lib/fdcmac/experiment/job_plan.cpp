@@ -31,10 +31,12 @@ bool write_if_changed(const fs::path& path, const std::string& content) {
   return true;
 }
 
-}  // namespace
-
-LoadedConfig load_config(const std::string& path, const std::vector<std::string>& overrides,
-                         const PlanProgress& progress) {
+// The single experiment or sweep of one config file, read once. Throws ConfigError.
+struct LoadedConfig {
+  std::optional<Sweep> sweep;
+  ExperimentConfig config;  // when not a sweep
+};
+LoadedConfig load_config(const std::string& path, const std::vector<std::string>& overrides, const PlanProgress& progress) {
   const ReadOnceScope read_once;  // every run reads the config's descriptions and path files once
   const std::string text = read_config_text(path);
   const std::string default_name = default_config_name(path);
@@ -49,6 +51,8 @@ LoadedConfig load_config(const std::string& path, const std::vector<std::string>
   }
   return loaded;
 }
+
+}  // namespace
 
 JobPlan plan_jobs(const std::vector<std::string>& paths, const std::vector<std::string>& overrides,
                   const std::string& out, const std::optional<Shard>& shard, const PlanProgress& progress) {

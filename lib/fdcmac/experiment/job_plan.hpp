@@ -58,14 +58,6 @@ using PlanProgress = std::function<void(const std::string& path, std::size_t don
 JobPlan plan_jobs(const std::vector<std::string>& paths, const std::vector<std::string>& overrides,
                   const std::string& out, const std::optional<Shard>& shard, const PlanProgress& progress = nullptr);
 
-// The single experiment or sweep of one config file, read once. Throws ConfigError.
-struct LoadedConfig {
-  std::optional<Sweep> sweep;
-  ExperimentConfig config;  // when not a sweep
-};
-LoadedConfig load_config(const std::string& path, const std::vector<std::string>& overrides,
-                         const PlanProgress& progress = nullptr);
-
 // Creates each sweep directory and writes its plan (see the header comment). Throws
 // std::runtime_error naming the directory or file.
 void prepare_sweep_dirs(const JobPlan& plan, const std::optional<Shard>& shard);

@@ -41,11 +41,13 @@ std::vector<std::size_t> record_lines(const std::string& text) {
   return starts;
 }
 
-}  // namespace
-
+// The statuses a sweep.csv row may carry: ok and diverged (a completed run), missing and stale
+// (written by `fdcmac merge --allow-missing`: counted in `runs`, neither ok nor diverged).
 bool is_sweep_status(const std::string& status) {
   return status == "ok" || status == "diverged" || status == "missing" || status == "stale";
 }
+
+}  // namespace
 
 void check_sweep_csv(const std::string& sweep_csv, const SweepPlan& plan, const std::string& file) {
   CsvRows csv;

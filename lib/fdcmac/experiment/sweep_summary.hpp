@@ -37,9 +37,6 @@ std::vector<std::string> summary_keys(const SweepPlan& plan, const std::vector<s
 std::string summarize_sweep(const std::string& sweep_csv, const std::vector<std::string>& keys,
                             const std::vector<std::string>& metrics = {});
 
-// The statuses a sweep.csv row may carry: ok and diverged (a completed run), missing and stale
-// (written by `fdcmac merge --allow-missing`: counted in `runs`, neither ok nor diverged).
-bool is_sweep_status(const std::string& status);
 
 // Checks `sweep_csv` (the text of file `file`) against the sweep's plan before it is summarized,
 // throwing ConfigError "FILE: row R (line L), column C: ..." (R the 1-based data row) on:

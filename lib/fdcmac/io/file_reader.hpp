@@ -39,16 +39,22 @@ std::string read_file(const std::string& path, const std::string& what = "file",
 std::string read_file_once(const std::string& path, const std::string& what = "file",
                            std::size_t max_bytes = kMaxInputFileBytes);
 
+// A base of the scope guards (ReadOnceScope, InterruptGuard), whose copies would undo their
+// scope twice.
+struct NonCopyable {
+  NonCopyable() = default;
+  NonCopyable(const NonCopyable&) = delete;
+  NonCopyable& operator=(const NonCopyable&) = delete;
+};
+
 // While one lives (plan_jobs, load_config: the validation of every config and run of a command),
 // read_file_once reads each regular file once too, and every run of a sweep gets the same bytes
 // for its validation, its run, its copy in the run directory and its config hash, even if the
 // file changes meanwhile. The bytes are dropped when the outermost scope ends. Scopes nest.
-class ReadOnceScope {
+class ReadOnceScope : NonCopyable {
  public:
   ReadOnceScope();
   ~ReadOnceScope();
-  ReadOnceScope(const ReadOnceScope&) = delete;
-  ReadOnceScope& operator=(const ReadOnceScope&) = delete;
 };
 
 // The file in pieces, for inputs that need not be held (a trace's line count): `chunk` gets

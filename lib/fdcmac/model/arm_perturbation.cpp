@@ -23,16 +23,8 @@ double next_factor(GaussianNoise& draw, const ArmPerturbation& p) {
   return 1.0 + p.fraction * u;
 }
 
-}  // namespace
-
-std::array<double, 4> perturbation_factors(const ArmPerturbation& p) {
-  std::array<double, 4> f{1.0, 1.0, 1.0, 1.0};
-  if (!p.enabled()) return f;
-  GaussianNoise draw(p.seed);
-  for (double& factor : f) factor = next_factor(draw, p);
-  return f;
-}
-
+// The factors of every segment of a described arm, 7 per segment in the order of the header (all
+// 1 when p = 0).
 std::vector<std::array<double, 7>> segment_perturbation_factors(std::size_t segments, const ArmPerturbation& p) {
   std::array<double, 7> ones{};
   ones.fill(1.0);
@@ -42,6 +34,16 @@ std::vector<std::array<double, 7>> segment_perturbation_factors(std::size_t segm
   for (auto& segment : f) {
     for (double& factor : segment) factor = next_factor(draw, p);
   }
+  return f;
+}
+
+}  // namespace
+
+std::array<double, 4> perturbation_factors(const ArmPerturbation& p) {
+  std::array<double, 4> f{1.0, 1.0, 1.0, 1.0};
+  if (!p.enabled()) return f;
+  GaussianNoise draw(p.seed);
+  for (double& factor : f) factor = next_factor(draw, p);
   return f;
 }
 

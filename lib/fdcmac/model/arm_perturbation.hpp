@@ -49,9 +49,6 @@ std::array<double, 4> perturbation_factors(const ArmPerturbation& p);
 // `arm` with m1, m2, l1, l2 multiplied by perturbation_factors(p).
 ArmParams perturbed(const ArmParams& arm, const ArmPerturbation& p);
 
-// The factors of every segment of a described arm, 7 per segment in the order above (all 1 when
-// p = 0).
-std::vector<std::array<double, 7>> segment_perturbation_factors(std::size_t segments, const ArmPerturbation& p);
 // `segments` (UrdfArm::segments()) with each one's mass, centre of mass and inertia perturbed.
 std::vector<UrdfArm::Segment> perturbed(const std::vector<UrdfArm::Segment>& segments, const ArmPerturbation& p);
 // `arm` with its segments perturbed (UrdfArm::with_segments); the arm itself when p = 0.
