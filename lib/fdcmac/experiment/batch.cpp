@@ -57,18 +57,21 @@ std::vector<std::vector<std::size_t>> simulation_groups(const std::vector<BatchJ
   return groups;
 }
 
-// The order the jobs are taken in: job order, but the jobs of one random disturbance's
-// realisation one after another, from where the first of them is (its tape, shared while kept:
-// model/disturbance_tape.hpp).
+// The order the jobs are taken in: job order, but the jobs of one realisation (of a random
+// disturbance, else of the sensor noise) one after another, from where the first of them is (its
+// tape, shared while kept: model/disturbance_tape.hpp).
 std::vector<std::size_t> execution_order(const std::vector<BatchJob>& jobs) {
   std::vector<std::size_t> rank(jobs.size());
   std::unordered_map<std::string, std::size_t> first;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
-    const auto& d = jobs[i].config.plant_config.options.disturbance;
+    const auto& o = jobs[i].config.plant_config.options;
+    const auto& d = o.disturbance;
     rank[i] = i;
     if (d.type == DisturbanceType::random && !d.std_dev.isZero(0.0)) {
       const int joints = static_cast<int>(d.std_dev.size());
       rank[i] = first.emplace(disturbance_tape_key(d.seed, d.bandwidth, d.components, joints), i).first->second;
+    } else if (o.sensor_noise.enabled()) {
+      rank[i] = first.emplace(normals_tape_key(o.sensor_noise.seed), i).first->second;
     }
   }
   std::vector<std::size_t> order(jobs.size());

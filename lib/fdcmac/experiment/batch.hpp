@@ -2,8 +2,9 @@
 // partitioned into shards for clusters (docs/sweeps.md, docs/cluster.md).
 //
 // - Workers take jobs in job order from a shared counter, but the jobs of one realisation of a
-//   random disturbance one after another from where the first of them is (so that its shared
-//   evaluations, model/disturbance_tape.hpp, are used while kept); each job writes only its own directory
+//   random disturbance (else of the sensor noise) one after another from where the first of them
+//   is (so that its shared evaluations or normals, model/disturbance_tape.hpp, are used while
+//   kept); each job writes only its own directory
 //   (write_run: summary.json last), so the files of a run depend on its config alone and are
 //   byte-identical for any thread count (summary.json's wall_time_s aside).
 // - Stopping (a signal, or a failed job): no job starts after the stop is seen; jobs in flight

@@ -87,19 +87,6 @@ class DisturbanceT {
   bool silent_ = false;  // random with σ_j = 0 for every j: d(t) = 0, nothing summed
   // The shared evaluations: the tape replayed up to cursor_, or the one recorded (published when
   // the recording torque is destroyed or assigned; a copy records nothing).
-  struct TapeRecorder {
-    std::string key;
-    std::shared_ptr<DisturbanceTape> tape;
-    TapeRecorder() = default;
-    TapeRecorder(const TapeRecorder& /*other*/) {}
-    TapeRecorder& operator=(const TapeRecorder& /*other*/) {
-      if (tape) publish_disturbance_tape(key, std::move(tape));
-      return *this;
-    }
-    ~TapeRecorder() {
-      if (tape) publish_disturbance_tape(key, std::move(tape));
-    }
-  };
   mutable TapeRecorder recorder_;
   mutable std::shared_ptr<const DisturbanceTape> replay_;
   mutable std::size_t cursor_ = 0;

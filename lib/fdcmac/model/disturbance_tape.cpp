@@ -29,6 +29,8 @@ std::string disturbance_tape_key(std::uint64_t seed, double bandwidth, int compo
   return fmt::format("{}/{:a}/{}/{}", seed, bandwidth, components, joints);
 }
 
+std::string normals_tape_key(std::uint64_t seed) { return fmt::format("normals/{}", seed); }
+
 DisturbanceTapeUse use_disturbance_tape(const std::string& key) {
   Tapes& all = tapes();
   std::lock_guard<std::mutex> lock(all.mutex);
@@ -46,10 +48,10 @@ void publish_disturbance_tape(const std::string& key, std::shared_ptr<Disturbanc
   Tapes& all = tapes();
   std::lock_guard<std::mutex> lock(all.mutex);
   all.recording.erase(key);
-  if (!tape || tape->t.empty()) return;
+  if (!tape || tape->sums.empty()) return;
   const auto it = all.kept.find(key);
   if (it != all.kept.end()) {
-    if (it->second->t.size() >= tape->t.size()) return;
+    if (it->second->sums.size() >= tape->sums.size()) return;
     it->second = std::move(tape);
     return;
   }

@@ -7,24 +7,29 @@
 // records them; when its disturbance is destroyed the tape is published, and a later torque of
 // the same key replays it while it asks the recorded times, then computes on (after computing
 // the tape's times itself, so its phasors are what they would have been).
+// The sensor noise's normals are shared the same way (SharedNormals, model/gaussian_noise.hpp):
+// a tape of them has no times, only the normals in order.
 // At most kKeptTapes tapes are kept (the oldest published goes): experiment/batch.hpp runs the
-// jobs of one torque one after another so that each tape is used while kept.
+// jobs of one realisation one after another so that each tape is used while kept.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fdcmac {
 
 struct DisturbanceTape {
-  std::vector<double> t;     // the evaluation times, in order
-  std::vector<double> sums;  // per evaluation, one unscaled sum per joint
+  std::vector<double> t;     // the evaluation times, in order (a tape of normals: none)
+  std::vector<double> sums;  // per evaluation, one unscaled sum per joint (or the normals drawn)
 };
 
 // The realisation of a random torque: what its unscaled sums depend on.
 std::string disturbance_tape_key(std::uint64_t seed, double bandwidth, int components, int joints);
+// The normals of GaussianNoise(seed).
+std::string normals_tape_key(std::uint64_t seed);
 
 constexpr int kKeptTapes = 4;
 
@@ -38,5 +43,20 @@ DisturbanceTapeUse use_disturbance_tape(const std::string& key);
 // The recording ends: an empty tape gives the key back to the next torque; a tape longer than
 // the kept one replaces it.
 void publish_disturbance_tape(const std::string& key, std::shared_ptr<DisturbanceTape> tape);
+
+// A recording tape, published when its owner is destroyed or assigned; a copy records nothing.
+struct TapeRecorder {
+  std::string key;
+  std::shared_ptr<DisturbanceTape> tape;
+  TapeRecorder() = default;
+  TapeRecorder(const TapeRecorder& /*other*/) {}
+  TapeRecorder& operator=(const TapeRecorder& /*other*/) {
+    if (tape) publish_disturbance_tape(key, std::move(tape));
+    return *this;
+  }
+  ~TapeRecorder() {
+    if (tape) publish_disturbance_tape(key, std::move(tape));
+  }
+};
 
 }  // namespace fdcmac

@@ -1,6 +1,7 @@
 #include "fdcmac/model/gaussian_noise.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "fdcmac/model/fast_sincos.hpp"
 #include "fdcmac/model/types.hpp"
@@ -24,6 +25,30 @@ namespace fdcmac {
   spare_ = r * a.sin;
   has_spare_ = true;
   return r * a.cos;
+}
+
+SharedNormals::SharedNormals(std::uint64_t seed, bool shared) : noise_(seed) {
+  if (!shared) return;
+  recorder_.key = normals_tape_key(seed);
+  DisturbanceTapeUse use = use_disturbance_tape(recorder_.key);
+  replay_ = std::move(use.replay);
+  recorder_.tape = std::move(use.record);
+  if (replay_) {
+    replayed_ = replay_->sums.data();
+    replay_size_ = replay_->sums.size();
+  }
+}
+
+double SharedNormals::draw() {
+  if (replay_) {
+    for (std::size_t i = 0; i < cursor_; ++i) noise_.normal();
+    replay_.reset();
+    replayed_ = nullptr;
+    replay_size_ = 0;
+  }
+  const double v = noise_.normal();
+  if (recorder_.tape) recorder_.tape->sums.push_back(v);
+  return v;
 }
 
 }  // namespace fdcmac

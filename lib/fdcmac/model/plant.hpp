@@ -113,7 +113,7 @@ class PlantT {
   Options options_;
   typename Ops::Holder carrying_arm_;
   DisturbanceT<Vec> disturbance_;
-  GaussianNoise noise_;
+  SharedNormals noise_;
   bool carrying_ = false;
   bool time_varying_ = false;  // friction or disturbance: the right-hand side depends on more than (x, τ)
   bool noisy_ = false;         // sensor noise on

@@ -82,7 +82,7 @@ PlantT<Model>::PlantT(typename Ops::Argument arm, const Options& options)
       options_(plant_detail::checked(options, joints_)),
       carrying_arm_(Ops::with_payload(arm_, options_.payload_schedule.mass)),
       disturbance_(options_.disturbance),
-      noise_(options_.sensor_noise.seed),
+      noise_(options_.sensor_noise.seed, options_.sensor_noise.enabled()),
       time_varying_(options_.friction.enabled() || options_.disturbance.enabled()),
       noisy_(options_.sensor_noise.enabled()) {
   if constexpr (plant_detail::kDynamic<State>) {

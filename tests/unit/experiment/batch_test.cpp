@@ -252,37 +252,43 @@ TEST_CASE("batch: replicates without a random element run once, and each run wri
   }
 }
 
-TEST_CASE("batch: the runs of one disturbance realisation run one after another and replay its sums bit for bit", "[batch]") {
+TEST_CASE("batch: the runs of one realisation (a random disturbance, the sensor noise) run one after another and replay it bit for bit", "[batch]") {
   // Two deviations × two replicates: job order std-major, run order replicate-major (the runs of
   // one realisation share its tape, model/disturbance_tape.hpp). Every run's files are those of
-  // its config run alone in a process of its own (which computes every sum itself).
-  const char* const yaml =
-      "name: sw\niterations: 2\ncontroller: {type: computed_torque, model: nominal}\noutput: {trace_stride: 400}\n"
-      "plant: {disturbance: {type: random, std: 0.01}}\n"
-      "sweep:\n  plant.disturbance.std: [0.01, 0.02]\n  seed: {count: 2}\n";
-  Fixture f(yaml);
-  const std::optional<Sweep> sweep = load_sweep_from_string(yaml, "sw.yaml", "sw");
-  REQUIRE(sweep);
-  std::vector<BatchJob> jobs;
-  for (const auto& r : sweep->runs) jobs.push_back({r.config, (f.dir.path() / "order" / r.id).string()});
-  REQUIRE(jobs.size() == 4);
-  std::vector<std::size_t> finished;
-  BatchOptions options;
-  options.on_finished = [&](std::size_t i, const JobOutcome&) { finished.push_back(i); };
-  REQUIRE(run_batch(jobs, options).done == 4);
-  CHECK(finished == std::vector<std::size_t>{0, 2, 1, 3});
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    CAPTURE(i);
-    const std::string& dir = jobs[i].dir;
-    const auto alone = test::run_cli("run " + shell_quoted(fs::path(dir) / "config.yaml") + " -q --out " + shell_quoted(f.dir.path() / "alone"), f.dir);
-    REQUIRE(alone.status == 0);
-    fs::path alone_dir;
-    for (const auto& e : fs::directory_iterator(f.dir.path() / "alone")) alone_dir = e.path();
-    for (const char* name : {"iterations.csv", "trace.csv"}) {
-      CAPTURE(name);
-      CHECK(test::read_text((alone_dir / name).string()) == test::read_text((fs::path(dir) / name).string()));
+  // its config run alone in a process of its own (which computes every sum and normal itself).
+  const char* const disturbed =
+      "plant: {disturbance: {type: random, std: 0.01}}\nsweep:\n  plant.disturbance.std: [0.01, 0.02]\n  seed: {count: 2}\n";
+  const char* const noisy =
+      "plant: {sensor_noise: {q_std: 1.0e-4, dq_std: 1.0e-3}}\nsweep:\n  plant.sensor_noise.dq_std: [0.001, 0.01]\n  seed: {count: 2}\n";
+  for (const char* const source : {disturbed, noisy}) {
+    CAPTURE(source);
+    const std::string yaml =
+        std::string("name: sw\niterations: 2\ncontroller: {type: computed_torque, model: nominal}\noutput: {trace_stride: 400}\n") + source;
+    Fixture f(yaml.c_str());
+    const std::optional<Sweep> sweep = load_sweep_from_string(yaml, "sw.yaml", "sw");
+    REQUIRE(sweep);
+    std::vector<BatchJob> jobs;
+    for (const auto& r : sweep->runs) jobs.push_back({r.config, (f.dir.path() / "order" / r.id).string()});
+    REQUIRE(jobs.size() == 4);
+    std::vector<std::size_t> finished;
+    BatchOptions options;
+    options.on_finished = [&](std::size_t i, const JobOutcome&) { finished.push_back(i); };
+    REQUIRE(run_batch(jobs, options).done == 4);
+    CHECK(finished == std::vector<std::size_t>{0, 2, 1, 3});
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      CAPTURE(i);
+      const std::string& dir = jobs[i].dir;
+      const auto alone = test::run_cli("run " + shell_quoted(fs::path(dir) / "config.yaml") + " -q --out " + shell_quoted(f.dir.path() / "alone"), f.dir);
+      REQUIRE(alone.status == 0);
+      fs::path alone_dir;
+      for (const auto& e : fs::directory_iterator(f.dir.path() / "alone")) alone_dir = e.path();
+      for (const char* name : {"iterations.csv", "trace.csv"}) {
+        CAPTURE(name);
+        CHECK(test::read_text((alone_dir / name).string()) == test::read_text((fs::path(dir) / name).string()));
+      }
+      if (i % 2 == 1) CHECK(test::read_text((fs::path(dir) / "iterations.csv").string()) != test::read_text((fs::path(jobs[i - 1].dir) / "iterations.csv").string()));
+      fs::remove_all(f.dir.path() / "alone");
     }
-    fs::remove_all(f.dir.path() / "alone");
   }
 }
 

@@ -1,5 +1,6 @@
 // GaussianNoise: Box–Muller on the stream of 53-bit uniforms, against the same transform in long
-// double (libm's logl, sqrtl, sinl, cosl) on the same uniforms.
+// double (libm's logl, sqrtl, sinl, cosl) on the same uniforms; SharedNormals: the same normals,
+// replayed or drawn.
 #include "fdcmac/model/gaussian_noise.hpp"
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -41,5 +43,34 @@ TEST_CASE("gaussian noise: each normal is Box–Muller of the stream's uniforms 
     }
     CAPTURE(seed, worst);
     CHECK(worst <= 8.0);
+  }
+}
+
+TEST_CASE("shared normals: a replay is the recording, and past the tape the normals of GaussianNoise(seed) go on, bit for bit", "[plant]") {
+  const std::uint64_t seed = 0x5e45e001;  // a seed no other test shares: its first source records
+  const auto fresh = [seed](int count) {
+    GaussianNoise noise(seed);
+    std::vector<double> out;
+    for (int i = 0; i < count; ++i) out.push_back(noise.normal());
+    return out;
+  };
+  const std::vector<double> expected = fresh(5001);
+  {
+    SharedNormals recording(seed, true);
+    SharedNormals alone(seed, true);  // the recording is not published yet: draws by itself
+    SharedNormals plain(seed, false);
+    for (int i = 0; i < 3001; ++i) {  // odd: the tape ends inside a Box–Muller pair
+      const double r = recording.normal(), a = alone.normal(), p = plain.normal();
+      if (!(r == expected[i] && a == expected[i] && p == expected[i])) FAIL("a drawing source differs at " << i);
+    }
+  }  // published: 3 001 normals
+  SharedNormals replaying(seed, true), copy_later(seed, true);
+  for (int i = 0; i < 5001; ++i) {
+    if (!(replaying.normal() == expected[i])) FAIL("a replaying source differs at " << i << " (tape: 3001)");
+  }
+  for (int i = 0; i < 10; ++i) CHECK(copy_later.normal() == expected[i]);
+  SharedNormals copy(copy_later);  // a copy goes on from where the original is, recording nothing
+  for (int i = 10; i < 3500; ++i) {
+    if (!(copy.normal() == expected[i])) FAIL("a copied source differs at " << i);
   }
 }
