@@ -2,12 +2,89 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
 
 #include <fmt/compile.h>
 #include <fmt/format.h>
 
 namespace fdcmac {
+
+namespace {
+
+// The decimal digits of n (< 10^20), right-aligned to `end`; returns where they start.
+char* digits_before(char* end, std::uint64_t n) {
+  static constexpr char kPairs[] =
+      "00010203040506070809101112131415161718192021222324252627282930313233343536373839404142434445464748495051525354555657585960616263646566676869"
+      "707172737475767778798081828384858687888990919293949596979899";
+  while (n >= 100) {
+    const std::size_t two = static_cast<std::size_t>(n % 100) * 2;
+    n /= 100;
+    *--end = kPairs[two + 1];
+    *--end = kPairs[two];
+  }
+  if (n >= 10) {
+    *--end = kPairs[n * 2 + 1];
+    *--end = kPairs[n * 2];
+  } else {
+    *--end = static_cast<char>('0' + n);
+  }
+  return end;
+}
+
+// v as fmt::format("{}", v) writes it, at p (room for kMaxCell characters); returns the end.
+// Finite v: the shortest digits that round-trip (Dragonbox, fmt's own), placed as fmt places
+// them: exponent form d[.ddd]e±XX when the decimal exponent is < -4 or >= 16, else fixed.
+// Written here because fmt's general writer costs twice the digits' search (a trace cell each).
+constexpr std::size_t kMaxCell = 32;
+char* write_number(char* p, double v) {
+  if (!std::isfinite(v)) return fmt::format_to(p, FMT_COMPILE("{}"), v);
+  if (v == std::floor(v) && std::abs(v) < 1e15) {  // whole numbers (iteration, counters) without a fraction
+    return fmt::format_to(p, FMT_COMPILE("{}"), static_cast<long long>(v));
+  }
+  if (std::signbit(v)) *p++ = '-';
+  const auto dec = fmt::detail::dragonbox::to_decimal(std::abs(v));
+  char buf[24];
+  char* const end = buf + sizeof buf;
+  const char* first = digits_before(end, dec.significand);
+  const int size = static_cast<int>(end - first);
+  const int output_exp = dec.exponent + size - 1;
+  if (output_exp < -4 || output_exp >= 16) {
+    *p++ = *first++;
+    if (size > 1) {
+      *p++ = '.';
+      std::memcpy(p, first, static_cast<std::size_t>(size - 1));
+      p += size - 1;
+    }
+    *p++ = 'e';
+    *p++ = output_exp < 0 ? '-' : '+';
+    const int e = std::abs(output_exp);
+    char* exp_first = digits_before(end, static_cast<std::uint64_t>(e));
+    if (e < 10) *p++ = '0';
+    std::memcpy(p, exp_first, static_cast<std::size_t>(end - exp_first));
+    return p + (end - exp_first);
+  }
+  const int point = dec.exponent + size;  // digits before the decimal point
+  if (dec.exponent >= 0) {
+    std::memcpy(p, first, static_cast<std::size_t>(size));
+    std::memset(p + size, '0', static_cast<std::size_t>(dec.exponent));
+    return p + size + dec.exponent;
+  }
+  if (point > 0) {
+    std::memcpy(p, first, static_cast<std::size_t>(point));
+    p[point] = '.';
+    std::memcpy(p + point + 1, first + point, static_cast<std::size_t>(size - point));
+    return p + size + 1;
+  }
+  *p++ = '0';
+  *p++ = '.';
+  std::memset(p, '0', static_cast<std::size_t>(-point));
+  std::memcpy(p - point, first, static_cast<std::size_t>(size));
+  return p - point + size;
+}
+
+}  // namespace
 
 std::string to_csv(const Table& table) {
   fmt::memory_buffer out;
@@ -16,20 +93,19 @@ std::string to_csv(const Table& table) {
   }
   out.push_back('\n');
   const std::size_t n = table.columns.size();
+  out.reserve(out.size() + table.values.size() * 20 + kMaxCell * n);  // a trace's cells: ≈ 18 characters
   for (std::size_t r = 0; r < table.rows(); ++r) {
+    // One row at a time into reserved room (a cell is at most kMaxCell characters and its comma).
+    const std::size_t start = out.size();
+    out.resize(start + n * (kMaxCell + 1) + 1);
+    char* const row = out.data() + start;
+    char* p = row;
     for (std::size_t c = 0; c < n; ++c) {
-      const double v = table.values[r * n + c];
-      if (c) out.push_back(',');
-      // Whole numbers (iteration, counters) print without a fraction; NaN as "nan".
-      // Into the buffer directly (fmt::appender) with the format compiled: the same text as
-      // fmt::format("{}", v), without parsing "{}" or copying char by char for every cell.
-      if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e15) {
-        fmt::format_to(fmt::appender(out), FMT_COMPILE("{}"), static_cast<long long>(v));
-      } else {
-        fmt::format_to(fmt::appender(out), FMT_COMPILE("{}"), v);
-      }
+      if (c) *p++ = ',';
+      p = write_number(p, table.values[r * n + c]);
     }
-    out.push_back('\n');
+    *p++ = '\n';
+    out.resize(start + static_cast<std::size_t>(p - row));
   }
   return fmt::to_string(out);
 }

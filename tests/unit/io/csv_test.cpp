@@ -1,11 +1,15 @@
 #include "fdcmac/io/csv.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 using namespace fdcmac;
 using Catch::Matchers::Contains;
@@ -46,6 +50,41 @@ TEST_CASE("csv: numbers are written in shortest round-trip form, whole ones with
   t.columns = {"iteration", "x_m"};
   t.values = {1, 0.1, 2, 1e-7, 3, std::numeric_limits<double>::quiet_NaN(), 4, 1e16};  // 1e16: beyond the whole-number form
   CHECK(to_csv(t) == "iteration,x_m\n1,0.1\n2,1e-07\n3,nan\n4,1e+16\n");
+}
+
+TEST_CASE("csv: every number cell is fmt's \"{}\" of the value (whole ones as integers) and reads back exactly", "[io]") {
+  // The writer places Dragonbox's digits itself; fmt::format("{}", v) is the reference. Values:
+  // random bit patterns (every exponent, subnormals), random values of a trace's size, and the
+  // edges of the forms: the fixed/exponent switches at 1e-5 | 1e-4 and 1e16, the whole-number
+  // cut at 1e15, one-digit significands, the extremes, ±0, ±inf, NaN.
+  std::vector<double> values = {0.0, -0.0, 1e-5, 9.999999999999999e-5, 1e-4, 0.00012345, -0.001, 0.5, 1.5, 123.456, 1e15, -1e15,
+                                1e15 + 0.5, 1.2345e15, 9999999999999998.0, 1e16, 1.5e16, 1e17, 1e22, 1e100, 1e300, 1e-300,
+                                std::numeric_limits<double>::max(), std::numeric_limits<double>::min(),
+                                std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::epsilon(),
+                                std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::quiet_NaN(), 2.647170173743776, -3.0000000000000004};
+  std::mt19937_64 engine(20261224);
+  for (int i = 0; i < 20000; ++i) {
+    const std::uint64_t bits = engine();
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    values.push_back(v);
+    values.push_back(std::ldexp(static_cast<double>(engine() >> 11), -53 - static_cast<int>(engine() % 40)) * ((i % 2) ? 1.0 : -7.0));
+  }
+  Table t;
+  t.columns = {"v"};
+  t.values = values;
+  const std::vector<std::vector<std::string>> rows = parse_csv(to_csv(t));
+  REQUIRE(rows.size() == values.size() + 1);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double v = values[i];
+    const bool whole = std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e15;
+    const std::string expected = whole ? fmt::format("{}", static_cast<long long>(v)) : fmt::format("{}", v);
+    if (rows[i + 1][0] != expected) FAIL("cell " << i << ": " << rows[i + 1][0] << ", fmt writes " << expected);
+    double back = 0.0;
+    REQUIRE(parse_number(rows[i + 1][0], back));
+    if (!(std::isnan(v) ? std::isnan(back) : back == v)) FAIL("cell " << i << " reads back as another number");
+  }
 }
 
 TEST_CASE("csv: a table must have a header and rows of as many cells", "[io]") {
