@@ -51,6 +51,7 @@ typename AdaptiveComputedTorqueT<Model>::Vec AdaptiveComputedTorqueT<Model>::com
   non_finite_torque_ = non_finite_torque_ || !tau.allFinite();
   dq_prev_ = in.dq;
   has_prev_ = true;
+  this->faulted_ = estimate_.non_finite() || non_finite_torque_ || indefinite_model_;  // fault()'s condition
   return tau;
 }
 

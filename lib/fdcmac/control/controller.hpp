@@ -45,8 +45,14 @@ class ControllerT {
   virtual void lap_columns(ColumnSink& /*out*/) const {}
   virtual void start_lap() {}
 
-  // A reason to stop the run (e.g. non-finite weights), checked after every compute().
+  // Whether the run must stop (e.g. non-finite weights), checked after every compute(): a flag
+  // the law sets in compute(), so the per-step check is one load. fault() says why; a law that
+  // sets the flag overrides it (it is asked only when the run stops).
+  bool faulted() const { return faulted_; }
   virtual std::optional<std::string> fault() const { return std::nullopt; }
+
+ protected:
+  bool faulted_ = false;
 };
 
 using ControlInput = ControlInputT<Arm>;

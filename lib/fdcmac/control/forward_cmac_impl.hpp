@@ -199,6 +199,7 @@ ArmVec<Model> ForwardCmacT<Model>::compute(const ControlInputT<Model>& in) {
   for (int j = 0; j < nm; ++j) outputs += ym[j];
   for (int j = 0; j < n(); ++j) outputs += yf[j];
   non_finite_ = !tau.allFinite() || !std::isfinite(outputs);
+  this->faulted_ = non_finite_ || cm_.fault() || cf_.fault();  // fault()'s condition
   return tau;
 }
 

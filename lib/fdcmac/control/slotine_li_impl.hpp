@@ -22,6 +22,7 @@ typename SlotineLiT<Model>::Vec SlotineLiT<Model>::compute(const ControlInputT<M
   non_finite_torque_ = non_finite_torque_ || !tau.allFinite();
   gradient_.noalias() = Y.transpose() * s_;
   estimate_.descend(gradient_);  // θ̂ ← Proj(θ̂ − Tc Γ Yᵀ s)
+  this->faulted_ = estimate_.non_finite() || non_finite_torque_;  // fault()'s condition
   return tau;
 }
 

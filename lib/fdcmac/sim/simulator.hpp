@@ -155,9 +155,15 @@ bool state_diverges(const State& x, const Rates& dq, const SimulationOptions& op
   return !x.allFinite() || dq.cwiseAbs().maxCoeff() > options.max_joint_speed;
 }
 // After a control step: the torque's divergence, else the controller's fault, else nothing.
+// control_diverges is the per-step test, inline; control_divergence builds the message.
+template <class Vec, class Law>
+bool control_diverges(const Vec& tau, const Law& controller, const SimulationOptions& options) {
+  return torque_diverges(tau, options) || controller.faulted();
+}
 template <class Vec, class Law>
 std::optional<std::string> control_divergence(const Vec& tau, const Law& controller, const SimulationOptions& options) {
   if (torque_diverges(tau, options)) return torque_divergence(tau, options);
+  if (!controller.faulted()) return std::nullopt;
   return controller.fault();
 }
 template <class State, class Rates>

@@ -75,8 +75,8 @@ SimulationResult simulate_laps(PlantT<Model>& plant, const std::vector<Scheduled
         tau = controller.compute(in);
         tau_applied = plant.saturate(tau);
         ++result.control_steps;
-        if (auto why = control_divergence(tau, controller, options)) {
-          status.stop(lap, t, std::move(*why));
+        if (control_diverges(tau, controller, options)) {
+          status.stop(lap, t, control_divergence(tau, controller, options).value_or("controller fault"));
           break;
         }
       }

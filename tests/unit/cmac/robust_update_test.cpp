@@ -506,9 +506,11 @@ TEST_CASE("robust update: an e-modification decay factor <= 0 is a fault and lea
   ForwardCmac c(Arm(kArm), p);
   c.compute(input_at(task, 1.0, Vec2(0.01, 0.0)));  // ‖z‖ = 0.01: factor 1 − 0.05 − Tcβν
   REQUIRE_FALSE(c.fault());
+  CHECK_FALSE(c.faulted());
   const std::vector<double> before = snapshot(c.cmac_f());
   c.compute(input_at(task, 1.0, Vec2(0.3, 0.0)));
   REQUIRE(c.fault());
+  CHECK(c.faulted());
   CHECK_THAT(*c.fault(), Catch::Matchers::Contains("cmac_f e-modification"));
   CHECK(snapshot(c.cmac_f()) == before);
 }

@@ -228,6 +228,7 @@ TEST_CASE("adaptive_ct on a chain: an estimate whose M̂ is not positive definit
   CHECK(law.fault() == std::nullopt);
   law.compute(in);
   REQUIRE(law.fault().has_value());
+  CHECK(law.faulted());
   CHECK_THAT(*law.fault(), Catch::Matchers::Contains("M̂(q) is not positive definite"));
 }
 

@@ -46,18 +46,20 @@ class ConstantTorque final : public Controller {
   Vec2 tau_;
 };
 
+// Faults from t = 1 s on: the flag the simulator checks, and (`message`) the reason.
 class FaultyController final : public Controller {
  public:
+  explicit FaultyController(bool message = true) : message_(message) {}
   Vec2 compute(const ControlInput& in) override {
-    faulty_ = in.t >= 1.0;
+    faulted_ = in.t >= 1.0;
     return Vec2::Zero();
   }
   std::optional<std::string> fault() const override {
-    return faulty_ ? std::optional<std::string>("weights left the table") : std::nullopt;
+    return faulted_ && message_ ? std::optional<std::string>("weights left the table") : std::nullopt;
   }
 
  private:
-  bool faulty_ = false;
+  bool message_;
 };
 
 SimulationOptions short_options(int laps) {
@@ -122,6 +124,13 @@ TEST_CASE("simulator: divergence is a recorded status, not a crash", "[sim]") {
     const SimulationResult r = simulate(arm, task, c, short_options(1));
     CHECK(r.status.diverged);
     CHECK(r.status.reason == "weights left the table");
+    CHECK_THAT(r.status.t, Catch::Matchers::WithinAbs(1.0, 1e-12));
+  }
+  SECTION("controller fault without a message") {
+    FaultyController c(false);
+    const SimulationResult r = simulate(arm, task, c, short_options(1));
+    CHECK(r.status.diverged);
+    CHECK(r.status.reason == "controller fault");
     CHECK_THAT(r.status.t, Catch::Matchers::WithinAbs(1.0, 1e-12));
   }
 }
