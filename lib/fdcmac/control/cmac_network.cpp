@@ -58,7 +58,11 @@ CmacNetwork::CmacNetwork(std::vector<int> signal_index, const CmacParams& cmac, 
       gains_(gains),
       tc_(control_period),
       leakage_active_only_(leakage_active_only),
-      net_(make_cmac(signal_index_.size(), cmac, outputs, which)) {}
+      leaks_(robust.e_modification != 0.0),
+      net_(make_cmac(signal_index_.size(), cmac, outputs, which)) {
+  // step_coefficients' factor without the e-modification, the same expression.
+  for (int j = 0; j < outputs_; ++j) leaks_ = leaks_ || tc_ * gains_.beta[static_cast<std::size_t>(j)] * gains_.nu[static_cast<std::size_t>(j)] != 0.0;
+}
 
 void CmacNetwork::check_robust() const {
   const RobustUpdateParams& rb = robust_;

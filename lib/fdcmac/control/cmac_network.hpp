@@ -126,6 +126,7 @@ class CmacNetwork {
   NetworkGains gains_;
   double tc_;
   bool leakage_active_only_;
+  bool leaks_;  // some decay factor can be > 0: a column's Tc·β·ν > 0, or the e-modification on
   Cmac net_;
   CmacActivation own_;
   const CmacNetwork* twin_ = nullptr;  // whose activation (and Σφ²) this one uses, if any
@@ -223,6 +224,7 @@ inline void CmacNetwork::prepare_step(double z_norm, const double* epsilon, cons
 }
 
 inline void CmacNetwork::decay() {
+  if (!leaks_) return;  // every decay factor is 0 (method 3's C_M)
   const CmacActivation& act = activation();
   for (int j = 0; j < outputs_; ++j) {
     if (decay_[j] == 0.0) continue;
