@@ -297,8 +297,8 @@ FDCMAC_INLINE double* half_row(double* tb, std::size_t r4) {
 }
 FDCMAC_INLINE v2d low_half(const v4d& v) { return __builtin_shufflevector(v, v, 0, 1); }
 
-FDCMAC_TARGET_CLONES void evaluate_4_2(const double* ta, int ma, const double* sa, double* ya, const double* tb, int mb,
-                                     const double* sb, double* yb, const CmacActivation& a) {
+FDCMAC_INLINE void evaluate_4_2(const double* ta, int ma, const double* sa, double* ya, const double* tb, int mb,
+                              const double* sb, double* yb, const CmacActivation& a) {
   v4d even_a = {0.0, 0.0, 0.0, 0.0}, odd_a = even_a;
   v2d even_b = {0.0, 0.0}, odd_b = even_b;
   const auto add_row = [&](int l, v4d& acc_a, v2d& acc_b) {
@@ -327,13 +327,18 @@ FDCMAC_TARGET_CLONES void evaluate_4_2(const double* ta, int ma, const double* s
     if (j < mb) yb[j] = even_b[j] * sb[j];
 }
 
+// δ_j/s_j (update's increments of u = w/s_j) from δ and 1/s_j, lane by lane: the same products.
 template <int kCount>
-FDCMAC_INLINE void update_4_2_rows(double* ta, int ma, const double* da, double* tb, int mb, const double* db,
-                                   const CmacActivation& a) {
-  v4d dva[1];
-  v2d dvb[1];
+FDCMAC_INLINE void update_4_2_rows(double* ta, int ma, const double* da, const double* inv_a, double* tb, int mb,
+                                   const double* db, const double* inv_b, const CmacActivation& a) {
+  v4d dva[1], sva[1];
+  v2d dvb[1], svb[1];
   padded_increments<4>(dva, ma, da);
+  padded_increments<4>(sva, ma, inv_a);
   padded_increments<2>(dvb, mb, db);
+  padded_increments<2>(svb, mb, inv_b);
+  dva[0] *= sva[0];
+  dvb[0] *= svb[0];
   const int count = kCount > 0 ? kCount : a.count;
 #pragma GCC unroll 16
   for (int l = 0; l < count; ++l) {
@@ -346,12 +351,12 @@ FDCMAC_INLINE void update_4_2_rows(double* ta, int ma, const double* da, double*
     *reinterpret_cast<v2du*>(half_row(tb, r4)) += low_half(p4) * dvb[0];
   }
 }
-FDCMAC_TARGET_CLONES void update_4_2(double* ta, int ma, const double* da, double* tb, int mb, const double* db,
-                                   const CmacActivation& a) {
+FDCMAC_INLINE void update_4_2(double* ta, int ma, const double* da, const double* inv_a, double* tb, int mb,
+                            const double* db, const double* inv_b, const CmacActivation& a) {
   if (a.count == 16)  // the default Q
-    update_4_2_rows<16>(ta, ma, da, tb, mb, db, a);
+    update_4_2_rows<16>(ta, ma, da, inv_a, tb, mb, db, inv_b, a);
   else
-    update_4_2_rows<0>(ta, ma, da, tb, mb, db, a);
+    update_4_2_rows<0>(ta, ma, da, inv_a, tb, mb, db, inv_b, a);
 }
 
 #define FDCMAC_ROW_KERNELS(W)                                                                \
@@ -694,7 +699,8 @@ void Cmac::update(const CmacActivation& a, const double* delta) {
   }
 }
 
-void Cmac::evaluate_pair(const Cmac& a, double* ya, const Cmac& b, double* yb, const CmacActivation& act) {
+// The pair kernels are the clones themselves (no wrapper marshalling nine arguments per call).
+FDCMAC_TARGET_CLONES void Cmac::evaluate_pair(const Cmac& a, double* ya, const Cmac& b, double* yb, const CmacActivation& act) {
   if (a.row_shift_ == 2 && b.row_shift_ == 1) {
     evaluate_4_2(a.table_.get(), a.m_, a.scale_.data(), ya, b.table_.get(), b.m_, b.scale_.data(), yb, act);
     return;
@@ -703,12 +709,10 @@ void Cmac::evaluate_pair(const Cmac& a, double* ya, const Cmac& b, double* yb, c
   b.evaluate(act, yb);
 }
 
-void Cmac::update_pair(Cmac& a, const double* delta_a, Cmac& b, const double* delta_b, const CmacActivation& act) {
-  if (a.row_shift_ == 2 && b.row_shift_ == 1) {
-    double da[kCmacMaxOutputs], db[kCmacMaxOutputs];  // as in update: δ/s_j
-    for (int j = 0; j < a.m_; ++j) da[j] = delta_a[j] * a.inv_scale_[static_cast<std::size_t>(j)];
-    for (int j = 0; j < b.m_; ++j) db[j] = delta_b[j] * b.inv_scale_[static_cast<std::size_t>(j)];
-    update_4_2(a.table_.get(), a.m_, da, b.table_.get(), b.m_, db, act);
+FDCMAC_TARGET_CLONES void Cmac::update_pair(Cmac& a, const double* delta_a, Cmac& b, const double* delta_b,
+                                            const CmacActivation& act) {
+  if (a.row_shift_ == 2 && b.row_shift_ == 1) {  // as in update: increments δ/s_j
+    update_4_2(a.table_.get(), a.m_, delta_a, a.inv_scale_.data(), b.table_.get(), b.m_, delta_b, b.inv_scale_.data(), act);
     return;
   }
   a.update(act, delta_a);
