@@ -173,7 +173,7 @@ struct BasisOut {
 };
 
 #define FDCMAC_BASIS_KERNEL(name, products_call)                                           \
-  FDCMAC_TARGET_CLONES double name(const double* x, int n, int Q, const double* consts,      \
+  FDCMAC_INLINE double name(const double* x, int n, int Q, const double* consts,      \
                                  const double* offset, const double* line, BasisOut& o) {  \
     o.clamped = input_pass(x, n, Q, consts, o.g, o.k, o.b);                                \
     (void)offset;                                                                          \
@@ -490,7 +490,9 @@ Cmac::Cmac(const CmacParams& params) : params_(params) {
   }
 }
 
-void Cmac::activate(const double* x, CmacActivation& a) {
+// The clone is activate itself, with compute_basis and its kernel inlined (flatten): no call
+// into a cloned kernel with seven arguments, and the key pass in the clone's instructions too.
+__attribute__((flatten)) FDCMAC_TARGET_CLONES void Cmac::activate(const double* x, CmacActivation& a) {
   // Specialised for the common layer counts: the Q activations then live in vector registers.
   switch (q_) {
     case 8: compute_basis<8>(x, a); break;
