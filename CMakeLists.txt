@@ -78,15 +78,6 @@ if(FDCMAC_SANITIZE OR FDCMAC_FUZZ)
 endif()
 
 add_subdirectory(lib)
-# libFuzzer's coverage instrumentation (fuzzer-no-link) only where the fuzzers explore: the
-# library and the fuzz targets. The unit tests and the program built in the same tree do not use
-# it, and it costs them compile time and a hook on every comparison they run. In the library it
-# leaves out the out-of-line template code of Eigen, the standard library and fmt
-# (tests/fuzz/coverage_ignorelist.txt says why).
-if(FDCMAC_FUZZ)
-  target_compile_options(fdcmac_core PRIVATE -fsanitize=fuzzer-no-link
-    -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
-endif()
 add_subdirectory(app)
 if(FDCMAC_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -1,5 +1,51 @@
 # The core library: one concept per file, grouped by folder under lib/fdcmac/ (see docs/architecture.md).
 file(GLOB_RECURSE FDCMAC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fdcmac/*.cpp)
+# In a fuzz tree (FDCMAC_FUZZ: the sanitizer tree of scripts/test), libFuzzer's coverage
+# instrumentation (fuzzer-no-link) goes only where the fuzz targets run: reading configs, paths,
+# robot descriptions, CSV, JSON and YAML, and building what a config describes. The files the
+# fuzz targets never run (the closed loop, the controllers' and plants' step code, the batch and
+# its outputs: FDCMAC_UNFUZZED below) compile without it, in a library part of their own, so
+# the unit tests built in the same tree run that code without a hook on every comparison, and
+# it compiles in about 30 % less time (a control batch: 71.9 -> 51.3 CPU s). Which files the
+# fuzz targets run was measured with libFuzzer's -print_coverage=1 over the seeds
+# (docs/performance.md); a file not matched here keeps the coverage.
+set(FDCMAC_UNFUZZED
+  "sim/.*"
+  ".*_(serial|two_link)[.]cpp"
+  "cmac/robust_update[.]cpp"
+  "control/(cmac_network|forward_cmac_columns|ilc_filter|joint_gains|parameter_projection|trained_cells)[.]cpp"
+  "experiment/(batch|experiment|job_plan|provenance|run_directory|sample_statistics|sweep_results|sweep_summary|tracking_failure)[.]cpp"
+  "model/(arm_regressor|arm_regressor_chain|disturbance|disturbance_tape|gaussian_noise|two_link_dynamics|urdf_arm_regressor)[.]cpp")
+set(FDCMAC_CORE_FUZZED "")
+if(FDCMAC_FUZZ)
+  foreach(source IN LISTS FDCMAC_CORE_SOURCES)
+    file(RELATIVE_PATH name ${CMAKE_CURRENT_SOURCE_DIR}/fdcmac ${source})
+    set(fuzzed ON)
+    foreach(pattern IN LISTS FDCMAC_UNFUZZED)
+      if(name MATCHES "^${pattern}$")
+        set(fuzzed OFF)
+      endif()
+    endforeach()
+    if(fuzzed)
+      list(APPEND FDCMAC_CORE_FUZZED ${source})
+    endif()
+  endforeach()
+  list(REMOVE_ITEM FDCMAC_CORE_SOURCES ${FDCMAC_CORE_FUZZED})
+  add_library(fdcmac_core_fuzzed OBJECT ${FDCMAC_CORE_FUZZED})
+  target_compile_features(fdcmac_core_fuzzed PRIVATE cxx_std_17)
+  target_include_directories(fdcmac_core_fuzzed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(fdcmac_core_fuzzed PRIVATE Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json
+                        Boost::headers fdcmac_warnings)
+  target_compile_definitions(fdcmac_core_fuzzed PRIVATE FDCMAC_VERSION="${PROJECT_VERSION}")
+  # Eigen's, the standard library's and fmt's out-of-line template code stays out
+  # (tests/fuzz/coverage_ignorelist.txt says why).
+  target_compile_options(fdcmac_core_fuzzed PRIVATE -fsanitize=fuzzer-no-link
+    -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
+  if(FDCMAC_UNITY)
+    set_target_properties(fdcmac_core_fuzzed PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+  list(APPEND FDCMAC_CORE_SOURCES $<TARGET_OBJECTS:fdcmac_core_fuzzed>)
+endif()
 add_library(fdcmac_core STATIC ${FDCMAC_CORE_SOURCES})
 add_library(fdcmac::core ALIAS fdcmac_core)
 target_compile_features(fdcmac_core PUBLIC cxx_std_17)
