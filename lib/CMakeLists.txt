@@ -6,7 +6,7 @@ file(GLOB_RECURSE FDCMAC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 # fuzz targets never run (the closed loop, the controllers' and plants' step code, the batch and
 # its outputs: FDCMAC_UNFUZZED below) compile without it, in a library part of their own, so
 # the unit tests built in the same tree run that code without a hook on every comparison, and
-# it compiles in about 30 % less time (a control batch: 71.9 -> 51.3 CPU s). Which files the
+# it compiles in about 30 % less time (a control batch: 73.4 -> 52.5 CPU s). Which files the
 # fuzz targets run was measured with libFuzzer's -print_coverage=1 over the seeds
 # (docs/performance.md); a file not matched here keeps the coverage.
 set(FDCMAC_UNFUZZED
