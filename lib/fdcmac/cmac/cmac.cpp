@@ -818,13 +818,6 @@ bool same_addressing(const CmacParams& a, const CmacParams& b) {
   return true;
 }
 
-void Cmac::adopt_addressing_statistics(const Cmac& twin) {
-  stats_.clamped_inputs = twin.stats_.clamped_inputs;
-  stats_.touched_rows = twin.stats_.touched_rows;
-  stats_.collisions = twin.stats_.collisions;
-  stats_.collisions_saturated = twin.stats_.collisions_saturated;
-}
-
 void Cmac::reset_statistics() {
   stats_ = CmacStatistics{};
   std::fill(owner_.begin(), owner_.end(), kEmptyRow);

@@ -123,6 +123,11 @@ class Cmac {
   // std::invalid_argument. Inline: the weight step calls it per leaking column every step.
   void decay_column(int j, double c) {
     if (j < 0 || j >= m_ || !(c >= 0.0 && c < 1.0)) decay_column_fail(j, c);
+    decay_column_unchecked(j, c);
+  }
+  // decay_column for a caller that has proved 0 ≤ j < outputs() and 0 ≤ c < 1 (a network whose
+  // constant factors were checked once): the same arithmetic without the per-call check.
+  void decay_column_unchecked(int j, double c) {
     const auto jj = static_cast<std::size_t>(j);
     scale_[jj] *= 1.0 - c;
     if (scale_[jj] < kRenormaliseBelow) renormalise(j);
@@ -161,7 +166,13 @@ class Cmac {
   // For a network that uses the activations of `twin` instead of its own (same_addressing, and
   // every activation since construction or reset computed by twin): its addressing counters
   // (clamped, touched, collisions) are then twin's; renormalisations stay its own. O(1).
-  void adopt_addressing_statistics(const Cmac& twin);
+  // Inline: a network sharing its twin's activation calls it every step.
+  void adopt_addressing_statistics(const Cmac& twin) {
+    stats_.clamped_inputs = twin.stats_.clamped_inputs;
+    stats_.touched_rows = twin.stats_.touched_rows;
+    stats_.collisions = twin.stats_.collisions;
+    stats_.collisions_saturated = twin.stats_.collisions_saturated;
+  }
   // Zeroes the counters and forgets which rows are owned (O(rows)); weights are kept.
   void reset_statistics();
 

@@ -59,9 +59,14 @@ CmacNetwork::CmacNetwork(std::vector<int> signal_index, const CmacParams& cmac, 
       tc_(control_period),
       leakage_active_only_(leakage_active_only),
       leaks_(robust.e_modification != 0.0),
+      factors_in_range_(true),
       net_(make_cmac(signal_index_.size(), cmac, outputs, which)) {
   // step_coefficients' factor without the e-modification, the same expression.
-  for (int j = 0; j < outputs_; ++j) leaks_ = leaks_ || tc_ * gains_.beta[static_cast<std::size_t>(j)] * gains_.nu[static_cast<std::size_t>(j)] != 0.0;
+  for (int j = 0; j < outputs_; ++j) {
+    const double c = tc_ * gains_.beta[static_cast<std::size_t>(j)] * gains_.nu[static_cast<std::size_t>(j)];
+    leaks_ = leaks_ || c != 0.0;
+    factors_in_range_ = factors_in_range_ && c >= 0.0 && c < 1.0;
+  }
 }
 
 void CmacNetwork::check_robust() const {

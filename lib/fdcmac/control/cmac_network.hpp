@@ -127,6 +127,7 @@ class CmacNetwork {
   double tc_;
   bool leakage_active_only_;
   bool leaks_;  // some decay factor can be > 0: a column's Tc·β·ν > 0, or the e-modification on
+  bool factors_in_range_;  // every column's Tc·β·ν is in [0, 1): decay_column's check holds without the e-modification
   Cmac net_;
   CmacActivation own_;
   const CmacNetwork* twin_ = nullptr;  // whose activation (and Σφ²) this one uses, if any
@@ -226,9 +227,11 @@ inline void CmacNetwork::prepare_step(double z_norm, const double* epsilon, cons
 inline void CmacNetwork::decay() {
   if (!leaks_) return;  // every decay factor is 0 (method 3's C_M)
   const CmacActivation& act = activation();
+  const bool proven = emod_nu_ == 0.0 && factors_in_range_;  // then decay_[j] = Tc·β_j·ν_j
   for (int j = 0; j < outputs_; ++j) {
     if (decay_[j] == 0.0) continue;
     if (leakage_active_only_) net_.decay_active(act, j, decay_[j]);
+    else if (proven) net_.decay_column_unchecked(j, decay_[j]);
     else net_.decay_column(j, decay_[j]);
   }
 }
