@@ -124,7 +124,7 @@ FDCMAC_INLINE void hat_line(const double* band, double g, int v, v4d& hat) {
 
 template <int Q>
 FDCMAC_INLINE double layer_products(const double* g, const std::int32_t* b, int n,
-                                    const double* line, double* phi) {
+                                    const double* line, double* phi, double* phi_sq) {
   static_assert(Q % 4 == 0, "vector kernel needs Q divisible by 4");
   constexpr int V = Q / 4;
   v4d p[V];
@@ -141,14 +141,24 @@ FDCMAC_INLINE double layer_products(const double* g, const std::int32_t* b, int 
   const double sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
   if (sum >= kMinActivationSum) {
     const double inv = 1.0 / sum;
-    for (int v = 0; v < V; ++v) store(phi + 4 * v, p[v] * inv);
+    double sq = 0.0;  // Σφ², layer by layer in order (Cmac::phi_squared_norm's sum)
+    for (int v = 0; v < V; ++v) {
+      const v4d f = p[v] * inv;
+      store(phi + 4 * v, f);
+      const v4d f2 = f * f;
+      sq += f2[0];
+      sq += f2[1];
+      sq += f2[2];
+      sq += f2[3];
+    }
+    *phi_sq = sq;
   }
   return sum;
 }
 
 // Any Q: the same arithmetic, one layer at a time.
 FDCMAC_INLINE double layer_products_any(const double* g, const std::int32_t* b, int n, int Q,
-                                        const double* offset, double* phi) {
+                                        const double* offset, double* phi, double* phi_sq) {
   const double q = Q;
   double p[kCmacMaxLayers];
   for (int l = 0; l < Q; ++l) p[l] = tent(g[0] + offset[b[0] * Q + l], q);
@@ -159,7 +169,12 @@ FDCMAC_INLINE double layer_products_any(const double* g, const std::int32_t* b, 
   const double sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
   if (sum >= kMinActivationSum) {
     const double inv = 1.0 / sum;
-    for (int l = 0; l < Q; ++l) phi[l] = p[l] * inv;
+    double sq = 0.0;
+    for (int l = 0; l < Q; ++l) {
+      phi[l] = p[l] * inv;
+      sq += phi[l] * phi[l];
+    }
+    *phi_sq = sq;
   }
   return sum;
 }
@@ -169,6 +184,7 @@ struct BasisOut {
   std::int32_t* k;
   std::int32_t* b;
   double* phi;
+  double* phi_sq;
   int clamped;
 };
 
@@ -180,10 +196,10 @@ struct BasisOut {
     (void)line;                                                                            \
     return products_call;                                                                  \
   }
-FDCMAC_BASIS_KERNEL(basis8, layer_products<8>(o.g, o.b, n, line, o.phi))
-FDCMAC_BASIS_KERNEL(basis16, layer_products<16>(o.g, o.b, n, line, o.phi))
-FDCMAC_BASIS_KERNEL(basis32, layer_products<32>(o.g, o.b, n, line, o.phi))
-FDCMAC_BASIS_KERNEL(basis_any, layer_products_any(o.g, o.b, n, Q, offset, o.phi))
+FDCMAC_BASIS_KERNEL(basis8, layer_products<8>(o.g, o.b, n, line, o.phi, o.phi_sq))
+FDCMAC_BASIS_KERNEL(basis16, layer_products<16>(o.g, o.b, n, line, o.phi, o.phi_sq))
+FDCMAC_BASIS_KERNEL(basis32, layer_products<32>(o.g, o.b, n, line, o.phi, o.phi_sq))
+FDCMAC_BASIS_KERNEL(basis_any, layer_products_any(o.g, o.b, n, Q, offset, o.phi, o.phi_sq))
 #undef FDCMAC_BASIS_KERNEL
 
 // Rows of W = 2^row_shift_ doubles (w_0 … w_{m−1}, then zeros), as 4-, 2- or 1-double vectors.
@@ -512,7 +528,7 @@ void Cmac::compute_basis(const double* x, CmacActivation& a) {
   const int Q = kLayers > 0 ? kLayers : q_;
   alignas(32) double gs[kCmacMaxInputs];
   alignas(16) std::int32_t ks[kCmacMaxInputs], bs[kCmacMaxInputs];
-  BasisOut out{gs, ks, bs, a.phi.data(), 0};
+  BasisOut out{gs, ks, bs, a.phi.data(), &a.phi_sq, 0};
   const double* consts = input_consts_.data();
   const double* offset = layer_offset_.data();
   double sum;
@@ -603,7 +619,13 @@ void Cmac::fallback_basis(const double* g, const std::int32_t* b, CmacActivation
     a.phi[static_cast<std::size_t>(l)] = v;
     sum += v;  // ≥ 1: the best layer contributes exp(0)
   }
-  for (int l = 0; l < q_; ++l) a.phi[static_cast<std::size_t>(l)] /= sum;
+  double sq = 0.0;
+  for (int l = 0; l < q_; ++l) {
+    const auto ll = static_cast<std::size_t>(l);
+    a.phi[ll] /= sum;
+    sq += a.phi[ll] * a.phi[ll];
+  }
+  a.phi_sq = sq;
 }
 
 // Keys → rows, and the touched/collision bookkeeping. Consecutive control steps mostly activate

@@ -78,6 +78,7 @@ bool same_addressing(const CmacParams& a, const CmacParams& b);
 struct CmacActivation {
   std::array<std::uint32_t, kCmacMaxLayers> row{};  // row of layer l's active cell, l < count
   std::array<double, kCmacMaxLayers> phi{};         // φ_l ≥ 0, Σ_{l<count} φ_l = 1
+  double phi_sq = 0.0;                              // Σ_{l<count} φ_l², summed over l in order
   int count = 0;                                    // = Q
   int clamped = 0;                                  // inputs clamped in this call
   bool shared_rows = false;  // two layers hashed onto the same row (then update adds both)
@@ -150,16 +151,11 @@ class Cmac {
 
   // Σ_l φ_l² — the gain of update(a, δ) on the output at a itself: y ← y + phi_squared_norm(a)·δ.
   // When layers share rows it is Σ_rows (Σ_{l on row} φ_l)², which keeps that prediction exact.
-  // Inline: the weight step calls it once per control step. The sum runs over l in order.
+  // Inline: the weight step calls it once per control step. Without shared rows it is the sum
+  // activate formed with φ (over l in order).
   double phi_squared_norm(const CmacActivation& a) const {
     if (a.shared_rows) return phi_squared_norm_shared(a);
-    double s = 0.0;
-    if (a.count == 16) {  // the default Q: a loop of known length, unrolled
-      for (int l = 0; l < 16; ++l) s += a.phi[static_cast<std::size_t>(l)] * a.phi[static_cast<std::size_t>(l)];
-      return s;
-    }
-    for (int l = 0; l < a.count; ++l) s += a.phi[static_cast<std::size_t>(l)] * a.phi[static_cast<std::size_t>(l)];
-    return s;
+    return a.phi_sq;
   }
 
   CmacStatistics statistics() const { return stats_; }
