@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
-#include <string_view>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -294,49 +294,6 @@ YamlDocument base_document(const std::string& text, const std::string& source,
   return doc;
 }
 
-// `text` with the lines of its top-level `sweep:` block blank (line numbers kept), so each run
-// re-parses the experiment, not the sweep's value lists too: planning is linear in the runs, not
-// quadratic in a long explicit list. The block is the `sweep:` line at column 0 and the lines
-// after it that are indented, blank or comments. Empty when the text does not have that shape
-// (a flow-style document): the caller then parses the whole text per run, as before.
-std::string without_sweep_block(const std::string& text, const YamlDocument& parsed) {
-  std::string out;
-  bool in_block = false, found = false;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    end = end == std::string::npos ? text.size() : end + 1;
-    const std::string_view line(text.data() + start, end - start);
-    const bool top_level = !line.empty() && line[0] != ' ' && line[0] != '\t' && line[0] != '#' && line[0] != '\n' &&
-                           line[0] != '\r';
-    if (top_level) in_block = line.substr(0, 6) == "sweep:" && (line.size() == 6 || line[6] == ' ' || line[6] == '\n' ||
-                                                                 line[6] == '\r' || line[6] == '\t');
-    if (top_level && in_block) {
-      if (found) return {};  // two sweep blocks: let the parser say so
-      found = true;
-    }
-    out.append(in_block ? std::string_view("\n") : line);
-    if (in_block && line.back() != '\n') out.pop_back();
-    start = end;
-  }
-  if (!found) return {};
-  // The cut must leave exactly the document without its sweep block.
-  try {
-    const YamlDocument cut = YamlDocument::from_string(out, parsed.source_name());
-    std::vector<std::string> want, got;
-    for (const auto& kv : parsed.root()) {
-      if (kv.first.as<std::string>() != "sweep") want.push_back(kv.first.as<std::string>());
-    }
-    if (cut.root().IsMap()) {
-      for (const auto& kv : cut.root()) got.push_back(kv.first.as<std::string>());
-    }
-    if (!cut.root().IsMap() || got != want) return {};
-  } catch (const std::exception&) {
-    return {};
-  }
-  return out;
-}
-
 }  // namespace
 
 std::vector<double> range_values(double from, double to, double step) {
@@ -481,8 +438,6 @@ std::optional<Sweep> load_sweep_from_string(const std::string& text, const std::
   }
   const std::vector<std::string> labels = run_id_labels(sweep.keys);
   std::map<std::string, std::size_t> ids;
-  const std::string cut = without_sweep_block(text, YamlDocument::from_string(text, source));
-  const std::string& run_text = cut.empty() ? text : cut;
   // No reserve(total): a run holds its resolved config (KBs) and total may be 10^6, so memory
   // grows with the runs validated, not with the runs promised.
   std::vector<std::size_t> digit(sweep.axes.size(), 0);
@@ -493,24 +448,34 @@ std::optional<Sweep> load_sweep_from_string(const std::string& text, const std::
       digit[a] = rest % sweep.axes[a].size();
       rest /= sweep.axes[a].size();
     }
-    YamlDocument doc = base_document(run_text, source, overrides, nullptr);
     SweepRun run;
     run.index = index;
+    std::vector<std::pair<std::string, const std::string*>> assignments;  // (key=value, origin)
     std::vector<std::string> applied, id_parts;
     for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
       const SweepAxis& axis = sweep.axes[a];
       for (std::size_t k = 0; k < axis.keys.size(); ++k) {
         const SweepValue& v = axis.values[k][digit[a]];
-        const std::string assignment = axis.keys[k] + "=" + v.yaml;
-        doc.apply_override(assignment, v.origin);
-        applied.push_back(v.origin + " " + assignment);
+        assignments.emplace_back(axis.keys[k] + "=" + v.yaml, &v.origin);
+        applied.push_back(v.origin + " " + assignments.back().first);
         id_parts.push_back(labels[run.values.size()] + "=" + sanitise_id_part(v.text));
         run.values.push_back(v.text);
       }
     }
     run.id = fmt::format("{}", fmt::join(id_parts, ","));
+    auto resolve = [&](YamlDocument doc) {
+      for (const auto& [assignment, origin] : assignments) doc.apply_override(assignment, *origin);
+      return parse_experiment(doc, default_name);
+    };
     try {
-      run.config = parse_experiment(doc, default_name);
+      // A run starts from a copy of the base parsed above, not from the text again. The copy
+      // has no file positions, so a run it fails is resolved once more from the text: the
+      // error names the file:line:column a fresh read of the file gives.
+      try {
+        run.config = resolve(base.copy_without_positions());
+      } catch (const ConfigError&) {
+        run.config = resolve(base_document(text, source, overrides, nullptr));
+      }
     } catch (const ConfigError& e) {
       const std::string message = e.what();
       if (message.compare(0, 6, "sweep ") == 0) throw;

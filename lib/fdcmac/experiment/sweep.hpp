@@ -14,6 +14,8 @@
 // without its sweep block, then the --set overrides, then the run's swept values, each applied
 // with YamlDocument::apply_override and the origin "sweep <file>:<line>:<col>" of the value, so a
 // bad swept value is reported at its place in the file; every run is validated before any runs.
+// The file is parsed once: each run applies its values to a copy of that tree (so planning is
+// linear in the runs whatever the length of the value lists).
 //
 // Range values are from + i·step for i = 0 … round((to − from)/step), which must land on `to`
 // within 1e-9 (relative to the largest of |from|, |to|, step); the last value is `to` exactly and

@@ -168,6 +168,12 @@ void YamlDocument::apply_override(const std::string& assignment, const std::stri
   overrides_.emplace_back(path, shown);
 }
 
+YamlDocument YamlDocument::copy_without_positions() const {
+  YamlDocument copy(YAML::Clone(root_), source_);
+  copy.overrides_ = overrides_;
+  return copy;
+}
+
 YAML::Node YamlDocument::remove_top_level(const std::string& key) {
   const YAML::Node& croot = root_;  // const lookup: never inserts a key
   YAML::Node value(YAML::NodeType::Undefined);  // a default Node would be a defined null

@@ -49,6 +49,11 @@ class YamlDocument {
 
   const YAML::Node& root() const { return root_; }
 
+  // A deep copy (YAML::Clone), overrides and all, whose nodes carry no file positions: where()
+  // cannot locate them. For work that succeeds without messages, e.g. each run of a sweep,
+  // which re-reads the text to report an error at its file:line:column.
+  YamlDocument copy_without_positions() const;
+
   // Takes the top-level key `key` out of the document and returns its value (undefined when
   // absent), marks intact; e.g. the `sweep:` block, which parse_experiment does not accept.
   YAML::Node remove_top_level(const std::string& key);

@@ -184,6 +184,15 @@ TEST_CASE("sweep: a bad swept value is reported at its place in the file", "[swe
              StartsWith("sweep s.yaml:2:38 controller.type=pid: controller.type: expected one of"));
 }
 
+TEST_CASE("sweep: a run that a swept value makes invalid at a key of the file names that key's line:column",
+          "[sweep]") {
+  // Run 0 is valid; run 1's dt makes the file's control_period invalid: the error is at the
+  // file's control_period (2:23), as a read of the file gives it, not at a copy's position.
+  CHECK_THAT(expand_error("iterations: 1\nsim: {control_period: 0.002}\nsweep:\n  sim.dt: [0.001, 0.003]\n"),
+             StartsWith("s.yaml:2:23: sim.control_period: expected a whole multiple of sim.dt = 0.003 s, got 0.002 s "
+                        "(0.6666666666666666 steps) (in sweep run 'dt=0.003': sweep s.yaml:4:19 sim.dt=0.003)"));
+}
+
 TEST_CASE("sweep: invalid entries are rejected with file:line:col and a clear message", "[sweep]") {
   struct Case {
     const char* what;

@@ -73,6 +73,24 @@ TEST_CASE("yaml reader: overrides replace, create and are named in errors", "[co
   CHECK_THAT(test::config_error_of([&] { bad.apply_override("arm..m1=1"); }), Contains("empty component in key path 'arm..m1'"));
 }
 
+TEST_CASE("yaml reader: a copy without positions is deep, keeps the overrides and changes apart", "[config]") {
+  auto doc = YamlDocument::from_string("arm:\n  m1: 1\n  m2: 2\n", "c.yaml");
+  doc.apply_override("arm.m1=2.5");
+  YamlDocument copy = doc.copy_without_positions();
+  copy.apply_override("arm.m2=7", "sweep");
+  copy.apply_override("task.side=0.3", "sweep");
+  // The copy has the original's values and its own; the original is as it was.
+  MapReader copy_arm = MapReader(copy, copy.root(), "").child("arm");
+  CHECK(copy_arm.number("m1", 0.0) == 2.5);
+  CHECK(copy_arm.number("m2", 0.0) == 7.0);
+  MapReader arm = MapReader(doc, doc.root(), "").child("arm");
+  CHECK(arm.number("m2", 0.0) == 2.0);
+  CHECK_FALSE(doc.root()["task"].IsDefined());
+  // The original's override is still named where its value is blamed.
+  CHECK_THAT(test::config_error_of([&] { copy_arm.fail("m1", "x"); }), Contains("--set arm.m1=2.5: arm.m1: x"));
+  CHECK(copy.source_name() == "c.yaml");
+}
+
 TEST_CASE("yaml reader: a key path splits at every dot and keeps empty components", "[config]") {
   using V = std::vector<std::string>;
   CHECK(split_key_path("controller.gain") == V{"controller", "gain"});
