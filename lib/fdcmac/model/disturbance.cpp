@@ -44,7 +44,7 @@ DisturbanceT<Vec>::DisturbanceT(const DisturbanceParamsT<Vec>& params) : params_
   }
   if (silent_) return;
   recorder_.key = disturbance_tape_key(params.seed, params.bandwidth, params.components, static_cast<int>(n));
-  DisturbanceTapeUse use = use_disturbance_tape(recorder_.key);
+  RandomTapeUse use = use_random_tape(recorder_.key);
   replay_ = std::move(use.replay);
   recorder_.tape = std::move(use.record);
 }
@@ -209,7 +209,7 @@ void DisturbanceT<Vec>::sum_of_sinusoids(double t, Vec& sum) const {
   sum.resize(joints());
   const int n = joints();
   if (replay_ && cursor_ < replay_->t.size() && replay_->t[cursor_] == t) {
-    const double* recorded = replay_->sums.data() + cursor_ * static_cast<std::size_t>(n);
+    const double* recorded = replay_->values.data() + cursor_ * static_cast<std::size_t>(n);
     for (int j = 0; j < n; ++j) sum(j) = recorded[j];
     ++cursor_;
   } else {
@@ -217,7 +217,7 @@ void DisturbanceT<Vec>::sum_of_sinusoids(double t, Vec& sum) const {
     unscaled_sum(t, sum);
     if (recorder_.tape) {
       recorder_.tape->t.push_back(t);
-      for (int j = 0; j < n; ++j) recorder_.tape->sums.push_back(sum(j));
+      for (int j = 0; j < n; ++j) recorder_.tape->values.push_back(sum(j));
     }
   }
   const double scale = std::sqrt(2.0 / params_.components);
@@ -226,7 +226,7 @@ void DisturbanceT<Vec>::sum_of_sinusoids(double t, Vec& sum) const {
 
 template <class Vec>
 void DisturbanceT<Vec>::catch_up() const {
-  const std::shared_ptr<const DisturbanceTape> tape = std::move(replay_);
+  const std::shared_ptr<const RandomTape> tape = std::move(replay_);
   replay_.reset();
   phasor_t_ = step_h_ = std::numeric_limits<double>::quiet_NaN();
   rotations_ = 0;

@@ -88,7 +88,7 @@ class DisturbanceT {
   // The shared evaluations: the tape replayed up to cursor_, or the one recorded (published when
   // the recording torque is destroyed or assigned; a copy records nothing).
   mutable TapeRecorder recorder_;
-  mutable std::shared_ptr<const DisturbanceTape> replay_;
+  mutable std::shared_ptr<const RandomTape> replay_;
   mutable std::size_t cursor_ = 0;
 };
 

@@ -13,7 +13,7 @@ namespace {
 
 struct Tapes {
   std::mutex mutex;
-  std::map<std::string, std::shared_ptr<const DisturbanceTape>> kept;
+  std::map<std::string, std::shared_ptr<const RandomTape>> kept;
   std::deque<std::string> published;  // the kept keys, oldest first
   std::map<std::string, bool> recording;
 };
@@ -31,27 +31,27 @@ std::string disturbance_tape_key(std::uint64_t seed, double bandwidth, int compo
 
 std::string normals_tape_key(std::uint64_t seed) { return fmt::format("normals/{}", seed); }
 
-DisturbanceTapeUse use_disturbance_tape(const std::string& key) {
+RandomTapeUse use_random_tape(const std::string& key) {
   Tapes& all = tapes();
   std::lock_guard<std::mutex> lock(all.mutex);
-  DisturbanceTapeUse use;
+  RandomTapeUse use;
   if (const auto it = all.kept.find(key); it != all.kept.end()) {
     use.replay = it->second;
   } else if (!all.recording[key]) {
     all.recording[key] = true;
-    use.record = std::make_shared<DisturbanceTape>();
+    use.record = std::make_shared<RandomTape>();
   }
   return use;
 }
 
-void publish_disturbance_tape(const std::string& key, std::shared_ptr<DisturbanceTape> tape) {
+void publish_random_tape(const std::string& key, std::shared_ptr<RandomTape> tape) {
   Tapes& all = tapes();
   std::lock_guard<std::mutex> lock(all.mutex);
   all.recording.erase(key);
-  if (!tape || tape->sums.empty()) return;
+  if (!tape || tape->values.empty()) return;
   const auto it = all.kept.find(key);
   if (it != all.kept.end()) {
-    if (it->second->sums.size() >= tape->sums.size()) return;
+    if (it->second->values.size() >= tape->values.size()) return;
     it->second = std::move(tape);
     return;
   }

@@ -1,6 +1,7 @@
-// The random disturbance's evaluations shared between the runs of one process. A random torque
-// (model/disturbance.hpp) is a function of the times it is asked, in order: its phasors start
-// fresh, and each evaluation depends only on them and the time. The runs of a sweep that share a
+// The values a random source computes or draws, recorded in order on a RandomTape and shared
+// between the runs of one process: a random disturbance's evaluations, a sensor noise's normals.
+// A random torque (model/disturbance.hpp) is a function of the times it is asked, in order: its
+// phasors start fresh, and each evaluation depends only on them and the time. The runs of a sweep that share a
 // realisation (the same seed, bandwidth, components and joints: every controller and deviation
 // of one replicate, common random numbers) ask the same times, so the unscaled sums Σ_k sin θ_jk
 // one run computed are the sums the next would compute, bit for bit. The first run of a torque
@@ -21,9 +22,9 @@
 
 namespace fdcmac {
 
-struct DisturbanceTape {
-  std::vector<double> t;     // the evaluation times, in order (a tape of normals: none)
-  std::vector<double> sums;  // per evaluation, one unscaled sum per joint (or the normals drawn)
+struct RandomTape {
+  std::vector<double> t;       // a random torque's evaluation times, in order (a tape of normals: none)
+  std::vector<double> values;  // in order: per evaluation one unscaled sum per joint, or the normals drawn
 };
 
 // The realisation of a random torque: what its unscaled sums depend on.
@@ -35,27 +36,27 @@ constexpr int kKeptTapes = 4;
 
 // What a new random torque of `key` does: replay a published tape, record one (it is the first,
 // or the tape of the first was dropped), or neither (another torque of the key is recording).
-struct DisturbanceTapeUse {
-  std::shared_ptr<const DisturbanceTape> replay;
-  std::shared_ptr<DisturbanceTape> record;
+struct RandomTapeUse {
+  std::shared_ptr<const RandomTape> replay;
+  std::shared_ptr<RandomTape> record;
 };
-DisturbanceTapeUse use_disturbance_tape(const std::string& key);
+RandomTapeUse use_random_tape(const std::string& key);
 // The recording ends: an empty tape gives the key back to the next torque; a tape longer than
 // the kept one replaces it.
-void publish_disturbance_tape(const std::string& key, std::shared_ptr<DisturbanceTape> tape);
+void publish_random_tape(const std::string& key, std::shared_ptr<RandomTape> tape);
 
 // A recording tape, published when its owner is destroyed or assigned; a copy records nothing.
 struct TapeRecorder {
   std::string key;
-  std::shared_ptr<DisturbanceTape> tape;
+  std::shared_ptr<RandomTape> tape;
   TapeRecorder() = default;
   TapeRecorder(const TapeRecorder& /*other*/) {}
   TapeRecorder& operator=(const TapeRecorder& /*other*/) {
-    if (tape) publish_disturbance_tape(key, std::move(tape));
+    if (tape) publish_random_tape(key, std::move(tape));
     return *this;
   }
   ~TapeRecorder() {
-    if (tape) publish_disturbance_tape(key, std::move(tape));
+    if (tape) publish_random_tape(key, std::move(tape));
   }
 };
 

@@ -30,12 +30,12 @@ namespace fdcmac {
 SharedNormals::SharedNormals(std::uint64_t seed, bool shared) : noise_(seed) {
   if (!shared) return;
   recorder_.key = normals_tape_key(seed);
-  DisturbanceTapeUse use = use_disturbance_tape(recorder_.key);
+  RandomTapeUse use = use_random_tape(recorder_.key);
   replay_ = std::move(use.replay);
   recorder_.tape = std::move(use.record);
   if (replay_) {
-    replayed_ = replay_->sums.data();
-    replay_size_ = replay_->sums.size();
+    replayed_ = replay_->values.data();
+    replay_size_ = replay_->values.size();
   }
 }
 
@@ -47,7 +47,7 @@ double SharedNormals::draw() {
     replay_size_ = 0;
   }
   const double v = noise_.normal();
-  if (recorder_.tape) recorder_.tape->sums.push_back(v);
+  if (recorder_.tape) recorder_.tape->values.push_back(v);
   return v;
 }
 

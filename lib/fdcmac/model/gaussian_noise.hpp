@@ -45,7 +45,7 @@ class SharedNormals {
   double draw();  // leaves the tape if there is one, then draws (and records)
 
   GaussianNoise noise_;
-  std::shared_ptr<const DisturbanceTape> replay_;
+  std::shared_ptr<const RandomTape> replay_;
   const double* replayed_ = nullptr;
   std::size_t replay_size_ = 0;
   std::size_t cursor_ = 0;  // normals returned from the tape
