@@ -13,101 +13,143 @@ namespace fdcmac {
 
 namespace {
 
-// The decimal digits of n (< 10^20), right-aligned to `end`; returns where they start.
-char* digits_before(char* end, std::uint64_t n) {
-  static constexpr char kPairs[] =
-      "00010203040506070809101112131415161718192021222324252627282930313233343536373839404142434445464748495051525354555657585960616263646566676869"
-      "707172737475767778798081828384858687888990919293949596979899";
-  while (n >= 100) {
-    const std::size_t two = static_cast<std::size_t>(n % 100) * 2;
-    n /= 100;
-    *--end = kPairs[two + 1];
-    *--end = kPairs[two];
+// The four digits of 0 … 9999, leading zeros included, one after another.
+struct Quads {
+  char digits[4 * 10000];
+};
+constexpr Quads make_quads() {
+  Quads q{};
+  for (int i = 0; i < 10000; ++i) {
+    q.digits[4 * i] = static_cast<char>('0' + i / 1000);
+    q.digits[4 * i + 1] = static_cast<char>('0' + i / 100 % 10);
+    q.digits[4 * i + 2] = static_cast<char>('0' + i / 10 % 10);
+    q.digits[4 * i + 3] = static_cast<char>('0' + i % 10);
   }
-  if (n >= 10) {
-    *--end = kPairs[n * 2 + 1];
-    *--end = kPairs[n * 2];
-  } else {
-    *--end = static_cast<char>('0' + n);
-  }
-  return end;
+  return q;
+}
+constexpr Quads kQuads = make_quads();
+
+// The eight digits of x < 10^8, leading zeros included, at p: x/10^4 in 32.32 fixed point, rounded
+// up (its error, < 1500·2^-32, stays below the 10^-4 that would change a digit; checked for every
+// x < 10^8 when written); its integer part is the first four digits, its fraction times 10^4 the
+// last four.
+void write_eight(char* p, std::uint32_t x) {
+  std::uint64_t y = ((std::uint64_t{x} * 28147497672u) >> 16) + 1;
+  std::memcpy(p, kQuads.digits + 4 * (y >> 32), 4);
+  y = (y & 0xffffffffu) * 10000;
+  std::memcpy(p + 4, kQuads.digits + 4 * (y >> 32), 4);
 }
 
-// v as fmt::format("{}", v) writes it, at p (room for kMaxCell characters); returns the end.
+// The decimal digits of n < 10^17, the `size` = count_digits(n) of them, at p … p + size. It
+// writes 24 characters at p: the rest is scratch, which the caller overwrites or leaves past
+// the cell's end.
+constexpr std::size_t kDigitsWritten = 24;
+void write_digits(char* p, std::uint64_t n, int size) {
+  char buf[2 * kDigitsWritten] = {};  // n's 24 digits right-aligned in the first half
+  if (n < 100000000) {
+    write_eight(buf + 16, static_cast<std::uint32_t>(n));
+  } else {
+    const std::uint64_t high = n / 100000000;
+    write_eight(buf + 16, static_cast<std::uint32_t>(n - high * 100000000));
+    if (high < 100000000) {
+      write_eight(buf + 8, static_cast<std::uint32_t>(high));
+    } else {  // 17 digits: the first alone
+      const auto first = static_cast<std::uint32_t>(high / 100000000);
+      write_eight(buf + 8, static_cast<std::uint32_t>(high - first * std::uint64_t{100000000}));
+      buf[7] = static_cast<char>('0' + first);
+    }
+  }
+  std::memcpy(p, buf + kDigitsWritten - size, kDigitsWritten);
+}
+
+// v as fmt::format("{}", v) writes it, at p; returns the end. Its fixed-size copies write past the
+// end, up to kCellRoom characters from p in all: the caller's room must hold them.
 // Finite v: the shortest digits that round-trip (Dragonbox, fmt's own), placed as fmt places
 // them: exponent form d[.ddd]e±XX when the decimal exponent is < -4 or >= 16, else fixed.
 // Written here because fmt's general writer costs twice the digits' search (a trace cell each).
-constexpr std::size_t kMaxCell = 32;
+constexpr std::size_t kMaxCell = 32;    // the longest cell, -2.2250738585072014e-308, is 24
+constexpr std::size_t kCellRoom = 34;   // the sign, 16 digits and the fraction's 16-byte move past the point
 char* write_number(char* p, double v) {
   if (!std::isfinite(v)) return fmt::format_to(p, FMT_COMPILE("{}"), v);
-  if (v == std::floor(v) && std::abs(v) < 1e15) {  // whole numbers (iteration, counters) without a fraction
-    return fmt::format_to(p, FMT_COMPILE("{}"), static_cast<long long>(v));
+  const double magnitude = std::abs(v);
+  if (std::signbit(v)) *p = '-';
+  // Whole numbers (iteration, counters) without a fraction, as their integer: |v| < 1e15, so the
+  // truncation is exact and v is whole exactly when it equals it. -0 is written "0".
+  if (magnitude < 1e15 && static_cast<double>(static_cast<std::int64_t>(magnitude)) == magnitude) {
+    const auto n = static_cast<std::uint64_t>(magnitude);
+    p += n != 0 && std::signbit(v);
+    const int size = fmt::detail::count_digits(n);
+    write_digits(p, n, size);
+    return p + size;
   }
-  if (std::signbit(v)) *p++ = '-';
-  const auto dec = fmt::detail::dragonbox::to_decimal(std::abs(v));
-  char buf[24];
-  char* const end = buf + sizeof buf;
-  const char* first = digits_before(end, dec.significand);
-  const int size = static_cast<int>(end - first);
+  p += std::signbit(v);
+  const auto dec = fmt::detail::dragonbox::to_decimal(magnitude);
+  const int size = fmt::detail::count_digits(dec.significand);
   const int output_exp = dec.exponent + size - 1;
   if (output_exp < -4 || output_exp >= 16) {
-    *p++ = *first++;
+    // d.ddd: the digits one place on, the first moved back before the point.
+    write_digits(p + 1, dec.significand, size);
+    p[0] = p[1];
     if (size > 1) {
-      *p++ = '.';
-      std::memcpy(p, first, static_cast<std::size_t>(size - 1));
-      p += size - 1;
+      p[1] = '.';
+      p += size + 1;
+    } else {
+      p += 1;
     }
     *p++ = 'e';
     *p++ = output_exp < 0 ? '-' : '+';
-    const int e = std::abs(output_exp);
-    char* exp_first = digits_before(end, static_cast<std::uint64_t>(e));
-    if (e < 10) *p++ = '0';
-    std::memcpy(p, exp_first, static_cast<std::size_t>(end - exp_first));
-    return p + (end - exp_first);
+    const auto e = static_cast<std::uint32_t>(output_exp < 0 ? -output_exp : output_exp);
+    const int digits = e >= 100 ? 3 : 2;  // at least two, as fmt
+    std::memcpy(p, kQuads.digits + 4 * e + 4 - digits, 4);
+    return p + digits;
   }
-  const int point = dec.exponent + size;  // digits before the decimal point
-  if (dec.exponent >= 0) {
-    std::memcpy(p, first, static_cast<std::size_t>(size));
+  const int point = dec.exponent + size;  // digits before the decimal point: -3 … 16
+  if (dec.exponent >= 0) {                // ≥ 1e15, whole
+    write_digits(p, dec.significand, size);
     std::memset(p + size, '0', static_cast<std::size_t>(dec.exponent));
-    return p + size + dec.exponent;
+    return p + point;
   }
   if (point > 0) {
-    std::memcpy(p, first, static_cast<std::size_t>(point));
+    // The digits, then the fraction's (at most 16, as size ≤ 17) moved one place on for the point.
+    write_digits(p, dec.significand, size);
+    char fraction[16];
+    std::memcpy(fraction, p + point, sizeof fraction);
     p[point] = '.';
-    std::memcpy(p + point + 1, first + point, static_cast<std::size_t>(size - point));
+    std::memcpy(p + point + 1, fraction, sizeof fraction);
     return p + size + 1;
   }
-  *p++ = '0';
-  *p++ = '.';
-  std::memset(p, '0', static_cast<std::size_t>(-point));
-  std::memcpy(p - point, first, static_cast<std::size_t>(size));
-  return p - point + size;
+  // 0.000ddd: "0." and -point zeros (at most 3) before the digits.
+  std::memcpy(p, "0.000000", 8);
+  write_digits(p + 2 - point, dec.significand, size);
+  return p + 2 - point + size;
 }
 
 }  // namespace
 
 std::string to_csv(const Table& table) {
-  fmt::memory_buffer out;
+  std::string out;
   for (std::size_t c = 0; c < table.columns.size(); ++c) {
-    fmt::format_to(std::back_inserter(out), "{}{}", c ? "," : "", table.columns[c]);
+    if (c) out += ',';
+    out += table.columns[c];
   }
-  out.push_back('\n');
+  out += '\n';
   const std::size_t n = table.columns.size();
-  out.reserve(out.size() + table.values.size() * 20 + kMaxCell * n);  // a trace's cells: ≈ 18 characters
+  out.reserve(out.size() + table.values.size() * 20);  // a trace's cells: ≈ 18 characters
+  // One row at a time into a scratch row with room for every cell at its longest and a cell's
+  // overshoot, then appended: the text is copied once, a row at a time.
+  std::vector<char> scratch(n * (kMaxCell + 1) + kCellRoom + 1);
   for (std::size_t r = 0; r < table.rows(); ++r) {
-    // One row at a time into reserved room (a cell is at most kMaxCell characters and its comma).
-    const std::size_t start = out.size();
-    out.resize(start + n * (kMaxCell + 1) + 1);
-    char* const row = out.data() + start;
+    char* const row = scratch.data();
     char* p = row;
+    const double* values = table.values.data() + r * n;
     for (std::size_t c = 0; c < n; ++c) {
       if (c) *p++ = ',';
-      p = write_number(p, table.values[r * n + c]);
+      p = write_number(p, values[c]);
     }
     *p++ = '\n';
-    out.resize(start + static_cast<std::size_t>(p - row));
+    out.append(row, static_cast<std::size_t>(p - row));
   }
-  return fmt::to_string(out);
+  return out;
 }
 
 std::string csv_cell(const std::string& text) {

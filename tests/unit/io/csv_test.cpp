@@ -56,7 +56,8 @@ TEST_CASE("csv: every number cell is fmt's \"{}\" of the value (whole ones as in
   // The writer places Dragonbox's digits itself; fmt::format("{}", v) is the reference. Values:
   // random bit patterns (every exponent, subnormals), random values of a trace's size, and the
   // edges of the forms: the fixed/exponent switches at 1e-5 | 1e-4 and 1e16, the whole-number
-  // cut at 1e15, one-digit significands, the extremes, ±0, ±inf, NaN.
+  // cut at 1e15, one-digit significands, the extremes, ±0, ±inf, NaN; then every digit count at
+  // every place of the point.
   std::vector<double> values = {0.0, -0.0, 1e-5, 9.999999999999999e-5, 1e-4, 0.00012345, -0.001, 0.5, 1.5, 123.456, 1e15, -1e15,
                                 1e15 + 0.5, 1.2345e15, 9999999999999998.0, 1e16, 1.5e16, 1e17, 1e22, 1e100, 1e300, 1e-300,
                                 std::numeric_limits<double>::max(), std::numeric_limits<double>::min(),
@@ -70,6 +71,18 @@ TEST_CASE("csv: every number cell is fmt's \"{}\" of the value (whole ones as in
     std::memcpy(&v, &bits, sizeof v);
     values.push_back(v);
     values.push_back(std::ldexp(static_cast<double>(engine() >> 11), -53 - static_cast<int>(engine() % 40)) * ((i % 2) ? 1.0 : -7.0));
+  }
+  // Every digit count at every place of the point: d-digit significands (the writer's 8-digit
+  // blocks and their edges: 10^d − 1, 10^d, 10^d + 1 and random ones) times 10^e, and the same
+  // whole numbers, which take the integer form.
+  for (int d = 1; d <= 17; ++d) {
+    const auto ten = static_cast<std::uint64_t>(std::pow(10.0, d - 1));
+    std::vector<std::uint64_t> significands = {ten, ten + 1, 10 * ten - 1};
+    for (int i = 0; i < 20; ++i) significands.push_back(ten + engine() % (9 * ten));
+    for (const std::uint64_t s : significands) {
+      for (int e = -22; e <= 4; ++e) values.push_back(std::stod(std::to_string(s) + "e" + std::to_string(e)));
+      values.push_back(-static_cast<double>(s));
+    }
   }
   Table t;
   t.columns = {"v"};
