@@ -3,10 +3,8 @@
 namespace fdcmac {
 
 LapReference lap_reference(const Path& path, double dt, std::int64_t lap_steps, std::int64_t max_tabulated) {
-  return LapReference([&path](double t, JointReference& joint, Vec2& tool) {
-    joint = path.joint(t);
-    tool = path.cartesian(t).p;
-  }, dt, lap_steps, max_tabulated);
+  return LapReference([&path](double t, JointReference& joint, Vec2& tool) { path.joint_and_point(t, joint, tool); }, dt, lap_steps,
+                      max_tabulated);
 }
 
 LapReferenceT<ArmDynamics> lap_reference(const JointReferenceSource& task, const ArmDynamics& arm, double dt, std::int64_t lap_steps,

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "fdcmac/model/arm_dynamics.hpp"
@@ -38,10 +39,14 @@ class LapReferenceT {
   LapReferenceT(Source source, double dt, std::int64_t lap_steps, std::int64_t max_tabulated = kMaxTabulatedSteps)
       : source_(std::move(source)), dt_(dt) {
     if (lap_steps > std::min(max_tabulated, kMaxTabulatedSteps)) return;
-    joint_.resize(static_cast<std::size_t>(lap_steps));
-    tool_.resize(static_cast<std::size_t>(lap_steps));
-    for (std::int64_t k = 0; k < lap_steps; ++k) {
-      source_(static_cast<double>(k) * dt, joint_[static_cast<std::size_t>(k)], tool_[static_cast<std::size_t>(k)]);
+    joint_.reserve(static_cast<std::size_t>(lap_steps));
+    tool_.reserve(static_cast<std::size_t>(lap_steps));
+    for (std::int64_t k = 0; k < lap_steps; ++k) {  // each entry written once, not zeroed first
+      Joint joint;
+      ArmPoint<Model> tool;
+      source_(static_cast<double>(k) * dt, joint, tool);
+      joint_.push_back(std::move(joint));
+      tool_.push_back(std::move(tool));
     }
   }
 

@@ -53,6 +53,11 @@ JointReference JointSinusoidsPath::joint(double t) const {
   return JointReference{Vec2(a.s, b.s), Vec2(a.ds, b.ds), Vec2(a.dds, b.dds)};
 }
 
+void JointSinusoidsPath::joint_and_point(double t, JointReference& joint, Vec2& point) const {
+  joint = this->joint(t);
+  point = forward_kinematics(arm_, joint.q);
+}
+
 CartesianReference JointSinusoidsPath::cartesian(double t) const {
   const JointReference r = joint(t);
   const Mat2 j = jacobian(arm_, r.q);

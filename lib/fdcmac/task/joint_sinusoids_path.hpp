@@ -36,6 +36,7 @@ class JointSinusoidsPath : public Path {
   double lap_time() const override { return params_.period; }
   CartesianReference cartesian(double t) const override;
   JointReference joint(double t) const override;
+  void joint_and_point(double t, JointReference& joint, Vec2& point) const override;
 
  private:
   ArmParams arm_;

@@ -18,6 +18,9 @@ class Path : public PlaneTrajectory {
   // The joint reference at time t ≥ 0 (periodic over laps). Throws std::invalid_argument if t
   // is negative or not finite; a path checked at load never throws otherwise.
   virtual JointReference joint(double t) const = 0;
+  // joint(t) and cartesian(t).p together, the same values (the lap's table, sim/lap_reference.hpp):
+  // the one a path derives from the other is computed once.
+  virtual void joint_and_point(double t, JointReference& joint, Vec2& point) const = 0;
 };
 
 }  // namespace fdcmac

@@ -25,6 +25,11 @@ class TwoLinkIkPath final : public Path {
   double lap_time() const override { return trajectory_->lap_time(); }
   CartesianReference cartesian(double t) const override { return trajectory_->cartesian(t); }
   JointReference joint(double t) const override { return joint_reference(arm_, trajectory_->cartesian(t)); }
+  void joint_and_point(double t, JointReference& joint, Vec2& point) const override {
+    const CartesianReference c = trajectory_->cartesian(t);
+    joint = joint_reference(arm_, c);
+    point = c.p;
+  }
   std::vector<double> segment_starts() const override { return trajectory_->segment_starts(); }
   const PlaneTrajectory& trajectory() const { return *trajectory_; }
 

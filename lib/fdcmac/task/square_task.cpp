@@ -128,4 +128,10 @@ JointReference SquareTask::joint(double t) const {
   return joint_reference(arm_, cartesian(t));
 }
 
+void SquareTask::joint_and_point(double t, JointReference& joint, Vec2& point) const {
+  const CartesianReference c = cartesian(t);
+  joint = joint_reference(arm_, c);
+  point = c.p;
+}
+
 }  // namespace fdcmac

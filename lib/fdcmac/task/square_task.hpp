@@ -51,6 +51,7 @@ class SquareTask : public Path {
 
   // Joint reference at time t ≥ 0 (same conditions as cartesian()).
   JointReference joint(double t) const override;
+  void joint_and_point(double t, JointReference& joint, Vec2& point) const override;
 
  private:
   ArmParams arm_;

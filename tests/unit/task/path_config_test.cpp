@@ -85,6 +85,28 @@ TEST_CASE("path config: every kind parses, keeps its lap time and round-trips", 
   CHECK(w.path.waypoints.times == std::vector<double>{0.0, 3.0, 6.0});
 }
 
+TEST_CASE("path config: every path's joint reference and point together are joint(t) and cartesian(t).p bit for bit", "[config][paths]") {
+  // The lap's table takes both from one call (sim/lap_reference.hpp); each path computes what the
+  // two share once, which must not change a bit of either.
+  for (const char* yaml : {"task: {}\n", "task: {path: circle, radius: 0.12, period: 10}\n", "task: {path: figure_eight}\n",
+                           "task: {path: joint_sinusoids, period: 8, joints: [{offset: 1.2, terms: [{amplitude: 0.2, frequency: 0.125}]}, "
+                           "{offset: -1.6, terms: [{amplitude: 0.3, frequency: 0.25, phase: 0.3}]}]}\n"}) {
+    CAPTURE(yaml);
+    const ExperimentConfig c = parse_text(yaml);
+    const std::unique_ptr<Path> path = make_path(c.path, c.task, c.plant());
+    for (const double t : {0.0, 0.001, 1.2345, 2.9999, 7.5, 11.999, 25.0}) {
+      JointReference joint;
+      Vec2 point;
+      path->joint_and_point(t, joint, point);
+      const JointReference expected = path->joint(t);
+      CHECK(joint.q == expected.q);
+      CHECK(joint.dq == expected.dq);
+      CHECK(joint.ddq == expected.ddq);
+      CHECK(point == path->cartesian(t).p);
+    }
+  }
+}
+
 TEST_CASE("path config: the waypoints profile defaults to spline, reads stop and names a bad value", "[config][paths]") {
   const std::string base = "task: {path: waypoints, points: [[-0.1, 1.1], [0.1, 1.1], [0, 1.3]]";
   CHECK(parse_text(base + "}\n").path.waypoints.profile == WaypointsProfile::spline);
