@@ -59,6 +59,15 @@ double arm_reach(const ArmDynamics& arm, const std::vector<double>& travel) {
   };
   VecX x = Eigen::Map<const VecX>(t.data(), m);
   const double start = length(x);
+  // Every segment perpendicular to the axes at its ends (a planar arm: every point in one plane):
+  // R's derivative in each t_k is 0 there, so the start is the least R (R is convex) and the
+  // iteration could not tighten it.
+  bool stationary = true;
+  for (int k = 0; k < m; ++k) {
+    const Eigen::Vector3d r = segment(k, x);
+    stationary = stationary && w[k].dot(r) == 0.0 && (k + 1 == m || w[k + 1].dot(r) == 0.0);
+  }
+  if (stationary) return start + slides;
   double best = start;
   MatX A = MatX::Zero(3 * m, m);
   VecX b(3 * m);

@@ -18,7 +18,9 @@
 // the UR5 √((a2 + a3)² + d4²) + √(d5² + d6²) = 0.9499 m (straight from the shoulder to where the
 // axes of joints 4 and 5 meet, then to the tool), where the points that follow the links gave
 // 1.1925 m (about the sum of every length); the stretched arm reaches 0.9318 m.
-// Cost: one tool pose, one Jacobian and up to 200 least-squares solves of n unknowns.
+// Cost: one tool pose, one Jacobian and up to 400 least-squares solves of n unknowns, none when
+// every segment of the start is perpendicular to the axes at its ends (a planar arm): the start
+// is then the least R (R's derivative in every t_k is 0, and R is convex).
 #pragma once
 
 #include <vector>
