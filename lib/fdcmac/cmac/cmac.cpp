@@ -804,8 +804,10 @@ void Cmac::add_per_layer(const CmacActivation& a, int j, const double* inc) {
 
 void Cmac::set_constant_output(int j, double value) {
   check_column("set_constant_output", j);
-  double* t = table_.get();
-  for (std::size_t r = 0; r < rows_; ++r) t[index(r, j)] = value;
+  // Column j of every row: index(r, j) for r = 0 … rows_ − 1, one row's stride apart.
+  const std::size_t stride = std::size_t{1} << row_shift_;
+  double* const end = table_.get() + (rows_ << row_shift_);
+  for (double* w = table_.get() + j; w < end; w += stride) *w = value;
   scale_[static_cast<std::size_t>(j)] = 1.0;
   inv_scale_[static_cast<std::size_t>(j)] = 1.0;
 }
