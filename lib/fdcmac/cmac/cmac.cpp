@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <new>
@@ -409,7 +411,7 @@ FDCMAC_TARGET_CLONES bool any_shared(const std::uint32_t* rows, int Q, std::uint
 // ---------------------------------------------------------------------------------------------
 
 void Cmac::AlignedFree::operator()(double* p) const {
-  ::operator delete[](p, std::align_val_t{kTableAlignment});
+  std::free(reinterpret_cast<char*>(p) - offset);
 }
 
 Cmac::Cmac(const CmacParams& params) : params_(params) {
@@ -492,9 +494,13 @@ Cmac::Cmac(const CmacParams& params) : params_(params) {
   }
 
   const std::size_t words = rows_ << row_shift_;
-  table_.reset(static_cast<double*>(
-      ::operator new[](words * sizeof(double), std::align_val_t{kTableAlignment})));
-  std::fill(table_.get(), table_.get() + words, 0.0);
+  // Zeroed by the allocator (calloc: a large table comes as fresh pages, with no clearing pass),
+  // aligned within kTableAlignment bytes of slack.
+  char* const block = static_cast<char*>(std::calloc(words * sizeof(double) + kTableAlignment, 1));
+  if (!block) throw std::bad_alloc();
+  const std::size_t misalignment = reinterpret_cast<std::uintptr_t>(block) % kTableAlignment;
+  const std::size_t offset = misalignment ? kTableAlignment - misalignment : 0;
+  table_ = std::unique_ptr<double[], AlignedFree>(reinterpret_cast<double*>(block + offset), AlignedFree{offset});
   owner_.assign(rows_, kEmptyRow);
   scale_.fill(1.0);
   inv_scale_.fill(1.0);

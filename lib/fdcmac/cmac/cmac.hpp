@@ -184,6 +184,7 @@ class Cmac {
 
  private:
   struct AlignedFree {
+    std::size_t offset;  // from the allocated block to the aligned table
     void operator()(double* p) const;
   };
   // Lazy column scale floor: far above the smallest normal double (2^-1022), so s·u and u = w/s
