@@ -41,12 +41,8 @@ class LapReferenceT {
     if (lap_steps > std::min(max_tabulated, kMaxTabulatedSteps)) return;
     joint_.reserve(static_cast<std::size_t>(lap_steps));
     tool_.reserve(static_cast<std::size_t>(lap_steps));
-    for (std::int64_t k = 0; k < lap_steps; ++k) {  // each entry written once, not zeroed first
-      Joint joint;
-      ArmPoint<Model> tool;
-      source_(static_cast<double>(k) * dt, joint, tool);
-      joint_.push_back(std::move(joint));
-      tool_.push_back(std::move(tool));
+    for (std::int64_t k = 0; k < lap_steps; ++k) {  // each entry made in place (not the whole table cleared first)
+      source_(static_cast<double>(k) * dt, joint_.emplace_back(), tool_.emplace_back());
     }
   }
 
