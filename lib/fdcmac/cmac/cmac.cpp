@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <new>
@@ -409,7 +411,7 @@ FDCMAC_TARGET_CLONES bool any_shared(const std::uint32_t* rows, int Q, std::uint
 // ---------------------------------------------------------------------------------------------
 
 void Cmac::AlignedFree::operator()(double* p) const {
-  ::operator delete[](p, std::align_val_t{kTableAlignment});
+  std::free(reinterpret_cast<char*>(p) - offset);
 }
 
 Cmac::Cmac(const CmacParams& params) : params_(params) {
@@ -492,9 +494,13 @@ Cmac::Cmac(const CmacParams& params) : params_(params) {
   }
 
   const std::size_t words = rows_ << row_shift_;
-  table_.reset(static_cast<double*>(
-      ::operator new[](words * sizeof(double), std::align_val_t{kTableAlignment})));
-  std::fill(table_.get(), table_.get() + words, 0.0);
+  // Zeroed by the allocator (calloc: a large table comes as fresh pages, with no clearing pass),
+  // aligned within kTableAlignment bytes of slack.
+  char* const block = static_cast<char*>(std::calloc(words * sizeof(double) + kTableAlignment, 1));
+  if (!block) throw std::bad_alloc();
+  const std::size_t misalignment = reinterpret_cast<std::uintptr_t>(block) % kTableAlignment;
+  const std::size_t offset = misalignment ? kTableAlignment - misalignment : 0;
+  table_ = std::unique_ptr<double[], AlignedFree>(reinterpret_cast<double*>(block + offset), AlignedFree{offset});
   owner_.assign(rows_, kEmptyRow);
   scale_.fill(1.0);
   inv_scale_.fill(1.0);
@@ -804,8 +810,10 @@ void Cmac::add_per_layer(const CmacActivation& a, int j, const double* inc) {
 
 void Cmac::set_constant_output(int j, double value) {
   check_column("set_constant_output", j);
-  double* t = table_.get();
-  for (std::size_t r = 0; r < rows_; ++r) t[index(r, j)] = value;
+  // Column j of every row: index(r, j) for r = 0 … rows_ − 1, one row's stride apart.
+  const std::size_t stride = std::size_t{1} << row_shift_;
+  double* const end = table_.get() + (rows_ << row_shift_);
+  for (double* w = table_.get() + j; w < end; w += stride) *w = value;
   scale_[static_cast<std::size_t>(j)] = 1.0;
   inv_scale_[static_cast<std::size_t>(j)] = 1.0;
 }
