@@ -41,7 +41,6 @@
 #pragma once
 
 #include <cmath>
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -84,10 +83,9 @@ class AdaptiveComputedTorqueT final : public AdaptiveLawT<Model, AdaptiveCompute
   Vec compute(const ControlInputT<Model>& in) override;
 
   void trace_columns(ColumnSink& out) const override;  // θ̂ after the step's update
-  std::optional<std::string> fault() const override;
 
  private:
-  using Base::estimate_, Base::non_finite_torque_, Base::params_, Base::regressor_;
+  using Base::estimate_, Base::params_, Base::regressor_;
   std::vector<std::string> e1_names_ = joint_column_names("E1_", regressor_.joints(), "_rad_s");
   std::vector<std::string> ddq_names_ = joint_column_names("ddq_est_", regressor_.joints(), "_rad_s2");
   Vec dq_prev_ = zero_joints<Vec>(regressor_.joints());
@@ -95,7 +93,6 @@ class AdaptiveComputedTorqueT final : public AdaptiveLawT<Model, AdaptiveCompute
   Vec ddq_est_ = dq_prev_;
   Vec E1_ = dq_prev_;
   Mat M_hat_ = Mat::Zero(regressor_.joints(), regressor_.joints());  // M̂(q) of the last step
-  bool indefinite_model_ = false;  // M̂ was not positive definite at some step (a chain only)
 };
 
 extern template class AdaptiveComputedTorqueT<Arm>;

@@ -37,6 +37,7 @@ typename AdaptiveComputedTorqueT<Model>::Vec AdaptiveComputedTorqueT<Model>::com
 
   E1_ = e2 + params_.psi * e1;
   estimate_.clear_projected();
+  bool indefinite_model = false;  // M̂ not positive definite (a chain only)
   if (has_prev_) {
     ddq_est_ = (in.dq - dq_prev_) / params_.control_period;  // backward difference for Craig's measured q̈
     const auto& W = regressor_(in.q, in.dq, in.dq, ddq_est_);
@@ -45,13 +46,16 @@ typename AdaptiveComputedTorqueT<Model>::Vec AdaptiveComputedTorqueT<Model>::com
     if (adaptive_ct_mass_solve(M_hat_, E1_, minv_E1)) {
       estimate_.descend(W.transpose() * minv_E1);
     } else {
-      indefinite_model_ = true;
+      indefinite_model = true;
     }
   }
-  non_finite_torque_ = non_finite_torque_ || !tau.allFinite();
   dq_prev_ = in.dq;
   has_prev_ = true;
-  this->faulted_ = estimate_.non_finite() || non_finite_torque_ || indefinite_model_;  // fault()'s condition
+  if (estimate_.non_finite() || !tau.allFinite()) {
+    this->set_fault("non-finite parameter estimate or torque");
+  } else if (indefinite_model) {
+    this->set_fault("the estimate's mass matrix M̂(q) is not positive definite (no projection on a chain)");
+  }
   return tau;
 }
 
@@ -61,13 +65,6 @@ void AdaptiveComputedTorqueT<Model>::trace_columns(ColumnSink& out) const {
   put_joints(out, e1_names_, E1_, "rad/s", "the filtered error E1 = e2 + ψ e1 that drives the update");
   put_joints(out, ddq_names_, ddq_est_, "rad/s²", "the backward-difference estimate of q̈ (q̇_k − q̇_{k−1}) / Tc");
   estimate_.projected_column(out);
-}
-
-template <class Model>
-std::optional<std::string> AdaptiveComputedTorqueT<Model>::fault() const {
-  if (estimate_.non_finite() || non_finite_torque_) return std::string("non-finite parameter estimate or torque");
-  if (indefinite_model_) return std::string("the estimate's mass matrix M̂(q) is not positive definite (no projection on a chain)");
-  return std::nullopt;
 }
 
 }  // namespace fdcmac

@@ -12,6 +12,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "fdcmac/io/column_sink.hpp"
 #include "fdcmac/model/arm_model.hpp"
@@ -46,13 +47,21 @@ class ControllerT {
   virtual void start_lap() {}
 
   // Whether the run must stop (e.g. non-finite weights), checked after every compute(): a flag
-  // the law sets in compute(), so the per-step check is one load. fault() says why; a law that
-  // sets the flag overrides it (it is asked only when the run stops).
+  // the law sets in compute(), so the per-step check is one load; fault() says why (nullopt
+  // unless faulted; a law may fault without a reason).
   bool faulted() const { return faulted_; }
-  virtual std::optional<std::string> fault() const { return std::nullopt; }
+  std::optional<std::string> fault() const { return faulted_ ? fault_ : std::nullopt; }
 
  protected:
+  // The law found a fault in compute(): the flag, and its reason unless one was given before.
+  void set_fault(std::string reason) {
+    faulted_ = true;
+    if (!fault_) fault_ = std::move(reason);
+  }
   bool faulted_ = false;
+
+ private:
+  std::optional<std::string> fault_;
 };
 
 using ControlInput = ControlInputT<Arm>;

@@ -193,7 +193,6 @@ class ForwardCmacT final : public ControllerT<Model>, public ForwardModelSourceT
   void lap_columns(ColumnSink& out) const override;
   void start_lap() override;
   const ForwardModelViewT<Model>& forward_model() const override { return view_; }
-  std::optional<std::string> fault() const override;
 
   int joints() const { return n_; }
   const typename Types::StateMat& lyapunov_p() const { return P_; }
@@ -250,7 +249,6 @@ class ForwardCmacT final : public ControllerT<Model>, public ForwardModelSourceT
   double eta_norm_cm_sum_lap_ = 0.0, learning_norm_cm_sum_lap_ = 0.0;  // Fig 5.3's terms, summed over the lap
   std::optional<TrainedCells> trained_m_;  // with params.trained_fraction
   long long lap_ = 0;  // the current lap: start_lap() is called before lap 1 and after every lap
-  bool non_finite_ = false;
 };
 
 using ForwardCmacParams = ForwardCmacParamsT<Arm>;

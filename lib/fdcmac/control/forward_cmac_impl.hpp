@@ -198,8 +198,13 @@ ArmVec<Model> ForwardCmacT<Model>::compute(const ControlInputT<Model>& in) {
   double outputs = 0.0;
   for (int j = 0; j < nm; ++j) outputs += ym[j];
   for (int j = 0; j < n(); ++j) outputs += yf[j];
-  non_finite_ = !tau.allFinite() || !std::isfinite(outputs);
-  this->faulted_ = non_finite_ || cm_.fault() || cf_.fault();  // fault()'s condition
+  if (!tau.allFinite() || !std::isfinite(outputs)) {
+    this->set_fault("non-finite CMAC output or torque");
+  } else if (cm_.fault()) {
+    this->set_fault(*cm_.fault());
+  } else if (cf_.fault()) {
+    this->set_fault(*cf_.fault());
+  }
   return tau;
 }
 
@@ -322,14 +327,6 @@ void ForwardCmacT<Model>::start_lap() {
   if (trained_m_) trained_m_->start_lap();
   counts_.start_lap(cm_, cf_);
   eta_norm_cm_sum_lap_ = learning_norm_cm_sum_lap_ = 0.0;
-}
-
-template <class Model>
-std::optional<std::string> ForwardCmacT<Model>::fault() const {
-  if (non_finite_) return std::string("non-finite CMAC output or torque");
-  if (cm_.fault()) return cm_.fault();
-  if (cf_.fault()) return cf_.fault();
-  return std::nullopt;
 }
 
 }  // namespace fdcmac

@@ -131,11 +131,9 @@ class AdaptiveLawT : public ControllerT<Model> {
   const Regressor& regressor() const { return regressor_; }
 
  protected:
-
   Regressor regressor_;
   Params params_;
   ParameterEstimateT<Model> estimate_;
-  bool non_finite_torque_ = false;
 };
 
 // Γ of the chain baselines (slotine_li, adaptive_ct on a description), one per parameter of `y`:

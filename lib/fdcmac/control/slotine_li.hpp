@@ -23,7 +23,6 @@
 #pragma once
 
 #include <cmath>
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -63,12 +62,11 @@ class SlotineLiT final : public AdaptiveLawT<Model, SlotineLiParamsT<Model>> {
   Vec compute(const ControlInputT<Model>& in) override;
 
   void trace_columns(ColumnSink& out) const override;  // θ̂ after the step's update, s
-  std::optional<std::string> fault() const override;
 
   const Vec& sliding_variable() const { return s_; }  // s of the last compute()
 
  private:
-  using Base::estimate_, Base::non_finite_torque_, Base::params_, Base::regressor_;
+  using Base::estimate_, Base::params_, Base::regressor_;
   std::vector<std::string> s_names_ = joint_column_names("s_", regressor_.joints(), "_rad_s");
   Vec s_ = zero_joints<Vec>(regressor_.joints());
   Vec e1_ = s_, e2_ = s_, dq_r_ = s_, ddq_r_ = s_;  // compute()'s workspaces

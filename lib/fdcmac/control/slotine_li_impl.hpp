@@ -19,10 +19,9 @@ typename SlotineLiT<Model>::Vec SlotineLiT<Model>::compute(const ControlInputT<M
   ddq_r_ = in.ref.ddq - lambda * e2;
   const auto& Y = regressor_(in.q, in.dq, dq_r_, ddq_r_);  // a chain's Y is its regressor's workspace
   const Vec tau = Y * estimate_.value() - params_.kd.cwiseProduct(s_);
-  non_finite_torque_ = non_finite_torque_ || !tau.allFinite();
   gradient_.noalias() = Y.transpose() * s_;
   estimate_.descend(gradient_);  // θ̂ ← Proj(θ̂ − Tc Γ Yᵀ s)
-  this->faulted_ = estimate_.non_finite() || non_finite_torque_;  // fault()'s condition
+  if (estimate_.non_finite() || !tau.allFinite()) this->set_fault("non-finite parameter estimate");
   return tau;
 }
 
@@ -31,12 +30,6 @@ void SlotineLiT<Model>::trace_columns(ColumnSink& out) const {
   estimate_.trace_columns(out);
   put_joints(out, s_names_, s_, "rad/s", "the sliding variable s = e2 + Λ e1");
   estimate_.projected_column(out);
-}
-
-template <class Model>
-std::optional<std::string> SlotineLiT<Model>::fault() const {
-  if (estimate_.non_finite() || non_finite_torque_) return std::string("non-finite parameter estimate");
-  return std::nullopt;
 }
 
 }  // namespace fdcmac

@@ -51,11 +51,9 @@ class FaultyController final : public Controller {
  public:
   explicit FaultyController(bool message = true) : message_(message) {}
   Vec2 compute(const ControlInput& in) override {
+    if (in.t >= 1.0 && message_) set_fault("weights left the table");
     faulted_ = in.t >= 1.0;
     return Vec2::Zero();
-  }
-  std::optional<std::string> fault() const override {
-    return faulted_ && message_ ? std::optional<std::string>("weights left the table") : std::nullopt;
   }
 
  private:
