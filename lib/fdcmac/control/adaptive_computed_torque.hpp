@@ -69,16 +69,14 @@ struct AdaptiveComputedTorqueParamsT : ParameterAdaptationT<Model> {
   }
 };
 
-// θ̂(0) from the model or given (AdaptiveLawT's constructors).
 template <class Model>
 class AdaptiveComputedTorqueT final : public AdaptiveLawT<Model, AdaptiveComputedTorqueParamsT<Model>> {
   using Base = AdaptiveLawT<Model, AdaptiveComputedTorqueParamsT<Model>>;
 
  public:
   using Base::Base;
-  using typename Base::Vec, typename Base::Theta;
+  using typename Base::Vec;
   using Mat = ArmMat<Model>;
-  using Params = AdaptiveComputedTorqueParamsT<Model>;
 
   Vec compute(const ControlInputT<Model>& in) override;
 

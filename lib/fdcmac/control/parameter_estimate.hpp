@@ -106,12 +106,13 @@ using ParameterEstimate = ParameterEstimateT<Arm>;
 // ParameterAdaptationT) and the estimate θ̂ with its lap columns; a law (which inherits these
 // constructors, its own members initialised where they are declared) adds its torque, its trace
 // columns and its fault; its Params' check(joints) throws for the gains the law refuses.
-template <class Model, class Params>
+template <class Model, class P>
 class AdaptiveLawT : public ControllerT<Model> {
  public:
   using Vec = ArmVec<Model>;
   using Regressor = typename ArmTraits<Model>::Regressor;
   using Theta = typename Regressor::Theta;
+  using Params = P;  // the law's gains
 
   // θ̂(0) = θ of `model` (its regressor's parameters_of_arm()).
   AdaptiveLawT(const Model& model, const Params& params)

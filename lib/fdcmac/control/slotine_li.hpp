@@ -49,7 +49,6 @@ struct SlotineLiParamsT : ParameterAdaptationT<Model> {
   }
 };
 
-// θ̂(0) from the model or given (AdaptiveLawT's constructors).
 template <class Model>
 class SlotineLiT final : public AdaptiveLawT<Model, SlotineLiParamsT<Model>> {
   using Base = AdaptiveLawT<Model, SlotineLiParamsT<Model>>;
@@ -57,7 +56,6 @@ class SlotineLiT final : public AdaptiveLawT<Model, SlotineLiParamsT<Model>> {
  public:
   using Base::Base;
   using typename Base::Vec, typename Base::Theta;
-  using Params = SlotineLiParamsT<Model>;
 
   Vec compute(const ControlInputT<Model>& in) override;
 
