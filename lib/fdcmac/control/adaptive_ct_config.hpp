@@ -16,6 +16,4 @@ struct AdaptiveCtConfig final : ControllerConfigBase<AdaptiveCtConfig>, Paramete
   double psi = 0.25;                      // E1 = e2 + psi·e1, 1/s, 0 < psi < gain
 };
 
-ControllerEntry adaptive_ct_controller();
-
 }  // namespace fdcmac

@@ -11,6 +11,4 @@ struct ComputedTorqueConfig final : ControllerConfigBase<ComputedTorqueConfig> {
   bool feedforward = true;                // include q̈d
 };
 
-ControllerEntry computed_torque_controller();
-
 }  // namespace fdcmac

@@ -8,8 +8,8 @@
 namespace fdcmac {
 
 // The one registration list, in `controller.type` order: X(name) registers the controller whose
-// control/<name>_config.cpp defines `ControllerEntry <name>_controller()`. One line per
-// controller, because a static library drops self-registering objects at link time.
+// control/<name>_config.cpp defines `ControllerEntry <name>_controller()`, declared only here. One
+// line per controller, because a static library drops self-registering objects at link time.
 #define FDCMAC_CONTROLLERS(X) \
   X(computed_torque)          \
   X(forward_cmac)             \
@@ -22,11 +22,15 @@ namespace fdcmac {
 FDCMAC_CONTROLLERS(FDCMAC_DECLARE_CONTROLLER)
 #undef FDCMAC_DECLARE_CONTROLLER
 
+namespace {
+
 // The entry of controller.type `name`.
 ControllerEntry named(ControllerEntry e, const char* name) {
   e.name = name;
   return e;
 }
+
+}  // namespace
 
 const std::vector<ControllerEntry>& controller_registry() {
 #define FDCMAC_REGISTER_CONTROLLER(name) named(name##_controller(), #name),

@@ -87,6 +87,5 @@ template <class Model>
 ForwardCmacParamsT<Model> forward_cmac_params(const ForwardCmacConfig& config, double control_period);
 extern template ForwardCmacParamsT<Arm> forward_cmac_params<Arm>(const ForwardCmacConfig&, double);
 extern template ForwardCmacParamsT<ArmDynamics> forward_cmac_params<ArmDynamics>(const ForwardCmacConfig&, double);
-ControllerEntry forward_cmac_controller();
 
 }  // namespace fdcmac

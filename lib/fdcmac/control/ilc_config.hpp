@@ -24,8 +24,6 @@ struct IlcConfig final : ControllerConfigBase<IlcConfig> {
   double q_cutoff = 1.0;                     // butterworth: Hz, below the Nyquist frequency 1/(2 Tc)
 };
 
-ControllerEntry ilc_controller();
-
 // The controller's parameters from its config, at control period Tc (s).
 IlcParams ilc_params(const IlcConfig& c, const VecX& kp, const VecX& kv, const VecX& learning_p, const VecX& learning_d,
                      double control_period);

@@ -16,6 +16,4 @@ struct PdConfig final : ControllerConfigBase<PdConfig> {
   VecX kp_joints, kv_joints;              // the same keys, one per joint of the arm read for
 };
 
-ControllerEntry pd_controller();
-
 }  // namespace fdcmac

@@ -18,6 +18,4 @@ struct SlotineLiConfig final : ControllerConfigBase<SlotineLiConfig>, ParameterE
   VecX kd_joints;                         // kd, one per joint of the arm read for
 };
 
-ControllerEntry slotine_li_controller();
-
 }  // namespace fdcmac

@@ -87,6 +87,8 @@ std::string config_hash(const ExperimentConfig& config) {
   return config_content_hash(to_yaml(config), contents);
 }
 
+namespace {
+
 std::string summary_json(const ExperimentConfig& config, const ExperimentResult& result) {
   const SimulationResult& sim = result.simulation;
   const RunStatus& st = sim.status;
@@ -114,6 +116,8 @@ std::string summary_json(const ExperimentConfig& config, const ExperimentResult&
   s["wall_time_s"] = result.wall_time_s;
   return to_json_text(s, {"divergence", "failure"});
 }
+
+}  // namespace
 
 void write_run(const std::string& run_dir, const ExperimentConfig& config, const ExperimentResult& result,
                const Invocation& invocation) {

@@ -67,6 +67,4 @@ std::string config_hash(const ExperimentConfig& config);
 void write_run(const std::string& run_dir, const ExperimentConfig& config, const ExperimentResult& result,
                const Invocation& invocation = {});
 
-std::string summary_json(const ExperimentConfig& config, const ExperimentResult& result);
-
 }  // namespace fdcmac

@@ -482,14 +482,14 @@ std::unique_ptr<PlaneTrajectory> make_trajectory(const PathConfig& path) {
   throw std::invalid_argument("make_trajectory: the square checks itself (SquareTask)");
 }
 
-std::unique_ptr<Path> make_unchecked_path(const PathConfig& path, const ArmParams& arm) {
-  if (path.kind == PathKind::joint_sinusoids) return std::make_unique<JointSinusoidsPath>(path.joint_sinusoids, arm);
-  return std::make_unique<TwoLinkIkPath>(make_trajectory(path), arm);
-}
-
 std::unique_ptr<Path> make_path(const PathConfig& path, const SquareTaskParams& square, const ArmParams& arm) {
   if (path.kind == PathKind::square) return std::make_unique<SquareTask>(square, arm);  // checks itself
-  std::unique_ptr<Path> out = make_unchecked_path(path, arm);
+  std::unique_ptr<Path> out;
+  if (path.kind == PathKind::joint_sinusoids) {
+    out = std::make_unique<JointSinusoidsPath>(path.joint_sinusoids, arm);
+  } else {
+    out = std::make_unique<TwoLinkIkPath>(make_trajectory(path), arm);
+  }
   check_path(*out, path.limits);
   return out;
 }

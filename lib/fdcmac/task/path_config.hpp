@@ -99,12 +99,10 @@ std::vector<KeyDoc> path_schedule_docs(const std::string& prefix);
 // The lap time of the configured path (the square's 12·section_time).
 double path_lap_time(const PathConfig& path, const SquareTaskParams& square);
 
-// Builds the path; for a kind other than the square also checks it (check_path). Throws
-// std::invalid_argument or std::domain_error (the check's message) when it is not trackable.
+// Builds the path (a Cartesian kind's trajectory through the two-link IK, TwoLinkIkPath); for a
+// kind other than the square also checks it (check_path). Throws std::invalid_argument or
+// std::domain_error (the check's message) when it is not trackable.
 std::unique_ptr<Path> make_path(const PathConfig& path, const SquareTaskParams& square, const ArmParams& arm);
-// The same for a kind other than the square, without check_path (its constructor's checks only):
-// a Cartesian kind's trajectory through the two-link IK (TwoLinkIkPath), joint_sinusoids as such.
-std::unique_ptr<Path> make_unchecked_path(const PathConfig& path, const ArmParams& arm);
 // The trajectory of a Cartesian kind (not the square, not joint_sinusoids), without an arm; throws
 // std::invalid_argument as its constructor, or for the square or joint_sinusoids.
 std::unique_ptr<PlaneTrajectory> make_trajectory(const PathConfig& path);
