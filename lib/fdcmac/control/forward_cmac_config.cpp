@@ -14,6 +14,18 @@
 namespace fdcmac {
 namespace {
 
+CmacParams to_cmac_params(const CmacNetworkConfig& n, int outputs) {
+  CmacParams p;
+  for (std::size_t i = 0; i < n.inputs.size(); ++i) {
+    p.inputs.push_back(CmacInputDomain{n.domain[i].first, n.domain[i].second, static_cast<int>(n.cells[i])});
+  }
+  p.outputs = outputs;
+  p.layers = static_cast<int>(n.layers);
+  p.table_size = static_cast<std::size_t>(n.table_size);
+  p.hashed = n.hashed;
+  return p;
+}
+
 // The signal `name` on an arm of `joints` joints, if it has one (cmac_signal.hpp; for two
 // joints the ten signals of ch. 7.1).
 std::optional<CmacSignal> joint_signal_of(const std::string& name, int joints) {
@@ -411,18 +423,6 @@ void ForwardCmacConfig::set_joints(int n) {
   ControllerConfig::set_joints(n);
   cmac_m = default_cmac_network(n);
   cmac_f = default_cmac_network(n);
-}
-
-CmacParams to_cmac_params(const CmacNetworkConfig& n, int outputs) {
-  CmacParams p;
-  for (std::size_t i = 0; i < n.inputs.size(); ++i) {
-    p.inputs.push_back(CmacInputDomain{n.domain[i].first, n.domain[i].second, static_cast<int>(n.cells[i])});
-  }
-  p.outputs = outputs;
-  p.layers = static_cast<int>(n.layers);
-  p.table_size = static_cast<std::size_t>(n.table_size);
-  p.hashed = n.hashed;
-  return p;
 }
 
 const ConfigSection<CmacNetworkConfig>& cmac_network_section(int outputs) {

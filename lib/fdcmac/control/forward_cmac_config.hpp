@@ -43,7 +43,6 @@ struct CmacNetworkConfig {
 // The default inputs of an arm of `joints` joints (two: all ten signals with their SPEC §5
 // domains; cmac_signal.hpp) and the default sizes.
 CmacNetworkConfig default_cmac_network(int joints = 2);
-CmacParams to_cmac_params(const CmacNetworkConfig& network, int outputs);
 // The declarations of a network's keys, for a network of `outputs` outputs (its row limit).
 const ConfigSection<CmacNetworkConfig>& cmac_network_section(int outputs);
 

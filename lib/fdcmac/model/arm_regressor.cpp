@@ -1,6 +1,10 @@
 #include "fdcmac/model/arm_regressor.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <stdexcept>
+#include <utility>
 
 namespace fdcmac {
 
@@ -60,16 +64,19 @@ Vec2 gravity_vector_of(const ArmParameters& theta, const Vec2& q) {
   return Vec2(theta(3) * std::cos(q(0)) + theta(4) * c12, theta(4) * c12);
 }
 
-std::vector<std::string> arm_parameter_estimate_names(int count) {
-  static const char* const names[kArmParametersMax] = {"p1_hat_kg_m2", "p2_hat_kg_m2", "p3_hat_kg_m2", "p4_hat_N_m",
-                                                       "p5_hat_N_m"};
-  return std::vector<std::string>(names, names + count);
+EstimateColumn estimate_column(const std::string& parameter) {
+  static const std::array<std::pair<std::string, const char*>, 4> units{
+      {{"_kg_m2", "kg·m²"}, {"_kg_m", "kg·m"}, {"_kg", "kg"}, {"_N_m", "N·m"}}};
+  for (const auto& [suffix, unit] : units) {
+    const std::size_t stem = parameter.size() - std::min(parameter.size(), suffix.size());
+    if (stem > 0 && parameter.compare(stem, suffix.size(), suffix) == 0) return {parameter.substr(0, stem) + "_hat" + suffix, unit};
+  }
+  throw std::logic_error("estimate_column: parameter name without a unit: " + parameter);
 }
 
 ClosedFormRegressor::ClosedFormRegressor(const Arm& model) : gravity_(model.has_gravity()), theta0_(arm_parameters(model)) {
-  for (const std::string& name : arm_parameter_estimate_names(arm_parameter_count(gravity_))) {
-    columns_.push_back({name, columns_.size() < 3 ? "kg·m²" : "N·m"});
-  }
+  static const char* const names[kArmParametersMax] = {"p1_kg_m2", "p2_kg_m2", "p3_kg_m2", "p4_N_m", "p5_N_m"};
+  for (int k = 0; k < parameters(); ++k) columns_.push_back(estimate_column(names[k]));
 }
 
 }  // namespace fdcmac

@@ -43,15 +43,16 @@ Mat2 mass_matrix_of(const ArmParameters& theta, const Vec2& q);
 Mat2 coriolis_matrix_of(const ArmParameters& theta, const Vec2& q, const Vec2& dq);
 Vec2 gravity_vector_of(const ArmParameters& theta, const Vec2& q);
 
-// Column names of an estimate θ̂ with units: p1_hat_kg_m2 … p3_hat_kg_m2, p4_hat_N_m, p5_hat_N_m.
-std::vector<std::string> arm_parameter_estimate_names(int count);
-
 // A column of a parameter estimate θ̂ (control/parameter_estimate.hpp): its name with the unit
 // and the unit as docs/outputs.md shows it.
 struct EstimateColumn {
   std::string name;
   std::string unit;
 };
+// The column of the estimate of parameter `parameter`, a name ending in its unit (p1_kg_m2,
+// p4_N_m, seg_m_kg, seg_mcx_kg_m): "_hat" before the unit (p1_hat_kg_m2) and the unit as shown
+// (kg·m²). Throws std::logic_error for a name without one of the units kg, kg_m, kg_m2, N_m.
+EstimateColumn estimate_column(const std::string& parameter);
 
 // The closed form as the regressor of the adaptive laws written once for every arm
 // (control/slotine_li.hpp); a chain's is ChainRegressor (arm_regressor_chain.hpp), with the same

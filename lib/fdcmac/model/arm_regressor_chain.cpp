@@ -16,14 +16,6 @@ UrdfArm::Regressor regressor_of(const ArmDynamics& model) {
   return urdf->regressor();
 }
 
-// "seg_m_kg" → "seg_m_hat_kg": `_hat` goes before the unit, the last "_kg…" of the name.
-EstimateColumn estimate_column(const std::string& parameter) {
-  const std::size_t unit = parameter.rfind("_kg");
-  if (unit == std::string::npos) throw std::logic_error("ChainRegressor: parameter name without a unit: " + parameter);
-  const std::string u = parameter.substr(unit + 1);
-  return {parameter.substr(0, unit) + "_hat" + parameter.substr(unit), u == "kg" ? "kg" : u == "kg_m" ? "kg·m" : "kg·m²"};
-}
-
 }  // namespace
 
 ChainRegressor::ChainRegressor(const ArmDynamics& model) : ChainRegressor(regressor_of(model)) {}

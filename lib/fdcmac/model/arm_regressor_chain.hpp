@@ -19,7 +19,7 @@ class ChainRegressor {
  public:
   using Theta = VecX;
   using Matrix = MatX;
-  static constexpr int kPerSegment = 10;
+  static constexpr int kPerSegment = UrdfArm::Regressor::kPerSegment;
 
   // Throws std::invalid_argument unless `model` is a chain from a robot description (UrdfArm):
   // the only ArmDynamics whose inertial parameters are known one by one.

@@ -188,6 +188,7 @@ class UrdfArm final : public ArmDynamics {
     Regressor(Regressor&&) noexcept;
     Regressor& operator=(Regressor&&) noexcept;
     ~Regressor();
+    static constexpr int kPerSegment = 10;  // inertial parameters of a segment
     int joints() const;
     int parameters() const;  // 10 × segments
     // θ of the arm the regressor was built from (payload included).

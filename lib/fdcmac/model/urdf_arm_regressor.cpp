@@ -29,7 +29,7 @@ namespace fdcmac {
 
 namespace {
 
-constexpr int kPerSegment = 10;
+constexpr int kPerSegment = UrdfArm::Regressor::kPerSegment;
 
 // The inertia with parameter k (0 … 9, the order of urdf_arm.hpp) one and every other zero.
 KDL::RigidBodyInertia unit_inertia(int k) {

@@ -97,7 +97,19 @@ TEST_CASE("arm regressor: parameters and their column names", "[baseline][arm_re
   REQUIRE(t5.size() == 5);
   CHECK(t5(3) == (0.7 + 1.9) * 1.3 * 9.81);
   CHECK(t5(4) == 1.9 * 0.8 * 9.81);
-  CHECK(arm_parameter_estimate_names(5) ==
-        std::vector<std::string>{"p1_hat_kg_m2", "p2_hat_kg_m2", "p3_hat_kg_m2", "p4_hat_N_m", "p5_hat_N_m"});
-  CHECK(arm_parameter_estimate_names(3).size() == 3);
+  std::vector<std::string> names, units;
+  const ClosedFormRegressor y(vertical);
+  for (const EstimateColumn& c : y.estimate_columns()) {
+    names.push_back(c.name);
+    units.push_back(c.unit);
+  }
+  CHECK(names == std::vector<std::string>{"p1_hat_kg_m2", "p2_hat_kg_m2", "p3_hat_kg_m2", "p4_hat_N_m", "p5_hat_N_m"});
+  CHECK(units == std::vector<std::string>{"kg·m²", "kg·m²", "kg·m²", "N·m", "N·m"});
+  CHECK(ClosedFormRegressor(flat).estimate_columns().size() == 3);
+  // A chain's names (model/arm_regressor_chain.hpp) by the same rule.
+  CHECK(estimate_column("seg_mcx_kg_m").name == "seg_mcx_hat_kg_m");
+  CHECK(estimate_column("seg_mcx_kg_m").unit == "kg·m");
+  CHECK(estimate_column("seg_m_kg").name == "seg_m_hat_kg");
+  CHECK(estimate_column("seg_izz_kg_m2").unit == "kg·m²");
+  CHECK_THROWS_AS(estimate_column("p1"), std::logic_error);
 }
