@@ -43,7 +43,6 @@ struct CmacNetworkConfig {
 // The default inputs of an arm of `joints` joints (two: all ten signals with their SPEC §5
 // domains; cmac_signal.hpp) and the default sizes.
 CmacNetworkConfig default_cmac_network(int joints = 2);
-CmacParams to_cmac_params(const CmacNetworkConfig& network, int outputs);
 // The declarations of a network's keys, for a network of `outputs` outputs (its row limit).
 const ConfigSection<CmacNetworkConfig>& cmac_network_section(int outputs);
 
@@ -87,6 +86,5 @@ template <class Model>
 ForwardCmacParamsT<Model> forward_cmac_params(const ForwardCmacConfig& config, double control_period);
 extern template ForwardCmacParamsT<Arm> forward_cmac_params<Arm>(const ForwardCmacConfig&, double);
 extern template ForwardCmacParamsT<ArmDynamics> forward_cmac_params<ArmDynamics>(const ForwardCmacConfig&, double);
-ControllerEntry forward_cmac_controller();
 
 }  // namespace fdcmac
