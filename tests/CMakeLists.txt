@@ -41,36 +41,23 @@ if(FDCMAC_PCH)
     <catch2/catch.hpp> <Eigen/Core> <fmt/format.h> <yaml-cpp/yaml.h>)
   set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
-# Unity build (FDCMAC_UNITY): the test files compile in batches of at most 8, one folder's files
-# per batch (tests/unit/<folder>/, tests/e2e/), which parses the headers once per batch and
-# instantiates Catch2's and Eigen's templates once per batch instead of once per file (30 % less
-# CPU for these files). The batches are computed, not listed: a folder of n files is cut into
-# ceil(n / 8) batches of near-equal size in name order, so a new test file joins its folder's
-# batch without an edit here. Files of one folder must not define the same name at file scope
-# (anonymous namespaces included): share a helper in a tests/*.hpp or give it a name that says
-# whose it is.
+# Unity build (FDCMAC_UNITY): the test files compile one folder to a translation unit
+# (tests/unit/<folder>/, tests/e2e/), which parses the headers once per folder and instantiates
+# Catch2's and Eigen's templates once per folder instead of once per file. The batches are
+# computed, not listed: a new test file joins its folder's batch without an edit here. One batch
+# per folder rather than batches of at most 8: a cold compile of the unit/model folder (20 files)
+# took 73.3 CPU s in 3 batches and 52.5 in one with GCC at -O1 (Release tree), 43.5 and 28.3 with
+# clang at -O0 under the sanitizers, the templates the batches shared being instantiated and
+# compiled once (docs/performance.md). Files of one folder must not define the same name at
+# file scope (anonymous namespaces included): share a helper in a tests/*.hpp or give it a name
+# that says whose it is.
 if(FDCMAC_UNITY)
   set_target_properties(fdcmac_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-  set(FDCMAC_TEST_UNITY_BATCH 8)
-  set(folders "")
   foreach(file IN LISTS FDCMAC_TEST_SOURCES)
     get_filename_component(dir ${file} DIRECTORY)
     file(RELATIVE_PATH folder ${CMAKE_CURRENT_SOURCE_DIR} ${dir})
-    list(APPEND folders ${folder})
-    list(APPEND "files_${folder}" ${file})
-  endforeach()
-  list(REMOVE_DUPLICATES folders)
-  foreach(folder IN LISTS folders)
-    set(files ${files_${folder}})  # in name order (FDCMAC_TEST_SOURCES is sorted)
-    list(LENGTH files n)
-    math(EXPR batches "(${n} + ${FDCMAC_TEST_UNITY_BATCH} - 1) / ${FDCMAC_TEST_UNITY_BATCH}")
-    string(REPLACE "/" "_" prefix "tests_${folder}")
-    set(i 0)
-    foreach(file IN LISTS files)
-      math(EXPR batch "${i} * ${batches} / ${n}")  # contiguous, sizes differ by at most one
-      set_source_files_properties(${file} PROPERTIES UNITY_GROUP ${prefix}_${batch})
-      math(EXPR i "${i} + 1")
-    endforeach()
+    string(REPLACE "/" "_" group "tests_${folder}")
+    set_source_files_properties(${file} PROPERTIES UNITY_GROUP ${group})
   endforeach()
 endif()
 

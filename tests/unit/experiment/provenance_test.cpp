@@ -31,10 +31,10 @@ const char* kSweep =
     "plant:\n  disturbance: {type: random, std: 0.01}\n  sensor_noise: {q_std: 1e-4, dq_std: 1e-3}\n"
     "sweep:\n  controller.gain: [1, 5]\n  seed: {count: 3}\n";
 
-struct Fixture {
+struct ProvenanceFixture {
   test::TempDir dir{"provenance"};
   std::string config = dir.file("rs.yaml");
-  Fixture() { test::write_text(config, kSweep); }
+  ProvenanceFixture() { test::write_text(config, kSweep); }
   test::CommandResult run(const std::string& out, const std::string& args) {
     return test::run_cli("run \"" + config + "\" --out \"" + dir.file(out) + "\" " + args, dir);
   }
@@ -63,7 +63,7 @@ TEST_CASE("provenance: the build is described, and times are ISO 8601 UTC", "[pr
 
 TEST_CASE("provenance: a replicated random sweep is byte-identical at -j 1, -j 2, as merged shards and resumed",
           "[provenance][seeds]") {
-  Fixture f;
+  ProvenanceFixture f;
   REQUIRE(f.run("j1", "-j 1 -q --set controller.feedforward=true").status == 0);
   REQUIRE(f.run("j2", "-j 2 -q --set controller.feedforward=true").status == 0);
   const auto j1 = test::tree(f.sweep("j1"));
@@ -134,7 +134,7 @@ TEST_CASE("provenance: written before summary.json, so a run whose provenance fa
 
 
 TEST_CASE("provenance: inside a Slurm job the job, array-job and array-task ids are recorded, outside none", "[provenance]") {
-  Fixture f;
+  ProvenanceFixture f;
   test::write_text(f.config, "name: rs\niterations: 1\ntask: {section_time: 0.1, side: 0.02}\nsim: {dt: 0.001}\n"
                              "controller: {type: computed_torque}\nsweep:\n  controller.gain: [1, 5]\n");
   const std::string run = "run \"" + f.config + "\" -q -j 1 --out ";

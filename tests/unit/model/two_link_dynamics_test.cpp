@@ -19,13 +19,12 @@ using fdcmac::MatX;
 using fdcmac::TwoLinkDynamics;
 using fdcmac::VecX;
 using fdcmac::test::check_close;
+using fdcmac::test::kRefAbs;  // independent double-precision values: a few ulps apart
+using fdcmac::test::kRefRel;
 using fdcmac::test::reference_values;
 using fdcmac::test::to_matrix;
 
 namespace {
-
-constexpr double kRefRel = 1e-12;  // independent double-precision values: a few ulps apart
-constexpr double kRefAbs = 1e-15;  // for reference zeros
 
 VecX vec(double a, double b) {
   VecX v(2);
