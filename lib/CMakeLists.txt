@@ -16,6 +16,15 @@ set(FDCMAC_UNFUZZED
   "control/(cmac_network|forward_cmac_columns|ilc_filter|joint_gains|parameter_projection|trained_cells)[.]cpp"
   "experiment/(batch|experiment|job_plan|provenance|run_directory|sample_statistics|sweep_results|sweep_summary|tracking_failure)[.]cpp"
   "model/(arm_regressor|arm_regressor_chain|disturbance|disturbance_tape|gaussian_noise|two_link_dynamics|urdf_arm_regressor)[.]cpp")
+# What every library file compiles with and what the library gives its users, for both of its
+# parts (fdcmac_core and, in a fuzz tree, the object library of its fuzzed files).
+function(fdcmac_core_usage target)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${target} PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json
+                        PRIVATE Boost::headers fdcmac_warnings)
+  target_compile_definitions(${target} PUBLIC FDCMAC_VERSION="${PROJECT_VERSION}")
+endfunction()
 set(FDCMAC_CORE_FUZZED "")
 if(FDCMAC_FUZZ)
   foreach(source IN LISTS FDCMAC_CORE_SOURCES)
@@ -32,11 +41,7 @@ if(FDCMAC_FUZZ)
   endforeach()
   list(REMOVE_ITEM FDCMAC_CORE_SOURCES ${FDCMAC_CORE_FUZZED})
   add_library(fdcmac_core_fuzzed OBJECT ${FDCMAC_CORE_FUZZED})
-  target_compile_features(fdcmac_core_fuzzed PRIVATE cxx_std_17)
-  target_include_directories(fdcmac_core_fuzzed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(fdcmac_core_fuzzed PRIVATE Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json
-                        Boost::headers fdcmac_warnings)
-  target_compile_definitions(fdcmac_core_fuzzed PRIVATE FDCMAC_VERSION="${PROJECT_VERSION}")
+  fdcmac_core_usage(fdcmac_core_fuzzed)
   # Eigen's, the standard library's and fmt's out-of-line template code stays out
   # (tests/fuzz/coverage_ignorelist.txt says why).
   target_compile_options(fdcmac_core_fuzzed PRIVATE -fsanitize=fuzzer-no-link
@@ -48,9 +53,7 @@ if(FDCMAC_FUZZ)
 endif()
 add_library(fdcmac_core STATIC ${FDCMAC_CORE_SOURCES})
 add_library(fdcmac::core ALIAS fdcmac_core)
-target_compile_features(fdcmac_core PUBLIC cxx_std_17)
-target_include_directories(fdcmac_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fdcmac_core PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json PRIVATE Boost::headers fdcmac_warnings)
+fdcmac_core_usage(fdcmac_core)
 # KDL and urdfdom stay private: only model/urdf_arm*.cpp include them (through
 # model/urdf_arm_impl.hpp; their own flags, so the other files' compile commands, and their
 # ccache entries, do not change).
@@ -62,7 +65,6 @@ file(GLOB FDCMAC_DESCRIPTION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 set_source_files_properties(${FDCMAC_DESCRIPTION_SOURCES} PROPERTIES INCLUDE_DIRECTORIES
   "${FDCMAC_DESCRIPTION_INCLUDES}" SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(fdcmac_core PRIVATE ${FDCMAC_URDFDOM_LIBRARY} ${FDCMAC_KDL_LIBRARY} ${FDCMAC_CONSOLE_BRIDGE_LIBRARY})
-target_compile_definitions(fdcmac_core PUBLIC FDCMAC_VERSION="${PROJECT_VERSION}")
 # Unity build (FDCMAC_UNITY): the library's files compile 8 to a translation unit, in path order
 # (so mostly one folder's files together). Each file otherwise instantiated the same Eigen, fmt,
 # yaml-cpp and std::function templates again (ConfigSection<T> in every *_config.cpp): 432 CPU s
