@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: a1_friction
-source: /work/wt/int/configs/beyond/a1_friction.yaml
+source: configs/beyond/a1_friction.yaml
 overrides: []
 keys: [plant.friction.coulomb, controller.type, controller.gain, controller.cmac_f.e_modification]
 runs:

@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: a2_disturbance
-source: /work/wt/int/configs/beyond/a2_disturbance.yaml
+source: configs/beyond/a2_disturbance.yaml
 overrides: []
 keys: [plant.disturbance.std, controller.type, controller.gain, controller.cmac_f.e_modification, replicate]
 runs:

@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: b_torque_limit
-source: /work/wt/int/configs/beyond/b_torque_limit.yaml
+source: configs/beyond/b_torque_limit.yaml
 overrides: []
 keys: [plant.torque_limit, controller.type, controller.gain, controller.cmac_f.e_modification]
 runs:

@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: c_pick_place
-source: /work/wt/int/configs/beyond/c_pick_place.yaml
+source: configs/beyond/c_pick_place.yaml
 overrides: []
 keys: [plant.payload_schedule.mass, controller.type, controller.gain, controller.cmac_f.e_modification]
 runs:

@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: d2_gravity_exact_model
-source: /work/wt/int/configs/beyond/d2_gravity_exact_model.yaml
+source: configs/beyond/d2_gravity_exact_model.yaml
 overrides: []
 keys: [plant.gravity, controller.method, controller.gain]
 runs:

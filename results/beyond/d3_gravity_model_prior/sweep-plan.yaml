@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: d3_gravity_model_prior
-source: /work/wt/int/configs/beyond/d3_gravity_model_prior.yaml
+source: configs/beyond/d3_gravity_model_prior.yaml
 overrides: []
 keys: [plant.gravity, arm.payload, controller.gain]
 runs:

@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: d_gravity
-source: /work/wt/int/configs/beyond/d_gravity.yaml
+source: configs/beyond/d_gravity.yaml
 overrides: []
 keys: [plant.gravity, controller.type, controller.gain, controller.cmac_f.e_modification]
 runs:

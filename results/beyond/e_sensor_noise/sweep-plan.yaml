@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: e_sensor_noise
-source: /work/wt/int/configs/beyond/e_sensor_noise.yaml
+source: configs/beyond/e_sensor_noise.yaml
 overrides: []
 keys: [plant.sensor_noise.dq_std, controller.type, controller.gain, controller.cmac_f.deadzone, replicate]
 runs:

@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: f_generalization
-source: /work/wt/int/configs/beyond/f_generalization.yaml
+source: configs/beyond/f_generalization.yaml
 overrides: []
 keys: [task.path_schedule, controller.learning_until]
 runs:

@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: f_generalization_payload
-source: /work/wt/int/configs/beyond/f_generalization_payload.yaml
+source: configs/beyond/f_generalization_payload.yaml
 overrides: []
 keys: [controller.learning_until]
 runs:

@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: f_generalization_scratch
-source: /work/wt/int/configs/beyond/f_generalization_scratch.yaml
+source: configs/beyond/f_generalization_scratch.yaml
 overrides: []
 keys: [task, controller.type]
 runs:

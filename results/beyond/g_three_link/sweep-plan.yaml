@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: g_three_link
-source: /work/wt/int/configs/beyond/g_three_link.yaml
+source: configs/beyond/g_three_link.yaml
 overrides: []
 keys: [arm.payload, controller.type, controller.gain, controller.cmac_m_prior, controller.cmac_f_prior, controller.beta, controller.nu, controller.cmac_f.inputs]
 runs:

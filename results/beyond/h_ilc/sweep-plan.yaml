@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: h_ilc
-source: /work/wt/int/configs/beyond/h_ilc.yaml
+source: configs/beyond/h_ilc.yaml
 overrides: []
 keys: [plant.payload_schedule.mass, controller.type, replicate]
 runs:

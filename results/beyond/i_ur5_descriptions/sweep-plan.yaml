@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: i_ur5_descriptions
-source: /work/wt/int/configs/beyond/i_ur5_descriptions.yaml
+source: configs/beyond/i_ur5_descriptions.yaml
 overrides: []
 keys: [arm.payload, controller.type, replicate]
 runs:

@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: j_panda_cartesian
-source: /work/wt/int/configs/beyond/j_panda_cartesian.yaml
+source: configs/beyond/j_panda_cartesian.yaml
 overrides: []
 keys: [arm.payload, controller.type, replicate]
 runs:

@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: k_model_perturbation
-source: /work/wt/int/configs/beyond/k_model_perturbation.yaml
+source: configs/beyond/k_model_perturbation.yaml
 overrides: []
 keys: [perturbation.fraction, controller.type, controller.gain, replicate]
 runs:

@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: ch6_compare
-source: /work/wt/int/configs/thesis/ch6_compare.yaml
+source: configs/thesis/ch6_compare.yaml
 overrides: []
 keys: [controller.type, controller.model, controller.gain]
 runs:

@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: ch6_payload
-source: /work/wt/int/configs/thesis/ch6_payload.yaml
+source: configs/thesis/ch6_payload.yaml
 overrides: []
 keys: [arm.payload, controller.gain, controller.type]
 runs:

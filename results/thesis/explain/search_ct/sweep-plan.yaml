@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: search_ct
-source: /work/wt/int/configs/thesis/explain/search_ct.yaml
+source: configs/thesis/explain/search_ct.yaml
 overrides: []
 keys: [controller.gain, controller.feedforward, arm.payload, sim.control_period]
 runs:

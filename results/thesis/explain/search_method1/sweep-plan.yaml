@@ -2,7 +2,7 @@
 # and read by `fdcmac merge` to rebuild sweep.csv from the run directories.
 format: 1
 name: search_method1
-source: /work/wt/int/configs/thesis/explain/search_method1.yaml
+source: configs/thesis/explain/search_method1.yaml
 overrides: []
 keys: [controller.feedforward, arm.payload, sim.control_period, controller.projection, controller.beta]
 runs:
