@@ -63,12 +63,12 @@ std::unique_ptr<ControllerT<ArmDynamics>> chain_forward_cmac(const std::string& 
   return std::make_unique<ForwardCmacT<ArmDynamics>>(chain_arm(path), p);
 }
 std::unique_ptr<ControllerT<ArmDynamics>> chain_slotine_li(const std::string& path, int n) {
-  UrdfArm::Regressor y = chain_arm(path)->regressor();
+  ChainRegressor y = chain_arm(path)->regressor();
   VecX theta0 = y.parameters_of_arm();
   SlotineLiParamsT<ArmDynamics> params;  // λ = 5, Tc = 1 ms
   params.adaptation = VecX::Constant(y.parameters(), 1.0);
   params.kd = VecX::Constant(n, 20.0);
-  return std::make_unique<SlotineLiT<ArmDynamics>>(ChainRegressor(std::move(y)), std::move(theta0), params);
+  return std::make_unique<SlotineLiT<ArmDynamics>>(std::move(y), std::move(theta0), params);
 }
 
 std::unique_ptr<Controller> computed_torque() { return std::make_unique<ComputedTorque>(Arm(ArmParams{}), ComputedTorqueParams{}); }

@@ -52,6 +52,8 @@
 
 namespace fdcmac {
 
+class ChainRegressor;  // model/arm_regressor_chain.hpp
+
 // The bounds of a description, checked before it is parsed (docs/reliability.md).
 inline constexpr std::size_t kMaxDescriptionBytes = std::size_t{16} << 20;
 inline constexpr std::size_t kMaxDescriptionJoints = 1000;
@@ -170,51 +172,17 @@ class UrdfArm final : public ArmDynamics {
   // joint_limits()' velocities.
   VecX velocity_limits() const override;
 
-  // The dynamics written linear in the inertial parameters (model/urdf_arm_regressor.cpp, for
-  // Slotine–Li on n joints): 10 per segment s of the chain, in the segment's frame,
-  //   θ_s = [m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]   (kg, kg·m, kg·m²)
-  // with I the rotational inertia about the segment frame's origin (not the COM), so the
-  // dynamics are linear in θ, and with the Christoffel C (Ṁ − 2C skew):
-  //   Y(q, q̇, v, a) θ = M(q) a + C(q, q̇) v + G(q),
-  // C(q, q̇) v the symmetric bilinear form of the velocity terms V (q̈ = 0, no gravity):
-  //   C(q, q̇) v = ¼ [V(q, q̇ + v) − V(q, q̇ − v)].
-  // regressor(): one Newton–Euler recursion in the inertial parameters per call (O(n) passes
-  // over the segments; model/urdf_arm_regressor.cpp). regressor_kdl(): the same Y column by
-  // column, column k the inverse dynamics of the chain whose only inertia is the unit parameter
-  // e_k by KDL's RNE, C by the polarisation above: three RNE passes per column, 30 per segment
-  // per call; the recursion's oracle in the tests. Not thread-safe (workspaces).
-  class Regressor {
-   public:
-    Regressor(Regressor&&) noexcept;
-    Regressor& operator=(Regressor&&) noexcept;
-    ~Regressor();
-    static constexpr int kPerSegment = 10;  // inertial parameters of a segment
-    int joints() const;
-    int parameters() const;  // 10 × segments
-    // θ of the arm the regressor was built from (payload included).
-    const VecX& parameters_of_arm() const;
-    // "seg2_m_kg", "seg2_mcx_kg_m", …, "seg2_izz_kg_m2" (segment names from the description).
-    const std::vector<std::string>& parameter_names() const;
-    // Y(q, q̇, v, a): joints × parameters, N·m per unit of each parameter.
-    MatX operator()(const VecX& q, const VecX& dq, const VecX& v, const VecX& a) const;
-    // The same into `y` (resized to joints × parameters when it has another size).
-    void operator()(const VecX& q, const VecX& dq, const VecX& v, const VecX& a, MatX& y) const;
-
-    struct Impl;
-
-   private:
-    friend class UrdfArm;
-    explicit Regressor(std::unique_ptr<Impl> impl);
-    std::unique_ptr<Impl> impl_;
-  };
-  Regressor regressor() const;
-  Regressor regressor_kdl() const;
+  // The dynamics written linear in the inertial parameters (model/arm_regressor_chain.hpp, for
+  // the adaptive laws on n joints): regressor() by the Newton–Euler recursion, regressor_kdl() by
+  // KDL's RNE column by column, the recursion's oracle in the tests.
+  ChainRegressor regressor() const;
+  ChainRegressor regressor_kdl() const;
 
   struct Impl;
 
  private:
   explicit UrdfArm(std::unique_ptr<Impl> impl);
-  Regressor make_regressor(bool kdl) const;
+  ChainRegressor make_regressor(bool kdl) const;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -1,4 +1,4 @@
-// UrdfArm::Regressor: Y(q, q̇, v, a) of any serial chain (see urdf_arm.hpp for the law), by a
+// ChainRegressor: Y(q, q̇, v, a) of any serial chain (see arm_regressor_chain.hpp for the law), by a
 // Newton–Euler recursion written in the inertial parameters (Atkeson, An and Hollerbach 1986):
 // the spatial force of segment s is linear in its θ_s, F_s = K_s θ_s (K_s 6 × 10, from the
 // segment's velocities and acceleration), and τ_j = S_jᵀ Σ_{s ≥ j} F_s with everything in the base
@@ -11,8 +11,9 @@
 // parameter e_k has inverse dynamics Y e_k, column k of Y. That chain needs only the segments up
 // to the parameter's own: the later ones carry no mass and transmit no wrench. Three KDL RNE
 // passes per column.
-#include "fdcmac/model/urdf_arm.hpp"
+#include "fdcmac/model/arm_regressor_chain.hpp"
 
+#include "fdcmac/model/urdf_arm.hpp"
 #include "fdcmac/model/urdf_arm_impl.hpp"
 #include "fdcmac/model/rigid_body_chain_math.hpp"
 #include "fdcmac/model/fast_sincos.hpp"
@@ -20,8 +21,11 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -29,9 +33,9 @@ namespace fdcmac {
 
 namespace {
 
-constexpr int kPerSegment = UrdfArm::Regressor::kPerSegment;
+constexpr int kPerSegment = ChainRegressor::kPerSegment;
 
-// The inertia with parameter k (0 … 9, the order of urdf_arm.hpp) one and every other zero.
+// The inertia with parameter k (0 … 9, the order of arm_regressor_chain.hpp) one and every other zero.
 KDL::RigidBodyInertia unit_inertia(int k) {
   if (k == 0) return KDL::RigidBodyInertia(1.0);  // m = 1, h = 0, I = 0
   if (k <= 3) {
@@ -53,7 +57,7 @@ KDL::RigidBodyInertia unit_inertia(int k) {
   return KDL::RigidBodyInertia(0.0, KDL::Vector::Zero(), KDL::RotationalInertia(u[0], u[1], u[2], u[3], u[4], u[5]));
 }
 
-// θ_s of one segment's inertia, in the order of urdf_arm.hpp.
+// θ_s of one segment's inertia, in the order of arm_regressor_chain.hpp.
 std::array<double, kPerSegment> parameters_of(const KDL::RigidBodyInertia& i) {
   const double m = i.getMass();
   const KDL::Vector h = i.getCOG() * m;
@@ -234,42 +238,59 @@ struct RegressorColumn {
   KDL::Wrenches no_wrenches;
 };
 
-struct UrdfArm::Regressor::Impl {
+struct ChainRegressor::Impl {
   int n = 0;
   int parameters = 0;
   std::unique_ptr<FastRegressor> fast;                      // regressor()
   std::vector<std::unique_ptr<RegressorColumn>> columns;  // regressor_kdl()
   VecX theta;
   std::vector<std::string> names;
+  std::vector<EstimateColumn> estimates;
+  mutable MatX y;  // operator()'s workspace
 };
 
-UrdfArm::Regressor::Regressor(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-UrdfArm::Regressor::Regressor(Regressor&&) noexcept = default;
-UrdfArm::Regressor& UrdfArm::Regressor::operator=(Regressor&&) noexcept = default;
-UrdfArm::Regressor::~Regressor() = default;
+namespace {
 
-int UrdfArm::Regressor::joints() const { return impl_->n; }
-int UrdfArm::Regressor::parameters() const { return impl_->parameters; }
-const VecX& UrdfArm::Regressor::parameters_of_arm() const { return impl_->theta; }
-const std::vector<std::string>& UrdfArm::Regressor::parameter_names() const { return impl_->names; }
-
-MatX UrdfArm::Regressor::operator()(const VecX& q, const VecX& dq, const VecX& v, const VecX& a) const {
-  MatX y(impl_->n, parameters());
-  (*this)(q, dq, v, a, y);
-  return y;
+const UrdfArm& chain_of(const ArmDynamics& model) {
+  const auto* urdf = dynamic_cast<const UrdfArm*>(&model);
+  if (urdf == nullptr) {
+    throw std::invalid_argument("the regressor of an n-joint arm needs a model from a robot description (UrdfArm), got " +
+                                model.source());
+  }
+  return *urdf;
 }
 
-void UrdfArm::Regressor::operator()(const VecX& q, const VecX& dq, const VecX& v, const VecX& a, MatX& y) const {
+}  // namespace
+
+ChainRegressor::ChainRegressor(const ArmDynamics& model) : ChainRegressor(chain_of(model).regressor()) {}
+ChainRegressor::ChainRegressor(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ChainRegressor::ChainRegressor(ChainRegressor&&) noexcept = default;
+ChainRegressor::~ChainRegressor() = default;
+
+int ChainRegressor::joints() const { return impl_->n; }
+int ChainRegressor::parameters() const { return impl_->parameters; }
+const VecX& ChainRegressor::parameters_of_arm() const { return impl_->theta; }
+const std::vector<std::string>& ChainRegressor::parameter_names() const { return impl_->names; }
+const std::vector<EstimateColumn>& ChainRegressor::estimate_columns() const { return impl_->estimates; }
+
+std::optional<double> ChainRegressor::total_mass(const VecX& theta) {
+  double mass = 0.0;
+  for (Eigen::Index k = 0; k < theta.size(); k += kPerSegment) mass += theta(k);
+  return mass;
+}
+
+const MatX& ChainRegressor::operator()(const VecX& q, const VecX& dq, const VecX& v, const VecX& a) const {
   const int n = impl_->n;
   for (const VecX* x : {&q, &dq, &v, &a}) {
     if (x->size() != n) {
-      throw std::invalid_argument(fmt::format("UrdfArm::Regressor: an argument has {} entries, the arm has {} joints", x->size(), n));
+      throw std::invalid_argument(fmt::format("ChainRegressor: an argument has {} entries, the arm has {} joints", x->size(), n));
     }
   }
+  MatX& y = impl_->y;
   y.resize(n, parameters());  // nothing allocated when it has the size
   if (impl_->fast) {
     (*impl_->fast)(q, dq, v, a, y);
-    return;
+    return y;
   }
   y.setZero();
   for (std::size_t k = 0; k < impl_->columns.size(); ++k) {
@@ -284,15 +305,16 @@ void UrdfArm::Regressor::operator()(const VecX& q, const VecX& dq, const VecX& v
     if (c.with_gravity.CartToJnt(c.q, c.zero, c.a, c.no_wrenches, c.out_a) < 0 ||
         c.without_gravity.CartToJnt(c.q, c.plus, c.zero, c.no_wrenches, c.out_plus) < 0 ||
         c.without_gravity.CartToJnt(c.q, c.minus, c.zero, c.no_wrenches, c.out_minus) < 0) {
-      throw std::runtime_error("UrdfArm::Regressor: KDL CartToJnt failed");
+      throw std::runtime_error("ChainRegressor: KDL CartToJnt failed");
     }
     y.col(static_cast<Eigen::Index>(k)).head(m) = c.out_a.data + 0.25 * (c.out_plus.data - c.out_minus.data);
   }
+  return y;
 }
 
 // θ, the names and (with `kdl`) the oracle's columns; the recursion otherwise.
-UrdfArm::Regressor UrdfArm::make_regressor(bool kdl) const {
-  auto r = std::make_unique<Regressor::Impl>();
+ChainRegressor UrdfArm::make_regressor(bool kdl) const {
+  auto r = std::make_unique<ChainRegressor::Impl>();
   const KDL::Chain& chain = impl_->chain;
   const KDL::Vector g(impl_->gravity(0), impl_->gravity(1), impl_->gravity(2));
   r->n = impl_->n();
@@ -306,6 +328,7 @@ UrdfArm::Regressor UrdfArm::make_regressor(bool kdl) const {
     for (int k = 0; k < kPerSegment; ++k) {
       r->theta(static_cast<Eigen::Index>(s) * kPerSegment + k) = theta[static_cast<std::size_t>(k)];
       r->names.push_back(fmt::format("{}_{}", chain.getSegment(s).getName(), kSuffix[static_cast<std::size_t>(k)]));
+      r->estimates.push_back(estimate_column(r->names.back()));
       if (!kdl) continue;
       KDL::Chain unit;
       for (unsigned t = 0; t <= s; ++t) {
@@ -317,10 +340,10 @@ UrdfArm::Regressor UrdfArm::make_regressor(bool kdl) const {
     }
   }
   if (!kdl) r->fast = std::make_unique<FastRegressor>(motions, impl_->gravity);
-  return Regressor(std::move(r));
+  return ChainRegressor(std::move(r));
 }
 
-UrdfArm::Regressor UrdfArm::regressor() const { return make_regressor(false); }
-UrdfArm::Regressor UrdfArm::regressor_kdl() const { return make_regressor(true); }
+ChainRegressor UrdfArm::regressor() const { return make_regressor(false); }
+ChainRegressor UrdfArm::regressor_kdl() const { return make_regressor(true); }
 
 }  // namespace fdcmac

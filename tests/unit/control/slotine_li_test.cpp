@@ -66,10 +66,10 @@ SimulationOptions slotine_options(int laps) {
 
 // SlotineLiT<ArmDynamics> with the arm's own regressor; θ̂(0) = θ of `model`.
 SlotineLiT<ArmDynamics> slotine_on(const UrdfArm& model, double lambda, double kd, double gamma) {
-  UrdfArm::Regressor y = model.regressor();
+  fdcmac::ChainRegressor y = model.regressor();
   VecX theta0 = y.parameters_of_arm();
   const int p = y.parameters();
-  return SlotineLiT<ArmDynamics>(fdcmac::ChainRegressor(std::move(y)), std::move(theta0),
+  return SlotineLiT<ArmDynamics>(std::move(y), std::move(theta0),
                     SlotineLiParamsT<ArmDynamics>{{VecX::Constant(p, gamma), 1e-3}, lambda, VecX::Constant(model.joints(), kd)});
 }
 
@@ -168,10 +168,10 @@ TEST_CASE("slotine_li on a chain: V = ½ sᵀ M s + ½ θ̃ᵀ Γ⁻¹ θ̃ does
   const double lambda = 5.0, gamma = 10.0, kd = 20.0;
   // The worst one-step rise of V and the drift of V(t) + ∫ sᵀ K_D s dt from V(0), at step dt.
   const auto run = [&](double dt) {
-    UrdfArm::Regressor y = model->regressor();
+    fdcmac::ChainRegressor y = model->regressor();
     VecX theta0 = y.parameters_of_arm();
     const int p = y.parameters();
-    SlotineLiT<ArmDynamics> law(fdcmac::ChainRegressor(std::move(y)), std::move(theta0),
+    SlotineLiT<ArmDynamics> law(std::move(y), std::move(theta0),
                    SlotineLiParamsT<ArmDynamics>{{VecX::Constant(p, gamma), dt}, lambda, VecX::Constant(3, kd)});
     LyapunovProbe probe(law, real, lambda, gamma);
     SimulationOptions o = slotine_options(1);

@@ -1,4 +1,4 @@
-// Tests for UrdfArm::Regressor (model/urdf_arm_regressor.cpp), the numerically built regressor of
+// Tests for ChainRegressor (model/urdf_arm_regressor.cpp), the numerically built regressor of
 // Slotine–Li on n joints: Y θ = M a + C v + G with the Christoffel C, checked against the
 // two-link closed form (arm.hpp's M, F, G, whose F is the Christoffel form), against KDL's own
 // M, V, G on the three-link arm and the UR5, against a Christoffel C built from finite
@@ -14,6 +14,7 @@
 #include "robot_files.hpp"
 
 #include "fdcmac/model/arm.hpp"
+#include "fdcmac/model/arm_regressor_chain.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
 
 using fdcmac::MatX;
@@ -69,7 +70,7 @@ MatX christoffel_by_differences(const UrdfArm& arm, const VecX& q, const VecX& d
 }
 
 // C(q, q̇) from the regressor: column j is Y(q, q̇, e_j, 0) θ − Y(q, q̇, 0, 0) θ (which is G).
-MatX christoffel_of(const UrdfArm::Regressor& y, const VecX& theta, const VecX& q, const VecX& dq) {
+MatX christoffel_of(const fdcmac::ChainRegressor& y, const VecX& theta, const VecX& q, const VecX& dq) {
   const int n = y.joints();
   const VecX zero = VecX::Zero(n);
   const VecX g = y(q, dq, zero, zero) * theta;
@@ -84,7 +85,7 @@ TEST_CASE("the regressor of two_link.urdf is the closed form M a + F v + G", "[u
   for (const double gravity : {0.0, 9.81}) {
     const auto arm = UrdfArm::from_file(robot("two_link.urdf"), Eigen::Vector3d(0.0, -gravity, 0.0));
     const fdcmac::Arm closed(fdcmac::ArmParams{0.6, 0.6, 1.0, 1.0, gravity});
-    const UrdfArm::Regressor y = arm->regressor();
+    const fdcmac::ChainRegressor y = arm->regressor();
     REQUIRE(y.joints() == 2);
     REQUIRE(y.parameters() == 10 * 3);  // link1, link2 and the (massless) tool segment
     for (const RegressorState& x : regressor_states(2, 20, 11)) {
@@ -104,7 +105,7 @@ TEST_CASE("Y θ of the arm is KDL's M a + V + G on the three-link arm and the UR
     for (const double payload : {0.0, 1.5}) {
       const auto arm = UrdfArm::from_file(robot(file), g)->with_payload(payload);
       const auto& urdf = dynamic_cast<const UrdfArm&>(*arm);
-      const UrdfArm::Regressor y = urdf.regressor();
+      const fdcmac::ChainRegressor y = urdf.regressor();
       const VecX theta = y.parameters_of_arm();
       const int n = urdf.joints();
       for (const RegressorState& x : regressor_states(n, 10, 23)) {
@@ -126,7 +127,7 @@ TEST_CASE("the regressor's C is the Christoffel form and Mdot − 2C is skew-sym
   for (const char* file : {"three_link_planar.urdf", "ur5.urdf"}) {
     CAPTURE(file);
     const auto arm = UrdfArm::from_file(robot(file), Eigen::Vector3d::Zero());
-    const UrdfArm::Regressor y = arm->regressor();
+    const fdcmac::ChainRegressor y = arm->regressor();
     const VecX theta = y.parameters_of_arm();
     const int n = arm->joints();
     const double h = 1e-5;
@@ -151,7 +152,7 @@ TEST_CASE("the regressor's parameters are the segments' inertias about their ori
   // two_link.urdf: point masses 0.6 kg at the far end (1, 0, 0) of each 1 m link, so per link
   // m = 0.6, m·c = (0.6, 0, 0), I about the origin = m (|c|² 1 − c cᵀ) = diag(0, 0.6, 0.6).
   const auto arm = UrdfArm::from_file(robot("two_link.urdf"), Eigen::Vector3d::Zero());
-  const UrdfArm::Regressor y = arm->regressor();
+  const fdcmac::ChainRegressor y = arm->regressor();
   REQUIRE(y.parameter_names().size() == 30);
   for (int s = 0; s < 2; ++s) {
     const VecX link = y.parameters_of_arm().segment(10 * s, 10);
@@ -194,7 +195,7 @@ TEST_CASE("the regressor's recursion equals KDL column by column on every shippe
         CAPTURE(file, gravity, payload);
         const auto arm = UrdfArm::from_file(robot(file), gravity ? g : Eigen::Vector3d::Zero(), selection)->with_payload(payload);
         const auto& urdf = dynamic_cast<const UrdfArm&>(*arm);
-        const UrdfArm::Regressor fast = urdf.regressor(), kdl = urdf.regressor_kdl();
+        const fdcmac::ChainRegressor fast = urdf.regressor(), kdl = urdf.regressor_kdl();
         REQUIRE(fast.parameters() == kdl.parameters());
         CHECK(fast.parameters_of_arm() == kdl.parameters_of_arm());
         CHECK(fast.parameter_names() == kdl.parameter_names());
