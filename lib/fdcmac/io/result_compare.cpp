@@ -52,6 +52,14 @@ bool is_provenance(const std::string& relative) {
   return ::fnmatch("provenance*.json", name.c_str(), 0) == 0;
 }
 
+// By extension, case-sensitive: .csv .json .yaml .yml.
+FileKind file_kind(const std::string& path) {
+  if (ends_with(path, ".csv")) return FileKind::csv;
+  if (ends_with(path, ".json")) return FileKind::json;
+  if (ends_with(path, ".yaml") || ends_with(path, ".yml")) return FileKind::yaml;
+  return FileKind::other;
+}
+
 void add_files(const fs::path& root, const fs::path& dir, const char* side, std::vector<std::string>& out) {
   std::error_code ec;
   auto fail = [&](const fs::path& where) {
@@ -320,13 +328,6 @@ std::string some(const std::vector<std::string>& names, std::size_t shown) {
 }
 
 }  // namespace
-
-FileKind file_kind(const std::string& path) {
-  if (ends_with(path, ".csv")) return FileKind::csv;
-  if (ends_with(path, ".json")) return FileKind::json;
-  if (ends_with(path, ".yaml") || ends_with(path, ".yml")) return FileKind::yaml;
-  return FileKind::other;
-}
 
 double Difference::excess() const {
   if (kind == Kind::text || std::isinf(deviation)) return kInf;

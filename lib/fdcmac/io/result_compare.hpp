@@ -59,7 +59,6 @@ struct CompareOptions {
 };
 
 enum class FileKind { csv, json, yaml, other };
-FileKind file_kind(const std::string& path);  // by extension, case-sensitive: .csv .json .yaml .yml
 
 struct Difference {
   enum class Kind {

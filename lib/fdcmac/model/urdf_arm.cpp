@@ -439,8 +439,6 @@ std::vector<UrdfArm::Segment> UrdfArm::segments() const {
   }
   return out;
 }
-const Eigen::Vector3d& UrdfArm::gravity_vector() const { return impl_->gravity; }
-double UrdfArm::payload() const { return impl_->payload; }
 
 MatX UrdfArm::mass_matrix(const VecX& q) const {
   MatX m(impl_->n(), impl_->n());

@@ -120,8 +120,6 @@ class UrdfArm final : public ArmDynamics {
   const std::string& tip_link() const;
   // Links of the description that are not on the chain (nor lumped into it), with their mass.
   const std::vector<std::pair<std::string, double>>& ignored_links() const;
-  const Eigen::Vector3d& gravity_vector() const;
-  double payload() const;  // kg at the tool frame
 
   MatX mass_matrix(const VecX& q) const override;
   VecX coriolis_centrifugal(const VecX& q, const VecX& dq) const override;
