@@ -1,10 +1,10 @@
 // Path: the seam between a reference and the two-link simulator. A path is a plane trajectory
 // (plane_trajectory.hpp: periodic, one lap every lap_time() seconds, the end-effector reference
 // (p, ṗ, p̈) at any t ≥ 0) that also gives the two-link arm's joint reference (qd, q̇d, q̈d), exact
-// and analytic. A Cartesian trajectory (cartesian_path.hpp) gets its joint reference from the
-// two-link IK (TwoLinkIkPath, path_ik.hpp); a joint-space path (joint_sinusoids) its Cartesian one
-// from forward kinematics. The square of the thesis (square_task.hpp) implements it with its own
-// arithmetic, unchanged. check_path (path_check.hpp) is the one load-time check.
+// and analytic. A Cartesian path gets its joint reference from the two-link IK (IkPath,
+// path_ik.hpp: the square of the thesis, square_task.hpp, with its own arithmetic, and any plane
+// trajectory through TwoLinkIkPath); a joint-space path (joint_sinusoids) its Cartesian one from
+// forward kinematics. check_path (path_check.hpp) is the one load-time check.
 #pragma once
 
 #include "fdcmac/model/types.hpp"

@@ -21,9 +21,12 @@ JointReference joint_reference(const ArmParams& arm, const CartesianReference& c
   return r;
 }
 
+IkPath::IkPath(const ArmParams& arm) : arm_(arm) {
+  Arm{arm};  // validates the link lengths (throws std::invalid_argument naming the field)
+}
+
 TwoLinkIkPath::TwoLinkIkPath(std::unique_ptr<const PlaneTrajectory> trajectory, const ArmParams& arm)
-    : trajectory_(std::move(trajectory)), arm_(arm) {
-  Arm{arm};  // validates the link lengths
+    : IkPath(arm), trajectory_(std::move(trajectory)) {
   if (!trajectory_) throw std::invalid_argument("TwoLinkIkPath: no trajectory");
 }
 

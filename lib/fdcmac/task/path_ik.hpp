@@ -17,25 +17,36 @@ namespace fdcmac {
 // (|sin q2| > 0), which check_path guarantees along a loaded path.
 JointReference joint_reference(const ArmParams& arm, const CartesianReference& c);
 
-class TwoLinkIkPath final : public Path {
+// A Path whose Cartesian reference is the primary one: its joint reference is the two-link IK of
+// cartesian(t), written here once for the square (square_task.hpp) and every plane trajectory
+// (TwoLinkIkPath).
+class IkPath : public Path {
+ public:
+  JointReference joint(double t) const final { return joint_reference(arm_, cartesian(t)); }
+  void joint_and_point(double t, JointReference& joint, Vec2& point) const final {
+    const CartesianReference c = cartesian(t);
+    joint = joint_reference(arm_, c);
+    point = c.p;
+  }
+
+ protected:
+  // Throws std::invalid_argument for invalid link lengths (Arm).
+  explicit IkPath(const ArmParams& arm);
+  ArmParams arm_;
+};
+
+class TwoLinkIkPath final : public IkPath {
  public:
   // Throws std::invalid_argument for invalid link lengths (Arm) or a null trajectory.
   TwoLinkIkPath(std::unique_ptr<const PlaneTrajectory> trajectory, const ArmParams& arm);
 
   double lap_time() const override { return trajectory_->lap_time(); }
   CartesianReference cartesian(double t) const override { return trajectory_->cartesian(t); }
-  JointReference joint(double t) const override { return joint_reference(arm_, trajectory_->cartesian(t)); }
-  void joint_and_point(double t, JointReference& joint, Vec2& point) const override {
-    const CartesianReference c = trajectory_->cartesian(t);
-    joint = joint_reference(arm_, c);
-    point = c.p;
-  }
   std::vector<double> segment_starts() const override { return trajectory_->segment_starts(); }
   const PlaneTrajectory& trajectory() const { return *trajectory_; }
 
  private:
   std::unique_ptr<const PlaneTrajectory> trajectory_;
-  ArmParams arm_;
 };
 
 }  // namespace fdcmac

@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 
 #include "fdcmac/model/arm_kinematics.hpp"
-#include "fdcmac/task/path_ik.hpp"
 #include "fdcmac/task/side_profile.hpp"
 
 namespace fdcmac {
@@ -61,8 +60,7 @@ thread_local PathKey g_last_trackable{0, 0, 0, 0, 0, false};  // side 0 is never
 }  // namespace
 
 SquareTask::SquareTask(const SquareTaskParams& params, const ArmParams& arm)
-    : arm_(arm), params_(params) {
-  Arm{arm};  // validates the link lengths (throws std::invalid_argument naming the field)
+    : IkPath(arm), params_(params) {
   check_positive(params.side, "side");
   check_positive(params.accel, "accel");
   check_positive(params.section_time, "section_time");
@@ -121,17 +119,6 @@ CartesianReference SquareTask::cartesian(double t) const {
   const ScalarReference s = side_profile(st.section, st.u, params_.accel, params_.section_time);
   const Vec2& d = directions_[st.side];
   return CartesianReference{corners_[st.side] + s.s * d, s.ds * d, s.dds * d};
-}
-
-JointReference SquareTask::joint(double t) const {
-  // The constructor guarantees |sin q2| ≥ kMinAbsSinQ2, so J is invertible on the path.
-  return joint_reference(arm_, cartesian(t));
-}
-
-void SquareTask::joint_and_point(double t, JointReference& joint, Vec2& point) const {
-  const CartesianReference c = cartesian(t);
-  joint = joint_reference(arm_, c);
-  point = c.p;
 }
 
 }  // namespace fdcmac

@@ -9,12 +9,12 @@
 // One lap (one iteration) is 4 sides = 12 T. The joint reference is exact and analytic:
 //   qd = IK(pd),  q̇d = J⁻¹ ṗd,  q̈d = J⁻¹ (p̈d − J̇ q̇d)               (SPEC §2)
 // The whole path is checked at construction (reachable on the IK branch, away from the
-// singularity), so cartesian() and joint() never throw for t ≥ 0. It is a Path (path.hpp).
+// singularity), so cartesian() and joint() never throw for t ≥ 0. It is an IkPath (path_ik.hpp).
 #pragma once
 
 #include "fdcmac/model/arm.hpp"
 #include "fdcmac/model/types.hpp"
-#include "fdcmac/task/path.hpp"
+#include "fdcmac/task/path_ik.hpp"
 
 namespace fdcmac {
 
@@ -26,7 +26,7 @@ struct SquareTaskParams {
   bool counter_clockwise = true;
 };
 
-class SquareTask : public Path {
+class SquareTask final : public IkPath {
  public:
   // Smallest |sin q2| accepted anywhere on the path: J⁻¹ grows like 1/(L1 L2 |sin q2|).
   static constexpr double kMinAbsSinQ2 = 1e-3;
@@ -49,12 +49,7 @@ class SquareTask : public Path {
   // t is negative or not finite.
   CartesianReference cartesian(double t) const override;
 
-  // Joint reference at time t ≥ 0 (same conditions as cartesian()).
-  JointReference joint(double t) const override;
-  void joint_and_point(double t, JointReference& joint, Vec2& point) const override;
-
  private:
-  ArmParams arm_;
   SquareTaskParams params_;
   Vec2 corners_[4];
   Vec2 directions_[4];  // unit vector of side k, from corner k to corner k+1

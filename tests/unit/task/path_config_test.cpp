@@ -4,9 +4,12 @@
 // waypoints, an unreachable path, a schedule that overlaps or goes backwards, a CSV with a bad
 // row or column — is an error naming file:line:column and key (and, for a CSV, its row), and
 // the CLI exits 2 writing nothing.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
@@ -87,12 +90,25 @@ TEST_CASE("path config: every kind parses, keeps its lap time and round-trips", 
 
 TEST_CASE("path config: every path's joint reference and point together are joint(t) and cartesian(t).p bit for bit", "[config][paths]") {
   // The lap's table takes both from one call (sim/lap_reference.hpp); each path computes what the
-  // two share once, which must not change a bit of either.
+  // two share once, which must not change a bit of either. Every kind: the square, each plane
+  // trajectory through the two-link IK, the joint sinusoids.
+  test::TempDir dir("path-joint-and-point");
+  test::write_text(dir.file("samples.csv"), "t,x,y\n0,0.1,1.2\n4,-0.05,1.29\n8,-0.05,1.11\n");
+  test::write_text(dir.file("file.yaml"), "task:\n  path: file\n  file: samples.csv\n");
+  std::vector<std::pair<std::string, ExperimentConfig>> configs{{"file", load_experiment(dir.file("file.yaml"))}};
   for (const char* yaml : {"task: {}\n", "task: {path: circle, radius: 0.12, period: 10}\n", "task: {path: figure_eight}\n",
                            "task: {path: joint_sinusoids, period: 8, joints: [{offset: 1.2, terms: [{amplitude: 0.2, frequency: 0.125}]}, "
-                           "{offset: -1.6, terms: [{amplitude: 0.3, frequency: 0.25, phase: 0.3}]}]}\n"}) {
+                           "{offset: -1.6, terms: [{amplitude: 0.3, frequency: 0.25, phase: 0.3}]}]}\n",
+                           "task: {path: polygon, corners: [[-0.1, 1.1], [0.1, 1.1], [0, 1.3]], section_time: 1.5}\n",
+                           "task: {path: waypoints, points: [[-0.1, 1.1], [0.1, 1.1], [0.1, 1.3], [0, 1.25]], times: [0, 2, 5, 8], period: 10}\n",
+                           "task: {path: waypoints, points: [[-0.1, 1.1], [0.1, 1.1], [0, 1.3]], profile: stop}\n",
+                           "task: {path: random, seed: 7, count: 5, radius: 0.08}\n"}) {
+    configs.emplace_back(yaml, parse_text(yaml));
+  }
+  std::vector<PathKind> kinds;
+  for (const auto& [yaml, c] : configs) {
     CAPTURE(yaml);
-    const ExperimentConfig c = parse_text(yaml);
+    kinds.push_back(c.path.kind);
     const std::unique_ptr<Path> path = make_path(c.path, c.task, c.plant());
     for (const double t : {0.0, 0.001, 1.2345, 2.9999, 7.5, 11.999, 25.0}) {
       JointReference joint;
@@ -104,6 +120,10 @@ TEST_CASE("path config: every path's joint reference and point together are join
       CHECK(joint.ddq == expected.ddq);
       CHECK(point == path->cartesian(t).p);
     }
+  }
+  for (const PathKind kind : {PathKind::square, PathKind::circle, PathKind::figure_eight, PathKind::polygon, PathKind::waypoints,
+                              PathKind::file, PathKind::joint_sinusoids, PathKind::random}) {
+    CHECK(std::find(kinds.begin(), kinds.end(), kind) != kinds.end());
   }
 }
 
