@@ -5,6 +5,10 @@
 // CartesianJointReference (cartesian_joint_reference.hpp).
 #pragma once
 
+#include <functional>
+#include <memory>
+
+#include "fdcmac/task/lap_phase.hpp"
 #include "fdcmac/task/plane_trajectory.hpp"
 
 namespace fdcmac {
@@ -26,7 +30,24 @@ class CartesianPath : public PlaneTrajectory {
   const char* who_;
 };
 
+// The CartesianPath whose (p, ṗ, p̈) at tl is at_lap_time(tl): a kind that is a closed form of
+// its parameters (circle, figure-eight, polygon) is its checks and this function.
+std::unique_ptr<PlaneTrajectory> lap_trajectory(double lap_time, const char* who,
+                                                std::function<CartesianReference(double tl)> at_lap_time);
+
+// The lap_trajectory of a closed curve turned once per lap by the angle θ (circle, figure-eight):
+// at_angle gives (p, ṗ, p̈) from θ, θ̇, θ̈ = lap_angle(tl, …) of params' period, timing, start
+// angle and direction.
+template <class AngleParams, class AtAngle>
+std::unique_ptr<PlaneTrajectory> angle_trajectory(const AngleParams& params, const char* who, AtAngle at_angle) {
+  return lap_trajectory(params.period, who, [params, at_angle](double tl) {
+    return at_angle(lap_angle(tl, params.period, params.timing, params.start_angle, params.counter_clockwise));
+  });
+}
+
 // t reduced to [0, lap_time): throws std::invalid_argument "<who>: time must be finite and >= 0".
 double time_in_lap(double t, double lap_time, const char* who);
+// Throws std::invalid_argument "<who>: <what> must be finite and > 0, got <value>" unless it is.
+void require_positive(double value, const char* who, const char* what);
 
 }  // namespace fdcmac

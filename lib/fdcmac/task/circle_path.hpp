@@ -1,12 +1,14 @@
-// CirclePath: a circle of radius r about c, once per lap, from the start angle φ0:
-//   θ = φ0 ± 2π σ(t)       (σ: lap_phase.hpp; + counter-clockwise)
+// The circle: radius r about c, once per lap, from the start angle φ0:
+//   θ = φ0 ± 2π σ(t)       (σ: lap_phase.hpp, lap_angle; + counter-clockwise)
 //   p = c + r [cos θ, sin θ]
 //   ṗ = r θ̇ [−sin θ, cos θ]
 //   p̈ = r θ̈ [−sin θ, cos θ] − r θ̇² [cos θ, sin θ]
 #pragma once
 
-#include "fdcmac/task/cartesian_path.hpp"
+#include <memory>
+
 #include "fdcmac/task/lap_phase.hpp"
+#include "fdcmac/task/plane_trajectory.hpp"
 
 namespace fdcmac {
 
@@ -19,20 +21,7 @@ struct CircleParams {
   LapTiming timing = LapTiming::rest_to_rest;
 };
 
-class CirclePath : public CartesianPath {
- public:
-  // Throws std::invalid_argument if the radius is not finite and > 0 or the period invalid.
-  CirclePath(const CircleParams& params);
-  const CircleParams& params() const { return params_; }
-
- protected:
-  CartesianReference at_lap_time(double tl) const override;
-
- private:
-  CircleParams params_;
-};
-
-// θ, θ̇, θ̈ of a curve parameterised by an angle that turns once per lap (circle, figure-eight).
-ScalarReference lap_angle(double tl, double period, LapTiming timing, double start_angle, bool counter_clockwise);
+// Throws std::invalid_argument if the radius is not finite and > 0 or the period invalid.
+std::unique_ptr<PlaneTrajectory> make_circle_path(const CircleParams& params);
 
 }  // namespace fdcmac

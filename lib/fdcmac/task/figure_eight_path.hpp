@@ -1,5 +1,5 @@
-// FigureEightPath: the lemniscate of Gerono, once per lap, crossing itself at the centre c:
-//   θ as for the circle (circle_path.hpp: lap_angle), a = half-width
+// The figure-eight: the lemniscate of Gerono, once per lap, crossing itself at the centre c:
+//   θ as for the circle (lap_phase.hpp: lap_angle), a = half-width
 //   p = c + [a sin θ,  a sin θ cos θ]            = c + a [sin θ, ½ sin 2θ]
 //   ṗ = a θ̇ [cos θ, cos 2θ]
 //   p̈ = a θ̈ [cos θ, cos 2θ] − a θ̇² [sin θ, 2 sin 2θ]
@@ -8,8 +8,10 @@
 // derivatives are exact and the speed never vanishes at constant θ̇.)
 #pragma once
 
-#include "fdcmac/task/cartesian_path.hpp"
+#include <memory>
+
 #include "fdcmac/task/lap_phase.hpp"
+#include "fdcmac/task/plane_trajectory.hpp"
 
 namespace fdcmac {
 
@@ -22,16 +24,7 @@ struct FigureEightParams {
   LapTiming timing = LapTiming::rest_to_rest;
 };
 
-class FigureEightPath : public CartesianPath {
- public:
-  // Throws std::invalid_argument if half_width is not finite and > 0 or the period invalid.
-  FigureEightPath(const FigureEightParams& params);
-
- protected:
-  CartesianReference at_lap_time(double tl) const override;
-
- private:
-  FigureEightParams params_;
-};
+// Throws std::invalid_argument if half_width is not finite and > 0 or the period invalid.
+std::unique_ptr<PlaneTrajectory> make_figure_eight_path(const FigureEightParams& params);
 
 }  // namespace fdcmac

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -14,9 +15,7 @@ namespace fdcmac {
 
 void check_joint_sinusoids(const JointSinusoidsParams& params) {
   const double period = params.period;
-  if (!std::isfinite(period) || !(period > 0.0)) {
-    throw std::invalid_argument(fmt::format("JointSinusoidsPath: the period must be finite and > 0, got {}", period));
-  }
+  require_positive(period, "JointSinusoidsPath", "the period");
   if (params.joints.empty()) throw std::invalid_argument("JointSinusoidsPath: no joint");
   for (std::size_t j = 0; j < params.joints.size(); ++j) {
     const SinusoidSum& sum = params.joints[j];
@@ -36,32 +35,44 @@ void check_joint_sinusoids(const JointSinusoidsParams& params) {
   }
 }
 
-JointSinusoidsPath::JointSinusoidsPath(const JointSinusoidsParams& params, const ArmParams& arm)
-    : arm_(arm), params_(params) {
+namespace {
+
+class JointSinusoidsPath final : public Path {
+ public:
+  JointSinusoidsPath(const JointSinusoidsParams& params, const ArmParams& arm) : arm_(arm), params_(params) {}
+
+  double lap_time() const override { return params_.period; }
+  JointReference joint(double t) const override {
+    const double tl = time_in_lap(t, params_.period, "JointSinusoidsPath");
+    const ScalarReference a = params_.joints[0].at(tl);
+    const ScalarReference b = params_.joints[1].at(tl);
+    return JointReference{Vec2(a.s, b.s), Vec2(a.ds, b.ds), Vec2(a.dds, b.dds)};
+  }
+  void joint_and_point(double t, JointReference& joint, Vec2& point) const override {
+    joint = this->joint(t);
+    point = forward_kinematics(arm_, joint.q);
+  }
+  CartesianReference cartesian(double t) const override {
+    const JointReference r = joint(t);
+    const Mat2 j = jacobian(arm_, r.q);
+    return CartesianReference{forward_kinematics(arm_, r.q), j * r.dq, j * r.ddq + jacobian_dot(arm_, r.q, r.dq) * r.dq};
+  }
+
+ private:
+  ArmParams arm_;
+  JointSinusoidsParams params_;
+};
+
+}  // namespace
+
+std::unique_ptr<Path> make_joint_sinusoids_path(const JointSinusoidsParams& params, const ArmParams& arm) {
   Arm{arm};
   check_joint_sinusoids(params);
   if (params.joints.size() != 2) {
     throw std::invalid_argument(fmt::format("JointSinusoidsPath: the two-link arm takes 2 joints' sinusoids, got {}",
                                             params.joints.size()));
   }
-}
-
-JointReference JointSinusoidsPath::joint(double t) const {
-  const double tl = time_in_lap(t, params_.period, "JointSinusoidsPath");
-  const ScalarReference a = params_.joints[0].at(tl);
-  const ScalarReference b = params_.joints[1].at(tl);
-  return JointReference{Vec2(a.s, b.s), Vec2(a.ds, b.ds), Vec2(a.dds, b.dds)};
-}
-
-void JointSinusoidsPath::joint_and_point(double t, JointReference& joint, Vec2& point) const {
-  joint = this->joint(t);
-  point = forward_kinematics(arm_, joint.q);
-}
-
-CartesianReference JointSinusoidsPath::cartesian(double t) const {
-  const JointReference r = joint(t);
-  const Mat2 j = jacobian(arm_, r.q);
-  return CartesianReference{forward_kinematics(arm_, r.q), j * r.dq, j * r.ddq + jacobian_dot(arm_, r.q, r.dq) * r.dq};
+  return std::make_unique<JointSinusoidsPath>(params, arm);
 }
 
 JointTask joint_sinusoids_task(const JointSinusoidsParams& params) {

@@ -3,13 +3,14 @@
 // every term's frequency must divide (f·T a whole number), so the reference is periodic. One
 // schema for every arm: one entry per joint (two on the two-link arm, n on an arm from a
 // description).
-// On the two-link arm it is a Path (JointSinusoidsPath), its end-effector reference from forward
-// kinematics (SPEC §1):
+// On the two-link arm it is a Path (make_joint_sinusoids_path), its end-effector reference from
+// forward kinematics (SPEC §1):
 //   p = FK(q),  ṗ = J q̇,  p̈ = J q̈ + J̇ q̇
 // on an arm from a description a JointTask of the same sums (joint_sinusoids_task), whose tool
 // reference the simulator takes as FK(qd) on the arm.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "fdcmac/model/arm.hpp"
@@ -28,20 +29,9 @@ struct JointSinusoidsParams {
 // is not finite, has a negative frequency, or a frequency whose f·T is not whole (to 1e-9).
 void check_joint_sinusoids(const JointSinusoidsParams& params);
 
-class JointSinusoidsPath : public Path {
- public:
-  // Throws as check_joint_sinusoids, and std::invalid_argument unless there are two joints.
-  JointSinusoidsPath(const JointSinusoidsParams& params, const ArmParams& arm);
-
-  double lap_time() const override { return params_.period; }
-  CartesianReference cartesian(double t) const override;
-  JointReference joint(double t) const override;
-  void joint_and_point(double t, JointReference& joint, Vec2& point) const override;
-
- private:
-  ArmParams arm_;
-  JointSinusoidsParams params_;
-};
+// Throws as check_joint_sinusoids, and std::invalid_argument unless there are two joints or for
+// invalid link lengths (Arm).
+std::unique_ptr<Path> make_joint_sinusoids_path(const JointSinusoidsParams& params, const ArmParams& arm);
 
 // The reference of an arm of params.joints.size() joints: q_j(t) = the j-th sum at t. Throws as
 // check_joint_sinusoids.

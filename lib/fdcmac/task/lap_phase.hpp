@@ -15,4 +15,8 @@ enum class LapTiming { constant_speed, rest_to_rest };
 // tl ∈ [0, period], period > 0.
 ScalarReference lap_phase(double tl, double period, LapTiming timing);
 
+// θ, θ̇, θ̈ of a curve parameterised by an angle that turns once per lap (circle, figure-eight):
+//   θ = start_angle ± 2π σ(tl)   (+ counter-clockwise)
+ScalarReference lap_angle(double tl, double period, LapTiming timing, double start_angle, bool counter_clockwise);
+
 }  // namespace fdcmac

@@ -467,15 +467,12 @@ double path_lap_time(const PathConfig& path, const SquareTaskParams& square) {
 
 std::unique_ptr<PlaneTrajectory> make_trajectory(const PathConfig& path) {
   switch (path.kind) {
-    case PathKind::circle: return std::make_unique<CirclePath>(path.circle);
-    case PathKind::figure_eight: return std::make_unique<FigureEightPath>(path.figure_eight);
-    case PathKind::polygon: return std::make_unique<PolygonPath>(path.polygon);
+    case PathKind::circle: return make_circle_path(path.circle);
+    case PathKind::figure_eight: return make_figure_eight_path(path.figure_eight);
+    case PathKind::polygon: return make_polygon_path(path.polygon);
     case PathKind::waypoints: return std::make_unique<WaypointsPath>(path.waypoints);
     case PathKind::file: return std::make_unique<FilePath>(path.file);
-    case PathKind::random: {
-      RandomPathParams r = path.random;
-      return std::make_unique<WaypointsPath>(random_waypoints(r));
-    }
+    case PathKind::random: return std::make_unique<WaypointsPath>(random_waypoints(path.random));
     case PathKind::joint_sinusoids: throw std::invalid_argument("make_trajectory: joint_sinusoids is a joint-space path");
     case PathKind::square: break;
   }
@@ -486,7 +483,7 @@ std::unique_ptr<Path> make_path(const PathConfig& path, const SquareTaskParams& 
   if (path.kind == PathKind::square) return std::make_unique<SquareTask>(square, arm);  // checks itself
   std::unique_ptr<Path> out;
   if (path.kind == PathKind::joint_sinusoids) {
-    out = std::make_unique<JointSinusoidsPath>(path.joint_sinusoids, arm);
+    out = make_joint_sinusoids_path(path.joint_sinusoids, arm);
   } else {
     out = std::make_unique<TwoLinkIkPath>(make_trajectory(path), arm);
   }

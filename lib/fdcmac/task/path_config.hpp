@@ -104,7 +104,7 @@ double path_lap_time(const PathConfig& path, const SquareTaskParams& square);
 // std::domain_error (the check's message) when it is not trackable.
 std::unique_ptr<Path> make_path(const PathConfig& path, const SquareTaskParams& square, const ArmParams& arm);
 // The trajectory of a Cartesian kind (not the square, not joint_sinusoids), without an arm; throws
-// std::invalid_argument as its constructor, or for the square or joint_sinusoids.
+// std::invalid_argument as its make_<kind>_path, or for the square or joint_sinusoids.
 std::unique_ptr<PlaneTrajectory> make_trajectory(const PathConfig& path);
 
 }  // namespace fdcmac

@@ -43,7 +43,6 @@ class TwoLinkIkPath final : public IkPath {
   double lap_time() const override { return trajectory_->lap_time(); }
   CartesianReference cartesian(double t) const override { return trajectory_->cartesian(t); }
   std::vector<double> segment_starts() const override { return trajectory_->segment_starts(); }
-  const PlaneTrajectory& trajectory() const { return *trajectory_; }
 
  private:
   std::unique_ptr<const PlaneTrajectory> trajectory_;

@@ -137,7 +137,7 @@ std::unique_ptr<PlaneTrajectory> make_plane_path(const PathConfig& path, const S
   polygon.corners = square.counter_clockwise
                         ? std::vector<Vec2>{c + Vec2(-h, -h), c + Vec2(h, -h), c + Vec2(h, h), c + Vec2(-h, h)}
                         : std::vector<Vec2>{c + Vec2(-h, -h), c + Vec2(-h, h), c + Vec2(h, h), c + Vec2(h, -h)};
-  return std::make_unique<PolygonPath>(polygon);
+  return make_polygon_path(polygon);
 }
 
 std::unique_ptr<JointReferenceSource> make_joint_reference(const ArmDynamics& arm, const PathConfig& path,

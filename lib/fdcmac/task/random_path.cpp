@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "fdcmac/task/cartesian_path.hpp"
+
 namespace fdcmac {
 
 namespace {
@@ -26,9 +28,7 @@ double unit(std::uint64_t& state) { return static_cast<double>(splitmix64(state)
 
 WaypointsParams random_waypoints(const RandomPathParams& params) {
   if (params.count < 3) throw std::invalid_argument(fmt::format("random path: expected at least 3 points, got {}", params.count));
-  if (!std::isfinite(params.radius) || !(params.radius > 0.0)) {
-    throw std::invalid_argument(fmt::format("random path: the radius must be finite and > 0, got {}", params.radius));
-  }
+  require_positive(params.radius, "random path", "the radius");
   std::uint64_t state = params.seed;
   struct Polar {
     double angle, r;

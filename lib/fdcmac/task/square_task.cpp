@@ -7,25 +7,12 @@
 #include <fmt/format.h>
 
 #include "fdcmac/model/arm_kinematics.hpp"
+#include "fdcmac/task/cartesian_path.hpp"
 #include "fdcmac/task/side_profile.hpp"
 
 namespace fdcmac {
 
 namespace {
-
-void check_positive(double value, const char* field) {
-  if (!std::isfinite(value) || !(value > 0.0)) {
-    throw std::invalid_argument(fmt::format(
-        "SquareTask: SquareTaskParams.{} must be finite and > 0, got {}", field, value));
-  }
-}
-
-void check_time(double t) {
-  if (!std::isfinite(t) || t < 0.0) {
-    throw std::invalid_argument(
-        fmt::format("SquareTask: time must be finite and >= 0, got {}", t));
-  }
-}
 
 // Throws std::domain_error saying which point and why if p is not trackable.
 void check_path_point(const ArmParams& arm, const Vec2& p, int side) {
@@ -61,9 +48,9 @@ thread_local PathKey g_last_trackable{0, 0, 0, 0, 0, false};  // side 0 is never
 
 SquareTask::SquareTask(const SquareTaskParams& params, const ArmParams& arm)
     : IkPath(arm), params_(params) {
-  check_positive(params.side, "side");
-  check_positive(params.accel, "accel");
-  check_positive(params.section_time, "section_time");
+  require_positive(params.side, "SquareTask", "SquareTaskParams.side");
+  require_positive(params.accel, "SquareTask", "SquareTaskParams.accel");
+  require_positive(params.section_time, "SquareTask", "SquareTaskParams.section_time");
   if (!params.center.allFinite()) {
     throw std::invalid_argument(fmt::format("SquareTask: SquareTaskParams.center must be finite, "
                                             "got ({}, {})",
@@ -112,9 +99,7 @@ Vec2 SquareTask::corner(int k) const {
 }
 
 CartesianReference SquareTask::cartesian(double t) const {
-  check_time(t);
-  // fmod is exact, so t and t + k·lap (when both are representable) give the same lap time.
-  const double tl = std::fmod(t, lap_time());
+  const double tl = time_in_lap(t, lap_time(), "SquareTask");
   const SideTime st = locate_side(tl, params_.section_time, 4);
   const ScalarReference s = side_profile(st.section, st.u, params_.accel, params_.section_time);
   const Vec2& d = directions_[st.side];

@@ -38,7 +38,7 @@ TEST_CASE("simulate: a path schedule switches the reference at the lap and keeps
   CircleParams cp;
   cp.start_angle = -0.75 * kPi;
   cp.radius = 0.1 * std::sqrt(2.0);  // starts at the square's first corner (−0.1, 1.1)
-  const TwoLinkIkPath circle(std::make_unique<CirclePath>(cp), arm);
+  const TwoLinkIkPath circle(make_circle_path(cp), arm);
   Plant plant(arm);
   ComputedTorque ct(Arm(arm), ComputedTorqueParams{});
   const SimulationResult r = simulate(plant, {{1, &square}, {2, &circle}, {3, &square}}, ct, laps(3));
@@ -68,7 +68,7 @@ TEST_CASE("simulate: refuses a schedule with different lap times or out of order
   const SquareTask square(SquareTaskParams{}, arm);
   CircleParams cp;
   cp.period = 10.0;
-  const TwoLinkIkPath circle(std::make_unique<CirclePath>(cp), arm);
+  const TwoLinkIkPath circle(make_circle_path(cp), arm);
   Plant plant(arm);
   ComputedTorque ct(Arm(arm), ComputedTorqueParams{});
   CHECK_THROWS_WITH(simulate(plant, {{1, &square}, {2, &circle}}, ct, laps(2)), Contains("has a lap of 10 s"));

@@ -41,7 +41,7 @@ std::unique_ptr<fdcmac::PlaneTrajectory> cjr_circle(Eigen::Vector2d center, doub
   c.center = center;
   c.radius = radius;
   c.period = period;
-  return std::make_unique<fdcmac::CirclePath>(c);
+  return fdcmac::make_circle_path(c);
 }
 
 fdcmac::SquareTaskParams cjr_centred(double x, double y) {
@@ -366,7 +366,7 @@ TEST_CASE("Branch checks: a path through the shoulder of the thesis's arm really
   through.min_singular_value = 0.0;
   const std::string why = [&] {
     try {
-      CartesianJointReference(*two, std::make_unique<fdcmac::FigureEightPath>(eight), through,
+      CartesianJointReference(*two, fdcmac::make_figure_eight_path(eight), through,
                               fdcmac::PathLimits{}, 1e-3);
     } catch (const std::domain_error& e) {
       return std::string(e.what());
@@ -377,6 +377,6 @@ TEST_CASE("Branch checks: a path through the shoulder of the thesis's arm really
   CHECK_THAT(why, Contains("joint 1 jumps from") && Contains("the IK changed branch (q = [") && Contains("] then ["));
   // The same path shifted 0.3 m off the origin never passes the singular point: no jump.
   eight.center = {0, 0.8};
-  CHECK_NOTHROW(CartesianJointReference(*two, std::make_unique<fdcmac::FigureEightPath>(eight), through,
+  CHECK_NOTHROW(CartesianJointReference(*two, fdcmac::make_figure_eight_path(eight), through,
                                         fdcmac::PathLimits{}, 1e-3));
 }

@@ -29,20 +29,20 @@ TEST_CASE("CirclePath at constant speed stays on the circle at speed 2 pi r / T"
   CircleParams p;
   p.timing = LapTiming::constant_speed;
   p.radius = 0.15;
-  const CirclePath path(p);
+  const auto path = make_circle_path(p);
   const double speed = 2.0 * kPi * 0.15 / 12.0;
   for (double t : spread_times(12.0, 40)) {
     CAPTURE(t);
-    const CartesianReference c = path.cartesian(t);
+    const CartesianReference c = path->cartesian(t);
     CHECK_THAT((c.p - p.center).norm(), WithinAbs(0.15, 1e-15));
     CHECK_THAT(c.dp.norm(), WithinAbs(speed, 1e-15));
     CHECK_THAT(c.ddp.norm(), WithinAbs(speed * speed / 0.15, 1e-15));  // centripetal v²/r
     CHECK_THAT(c.dp.dot(c.p - p.center), WithinAbs(0.0, 1e-15));       // tangent
   }
   // Quarter lap counter-clockwise from angle 0: at the top of the circle.
-  check_path_properties(path, ArmParams{}, spread_times(12.0, 25));
-  check_c2_across_lap(path);
-  const CartesianReference top = path.cartesian(3.0);
+  check_path_properties(*path, ArmParams{}, spread_times(12.0, 25));
+  check_c2_across_lap(*path);
+  const CartesianReference top = path->cartesian(3.0);
   CHECK_THAT(top.p(0), WithinAbs(0.0, 1e-15));
   CHECK_THAT(top.p(1), WithinAbs(1.35, 1e-15));
 }
@@ -51,17 +51,17 @@ TEST_CASE("CirclePath rest to rest starts and ends each lap at rest", "[task][pa
   CircleParams p;
   p.start_angle = -0.75 * kPi;
   p.counter_clockwise = false;
-  const CirclePath path(p);
-  const CartesianReference start = path.cartesian(0.0);
+  const auto path = make_circle_path(p);
+  const CartesianReference start = path->cartesian(0.0);
   CHECK_THAT(start.p(0), WithinAbs(0.1 * std::cos(-0.75 * kPi), 1e-15));
   CHECK(start.dp == Vec2::Zero());
   CHECK(start.ddp == Vec2::Zero());
   // Half way: the opposite point, at the min-jerk peak speed 2π r · (15/8) / T.
-  const CartesianReference mid = path.cartesian(6.0);
+  const CartesianReference mid = path->cartesian(6.0);
   CHECK_THAT((mid.p - p.center + (start.p - p.center)).norm(), WithinAbs(0.0, 1e-15));
   CHECK_THAT(mid.dp.norm(), WithinAbs(2.0 * kPi * 0.1 * 1.875 / 12.0, 1e-15));
-  check_path_properties(path, ArmParams{}, spread_times(12.0, 25));
-  check_c2_across_lap(path);
+  check_path_properties(*path, ArmParams{}, spread_times(12.0, 25));
+  check_c2_across_lap(*path);
 }
 
 TEST_CASE("FigureEightPath lies on the lemniscate of Gerono", "[task][paths]") {
@@ -69,20 +69,20 @@ TEST_CASE("FigureEightPath lies on the lemniscate of Gerono", "[task][paths]") {
   p.half_width = 0.12;
   for (LapTiming timing : {LapTiming::constant_speed, LapTiming::rest_to_rest}) {
     p.timing = timing;
-    const FigureEightPath path(p);
+    const auto path = make_figure_eight_path(p);
     for (double t : spread_times(12.0, 40)) {
       CAPTURE(t);
       // x⁴ = a² (x² − y²) about the centre.
-      const Vec2 d = path.cartesian(t).p - p.center;
+      const Vec2 d = path->cartesian(t).p - p.center;
       CHECK_THAT(std::pow(d(0), 4), WithinAbs(0.12 * 0.12 * (d(0) * d(0) - d(1) * d(1)), 1e-17));
     }
     // Crosses the centre at the lap start and half way (θ = π for both timings); at constant
     // speed x is at its extreme +a at a quarter lap (θ = π/2).
-    CHECK((path.cartesian(0.0).p - p.center).norm() < 1e-15);
-    CHECK((path.cartesian(6.0).p - p.center).norm() < 1e-15);
-    if (timing == LapTiming::constant_speed) CHECK_THAT(path.cartesian(3.0).p(0), WithinAbs(0.12, 1e-15));
-    check_path_properties(path, ArmParams{}, spread_times(12.0, 25));
-    check_c2_across_lap(path);
+    CHECK((path->cartesian(0.0).p - p.center).norm() < 1e-15);
+    CHECK((path->cartesian(6.0).p - p.center).norm() < 1e-15);
+    if (timing == LapTiming::constant_speed) CHECK_THAT(path->cartesian(3.0).p(0), WithinAbs(0.12, 1e-15));
+    check_path_properties(*path, ArmParams{}, spread_times(12.0, 25));
+    check_c2_across_lap(*path);
   }
 }
 
@@ -90,13 +90,13 @@ TEST_CASE("PolygonPath through the square's corners is the square", "[task][path
   const SquareTask square(SquareTaskParams{}, ArmParams{});
   PolygonParams p;
   for (int k = 0; k < 4; ++k) p.corners.push_back(square.corner(k));
-  const PolygonPath polygon(p);
-  CHECK(polygon.lap_time() == 12.0);
+  const auto polygon = make_polygon_path(p);
+  CHECK(polygon->lap_time() == 12.0);
   for (int i = 0; i <= 1200; ++i) {
     const double t = 0.01 * i;
     CAPTURE(t);
     const CartesianReference a = square.cartesian(t);
-    const CartesianReference b = polygon.cartesian(t);
+    const CartesianReference b = polygon->cartesian(t);
     CHECK((a.p - b.p).cwiseAbs().maxCoeff() < 1e-15);
     CHECK((a.dp - b.dp).cwiseAbs().maxCoeff() < 1e-15);
     CHECK((a.ddp - b.ddp).cwiseAbs().maxCoeff() < 1e-15);
@@ -107,24 +107,24 @@ TEST_CASE("PolygonPath stops at every corner of a triangle", "[task][paths]") {
   PolygonParams p;
   p.corners = {Vec2(-0.1, 1.1), Vec2(0.15, 1.15), Vec2(0.0, 1.35)};
   p.section_time = 1.5;
-  const PolygonPath path(p);
-  CHECK(path.lap_time() == 13.5);
+  const auto path = make_polygon_path(p);
+  CHECK(path->lap_time() == 13.5);
   for (int k = 0; k < 3; ++k) {
-    const CartesianReference c = path.cartesian(4.5 * k);
+    const CartesianReference c = path->cartesian(4.5 * k);
     CAPTURE(k);
     CHECK((c.p - p.corners[static_cast<std::size_t>(k)]).norm() < 1e-15);
     CHECK(c.dp.norm() < 1e-15);
   }
   // Mid side 2 (corner 2 → 3): the midpoint, at cruise speed a T = L / (2T).
   const double length = (p.corners[2] - p.corners[1]).norm();
-  CHECK((path.cartesian(4.5 + 2.25).p - 0.5 * (p.corners[1] + p.corners[2])).norm() < 1e-15);
-  CHECK_THAT(path.cartesian(4.5 + 2.25).dp.norm(), WithinAbs(length / 3.0, 1e-15));
+  CHECK((path->cartesian(4.5 + 2.25).p - 0.5 * (p.corners[1] + p.corners[2])).norm() < 1e-15);
+  CHECK_THAT(path->cartesian(4.5 + 2.25).dp.norm(), WithinAbs(length / 3.0, 1e-15));
   // p̈ jumps at section boundaries (every 1.5 s): test between them.
   std::vector<double> times;
   for (int n = 0; n < 9; ++n) times.push_back(1.5 * n + 0.75);
-  check_path_properties(path, ArmParams{}, times);
-  CHECK_THROWS_WITH(PolygonPath(PolygonParams{{Vec2(0, 1.2), Vec2(0.1, 1.2)}, 1.0}), Contains("at least 3 corners"));
-  CHECK_THROWS_WITH(PolygonPath(PolygonParams{{Vec2(0, 1.2), Vec2(0, 1.2), Vec2(0.1, 1.2)}, 1.0}),
+  check_path_properties(*path, ArmParams{}, times);
+  CHECK_THROWS_WITH(make_polygon_path(PolygonParams{{Vec2(0, 1.2), Vec2(0.1, 1.2)}, 1.0}), Contains("at least 3 corners"));
+  CHECK_THROWS_WITH(make_polygon_path(PolygonParams{{Vec2(0, 1.2), Vec2(0, 1.2), Vec2(0.1, 1.2)}, 1.0}),
                     Contains("corners 1 and 2 are the same point"));
 }
 
@@ -206,23 +206,23 @@ TEST_CASE("check_path names the first bad time and point", "[task][paths]") {
   CircleParams p;
   p.timing = LapTiming::constant_speed;
   const PathLimits limits;
-  CHECK_NOTHROW(check_path(TwoLinkIkPath(std::make_unique<CirclePath>(p), ArmParams{}), limits));
+  CHECK_NOTHROW(check_path(TwoLinkIkPath(make_circle_path(p), ArmParams{}), limits));
   // Out of reach: the arm reaches L1 + L2 = 2 m; the start point (0.1, 2.5) is beyond it.
   p.center = Vec2(0.0, 2.5);
-  CHECK_THROWS_WITH(check_path(TwoLinkIkPath(std::make_unique<CirclePath>(p), ArmParams{}), limits),
+  CHECK_THROWS_WITH(check_path(TwoLinkIkPath(make_circle_path(p), ArmParams{}), limits),
                     Contains("at t = 0 s, p = (0.1, 2.5) m: not reachable"));
   // Near the stretched arm: the top of this circle is at |p| = 1.9999 m, where
   // cos q2 = (|p|² − 2)/2 = 0.9998, |sin q2| = 0.02 < 0.05; it starts at |p| = 1.903 m.
   p.center = Vec2(0.0, 1.9);
   p.radius = 0.0999;
-  CHECK_THROWS_WITH(check_path(TwoLinkIkPath(std::make_unique<CirclePath>(p), ArmParams{}), limits), Contains("too near the singularity"));
+  CHECK_THROWS_WITH(check_path(TwoLinkIkPath(make_circle_path(p), ArmParams{}), limits), Contains("too near the singularity"));
   // Too fast: a 0.1 m circle in 0.5 s runs at 1.26 m/s.
   p = CircleParams{};
   p.timing = LapTiming::constant_speed;
   p.period = 0.5;
-  CHECK_THROWS_WITH(check_path(TwoLinkIkPath(std::make_unique<CirclePath>(p), ArmParams{}), limits), Contains("at t = 0 s, p = (0.1, 1.2) m: speed"));
+  CHECK_THROWS_WITH(check_path(TwoLinkIkPath(make_circle_path(p), ArmParams{}), limits), Contains("at t = 0 s, p = (0.1, 1.2) m: speed"));
   // The acceleration limit: 1.26²/0.1 = 15.8 m/s² > 10 at a raised speed limit.
   PathLimits fast;
   fast.max_speed = 2.0;
-  CHECK_THROWS_WITH(check_path(TwoLinkIkPath(std::make_unique<CirclePath>(p), ArmParams{}), fast), Contains("acceleration") && Contains("max_accel = 10"));
+  CHECK_THROWS_WITH(check_path(TwoLinkIkPath(make_circle_path(p), ArmParams{}), fast), Contains("acceleration") && Contains("max_accel = 10"));
 }

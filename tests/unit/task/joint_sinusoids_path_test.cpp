@@ -1,7 +1,8 @@
-// Tests for fdcmac::JointSinusoidsPath (lib/fdcmac/task/joint_sinusoids_path.hpp): the joint
+// Tests for the joint sinusoids path (make_joint_sinusoids_path, lib/fdcmac/task/joint_sinusoids_path.hpp): the joint
 // reference is each joint's sum of sinusoids, the Cartesian one its forward kinematics, both
 // consistent with finite differences, periodic, and the period must hold whole cycles.
 #include <cmath>
+#include <memory>
 
 #include <catch2/catch.hpp>
 
@@ -27,7 +28,8 @@ JointSinusoidsParams excitation() {
 }  // namespace
 
 TEST_CASE("JointSinusoidsPath is the sum of sinusoids per joint and its forward kinematics", "[task][paths]") {
-  const JointSinusoidsPath path(excitation(), ArmParams{});
+  const std::unique_ptr<Path> made = make_joint_sinusoids_path(excitation(), ArmParams{});
+  const Path& path = *made;
   CHECK(path.lap_time() == 8.0);
   // t = 2 s: joint 1 = 1.2 + 0.2 sin(π/2) + 0.05 sin(2π + 1); joint 2 = −1.6 + 0.3 sin(π + 0.3).
   const JointReference j = path.joint(2.0);
@@ -44,8 +46,8 @@ TEST_CASE("JointSinusoidsPath is the sum of sinusoids per joint and its forward 
 TEST_CASE("JointSinusoidsPath refuses a period that does not hold whole cycles", "[task][paths]") {
   JointSinusoidsParams p = excitation();
   p.joints[1].terms[0].frequency = 0.3;  // 2.4 cycles in 8 s
-  CHECK_THROWS_WITH(JointSinusoidsPath(p, ArmParams{}), Contains("joint 2 term 1") && Contains("2.4 cycles"));
+  CHECK_THROWS_WITH(make_joint_sinusoids_path(p, ArmParams{}), Contains("joint 2 term 1") && Contains("2.4 cycles"));
   p = excitation();
   p.period = 0.0;
-  CHECK_THROWS_WITH(JointSinusoidsPath(p, ArmParams{}), Contains("period must be finite and > 0"));
+  CHECK_THROWS_WITH(make_joint_sinusoids_path(p, ArmParams{}), Contains("period must be finite and > 0"));
 }

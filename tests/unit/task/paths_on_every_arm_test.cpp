@@ -164,7 +164,7 @@ TEST_CASE("a path schedule on the UR5 switches the placed reference at the lap b
   circle.center = fdcmac::Vec2(0, 0);
   circle.radius = 0.14142135623730951;
   circle.start_angle = -2.356194490192345;
-  const fdcmac::CirclePath circle_path(circle);
+  const auto circle_path = fdcmac::make_circle_path(circle);
   const fdcmac::PathPlacement& placement = c.described_arm().cartesian.placement;
   int rows_of[3] = {0, 0, 0};
   double worst = 0.0;
@@ -172,7 +172,7 @@ TEST_CASE("a path schedule on the UR5 switches the placed reference at the lap b
     const int lap = static_cast<int>(tr.at(row, it));
     const double tl = tr.at(row, t) - 12.0 * (lap - 1);
     const Eigen::Vector3d p(tr.at(row, x), tr.at(row, y), tr.at(row, z));
-    fdcmac::CartesianReference expected = lap == 2 ? circle_path.cartesian(tl) : square.cartesian(tl);
+    fdcmac::CartesianReference expected = lap == 2 ? circle_path->cartesian(tl) : square.cartesian(tl);
     if (lap != 2) expected.p -= fdcmac::Vec2(0, 1.2);
     worst = std::max(worst, (p - fdcmac::place(placement, expected).p).norm());
     ++rows_of[lap];
