@@ -6,7 +6,7 @@
 //   - |ṗ| ≤ max_speed and |p̈| ≤ max_accel.
 // The first failing sample is reported with its time and point. N = 4000 per lap: at the
 // default limit of 1 m/s and a 12 s lap, samples are at most 3 mm apart. A path of pieces
-// (Path::segment_starts: waypoints, a file's samples) is sampled besides at kSegmentSamples
+// (PlaneTrajectory::segment_starts: waypoints, a file's samples) is sampled besides at kSegmentSamples
 // points of each piece, its ends and midpoint included, and at the two acceleration peaks of a
 // rest-to-rest segment, so a piece shorter than T/N (a waypoint segment of 1 ms) cannot slip
 // between the lap's samples, and a `stop` segment's speed and acceleration maxima (closed forms

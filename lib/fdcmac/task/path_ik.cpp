@@ -1,4 +1,4 @@
-// The IK step of every Cartesian path on the two-link arm (lib/fdcmac/task/path_ik.hpp).
+// IkPath and TwoLinkIkPath (lib/fdcmac/task/path_ik.hpp).
 #include "fdcmac/task/path_ik.hpp"
 
 #include <stdexcept>
@@ -19,6 +19,14 @@ JointReference joint_reference(const ArmParams& arm, const CartesianReference& c
   r.dq = j_inv * c.dp;                                          // SPEC §2
   r.ddq = j_inv * (c.ddp - jacobian_dot(arm, t, r.dq) * r.dq);  // SPEC §2
   return r;
+}
+
+JointReference IkPath::joint(double t) const { return joint_reference(arm_, cartesian(t)); }
+
+void IkPath::joint_and_point(double t, JointReference& joint, Vec2& point) const {
+  const CartesianReference c = cartesian(t);
+  joint = joint_reference(arm_, c);
+  point = c.p;
 }
 
 IkPath::IkPath(const ArmParams& arm) : arm_(arm) {

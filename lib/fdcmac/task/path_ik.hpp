@@ -1,7 +1,9 @@
-// The two-link arm's IK step from an end-effector reference to the joint reference (SPEC §2):
+// IkPath: a Path whose Cartesian reference is the primary one, its joint reference the two-link
+// arm's IK step (SPEC §2):
 //   qd = IK(pd)  (branch q1 ∈ [0, π], q2 ∈ [−π, 0]),  q̇d = J⁻¹ ṗd,  q̈d = J⁻¹ (p̈d − J̇ q̇d)
-// and TwoLinkIkPath, a plane trajectory (plane_trajectory.hpp) followed by the two-link arm
-// through it: the Path every Cartesian kind becomes on the two-link arm.
+// written here once for the square (square_task.hpp) and TwoLinkIkPath, a plane trajectory
+// (plane_trajectory.hpp) followed by the two-link arm through it: the Path every other Cartesian
+// kind becomes on the two-link arm.
 #pragma once
 
 #include <memory>
@@ -13,21 +15,15 @@
 
 namespace fdcmac {
 
-// Throws std::domain_error (from inverse_kinematics) if p is unreachable; J must be invertible
-// (|sin q2| > 0), which check_path guarantees along a loaded path.
+// The IK step of c. Throws std::domain_error (from inverse_kinematics) if c.p is unreachable; J
+// must be invertible (|sin q2| > 0), which the square's and check_path's load-time checks guarantee.
 JointReference joint_reference(const ArmParams& arm, const CartesianReference& c);
 
-// A Path whose Cartesian reference is the primary one: its joint reference is the two-link IK of
-// cartesian(t), written here once for the square (square_task.hpp) and every plane trajectory
-// (TwoLinkIkPath).
 class IkPath : public Path {
  public:
-  JointReference joint(double t) const final { return joint_reference(arm_, cartesian(t)); }
-  void joint_and_point(double t, JointReference& joint, Vec2& point) const final {
-    const CartesianReference c = cartesian(t);
-    joint = joint_reference(arm_, c);
-    point = c.p;
-  }
+  // joint_reference of cartesian(t); joint_and_point also its point.
+  JointReference joint(double t) const final;
+  void joint_and_point(double t, JointReference& joint, Vec2& point) const final;
 
  protected:
   // Throws std::invalid_argument for invalid link lengths (Arm).

@@ -37,7 +37,6 @@ class SquareTask final : public IkPath {
   // has |sin q2| < kMinAbsSinQ2.
   SquareTask(const SquareTaskParams& params, const ArmParams& arm);
 
-  const SquareTaskParams& params() const { return params_; }
   double side_time() const { return 3.0 * params_.section_time; }
   double lap_time() const override { return 12.0 * params_.section_time; }
 
