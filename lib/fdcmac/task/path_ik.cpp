@@ -1,4 +1,4 @@
-// The IK step of every Cartesian path on the two-link arm (lib/fdcmac/task/path_ik.hpp).
+// IkPath and TwoLinkIkPath (lib/fdcmac/task/path_ik.hpp).
 #include "fdcmac/task/path_ik.hpp"
 
 #include <stdexcept>
@@ -21,9 +21,20 @@ JointReference joint_reference(const ArmParams& arm, const CartesianReference& c
   return r;
 }
 
+JointReference IkPath::joint(double t) const { return joint_reference(arm_, cartesian(t)); }
+
+void IkPath::joint_and_point(double t, JointReference& joint, Vec2& point) const {
+  const CartesianReference c = cartesian(t);
+  joint = joint_reference(arm_, c);
+  point = c.p;
+}
+
+IkPath::IkPath(const ArmParams& arm) : arm_(arm) {
+  Arm{arm};  // validates the link lengths (throws std::invalid_argument naming the field)
+}
+
 TwoLinkIkPath::TwoLinkIkPath(std::unique_ptr<const PlaneTrajectory> trajectory, const ArmParams& arm)
-    : trajectory_(std::move(trajectory)), arm_(arm) {
-  Arm{arm};  // validates the link lengths
+    : IkPath(arm), trajectory_(std::move(trajectory)) {
   if (!trajectory_) throw std::invalid_argument("TwoLinkIkPath: no trajectory");
 }
 
