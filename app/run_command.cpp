@@ -211,6 +211,9 @@ void add_run_command(CLI::App& app, RunOptions& options) {
           return std::string(e.what());
         }
       });
+  run->add_flag("--no-trace", options.no_trace,
+                "Record and write no trace.csv (the time trace of the traced laps); every other file is the same, "
+                "and provenance.json says the run has no trace. --resume counts such a run complete only with --no-trace");
   CLI::Option* quiet = run->add_flag("-q,--quiet", options.quiet, "Print nothing but errors (no progress either)");
   run->add_flag("--progress", options.progress, "Show progress on stderr even when it is not a terminal")->excludes(quiet);
 }
@@ -256,6 +259,7 @@ int run_command(const RunOptions& options) {
     BatchOptions batch;
     batch.threads = options.jobs;
     batch.resume = options.resume;
+    batch.trace = !options.no_trace;
     batch.invocation = invocation;
     batch.stop = &interrupt_flag();
     std::vector<bool> csv_discarded(plan.configs.size(), false);  // guarded by the batch's lock

@@ -1,5 +1,5 @@
 // `fdcmac run CONFIG... [--out DIR] [--set key.path=value ...] [-j N] [--resume] [--shard K/N]
-//              [--progress | --quiet]`
+//              [--no-trace] [--progress | --quiet]`
 //
 // Each CONFIG is one experiment, or a sweep when it has a `sweep:` block (docs/sweeps.md); `-`
 // is standard input, and pipes or <(...) work (each read once). The plan (experiment/job_plan)
@@ -7,6 +7,8 @@
 // runs of all configs then go, in command-line order, to a pool of N worker threads (default:
 // the cores this process may use); a sweep writes <out>/<name>/<id>/ per run, then <out>/<name>/sweep.csv
 // (and, with replicates, sweep-summary.csv) and provenance.json (provenance-shard-K-of-N.json for a shard).
+// --no-trace: no run records or writes trace.csv (a stale one is removed); every other file is the
+// same, and each run's provenance.json says it has no trace (experiment/run_directory.hpp).
 // Exit status: 0 all done; 1 a run could not be written (other runs stop starting); 2 bad
 // input; 128 + the signal number (130 for Ctrl-C, 143 for SIGTERM) when interrupted.
 #pragma once
@@ -27,6 +29,7 @@ struct RunOptions {
   bool progress = false;
   unsigned jobs = 1;  // set to the number of cores by add_run_command
   bool resume = false;
+  bool no_trace = false;
   std::string shard;  // "K/N", empty for all runs
   std::vector<std::string> command_line;  // argv, for provenance.json (set by main)
   std::string started_utc;                // the process's start, for provenance.json (set by main)

@@ -150,6 +150,7 @@ Scripts make_scripts(const SlurmOptions& o, const PlannedConfig& sweep, const st
   std::vector<std::string> run{program, "run", fs::absolute(o.config).lexically_normal().string(), "--out",
                                fs::absolute(o.out).lexically_normal().string()};
   for (const auto& set : o.overrides) run.insert(run.end(), {"--set", set});
+  if (o.no_trace) run.push_back("--no-trace");
   s.array = fmt::format(
       "#!/bin/bash\n"
       "# Sweep {name} ({runs} runs of {config}) as a Slurm job array of {n} shards, written by `fdcmac slurm`\n"
@@ -198,6 +199,7 @@ void add_slurm_command(CLI::App& app, SlurmOptions& options) {
   cmd->add_option("-s,--set", options.overrides, "Override a config key, as for `fdcmac run` (repeatable)")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
+  cmd->add_flag("--no-trace", options.no_trace, "The tasks record and write no trace.csv, as `fdcmac run --no-trace`");
   cmd->add_option("-c,--cpus-per-task", options.cpus_per_task, "CPUs of each array task; the task runs -j that many")
       ->check(CLI::Range(1u, 4096u))
       ->capture_default_str();

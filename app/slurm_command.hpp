@@ -1,10 +1,10 @@
-// `fdcmac slurm CONFIG --shards N [--out DIR] [--set KEY=VALUE ...] [-c CPUS] [--tasks LIST]
+// `fdcmac slurm CONFIG --shards N [--out DIR] [--set KEY=VALUE ...] [--no-trace] [-c CPUS] [--tasks LIST]
 //                [--dry-run] [--sbatch PROGRAM] [-- SBATCH_OPTION ...]`
 //
 // Runs a sweep on a Slurm cluster (docs/cluster.md): validates CONFIG like `fdcmac run` (exit 2,
 // nothing written or submitted), writes two batch scripts into <out>/<name>.slurm/ and submits
 //   array.sbatch  a job array of N tasks; task K runs `fdcmac run CONFIG --shard K/N --resume
-//                 -j $SLURM_CPUS_PER_TASK`. N is written into the script, not taken from the
+//                 -j $SLURM_CPUS_PER_TASK` (with --set and --no-trace as given). N is written into the script, not taken from the
 //                 array's size, so resubmitting one task (`--tasks 3`, or `sbatch --array=3
 //                 array.sbatch`) runs shard 3 of the same N;
 //   merge.sbatch  `fdcmac merge <out>/<name>`, submitted with --dependency=afterany on the array:
@@ -31,6 +31,7 @@ struct SlurmOptions {
   std::size_t shards = 0;
   std::string out = "out";
   std::vector<std::string> overrides;
+  bool no_trace = false;
   unsigned cpus_per_task = 1;
   std::string tasks;  // empty: every task 1-N
   bool dry_run = false;

@@ -128,6 +128,20 @@ TEST_CASE("slurm: the array script's tasks and the merge script give one process
   CHECK(f.run_script("array.sbatch", "-u SLURM_ARRAY_TASK_ID") != 0);
 }
 
+TEST_CASE("slurm: --no-trace reaches the tasks, and the merge takes their runs without a trace as complete", "[slurm]") {
+  SlurmFixture f;
+  REQUIRE(f.slurm("--shards 2 --no-trace").status == 0);
+  CHECK_THAT(fdcmac::test::read_text((f.scripts() / "array.sbatch").string()),
+             Contains(" run " + f.config + " --out " + f.dir.file("out") + " --no-trace --resume \\\n"));
+  REQUIRE(fdcmac::test::run_cli("run \"" + f.config + "\" -q -j 1 --out \"" + f.dir.file("one") + "\"", f.dir).status == 0);
+  for (const char* k : {"1", "2"}) {
+    CHECK(f.run_script("array.sbatch", std::string("SLURM_ARRAY_TASK_ID=") + k + " SLURM_CPUS_PER_TASK=1") == 0);
+  }
+  REQUIRE(f.run_script("merge.sbatch", "") == 0);
+  CHECK(fdcmac::test::read_text(f.dir.file("out/sl/sweep.csv")) == fdcmac::test::read_text(f.dir.file("one/sl/sweep.csv")));
+  for (const auto& e : fs::recursive_directory_iterator(f.dir.path() / "out")) CHECK(e.path().filename() != "trace.csv");
+}
+
 TEST_CASE("slurm: bad input is refused with exit 2, nothing written and nothing submitted", "[slurm]") {
   SlurmFixture f;
   const auto refused = [&](const std::string& args, const std::string& message) {

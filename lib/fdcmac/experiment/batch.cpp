@@ -153,7 +153,8 @@ BatchReport run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
         for (const std::size_t i : group) {
           current = i;
           remove_stale_temp_files(jobs[i].dir);  // a kill -9 before a rename left them
-          if (options.resume && run_state(jobs[i].dir, config_hash(jobs[i].config)) == RunState::complete) {
+          const TraceRule trace = options.trace ? TraceRule::required : TraceRule::as_written;
+          if (options.resume && check_run(jobs[i].dir, config_hash(jobs[i].config), trace).state == RunState::complete) {
             JobOutcome skipped;
             skipped.state = JobState::skipped;
             finish(i, std::move(skipped));
@@ -163,7 +164,7 @@ BatchReport run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
         }
         if (to_run.empty()) continue;
         current = to_run.front();
-        ExperimentResult result = run_experiment(jobs[to_run.front()].config);
+        ExperimentResult result = run_experiment(jobs[to_run.front()].config, options.trace);
         for (std::size_t m = 0; m < to_run.size(); ++m) {
           const std::size_t i = current = to_run[m];
           if (options.before_write) {

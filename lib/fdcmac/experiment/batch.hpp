@@ -9,9 +9,9 @@
 //   byte-identical for any thread count (summary.json's wall_time_s aside).
 // - Stopping (a signal, or a failed job): no job starts after the stop is seen; jobs in flight
 //   finish and write their files. A job never started leaves its directory as it was.
-// - Resume: a job whose directory holds a complete run of its config (run_state, in
-//   experiment/run_directory.hpp: the files parse and agree with summary.json) is skipped, not
-//   run again.
+// - Resume: a job whose directory holds a complete run of its config (check_run, in
+//   experiment/run_directory.hpp: the files parse and agree with summary.json; with its trace.csv
+//   unless the batch records no trace) is skipped, not run again.
 // - Leftovers: before a job is taken, the temporaries in its directory of processes no longer
 //   alive (a kill -9 between create and rename) are removed (remove_stale_temp_files).
 // - Same simulation, run once: jobs whose resolved configs differ only in name, seed and
@@ -61,6 +61,7 @@ struct JobOutcome {
 struct BatchOptions {
   unsigned threads = 1;
   bool resume = false;
+  bool trace = true;      // false: no run records or writes a trace (fdcmac run --no-trace)
   Invocation invocation;  // recorded in each run's provenance.json
   // Polled before each job is taken; typically interrupt_flag() (set by SIGINT/SIGTERM).
   const std::atomic<int>* stop = nullptr;

@@ -41,23 +41,26 @@ SimulationOptions simulation_options(const ExperimentConfig& config) {
 }
 
 template <class Model>
-ExperimentResult run_experiment(const ExperimentConfig& config) {
+ExperimentResult run_experiment(const ExperimentConfig& config, bool record_trace) {
   const auto start = std::chrono::steady_clock::now();
   const std::string started_utc = utc_now_text();
   ExperimentArm<Model> arm(config);
   const std::unique_ptr<ControllerT<Model>> controller = config.controller.make(arm.setting(config));
+  SimulationOptions options = simulation_options(config);
+  if (!record_trace) options.recorder.trace_iterations.clear();
   ExperimentResult result;
-  result.simulation = simulate(arm.plant, arm.reference(), *controller, simulation_options(config));
+  result.simulation = simulate(arm.plant, arm.reference(), *controller, options);
   result.failure = tracking_failure(result.simulation, fail_error_bound(config.sim.fail_error, arm.reach(config)));
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.started_utc = started_utc;
+  result.trace_recorded = record_trace;
   return result;
 }
-template ExperimentResult run_experiment<Arm>(const ExperimentConfig& config);
-template ExperimentResult run_experiment<ArmDynamics>(const ExperimentConfig& config);
+template ExperimentResult run_experiment<Arm>(const ExperimentConfig& config, bool record_trace);
+template ExperimentResult run_experiment<ArmDynamics>(const ExperimentConfig& config, bool record_trace);
 
-ExperimentResult run_experiment(const ExperimentConfig& config) {
-  return config.described() ? run_experiment<ArmDynamics>(config) : run_experiment<Arm>(config);
+ExperimentResult run_experiment(const ExperimentConfig& config, bool record_trace) {
+  return config.described() ? run_experiment<ArmDynamics>(config, record_trace) : run_experiment<Arm>(config, record_trace);
 }
 
 std::vector<ReferencedFile> referenced_files(const ExperimentConfig& config) {
@@ -131,8 +134,13 @@ void write_run(const std::string& run_dir, const ExperimentConfig& config, const
   write_referenced_files(config, run_dir);  // the files config.yaml names
   write_file_atomically((dir / kConfigFile).string(), to_yaml(config));
   write_file_atomically((dir / kIterationsFile).string(), to_csv(result.simulation.iterations));
-  write_file_atomically((dir / kTraceFile).string(), to_csv(result.simulation.trace));
-  write_file_atomically((dir / kProvenanceFile).string(), run_provenance_json(invocation, result.started_utc, result.wall_time_s));
+  if (result.trace_recorded) {
+    write_file_atomically((dir / kTraceFile).string(), to_csv(result.simulation.trace));
+  } else if (fs::remove(dir / kTraceFile, ec); ec) {  // an earlier run's trace is not this run's
+    throw std::runtime_error(fmt::format("cannot remove {}: {}", (dir / kTraceFile).string(), ec.message()));
+  }
+  write_file_atomically((dir / kProvenanceFile).string(),
+                        run_provenance_json(invocation, result.started_utc, result.wall_time_s, result.trace_recorded));
   write_file_atomically((dir / kSummaryFile).string(), summary_json(config, result));
 }
 

@@ -24,17 +24,20 @@ struct ExperimentResult {
   std::optional<TrackingFailure> failure;  // completed, but the last lap exceeds sim.fail_error
   double wall_time_s = 0.0;
   std::string started_utc;  // for provenance.json
+  bool trace_recorded = true;  // false: no lap was traced (simulation.trace is its header alone)
 };
 
 // The run on the arm the config names: the closed-form two-link arm (Arm), or the arm from
-// arm.description (ArmDynamics).
-ExperimentResult run_experiment(const ExperimentConfig& config);
+// arm.description (ArmDynamics). With record_trace false (`fdcmac run --no-trace`) the recorder
+// traces no lap, whatever output.trace_iterations says: it collects and reserves no trace row,
+// and every other output is the same.
+ExperimentResult run_experiment(const ExperimentConfig& config, bool record_trace = true);
 // The run on arm model type Model, one body for both (experiment.cpp): the plant with its
 // options, the reference (the two-link arm: task.path and task.path_schedule; a described arm:
 // joint_task, or task.path placed by task.placement), controller.type's law on that model,
 // simulate, and the tracking-failure bound from the arm's reach.
 template <class Model>
-ExperimentResult run_experiment(const ExperimentConfig& config);
+ExperimentResult run_experiment(const ExperimentConfig& config, bool record_trace);
 // The simulator's options from the config's sim: and output: sections (both pipelines).
 SimulationOptions simulation_options(const ExperimentConfig& config);
 
@@ -63,7 +66,9 @@ void write_referenced_files(const ExperimentConfig& config, const std::string& r
 std::string config_hash(const ExperimentConfig& config);
 
 // Writes the files into `run_dir` (created if needed): the referenced files' copies, config.yaml, iterations.csv, trace.csv,
-// provenance.json (of `invocation`), summary.json last. Throws std::runtime_error on I/O failure.
+// provenance.json (of `invocation`), summary.json last. A result without a trace (trace_recorded
+// false) writes no trace.csv and removes one left by an earlier run; its provenance.json says so.
+// Throws std::runtime_error on I/O failure.
 void write_run(const std::string& run_dir, const ExperimentConfig& config, const ExperimentResult& result,
                const Invocation& invocation = {});
 

@@ -79,9 +79,10 @@ std::string utc_now_text() {
                      tm.tm_min, tm.tm_sec, ms);
 }
 
-std::string run_provenance_json(const Invocation& invocation, const std::string& started_utc, double wall_time_s) {
+std::string run_provenance_json(const Invocation& invocation, const std::string& started_utc, double wall_time_s,
+                                bool trace_recorded) {
   Json j = common_json(invocation);
-  j["run"] = Json{{"started_utc", started_utc}, {"wall_time_s", wall_time_s}};
+  j["run"] = Json{{"started_utc", started_utc}, {"wall_time_s", wall_time_s}, {"trace_recorded", trace_recorded}};
   return to_json_text(j, {"command_line", "overrides"});
 }
 

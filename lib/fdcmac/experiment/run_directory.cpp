@@ -118,6 +118,17 @@ void check_trace(const fs::path& trace, RowRange rows) {
   }
 }
 
+// provenance.json says the run recorded no trace (run.trace_recorded false).
+bool written_without_trace(const fs::path& provenance) {
+  try {
+    const Json j = parse_json(read_file(provenance.string()), provenance.string());
+    const Json& recorded = member(member(j, "run"), "trace_recorded");
+    return recorded.is_boolean() && !recorded.get<bool>();
+  } catch (const std::exception&) {
+    return false;  // no such file, or not JSON: the run is judged by its trace.csv
+  }
+}
+
 // The status and the divergence record say the same: ok with null, diverged with an object.
 void check_status(const fs::path& summary_path, const std::string& status, const Json& divergence) {
   if (status == "ok" && !divergence.is_null()) {
@@ -160,7 +171,7 @@ std::string config_content_hash(const std::string& yaml_text, const std::vector<
   return fmt::format("{:016x}", h);
 }
 
-RunCheck check_run(const std::string& dir, const std::string& hash) {
+RunCheck check_run(const std::string& dir, const std::string& hash, TraceRule trace) {
   RunCheck out;
   const fs::path root(dir);
   const fs::path summary_path = root / kSummaryFile;
@@ -202,7 +213,11 @@ RunCheck check_run(const std::string& dir, const std::string& hash) {
       throw Incomplete(fmt::format("{}: {}", config.string(), e.what()));
     }
     check_iterations(root / kIterationsFile, summary, out);
-    check_trace(root / kTraceFile, expected_trace_rows(resolved, divergence));
+    if (fs::exists(root / kTraceFile, ec) || !written_without_trace(root / kProvenanceFile)) {
+      check_trace(root / kTraceFile, expected_trace_rows(resolved, divergence));
+    } else if (trace == TraceRule::required) {
+      throw Incomplete(fmt::format("{}: none, as the run was written without a trace (--no-trace)", (root / kTraceFile).string()));
+    }
     out.status = status.get<std::string>();
     out.state = RunState::complete;
   } catch (const std::exception& e) {  // Incomplete, or what a file's content made a reader throw
@@ -211,7 +226,5 @@ RunCheck check_run(const std::string& dir, const std::string& hash) {
   }
   return out;
 }
-
-RunState run_state(const std::string& dir, const std::string& hash) { return check_run(dir, hash).state; }
 
 }  // namespace fdcmac

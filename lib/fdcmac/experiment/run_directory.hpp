@@ -23,6 +23,9 @@
 //     imply: every trace_stride-th step of each traced lap (traced_rows); for a run diverged in
 //     lap L, all of each traced lap before L and at most one lap's worth in L (the rows of
 //     the diverged lap up to the step it stopped). Its lines are counted, not parsed (it is MBs).
+//     A run written without a trace (`fdcmac run --no-trace`: provenance.json's run.trace_recorded
+//     false) has none and is complete without it, unless the caller requires the trace
+//     (TraceRule::required: a --resume without --no-trace redoes it, with its trace).
 #pragma once
 
 #include <string>
@@ -58,11 +61,13 @@ struct RunCheck {
   std::vector<std::string> final_row;  // complete: its last row, cells as written (empty: no lap)
 };
 
+enum class TraceRule {
+  as_written,  // trace.csv, unless provenance.json says the run recorded none
+  required,    // trace.csv in every case
+};
+
 // Reads the run directory `dir` as a run of the config whose config_hash is `hash`. Never throws
 // for what it finds there: unreadable or inconsistent files make the run missing, with the reason.
-RunCheck check_run(const std::string& dir, const std::string& hash);
-
-// check_run(dir, hash).state
-RunState run_state(const std::string& dir, const std::string& hash);
+RunCheck check_run(const std::string& dir, const std::string& hash, TraceRule trace = TraceRule::as_written);
 
 }  // namespace fdcmac

@@ -51,11 +51,13 @@ TEST_CASE("provenance: the build is described, and times are ISO 8601 UTC", "[pr
   CHECK((dirty == "true" || dirty == "false" || dirty == "unknown"));
   CHECK(std::string(b.compiler).size() > 0);
   CHECK(std::regex_match(utc_now_text(), std::regex(R"(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}Z)")));
-  const Json j = parse_json(run_provenance_json({{"fdcmac", "run", "x.yaml"}, {"a.b=1"}, "t0"}, "t1", 0.5), "p");
+  const Json j = parse_json(run_provenance_json({{"fdcmac", "run", "x.yaml"}, {"a.b=1"}, "t0"}, "t1", 0.5, true), "p");
   CHECK(j["invocation"]["command_line"] == Json::array({"fdcmac", "run", "x.yaml"}));
   CHECK(j["invocation"]["overrides"] == Json::array({"a.b=1"}));
   CHECK(j["run"]["started_utc"] == "t1");
   CHECK(j["run"]["wall_time_s"] == 0.5);
+  CHECK(j["run"]["trace_recorded"] == true);
+  CHECK(parse_json(run_provenance_json({}, "t1", 0.5, false), "p")["run"]["trace_recorded"] == false);
   CHECK(j["machine"]["cores"].get<int>() >= 1);
   for (const char* key : {"cpu", "os", "host"}) CHECK_FALSE(j["machine"][key].get<std::string>().empty());
   CHECK(j["build"]["revision"] == revision);

@@ -186,3 +186,33 @@ TEST_CASE("reliability: config_content_hash is the text's hash without files and
   CHECK(config_content_hash("a", {"b"}) != config_content_hash("a", {"c"}));
   CHECK(config_content_hash("a", {"b", ""}) != config_content_hash("a", {"b"}));
 }
+
+TEST_CASE("run directory: a run without a trace records no trace row, removes an old trace.csv, and is complete as written",
+          "[batch]") {
+  WrittenRun w;  // traced: its trace.csv is the stale one
+  const ExperimentResult traced = run_experiment(w.config), plain = run_experiment(w.config, false);
+  REQUIRE(traced.simulation.trace.rows() == 2 * 24);
+  CHECK(plain.simulation.trace.rows() == 0);  // not collected, not merely left unwritten
+  CHECK(plain.simulation.trace.columns == traced.simulation.trace.columns);
+  CHECK(to_csv(plain.simulation.iterations) == to_csv(traced.simulation.iterations));
+  write_run(w.run, w.config, plain);
+  CHECK_FALSE(fs::exists(w.file(kTraceFile)));
+  const RunCheck as_written = check_run(w.run, w.hash);
+  INFO(as_written.problem);
+  CHECK(as_written.state == RunState::complete);
+  const RunCheck required = check_run(w.run, w.hash, TraceRule::required);
+  CHECK(required.state == RunState::missing);
+  CHECK_THAT(required.problem, Contains(w.file(kTraceFile) + ": none, as the run was written without a trace (--no-trace)"));
+  // The provenance is what says so: a traced run whose trace.csv is lost stays incomplete.
+  write_run(w.run, w.config, traced);
+  fs::remove(w.file(kTraceFile));
+  CHECK_THAT(check_run(w.run, w.hash).problem, Contains("trace.csv: cannot open file"));
+}
+
+TEST_CASE("run directory: a trace.csv that cannot be removed fails the write before summary.json", "[batch]") {
+  WrittenRun w;
+  fs::remove(w.file(kTraceFile));
+  fs::create_directories(fs::path(w.file(kTraceFile)) / "inside");  // a non-empty directory: remove fails
+  CHECK_THROWS_WITH(write_run(w.run, w.config, run_experiment(w.config, false)), Contains("cannot remove " + w.file(kTraceFile)));
+  CHECK_FALSE(fs::exists(w.file(kSummaryFile)));
+}
