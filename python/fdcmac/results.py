@@ -187,7 +187,7 @@ class Run:
         if self._trace is None:
             path = os.path.join(self.path, "trace.csv")
             if not os.path.isfile(path):
-                raise DataError(f"{self.path}: no trace.csv (set output.trace_iterations)")
+                raise DataError(f"{self.path}: no trace.csv (set output.trace_iterations, and run without --no-trace)")
             self._trace = read_csv(path)
         return self._trace
 

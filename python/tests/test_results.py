@@ -1,6 +1,7 @@
 import csv
 import math
 import os
+import shutil
 
 import numpy as np
 import pytest
@@ -99,6 +100,9 @@ def test_bad_inputs_name_the_file(tmp_path):
     run = fdcmac.Run(os.path.join(THESIS, "method1"))
     with pytest.raises(fdcmac.DataError, match="iterations.csv: no column 'nope'"):
         run.iterations["nope"]
+    shutil.copytree(run.path, tmp_path / "plain", ignore=shutil.ignore_patterns("trace.csv"))
+    with pytest.raises(fdcmac.DataError, match=r"plain: no trace.csv \(set output.trace_iterations, and run without --no-trace\)"):
+        fdcmac.Run(str(tmp_path / "plain")).trace
 
 
 def test_worst_joint_is_the_largest_over_joints():
