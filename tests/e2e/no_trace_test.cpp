@@ -28,7 +28,7 @@ std::map<std::string, std::string> without_traces(std::map<std::string, std::str
 
 TEST_CASE("cli: --no-trace writes every file but trace.csv as a traced run does, says so, and --resume honours it", "[cli]") {
   fdcmac::test::TempDir dir("no-trace");
-  // A sweep of two one-lap runs (two traced laps by default: the first and the last, here one).
+  // A sweep of two runs of two laps (both traced by default: the first and the last).
   fdcmac::test::write_text(dir.file("s.yaml"), "iterations: 2\ntask: {section_time: 0.25}\nsim: {dt: 0.005}\n"
                                                "controller: {type: computed_torque}\nsweep:\n  controller.gain: [1, 5]\n");
   const auto run = [&](const std::string& out, const std::string& options) {
