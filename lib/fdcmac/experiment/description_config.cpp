@@ -4,10 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <mutex>
 #include <new>
-#include <utility>
-#include <vector>
 
 #include <fmt/format.h>
 
@@ -27,37 +24,6 @@ std::string resolve(const std::string& given, const std::string& base) {
   return fs::absolute(p).lexically_normal().string();
 }
 
-// UrdfArm::from_string, parsed once per distinct input and copied per call (the XML parse is
-// ≈ 2 M instructions a UR5 description, a copy a few percent of that; a sweep's planning loads
-// each run's description two or three times, and each run the arm and the model). The parse is a
-// function of its inputs alone — the bytes, the source name, gravity, the chain — and all of them
-// are the key, so a copy is the arm a parse makes, bit for bit, and a description edited on disk
-// is other bytes, never a stale entry. The last kKept inputs are kept; any thread may call it.
-std::unique_ptr<UrdfArm> parse_description(const std::string& text, const std::string& source, const Eigen::Vector3d& gravity,
-                                           const UrdfChainSelection& chain) {
-  static_assert(sizeof(UrdfChainSelection) == 2 * sizeof(std::string) + alignof(std::string),
-                "a new member of UrdfChainSelection must join the key below");
-  constexpr std::size_t kKept = 16;
-  static std::mutex mutex;
-  static std::vector<std::pair<std::string, std::unique_ptr<const UrdfArm>>> kept;  // least recently used first
-  std::string key = fmt::format("{}\n{}\n{}\n{}\n{:a} {:a} {:a}\n", source, chain.base, chain.tip, chain.lump_past_tip,
-                                gravity.x(), gravity.y(), gravity.z());
-  key += text;
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    const auto hit = std::find_if(kept.begin(), kept.end(), [&key](const auto& e) { return e.first == key; });
-    if (hit != kept.end()) {
-      std::rotate(hit, hit + 1, kept.end());
-      return kept.back().second->copy();
-    }
-  }
-  std::unique_ptr<UrdfArm> arm = UrdfArm::from_string(text, source, gravity, chain);  // throws for a bad one: nothing kept
-  const std::lock_guard<std::mutex> lock(mutex);
-  if (kept.size() == kKept) kept.erase(kept.begin());
-  kept.emplace_back(std::move(key), arm->copy());
-  return arm;
-}
-
 // Reads `description` (bounded; once per command: read_file_once), loads it with the chain's keys to check it;
 // returns its joint count (0 when absent). Every exception the loader can throw becomes an
 // error at the key: at `base` or `tip` for a chain that cannot be taken, else at `description`.
@@ -69,7 +35,7 @@ int read_description(MapReader& r, const std::string& base, std::string& path, s
   try {
     path = resolve(given, base);
     text = read_file_once(path, "robot description", kMaxDescriptionBytes);
-    return parse_description(text, path, Eigen::Vector3d::Zero(), chain)->joints();
+    return UrdfArm::from_string(text, path, Eigen::Vector3d::Zero(), chain)->joints();
   } catch (const UrdfChainError& e) {
     r.fail(r.has(e.key()) ? e.key() : "description", e.what());
   } catch (const ConfigError& e) {
@@ -128,12 +94,12 @@ void refuse_chain_keys(MapReader& r, const char* reason) {
 }  // namespace
 
 std::unique_ptr<UrdfArm> DescriptionConfig::load_arm(const Eigen::Vector3d& gravity) const {
-  return parse_description(arm_text, arm, gravity, arm_chain);
+  return UrdfArm::from_string(arm_text, arm, gravity, arm_chain);
 }
 
 std::unique_ptr<UrdfArm> DescriptionConfig::load_model(const Eigen::Vector3d& gravity) const {
   if (model.empty()) return load_arm(gravity);
-  return parse_description(model_text, model, gravity, model_chain);
+  return UrdfArm::from_string(model_text, model, gravity, model_chain);
 }
 
 JointTask DescriptionConfig::task(double lap_time) const {

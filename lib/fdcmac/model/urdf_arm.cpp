@@ -552,12 +552,6 @@ double UrdfArm::potential_energy(const VecX& q) const {
   return u;
 }
 
-std::unique_ptr<UrdfArm> UrdfArm::copy() const {
-  auto impl = std::make_unique<Impl>(impl_->chain, impl_->joint_names, impl_->source, impl_->gravity, impl_->payload);
-  impl->info = impl_->info;
-  return std::unique_ptr<UrdfArm>(new UrdfArm(std::move(impl)));
-}
-
 std::unique_ptr<ArmDynamics> UrdfArm::with_payload(double kg) const {
   if (!std::isfinite(kg) || kg < 0.0) {
     throw std::invalid_argument(fmt::format("UrdfArm ({}): payload must be finite and >= 0 kg, got {}", impl_->source, kg));

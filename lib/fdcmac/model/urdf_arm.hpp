@@ -161,8 +161,6 @@ class UrdfArm final : public ArmDynamics {
   double potential_energy(const VecX& q) const;
 
   std::unique_ptr<ArmDynamics> with_payload(double kg) const override;
-  // The same arm, bit for bit, with its own workspaces (an arm is used by one thread at a time).
-  std::unique_ptr<UrdfArm> copy() const;
   // The same chain with each segment's mass, centre of mass and inertia about it replaced by
   // those of `segments` (one per entry of segments(), in its order; names and `movable` are not
   // read): a model perturbation's hook (arm_perturbation.hpp; model/urdf_arm_segments.cpp).

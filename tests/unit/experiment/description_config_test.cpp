@@ -26,7 +26,6 @@
 #include "fdcmac/io/file_reader.hpp"
 #include "fdcmac/io/yaml_reader.hpp"
 #include "fdcmac/model/types.hpp"
-#include "fdcmac/model/urdf_arm.hpp"
 #include "fdcmac/task/path_config.hpp"
 #include "test_paths.hpp"
 
@@ -554,34 +553,4 @@ TEST_CASE("a parsed config holds the members of its arm kind only", "[descriptio
   CHECK(two_link.closed_form().arm.l1 == 1.0);  // SPEC §1
   CHECK_THROWS_AS(two_link.described_arm(), std::bad_variant_access);
   CHECK(fdcmac::referenced_files(two_link).empty());
-}
-
-TEST_CASE("description config: a description is parsed once, each load the parsed arm bit for bit, an edited file anew",
-          "[config][urdf]") {
-  fdcmac::test::TempDir dir("description-parsed-once");
-  const std::string urdf = dir.file("arm.urdf");
-  const std::string original = fdcmac::test::read_text(fdcmac::test::source_path() + "/configs/robots/three_link_planar.urdf");
-  fdcmac::test::write_text(dir.file("c.yaml"), "arm: {description: arm.urdf}\njoint_task: {from: [0.3, -0.8, 0.5], to: [1.2, -1.6, 1.1]}\n");
-  const Eigen::Vector3d g(0.0, -9.81, 0.0);
-  const fdcmac::VecX q = (fdcmac::VecX(3) << 0.3, -0.7, 1.1).finished(), dq = (fdcmac::VecX(3) << 0.2, 0.5, -0.4).finished();
-  // Each load against a parse of the same bytes by UrdfArm::from_string itself.
-  const auto same_as_a_parse = [&](const std::string& text) {
-    fdcmac::test::write_text(urdf, text);
-    const ExperimentConfig c = fdcmac::load_experiment(dir.file("c.yaml"));
-    const fdcmac::DescriptionConfig& d = c.described_arm().description;
-    const auto parsed = fdcmac::UrdfArm::from_string(text, urdf, g);
-    for (int twice = 0; twice < 2; ++twice) {
-      const auto arm = d.load_arm(g), model = d.load_model(g);
-      CHECK(arm->mass_matrix(q) == parsed->mass_matrix(q));
-      CHECK(model->bias(q, dq) == parsed->bias(q, dq));
-      CHECK(arm->copy()->mass_matrix(q) == parsed->mass_matrix(q));
-      CHECK(arm->joint_names() == parsed->joint_names());
-    }
-    return parsed->mass_matrix(q);
-  };
-  const fdcmac::MatX before = same_as_a_parse(original);
-  const auto at = original.find("<mass value=\"2.0\"/>");
-  REQUIRE(at != std::string::npos);
-  const fdcmac::MatX after = same_as_a_parse(std::string(original).replace(at, 19, "<mass value=\"3.0\"/>"));
-  CHECK(after != before);  // the edit reached the arm: the first link is 1 kg heavier
 }
