@@ -16,7 +16,8 @@ option(FDCMAC_PCH "Precompile the third-party headers every target includes" ON)
 # unit, so the templates every file uses (Eigen, fmt, yaml-cpp, Catch2's assertions, CLI11's
 # header-only code) are compiled once per batch, not once per file. Off, each file compiles alone
 # (quicker rebuilds of one edited file).
-option(FDCMAC_UNITY "Compile the library, test, program and benchmark files in batches (CMake unity build)" ON)
+option(FDCMAC_UNITY "Compile the library, test, program and benchmark files in batches (unity build)" ON)
+include(cmake/unity.cmake)
 option(FDCMAC_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; scripts/fuzz)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

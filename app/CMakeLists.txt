@@ -9,7 +9,8 @@ target_link_libraries(fdcmac PRIVATE fdcmac::core CLI11::CLI11 fdcmac_warnings)
 # file scope (anonymous namespaces included) must then differ between the files, or the build
 # fails naming the clash.
 if(FDCMAC_UNITY)
-  set_target_properties(fdcmac PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 0)
+  target_include_directories(fdcmac PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # the batch's BASE
+  fdcmac_unity(fdcmac BASE ${CMAKE_CURRENT_SOURCE_DIR} BATCH_SIZE 0)
 elseif(FDCMAC_PCH)
   target_precompile_headers(fdcmac PRIVATE <string> <vector> <CLI/CLI.hpp> <Eigen/Core> <fmt/format.h>)
 endif()
@@ -23,7 +24,8 @@ if(FDCMAC_BUILD_BENCH)
     # One translation unit, like the program: its six files each compiled CLI11 and the
     # simulation headers again (75 CPU s, Release).
     if(FDCMAC_UNITY)
-      set_target_properties(fdcmac-bench PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 0)
+      target_include_directories(fdcmac-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      fdcmac_unity(fdcmac-bench BASE ${CMAKE_CURRENT_SOURCE_DIR} BATCH_SIZE 0)
     endif()
   endif()
 endif()

@@ -25,6 +25,13 @@ function(fdcmac_core_usage target)
                         PRIVATE Boost::headers fdcmac_warnings)
   target_compile_definitions(${target} PUBLIC FDCMAC_VERSION="${PROJECT_VERSION}")
 endfunction()
+# Unity batches (FDCMAC_UNITY, below): 8 files in Release; 16 in a sanitizer tree, whose clang
+# -O1 compile re-parses the common headers (≈ 2.7 CPU s) and re-instantiates the shared templates
+# once per batch, and whose step speed no test measures.
+set(FDCMAC_LIB_BATCH_SIZE 8)
+if(FDCMAC_SANITIZE)
+  set(FDCMAC_LIB_BATCH_SIZE 16)
+endif()
 set(FDCMAC_CORE_FUZZED "")
 if(FDCMAC_FUZZ)
   foreach(source IN LISTS FDCMAC_CORE_SOURCES)
@@ -47,7 +54,7 @@ if(FDCMAC_FUZZ)
   target_compile_options(fdcmac_core_fuzzed PRIVATE -fsanitize=fuzzer-no-link
     -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
   if(FDCMAC_UNITY)
-    set_target_properties(fdcmac_core_fuzzed PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 8)
+    fdcmac_unity(fdcmac_core_fuzzed BASE ${CMAKE_CURRENT_SOURCE_DIR} BATCH_SIZE ${FDCMAC_LIB_BATCH_SIZE})
   endif()
   list(APPEND FDCMAC_CORE_SOURCES $<TARGET_OBJECTS:fdcmac_core_fuzzed>)
 endif()
@@ -65,7 +72,7 @@ file(GLOB FDCMAC_DESCRIPTION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 set_source_files_properties(${FDCMAC_DESCRIPTION_SOURCES} PROPERTIES INCLUDE_DIRECTORIES
   "${FDCMAC_DESCRIPTION_INCLUDES}" SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(fdcmac_core PRIVATE ${FDCMAC_URDFDOM_LIBRARY} ${FDCMAC_KDL_LIBRARY} ${FDCMAC_CONSOLE_BRIDGE_LIBRARY})
-# Unity build (FDCMAC_UNITY): the library's files compile 8 to a translation unit, in path order
+# Unity build (FDCMAC_UNITY, cmake/unity.cmake): the library's files compile 8 to a translation unit, in path order
 # (so mostly one folder's files together). Each file otherwise instantiated the same Eigen, fmt,
 # yaml-cpp and std::function templates again (ConfigSection<T> in every *_config.cpp): 432 CPU s
 # of Release compile in 91 translation units, 204 s in 12 batches. Names at file scope
@@ -76,7 +83,6 @@ target_link_libraries(fdcmac_core PRIVATE ${FDCMAC_URDFDOM_LIBRARY} ${FDCMAC_KDL
 # (fdcmac-bench; alone: 164). The other hot two-link instantiations of the one pipeline
 # (docs/architecture.md) compile alone too: sim/simulator_two_link.cpp, the closed loop.
 if(FDCMAC_UNITY)
-  set_target_properties(fdcmac_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 8)
   # The two-link instantiations of the forward CMAC and its score (one unit per instantiation,
   # *_two_link.cpp) are on the hot path too and compile alone for the same reason.
   set_source_files_properties(fdcmac/model/plant_two_link.cpp fdcmac/sim/simulator_two_link.cpp
@@ -108,3 +114,6 @@ target_sources(fdcmac_core PRIVATE ${FDCMAC_BUILD_INFO_CPP})
 # It compiles alone: its text changes with every commit, and in a unity batch it made the batch's
 # other file (task/waypoints_path.cpp) miss the compiler cache on every new revision, in both trees.
 set_source_files_properties(${FDCMAC_BUILD_INFO_CPP} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON SKIP_PRECOMPILE_HEADERS ON)
+if(FDCMAC_UNITY)  # after the last source
+  fdcmac_unity(fdcmac_core BASE ${CMAKE_CURRENT_SOURCE_DIR} BATCH_SIZE ${FDCMAC_LIB_BATCH_SIZE})
+endif()

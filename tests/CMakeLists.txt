@@ -41,7 +41,7 @@ if(FDCMAC_PCH)
     <catch2/catch.hpp> <Eigen/Core> <fmt/format.h> <yaml-cpp/yaml.h>)
   set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
-# Unity build (FDCMAC_UNITY): the test files compile one folder to a translation unit
+# Unity build (FDCMAC_UNITY, cmake/unity.cmake): the test files compile one folder to a translation unit
 # (tests/unit/<folder>/, tests/e2e/), which parses the headers once per folder and instantiates
 # Catch2's and Eigen's templates once per folder instead of once per file. The batches are
 # computed, not listed: a new test file joins its folder's batch without an edit here. One batch
@@ -52,13 +52,13 @@ endif()
 # file scope (anonymous namespaces included): share a helper in a tests/*.hpp or give it a name
 # that says whose it is.
 if(FDCMAC_UNITY)
-  set_target_properties(fdcmac_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
   foreach(file IN LISTS FDCMAC_TEST_SOURCES)
     get_filename_component(dir ${file} DIRECTORY)
     file(RELATIVE_PATH folder ${CMAKE_CURRENT_SOURCE_DIR} ${dir})
     string(REPLACE "/" "_" group "tests_${folder}")
     set_source_files_properties(${file} PROPERTIES UNITY_GROUP ${group})
   endforeach()
+  fdcmac_unity(fdcmac_tests BASE ${CMAKE_CURRENT_SOURCE_DIR} GROUPS)
 endif()
 
 # ctest labels and costs from the Catch2 tags (scripts/test):

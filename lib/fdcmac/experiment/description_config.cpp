@@ -81,8 +81,6 @@ void chain_keys(ConfigSection<DescriptionConfig>& s, UrdfChainSelection Descript
       .default_is("`false`");
 }
 
-std::string quoted(const std::string& s) { return fmt::format("\"{}\"", s); }
-
 // base, tip and lump_past_tip choose a description's chain: without a description, refused with `reason`.
 void refuse_chain_keys(MapReader& r, const char* reason) {
   if (r.has("description")) return;
@@ -172,7 +170,7 @@ const ConfigSection<DescriptionConfig>& arm_description_section() {
                d.joints = read_description(r, d.base, d.arm, d.arm_text, d.arm_chain);
                refuse_chain_keys(r, "expected arm.description too: it chooses the chain of a robot description");
              },
-             [](const D&) { return quoted(kArmDescriptionCopy); })
+             [](const D&) { return fmt::format("\"{}\"", kArmDescriptionCopy); })
         .note("the resolved config.yaml names the run directory's copy, `arm_description.urdf`")
         .when([](const D& d) { return d.given(); })
         .default_is("none: the two-link closed form");
@@ -195,7 +193,7 @@ const ConfigSection<DescriptionConfig>& model_description_section() {
                  r.fail("description", fmt::format("expected a model of the arm's {} joints, {} has {}", d.joints, d.model, n));
                }
              },
-             [](const D&) { return quoted(kModelDescriptionCopy); })
+             [](const D&) { return fmt::format("\"{}\"", kModelDescriptionCopy); })
         .note("the resolved config.yaml names the run directory's copy, `model_description.urdf`")
         .when([](const D& d) { return !d.model.empty(); })
         .default_is("`arm.description`");
