@@ -53,9 +53,16 @@ function(fdcmac_unity target)
     string(APPEND text_${key} "\n#include \"${name}\"\n")
     set_source_files_properties(${source} PROPERTIES HEADER_FILE_ONLY ON)
   endforeach()
+  set(files "")
   foreach(key IN LISTS batches)
     # Written only when the text changes (file(CONFIGURE)), so a re-configure recompiles nothing.
     file(CONFIGURE OUTPUT ${dir}/unity_${key}.cpp CONTENT "${text_${key}}" @ONLY)
-    target_sources(${target} PRIVATE ${dir}/unity_${key}.cpp)
+    list(APPEND files ${dir}/unity_${key}.cpp)
   endforeach()
+  # Linked first, the last batch first, as CMake's own unity build linked them: the same objects
+  # in the same order give the same executable.
+  if(NOT unity_GROUPS)
+    list(REVERSE files)
+  endif()
+  set_property(TARGET ${target} PROPERTY SOURCES ${files} ${sources})
 endfunction()
