@@ -15,7 +15,7 @@ set(FDCMAC_UNFUZZED
   "cmac/robust_update[.]cpp"
   "control/(cmac_network|forward_cmac_columns|ilc_filter|joint_gains|parameter_projection|trained_cells)[.]cpp"
   "experiment/(batch|experiment|job_plan|provenance|run_directory|sample_statistics|sweep_results|sweep_summary|tracking_failure)[.]cpp"
-  "model/(arm_regressor|arm_regressor_chain|disturbance|disturbance_tape|gaussian_noise|two_link_dynamics|urdf_arm_regressor)[.]cpp")
+  "model/(arm_regressor|disturbance|disturbance_tape|gaussian_noise|two_link_dynamics|urdf_arm_regressor)[.]cpp")
 # What every library file compiles with and what the library gives its users, for both of its
 # parts (fdcmac_core and, in a fuzz tree, the object library of its fuzzed files).
 function(fdcmac_core_usage target)
