@@ -31,6 +31,10 @@ endfunction()
 set(FDCMAC_LIB_BATCH_SIZE 8)
 if(FDCMAC_SANITIZE)
   set(FDCMAC_LIB_BATCH_SIZE 16)
+  # The chain's unrolled RNE costs clang more inside a batch than alone (its batch 84.6 CPU s,
+  # the batch without it 34.6 and the file alone 39.5): it compiles alone.
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fdcmac/model/rigid_body_chain.cpp
+                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 set(FDCMAC_CORE_FUZZED "")
 if(FDCMAC_FUZZ)

@@ -18,7 +18,9 @@ target_include_directories(fdcmac_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fdcmac_tests PRIVATE fdcmac::core Catch2::Catch2 fdcmac_warnings)
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
                             SKIP_PRECOMPILE_HEADERS ON)
-add_dependencies(fdcmac_tests fdcmac)
+# The end-to-end tests run the CLI: the test binary's link waits for it (LINK_DEPENDS), its objects
+# do not (add_dependencies would hold every test compile until the CLI is linked).
+set_property(TARGET fdcmac_tests APPEND PROPERTY LINK_DEPENDS $<TARGET_FILE:fdcmac>)
 # The test files' own code is checks and small reference loops; its optimisation is most of their
 # compile time (Catch2's expanded assertions) and little of their run time, which is in the
 # library they test. So: -O1 beside a Release library, -O0 beside a sanitized one (-O1).
