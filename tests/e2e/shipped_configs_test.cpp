@@ -13,7 +13,7 @@
 
 namespace fs = std::filesystem;
 
-TEST_CASE("shipped configs: every file under configs/ is a valid experiment or sweep", "[config]") {
+TEST_CASE("shipped configs: every file under configs/ is a valid experiment or sweep", "[config][slow]") {
   std::vector<fs::path> files;
   for (const auto& e : fs::recursive_directory_iterator(fs::path(fdcmac::test::source_path()) / "configs")) {
     if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());

@@ -449,7 +449,7 @@ TEST_CASE("config blame: a section_time too small for sim.dt is blamed on task.s
              Contains("sim.dt: expected a step that divides the lap time 18 s"));
 }
 
-TEST_CASE("experiment config: every stored resolved config.yaml is what the writer writes for it", "[config][roundtrip]") {
+TEST_CASE("experiment config: every stored resolved config.yaml is what the writer writes for it", "[config][roundtrip][regression]") {
   // results/**/config.yaml were written by to_yaml; reading one and writing it again must give
   // the same bytes, so the declarations still read and write every key the stored runs used.
   namespace fs = std::filesystem;

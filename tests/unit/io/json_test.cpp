@@ -85,7 +85,7 @@ TEST_CASE("json: malformed text, a repeated key and deep nesting are refused, na
   CHECK_THAT(json_error_of("a: &a [1, 1]\nb: &b [*a, *a]\nc: [*b, *b]\n"), Contains("x.json: malformed JSON: "));
 }
 
-TEST_CASE("json: every stored summary.json re-written through the writer gives its bytes back", "[io][json]") {
+TEST_CASE("json: every stored summary.json re-written through the writer gives its bytes back", "[io][json][regression]") {
   // The files were written by the hand-made writer this one replaced: same layout, same numbers.
   namespace fs = std::filesystem;
   std::size_t files = 0;

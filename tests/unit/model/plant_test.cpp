@@ -284,7 +284,7 @@ Vec2 random_torque_by_definition(const Disturbance& d, const DisturbanceParams& 
 
 }  // namespace
 
-TEST_CASE("plant: the random disturbance's recurrence stays on the direct sum over a long horizon", "[plant]") {
+TEST_CASE("plant: the random disturbance's recurrence stays on the direct sum over a long horizon", "[plant][slow]") {
   DisturbanceParams p;
   p.type = DisturbanceParams::Type::random;
   p.std_dev = Vec2(0.5, 0.2);
