@@ -114,9 +114,11 @@ class AdaptiveLawT : public ControllerT<Model> {
   using Theta = typename Regressor::Theta;
   using Params = P;  // the law's gains
 
-  // θ̂(0) = θ of `model` (its regressor's parameters_of_arm()).
+  // θ̂(0) = θ of `model`, read from its regressor (built once: for a chain, its recursion).
   AdaptiveLawT(const Model& model, const Params& params)
-      : AdaptiveLawT(Regressor(model), Regressor(model).parameters_of_arm(), params) {}
+      : regressor_(model), params_(params), estimate_(regressor_, Theta(regressor_.parameters_of_arm()), params) {
+    params.check(regressor_.joints());
+  }
   // θ̂(0) = theta0, one entry per parameter of `regressor`. Both throw std::invalid_argument for
   // what ParameterEstimateT and params.check refuse.
   AdaptiveLawT(Regressor regressor, Theta theta0, const Params& params)
