@@ -41,10 +41,11 @@ std::vector<std::size_t> record_lines(const std::string& text) {
   return starts;
 }
 
-// The statuses a sweep.csv row may carry: ok and diverged (a completed run), missing and stale
-// (written by `fdcmac merge --allow-missing`: counted in `runs`, neither ok nor diverged).
+// The statuses a sweep.csv row may carry: ok, diverged and failed (a completed run,
+// experiment/tracking_failure.hpp), missing and stale (written by `fdcmac merge --allow-missing`:
+// counted in `runs`, none of the others).
 bool is_sweep_status(const std::string& status) {
-  return status == "ok" || status == "diverged" || status == "missing" || status == "stale";
+  return status == "ok" || status == "diverged" || status == "failed" || status == "missing" || status == "stale";
 }
 
 }  // namespace
@@ -83,7 +84,7 @@ void check_sweep_csv(const std::string& sweep_csv, const SweepPlan& plan, const 
       }
     }
     const std::string& status = row[status_col];
-    if (!is_sweep_status(status)) fail(status_col, fmt::format("expected ok, diverged, missing or stale, got '{}'", status));
+    if (!is_sweep_status(status)) fail(status_col, fmt::format("expected ok, diverged, failed, missing or stale, got '{}'", status));
     for (std::size_t c = status_col + 1; c < csv.header.size(); ++c) {
       if (c == dir_col || row[c].empty()) continue;
       double v = 0.0;

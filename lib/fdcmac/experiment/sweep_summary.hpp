@@ -43,8 +43,8 @@ std::string summarize_sweep(const std::string& sweep_csv, const std::vector<std:
 // malformed CSV; a header without the plan's keys, status or run_dir; a row count other than the
 // plan's or a row whose run_dir or key values are not the plan's run at that place (a row missing,
 // added or moved); an unknown status; and in an ok row, a metric cell that is not a finite number
-// (empty is allowed: a run without that column). A diverged run's metrics are counted, not averaged
-// (their last lap is not a final lap): their cells must be empty or numbers, inf and nan included.
+// (empty is allowed: a run without that column). Diverged and failed runs are counted, not
+// averaged: their cells must be empty or numbers (a diverged run's inf and nan included).
 void check_sweep_csv(const std::string& sweep_csv, const SweepPlan& plan, const std::string& file);
 
 // After sweep.csv (text `sweep_csv`) is written into `sweep_dir`: when the sweep has replicates,

@@ -244,7 +244,7 @@ TEST_CASE("reliability: summarize refuses a corrupt sweep.csv, naming file, row 
       {with_cell(metric, "abc"), at + "rms_q_err_1_rad: expected a number, got 'abc'"},
       {with_cell(metric, "nan"), at + "rms_q_err_1_rad: expected a finite number in an ok run, got 'nan'"},
       {with_cell(metric, "inf"), at + "rms_q_err_1_rad: expected a finite number in an ok run, got 'inf'"},
-      {with_cell(status, "fine"), at + "status: expected ok, diverged, missing or stale, got 'fine'"},
+      {with_cell(status, "fine"), at + "status: expected ok, diverged, failed, missing or stale, got 'fine'"},
       {with_cell(0, "7"), at + "controller.gain: expected the plan's value '5', got '7'"},
       {first_two_lines, csv_path + ": 1 rows, but the plan (sweep-plan.yaml) has 2 runs: run 'gain=5' has no row"},
       {good + good.substr(good.find('\n') + 1), csv_path + ": row 3 (line 4), column run_dir: a row beyond the plan's 2 runs"},
@@ -263,7 +263,50 @@ TEST_CASE("reliability: summarize refuses a corrupt sweep.csv, naming file, row 
   // A diverged run's metrics may be inf or nan: counted as diverged, not averaged.
   CHECK_NOTHROW(check_sweep_csv(with_cell(status, "diverged"), plan, csv_path));
   CHECK_NOTHROW(check_sweep_csv(with_cell(metric, "inf").replace(with_cell(metric, "inf").rfind(",ok,"), 4, ",diverged,"), plan, csv_path));
+  // A failed run (completed, off its path: experiment/tracking_failure.hpp) is summarized, counted
+  // as failed and not averaged: through the command, exit 0 and the second group's counts.
+  CHECK_NOTHROW(check_sweep_csv(with_cell(status, "failed"), plan, csv_path));
+  test::write_text(csv_path, with_cell(status, "failed"));
+  {
+    test::TempDir scratch("summary-checks-failed");
+    const auto r = test::run_cli("summarize " + sweep_dir + " --out " + scratch.file("o.csv"), scratch);
+    REQUIRE(r.status == 0);
+    const CsvRows summary = parse_csv_rows(test::read_text(scratch.file("o.csv")));
+    REQUIRE(summary.rows.size() == 2);
+    CHECK(cell_of(summary, 1, "runs") == 1.0);
+    CHECK(cell_of(summary, 1, "ok") == 0.0);
+    CHECK(cell_of(summary, 1, "failed") == 1.0);
+    CHECK(std::isnan(cell_of(summary, 1, "mean_rms_q_err_1_rad")));
+    CHECK(cell_of(summary, 0, "failed") == 0.0);
+  }
   test::write_text(csv_path, good);
+}
+
+TEST_CASE("summarize: every stored sweep is summarized, and a stored sweep-summary.csv is what the command writes",
+          "[summary][cli][regression]") {
+  // `fdcmac run` writes sweep-summary.csv itself; `fdcmac summarize` checks sweep.csv against the
+  // plan first (check_sweep_csv). Every stored sweep must pass that check, failed runs included
+  // (results/beyond/d_gravity has some), and give back the stored summary's bytes.
+  std::size_t sweeps = 0, with_summary = 0, failed_rows = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(fdcmac::test::source_path() + "/results")) {
+    if (entry.path().filename() != "sweep-plan.yaml") continue;
+    const std::string dir = entry.path().parent_path().string();
+    CAPTURE(dir);
+    const std::string csv = test::read_text(dir + "/sweep.csv");
+    for (std::size_t at = csv.find(",failed,"); at != std::string::npos; at = csv.find(",failed,", at + 1)) ++failed_rows;
+    test::TempDir scratch("summary-stored");
+    const auto r = test::run_cli("summarize " + dir + " --out " + scratch.file("o.csv"), scratch);
+    CHECK(r.status == 0);
+    CHECK(r.output.find("error") == std::string::npos);
+    if (fs::exists(dir + "/" + kSweepSummaryFile)) {
+      CHECK(test::read_text(scratch.file("o.csv")) == test::read_text(dir + "/" + kSweepSummaryFile));
+      ++with_summary;
+    }
+    ++sweeps;
+  }
+  CHECK(sweeps >= 19);       // 19 when written: 17 in results/beyond, 2 in results/thesis
+  CHECK(with_summary >= 6);  // the replicated ones
+  CHECK(failed_rows > 0);
 }
 
 TEST_CASE("reliability: summarize --out refuses a device, FIFO, directory, symlink or its own input", "[reliability][summary][cli]") {
