@@ -240,6 +240,7 @@ int run_command(const RunOptions& options) {
     return kExitBadInput;
   }
   const std::vector<BatchJob>& jobs = plan.jobs;
+  const std::vector<std::size_t> leads = simulation_leads(jobs);
 
   try {
     prepare_sweep_dirs(plan, shard);
@@ -332,6 +333,15 @@ int run_command(const RunOptions& options) {
         print_out("{}: {}{} runs: {} ok, {} diverged, {} failed ({} run now, {} skipped as complete) -> {}\n", p.name,
                    shard ? fmt::format("shard {}/{}, {} of ", shard->index, shard->count, indices.size()) : "sweep of ",
                    p.run_count, table.ok, table.diverged, table.failed, ran.size(), skipped.size(), csv.string());
+        // Replicates (or swept seeds) that no random source draws from are the same run: say so,
+        // since their spread (std 0) would otherwise look like a measured one.
+        std::size_t repeats = 0;
+        for (std::size_t j = p.first_job; j < p.first_job + p.job_count; ++j) repeats += leads[j] != j && plan.owner[leads[j]] == plan.owner[j];
+        if (repeats > 0) {
+          print_out("{}: note: {} of {} runs repeat an earlier run of the sweep: they differ from it only in seed or "
+                    "replicate, and no random source draws from those (each is off, of zero size, or pins its own "
+                    "seed), so their results are its results (docs/seeds.md)\n", p.name, repeats, indices.size());
+        }
       }
     }
   } catch (const std::exception& e) {

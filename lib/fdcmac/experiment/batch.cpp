@@ -48,12 +48,9 @@ std::string simulation_key(const ExperimentConfig& config) {
 // For each job, the jobs that share its simulation (itself first) if it is the first of them in
 // job order, else nothing: the first runs it and writes it for each.
 std::vector<std::vector<std::size_t>> simulation_groups(const std::vector<BatchJob>& jobs) {
+  const std::vector<std::size_t> leads = simulation_leads(jobs);
   std::vector<std::vector<std::size_t>> groups(jobs.size());
-  std::unordered_map<std::string, std::size_t> first;
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    const std::size_t lead = first.emplace(simulation_key(jobs[i].config), i).first->second;
-    groups[lead].push_back(i);
-  }
+  for (std::size_t i = 0; i < jobs.size(); ++i) groups[leads[i]].push_back(i);
   return groups;
 }
 
@@ -81,6 +78,13 @@ std::vector<std::size_t> execution_order(const std::vector<BatchJob>& jobs) {
 }
 
 }  // namespace
+
+std::vector<std::size_t> simulation_leads(const std::vector<BatchJob>& jobs) {
+  std::vector<std::size_t> leads(jobs.size());
+  std::unordered_map<std::string, std::size_t> first;
+  for (std::size_t i = 0; i < jobs.size(); ++i) leads[i] = first.emplace(simulation_key(jobs[i].config), i).first->second;
+  return leads;
+}
 
 std::atomic<int>& interrupt_flag() { return g_interrupt; }
 

@@ -78,6 +78,11 @@ struct BatchReport {
   bool stopped = false;  // the stop flag was seen while jobs remained
 };
 
+// For each job, the first job in job order with the same simulation (itself when none comes
+// before it): see "Same simulation, run once" above. A sweep's runs whose lead is another of its
+// runs repeat that run's results (no random source draws from their seed or replicate).
+std::vector<std::size_t> simulation_leads(const std::vector<BatchJob>& jobs);
+
 // Runs `jobs` on min(threads, jobs.size()) worker threads. Never throws for a job's failure:
 // that is recorded in its outcome and stops the batch as a stop request would.
 BatchReport run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& options);

@@ -250,6 +250,13 @@ TEST_CASE("batch: replicates without a random element run once, and each run wri
       CHECK((wall_time(id) == wall_time(id0)) == same);
     }
   }
+  // The run says so (but under -q): the std-0 point's replicates 1 and 2 repeat its replicate 0;
+  // the std-0.01 point's draw their own realisations and are not counted.
+  CHECK_THAT(batch.output, !Contains("note:"));
+  const auto again = f.run("out", "--resume -j 2");
+  CHECK(again.status == 0);
+  CHECK_THAT(again.output, Contains("sw: note: 2 of 6 runs repeat an earlier run of the sweep: they differ from it only in seed or "
+                                    "replicate, and no random source draws from those"));
 }
 
 TEST_CASE("batch: the runs of one realisation (a random disturbance, the sensor noise) run one after another and replay it bit for bit", "[batch]") {
