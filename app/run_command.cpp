@@ -19,7 +19,7 @@
 #include "standard_output.hpp"
 #include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/experiment/batch.hpp"
-#include "fdcmac/experiment/cmac_domain_defaults.hpp"
+#include "fdcmac/experiment/run_warnings.hpp"
 #include "fdcmac/io/config_error.hpp"
 #include "fdcmac/experiment/experiment.hpp"
 #include "fdcmac/experiment/job_plan.hpp"
@@ -147,8 +147,7 @@ void print_run_line(const ExperimentConfig& config, const std::string& dir, cons
   }
   print_out("{}: {}, {} laps, last lap rms q err {}, max pos err {:.4g} m, {:.3f} s -> {}\n", config.name, status,
              it.rows(), joints, it.at(last, it.column("max_pos_err_m")), o.wall_time_s, dir);
-  // A forward CMAC whose inputs left their domains (experiment/cmac_domain_defaults.hpp).
-  if (const std::optional<std::string> warning = cmac_clamp_warning(config.name, it)) print_err("{}\n", *warning);
+  for (const std::string& warning : run_warnings(config.name, it)) print_err("{}\n", warning);
 }
 
 // "planning <path>: k/N runs validated" on stderr while a large sweep is expanded, at most a
@@ -333,6 +332,7 @@ int run_command(const RunOptions& options) {
         print_out("{}: {}{} runs: {} ok, {} diverged, {} failed ({} run now, {} skipped as complete) -> {}\n", p.name,
                    shard ? fmt::format("shard {}/{}, {} of ", shard->index, shard->count, indices.size()) : "sweep of ",
                    p.run_count, table.ok, table.diverged, table.failed, ran.size(), skipped.size(), csv.string());
+        for (const std::string& warning : sweep_warnings(p.name, table.csv)) print_err("{}\n", warning);
         // Replicates (or swept seeds) that no random source draws from are the same run: say so,
         // since their spread (std 0) would otherwise look like a measured one.
         std::size_t repeats = 0;

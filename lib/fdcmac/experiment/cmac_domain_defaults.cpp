@@ -99,19 +99,4 @@ void default_cmac_domains(ExperimentConfig& config) {
   default_cmac_domains(c.cmac_f, references, arm.joint_limits(), config.sim.dt);
 }
 
-std::optional<std::string> cmac_clamp_warning(const std::string& run, const Table& iterations) {
-  const std::size_t column = iterations.column("clamped_inputs");
-  if (column == iterations.columns.size()) return std::nullopt;
-  std::size_t first = iterations.rows(), laps = 0;
-  for (std::size_t k = 0; k < iterations.rows(); ++k) {
-    if (iterations.at(k, column) > 0.0) {
-      if (laps++ == 0) first = k;
-    }
-  }
-  if (laps == 0) return std::nullopt;
-  return fmt::format("warning: {}: lap {} clamped {} CMAC inputs to their domain ({} of {} laps clamped; "
-                     "controller.cmac_m.domain and controller.cmac_f.domain set them)",
-                     run, first + 1, iterations.at(first, column), laps, iterations.rows());
-}
-
 }  // namespace fdcmac

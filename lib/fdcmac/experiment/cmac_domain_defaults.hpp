@@ -18,18 +18,16 @@
 // (3.15 rad/s on the UR5), typically far beyond a lap's speeds, and a domain that wide would leave
 // the few cells a run visits to learn everything. A given domain is kept as given; the chosen
 // numbers are written into the resolved config.yaml (which then gives them all, so it reruns the
-// same). A lap that still clamps inputs is reported on stderr (cmac_clamp_warning). The two-link
+// same). A lap that still clamps inputs is reported on stderr (experiment/run_warnings.hpp). The two-link
 // closed form keeps the defaults of cmac_signal.hpp.
 #pragma once
 
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "fdcmac/control/forward_cmac_config.hpp"
 #include "fdcmac/experiment/experiment_config.hpp"
-#include "fdcmac/io/table.hpp"
 #include "fdcmac/model/urdf_arm.hpp"
 #include "fdcmac/task/joint_reference.hpp"
 
@@ -50,10 +48,5 @@ void default_cmac_domains(CmacNetworkConfig& network, const std::vector<const Jo
 // The above on a config with arm.description and controller.type forward_cmac (after its
 // reference and controller were read), on both networks; nothing on another config.
 void default_cmac_domains(ExperimentConfig& config);
-
-// The warning line for a run whose laps clamped CMAC inputs (iterations' `clamped_inputs`),
-// naming the run, the first such lap and its count, and how many laps clamped; none when no lap
-// did or the run has no such column.
-std::optional<std::string> cmac_clamp_warning(const std::string& run, const Table& iterations);
 
 }  // namespace fdcmac

@@ -119,7 +119,7 @@ void check_joint_task(MapReader& top, MapReader& joint_task, const DescriptionCo
   }
   const double half_lap = 0.5 * lap_time;
   if (!(d.dwell < half_lap)) {
-    joint_task.fail("dwell", fmt::format("expected less than half the lap, 6·task.section_time = {} s, got {} s", half_lap, d.dwell));
+    joint_task.fail("dwell", fmt::format("expected less than half the lap, 6·task.section_time = {:.6g} s, got {} s", half_lap, d.dwell));
   }
 }
 

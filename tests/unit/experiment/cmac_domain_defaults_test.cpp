@@ -153,19 +153,6 @@ TEST_CASE("CMAC domains: a lap that clamps inputs is reported on stderr with the
   CHECK_THAT(fits.output, !Contains("warning"));
 }
 
-TEST_CASE("CMAC domains: the warning counts the laps that clamped", "[cmac_domain_defaults]") {
-  fdcmac::Table it;
-  it.columns = {"iteration", "clamped_inputs"};
-  it.values = {1, 0, 2, 7, 3, 0, 4, 2};
-  CHECK(fdcmac::cmac_clamp_warning("r", it) ==
-        std::optional<std::string>("warning: r: lap 2 clamped 7 CMAC inputs to their domain (2 of 4 laps clamped; "
-                                   "controller.cmac_m.domain and controller.cmac_f.domain set them)"));
-  it.values = {1, 0, 2, 0};
-  CHECK_FALSE(fdcmac::cmac_clamp_warning("r", it));
-  it.columns = {"iteration", "other"};
-  CHECK_FALSE(fdcmac::cmac_clamp_warning("r", it));
-}
-
 TEST_CASE("CMAC domains cover every scheduled path the run reaches, not task.path alone", "[cmac_domain_defaults]") {
   // Joint 1 follows 0.2 sin(2π t / 12) in lap 1, then 3 + sin(2π t / 12) from lap 2: over both
   // it spans [−0.2, 4]; widened about the centre 1.9 by 1.25 · 2.1 + 0.1 = 2.725 and joined with
