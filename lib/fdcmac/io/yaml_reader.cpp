@@ -22,7 +22,7 @@ std::string mark_text(const std::string& source, const YAML::Mark& mark) {
 
 std::string scalar_text(const YAML::Node& value) {
   if (value.IsScalar()) return fmt::format("'{}'", value.Scalar());
-  if (value.IsSequence()) return "a list";
+  if (value.IsSequence()) return value.size() == 0 ? std::string("an empty list") : fmt::format("a list of {}", value.size());
   if (value.IsMap()) return "a mapping";
   return "nothing";
 }

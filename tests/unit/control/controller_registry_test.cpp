@@ -102,7 +102,7 @@ TEST_CASE("controller registry: a wrong type and a value out of range name the k
   CHECK_THAT(error_of("controller: {type: forward_cmac, leakage: some}\n"),
              Contains("controller.leakage: expected one of whole, active, got 'some'"));
   CHECK_THAT(error_of("controller: {type: pd, kv: [1, 2, 3]}\n"),
-             Contains("controller.kv: expected a number > 0 (both joints) or a list of 2 such numbers, got a list"));
+             Contains("controller.kv: expected a number > 0 (both joints) or a list of 2 such numbers, got a list of 3"));
 }
 
 TEST_CASE("controller registry: keys of an inactive type are checked but inert", "[config][registry]") {

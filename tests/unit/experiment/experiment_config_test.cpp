@@ -129,6 +129,7 @@ TEST_CASE("experiment config: bad input gets a precise message", "[config]") {
       {"bad boolean", "controller: {feedforward: maybe}\n", "controller.feedforward: expected true or false, got 'maybe'"},
       {"zero gain", "controller: {gain: 0}\n", "controller.gain: expected a number > 0"},
       {"trace lap 0", "output: {trace_iterations: [0]}\n", "output.trace_iterations: expected laps numbered from 1"},
+      {"no trace lap", "output: {trace_iterations: []}\n", "bad.yaml:1:28: output.trace_iterations: expected a non-empty list, each a whole number in [-50, 50], got an empty list"},
       {"trace lap too large", "iterations: 3\noutput: {trace_iterations: [4]}\n", "output.trace_iterations[0]: expected a whole number in [-3, 3]"},
       {"block not a map", "arm: 5\n", "bad.yaml:1:6: arm: expected a mapping of keys, got '5'"},
       {"unsafe name", "name: ../x\n", "name: expected letters, digits"},
@@ -191,7 +192,7 @@ TEST_CASE("experiment config: forward_cmac presets, overrides and networks", "[c
 TEST_CASE("experiment config: bad forward_cmac keys get a precise message", "[config]") {
   const Case cases[] = {
       {"method out of range", "controller: {type: forward_cmac, method: 4}\n", "controller.method: expected a whole number in [1, 3], got '4'"},
-      {"beta of wrong length", "controller: {beta: [1, 2]}\n", "controller.beta: expected a number >= 0 (for all five columns) or a list of 5 such numbers, got a list"},
+      {"beta of wrong length", "controller: {beta: [1, 2]}\n", "controller.beta: expected a number >= 0 (for all five columns) or a list of 5 such numbers, got a list of 2"},
       {"negative gamma", "controller: {gamma: -1}\n", "controller.gamma: expected a number >= 0"},
       {"g1 not 2x2", "controller: {g1: [[1, 0]]}\n", "controller.g1: expected a number s (for s·I) or a 2×2 list of lists"},
       {"non-Hurwitz gains", "controller: {type: forward_cmac, g1: [[-1, 0], [0, 1]]}\n", "controller.g1: expected gains G1, G2 that make A"},
@@ -323,7 +324,7 @@ TEST_CASE("experiment config: baseline controller keys", "[config][baseline]") {
 TEST_CASE("experiment config: bad baseline keys get a precise message", "[config][baseline]") {
   const Case cases[] = {
       {"zero kp", "controller: {kp: 0}\n", "controller.kp: expected a number > 0 (both joints) or a list of 2 such numbers, got '0'"},
-      {"kp of wrong length", "controller: {kp: [1, 2, 3]}\n", "controller.kp: expected a number > 0 (both joints) or a list of 2 such numbers, got a list"},
+      {"kp of wrong length", "controller: {kp: [1, 2, 3]}\n", "controller.kp: expected a number > 0 (both joints) or a list of 2 such numbers, got a list of 3"},
       {"negative kv entry", "controller: {kv: [1, -2]}\n", "controller.kv[1]: expected a number > 0, got '-2'"},
       {"kv not a number", "controller: {kv: fast}\n", "controller.kv: expected a number > 0"},
       {"zero lambda", "controller: {lambda: 0}\n", "controller.lambda: expected a number > 0, got '0'"},

@@ -75,7 +75,7 @@ TEST_CASE("plant config: bad values name the file, line, column and key", "[plan
   };
   const Case cases[] = {
       {"plant: {gravity: -9.81}\n", "plant.yaml:1:18: plant.gravity: expected a number in [0, 100], got '-9.81'"},
-      {"plant:\n  friction: {viscous: [0.1]}\n", "plant.yaml:2:23: plant.friction.viscous: expected a number >= 0 (both joints) or a list of 2 such numbers, got a list"},
+      {"plant:\n  friction: {viscous: [0.1]}\n", "plant.yaml:2:23: plant.friction.viscous: expected a number >= 0 (both joints) or a list of 2 such numbers, got a list of 1"},
       {"plant:\n  friction: {coulomb: -1}\n", "plant.friction.coulomb: expected a number >= 0 (both joints) or a list of 2 such numbers, got '-1'"},
       {"plant:\n  friction: {viscos: 1}\n", "plant.friction.viscos: unknown key; did you mean 'viscous'?"},
       {"plant: {disturbance: {type: noise}}\n", "plant.disturbance.type: expected one of none, constant, sinusoid, random, got 'noise'"},
