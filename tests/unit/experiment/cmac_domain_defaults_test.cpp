@@ -130,29 +130,6 @@ TEST_CASE("CMAC domains: a given domain is kept, the others default, and the two
   CHECK(two.cmac_m.domain[2] == std::make_pair(-1.0, 1.0));
 }
 
-TEST_CASE("CMAC domains: a lap that clamps inputs is reported on stderr with the run, lap and count", "[cmac_domain_defaults][cli]") {
-  fdcmac::test::TempDir tmp("cmac_clamp");
-  // The three-link arm's swing of q1 from 0.3 to 1.2 rad, with q1's domain [0, 0.5]: every step
-  // past 0.5 rad clamps C_M's q1 (C_F's domains are wider than any angle).
-  const std::string base = "name: clamped\niterations: 1\n"
-                           "arm: {description: " + fdcmac::test::source_path() + "/configs/robots/three_link_planar.urdf}\n"
-                           "joint_task: {from: [0.3, -0.8, 0.5], to: [1.2, -1.6, 1.1], dwell: 0.5}\n"
-                           "task: {section_time: 0.25}\noutput: {trace_iterations: [1], trace_stride: 1000}\n"
-                           "controller:\n  type: forward_cmac\n  cmac_f: {inputs: [q1, q2, q3], domain: {q1: [-100, 100], q2: [-100, 100], q3: [-100, 100]}}\n";
-  fdcmac::test::write_text(tmp.file("small.yaml"), base + "  cmac_m: {inputs: [q1, q2, q3], domain: {q1: [0, 0.5]}}\n");
-  const auto small = fdcmac::test::run_cli("run \"" + tmp.file("small.yaml") + "\" -o \"" + tmp.file("out") + "\"", tmp);
-  CAPTURE(small.output);
-  CHECK(small.status == 0);
-  CHECK_THAT(small.output, Contains("warning: clamped: lap 1 clamped ") && Contains("CMAC inputs to their domain (1 of 1 laps"));
-  // Domains no angle reaches: no warning.
-  fdcmac::test::write_text(tmp.file("fits.yaml"),
-                           base + "  cmac_m: {inputs: [q1, q2, q3], domain: {q1: [-100, 100], q2: [-100, 100], q3: [-100, 100]}}\n");
-  const auto fits = fdcmac::test::run_cli("run \"" + tmp.file("fits.yaml") + "\" -o \"" + tmp.file("out2") + "\"", tmp);
-  CAPTURE(fits.output);
-  CHECK(fits.status == 0);
-  CHECK_THAT(fits.output, !Contains("warning"));
-}
-
 TEST_CASE("CMAC domains cover every scheduled path the run reaches, not task.path alone", "[cmac_domain_defaults]") {
   // Joint 1 follows 0.2 sin(2π t / 12) in lap 1, then 3 + sin(2π t / 12) from lap 2: over both
   // it spans [−0.2, 4]; widened about the centre 1.9 by 1.25 · 2.1 + 0.1 = 2.725 and joined with

@@ -1,5 +1,6 @@
 // The warnings a run's laps give beside its status (experiment/run_warnings): by hand on
-// iterations tables and sweep.csv texts, and through `fdcmac run` on the published Kinova Gen3
+// iterations tables and sweep.csv texts, and through `fdcmac run`: the three-link arm with a CMAC
+// domain too narrow for its lap, and the published Kinova Gen3
 // (6 joints, 0.8727 rad/s on every joint) driven faster than its maker allows.
 #include "fdcmac/experiment/run_warnings.hpp"
 
@@ -9,6 +10,17 @@
 #include "test_paths.hpp"
 
 using Catch::Matchers::Contains;
+
+namespace {
+
+// Writes `text` to NAME.yaml in `tmp` and runs it with `flags`, into tmp/out-NAME.
+fdcmac::test::CommandResult run_text(const fdcmac::test::TempDir& tmp, const std::string& name, const std::string& text,
+                                     const std::string& flags = "") {
+  fdcmac::test::write_text(tmp.file(name + ".yaml"), text);
+  return fdcmac::test::run_cli("run \"" + tmp.file(name + ".yaml") + "\" " + flags + " -o \"" + tmp.file("out-" + name) + "\"", tmp);
+}
+
+}  // namespace
 
 TEST_CASE("run warnings: the clamp warning counts the laps that clamped", "[run_warnings]") {
   fdcmac::Table it;
@@ -62,6 +74,32 @@ TEST_CASE("run warnings: a sweep counts the last laps of its runs that did not d
   CHECK(fdcmac::sweep_warnings("s", "k,status,clamped_inputs,run_dir\n1,ok,0,k=1\n").empty());
 }
 
+TEST_CASE("run warnings: a run and a sweep whose laps clamp CMAC inputs say so on stderr with the run, lap and count",
+          "[run_warnings][cmac_domain_defaults][cli]") {
+  fdcmac::test::TempDir tmp("cmac_clamp");
+  // The three-link arm's swing of q1 from 0.3 to 1.2 rad, with q1's domain [0, 0.5]: every step
+  // past 0.5 rad clamps C_M's q1 (C_F's domains are wider than any angle).
+  const std::string base = "name: clamped\niterations: 1\n"
+                           "arm: {description: " + fdcmac::test::source_path() + "/configs/robots/three_link_planar.urdf}\n"
+                           "joint_task: {from: [0.3, -0.8, 0.5], to: [1.2, -1.6, 1.1], dwell: 0.5}\n"
+                           "task: {section_time: 0.25}\noutput: {trace_iterations: [1], trace_stride: 1000}\n"
+                           "controller:\n  type: forward_cmac\n  cmac_f: {inputs: [q1, q2, q3], domain: {q1: [-100, 100], q2: [-100, 100], q3: [-100, 100]}}\n";
+  const auto small = run_text(tmp, "small", base + "  cmac_m: {inputs: [q1, q2, q3], domain: {q1: [0, 0.5]}}\n");
+  CAPTURE(small.output);
+  CHECK(small.status == 0);
+  CHECK_THAT(small.output, Contains("warning: clamped: lap 1 clamped ") && Contains("CMAC inputs to their domain (1 of 1 laps"));
+  // Domains no angle reaches: no warning.
+  const auto fits = run_text(tmp, "fits", base + "  cmac_m: {inputs: [q1, q2, q3], domain: {q1: [-100, 100], q2: [-100, 100], q3: [-100, 100]}}\n");
+  CAPTURE(fits.output);
+  CHECK(fits.status == 0);
+  CHECK_THAT(fits.output, !Contains("warning:"));
+  // A sweep over both: one of its two runs, named.
+  const auto sweep = run_text(tmp, "sweep", base + "  cmac_m: {inputs: [q1, q2, q3]}\nsweep:\n  controller.cmac_m.domain.q1: [[-100, 100], [0, 0.5]]\n");
+  CAPTURE(sweep.output);
+  CHECK(sweep.status == 0);
+  CHECK_THAT(sweep.output, Contains("warning: clamped: 1 of 2 runs clamped CMAC inputs to their domain in their last lap (first: "));
+}
+
 TEST_CASE("run warnings: a run and a sweep faster than the description's velocity limits say so on stderr", "[run_warnings][cli]") {
   fdcmac::test::TempDir tmp("run_warnings");
   // A lap of 1.2 s: 0.6 rad of joint 1 in 0.2 s of motion (dwell 0.2 s at each end) is far above
@@ -71,24 +109,22 @@ TEST_CASE("run warnings: a run and a sweep faster than the description's velocit
                            "joint_task: {from: [0.0, 0.3, 1.8, 0.0, 0.8, 0.0], to: [0.6, 0.7, 1.2, 0.5, 1.2, 0.6], dwell: 0.2}\n"
                            "plant: {gravity: 9.81}\ncontroller: {type: computed_torque, gain: 20, model: real}\n"
                            "output: {trace_iterations: [1], trace_stride: 1000}\n";
-  fdcmac::test::write_text(tmp.file("one.yaml"), base + "task: {section_time: 0.1}\n");
-  const auto one = fdcmac::test::run_cli("run \"" + tmp.file("one.yaml") + "\" -o \"" + tmp.file("out") + "\"", tmp);
+  const auto one = run_text(tmp, "one", base + "task: {section_time: 0.1}\n");
   CAPTURE(one.output);
   CHECK(one.status == 0);
   CHECK_THAT(one.output, Contains("fast: ok, 1 laps") &&
                              Contains("warning: fast: in lap 1 a joint moved faster than the description's velocity limit for "));
-  fdcmac::test::write_text(tmp.file("sweep.yaml"), base + "sweep: {task.section_time: [0.1, 1.0]}\n");
-  const auto sweep = fdcmac::test::run_cli("run \"" + tmp.file("sweep.yaml") + "\" -o \"" + tmp.file("out") + "\"", tmp);
+  const std::string sweep_text = base + "sweep: {task.section_time: [0.1, 1.0]}\n";
+  const auto sweep = run_text(tmp, "sweep", sweep_text);
   CAPTURE(sweep.output);
   CHECK(sweep.status == 0);
   CHECK_THAT(sweep.output, Contains("warning: fast: 1 of 2 runs moved a joint faster than the description's velocity limit "
                                     "in their last lap (first: section_time=0.1, for "));
   // The slow lap alone: nothing to say; -q: nothing at all.
-  fdcmac::test::write_text(tmp.file("slow.yaml"), base + "task: {section_time: 1.0}\n");
-  const auto slow = fdcmac::test::run_cli("run \"" + tmp.file("slow.yaml") + "\" -o \"" + tmp.file("out2") + "\"", tmp);
+  const auto slow = run_text(tmp, "slow", base + "task: {section_time: 1.0}\n");
   CHECK(slow.status == 0);
   CHECK_THAT(slow.output, !Contains("warning:"));
-  const auto quiet = fdcmac::test::run_cli("run \"" + tmp.file("sweep.yaml") + "\" -q -o \"" + tmp.file("out3") + "\"", tmp);
+  const auto quiet = run_text(tmp, "quiet", sweep_text, "-q");
   CHECK(quiet.status == 0);
   CHECK(quiet.output.empty());
 }
