@@ -11,6 +11,7 @@
 #include "standard_output.hpp"
 #include "fdcmac/io/atomic_file.hpp"
 #include "fdcmac/io/config_error.hpp"
+#include "fdcmac/experiment/run_warnings.hpp"
 #include "fdcmac/experiment/sweep_results.hpp"
 #include "fdcmac/experiment/sweep_summary.hpp"
 
@@ -83,6 +84,7 @@ int merge_command(const MergeOptions& options) {
       if (!options.quiet) {
         print_out("{}: {} runs: {} ok, {} diverged, {} failed, {} missing, {} stale -> {}\n", plan.name, plan.runs.size(),
                    table.ok, table.diverged, table.failed, table.missing.size(), table.stale.size(), csv.string());
+        for (const std::string& warning : sweep_warnings(plan.name, table.csv)) print_err("{}\n", warning);
       }
     } catch (const std::exception& e) {
       print_err("fdcmac: error: {}: {}\n", dir, e.what());

@@ -120,6 +120,13 @@ TEST_CASE("run warnings: a run and a sweep faster than the description's velocit
   CHECK(sweep.status == 0);
   CHECK_THAT(sweep.output, Contains("warning: fast: 1 of 2 runs moved a joint faster than the description's velocity limit "
                                     "in their last lap (first: section_time=0.1, for "));
+  // Run as two shards (one run each), then merged, as on a cluster: merge says the same.
+  for (const char* shard : {"1/2", "2/2"}) CHECK(run_text(tmp, "sharded", sweep_text, std::string("-q --shard ") + shard).status == 0);
+  const auto merged = fdcmac::test::run_cli("merge \"" + tmp.file("out-sharded/fast") + "\"", tmp);
+  CAPTURE(merged.output);
+  CHECK(merged.status == 0);
+  CHECK_THAT(merged.output, Contains("warning: fast: 1 of 2 runs moved a joint faster than the description's velocity limit "
+                                     "in their last lap (first: section_time=0.1, for "));
   // The slow lap alone: nothing to say; -q: nothing at all.
   const auto slow = run_text(tmp, "slow", base + "task: {section_time: 1.0}\n");
   CHECK(slow.status == 0);
