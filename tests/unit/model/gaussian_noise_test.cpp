@@ -47,8 +47,8 @@ TEST_CASE("gaussian noise: each normal is Box–Muller of the stream's uniforms 
 }
 
 TEST_CASE("shared normals: a replay is the recording, and past the tape the normals of GaussianNoise(seed) go on, bit for bit", "[plant]") {
-  const std::uint64_t seed = 0x5e45e001;  // a seed no other test shares: its first source records
-  const auto fresh = [seed](int count) {
+  constexpr std::uint64_t seed = 0x5e45e001;  // a seed no other test shares: its first source records
+  const auto fresh = [](int count) {  // seed: a constant, not captured
     GaussianNoise noise(seed);
     std::vector<double> out;
     for (int i = 0; i < count; ++i) out.push_back(noise.normal());
