@@ -336,7 +336,9 @@ int run_command(const RunOptions& options) {
         // Replicates (or swept seeds) that no random source draws from are the same run: say so,
         // since their spread (std 0) would otherwise look like a measured one.
         std::size_t repeats = 0;
-        for (std::size_t j = p.first_job; j < p.first_job + p.job_count; ++j) repeats += leads[j] != j && plan.owner[leads[j]] == plan.owner[j];
+        for (std::size_t j = p.first_job; j < p.first_job + p.job_count; ++j) {
+          repeats += leads[j] != j && plan.owner[leads[j]] == plan.owner[j];
+        }
         if (repeats > 0) {
           print_out("{}: note: {} of {} runs repeat an earlier run of the sweep: they differ from it only in seed or "
                     "replicate, and no random source draws from those (each is off, of zero size, or pins its own "

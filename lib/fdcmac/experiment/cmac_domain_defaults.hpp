@@ -18,8 +18,8 @@
 // (3.15 rad/s on the UR5), typically far beyond a lap's speeds, and a domain that wide would leave
 // the few cells a run visits to learn everything. A given domain is kept as given; the chosen
 // numbers are written into the resolved config.yaml (which then gives them all, so it reruns the
-// same). A lap that still clamps inputs is reported on stderr (experiment/run_warnings.hpp). The two-link
-// closed form keeps the defaults of cmac_signal.hpp.
+// same). A lap that still clamps inputs is reported on stderr (experiment/run_warnings.hpp). The
+// two-link closed form keeps the defaults of cmac_signal.hpp.
 #pragma once
 
 #include <string>
