@@ -239,7 +239,6 @@ int run_command(const RunOptions& options) {
     return kExitBadInput;
   }
   const std::vector<BatchJob>& jobs = plan.jobs;
-  const std::vector<std::size_t> leads = simulation_leads(jobs);
 
   try {
     prepare_sweep_dirs(plan, shard);
@@ -337,7 +336,8 @@ int run_command(const RunOptions& options) {
         // since their spread (std 0) would otherwise look like a measured one.
         std::size_t repeats = 0;
         for (std::size_t j = p.first_job; j < p.first_job + p.job_count; ++j) {
-          repeats += leads[j] != j && plan.owner[leads[j]] == plan.owner[j];
+          const std::size_t lead = report.simulation_lead[j];
+          repeats += lead != j && plan.owner[lead] == plan.owner[j];
         }
         if (repeats > 0) {
           print_out("{}: note: {} of {} runs repeat an earlier run of the sweep: they differ from it only in seed or "

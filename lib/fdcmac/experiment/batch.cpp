@@ -45,12 +45,20 @@ std::string simulation_key(const ExperimentConfig& config) {
   return key;
 }
 
+// For each job, the first job in job order with the same simulation (itself when none comes
+// before it).
+std::vector<std::size_t> simulation_leads(const std::vector<BatchJob>& jobs) {
+  std::vector<std::size_t> leads(jobs.size());
+  std::unordered_map<std::string, std::size_t> first;
+  for (std::size_t i = 0; i < jobs.size(); ++i) leads[i] = first.emplace(simulation_key(jobs[i].config), i).first->second;
+  return leads;
+}
+
 // For each job, the jobs that share its simulation (itself first) if it is the first of them in
 // job order, else nothing: the first runs it and writes it for each.
-std::vector<std::vector<std::size_t>> simulation_groups(const std::vector<BatchJob>& jobs) {
-  const std::vector<std::size_t> leads = simulation_leads(jobs);
-  std::vector<std::vector<std::size_t>> groups(jobs.size());
-  for (std::size_t i = 0; i < jobs.size(); ++i) groups[leads[i]].push_back(i);
+std::vector<std::vector<std::size_t>> simulation_groups(const std::vector<std::size_t>& leads) {
+  std::vector<std::vector<std::size_t>> groups(leads.size());
+  for (std::size_t i = 0; i < leads.size(); ++i) groups[leads[i]].push_back(i);
   return groups;
 }
 
@@ -78,13 +86,6 @@ std::vector<std::size_t> execution_order(const std::vector<BatchJob>& jobs) {
 }
 
 }  // namespace
-
-std::vector<std::size_t> simulation_leads(const std::vector<BatchJob>& jobs) {
-  std::vector<std::size_t> leads(jobs.size());
-  std::unordered_map<std::string, std::size_t> first;
-  for (std::size_t i = 0; i < jobs.size(); ++i) leads[i] = first.emplace(simulation_key(jobs[i].config), i).first->second;
-  return leads;
-}
 
 std::atomic<int>& interrupt_flag() { return g_interrupt; }
 
@@ -143,7 +144,8 @@ BatchReport run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& opt
     finish(i, std::move(outcome));
   };
 
-  const std::vector<std::vector<std::size_t>> groups = simulation_groups(jobs);
+  report.simulation_lead = simulation_leads(jobs);
+  const std::vector<std::vector<std::size_t>> groups = simulation_groups(report.simulation_lead);
   const std::vector<std::size_t> order = execution_order(jobs);
   auto worker = [&] {
     while (!stop_requested()) {

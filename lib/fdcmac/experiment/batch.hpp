@@ -76,12 +76,11 @@ struct BatchReport {
   std::vector<JobOutcome> outcomes;  // one per job, in job order
   std::size_t done = 0, skipped = 0, failed = 0, not_started = 0;
   bool stopped = false;  // the stop flag was seen while jobs remained
+  // Per job, the first job in job order with the same simulation (itself when none comes before
+  // it): "Same simulation, run once" above. A sweep's run whose lead is another of its runs
+  // repeats that run's results (no random source draws from its seed or replicate).
+  std::vector<std::size_t> simulation_lead;
 };
-
-// For each job, the first job in job order with the same simulation (itself when none comes
-// before it): see "Same simulation, run once" above. A sweep's runs whose lead is another of its
-// runs repeat that run's results (no random source draws from their seed or replicate).
-std::vector<std::size_t> simulation_leads(const std::vector<BatchJob>& jobs);
 
 // Runs `jobs` on min(threads, jobs.size()) worker threads. Never throws for a job's failure:
 // that is recorded in its outcome and stops the batch as a stop request would.
