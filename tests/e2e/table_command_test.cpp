@@ -123,9 +123,7 @@ TEST_CASE("table: --changed over a sweep the program ran gives its swept keys an
   CHECK(table.header == std::vector<std::string>{"run", "status", "arm.payload", "controller.gain", "rms_q_err_1_rad"});
   // Each row's values are sweep.csv's for the same run, as text.
   const CsvRows sweep = parse_csv_rows(test::read_text(dir.file("out/s/sweep.csv")));
-  const auto column = [](const CsvRows& csv, const std::string& name) {
-    return static_cast<std::size_t>(std::find(csv.header.begin(), csv.header.end(), name) - csv.header.begin());
-  };
+  const auto column = [](const CsvRows& csv, const std::string& name) { return csv.column(name); };
   REQUIRE(table.rows.size() == 4);
   REQUIRE(sweep.rows.size() == 4);
   std::size_t matched = 0;

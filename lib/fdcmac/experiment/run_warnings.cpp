@@ -51,19 +51,13 @@ std::vector<std::string> run_warnings(const std::string& run, const Table& itera
 
 std::vector<std::string> sweep_warnings(const std::string& sweep, const std::string& sweep_csv) {
   const CsvRows csv = parse_csv_rows(sweep_csv);
-  auto column = [&](const char* name) {
-    for (std::size_t c = 0; c < csv.header.size(); ++c) {
-      if (csv.header[c] == name) return c;
-    }
-    return csv.header.size();
-  };
-  const std::size_t status = column("status"), dir = column("run_dir");
+  const std::size_t status = csv.column("status"), dir = csv.column("run_dir");
   struct Kind {
     std::size_t column, detail;
     std::size_t runs = 0, first = 0;
   };
-  Kind clamped{column("clamped_inputs"), column("clamped_inputs")};
-  Kind fast{column("velocity_over_limit_time_s"), column("max_velocity_limit_ratio")};
+  Kind clamped{csv.column("clamped_inputs"), csv.column("clamped_inputs")};
+  Kind fast{csv.column("velocity_over_limit_time_s"), csv.column("max_velocity_limit_ratio")};
   std::size_t judged = 0;
   for (std::size_t r = 0; r < csv.rows.size(); ++r) {
     const auto& row = csv.rows[r];

@@ -21,9 +21,9 @@ bool is_seed_key(const std::string& key) { return key == "replicate" || key == "
 std::string cell(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
 
 std::size_t column_of(const CsvRows& csv, const std::string& name) {
-  const auto it = std::find(csv.header.begin(), csv.header.end(), name);
-  if (it == csv.header.end()) throw std::runtime_error(fmt::format("sweep.csv has no column '{}'", name));
-  return static_cast<std::size_t>(it - csv.header.begin());
+  const std::size_t c = csv.column(name);
+  if (c == csv.header.size()) throw std::runtime_error(fmt::format("sweep.csv has no column '{}'", name));
+  return c;
 }
 
 // The 1-based line on which each record of `text` starts (a quoted cell may hold a line break).
@@ -58,9 +58,9 @@ void check_sweep_csv(const std::string& sweep_csv, const SweepPlan& plan, const 
     throw ConfigError(fmt::format("{}: {}", file, e.what()));
   }
   auto find = [&](const std::string& name) {
-    const auto it = std::find(csv.header.begin(), csv.header.end(), name);
-    if (it == csv.header.end()) throw ConfigError(fmt::format("{}: line 1: no column '{}'", file, name));
-    return static_cast<std::size_t>(it - csv.header.begin());
+    const std::size_t c = csv.column(name);
+    if (c == csv.header.size()) throw ConfigError(fmt::format("{}: line 1: no column '{}'", file, name));
+    return c;
   };
   std::vector<std::size_t> key_cols;
   for (const auto& k : plan.keys) key_cols.push_back(find(k));

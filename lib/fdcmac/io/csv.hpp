@@ -8,6 +8,7 @@
 // \r\n accepted; a final line break ends the last row.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,13 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text);
 struct CsvRows {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;  // data rows, without the header
+
+  // Index of a column by name, or header.size() when absent (as Table::column).
+  std::size_t column(const std::string& name) const {
+    std::size_t c = 0;
+    while (c < header.size() && header[c] != name) ++c;
+    return c;
+  }
 };
 // parse_csv, then checks the shape; throws std::runtime_error "no header line" or "data row R
 // has N cells for M columns" (R 1-based).

@@ -25,15 +25,10 @@ namespace {
 const std::string kData = fdcmac::test::data_path() + "/sweep_summary";
 
 double cell_of(const CsvRows& csv, std::size_t row, const std::string& column) {
-  for (std::size_t c = 0; c < csv.header.size(); ++c) {
-    if (csv.header[c] == column) {
-      double v = std::nan("");
-      if (!parse_number(csv.rows[row][c], v)) return std::nan("");
-      return v;
-    }
-  }
-  FAIL("no column " << column);
-  return 0;
+  const std::size_t c = csv.column(column);
+  if (c == csv.header.size()) FAIL("no column " << column);
+  double v = std::nan("");
+  return parse_number(csv.rows[row][c], v) ? v : std::nan("");
 }
 
 SweepPlan plan_of(std::vector<std::string> keys) {
@@ -215,11 +210,9 @@ TEST_CASE("reliability: summarize refuses a corrupt sweep.csv, naming file, row 
   const CsvRows rows = parse_csv_rows(good);
   const SweepPlan plan = read_plan(sweep_dir);
   REQUIRE_NOTHROW(check_sweep_csv(good, plan, csv_path));
-  std::size_t metric = 0;
-  for (std::size_t c = 0; c < rows.header.size(); ++c) {
-    if (rows.header[c] == "rms_q_err_1_rad") metric = c;
-  }
+  const std::size_t metric = rows.column("rms_q_err_1_rad");
   REQUIRE(metric > 0);
+  REQUIRE(metric < rows.header.size());
   // Row 2 (line 3) with one cell replaced, or rows removed/added.
   auto with_cell = [&](std::size_t column, const std::string& value) {
     CsvRows changed = rows;
@@ -231,10 +224,8 @@ TEST_CASE("reliability: summarize refuses a corrupt sweep.csv, naming file, row 
     }
     return text;
   };
-  std::size_t status = 0;
-  for (std::size_t c = 0; c < rows.header.size(); ++c) {
-    if (rows.header[c] == "status") status = c;
-  }
+  const std::size_t status = rows.column("status");
+  REQUIRE(status < rows.header.size());
   const std::string at = csv_path + ": row 2 (line 3), column ";
   struct Case {
     std::string text, message;

@@ -101,14 +101,12 @@ TEST_CASE("tracking failure: a sweep counts failed runs in sweep.csv, sweep-summ
   REQUIRE(r.status == 0);
   CHECK_THAT(r.output, Contains("sweep of 4 runs: 2 ok, 0 diverged, 2 failed"));
   const CsvRows sweep = parse_csv_rows(test::read_text(dir.file("out/collapse/sweep.csv")));
-  const std::size_t status = static_cast<std::size_t>(std::find(sweep.header.begin(), sweep.header.end(), "status") - sweep.header.begin());
+  const std::size_t status = sweep.column("status");
   std::size_t failed = 0;
   for (const auto& row : sweep.rows) failed += row[status] == "failed";
   CHECK(failed == 2);
   const CsvRows summary = parse_csv_rows(test::read_text(dir.file("out/collapse/sweep-summary.csv")));
-  const auto col = [&](const char* name) {
-    return static_cast<std::size_t>(std::find(summary.header.begin(), summary.header.end(), name) - summary.header.begin());
-  };
+  const auto col = [&](const char* name) { return summary.column(name); };
   REQUIRE(summary.rows.size() == 2);
   CHECK(summary.rows[1][col("plant.gravity")] == "9.81");
   CHECK(summary.rows[1][col("ok")] == "0");

@@ -104,6 +104,10 @@ TEST_CASE("csv: a table must have a header and rows of as many cells", "[io]") {
   const CsvRows ok = parse_csv_rows("a,b\n1,2\n3,4\n");
   CHECK(ok.header == std::vector<std::string>{"a", "b"});
   CHECK(ok.rows == std::vector<std::vector<std::string>>{{"1", "2"}, {"3", "4"}});
+  // A column by name, or the column count when absent (as Table::column).
+  CHECK(ok.column("a") == 0);
+  CHECK(ok.column("b") == 1);
+  CHECK(ok.column("c") == 2);
   CHECK(parse_csv_rows("a,b\n").rows.empty());
   CHECK_THROWS_WITH(parse_csv_rows(""), "no header line");
   CHECK_THROWS_WITH(parse_csv_rows("a,b\n1,2\nx\n"), "data row 2 has 1 cells for 2 columns");
